@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(vkclouds VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VKCLOUDS_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(VKCLOUDS_BUILD_TESTS "Build the test suite" ON)
+
+# Every dependency is a Debian 12 package; scripts/install_deps.sh installs them.
+find_package(Vulkan REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+include(cmake/Warnings.cmake)
+include(cmake/Shaders.cmake)
+
+# Executables land in one folder so tools, assets and tests find each other.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_subdirectory(engine)
+add_subdirectory(modules/clouds)
+add_subdirectory(samples)
+
+if(VKCLOUDS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,154 @@
+#include "engine/gpu/device.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+#include "engine/gpu/device_selection.h"
+#include "engine/gpu/instance.h"
+#include "engine/gpu/vk_check.h"
+
+namespace engine {
+namespace {
+
+struct Evaluation {
+  DeviceCandidate candidate;
+  uint32_t queueFamily = 0;
+};
+
+bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr));
+  std::vector<VkExtensionProperties> extensions(count);
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data()));
+  return std::any_of(extensions.begin(), extensions.end(),
+                     [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
+std::optional<uint32_t> findQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface) {
+  uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+  for (uint32_t i = 0; i < count; ++i) {
+    const VkQueueFlags needed = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+    if ((families[i].queueFlags & needed) != needed) continue;
+    if (surface != VK_NULL_HANDLE) {
+      VkBool32 present = VK_FALSE;
+      VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &present));
+      if (!present) continue;
+    }
+    return i;
+  }
+  return std::nullopt;
+}
+
+Evaluation evaluate(VkPhysicalDevice device, VkSurfaceKHR surface) {
+  VkPhysicalDeviceProperties properties;
+  vkGetPhysicalDeviceProperties(device, &properties);
+  Evaluation result;
+  result.candidate.name = properties.deviceName;
+  result.candidate.type = properties.deviceType;
+
+  VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+  if (properties.apiVersion >= VK_API_VERSION_1_3) vkGetPhysicalDeviceFeatures2(device, &features);
+  const std::optional<uint32_t> family = findQueueFamily(device, surface);
+
+  std::string& reason = result.candidate.unsuitableReason;
+  if (properties.apiVersion < VK_API_VERSION_1_3)
+    reason = "supports Vulkan " + std::to_string(VK_API_VERSION_MAJOR(properties.apiVersion)) + "." +
+             std::to_string(VK_API_VERSION_MINOR(properties.apiVersion)) + ", 1.3 is required";
+  else if (!features13.dynamicRendering || !features13.synchronization2 || !features13.maintenance4)
+    reason = "lacks dynamicRendering, synchronization2 or maintenance4";
+  else if (!hasDeviceExtension(device, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME))
+    reason = "lacks " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME;
+  else if (surface != VK_NULL_HANDLE && !hasDeviceExtension(device, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+    reason = "lacks " VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+  else if (!family)
+    reason = surface != VK_NULL_HANDLE ? "has no graphics+compute queue that can present to the window"
+                                       : "has no graphics+compute queue";
+  else
+    result.queueFamily = *family;
+  return result;
+}
+
+template <typename Function>
+Function loadDevice(VkDevice device, const char* name) {
+  return reinterpret_cast<Function>(vkGetDeviceProcAddr(device, name));
+}
+
+}  // namespace
+
+Device::Device(Instance& instance, const DeviceOptions& options) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumeratePhysicalDevices(instance.get(), &count, nullptr));
+  std::vector<VkPhysicalDevice> physicals(count);
+  VK_CHECK(vkEnumeratePhysicalDevices(instance.get(), &count, physicals.data()));
+
+  std::vector<Evaluation> evaluations;
+  std::vector<DeviceCandidate> candidates;
+  for (VkPhysicalDevice physical : physicals) {
+    evaluations.push_back(evaluate(physical, options.surface));
+    candidates.push_back(evaluations.back().candidate);
+  }
+  std::string wanted = options.preferredName;
+  if (wanted.empty()) {
+    if (const char* env = std::getenv("VKCLOUDS_DEVICE")) wanted = env;
+  }
+  const std::size_t chosen = chooseDevice(candidates, wanted);
+  physical_ = physicals[chosen];
+  queueFamily_ = evaluations[chosen].queueFamily;
+  vkGetPhysicalDeviceProperties(physical_, &properties_);
+
+  uint32_t familyCount = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
+  std::vector<VkQueueFamilyProperties> families(familyCount);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, families.data());
+  timestampValidBits_ = families[queueFamily_].timestampValidBits;
+
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queueInfo.queueFamilyIndex = queueFamily_;
+  queueInfo.queueCount = 1;
+  queueInfo.pQueuePriorities = &priority;
+
+  std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+  presentation_ = options.surface != VK_NULL_HANDLE;
+  if (presentation_) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+
+  VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  features13.dynamicRendering = VK_TRUE;
+  features13.synchronization2 = VK_TRUE;
+  features13.maintenance4 = VK_TRUE;  // glslang emits LocalSizeId for local_size_x_id under Vulkan 1.3
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+
+  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queueInfo;
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
+  vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+
+  functions_.cmdPushDescriptorSet = loadDevice<PFN_vkCmdPushDescriptorSetKHR>(device_, "vkCmdPushDescriptorSetKHR");
+  if (instance.debugUtilsEnabled()) {
+    functions_.setDebugUtilsObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+        vkGetInstanceProcAddr(instance.get(), "vkSetDebugUtilsObjectNameEXT"));
+    functions_.cmdBeginDebugUtilsLabel = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
+        vkGetInstanceProcAddr(instance.get(), "vkCmdBeginDebugUtilsLabelEXT"));
+    functions_.cmdEndDebugUtilsLabel = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
+        vkGetInstanceProcAddr(instance.get(), "vkCmdEndDebugUtilsLabelEXT"));
+  }
+}
+
+Device::~Device() {
+  if (device_ != VK_NULL_HANDLE) {
+    vkDeviceWaitIdle(device_);
+    vkDestroyDevice(device_, nullptr);
+  }
+}
+
+}  // namespace engine

@@ -1,0 +1,95 @@
+#include "engine/gpu/memory.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "engine/gpu/vk_check.h"
+
+namespace engine {
+namespace {
+
+std::string mebibytes(VkDeviceSize bytes) {
+  return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB";
+}
+
+struct TypePreference {
+  VkMemoryPropertyFlags required;
+  VkMemoryPropertyFlags preferred;
+};
+
+TypePreference preferenceFor(MemoryUsage usage) {
+  switch (usage) {
+    case MemoryUsage::DeviceLocal:
+      return {VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0};
+    case MemoryUsage::HostUpload:
+      return {VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, 0};
+    case MemoryUsage::HostReadback:
+      return {VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+              VK_MEMORY_PROPERTY_HOST_CACHED_BIT};
+  }
+  return {0, 0};
+}
+
+}  // namespace
+
+MemoryAllocator::MemoryAllocator(VkPhysicalDevice physical, VkDevice device) : device_(device) {
+  vkGetPhysicalDeviceMemoryProperties(physical, &properties_);
+  used_.assign(properties_.memoryHeapCount, 0);
+  VkPhysicalDeviceMaintenance3Properties maintenance3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &maintenance3};
+  vkGetPhysicalDeviceProperties2(physical, &properties);
+  maxAllocationSize_ = maintenance3.maxMemoryAllocationSize;
+}
+
+uint32_t MemoryAllocator::chooseType(uint32_t typeBits, MemoryUsage usage, std::string_view what) const {
+  const TypePreference preference = preferenceFor(usage);
+  uint32_t fallback = UINT32_MAX;
+  for (uint32_t i = 0; i < properties_.memoryTypeCount; ++i) {
+    if (!(typeBits & (1u << i))) continue;
+    const VkMemoryPropertyFlags flags = properties_.memoryTypes[i].propertyFlags;
+    if ((flags & preference.required) != preference.required) continue;
+    if ((flags & preference.preferred) == preference.preferred) return i;
+    if (fallback == UINT32_MAX) fallback = i;
+  }
+  if (fallback == UINT32_MAX)
+    throw std::runtime_error("no memory type fits '" + std::string(what) + "' (memory type bits " +
+                             std::to_string(typeBits) + ")");
+  return fallback;
+}
+
+Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, MemoryUsage usage,
+                                     std::string_view what) {
+  const uint32_t type = chooseType(requirements.memoryTypeBits, usage, what);
+  const uint32_t heap = properties_.memoryTypes[type].heapIndex;
+  if (requirements.size > maxAllocationSize_)
+    throw std::runtime_error("'" + std::string(what) + "' needs " + mebibytes(requirements.size) +
+                             " in one allocation; the device allows at most " + mebibytes(maxAllocationSize_));
+  if (used_[heap] + requirements.size > heapSize(heap))
+    throw std::runtime_error("out of GPU memory: '" + std::string(what) + "' needs " + mebibytes(requirements.size) +
+                             " but heap " + std::to_string(heap) + " has " + mebibytes(used_[heap]) + " of " +
+                             mebibytes(heapSize(heap)) + " in use");
+
+  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  info.allocationSize = requirements.size;
+  info.memoryTypeIndex = type;
+  Allocation allocation;
+  const VkResult result = vkAllocateMemory(device_, &info, nullptr, &allocation.memory);
+  if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
+    throw std::runtime_error("out of memory allocating " + mebibytes(requirements.size) + " for '" +
+                             std::string(what) + "' (" + vkResultName(result) + ")");
+  VK_CHECK(result);
+  allocation.size = requirements.size;
+  allocation.heap = heap;
+  if (usage != MemoryUsage::DeviceLocal) VK_CHECK(vkMapMemory(device_, allocation.memory, 0, VK_WHOLE_SIZE, 0, &allocation.mapped));
+  used_[heap] += requirements.size;
+  return allocation;
+}
+
+void MemoryAllocator::release(Allocation& allocation) noexcept {
+  if (allocation.memory == VK_NULL_HANDLE) return;
+  vkFreeMemory(device_, allocation.memory, nullptr);  // also unmaps
+  used_[allocation.heap] -= allocation.size;
+  allocation = Allocation{};
+}
+
+}  // namespace engine

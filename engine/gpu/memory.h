@@ -1,0 +1,46 @@
+#pragma once
+// Device memory: one dedicated allocation per buffer or image. vkclouds owns
+// a few dozen long-lived resources, so a sub-allocator would buy nothing;
+// what matters is failing clearly when a heap is full (lavapipe: one 2 GiB heap).
+#include <vulkan/vulkan.h>
+
+#include <string_view>
+#include <vector>
+
+namespace engine {
+
+enum class MemoryUsage {
+  DeviceLocal,    // GPU only; filled by transfers
+  HostUpload,     // CPU writes, GPU reads (mapped)
+  HostReadback,   // GPU writes, CPU reads (mapped, cached when possible)
+};
+
+struct Allocation {
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkDeviceSize size = 0;
+  uint32_t heap = 0;
+  void* mapped = nullptr;  // set for host usages
+};
+
+class MemoryAllocator {
+ public:
+  MemoryAllocator(VkPhysicalDevice physical, VkDevice device);
+
+  // Throws std::runtime_error naming `what`, the size and the heap when it cannot.
+  Allocation allocate(const VkMemoryRequirements& requirements, MemoryUsage usage, std::string_view what);
+  void release(Allocation& allocation) noexcept;
+
+  VkDeviceSize heapSize(uint32_t heap) const { return properties_.memoryHeaps[heap].size; }
+  VkDeviceSize heapUsed(uint32_t heap) const { return used_[heap]; }
+  VkDeviceSize maxAllocationSize() const { return maxAllocationSize_; }
+
+ private:
+  uint32_t chooseType(uint32_t typeBits, MemoryUsage usage, std::string_view what) const;
+
+  VkDevice device_;
+  VkPhysicalDeviceMemoryProperties properties_{};
+  VkDeviceSize maxAllocationSize_ = 0;
+  std::vector<VkDeviceSize> used_;
+};
+
+}  // namespace engine

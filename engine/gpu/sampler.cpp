@@ -1,0 +1,20 @@
+#include "engine/gpu/sampler.h"
+
+#include "engine/gpu/context.h"
+#include "engine/gpu/vk_check.h"
+
+namespace engine {
+
+DeviceHandle<VkSampler> createSampler(GpuContext& context, const SamplerDesc& desc, std::string_view name) {
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = info.minFilter = desc.filter;
+  info.mipmapMode = desc.mipmapMode;
+  info.addressModeU = info.addressModeV = info.addressModeW = desc.addressMode;
+  info.maxLod = desc.maxLod;
+  VkSampler sampler;
+  VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler));
+  context.setDebugName(sampler, VK_OBJECT_TYPE_SAMPLER, name);
+  return {context.device(), sampler, vkDestroySampler};
+}
+
+}  // namespace engine

@@ -1,0 +1,21 @@
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <string_view>
+
+#include "engine/gpu/device_handle.h"
+
+namespace engine {
+
+class GpuContext;
+
+struct SamplerDesc {
+  VkFilter filter = VK_FILTER_LINEAR;
+  VkSamplerMipmapMode mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  float maxLod = VK_LOD_CLAMP_NONE;
+};
+
+DeviceHandle<VkSampler> createSampler(GpuContext& context, const SamplerDesc& desc, std::string_view name);
+
+}  // namespace engine

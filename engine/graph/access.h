@@ -1,0 +1,44 @@
+#pragma once
+// How a pass touches a resource. One table maps each access to its
+// synchronization2 stage and access masks, its image layout and the usage
+// flags the resource needs; barriers are derived from it and nothing else.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+
+namespace engine {
+
+enum class Access : uint8_t {
+  ComputeStorageRead,
+  ComputeStorageWrite,
+  ComputeStorageReadWrite,
+  ComputeSampled,
+  FragmentSampled,
+  FragmentStorageRead,
+  ColorAttachment,      // written; blending or LoadOp::Load also read it
+  DepthAttachment,      // depth test and write
+  DepthAttachmentRead,  // depth test without writes
+  TransferSrc,
+  TransferDst,
+  Present,
+  HostRead,
+};
+inline constexpr uint32_t kAccessCount = 13;
+
+struct AccessInfo {
+  const char* name;
+  VkPipelineStageFlags2 stages;
+  VkAccessFlags2 accesses;
+  VkImageLayout layout;  // for images
+  bool reads;
+  bool writes;
+  bool appliesToImages;
+  bool appliesToBuffers;
+  VkImageUsageFlags imageUsage;
+  VkBufferUsageFlags bufferUsage;
+};
+
+// Throws std::logic_error for a value outside the enum.
+const AccessInfo& accessInfo(Access access);
+
+}  // namespace engine
