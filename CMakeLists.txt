@@ -19,6 +19,8 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # Debian builds stb as libstb
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(cmake/Warnings.cmake)

@@ -23,8 +23,36 @@ add_library(engine STATIC
   graph/graph_executor.cpp
   graph/render_graph.cpp
   graph/transient_pool.cpp
+  passes/frame_uniforms.cpp
+  passes/sky_pass.cpp
+  passes/terrain_pass.cpp
+  passes/tonemap_pass.cpp
+  platform/executable_path.cpp
+  platform/fly_camera.cpp
+  platform/frame_recorder.cpp
+  platform/headless_target.cpp
+  platform/png.cpp
+  platform/swapchain.cpp
+  platform/window.cpp
+  platform/window_target.cpp
+  scene/camera.cpp
+  scene/environment.cpp
+  scene/gltf_accessors.cpp
+  scene/gltf_loader.cpp
+  scene/gpu_mesh.cpp
+  scene/json_object.cpp
+  scene/mesh.cpp
+  scene/scene_file.cpp
+)
+vkclouds_embed_shaders(engine FUNCTION engine::engineShader SOURCES
+  ${PROJECT_SOURCE_DIR}/shaders/engine/fullscreen.vert.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/engine/sky.frag.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/engine/terrain.vert.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/engine/terrain.frag.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/engine/tonemap.frag.glsl
 )
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
-target_link_libraries(engine PUBLIC Vulkan::Vulkan glm::glm)
+target_link_libraries(engine PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
+                             PRIVATE glfw PkgConfig::STB)
 target_compile_definitions(engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 vkclouds_warnings(engine)

@@ -1,0 +1,20 @@
+add_executable(terrain_gen tools/terrain_gen.cpp)
+target_link_libraries(terrain_gen PRIVATE TinyGLTF::TinyGLTF CLI11::CLI11 glm::glm)
+vkclouds_warnings(terrain_gen)
+
+# The demo terrain is generated at build time, next to the executables.
+set(VKCLOUDS_TERRAIN ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/terrain.glb)
+add_custom_command(OUTPUT ${VKCLOUDS_TERRAIN}
+  COMMAND terrain_gen --out ${VKCLOUDS_TERRAIN}
+  DEPENDS terrain_gen
+  COMMENT "Generating the demo terrain")
+add_custom_target(terrain_asset ALL DEPENDS ${VKCLOUDS_TERRAIN})
+
+# The sky scene, as a library (the image tests render it too) and the executable.
+add_library(sky_scene_lib STATIC sky_scene/sky_app.cpp sky_scene/sky_options.cpp sky_scene/sky_renderer.cpp)
+target_link_libraries(sky_scene_lib PUBLIC engine clouds PRIVATE CLI11::CLI11 glfw)
+vkclouds_warnings(sky_scene_lib)
+add_executable(sky_scene sky_scene/main.cpp)
+target_link_libraries(sky_scene PRIVATE sky_scene_lib)
+vkclouds_warnings(sky_scene)
+add_dependencies(sky_scene terrain_asset)

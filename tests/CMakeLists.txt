@@ -7,8 +7,10 @@ function(vkclouds_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE VKCLOUDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             VKCLOUDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT "test_support" IN_LIST ARG_LIBS)
+    target_compile_definitions(${name} PRIVATE VKCLOUDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               VKCLOUDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  endif()
   vkclouds_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
@@ -18,3 +20,70 @@ vkclouds_test(graph_tests
   SOURCES graph/render_graph_test.cpp graph/graph_barrier_test.cpp graph/graph_misuse_test.cpp
           graph/device_selection_test.cpp
   LIBS engine LABELS cpu)
+
+# Shaders used only by the tests.
+add_library(test_support STATIC support/empty.cpp)
+vkclouds_embed_shaders(test_support FUNCTION tests::testShader SOURCES
+  shaders/fill_squares.comp.glsl shaders/sum_rows.comp.glsl shaders/write_image.comp.glsl shaders/sample_image.frag.glsl)
+target_link_libraries(test_support PUBLIC engine)
+target_include_directories(test_support PUBLIC ${PROJECT_SOURCE_DIR})
+
+# Tier 2: GPU work on lavapipe, validation on.
+vkclouds_test(gpu_tests
+  SOURCES gpu/context_test.cpp gpu/compute_test.cpp gpu/graph_execution_test.cpp
+  LIBS test_support LABELS gpu)
+
+# Scene loading: glTF and scene files (CPU only; the terrain asset must exist).
+vkclouds_test(scene_tests SOURCES scene/gltf_loader_test.cpp scene/scene_file_test.cpp LIBS engine LABELS cpu)
+target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
+add_dependencies(scene_tests terrain_asset)
+
+# Tier 3: images against goldens.
+target_sources(test_support PRIVATE support/golden_image.cpp)
+target_compile_definitions(test_support PUBLIC VKCLOUDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               VKCLOUDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+vkclouds_test(image_tests SOURCES image/sky_image_test.cpp LIBS test_support sky_scene_lib LABELS image)
+add_dependencies(image_tests terrain_asset)
+
+# Re-renders every golden image (look at tests/golden/*.png before committing).
+add_custom_target(bless-goldens
+  COMMAND ${CMAKE_COMMAND} -E env VKCLOUDS_BLESS_GOLDENS=1 ${CMAKE_CTEST_COMMAND} -L image --output-on-failure
+  WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+  DEPENDS image_tests
+  COMMENT "Blessing golden images into tests/golden/")
+
+# The window path, on a virtual display (skipped with a message without xvfb-run).
+add_executable(window_tests window/window_test.cpp)
+target_link_libraries(window_tests PRIVATE sky_scene_lib glfw GTest::gtest GTest::gtest_main)
+target_compile_definitions(window_tests PRIVATE VKCLOUDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+vkclouds_warnings(window_tests)
+add_dependencies(window_tests terrain_asset)
+set(XVFB ${CMAKE_CURRENT_SOURCE_DIR}/window/run_under_xvfb.sh)
+add_test(NAME window.target COMMAND ${XVFB} $<TARGET_FILE:window_tests>)
+add_test(NAME window.sky_scene COMMAND ${XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "validation: 0 error\\(s\\), 0 warning\\(s\\)"
+         $<TARGET_FILE:sky_scene> --frames 5 --validation --width 320 --height 200)
+set_tests_properties(window.target window.sky_scene PROPERTIES SKIP_RETURN_CODE 77 LABELS window RESOURCE_LOCK xvfb)
+
+# The sample's command line: bad input exits with code 2 and says why.
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+function(vkclouds_cli_test name code pattern)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${code} ${pattern} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+set(SKY $<TARGET_FILE:sky_scene>)
+vkclouds_cli_test(help 0 "--headless" ${SKY} --help)
+vkclouds_cli_test(bad_number 2 "--width" ${SKY} --headless --width abc)
+vkclouds_cli_test(out_of_range 2 "--width" ${SKY} --headless --width 5)
+vkclouds_cli_test(unknown_flag 2 "--colour" ${SKY} --headless --colour red)
+vkclouds_cli_test(missing_gltf 2 "nowhere.glb" ${SKY} --headless --gltf /nowhere.glb)
+vkclouds_cli_test(bad_gltf 2 "not_gltf.gltf" ${SKY} --headless --gltf ${DATA}/not_gltf.gltf)
+vkclouds_cli_test(invalid_scene_json 2 "invalid JSON" ${SKY} --headless --scene ${DATA}/invalid.json)
+vkclouds_cli_test(scene_out_of_range 2 "camera.fov: 400 is out of range" ${SKY} --headless --scene ${DATA}/bad_fov.json)
+vkclouds_cli_test(camera_position 2 "camera-position" ${SKY} --headless --camera-position 1,2)
+vkclouds_cli_test(unknown_device 1 "no Vulkan device name contains 'no-such-gpu'" ${SKY} --headless --device no-such-gpu)
+vkclouds_cli_test(headless_png 0 "validation: 0 error" ${SKY} --headless --validation --width 64 --height 40
+                  --out ${PROJECT_BINARY_DIR}/test-output/cli_sky.png)
+add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -E env VK_DRIVER_FILES=/nonexistent/icd.json
+         VK_ICD_FILENAMES=/nonexistent/icd.json ${EXPECT} 1 "no Vulkan (driver|device) found" ${SKY} --headless)
+set_tests_properties(cli.no_vulkan_driver PROPERTIES LABELS cli)

@@ -20,7 +20,9 @@ Buffer::Buffer(GpuContext& context, const BufferDesc& desc, std::string name)
   info.size = desc.size;
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VK_CHECK(vkCreateBuffer(context.device(), &info, nullptr, &buffer_));
+  if (const VkResult result = vkCreateBuffer(context.device(), &info, nullptr, &buffer_); result != VK_SUCCESS)
+    throw std::runtime_error("cannot create buffer '" + name_ + "' of " + std::to_string(desc.size >> 20) +
+                             " MiB: vkCreateBuffer returned " + vkResultName(result));
   VkMemoryRequirements requirements;
   vkGetBufferMemoryRequirements(context.device(), buffer_, &requirements);
   try {

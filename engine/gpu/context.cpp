@@ -20,6 +20,7 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
   InstanceOptions instanceOptions;
   instanceOptions.validation = options.validation;
   instanceOptions.extensions = options.instanceExtensions;
+  instanceOptions.log = options.validationLog;
   instance_ = std::make_unique<Instance>(instanceOptions);
   if (options.createSurface) surface_ = options.createSurface(instance_->get());
 

@@ -23,6 +23,7 @@ struct GpuContextOptions {
   std::vector<std::string> instanceExtensions;  // e.g. for a window surface
   // Creates the surface the device must present to; none for headless use.
   std::function<VkSurfaceKHR(VkInstance)> createSurface;
+  std::shared_ptr<ValidationLog> validationLog;  // optional, see InstanceOptions::log
 };
 
 // Validation is on when VKCLOUDS_VALIDATION=1, or by default in debug builds.

@@ -88,7 +88,8 @@ Image::Image(GpuContext& context, const ImageDesc& desc, std::string name)
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(context.device(), &info, nullptr, &image_));
+  if (const VkResult result = vkCreateImage(context.device(), &info, nullptr, &image_); result != VK_SUCCESS)
+    throw std::runtime_error("cannot create image '" + name_ + "': vkCreateImage returned " + vkResultName(result));
   try {
     VkMemoryRequirements requirements;
     vkGetImageMemoryRequirements(context.device(), image_, &requirements);

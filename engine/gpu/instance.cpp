@@ -51,7 +51,8 @@ VkDebugUtilsMessengerCreateInfoEXT messengerInfo(ValidationLog* log) {
 
 }  // namespace
 
-Instance::Instance(const InstanceOptions& options) {
+Instance::Instance(const InstanceOptions& options)
+    : log_(options.log ? options.log : std::make_shared<ValidationLog>()) {
   std::vector<const char*> extensions;
   for (const std::string& extension : options.extensions) extensions.push_back(extension.c_str());
   debugUtils_ = hasExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);

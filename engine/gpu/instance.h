@@ -17,6 +17,9 @@ struct InstanceOptions {
   bool validation = false;
   // Extra instance extensions, e.g. what glfwGetRequiredInstanceExtensions asks for.
   std::vector<std::string> extensions;
+  // Where validation messages go; shared so a caller can read what was said
+  // during teardown (leak reports). Created when null.
+  std::shared_ptr<ValidationLog> log;
 };
 
 class Instance {
@@ -36,7 +39,7 @@ class Instance {
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   bool debugUtils_ = false;
   // Heap-allocated so the messenger's user-data pointer stays valid.
-  std::unique_ptr<ValidationLog> log_ = std::make_unique<ValidationLog>();
+  std::shared_ptr<ValidationLog> log_;
 };
 
 }  // namespace engine

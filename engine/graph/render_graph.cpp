@@ -41,6 +41,18 @@ BufferHandle RenderGraph::importBuffer(std::string name, const ImportedBuffer& b
   return {addResource(std::move(node)), 0};
 }
 
+const ImageDesc& RenderGraph::imageDesc(ImageHandle image) const {
+  if (image.index >= resources_.size() || !resources_[image.index].image)
+    throw std::logic_error("render graph: imageDesc() of an invalid image handle");
+  return resources_[image.index].imageDesc;
+}
+
+const BufferDesc& RenderGraph::bufferDesc(BufferHandle buffer) const {
+  if (buffer.index >= resources_.size() || resources_[buffer.index].image)
+    throw std::logic_error("render graph: bufferDesc() of an invalid buffer handle");
+  return resources_[buffer.index].bufferDesc;
+}
+
 void RenderGraph::misuse(uint32_t pass, const std::string& resource, const std::string& problem) const {
   throw std::logic_error("render graph: pass '" + passes_[pass].name + "'" +
                          (resource.empty() ? std::string() : ", resource '" + resource + "'") + ": " + problem);

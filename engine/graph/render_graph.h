@@ -119,6 +119,10 @@ class RenderGraph {
   // writes the final states back into the imported resources.
   void execute(const ExecuteContext& ctx);
 
+  // The description of an image resource (transient or imported), for sizing dependants.
+  const ImageDesc& imageDesc(ImageHandle image) const;
+  const BufferDesc& bufferDesc(BufferHandle buffer) const;
+
   std::string_view passName(uint32_t pass) const { return passes_[pass].name; }
   std::string_view resourceName(uint32_t resource) const { return resources_[resource].name; }
   uint32_t passCount() const { return static_cast<uint32_t>(passes_.size()); }

@@ -1,0 +1,31 @@
+#pragma once
+// The per-frame uniform block (camera, sun, sky) and the host-visible buffer
+// that carries it. With one frame in flight the host rewrites it after the
+// previous frame's fence, so it needs no render-graph tracking.
+#include <vulkan/vulkan.h>
+
+#include "engine/gpu/buffer.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/environment.h"
+#include "shared/engine_interface.h"
+
+namespace engine {
+
+class GpuContext;
+
+shared::FrameUniforms makeFrameUniforms(const Camera& camera, const Environment& environment, VkExtent2D viewport,
+                                        double seconds, uint64_t frameIndex);
+
+class FrameUniformBuffer {
+ public:
+  explicit FrameUniformBuffer(GpuContext& context);
+  void write(const shared::FrameUniforms& uniforms);
+  VkBuffer get() const { return buffer_.get(); }
+  const shared::FrameUniforms& current() const { return current_; }
+
+ private:
+  Buffer buffer_;
+  shared::FrameUniforms current_{};
+};
+
+}  // namespace engine

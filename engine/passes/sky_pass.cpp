@@ -1,0 +1,34 @@
+#include "engine/passes/sky_pass.h"
+
+#include "engine/gpu/descriptors.h"
+#include "engine/passes/engine_shaders.h"
+
+namespace engine {
+
+SkyPass::SkyPass(GpuContext& context) {
+  GraphicsPipelineDesc desc;
+  desc.name = "sky";
+  desc.vertexSpirv = engineShader("fullscreen.vert");
+  desc.fragmentSpirv = engineShader("sky.frag");
+  desc.colorFormats = {kHdrFormat};
+  pipeline_ = createGraphicsPipeline(context, desc);
+}
+
+ImageHandle SkyPass::add(RenderGraph& graph, VkExtent2D extent, VkBuffer frameUniforms) const {
+  struct Data {
+    ImageHandle hdr;
+  };
+  return graph.addPass<Data>(
+      "sky",
+      [&](PassBuilder& b, Data& d) {
+        d.hdr = b.colorAttachment(b.createImage("hdr", ImageDesc::image2D(extent.width, extent.height, kHdrFormat)),
+                                  LoadOp::DontCare);
+      },
+      [this, frameUniforms](const PassResources&, const Data&, VkCommandBuffer cmd) {
+        pipeline_.bind(cmd);
+        DescriptorWriter(pipeline_).buffer(0, frameUniforms).push(cmd);
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+      }).hdr;
+}
+
+}  // namespace engine

@@ -1,0 +1,61 @@
+#include "engine/passes/terrain_pass.h"
+
+#include <cstddef>
+
+#include "engine/gpu/descriptors.h"
+#include "engine/passes/engine_shaders.h"
+#include "engine/passes/sky_pass.h"
+#include "engine/scene/gpu_mesh.h"
+#include "shared/engine_interface.h"
+
+namespace engine {
+
+TerrainPass::TerrainPass(GpuContext& context) {
+  GraphicsPipelineDesc desc;
+  desc.name = "terrain";
+  desc.vertexSpirv = engineShader("terrain.vert");
+  desc.fragmentSpirv = engineShader("terrain.frag");
+  desc.pushConstantSize = sizeof(shared::TerrainPush);
+  desc.vertexLayout.stride = sizeof(Vertex);
+  desc.vertexLayout.attributes = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+      {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
+      {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, color)},
+  };
+  desc.colorFormats = {SkyPass::kHdrFormat};
+  desc.depthFormat = kDepthFormat;
+  desc.depthTest = true;
+  desc.depthWrite = true;
+  pipeline_ = createGraphicsPipeline(context, desc);
+}
+
+TerrainPass::Output TerrainPass::add(RenderGraph& graph, ImageHandle hdr, const GpuMesh* mesh,
+                                     VkBuffer frameUniforms) const {
+  return graph.addPass<Output>(
+      "terrain",
+      [&](PassBuilder& b, Output& out) {
+        const ImageDesc& target = graph.imageDesc(hdr);
+        out.color = b.colorAttachment(hdr, LoadOp::Load);
+        out.depth = b.depthAttachment(
+            b.createImage("depth", ImageDesc::image2D(target.extent.width, target.extent.height, kDepthFormat)),
+            LoadOp::Clear, 0.0f);
+      },
+      [this, mesh, frameUniforms](const PassResources&, const Output&, VkCommandBuffer cmd) {
+        if (mesh == nullptr) return;
+        pipeline_.bind(cmd);
+        const VkDeviceSize offset = 0;
+        const VkBuffer vertices = mesh->vertexBuffer();
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
+        vkCmdBindIndexBuffer(cmd, mesh->indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+        for (const Primitive& primitive : mesh->primitives()) {
+          const Material& material = mesh->materials()[primitive.material];
+          DescriptorWriter(pipeline_).buffer(0, frameUniforms).image(1, mesh->textureView(material), mesh->sampler()).push(cmd);
+          const shared::TerrainPush push{material.baseColorFactor, glm::uvec4(material.baseColorTexture >= 0 ? 1u : 0u, 0, 0, 0)};
+          pipeline_.push(cmd, push);
+          vkCmdDrawIndexed(cmd, primitive.indexCount, 1, primitive.firstIndex, 0, 0);
+        }
+      });
+}
+
+}  // namespace engine

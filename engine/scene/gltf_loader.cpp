@@ -1,0 +1,278 @@
+#include "engine/scene/gltf_loader.h"
+
+#include <algorithm>
+#include <functional>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <tiny_gltf.h>
+
+#include "engine/scene/gltf_accessors.h"
+#include "engine/scene/input_error.h"
+
+namespace engine {
+namespace {
+
+const char* modeName(int mode) {
+  switch (mode) {
+    case TINYGLTF_MODE_POINTS: return "POINTS";
+    case TINYGLTF_MODE_LINE: return "LINES";
+    case TINYGLTF_MODE_LINE_LOOP: return "LINE_LOOP";
+    case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
+    case TINYGLTF_MODE_TRIANGLES: return "TRIANGLES";
+    case TINYGLTF_MODE_TRIANGLE_STRIP: return "TRIANGLE_STRIP";
+    case TINYGLTF_MODE_TRIANGLE_FAN: return "TRIANGLE_FAN";
+    default: return "unknown";
+  }
+}
+
+glm::mat4 localTransform(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) {
+    glm::dmat4 m;
+    std::copy(node.matrix.begin(), node.matrix.end(), glm::value_ptr(m));
+    return glm::mat4(m);
+  }
+  glm::dmat4 m(1.0);
+  if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+  if (node.rotation.size() == 4) m *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+  if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+  return glm::mat4(m);
+}
+
+// Triangle list indices for a primitive's vertex order (strips and fans converted).
+std::vector<uint32_t> toTriangleList(std::vector<uint32_t> order, int mode) {
+  std::vector<uint32_t> list;
+  if (mode == TINYGLTF_MODE_TRIANGLES) {
+    order.resize(order.size() - order.size() % 3);
+    return order;
+  }
+  for (std::size_t i = 2; i < order.size(); ++i) {
+    if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+      list.insert(list.end(), {order[0], order[i - 1], order[i]});
+    } else if (i % 2 == 0) {
+      list.insert(list.end(), {order[i - 2], order[i - 1], order[i]});
+    } else {
+      list.insert(list.end(), {order[i - 1], order[i - 2], order[i]});  // keep the winding
+    }
+  }
+  return list;
+}
+
+class Loader {
+ public:
+  Loader(const tinygltf::Model& model, const std::string& file) : model_(model), file_(file) {}
+
+  GltfLoadResult run() {
+    loadTextures();
+    loadMaterials();
+    std::vector<int> roots;
+    if (!model_.scenes.empty()) {
+      const int scene = model_.defaultScene >= 0 && static_cast<std::size_t>(model_.defaultScene) < model_.scenes.size()
+                            ? model_.defaultScene
+                            : 0;
+      roots = model_.scenes[scene].nodes;
+    } else {
+      std::vector<bool> isChild(model_.nodes.size(), false);
+      for (const tinygltf::Node& node : model_.nodes)
+        for (int child : node.children)
+          if (child >= 0 && static_cast<std::size_t>(child) < isChild.size()) isChild[child] = true;
+      for (std::size_t n = 0; n < model_.nodes.size(); ++n)
+        if (!isChild[n]) roots.push_back(static_cast<int>(n));
+    }
+    std::vector<bool> onPath(model_.nodes.size(), false);
+    for (int root : roots) visit(root, glm::mat4(1.0f), onPath);
+    if (result_.mesh.primitives.empty()) warn("contains no triangles vkclouds can draw");
+    computeBounds();
+    return std::move(result_);
+  }
+
+ private:
+  void warn(const std::string& message) { result_.warnings.push_back("glTF '" + file_ + "': " + message); }
+  [[noreturn]] void fail(const std::string& message) const { throw InputError("glTF '" + file_ + "': " + message); }
+
+  void loadTextures() {
+    for (const tinygltf::Texture& texture : model_.textures) {
+      TextureData data;
+      data.name = texture.name;
+      if (texture.source < 0 || static_cast<std::size_t>(texture.source) >= model_.images.size()) {
+        warn("texture '" + texture.name + "' has no image; it reads as white");
+      } else {
+        const tinygltf::Image& image = model_.images[texture.source];
+        if (image.image.empty() || image.width <= 0 || image.height <= 0 || (image.bits != 8 && image.bits != 16)) {
+          warn("image '" + image.name + "' (" + image.uri + ") could not be decoded; it reads as white");
+        } else {
+          data.width = static_cast<uint32_t>(image.width);
+          data.height = static_cast<uint32_t>(image.height);
+          data.rgba.resize(std::size_t{data.width} * data.height * 4);
+          const int bytes = image.bits / 8;
+          for (std::size_t p = 0; p < std::size_t{data.width} * data.height; ++p)
+            for (int c = 0; c < 4; ++c) {
+              // Take the high byte of 16-bit channels; missing channels: grey for colour, opaque alpha.
+              const bool present = c < image.component;
+              const std::size_t at = (p * image.component + c) * bytes + (bytes - 1);
+              data.rgba[p * 4 + c] = present ? image.image[at] : (c == 3 ? 255 : data.rgba[p * 4]);
+            }
+        }
+      }
+      if (data.rgba.empty()) data = TextureData{texture.name, 1, 1, {255, 255, 255, 255}};
+      result_.mesh.textures.push_back(std::move(data));
+    }
+  }
+
+  void loadMaterials() {
+    result_.mesh.materials.push_back(Material{"default", glm::vec4(1.0f), -1});
+    for (const tinygltf::Material& material : model_.materials) {
+      const auto& pbr = material.pbrMetallicRoughness;
+      Material out;
+      out.name = material.name;
+      out.baseColorFactor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
+      const int texture = pbr.baseColorTexture.index;
+      if (texture >= 0 && static_cast<std::size_t>(texture) < result_.mesh.textures.size()) {
+        out.baseColorTexture = texture;
+        if (pbr.baseColorTexture.texCoord != 0)
+          warn("material '" + material.name + "' samples TEXCOORD_" + std::to_string(pbr.baseColorTexture.texCoord) +
+               "; vkclouds reads TEXCOORD_0 instead");
+      } else if (texture >= 0) {
+        warn("material '" + material.name + "' names texture " + std::to_string(texture) + ", which does not exist");
+      }
+      result_.mesh.materials.push_back(out);
+    }
+  }
+
+  void visit(int nodeIndex, const glm::mat4& parent, std::vector<bool>& onPath) {
+    if (nodeIndex < 0 || static_cast<std::size_t>(nodeIndex) >= model_.nodes.size())
+      fail("node " + std::to_string(nodeIndex) + " does not exist");
+    if (onPath[nodeIndex]) fail("the node hierarchy has a cycle through node " + std::to_string(nodeIndex));
+    onPath[nodeIndex] = true;
+    const tinygltf::Node& node = model_.nodes[nodeIndex];
+    const glm::mat4 world = parent * localTransform(node);
+    if (node.mesh >= 0) {
+      if (static_cast<std::size_t>(node.mesh) >= model_.meshes.size()) fail("node '" + node.name + "' names a missing mesh");
+      const tinygltf::Mesh& mesh = model_.meshes[node.mesh];
+      for (std::size_t p = 0; p < mesh.primitives.size(); ++p) addPrimitive(mesh, p, world);
+    }
+    for (int child : node.children) visit(child, world, onPath);
+    onPath[nodeIndex] = false;
+  }
+
+  void addPrimitive(const tinygltf::Mesh& mesh, std::size_t index, const glm::mat4& world) {
+    const tinygltf::Primitive& primitive = mesh.primitives[index];
+    const std::string where = "mesh '" + mesh.name + "' primitive " + std::to_string(index);
+    if (primitive.extensions.count("KHR_draco_mesh_compression")) {
+      warn(where + " uses KHR_draco_mesh_compression, which vkclouds does not decode; skipped");
+      return;
+    }
+    const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+      warn(where + " has mode " + modeName(mode) + ", which vkclouds does not draw; skipped");
+      return;
+    }
+    const auto attribute = [&](const char* name) {
+      auto it = primitive.attributes.find(name);
+      return it == primitive.attributes.end() ? -1 : it->second;
+    };
+    if (attribute("POSITION") < 0) {
+      warn(where + " has no POSITION attribute; skipped");
+      return;
+    }
+    MeshData& out = result_.mesh;
+    const std::vector<glm::vec4> positions = gltf::readFloats(model_, attribute("POSITION"), 3, 3, "POSITION of " + where);
+    const std::size_t count = positions.size();
+    auto readOptional = [&](const char* name, int minComponents, int maxComponents) {
+      std::vector<glm::vec4> values;
+      if (attribute(name) >= 0) {
+        values = gltf::readFloats(model_, attribute(name), minComponents, maxComponents, std::string(name) + " of " + where);
+        if (values.size() != count)
+          fail(std::string(name) + " of " + where + " has " + std::to_string(values.size()) + " elements, POSITION has " +
+               std::to_string(count));
+      }
+      return values;
+    };
+    const std::vector<glm::vec4> normals = readOptional("NORMAL", 3, 3);
+    const std::vector<glm::vec4> uvs = readOptional("TEXCOORD_0", 2, 2);
+    const std::vector<glm::vec4> colors = readOptional("COLOR_0", 3, 4);
+
+    const auto base = static_cast<uint32_t>(out.vertices.size());
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
+    for (std::size_t v = 0; v < count; ++v) {
+      Vertex vertex;
+      vertex.position = glm::vec3(world * glm::vec4(glm::vec3(positions[v]), 1.0f));
+      if (!normals.empty()) vertex.normal = glm::normalize(normalMatrix * glm::vec3(normals[v]));
+      if (!uvs.empty()) vertex.uv = glm::vec2(uvs[v]);
+      if (!colors.empty()) vertex.color = colors[v];
+      out.vertices.push_back(vertex);
+    }
+
+    std::vector<uint32_t> order;
+    if (primitive.indices >= 0) {
+      order = gltf::readIndices(model_, primitive.indices, "indices of " + where);
+      for (uint32_t i : order)
+        if (i >= count)
+          fail("indices of " + where + " reference vertex " + std::to_string(i) + " of " + std::to_string(count));
+    } else {
+      order.resize(count);
+      for (uint32_t i = 0; i < count; ++i) order[i] = i;
+    }
+    std::vector<uint32_t> triangles = toTriangleList(std::move(order), mode);
+    // A mirroring transform flips the winding; keep front faces counter-clockwise.
+    if (glm::determinant(glm::mat3(world)) < 0.0f)
+      for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) std::swap(triangles[t + 1], triangles[t + 2]);
+
+    Primitive drawn;
+    drawn.firstIndex = static_cast<uint32_t>(out.indices.size());
+    drawn.indexCount = static_cast<uint32_t>(triangles.size());
+    const int material = primitive.material;
+    drawn.material = material >= 0 && static_cast<std::size_t>(material) + 1 < out.materials.size() ? material + 1 : 0;
+    for (uint32_t i : triangles) out.indices.push_back(base + i);
+    if (drawn.indexCount == 0) {
+      warn(where + " has no complete triangle; skipped");
+      return;
+    }
+    out.primitives.push_back(drawn);
+    if (normals.empty()) computeNormals(out, drawn.firstIndex, drawn.indexCount);
+  }
+
+  void computeBounds() {
+    MeshData& mesh = result_.mesh;
+    if (mesh.vertices.empty()) return;
+    mesh.boundsMin = mesh.boundsMax = mesh.vertices.front().position;
+    for (const Vertex& v : mesh.vertices) {
+      mesh.boundsMin = glm::min(mesh.boundsMin, v.position);
+      mesh.boundsMax = glm::max(mesh.boundsMax, v.position);
+    }
+  }
+
+  const tinygltf::Model& model_;
+  std::string file_;
+  GltfLoadResult result_;
+};
+
+}  // namespace
+
+GltfLoadResult loadGltf(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ignored;
+  if (!std::filesystem::is_regular_file(path, ignored)) throw InputError("glTF '" + file + "': no such file");
+  tinygltf::TinyGLTF gltf;
+  tinygltf::Model model;
+  std::string errors, warnings;
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool ok = extension == ".glb" ? gltf.LoadBinaryFromFile(&model, &errors, &warnings, file)
+                                      : gltf.LoadASCIIFromFile(&model, &errors, &warnings, file);
+  if (!ok) throw InputError("glTF '" + file + "': " + (errors.empty() ? "could not be parsed" : errors));
+  GltfLoadResult result;
+  const std::string prefix = "glTF '" + file + "': ";
+  try {
+    result = Loader(model, file).run();
+  } catch (const InputError& error) {
+    // Accessor errors name the accessor but not the file.
+    if (std::string_view(error.what()).starts_with(prefix)) throw;
+    throw InputError(prefix + error.what());
+  }
+  if (!warnings.empty()) result.warnings.insert(result.warnings.begin(), "glTF '" + file + "': " + warnings);
+  return result;
+}
+
+}  // namespace engine

@@ -1,0 +1,137 @@
+#include "engine/scene/json_object.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "engine/scene/input_error.h"
+
+namespace engine {
+namespace {
+
+std::string describe(const nlohmann::json& value) {
+  std::string text = value.dump();
+  return text.size() > 60 ? text.substr(0, 57) + "..." : text;
+}
+
+std::string rangeText(double min, double max) {
+  auto format = [](double v) {
+    std::string s = std::to_string(v);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+  };
+  return "between " + format(min) + " and " + format(max);
+}
+
+}  // namespace
+
+JsonObject::JsonObject(const nlohmann::json& value, std::string where) : value_(value), where_(std::move(where)) {
+  if (!value_.is_object()) throw InputError(where_ + ": expected a JSON object, got " + describe(value_));
+}
+
+std::string JsonObject::path(std::string_view key) const { return where_ + "." + std::string(key); }
+
+void JsonObject::fail(std::string_view key, const std::string& problem) const {
+  throw InputError(path(key) + ": " + problem);
+}
+
+const nlohmann::json& JsonObject::at(std::string_view key) const { return value_.at(std::string(key)); }
+
+void JsonObject::allowKeys(std::initializer_list<std::string_view> keys) const {
+  for (const auto& [key, unused] : value_.items()) {
+    bool known = false;
+    std::string list;
+    for (std::string_view k : keys) {
+      known = known || k == key;
+      list += (list.empty() ? "" : ", ") + std::string(k);
+    }
+    if (!known) throw InputError(where_ + ": unknown key '" + key + "' (known keys: " + list + ")");
+  }
+}
+
+std::optional<double> JsonObject::optionalNumber(std::string_view key, double min, double max) const {
+  if (!has(key)) return std::nullopt;
+  const nlohmann::json& v = at(key);
+  if (!v.is_number()) fail(key, "expected a number " + rangeText(min, max) + ", got " + describe(v));
+  const double number = v.get<double>();
+  if (!std::isfinite(number) || number < min || number > max)
+    fail(key, describe(v) + " is out of range: expected a number " + rangeText(min, max));
+  return number;
+}
+
+double JsonObject::number(std::string_view key, double fallback, double min, double max) const {
+  return optionalNumber(key, min, max).value_or(fallback);
+}
+
+int JsonObject::integer(std::string_view key, int fallback, int min, int max) const {
+  if (!has(key)) return fallback;
+  const nlohmann::json& v = at(key);
+  if (!v.is_number_integer()) fail(key, "expected an integer " + rangeText(min, max) + ", got " + describe(v));
+  const auto number = v.get<long long>();
+  if (number < min || number > max) fail(key, describe(v) + " is out of range: expected an integer " + rangeText(min, max));
+  return static_cast<int>(number);
+}
+
+bool JsonObject::boolean(std::string_view key, bool fallback) const {
+  if (!has(key)) return fallback;
+  if (!at(key).is_boolean()) fail(key, "expected true or false, got " + describe(at(key)));
+  return at(key).get<bool>();
+}
+
+std::string JsonObject::string(std::string_view key, const std::string& fallback) const {
+  if (!has(key)) return fallback;
+  if (!at(key).is_string()) fail(key, "expected a string, got " + describe(at(key)));
+  return at(key).get<std::string>();
+}
+
+std::string JsonObject::choice(std::string_view key, const std::string& fallback,
+                               std::initializer_list<std::string_view> choices) const {
+  const std::string value = string(key, fallback);
+  std::string list;
+  for (std::string_view c : choices) {
+    if (c == value) return value;
+    list += (list.empty() ? "" : ", ") + std::string(c);
+  }
+  fail(key, "'" + value + "' is not one of: " + list);
+}
+
+glm::vec3 JsonObject::vec3(std::string_view key, glm::vec3 fallback, float min, float max) const {
+  if (!has(key)) return fallback;
+  const nlohmann::json& v = at(key);
+  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+    fail(key, "expected an array of 3 numbers, got " + describe(v));
+  glm::vec3 out;
+  for (int i = 0; i < 3; ++i) {
+    const double c = v[i].get<double>();
+    if (!std::isfinite(c) || c < min || c > max)
+      fail(key, describe(v) + " is out of range: each component must be " + rangeText(min, max));
+    out[i] = static_cast<float>(c);
+  }
+  return out;
+}
+
+JsonObject JsonObject::object(std::string_view key) const {
+  if (!has(key)) fail(key, "is missing");
+  return JsonObject(at(key), path(key));
+}
+
+std::vector<JsonObject> JsonObject::objects(std::string_view key) const {
+  std::vector<JsonObject> out;
+  if (!has(key)) return out;
+  const nlohmann::json& v = at(key);
+  if (!v.is_array()) fail(key, "expected an array of objects, got " + describe(v));
+  for (std::size_t i = 0; i < v.size(); ++i) out.emplace_back(v[i], path(key) + "[" + std::to_string(i) + "]");
+  return out;
+}
+
+nlohmann::json readJsonFile(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError("'" + file + "': cannot open the file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError("'" + file + "': invalid JSON: " + error.what());
+  }
+}
+
+}  // namespace engine

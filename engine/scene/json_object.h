@@ -1,0 +1,49 @@
+#pragma once
+// Typed, range-checked reading of JSON objects for scene and cloud files.
+// Every error is an InputError naming the file, the key path, the value and
+// what was expected; unknown keys are errors too (a typo must not be ignored).
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+namespace engine {
+
+class JsonObject {
+ public:
+  // `where` prefixes messages, e.g. "scene.json: camera".
+  JsonObject(const nlohmann::json& value, std::string where);
+
+  const std::string& where() const { return where_; }
+  bool has(std::string_view key) const { return value_.contains(key); }
+  void allowKeys(std::initializer_list<std::string_view> keys) const;
+
+  double number(std::string_view key, double fallback, double min, double max) const;
+  std::optional<double> optionalNumber(std::string_view key, double min, double max) const;
+  int integer(std::string_view key, int fallback, int min, int max) const;
+  bool boolean(std::string_view key, bool fallback) const;
+  std::string string(std::string_view key, const std::string& fallback) const;
+  // One of `choices`.
+  std::string choice(std::string_view key, const std::string& fallback, std::initializer_list<std::string_view> choices) const;
+  glm::vec3 vec3(std::string_view key, glm::vec3 fallback, float min, float max) const;
+  JsonObject object(std::string_view key) const;
+  std::vector<JsonObject> objects(std::string_view key) const;  // an array of objects; empty when absent
+
+  [[noreturn]] void fail(std::string_view key, const std::string& problem) const;
+
+ private:
+  const nlohmann::json& at(std::string_view key) const;
+  std::string path(std::string_view key) const;
+
+  const nlohmann::json& value_;
+  std::string where_;
+};
+
+// Parses a whole file; InputError when it is missing or not valid JSON.
+nlohmann::json readJsonFile(const std::string& file);
+
+}  // namespace engine

@@ -1,0 +1,62 @@
+#include "engine/scene/scene_file.h"
+
+#include <algorithm>
+
+#include "engine/scene/input_error.h"
+#include "engine/scene/json_object.h"
+
+namespace engine {
+
+SceneFile parseScene(const nlohmann::json& document, const std::string& name, const std::filesystem::path& baseDirectory,
+                     const std::vector<std::string>& moduleKeys) {
+  const JsonObject root(document, name);
+  for (const auto& [key, unused] : document.items()) {
+    const bool engineKey = key == "camera" || key == "sun" || key == "sky" || key == "terrain";
+    const bool moduleKey = std::find(moduleKeys.begin(), moduleKeys.end(), key) != moduleKeys.end();
+    if (!engineKey && !moduleKey) {
+      std::string known = "camera, sun, sky, terrain";
+      for (const std::string& k : moduleKeys) known += ", " + k;
+      throw InputError(name + ": unknown key '" + key + "' (known keys: " + known + ")");
+    }
+  }
+
+  SceneFile scene;
+  scene.document = document;
+  if (root.has("camera")) {
+    const JsonObject camera = root.object("camera");
+    camera.allowKeys({"position", "yaw", "pitch", "fov"});
+    scene.camera.position = camera.vec3("position", scene.camera.position, -1e7f, 1e7f);
+    scene.camera.yawDegrees = static_cast<float>(camera.number("yaw", scene.camera.yawDegrees, -360, 360));
+    scene.camera.pitchDegrees = static_cast<float>(camera.number("pitch", scene.camera.pitchDegrees, -89, 89));
+    scene.camera.fovYDegrees = static_cast<float>(camera.number("fov", scene.camera.fovYDegrees, 1, 170));
+  }
+  Environment& env = scene.environment;
+  if (root.has("sun")) {
+    const JsonObject sun = root.object("sun");
+    sun.allowKeys({"azimuth", "elevation", "intensity", "color"});
+    env.sunAzimuthDegrees = static_cast<float>(sun.number("azimuth", env.sunAzimuthDegrees, -360, 360));
+    env.sunElevationDegrees = static_cast<float>(sun.number("elevation", env.sunElevationDegrees, -90, 90));
+    env.sunIntensity = static_cast<float>(sun.number("intensity", env.sunIntensity, 0, 1000));
+    env.sunColor = sun.vec3("color", env.sunColor, 0, 100);
+  }
+  if (root.has("sky")) {
+    const JsonObject sky = root.object("sky");
+    sky.allowKeys({"zenith", "horizon", "fog_density", "fog_height_falloff"});
+    env.skyZenith = sky.vec3("zenith", env.skyZenith, 0, 100);
+    env.skyHorizon = sky.vec3("horizon", env.skyHorizon, 0, 100);
+    env.fogDensity = static_cast<float>(sky.number("fog_density", env.fogDensity, 0, 1));
+    env.fogHeightFalloff = static_cast<float>(sky.number("fog_height_falloff", env.fogHeightFalloff, 0, 1));
+  }
+  if (root.has("terrain")) {
+    std::filesystem::path terrain = root.string("terrain", "");
+    if (terrain.empty()) root.fail("terrain", "expected a file name");
+    scene.terrain = terrain.is_absolute() ? terrain : baseDirectory / terrain;
+  }
+  return scene;
+}
+
+SceneFile loadSceneFile(const std::filesystem::path& file, const std::vector<std::string>& moduleKeys) {
+  return parseScene(readJsonFile(file.string()), file.string(), file.parent_path(), moduleKeys);
+}
+
+}  // namespace engine

@@ -1,0 +1,97 @@
+#include "samples/sky_scene/sky_app.h"
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+
+#include "engine/gpu/context.h"
+#include "engine/gpu/device_selection.h"
+#include "engine/platform/fly_camera.h"
+#include "engine/platform/headless_target.h"
+#include "engine/platform/window.h"
+#include "engine/platform/window_target.h"
+
+namespace sky_scene {
+namespace {
+
+bool displayAvailable() { return std::getenv("DISPLAY") != nullptr || std::getenv("WAYLAND_DISPLAY") != nullptr; }
+
+engine::GpuContextOptions contextOptions(const Options& options) {
+  engine::GpuContextOptions context;
+  context.validation = options.validation || engine::validationRequestedByEnvironment();
+  context.deviceName = options.device;
+  return context;
+}
+
+void printDevice(const engine::GpuContext& context) {
+  const auto& properties = context.gpu().properties();
+  std::cout << "device: " << properties.deviceName << " (" << engine::deviceTypeName(properties.deviceType) << ")"
+            << (context.validationEnabled() ? ", validation on" : "") << "\n";
+}
+
+void printSummary(engine::GpuContext& context, const engine::FrameRecorder& recorder) {
+  std::cout << "GPU time per pass over " << recorder.framesSubmitted() << " frame(s):\n" << recorder.stats().table();
+  if (context.validationEnabled())
+    std::cout << "validation: " << context.validationLog().errorCount() << " error(s), "
+              << context.validationLog().warningCount() << " warning(s)\n";
+}
+
+int runHeadless(const Options& options) {
+  engine::GpuContext context(contextOptions(options));
+  printDevice(context);
+  engine::HeadlessTarget target(context, {options.width, options.height});
+  SkyRenderer renderer(context, options.scene, target.format());
+  engine::FrameRecorder recorder(context);
+  const uint32_t frames = options.frames ? options.frames : 1;
+  for (uint32_t frame = 0; frame < frames; ++frame)
+    renderer.drawFrame(recorder, target, options.scene.camera, frame * options.frameSeconds);
+  recorder.finish();
+  engine::writePng(options.out, target.pixels());
+  std::cout << "wrote " << options.out.string() << " (" << options.width << "x" << options.height << ", frame " << frames
+            << ")\n";
+  printSummary(context, recorder);
+  return context.validationLog().messageCount() == 0 ? 0 : 1;
+}
+
+int runWindowed(const Options& options) {
+  engine::Window window("vkclouds sky scene", options.width, options.height);
+  engine::GpuContextOptions contextOpts = contextOptions(options);
+  contextOpts.instanceExtensions = engine::Window::requiredInstanceExtensions();
+  contextOpts.createSurface = [&](VkInstance instance) { return window.createSurface(instance); };
+  engine::GpuContext context(contextOpts);
+  printDevice(context);
+  engine::WindowTarget target(context, window);
+  SkyRenderer renderer(context, options.scene, target.format());
+  engine::FrameRecorder recorder(context);
+  engine::FlyCamera fly;
+  engine::Camera camera = options.scene.camera;
+  std::cout << "window: drag with the left mouse button to look, WASD/QE to move, Shift to hurry, Esc to quit\n";
+
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last = start;
+  while (!window.shouldClose() && (options.frames == 0 || renderer.framesDrawn() < options.frames)) {
+    window.pollEvents();
+    if (window.keyDown(GLFW_KEY_ESCAPE)) window.requestClose();
+    const auto now = Clock::now();
+    fly.update(window, camera, std::chrono::duration<float>(now - last).count());
+    last = now;
+    if (!renderer.drawFrame(recorder, target, camera, std::chrono::duration<double>(now - start).count()))
+      window.waitEvents();  // minimised or swapchain rebuilt: nothing to draw now
+  }
+  recorder.finish();
+  printSummary(context, recorder);
+  return context.validationLog().messageCount() == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int run(const Options& options) {
+  if (!options.headless && displayAvailable()) return runWindowed(options);
+  if (!options.headless) std::cout << "no display found ($DISPLAY unset): rendering headless to " << options.out.string() << "\n";
+  return runHeadless(options);
+}
+
+}  // namespace sky_scene

@@ -1,0 +1,31 @@
+#pragma once
+// sky_scene's command line, merged over the scene file (flags win).
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "samples/sky_scene/sky_renderer.h"
+
+namespace sky_scene {
+
+struct Options {
+  bool headless = false;
+  uint32_t width = 1280;
+  uint32_t height = 720;
+  uint32_t frames = 0;  // 0: headless renders 1 frame, a window runs until closed
+  double frameSeconds = 1.0 / 60.0;  // simulated time per headless frame
+  std::filesystem::path out = "sky.png";
+  std::string device;
+  bool validation = false;
+  SceneSettings scene;
+};
+
+struct ParseResult {
+  Options options;
+  std::optional<int> exitCode;  // set when the program should stop (help, or bad input: 2)
+};
+
+// Parses flags and the --scene file; prints help or the error itself.
+ParseResult parseOptions(int argc, char** argv);
+
+}  // namespace sky_scene

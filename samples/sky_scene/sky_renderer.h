@@ -1,0 +1,49 @@
+#pragma once
+// The sky scene's frame: sky, terrain and tonemap passes assembled into a
+// render graph each frame, drawn into any RenderTarget.
+#include <filesystem>
+#include <memory>
+
+#include "engine/graph/transient_pool.h"
+#include "engine/passes/frame_uniforms.h"
+#include "engine/passes/sky_pass.h"
+#include "engine/passes/terrain_pass.h"
+#include "engine/passes/tonemap_pass.h"
+#include "engine/platform/frame_recorder.h"
+#include "engine/platform/render_target.h"
+#include "engine/scene/gpu_mesh.h"
+
+namespace sky_scene {
+
+struct SceneSettings {
+  engine::Camera camera;
+  engine::Environment environment;
+  engine::TonemapSettings tonemap;
+  std::filesystem::path terrain;  // empty: no terrain
+};
+
+class SkyRenderer {
+ public:
+  // Loads the terrain (printing the loader's warnings to stderr).
+  SkyRenderer(engine::GpuContext& context, const SceneSettings& settings, VkFormat outputFormat);
+
+  // Records, submits and presents/reads back one frame. Returns false when
+  // the target had nothing to draw to (minimised window).
+  bool drawFrame(engine::FrameRecorder& recorder, engine::RenderTarget& target, const engine::Camera& camera,
+                 double seconds);
+
+  uint64_t framesDrawn() const { return frames_; }
+
+ private:
+  engine::GpuContext& context_;
+  SceneSettings settings_;
+  engine::FrameUniformBuffer uniforms_;
+  engine::SkyPass sky_;
+  engine::TerrainPass terrain_;
+  engine::TonemapPass tonemap_;
+  engine::TransientPool transients_;
+  std::unique_ptr<engine::GpuMesh> terrainMesh_;
+  uint64_t frames_ = 0;
+};
+
+}  // namespace sky_scene

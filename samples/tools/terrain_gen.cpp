@@ -1,0 +1,222 @@
+// terrain_gen: writes the demo terrain as a binary glTF (.glb): a heightfield
+// of fractal gradient noise with ridged mountains and a lake, coloured per
+// vertex by height and slope. The build runs it to produce bin/terrain.glb.
+#include <CLI/CLI.hpp>
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <iostream>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace {
+
+uint32_t hash(uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+// Gradient noise in [-1, 1] on an integer lattice (Perlin's scheme).
+float gradientNoise(glm::vec2 p, uint32_t seed) {
+  const glm::vec2 cell = glm::floor(p);
+  const glm::vec2 f = p - cell;
+  auto gradient = [&](glm::vec2 corner) {
+    const auto ix = static_cast<uint32_t>(static_cast<int32_t>(corner.x));
+    const auto iy = static_cast<uint32_t>(static_cast<int32_t>(corner.y));
+    const float angle = static_cast<float>(hash(ix * 73856093u ^ hash(iy * 19349663u ^ seed)) & 0xffffu) / 65536.0f * 6.2831853f;
+    return glm::dot(glm::vec2(std::cos(angle), std::sin(angle)), p - corner);
+  };
+  const glm::vec2 u = f * f * f * (f * (f * 6.0f - 15.0f) + 10.0f);
+  const float a = gradient(cell), b = gradient(cell + glm::vec2(1, 0));
+  const float c = gradient(cell + glm::vec2(0, 1)), d = gradient(cell + glm::vec2(1, 1));
+  return glm::mix(glm::mix(a, b, u.x), glm::mix(c, d, u.x), u.y) * 1.41f;
+}
+
+float fbm(glm::vec2 p, uint32_t seed, int octaves, bool ridged) {
+  float sum = 0.0f, amplitude = 0.5f, norm = 0.0f;
+  for (int o = 0; o < octaves; ++o) {
+    float n = gradientNoise(p, seed + static_cast<uint32_t>(o) * 1013u);
+    if (ridged) n = 1.0f - std::abs(n) * 2.0f;
+    sum += n * amplitude;
+    norm += amplitude;
+    amplitude *= 0.5f;
+    p = glm::mat2(1.6f, 1.2f, -1.2f, 1.6f) * p;
+  }
+  return sum / norm;
+}
+
+struct Settings {
+  int grid = 257;           // vertices per side
+  double extent = 4096.0;   // metres per side
+  double relief = 700.0;    // metres from valley floor to the highest ridges
+  double waterLevel = 35.0; // metres
+  uint32_t seed = 7;
+};
+
+float heightAt(const Settings& s, glm::vec2 xz) {
+  const glm::vec2 p = xz / static_cast<float>(s.extent) * 3.0f;
+  const float hills = fbm(p, s.seed, 6, false) * 0.5f + 0.5f;
+  const float ridges = fbm(p * 0.8f + glm::vec2(5.2f, 1.3f), s.seed + 99u, 5, true);
+  // Mountains rise towards the far (-z) edge; a basin stays low near the centre-right.
+  const float mountainMask = glm::smoothstep(-0.2f, -0.9f, xz.y / static_cast<float>(s.extent) * 2.0f);
+  const float basin = std::exp(-glm::dot(xz - glm::vec2(700, 500), xz - glm::vec2(700, 500)) / 4.0e5f);
+  float h = hills * 0.35f + mountainMask * std::max(ridges, 0.0f) * 0.9f - basin * 0.25f;
+  return std::max(h, 0.0f) * static_cast<float>(s.relief);
+}
+
+// Colours are picked as sRGB (as they look); glTF vertex colours are linear.
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+
+glm::vec4 colorFor(const Settings& s, float height, float slope, float variation) {
+  const glm::vec4 meadow(0.3f, 0.42f, 0.16f, 1.0f), forest(0.16f, 0.26f, 0.12f, 1.0f);
+  const glm::vec4 water(0.06f, 0.16f, 0.22f, 1.0f), sand(0.55f, 0.5f, 0.36f, 1.0f);
+  const glm::vec4 grass = glm::mix(meadow, forest, glm::smoothstep(-0.15f, 0.25f, variation));
+  const glm::vec4 dry(0.42f, 0.4f, 0.2f, 1.0f), rock(0.36f, 0.33f, 0.3f, 1.0f), snow(0.9f, 0.92f, 0.95f, 1.0f);
+  const auto water_ = static_cast<float>(s.waterLevel);
+  if (height <= water_ + 0.5f) return water;
+  glm::vec4 c = glm::mix(sand, grass, glm::smoothstep(water_ + 2.0f, water_ + 15.0f, height));
+  c = glm::mix(c, dry, glm::smoothstep(180.0f, 320.0f, height));
+  c = glm::mix(c, rock, glm::smoothstep(0.45f, 0.75f, slope));
+  c = glm::mix(c, snow, glm::smoothstep(520.0f, 600.0f, height) * (1.0f - glm::smoothstep(0.6f, 0.9f, slope)));
+  return c;
+}
+
+template <typename T>
+int appendView(tinygltf::Model& model, const std::vector<T>& data, int target) {
+  tinygltf::Buffer& buffer = model.buffers[0];
+  const std::size_t offset = (buffer.data.size() + 3) & ~std::size_t{3};
+  buffer.data.resize(offset + data.size() * sizeof(T));
+  std::memcpy(buffer.data.data() + offset, data.data(), data.size() * sizeof(T));
+  tinygltf::BufferView view;
+  view.buffer = 0;
+  view.byteOffset = offset;
+  view.byteLength = data.size() * sizeof(T);
+  view.target = target;
+  model.bufferViews.push_back(view);
+  return static_cast<int>(model.bufferViews.size() - 1);
+}
+
+int appendAccessor(tinygltf::Model& model, int view, int componentType, int type, std::size_t count, bool normalized = false) {
+  tinygltf::Accessor accessor;
+  accessor.bufferView = view;
+  accessor.componentType = componentType;
+  accessor.type = type;
+  accessor.count = count;
+  accessor.normalized = normalized;
+  model.accessors.push_back(accessor);
+  return static_cast<int>(model.accessors.size() - 1);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings s;
+  std::string out = "terrain.glb";
+  CLI::App app{"Writes the vkclouds demo terrain as a binary glTF heightfield."};
+  app.add_option("--out", out, "output .glb file");
+  app.add_option("--grid", s.grid, "vertices per side")->check(CLI::Range(2, 2049));
+  app.add_option("--extent", s.extent, "metres per side")->check(CLI::Range(1.0, 1e6));
+  app.add_option("--relief", s.relief, "height of the highest ridges in metres")->check(CLI::Range(0.0, 1e4));
+  app.add_option("--seed", s.seed, "noise seed");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
+  }
+
+  const int n = s.grid;
+  const float spacing = static_cast<float>(s.extent) / static_cast<float>(n - 1);
+  std::vector<float> heights(std::size_t(n) * n);
+  auto at = [&](int i, int j) -> float& { return heights[std::size_t(j) * n + i]; };
+  auto xzOf = [&](int i, int j) {
+    return glm::vec2(static_cast<float>(i) * spacing, static_cast<float>(j) * spacing) - glm::vec2(static_cast<float>(s.extent) * 0.5f);
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) at(i, j) = std::max(heightAt(s, xzOf(i, j)), static_cast<float>(s.waterLevel));
+
+  std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec2> uvs;
+  std::vector<uint8_t> colors;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const glm::vec2 xz = xzOf(i, j);
+      const float dx = at(std::min(i + 1, n - 1), j) - at(std::max(i - 1, 0), j);
+      const float dz = at(i, std::min(j + 1, n - 1)) - at(i, std::max(j - 1, 0));
+      const glm::vec3 normal = glm::normalize(glm::vec3(-dx, 2.0f * spacing, -dz));
+      positions.emplace_back(xz.x, at(i, j), xz.y);
+      normals.push_back(normal);
+      uvs.emplace_back(static_cast<float>(i) / static_cast<float>(n - 1), static_cast<float>(j) / static_cast<float>(n - 1));
+      const float variation = fbm(xz / 600.0f, s.seed + 31u, 4, false);
+      const glm::vec4 c = colorFor(s, at(i, j), 1.0f - normal.y, variation);
+      for (int k = 0; k < 4; ++k) {
+        const float linear = k < 3 ? srgbToLinear(c[k]) : c[k];
+        colors.push_back(static_cast<uint8_t>(std::lround(glm::clamp(linear, 0.0f, 1.0f) * 255.0f)));
+      }
+    }
+  std::vector<uint32_t> indices;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const auto v = static_cast<uint32_t>(j * n + i), row = static_cast<uint32_t>(n);
+      indices.insert(indices.end(), {v, v + row, v + 1, v + 1, v + row, v + row + 1});  // counter-clockwise from above
+    }
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "vkclouds terrain_gen";
+  model.buffers.emplace_back();
+  const auto count = positions.size();
+  const int position = appendAccessor(model, appendView(model, positions, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count);
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& p : positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  model.accessors[position].minValues = {lo.x, lo.y, lo.z};
+  model.accessors[position].maxValues = {hi.x, hi.y, hi.z};
+  const int normal = appendAccessor(model, appendView(model, normals, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count);
+  const int uv = appendAccessor(model, appendView(model, uvs, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                TINYGLTF_TYPE_VEC2, count);
+  const int color = appendAccessor(model, appendView(model, colors, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, count, true);
+  const int index = appendAccessor(model, appendView(model, indices, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
+
+  tinygltf::Material material;
+  material.name = "terrain";
+  material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+  model.materials.push_back(material);
+  tinygltf::Primitive primitive;
+  primitive.attributes = {{"POSITION", position}, {"NORMAL", normal}, {"TEXCOORD_0", uv}, {"COLOR_0", color}};
+  primitive.indices = index;
+  primitive.material = 0;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Mesh mesh;
+  mesh.name = "terrain";
+  mesh.primitives.push_back(primitive);
+  model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.name = "terrain";
+  node.mesh = 0;
+  model.nodes.push_back(node);
+  model.scenes.push_back({});
+  model.scenes[0].nodes = {0};
+  model.defaultScene = 0;
+
+  tinygltf::TinyGLTF writer;
+  if (!writer.WriteGltfSceneToFile(&model, out, true, true, false, true)) {
+    std::cerr << "terrain_gen: cannot write '" << out << "'\n";
+    return 1;
+  }
+  std::cout << "terrain_gen: wrote " << out << " (" << n << "x" << n << " vertices, " << s.extent << " m)\n";
+  return 0;
+}

@@ -1,0 +1,29 @@
+// The analytic sky: a zenith-to-horizon gradient, a glow around the sun and
+// the sun disk. Shared by the sky pass and the terrain's aerial perspective.
+#ifndef SKY_MODEL_GLSL
+#define SKY_MODEL_GLSL
+
+// Sky radiance seen along unit direction `dir` (no sun disk).
+vec3 skyRadiance(vec3 dir, FrameUniforms frame) {
+  vec3 sun = frame.sunDirection.xyz;
+  float up = clamp(dir.y, -1.0, 1.0);
+  // Horizon band thins upwards; below the horizon fade to a darker haze.
+  float t = pow(max(up, 0.0), 0.45);
+  vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, t);
+  sky = mix(sky, frame.skyHorizon.rgb * 0.55, smoothstep(0.0, -0.25, up));
+  // Forward-scattering glow around the sun, stronger near the horizon.
+  float cosSun = clamp(dot(dir, sun), -1.0, 1.0);
+  float glow = pow(max(cosSun, 0.0), 12.0) * 0.35 + pow(max(cosSun, 0.0), 400.0) * 2.0;
+  float daylight = smoothstep(-0.12, 0.08, sun.y);
+  return sky * mix(0.08, 1.0, daylight) + frame.sunRadiance.rgb * glow * 0.05 * daylight;
+}
+
+// The sun disk on top of the sky, with a soft limb.
+vec3 sunDisk(vec3 dir, FrameUniforms frame) {
+  float cosSun = dot(dir, frame.sunDirection.xyz);
+  float cosRadius = frame.sunDirection.w;
+  float edge = smoothstep(cosRadius - 0.00002, cosRadius + 0.00002, cosSun);
+  return frame.sunRadiance.rgb * edge * 2000.0;
+}
+
+#endif

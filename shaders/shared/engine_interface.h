@@ -1,0 +1,38 @@
+// Constants and layouts shared by the engine's C++ and its shaders.
+// Only vec4/mat4/uint members, so std140, std430 and C++ agree.
+#ifndef VKCLOUDS_SHARED_ENGINE_INTERFACE_H
+#define VKCLOUDS_SHARED_ENGINE_INTERFACE_H
+#include "shared/interop.h"
+
+SHARED_BEGIN(engine::shared)
+
+// Per-frame values every pass may read (uniform buffer, binding given per pass).
+struct FrameUniforms {
+  mat4 viewProjection;
+  mat4 inverseViewProjection;
+  vec4 cameraPosition;   // xyz in metres, w unused
+  vec4 sunDirection;     // xyz unit vector towards the sun, w = cos(sun angular radius)
+  vec4 sunRadiance;      // rgb radiance of the sun disk's light on a surface facing it
+  vec4 skyZenith;        // rgb sky radiance straight up
+  vec4 skyHorizon;       // rgb sky radiance at the horizon
+  vec4 viewport;         // width, height, 1/width, 1/height (of the HDR target)
+  vec4 fog;              // x: aerial-perspective density per metre, y: its height falloff per metre
+  vec4 time;             // x: seconds, y: frame index
+};
+
+// Terrain: per draw.
+struct TerrainPush {
+  vec4 baseColorFactor;
+  uvec4 flags;  // x: has texture
+};
+
+// Tonemap.
+struct TonemapPush {
+  vec4 params;  // x: exposure, y: 1 to encode sRGB in the shader (UNORM targets), z: dither amplitude
+};
+
+SHARED_CONST(uint, kTonemapEncodeSrgb, 1u);
+
+SHARED_END
+
+#endif

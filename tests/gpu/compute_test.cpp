@@ -1,0 +1,145 @@
+// Compute through the render graph with readback, checked against the CPU;
+// pipeline creation checks the shader against the C++ side.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/descriptors.h"
+#include "engine/gpu/pipeline.h"
+#include "engine/gpu/spirv_reflection.h"
+#include "engine/gpu/transfer.h"
+#include "engine/graph/render_graph.h"
+#include "engine/graph/transient_pool.h"
+#include "engine/platform/frame_recorder.h"
+#include "tests/support/gpu_test.h"
+#include "tests/support/test_shaders.h"
+
+namespace engine {
+namespace {
+
+struct FillPush {
+  uint32_t count;
+  uint32_t offset;
+};
+
+class ComputeTest : public testing::GpuTest {};
+
+TEST(SpirvReflection, ReadsWorkgroupPushConstantsAndBindings) {
+  const ShaderReflection fill = reflectSpirv(tests::testShader("fill_squares.comp"), "fill_squares");
+  EXPECT_EQ(fill.stage, VK_SHADER_STAGE_COMPUTE_BIT);
+  EXPECT_EQ(fill.localSize, (std::array<uint32_t, 3>{64, 1, 1}));
+  EXPECT_EQ(fill.pushConstantSize, 8u);
+  ASSERT_EQ(fill.bindings.size(), 1u);
+  EXPECT_EQ(fill.bindings[0].type, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+
+  const ShaderReflection image = reflectSpirv(tests::testShader("write_image.comp"), "write_image");
+  EXPECT_EQ(image.localSize, (std::array<uint32_t, 3>{8, 8, 1}));
+  EXPECT_EQ(image.bindings.at(0).type, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+
+  const ShaderReflection sample = reflectSpirv(tests::testShader("sample_image.frag"), "sample_image");
+  EXPECT_EQ(sample.stage, VK_SHADER_STAGE_FRAGMENT_BIT);
+  EXPECT_EQ(sample.bindings.at(0).type, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+
+  const std::vector<uint32_t> garbage = {1, 2, 3, 4, 5, 6};
+  EXPECT_THROW(reflectSpirv(garbage, "garbage"), std::runtime_error);
+}
+
+TEST_F(ComputeTest, PipelineRejectsAWrongWorkgroupOrPushConstantSize) {
+  try {
+    createComputePipeline(context(), {"fill_squares", tests::testShader("fill_squares.comp"), {32, 1, 1}, 8});
+    FAIL();
+  } catch (const std::logic_error& error) {
+    EXPECT_NE(std::string(error.what()).find("64x1x1"), std::string::npos) << error.what();
+  }
+  try {
+    createComputePipeline(context(), {"fill_squares", tests::testShader("fill_squares.comp"), {64, 1, 1}, 16});
+    FAIL();
+  } catch (const std::logic_error& error) {
+    EXPECT_NE(std::string(error.what()).find("8 bytes"), std::string::npos) << error.what();
+  }
+}
+
+TEST_F(ComputeTest, GraphComputePassesReadBackWhatTheCpuComputes) {
+  const Pipeline fill = createComputePipeline(context(), {"fill_squares", tests::testShader("fill_squares.comp"), {64, 1, 1}, 8});
+  const Pipeline sum = createComputePipeline(context(), {"sum_rows", tests::testShader("sum_rows.comp"), {64, 1, 1}, 8});
+  constexpr uint32_t kRows = 37, kWidth = 100, kCount = kRows * kWidth;  // not a multiple of the workgroup
+  Buffer readback(context(), {kRows * sizeof(uint32_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::HostReadback}, "sums");
+  ResourceState readbackState;
+  TransientPool transients(context());
+  FrameRecorder recorder(context());
+
+  for (uint32_t frame = 0; frame < 3; ++frame) {  // repeated frames reuse pooled transients
+    RenderGraph graph;
+    ImportedBuffer imported = importOf(readback, readbackState);
+    imported.hasFinalAccess = true;
+    imported.finalAccess = Access::HostRead;
+    const BufferHandle out = graph.importBuffer("sums readback", imported);
+    struct Data {
+      BufferHandle values, sums, out;
+    };
+    const Data& filled = graph.addPass<Data>(
+        "fill",
+        [&](PassBuilder& b, Data& d) {
+          d.values = b.write(b.createBuffer("values", {kCount * sizeof(uint32_t), 0}), Access::ComputeStorageWrite);
+        },
+        [&, frame](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
+          fill.bind(cmd);
+          DescriptorWriter(fill).buffer(0, r.buffer(d.values)).push(cmd);
+          fill.push(cmd, FillPush{kCount, frame});
+          fill.dispatch(cmd, kCount);
+        });
+    const Data& summed = graph.addPass<Data>(
+        "sum",
+        [&](PassBuilder& b, Data& d) {
+          d.values = b.read(filled.values, Access::ComputeStorageRead);
+          d.sums = b.write(b.createBuffer("row sums", {kRows * sizeof(uint32_t), 0}), Access::ComputeStorageWrite);
+        },
+        [&](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
+          sum.bind(cmd);
+          DescriptorWriter(sum).buffer(0, r.buffer(d.values)).buffer(1, r.buffer(d.sums)).push(cmd);
+          sum.push(cmd, FillPush{kRows, kWidth});
+          sum.dispatch(cmd, kRows);
+        });
+    graph.addPass<Data>(
+        "copy",
+        [&](PassBuilder& b, Data& d) {
+          d.sums = b.read(summed.sums, Access::TransferSrc);
+          d.out = b.write(out, Access::TransferDst);
+        },
+        [](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
+          const VkBufferCopy region{0, 0, r.size(d.sums)};
+          vkCmdCopyBuffer(cmd, r.buffer(d.sums), r.buffer(d.out), 1, &region);
+        });
+    VkCommandBuffer cmd = recorder.begin();
+    graph.execute({context(), cmd, transients, &recorder.timer()});
+    recorder.submit();
+    recorder.finish();
+
+    std::vector<uint32_t> gpu(kRows);
+    std::memcpy(gpu.data(), readback.mapped(), readback.size());
+    for (uint32_t row = 0; row < kRows; ++row) {
+      uint32_t expected = 0;
+      for (uint32_t i = row * kWidth; i < (row + 1) * kWidth; ++i) expected += i * i + frame;
+      ASSERT_EQ(gpu[row], expected) << "row " << row << " frame " << frame;
+    }
+    EXPECT_EQ(transients.bufferCount(), 2u);
+    ASSERT_EQ(recorder.lastTimings().size(), 3u);  // one timestamp pair per pass
+    EXPECT_EQ(recorder.lastTimings()[0].name, "fill");
+    EXPECT_GE(recorder.lastTimings()[0].milliseconds, 0.0);
+  }
+}
+
+TEST_F(ComputeTest, UploadAndReadBackABuffer) {
+  std::vector<uint32_t> values(1000);
+  for (uint32_t i = 0; i < values.size(); ++i) values[i] = i * 2654435761u;
+  Buffer buffer(context(), {values.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
+                "roundtrip");
+  uploadToBuffer(context(), buffer, std::as_bytes(std::span(values)));
+  const std::vector<std::byte> back = readBuffer(context(), buffer);
+  ASSERT_EQ(back.size(), values.size() * 4);
+  EXPECT_EQ(std::memcmp(back.data(), values.data(), back.size()), 0);
+}
+
+}  // namespace
+}  // namespace engine

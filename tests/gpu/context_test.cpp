@@ -1,0 +1,108 @@
+// Device creation and teardown, leaks, limits and VK_CHECK (lavapipe, validation on).
+#include <gtest/gtest.h>
+
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/image.h"
+#include "engine/gpu/pipeline.h"
+#include "engine/gpu/vk_check.h"
+#include "tests/support/gpu_test.h"
+#include "tests/support/test_shaders.h"
+
+namespace engine {
+namespace {
+
+using testing::GpuTest;
+using testing::validatedContextOptions;
+
+std::string joined(const ValidationLog& log) {
+  std::string text;
+  for (const std::string& m : log.messages()) text += m + "\n";
+  return text;
+}
+
+TEST(GpuContextLifetime, CreateUseAndDestroyWithoutLeaks) {
+  auto log = std::make_shared<ValidationLog>();
+  log->setEcho(false);
+  {
+    GpuContextOptions options = validatedContextOptions();
+    options.validationLog = log;
+    GpuContext context(options);
+    EXPECT_TRUE(context.validationEnabled());
+    EXPECT_FALSE(context.gpu().name().empty());
+    Buffer buffer(context, {4096, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "leak test buffer");
+    Image image(context, ImageDesc::image3D({8, 8, 8}, VK_FORMAT_R16_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT), "leak test image");
+    Pipeline pipeline = createComputePipeline(
+        context, {"fill_squares", tests::testShader("fill_squares.comp"), {64, 1, 1}, 8});
+  }
+  EXPECT_EQ(log->messageCount(), 0u) << joined(*log);
+}
+
+TEST(GpuContextLifetime, ALeakedObjectIsReportedAtTeardown) {
+  // The control for the test above: a leak must not go unnoticed.
+  auto log = std::make_shared<ValidationLog>();
+  log->setEcho(false);
+  {
+    GpuContextOptions options = validatedContextOptions();
+    options.validationLog = log;
+    GpuContext context(options);
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = 256;
+    info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    VkBuffer leaked;
+    VK_CHECK(vkCreateBuffer(context.device(), &info, nullptr, &leaked));
+  }
+  EXPECT_GT(log->errorCount(), 0u);
+  EXPECT_NE(joined(*log).find("VkBuffer"), std::string::npos) << joined(*log);
+}
+
+class GpuContextTest : public GpuTest {};
+
+TEST_F(GpuContextTest, StorageBufferBeyondTheDeviceLimitFailsClearly) {
+  const VkDeviceSize limit = context().limits().maxStorageBufferRange;
+  try {
+    Buffer tooBig(context(), {limit + 1, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "grid state");
+    FAIL() << "created a storage buffer beyond maxStorageBufferRange";
+  } catch (const std::runtime_error& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("'grid state'"), std::string::npos) << message;
+    EXPECT_NE(message.find("maxStorageBufferRange"), std::string::npos) << message;
+  }
+}
+
+TEST_F(GpuContextTest, AllocationBeyondTheHeapFailsClearly) {
+  // Larger than any heap lavapipe or a desktop GPU has, but a valid buffer size.
+  const VkDeviceSize huge = VkDeviceSize{1} << 46;
+  try {
+    Buffer tooBig(context(), {huge, VK_BUFFER_USAGE_TRANSFER_DST_BIT}, "huge");
+    FAIL();
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("'huge'"), std::string::npos) << error.what();
+  }
+}
+
+TEST_F(GpuContextTest, UnsupportedImageUsageFailsClearly) {
+  try {
+    Image image(context(), ImageDesc::image2D(8, 8, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT), "depth as storage");
+    FAIL();
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("'depth as storage'"), std::string::npos) << error.what();
+  }
+}
+
+TEST(VkCheck, NamesTheExpressionTheResultAndThePlace) {
+  try {
+    VK_CHECK(VK_ERROR_DEVICE_LOST);
+    FAIL();
+  } catch (const VulkanError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(error.result(), VK_ERROR_DEVICE_LOST);
+    EXPECT_NE(message.find("VK_ERROR_DEVICE_LOST"), std::string::npos) << message;
+    EXPECT_NE(message.find("context_test.cpp:"), std::string::npos) << message;
+  }
+  EXPECT_EQ(VK_CHECK_ALLOW(VK_SUBOPTIMAL_KHR, VK_SUBOPTIMAL_KHR), VK_SUBOPTIMAL_KHR);
+  EXPECT_THROW(VK_CHECK_ALLOW(VK_ERROR_OUT_OF_DATE_KHR, VK_SUBOPTIMAL_KHR), VulkanError);
+  EXPECT_STREQ(vkResultName(VK_ERROR_OUT_OF_POOL_MEMORY), "VK_ERROR_OUT_OF_POOL_MEMORY");
+}
+
+}  // namespace
+}  // namespace engine

@@ -1,0 +1,210 @@
+// glTF loading: real files, hierarchy, attributes, and every kind of bad file.
+#include <gtest/gtest.h>
+
+#include <stb/stb_image_write.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "engine/scene/gltf_loader.h"
+#include "engine/scene/input_error.h"
+#include "tests/scene/gltf_builder.h"
+
+namespace engine {
+namespace {
+
+using testing::GltfBuilder;
+namespace fs = std::filesystem;
+
+class GltfLoaderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vkclouds_gltf_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path file(const std::string& name) const { return dir_ / name; }
+
+  // Expects loading to throw InputError whose message contains `fragment`.
+  void expectError(const fs::path& path, const std::string& fragment) {
+    try {
+      loadGltf(path);
+      FAIL() << "loaded " << path;
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find(path.filename().string()), std::string::npos) << error.what();
+    }
+  }
+
+  fs::path dir_;
+};
+
+// A triangle in the xz plane, counter-clockwise seen from above.
+const std::vector<float> kTriangle = {0, 0, 0, 0, 0, 1, 1, 0, 0};
+
+TEST_F(GltfLoaderTest, EmbeddedBufferTriangleGetsComputedNormals) {
+  GltfBuilder gltf;
+  const int position = gltf.floats(kTriangle, "VEC3", 3);
+  gltf.scene({gltf.node({{"mesh", gltf.mesh("tri", {gltf.primitive({{"POSITION", position}})})}})});
+  gltf.write(file("tri.gltf"));
+  const GltfLoadResult result = loadGltf(file("tri.gltf"));
+  EXPECT_TRUE(result.warnings.empty());
+  ASSERT_EQ(result.mesh.vertices.size(), 3u);
+  ASSERT_EQ(result.mesh.indices, (std::vector<uint32_t>{0, 1, 2}));
+  for (const Vertex& v : result.mesh.vertices) {
+    EXPECT_NEAR(v.normal.y, 1.0f, 1e-6f);
+    EXPECT_EQ(v.color, glm::vec4(1.0f));
+  }
+}
+
+TEST_F(GltfLoaderTest, ExternalBufferIndexedQuadUnderANodeHierarchy) {
+  GltfBuilder gltf;
+  const int position = gltf.floats({0, 0, 0, 1, 0, 0, 1, 0, 1, 0, 0, 1}, "VEC3", 3);
+  const int normal = gltf.floats({0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0}, "VEC3", 3);
+  const int uv = gltf.floats({0, 0, 1, 0, 1, 1, 0, 1}, "VEC2", 2);
+  const int color = gltf.accessor(gltf.view(std::vector<uint8_t>{255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128}),
+                                  GltfBuilder::kUnsignedByte, "VEC4", 4, true);
+  const int indices = gltf.accessor(gltf.view(std::vector<uint16_t>{0, 2, 1, 0, 3, 2}), GltfBuilder::kUnsignedShort, "SCALAR", 6);
+  gltf.doc()["materials"].push_back({{"name", "tinted"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}}}});
+  const int mesh = gltf.mesh("quad", {gltf.primitive({{"POSITION", position}, {"NORMAL", normal}, {"TEXCOORD_0", uv}, {"COLOR_0", color}},
+                                                     indices, 4, 0)});
+  const int child = gltf.node({{"mesh", mesh}, {"scale", {2.0, 2.0, 2.0}}});
+  gltf.scene({gltf.node({{"translation", {10.0, 0.0, 0.0}}, {"children", {child}}})});
+  gltf.write(file("quad.gltf"), false);
+  const GltfLoadResult result = loadGltf(file("quad.gltf"));
+  const MeshData& mesh_ = result.mesh;
+  ASSERT_EQ(mesh_.vertices.size(), 4u);
+  EXPECT_EQ(mesh_.vertices[2].position, glm::vec3(12.0f, 0.0f, 2.0f));  // parent translate after child scale
+  EXPECT_EQ(mesh_.vertices[2].uv, glm::vec2(1.0f, 1.0f));
+  EXPECT_EQ(mesh_.vertices[1].color, glm::vec4(0.0f, 1.0f, 0.0f, 1.0f));
+  EXPECT_NEAR(mesh_.vertices[3].color.a, 128.0f / 255.0f, 1e-6f);
+  EXPECT_EQ(mesh_.indices.size(), 6u);
+  ASSERT_EQ(mesh_.primitives.size(), 1u);
+  EXPECT_EQ(mesh_.materials[mesh_.primitives[0].material].baseColorFactor, glm::vec4(0.5f, 0.25f, 1.0f, 1.0f));
+  EXPECT_EQ(mesh_.boundsMin, glm::vec3(10.0f, 0.0f, 0.0f));
+  EXPECT_EQ(mesh_.boundsMax, glm::vec3(12.0f, 0.0f, 2.0f));
+}
+
+TEST_F(GltfLoaderTest, StripsAndFansBecomeTriangleLists) {
+  GltfBuilder gltf;
+  const int position = gltf.floats({0, 0, 0, 0, 0, 1, 1, 0, 0, 1, 0, 1, 2, 0, 0}, "VEC3", 3);
+  gltf.scene({gltf.node({{"mesh", gltf.mesh("both", {gltf.primitive({{"POSITION", position}}, -1, 5),
+                                                     gltf.primitive({{"POSITION", position}}, -1, 6)})}})});
+  gltf.write(file("strips.gltf"));
+  const MeshData mesh = loadGltf(file("strips.gltf")).mesh;
+  ASSERT_EQ(mesh.primitives.size(), 2u);
+  EXPECT_EQ(mesh.primitives[0].indexCount, 9u);  // 5 strip vertices: 3 triangles
+  EXPECT_EQ(mesh.primitives[1].indexCount, 9u);
+  // Strip triangle 1 is (1, 2, 3) reordered to keep the winding: (2, 1, 3).
+  EXPECT_EQ(mesh.indices[3], 2u);
+  EXPECT_EQ(mesh.indices[4], 1u);
+  EXPECT_EQ(mesh.indices[5], 3u);
+}
+
+TEST_F(GltfLoaderTest, UnsupportedPrimitivesAreSkippedWithAWarningNamingThem) {
+  GltfBuilder gltf;
+  const int position = gltf.floats(kTriangle, "VEC3", 3);
+  nlohmann::json draco = gltf.primitive({{"POSITION", position}});
+  draco["extensions"] = {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}}}};
+  gltf.scene({gltf.node({{"mesh", gltf.mesh("mixed", {gltf.primitive({{"POSITION", position}}, -1, 0),
+                                                      gltf.primitive({{"POSITION", position}}, -1, 1), draco,
+                                                      gltf.primitive({{"POSITION", position}})})}})});
+  gltf.write(file("mixed.gltf"));
+  const GltfLoadResult result = loadGltf(file("mixed.gltf"));
+  EXPECT_EQ(result.mesh.primitives.size(), 1u);
+  std::string warnings;
+  for (const std::string& w : result.warnings) warnings += w + "\n";
+  EXPECT_NE(warnings.find("mode POINTS"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("mode LINES"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("KHR_draco_mesh_compression"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("mesh 'mixed' primitive 0"), std::string::npos) << warnings;
+}
+
+TEST_F(GltfLoaderTest, BaseColorTextureFromAnEmbeddedPng) {
+  const std::vector<uint8_t> texels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  std::vector<uint8_t> png;
+  stbi_write_png_to_func([](void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<uint8_t>*>(context);
+    out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
+  }, &png, 2, 2, 4, texels.data(), 8);
+  GltfBuilder gltf;
+  const int position = gltf.floats(kTriangle, "VEC3", 3);
+  gltf.doc()["images"] = {{{"uri", "data:image/png;base64," + testing::base64(png)}}};
+  gltf.doc()["textures"] = {{{"source", 0}}};
+  gltf.doc()["materials"].push_back({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}});
+  gltf.scene({gltf.node({{"mesh", gltf.mesh("textured", {gltf.primitive({{"POSITION", position}}, -1, 4, 0)})}})});
+  gltf.write(file("textured.gltf"));
+  const MeshData mesh = loadGltf(file("textured.gltf")).mesh;
+  ASSERT_EQ(mesh.textures.size(), 1u);
+  EXPECT_EQ(mesh.textures[0].width, 2u);
+  EXPECT_EQ(mesh.textures[0].rgba, texels);
+  EXPECT_EQ(mesh.materials[mesh.primitives[0].material].baseColorTexture, 0);
+}
+
+TEST_F(GltfLoaderTest, TheGeneratedTerrainLoads) {
+  const GltfLoadResult result = loadGltf(fs::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb");
+  EXPECT_TRUE(result.warnings.empty());
+  EXPECT_EQ(result.mesh.vertices.size(), 257u * 257u);
+  EXPECT_EQ(result.mesh.indices.size(), 256u * 256u * 6u);
+  EXPECT_NEAR(result.mesh.boundsMax.x - result.mesh.boundsMin.x, 4096.0f, 1.0f);
+  EXPECT_GT(result.mesh.boundsMax.y, 300.0f);
+  bool coloured = false;
+  for (const Vertex& v : result.mesh.vertices) {
+    ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-3f);
+    coloured = coloured || v.color != glm::vec4(1.0f);
+  }
+  EXPECT_TRUE(coloured);
+}
+
+TEST_F(GltfLoaderTest, MissingFile) { expectError(file("nowhere.glb"), "no such file"); }
+
+TEST_F(GltfLoaderTest, InvalidJson) {
+  std::ofstream(file("broken.gltf")) << "{ \"asset\": { \"version\": \"2.0\" ";
+  expectError(file("broken.gltf"), "broken.gltf");
+}
+
+TEST_F(GltfLoaderTest, TruncatedGlb) {
+  std::ifstream in(fs::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb", std::ios::binary);
+  std::vector<char> bytes(4096);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(file("truncated.glb"), std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  expectError(file("truncated.glb"), "truncated.glb");
+}
+
+TEST_F(GltfLoaderTest, AccessorBeyondItsBufferView) {
+  GltfBuilder gltf;
+  const int position = gltf.accessor(gltf.view(kTriangle), GltfBuilder::kFloat, "VEC3", 300);
+  gltf.scene({gltf.node({{"mesh", gltf.mesh("long", {gltf.primitive({{"POSITION", position}})})}})});
+  gltf.write(file("overrun.gltf"));
+  expectError(file("overrun.gltf"), "POSITION of mesh 'long' primitive 0 (accessor 0): reads 300 elements");
+}
+
+TEST_F(GltfLoaderTest, IndexBeyondTheVertices) {
+  GltfBuilder gltf;
+  const int position = gltf.floats(kTriangle, "VEC3", 3);
+  const int indices = gltf.accessor(gltf.view(std::vector<uint32_t>{0, 1, 7}), GltfBuilder::kUnsignedInt, "SCALAR", 3);
+  gltf.scene({gltf.node({{"mesh", gltf.mesh("bad", {gltf.primitive({{"POSITION", position}}, indices)})}})});
+  gltf.write(file("index.gltf"));
+  expectError(file("index.gltf"), "reference vertex 7 of 3");
+}
+
+TEST_F(GltfLoaderTest, NodeCycle) {
+  GltfBuilder gltf;
+  gltf.node({{"children", {1}}});
+  gltf.node({{"children", {0}}});
+  gltf.scene({0});
+  gltf.write(file("cycle.gltf"));
+  expectError(file("cycle.gltf"), "cycle");
+}
+
+TEST_F(GltfLoaderTest, AttributeCountMismatch) {
+  GltfBuilder gltf;
+  const int position = gltf.floats(kTriangle, "VEC3", 3);
+  const int normal = gltf.floats({0, 1, 0}, "VEC3", 3);
+  gltf.scene({gltf.node({{"mesh", gltf.mesh("odd", {gltf.primitive({{"POSITION", position}, {"NORMAL", normal}})})}})});
+  gltf.write(file("mismatch.gltf"));
+  expectError(file("mismatch.gltf"), "NORMAL of mesh 'odd' primitive 0 has 1 elements, POSITION has 3");
+}
+
+}  // namespace
+}  // namespace engine

@@ -1,0 +1,1 @@
+// Anchor for the generated test shader table.
