@@ -78,8 +78,10 @@ RenderGraph::ResourceNode& RenderGraph::resolve(uint32_t pass, uint32_t index, u
 // `load` only matters for attachments: Load reads the previous contents.
 RenderGraph::Use& RenderGraph::declare(uint32_t pass, uint32_t index, uint32_t version, bool image, Access access,
                                        bool write, bool viaAttachmentCall, LoadOp load) {
-  const AccessInfo& info = accessInfo(access);  // throws for unknown values
   ResourceNode& node = resolve(pass, index, version, image, write ? "write" : "read");
+  if (static_cast<uint32_t>(access) >= kAccessCount)
+    misuse(pass, node.name, "unknown render-graph access value " + std::to_string(static_cast<uint32_t>(access)));
+  const AccessInfo& info = accessInfo(access);
   if (image ? !info.appliesToImages : !info.appliesToBuffers)
     misuse(pass, node.name, std::string("access ") + info.name + " does not apply to " + (image ? "images" : "buffers"));
   if (write && !info.writes)

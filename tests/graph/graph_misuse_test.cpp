@@ -85,7 +85,7 @@ TEST(GraphMisuse, UnknownAccessValue) {
   const ImageHandle image = graph.importImage("image", imported.image());
   expectMisuse(
       [&] { graph.addPass<Handles>("odd", [&](PassBuilder& b, Handles&) { b.read(image, static_cast<Access>(200)); }, noop); },
-      {"unknown render-graph access value 200"});
+      {"'odd'", "'image'", "unknown render-graph access value 200"});
 }
 
 TEST(GraphMisuse, AccessThatDoesNotApplyToTheResourceKind) {
