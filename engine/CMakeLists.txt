@@ -42,6 +42,7 @@ add_library(engine STATIC
   scene/gpu_mesh.cpp
   scene/json_object.cpp
   scene/mesh.cpp
+  scene/npy.cpp
   scene/scene_file.cpp
 )
 vkclouds_embed_shaders(engine FUNCTION engine::engineShader SOURCES

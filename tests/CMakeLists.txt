@@ -87,3 +87,7 @@ vkclouds_cli_test(headless_png 0 "validation: 0 error" ${SKY} --headless --valid
 add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -E env VK_DRIVER_FILES=/nonexistent/icd.json
          VK_ICD_FILENAMES=/nonexistent/icd.json ${EXPECT} 1 "no Vulkan (driver|device) found" ${SKY} --headless)
 set_tests_properties(cli.no_vulkan_driver PROPERTIES LABELS cli)
+
+# The cloud simulation.
+vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_rules_test.cpp LIBS clouds LABELS cpu)
+vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp LIBS clouds test_support LABELS gpu)

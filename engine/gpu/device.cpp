@@ -63,6 +63,8 @@ Evaluation evaluate(VkPhysicalDevice device, VkSurfaceKHR surface) {
              std::to_string(VK_API_VERSION_MINOR(properties.apiVersion)) + ", 1.3 is required";
   else if (!features13.dynamicRendering || !features13.synchronization2 || !features13.maintenance4)
     reason = "lacks dynamicRendering, synchronization2 or maintenance4";
+  else if (!features.features.shaderStorageImageWriteWithoutFormat)
+    reason = "lacks shaderStorageImageWriteWithoutFormat";
   else if (!hasDeviceExtension(device, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME))
     reason = "lacks " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME;
   else if (surface != VK_NULL_HANDLE && !hasDeviceExtension(device, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
@@ -124,6 +126,8 @@ Device::Device(Instance& instance, const DeviceOptions& options) {
   features13.synchronization2 = VK_TRUE;
   features13.maintenance4 = VK_TRUE;  // glslang emits LocalSizeId for local_size_x_id under Vulkan 1.3
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+  // Lets one shader write storage images of several formats (r16f, r32f).
+  features.features.shaderStorageImageWriteWithoutFormat = VK_TRUE;
 
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
   info.queueCreateInfoCount = 1;

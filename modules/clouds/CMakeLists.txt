@@ -1,4 +1,22 @@
 # The clouds module: simulation, lighting and rendering of dynamic clouds.
 # It depends on the engine's public headers only.
-add_library(clouds INTERFACE)
-target_link_libraries(clouds INTERFACE engine)
+add_library(clouds STATIC
+  sim/bit_packing.cpp
+  sim/ca_config.cpp
+  sim/ca_cpu.cpp
+  sim/ca_gpu.cpp
+  sim/ca_io.cpp
+  sim/ca_state.cpp
+  sim/cloud_simulation.cpp
+  sim/density.cpp
+  sim/density_gpu.cpp
+  sim/grid.cpp
+  sim/probability_field.cpp
+)
+vkclouds_embed_shaders(clouds FUNCTION clouds::cloudShader SOURCES
+  ${PROJECT_SOURCE_DIR}/shaders/clouds/ca_step.comp.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/clouds/density_smooth.comp.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/clouds/density_blend.comp.glsl
+)
+target_link_libraries(clouds PUBLIC engine)
+vkclouds_warnings(clouds)

@@ -1,6 +1,9 @@
 // Lets one header declare constants and struct layouts for both C++ and GLSL.
 // In C++ the GLSL type names (uint, vec4, mat4, ...) are aliases of glm types
-// inside the namespace a header opens with SHARED_BEGIN.
+// inside the namespace a header opens with SHARED_BEGIN. SHARED_FUNCTION marks
+// functions written in the common subset of both languages (unsigned integer
+// arithmetic wraps the same way in both), so GPU and CPU compute bit for bit
+// the same results.
 #ifndef VKCLOUDS_SHARED_INTEROP_H
 #define VKCLOUDS_SHARED_INTEROP_H
 
@@ -18,10 +21,12 @@
   using mat4 = glm::mat4;
 #define SHARED_END }
 #define SHARED_CONST(type, name, value) inline constexpr type name = value
+#define SHARED_FUNCTION inline
 #else
 #define SHARED_BEGIN(ns)
 #define SHARED_END
 #define SHARED_CONST(type, name, value) const type name = value
+#define SHARED_FUNCTION
 #endif
 
 #endif

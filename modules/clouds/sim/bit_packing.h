@@ -1,0 +1,17 @@
+#pragma once
+// Between the CPU's byte-per-voxel state and the GPU's bit planes.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "modules/clouds/sim/ca_state.h"
+
+namespace clouds {
+
+std::vector<uint32_t> packState(const CaState& state, const BitLayout& layout);
+CaState unpackState(std::span<const uint32_t> words, const GridSize& size, const BitLayout& layout);
+// One byte per voxel laid out word by word (32 bytes per padded state word),
+// so a state word's codes are two uvec4 loads.
+std::vector<uint32_t> packCodes(const std::vector<uint8_t>& codes, const GridSize& size, const BitLayout& layout);
+
+}  // namespace clouds

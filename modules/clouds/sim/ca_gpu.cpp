@@ -1,0 +1,37 @@
+#include "modules/clouds/sim/ca_gpu.h"
+
+#include "engine/gpu/descriptors.h"
+#include "modules/clouds/cloud_shaders.h"
+#include "shared/clouds_interface.h"
+
+namespace clouds {
+
+static_assert(static_cast<uint32_t>(NeighbourRule::Dobashi) == shared::kRuleDobashi);
+static_assert(static_cast<uint32_t>(NeighbourRule::DobashiWind) == shared::kRuleDobashiWind);
+static_assert(static_cast<uint32_t>(NeighbourRule::Fan2014) == shared::kRuleFan2014);
+
+CaStepKernel::CaStepKernel(engine::GpuContext& context)
+    : pipeline_(engine::createComputePipeline(
+          context, {"ca_step", cloudShader("ca_step.comp"), {shared::kCaWorkgroupSize, 1, 1}, sizeof(shared::CaStepPush)})) {}
+
+void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, const CaConfig& config,
+                          const ProbabilityField& field, uint32_t step) const {
+  const BitLayout layout = BitLayout::of(config.size, config.extinctionDelay);
+  shared::CaStepPush push{};
+  push.size = {config.size.x, config.size.y, config.size.z, layout.wordsPerRow};
+  push.planes = {layout.wordsPerPlane, layout.timerBits, config.extinctionDelay, static_cast<uint32_t>(config.rule)};
+  push.random = {shared::caStepKey(config.seed, step), step, config.wind.enabled ? 1u : 0u, 0u};
+  push.thresholds = {field.humUnit, field.actUnit, field.extUnit, 0u};
+  pipeline_.bind(cmd);
+  engine::DescriptorWriter(pipeline_)
+      .buffer(0, buffers.stateIn)
+      .buffer(1, buffers.stateOut)
+      .buffer(2, buffers.growthCodes)
+      .buffer(3, buffers.extinctionCodes)
+      .buffer(4, buffers.windRates)
+      .push(cmd);
+  pipeline_.push(cmd, push);
+  pipeline_.dispatch(cmd, layout.wordsPerPlane / shared::kWordsPerGroup);
+}
+
+}  // namespace clouds

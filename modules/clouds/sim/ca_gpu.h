@@ -1,0 +1,39 @@
+#pragma once
+// The CA step on the GPU: a plain class that records one step into a
+// command buffer, given explicit buffers. It knows nothing of the render
+// graph (cloud_graph.h adds it as a pass), so an engine with its own
+// VkDevice and synchronisation can drive it directly.
+#include <vulkan/vulkan.h>
+
+#include "engine/gpu/pipeline.h"
+#include "modules/clouds/sim/ca_config.h"
+#include "modules/clouds/sim/probability_field.h"
+
+namespace engine {
+class GpuContext;
+}
+
+namespace clouds {
+
+struct CaStepBuffers {
+  VkBuffer stateIn = VK_NULL_HANDLE;   // BitLayout::bytes(), read
+  VkBuffer stateOut = VK_NULL_HANDLE;  // same size, written
+  VkBuffer growthCodes = VK_NULL_HANDLE;
+  VkBuffer extinctionCodes = VK_NULL_HANDLE;
+  VkBuffer windRates = VK_NULL_HANDLE;  // one uint per layer (16.16 cells per step)
+};
+
+class CaStepKernel {
+ public:
+  explicit CaStepKernel(engine::GpuContext& context);
+
+  // Records state(step) -> state(step + 1). The caller orders it after the
+  // writes of stateIn and before the reads of stateOut.
+  void record(VkCommandBuffer cmd, const CaStepBuffers& buffers, const CaConfig& config,
+              const ProbabilityField& field, uint32_t step) const;
+
+ private:
+  engine::Pipeline pipeline_;
+};
+
+}  // namespace clouds

@@ -1,0 +1,97 @@
+// The cloud simulation's constants, push-constant layouts and random numbers,
+// shared by its C++ (CPU oracle, GPU drivers) and its GLSL.
+#ifndef VKCLOUDS_SHARED_CLOUDS_INTERFACE_H
+#define VKCLOUDS_SHARED_CLOUDS_INTERFACE_H
+#include "shared/interop.h"
+
+SHARED_BEGIN(clouds::shared)
+
+// Neighbour sets for f_act / f_ext (engine axes: x lateral, y up, z downwind).
+SHARED_CONST(uint, kRuleDobashi, 0u);      // eq. 4: x+-1, y+-1, z+-1, x+-2, z+-2, y-2
+SHARED_CONST(uint, kRuleDobashiWind, 1u);  // eq. 5: x+-1, y+-1, z-1
+SHARED_CONST(uint, kRuleFan2014, 2u);      // eq. 6: x+-1, y-1, z-1
+
+// Bit-packed state: 32 voxels along x per word, rows padded to a multiple of
+// 4 words so every row starts a uvec4. Planes, in order, in one buffer.
+SHARED_CONST(uint, kPlaneHum, 0u);
+SHARED_CONST(uint, kPlaneAct, 1u);
+SHARED_CONST(uint, kPlaneCld, 2u);
+SHARED_CONST(uint, kPlaneExt, 3u);
+SHARED_CONST(uint, kPlaneTimer0, 4u);      // then one plane per bit of the extinction timer
+SHARED_CONST(uint, kMaxTimerBits, 8u);     // T_ext <= 255
+SHARED_CONST(uint, kWordsPerGroup, 4u);    // one uvec4 per invocation
+SHARED_CONST(uint, kCaWorkgroupSize, 64u);
+
+// Random streams (one 32-bit number per voxel, step and stream).
+SHARED_CONST(uint, kStreamHum, 0u);
+SHARED_CONST(uint, kStreamAct, 1u);
+SHARED_CONST(uint, kStreamExt, 2u);
+SHARED_CONST(uint, kStreamCount, 3u);
+
+// Chris Wellons' lowbias32: a bijective 32-bit integer hash with low bias.
+SHARED_FUNCTION uint caHash(uint x) {
+  x ^= x >> 16u;
+  x *= 0x7feb352du;
+  x ^= x >> 15u;
+  x *= 0x846ca68bu;
+  x ^= x >> 16u;
+  return x;
+}
+
+// A key per (seed, step): the host computes it once per step.
+SHARED_FUNCTION uint caStepKey(uint seed, uint step) { return caHash(seed ^ caHash(step + 0x9e3779b9u)); }
+
+// The random number of `stream` at linear voxel index `voxel` in the step
+// whose key is `stepKey`; compared as an integer with a threshold.
+SHARED_FUNCTION uint caRandom(uint stepKey, uint voxel, uint stream) {
+  return caHash((voxel * kStreamCount + stream) ^ stepKey);
+}
+
+// Whole cells layer y moves downwind during step t, for a rate in 16.16
+// fixed-point cells per step (at most one cell per step).
+SHARED_FUNCTION uint caWindShift(uint rateFixed, uint step) {
+  // floor((t + 1) R / 2^16) - floor(t R / 2^16), with t R below 2^48.
+  uint hiA, loA, hiB, loB;
+#ifdef __cplusplus
+  const unsigned long long a = static_cast<unsigned long long>(step) * rateFixed;
+  const unsigned long long b = a + rateFixed;
+  hiA = static_cast<uint>(a >> 32); loA = static_cast<uint>(a);
+  hiB = static_cast<uint>(b >> 32); loB = static_cast<uint>(b);
+#else
+  umulExtended(step, rateFixed, hiA, loA);
+  umulExtended(step + 1u, rateFixed, hiB, loB);
+#endif
+  uint cellsA = (hiA << 16u) | (loA >> 16u);
+  uint cellsB = (hiB << 16u) | (loB >> 16u);
+  return cellsB - cellsA;
+}
+
+// One CA step.
+struct CaStepPush {
+  uvec4 size;        // X, Y, Z, words per row (padded)
+  uvec4 planes;      // words per plane, timer planes, T_ext, rule
+  uvec4 random;      // step key, step, wind on, unused
+  uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit), unused
+};
+
+// Smoothing cld into a density (one invocation per voxel).
+SHARED_CONST(uint, kDensityWorkgroupX, 8u);
+SHARED_CONST(uint, kDensityWorkgroupY, 8u);
+SHARED_CONST(uint, kMaxKernelTaps, 512u);
+struct DensityPush {
+  uvec4 size;    // X, Y, Z, words per row (padded)
+  uvec4 kernel;  // taps, words per state plane, unused, unused
+  vec4 scale;    // x: 1 / sum of the kernel weights
+};
+
+// Blending the last two smoothed states in time.
+SHARED_CONST(uint, kBlendWorkgroupX, 8u);
+SHARED_CONST(uint, kBlendWorkgroupY, 8u);
+struct BlendPush {
+  uvec4 size;   // X, Y, Z, unused
+  vec4 blend;   // x: fraction of the step interval elapsed (0: previous state, 1: current)
+};
+
+SHARED_END
+
+#endif

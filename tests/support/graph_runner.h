@@ -1,0 +1,18 @@
+#pragma once
+// Builds a render graph, records it into one command buffer, submits and waits.
+#include <functional>
+
+#include "engine/gpu/context.h"
+#include "engine/graph/render_graph.h"
+#include "engine/graph/transient_pool.h"
+
+namespace engine::testing {
+
+inline void runGraph(GpuContext& context, const std::function<void(RenderGraph&)>& build) {
+  TransientPool transients(context);
+  RenderGraph graph;
+  build(graph);
+  context.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context, cmd, transients, nullptr}); });
+}
+
+}  // namespace engine::testing
