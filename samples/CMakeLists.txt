@@ -18,3 +18,8 @@ add_executable(sky_scene sky_scene/main.cpp)
 target_link_libraries(sky_scene PRIVATE sky_scene_lib)
 vkclouds_warnings(sky_scene)
 add_dependencies(sky_scene terrain_asset)
+
+# cloudsim: the CA headless.
+add_executable(cloudsim cloudsim/main.cpp cloudsim/backends.cpp cloudsim/projection.cpp)
+target_link_libraries(cloudsim PRIVATE clouds CLI11::CLI11)
+vkclouds_warnings(cloudsim)

@@ -8,7 +8,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev
   googletest libgtest-dev
-  xvfb xauth
+  xvfb xauth python3-numpy
 )
 
 missing=()

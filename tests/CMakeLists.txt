@@ -34,7 +34,7 @@ vkclouds_test(gpu_tests
   LIBS test_support LABELS gpu)
 
 # Scene loading: glTF and scene files (CPU only; the terrain asset must exist).
-vkclouds_test(scene_tests SOURCES scene/gltf_loader_test.cpp scene/scene_file_test.cpp LIBS engine LABELS cpu)
+vkclouds_test(scene_tests SOURCES scene/gltf_loader_test.cpp scene/npy_test.cpp scene/scene_file_test.cpp LIBS engine LABELS cpu)
 target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
 add_dependencies(scene_tests terrain_asset)
 
@@ -90,4 +90,36 @@ set_tests_properties(cli.no_vulkan_driver PROPERTIES LABELS cli)
 
 # The cloud simulation.
 vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_rules_test.cpp LIBS clouds LABELS cpu)
-vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp LIBS clouds test_support LABELS gpu)
+vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp LIBS clouds test_support LABELS gpu)
+
+# cloudsim's command line and dumps.
+set(CLOUDSIM $<TARGET_FILE:cloudsim>)
+set(OUT ${PROJECT_BINARY_DIR}/test-output)
+vkclouds_cli_test(cloudsim_help 0 "--backend" ${CLOUDSIM} --help)
+vkclouds_cli_test(cloudsim_zero_size 2 "--size" ${CLOUDSIM} --size 0,4,4)
+vkclouds_cli_test(cloudsim_two_axes 2 "expected X,Y,Z" ${CLOUDSIM} --size 4,4)
+vkclouds_cli_test(cloudsim_rule 2 "--rule" ${CLOUDSIM} --rule conway)
+vkclouds_cli_test(cloudsim_t_ext 2 "--t-ext" ${CLOUDSIM} --t-ext 300)
+vkclouds_cli_test(cloudsim_probability 2 "--p-hum" ${CLOUDSIM} --p-hum 2)
+vkclouds_cli_test(cloudsim_bad_init 2 "not a .npy file" ${CLOUDSIM} --init ${DATA}/invalid.json)
+vkclouds_cli_test(cloudsim_cloud_key 2 "unknown key 'colour'" ${CLOUDSIM} --cloud ${DATA}/cloud_bad_key.json)
+vkclouds_cli_test(cloudsim_cloud_value 2 "t_ext" ${CLOUDSIM} --cloud ${DATA}/cloud_bad_value.json)
+vkclouds_cli_test(cloudsim_snapshot_range 2 "beyond --steps" ${CLOUDSIM} --steps 5 --snapshots 9 --snapshot-png ${OUT}/x.png)
+# The same run on both backends dumps identical files; NumPy reads them.
+set(CLOUD_ARGS --size 40,24,30 --seed 7 --cloud ${DATA}/cloud_small.json)
+set(DUMP_ARGS ${CLOUD_ARGS} --steps 60)
+vkclouds_cli_test(cloudsim_dump_gpu 0 "wrote" ${CLOUDSIM} ${DUMP_ARGS} --backend gpu --validation
+                  --dump ${OUT}/gpu_state.npy --dump-density ${OUT}/gpu_density.npy)
+vkclouds_cli_test(cloudsim_dump_cpu 0 "wrote" ${CLOUDSIM} ${DUMP_ARGS} --backend cpu
+                  --dump ${OUT}/cpu_state.npy --dump-density ${OUT}/cpu_density.npy)
+add_test(NAME cli.cloudsim_backends_agree COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/gpu_state.npy ${OUT}/cpu_state.npy)
+set_tests_properties(cli.cloudsim_backends_agree PROPERTIES DEPENDS "cli.cloudsim_dump_gpu;cli.cloudsim_dump_cpu" LABELS cli)
+# Debian's python3, which python3-numpy installs into (not a pyenv one on PATH).
+find_program(SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME cli.cloudsim_numpy_reads_dumps COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_npy.py
+         ${OUT}/gpu_state.npy ${OUT}/gpu_density.npy 40,24,30)
+set_tests_properties(cli.cloudsim_numpy_reads_dumps PROPERTIES DEPENDS cli.cloudsim_dump_gpu LABELS cli)
+vkclouds_cli_test(cloudsim_init_shape 2 "state shape" ${CLOUDSIM} --size 8,8,8 --init ${OUT}/cpu_state.npy)
+set_tests_properties(cli.cloudsim_init_shape PROPERTIES DEPENDS cli.cloudsim_dump_cpu)
+vkclouds_cli_test(cloudsim_resume 0 "step     10" ${CLOUDSIM} ${CLOUD_ARGS} --steps 10 --init ${OUT}/cpu_state.npy)
+set_tests_properties(cli.cloudsim_resume PROPERTIES DEPENDS cli.cloudsim_dump_cpu)

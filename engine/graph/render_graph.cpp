@@ -19,8 +19,23 @@ uint32_t RenderGraph::addResource(ResourceNode node) {
   return static_cast<uint32_t>(resources_.size() - 1);
 }
 
+// Importing one Vulkan object twice would give it two independent barrier
+// histories, so hazards between them would go unsynchronised.
+void RenderGraph::checkSingleImport(const std::string& name, uint64_t handle, bool image) const {
+  if (handle == 0) return;
+  for (const ResourceNode& node : resources_) {
+    if (!node.imported || node.image != image) continue;
+    const uint64_t other = image ? reinterpret_cast<uint64_t>(node.importedImage.image)
+                                 : reinterpret_cast<uint64_t>(node.importedBuffer.buffer);
+    if (other == handle)
+      throw std::logic_error("render graph: '" + name + "' imports the same Vulkan " + (image ? "image" : "buffer") +
+                             " as '" + node.name + "'; import a resource once per graph and pass its handle along");
+  }
+}
+
 ImageHandle RenderGraph::importImage(std::string name, const ImportedImage& image) {
   if (image.state == nullptr) throw std::logic_error("imported image '" + name + "' has no state to track");
+  checkSingleImport(name, reinterpret_cast<uint64_t>(image.image), true);
   ResourceNode node;
   node.name = std::move(name);
   node.image = true;
@@ -32,6 +47,7 @@ ImageHandle RenderGraph::importImage(std::string name, const ImportedImage& imag
 
 BufferHandle RenderGraph::importBuffer(std::string name, const ImportedBuffer& buffer) {
   if (buffer.state == nullptr) throw std::logic_error("imported buffer '" + name + "' has no state to track");
+  checkSingleImport(name, reinterpret_cast<uint64_t>(buffer.buffer), false);
   ResourceNode node;
   node.name = std::move(name);
   node.image = false;

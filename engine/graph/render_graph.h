@@ -170,6 +170,7 @@ class RenderGraph {
 
   uint32_t beginPass(std::string name);
   uint32_t addResource(ResourceNode node);
+  void checkSingleImport(const std::string& name, uint64_t handle, bool image) const;
   // Checks a handle used by `pass` and returns its resource.
   ResourceNode& resolve(uint32_t pass, uint32_t index, uint32_t version, bool image, const char* verb);
   Use& declare(uint32_t pass, uint32_t index, uint32_t version, bool image, Access access, bool write,

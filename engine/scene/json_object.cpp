@@ -110,6 +110,21 @@ glm::vec3 JsonObject::vec3(std::string_view key, glm::vec3 fallback, float min, 
   return out;
 }
 
+std::vector<double> JsonObject::numbers(std::string_view key, double min, double max) const {
+  std::vector<double> out;
+  if (!has(key)) return out;
+  const nlohmann::json& v = at(key);
+  if (!v.is_array()) fail(key, "expected an array of numbers, got " + describe(v));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].is_number()) fail(key, "element " + std::to_string(i) + " is " + describe(v[i]) + ", not a number");
+    const double number = v[i].get<double>();
+    if (!std::isfinite(number) || number < min || number > max)
+      fail(key, "element " + std::to_string(i) + " = " + describe(v[i]) + " is out of range: expected " + rangeText(min, max));
+    out.push_back(number);
+  }
+  return out;
+}
+
 JsonObject JsonObject::object(std::string_view key) const {
   if (!has(key)) fail(key, "is missing");
   return JsonObject(at(key), path(key));

@@ -30,6 +30,7 @@ class JsonObject {
   // One of `choices`.
   std::string choice(std::string_view key, const std::string& fallback, std::initializer_list<std::string_view> choices) const;
   glm::vec3 vec3(std::string_view key, glm::vec3 fallback, float min, float max) const;
+  std::vector<double> numbers(std::string_view key, double min, double max) const;  // empty when absent
   JsonObject object(std::string_view key) const;
   std::vector<JsonObject> objects(std::string_view key) const;  // an array of objects; empty when absent
 

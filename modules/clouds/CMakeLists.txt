@@ -1,6 +1,7 @@
 # The clouds module: simulation, lighting and rendering of dynamic clouds.
 # It depends on the engine's public headers only.
 add_library(clouds STATIC
+  cloud_description.cpp
   sim/bit_packing.cpp
   sim/ca_config.cpp
   sim/ca_cpu.cpp

@@ -168,6 +168,17 @@ TEST(GraphMisuse, AttachmentsOfDifferentSizes) {
   expectMisuse([&] { graph.compile(); }, {"'raster'", "'depth'", "same extent"});
 }
 
+TEST(GraphMisuse, ImportingOneVulkanObjectTwice) {
+  RenderGraph graph;
+  FakeImport a, b;
+  ImportedImage image = a.image();
+  image.image = reinterpret_cast<VkImage>(uintptr_t{0x1234});
+  graph.importImage("first", image);
+  ImportedImage again = b.image();
+  again.image = image.image;
+  expectMisuse([&] { graph.importImage("second", again); }, {"'second'", "'first'", "same Vulkan image"});
+}
+
 TEST(GraphMisuse, ImportWithoutState) {
   RenderGraph graph;
   ImportedImage image;

@@ -8,11 +8,15 @@
 
 namespace engine::testing {
 
-inline void runGraph(GpuContext& context, const std::function<void(RenderGraph&)>& build) {
+inline void executeGraph(GpuContext& context, RenderGraph& graph) {
   TransientPool transients(context);
+  context.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context, cmd, transients, nullptr}); });
+}
+
+inline void runGraph(GpuContext& context, const std::function<void(RenderGraph&)>& build) {
   RenderGraph graph;
   build(graph);
-  context.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context, cmd, transients, nullptr}); });
+  executeGraph(context, graph);
 }
 
 }  // namespace engine::testing

@@ -33,9 +33,9 @@ struct Ellipsoid {
 // ellipsoid's centre to its top by `extinctionTopBoost` (normalised to 1 at
 // the top). Outside the shape all three are zero: nothing grows there.
 struct Probabilities {
-  double humidity = 0.05;
+  double humidity = 0.1;
   double activation = 0.001;
-  double extinction = 0.02;
+  double extinction = 0.01;
   double extinctionTopBoost = 1.0;
 };
 

@@ -64,21 +64,29 @@ void CloudSimulation::resetState(const CaState& state, uint64_t step) {
   historyValid_ = densityValid_ = false;
 }
 
-engine::BufferHandle CloudSimulation::importState(engine::RenderGraph& graph, uint32_t index) {
-  return graph.importBuffer(name_ + " state " + std::to_string(index), engine::importOf(state_[index], stateTracking_[index]));
+CloudSimulation::Imports CloudSimulation::importAll(engine::RenderGraph& graph) {
+  Imports imports;
+  for (uint32_t i = 0; i < 2; ++i) {
+    const std::string index = std::to_string(i);
+    imports.state[i] = graph.importBuffer(name_ + " state " + index, engine::importOf(state_[i], stateTracking_[i]));
+    imports.smoothed[i] = graph.importImage(name_ + " smoothed " + index, engine::importOf(smoothed_[i], smoothedTracking_[i]));
+  }
+  imports.density = graph.importImage(name_ + " density", engine::importOf(density_, densityTracking_));
+  return imports;
 }
 
-engine::BufferHandle CloudSimulation::addStep(engine::RenderGraph& graph, engine::BufferHandle in, engine::BufferHandle out) {
+void CloudSimulation::addStep(engine::RenderGraph& graph, Imports& imports) {
   struct Data {
     engine::BufferHandle in, out;
   };
   const uint32_t step = static_cast<uint32_t>(steps_++);
+  const uint32_t from = current_;
   current_ ^= 1u;
-  return graph.addPass<Data>(
+  imports.state[current_] = graph.addPass<Data>(
       name_ + " ca step",
       [&](engine::PassBuilder& b, Data& d) {
-        d.in = b.read(in, engine::Access::ComputeStorageRead);
-        d.out = b.write(out, engine::Access::ComputeStorageWrite);
+        d.in = b.read(imports.state[from], engine::Access::ComputeStorageRead);
+        d.out = b.write(imports.state[current_], engine::Access::ComputeStorageWrite);
       },
       [this, step](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         const CaStepBuffers buffers{r.buffer(d.in), r.buffer(d.out), growthCodes_.get(), extinctionCodes_.get(),
@@ -88,51 +96,40 @@ engine::BufferHandle CloudSimulation::addStep(engine::RenderGraph& graph, engine
 }
 
 void CloudSimulation::addSteps(engine::RenderGraph& graph, uint32_t count) {
-  if (count == 0) return;
-  engine::BufferHandle handles[2] = {importState(graph, 0), importState(graph, 1)};
-  for (uint32_t i = 0; i < count; ++i) {
-    const uint32_t from = current_;
-    handles[from ^ 1u] = addStep(graph, handles[from], handles[from ^ 1u]);
-  }
-  historyValid_ = densityValid_ = false;
+  Imports imports = importAll(graph);
+  for (uint32_t i = 0; i < count; ++i) addStep(graph, imports);
+  if (count > 0) historyValid_ = densityValid_ = false;
 }
 
-void CloudSimulation::addSmooth(engine::RenderGraph& graph, engine::BufferHandle state, uint32_t slot) {
+void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, uint32_t slot) {
   struct Data {
     engine::BufferHandle state;
     engine::ImageHandle smoothed;
   };
-  const engine::ImageHandle target =
-      graph.importImage(name_ + " smoothed " + std::to_string(slot), engine::importOf(smoothed_[slot], smoothedTracking_[slot]));
-  graph.addPass<Data>(
+  imports.smoothed[slot] = graph.addPass<Data>(
       name_ + " density smooth",
       [&](engine::PassBuilder& b, Data& d) {
-        d.state = b.read(state, engine::Access::ComputeStorageRead);
-        d.smoothed = b.write(target, engine::Access::ComputeStorageWrite);
+        d.state = b.read(imports.state[current_], engine::Access::ComputeStorageRead);
+        d.smoothed = b.write(imports.smoothed[slot], engine::Access::ComputeStorageWrite);
       },
       [this](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         kernels_.smooth.record(cmd, r.buffer(d.state), kernelTaps_.get(), r.view(d.smoothed), settings_.ca.size, layout_, kernel_);
-      });
+      }).smoothed;
 }
 
-engine::ImageHandle CloudSimulation::addBlend(engine::RenderGraph& graph) {
+engine::ImageHandle CloudSimulation::addBlend(engine::RenderGraph& graph, Imports& imports) {
   struct Data {
     engine::ImageHandle previous, current, density;
   };
-  const uint32_t older = newest_ ^ 1u;
-  const engine::ImageHandle previous =
-      graph.importImage(name_ + " smoothed " + std::to_string(older), engine::importOf(smoothed_[older], smoothedTracking_[older]));
-  const engine::ImageHandle current =
-      graph.importImage(name_ + " smoothed " + std::to_string(newest_), engine::importOf(smoothed_[newest_], smoothedTracking_[newest_]));
-  const engine::ImageHandle density = graph.importImage(name_ + " density", engine::importOf(density_, densityTracking_));
   densityValid_ = true;
   const float blend = blend_;
+  const uint32_t newest = newest_;
   return graph.addPass<Data>(
       name_ + " density blend",
       [&](engine::PassBuilder& b, Data& d) {
-        d.previous = b.read(previous, engine::Access::ComputeStorageRead);
-        d.current = b.read(current, engine::Access::ComputeStorageRead);
-        d.density = b.write(density, engine::Access::ComputeStorageWrite);
+        d.previous = b.read(imports.smoothed[newest ^ 1u], engine::Access::ComputeStorageRead);
+        d.current = b.read(imports.smoothed[newest], engine::Access::ComputeStorageRead);
+        d.density = b.write(imports.density, engine::Access::ComputeStorageWrite);
       },
       [this, blend](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         kernels_.blend.record(cmd, r.view(d.previous), r.view(d.current), r.view(d.density), settings_.ca.size, blend);
@@ -140,12 +137,12 @@ engine::ImageHandle CloudSimulation::addBlend(engine::RenderGraph& graph) {
 }
 
 engine::ImageHandle CloudSimulation::addDensityPasses(engine::RenderGraph& graph, float blend) {
-  const engine::BufferHandle state = importState(graph, current_);
-  addSmooth(graph, state, 0);
-  addSmooth(graph, state, 1);
+  Imports imports = importAll(graph);
+  addSmooth(graph, imports, 0);
+  addSmooth(graph, imports, 1);
   historyValid_ = true;
   blend_ = blend;
-  return addBlend(graph);
+  return addBlend(graph, imports);
 }
 
 engine::ImageHandle CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds) {
@@ -157,22 +154,19 @@ engine::ImageHandle CloudSimulation::addFramePasses(engine::RenderGraph& graph, 
     const double clock = std::max(seconds, 0.0) * settings_.stepsPerSecond;
     const auto target = static_cast<uint64_t>(std::floor(clock));
     due = static_cast<uint32_t>(std::min<uint64_t>(target > steps_ ? target - steps_ : 0, settings_.maxStepsPerFrame));
-    const uint64_t reached = steps_ + due;
-    blend = static_cast<float>(std::clamp(clock - static_cast<double>(reached), 0.0, 1.0));
+    blend = static_cast<float>(std::clamp(clock - static_cast<double>(steps_ + due), 0.0, 1.0));
   }
-  engine::BufferHandle handles[2] = {importState(graph, 0), importState(graph, 1)};
+  Imports imports = importAll(graph);
   for (uint32_t i = 0; i < due; ++i) {
-    const uint32_t from = current_;
-    handles[from ^ 1u] = addStep(graph, handles[from], handles[from ^ 1u]);
+    addStep(graph, imports);
     if (due - i <= 2) {  // only the last two states are blended
       newest_ ^= 1u;
-      addSmooth(graph, handles[current_], newest_);
+      addSmooth(graph, imports, newest_);
     }
   }
-  if (due == 0 && densityValid_ && blend == blend_)
-    return graph.importImage(name_ + " density", engine::importOf(density_, densityTracking_));  // nothing changed
+  if (due == 0 && densityValid_ && blend == blend_) return imports.density;  // nothing changed: no pass
   blend_ = blend;
-  return addBlend(graph);
+  return addBlend(graph, imports);
 }
 
 CaState CloudSimulation::readState() {

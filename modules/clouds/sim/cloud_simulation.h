@@ -41,6 +41,8 @@ class CloudSimulation {
   CloudSimulation(engine::GpuContext& context, const CloudKernels& kernels, const SimulationSettings& settings,
                   std::string name, const CaState* initial = nullptr);
 
+  // Each graph gets one of the three add* calls (each imports the cloud's resources).
+  //
   // This frame's passes for time `seconds`: the CA steps due, smoothing of the
   // newest states and the temporal blend. Returns the density image, valid to
   // sample in later passes (it is imported: unchanged frames add no pass).
@@ -63,11 +65,17 @@ class CloudSimulation {
   void resetState(const CaState& state, uint64_t step = 0);
 
  private:
-  engine::BufferHandle addStep(engine::RenderGraph& graph, engine::BufferHandle in, engine::BufferHandle out);
-  void addSmooth(engine::RenderGraph& graph, engine::BufferHandle state, uint32_t slot);
-  engine::ImageHandle addBlend(engine::RenderGraph& graph);
+  // The cloud's persistent resources in one graph, imported once.
+  struct Imports {
+    engine::BufferHandle state[2];
+    engine::ImageHandle smoothed[2];
+    engine::ImageHandle density;
+  };
+  Imports importAll(engine::RenderGraph& graph);
+  void addStep(engine::RenderGraph& graph, Imports& imports);
+  void addSmooth(engine::RenderGraph& graph, Imports& imports, uint32_t slot);
+  engine::ImageHandle addBlend(engine::RenderGraph& graph, Imports& imports);
   std::vector<float> readFloatImage(const engine::Image& image, engine::ResourceState& state);
-  engine::BufferHandle importState(engine::RenderGraph& graph, uint32_t index);
 
   engine::GpuContext& context_;
   const CloudKernels& kernels_;

@@ -1,0 +1,85 @@
+#include "modules/clouds/cloud_description.h"
+
+#include <cmath>
+
+#include "engine/scene/input_error.h"
+
+namespace clouds {
+namespace {
+
+GridSize parseGrid(const engine::JsonObject& object) {
+  GridSize size;
+  if (!object.has("grid")) return size;
+  const glm::vec3 grid = object.vec3("grid", glm::vec3(64.0f), 1.0f, 4096.0f);
+  for (int a = 0; a < 3; ++a)
+    if (grid[a] != std::floor(grid[a])) object.fail("grid", "sizes must be whole numbers of cells");
+  return {static_cast<uint32_t>(grid.x), static_cast<uint32_t>(grid.y), static_cast<uint32_t>(grid.z)};
+}
+
+}  // namespace
+
+CloudDescription parseCloud(const engine::JsonObject& object) {
+  object.allowKeys({"grid", "rule", "t_ext", "seed", "steps_per_second", "dynamics", "shape", "probabilities", "init",
+                    "wind", "density"});
+  CloudDescription cloud;
+  SimulationSettings& s = cloud.simulation;
+  CaConfig& ca = s.ca;
+  ca.size = parseGrid(object);
+  ca.rule = parseRule(object.choice("rule", ruleName(ca.rule), {"dobashi", "dobashi_wind", "fan2014"}));
+  ca.extinctionDelay = static_cast<uint32_t>(object.integer("t_ext", static_cast<int>(ca.extinctionDelay), 0, 255));
+  ca.seed = static_cast<uint32_t>(object.number("seed", ca.seed, 0, 4294967295.0));
+  s.stepsPerSecond = object.number("steps_per_second", s.stepsPerSecond, 0.001, 10000);
+  s.dynamics = object.boolean("dynamics", s.dynamics);
+
+  if (object.has("shape")) {
+    ca.shape.clear();
+    for (const engine::JsonObject& e : object.objects("shape")) {
+      e.allowKeys({"center", "radii"});
+      ca.shape.push_back({e.vec3("center", glm::vec3(0.5f), -10.0f, 10.0f), e.vec3("radii", glm::vec3(0.4f), 1e-3f, 10.0f)});
+    }
+    if (ca.shape.empty()) object.fail("shape", "needs at least one ellipsoid");
+  }
+  if (object.has("probabilities")) {
+    const engine::JsonObject p = object.object("probabilities");
+    p.allowKeys({"p_hum", "p_act", "p_ext", "ext_top_boost"});
+    ca.probabilities.humidity = p.number("p_hum", ca.probabilities.humidity, 0, 1);
+    ca.probabilities.activation = p.number("p_act", ca.probabilities.activation, 0, 1);
+    ca.probabilities.extinction = p.number("p_ext", ca.probabilities.extinction, 0, 1);
+    ca.probabilities.extinctionTopBoost = p.number("ext_top_boost", ca.probabilities.extinctionTopBoost, 0, 100);
+  }
+  if (object.has("init")) {
+    const engine::JsonObject init = object.object("init");
+    init.allowKeys({"mode", "p_hum", "p_act"});
+    ca.initial.dobashiThresholds = init.choice("mode", "random", {"random", "dobashi"}) == "dobashi";
+    ca.initial.humidity = init.number("p_hum", ca.initial.humidity, 0, 1);
+    ca.initial.activation = init.number("p_act", ca.initial.activation, 0, 1);
+  }
+  if (object.has("wind")) {
+    const engine::JsonObject wind = object.object("wind");
+    wind.allowKeys({"bottom", "top", "layers"});
+    ca.wind.enabled = true;
+    ca.wind.bottom = wind.number("bottom", 0.0, 0, 1);
+    ca.wind.top = wind.number("top", ca.wind.top, 0, 1);
+    ca.wind.layers = wind.numbers("layers", 0, 1);
+  }
+  if (object.has("density")) {
+    const engine::JsonObject density = object.object("density");
+    density.allowKeys({"radius", "format"});
+    s.densityRadius = static_cast<uint32_t>(density.integer("radius", static_cast<int>(s.densityRadius), 0,
+                                                            static_cast<int>(DensityKernel::kMaxRadius)));
+    s.densityFormat = density.choice("format", "r16f", {"r16f", "r32f"}) == "r32f" ? VK_FORMAT_R32_SFLOAT : VK_FORMAT_R16_SFLOAT;
+  }
+  try {
+    ca.validate();
+  } catch (const engine::InputError& error) {
+    throw engine::InputError(object.where() + ": " + error.what());
+  }
+  return cloud;
+}
+
+CloudDescription loadCloudFile(const std::string& file) {
+  const nlohmann::json document = engine::readJsonFile(file);
+  return parseCloud(engine::JsonObject(document, file));
+}
+
+}  // namespace clouds

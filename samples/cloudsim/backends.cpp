@@ -1,0 +1,90 @@
+#include "samples/cloudsim/backends.h"
+
+#include <iostream>
+
+#include "engine/gpu/context.h"
+#include "engine/graph/transient_pool.h"
+#include "modules/clouds/sim/ca_cpu.h"
+#include "modules/clouds/sim/density.h"
+
+namespace cloudsim {
+namespace {
+
+class CpuBackend final : public Backend {
+ public:
+  CpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial)
+      : settings_(settings),
+        field_(clouds::ProbabilityField::build(settings.ca)),
+        automaton_(settings.ca, field_),
+        state_(initial),
+        next_(initial.size) {}
+
+  void step(uint32_t count) override {
+    for (uint32_t i = 0; i < count; ++i) {
+      automaton_.step(state_, next_, steps_++);
+      std::swap(state_, next_);
+    }
+  }
+  clouds::CaState state() override { return state_; }
+  std::vector<float> density() override {
+    return clouds::smoothDensity(state_, clouds::DensityKernel::make(settings_.densityRadius));
+  }
+
+ private:
+  clouds::SimulationSettings settings_;
+  clouds::ProbabilityField field_;
+  clouds::CpuAutomaton automaton_;
+  clouds::CaState state_, next_;
+  uint32_t steps_ = 0;
+};
+
+class GpuBackend final : public Backend {
+ public:
+  GpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial, const std::string& device,
+             bool validation)
+      : context_(options(device, validation)), kernels_(context_), transients_(context_),
+        simulation_(context_, kernels_, settings, "cloud", &initial) {
+    std::cout << "device: " << context_.gpu().name() << "\n";
+  }
+
+  void step(uint32_t count) override {
+    run([&](engine::RenderGraph& graph) { simulation_.addSteps(graph, count); });
+  }
+  clouds::CaState state() override { return simulation_.readState(); }
+  std::vector<float> density() override {
+    run([&](engine::RenderGraph& graph) { simulation_.addDensityPasses(graph, 1.0f); });
+    return simulation_.readDensity();
+  }
+
+ private:
+  static engine::GpuContextOptions options(const std::string& device, bool validation) {
+    engine::GpuContextOptions o;
+    o.deviceName = device;
+    o.validation = validation || engine::validationRequestedByEnvironment();
+    return o;
+  }
+  template <typename Build>
+  void run(Build&& build) {
+    engine::RenderGraph graph;
+    build(graph);
+    context_.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context_, cmd, transients_, nullptr}); });
+  }
+
+  engine::GpuContext context_;
+  clouds::CloudKernels kernels_;
+  engine::TransientPool transients_;
+  clouds::CloudSimulation simulation_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> makeCpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial) {
+  return std::make_unique<CpuBackend>(settings, initial);
+}
+
+std::unique_ptr<Backend> makeGpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial,
+                                        const std::string& device, bool validation) {
+  return std::make_unique<GpuBackend>(settings, initial, device, validation);
+}
+
+}  // namespace cloudsim

@@ -1,0 +1,170 @@
+// The continuous density: GPU vs CPU, r = 0 is the binary field, and the
+// temporal blend's endpoints are the two states.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "modules/clouds/sim/ca_cpu.h"
+#include "modules/clouds/sim/cloud_simulation.h"
+#include "modules/clouds/sim/density.h"
+#include "tests/support/gpu_test.h"
+#include "tests/support/graph_runner.h"
+
+namespace clouds {
+namespace {
+
+float maxDifference(const std::vector<float>& a, const std::vector<float>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  return worst;
+}
+
+TEST(DensityKernel, RadiusZeroIsTheBinaryFieldAndWeightsFallOff) {
+  const DensityKernel zero = DensityKernel::make(0);
+  ASSERT_EQ(zero.taps.size(), 1u);
+  EXPECT_FLOAT_EQ(zero.taps[0].weight * zero.inverseWeightSum, 1.0f);
+  const DensityKernel one = DensityKernel::make(1), two = DensityKernel::make(2);
+  EXPECT_EQ(one.taps.size(), 7u);   // centre and the six faces
+  EXPECT_EQ(two.taps.size(), 33u);  // |d| <= 2
+  for (const KernelTap& t : two.taps) {
+    EXPECT_GT(t.weight, 0.0f);
+    EXPECT_LE(t.weight, 1.0f);
+  }
+  EXPECT_THROW(DensityKernel::make(DensityKernel::kMaxRadius + 1), std::runtime_error);
+}
+
+TEST(DensityCpu, FullCloudIsOneInsideAndFadesAtTheGridEdge) {
+  CaState state(GridSize{9, 9, 9});
+  std::fill(state.cld.begin(), state.cld.end(), 1);
+  const std::vector<float> d = smoothDensity(state, DensityKernel::make(2));
+  EXPECT_NEAR(d[state.size.index(4, 4, 4)], 1.0f, 1e-6f);
+  EXPECT_LT(d[state.size.index(0, 0, 0)], 0.9f);  // the air beyond the grid holds no cloud
+  for (float v : d) {
+    EXPECT_GE(v, 0.0f);
+    EXPECT_LE(v, 1.0f + 1e-6f);
+  }
+}
+
+class DensityGpuTest : public engine::testing::GpuTest {
+ protected:
+  static void SetUpTestSuite() {
+    GpuTest::SetUpTestSuite();
+    kernels_ = std::make_unique<CloudKernels>(context());
+  }
+  static void TearDownTestSuite() {
+    kernels_.reset();
+    GpuTest::TearDownTestSuite();
+  }
+
+  // A developed cloud state on a grid whose x is not a multiple of 32.
+  static CaState developedState(const CaConfig& config, uint32_t steps) {
+    const ProbabilityField field = ProbabilityField::build(config);
+    CaState state = initialState(config, field), next(config.size);
+    const CpuAutomaton automaton(config, field);
+    for (uint32_t t = 0; t < steps; ++t) {
+      automaton.step(state, next, t);
+      std::swap(state, next);
+    }
+    return state;
+  }
+
+  static inline std::unique_ptr<CloudKernels> kernels_;
+};
+
+TEST_F(DensityGpuTest, MatchesTheCpuForEveryRadius) {
+  CaConfig config;
+  config.size = {45, 30, 27};
+  const CaState state = developedState(config, 40);
+  ASSERT_GT(state.cloudFraction(), 0.01);
+  for (uint32_t radius = 0; radius <= DensityKernel::kMaxRadius; ++radius) {
+    SimulationSettings settings;
+    settings.ca = config;
+    settings.densityRadius = radius;
+    settings.densityFormat = VK_FORMAT_R32_SFLOAT;
+    CloudSimulation simulation(context(), *kernels_, settings, "density test", &state);
+    engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph, 1.0f); });
+    const std::vector<float> cpu = smoothDensity(state, DensityKernel::make(radius));
+    EXPECT_LE(maxDifference(simulation.readDensity(), cpu), 1e-6f) << "radius " << radius;
+    if (radius == 0) {
+      std::vector<float> binary(state.cld.begin(), state.cld.end());
+      EXPECT_EQ(simulation.readDensity(), binary);
+    }
+  }
+}
+
+TEST_F(DensityGpuTest, TemporalBlendEndpointsAreTheTwoStates) {
+  CaConfig config;
+  config.size = {40, 24, 32};
+  SimulationSettings settings;
+  settings.ca = config;
+  settings.densityRadius = 1;
+  settings.densityFormat = VK_FORMAT_R32_SFLOAT;
+  settings.stepsPerSecond = 10.0;
+  const CaState start = developedState(config, 30);
+  CloudSimulation simulation(context(), *kernels_, settings, "blend test", &start);
+  const DensityKernel kernel = DensityKernel::make(1);
+  const std::vector<float> before = smoothDensity(start, kernel);
+
+  // Frame at t = 0: both history slots hold the start state.
+  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.0); });
+  EXPECT_LE(maxDifference(simulation.readDensity(), before), 1e-6f);
+  // t = 0.1 s: one step is due, and no time has passed since it: density = previous state.
+  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.1); });
+  EXPECT_EQ(simulation.steps(), 1u);
+  const std::vector<float> after = smoothDensity(simulation.readState(), kernel);
+  ASSERT_GT(maxDifference(before, after), 0.01f) << "one step should change the cloud";
+  EXPECT_FLOAT_EQ(simulation.blendFactor(), 0.0f);
+  EXPECT_EQ(simulation.readDensity(), simulation.readSmoothed(false));
+  EXPECT_LE(maxDifference(simulation.readDensity(), before), 1e-6f);
+  EXPECT_LE(maxDifference(simulation.readSmoothed(true), after), 1e-6f);
+  // Halfway to the next step: the average.
+  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.15); });
+  EXPECT_EQ(simulation.steps(), 1u);
+  EXPECT_NEAR(simulation.blendFactor(), 0.5f, 1e-5f);
+  EXPECT_LE(maxDifference(simulation.readDensity(), blendDensity(before, after, simulation.blendFactor())), 1e-6f);
+  // Just before the next step: (almost) the current state; the endpoint a = 1 itself is exact.
+  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph, 1.0f); });
+  EXPECT_EQ(simulation.readDensity(), simulation.readSmoothed(true));
+}
+
+TEST_F(DensityGpuTest, AStaticCloudAddsNoPassAfterItsFirstFrame) {
+  SimulationSettings settings;
+  settings.ca.size = {32, 16, 16};
+  settings.dynamics = false;
+  CloudSimulation simulation(context(), *kernels_, settings, "static");
+  for (int frame = 0; frame < 3; ++frame) {
+    engine::RenderGraph graph;
+    const engine::ImageHandle density = simulation.addFramePasses(graph, frame * 0.5);
+    EXPECT_EQ(graph.passCount(), frame == 0 ? 3u : 0u) << "frame " << frame;  // smooth x2 + blend, then nothing
+    EXPECT_TRUE(density.valid());
+    engine::testing::executeGraph(context(), graph);
+  }
+  EXPECT_EQ(simulation.steps(), 0u);
+}
+
+TEST_F(DensityGpuTest, StepsFollowTheirOwnRateNotTheFrameRate) {
+  SimulationSettings settings;
+  settings.ca.size = {32, 16, 16};
+  settings.stepsPerSecond = 10.0;
+  settings.maxStepsPerFrame = 4;
+  CloudSimulation simulation(context(), *kernels_, settings, "clock");
+  std::vector<uint64_t> stepsAfterFrame;
+  for (int frame = 0; frame <= 60; ++frame) {  // 60 fps for one second
+    engine::RenderGraph graph;
+    simulation.addFramePasses(graph, frame / 60.0);
+    engine::testing::executeGraph(context(), graph);
+    stepsAfterFrame.push_back(simulation.steps());
+  }
+  EXPECT_EQ(stepsAfterFrame.back(), 10u);
+  EXPECT_EQ(stepsAfterFrame[30], 5u);
+  // A long stall runs at most maxStepsPerFrame steps in one frame.
+  engine::RenderGraph graph;
+  simulation.addFramePasses(graph, 100.0);
+  engine::testing::executeGraph(context(), graph);
+  EXPECT_EQ(simulation.steps(), 14u);
+}
+
+}  // namespace
+}  // namespace clouds
