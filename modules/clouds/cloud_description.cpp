@@ -64,10 +64,11 @@ CloudDescription parseCloud(const engine::JsonObject& object) {
   }
   if (object.has("density")) {
     const engine::JsonObject density = object.object("density");
-    density.allowKeys({"radius", "format"});
+    density.allowKeys({"radius", "precision"});
     s.densityRadius = static_cast<uint32_t>(density.integer("radius", static_cast<int>(s.densityRadius), 0,
                                                             static_cast<int>(DensityKernel::kMaxRadius)));
-    s.densityFormat = density.choice("format", "r16f", {"r16f", "r32f"}) == "r32f" ? VK_FORMAT_R32_SFLOAT : VK_FORMAT_R16_SFLOAT;
+    s.densityPrecision = density.choice("precision", "half", {"half", "float"}) == "float" ? DensityPrecision::Float
+                                                                                           : DensityPrecision::Half;
   }
   try {
     ca.validate();

@@ -7,7 +7,7 @@
 //     "probabilities": {"p_hum": 0.05, "p_act": 0.001, "p_ext": 0.02, "ext_top_boost": 1},
 //     "init": {"mode": "random"},                 // or {"mode": "dobashi", "p_hum": 0.5, "p_act": 0.5}
 //     "wind": {"bottom": 0.0, "top": 0.2},        // cells per step, or {"layers": [...]}; absent: no wind
-//     "density": {"radius": 1, "format": "r16f"} }
+//     "density": {"radius": 1, "precision": "half"} }  // or "float": rg32f pairs
 //
 // Every key is optional; defaults are documented in docs/clouds_simulation.md.
 #include <nlohmann/json.hpp>

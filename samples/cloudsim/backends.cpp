@@ -52,8 +52,8 @@ class GpuBackend final : public Backend {
   }
   clouds::CaState state() override { return simulation_.readState(); }
   std::vector<float> density() override {
-    run([&](engine::RenderGraph& graph) { simulation_.addDensityPasses(graph, 1.0f); });
-    return simulation_.readDensity();
+    run([&](engine::RenderGraph& graph) { simulation_.addDensityPasses(graph); });
+    return simulation_.readDensity(1.0f);
   }
 
  private:

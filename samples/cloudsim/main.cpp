@@ -47,7 +47,7 @@ clouds::SimulationSettings settingsFrom(const Flags& f) {
     ca.wind = {true, (*f.wind)[0], (*f.wind)[1], {}};
   }
   if (f.radius) s.densityRadius = *f.radius;
-  s.densityFormat = VK_FORMAT_R32_SFLOAT;  // dumps carry exact values
+  s.densityPrecision = clouds::DensityPrecision::Float;  // dumps carry exact values
   ca.validate();
   clouds::DensityKernel::make(s.densityRadius);  // validates the radius
   return s;

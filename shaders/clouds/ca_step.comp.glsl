@@ -1,8 +1,11 @@
 #version 460
-// One step of the cloud cellular automaton on bit-packed state (32 voxels per
-// word along x, 4 words per invocation). Mirrors CpuAutomaton::step exactly;
-// see docs/clouds_simulation.md for the rules.
+// One step of the cloud cellular automaton on bit-packed state: 32 voxels per
+// word along x, one group of 4 words (128 voxels, a uvec4) per invocation;
+// groups are stored column by column (BitLayout), so neighbouring invocations
+// read neighbouring memory. Mirrors CpuAutomaton::step exactly;
+// docs/clouds_simulation.md has the rules.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #include "shared/clouds_interface.h"
 
 layout(local_size_x = kCaWorkgroupSize) in;
@@ -13,76 +16,72 @@ layout(set = 0, binding = 1) writeonly buffer StateOut { uvec4 stateOut[]; };
 layout(set = 0, binding = 2) readonly buffer GrowthCodes { uvec4 growthCodes[]; };
 layout(set = 0, binding = 3) readonly buffer ExtinctionCodes { uvec4 extinctionCodes[]; };
 layout(set = 0, binding = 4) readonly buffer WindRates { uint windRates[]; };
+// Two bit planes: growth code != 0, extinction code != 0 (where events can happen).
+layout(set = 0, binding = 5) readonly buffer EventMasks { uvec4 eventMasks[]; };
 layout(push_constant) uniform Push { CaStepPush pc; };
 
-uint sizeX, sizeY, sizeZ, groupsPerRow, groupsPerPlane;
+uint sizeX, sizeY, sizeZ, groupsPerRow, groupsPerPlane, rowsPerPlane, zeroRow;
 
-// A row segment of one plane after advection: the group's 4 words and the
-// words just before and after it in the row (0 outside the row).
-struct Row {
-  uvec4 words;
-  uint before;
-  uint after;
-};
-
-uint windShift(int y) { return pc.random.z != 0u ? caWindShift(windRates[y], pc.random.y) : 0u; }
-
-// The pre-step group that advection moves onto (gx, y, z); false for cells
-// outside the grid (dropped terms) or empty inflowing air.
-bool sourceRow(int y, int z, out uint rowGroup) {
-  if (y < 0 || z < 0 || y >= int(sizeY) || z >= int(sizeZ)) return false;
-  int from = z - int(windShift(y));
-  if (from < 0) return false;
-  rowGroup = (uint(from) * sizeY + uint(y)) * groupsPerRow;
-  return true;
+// The pre-step row that advection moves onto row (y, z): the zero row for
+// cells outside the grid (dropped terms) or inflowing empty air.
+uint sourceRow(int y, int z) {
+  if (y < 0 || z < 0 || y >= int(sizeY) || z >= int(sizeZ)) return zeroRow;
+  int from = z;
+  if (pc.random.z != 0u) from -= int(caWindShift(windRates[y], pc.random.y));  // an `if`: a ?: would always load
+  return from < 0 ? zeroRow : uint(from) * sizeY + uint(y);
 }
 
-Row loadRow(uint plane, int y, int z, uint gx, bool withEdges) {
-  Row row = Row(uvec4(0u), 0u, 0u);
-  uint rowGroup;
-  if (!sourceRow(y, z, rowGroup)) return row;
-  uint base = plane * groupsPerPlane + rowGroup;
-  row.words = stateIn[base + gx];
-  if (withEdges) {
-    if (gx > 0u) row.before = stateIn[base + gx - 1u].w;
-    if (gx + 1u < groupsPerRow) row.after = stateIn[base + gx + 1u].x;
-  }
-  return row;
-}
+uint groupIndex(uint row, uint gx) { return gx * rowsPerPlane + row; }
+uvec4 load(uint plane, uint row, uint gx) { return stateIn[plane * groupsPerPlane + groupIndex(row, gx)]; }
 
-// Each bit gets the value of the cell n steps towards +x (xPlus) or -x (xMinus).
-uvec4 xPlus(Row r, uint n) {
-  uvec4 next = uvec4(r.words.yzw, r.after);
-  return (r.words >> n) | (next << (32u - n));
-}
-uvec4 xMinus(Row r, uint n) {
-  uvec4 previous = uvec4(r.before, r.words.xyz);
-  return (r.words << n) | (previous >> (32u - n));
-}
-
-// f_act / f_ext: the OR of the plane over the rule's neighbour set.
-uvec4 neighbourhood(uint plane, int y, int z, uint gx, Row centre) {
-  uint rule = pc.planes.w;
-  uvec4 f = xPlus(centre, 1u) | xMinus(centre, 1u);
-  f |= loadRow(plane, y - 1, z, gx, false).words;  // below: every rule
-  if (rule == kRuleFan2014) return f | loadRow(plane, y, z - 1, gx, false).words;
-  f |= loadRow(plane, y + 1, z, gx, false).words | loadRow(plane, y, z - 1, gx, false).words;
-  if (rule == kRuleDobashiWind) return f;
-  f |= loadRow(plane, y, z + 1, gx, false).words | xPlus(centre, 2u) | xMinus(centre, 2u);
-  f |= loadRow(plane, y, z + 2, gx, false).words | loadRow(plane, y, z - 2, gx, false).words;
-  return f | loadRow(plane, y - 2, z, gx, false).words;
-}
-
-uint validBits(uint word) {
-  uint realWords = (sizeX + 31u) / 32u;
-  if (word >= realWords) return 0u;
-  uint tail = sizeX & 31u;
-  return (word == realWords - 1u && tail != 0u) ? (1u << tail) - 1u : 0xffffffffu;
-}
+// Each bit gets the value of the cell n steps towards +x (shiftPlus) or -x.
+uvec4 shiftPlus(uvec4 words, uint after, uint n) { return (words >> n) | (uvec4(words.yzw, after) << (32u - n)); }
+uvec4 shiftMinus(uvec4 words, uint before, uint n) { return (words << n) | (uvec4(before, words.xyz) >> (32u - n)); }
 
 uint codeByte(uvec4 low, uvec4 high, uint bit) {
   uvec4 v = bit < 16u ? low : high;
   return (v[(bit >> 2u) & 3u] >> ((bit & 3u) * 8u)) & 0xffu;
+}
+
+// The bits of the group's words that are voxels of the grid (padding stays 0).
+uvec4 validBits(uint gx) {
+  uvec4 word = gx * kWordsPerGroup + uvec4(0u, 1u, 2u, 3u);
+  uint realWords = (sizeX + 31u) / 32u;
+  uint tail = sizeX & 31u;
+  uvec4 valid = mix(uvec4(0u), uvec4(0xffffffffu), lessThan(word, uvec4(realWords)));
+  uint last = tail != 0u ? (1u << tail) - 1u : 0xffffffffu;
+  return mix(valid, uvec4(last), equal(word, uvec4(realWords - 1u)));
+}
+
+// Random events of one group: bit set where r < threshold for the stream.
+void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, uint voxelBase, inout uvec4 rAct,
+                  inout uvec4 rHum, inout uvec4 rExt) {
+  uint stepKey = pc.random.x;
+  // Unrolled so every vector component index is a constant (no private-memory spills).
+  [[unroll]] for (uint j = 0u; j < kWordsPerGroup; ++j) {
+    uint todo = needAct[j] | needHum[j] | needExt[j];
+    if (todo == 0u) continue;
+    uint codeIndex = (centreWord + j) * 2u;
+    uvec4 growthLow = growthCodes[codeIndex], growthHigh = growthCodes[codeIndex + 1u];
+    uvec4 extLow = extinctionCodes[codeIndex], extHigh = extinctionCodes[codeIndex + 1u];
+    uint wantAct = needAct[j], wantHum = needHum[j], wantExt = needExt[j];
+    uint firedAct = 0u, firedHum = 0u, firedExt = 0u;
+    while (todo != 0u) {
+      uint bit = uint(findLSB(todo));
+      todo &= todo - 1u;
+      uint mask = 1u << bit;
+      uint voxel = voxelBase + j * 32u + bit;
+      uint growth = codeByte(growthLow, growthHigh, bit);
+      if ((wantAct & mask) != 0u && caRandom(stepKey, voxel, kStreamAct) < growth * pc.thresholds.y) firedAct |= mask;
+      if ((wantHum & mask) != 0u && caRandom(stepKey, voxel, kStreamHum) < growth * pc.thresholds.x) firedHum |= mask;
+      if ((wantExt & mask) != 0u &&
+          caRandom(stepKey, voxel, kStreamExt) < codeByte(extLow, extHigh, bit) * pc.thresholds.z)
+        firedExt |= mask;
+    }
+    rAct[j] = firedAct;
+    rHum[j] = firedHum;
+    rExt[j] = firedExt;
+  }
 }
 
 void main() {
@@ -91,75 +90,85 @@ void main() {
   sizeZ = pc.size.z;
   groupsPerRow = pc.size.w / kWordsPerGroup;
   groupsPerPlane = pc.planes.x / kWordsPerGroup;
-  uint group = gl_GlobalInvocationID.x;
-  if (group >= groupsPerPlane) return;
-  uint gx = group % groupsPerRow;
-  uint rowIndex = group / groupsPerRow;
-  int y = int(rowIndex % sizeY);
-  int z = int(rowIndex / sizeY);
+  rowsPerPlane = sizeY * sizeZ + 1u;
+  zeroRow = sizeY * sizeZ;
+  uint here = gl_GlobalInvocationID.x;
+  if (here >= groupsPerPlane) return;
+  uint rowIndex = here % rowsPerPlane, gx = here / rowsPerPlane;
+  if (rowIndex == zeroRow) return;  // stays zero
+  int y = int(rowIndex % sizeY), z = int(rowIndex / sizeY);
 
-  Row actRow = loadRow(kPlaneAct, y, z, gx, true);
-  Row extRow = loadRow(kPlaneExt, y, z, gx, true);
-  uvec4 hum = loadRow(kPlaneHum, y, z, gx, false).words;
-  uvec4 act = actRow.words;
-  uvec4 cld = loadRow(kPlaneCld, y, z, gx, false).words;
-  uvec4 ext = extRow.words;
-  uvec4 fAct = neighbourhood(kPlaneAct, y, z, gx, actRow);
-  uvec4 fExt = neighbourhood(kPlaneExt, y, z, gx, extRow);
+  // Source rows after advection, for the cell's own row and the rule's neighbours.
+  uint rule = pc.planes.w;
+  uint centre = sourceRow(y, z), below = sourceRow(y - 1, z), upwind = sourceRow(y, z - 1);
+  bool first = gx == 0u, last = gx + 1u == groupsPerRow;
 
-  // Random events, only where they can change the outcome.
-  uvec4 needAct = ~act & hum & ~fAct;
-  uvec4 needHum = ~(hum & ~act);
-  uvec4 needExt = ~ext & cld & ~fExt;
-  uvec4 valid;
-  uvec4 rAct = uvec4(0u), rHum = uvec4(0u), rExt = uvec4(0u);
-  uint stepKey = pc.random.x;
-  for (uint j = 0u; j < kWordsPerGroup; ++j) {
-    uint word = gx * kWordsPerGroup + j;
-    valid[j] = validBits(word);
-    uint todo = (needAct[j] | needHum[j] | needExt[j]) & valid[j];
-    if (todo == 0u) continue;
-    uint codeIndex = (uint(rowIndex) * pc.size.w + word) * 2u;
-    uvec4 growthLow = growthCodes[codeIndex], growthHigh = growthCodes[codeIndex + 1u];
-    uvec4 extLow = extinctionCodes[codeIndex], extHigh = extinctionCodes[codeIndex + 1u];
-    uint voxelBase = (uint(z) * sizeY + uint(y)) * sizeX + word * 32u;
-    while (todo != 0u) {
-      uint bit = uint(findLSB(todo));
-      todo &= todo - 1u;
-      uint mask = 1u << bit;
-      uint voxel = voxelBase + bit;
-      uint growth = codeByte(growthLow, growthHigh, bit);
-      uint extinction = codeByte(extLow, extHigh, bit);
-      if ((needAct[j] & mask) != 0u && caRandom(stepKey, voxel, kStreamAct) < growth * pc.thresholds.y) rAct[j] |= mask;
-      if ((needHum[j] & mask) != 0u && caRandom(stepKey, voxel, kStreamHum) < growth * pc.thresholds.x) rHum[j] |= mask;
-      if ((needExt[j] & mask) != 0u && caRandom(stepKey, voxel, kStreamExt) < extinction * pc.thresholds.z) rExt[j] |= mask;
+  uvec4 hum = load(kPlaneHum, centre, gx), act = load(kPlaneAct, centre, gx);
+  uvec4 cld = load(kPlaneCld, centre, gx), ext = load(kPlaneExt, centre, gx);
+  // The words just before and after the group in its row (x neighbours).
+  uint actBefore = 0u, actAfter = 0u, extBefore = 0u, extAfter = 0u;
+  if (!first) {
+    actBefore = load(kPlaneAct, centre, gx - 1u).w;
+    extBefore = load(kPlaneExt, centre, gx - 1u).w;
+  }
+  if (!last) {
+    actAfter = load(kPlaneAct, centre, gx + 1u).x;
+    extAfter = load(kPlaneExt, centre, gx + 1u).x;
+  }
+
+  // f_act / f_ext: the OR over the rule's neighbour set.
+  uvec4 fAct = shiftPlus(act, actAfter, 1u) | shiftMinus(act, actBefore, 1u) | load(kPlaneAct, below, gx) |
+               load(kPlaneAct, upwind, gx);
+  uvec4 fExt = shiftPlus(ext, extAfter, 1u) | shiftMinus(ext, extBefore, 1u) | load(kPlaneExt, below, gx) |
+               load(kPlaneExt, upwind, gx);
+  if (rule != kRuleFan2014) {
+    uint above = sourceRow(y + 1, z);
+    fAct |= load(kPlaneAct, above, gx);
+    fExt |= load(kPlaneExt, above, gx);
+    if (rule == kRuleDobashi) {
+      uint downwind = sourceRow(y, z + 1), upwind2 = sourceRow(y, z - 2), downwind2 = sourceRow(y, z + 2);
+      uint below2 = sourceRow(y - 2, z);
+      fAct |= shiftPlus(act, actAfter, 2u) | shiftMinus(act, actBefore, 2u) | load(kPlaneAct, downwind, gx) |
+              load(kPlaneAct, upwind2, gx) | load(kPlaneAct, downwind2, gx) | load(kPlaneAct, below2, gx);
+      fExt |= shiftPlus(ext, extAfter, 2u) | shiftMinus(ext, extBefore, 2u) | load(kPlaneExt, downwind, gx) |
+              load(kPlaneExt, upwind2, gx) | load(kPlaneExt, downwind2, gx) | load(kPlaneExt, below2, gx);
     }
   }
 
-  // The extinction timer, bit-sliced over pc.planes.y planes.
-  uint timerBits = pc.planes.y;
-  uint delay = pc.planes.z;
-  uvec4 timer[kMaxTimerBits];
-  uvec4 counting = uvec4(0u), aboveOne = uvec4(0u);
-  for (uint b = 0u; b < timerBits; ++b) {
-    timer[b] = loadRow(kPlaneTimer0 + b, y, z, gx, false).words;
-    counting |= timer[b];
-    if (b > 0u) aboveOne |= timer[b];
-  }
-  uvec4 dissolve = timerBits == 0u ? ext : timer[0] & ~aboveOne;  // T_ext = 0: eq. 8; else timer == 1
-  uvec4 start = ext & ~counting;
-  uvec4 borrow = counting;  // subtract one where the timer runs
-  for (uint b = 0u; b < timerBits; ++b) {
-    uvec4 decremented = timer[b] ^ borrow;
-    borrow &= ~timer[b];
-    uvec4 loaded = ((delay >> b) & 1u) != 0u ? start : uvec4(0u);
-    timer[b] = ((decremented & ~start) | loaded) & valid;
+  uvec4 valid = validBits(gx);
+  uvec4 rAct = uvec4(0u), rHum = uvec4(0u), rExt = uvec4(0u);
+  if (pc.thresholds.x != 0u || pc.thresholds.y != 0u || pc.thresholds.z != 0u) {
+    // Only where events can happen (the shape) and can change the outcome.
+    uvec4 growthMask = eventMasks[here] & valid, extinctionMask = eventMasks[groupsPerPlane + here] & valid;
+    uvec4 needAct = pc.thresholds.y != 0u ? ~act & hum & ~fAct & growthMask : uvec4(0u);
+    uvec4 needHum = pc.thresholds.x != 0u ? ~(hum & ~act) & growthMask : uvec4(0u);
+    uvec4 needExt = pc.thresholds.z != 0u ? ~ext & cld & ~fExt & extinctionMask : uvec4(0u);
+    if (any(notEqual(needAct | needHum | needExt, uvec4(0u))))
+      randomEvents(needAct, needHum, needExt, here * kWordsPerGroup,
+                   (uint(z) * sizeY + uint(y)) * sizeX + gx * kWordsPerGroup * 32u, rAct, rHum, rExt);
   }
 
-  uint outGroup = (uint(z) * sizeY + uint(y)) * groupsPerRow + gx;
-  stateOut[kPlaneAct * groupsPerPlane + outGroup] = ~act & hum & (fAct | rAct) & valid;   // eq. 1
-  stateOut[kPlaneHum * groupsPerPlane + outGroup] = ((hum & ~act) | rHum) & valid;        // eq. 3
-  stateOut[kPlaneExt * groupsPerPlane + outGroup] = ~ext & cld & (fExt | rExt) & valid;   // eq. 7
-  stateOut[kPlaneCld * groupsPerPlane + outGroup] = (cld | act) & ~dissolve & valid;      // eqs. 2, 8
-  for (uint b = 0u; b < timerBits; ++b) stateOut[(kPlaneTimer0 + b) * groupsPerPlane + outGroup] = timer[b];
+  // The extinction timer, bit-sliced over timerBits planes (read twice rather
+  // than kept in a private array, which lavapipe would spill to memory).
+  uint timerBits = pc.planes.y, delay = pc.planes.z;
+  uvec4 counting = uvec4(0u), aboveOne = uvec4(0u), timer0 = uvec4(0u);
+  for (uint b = 0u; b < timerBits; ++b) {
+    uvec4 plane = load(kPlaneTimer0 + b, centre, gx);
+    counting |= plane;
+    if (b == 0u) timer0 = plane; else aboveOne |= plane;
+  }
+  uvec4 dissolve = timerBits == 0u ? ext : timer0 & ~aboveOne;  // T_ext = 0: eq. 8; else timer == 1
+  uvec4 start = ext & ~counting;
+  uvec4 borrow = counting;  // subtract one where the timer runs, load T_ext where it starts
+  for (uint b = 0u; b < timerBits; ++b) {
+    uvec4 plane = load(kPlaneTimer0 + b, centre, gx);
+    uvec4 decremented = plane ^ borrow;
+    borrow &= ~plane;
+    uvec4 loaded = ((delay >> b) & 1u) != 0u ? start : uvec4(0u);
+    stateOut[(kPlaneTimer0 + b) * groupsPerPlane + here] = ((decremented & ~start) | loaded) & valid;
+  }
+  stateOut[kPlaneAct * groupsPerPlane + here] = ~act & hum & (fAct | rAct) & valid;   // eq. 1
+  stateOut[kPlaneHum * groupsPerPlane + here] = ((hum & ~act) | rHum) & valid;        // eq. 3
+  stateOut[kPlaneExt * groupsPerPlane + here] = ~ext & cld & (fExt | rExt) & valid;   // eq. 7
+  stateOut[kPlaneCld * groupsPerPlane + here] = (cld | act) & ~dissolve & valid;      // eqs. 2, 8
 }

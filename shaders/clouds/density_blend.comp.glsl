@@ -1,24 +1,20 @@
 #version 460
-// The rendered density: the last two smoothed CA states blended linearly by
-// the fraction of the step interval elapsed (Dobashi et al. 2000), so a CA
-// stepping at 10 Hz renders smoothly at any frame rate.
+// One density from a density pair at blend factor a (tools, tests, and host
+// engines that want a plain density buffer); the renderer blends where it samples.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/clouds_interface.h"
 
-layout(local_size_x = kBlendWorkgroupX, local_size_y = kBlendWorkgroupY) in;
+layout(local_size_x = kBlendWorkgroupSize) in;
 
-layout(set = 0, binding = 0, r32f) readonly uniform image3D previous;
-layout(set = 0, binding = 1, r32f) readonly uniform image3D current;
-layout(set = 0, binding = 2) writeonly uniform image3D density;  // r16f or r32f
+layout(set = 0, binding = 0) readonly buffer HalfPairs { uint halfPairs[]; };
+layout(set = 0, binding = 1) readonly buffer FloatPairs { vec2 floatPairs[]; };
+layout(set = 0, binding = 2) writeonly buffer Density { float density[]; };
 layout(push_constant) uniform Push { BlendPush pc; };
 
 void main() {
-  ivec3 size = ivec3(pc.size.xyz);
-  ivec3 voxel = ivec3(gl_GlobalInvocationID.xy, 0);
-  if (any(greaterThanEqual(voxel.xy, size.xy))) return;
-  float a = pc.blend.x;
-  for (voxel.z = 0; voxel.z < size.z; ++voxel.z) {
-    float p = imageLoad(previous, voxel).r, c = imageLoad(current, voxel).r;
-    imageStore(density, voxel, vec4(p * (1.0 - a) + c * a));
-  }
+  uint v = gl_GlobalInvocationID.x;
+  if (v >= pc.size.x) return;
+  uint at = v / pc.size.z * pc.size.w + v % pc.size.z;  // pair rows are padded
+  vec2 pair = pc.size.y == kPairHalf ? unpackHalf2x16(halfPairs[at]) : floatPairs[at];
+  density[v] = blendDensityPair(pair, pc.blend.x);
 }

@@ -1,30 +1,77 @@
 #version 460
 // Dobashi et al. 2000's continuous density: cld smoothed by a field-function
-// kernel (weights and offsets from the host). Terms outside the grid are
-// dropped: the air beyond the grid holds no cloud. Mirrors smoothDensity().
+// kernel (weights and offsets from the host), 32 voxels (one state word) per
+// invocation. Terms outside the grid are dropped: the air beyond the grid
+// holds no cloud. Mirrors smoothDensity(). The result becomes the `current`
+// half of each voxel's density pair; the old current becomes `previous`.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #include "shared/clouds_interface.h"
 
-layout(local_size_x = kDensityWorkgroupX, local_size_y = kDensityWorkgroupY) in;
+layout(local_size_x = kDensityWorkgroupSize) in;
 
 layout(set = 0, binding = 0) readonly buffer State { uint words[]; };
 layout(set = 0, binding = 1) readonly buffer Kernel { vec4 taps[]; };  // xyz: offset, w: weight
-layout(set = 0, binding = 2) writeonly uniform image3D smoothed;
+layout(set = 0, binding = 2) buffer HalfPairs { uvec4 halfPairs[]; };   // kPairHalf: packHalf2x16(previous, current), 4 voxels
+layout(set = 0, binding = 3) buffer FloatPairs { vec4 floatPairs[]; };  // kPairFloat: 2 voxels
 layout(push_constant) uniform Push { DensityPush pc; };
+
+uint rowsPerPlane, wordsPerRow;
+
+// Word `w` of row (y, z) of the cld plane (BitLayout::wordIndex); 0 outside the row.
+uint cldWord(int w, int y, int z) {
+  if (w < 0 || uint(w) * 32u >= pc.size.x) return 0u;
+  uint row = uint(z) * pc.size.y + uint(y);
+  return words[kPlaneCld * pc.kernel.y + ((uint(w) / 4u) * rowsPerPlane + row) * 4u + uint(w) % 4u];
+}
 
 void main() {
   ivec3 size = ivec3(pc.size.xyz);
-  ivec3 voxel = ivec3(gl_GlobalInvocationID.xy, 0);
-  if (any(greaterThanEqual(voxel.xy, size.xy))) return;
-  uint cldPlane = kPlaneCld * pc.kernel.y;
-  for (voxel.z = 0; voxel.z < size.z; ++voxel.z) {
-    float sum = 0.0;
-    for (uint t = 0u; t < pc.kernel.x; ++t) {
-      ivec3 p = voxel + ivec3(taps[t].xyz);
-      if (any(lessThan(p, ivec3(0))) || any(greaterThanEqual(p, size))) continue;
-      uint word = words[cldPlane + (uint(p.z) * uint(size.y) + uint(p.y)) * pc.size.w + uint(p.x) / 32u];
-      sum += taps[t].w * float((word >> (uint(p.x) & 31u)) & 1u);
+  uint realWords = (pc.size.x + 31u) / 32u;
+  rowsPerPlane = pc.kernel.z;
+  uint id = gl_GlobalInvocationID.x;
+  if (id >= realWords * uint(size.y * size.z)) return;
+  int w = int(id % realWords);
+  uint row = id / realWords;
+  int y = int(row % uint(size.y)), z = int(row / uint(size.y));
+
+  float sum[32];
+  [[unroll]] for (uint b = 0u; b < 32u; ++b) sum[b] = 0.0;
+  for (uint t = 0u; t < pc.kernel.x; ++t) {
+    ivec3 o = ivec3(taps[t].xyz);
+    int ty = y + o.y, tz = z + o.z;
+    if (ty < 0 || tz < 0 || ty >= size.y || tz >= size.z) continue;
+    // The 32 bits at x + dx for this word's voxels, from the words around it.
+    uint previous = cldWord(w - 1, ty, tz), current = cldWord(w, ty, tz), next = cldWord(w + 1, ty, tz);
+    uint bits = o.x == 0 ? current
+              : o.x > 0 ? (current >> uint(o.x)) | (next << uint(32 - o.x))
+                        : (current << uint(-o.x)) | (previous >> uint(32 + o.x));
+    float weight = taps[t].w;
+    [[unroll]] for (uint b = 0u; b < 32u; ++b) sum[b] += weight * float((bits >> b) & 1u);
+  }
+
+  // Rows of the pair buffers are padded to whole words (32 voxels), so the
+  // 32 results go out as 8 (half) or 16 (float) wide stores.
+  uint base = row * realWords * 32u + uint(w) * 32u;
+  bool reset = pc.options.x != 0u;
+  float scale = pc.scale.x;
+  if (pc.options.y == kPairHalf) {
+    [[unroll]] for (uint q = 0u; q < 8u; ++q) {
+      uint at = base / 4u + q;
+      uvec4 old = reset ? uvec4(0u) : halfPairs[at];
+      uvec4 packed;
+      [[unroll]] for (uint c = 0u; c < 4u; ++c) {
+        float value = sum[q * 4u + c] * scale;
+        packed[c] = packHalf2x16(vec2(reset ? value : unpackHalf2x16(old[c]).y, value));
+      }
+      halfPairs[at] = packed;
     }
-    imageStore(smoothed, voxel, vec4(sum * pc.scale.x));
+  } else {
+    [[unroll]] for (uint q = 0u; q < 16u; ++q) {
+      uint at = base / 2u + q;
+      vec4 old = reset ? vec4(0.0) : floatPairs[at];
+      float a = sum[q * 2u] * scale, b = sum[q * 2u + 1u] * scale;
+      floatPairs[at] = vec4(reset ? a : old.y, a, reset ? b : old.w, b);
+    }
   }
 }

@@ -74,22 +74,40 @@ struct CaStepPush {
   uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit), unused
 };
 
-// Smoothing cld into a density (one invocation per voxel).
-SHARED_CONST(uint, kDensityWorkgroupX, 8u);
-SHARED_CONST(uint, kDensityWorkgroupY, 8u);
+// Smoothing cld into a density: one invocation per state word (32 voxels).
+// The result goes into a density pair (previous, current) per voxel, so the
+// temporal blend happens where the density is sampled.
+SHARED_CONST(uint, kDensityWorkgroupSize, 64u);
 SHARED_CONST(uint, kMaxKernelTaps, 512u);
+SHARED_CONST(uint, kPairHalf, 0u);   // pair stored as packHalf2x16 (rg16f)
+SHARED_CONST(uint, kPairFloat, 1u);  // pair stored as two floats (rg32f)
 struct DensityPush {
-  uvec4 size;    // X, Y, Z, words per row (padded)
-  uvec4 kernel;  // taps, words per state plane, unused, unused
-  vec4 scale;    // x: 1 / sum of the kernel weights
+  uvec4 size;     // X, Y, Z, words per row (padded)
+  uvec4 kernel;   // taps, words per state plane, rows per plane, unused
+  uvec4 options;  // x: 1 to start the history (previous = current), y: pair format (kPairHalf, kPairFloat)
+  vec4 scale;     // x: 1 / sum of the kernel weights
 };
 
-// Blending the last two smoothed states in time.
-SHARED_CONST(uint, kBlendWorkgroupX, 8u);
-SHARED_CONST(uint, kBlendWorkgroupY, 8u);
+// Blending a density pair into one density (tools, tests, host engines).
+SHARED_CONST(uint, kBlendWorkgroupSize, 64u);
 struct BlendPush {
-  uvec4 size;   // X, Y, Z, unused
+  uvec4 size;   // voxels, pair format, X, pair row length (X padded to whole words)
   vec4 blend;   // x: fraction of the step interval elapsed (0: previous state, 1: current)
+};
+
+// The density at a fraction `a` of the step interval between the previous
+// (pair.x) and current (pair.y) CA states. Every consumer blends with this.
+SHARED_FUNCTION float blendDensityPair(vec2 pair, float a) { return pair.x * (1.0f - a) + pair.y * a; }
+
+// Benchmark baselines (samples/cloud_bench).
+SHARED_CONST(uint, kBenchWorkgroupSize, 64u);
+struct CopyBaselinePush {
+  uvec4 counts;  // uvec4s written, reads per write (folded), unused, unused
+};
+struct NaiveCaPush {
+  uvec4 size;        // X, Y, Z, rule
+  uvec4 random;      // step key, T_ext, unused, unused
+  uvec4 thresholds;  // per code unit: hum, act, ext, unused
 };
 
 SHARED_END

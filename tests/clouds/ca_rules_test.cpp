@@ -235,7 +235,7 @@ TEST(ProbabilityField, FallsOffFromTheCentreAndIsZeroOutside) {
   // Extinction grows towards the edge and more towards the top than the bottom.
   EXPECT_LT(field.extinction[g.index(15, 15, 15)], field.extinction[g.index(15, 21, 15)]);
   EXPECT_GT(field.extinction[g.index(15, 21, 15)], field.extinction[g.index(15, 9, 15)]);
-  EXPECT_EQ(field.humThreshold(g.index(15, 15, 15)), uint32_t(centre) * thresholdUnit(0.05));
+  EXPECT_EQ(field.humThreshold(g.index(15, 15, 15)), uint32_t(centre) * thresholdUnit(config.probabilities.humidity));
 }
 
 TEST(InitialState, FollowsSection2Point3) {

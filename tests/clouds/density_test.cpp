@@ -82,15 +82,20 @@ TEST_F(DensityGpuTest, MatchesTheCpuForEveryRadius) {
     SimulationSettings settings;
     settings.ca = config;
     settings.densityRadius = radius;
-    settings.densityFormat = VK_FORMAT_R32_SFLOAT;
+    settings.densityPrecision = DensityPrecision::Float;
     CloudSimulation simulation(context(), *kernels_, settings, "density test", &state);
-    engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph, 1.0f); });
+    engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph); });
     const std::vector<float> cpu = smoothDensity(state, DensityKernel::make(radius));
     EXPECT_LE(maxDifference(simulation.readDensity(), cpu), 1e-6f) << "radius " << radius;
     if (radius == 0) {
       std::vector<float> binary(state.cld.begin(), state.cld.end());
       EXPECT_EQ(simulation.readDensity(), binary);
     }
+    // Half precision: within half's rounding (2^-11 relative).
+    settings.densityPrecision = DensityPrecision::Half;
+    CloudSimulation half(context(), *kernels_, settings, "density test half", &state);
+    engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { half.addDensityPasses(graph); });
+    EXPECT_LE(maxDifference(half.readDensity(), cpu), 1.0f / 2048.0f) << "radius " << radius;
   }
 }
 
@@ -100,7 +105,7 @@ TEST_F(DensityGpuTest, TemporalBlendEndpointsAreTheTwoStates) {
   SimulationSettings settings;
   settings.ca = config;
   settings.densityRadius = 1;
-  settings.densityFormat = VK_FORMAT_R32_SFLOAT;
+  settings.densityPrecision = DensityPrecision::Float;
   settings.stepsPerSecond = 10.0;
   const CaState start = developedState(config, 30);
   CloudSimulation simulation(context(), *kernels_, settings, "blend test", &start);
@@ -116,17 +121,22 @@ TEST_F(DensityGpuTest, TemporalBlendEndpointsAreTheTwoStates) {
   const std::vector<float> after = smoothDensity(simulation.readState(), kernel);
   ASSERT_GT(maxDifference(before, after), 0.01f) << "one step should change the cloud";
   EXPECT_FLOAT_EQ(simulation.blendFactor(), 0.0f);
-  EXPECT_EQ(simulation.readDensity(), simulation.readSmoothed(false));
-  EXPECT_LE(maxDifference(simulation.readDensity(), before), 1e-6f);
-  EXPECT_LE(maxDifference(simulation.readSmoothed(true), after), 1e-6f);
+  const std::vector<glm::vec2> pairs = simulation.readPairs();
+  std::vector<float> previous, current;
+  for (const glm::vec2& p : pairs) {
+    previous.push_back(p.x);
+    current.push_back(p.y);
+  }
+  EXPECT_LE(maxDifference(previous, before), 1e-6f);
+  EXPECT_LE(maxDifference(current, after), 1e-6f);
+  // The blend's endpoints are the two states exactly.
+  EXPECT_EQ(simulation.readDensity(0.0f), previous);
+  EXPECT_EQ(simulation.readDensity(1.0f), current);
   // Halfway to the next step: the average.
   engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.15); });
   EXPECT_EQ(simulation.steps(), 1u);
   EXPECT_NEAR(simulation.blendFactor(), 0.5f, 1e-5f);
   EXPECT_LE(maxDifference(simulation.readDensity(), blendDensity(before, after, simulation.blendFactor())), 1e-6f);
-  // Just before the next step: (almost) the current state; the endpoint a = 1 itself is exact.
-  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph, 1.0f); });
-  EXPECT_EQ(simulation.readDensity(), simulation.readSmoothed(true));
 }
 
 TEST_F(DensityGpuTest, AStaticCloudAddsNoPassAfterItsFirstFrame) {
@@ -136,9 +146,9 @@ TEST_F(DensityGpuTest, AStaticCloudAddsNoPassAfterItsFirstFrame) {
   CloudSimulation simulation(context(), *kernels_, settings, "static");
   for (int frame = 0; frame < 3; ++frame) {
     engine::RenderGraph graph;
-    const engine::ImageHandle density = simulation.addFramePasses(graph, frame * 0.5);
-    EXPECT_EQ(graph.passCount(), frame == 0 ? 3u : 0u) << "frame " << frame;  // smooth x2 + blend, then nothing
-    EXPECT_TRUE(density.valid());
+    const DensityFrame density = simulation.addFramePasses(graph, frame * 0.5);
+    EXPECT_EQ(graph.passCount(), frame == 0 ? 2u : 0u) << "frame " << frame;  // smooth + upload, then nothing
+    EXPECT_TRUE(density.pairs.valid());
     engine::testing::executeGraph(context(), graph);
   }
   EXPECT_EQ(simulation.steps(), 0u);

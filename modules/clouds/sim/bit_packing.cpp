@@ -8,7 +8,7 @@ namespace clouds {
 namespace {
 
 std::size_t wordIndex(const GridSize& size, const BitLayout& layout, uint32_t x, uint32_t y, uint32_t z) {
-  return (std::size_t{z} * size.y + y) * layout.wordsPerRow + x / 32;
+  return layout.wordIndex(x, z * size.y + y);
 }
 
 }  // namespace
@@ -46,6 +46,20 @@ CaState unpackState(std::span<const uint32_t> words, const GridSize& size, const
         state.timer[v] = static_cast<uint8_t>(timer);
       }
   return state;
+}
+
+std::vector<uint32_t> packEventMasks(const ProbabilityField& field, const BitLayout& layout) {
+  const GridSize& g = field.size;
+  std::vector<uint32_t> words(std::size_t{layout.wordsPerPlane} * 2, 0u);
+  for (uint32_t z = 0; z < g.z; ++z)
+    for (uint32_t y = 0; y < g.y; ++y)
+      for (uint32_t x = 0; x < g.x; ++x) {
+        const std::size_t v = g.index(x, y, z), w = wordIndex(g, layout, x, y, z);
+        const uint32_t bit = 1u << (x % 32);
+        if (field.growth[v]) words[w] |= bit;
+        if (field.extinction[v]) words[layout.wordsPerPlane + w] |= bit;
+      }
+  return words;
 }
 
 std::vector<uint32_t> packCodes(const std::vector<uint8_t>& codes, const GridSize& size, const BitLayout& layout) {

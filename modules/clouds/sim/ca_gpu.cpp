@@ -29,9 +29,10 @@ void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, con
       .buffer(2, buffers.growthCodes)
       .buffer(3, buffers.extinctionCodes)
       .buffer(4, buffers.windRates)
+      .buffer(5, buffers.eventMasks)
       .push(cmd);
   pipeline_.push(cmd, push);
-  pipeline_.dispatch(cmd, layout.wordsPerPlane / shared::kWordsPerGroup);
+  pipeline_.dispatch(cmd, layout.wordsPerPlane / shared::kWordsPerGroup);  // one group of 4 words per invocation
 }
 
 }  // namespace clouds

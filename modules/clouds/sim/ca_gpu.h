@@ -21,6 +21,7 @@ struct CaStepBuffers {
   VkBuffer growthCodes = VK_NULL_HANDLE;
   VkBuffer extinctionCodes = VK_NULL_HANDLE;
   VkBuffer windRates = VK_NULL_HANDLE;  // one uint per layer (16.16 cells per step)
+  VkBuffer eventMasks = VK_NULL_HANDLE;  // packEventMasks()
 };
 
 class CaStepKernel {

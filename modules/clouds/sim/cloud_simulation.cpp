@@ -8,6 +8,7 @@
 
 #include "engine/gpu/context.h"
 #include "engine/gpu/transfer.h"
+#include "engine/graph/transient_pool.h"
 #include "modules/clouds/sim/bit_packing.h"
 
 namespace clouds {
@@ -22,12 +23,9 @@ engine::Buffer uploaded(engine::GpuContext& context, std::span<const std::byte> 
   return buffer;
 }
 
-engine::Image volume(engine::GpuContext& context, const GridSize& size, VkFormat format, const std::string& name) {
-  return engine::Image(context,
-                       engine::ImageDesc::image3D({size.x, size.y, size.z}, format,
-                                                  VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                                                      VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
-                       name);
+const SimulationSettings& validated(const SimulationSettings& settings) {
+  settings.ca.validate();
+  return settings;
 }
 
 }  // namespace
@@ -36,9 +34,9 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
                                  const SimulationSettings& settings, std::string name, const CaState* initial)
     : context_(context),
       kernels_(kernels),
-      settings_(settings),
+      settings_(validated(settings)),
       name_(std::move(name)),
-      field_((settings.ca.validate(), ProbabilityField::build(settings.ca))),
+      field_(ProbabilityField::build(settings.ca)),
       layout_(BitLayout::of(settings.ca.size, settings.ca.extinctionDelay)),
       kernel_(DensityKernel::make(settings.densityRadius)) {
   const GridSize& size = settings.ca.size;
@@ -46,32 +44,38 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
   const auto growth = packCodes(field_.growth, size, layout_), extinction = packCodes(field_.extinction, size, layout_);
   growthCodes_ = uploaded(context, std::as_bytes(std::span(growth)), name_ + " growth codes");
   extinctionCodes_ = uploaded(context, std::as_bytes(std::span(extinction)), name_ + " extinction codes");
+  const auto masks = packEventMasks(field_, layout_);
+  eventMasks_ = uploaded(context, std::as_bytes(std::span(masks)), name_ + " event masks");
   const std::vector<uint32_t> wind = settings.ca.wind.ratesFixed(size.y);
   windRates_ = uploaded(context, std::as_bytes(std::span(wind)), name_ + " wind rates");
   const std::vector<float> taps = kernelTapsData(kernel_);
   kernelTaps_ = uploaded(context, std::as_bytes(std::span(taps)), name_ + " density kernel");
-  for (uint32_t i = 0; i < 2; ++i) smoothed_[i] = volume(context, size, VK_FORMAT_R32_SFLOAT, name_ + " smoothed " + std::to_string(i));
-  density_ = volume(context, size, settings.densityFormat, name_ + " density");
+  pairs_ = engine::Buffer(context, {pairBufferBytes(size, settings.densityPrecision), kStorageUpload}, name_ + " density pairs");
+  pairImage_ = engine::Image(context,
+                             engine::ImageDesc::image3D({size.x, size.y, size.z}, pairFormat(settings.densityPrecision),
+                                                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
+                             name_ + " density pairs");
   resetState(initial ? *initial : initialState(settings.ca, field_));
 }
 
 void CloudSimulation::resetState(const CaState& state, uint64_t step) {
+  // Both buffers: the steps never write the planes' trailing zero rows, so
+  // those must start zero in the buffer that becomes the input next.
   const std::vector<uint32_t> words = packState(state, layout_);
-  engine::uploadToBuffer(context_, state_[0], std::as_bytes(std::span(words)));
+  for (const engine::Buffer& buffer : state_) engine::uploadToBuffer(context_, buffer, std::as_bytes(std::span(words)));
   current_ = 0;
   stateTracking_[0] = stateTracking_[1] = engine::ResourceState{};
   steps_ = step;
-  historyValid_ = densityValid_ = false;
+  historyValid_ = false;
 }
 
 CloudSimulation::Imports CloudSimulation::importAll(engine::RenderGraph& graph) {
   Imports imports;
-  for (uint32_t i = 0; i < 2; ++i) {
-    const std::string index = std::to_string(i);
-    imports.state[i] = graph.importBuffer(name_ + " state " + index, engine::importOf(state_[i], stateTracking_[i]));
-    imports.smoothed[i] = graph.importImage(name_ + " smoothed " + index, engine::importOf(smoothed_[i], smoothedTracking_[i]));
-  }
-  imports.density = graph.importImage(name_ + " density", engine::importOf(density_, densityTracking_));
+  for (uint32_t i = 0; i < 2; ++i)
+    imports.state[i] = graph.importBuffer(name_ + " state " + std::to_string(i), engine::importOf(state_[i], stateTracking_[i]));
+  imports.pairs = graph.importBuffer(name_ + " density pairs", engine::importOf(pairs_, pairsTracking_));
+  imports.pairImage = graph.importImage(name_ + " density pair image", engine::importOf(pairImage_, pairImageTracking_));
   return imports;
 }
 
@@ -90,7 +94,7 @@ void CloudSimulation::addStep(engine::RenderGraph& graph, Imports& imports) {
       },
       [this, step](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         const CaStepBuffers buffers{r.buffer(d.in), r.buffer(d.out), growthCodes_.get(), extinctionCodes_.get(),
-                                    windRates_.get()};
+                                    windRates_.get(), eventMasks_.get()};
         kernels_.step.record(cmd, buffers, settings_.ca, field_, step);
       }).out;
 }
@@ -98,56 +102,56 @@ void CloudSimulation::addStep(engine::RenderGraph& graph, Imports& imports) {
 void CloudSimulation::addSteps(engine::RenderGraph& graph, uint32_t count) {
   Imports imports = importAll(graph);
   for (uint32_t i = 0; i < count; ++i) addStep(graph, imports);
-  if (count > 0) historyValid_ = densityValid_ = false;
+  if (count > 0) historyValid_ = false;
 }
 
-void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, uint32_t slot) {
+void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset) {
   struct Data {
-    engine::BufferHandle state;
-    engine::ImageHandle smoothed;
+    engine::BufferHandle state, pairs;
   };
-  imports.smoothed[slot] = graph.addPass<Data>(
+  imports.pairs = graph.addPass<Data>(
       name_ + " density smooth",
       [&](engine::PassBuilder& b, Data& d) {
         d.state = b.read(imports.state[current_], engine::Access::ComputeStorageRead);
-        d.smoothed = b.write(imports.smoothed[slot], engine::Access::ComputeStorageWrite);
+        d.pairs = b.write(imports.pairs, reset ? engine::Access::ComputeStorageWrite : engine::Access::ComputeStorageReadWrite);
+      },
+      [this, reset](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+        kernels_.smooth.record(cmd, r.buffer(d.state), kernelTaps_.get(), r.buffer(d.pairs), settings_.ca.size, layout_,
+                               kernel_, settings_.densityPrecision, reset);
+      }).pairs;
+}
+
+void CloudSimulation::addPairCopy(engine::RenderGraph& graph, Imports& imports) {
+  struct Data {
+    engine::BufferHandle pairs;
+    engine::ImageHandle image;
+  };
+  imports.pairImage = graph.addPass<Data>(
+      name_ + " density upload",
+      [&](engine::PassBuilder& b, Data& d) {
+        d.pairs = b.read(imports.pairs, engine::Access::TransferSrc);
+        d.image = b.write(imports.pairImage, engine::Access::TransferDst);
       },
       [this](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        kernels_.smooth.record(cmd, r.buffer(d.state), kernelTaps_.get(), r.view(d.smoothed), settings_.ca.size, layout_, kernel_);
-      }).smoothed;
+        VkBufferImageCopy region{};
+        region.bufferRowLength = pairRowLength(settings_.ca.size);
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = pairImage_.extent();
+        vkCmdCopyBufferToImage(cmd, r.buffer(d.pairs), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+      }).image;
 }
 
-engine::ImageHandle CloudSimulation::addBlend(engine::RenderGraph& graph, Imports& imports) {
-  struct Data {
-    engine::ImageHandle previous, current, density;
-  };
-  densityValid_ = true;
-  const float blend = blend_;
-  const uint32_t newest = newest_;
-  return graph.addPass<Data>(
-      name_ + " density blend",
-      [&](engine::PassBuilder& b, Data& d) {
-        d.previous = b.read(imports.smoothed[newest ^ 1u], engine::Access::ComputeStorageRead);
-        d.current = b.read(imports.smoothed[newest], engine::Access::ComputeStorageRead);
-        d.density = b.write(imports.density, engine::Access::ComputeStorageWrite);
-      },
-      [this, blend](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        kernels_.blend.record(cmd, r.view(d.previous), r.view(d.current), r.view(d.density), settings_.ca.size, blend);
-      }).density;
-}
-
-engine::ImageHandle CloudSimulation::addDensityPasses(engine::RenderGraph& graph, float blend) {
+DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   Imports imports = importAll(graph);
-  addSmooth(graph, imports, 0);
-  addSmooth(graph, imports, 1);
+  addSmooth(graph, imports, true);
+  addPairCopy(graph, imports);
   historyValid_ = true;
-  blend_ = blend;
-  return addBlend(graph, imports);
+  blend_ = 1.0f;
+  return {imports.pairImage, blend_};
 }
 
-engine::ImageHandle CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds) {
-  // First frame: both history slots hold the start state.
-  if (!historyValid_) return addDensityPasses(graph, settings_.dynamics ? 0.0f : 1.0f);
+DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds) {
+  if (!historyValid_) return addDensityPasses(graph);  // first frame: previous = current = the start state
   float blend = 1.0f;
   uint32_t due = 0;
   if (settings_.dynamics) {
@@ -159,14 +163,11 @@ engine::ImageHandle CloudSimulation::addFramePasses(engine::RenderGraph& graph, 
   Imports imports = importAll(graph);
   for (uint32_t i = 0; i < due; ++i) {
     addStep(graph, imports);
-    if (due - i <= 2) {  // only the last two states are blended
-      newest_ ^= 1u;
-      addSmooth(graph, imports, newest_);
-    }
+    if (due - i <= 2) addSmooth(graph, imports, false);  // only the last two states are blended
   }
-  if (due == 0 && densityValid_ && blend == blend_) return imports.density;  // nothing changed: no pass
+  if (due > 0) addPairCopy(graph, imports);
   blend_ = blend;
-  return addBlend(graph, imports);
+  return {imports.pairImage, blend_};
 }
 
 CaState CloudSimulation::readState() {
@@ -176,26 +177,49 @@ CaState CloudSimulation::readState() {
   return unpackState(words, settings_.ca.size, layout_);
 }
 
-std::vector<float> CloudSimulation::readFloatImage(const engine::Image& image, engine::ResourceState& state) {
-  const std::vector<std::byte> bytes = engine::readImage(context_, image, state.layout);
-  std::vector<float> values(settings_.ca.size.voxels());
-  if (image.format() == VK_FORMAT_R32_SFLOAT) {
-    std::memcpy(values.data(), bytes.data(), values.size() * 4);
-  } else {
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      uint16_t half;
-      std::memcpy(&half, &bytes[i * 2], 2);
-      values[i] = glm::unpackHalf1x16(half);
+std::vector<glm::vec2> CloudSimulation::readPairs() {
+  const std::vector<std::byte> bytes = engine::readBuffer(context_, pairs_);
+  const GridSize& size = settings_.ca.size;
+  const uint32_t rowLength = pairRowLength(size);
+  std::vector<glm::vec2> pairs(size.voxels());
+  for (std::size_t v = 0; v < pairs.size(); ++v) {
+    const std::size_t at = v / size.x * rowLength + v % size.x;
+    if (settings_.densityPrecision == DensityPrecision::Float) {
+      std::memcpy(&pairs[v], &bytes[at * 8], 8);
+    } else {
+      uint32_t packed;
+      std::memcpy(&packed, &bytes[at * 4], 4);
+      pairs[v] = glm::unpackHalf2x16(packed);
     }
   }
-  return values;
+  return pairs;
 }
 
-std::vector<float> CloudSimulation::readDensity() { return readFloatImage(density_, densityTracking_); }
-
-std::vector<float> CloudSimulation::readSmoothed(bool current) {
-  const uint32_t slot = current ? newest_ : newest_ ^ 1u;
-  return readFloatImage(smoothed_[slot], smoothedTracking_[slot]);
+std::vector<float> CloudSimulation::readDensity(float a) {
+  const std::size_t voxels = settings_.ca.size.voxels();
+  const engine::Buffer density(context_, {voxels * sizeof(float), kStorageUpload}, name_ + " blended density");
+  engine::ResourceState densityTracking;
+  engine::TransientPool transients(context_);
+  engine::RenderGraph graph;
+  const engine::BufferHandle pairs = graph.importBuffer(name_ + " density pairs", engine::importOf(pairs_, pairsTracking_));
+  const engine::BufferHandle target = graph.importBuffer(name_ + " blended density", engine::importOf(density, densityTracking));
+  struct Data {
+    engine::BufferHandle pairs, density;
+  };
+  graph.addPass<Data>(
+      name_ + " density blend",
+      [&](engine::PassBuilder& b, Data& d) {
+        d.pairs = b.read(pairs, engine::Access::ComputeStorageRead);
+        d.density = b.write(target, engine::Access::ComputeStorageWrite);
+      },
+      [&](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+        kernels_.blend.record(cmd, r.buffer(d.pairs), r.buffer(d.density), settings_.ca.size, settings_.densityPrecision, a);
+      });
+  context_.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context_, cmd, transients, nullptr}); });
+  const std::vector<std::byte> bytes = engine::readBuffer(context_, density);
+  std::vector<float> values(voxels);
+  std::memcpy(values.data(), bytes.data(), voxels * sizeof(float));
+  return values;
 }
 
 }  // namespace clouds

@@ -1,11 +1,14 @@
 #pragma once
 // One cloud's simulation on the GPU and its render-graph adapter: the
-// ping-pong CA state, the threshold codes, the last two smoothed states and
-// the density image, all persistent and imported into each frame's graph.
-// The CA steps at its own rate, independent of the frame rate; a cloud with
-// dynamics off adds no CA pass at all.
+// ping-pong CA state, the threshold codes, and the density pairs (the
+// smoothed previous and current states, as a buffer the smoothing writes and
+// a 3D image consumers sample), all persistent and imported into each
+// frame's graph. The CA steps at its own rate, independent of the frame
+// rate; a cloud with dynamics off adds no CA pass at all.
 #include <memory>
 #include <string>
+
+#include <glm/glm.hpp>
 
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/image.h"
@@ -27,12 +30,19 @@ struct CloudKernels {
 struct SimulationSettings {
   CaConfig ca;
   uint32_t densityRadius = 1;
-  VkFormat densityFormat = VK_FORMAT_R16_SFLOAT;  // R16F filters fast; R32F for exact comparisons
+  DensityPrecision densityPrecision = DensityPrecision::Half;
   double stepsPerSecond = 10.0;
   bool dynamics = true;
   // A frame runs at most this many steps; when it falls further behind, the
   // simulation clock slows down rather than stalling the frame.
   uint32_t maxStepsPerFrame = 4;
+};
+
+// What a frame samples: the density pair image (previous, current smoothed
+// state in r and g) and where between them this frame lies.
+struct DensityFrame {
+  engine::ImageHandle pairs;
+  float blend = 0.0f;  // density = blendDensityPair(texture(pairs).rg, blend)
 };
 
 class CloudSimulation {
@@ -43,39 +53,40 @@ class CloudSimulation {
 
   // Each graph gets one of the three add* calls (each imports the cloud's resources).
   //
-  // This frame's passes for time `seconds`: the CA steps due, smoothing of the
-  // newest states and the temporal blend. Returns the density image, valid to
-  // sample in later passes (it is imported: unchanged frames add no pass).
-  engine::ImageHandle addFramePasses(engine::RenderGraph& graph, double seconds);
+  // This frame's passes for time `seconds`: the CA steps due and smoothing of
+  // the newest states into the pairs. The pair image is valid to sample in
+  // later passes (it is imported: frames where nothing changed add no pass).
+  DensityFrame addFramePasses(engine::RenderGraph& graph, double seconds);
   // Exactly `count` CA steps and nothing else (tools, tests, benchmarks).
   void addSteps(engine::RenderGraph& graph, uint32_t count);
-  // Smooths the current state into both history slots and blends (tools, tests).
-  engine::ImageHandle addDensityPasses(engine::RenderGraph& graph, float blend);
+  // Smooths the current state into both halves of the pairs (tools, tests).
+  DensityFrame addDensityPasses(engine::RenderGraph& graph);
 
   uint64_t steps() const { return steps_; }
   float blendFactor() const { return blend_; }
   const SimulationSettings& settings() const { return settings_; }
   const ProbabilityField& field() const { return field_; }
-  const engine::Image& densityImage() const { return density_; }
+  const engine::Image& pairImage() const { return pairImage_; }
 
   // Between frames (the caller's last frame must have finished).
   CaState readState();
-  std::vector<float> readDensity();
-  std::vector<float> readSmoothed(bool current);
+  // The blended density at `a` (default: this frame's blend factor), blended on the GPU.
+  std::vector<float> readDensity(float a);
+  std::vector<float> readDensity() { return readDensity(blend_); }
+  std::vector<glm::vec2> readPairs();
   void resetState(const CaState& state, uint64_t step = 0);
 
  private:
   // The cloud's persistent resources in one graph, imported once.
   struct Imports {
     engine::BufferHandle state[2];
-    engine::ImageHandle smoothed[2];
-    engine::ImageHandle density;
+    engine::BufferHandle pairs;
+    engine::ImageHandle pairImage;
   };
   Imports importAll(engine::RenderGraph& graph);
   void addStep(engine::RenderGraph& graph, Imports& imports);
-  void addSmooth(engine::RenderGraph& graph, Imports& imports, uint32_t slot);
-  engine::ImageHandle addBlend(engine::RenderGraph& graph, Imports& imports);
-  std::vector<float> readFloatImage(const engine::Image& image, engine::ResourceState& state);
+  void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset);
+  void addPairCopy(engine::RenderGraph& graph, Imports& imports);
 
   engine::GpuContext& context_;
   const CloudKernels& kernels_;
@@ -88,17 +99,15 @@ class CloudSimulation {
   engine::Buffer state_[2];
   engine::ResourceState stateTracking_[2];
   uint32_t current_ = 0;
-  engine::Buffer growthCodes_, extinctionCodes_, windRates_, kernelTaps_;
-  engine::Image smoothed_[2];  // [newest] and [newest ^ 1]
-  engine::ResourceState smoothedTracking_[2];
-  uint32_t newest_ = 0;
-  engine::Image density_;
-  engine::ResourceState densityTracking_;
+  engine::Buffer growthCodes_, extinctionCodes_, eventMasks_, windRates_, kernelTaps_;
+  engine::Buffer pairs_;  // one pair per voxel, x fastest
+  engine::ResourceState pairsTracking_;
+  engine::Image pairImage_;
+  engine::ResourceState pairImageTracking_;
 
   uint64_t steps_ = 0;
   float blend_ = 0.0f;
-  bool historyValid_ = false;  // smoothed_ holds the current state
-  bool densityValid_ = false;
+  bool historyValid_ = false;  // the pairs hold the current state
 };
 
 }  // namespace clouds

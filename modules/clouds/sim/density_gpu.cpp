@@ -6,9 +6,27 @@
 
 namespace clouds {
 
+VkFormat pairFormat(DensityPrecision precision) {
+  return precision == DensityPrecision::Half ? VK_FORMAT_R16G16_SFLOAT : VK_FORMAT_R32G32_SFLOAT;
+}
+
+uint32_t pairBytes(DensityPrecision precision) { return precision == DensityPrecision::Half ? 4u : 8u; }
+
+uint32_t pairRowLength(const GridSize& size) { return (size.x + 31) / 32 * 32; }
+
+std::size_t pairBufferBytes(const GridSize& size, DensityPrecision precision) {
+  return std::size_t{pairRowLength(size)} * size.y * size.z * pairBytes(precision);
+}
+
+namespace {
+uint32_t shaderFormat(DensityPrecision precision) {
+  return precision == DensityPrecision::Half ? shared::kPairHalf : shared::kPairFloat;
+}
+}  // namespace
+
 DensitySmoothKernel::DensitySmoothKernel(engine::GpuContext& context)
     : pipeline_(engine::createComputePipeline(context, {"density_smooth", cloudShader("density_smooth.comp"),
-                                                        {shared::kDensityWorkgroupX, shared::kDensityWorkgroupY, 1},
+                                                        {shared::kDensityWorkgroupSize, 1, 1},
                                                         sizeof(shared::DensityPush)})) {}
 
 std::vector<float> kernelTapsData(const DensityKernel& kernel) {
@@ -18,32 +36,35 @@ std::vector<float> kernelTapsData(const DensityKernel& kernel) {
   return data;
 }
 
-void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBuffer state, VkBuffer taps, VkImageView smoothed,
-                                 const GridSize& size, const BitLayout& layout, const DensityKernel& kernel) const {
+void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBuffer state, VkBuffer taps, VkBuffer pairs,
+                                 const GridSize& size, const BitLayout& layout, const DensityKernel& kernel,
+                                 DensityPrecision precision, bool reset) const {
   shared::DensityPush push{};
   push.size = {size.x, size.y, size.z, layout.wordsPerRow};
-  push.kernel = {static_cast<uint32_t>(kernel.taps.size()), layout.wordsPerPlane, 0u, 0u};
+  push.kernel = {static_cast<uint32_t>(kernel.taps.size()), layout.wordsPerPlane, layout.rowsPerPlane, 0u};
+  push.options = {reset ? 1u : 0u, shaderFormat(precision), 0u, 0u};
   push.scale = {kernel.inverseWeightSum, 0.0f, 0.0f, 0.0f};
   pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_).buffer(0, state).buffer(1, taps).image(2, smoothed).push(cmd);
+  // The pair buffer is bound under both element types; the shader uses one.
+  engine::DescriptorWriter(pipeline_).buffer(0, state).buffer(1, taps).buffer(2, pairs).buffer(3, pairs).push(cmd);
   pipeline_.push(cmd, push);
-  pipeline_.dispatch(cmd, size.x, size.y);
+  pipeline_.dispatch(cmd, (size.x + 31) / 32 * size.y * size.z);
 }
 
 DensityBlendKernel::DensityBlendKernel(engine::GpuContext& context)
     : pipeline_(engine::createComputePipeline(context, {"density_blend", cloudShader("density_blend.comp"),
-                                                        {shared::kBlendWorkgroupX, shared::kBlendWorkgroupY, 1},
+                                                        {shared::kBlendWorkgroupSize, 1, 1},
                                                         sizeof(shared::BlendPush)})) {}
 
-void DensityBlendKernel::record(VkCommandBuffer cmd, VkImageView previous, VkImageView current, VkImageView density,
-                                const GridSize& size, float a) const {
+void DensityBlendKernel::record(VkCommandBuffer cmd, VkBuffer pairs, VkBuffer density, const GridSize& size,
+                                DensityPrecision precision, float a) const {
   shared::BlendPush push{};
-  push.size = {size.x, size.y, size.z, 0u};
+  push.size = {static_cast<uint32_t>(size.voxels()), shaderFormat(precision), size.x, pairRowLength(size)};
   push.blend = {a, 0.0f, 0.0f, 0.0f};
   pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_).image(0, previous).image(1, current).image(2, density).push(cmd);
+  engine::DescriptorWriter(pipeline_).buffer(0, pairs).buffer(1, pairs).buffer(2, density).push(cmd);
   pipeline_.push(cmd, push);
-  pipeline_.dispatch(cmd, size.x, size.y);
+  pipeline_.dispatch(cmd, static_cast<uint32_t>(size.voxels()));
 }
 
 }  // namespace clouds

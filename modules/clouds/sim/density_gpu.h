@@ -1,7 +1,9 @@
 #pragma once
 // The density kernels on the GPU, as plain recorders given explicit
-// resources (see CaStepKernel): smoothing a bit-packed state into an r32f 3D
-// image, and blending two of those into the rendered density image.
+// resources (see CaStepKernel). Smoothing writes each voxel's density pair
+// (previous, current): the new value becomes current, the old current
+// becomes previous, so consumers blend in time where they sample
+// (blendDensityPair in shared/clouds_interface.h) and no per-frame pass is needed.
 #include <vulkan/vulkan.h>
 
 #include "engine/gpu/pipeline.h"
@@ -13,12 +15,22 @@ class GpuContext;
 
 namespace clouds {
 
+enum class DensityPrecision {
+  Half,   // rg16f pairs: half the memory, filters fast (the default)
+  Float,  // rg32f pairs: exact, for checks against the CPU
+};
+VkFormat pairFormat(DensityPrecision precision);
+uint32_t pairBytes(DensityPrecision precision);
+// Pair buffers hold rows of whole words: x is padded to a multiple of 32.
+uint32_t pairRowLength(const GridSize& size);
+std::size_t pairBufferBytes(const GridSize& size, DensityPrecision precision);
+
 class DensitySmoothKernel {
  public:
   explicit DensitySmoothKernel(engine::GpuContext& context);
-  // `taps`: the kernel as vec4 (dx, dy, dz, weight), see kernelTapsData().
-  void record(VkCommandBuffer cmd, VkBuffer state, VkBuffer taps, VkImageView smoothed, const GridSize& size,
-              const BitLayout& layout, const DensityKernel& kernel) const;
+  // `taps`: kernelTapsData(kernel). `reset` starts the history: previous = current.
+  void record(VkCommandBuffer cmd, VkBuffer state, VkBuffer taps, VkBuffer pairs, const GridSize& size,
+              const BitLayout& layout, const DensityKernel& kernel, DensityPrecision precision, bool reset) const;
 
  private:
   engine::Pipeline pipeline_;
@@ -29,8 +41,8 @@ std::vector<float> kernelTapsData(const DensityKernel& kernel);
 class DensityBlendKernel {
  public:
   explicit DensityBlendKernel(engine::GpuContext& context);
-  // density = (1 - a) previous + a current; previous/current r32f storage, density r16f or r32f storage.
-  void record(VkCommandBuffer cmd, VkImageView previous, VkImageView current, VkImageView density, const GridSize& size,
+  // density[v] = blendDensityPair(pairs[v], a), a float per voxel (x fastest, unpadded).
+  void record(VkCommandBuffer cmd, VkBuffer pairs, VkBuffer density, const GridSize& size, DensityPrecision precision,
               float a) const;
 
  private:

@@ -19,16 +19,25 @@ struct GridSize {
   std::string text() const { return std::to_string(x) + "x" + std::to_string(y) + "x" + std::to_string(z); }
 };
 
-// 32 voxels per word along x; rows padded to a multiple of 4 words so each
-// row starts a uvec4 and no group of 4 words spans two rows.
+// 32 voxels per word along x, 4 words (128 voxels) per group, rows padded to
+// whole groups. Within a plane, groups are stored column by column: group gx
+// of row r (r = z * Y + y) is uvec4 number gx * rowsPerPlane + r, so the GPU
+// invocations that handle consecutive rows read consecutive memory. Each
+// plane has one extra row (r = Y * Z) that stays zero: neighbours outside the
+// grid read it, so the step needs no bounds checks on its loads.
 struct BitLayout {
-  uint32_t wordsPerRow = 0;    // padded
-  uint32_t wordsPerPlane = 0;  // wordsPerRow * y * z
+  uint32_t wordsPerRow = 0;    // padded to a multiple of 4
+  uint32_t rowsPerPlane = 0;   // y * z + 1
+  uint32_t wordsPerPlane = 0;  // wordsPerRow * rowsPerPlane
   uint32_t timerBits = 0;      // planes holding the extinction timer
   uint32_t planes = 0;         // 4 + timerBits
 
   static BitLayout of(const GridSize& size, uint32_t extinctionDelay);
   std::size_t words() const { return std::size_t{wordsPerPlane} * planes; }
+  // Index within a plane of the word holding voxel x of row r.
+  std::size_t wordIndex(uint32_t x, uint32_t row) const {
+    return (std::size_t{x / 128} * rowsPerPlane + row) * 4 + (x / 32) % 4;
+  }
   std::size_t bytes() const { return words() * 4; }
 };
 

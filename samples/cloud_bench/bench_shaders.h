@@ -1,0 +1,12 @@
+#pragma once
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "shared/clouds_interface.h"
+
+namespace bench {
+// SPIR-V of shaders/bench/*.glsl (the benchmark baselines).
+std::span<const std::uint32_t> benchShader(std::string_view name);
+namespace shared_bench = clouds::shared;
+}  // namespace bench

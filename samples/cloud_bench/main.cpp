@@ -1,0 +1,95 @@
+// cloud_bench: prints how fast the cloud simulation runs, next to baselines
+// measured in the same run (a copy shader moving the same bytes, and a naive
+// one-word-per-voxel automaton). A benchmark, not a test: it prints numbers.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/gpu/context.h"
+#include "samples/cloud_bench/sim_bench.h"
+
+namespace {
+
+nlohmann::json timingJson(const bench::Timing& t) { return {{"median_ms", t.medianMs}, {"min_ms", t.minMs}, {"samples", t.samples}}; }
+
+void printSimulation(const std::vector<bench::SimBenchResult>& results) {
+  std::printf("\nCA step and density (default cloud, density radius 1); GPU medians from timestamps\n");
+  std::printf("%-6s %8s %9s %9s %9s %8s %11s %9s %8s %9s %8s %7s %9s %9s\n", "grid", "cloud%", "step ms", "rules ms", "Mvox/s", "dens ms",
+              "upload ms", "copy ms", "step/cp", "naive ms", "nv/step", "agree", "cpu step", "cpu dens");
+  for (const bench::SimBenchResult& r : results) {
+    const double voxels = static_cast<double>(r.size) * r.size * r.size;
+    std::printf("%-6s %8.2f %9.3f %9.3f %9.0f %8.3f %11.3f %9.3f %8.2f %9.3f %8.1f %7s %9.1f %9.1f\n",
+                (std::to_string(r.size) + "^3").c_str(), 100.0 * r.cloudFraction, r.gpuStep.medianMs, r.gpuStepRulesOnly.medianMs,
+                voxels / r.gpuStep.medianMs / 1e3, r.gpuDensity.medianMs, r.gpuUpload.medianMs, r.copyBaseline.medianMs,
+                r.gpuStep.medianMs / r.copyBaseline.medianMs, r.naiveBaseline.medianMs,
+                r.naiveBaseline.medianMs / r.gpuStep.medianMs, r.naiveAgrees ? "yes" : "NO", r.cpuStep.medianMs,
+                r.cpuDensity.medianMs);
+  }
+  std::printf("step/cp: CA step time over the copy baseline's (1.0 = memory bound); nv/step: how many times faster than "
+              "the naive shader; rules: the same step with every probability 0; dens: smoothing into the density pairs, "
+              "upload: their copy into the sampled image (both once per CA step).\ncopy moves what one step reads and writes: the "
+              "state planes in and out, the two event-mask planes and the threshold codes of words inside the cloud's shape.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<uint32_t> sizes = {64, 128, 256};
+  std::string jsonFile, device;
+  bench::SimBenchOptions options;
+  bool noCpu = false;
+  CLI::App app{"cloud_bench: cloud simulation timings with same-run baselines"};
+  app.add_option("--sizes", sizes, "cube grid edges")->delimiter(',')->check(CLI::Range(8u, 512u));
+  app.add_option("--iterations", options.gpuIterations, "timed GPU runs per kernel")->check(CLI::Range(3, 60));
+  app.add_flag("--no-cpu", noCpu, "skip the (slow) CPU oracle timings");
+  app.add_option("--rule", options.rule, "neighbour rule of the measured cloud")
+      ->check(CLI::IsMember({"dobashi", "dobashi_wind", "fan2014"}));
+  app.add_option("--t-ext", options.extinctionDelay, "extinction delay of the measured cloud")->check(CLI::Range(0u, 255u));
+  app.add_option("--json", jsonFile, "also write the results as JSON");
+  app.add_option("--device", device, "Vulkan device name filter");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "cloud_bench: " << e.what() << "\n";
+    return 2;
+  }
+  options.cpu = !noCpu;
+  try {
+    engine::GpuContextOptions contextOptions;
+    contextOptions.deviceName = device;
+    engine::GpuContext context(contextOptions);
+    std::cout << "device: " << context.gpu().name() << "\n";
+    std::vector<bench::SimBenchResult> results;
+    std::cout << "cloud: rule " << options.rule << ", t_ext " << options.extinctionDelay << "\n";
+    nlohmann::json json = {{"device", context.gpu().name()}, {"rule", options.rule}, {"t_ext", options.extinctionDelay},
+                           {"simulation", nlohmann::json::array()}};
+    for (uint32_t size : sizes) {
+      std::cout << "measuring " << size << "^3 ..." << std::flush;
+      results.push_back(bench::benchmarkSimulation(context, size, options));
+      std::cout << " done\n";
+      const bench::SimBenchResult& r = results.back();
+      json["simulation"].push_back({{"grid", size}, {"cloud_fraction", r.cloudFraction}, {"gpu_step", timingJson(r.gpuStep)}, {"gpu_step_rules_only", timingJson(r.gpuStepRulesOnly)},
+                                    {"gpu_density", timingJson(r.gpuDensity)}, {"gpu_density_upload", timingJson(r.gpuUpload)},
+                                    {"copy_baseline", timingJson(r.copyBaseline)}, {"naive_baseline", timingJson(r.naiveBaseline)},
+                                    {"bytes_moved_per_step", r.bytesMoved}, {"naive_agrees", r.naiveAgrees},
+                                    {"cpu_step", timingJson(r.cpuStep)}, {"cpu_density", timingJson(r.cpuDensity)},
+                                    {"step_over_copy", r.gpuStep.medianMs / r.copyBaseline.medianMs},
+                                    {"naive_over_step", r.naiveBaseline.medianMs / r.gpuStep.medianMs}});
+    }
+    printSimulation(results);
+    if (!jsonFile.empty()) {
+      std::ofstream(jsonFile) << json.dump(2) << "\n";
+      std::cout << "wrote " << jsonFile << "\n";
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "cloud_bench: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,201 @@
+#include "samples/cloud_bench/sim_bench.h"
+
+#include <cstring>
+
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/descriptors.h"
+#include "engine/gpu/image.h"
+#include "engine/gpu/transfer.h"
+#include "modules/clouds/sim/bit_packing.h"
+#include "modules/clouds/sim/ca_cpu.h"
+#include "modules/clouds/sim/ca_gpu.h"
+#include "modules/clouds/sim/density_gpu.h"
+#include "modules/clouds/sim/density.h"
+#include "samples/cloud_bench/bench_shaders.h"
+#include "shared/clouds_interface.h"
+
+namespace bench {
+namespace {
+
+constexpr VkBufferUsageFlags kStorage =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+
+template <typename T>
+engine::Buffer upload(engine::GpuContext& context, const std::vector<T>& values, const std::string& name) {
+  engine::Buffer buffer(context, {std::max<std::size_t>(values.size() * sizeof(T), 16), kStorage}, name);
+  engine::uploadToBuffer(context, buffer, std::as_bytes(std::span(values)));
+  return buffer;
+}
+
+template <typename T>
+std::vector<T> download(engine::GpuContext& context, const engine::Buffer& buffer) {
+  const std::vector<std::byte> bytes = engine::readBuffer(context, buffer);
+  std::vector<T> values(bytes.size() / sizeof(T));
+  std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));
+  return values;
+}
+
+std::vector<uint32_t> naiveWords(const clouds::CaState& s) {
+  std::vector<uint32_t> words(s.size.voxels());
+  for (std::size_t v = 0; v < words.size(); ++v)
+    words[v] = s.hum[v] | (s.act[v] << 1) | (s.cld[v] << 2) | (s.ext[v] << 3) | (uint32_t{s.timer[v]} << 8);
+  return words;
+}
+
+clouds::CaState fromNaive(const std::vector<uint32_t>& words, const clouds::GridSize& size) {
+  clouds::CaState s(size);
+  for (std::size_t v = 0; v < s.size.voxels(); ++v) {
+    s.hum[v] = words[v] & 1;
+    s.act[v] = (words[v] >> 1) & 1;
+    s.cld[v] = (words[v] >> 2) & 1;
+    s.ext[v] = (words[v] >> 3) & 1;
+    s.timer[v] = static_cast<uint8_t>(words[v] >> 8);
+  }
+  return s;
+}
+
+}  // namespace
+
+SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, const SimBenchOptions& options) {
+  SimBenchResult result;
+  result.size = edge;
+  clouds::CaConfig config;  // the defaults, scaled to the grid
+  config.size = {edge, edge, edge};
+  config.extinctionDelay = options.extinctionDelay;
+  config.rule = clouds::parseRule(options.rule);
+  const clouds::ProbabilityField field = clouds::ProbabilityField::build(config);
+  const clouds::BitLayout layout = clouds::BitLayout::of(config.size, config.extinctionDelay);
+  engine::FrameRecorder recorder(context, 128);
+
+  // A developed cloud: 40 steps in, past the first fill of the shape.
+  const clouds::CaState initial = clouds::initialState(config, field);
+  // Both from the packed state: the planes' zero rows must be zero in both.
+  engine::Buffer state[2] = {upload(context, clouds::packState(initial, layout), "bench state 0"),
+                             upload(context, clouds::packState(initial, layout), "bench state 1")};
+  const engine::Buffer growth = upload(context, clouds::packCodes(field.growth, config.size, layout), "bench growth");
+  const engine::Buffer extinction = upload(context, clouds::packCodes(field.extinction, config.size, layout), "bench extinction");
+  const engine::Buffer wind = upload(context, config.wind.ratesFixed(edge), "bench wind");
+  const engine::Buffer masks = upload(context, clouds::packEventMasks(field, layout), "bench event masks");
+  const clouds::CaStepKernel step(context);
+  uint32_t stepIndex = 0;
+  auto recordStep = [&](VkCommandBuffer cmd, int) {
+    const uint32_t from = stepIndex % 2;
+    step.record(cmd, {state[from].get(), state[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()},
+                config, field, stepIndex);
+    ++stepIndex;
+  };
+  timeGpu(context, recorder, 40, 0, recordStep);
+  result.gpuStep = timeGpu(context, recorder, 2, options.gpuIterations, recordStep);
+
+  const engine::Buffer& current = state[stepIndex % 2];
+  const clouds::CaState developed = clouds::unpackState(download<uint32_t>(context, current), config.size, layout);
+  result.cloudFraction = developed.cloudFraction();
+  {
+    // The same state stepped with every probability 0: what the rules alone cost.
+    clouds::CaConfig quiet = config;
+    quiet.probabilities = {0.0, 0.0, 0.0, 0.0};
+    const clouds::ProbabilityField quietField = clouds::ProbabilityField::build(quiet);
+    engine::Buffer scratch[2] = {upload(context, clouds::packState(developed, layout), "rules-only 0"),
+                                 upload(context, clouds::packState(developed, layout), "rules-only 1")};
+    result.gpuStepRulesOnly = timeGpu(context, recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
+      const auto from = static_cast<uint32_t>(i % 2);
+      step.record(cmd, {scratch[from].get(), scratch[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()},
+                  quiet, quietField, stepIndex + static_cast<uint32_t>(i));
+    });
+  }
+
+  // Density: smoothing into the pairs and their upload to the sampled image (per CA step).
+  const clouds::DensityKernel kernel = clouds::DensityKernel::make(1);
+  const engine::Buffer taps = upload(context, clouds::kernelTapsData(kernel), "bench taps");
+  const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
+  const engine::Buffer pairs(context, {clouds::pairBufferBytes(config.size, precision), kStorage}, "bench pairs");
+  const engine::Image pairImage(context, engine::ImageDesc::image3D({edge, edge, edge}, clouds::pairFormat(precision),
+                                                                   VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT),
+                                "bench pair image");
+  const clouds::DensitySmoothKernel smooth(context);
+  result.gpuDensity = timeGpu(context, recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
+    smooth.record(cmd, current.get(), taps.get(), pairs.get(), config.size, layout, kernel, precision, i == 0);
+  });
+  context.submitAndWait([&](VkCommandBuffer cmd) {
+    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.dstStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+    b.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    b.image = pairImage.get();
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.imageMemoryBarrierCount = 1;
+    dependency.pImageMemoryBarriers = &b;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+  });
+  result.gpuUpload = timeGpu(context, recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int) {
+    VkBufferImageCopy region{};
+    region.bufferRowLength = clouds::pairRowLength(config.size);
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {edge, edge, edge};
+    vkCmdCopyBufferToImage(cmd, pairs.get(), pairImage.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  });
+
+  // Baseline 1: a copy moving the bytes one step must read and write.
+  std::size_t codeWords = 0;  // state words whose voxels can have random events
+  for (uint32_t z = 0; z < edge; ++z)
+    for (uint32_t y = 0; y < edge; ++y)
+      for (uint32_t w = 0; w < layout.wordsPerRow; ++w) {
+        bool inside = false;
+        for (uint32_t x = w * 32; x < std::min(edge, w * 32 + 32) && !inside; ++x) inside = field.inside(config.size.index(x, y, z));
+        codeWords += inside;
+      }
+  const std::size_t written = layout.bytes(), read = layout.bytes() + std::size_t{layout.wordsPerPlane} * 8 + codeWords * 64;
+  result.bytesMoved = static_cast<double>(read + written);
+  const uint32_t writes = static_cast<uint32_t>(written / 16), folds = static_cast<uint32_t>((read + written - 1) / written);
+  const engine::Buffer copySource(context, {std::size_t{writes} * folds * 16, kStorage}, "copy source");
+  const engine::Buffer copyTarget(context, {std::size_t{writes} * 16, kStorage}, "copy target");
+  const engine::Pipeline copy = engine::createComputePipeline(
+      context, {"copy_baseline", benchShader("copy_baseline.comp"), {shared_bench::kBenchWorkgroupSize, 1, 1},
+                sizeof(shared_bench::CopyBaselinePush)});
+  result.copyBaseline = timeGpu(context, recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int) {
+    copy.bind(cmd);
+    engine::DescriptorWriter(copy).buffer(0, copySource.get()).buffer(1, copyTarget.get()).push(cmd);
+    copy.push(cmd, shared_bench::CopyBaselinePush{{writes, folds, 0u, 0u}});
+    copy.dispatch(cmd, writes);
+  });
+
+  // Baseline 2: one word per voxel, one invocation per voxel; it must agree with the packed step.
+  std::vector<uint32_t> codes(config.size.voxels());
+  for (std::size_t v = 0; v < codes.size(); ++v) codes[v] = field.growth[v] | (uint32_t{field.extinction[v]} << 8);
+  engine::Buffer naive[2] = {upload(context, naiveWords(developed), "naive 0"),
+                             engine::Buffer(context, {config.size.voxels() * 4, kStorage}, "naive 1")};
+  const engine::Buffer naiveCodes = upload(context, codes, "naive codes");
+  const engine::Pipeline naivePipeline = engine::createComputePipeline(
+      context, {"ca_naive", benchShader("ca_naive.comp"), {shared_bench::kBenchWorkgroupSize, 1, 1}, sizeof(shared_bench::NaiveCaPush)});
+  const uint32_t naiveStart = stepIndex;
+  const int naiveIterations = std::max(4, options.gpuIterations / 4);
+  result.naiveBaseline = timeGpu(context, recorder, 1, naiveIterations, [&](VkCommandBuffer cmd, int i) {
+    const auto from = static_cast<uint32_t>(i % 2);
+    naivePipeline.bind(cmd);
+    engine::DescriptorWriter(naivePipeline).buffer(0, naive[from].get()).buffer(1, naive[from ^ 1].get()).buffer(2, naiveCodes.get()).push(cmd);
+    const uint32_t t = naiveStart + static_cast<uint32_t>(i);
+    naivePipeline.push(cmd, shared_bench::NaiveCaPush{{edge, edge, edge, static_cast<uint32_t>(config.rule)},
+                                                      {clouds::shared::caStepKey(config.seed, t), config.extinctionDelay, 0u, 0u},
+                                                      {field.humUnit, field.actUnit, field.extUnit, 0u}});
+    naivePipeline.dispatch(cmd, static_cast<uint32_t>(config.size.voxels()));
+  });
+  const int naiveSteps = 1 + naiveIterations;
+  const clouds::CaState naiveState = fromNaive(download<uint32_t>(context, naive[naiveSteps % 2]), config.size);
+  timeGpu(context, recorder, naiveSteps, 0, recordStep);  // the packed step over the same steps
+  result.naiveAgrees = clouds::unpackState(download<uint32_t>(context, state[stepIndex % 2]), config.size, layout) == naiveState;
+
+  if (options.cpu) {
+    const clouds::CpuAutomaton cpu(config, field);
+    clouds::CaState a = developed, b(config.size);
+    const int iterations = edge >= 256 ? 1 : edge >= 128 ? 2 : 5;
+    result.cpuStep = timeCpu(0, iterations, [&](int i) {
+      cpu.step(a, b, stepIndex + static_cast<uint32_t>(i));
+      std::swap(a, b);
+    });
+    result.cpuDensity = timeCpu(0, iterations, [&](int) { clouds::smoothDensity(a, kernel); });
+  }
+  return result;
+}
+
+}  // namespace bench

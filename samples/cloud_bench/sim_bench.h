@@ -1,0 +1,29 @@
+#pragma once
+// The simulation benchmark for one grid size: CA step and density on GPU and
+// CPU, and the two baselines measured in the same run.
+#include <string>
+
+#include "engine/gpu/context.h"
+#include "samples/cloud_bench/gpu_timing.h"
+
+namespace bench {
+
+struct SimBenchResult {
+  uint32_t size = 0;           // cube edge
+  double cloudFraction = 0.0;  // when measured
+  Timing gpuStep, gpuStepRulesOnly, gpuDensity, gpuUpload, cpuStep, cpuDensity;
+  Timing copyBaseline, naiveBaseline;
+  double bytesMoved = 0.0;     // per step, what the copy baseline moves
+  bool naiveAgrees = false;    // the naive shader computes the same states
+};
+
+struct SimBenchOptions {
+  int gpuIterations = 20;
+  bool cpu = true;
+  uint32_t extinctionDelay = 2;
+  std::string rule = "fan2014";
+};
+
+SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t size, const SimBenchOptions& options);
+
+}  // namespace bench
