@@ -54,8 +54,9 @@ Pipeline createGraphicsPipeline(GpuContext& context, const GraphicsPipelineDesc&
     blend.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
     blend.dstColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
     blend.colorBlendOp = VK_BLEND_OP_ADD;
+    // Alpha holds transmittance: the product of everything drawn over it.
     blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
     blend.alphaBlendOp = VK_BLEND_OP_ADD;
   }
   const std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size(), blend);

@@ -78,8 +78,9 @@ struct ComputePipelineDesc {
 
 enum class BlendMode {
   Opaque,
-  // dst = src.rgb + dst.rgb * src.a: src.rgb is premultiplied, src.a is the
-  // transmittance of what was drawn (clouds over the scene).
+  // dst.rgb = src.rgb + dst.rgb * src.a, dst.a = dst.a * src.a: src.rgb is
+  // premultiplied, src.a the transmittance of what was drawn (clouds over the
+  // scene); drawing back to front composites correctly.
   AddScaledByTransmittance,
 };
 

@@ -11,6 +11,7 @@ DeviceHandle<VkSampler> createSampler(GpuContext& context, const SamplerDesc& de
   info.mipmapMode = desc.mipmapMode;
   info.addressModeU = info.addressModeV = info.addressModeW = desc.addressMode;
   info.maxLod = desc.maxLod;
+  info.borderColor = desc.borderColor;
   VkSampler sampler;
   VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler));
   context.setDebugName(sampler, VK_OBJECT_TYPE_SAMPLER, name);

@@ -130,20 +130,28 @@ RenderGraph::Use& RenderGraph::declare(uint32_t pass, uint32_t index, uint32_t v
   return passes_[pass].uses.emplace_back(Use{index, usedVersion, access, write, readsPrevious, discard});
 }
 
-ImageHandle PassBuilder::createImage(std::string name, const ImageDesc& desc) {
-  RenderGraph::ResourceNode node;
+ImageHandle RenderGraph::createImage(std::string name, const ImageDesc& desc) {
+  ResourceNode node;
   node.name = std::move(name);
   node.image = true;
   node.imageDesc = desc;
-  return {graph_.addResource(std::move(node)), 0};
+  return {addResource(std::move(node)), 0};
 }
 
-BufferHandle PassBuilder::createBuffer(std::string name, const BufferDesc& desc) {
-  RenderGraph::ResourceNode node;
+BufferHandle RenderGraph::createBuffer(std::string name, const BufferDesc& desc) {
+  ResourceNode node;
   node.name = std::move(name);
   node.image = false;
   node.bufferDesc = desc;
-  return {graph_.addResource(std::move(node)), 0};
+  return {addResource(std::move(node)), 0};
+}
+
+ImageHandle PassBuilder::createImage(std::string name, const ImageDesc& desc) {
+  return graph_.createImage(std::move(name), desc);
+}
+
+BufferHandle PassBuilder::createBuffer(std::string name, const BufferDesc& desc) {
+  return graph_.createBuffer(std::move(name), desc);
 }
 
 ImageHandle PassBuilder::read(ImageHandle image, Access access) {

@@ -96,6 +96,10 @@ class RenderGraph {
   RenderGraph(const RenderGraph&) = delete;
   RenderGraph& operator=(const RenderGraph&) = delete;
 
+  // A transient that a later pass writes first (e.g. with LoadOp::Clear);
+  // PassBuilder::createImage does the same inside a setup.
+  ImageHandle createImage(std::string name, const ImageDesc& desc);
+  BufferHandle createBuffer(std::string name, const BufferDesc& desc);
   ImageHandle importImage(std::string name, const ImportedImage& image);
   BufferHandle importBuffer(std::string name, const ImportedBuffer& buffer);
 

@@ -18,9 +18,10 @@ GridSize parseGrid(const engine::JsonObject& object) {
 
 }  // namespace
 
-CloudDescription parseCloud(const engine::JsonObject& object) {
+CloudDescription parseCloud(const engine::JsonObject& object, const std::filesystem::path& baseDirectory) {
   object.allowKeys({"grid", "rule", "t_ext", "seed", "steps_per_second", "dynamics", "shape", "probabilities", "init",
-                    "wind", "density"});
+                    "wind", "density", "position", "size", "extinction", "albedo", "ambient", "phase_g", "phase_g2",
+                    "phase_weight2", "forward_solid_angle", "multiple_scattering", "density_file"});
   CloudDescription cloud;
   SimulationSettings& s = cloud.simulation;
   CaConfig& ca = s.ca;
@@ -65,10 +66,36 @@ CloudDescription parseCloud(const engine::JsonObject& object) {
   if (object.has("density")) {
     const engine::JsonObject density = object.object("density");
     density.allowKeys({"radius", "precision"});
+    cloud.densityRadiusGiven = density.has("radius");
     s.densityRadius = static_cast<uint32_t>(density.integer("radius", static_cast<int>(s.densityRadius), 0,
                                                             static_cast<int>(DensityKernel::kMaxRadius)));
     s.densityPrecision = density.choice("precision", "half", {"half", "float"}) == "float" ? DensityPrecision::Float
                                                                                            : DensityPrecision::Half;
+  }
+  CloudPlacement& place = cloud.placement;
+  place.center = glm::dvec3(object.vec3("position", glm::vec3(place.center), -1e7f, 1e7f));
+  place.size = glm::dvec3(object.vec3("size", glm::vec3(place.size), 1e-3f, 1e6f));
+  Scattering& optics = cloud.scattering;
+  optics.extinction = object.number("extinction", optics.extinction, 0, 1e6);
+  optics.albedo = object.number("albedo", optics.albedo, 0, 1);
+  optics.ambient = object.number("ambient", optics.ambient, 0, 100);
+  optics.phase.g1 = object.number("phase_g", optics.phase.g1, -1, 1);
+  optics.phase.g2 = object.number("phase_g2", optics.phase.g2, -1, 1);
+  optics.phase.weight2 = object.number("phase_weight2", optics.phase.weight2, 0, 1);
+  optics.forwardSolidAngle = object.number("forward_solid_angle", optics.forwardSolidAngle, 0, 4 * M_PI);
+  if (object.has("multiple_scattering")) {
+    const engine::JsonObject ms = object.object("multiple_scattering");
+    ms.allowKeys({"octaves", "attenuation", "contribution", "eccentricity"});
+    optics.multiple.octaves = ms.integer("octaves", optics.multiple.octaves, 1, 8);
+    optics.multiple.attenuation = ms.number("attenuation", optics.multiple.attenuation, 0, 1);
+    optics.multiple.contribution = ms.number("contribution", optics.multiple.contribution, 0, 1);
+    optics.multiple.eccentricity = ms.number("eccentricity", optics.multiple.eccentricity, 0, 1);
+  }
+  optics.validate(object.where());
+  if (object.has("density_file")) {
+    std::filesystem::path file = object.string("density_file", "");
+    if (file.empty()) object.fail("density_file", "expected a file name");
+    cloud.densityFile = file.is_absolute() ? file : baseDirectory / file;
   }
   try {
     ca.validate();
@@ -80,7 +107,7 @@ CloudDescription parseCloud(const engine::JsonObject& object) {
 
 CloudDescription loadCloudFile(const std::string& file) {
   const nlohmann::json document = engine::readJsonFile(file);
-  return parseCloud(engine::JsonObject(document, file));
+  return parseCloud(engine::JsonObject(document, file), std::filesystem::path(file).parent_path());
 }
 
 }  // namespace clouds

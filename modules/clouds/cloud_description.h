@@ -7,22 +7,43 @@
 //     "probabilities": {"p_hum": 0.05, "p_act": 0.001, "p_ext": 0.02, "ext_top_boost": 1},
 //     "init": {"mode": "random"},                 // or {"mode": "dobashi", "p_hum": 0.5, "p_act": 0.5}
 //     "wind": {"bottom": 0.0, "top": 0.2},        // cells per step, or {"layers": [...]}; absent: no wind
-//     "density": {"radius": 1, "precision": "half"} }  // or "float": rg32f pairs
+//     "density": {"radius": 1, "precision": "half"},   // or "float": rg32f pairs
+//     "position": [300, 1250, -800], "size": [2400, 1000, 2400],   // box centre and size, metres
+//     "extinction": 0.04, "albedo": 0.95, "ambient": 1, "phase_g": 0.3,
+//     "phase_g2": 0.8, "phase_weight2": 0, "forward_solid_angle": 0.4,
+//     "multiple_scattering": {"octaves": 3, "attenuation": 0.5, "contribution": 0.5, "eccentricity": 0.5},
+//     "density_file": "cloud.npy" }   // a static density instead of the CA
 //
-// Every key is optional; defaults are documented in docs/clouds_simulation.md.
+// Every key is optional; defaults are documented in docs/clouds_simulation.md
+// and docs/clouds_rendering.md. File paths are relative to the describing file.
+#include <filesystem>
+#include <optional>
+
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include "engine/scene/json_object.h"
+#include "modules/clouds/light/scattering.h"
 #include "modules/clouds/sim/cloud_simulation.h"
 
 namespace clouds {
 
+struct CloudPlacement {
+  glm::dvec3 center{300.0, 1250.0, -800.0};  // metres, world
+  glm::dvec3 size{2400.0, 1600.0, 2400.0};
+  glm::dvec3 boxMin() const { return center - 0.5 * size; }
+};
+
 struct CloudDescription {
   SimulationSettings simulation;
+  bool densityRadiusGiven = false;  // else the quality setting's radius applies
+  CloudPlacement placement;
+  Scattering scattering;
+  std::optional<std::filesystem::path> densityFile;  // static density (.npy float32 (Z, Y, X))
 };
 
 // Throws engine::InputError naming `where` and the key for bad values.
-CloudDescription parseCloud(const engine::JsonObject& object);
+CloudDescription parseCloud(const engine::JsonObject& object, const std::filesystem::path& baseDirectory = {});
 CloudDescription loadCloudFile(const std::string& file);
 
 }  // namespace clouds

@@ -3,15 +3,19 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
+#include <cstring>
 #include <cstdlib>
 #include <iostream>
 
 #include "engine/gpu/context.h"
 #include "engine/gpu/device_selection.h"
 #include "engine/platform/fly_camera.h"
+#include "engine/scene/input_error.h"
 #include "engine/platform/headless_target.h"
 #include "engine/platform/window.h"
 #include "engine/platform/window_target.h"
+#include "engine/scene/npy.h"
+#include "modules/clouds/sim/ca_io.h"
 
 namespace sky_scene {
 namespace {
@@ -31,6 +35,25 @@ void printDevice(const engine::GpuContext& context) {
             << (context.validationEnabled() ? ", validation on" : "") << "\n";
 }
 
+void printClouds(const SceneSettings& scene) {
+  std::cout << "clouds: " << scene.clouds.size();
+  for (const clouds::CloudDescription& cloud : scene.clouds) {
+    const clouds::CaConfig& ca = cloud.simulation.ca;
+    std::cout << (cloud.densityFile ? "  [static " + cloud.densityFile->filename().string() + "]"
+                                    : "  [" + ca.size.text() + " " + clouds::ruleName(ca.rule) + ", " +
+                                          std::to_string(cloud.simulation.stepsPerSecond) + " steps/s" +
+                                          (ca.wind.enabled ? ", wind" : "") + "]");
+  }
+  std::cout << "\ncloud quality: " << scene.quality.describe() << "\n";
+}
+
+void writeRaw(const std::filesystem::path& file, VkExtent2D extent, const std::vector<float>& pixels) {
+  engine::NpyArray array{"<f4", {extent.height, extent.width, 4}, std::vector<std::byte>(pixels.size() * 4)};
+  std::memcpy(array.data.data(), pixels.data(), array.data.size());
+  engine::writeNpy(file, array);
+  std::cout << "wrote " << file.string() << " (linear HDR, float32 " << extent.height << "x" << extent.width << "x4)\n";
+}
+
 void printSummary(engine::GpuContext& context, const engine::FrameRecorder& recorder) {
   std::cout << "GPU time per pass over " << recorder.framesSubmitted() << " frame(s):\n" << recorder.stats().table();
   if (context.validationEnabled())
@@ -41,14 +64,34 @@ void printSummary(engine::GpuContext& context, const engine::FrameRecorder& reco
 int runHeadless(const Options& options) {
   engine::GpuContext context(contextOptions(options));
   printDevice(context);
+  printClouds(options.scene);
   engine::HeadlessTarget target(context, {options.width, options.height});
   SkyRenderer renderer(context, options.scene, target.format());
   engine::FrameRecorder recorder(context);
   const uint32_t frames = options.frames ? options.frames : 1;
-  for (uint32_t frame = 0; frame < frames; ++frame)
-    renderer.drawFrame(recorder, target, options.scene.camera, frame * options.frameSeconds);
+  if (!options.timeLapse.empty()) std::filesystem::create_directories(options.timeLapse);
+  FrameCapture capture;
+  for (uint32_t frame = 0; frame < frames; ++frame) {
+    const bool last = frame + 1 == frames;
+    capture.hdr = last && !options.outRaw.empty();
+    renderer.drawFrame(recorder, target, options.scene.camera, frame * options.frameSeconds, &capture);
+    if (!options.timeLapse.empty()) {
+      recorder.finish();
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%05u.png", frame);
+      engine::writePng(options.timeLapse / name, target.pixels());
+    }
+  }
   recorder.finish();
   engine::writePng(options.out, target.pixels());
+  if (!options.timeLapse.empty()) std::cout << "wrote " << frames << " frames to " << options.timeLapse.string() << "\n";
+  if (!options.outRaw.empty()) writeRaw(options.outRaw, target.extent(), capture.hdrPixels);
+  if (!options.dumpLight.empty()) {
+    if (renderer.clouds().empty()) throw engine::InputError("--dump-light: the scene has no cloud");
+    clouds::CloudLight& light = renderer.clouds().front()->light();
+    clouds::saveDensity(options.dumpLight, light.size(), light.read());
+    std::cout << "wrote " << options.dumpLight.string() << " (light volume " << light.size().text() << ")\n";
+  }
   std::cout << "wrote " << options.out.string() << " (" << options.width << "x" << options.height << ", frame " << frames
             << ")\n";
   printSummary(context, recorder);
@@ -62,6 +105,7 @@ int runWindowed(const Options& options) {
   contextOpts.createSurface = [&](VkInstance instance) { return window.createSurface(instance); };
   engine::GpuContext context(contextOpts);
   printDevice(context);
+  printClouds(options.scene);
   engine::WindowTarget target(context, window);
   SkyRenderer renderer(context, options.scene, target.format());
   engine::FrameRecorder recorder(context);

@@ -7,9 +7,77 @@
 
 #include "engine/platform/executable_path.h"
 #include "engine/scene/input_error.h"
+#include "engine/scene/json_object.h"
 #include "engine/scene/scene_file.h"
 
 namespace sky_scene {
+
+clouds::CloudDescription defaultCloud() {
+  clouds::CloudDescription cloud;
+  cloud.simulation.ca.wind = {true, 0.02, 0.08, {}};  // drifts downwind, faster aloft
+  return cloud;
+}
+
+namespace {
+
+struct CloudFlags {
+  std::optional<std::string> quality;
+  std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff;
+  std::optional<unsigned> maxSteps, densityRadius;
+  bool noJitter = false, noClouds = false;
+  std::vector<std::filesystem::path> cloudFiles;
+  std::filesystem::path density;
+};
+
+void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
+  app.add_option("--quality", f.quality, "cloud quality preset")->check(CLI::IsMember({"low", "medium", "high", "ultra"}));
+  app.add_option("--samples-per-voxel", f.samplesPerVoxel, "raymarch samples per voxel")->check(CLI::Range(0.01, 64.0));
+  app.add_option("--max-steps", f.maxSteps, "raymarch steps per pixel at most")->check(CLI::Range(1u, 4096u));
+  app.add_option("--light-scale", f.lightScale, "light-volume resolution: 1, 0.5 or 0.25 of the density grid")
+      ->check(CLI::IsMember({"1", "0.5", "0.25"}));
+  app.add_option("--light-interval", f.lightInterval, "seconds between light updates while the density changes (0: every frame)")
+      ->check(CLI::Range(0.0, 3600.0));
+  app.add_option("--density-radius", f.densityRadius, "density smoothing radius in cells")->check(CLI::Range(0u, 4u));
+  app.add_option("--render-scale", f.renderScale, "cloud render scale: 1 or 0.5 (edge-aware upsample)")
+      ->check(CLI::IsMember({"1", "0.5"}));
+  app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--no-jitter", f.noJitter, "no jittered ray start (bands instead of noise)");
+  app.add_option("--cloud", f.cloudFiles, "a cloud description (JSON); repeat for more clouds")->check(CLI::ExistingFile);
+  app.add_option("--density", f.density, "render this static density (.npy float32 (Z, Y, X)) instead of the CA")
+      ->check(CLI::ExistingFile);
+  app.add_flag("--no-clouds", f.noClouds, "no clouds");
+  app.add_option("--out-raw", o.outRaw, "headless: also write the linear HDR image (.npy float32 (H, W, 4))");
+  app.add_option("--dump-light", o.dumpLight, "headless: write the first cloud's light volume (.npy float32 (Z, Y, X))");
+  app.add_option("--time-lapse", o.timeLapse, "headless: write every frame as DIR/frame_NNNNN.png");
+}
+
+// Flags override the scene file, which overrides the defaults.
+void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
+  if (f.quality) scene.quality = clouds::CloudQuality::preset(*f.quality);
+  clouds::CloudQuality& q = scene.quality;
+  if (f.samplesPerVoxel) q.samplesPerVoxel = *f.samplesPerVoxel;
+  if (f.maxSteps) q.maxSteps = *f.maxSteps;
+  if (f.lightScale) q.lightScale = *f.lightScale;
+  if (f.lightInterval) q.lightUpdateInterval = *f.lightInterval;
+  if (f.densityRadius) q.densityRadius = *f.densityRadius;
+  if (f.renderScale) q.renderScale = *f.renderScale;
+  if (f.cutoff) q.transmittanceCutoff = *f.cutoff;
+  if (f.noJitter) q.jitter = false;
+  q.validate();
+  if (!f.cloudFiles.empty()) {
+    scene.clouds.clear();
+    for (const auto& file : f.cloudFiles) scene.clouds.push_back(clouds::loadCloudFile(file.string()));
+  }
+  if (!f.density.empty()) {
+    if (scene.clouds.empty()) scene.clouds.push_back(defaultCloud());
+    for (clouds::CloudDescription& cloud : scene.clouds) cloud.densityFile = f.density;
+  }
+  if (f.noClouds) scene.clouds.clear();
+  if (f.densityRadius)
+    for (clouds::CloudDescription& cloud : scene.clouds) cloud.densityRadiusGiven = false;
+}
+
+}  // namespace
 
 ParseResult parseOptions(int argc, char** argv) {
   ParseResult result;
@@ -38,6 +106,8 @@ ParseResult parseOptions(int argc, char** argv) {
   app.add_option("--sun-azimuth", sunAzimuth, "sun azimuth in degrees")->check(CLI::Range(-360.0f, 360.0f));
   app.add_option("--sun-elevation", sunElevation, "sun elevation in degrees")->check(CLI::Range(-90.0f, 90.0f));
   app.add_option("--exposure", o.scene.tonemap.exposure, "tonemap exposure")->check(CLI::Range(0.001f, 1000.0f));
+  CloudFlags cloudFlags;
+  addCloudFlags(app, cloudFlags, o);
 
   try {
     app.parse(argc, argv);
@@ -52,12 +122,21 @@ ParseResult parseOptions(int argc, char** argv) {
 
   try {
     o.scene.terrain = engine::executableDirectory() / "terrain.glb";
+    o.scene.clouds = {defaultCloud()};
     if (!sceneFile.empty()) {
-      const engine::SceneFile scene = engine::loadSceneFile(sceneFile, {"clouds"});
+      const engine::SceneFile scene = engine::loadSceneFile(sceneFile, {"clouds", "cloud_quality"});
       o.scene.camera = scene.camera;
       o.scene.environment = scene.environment;
       if (scene.terrain) o.scene.terrain = *scene.terrain;
+      const engine::JsonObject root(scene.document, sceneFile.string());
+      if (root.has("clouds")) {
+        o.scene.clouds.clear();
+        for (const engine::JsonObject& cloud : root.objects("clouds"))
+          o.scene.clouds.push_back(clouds::parseCloud(cloud, sceneFile.parent_path()));
+      }
+      if (root.has("cloud_quality")) o.scene.quality.apply(root.object("cloud_quality"));
     }
+    applyCloudFlags(cloudFlags, o.scene);
     if (!gltf.empty()) o.scene.terrain = gltf;
     if (!std::filesystem::exists(o.scene.terrain))
       throw engine::InputError("terrain '" + o.scene.terrain.string() + "' does not exist (pass --gltf FILE)");

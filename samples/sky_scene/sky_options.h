@@ -15,6 +15,9 @@ struct Options {
   uint32_t frames = 0;  // 0: headless renders 1 frame, a window runs until closed
   double frameSeconds = 1.0 / 60.0;  // simulated time per headless frame
   std::filesystem::path out = "sky.png";
+  std::filesystem::path outRaw;     // --out-raw: HDR before tonemapping (.npy)
+  std::filesystem::path dumpLight;  // --dump-light: the first cloud's light volume (.npy)
+  std::filesystem::path timeLapse;  // --time-lapse: a PNG per frame in this folder
   std::string device;
   bool validation = false;
   SceneSettings scene;
@@ -27,5 +30,8 @@ struct ParseResult {
 
 // Parses flags and the --scene file; prints help or the error itself.
 ParseResult parseOptions(int argc, char** argv);
+
+// The cloud sky_scene shows without a scene file: the default cloud, drifting.
+clouds::CloudDescription defaultCloud();
 
 }  // namespace sky_scene

@@ -2,6 +2,8 @@
 
 #include <iostream>
 
+#include <glm/gtc/packing.hpp>
+
 #include "engine/gpu/context.h"
 #include "engine/scene/gltf_loader.h"
 
@@ -14,32 +16,89 @@ SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& setti
       sky_(context),
       terrain_(context),
       tonemap_(context, outputFormat),
-      transients_(context) {
+      transients_(context),
+      cloudsRenderer_(context) {
   if (!settings.terrain.empty()) {
     engine::GltfLoadResult loaded = engine::loadGltf(settings.terrain);
     for (const std::string& warning : loaded.warnings) std::cerr << "warning: " << warning << "\n";
     if (!loaded.mesh.primitives.empty())
       terrainMesh_ = std::make_unique<engine::GpuMesh>(context, loaded.mesh, settings.terrain.filename().string());
   }
+  for (std::size_t i = 0; i < settings.clouds.size(); ++i)
+    clouds_.push_back(std::make_unique<clouds::CloudInstance>(context, cloudsRenderer_.pipelines(), settings.clouds[i],
+                                                              settings.quality, "cloud " + std::to_string(i)));
 }
 
+std::vector<clouds::CloudInstance*> SkyRenderer::clouds() {
+  std::vector<clouds::CloudInstance*> list;
+  for (const auto& cloud : clouds_) list.push_back(cloud.get());
+  return list;
+}
+
+namespace {
+
+// Copies the HDR image into a host buffer (RGBA16F) for --out-raw.
+void addHdrReadback(engine::RenderGraph& graph, engine::ImageHandle hdr, engine::Buffer& buffer, engine::ResourceState& state) {
+  engine::ImportedBuffer imported = engine::importOf(buffer, state);
+  imported.hasFinalAccess = true;
+  imported.finalAccess = engine::Access::HostRead;
+  const engine::BufferHandle target = graph.importBuffer("hdr readback", imported);
+  struct Data {
+    engine::ImageHandle hdr;
+    engine::BufferHandle buffer;
+  };
+  const VkExtent3D extent = graph.imageDesc(hdr).extent;
+  graph.addPass<Data>(
+      "hdr readback",
+      [&](engine::PassBuilder& b, Data& d) {
+        d.hdr = b.read(hdr, engine::Access::TransferSrc);
+        d.buffer = b.write(target, engine::Access::TransferDst);
+      },
+      [extent](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = extent;
+        vkCmdCopyImageToBuffer(cmd, r.image(d.hdr), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(d.buffer), 1, &region);
+      });
+}
+
+}  // namespace
+
 bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarget& target, const engine::Camera& camera,
-                            double seconds) {
+                            double seconds, FrameCapture* capture) {
   if (!target.acquire()) return false;
   VkCommandBuffer cmd = recorder.begin();  // waits for the previous frame: uniforms are free to rewrite
-  uniforms_.write(engine::makeFrameUniforms(camera, settings_.environment, target.extent(), seconds, frames_));
+  const engine::shared::FrameUniforms frame =
+      engine::makeFrameUniforms(camera, settings_.environment, target.extent(), seconds, frames_);
+  uniforms_.write(frame);
 
   engine::RenderGraph graph;
   const engine::ImageHandle output = target.importOutput(graph);
   engine::ImageHandle hdr = sky_.add(graph, target.extent(), uniforms_.get());
   const engine::TerrainPass::Output scene = terrain_.add(graph, hdr, terrainMesh_.get(), uniforms_.get());
-  const engine::ImageHandle toned = tonemap_.add(graph, scene.color, output, settings_.tonemap);
+  hdr = cloudsRenderer_.add(graph, scene.color, scene.depth, clouds(),
+                            {uniforms_.get(), frame, seconds, frames_, settings_.quality});
+  const bool captureHdr = capture && capture->hdr;
+  const VkExtent2D extent = target.extent();
+  if (captureHdr) {
+    const VkDeviceSize bytes = VkDeviceSize{extent.width} * extent.height * 8;
+    if (hdrReadback_.size() != bytes)
+      hdrReadback_ = engine::Buffer(context_, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "hdr readback");
+    addHdrReadback(graph, hdr, hdrReadback_, hdrReadbackState_);
+  }
+  const engine::ImageHandle toned = tonemap_.add(graph, hdr, output, settings_.tonemap);
   target.addOutputPass(graph, toned);
 
   graph.execute({context_, cmd, transients_, &recorder.timer()});
   recorder.submit(target.submitSync());
   target.finishFrame();
   ++frames_;
+  if (captureHdr) {
+    recorder.finish();
+    const auto* halves = static_cast<const uint16_t*>(hdrReadback_.mapped());
+    capture->hdrPixels.resize(std::size_t{extent.width} * extent.height * 4);
+    for (std::size_t i = 0; i < capture->hdrPixels.size(); ++i) capture->hdrPixels[i] = glm::unpackHalf1x16(halves[i]);
+  }
   return true;
 }
 

@@ -12,6 +12,7 @@
 #include "engine/platform/frame_recorder.h"
 #include "engine/platform/render_target.h"
 #include "engine/scene/gpu_mesh.h"
+#include "modules/clouds/render/clouds_renderer.h"
 
 namespace sky_scene {
 
@@ -20,6 +21,14 @@ struct SceneSettings {
   engine::Environment environment;
   engine::TonemapSettings tonemap;
   std::filesystem::path terrain;  // empty: no terrain
+  std::vector<clouds::CloudDescription> clouds;
+  clouds::CloudQuality quality;
+};
+
+// Host copies of a frame's intermediate results, when asked for.
+struct FrameCapture {
+  bool hdr = false;  // the linear HDR image before tonemapping
+  std::vector<float> hdrPixels;  // RGBA, rows top to bottom
 };
 
 class SkyRenderer {
@@ -30,9 +39,10 @@ class SkyRenderer {
   // Records, submits and presents/reads back one frame. Returns false when
   // the target had nothing to draw to (minimised window).
   bool drawFrame(engine::FrameRecorder& recorder, engine::RenderTarget& target, const engine::Camera& camera,
-                 double seconds);
+                 double seconds, FrameCapture* capture = nullptr);
 
   uint64_t framesDrawn() const { return frames_; }
+  std::vector<clouds::CloudInstance*> clouds();
 
  private:
   engine::GpuContext& context_;
@@ -43,6 +53,10 @@ class SkyRenderer {
   engine::TonemapPass tonemap_;
   engine::TransientPool transients_;
   std::unique_ptr<engine::GpuMesh> terrainMesh_;
+  clouds::CloudsRenderer cloudsRenderer_;
+  std::vector<std::unique_ptr<clouds::CloudInstance>> clouds_;
+  engine::Buffer hdrReadback_;  // created on the first capture
+  engine::ResourceState hdrReadbackState_;
   uint64_t frames_ = 0;
 };
 

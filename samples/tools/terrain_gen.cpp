@@ -54,7 +54,7 @@ float fbm(glm::vec2 p, uint32_t seed, int octaves, bool ridged) {
 }
 
 struct Settings {
-  int grid = 257;           // vertices per side
+  int grid = 129;           // vertices per side (lavapipe is triangle-bound: 257^2 costs 3x more)
   double extent = 4096.0;   // metres per side
   double relief = 700.0;    // metres from valley floor to the highest ridges
   double waterLevel = 35.0; // metres

@@ -144,8 +144,8 @@ TEST_F(GltfLoaderTest, BaseColorTextureFromAnEmbeddedPng) {
 TEST_F(GltfLoaderTest, TheGeneratedTerrainLoads) {
   const GltfLoadResult result = loadGltf(fs::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb");
   EXPECT_TRUE(result.warnings.empty());
-  EXPECT_EQ(result.mesh.vertices.size(), 257u * 257u);
-  EXPECT_EQ(result.mesh.indices.size(), 256u * 256u * 6u);
+  EXPECT_EQ(result.mesh.vertices.size(), 129u * 129u);
+  EXPECT_EQ(result.mesh.indices.size(), 128u * 128u * 6u);
   EXPECT_NEAR(result.mesh.boundsMax.x - result.mesh.boundsMin.x, 4096.0f, 1.0f);
   EXPECT_GT(result.mesh.boundsMax.y, 300.0f);
   bool coloured = false;

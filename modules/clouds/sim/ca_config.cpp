@@ -27,9 +27,10 @@ NeighbourRule parseRule(const std::string& name) {
 
 std::vector<Ellipsoid> CaConfig::defaultShape() {
   return {
-      {{0.5f, 0.42f, 0.5f}, {0.42f, 0.3f, 0.4f}},
-      {{0.3f, 0.34f, 0.45f}, {0.24f, 0.2f, 0.26f}},
-      {{0.68f, 0.36f, 0.56f}, {0.26f, 0.22f, 0.26f}},
+      {{0.5f, 0.36f, 0.5f}, {0.4f, 0.26f, 0.38f}},   // the body
+      {{0.48f, 0.58f, 0.48f}, {0.22f, 0.3f, 0.22f}},  // a tower
+      {{0.3f, 0.3f, 0.44f}, {0.22f, 0.18f, 0.24f}},   // shoulders
+      {{0.7f, 0.32f, 0.56f}, {0.24f, 0.2f, 0.24f}},
   };
 }
 

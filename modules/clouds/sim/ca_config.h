@@ -70,7 +70,7 @@ struct CaConfig {
   InitialState initial;
   Wind wind;
 
-  // A cumulus: a broad body and two shoulders.
+  // A cumulus: a broad body, a tower and two shoulders.
   static std::vector<Ellipsoid> defaultShape();
   // Throws engine::InputError naming the field when a value is unusable.
   void validate() const;

@@ -1,0 +1,94 @@
+#include "modules/clouds/light/cloud_light.h"
+
+#include <cstring>
+
+#include "engine/gpu/context.h"
+#include "engine/gpu/sampler.h"
+#include "engine/gpu/transfer.h"
+
+namespace clouds {
+namespace {
+
+bool sameScattering(const Scattering& a, const Scattering& b) {
+  return a.extinction == b.extinction && a.albedo == b.albedo && a.forwardSolidAngle == b.forwardSolidAngle &&
+         a.phase.g1 == b.phase.g1 && a.phase.g2 == b.phase.g2 && a.phase.weight2 == b.phase.weight2;
+}
+
+}  // namespace
+
+CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kernel, const GridSize& densitySize,
+                       const LightSettings& settings, std::string name)
+    : context_(context),
+      kernel_(kernel),
+      settings_(settings),
+      name_(std::move(name)),
+      size_(lightGridSize(densitySize, settings.resolutionScale)),
+      buffer_(context, {size_.voxels() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
+              name_ + " light"),
+      image_(context,
+             // R32F: the sweep's floats copy straight in (a copy cannot convert to half).
+             engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, VK_FORMAT_R32_SFLOAT,
+                                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT),
+             name_ + " light"),
+      densitySampler_(engine::createSampler(context,
+                                            {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                             VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
+                                             VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
+                                            name_ + " density sampler")) {}
+
+bool CloudLight::needsUpdate(const Inputs& in) const {
+  if (!last_) return true;
+  if (in.sunDirection != last_->sunDirection || in.boxSize != last_->boxSize || !sameScattering(in.scattering, last_->scattering))
+    return true;
+  return densityChangedSince_ && in.seconds - last_->seconds >= settings_.updateInterval;
+}
+
+engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inputs& inputs) {
+  densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
+  const engine::ImageHandle image = graph.importImage(name_ + " light image", engine::importOf(image_, imageTracking_));
+  if (!needsUpdate(inputs)) return image;
+  last_ = inputs;
+  densityChangedSince_ = false;
+  ++updates_;
+
+  const engine::BufferHandle buffer = graph.importBuffer(name_ + " light buffer", engine::importOf(buffer_, bufferTracking_));
+  struct Sweep {
+    engine::ImageHandle density;
+    engine::BufferHandle light;
+  };
+  LightSweepParams params{size_, inputs.boxSize, inputs.sunDirection, inputs.scattering, inputs.densityBlend};
+  const Sweep& sweep = graph.addPass<Sweep>(
+      name_ + " light sweep",
+      [&](engine::PassBuilder& b, Sweep& d) {
+        d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
+        d.light = b.write(buffer, engine::Access::ComputeStorageWrite);  // every voxel is written
+      },
+      [this, params](const engine::PassResources& r, const Sweep& d, VkCommandBuffer cmd) {
+        kernel_.record(cmd, r.view(d.density), densitySampler_.get(), r.buffer(d.light), params);
+      });
+  struct Upload {
+    engine::BufferHandle light;
+    engine::ImageHandle image;
+  };
+  return graph.addPass<Upload>(
+      name_ + " light upload",
+      [&](engine::PassBuilder& b, Upload& d) {
+        d.light = b.read(sweep.light, engine::Access::TransferSrc);
+        d.image = b.write(image, engine::Access::TransferDst);
+      },
+      [this](const engine::PassResources& r, const Upload& d, VkCommandBuffer cmd) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {size_.x, size_.y, size_.z};
+        vkCmdCopyBufferToImage(cmd, r.buffer(d.light), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+      }).image;
+}
+
+std::vector<float> CloudLight::read() {
+  const std::vector<std::byte> bytes = engine::readBuffer(context_, buffer_);
+  std::vector<float> values(size_.voxels());
+  std::memcpy(values.data(), bytes.data(), values.size() * sizeof(float));
+  return values;
+}
+
+}  // namespace clouds

@@ -1,0 +1,62 @@
+#pragma once
+// One cloud's light volume, persistent across frames, and its render-graph
+// adapter: the sweep runs only when the sun moved, the optics changed, or the
+// density changed and the update interval has passed; a static cloud under a
+// still sun costs nothing per frame.
+#include <optional>
+#include <string>
+
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/device_handle.h"
+#include "engine/gpu/image.h"
+#include "engine/graph/render_graph.h"
+#include "modules/clouds/light/light_gpu.h"
+
+namespace clouds {
+
+struct LightSettings {
+  double resolutionScale = 0.5;  // of the density grid: 1, 1/2 or 1/4
+  double updateInterval = 0.1;   // seconds between updates while the density changes; 0: every frame
+};
+
+class CloudLight {
+ public:
+  CloudLight(engine::GpuContext& context, const LightSweepKernel& kernel, const GridSize& densitySize,
+             const LightSettings& settings, std::string name);
+
+  struct Inputs {
+    engine::ImageHandle densityPairs;  // sampled in compute
+    float densityBlend = 1.0f;
+    bool densityChanged = false;       // since the last frame
+    glm::dvec3 boxSize{1.0};
+    glm::dvec3 sunDirection{0.0, 1.0, 0.0};
+    Scattering scattering;
+    double seconds = 0.0;
+  };
+  // The light image for this frame (imported; a new version when it was swept).
+  engine::ImageHandle addPasses(engine::RenderGraph& graph, const Inputs& inputs);
+
+  const GridSize& size() const { return size_; }
+  uint64_t updates() const { return updates_; }
+  // Between frames: the light volume, x fastest.
+  std::vector<float> read();
+
+ private:
+  bool needsUpdate(const Inputs& inputs) const;
+
+  engine::GpuContext& context_;
+  const LightSweepKernel& kernel_;
+  LightSettings settings_;
+  std::string name_;
+  GridSize size_;
+  engine::Buffer buffer_;
+  engine::ResourceState bufferTracking_;
+  engine::Image image_;
+  engine::ResourceState imageTracking_;
+  engine::DeviceHandle<VkSampler> densitySampler_;
+  std::optional<Inputs> last_;  // what the current light was computed from
+  bool densityChangedSince_ = false;
+  uint64_t updates_ = 0;
+};
+
+}  // namespace clouds

@@ -1,0 +1,57 @@
+#include "modules/clouds/light/light_gpu.h"
+
+#include "engine/gpu/descriptors.h"
+#include "modules/clouds/cloud_shaders.h"
+#include "shared/cloud_render_interface.h"
+
+namespace clouds {
+namespace {
+
+uint32_t axisOf(const GridSize& size, int axis) { return axis == 0 ? size.x : axis == 1 ? size.y : size.z; }
+
+// The previous slice's writes before the next slice reads them.
+void sliceBarrier(VkCommandBuffer cmd, VkBuffer light) {
+  VkBufferMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+  barrier.srcStageMask = barrier.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+  barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+  barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.buffer = light;
+  barrier.size = VK_WHOLE_SIZE;
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.bufferMemoryBarrierCount = 1;
+  dependency.pBufferMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(cmd, &dependency);
+}
+
+}  // namespace
+
+LightSweepKernel::LightSweepKernel(engine::GpuContext& context)
+    : pipeline_(engine::createComputePipeline(context, {"light_sweep", cloudShader("light_sweep.comp"),
+                                                        {shared::kLightWorkgroupX, shared::kLightWorkgroupY, 1},
+                                                        sizeof(shared::LightSweepPush)})) {}
+
+void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkSampler sampler, VkBuffer light,
+                              const LightSweepParams& params) const {
+  const LightSweepGeometry g = LightSweepGeometry::make(params.lightSize, params.boxSize, params.sunDirection);
+  const GridSize& size = params.lightSize;
+  shared::LightSweepPush push{};
+  push.axes = {static_cast<uint32_t>(g.a), static_cast<uint32_t>(g.b), static_cast<uint32_t>(g.c), g.towardsPlus ? 1u : 0u};
+  push.step = {static_cast<float>(g.step.x), static_cast<float>(g.step.y), static_cast<float>(g.step.z),
+               static_cast<float>(g.segment)};
+  const Scattering& s = params.scattering;
+  push.optics = {static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.forwardFraction()),
+                 params.densityBlend};
+  pipeline_.bind(cmd);
+  engine::DescriptorWriter(pipeline_).image(0, densityPairs, sampler).buffer(1, light).push(cmd);
+  const uint32_t slices = axisOf(size, g.a);
+  for (uint32_t k = 0; k < slices; ++k) {
+    const uint32_t slice = g.towardsPlus ? k : slices - 1 - k;
+    push.size = {size.x, size.y, size.z, slice};
+    pipeline_.push(cmd, push);
+    pipeline_.dispatch(cmd, axisOf(size, g.b), axisOf(size, g.c));
+    if (k + 1 < slices) sliceBarrier(cmd, light);
+  }
+}
+
+}  // namespace clouds

@@ -1,0 +1,36 @@
+#pragma once
+// The light volume on the GPU: a plain recorder given explicit resources
+// (like CaStepKernel). One dispatch per slice along the sun's dominant axis,
+// with a barrier between slices, all inside one record() call.
+#include <vulkan/vulkan.h>
+
+#include "engine/gpu/pipeline.h"
+#include "modules/clouds/light/light_volume.h"
+
+namespace engine {
+class GpuContext;
+}
+
+namespace clouds {
+
+struct LightSweepParams {
+  GridSize lightSize;
+  glm::dvec3 boxSize{1.0};
+  glm::dvec3 sunDirection{0.0, 1.0, 0.0};
+  Scattering scattering;
+  float densityBlend = 1.0f;  // where between the density pair's two states
+};
+
+class LightSweepKernel {
+ public:
+  explicit LightSweepKernel(engine::GpuContext& context);
+  // `densityPairs`: the pair image, sampled with `sampler` (linear, transparent-black border),
+  // in SHADER_READ_ONLY_OPTIMAL; `light`: lightSize floats, x fastest.
+  void record(VkCommandBuffer cmd, VkImageView densityPairs, VkSampler sampler, VkBuffer light,
+              const LightSweepParams& params) const;
+
+ private:
+  engine::Pipeline pipeline_;
+};
+
+}  // namespace clouds

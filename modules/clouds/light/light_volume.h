@@ -1,0 +1,50 @@
+#pragma once
+// The light volume: the fraction of the sun's light that reaches each voxel
+// through the cloud, by multiple forward scattering (Harris 2003; Fan et al.
+// 2014 eqs. 9-12). Marching from the cloud's boundary towards a voxel,
+//   I_k = g_(k-1) + T_(k-1) I_(k-1),  T = exp(-extinction density step),
+//   g = albedo (1 - T) F I,           F = min(1, p(0) lambda),
+// so each step multiplies the light by T + albedo (1 - T) F, which is at most
+// 1: the light never exceeds the incident light, whatever the parameters.
+//
+// The volume is swept slice by slice along the sun's dominant axis: a voxel's
+// predecessor is where the ray towards the sun crosses the previous slice
+// (bilinear there; outside the box the light is 1), and the step's density
+// is sampled at the segment's midpoint (trilinear, 0 outside the grid). Any
+// sun direction works; the GPU (light_gpu.h) sweeps the same way.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "modules/clouds/light/scattering.h"
+#include "modules/clouds/sim/grid.h"
+
+namespace clouds {
+
+struct LightSweepGeometry {
+  int a = 0, b = 1, c = 2;  // dominant axis, then the slice's two axes
+  bool towardsPlus = true;  // slices are visited in increasing a (the sun is on the -a side)
+  glm::dvec3 step{0.0};     // light-cell offset from a voxel to its predecessor; |step[a]| = 1
+  double segment = 0.0;     // metres from a voxel to its predecessor
+
+  static LightSweepGeometry make(const GridSize& light, const glm::dvec3& boxSize, const glm::dvec3& sunDirection);
+};
+
+// Light-grid size for a resolution scale (1, 1/2, 1/4) of the density grid.
+GridSize lightGridSize(const GridSize& density, double scale);
+
+// Trilinear sample of a density grid at box coordinates uvw in [0, 1]^3
+// (texel centres at (i + 0.5) / n, 0 outside the grid), as a sampler does.
+double sampleDensity(const std::vector<float>& density, const GridSize& size, const glm::dvec3& uvw);
+
+// The swept light volume in double precision: the CPU reference of the GPU's.
+std::vector<double> lightVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                   const glm::dvec3& boxSize, const glm::dvec3& sunDirection, const Scattering& scattering);
+
+// The same model marched exactly per voxel (small steps to the box boundary,
+// no slice interpolation): what the sweep approximates.
+double lightAtPointCpu(const std::vector<float>& density, const GridSize& densitySize, const glm::dvec3& boxSize,
+                       const glm::dvec3& uvw, const glm::dvec3& sunDirection, const Scattering& scattering,
+                       double stepMetres);
+
+}  // namespace clouds

@@ -1,0 +1,44 @@
+#include "modules/clouds/light/scattering.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/scene/input_error.h"
+#include "shared/cloud_render_interface.h"
+
+namespace clouds {
+
+double henyeyGreenstein(double cosTheta, double g) {
+  const double limit = static_cast<double>(shared::kMaxPhaseG);
+  g = std::clamp(g, -limit, limit);
+  cosTheta = std::clamp(cosTheta, -1.0, 1.0);
+  const double denominator = 1.0 + g * g - 2.0 * g * cosTheta;
+  return (1.0 - g * g) / (4.0 * M_PI * denominator * std::sqrt(denominator));
+}
+
+double Phase::evaluate(double cosTheta) const {
+  return (1.0 - weight2) * henyeyGreenstein(cosTheta, g1) + weight2 * henyeyGreenstein(cosTheta, g2);
+}
+
+double Scattering::forwardFraction() const { return std::min(1.0, phase.evaluate(1.0) * forwardSolidAngle); }
+
+void Scattering::validate(const std::string& where) const {
+  auto check = [&](double value, double low, double high, const char* name, const char* why) {
+    if (!(value >= low && value <= high))
+      throw engine::InputError(where + ": " + name + " = " + std::to_string(value) + " is outside [" +
+                               std::to_string(low) + ", " + std::to_string(high) + "]: " + why);
+  };
+  check(extinction, 0.0, 1e6, "extinction", "per metre at density 1");
+  check(albedo, 0.0, 1.0, "albedo", "above 1 a cloud would create light");
+  check(ambient, 0.0, 100.0, "ambient", "a scale of the sky light");
+  check(forwardSolidAngle, 0.0, 4.0 * M_PI, "forward_solid_angle", "a solid angle in steradians");
+  check(phase.g1, -1.0, 1.0, "phase_g", "HG asymmetry (|g| is clamped to 0.999)");
+  check(phase.g2, -1.0, 1.0, "phase_g2", "HG asymmetry (|g| is clamped to 0.999)");
+  check(phase.weight2, 0.0, 1.0, "phase_weight2", "the share of the second lobe");
+  check(multiple.octaves, 1, 8, "octaves", "multiple-scattering octaves (1: single scattering)");
+  check(multiple.attenuation, 0.0, 1.0, "ms_attenuation", "extinction scale per octave");
+  check(multiple.contribution, 0.0, 1.0, "ms_contribution", "weight per octave");
+  check(multiple.eccentricity, 0.0, 1.0, "ms_eccentricity", "phase asymmetry scale per octave");
+}
+
+}  // namespace clouds

@@ -1,0 +1,59 @@
+#pragma once
+// One cloud in the sky: its density (a simulation, or a static volume), its
+// light volume, where it is and how it scatters. Each frame it adds the
+// passes it needs (none for a static cloud under a still sun) and says what
+// the ray march samples.
+#include <memory>
+#include <string>
+
+#include "modules/clouds/cloud_description.h"
+#include "modules/clouds/light/cloud_light.h"
+#include "modules/clouds/render/cloud_quality.h"
+#include "modules/clouds/render/static_density.h"
+
+namespace clouds {
+
+// The pipelines every cloud shares.
+struct CloudPipelines {
+  explicit CloudPipelines(engine::GpuContext& context) : simulation(context), light(context) {}
+  CloudKernels simulation;
+  LightSweepKernel light;
+};
+
+// What the ray march needs of one cloud this frame.
+struct CloudFrame {
+  engine::ImageHandle pairs;
+  engine::ImageHandle light;
+  float blend = 1.0f;
+  glm::dvec3 boxMin{0.0};
+  glm::dvec3 boxSize{1.0};
+  GridSize grid;
+  Scattering scattering;
+};
+
+class CloudInstance {
+ public:
+  // Simulates `description` (or shows its density_file); `quality` gives the
+  // light resolution and update interval, and the density radius unless the
+  // description sets one.
+  CloudInstance(engine::GpuContext& context, const CloudPipelines& pipelines, const CloudDescription& description,
+                const CloudQuality& quality, std::string name);
+
+  CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection);
+
+  const CloudDescription& description() const { return description_; }
+  CloudSimulation* simulation() { return simulation_.get(); }  // null for a static density
+  CloudLight& light() { return *light_; }
+  const GridSize& grid() const { return grid_; }
+
+ private:
+  CloudDescription description_;
+  GridSize grid_;
+  std::unique_ptr<CloudSimulation> simulation_;
+  std::unique_ptr<StaticDensity> static_;
+  std::unique_ptr<CloudLight> light_;
+  uint64_t lastSteps_ = ~0ull;
+  float lastBlend_ = -1.0f;
+};
+
+}  // namespace clouds

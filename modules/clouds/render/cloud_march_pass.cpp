@@ -1,0 +1,114 @@
+#include "modules/clouds/render/cloud_march_pass.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/gpu/descriptors.h"
+#include "engine/gpu/sampler.h"
+#include "engine/passes/engine_shaders.h"
+#include "modules/clouds/cloud_shaders.h"
+#include "shared/cloud_render_interface.h"
+
+namespace clouds {
+
+VkRect2D projectedRect(const glm::mat4& viewProjection, const glm::dvec3& boxMin, const glm::dvec3& boxSize, VkExtent2D extent) {
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 p = boxMin + boxSize * glm::dvec3(corner & 1, (corner >> 1) & 1, corner >> 2);
+    const glm::vec4 clip = viewProjection * glm::vec4(glm::vec3(p), 1.0f);
+    if (clip.w <= 1e-3f) return {{0, 0}, extent};  // behind the camera: the box may cover anything
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    lo = glm::min(lo, ndc);
+    hi = glm::max(hi, ndc);
+  }
+  const float w = static_cast<float>(extent.width), h = static_cast<float>(extent.height);
+  const auto x0 = static_cast<int32_t>(std::clamp(std::floor((lo.x * 0.5f + 0.5f) * w) - 1.0f, 0.0f, w));
+  const auto y0 = static_cast<int32_t>(std::clamp(std::floor((lo.y * 0.5f + 0.5f) * h) - 1.0f, 0.0f, h));
+  const auto x1 = static_cast<int32_t>(std::clamp(std::ceil((hi.x * 0.5f + 0.5f) * w) + 1.0f, 0.0f, w));
+  const auto y1 = static_cast<int32_t>(std::clamp(std::ceil((hi.y * 0.5f + 0.5f) * h) + 1.0f, 0.0f, h));
+  return {{x0, y0}, {static_cast<uint32_t>(std::max(0, x1 - x0)), static_cast<uint32_t>(std::max(0, y1 - y0))}};
+}
+
+CloudMarchPass::CloudMarchPass(engine::GpuContext& context) {
+  engine::GraphicsPipelineDesc desc;
+  desc.name = "cloud march";
+  desc.vertexSpirv = engine::engineShader("fullscreen.vert");
+  desc.fragmentSpirv = cloudShader("cloud_march.frag");
+  desc.pushConstantSize = sizeof(shared::CloudDrawPush);
+  desc.colorFormats = {kTargetFormat};
+  desc.blend = engine::BlendMode::AddScaledByTransmittance;
+  pipeline_ = engine::createGraphicsPipeline(context, desc);
+  densitySampler_ = engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                                    VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
+                                                    VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
+                                          "cloud density");
+  clampSampler_ = engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                                  VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f},
+                                        "cloud light");
+  depthSampler_ = engine::createSampler(context, {VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                                  VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f},
+                                        "cloud depth");
+}
+
+engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target,
+                                        const std::vector<CloudFrame>& clouds, const CloudQuality& quality,
+                                        VkBuffer frameUniforms, const engine::shared::FrameUniforms& frame,
+                                        uint64_t frameIndex) const {
+  struct Data {
+    engine::ImageHandle color;
+  };
+  // Far to near: each cloud composites over the ones behind it.
+  std::vector<CloudFrame> order = clouds;
+  const glm::dvec3 eye(frame.cameraPosition);
+  std::sort(order.begin(), order.end(), [&](const CloudFrame& a, const CloudFrame& b) {
+    return glm::length(a.boxMin + 0.5 * a.boxSize - eye) > glm::length(b.boxMin + 0.5 * b.boxSize - eye);
+  });
+  const VkExtent3D extent = graph.imageDesc(target.color).extent;
+  return graph.addPass<Data>(
+      "clouds",
+      [&](engine::PassBuilder& b, Data& d) {
+        b.read(target.depth, engine::Access::FragmentSampled);
+        for (const CloudFrame& cloud : order) {
+          b.read(cloud.pairs, engine::Access::FragmentSampled);
+          b.read(cloud.light, engine::Access::FragmentSampled);
+        }
+        d.color = b.colorAttachment(target.color, target.load, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
+      },
+      [this, order, target, quality, frameUniforms, frame, frameIndex, extent](const engine::PassResources& r,
+                                                                              const Data&, VkCommandBuffer cmd) {
+        pipeline_.bind(cmd);
+        const VkExtent2D size{extent.width, extent.height};
+        for (const CloudFrame& cloud : order) {
+          const VkRect2D scissor = projectedRect(frame.viewProjection, cloud.boxMin, cloud.boxSize, size);
+          if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
+          vkCmdSetScissor(cmd, 0, 1, &scissor);
+          engine::DescriptorWriter(pipeline_)
+              .buffer(0, frameUniforms)
+              .image(1, r.view(cloud.pairs), densitySampler_.get())
+              .image(2, r.view(cloud.light), clampSampler_.get())
+              .image(3, r.view(target.depth), depthSampler_.get())
+              .push(cmd);
+          const glm::dvec3 cell = cloud.boxSize / glm::dvec3(cloud.grid.x, cloud.grid.y, cloud.grid.z);
+          const double step = std::min({cell.x, cell.y, cell.z}) / quality.samplesPerVoxel;
+          const Scattering& s = cloud.scattering;
+          shared::CloudDrawPush push{};
+          push.boxMin = glm::vec4(glm::vec3(cloud.boxMin), static_cast<float>(quality.transmittanceCutoff));
+          push.boxSize = glm::vec4(glm::vec3(cloud.boxSize), static_cast<float>(step));
+          push.optics = glm::vec4(static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.ambient),
+                                  cloud.blend);
+          push.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2),
+                                 static_cast<float>(s.phase.weight2), quality.jitter ? 1.0f : 0.0f);
+          push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex),
+                                  target.fullResolutionDepth ? shared::kCloudFlagFullResolution : 0u,
+                                  static_cast<uint32_t>(s.multiple.octaves));
+          push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
+                                    static_cast<float>(s.multiple.eccentricity), 0.0f);
+          push.viewport = glm::vec4(size.width, size.height, 1.0f / static_cast<float>(size.width),
+                                    1.0f / static_cast<float>(size.height));
+          pipeline_.push(cmd, push);
+          vkCmdDraw(cmd, 3, 1, 0, 0);
+        }
+      }).color;
+}
+
+}  // namespace clouds

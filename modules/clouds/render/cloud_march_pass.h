@@ -1,0 +1,42 @@
+#pragma once
+// The clouds pass: each cloud's box ray marched in a full-screen draw limited
+// by a scissor to the box's projection, far to near, blended over the target.
+#include <vector>
+
+#include "engine/gpu/device_handle.h"
+#include "engine/gpu/pipeline.h"
+#include "engine/graph/render_graph.h"
+#include "modules/clouds/render/cloud_instance.h"
+#include "shared/engine_interface.h"
+
+namespace clouds {
+
+struct MarchTarget {
+  engine::ImageHandle color;       // HDR image, or a half-resolution cloud target
+  engine::LoadOp load = engine::LoadOp::Load;
+  engine::ImageHandle depth;       // full-resolution reversed Z, or half-resolution distance
+  bool fullResolutionDepth = true;
+};
+
+class CloudMarchPass {
+ public:
+  static constexpr VkFormat kTargetFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+
+  explicit CloudMarchPass(engine::GpuContext& context);
+
+  engine::ImageHandle add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,
+                          const CloudQuality& quality, VkBuffer frameUniforms, const engine::shared::FrameUniforms& frame,
+                          uint64_t frameIndex) const;
+
+ private:
+  engine::Pipeline pipeline_;
+  engine::DeviceHandle<VkSampler> densitySampler_;  // linear, transparent-black border
+  engine::DeviceHandle<VkSampler> clampSampler_;    // linear, clamp to edge (light)
+  engine::DeviceHandle<VkSampler> depthSampler_;    // nearest
+};
+
+// The pixel rectangle a box covers on screen (the whole screen when the box
+// reaches behind the camera).
+VkRect2D projectedRect(const glm::mat4& viewProjection, const glm::dvec3& boxMin, const glm::dvec3& boxSize, VkExtent2D extent);
+
+}  // namespace clouds

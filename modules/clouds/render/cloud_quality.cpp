@@ -1,0 +1,77 @@
+#include "modules/clouds/render/cloud_quality.h"
+
+#include <cstdio>
+
+#include "engine/scene/input_error.h"
+#include "engine/scene/json_object.h"
+
+namespace clouds {
+
+CloudQuality CloudQuality::preset(const std::string& name) {
+  CloudQuality q;
+  if (name == "low") {
+    q.samplesPerVoxel = 0.5;
+    q.maxSteps = 128;
+    q.lightScale = 0.25;
+    q.lightUpdateInterval = 0.2;
+    q.transmittanceCutoff = 0.03;
+  } else if (name == "medium") {
+    // the defaults
+  } else if (name == "high") {
+    q.samplesPerVoxel = 2.0;
+    q.maxSteps = 512;
+    q.lightScale = 1.0;
+    q.densityRadius = 2;
+    q.renderScale = 1.0;
+    q.transmittanceCutoff = 0.005;
+  } else if (name == "ultra") {
+    q.samplesPerVoxel = 4.0;
+    q.maxSteps = 1024;
+    q.lightScale = 1.0;
+    q.lightUpdateInterval = 0.0;
+    q.densityRadius = 2;
+    q.renderScale = 1.0;
+    q.transmittanceCutoff = 0.001;
+  } else {
+    throw engine::InputError("unknown cloud quality '" + name + "' (expected low, medium, high or ultra)");
+  }
+  return q;
+}
+
+void CloudQuality::apply(const engine::JsonObject& o) {
+  o.allowKeys({"preset", "samples_per_voxel", "max_steps", "light_scale", "light_update_interval", "density_radius",
+               "render_scale", "jitter", "transmittance_cutoff"});
+  if (o.has("preset")) *this = preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
+  samplesPerVoxel = o.number("samples_per_voxel", samplesPerVoxel, 0.01, 64);
+  maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(maxSteps), 1, 4096));
+  lightScale = o.number("light_scale", lightScale, 0.25, 1);
+  lightUpdateInterval = o.number("light_update_interval", lightUpdateInterval, 0, 3600);
+  densityRadius = static_cast<unsigned>(o.integer("density_radius", static_cast<int>(densityRadius), 0, 4));
+  renderScale = o.number("render_scale", renderScale, 0.5, 1);
+  jitter = o.boolean("jitter", jitter);
+  transmittanceCutoff = o.number("transmittance_cutoff", transmittanceCutoff, 0, 1);
+  validate();
+}
+
+void CloudQuality::validate() const {
+  auto fail = [](const std::string& what) { throw engine::InputError("cloud quality: " + what); };
+  if (!(samplesPerVoxel >= 0.01 && samplesPerVoxel <= 64)) fail("samples per voxel must be in [0.01, 64]");
+  if (maxSteps < 1 || maxSteps > 4096) fail("max steps must be in [1, 4096]");
+  if (lightScale != 1.0 && lightScale != 0.5 && lightScale != 0.25) fail("light scale must be 1, 0.5 or 0.25");
+  if (!(lightUpdateInterval >= 0.0)) fail("the light update interval must be >= 0 seconds");
+  if (densityRadius > 4) fail("density radius must be 0 to 4");
+  if (renderScale != 1.0 && renderScale != 0.5) fail("render scale must be 1 or 0.5");
+  if (!(transmittanceCutoff >= 0.0 && transmittanceCutoff <= 1.0)) fail("transmittance cutoff must be in [0, 1]");
+}
+
+std::string CloudQuality::describe() const {
+  char text[320];
+  std::snprintf(text, sizeof(text),
+                "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s, density radius %u, "
+                "render scale %.2f, jitter %s, transmittance cutoff %.3f",
+                samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, densityRadius, renderScale,
+                jitter ? "on" : "off", transmittanceCutoff);
+  return text;
+}
+
+}  // namespace clouds

@@ -1,0 +1,31 @@
+#pragma once
+// The speed/accuracy knobs of cloud rendering, and presets. Every knob is a
+// sky_scene flag and a scene-file field; docs/clouds_rendering.md has their
+// measured cost.
+#include <string>
+
+namespace engine {
+class JsonObject;
+}
+
+namespace clouds {
+
+struct CloudQuality {
+  double samplesPerVoxel = 1.0;       // raymarch step = smallest cell / this
+  unsigned maxSteps = 256;            // raymarch steps per pixel and cloud at most
+  double lightScale = 0.5;            // light-volume resolution: 1, 1/2 or 1/4 of the density grid
+  double lightUpdateInterval = 0.1;   // seconds between light updates while the density changes (0: every frame)
+  unsigned densityRadius = 1;         // smoothing kernel radius of simulated clouds, cells
+  double renderScale = 0.5;           // 1: full resolution; 0.5: half, with an edge-aware upsample
+  bool jitter = true;                 // per-frame jittered ray start against banding
+  double transmittanceCutoff = 0.01;  // a ray stops when less than this shows through
+
+  // "low", "medium" (the default), "high", "ultra"; throws engine::InputError otherwise.
+  static CloudQuality preset(const std::string& name);
+  // Overrides from a scene file's "cloud_quality" object.
+  void apply(const engine::JsonObject& object);
+  void validate() const;
+  std::string describe() const;
+};
+
+}  // namespace clouds

@@ -1,0 +1,26 @@
+#include "modules/clouds/render/static_density.h"
+
+#include "engine/gpu/transfer.h"
+
+namespace clouds {
+
+StaticDensity::StaticDensity(engine::GpuContext& context, const GridSize& size, const std::vector<float>& density,
+                             std::string name)
+    : size_(size),
+      name_(std::move(name)),
+      image_(context,
+             engine::ImageDesc::image3D({size.x, size.y, size.z}, pairFormat(DensityPrecision::Float),
+                                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT),
+             name_ + " density pairs") {
+  std::vector<float> pairs;
+  pairs.reserve(density.size() * 2);
+  for (float d : density) pairs.insert(pairs.end(), {d, d});
+  engine::uploadToImage(context, image_, std::as_bytes(std::span(pairs)), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  tracking_.layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;  // the upload made it visible to every later command
+}
+
+DensityFrame StaticDensity::addPasses(engine::RenderGraph& graph) {
+  return {graph.importImage(name_ + " density pairs", engine::importOf(image_, tracking_)), 1.0f};
+}
+
+}  // namespace clouds

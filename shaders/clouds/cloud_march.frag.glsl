@@ -1,0 +1,88 @@
+#version 460
+// Ray marches one cloud's box front to back (Fan et al. 2014 section 3):
+// S = albedo * sigma * (p_HG(view, sun) * light * sun + ambient), integrated
+// over each step as S (1 - T) / sigma (finite for any extinction), until the
+// scene's depth or a transmittance cutoff. Output: premultiplied radiance and
+// transmittance, composited as dst = src.rgb + src.a * dst.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/engine_interface.h"
+#include "shared/cloud_render_interface.h"
+#include "shared/clouds_interface.h"
+
+layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = 1) uniform sampler3D densityPairs;
+layout(set = 0, binding = 2) uniform sampler3D lightVolume;
+layout(set = 0, binding = 3) uniform sampler2D sceneDepth;
+layout(push_constant) uniform Push { CloudDrawPush cloud; };
+#include "engine/sky_model.glsl"
+#include "clouds/cloud_optics.glsl"
+
+layout(location = 0) out vec4 outColor;
+
+// Distance along the (unit) view ray to the terrain, or +inf for sky.
+float sceneDistance(vec2 uv, vec3 direction) {
+  float depth = texture(sceneDepth, uv).r;
+  if ((cloud.march.z & kCloudFlagFullResolution) == 0u) return depth;  // already a distance
+  if (depth <= 0.0) return 1.0 / 0.0;
+  vec4 clip = vec4(uv * 2.0 - 1.0, depth, 1.0);
+  vec4 world = frame.inverseViewProjection * clip;
+  return length(world.xyz / world.w - frame.cameraPosition.xyz);
+}
+
+void main() {
+  vec2 uv = gl_FragCoord.xy * cloud.viewport.zw;
+  vec4 far = frame.inverseViewProjection * vec4(uv * 2.0 - 1.0, 0.0, 1.0);
+  vec4 near = frame.inverseViewProjection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
+  vec3 origin = frame.cameraPosition.xyz;
+  vec3 direction = normalize(far.xyz * near.w - near.xyz * far.w);
+
+  vec3 boxMin = cloud.boxMin.xyz, boxSize = cloud.boxSize.xyz;
+  vec2 hit = intersectBox(origin, direction, boxMin, boxMin + boxSize);
+  float start = max(hit.x, 0.0);
+  float end = min(hit.y, sceneDistance(uv, direction));
+  if (end <= start) discard;
+
+  float stepLength = cloud.boxSize.w;
+  float jitter = cloud.phase.w * interleavedGradientNoise(gl_FragCoord.xy, cloud.march.y);
+  vec3 sun = frame.sunDirection.xyz;
+  float daylight = smoothstep(-0.05, 0.05, sun.y);  // below the horizon only the ambient light remains
+  // sunRadiance is what a white Lambertian surface facing the sun sends back,
+  // E / pi: the cloud scatters E p, hence the pi.
+  vec3 sunLight = frame.sunRadiance.rgb * daylight * kPi;
+  float cosTheta = dot(direction, sun);
+  vec3 ambientLight = 0.5 * (frame.skyZenith.rgb + frame.skyHorizon.rgb) * cloud.optics.z * mix(0.08, 1.0, daylight);
+  float sigmaScale = cloud.optics.x, albedo = cloud.optics.y, blend = cloud.optics.w;
+
+  vec3 radiance = vec3(0.0);
+  float transmittance = 1.0;
+  for (uint i = 0u; i < cloud.march.x; ++i) {
+    float t = start + (float(i) + jitter) * stepLength;
+    if (t >= end || transmittance < cloud.boxMin.w) break;
+    vec3 uvw = (origin + t * direction - boxMin) / boxSize;
+    float density = blendDensityPair(texture(densityPairs, uvw).rg, blend);
+    if (density <= 1e-4) continue;
+    float segment = min(stepLength, end - t);
+    float stepTransmittance = exp(-sigmaScale * density * segment);
+    float light = texture(lightVolume, uvw).r;
+    // Octave i: light^(a^i) is the light volume's transmittance at extinction a^i.
+    float sunShare = 0.0, a = 1.0, b = 1.0, c = 1.0;
+    for (uint octave = 0u; octave < cloud.march.w; ++octave) {
+      sunShare += b * phase(cosTheta, vec4(cloud.phase.xy * c, cloud.phase.z, 0.0)) * pow(light, a);
+      a *= cloud.multiple.x;
+      b *= cloud.multiple.y;
+      c *= cloud.multiple.z;
+    }
+    // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.
+    vec3 scattered = albedo * (sunLight * sunShare + ambientLight * mix(0.35, 1.0, uvw.y));
+    radiance += transmittance * scattered * (1.0 - stepTransmittance);
+    transmittance *= stepTransmittance;
+  }
+
+  // Below the cutoff the cloud counts as opaque, so the sun disk (2000x the sky)
+  // does not shine through the last percent.
+  if (transmittance < cloud.boxMin.w) transmittance = 0.0;
+  // Aerial perspective: distant clouds fade into the horizon.
+  float haze = 1.0 - exp(-start * frame.fog.x * exp(-max(origin.y + start * direction.y, 0.0) * frame.fog.y));
+  radiance = mix(radiance, skyRadiance(direction, frame) * (1.0 - transmittance), haze);
+  outColor = vec4(radiance, transmittance);
+}

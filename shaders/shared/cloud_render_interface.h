@@ -1,0 +1,42 @@
+// Constants and layouts shared by the clouds' lighting and rendering C++ and GLSL.
+#ifndef VKCLOUDS_SHARED_CLOUD_RENDER_INTERFACE_H
+#define VKCLOUDS_SHARED_CLOUD_RENDER_INTERFACE_H
+#include "shared/interop.h"
+
+SHARED_BEGIN(clouds::shared)
+
+SHARED_CONST(float, kPi, 3.14159265358979f);
+// |g| of a Henyey-Greenstein lobe is clamped to this: at |g| = 1 the lobe is a
+// delta and its peak infinite; at 0.999 the peak is 1.6e5 / sr, finite in float.
+SHARED_CONST(float, kMaxPhaseG, 0.999f);
+
+// The light volume: one dispatch per slice along the sun's dominant axis.
+SHARED_CONST(uint, kLightWorkgroupX, 8u);
+SHARED_CONST(uint, kLightWorkgroupY, 8u);
+struct LightSweepPush {
+  uvec4 size;      // light grid X, Y, Z, the slice being computed
+  uvec4 axes;      // a (dominant), b, c (the slice's axes), sweep sign (1: towards +a, 0: towards -a)
+  vec4 step;       // the offset to the predecessor point, in light cells (xyz), w: segment length in metres
+  vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: forward fraction, w: density blend factor
+};
+
+// Drawing one cloud: its box is rasterised (back faces) and ray marched.
+struct CloudDrawPush {
+  vec4 boxMin;     // xyz world metres, w: transmittance at which the march stops
+  vec4 boxSize;    // xyz metres, w: step length in metres
+  vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
+  vec4 phase;      // x: g1, y: g2, z: weight of lobe 2, w: jitter amplitude (0 or 1)
+  uvec4 march;     // x: max steps, y: frame index, z: flags, w: multiple-scattering octaves
+  vec4 viewport;   // xy: render-target size, zw: 1 / size
+  vec4 multiple;   // multiple scattering per octave: x extinction scale a, y weight b, z asymmetry scale c
+};
+SHARED_CONST(uint, kCloudFlagFullResolution, 1u);  // depth is full-resolution reversed Z (else linear distance)
+
+// Composite of half-resolution clouds onto the full-resolution HDR image.
+struct CompositePush {
+  vec4 scale;  // xy: low-res size, zw: 1 / low-res size
+};
+
+SHARED_END
+
+#endif
