@@ -10,6 +10,7 @@ add_library(clouds STATIC
   render/cloud_march_pass.cpp
   render/cloud_quality.cpp
   render/cloud_upsample.cpp
+  render/raymarch_cpu.cpp
   render/clouds_renderer.cpp
   render/static_density.cpp
   sim/bit_packing.cpp

@@ -1,0 +1,48 @@
+#pragma once
+// The ray march of cloud_march.frag.glsl in double precision, for single
+// pixels: the CPU reference the GPU is checked against, and where the
+// numerical properties (transmittance in [0, 1], never increasing along a
+// ray, finite radiance) are tested step by step. It leaves out the aerial
+// perspective (test with fog density 0).
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "modules/clouds/light/scattering.h"
+#include "modules/clouds/render/cloud_quality.h"
+#include "modules/clouds/sim/grid.h"
+
+namespace clouds {
+
+struct CpuCloud {
+  GridSize grid;
+  std::vector<float> density;  // blended, x fastest
+  GridSize lightGrid;
+  std::vector<double> light;
+  glm::dvec3 boxMin{0.0};
+  glm::dvec3 boxSize{1.0};
+  Scattering scattering;
+};
+
+struct CpuSky {
+  glm::dvec3 sunDirection{0.0, 1.0, 0.0};
+  glm::dvec3 sunRadiance{1.0};  // E / pi, as in FrameUniforms
+  glm::dvec3 skyZenith{0.0};
+  glm::dvec3 skyHorizon{0.0};
+};
+
+struct CpuMarch {
+  glm::dvec3 radiance{0.0};
+  double transmittance = 1.0;
+  std::vector<double> transmittances;  // after each sample that met cloud
+  int samples = 0;
+};
+
+// `sceneDistance`: where the terrain stops the ray (+inf for sky). `jitter` in [0, 1).
+CpuMarch marchRayCpu(const CpuCloud& cloud, const CpuSky& sky, const glm::dvec3& origin, const glm::dvec3& direction,
+                     double sceneDistance, const CloudQuality& quality, double jitter = 0.0);
+
+// Trilinear with clamp-to-edge, as the light volume's sampler reads it.
+double sampleLight(const std::vector<double>& light, const GridSize& size, const glm::dvec3& uvw);
+
+}  // namespace clouds

@@ -1,0 +1,216 @@
+// Lighting and ray marching on the GPU against the CPU references, and the
+// numerical extremes: everything finite, transmittance in [0, 1], light never
+// above the incident light.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "tests/support/cloud_harness.h"
+#include "tests/support/gpu_test.h"
+
+namespace clouds {
+namespace {
+
+using testing::CloudHarness;
+using testing::HarnessResult;
+using testing::HarnessScene;
+
+class CloudRenderTest : public engine::testing::GpuTest {
+ protected:
+  static void SetUpTestSuite() {
+    GpuTest::SetUpTestSuite();
+    harness_ = std::make_unique<CloudHarness>(context());
+  }
+  static void TearDownTestSuite() {
+    harness_.reset();
+    GpuTest::TearDownTestSuite();
+  }
+
+  static HarnessScene baseScene() {
+    HarnessScene scene;
+    scene.camera.position = {0.0f, 950.0f, 600.0f};
+    scene.camera.yawDegrees = 0.0f;
+    scene.camera.pitchDegrees = 0.0f;
+    scene.scattering.extinction = 0.02;
+    scene.quality.jitter = false;
+    scene.quality.lightScale = 1.0;
+    return scene;
+  }
+
+  // Finite, non-negative radiance and transmittance in [0, 1] everywhere; light in [0, 1].
+  static void expectSane(const HarnessResult& r, const std::string& what) {
+    for (const glm::vec4& p : r.pixels) {
+      ASSERT_TRUE(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b) && std::isfinite(p.a)) << what;
+      ASSERT_GE(std::min({p.r, p.g, p.b}), 0.0f) << what;
+      ASSERT_GE(p.a, 0.0f) << what;
+      ASSERT_LE(p.a, 1.0f) << what;
+    }
+    for (float l : r.light) {
+      ASSERT_TRUE(std::isfinite(l)) << what;
+      ASSERT_GE(l, 0.0f) << what;
+      ASSERT_LE(l, 1.0f) << what;
+    }
+  }
+
+  // The CPU march of the centre pixel: transmittance never rises and stays in [0, 1].
+  static CpuMarch expectMonotoneCentre(const HarnessResult& r, const HarnessScene& scene, const std::string& what) {
+    const CpuMarch march = r.cpuPixel(scene.extent.width / 2, scene.extent.height / 2, scene.extent, scene.quality);
+    double previous = 1.0;
+    for (double t : march.transmittances) {
+      EXPECT_LE(t, previous) << what;
+      EXPECT_GE(t, 0.0) << what;
+      previous = t;
+    }
+    EXPECT_TRUE(std::isfinite(march.radiance.r + march.radiance.g + march.radiance.b)) << what;
+    return march;
+  }
+
+  static inline std::unique_ptr<CloudHarness> harness_;
+};
+
+TEST_F(CloudRenderTest, LightVolumeMatchesTheCpuForEveryScaleAndSun) {
+  for (double scale : {1.0, 0.5, 0.25})
+    for (const glm::vec2 sun : {glm::vec2(0, 90), glm::vec2(90, 0), glm::vec2(35, 40), glm::vec2(200, 12), glm::vec2(-60, -20)}) {
+      HarnessScene scene = baseScene();
+      scene.quality.lightScale = scale;
+      scene.scattering.extinction = 0.05;
+      scene.environment.sunAzimuthDegrees = sun.x;
+      scene.environment.sunElevationDegrees = sun.y;
+      const HarnessResult r = harness_->render(scene);
+      ASSERT_EQ(r.light.size(), r.cpuLight.size());
+      double worst = 0.0;
+      for (std::size_t i = 0; i < r.light.size(); ++i) worst = std::max(worst, std::abs(r.light[i] - r.cpuLight[i]));
+      EXPECT_LT(worst, 5e-3) << "scale " << scale << " sun " << sun.x << "/" << sun.y;
+    }
+}
+
+TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
+  for (double samples : {1.0, 2.5}) {
+    HarnessScene scene = baseScene();
+    scene.quality.samplesPerVoxel = samples;
+    scene.scattering.phase.weight2 = 0.3;  // a two-lobe phase
+    const HarnessResult r = harness_->render(scene);
+    expectSane(r, "comparison");
+    int hits = 0;
+    for (uint32_t y = 0; y < scene.extent.height; y += 3)
+      for (uint32_t x = 0; x < scene.extent.width; x += 3) {
+        const CpuMarch cpu = r.cpuPixel(x, y, scene.extent, scene.quality);
+        const glm::vec4 gpu = r.pixels[y * scene.extent.width + x];
+        hits += cpu.samples > 0;
+        EXPECT_NEAR(gpu.a, cpu.transmittance, 0.005) << x << "," << y;
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(gpu[c], cpu.radiance[c], 0.005 + 0.01 * cpu.radiance[c]) << x << "," << y << " channel " << c;
+      }
+    EXPECT_GT(hits, 20) << "the cloud should cover part of the image";
+    double worstRadiance = 0.0, worstTransmittance = 0.0, peak = 0.0;
+    for (uint32_t y = 0; y < scene.extent.height; ++y)
+      for (uint32_t x = 0; x < scene.extent.width; ++x) {
+        const CpuMarch cpu = r.cpuPixel(x, y, scene.extent, scene.quality);
+        const glm::vec4 gpu = r.pixels[y * scene.extent.width + x];
+        worstRadiance = std::max(worstRadiance, std::abs(gpu.r - cpu.radiance.r));
+        worstTransmittance = std::max(worstTransmittance, std::abs(gpu.a - cpu.transmittance));
+        peak = std::max(peak, cpu.radiance.r);
+      }
+    std::printf("samples/voxel %.1f: %d of %u pixels hit; max |radiance difference| %.4f (peak %.3f), transmittance %.4f\n",
+                samples, hits, (scene.extent.width / 3 + 1) * (scene.extent.height / 3), worstRadiance, peak, worstTransmittance);
+  }
+}
+
+TEST_F(CloudRenderTest, ExtremeExtinctionAndAlbedo) {
+  for (double extinction : {0.0, 1e-6, 1.0, 1e4})
+    for (double albedo : {0.0, 1.0}) {
+      HarnessScene scene = baseScene();
+      scene.scattering.extinction = extinction;
+      scene.scattering.albedo = albedo;
+      const std::string what = "extinction " + std::to_string(extinction) + " albedo " + std::to_string(albedo);
+      const HarnessResult r = harness_->render(scene);
+      expectSane(r, what);
+      const CpuMarch centre = expectMonotoneCentre(r, scene, what);
+      const glm::vec4 gpu = r.pixels[(scene.extent.height / 2) * scene.extent.width + scene.extent.width / 2];
+      if (extinction == 0.0) {
+        EXPECT_EQ(gpu.a, 1.0f) << what;  // nothing to see
+        EXPECT_EQ(gpu.r, 0.0f) << what;
+      }
+      if (extinction == 1e4) {
+        EXPECT_EQ(gpu.a, 0.0f) << what;  // opaque
+      }
+      if (albedo == 0.0) {
+        EXPECT_EQ(gpu.r, 0.0f) << what;  // black: absorbs everything
+      }
+      EXPECT_NEAR(gpu.a, centre.transmittance, 0.01) << what;
+    }
+}
+
+TEST_F(CloudRenderTest, SunAtZenithHorizonBelowAlongEachAxisAndADiagonal) {
+  const glm::vec2 suns[] = {{0, 90}, {0, 0}, {0, -30}, {90, 0}, {180, 0}, {270, 0}, {0, -90}, {45, 35.26f}};
+  float litRadiance = 0.0f;
+  for (const glm::vec2 sun : suns) {
+    HarnessScene scene = baseScene();
+    scene.environment.sunAzimuthDegrees = sun.x;
+    scene.environment.sunElevationDegrees = sun.y;
+    const std::string what = "sun " + std::to_string(sun.x) + "/" + std::to_string(sun.y);
+    const HarnessResult r = harness_->render(scene);
+    expectSane(r, what);
+    expectMonotoneCentre(r, scene, what);
+    const glm::vec4 centre = r.pixels[(scene.extent.height / 2) * scene.extent.width + scene.extent.width / 2];
+    if (sun.y == 90) litRadiance = centre.r;
+    if (sun.y < -10) {
+      // Below the horizon only the ambient light remains; without it, nothing.
+      EXPECT_LT(centre.r, 0.2f * litRadiance) << what;
+      HarnessScene dark = scene;
+      dark.scattering.ambient = 0.0;
+      const HarnessResult black = harness_->render(dark);
+      for (const glm::vec4& p : black.pixels) ASSERT_EQ(p.r + p.g + p.b, 0.0f) << what;
+    }
+  }
+}
+
+TEST_F(CloudRenderTest, OneStepAndManySteps) {
+  for (unsigned steps : {1u, 4096u}) {
+    HarnessScene scene = baseScene();
+    scene.quality.maxSteps = steps;
+    scene.quality.samplesPerVoxel = steps == 1 ? 1.0 : 64.0;
+    const std::string what = "steps " + std::to_string(steps);
+    const HarnessResult r = harness_->render(scene);
+    expectSane(r, what);
+    const CpuMarch centre = expectMonotoneCentre(r, scene, what);
+    EXPECT_LE(centre.samples, static_cast<int>(steps)) << what;
+  }
+}
+
+TEST_F(CloudRenderTest, CameraInsideOnAFaceAndFarAway) {
+  struct Place {
+    const char* name;
+    glm::vec3 position;
+  };
+  const Place places[] = {{"inside", {0, 950, -25}}, {"on the front face", {0, 950, 150}}, {"100 km away", {0, 950, 100000}}};
+  for (const Place& place : places) {
+    HarnessScene scene = baseScene();
+    scene.camera.position = place.position;
+    const HarnessResult r = harness_->render(scene);
+    expectSane(r, place.name);
+    const CpuMarch centre = expectMonotoneCentre(r, scene, place.name);
+    const glm::vec4 gpu = r.pixels[(scene.extent.height / 2) * scene.extent.width + scene.extent.width / 2];
+    EXPECT_NEAR(gpu.a, centre.transmittance, 0.01) << place.name;
+    if (std::string(place.name) != "100 km away") {
+      EXPECT_LT(gpu.a, 0.9f) << place.name << ": the cloud must be seen";
+    }
+  }
+}
+
+TEST_F(CloudRenderTest, OneVoxelAndFlatGrids) {
+  for (const GridSize grid : {GridSize{1, 1, 1}, GridSize{256, 1, 256}}) {
+    HarnessScene scene = baseScene();
+    scene.grid = grid;
+    scene.density.assign(grid.voxels(), 0.8f);
+    const std::string what = "grid " + grid.text();
+    const HarnessResult r = harness_->render(scene);
+    expectSane(r, what);
+    expectMonotoneCentre(r, scene, what);
+  }
+}
+
+}  // namespace
+}  // namespace clouds

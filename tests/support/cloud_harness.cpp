@@ -1,0 +1,116 @@
+#include "tests/support/cloud_harness.h"
+
+#include <cstring>
+#include <limits>
+
+#include "engine/gpu/context.h"
+#include "engine/gpu/transfer.h"
+
+namespace clouds::testing {
+
+std::vector<float> blobDensity(const GridSize& size) {
+  std::vector<float> density(size.voxels());
+  for (uint32_t z = 0; z < size.z; ++z)
+    for (uint32_t y = 0; y < size.y; ++y)
+      for (uint32_t x = 0; x < size.x; ++x) {
+        const glm::dvec3 p((x + 0.5) / size.x - 0.5, (y + 0.5) / size.y - 0.5, (z + 0.5) / size.z - 0.5);
+        density[size.index(x, y, z)] = static_cast<float>(std::exp(-glm::dot(p, p) / 0.04));
+      }
+  return density;
+}
+
+CloudHarness::CloudHarness(engine::GpuContext& context) : context_(context), pipelines_(context), march_(context) {}
+
+CpuMarch HarnessResult::cpuPixel(uint32_t x, uint32_t y, VkExtent2D extent, const CloudQuality& quality) const {
+  const glm::dvec2 uv((x + 0.5) / extent.width, (y + 0.5) / extent.height);
+  const glm::dmat4 inverse(frame.inverseViewProjection);
+  const glm::dvec4 far = inverse * glm::dvec4(uv * 2.0 - 1.0, 0.0, 1.0);
+  const glm::dvec4 near = inverse * glm::dvec4(uv * 2.0 - 1.0, 1.0, 1.0);
+  const glm::dvec3 direction = glm::normalize(glm::dvec3(far) * near.w - glm::dvec3(near) * far.w);
+  return marchRayCpu(cpuCloud, cpuSky, glm::dvec3(frame.cameraPosition), direction,
+                     std::numeric_limits<double>::infinity(), quality, 0.0);
+}
+
+HarnessResult CloudHarness::render(const HarnessScene& scene) {
+  HarnessResult result;
+  const std::vector<float> density = scene.density.empty() ? blobDensity(scene.grid) : scene.density;
+  engine::Environment environment = scene.environment;
+  environment.fogDensity = 0.0f;
+  result.frame = engine::makeFrameUniforms(scene.camera, environment, scene.extent, 0.0, 0);
+  engine::FrameUniformBuffer uniforms(context_);
+  uniforms.write(result.frame);
+
+  StaticDensity cloudDensity(context_, scene.grid, density, "harness");
+  CloudLight light(context_, pipelines_.light, scene.grid, {scene.quality.lightScale, 0.0}, "harness");
+  const VkDeviceSize bytes = VkDeviceSize{scene.extent.width} * scene.extent.height * 8;  // RGBA16F
+  engine::Buffer readback(context_, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "harness pixels");
+  engine::ResourceState readbackState;
+  engine::TransientPool transients(context_);
+  engine::RenderGraph graph;
+
+  const DensityFrame pairs = cloudDensity.addPasses(graph);
+  CloudFrame cloud;
+  cloud.pairs = pairs.pairs;
+  cloud.blend = 1.0f;
+  cloud.boxMin = scene.boxMin;
+  cloud.boxSize = scene.boxSize;
+  cloud.grid = scene.grid;
+  cloud.scattering = scene.scattering;
+  const glm::dvec3 sun(result.frame.sunDirection);
+  cloud.light = light.addPasses(graph, {pairs.pairs, 1.0f, false, scene.boxSize, sun, scene.scattering, 0.0});
+
+  struct Depth {
+    engine::ImageHandle depth;
+  };
+  const engine::ImageHandle depth = graph.addPass<Depth>(
+      "clear depth",
+      [&](engine::PassBuilder& b, Depth& d) {
+        d.depth = b.depthAttachment(
+            b.createImage("depth", engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, VK_FORMAT_D32_SFLOAT)),
+            engine::LoadOp::Clear, 0.0f);
+      },
+      [](const engine::PassResources&, const Depth&, VkCommandBuffer) {}).depth;
+  CloudQuality quality = scene.quality;
+  quality.renderScale = 1.0;
+  // The pass draws into RGBA16F, as in a frame; cleared to no cloud (0, 0, 0, 1).
+  const engine::ImageHandle target =
+      graph.createImage("harness target", engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, CloudMarchPass::kTargetFormat));
+  const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth, true}, {cloud}, quality,
+                                               uniforms.get(), result.frame, 0);
+  engine::ImportedBuffer imported = engine::importOf(readback, readbackState);
+  imported.hasFinalAccess = true;
+  imported.finalAccess = engine::Access::HostRead;
+  const engine::BufferHandle out = graph.importBuffer("harness readback", imported);
+  struct Copy {
+    engine::ImageHandle image;
+    engine::BufferHandle buffer;
+  };
+  graph.addPass<Copy>(
+      "harness copy",
+      [&](engine::PassBuilder& b, Copy& d) {
+        d.image = b.read(drawn, engine::Access::TransferSrc);
+        d.buffer = b.write(out, engine::Access::TransferDst);
+      },
+      [extent = scene.extent](const engine::PassResources& r, const Copy& d, VkCommandBuffer cmd) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {extent.width, extent.height, 1};
+        vkCmdCopyImageToBuffer(cmd, r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(d.buffer), 1, &region);
+      });
+  context_.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context_, cmd, transients, nullptr}); });
+
+  const auto* halves = static_cast<const uint16_t*>(readback.mapped());
+  result.pixels.resize(std::size_t{scene.extent.width} * scene.extent.height);
+  for (std::size_t i = 0; i < result.pixels.size(); ++i)
+    for (int c = 0; c < 4; ++c) result.pixels[i][c] = glm::unpackHalf1x16(halves[i * 4 + c]);
+  result.light = light.read();
+
+  result.cpuCloud = {scene.grid, density, light.size(), {}, scene.boxMin, scene.boxSize, scene.scattering};
+  result.cpuLight = lightVolumeCpu(density, scene.grid, light.size(), scene.boxSize, sun, scene.scattering);
+  result.cpuCloud.light = result.cpuLight;
+  result.cpuSky = {sun, glm::dvec3(result.frame.sunRadiance), glm::dvec3(result.frame.skyZenith),
+                   glm::dvec3(result.frame.skyHorizon)};
+  return result;
+}
+
+}  // namespace clouds::testing
