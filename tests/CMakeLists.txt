@@ -126,3 +126,21 @@ vkclouds_cli_test(cloudsim_init_shape 2 "state shape" ${CLOUDSIM} --size 8,8,8 -
 set_tests_properties(cli.cloudsim_init_shape PROPERTIES DEPENDS cli.cloudsim_dump_cpu)
 vkclouds_cli_test(cloudsim_resume 0 "step     10" ${CLOUDSIM} ${CLOUD_ARGS} --steps 10 --init ${OUT}/cpu_state.npy)
 set_tests_properties(cli.cloudsim_resume PROPERTIES DEPENDS cli.cloudsim_dump_cpu)
+
+# sky_scene's cloud flags and files.
+vkclouds_cli_test(sky_quality 2 "--quality" ${SKY} --headless --quality extreme)
+vkclouds_cli_test(sky_light_scale 2 "--light-scale" ${SKY} --headless --light-scale 0.3)
+vkclouds_cli_test(sky_render_scale 2 "--render-scale" ${SKY} --headless --render-scale 0.7)
+vkclouds_cli_test(sky_bad_density 2 "not a .npy file" ${SKY} --headless --density ${DATA}/invalid.json)
+vkclouds_cli_test(sky_bad_cloud 2 "clouds\\[0\\].albedo: 1.5 is out of range" ${SKY} --headless --scene ${DATA}/scene_bad_cloud.json)
+vkclouds_cli_test(sky_two_clouds 0 "clouds: 2" ${SKY} --headless --validation --width 64 --height 40 --frames 4
+                  --frame-seconds 0.1 --scene ${DATA}/scene_clouds.json --out ${OUT}/two_clouds.png)
+vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s, density radius 2, render scale 1.00, jitter off"
+                  ${SKY} --headless --width 48 --height 32 --samples-per-voxel 3 --max-steps 77 --light-scale 0.25
+                  --light-interval 0 --density-radius 2 --render-scale 1 --no-jitter --out ${OUT}/knobs.png)
+add_test(NAME cli.sky_static_density COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_static_density.sh ${SKY}
+         ${SYSTEM_PYTHON} ${OUT}/gpu_density.npy ${OUT})
+set_tests_properties(cli.sky_static_density PROPERTIES DEPENDS cli.cloudsim_dump_gpu LABELS cli)
+add_test(NAME cli.sky_time_lapse COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DDIR=${OUT}/time_lapse
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_time_lapse.cmake)
+set_tests_properties(cli.sky_time_lapse PROPERTIES LABELS cli)

@@ -14,6 +14,7 @@ shared::FrameUniforms makeFrameUniforms(const Camera& camera, const Environment&
   u.viewProjection = camera.projection(aspect) * camera.view();
   u.inverseViewProjection = glm::inverse(u.viewProjection);
   u.cameraPosition = glm::vec4(camera.position, 1.0f);
+  u.cameraForward = glm::vec4(camera.forward(), camera.nearPlane);
   u.sunDirection = glm::vec4(environment.sunDirection(), std::cos(glm::radians(environment.sunAngularRadiusDegrees)));
   u.sunRadiance = glm::vec4(environment.sunRadiance(), 0.0f);
   u.skyZenith = glm::vec4(environment.skyZenith, 0.0f);

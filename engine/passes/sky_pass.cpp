@@ -11,18 +11,21 @@ SkyPass::SkyPass(GpuContext& context) {
   desc.vertexSpirv = engineShader("fullscreen.vert");
   desc.fragmentSpirv = engineShader("sky.frag");
   desc.colorFormats = {kHdrFormat};
+  desc.depthFormat = kDepthFormat;
+  desc.depthTest = true;
+  desc.depthCompare = VK_COMPARE_OP_EQUAL;  // the triangle is at depth 0: only where nothing was drawn
   pipeline_ = createGraphicsPipeline(context, desc);
 }
 
-ImageHandle SkyPass::add(RenderGraph& graph, VkExtent2D extent, VkBuffer frameUniforms) const {
+ImageHandle SkyPass::add(RenderGraph& graph, ImageHandle hdr, ImageHandle depth, VkBuffer frameUniforms) const {
   struct Data {
     ImageHandle hdr;
   };
   return graph.addPass<Data>(
       "sky",
       [&](PassBuilder& b, Data& d) {
-        d.hdr = b.colorAttachment(b.createImage("hdr", ImageDesc::image2D(extent.width, extent.height, kHdrFormat)),
-                                  LoadOp::DontCare);
+        b.depthTest(depth);
+        d.hdr = b.colorAttachment(hdr, LoadOp::Load);
       },
       [this, frameUniforms](const PassResources&, const Data&, VkCommandBuffer cmd) {
         pipeline_.bind(cmd);

@@ -1,6 +1,7 @@
 #pragma once
-// Sky background: fills a new HDR colour target with the analytic sky and
-// the sun disk. The first pass of a frame; later passes draw over it.
+// Sky background: the analytic sky and the sun disk, drawn after the
+// terrain where its depth test finds nothing in front (reversed Z: depth 0),
+// so covered pixels cost nothing.
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
 
@@ -9,10 +10,11 @@ namespace engine {
 class SkyPass {
  public:
   static constexpr VkFormat kHdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
   explicit SkyPass(GpuContext& context);
-  // Returns the HDR target, sized `extent`.
-  ImageHandle add(RenderGraph& graph, VkExtent2D extent, VkBuffer frameUniforms) const;
+  // Draws into `hdr` where `depth` is still clear; returns the new `hdr`.
+  ImageHandle add(RenderGraph& graph, ImageHandle hdr, ImageHandle depth, VkBuffer frameUniforms) const;
 
  private:
   Pipeline pipeline_;

@@ -27,32 +27,36 @@ TerrainPass::TerrainPass(GpuContext& context) {
   desc.depthFormat = kDepthFormat;
   desc.depthTest = true;
   desc.depthWrite = true;
+  desc.cullMode = VK_CULL_MODE_BACK_BIT;  // lavapipe is triangle-bound: a fifth of a heightfield faces away
   pipeline_ = createGraphicsPipeline(context, desc);
+  desc.name = "terrain double-sided";
+  desc.cullMode = VK_CULL_MODE_NONE;
+  doubleSidedPipeline_ = createGraphicsPipeline(context, desc);
 }
 
-TerrainPass::Output TerrainPass::add(RenderGraph& graph, ImageHandle hdr, const GpuMesh* mesh,
+TerrainPass::Output TerrainPass::add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh,
                                      VkBuffer frameUniforms) const {
   return graph.addPass<Output>(
       "terrain",
       [&](PassBuilder& b, Output& out) {
-        const ImageDesc& target = graph.imageDesc(hdr);
-        out.color = b.colorAttachment(hdr, LoadOp::Load);
-        out.depth = b.depthAttachment(
-            b.createImage("depth", ImageDesc::image2D(target.extent.width, target.extent.height, kDepthFormat)),
-            LoadOp::Clear, 0.0f);
+        out.color = b.colorAttachment(b.createImage("hdr", ImageDesc::image2D(extent.width, extent.height, SkyPass::kHdrFormat)),
+                                      LoadOp::Clear);
+        out.depth = b.depthAttachment(b.createImage("depth", ImageDesc::image2D(extent.width, extent.height, kDepthFormat)),
+                                      LoadOp::Clear, 0.0f);
       },
       [this, mesh, frameUniforms](const PassResources&, const Output&, VkCommandBuffer cmd) {
         if (mesh == nullptr) return;
-        pipeline_.bind(cmd);
         const VkDeviceSize offset = 0;
         const VkBuffer vertices = mesh->vertexBuffer();
         vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
         vkCmdBindIndexBuffer(cmd, mesh->indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
         for (const Primitive& primitive : mesh->primitives()) {
           const Material& material = mesh->materials()[primitive.material];
-          DescriptorWriter(pipeline_).buffer(0, frameUniforms).image(1, mesh->textureView(material), mesh->sampler()).push(cmd);
+          const Pipeline& pipeline = material.doubleSided ? doubleSidedPipeline_ : pipeline_;
+          pipeline.bind(cmd);
+          DescriptorWriter(pipeline).buffer(0, frameUniforms).image(1, mesh->textureView(material), mesh->sampler()).push(cmd);
           const shared::TerrainPush push{material.baseColorFactor, glm::uvec4(material.baseColorTexture >= 0 ? 1u : 0u, 0, 0, 0)};
-          pipeline_.push(cmd, push);
+          pipeline.push(cmd, push);
           vkCmdDrawIndexed(cmd, primitive.indexCount, 1, primitive.firstIndex, 0, 0);
         }
       });

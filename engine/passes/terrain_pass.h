@@ -1,6 +1,7 @@
 #pragma once
 // Terrain: forward Lambert shading from the sun plus sky ambient and aerial
-// perspective, over the sky, with a reversed-Z depth buffer.
+// perspective, with a reversed-Z depth buffer. The first pass of a frame: it
+// creates the HDR target (the sky pass then fills what it left clear).
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
 
@@ -18,11 +19,12 @@ class TerrainPass {
   };
 
   explicit TerrainPass(GpuContext& context);
-  // `mesh` may be null (no terrain): the depth is then only cleared.
-  Output add(RenderGraph& graph, ImageHandle hdr, const GpuMesh* mesh, VkBuffer frameUniforms) const;
+  // `mesh` may be null (no terrain): colour and depth are then only cleared.
+  Output add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh, VkBuffer frameUniforms) const;
 
  private:
-  Pipeline pipeline_;
+  Pipeline pipeline_;            // back faces culled
+  Pipeline doubleSidedPipeline_;  // for glTF doubleSided materials
 };
 
 }  // namespace engine

@@ -126,6 +126,7 @@ class Loader {
       const auto& pbr = material.pbrMetallicRoughness;
       Material out;
       out.name = material.name;
+      out.doubleSided = material.doubleSided;
       out.baseColorFactor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
       const int texture = pbr.baseColorTexture.index;
       if (texture >= 0 && static_cast<std::size_t>(texture) < result_.mesh.textures.size()) {

@@ -27,6 +27,7 @@ struct Material {
   std::string name;
   glm::vec4 baseColorFactor{1.0f};
   int32_t baseColorTexture = -1;  // index into MeshData::textures
+  bool doubleSided = false;       // glTF doubleSided: draw back faces too
 };
 
 struct Primitive {

@@ -31,7 +31,6 @@ vkclouds_embed_shaders(clouds FUNCTION clouds::cloudShader SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/clouds/density_blend.comp.glsl
   ${PROJECT_SOURCE_DIR}/shaders/clouds/light_sweep.comp.glsl
   ${PROJECT_SOURCE_DIR}/shaders/clouds/cloud_march.frag.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/clouds/depth_downsample.frag.glsl
   ${PROJECT_SOURCE_DIR}/shaders/clouds/cloud_composite.frag.glsl
 )
 target_link_libraries(clouds PUBLIC engine)

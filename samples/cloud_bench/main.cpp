@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/gpu/context.h"
+#include "samples/cloud_bench/frame_bench.h"
 #include "samples/cloud_bench/sim_bench.h"
 
 namespace {
@@ -35,13 +36,26 @@ void printSimulation(const std::vector<bench::SimBenchResult>& results) {
               "state planes in and out, the two event-mask planes and the threshold codes of words inside the cloud's shape.\n");
 }
 
+// Fan et al. 2014, Table 1 (GeForce GTX 550 Ti): frames per second by grid.
+const char* paperFps(uint32_t grid) { return grid == 64 ? "70-80" : grid == 128 ? "~30" : grid == 256 ? "<10" : "-"; }
+
+void printFrames(const std::vector<bench::FrameBenchResult>& results, const bench::FrameBenchOptions& options) {
+  std::printf("\nFull frame at %ux%u, quality %s, one CA step per frame; mean GPU ms per pass\n", options.width,
+              options.height, options.quality.c_str());
+  for (const bench::FrameBenchResult& r : results) {
+    std::printf("%u^3: %.2f ms/frame = %.1f fps (paper: %s fps)\n", r.grid, r.frameMs, 1000.0 / r.frameMs, paperFps(r.grid));
+    for (const std::string& pass : r.passes) std::printf("    %-26s %8.3f\n", pass.c_str(), r.passMs.at(pass));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<uint32_t> sizes = {64, 128, 256};
   std::string jsonFile, device;
   bench::SimBenchOptions options;
-  bool noCpu = false;
+  bool noCpu = false, frame = false;
+  bench::FrameBenchOptions frameOptions;
   CLI::App app{"cloud_bench: cloud simulation timings with same-run baselines"};
   app.add_option("--sizes", sizes, "cube grid edges")->delimiter(',')->check(CLI::Range(8u, 512u));
   app.add_option("--iterations", options.gpuIterations, "timed GPU runs per kernel")->check(CLI::Range(3, 60));
@@ -49,6 +63,10 @@ int main(int argc, char** argv) {
   app.add_option("--rule", options.rule, "neighbour rule of the measured cloud")
       ->check(CLI::IsMember({"dobashi", "dobashi_wind", "fan2014"}));
   app.add_option("--t-ext", options.extinctionDelay, "extinction delay of the measured cloud")->check(CLI::Range(0u, 255u));
+  app.add_flag("--frame", frame, "measure the full sky-scene frame instead of the simulation kernels");
+  app.add_option("--quality", frameOptions.quality, "--frame: cloud quality preset")
+      ->check(CLI::IsMember({"low", "medium", "high", "ultra"}));
+  app.add_option("--frames", frameOptions.frames, "--frame: measured frames per grid")->check(CLI::Range(1, 1000));
   app.add_option("--json", jsonFile, "also write the results as JSON");
   app.add_option("--device", device, "Vulkan device name filter");
   try {
@@ -65,6 +83,20 @@ int main(int argc, char** argv) {
     contextOptions.deviceName = device;
     engine::GpuContext context(contextOptions);
     std::cout << "device: " << context.gpu().name() << "\n";
+    if (frame) {
+      std::vector<bench::FrameBenchResult> frames;
+      nlohmann::json json = {{"device", context.gpu().name()}, {"quality", frameOptions.quality},
+                             {"width", frameOptions.width}, {"height", frameOptions.height}, {"frames", nlohmann::json::array()}};
+      for (uint32_t size : sizes) {
+        frames.push_back(bench::benchmarkFrame(context, size, frameOptions));
+        const bench::FrameBenchResult& r = frames.back();
+        json["frames"].push_back({{"grid", size}, {"frame_ms", r.frameMs}, {"fps", 1000.0 / r.frameMs},
+                                  {"paper_fps", paperFps(size)}, {"passes_ms", r.passMs}});
+      }
+      printFrames(frames, frameOptions);
+      if (!jsonFile.empty()) std::ofstream(jsonFile) << json.dump(2) << "\n";
+      return 0;
+    }
     std::vector<bench::SimBenchResult> results;
     std::cout << "cloud: rule " << options.rule << ", t_ext " << options.extinctionDelay << "\n";
     nlohmann::json json = {{"device", context.gpu().name()}, {"rule", options.rule}, {"t_ext", options.extinctionDelay},

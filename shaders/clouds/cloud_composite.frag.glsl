@@ -1,6 +1,6 @@
 #version 460
 // Half-resolution clouds onto the full-resolution HDR image: of the four
-// nearest low-resolution texels, the ones whose scene distance matches this
+// nearest low-resolution texels, the ones whose scene depth matches this
 // pixel's weigh most (an edge-aware upsample), so clouds stay behind the
 // terrain's silhouettes. Output blended as dst = src.rgb + src.a * dst.
 #extension GL_GOOGLE_include_directive : require
@@ -8,22 +8,20 @@
 #include "shared/cloud_render_interface.h"
 
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
-layout(set = 0, binding = 1) uniform sampler2D clouds;        // rgb radiance, a transmittance (half resolution)
-layout(set = 0, binding = 2) uniform sampler2D lowDistance;   // half-resolution scene distance
-layout(set = 0, binding = 3) uniform sampler2D sceneDepth;    // full-resolution reversed Z
+layout(set = 0, binding = 1) uniform sampler2D clouds;      // rgb radiance, a transmittance (half resolution)
+layout(set = 0, binding = 2) uniform sampler2D sceneDepth;  // full-resolution reversed Z (nearest)
 layout(push_constant) uniform Push { CompositePush pc; };
 layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 outColor;
 
-float fullDistance() {
-  float depth = texture(sceneDepth, uv).r;
-  if (depth <= 0.0) return 1.0 / 0.0;
-  vec4 world = frame.inverseViewProjection * vec4(uv * 2.0 - 1.0, depth, 1.0);
-  return length(world.xyz / world.w - frame.cameraPosition.xyz);
+// View depth in metres (+inf for sky) of the full-resolution texel nearest `at`.
+float viewDepth(vec2 at) {
+  float depth = texture(sceneDepth, at).r;
+  return depth <= 0.0 ? 1.0 / 0.0 : frame.cameraForward.w / depth;
 }
 
 void main() {
-  float here = fullDistance();
+  float here = viewDepth(uv);
   vec2 texel = uv * pc.scale.xy - 0.5;
   vec2 base = floor(texel), f = texel - base;
   vec4 sum = vec4(0.0);
@@ -32,7 +30,7 @@ void main() {
     vec2 corner = base + vec2(i & 1, i >> 1);
     vec2 at = (clamp(corner, vec2(0.0), pc.scale.xy - 1.0) + 0.5) * pc.scale.zw;
     float bilinear = ((i & 1) != 0 ? f.x : 1.0 - f.x) * ((i >> 1) != 0 ? f.y : 1.0 - f.y);
-    float there = texture(lowDistance, at).r;
+    float there = viewDepth(at);  // the depth the half-resolution march stopped at
     // Relative depth agreement; sky matches sky.
     float agreement = (isinf(here) && isinf(there)) ? 1.0 : 1.0 / (1e-3 + abs(here - there) / max(min(here, there), 1.0));
     float w = bilinear * agreement + 1e-6;

@@ -19,14 +19,13 @@ layout(push_constant) uniform Push { CloudDrawPush cloud; };
 
 layout(location = 0) out vec4 outColor;
 
-// Distance along the (unit) view ray to the terrain, or +inf for sky.
+// Distance along the (unit) view ray to the terrain, or +inf for sky. At
+// half resolution this reads the full-resolution depth nearest the pixel's
+// centre, as the composite does.
 float sceneDistance(vec2 uv, vec3 direction) {
   float depth = texture(sceneDepth, uv).r;
-  if ((cloud.march.z & kCloudFlagFullResolution) == 0u) return depth;  // already a distance
   if (depth <= 0.0) return 1.0 / 0.0;
-  vec4 clip = vec4(uv * 2.0 - 1.0, depth, 1.0);
-  vec4 world = frame.inverseViewProjection * clip;
-  return length(world.xyz / world.w - frame.cameraPosition.xyz);
+  return frame.cameraForward.w / depth / dot(direction, frame.cameraForward.xyz);
 }
 
 void main() {
@@ -53,6 +52,19 @@ void main() {
   vec3 ambientLight = 0.5 * (frame.skyZenith.rgb + frame.skyHorizon.rgb) * cloud.optics.z * mix(0.08, 1.0, daylight);
   float sigmaScale = cloud.optics.x, albedo = cloud.optics.y, blend = cloud.optics.w;
 
+  // The phase of each multiple-scattering octave depends on the view ray only.
+  const uint kMaxOctaves = 8u;
+  float octavePhase[kMaxOctaves], octaveExponent[kMaxOctaves];
+  uint octaves = min(cloud.march.w, kMaxOctaves);
+  float a = 1.0, b = 1.0, c = 1.0;
+  for (uint octave = 0u; octave < octaves; ++octave) {
+    octavePhase[octave] = b * phase(cosTheta, vec4(cloud.phase.xy * c, cloud.phase.z, 0.0));
+    octaveExponent[octave] = a;
+    a *= cloud.multiple.x;
+    b *= cloud.multiple.y;
+    c *= cloud.multiple.z;
+  }
+
   vec3 radiance = vec3(0.0);
   float transmittance = 1.0;
   for (uint i = 0u; i < cloud.march.x; ++i) {
@@ -63,15 +75,10 @@ void main() {
     if (density <= 1e-4) continue;
     float segment = min(stepLength, end - t);
     float stepTransmittance = exp(-sigmaScale * density * segment);
-    float light = texture(lightVolume, uvw).r;
-    // Octave i: light^(a^i) is the light volume's transmittance at extinction a^i.
-    float sunShare = 0.0, a = 1.0, b = 1.0, c = 1.0;
-    for (uint octave = 0u; octave < cloud.march.w; ++octave) {
-      sunShare += b * phase(cosTheta, vec4(cloud.phase.xy * c, cloud.phase.z, 0.0)) * pow(light, a);
-      a *= cloud.multiple.x;
-      b *= cloud.multiple.y;
-      c *= cloud.multiple.z;
-    }
+    // Octave i sees light^(a^i): the light volume's transmittance at extinction a^i.
+    float logLight = log2(max(texture(lightVolume, uvw).r, 1e-30));
+    float sunShare = 0.0;
+    for (uint octave = 0u; octave < octaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
     // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.
     vec3 scattered = albedo * (sunLight * sunShare + ambientLight * mix(0.35, 1.0, uvw.y));
     radiance += transmittance * scattered * (1.0 - stepTransmittance);

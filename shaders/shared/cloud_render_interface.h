@@ -26,11 +26,10 @@ struct CloudDrawPush {
   vec4 boxSize;    // xyz metres, w: step length in metres
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
   vec4 phase;      // x: g1, y: g2, z: weight of lobe 2, w: jitter amplitude (0 or 1)
-  uvec4 march;     // x: max steps, y: frame index, z: flags, w: multiple-scattering octaves
+  uvec4 march;     // x: max steps, y: frame index, z: unused, w: multiple-scattering octaves
   vec4 viewport;   // xy: render-target size, zw: 1 / size
   vec4 multiple;   // multiple scattering per octave: x extinction scale a, y weight b, z asymmetry scale c
 };
-SHARED_CONST(uint, kCloudFlagFullResolution, 1u);  // depth is full-resolution reversed Z (else linear distance)
 
 // Composite of half-resolution clouds onto the full-resolution HDR image.
 struct CompositePush {

@@ -11,6 +11,7 @@ struct FrameUniforms {
   mat4 viewProjection;
   mat4 inverseViewProjection;
   vec4 cameraPosition;   // xyz in metres, w unused
+  vec4 cameraForward;    // xyz unit view direction, w: near plane (view depth = near / reversed-Z depth)
   vec4 sunDirection;     // xyz unit vector towards the sun, w = cos(sun angular radius)
   vec4 sunRadiance;      // rgb radiance of the sun disk's light on a surface facing it
   vec4 skyZenith;        // rgb sky radiance straight up

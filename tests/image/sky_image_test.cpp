@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "engine/platform/headless_target.h"
+#include "samples/sky_scene/sky_options.h"
 #include "samples/sky_scene/sky_renderer.h"
 #include "tests/support/golden_image.h"
 #include "tests/support/gpu_test.h"
@@ -13,11 +14,13 @@ namespace {
 
 class SkyImageTest : public testing::GpuTest {
  protected:
-  Rgba8Image render(const sky_scene::SceneSettings& settings, VkExtent2D extent, uint32_t frames = 1) {
+  Rgba8Image render(const sky_scene::SceneSettings& settings, VkExtent2D extent, uint32_t frames = 1,
+                    double frameSeconds = 1.0 / 60.0) {
     HeadlessTarget target(context(), extent);
     sky_scene::SkyRenderer renderer(context(), settings, target.format());
     FrameRecorder recorder(context());
-    for (uint32_t frame = 0; frame < frames; ++frame) renderer.drawFrame(recorder, target, settings.camera, frame / 60.0);
+    for (uint32_t frame = 0; frame < frames; ++frame)
+      renderer.drawFrame(recorder, target, settings.camera, frame * frameSeconds);
     recorder.finish();
     return target.pixels();
   }
@@ -48,6 +51,36 @@ TEST_F(SkyImageTest, SameInputSameImage) {
   const Rgba8Image first = render(terrainScene(), {64, 48});
   const Rgba8Image second = render(terrainScene(), {64, 48}, 2);
   EXPECT_EQ(first.pixels, second.pixels);
+}
+
+sky_scene::SceneSettings cloudScene(const std::string& quality) {
+  sky_scene::SceneSettings settings = terrainScene();
+  settings.clouds = {sky_scene::defaultCloud()};
+  settings.quality = clouds::CloudQuality::preset(quality);
+  return settings;
+}
+
+// Frame 20 at 0.1 s per frame: the CA has stepped 19 times and the cloud has formed.
+TEST_F(SkyImageTest, CloudOverTheTerrain) {
+  const std::string problem = testing::checkGolden("cloud_over_terrain", render(cloudScene("medium"), {160, 90}, 20, 0.1));
+  EXPECT_TRUE(problem.empty()) << problem;
+}
+
+TEST_F(SkyImageTest, CloudAtFullResolutionTowardsTheSun) {
+  sky_scene::SceneSettings settings = cloudScene("high");
+  settings.environment.sunAzimuthDegrees = 15.0f;
+  settings.environment.sunElevationDegrees = 20.0f;
+  const std::string problem = testing::checkGolden("cloud_towards_sun", render(settings, {160, 90}, 20, 0.1));
+  EXPECT_TRUE(problem.empty()) << problem;
+}
+
+TEST_F(SkyImageTest, SameSeedSameCloudImageBitForBit) {
+  const Rgba8Image first = render(cloudScene("medium"), {96, 54}, 12, 0.1);
+  const Rgba8Image second = render(cloudScene("medium"), {96, 54}, 12, 0.1);
+  EXPECT_EQ(first.pixels, second.pixels);
+  sky_scene::SceneSettings otherSeed = cloudScene("medium");
+  otherSeed.clouds[0].simulation.ca.seed = 2;
+  EXPECT_NE(render(otherSeed, {96, 54}, 12, 0.1).pixels, first.pixels) << "the seed must matter";
 }
 
 TEST(GoldenComparison, MeasuresDifferences) {

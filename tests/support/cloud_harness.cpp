@@ -75,7 +75,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   // The pass draws into RGBA16F, as in a frame; cleared to no cloud (0, 0, 0, 1).
   const engine::ImageHandle target =
       graph.createImage("harness target", engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, CloudMarchPass::kTargetFormat));
-  const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth, true}, {cloud}, quality,
+  const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth}, {cloud}, quality,
                                                uniforms.get(), result.frame, 0);
   engine::ImportedBuffer imported = engine::importOf(readback, readbackState);
   imported.hasFinalAccess = true;

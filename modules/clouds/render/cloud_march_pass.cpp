@@ -29,6 +29,20 @@ VkRect2D projectedRect(const glm::mat4& viewProjection, const glm::dvec3& boxMin
   return {{x0, y0}, {static_cast<uint32_t>(std::max(0, x1 - x0)), static_cast<uint32_t>(std::max(0, y1 - y0))}};
 }
 
+VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const engine::shared::FrameUniforms& frame, VkExtent2D extent) {
+  int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = 0, y1 = 0;
+  for (const CloudFrame& cloud : clouds) {
+    const VkRect2D r = projectedRect(frame.viewProjection, cloud.boxMin, cloud.boxSize, extent);
+    if (r.extent.width == 0 || r.extent.height == 0) continue;
+    x0 = std::min(x0, r.offset.x);
+    y0 = std::min(y0, r.offset.y);
+    x1 = std::max(x1, r.offset.x + static_cast<int32_t>(r.extent.width));
+    y1 = std::max(y1, r.offset.y + static_cast<int32_t>(r.extent.height));
+  }
+  if (x1 <= x0 || y1 <= y0) return {{0, 0}, {0, 0}};
+  return {{x0, y0}, {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
+}
+
 CloudMarchPass::CloudMarchPass(engine::GpuContext& context) {
   engine::GraphicsPipelineDesc desc;
   desc.name = "cloud march";
@@ -98,8 +112,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
                                   cloud.blend);
           push.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2),
                                  static_cast<float>(s.phase.weight2), quality.jitter ? 1.0f : 0.0f);
-          push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex),
-                                  target.fullResolutionDepth ? shared::kCloudFlagFullResolution : 0u,
+          push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), 0u,
                                   static_cast<uint32_t>(s.multiple.octaves));
           push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
                                     static_cast<float>(s.multiple.eccentricity), 0.0f);

@@ -12,10 +12,9 @@
 namespace clouds {
 
 struct MarchTarget {
-  engine::ImageHandle color;       // HDR image, or a half-resolution cloud target
+  engine::ImageHandle color;  // HDR image, or a half-resolution cloud target
   engine::LoadOp load = engine::LoadOp::Load;
-  engine::ImageHandle depth;       // full-resolution reversed Z, or half-resolution distance
-  bool fullResolutionDepth = true;
+  engine::ImageHandle depth;  // the scene's full-resolution reversed-Z depth
 };
 
 class CloudMarchPass {
@@ -38,5 +37,7 @@ class CloudMarchPass {
 // The pixel rectangle a box covers on screen (the whole screen when the box
 // reaches behind the camera).
 VkRect2D projectedRect(const glm::mat4& viewProjection, const glm::dvec3& boxMin, const glm::dvec3& boxSize, VkExtent2D extent);
+// The union of the clouds' rectangles.
+VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const engine::shared::FrameUniforms& frame, VkExtent2D extent);
 
 }  // namespace clouds

@@ -10,13 +10,6 @@
 namespace clouds {
 
 CloudUpsample::CloudUpsample(engine::GpuContext& context) {
-  engine::GraphicsPipelineDesc down;
-  down.name = "cloud depth downsample";
-  down.vertexSpirv = engine::engineShader("fullscreen.vert");
-  down.fragmentSpirv = cloudShader("depth_downsample.frag");
-  down.colorFormats = {kDistanceFormat};
-  downsample_ = engine::createGraphicsPipeline(context, down);
-
   engine::GraphicsPipelineDesc up;
   up.name = "cloud composite";
   up.vertexSpirv = engine::engineShader("fullscreen.vert");
@@ -30,31 +23,11 @@ CloudUpsample::CloudUpsample(engine::GpuContext& context) {
                                    "cloud upsample");
 }
 
-engine::ImageHandle CloudUpsample::addDepthDownsample(engine::RenderGraph& graph, engine::ImageHandle depth,
-                                                      VkExtent2D lowSize, VkBuffer frameUniforms) const {
-  struct Data {
-    engine::ImageHandle depth, distance;
-  };
-  return graph.addPass<Data>(
-      "cloud depth downsample",
-      [&](engine::PassBuilder& b, Data& d) {
-        d.depth = b.read(depth, engine::Access::FragmentSampled);
-        d.distance = b.colorAttachment(
-            b.createImage("cloud distance", engine::ImageDesc::image2D(lowSize.width, lowSize.height, kDistanceFormat)),
-            engine::LoadOp::DontCare);
-      },
-      [this, frameUniforms](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        downsample_.bind(cmd);
-        engine::DescriptorWriter(downsample_).buffer(0, frameUniforms).image(1, r.view(d.depth), nearest_.get()).push(cmd);
-        vkCmdDraw(cmd, 3, 1, 0, 0);
-      }).distance;
-}
-
 engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engine::ImageHandle hdr,
-                                                engine::ImageHandle clouds, engine::ImageHandle lowDistance,
-                                                engine::ImageHandle depth, VkBuffer frameUniforms) const {
+                                                engine::ImageHandle clouds, engine::ImageHandle depth, VkRect2D area,
+                                                VkBuffer frameUniforms) const {
   struct Data {
-    engine::ImageHandle hdr, clouds, distance, depth;
+    engine::ImageHandle hdr, clouds, depth;
   };
   const VkExtent3D low = graph.imageDesc(clouds).extent;
   const shared::CompositePush push{glm::vec4(static_cast<float>(low.width), static_cast<float>(low.height),
@@ -63,17 +36,17 @@ engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engi
       "cloud composite",
       [&](engine::PassBuilder& b, Data& d) {
         d.clouds = b.read(clouds, engine::Access::FragmentSampled);
-        d.distance = b.read(lowDistance, engine::Access::FragmentSampled);
         d.depth = b.read(depth, engine::Access::FragmentSampled);
         d.hdr = b.colorAttachment(hdr, engine::LoadOp::Load);
       },
-      [this, frameUniforms, push](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+      [this, frameUniforms, push, area](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+        if (area.extent.width == 0 || area.extent.height == 0) return;
+        vkCmdSetScissor(cmd, 0, 1, &area);  // outside every cloud's box the composite would change nothing
         composite_.bind(cmd);
         engine::DescriptorWriter(composite_)
             .buffer(0, frameUniforms)
             .image(1, r.view(d.clouds), nearest_.get())
-            .image(2, r.view(d.distance), nearest_.get())
-            .image(3, r.view(d.depth), nearest_.get())
+            .image(2, r.view(d.depth), nearest_.get())
             .push(cmd);
         composite_.push(cmd, push);
         vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -12,18 +12,18 @@ engine::ImageHandle CloudsRenderer::add(engine::RenderGraph& graph, engine::Imag
   for (CloudInstance* cloud : clouds) frames.push_back(cloud->addPasses(graph, inputs.seconds, sun));
 
   if (inputs.quality.renderScale >= 1.0)
-    return march_.add(graph, {hdr, engine::LoadOp::Load, depth, true}, frames, inputs.quality, inputs.frameUniforms,
+    return march_.add(graph, {hdr, engine::LoadOp::Load, depth}, frames, inputs.quality, inputs.frameUniforms,
                       inputs.frame, inputs.frameIndex);
 
   const VkExtent3D full = graph.imageDesc(hdr).extent;
   const VkExtent2D low{std::max(1u, (full.width + 1) / 2), std::max(1u, (full.height + 1) / 2)};
-  const engine::ImageHandle distance = upsample_.addDepthDownsample(graph, depth, low, inputs.frameUniforms);
   // A fresh half-resolution target the march clears to "no cloud" (transmittance 1).
   const engine::ImageHandle target =
       graph.createImage("cloud target", engine::ImageDesc::image2D(low.width, low.height, CloudMarchPass::kTargetFormat));
-  const engine::ImageHandle lowClouds = march_.add(graph, {target, engine::LoadOp::Clear, distance, false}, frames,
+  const engine::ImageHandle lowClouds = march_.add(graph, {target, engine::LoadOp::Clear, depth}, frames,
                                                    inputs.quality, inputs.frameUniforms, inputs.frame, inputs.frameIndex);
-  return upsample_.addComposite(graph, hdr, lowClouds, distance, depth, inputs.frameUniforms);
+  return upsample_.addComposite(graph, hdr, lowClouds, depth, coveredRect(frames, inputs.frame, {full.width, full.height}),
+                                inputs.frameUniforms);
 }
 
 }  // namespace clouds

@@ -1,0 +1,28 @@
+#pragma once
+// The full sky-scene frame (terrain, sky, CA step, density, light, ray
+// march, tonemap) at a fixed size, one CA step per frame.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/gpu/context.h"
+
+namespace bench {
+
+struct FrameBenchResult {
+  uint32_t grid = 0;
+  int frames = 0;
+  std::vector<std::string> passes;           // in frame order
+  std::map<std::string, double> passMs;      // mean GPU ms per frame
+  double frameMs = 0.0;                      // mean of the frames' summed pass times
+};
+
+struct FrameBenchOptions {
+  uint32_t width = 640, height = 360;
+  std::string quality = "medium";
+  int warmup = 5, frames = 20;
+};
+
+FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options);
+
+}  // namespace bench
