@@ -22,6 +22,7 @@ add_library(clouds STATIC
   sim/cloud_simulation.cpp
   sim/density.cpp
   sim/density_gpu.cpp
+  sim/density_support.cpp
   sim/grid.cpp
   sim/probability_field.cpp
 )
@@ -32,6 +33,7 @@ vkclouds_embed_shaders(clouds FUNCTION clouds::cloudShader SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/clouds/light_sweep.comp.glsl
   ${PROJECT_SOURCE_DIR}/shaders/clouds/cloud_march.frag.glsl
   ${PROJECT_SOURCE_DIR}/shaders/clouds/cloud_composite.frag.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/clouds/density_support.comp.glsl
 )
 target_link_libraries(clouds PUBLIC engine)
 vkclouds_warnings(clouds)

@@ -34,6 +34,16 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
     result.frameMs += total / options.frames;
   }
   result.frames = options.frames;
+
+  // The same cloud and view on a 60 Hz frame clock: the CA steps in one frame of six.
+  sky_scene::SkyRenderer realTime(context, scene, target.format());
+  const int frames = std::max(options.frames, 30);
+  for (int frame = 0; frame < options.warmup + frames; ++frame) {
+    realTime.drawFrame(recorder, target, scene.camera, frame / 60.0);
+    recorder.finish();
+    if (frame < options.warmup) continue;
+    for (const engine::ScopeTime& pass : recorder.lastTimings()) result.realTimeFrameMs += pass.milliseconds / frames;
+  }
   return result;
 }
 

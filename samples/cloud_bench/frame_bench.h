@@ -1,6 +1,8 @@
 #pragma once
 // The full sky-scene frame (terrain, sky, CA step, density, light, ray
-// march, tonemap) at a fixed size, one CA step per frame.
+// march, tonemap) at a fixed size, with the CA stepping at 10 steps/s under
+// two frame clocks: 0.1 s frames (a CA step, smoothing and light update in
+// every frame: the worst case) and 1/60 s frames (one in six frames steps).
 #include <map>
 #include <string>
 #include <vector>
@@ -14,7 +16,8 @@ struct FrameBenchResult {
   int frames = 0;
   std::vector<std::string> passes;           // in frame order
   std::map<std::string, double> passMs;      // mean GPU ms per frame
-  double frameMs = 0.0;                      // mean of the frames' summed pass times
+  double frameMs = 0.0;                      // mean of the frames' summed pass times, stepping every frame
+  double realTimeFrameMs = 0.0;              // the same at 60 Hz frame time (a step every sixth frame)
 };
 
 struct FrameBenchOptions {

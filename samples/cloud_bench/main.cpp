@@ -43,7 +43,9 @@ void printFrames(const std::vector<bench::FrameBenchResult>& results, const benc
   std::printf("\nFull frame at %ux%u, quality %s, one CA step per frame; mean GPU ms per pass\n", options.width,
               options.height, options.quality.c_str());
   for (const bench::FrameBenchResult& r : results) {
-    std::printf("%u^3: %.2f ms/frame = %.1f fps (paper: %s fps)\n", r.grid, r.frameMs, 1000.0 / r.frameMs, paperFps(r.grid));
+    std::printf("%u^3: %.2f ms/frame = %.1f fps stepping every frame; %.2f ms = %.1f fps at 10 steps/s and 60 Hz "
+                "frame time (paper: %s fps)\n",
+                r.grid, r.frameMs, 1000.0 / r.frameMs, r.realTimeFrameMs, 1000.0 / r.realTimeFrameMs, paperFps(r.grid));
     for (const std::string& pass : r.passes) std::printf("    %-26s %8.3f\n", pass.c_str(), r.passMs.at(pass));
   }
 }
@@ -90,7 +92,7 @@ int main(int argc, char** argv) {
       for (uint32_t size : sizes) {
         frames.push_back(bench::benchmarkFrame(context, size, frameOptions));
         const bench::FrameBenchResult& r = frames.back();
-        json["frames"].push_back({{"grid", size}, {"frame_ms", r.frameMs}, {"fps", 1000.0 / r.frameMs},
+        json["frames"].push_back({{"grid", size}, {"frame_ms", r.frameMs}, {"fps", 1000.0 / r.frameMs}, {"real_time_frame_ms", r.realTimeFrameMs},
                                   {"paper_fps", paperFps(size)}, {"passes_ms", r.passMs}});
       }
       printFrames(frames, frameOptions);

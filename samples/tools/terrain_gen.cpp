@@ -161,8 +161,10 @@ int main(int argc, char** argv) {
         colors.push_back(static_cast<uint8_t>(std::lround(glm::clamp(linear, 0.0f, 1.0f) * 255.0f)));
       }
     }
+  // Rows from +z to -z: from the default camera (at +z looking -z) near
+  // triangles come first, so the depth test rejects the hidden ones early.
   std::vector<uint32_t> indices;
-  for (int j = 0; j + 1 < n; ++j)
+  for (int j = n - 2; j >= 0; --j)
     for (int i = 0; i + 1 < n; ++i) {
       const auto v = static_cast<uint32_t>(j * n + i), row = static_cast<uint32_t>(n);
       indices.insert(indices.end(), {v, v + row, v + 1, v + 1, v + row, v + row + 1});  // counter-clockwise from above

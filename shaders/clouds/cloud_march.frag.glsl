@@ -13,6 +13,7 @@ layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1) uniform sampler3D densityPairs;
 layout(set = 0, binding = 2) uniform sampler3D lightVolume;
 layout(set = 0, binding = 3) uniform sampler2D sceneDepth;
+layout(set = 0, binding = 4) readonly buffer Support { uint support[]; };  // one flag per brick (density_support.h)
 layout(push_constant) uniform Push { CloudDrawPush cloud; };
 #include "engine/sky_model.glsl"
 #include "clouds/cloud_optics.glsl"
@@ -65,14 +66,25 @@ void main() {
     c *= cloud.multiple.z;
   }
 
+  ivec3 bricks = ivec3(cloud.bricks.xyz);
+  vec3 uvwOrigin = (origin - boxMin) / boxSize, uvwDirection = direction / boxSize;  // the ray in box coordinates
   vec3 radiance = vec3(0.0);
   float transmittance = 1.0;
   for (uint i = 0u; i < cloud.march.x; ++i) {
     float t = start + (float(i) + jitter) * stepLength;
     if (t >= end || transmittance < cloud.boxMin.w) break;
     vec3 uvw = (origin + t * direction - boxMin) / boxSize;
+    ivec3 brick = clamp(ivec3(uvw * vec3(bricks)), ivec3(0), bricks - 1);
+    if (support[(brick.z * bricks.y + brick.y) * bricks.x + brick.x] == 0u) {
+      // Empty brick: go on at the first sample past its far side (samples stay on the same lattice).
+      vec3 far = (vec3(brick) + step(vec3(0.0), uvwDirection)) / vec3(bricks);
+      vec3 leave = (far - uvwOrigin) / uvwDirection;
+      float exit = min(min(leave.x, leave.y), leave.z);
+      i = max(i, uint(max(ceil((exit - start) / stepLength - jitter), 1.0)) - 1u);
+      continue;
+    }
     float density = blendDensityPair(texture(densityPairs, uvw).rg, blend);
-    if (density <= 1e-4) continue;
+    if (density <= kEmptyDensity) continue;
     float segment = min(stepLength, end - t);
     float stepTransmittance = exp(-sigmaScale * density * segment);
     // Octave i sees light^(a^i): the light volume's transmittance at extinction a^i.

@@ -29,7 +29,14 @@ struct CloudDrawPush {
   uvec4 march;     // x: max steps, y: frame index, z: unused, w: multiple-scattering octaves
   vec4 viewport;   // xy: render-target size, zw: 1 / size
   vec4 multiple;   // multiple scattering per octave: x extinction scale a, y weight b, z asymmetry scale c
+  uvec4 bricks;    // occupancy brick counts X, Y, Z, unused
 };
+
+// Empty-space skipping: one flag per brick of density voxels, set where any
+// voxel of the brick or its one-voxel border exceeds kEmptyDensity in either
+// half of the density pair. A sample in an unflagged brick is at most
+// kEmptyDensity whatever the filtering, so the march skips the brick exactly.
+SHARED_CONST(float, kEmptyDensity, 1e-4f);
 
 // Composite of half-resolution clouds onto the full-resolution HDR image.
 struct CompositePush {

@@ -88,6 +88,16 @@ struct DensityPush {
   vec4 scale;     // x: 1 / sum of the kernel weights
 };
 
+// Density support for empty-space skipping: a brick is flagged when a cld bit
+// lies within the kernel radius plus one voxel (trilinear reach) of it, in
+// the current or the previous state; the smoothed density is 0 elsewhere.
+SHARED_CONST(uint, kSupportWorkgroupSize, 64u);
+struct SupportPush {
+  uvec4 size;     // X, Y, Z, margin in voxels (kernel radius + 1)
+  uvec4 planes;   // words per state plane, rows per plane, 1 to start the history, unused
+  uvec4 bricks;   // brick counts X, Y, Z, brick edge in voxels
+};
+
 // Blending a density pair into one density (tools, tests, host engines).
 SHARED_CONST(uint, kBlendWorkgroupSize, 64u);
 struct BlendPush {

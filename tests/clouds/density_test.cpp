@@ -147,7 +147,7 @@ TEST_F(DensityGpuTest, AStaticCloudAddsNoPassAfterItsFirstFrame) {
   for (int frame = 0; frame < 3; ++frame) {
     engine::RenderGraph graph;
     const DensityFrame density = simulation.addFramePasses(graph, frame * 0.5);
-    EXPECT_EQ(graph.passCount(), frame == 0 ? 2u : 0u) << "frame " << frame;  // smooth + upload, then nothing
+    EXPECT_EQ(graph.passCount(), frame == 0 ? 3u : 0u) << "frame " << frame;  // smooth, support, upload; then nothing
     EXPECT_TRUE(density.pairs.valid());
     engine::testing::executeGraph(context(), graph);
   }

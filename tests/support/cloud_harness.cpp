@@ -56,6 +56,8 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   cloud.boxSize = scene.boxSize;
   cloud.grid = scene.grid;
   cloud.scattering = scene.scattering;
+  cloud.support = pairs.support;
+  cloud.bricks = pairs.supportGrid.bricks;
   const glm::dvec3 sun(result.frame.sunDirection);
   cloud.light = light.addPasses(graph, {pairs.pairs, 1.0f, false, scene.boxSize, sun, scene.scattering, 0.0});
 

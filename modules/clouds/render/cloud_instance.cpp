@@ -34,6 +34,8 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   frame.boxSize = description_.placement.size;
   frame.grid = grid_;
   frame.scattering = description_.scattering;
+  frame.support = density.support;
+  frame.bricks = density.supportGrid.bricks;
   frame.light = light_->addPasses(graph, {density.pairs, density.blend, changed, frame.boxSize, sunDirection,
                                           frame.scattering, seconds});
   return frame;

@@ -24,6 +24,8 @@ struct CloudPipelines {
 struct CloudFrame {
   engine::ImageHandle pairs;
   engine::ImageHandle light;
+  engine::BufferHandle support;  // empty-space flags, see density_support.h
+  GridSize bricks;
   float blend = 1.0f;
   glm::dvec3 boxMin{0.0};
   glm::dvec3 boxSize{1.0};

@@ -85,6 +85,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
         for (const CloudFrame& cloud : order) {
           b.read(cloud.pairs, engine::Access::FragmentSampled);
           b.read(cloud.light, engine::Access::FragmentSampled);
+          b.read(cloud.support, engine::Access::FragmentStorageRead);
         }
         d.color = b.colorAttachment(target.color, target.load, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
       },
@@ -101,6 +102,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
               .image(1, r.view(cloud.pairs), densitySampler_.get())
               .image(2, r.view(cloud.light), clampSampler_.get())
               .image(3, r.view(target.depth), depthSampler_.get())
+              .buffer(4, r.buffer(cloud.support))
               .push(cmd);
           const glm::dvec3 cell = cloud.boxSize / glm::dvec3(cloud.grid.x, cloud.grid.y, cloud.grid.z);
           const double step = std::min({cell.x, cell.y, cell.z}) / quality.samplesPerVoxel;
@@ -114,6 +116,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
                                  static_cast<float>(s.phase.weight2), quality.jitter ? 1.0f : 0.0f);
           push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), 0u,
                                   static_cast<uint32_t>(s.multiple.octaves));
+          push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, 0u);
           push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
                                     static_cast<float>(s.multiple.eccentricity), 0.0f);
           push.viewport = glm::vec4(size.width, size.height, 1.0f / static_cast<float>(size.width),

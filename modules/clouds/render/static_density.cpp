@@ -1,6 +1,7 @@
 #include "modules/clouds/render/static_density.h"
 
 #include "engine/gpu/transfer.h"
+#include "modules/clouds/sim/density_support.h"
 
 namespace clouds {
 
@@ -17,10 +18,16 @@ StaticDensity::StaticDensity(engine::GpuContext& context, const GridSize& size, 
   for (float d : density) pairs.insert(pairs.end(), {d, d});
   engine::uploadToImage(context, image_, std::as_bytes(std::span(pairs)), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   tracking_.layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;  // the upload made it visible to every later command
+  supportGrid_ = SupportGrid::of(size);
+  const std::vector<uint32_t> support = supportCpu(density, size, supportGrid_);
+  support_ = engine::Buffer(context, {support.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT},
+                            name_ + " support");
+  engine::uploadToBuffer(context, support_, std::as_bytes(std::span(support)));
 }
 
 DensityFrame StaticDensity::addPasses(engine::RenderGraph& graph) {
-  return {graph.importImage(name_ + " density pairs", engine::importOf(image_, tracking_)), 1.0f};
+  return {graph.importImage(name_ + " density pairs", engine::importOf(image_, tracking_)), 1.0f,
+          graph.importBuffer(name_ + " support", engine::importOf(support_, supportTracking_)), supportGrid_};
 }
 
 }  // namespace clouds

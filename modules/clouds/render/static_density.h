@@ -22,6 +22,9 @@ class StaticDensity {
   std::string name_;
   engine::Image image_;
   engine::ResourceState tracking_;
+  SupportGrid supportGrid_;
+  engine::Buffer support_;
+  engine::ResourceState supportTracking_;
 };
 
 }  // namespace clouds

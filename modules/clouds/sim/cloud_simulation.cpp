@@ -56,6 +56,10 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
                                                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                                             VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
                              name_ + " density pairs");
+  supportGrid_ = SupportGrid::of(size);
+  for (engine::Buffer* support : {&stateSupport_, &pairSupport_})
+    *support = engine::Buffer(context, {supportGrid_.count() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT},
+                              name_ + (support == &stateSupport_ ? " state support" : " pair support"));
   resetState(initial ? *initial : initialState(settings.ca, field_));
 }
 
@@ -76,6 +80,8 @@ CloudSimulation::Imports CloudSimulation::importAll(engine::RenderGraph& graph) 
     imports.state[i] = graph.importBuffer(name_ + " state " + std::to_string(i), engine::importOf(state_[i], stateTracking_[i]));
   imports.pairs = graph.importBuffer(name_ + " density pairs", engine::importOf(pairs_, pairsTracking_));
   imports.pairImage = graph.importImage(name_ + " density pair image", engine::importOf(pairImage_, pairImageTracking_));
+  imports.stateSupport = graph.importBuffer(name_ + " state support", engine::importOf(stateSupport_, stateSupportTracking_));
+  imports.pairSupport = graph.importBuffer(name_ + " pair support", engine::importOf(pairSupport_, pairSupportTracking_));
   return imports;
 }
 
@@ -119,6 +125,22 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
         kernels_.smooth.record(cmd, r.buffer(d.state), kernelTaps_.get(), r.buffer(d.pairs), settings_.ca.size, layout_,
                                kernel_, settings_.densityPrecision, reset);
       }).pairs;
+  struct Support {
+    engine::BufferHandle state, stateSupport, pairSupport;
+  };
+  const Support& support = graph.addPass<Support>(
+      name_ + " density support",
+      [&](engine::PassBuilder& b, Support& d) {
+        d.state = b.read(imports.state[current_], engine::Access::ComputeStorageRead);
+        d.stateSupport = b.write(imports.stateSupport, engine::Access::ComputeStorageReadWrite);
+        d.pairSupport = b.write(imports.pairSupport, engine::Access::ComputeStorageWrite);
+      },
+      [this, reset](const engine::PassResources& r, const Support& d, VkCommandBuffer cmd) {
+        kernels_.support.record(cmd, r.buffer(d.state), r.buffer(d.stateSupport), r.buffer(d.pairSupport), settings_.ca.size,
+                                layout_, supportGrid_, settings_.densityRadius, reset);
+      });
+  imports.stateSupport = support.stateSupport;
+  imports.pairSupport = support.pairSupport;
 }
 
 void CloudSimulation::addPairCopy(engine::RenderGraph& graph, Imports& imports) {
@@ -147,7 +169,7 @@ DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   addPairCopy(graph, imports);
   historyValid_ = true;
   blend_ = 1.0f;
-  return {imports.pairImage, blend_};
+  return {imports.pairImage, blend_, imports.pairSupport, supportGrid_};
 }
 
 DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds) {
@@ -167,7 +189,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   }
   if (due > 0) addPairCopy(graph, imports);
   blend_ = blend;
-  return {imports.pairImage, blend_};
+  return {imports.pairImage, blend_, imports.pairSupport, supportGrid_};
 }
 
 CaState CloudSimulation::readState() {

@@ -16,15 +16,17 @@
 #include "modules/clouds/sim/ca_gpu.h"
 #include "modules/clouds/sim/ca_state.h"
 #include "modules/clouds/sim/density_gpu.h"
+#include "modules/clouds/sim/density_support.h"
 
 namespace clouds {
 
 // The pipelines, shared by every cloud.
 struct CloudKernels {
-  explicit CloudKernels(engine::GpuContext& context) : step(context), smooth(context), blend(context) {}
+  explicit CloudKernels(engine::GpuContext& context) : step(context), smooth(context), blend(context), support(context) {}
   CaStepKernel step;
   DensitySmoothKernel smooth;
   DensityBlendKernel blend;
+  DensitySupportKernel support;
 };
 
 struct SimulationSettings {
@@ -43,6 +45,8 @@ struct SimulationSettings {
 struct DensityFrame {
   engine::ImageHandle pairs;
   float blend = 0.0f;  // density = blendDensityPair(texture(pairs).rg, blend)
+  engine::BufferHandle support;     // one flag per brick where the density can be non-zero
+  SupportGrid supportGrid;
 };
 
 class CloudSimulation {
@@ -67,6 +71,7 @@ class CloudSimulation {
   const SimulationSettings& settings() const { return settings_; }
   const ProbabilityField& field() const { return field_; }
   const engine::Image& pairImage() const { return pairImage_; }
+  DensityPrecision precision() const { return settings_.densityPrecision; }
 
   // Between frames (the caller's last frame must have finished).
   CaState readState();
@@ -82,6 +87,7 @@ class CloudSimulation {
     engine::BufferHandle state[2];
     engine::BufferHandle pairs;
     engine::ImageHandle pairImage;
+    engine::BufferHandle stateSupport, pairSupport;
   };
   Imports importAll(engine::RenderGraph& graph);
   void addStep(engine::RenderGraph& graph, Imports& imports);
@@ -102,6 +108,9 @@ class CloudSimulation {
   engine::Buffer growthCodes_, extinctionCodes_, eventMasks_, windRates_, kernelTaps_;
   engine::Buffer pairs_;  // one pair per voxel, x fastest
   engine::ResourceState pairsTracking_;
+  SupportGrid supportGrid_;
+  engine::Buffer stateSupport_, pairSupport_;
+  engine::ResourceState stateSupportTracking_, pairSupportTracking_;
   engine::Image pairImage_;
   engine::ResourceState pairImageTracking_;
 

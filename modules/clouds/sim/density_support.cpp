@@ -1,0 +1,58 @@
+#include "modules/clouds/sim/density_support.h"
+
+#include <algorithm>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/descriptors.h"
+#include "modules/clouds/cloud_shaders.h"
+#include "shared/cloud_render_interface.h"
+#include "shared/clouds_interface.h"
+
+namespace clouds {
+
+SupportGrid SupportGrid::of(const GridSize& density) {
+  SupportGrid grid;
+  grid.edge = std::max(4u, (std::max({density.x, density.y, density.z}) + 15) / 16);
+  grid.bricks = {(density.x + grid.edge - 1) / grid.edge, (density.y + grid.edge - 1) / grid.edge,
+                 (density.z + grid.edge - 1) / grid.edge};
+  return grid;
+}
+
+std::vector<uint32_t> supportCpu(const std::vector<float>& density, const GridSize& size, const SupportGrid& grid) {
+  std::vector<uint32_t> flags(grid.count(), 0);
+  const int e = static_cast<int>(grid.edge);
+  for (uint32_t bz = 0; bz < grid.bricks.z; ++bz)
+    for (uint32_t by = 0; by < grid.bricks.y; ++by)
+      for (uint32_t bx = 0; bx < grid.bricks.x; ++bx) {
+        const glm::ivec3 b(bx, by, bz);
+        const glm::ivec3 lo = glm::max(b * e - 1, glm::ivec3(0));
+        const glm::ivec3 hi = glm::min((b + 1) * e + 1, glm::ivec3(size.x, size.y, size.z));
+        bool occupied = false;
+        for (int z = lo.z; z < hi.z && !occupied; ++z)
+          for (int y = lo.y; y < hi.y && !occupied; ++y)
+            for (int x = lo.x; x < hi.x && !occupied; ++x) occupied = density[size.index(x, y, z)] > shared::kEmptyDensity;
+        flags[grid.bricks.index(bx, by, bz)] = occupied ? 1u : 0u;
+      }
+  return flags;
+}
+
+DensitySupportKernel::DensitySupportKernel(engine::GpuContext& context)
+    : pipeline_(engine::createComputePipeline(context, {"density_support", cloudShader("density_support.comp"),
+                                                        {shared::kSupportWorkgroupSize, 1, 1},
+                                                        sizeof(shared::SupportPush)})) {}
+
+void DensitySupportKernel::record(VkCommandBuffer cmd, VkBuffer state, VkBuffer stateSupport, VkBuffer pairSupport,
+                                  const GridSize& size, const BitLayout& layout, const SupportGrid& grid,
+                                  uint32_t kernelRadius, bool reset) const {
+  shared::SupportPush push{};
+  push.size = {size.x, size.y, size.z, kernelRadius + 1};
+  push.planes = {layout.wordsPerPlane, layout.rowsPerPlane, reset ? 1u : 0u, 0u};
+  push.bricks = {grid.bricks.x, grid.bricks.y, grid.bricks.z, grid.edge};
+  pipeline_.bind(cmd);
+  engine::DescriptorWriter(pipeline_).buffer(0, state).buffer(1, stateSupport).buffer(2, pairSupport).push(cmd);
+  pipeline_.push(cmd, push);
+  pipeline_.dispatch(cmd, static_cast<uint32_t>(grid.count()));
+}
+
+}  // namespace clouds
