@@ -11,12 +11,14 @@
 layout(local_size_x = kDensityWorkgroupSize) in;
 
 layout(set = 0, binding = 0) readonly buffer State { uint words[]; };
-layout(set = 0, binding = 1) readonly buffer Kernel { vec4 taps[]; };  // xyz: offset, w: weight
+// The kernel: pc.kernel.x class headers (first tap, tap count, weight), then tap offsets.
+layout(set = 0, binding = 1) readonly buffer Kernel { vec4 kernel[]; };
 layout(set = 0, binding = 2) buffer HalfPairs { uvec4 halfPairs[]; };   // kPairHalf: packHalf2x16(previous, current), 4 voxels
 layout(set = 0, binding = 3) buffer FloatPairs { vec4 floatPairs[]; };  // kPairFloat: 2 voxels
 layout(push_constant) uniform Push { DensityPush pc; };
 
 uint rowsPerPlane, wordsPerRow;
+const uint kCounterBits = 6u;  // counts up to 63: the largest class (radius 4) has 30 taps
 
 // Word `w` of row (y, z) of the cld plane (BitLayout::wordIndex); 0 outside the row.
 uint cldWord(int w, int y, int z) {
@@ -35,19 +37,39 @@ void main() {
   uint row = id / realWords;
   int y = int(row % uint(size.y)), z = int(row / uint(size.y));
 
+  // Per distance class, count the cloudy taps of all 32 voxels at once in a
+  // bit-sliced counter (plane k holds bit k of each voxel's count), then add
+  // weight * count: a handful of word operations per tap instead of 32.
   float sum[32];
   [[unroll]] for (uint b = 0u; b < 32u; ++b) sum[b] = 0.0;
-  for (uint t = 0u; t < pc.kernel.x; ++t) {
-    ivec3 o = ivec3(taps[t].xyz);
-    int ty = y + o.y, tz = z + o.z;
-    if (ty < 0 || tz < 0 || ty >= size.y || tz >= size.z) continue;
-    // The 32 bits at x + dx for this word's voxels, from the words around it.
-    uint previous = cldWord(w - 1, ty, tz), current = cldWord(w, ty, tz), next = cldWord(w + 1, ty, tz);
-    uint bits = o.x == 0 ? current
-              : o.x > 0 ? (current >> uint(o.x)) | (next << uint(32 - o.x))
-                        : (current << uint(-o.x)) | (previous >> uint(32 + o.x));
-    float weight = taps[t].w;
-    [[unroll]] for (uint b = 0u; b < 32u; ++b) sum[b] += weight * float((bits >> b) & 1u);
+  uint classes = pc.kernel.x;
+  for (uint c = 0u; c < classes; ++c) {
+    vec4 header = kernel[c];
+    uint first = uint(header.x), count = uint(header.y);
+    uint counter[kCounterBits];
+    [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) counter[k] = 0u;
+    for (uint t = first; t < first + count; ++t) {
+      ivec3 o = ivec3(kernel[classes + t].xyz);
+      int ty = y + o.y, tz = z + o.z;
+      if (ty < 0 || tz < 0 || ty >= size.y || tz >= size.z) continue;
+      // The 32 bits at x + dx for this word's voxels, from the words around it.
+      uint current = cldWord(w, ty, tz);
+      uint bits = o.x == 0 ? current
+                : o.x > 0 ? (current >> uint(o.x)) | (cldWord(w + 1, ty, tz) << uint(32 - o.x))
+                          : (current << uint(-o.x)) | (cldWord(w - 1, ty, tz) >> uint(32 + o.x));
+      uint carry = bits;
+      [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) {
+        uint next = counter[k] & carry;
+        counter[k] ^= carry;
+        carry = next;
+      }
+    }
+    float weight = header.z;
+    [[unroll]] for (uint b = 0u; b < 32u; ++b) {
+      uint n = 0u;
+      [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) n |= ((counter[k] >> b) & 1u) << k;
+      sum[b] += weight * float(n);
+    }
   }
 
   // Rows of the pair buffers are padded to whole words (32 voxels), so the

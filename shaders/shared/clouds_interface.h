@@ -83,7 +83,7 @@ SHARED_CONST(uint, kPairHalf, 0u);   // pair stored as packHalf2x16 (rg16f)
 SHARED_CONST(uint, kPairFloat, 1u);  // pair stored as two floats (rg32f)
 struct DensityPush {
   uvec4 size;     // X, Y, Z, words per row (padded)
-  uvec4 kernel;   // taps, words per state plane, rows per plane, unused
+  uvec4 kernel;   // distance classes, words per state plane, rows per plane, unused
   uvec4 options;  // x: 1 to start the history (previous = current), y: pair format (kPairHalf, kPairFloat)
   vec4 scale;     // x: 1 / sum of the kernel weights
 };

@@ -16,17 +16,19 @@ DensityKernel DensityKernel::make(uint32_t radius) {
   const int r = static_cast<int>(radius);
   const double effective = radius + 1.0;
   double sum = 0.0;
-  // z slowest, x fastest: the order both backends sum in.
-  for (int dz = -r; dz <= r; ++dz)
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx) {
-        const int d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 > r * r) continue;
-        const double q2 = d2 / (effective * effective);
-        const double w = 1.0 - 22.0 / 9.0 * q2 + 17.0 / 9.0 * q2 * q2 - 4.0 / 9.0 * q2 * q2 * q2;
-        kernel.taps.push_back({dx, dy, dz, static_cast<float>(w)});
-        sum += static_cast<float>(w);
-      }
+  for (int d2 = 0; d2 <= r * r; ++d2) {
+    const double q2 = d2 / (effective * effective);
+    const auto w = static_cast<float>(1.0 - 22.0 / 9.0 * q2 + 17.0 / 9.0 * q2 * q2 - 4.0 / 9.0 * q2 * q2 * q2);
+    KernelClass c{w, static_cast<uint32_t>(kernel.taps.size()), 0};
+    for (int dz = -r; dz <= r; ++dz)
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx)
+          if (dx * dx + dy * dy + dz * dz == d2) kernel.taps.push_back({dx, dy, dz, w});
+    c.tapCount = static_cast<uint32_t>(kernel.taps.size()) - c.firstTap;
+    if (c.tapCount == 0) continue;  // no offset has this squared length
+    kernel.classes.push_back(c);
+    sum += static_cast<double>(w) * c.tapCount;
+  }
   kernel.inverseWeightSum = static_cast<float>(1.0 / sum);
   return kernel;
 }
@@ -38,10 +40,15 @@ std::vector<float> smoothDensity(const CaState& state, const DensityKernel& kern
     for (int y = 0; y < int(g.y); ++y)
       for (int x = 0; x < int(g.x); ++x) {
         float sum = 0.0f;
-        for (const KernelTap& t : kernel.taps) {
-          const int px = x + t.dx, py = y + t.dy, pz = z + t.dz;
-          if (px < 0 || py < 0 || pz < 0 || px >= int(g.x) || py >= int(g.y) || pz >= int(g.z)) continue;
-          sum += t.weight * static_cast<float>(state.cld[g.index(px, py, pz)]);
+        for (const KernelClass& c : kernel.classes) {
+          uint32_t cloudy = 0;
+          for (uint32_t t = c.firstTap; t < c.firstTap + c.tapCount; ++t) {
+            const KernelTap& tap = kernel.taps[t];
+            const int px = x + tap.dx, py = y + tap.dy, pz = z + tap.dz;
+            if (px < 0 || py < 0 || pz < 0 || px >= int(g.x) || py >= int(g.y) || pz >= int(g.z)) continue;
+            cloudy += state.cld[g.index(px, py, pz)];
+          }
+          sum += c.weight * static_cast<float>(cloudy);
         }
         density[g.index(x, y, z)] = sum * kernel.inverseWeightSum;
       }

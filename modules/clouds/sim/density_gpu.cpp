@@ -30,9 +30,12 @@ DensitySmoothKernel::DensitySmoothKernel(engine::GpuContext& context)
                                                         sizeof(shared::DensityPush)})) {}
 
 std::vector<float> kernelTapsData(const DensityKernel& kernel) {
+  // The class headers (first tap, tap count, weight), then the taps' offsets.
   std::vector<float> data;
+  for (const KernelClass& c : kernel.classes)
+    data.insert(data.end(), {static_cast<float>(c.firstTap), static_cast<float>(c.tapCount), c.weight, 0.0f});
   for (const KernelTap& t : kernel.taps)
-    data.insert(data.end(), {static_cast<float>(t.dx), static_cast<float>(t.dy), static_cast<float>(t.dz), t.weight});
+    data.insert(data.end(), {static_cast<float>(t.dx), static_cast<float>(t.dy), static_cast<float>(t.dz), 0.0f});
   return data;
 }
 
@@ -41,7 +44,7 @@ void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBuffer state, VkBuffer t
                                  DensityPrecision precision, bool reset) const {
   shared::DensityPush push{};
   push.size = {size.x, size.y, size.z, layout.wordsPerRow};
-  push.kernel = {static_cast<uint32_t>(kernel.taps.size()), layout.wordsPerPlane, layout.rowsPerPlane, 0u};
+  push.kernel = {static_cast<uint32_t>(kernel.classes.size()), layout.wordsPerPlane, layout.rowsPerPlane, 0u};
   push.options = {reset ? 1u : 0u, shaderFormat(precision), 0u, 0u};
   push.scale = {kernel.inverseWeightSum, 0.0f, 0.0f, 0.0f};
   pipeline_.bind(cmd);

@@ -36,6 +36,7 @@ class DensitySmoothKernel {
   engine::Pipeline pipeline_;
 };
 
+// The kernel as the shader reads it: vec4 class headers, then vec4 tap offsets.
 std::vector<float> kernelTapsData(const DensityKernel& kernel);
 
 class DensityBlendKernel {
