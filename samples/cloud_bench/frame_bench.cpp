@@ -1,16 +1,31 @@
 #include "samples/cloud_bench/frame_bench.h"
 
+#include <algorithm>
+
 #include "engine/platform/executable_path.h"
 #include "engine/platform/headless_target.h"
 #include "samples/sky_scene/sky_options.h"
 #include "samples/sky_scene/sky_renderer.h"
 
 namespace bench {
+namespace {
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values.empty() ? 0.0 : values[values.size() / 2];
+}
+
+}  // namespace
 
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options) {
+  return benchmarkFrame(context, grid, options, clouds::CloudQuality::preset(options.quality));
+}
+
+FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
+                                const clouds::CloudQuality& quality) {
   sky_scene::SceneSettings scene;
   scene.terrain = engine::executableDirectory() / "terrain.glb";
-  scene.quality = clouds::CloudQuality::preset(options.quality);
+  scene.quality = quality;
   clouds::CloudDescription cloud = sky_scene::defaultCloud();
   cloud.simulation.ca.size = {grid, grid, grid};
   cloud.simulation.stepsPerSecond = 10.0;  // with 0.1 s frames: one CA step every frame
@@ -21,29 +36,41 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
   engine::FrameRecorder recorder(context);
   FrameBenchResult result;
   result.grid = grid;
+  // The machine is shared and noisy: medians, per pass and of the frame totals.
+  std::map<std::string, std::vector<double>> samples;
+  std::vector<double> totals;
   for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
     renderer.drawFrame(recorder, target, scene.camera, 0.1 * frame);
     recorder.finish();
     if (frame < options.warmup) continue;
     double total = 0.0;
     for (const engine::ScopeTime& pass : recorder.lastTimings()) {
-      if (!result.passMs.count(pass.name)) result.passes.push_back(pass.name);
-      result.passMs[pass.name] += pass.milliseconds / options.frames;
+      if (!samples.count(pass.name)) result.passes.push_back(pass.name);
+      samples[pass.name].push_back(pass.milliseconds);
       total += pass.milliseconds;
     }
-    result.frameMs += total / options.frames;
+    totals.push_back(total);
   }
+  for (auto& [name, values] : samples) result.passMs[name] = median(values);
+  result.frameMs = median(totals);
   result.frames = options.frames;
 
-  // The same cloud and view on a 60 Hz frame clock: the CA steps in one frame of six.
+  // The same cloud and view on a 60 Hz frame clock: the CA steps in one frame
+  // of six, so the statistic is the median over windows of six frames.
   sky_scene::SkyRenderer realTime(context, scene, target.format());
-  const int frames = std::max(options.frames, 30);
-  for (int frame = 0; frame < options.warmup + frames; ++frame) {
+  std::vector<double> windows;
+  double window = 0.0;
+  for (int frame = 0; frame < options.warmup + 60; ++frame) {
     realTime.drawFrame(recorder, target, scene.camera, frame / 60.0);
     recorder.finish();
     if (frame < options.warmup) continue;
-    for (const engine::ScopeTime& pass : recorder.lastTimings()) result.realTimeFrameMs += pass.milliseconds / frames;
+    for (const engine::ScopeTime& pass : recorder.lastTimings()) window += pass.milliseconds / 6.0;
+    if ((frame - options.warmup) % 6 == 5) {
+      windows.push_back(window);
+      window = 0.0;
+    }
   }
+  result.realTimeFrameMs = median(windows);
   return result;
 }
 

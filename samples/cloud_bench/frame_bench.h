@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/gpu/context.h"
+#include "modules/clouds/render/cloud_quality.h"
 
 namespace bench {
 
@@ -15,9 +16,9 @@ struct FrameBenchResult {
   uint32_t grid = 0;
   int frames = 0;
   std::vector<std::string> passes;           // in frame order
-  std::map<std::string, double> passMs;      // mean GPU ms per frame
-  double frameMs = 0.0;                      // mean of the frames' summed pass times, stepping every frame
-  double realTimeFrameMs = 0.0;              // the same at 60 Hz frame time (a step every sixth frame)
+  std::map<std::string, double> passMs;      // median GPU ms per frame, stepping every frame
+  double frameMs = 0.0;                      // median of the frames' summed pass times, stepping every frame
+  double realTimeFrameMs = 0.0;              // at 60 Hz frame time (a step every sixth frame): median 6-frame mean
 };
 
 struct FrameBenchOptions {
@@ -25,6 +26,10 @@ struct FrameBenchOptions {
   std::string quality = "medium";
   int warmup = 5, frames = 20;
 };
+
+// With an explicit quality instead of the preset named in `options`.
+FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
+                                const clouds::CloudQuality& quality);
 
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options);
 

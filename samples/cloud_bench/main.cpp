@@ -40,7 +40,7 @@ void printSimulation(const std::vector<bench::SimBenchResult>& results) {
 const char* paperFps(uint32_t grid) { return grid == 64 ? "70-80" : grid == 128 ? "~30" : grid == 256 ? "<10" : "-"; }
 
 void printFrames(const std::vector<bench::FrameBenchResult>& results, const bench::FrameBenchOptions& options) {
-  std::printf("\nFull frame at %ux%u, quality %s, one CA step per frame; mean GPU ms per pass\n", options.width,
+  std::printf("\nFull frame at %ux%u, quality %s, CA at 10 steps/s; median GPU ms per pass with a step every frame\n", options.width,
               options.height, options.quality.c_str());
   for (const bench::FrameBenchResult& r : results) {
     std::printf("%u^3: %.2f ms/frame = %.1f fps stepping every frame; %.2f ms = %.1f fps at 10 steps/s and 60 Hz "
@@ -50,13 +50,38 @@ void printFrames(const std::vector<bench::FrameBenchResult>& results, const benc
   }
 }
 
+struct KnobVariant {
+  std::string knob, value;
+  clouds::CloudQuality quality;
+};
+
+// Each knob moved alone from the medium preset, then the presets.
+std::vector<KnobVariant> knobVariants() {
+  using clouds::CloudQuality;
+  std::vector<KnobVariant> variants;
+  const CloudQuality medium = CloudQuality::preset("medium");
+  auto add = [&](std::string knob, std::string value, auto change) {
+    CloudQuality q = medium;
+    change(q);
+    variants.push_back({std::move(knob), std::move(value), q});
+  };
+  for (double s : {0.5, 1.0, 2.0, 4.0}) add("samples_per_voxel", std::to_string(s).substr(0, 4), [&](CloudQuality& q) { q.samplesPerVoxel = s; });
+  for (double s : {0.25, 0.5, 1.0}) add("light_scale", std::to_string(s).substr(0, 4), [&](CloudQuality& q) { q.lightScale = s; });
+  for (double s : {0.0, 0.1, 0.5}) add("light_update_interval", std::to_string(s).substr(0, 4), [&](CloudQuality& q) { q.lightUpdateInterval = s; });
+  for (unsigned r : {0u, 1u, 2u, 3u}) add("density_radius", std::to_string(r), [&](CloudQuality& q) { q.densityRadius = r; });
+  for (double s : {0.5, 1.0}) add("render_scale", std::to_string(s).substr(0, 3), [&](CloudQuality& q) { q.renderScale = s; });
+  for (bool j : {true, false}) add("jitter", j ? "on" : "off", [&](CloudQuality& q) { q.jitter = j; });
+  for (const char* preset : {"low", "medium", "high", "ultra"}) variants.push_back({"preset", preset, CloudQuality::preset(preset)});
+  return variants;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<uint32_t> sizes = {64, 128, 256};
   std::string jsonFile, device;
   bench::SimBenchOptions options;
-  bool noCpu = false, frame = false;
+  bool noCpu = false, frame = false, knobs = false;
   bench::FrameBenchOptions frameOptions;
   CLI::App app{"cloud_bench: cloud simulation timings with same-run baselines"};
   app.add_option("--sizes", sizes, "cube grid edges")->delimiter(',')->check(CLI::Range(8u, 512u));
@@ -66,6 +91,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"dobashi", "dobashi_wind", "fan2014"}));
   app.add_option("--t-ext", options.extinctionDelay, "extinction delay of the measured cloud")->check(CLI::Range(0u, 255u));
   app.add_flag("--frame", frame, "measure the full sky-scene frame instead of the simulation kernels");
+  app.add_flag("--knobs", knobs, "measure the frame for each quality knob and preset (first --sizes entry)");
   app.add_option("--quality", frameOptions.quality, "--frame: cloud quality preset")
       ->check(CLI::IsMember({"low", "medium", "high", "ultra"}));
   app.add_option("--frames", frameOptions.frames, "--frame: measured frames per grid")->check(CLI::Range(1, 1000));
@@ -85,6 +111,22 @@ int main(int argc, char** argv) {
     contextOptions.deviceName = device;
     engine::GpuContext context(contextOptions);
     std::cout << "device: " << context.gpu().name() << "\n";
+    if (knobs) {
+      const uint32_t grid = sizes.front();
+      std::printf("\nQuality knobs at %u^3, %ux%u: GPU ms per frame, medians (each knob moved alone from medium)\n", grid,
+                  frameOptions.width, frameOptions.height);
+      std::printf("%-22s %-8s %16s %18s\n", "knob", "value", "stepping ms/frame", "10 steps/s, 60 Hz");
+      nlohmann::json json = {{"device", context.gpu().name()}, {"grid", grid}, {"knobs", nlohmann::json::array()}};
+      for (const KnobVariant& v : knobVariants()) {
+        const bench::FrameBenchResult r = bench::benchmarkFrame(context, grid, frameOptions, v.quality);
+        std::printf("%-22s %-8s %16.2f %18.2f\n", v.knob.c_str(), v.value.c_str(), r.frameMs, r.realTimeFrameMs);
+        std::fflush(stdout);
+        json["knobs"].push_back({{"knob", v.knob}, {"value", v.value}, {"frame_ms", r.frameMs},
+                                 {"real_time_frame_ms", r.realTimeFrameMs}, {"passes_ms", r.passMs}});
+      }
+      if (!jsonFile.empty()) std::ofstream(jsonFile) << json.dump(2) << "\n";
+      return 0;
+    }
     if (frame) {
       std::vector<bench::FrameBenchResult> frames;
       nlohmann::json json = {{"device", context.gpu().name()}, {"quality", frameOptions.quality},

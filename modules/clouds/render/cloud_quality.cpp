@@ -11,7 +11,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
   CloudQuality q;
   if (name == "low") {
     q.samplesPerVoxel = 0.5;
-    q.maxSteps = 128;
+    q.maxSteps = 512;
     q.lightScale = 0.25;
     q.lightUpdateInterval = 0.2;
     q.transmittanceCutoff = 0.03;
@@ -19,14 +19,14 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     // the defaults
   } else if (name == "high") {
     q.samplesPerVoxel = 2.0;
-    q.maxSteps = 512;
+    q.maxSteps = 2048;
     q.lightScale = 1.0;
     q.densityRadius = 2;
     q.renderScale = 1.0;
     q.transmittanceCutoff = 0.005;
   } else if (name == "ultra") {
     q.samplesPerVoxel = 4.0;
-    q.maxSteps = 1024;
+    q.maxSteps = 4096;
     q.lightScale = 1.0;
     q.lightUpdateInterval = 0.0;
     q.densityRadius = 2;

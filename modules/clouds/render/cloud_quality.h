@@ -12,7 +12,7 @@ namespace clouds {
 
 struct CloudQuality {
   double samplesPerVoxel = 1.0;       // raymarch step = smallest cell / this
-  unsigned maxSteps = 256;            // raymarch steps per pixel and cloud at most
+  unsigned maxSteps = 1024;           // raymarch lattice steps per pixel and cloud at most (a safety cap)
   double lightScale = 0.5;            // light-volume resolution: 1, 1/2 or 1/4 of the density grid
   double lightUpdateInterval = 0.1;   // seconds between light updates while the density changes (0: every frame)
   unsigned densityRadius = 1;         // smoothing kernel radius of simulated clouds, cells
