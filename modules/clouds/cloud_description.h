@@ -8,7 +8,8 @@
 //     "init": {"mode": "random"},                 // or {"mode": "dobashi", "p_hum": 0.5, "p_act": 0.5}
 //     "wind": {"bottom": 0.0, "top": 0.2},        // cells per step, or {"layers": [...]}; absent: no wind
 //     "density": {"radius": 1, "precision": "half"},   // or "float": rg32f pairs
-//     "position": [300, 1250, -800], "size": [2400, 1000, 2400],   // box centre and size, metres
+//     "position": [300, 1250, -800], "size": [2400, 1600, 2400],   // box centre and size, metres
+//     "velocity": [8, 0, 0],                                        // drift, metres per second
 //     "extinction": 0.04, "albedo": 0.95, "ambient": 1, "phase_g": 0.3,
 //     "phase_g2": 0.8, "phase_weight2": 0, "forward_solid_angle": 0.4,
 //     "multiple_scattering": {"octaves": 3, "attenuation": 0.5, "contribution": 0.5, "eccentricity": 0.5},
@@ -29,9 +30,10 @@
 namespace clouds {
 
 struct CloudPlacement {
-  glm::dvec3 center{300.0, 1250.0, -800.0};  // metres, world
+  glm::dvec3 center{300.0, 1250.0, -800.0};  // metres, world, at time 0
   glm::dvec3 size{2400.0, 1600.0, 2400.0};
-  glm::dvec3 boxMin() const { return center - 0.5 * size; }
+  glm::dvec3 velocity{0.0};                   // metres per second: the whole cloud drifts
+  glm::dvec3 boxMin(double seconds = 0.0) const { return center + velocity * seconds - 0.5 * size; }
 };
 
 struct CloudDescription {

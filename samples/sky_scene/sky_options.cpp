@@ -14,7 +14,12 @@ namespace sky_scene {
 
 clouds::CloudDescription defaultCloud() {
   clouds::CloudDescription cloud;
-  cloud.simulation.ca.wind = {true, 0.02, 0.08, {}};  // drifts downwind, faster aloft
+  // Forms from a few seeds over a couple of seconds, then lives on, drifting
+  // across the view; the CA's own wind shears it a little, faster aloft.
+  cloud.simulation.ca.initial = {true, 0.6, 0.0005};
+  cloud.simulation.ca.wind = {true, 0.0, 0.03, {}};
+  cloud.placement.center = {-400.0, 1250.0, -800.0};
+  cloud.placement.velocity = {12.0, 0.0, 0.0};
   return cloud;
 }
 

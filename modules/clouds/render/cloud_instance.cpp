@@ -30,7 +30,7 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   CloudFrame frame;
   frame.pairs = density.pairs;
   frame.blend = density.blend;
-  frame.boxMin = description_.placement.boxMin();
+  frame.boxMin = description_.placement.boxMin(seconds);
   frame.boxSize = description_.placement.size;
   frame.grid = grid_;
   frame.scattering = description_.scattering;
