@@ -24,6 +24,7 @@ add_library(engine STATIC
   graph/render_graph.cpp
   graph/transient_pool.cpp
   passes/frame_uniforms.cpp
+  passes/readback_pass.cpp
   passes/sky_pass.cpp
   passes/terrain_pass.cpp
   passes/tonemap_pass.cpp

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "engine/passes/readback_pass.h"
+
 namespace engine {
 
 HeadlessTarget::HeadlessTarget(GpuContext& context, VkExtent2D extent)
@@ -15,26 +17,7 @@ HeadlessTarget::HeadlessTarget(GpuContext& context, VkExtent2D extent)
 ImageHandle HeadlessTarget::importOutput(RenderGraph& graph) { return graph.importImage("output", importOf(image_, imageState_)); }
 
 void HeadlessTarget::addOutputPass(RenderGraph& graph, ImageHandle output) {
-  ImportedBuffer readback = importOf(readback_, readbackState_);
-  readback.hasFinalAccess = true;
-  readback.finalAccess = Access::HostRead;
-  const BufferHandle buffer = graph.importBuffer("readback", readback);
-  struct Data {
-    ImageHandle image;
-    BufferHandle buffer;
-  };
-  graph.addPass<Data>(
-      "readback",
-      [&](PassBuilder& b, Data& d) {
-        d.image = b.read(output, Access::TransferSrc);
-        d.buffer = b.write(buffer, Access::TransferDst);
-      },
-      [extent = extent_](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {extent.width, extent.height, 1};
-        vkCmdCopyImageToBuffer(cmd, r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(d.buffer), 1, &region);
-      });
+  addReadbackPass(graph, "readback", output, readback_, readbackState_);
 }
 
 Rgba8Image HeadlessTarget::pixels() const {

@@ -5,6 +5,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include "engine/gpu/context.h"
+#include "engine/passes/readback_pass.h"
 #include "engine/scene/gltf_loader.h"
 
 namespace sky_scene {
@@ -35,34 +36,6 @@ std::vector<clouds::CloudInstance*> SkyRenderer::clouds() {
   return list;
 }
 
-namespace {
-
-// Copies the HDR image into a host buffer (RGBA16F) for --out-raw.
-void addHdrReadback(engine::RenderGraph& graph, engine::ImageHandle hdr, engine::Buffer& buffer, engine::ResourceState& state) {
-  engine::ImportedBuffer imported = engine::importOf(buffer, state);
-  imported.hasFinalAccess = true;
-  imported.finalAccess = engine::Access::HostRead;
-  const engine::BufferHandle target = graph.importBuffer("hdr readback", imported);
-  struct Data {
-    engine::ImageHandle hdr;
-    engine::BufferHandle buffer;
-  };
-  const VkExtent3D extent = graph.imageDesc(hdr).extent;
-  graph.addPass<Data>(
-      "hdr readback",
-      [&](engine::PassBuilder& b, Data& d) {
-        d.hdr = b.read(hdr, engine::Access::TransferSrc);
-        d.buffer = b.write(target, engine::Access::TransferDst);
-      },
-      [extent](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = extent;
-        vkCmdCopyImageToBuffer(cmd, r.image(d.hdr), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(d.buffer), 1, &region);
-      });
-}
-
-}  // namespace
 
 bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarget& target, const engine::Camera& camera,
                             double seconds, FrameCapture* capture) {
@@ -83,7 +56,7 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
     const VkDeviceSize bytes = VkDeviceSize{extent.width} * extent.height * 8;
     if (hdrReadback_.size() != bytes)
       hdrReadback_ = engine::Buffer(context_, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "hdr readback");
-    addHdrReadback(graph, hdr, hdrReadback_, hdrReadbackState_);
+    engine::addReadbackPass(graph, "hdr readback", hdr, hdrReadback_, hdrReadbackState_);
   }
   const engine::ImageHandle toned = tonemap_.add(graph, hdr, output, settings_.tonemap);
   target.addOutputPass(graph, toned);

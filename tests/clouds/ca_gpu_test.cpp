@@ -59,18 +59,7 @@ std::string firstDifference(const CaState& gpu, const CaState& cpu) {
   return count == 0 ? "" : std::to_string(count) + " differences, first " + first;
 }
 
-class CaGpuMatchesCpu : public engine::testing::GpuTest, public ::testing::WithParamInterface<Case> {
- protected:
-  static void SetUpTestSuite() {
-    GpuTest::SetUpTestSuite();
-    kernels_ = std::make_unique<CloudKernels>(context());
-  }
-  static void TearDownTestSuite() {
-    kernels_.reset();
-    GpuTest::TearDownTestSuite();
-  }
-  static inline std::unique_ptr<CloudKernels> kernels_;
-};
+class CaGpuMatchesCpu : public engine::testing::GpuTestWith<CloudKernels>, public ::testing::WithParamInterface<Case> {};
 
 TEST_P(CaGpuMatchesCpu, After200Steps) {
   constexpr uint32_t kSteps = 200;
@@ -87,7 +76,7 @@ TEST_P(CaGpuMatchesCpu, After200Steps) {
 
   SimulationSettings settings;
   settings.ca = config;
-  CloudSimulation simulation(context(), *kernels_, settings, "test cloud");
+  CloudSimulation simulation(context(), shared(), settings, "test cloud");
   // Two graphs, so the ping-pong state also crosses a submission.
   engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addSteps(graph, kSteps / 2); });
   engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addSteps(graph, kSteps / 2); });

@@ -47,17 +47,8 @@ TEST(DensityCpu, FullCloudIsOneInsideAndFadesAtTheGridEdge) {
   }
 }
 
-class DensityGpuTest : public engine::testing::GpuTest {
+class DensityGpuTest : public engine::testing::GpuTestWith<CloudKernels> {
  protected:
-  static void SetUpTestSuite() {
-    GpuTest::SetUpTestSuite();
-    kernels_ = std::make_unique<CloudKernels>(context());
-  }
-  static void TearDownTestSuite() {
-    kernels_.reset();
-    GpuTest::TearDownTestSuite();
-  }
-
   // A developed cloud state on a grid whose x is not a multiple of 32.
   static CaState developedState(const CaConfig& config, uint32_t steps) {
     const ProbabilityField field = ProbabilityField::build(config);
@@ -69,8 +60,6 @@ class DensityGpuTest : public engine::testing::GpuTest {
     }
     return state;
   }
-
-  static inline std::unique_ptr<CloudKernels> kernels_;
 };
 
 TEST_F(DensityGpuTest, MatchesTheCpuForEveryRadius) {
@@ -83,7 +72,7 @@ TEST_F(DensityGpuTest, MatchesTheCpuForEveryRadius) {
     settings.ca = config;
     settings.densityRadius = radius;
     settings.densityPrecision = DensityPrecision::Float;
-    CloudSimulation simulation(context(), *kernels_, settings, "density test", &state);
+    CloudSimulation simulation(context(), shared(), settings, "density test", &state);
     engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph); });
     const std::vector<float> cpu = smoothDensity(state, DensityKernel::make(radius));
     EXPECT_LE(maxDifference(simulation.readDensity(), cpu), 1e-6f) << "radius " << radius;
@@ -93,7 +82,7 @@ TEST_F(DensityGpuTest, MatchesTheCpuForEveryRadius) {
     }
     // Half precision: within half's rounding (2^-11 relative).
     settings.densityPrecision = DensityPrecision::Half;
-    CloudSimulation half(context(), *kernels_, settings, "density test half", &state);
+    CloudSimulation half(context(), shared(), settings, "density test half", &state);
     engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { half.addDensityPasses(graph); });
     EXPECT_LE(maxDifference(half.readDensity(), cpu), 1.0f / 2048.0f) << "radius " << radius;
   }
@@ -108,7 +97,7 @@ TEST_F(DensityGpuTest, TemporalBlendEndpointsAreTheTwoStates) {
   settings.densityPrecision = DensityPrecision::Float;
   settings.stepsPerSecond = 10.0;
   const CaState start = developedState(config, 30);
-  CloudSimulation simulation(context(), *kernels_, settings, "blend test", &start);
+  CloudSimulation simulation(context(), shared(), settings, "blend test", &start);
   const DensityKernel kernel = DensityKernel::make(1);
   const std::vector<float> before = smoothDensity(start, kernel);
 
@@ -143,7 +132,7 @@ TEST_F(DensityGpuTest, AStaticCloudAddsNoPassAfterItsFirstFrame) {
   SimulationSettings settings;
   settings.ca.size = {32, 16, 16};
   settings.dynamics = false;
-  CloudSimulation simulation(context(), *kernels_, settings, "static");
+  CloudSimulation simulation(context(), shared(), settings, "static");
   for (int frame = 0; frame < 3; ++frame) {
     engine::RenderGraph graph;
     const DensityFrame density = simulation.addFramePasses(graph, frame * 0.5);
@@ -159,7 +148,7 @@ TEST_F(DensityGpuTest, StepsFollowTheirOwnRateNotTheFrameRate) {
   settings.ca.size = {32, 16, 16};
   settings.stepsPerSecond = 10.0;
   settings.maxStepsPerFrame = 4;
-  CloudSimulation simulation(context(), *kernels_, settings, "clock");
+  CloudSimulation simulation(context(), shared(), settings, "clock");
   std::vector<uint64_t> stepsAfterFrame;
   for (int frame = 0; frame <= 60; ++frame) {  // 60 fps for one second
     engine::RenderGraph graph;

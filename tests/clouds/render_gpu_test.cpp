@@ -17,17 +17,8 @@ using testing::CloudHarness;
 using testing::HarnessResult;
 using testing::HarnessScene;
 
-class CloudRenderTest : public engine::testing::GpuTest {
+class CloudRenderTest : public engine::testing::GpuTestWith<CloudHarness> {
  protected:
-  static void SetUpTestSuite() {
-    GpuTest::SetUpTestSuite();
-    harness_ = std::make_unique<CloudHarness>(context());
-  }
-  static void TearDownTestSuite() {
-    harness_.reset();
-    GpuTest::TearDownTestSuite();
-  }
-
   static HarnessScene baseScene() {
     HarnessScene scene;
     scene.camera.position = {0.0f, 950.0f, 600.0f};
@@ -66,8 +57,6 @@ class CloudRenderTest : public engine::testing::GpuTest {
     EXPECT_TRUE(std::isfinite(march.radiance.r + march.radiance.g + march.radiance.b)) << what;
     return march;
   }
-
-  static inline std::unique_ptr<CloudHarness> harness_;
 };
 
 TEST_F(CloudRenderTest, LightVolumeMatchesTheCpuForEveryScaleAndSun) {
@@ -78,7 +67,7 @@ TEST_F(CloudRenderTest, LightVolumeMatchesTheCpuForEveryScaleAndSun) {
       scene.scattering.extinction = 0.05;
       scene.environment.sunAzimuthDegrees = sun.x;
       scene.environment.sunElevationDegrees = sun.y;
-      const HarnessResult r = harness_->render(scene);
+      const HarnessResult r = shared().render(scene);
       ASSERT_EQ(r.light.size(), r.cpuLight.size());
       double worst = 0.0;
       for (std::size_t i = 0; i < r.light.size(); ++i) worst = std::max(worst, std::abs(r.light[i] - r.cpuLight[i]));
@@ -91,7 +80,7 @@ TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
     HarnessScene scene = baseScene();
     scene.quality.samplesPerVoxel = samples;
     scene.scattering.phase.weight2 = 0.3;  // a two-lobe phase
-    const HarnessResult r = harness_->render(scene);
+    const HarnessResult r = shared().render(scene);
     expectSane(r, "comparison");
     int hits = 0;
     for (uint32_t y = 0; y < scene.extent.height; y += 3)
@@ -125,7 +114,7 @@ TEST_F(CloudRenderTest, ExtremeExtinctionAndAlbedo) {
       scene.scattering.extinction = extinction;
       scene.scattering.albedo = albedo;
       const std::string what = "extinction " + std::to_string(extinction) + " albedo " + std::to_string(albedo);
-      const HarnessResult r = harness_->render(scene);
+      const HarnessResult r = shared().render(scene);
       expectSane(r, what);
       const CpuMarch centre = expectMonotoneCentre(r, scene, what);
       const glm::vec4 gpu = r.pixels[(scene.extent.height / 2) * scene.extent.width + scene.extent.width / 2];
@@ -151,7 +140,7 @@ TEST_F(CloudRenderTest, SunAtZenithHorizonBelowAlongEachAxisAndADiagonal) {
     scene.environment.sunAzimuthDegrees = sun.x;
     scene.environment.sunElevationDegrees = sun.y;
     const std::string what = "sun " + std::to_string(sun.x) + "/" + std::to_string(sun.y);
-    const HarnessResult r = harness_->render(scene);
+    const HarnessResult r = shared().render(scene);
     expectSane(r, what);
     expectMonotoneCentre(r, scene, what);
     const glm::vec4 centre = r.pixels[(scene.extent.height / 2) * scene.extent.width + scene.extent.width / 2];
@@ -161,7 +150,7 @@ TEST_F(CloudRenderTest, SunAtZenithHorizonBelowAlongEachAxisAndADiagonal) {
       EXPECT_LT(centre.r, 0.2f * litRadiance) << what;
       HarnessScene dark = scene;
       dark.scattering.ambient = 0.0;
-      const HarnessResult black = harness_->render(dark);
+      const HarnessResult black = shared().render(dark);
       for (const glm::vec4& p : black.pixels) ASSERT_EQ(p.r + p.g + p.b, 0.0f) << what;
     }
   }
@@ -173,7 +162,7 @@ TEST_F(CloudRenderTest, OneStepAndManySteps) {
     scene.quality.maxSteps = steps;
     scene.quality.samplesPerVoxel = steps == 1 ? 1.0 : 64.0;
     const std::string what = "steps " + std::to_string(steps);
-    const HarnessResult r = harness_->render(scene);
+    const HarnessResult r = shared().render(scene);
     expectSane(r, what);
     const CpuMarch centre = expectMonotoneCentre(r, scene, what);
     EXPECT_LE(centre.samples, static_cast<int>(steps)) << what;
@@ -189,7 +178,7 @@ TEST_F(CloudRenderTest, CameraInsideOnAFaceAndFarAway) {
   for (const Place& place : places) {
     HarnessScene scene = baseScene();
     scene.camera.position = place.position;
-    const HarnessResult r = harness_->render(scene);
+    const HarnessResult r = shared().render(scene);
     expectSane(r, place.name);
     const CpuMarch centre = expectMonotoneCentre(r, scene, place.name);
     const glm::vec4 gpu = r.pixels[(scene.extent.height / 2) * scene.extent.width + scene.extent.width / 2];
@@ -206,7 +195,7 @@ TEST_F(CloudRenderTest, OneVoxelAndFlatGrids) {
     scene.grid = grid;
     scene.density.assign(grid.voxels(), 0.8f);
     const std::string what = "grid " + grid.text();
-    const HarnessResult r = harness_->render(scene);
+    const HarnessResult r = shared().render(scene);
     expectSane(r, what);
     expectMonotoneCentre(r, scene, what);
   }

@@ -5,6 +5,7 @@
 
 #include "engine/gpu/context.h"
 #include "engine/gpu/transfer.h"
+#include "engine/passes/readback_pass.h"
 
 namespace clouds::testing {
 
@@ -79,26 +80,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
       graph.createImage("harness target", engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, CloudMarchPass::kTargetFormat));
   const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth}, {cloud}, quality,
                                                uniforms.get(), result.frame, 0);
-  engine::ImportedBuffer imported = engine::importOf(readback, readbackState);
-  imported.hasFinalAccess = true;
-  imported.finalAccess = engine::Access::HostRead;
-  const engine::BufferHandle out = graph.importBuffer("harness readback", imported);
-  struct Copy {
-    engine::ImageHandle image;
-    engine::BufferHandle buffer;
-  };
-  graph.addPass<Copy>(
-      "harness copy",
-      [&](engine::PassBuilder& b, Copy& d) {
-        d.image = b.read(drawn, engine::Access::TransferSrc);
-        d.buffer = b.write(out, engine::Access::TransferDst);
-      },
-      [extent = scene.extent](const engine::PassResources& r, const Copy& d, VkCommandBuffer cmd) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {extent.width, extent.height, 1};
-        vkCmdCopyImageToBuffer(cmd, r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(d.buffer), 1, &region);
-      });
+  engine::addReadbackPass(graph, "harness readback", drawn, readback, readbackState);
   context_.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context_, cmd, transients, nullptr}); });
 
   const auto* halves = static_cast<const uint16_t*>(readback.mapped());

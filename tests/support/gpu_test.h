@@ -36,4 +36,23 @@ class GpuTest : public ::testing::Test {
   static inline std::unique_ptr<GpuContext> context_;
 };
 
+// A GPU fixture that also builds one `Shared` (kernels, a harness: anything
+// constructed from the context) per suite, destroyed before the context.
+template <typename Shared>
+class GpuTestWith : public GpuTest {
+ protected:
+  static void SetUpTestSuite() {
+    GpuTest::SetUpTestSuite();
+    shared_ = std::make_unique<Shared>(context());
+  }
+  static void TearDownTestSuite() {
+    shared_.reset();
+    GpuTest::TearDownTestSuite();
+  }
+  static Shared& shared() { return *shared_; }
+
+ private:
+  static inline std::unique_ptr<Shared> shared_;
+};
+
 }  // namespace engine::testing
