@@ -72,6 +72,9 @@ function(vkclouds_cli_test name code pattern)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
 set(SKY $<TARGET_FILE:sky_scene>)
+# What the CLI tests write (made here: a fresh build has no such folder yet).
+set(OUT ${PROJECT_BINARY_DIR}/test-output)
+file(MAKE_DIRECTORY ${OUT})
 vkclouds_cli_test(help 0 "--headless" ${SKY} --help)
 vkclouds_cli_test(bad_number 2 "--width" ${SKY} --headless --width abc)
 vkclouds_cli_test(out_of_range 2 "--width" ${SKY} --headless --width 5)
@@ -83,7 +86,7 @@ vkclouds_cli_test(scene_out_of_range 2 "camera.fov: 400 is out of range" ${SKY} 
 vkclouds_cli_test(camera_position 2 "camera-position" ${SKY} --headless --camera-position 1,2)
 vkclouds_cli_test(unknown_device 1 "no Vulkan device name contains 'no-such-gpu'" ${SKY} --headless --device no-such-gpu)
 vkclouds_cli_test(headless_png 0 "validation: 0 error" ${SKY} --headless --validation --width 64 --height 40
-                  --out ${PROJECT_BINARY_DIR}/test-output/cli_sky.png)
+                  --out ${OUT}/cli_sky.png)
 add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -E env VK_DRIVER_FILES=/nonexistent/icd.json
          VK_ICD_FILENAMES=/nonexistent/icd.json ${EXPECT} 1 "no Vulkan (driver|device) found" ${SKY} --headless)
 set_tests_properties(cli.no_vulkan_driver PROPERTIES LABELS cli)
@@ -97,7 +100,6 @@ vkclouds_test(clouds_render_tests SOURCES clouds/render_gpu_test.cpp support/clo
 
 # cloudsim's command line and dumps.
 set(CLOUDSIM $<TARGET_FILE:cloudsim>)
-set(OUT ${PROJECT_BINARY_DIR}/test-output)
 vkclouds_cli_test(cloudsim_help 0 "--backend" ${CLOUDSIM} --help)
 vkclouds_cli_test(cloudsim_zero_size 2 "--size" ${CLOUDSIM} --size 0,4,4)
 vkclouds_cli_test(cloudsim_two_axes 2 "expected X,Y,Z" ${CLOUDSIM} --size 4,4)
@@ -115,17 +117,20 @@ vkclouds_cli_test(cloudsim_dump_gpu 0 "wrote" ${CLOUDSIM} ${DUMP_ARGS} --backend
                   --dump ${OUT}/gpu_state.npy --dump-density ${OUT}/gpu_density.npy)
 vkclouds_cli_test(cloudsim_dump_cpu 0 "wrote" ${CLOUDSIM} ${DUMP_ARGS} --backend cpu
                   --dump ${OUT}/cpu_state.npy --dump-density ${OUT}/cpu_density.npy)
+# Fixtures: running a reader alone (ctest -R) runs the dump it reads first.
+set_tests_properties(cli.cloudsim_dump_gpu PROPERTIES FIXTURES_SETUP gpu_dump)
+set_tests_properties(cli.cloudsim_dump_cpu PROPERTIES FIXTURES_SETUP cpu_dump)
 add_test(NAME cli.cloudsim_backends_agree COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/gpu_state.npy ${OUT}/cpu_state.npy)
-set_tests_properties(cli.cloudsim_backends_agree PROPERTIES DEPENDS "cli.cloudsim_dump_gpu;cli.cloudsim_dump_cpu" LABELS cli)
+set_tests_properties(cli.cloudsim_backends_agree PROPERTIES FIXTURES_REQUIRED "gpu_dump;cpu_dump" LABELS cli)
 # Debian's python3, which python3-numpy installs into (not a pyenv one on PATH).
 find_program(SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME cli.cloudsim_numpy_reads_dumps COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_npy.py
          ${OUT}/gpu_state.npy ${OUT}/gpu_density.npy 40,24,30)
-set_tests_properties(cli.cloudsim_numpy_reads_dumps PROPERTIES DEPENDS cli.cloudsim_dump_gpu LABELS cli)
+set_tests_properties(cli.cloudsim_numpy_reads_dumps PROPERTIES FIXTURES_REQUIRED gpu_dump LABELS cli)
 vkclouds_cli_test(cloudsim_init_shape 2 "state shape" ${CLOUDSIM} --size 8,8,8 --init ${OUT}/cpu_state.npy)
-set_tests_properties(cli.cloudsim_init_shape PROPERTIES DEPENDS cli.cloudsim_dump_cpu)
+set_tests_properties(cli.cloudsim_init_shape PROPERTIES FIXTURES_REQUIRED cpu_dump)
 vkclouds_cli_test(cloudsim_resume 0 "step     10" ${CLOUDSIM} ${CLOUD_ARGS} --steps 10 --init ${OUT}/cpu_state.npy)
-set_tests_properties(cli.cloudsim_resume PROPERTIES DEPENDS cli.cloudsim_dump_cpu)
+set_tests_properties(cli.cloudsim_resume PROPERTIES FIXTURES_REQUIRED cpu_dump)
 
 # sky_scene's cloud flags and files.
 vkclouds_cli_test(sky_quality 2 "--quality" ${SKY} --headless --quality extreme)
@@ -140,7 +145,7 @@ vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.2
                   --light-interval 0 --density-radius 2 --render-scale 1 --no-jitter --out ${OUT}/knobs.png)
 add_test(NAME cli.sky_static_density COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_static_density.sh ${SKY}
          ${SYSTEM_PYTHON} ${OUT}/gpu_density.npy ${OUT})
-set_tests_properties(cli.sky_static_density PROPERTIES DEPENDS cli.cloudsim_dump_gpu LABELS cli)
+set_tests_properties(cli.sky_static_density PROPERTIES FIXTURES_REQUIRED gpu_dump LABELS cli)
 add_test(NAME cli.sky_time_lapse COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DDIR=${OUT}/time_lapse
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_time_lapse.cmake)
 set_tests_properties(cli.sky_time_lapse PROPERTIES LABELS cli)
