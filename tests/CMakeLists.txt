@@ -136,6 +136,8 @@ set_tests_properties(cli.cloudsim_resume PROPERTIES FIXTURES_REQUIRED cpu_dump)
 vkclouds_cli_test(sky_quality 2 "--quality" ${SKY} --headless --quality extreme)
 vkclouds_cli_test(sky_light_scale 2 "--light-scale" ${SKY} --headless --light-scale 0.3)
 vkclouds_cli_test(sky_render_scale 2 "--render-scale" ${SKY} --headless --render-scale 0.7)
+vkclouds_cli_test(sky_warm_up 2 "--warm-up" ${SKY} --headless --warm-up -3)
+vkclouds_cli_test(cloud_bad_warm_up 2 "warm_up_steps: -5 is out of range" ${SKY} --headless --cloud ${DATA}/cloud_bad_warm_up.json)
 vkclouds_cli_test(sky_bad_density 2 "not a .npy file" ${SKY} --headless --density ${DATA}/invalid.json)
 vkclouds_cli_test(sky_bad_cloud 2 "clouds\\[0\\].albedo: 1.5 is out of range" ${SKY} --headless --scene ${DATA}/scene_bad_cloud.json)
 vkclouds_cli_test(sky_two_clouds 0 "clouds: 2" ${SKY} --headless --validation --width 64 --height 40 --frames 4

@@ -19,7 +19,7 @@ GridSize parseGrid(const engine::JsonObject& object) {
 }  // namespace
 
 CloudDescription parseCloud(const engine::JsonObject& object, const std::filesystem::path& baseDirectory) {
-  object.allowKeys({"grid", "rule", "t_ext", "seed", "steps_per_second", "dynamics", "shape", "probabilities", "init",
+  object.allowKeys({"grid", "rule", "t_ext", "seed", "steps_per_second", "warm_up_steps", "dynamics", "shape", "probabilities", "init",
                     "wind", "density", "position", "size", "extinction", "albedo", "ambient", "phase_g", "phase_g2",
                     "phase_weight2", "forward_solid_angle", "multiple_scattering", "density_file", "velocity"});
   CloudDescription cloud;
@@ -30,6 +30,7 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   ca.extinctionDelay = static_cast<uint32_t>(object.integer("t_ext", static_cast<int>(ca.extinctionDelay), 0, 255));
   ca.seed = static_cast<uint32_t>(object.number("seed", ca.seed, 0, 4294967295.0));
   s.stepsPerSecond = object.number("steps_per_second", s.stepsPerSecond, 0.001, 10000);
+  s.warmUpSteps = static_cast<uint32_t>(object.integer("warm_up_steps", static_cast<int>(s.warmUpSteps), 0, 100000));
   s.dynamics = object.boolean("dynamics", s.dynamics);
 
   if (object.has("shape")) {

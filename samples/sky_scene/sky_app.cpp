@@ -38,11 +38,13 @@ void printDevice(const engine::GpuContext& context) {
 void printClouds(const SceneSettings& scene) {
   std::cout << "clouds: " << scene.clouds.size();
   for (const clouds::CloudDescription& cloud : scene.clouds) {
-    const clouds::CaConfig& ca = cloud.simulation.ca;
-    std::cout << (cloud.densityFile ? "  [static " + cloud.densityFile->filename().string() + "]"
-                                    : "  [" + ca.size.text() + " " + clouds::ruleName(ca.rule) + ", " +
-                                          std::to_string(cloud.simulation.stepsPerSecond) + " steps/s" +
-                                          (ca.wind.enabled ? ", wind" : "") + "]");
+    const clouds::SimulationSettings& sim = cloud.simulation;
+    if (cloud.densityFile) {
+      std::cout << "  [static " << cloud.densityFile->filename().string() << "]";
+      continue;
+    }
+    std::cout << "  [" << sim.ca.size.text() << " " << clouds::ruleName(sim.ca.rule) << ", " << sim.stepsPerSecond
+              << " steps/s, warm-up " << sim.warmUpSteps << (sim.ca.wind.enabled ? ", wind" : "") << "]";
   }
   std::cout << "\ncloud quality: " << scene.quality.describe() << "\n";
 }

@@ -14,9 +14,11 @@ namespace sky_scene {
 
 clouds::CloudDescription defaultCloud() {
   clouds::CloudDescription cloud;
-  // Forms from a few seeds over a couple of seconds, then lives on, drifting
-  // across the view; the CA's own wind shears it a little, faster aloft.
+  // Forms from a few seeds over a few seconds, then lives on, drifting across
+  // the view; the CA's own wind shears it a little, faster aloft. The scene
+  // opens on it formed (--warm-up 0 shows it forming).
   cloud.simulation.ca.initial = {true, 0.6, 0.0005};
+  cloud.simulation.warmUpSteps = 60;
   cloud.simulation.ca.wind = {true, 0.0, 0.03, {}};
   cloud.placement.center = {-400.0, 1250.0, -800.0};
   cloud.placement.velocity = {12.0, 0.0, 0.0};
@@ -28,7 +30,7 @@ namespace {
 struct CloudFlags {
   std::optional<std::string> quality;
   std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff;
-  std::optional<unsigned> maxSteps, densityRadius;
+  std::optional<unsigned> maxSteps, densityRadius, warmUp;
   bool noJitter = false, noClouds = false;
   std::vector<std::filesystem::path> cloudFiles;
   std::filesystem::path density;
@@ -51,6 +53,8 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--density", f.density, "render this static density (.npy float32 (Z, Y, X)) instead of the CA")
       ->check(CLI::ExistingFile);
   app.add_flag("--no-clouds", f.noClouds, "no clouds");
+  app.add_option("--warm-up", f.warmUp, "CA steps every cloud runs before the first frame (default: the cloud's own)")
+      ->check(CLI::Range(0u, 100000u));
   app.add_option("--out-raw", o.outRaw, "headless: also write the linear HDR image (.npy float32 (H, W, 4))");
   app.add_option("--dump-light", o.dumpLight, "headless: write the first cloud's light volume (.npy float32 (Z, Y, X))");
   app.add_option("--time-lapse", o.timeLapse, "headless: write every frame as DIR/frame_NNNNN.png");
@@ -78,6 +82,8 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
     for (clouds::CloudDescription& cloud : scene.clouds) cloud.densityFile = f.density;
   }
   if (f.noClouds) scene.clouds.clear();
+  if (f.warmUp)
+    for (clouds::CloudDescription& cloud : scene.clouds) cloud.simulation.warmUpSteps = *f.warmUp;
   if (f.densityRadius)
     for (clouds::CloudDescription& cloud : scene.clouds) cloud.densityRadiusGiven = false;
 }

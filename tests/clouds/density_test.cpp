@@ -165,5 +165,27 @@ TEST_F(DensityGpuTest, StepsFollowTheirOwnRateNotTheFrameRate) {
   EXPECT_EQ(simulation.steps(), 14u);
 }
 
+TEST_F(DensityGpuTest, WarmUpRunsItsStepsAtCreationAndTheClockStartsThere) {
+  SimulationSettings settings;
+  settings.ca.size = {40, 20, 24};
+  settings.stepsPerSecond = 10.0;
+  settings.warmUpSteps = 25;
+  CloudSimulation simulation(context(), shared(), settings, "warm");
+  EXPECT_EQ(simulation.steps(), 25u);
+  const CaState expected = developedState(settings.ca, 25);
+  ASSERT_GT(expected.cloudFraction(), 0.0);
+  const CaState warm = simulation.readState();
+  EXPECT_EQ(warm.cld, expected.cld);
+  EXPECT_EQ(warm.hum, expected.hum);
+  EXPECT_EQ(warm.ext, expected.ext);
+  // The first frame shows the warmed state without stepping; 0.1 s later, one step.
+  engine::RenderGraph first;
+  simulation.addFramePasses(first, 0.0);
+  EXPECT_EQ(first.passCount(), 3u);  // smooth, support, upload
+  engine::testing::executeGraph(context(), first);
+  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.1); });
+  EXPECT_EQ(simulation.steps(), 26u);
+}
+
 }  // namespace
 }  // namespace clouds

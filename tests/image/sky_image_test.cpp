@@ -60,9 +60,9 @@ sky_scene::SceneSettings cloudScene(const std::string& quality) {
   return settings;
 }
 
-// Frame 20 at 0.1 s per frame: the CA has stepped 19 times and the cloud has formed.
+// The first frame, as sky_scene opens: the default cloud's warm-up has formed it.
 TEST_F(SkyImageTest, CloudOverTheTerrain) {
-  const std::string problem = testing::checkGolden("cloud_over_terrain", render(cloudScene("medium"), {160, 90}, 20, 0.1));
+  const std::string problem = testing::checkGolden("cloud_over_terrain", render(cloudScene("medium"), {160, 90}, 1, 0.1));
   EXPECT_TRUE(problem.empty()) << problem;
 }
 
@@ -70,7 +70,7 @@ TEST_F(SkyImageTest, CloudAtFullResolutionTowardsTheSun) {
   sky_scene::SceneSettings settings = cloudScene("high");
   settings.environment.sunAzimuthDegrees = 15.0f;
   settings.environment.sunElevationDegrees = 20.0f;
-  const std::string problem = testing::checkGolden("cloud_towards_sun", render(settings, {160, 90}, 20, 0.1));
+  const std::string problem = testing::checkGolden("cloud_towards_sun", render(settings, {160, 90}, 15, 0.1));  // frame 15: steps after the warm-up, blended
   EXPECT_TRUE(problem.empty()) << problem;
 }
 

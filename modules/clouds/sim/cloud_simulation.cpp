@@ -61,6 +61,15 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
     *support = engine::Buffer(context, {supportGrid_.count() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT},
                               name_ + (support == &stateSupport_ ? " state support" : " pair support"));
   resetState(initial ? *initial : initialState(settings.ca, field_));
+  if (settings_.dynamics && settings_.warmUpSteps > 0)
+    runNow([&](engine::RenderGraph& graph) { addSteps(graph, settings_.warmUpSteps); });
+}
+
+void CloudSimulation::runNow(const std::function<void(engine::RenderGraph&)>& build) {
+  engine::TransientPool transients(context_);
+  engine::RenderGraph graph;
+  build(graph);
+  context_.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context_, cmd, transients, nullptr}); });
 }
 
 void CloudSimulation::resetState(const CaState& state, uint64_t step) {
@@ -177,7 +186,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   float blend = 1.0f;
   uint32_t due = 0;
   if (settings_.dynamics) {
-    const double clock = std::max(seconds, 0.0) * settings_.stepsPerSecond;
+    const double clock = settings_.warmUpSteps + std::max(seconds, 0.0) * settings_.stepsPerSecond;
     const auto target = static_cast<uint64_t>(std::floor(clock));
     due = static_cast<uint32_t>(std::min<uint64_t>(target > steps_ ? target - steps_ : 0, settings_.maxStepsPerFrame));
     blend = static_cast<float>(std::clamp(clock - static_cast<double>(steps_ + due), 0.0, 1.0));
@@ -221,23 +230,22 @@ std::vector<float> CloudSimulation::readDensity(float a) {
   const std::size_t voxels = settings_.ca.size.voxels();
   const engine::Buffer density(context_, {voxels * sizeof(float), kStorageUpload}, name_ + " blended density");
   engine::ResourceState densityTracking;
-  engine::TransientPool transients(context_);
-  engine::RenderGraph graph;
-  const engine::BufferHandle pairs = graph.importBuffer(name_ + " density pairs", engine::importOf(pairs_, pairsTracking_));
-  const engine::BufferHandle target = graph.importBuffer(name_ + " blended density", engine::importOf(density, densityTracking));
-  struct Data {
-    engine::BufferHandle pairs, density;
-  };
-  graph.addPass<Data>(
-      name_ + " density blend",
-      [&](engine::PassBuilder& b, Data& d) {
-        d.pairs = b.read(pairs, engine::Access::ComputeStorageRead);
-        d.density = b.write(target, engine::Access::ComputeStorageWrite);
-      },
-      [&](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        kernels_.blend.record(cmd, r.buffer(d.pairs), r.buffer(d.density), settings_.ca.size, settings_.densityPrecision, a);
-      });
-  context_.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context_, cmd, transients, nullptr}); });
+  runNow([&](engine::RenderGraph& graph) {
+    const engine::BufferHandle pairs = graph.importBuffer(name_ + " density pairs", engine::importOf(pairs_, pairsTracking_));
+    const engine::BufferHandle target = graph.importBuffer(name_ + " blended density", engine::importOf(density, densityTracking));
+    struct Data {
+      engine::BufferHandle pairs, density;
+    };
+    graph.addPass<Data>(
+        name_ + " density blend",
+        [&](engine::PassBuilder& b, Data& d) {
+          d.pairs = b.read(pairs, engine::Access::ComputeStorageRead);
+          d.density = b.write(target, engine::Access::ComputeStorageWrite);
+        },
+        [&](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+          kernels_.blend.record(cmd, r.buffer(d.pairs), r.buffer(d.density), settings_.ca.size, settings_.densityPrecision, a);
+        });
+  });
   const std::vector<std::byte> bytes = engine::readBuffer(context_, density);
   std::vector<float> values(voxels);
   std::memcpy(values.data(), bytes.data(), voxels * sizeof(float));

@@ -5,6 +5,7 @@
 // a 3D image consumers sample), all persistent and imported into each
 // frame's graph. The CA steps at its own rate, independent of the frame
 // rate; a cloud with dynamics off adds no CA pass at all.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -35,9 +36,12 @@ struct SimulationSettings {
   DensityPrecision densityPrecision = DensityPrecision::Half;
   double stepsPerSecond = 10.0;
   bool dynamics = true;
-  // A frame runs at most this many steps; when it falls further behind, the
-  // simulation clock slows down rather than stalling the frame.
+  // A frame runs at most this many steps; further behind, the simulation
+  // catches up over the following frames rather than stalling one.
   uint32_t maxStepsPerFrame = 4;
+  // CA steps run when the cloud is created (at load time, blocking), so a
+  // scene can open on a formed cloud; its clock starts there.
+  uint32_t warmUpSteps = 0;
 };
 
 // What a frame samples: the density pair image (previous, current smoothed
@@ -51,7 +55,8 @@ struct DensityFrame {
 
 class CloudSimulation {
  public:
-  // Starts from `initial`, or from initialState(config) when null.
+  // Starts from `initial`, or from initialState(config) when null, then runs
+  // the settings' warm-up steps.
   CloudSimulation(engine::GpuContext& context, const CloudKernels& kernels, const SimulationSettings& settings,
                   std::string name, const CaState* initial = nullptr);
 
@@ -90,6 +95,7 @@ class CloudSimulation {
     engine::BufferHandle stateSupport, pairSupport;
   };
   Imports importAll(engine::RenderGraph& graph);
+  void runNow(const std::function<void(engine::RenderGraph&)>& build);
   void addStep(engine::RenderGraph& graph, Imports& imports);
   void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset);
   void addPairCopy(engine::RenderGraph& graph, Imports& imports);
