@@ -22,6 +22,7 @@ add_library(engine STATIC
   graph/graph_dot.cpp
   graph/graph_executor.cpp
   graph/render_graph.cpp
+  graph/run_now.cpp
   graph/transient_pool.cpp
   passes/frame_uniforms.cpp
   passes/readback_pass.cpp

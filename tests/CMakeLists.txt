@@ -109,6 +109,8 @@ vkclouds_cli_test(cloudsim_probability 2 "--p-hum" ${CLOUDSIM} --p-hum 2)
 vkclouds_cli_test(cloudsim_bad_init 2 "not a .npy file" ${CLOUDSIM} --init ${DATA}/invalid.json)
 vkclouds_cli_test(cloudsim_cloud_key 2 "unknown key 'colour'" ${CLOUDSIM} --cloud ${DATA}/cloud_bad_key.json)
 vkclouds_cli_test(cloudsim_cloud_value 2 "t_ext" ${CLOUDSIM} --cloud ${DATA}/cloud_bad_value.json)
+vkclouds_cli_test(cloudsim_warm_up_is_for_scenes 0 "warm_up_steps \\(30\\) is for scenes" ${CLOUDSIM}
+                  --cloud ${DATA}/cloud_warm_up.json --steps 4 --report-every 4)
 vkclouds_cli_test(cloudsim_snapshot_range 2 "beyond --steps" ${CLOUDSIM} --steps 5 --snapshots 9 --snapshot-png ${OUT}/x.png)
 # The same run on both backends dumps identical files; NumPy reads them.
 set(CLOUD_ARGS --size 40,24,30 --seed 7 --cloud ${DATA}/cloud_small.json)

@@ -2,7 +2,7 @@
 // One cloud as a scene file or `cloudsim --cloud` describes it (JSON):
 //
 //   { "grid": [64, 64, 64], "rule": "fan2014", "t_ext": 2, "seed": 1,
-//     "steps_per_second": 10, "dynamics": true,
+//     "steps_per_second": 10, "warm_up_steps": 0, "dynamics": true,
 //     "shape": [{"center": [0.5, 0.42, 0.5], "radii": [0.42, 0.3, 0.4]}],
 //     "probabilities": {"p_hum": 0.05, "p_act": 0.001, "p_ext": 0.02, "ext_top_boost": 1},
 //     "init": {"mode": "random"},                 // or {"mode": "dobashi", "p_hum": 0.5, "p_act": 0.5}
@@ -38,6 +38,9 @@ struct CloudPlacement {
 
 struct CloudDescription {
   SimulationSettings simulation;
+  // CA steps a scene runs when it creates the cloud (at load time), so it
+  // opens on a formed cloud. Tools that run exact step counts ignore it.
+  uint32_t warmUpSteps = 0;
   bool densityRadiusGiven = false;  // else the quality setting's radius applies
   CloudPlacement placement;
   Scattering scattering;

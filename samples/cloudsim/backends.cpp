@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "engine/gpu/context.h"
-#include "engine/graph/transient_pool.h"
+#include "engine/graph/run_now.h"
 #include "modules/clouds/sim/ca_cpu.h"
 #include "modules/clouds/sim/density.h"
 
@@ -42,17 +42,17 @@ class GpuBackend final : public Backend {
  public:
   GpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial, const std::string& device,
              bool validation)
-      : context_(options(device, validation)), kernels_(context_), transients_(context_),
+      : context_(options(device, validation)), kernels_(context_),
         simulation_(context_, kernels_, settings, "cloud", &initial) {
     std::cout << "device: " << context_.gpu().name() << "\n";
   }
 
   void step(uint32_t count) override {
-    run([&](engine::RenderGraph& graph) { simulation_.addSteps(graph, count); });
+    simulation_.runSteps(count);
   }
   clouds::CaState state() override { return simulation_.readState(); }
   std::vector<float> density() override {
-    run([&](engine::RenderGraph& graph) { simulation_.addDensityPasses(graph); });
+    engine::runGraphNow(context_, [&](engine::RenderGraph& graph) { simulation_.addDensityPasses(graph); });
     return simulation_.readDensity(1.0f);
   }
 
@@ -63,16 +63,8 @@ class GpuBackend final : public Backend {
     o.validation = validation || engine::validationRequestedByEnvironment();
     return o;
   }
-  template <typename Build>
-  void run(Build&& build) {
-    engine::RenderGraph graph;
-    build(graph);
-    context_.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context_, cmd, transients_, nullptr}); });
-  }
-
   engine::GpuContext context_;
   clouds::CloudKernels kernels_;
-  engine::TransientPool transients_;
   clouds::CloudSimulation simulation_;
 };
 

@@ -29,7 +29,13 @@ struct Flags {
 };
 
 clouds::SimulationSettings settingsFrom(const Flags& f) {
-  clouds::SimulationSettings s = f.cloudFile.empty() ? clouds::SimulationSettings{} : clouds::loadCloudFile(f.cloudFile).simulation;
+  clouds::SimulationSettings s;
+  if (!f.cloudFile.empty()) {
+    const clouds::CloudDescription cloud = clouds::loadCloudFile(f.cloudFile);
+    if (cloud.warmUpSteps > 0)
+      std::cout << "note: warm_up_steps (" << cloud.warmUpSteps << ") is for scenes; cloudsim runs --steps from the initial state\n";
+    s = cloud.simulation;
+  }
   clouds::CaConfig& ca = s.ca;
   if (f.size) {
     if (f.size->size() != 3) throw engine::InputError("--size: expected X,Y,Z");

@@ -44,7 +44,7 @@ void printClouds(const SceneSettings& scene) {
       continue;
     }
     std::cout << "  [" << sim.ca.size.text() << " " << clouds::ruleName(sim.ca.rule) << ", " << sim.stepsPerSecond
-              << " steps/s, warm-up " << sim.warmUpSteps << (sim.ca.wind.enabled ? ", wind" : "") << "]";
+              << " steps/s, warm-up " << cloud.warmUpSteps << (sim.ca.wind.enabled ? ", wind" : "") << "]";
   }
   std::cout << "\ncloud quality: " << scene.quality.describe() << "\n";
 }

@@ -18,7 +18,7 @@ clouds::CloudDescription defaultCloud() {
   // the view; the CA's own wind shears it a little, faster aloft. The scene
   // opens on it formed (--warm-up 0 shows it forming).
   cloud.simulation.ca.initial = {true, 0.6, 0.0005};
-  cloud.simulation.warmUpSteps = 60;
+  cloud.warmUpSteps = 60;
   cloud.simulation.ca.wind = {true, 0.0, 0.03, {}};
   cloud.placement.center = {-400.0, 1250.0, -800.0};
   cloud.placement.velocity = {12.0, 0.0, 0.0};
@@ -83,7 +83,7 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   }
   if (f.noClouds) scene.clouds.clear();
   if (f.warmUp)
-    for (clouds::CloudDescription& cloud : scene.clouds) cloud.simulation.warmUpSteps = *f.warmUp;
+    for (clouds::CloudDescription& cloud : scene.clouds) cloud.warmUpSteps = *f.warmUp;
   if (f.densityRadius)
     for (clouds::CloudDescription& cloud : scene.clouds) cloud.densityRadiusGiven = false;
 }

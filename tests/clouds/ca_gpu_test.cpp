@@ -7,7 +7,7 @@
 #include "modules/clouds/sim/ca_cpu.h"
 #include "modules/clouds/sim/cloud_simulation.h"
 #include "tests/support/gpu_test.h"
-#include "tests/support/graph_runner.h"
+#include "engine/graph/run_now.h"
 
 namespace clouds {
 namespace {
@@ -78,8 +78,8 @@ TEST_P(CaGpuMatchesCpu, After200Steps) {
   settings.ca = config;
   CloudSimulation simulation(context(), shared(), settings, "test cloud");
   // Two graphs, so the ping-pong state also crosses a submission.
-  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addSteps(graph, kSteps / 2); });
-  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addSteps(graph, kSteps / 2); });
+  engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addSteps(graph, kSteps / 2); });
+  engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addSteps(graph, kSteps / 2); });
   const CaState gpu = simulation.readState();
   EXPECT_EQ(simulation.steps(), kSteps);
   EXPECT_EQ(firstDifference(gpu, cpu), "");

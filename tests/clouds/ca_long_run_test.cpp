@@ -5,7 +5,7 @@
 
 #include "modules/clouds/sim/cloud_simulation.h"
 #include "tests/support/gpu_test.h"
-#include "tests/support/graph_runner.h"
+#include "engine/graph/run_now.h"
 
 namespace clouds {
 namespace {
@@ -20,7 +20,7 @@ TEST_F(CaLongRun, DefaultCloudStaysInsideItsBandFor10000Steps) {
   CloudSimulation simulation(context(), kernels, settings, "long run");
   double low = 1.0, high = 0.0;
   for (uint32_t done = 0; done < kSteps; done += kEvery) {
-    engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addSteps(graph, kEvery); });
+    engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addSteps(graph, kEvery); });
     const double fraction = simulation.readState().cloudFraction();
     low = std::min(low, fraction);
     high = std::max(high, fraction);

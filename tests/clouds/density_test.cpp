@@ -9,7 +9,7 @@
 #include "modules/clouds/sim/cloud_simulation.h"
 #include "modules/clouds/sim/density.h"
 #include "tests/support/gpu_test.h"
-#include "tests/support/graph_runner.h"
+#include "engine/graph/run_now.h"
 
 namespace clouds {
 namespace {
@@ -73,7 +73,7 @@ TEST_F(DensityGpuTest, MatchesTheCpuForEveryRadius) {
     settings.densityRadius = radius;
     settings.densityPrecision = DensityPrecision::Float;
     CloudSimulation simulation(context(), shared(), settings, "density test", &state);
-    engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph); });
+    engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph); });
     const std::vector<float> cpu = smoothDensity(state, DensityKernel::make(radius));
     EXPECT_LE(maxDifference(simulation.readDensity(), cpu), 1e-6f) << "radius " << radius;
     if (radius == 0) {
@@ -83,7 +83,7 @@ TEST_F(DensityGpuTest, MatchesTheCpuForEveryRadius) {
     // Half precision: within half's rounding (2^-11 relative).
     settings.densityPrecision = DensityPrecision::Half;
     CloudSimulation half(context(), shared(), settings, "density test half", &state);
-    engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { half.addDensityPasses(graph); });
+    engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { half.addDensityPasses(graph); });
     EXPECT_LE(maxDifference(half.readDensity(), cpu), 1.0f / 2048.0f) << "radius " << radius;
   }
 }
@@ -102,10 +102,10 @@ TEST_F(DensityGpuTest, TemporalBlendEndpointsAreTheTwoStates) {
   const std::vector<float> before = smoothDensity(start, kernel);
 
   // Frame at t = 0: both history slots hold the start state.
-  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.0); });
+  engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.0); });
   EXPECT_LE(maxDifference(simulation.readDensity(), before), 1e-6f);
   // t = 0.1 s: one step is due, and no time has passed since it: density = previous state.
-  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.1); });
+  engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.1); });
   EXPECT_EQ(simulation.steps(), 1u);
   const std::vector<float> after = smoothDensity(simulation.readState(), kernel);
   ASSERT_GT(maxDifference(before, after), 0.01f) << "one step should change the cloud";
@@ -122,7 +122,7 @@ TEST_F(DensityGpuTest, TemporalBlendEndpointsAreTheTwoStates) {
   EXPECT_EQ(simulation.readDensity(0.0f), previous);
   EXPECT_EQ(simulation.readDensity(1.0f), current);
   // Halfway to the next step: the average.
-  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.15); });
+  engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.15); });
   EXPECT_EQ(simulation.steps(), 1u);
   EXPECT_NEAR(simulation.blendFactor(), 0.5f, 1e-5f);
   EXPECT_LE(maxDifference(simulation.readDensity(), blendDensity(before, after, simulation.blendFactor())), 1e-6f);
@@ -138,7 +138,7 @@ TEST_F(DensityGpuTest, AStaticCloudAddsNoPassAfterItsFirstFrame) {
     const DensityFrame density = simulation.addFramePasses(graph, frame * 0.5);
     EXPECT_EQ(graph.passCount(), frame == 0 ? 3u : 0u) << "frame " << frame;  // smooth, support, upload; then nothing
     EXPECT_TRUE(density.pairs.valid());
-    engine::testing::executeGraph(context(), graph);
+    engine::executeGraphNow(context(), graph);
   }
   EXPECT_EQ(simulation.steps(), 0u);
 }
@@ -153,7 +153,7 @@ TEST_F(DensityGpuTest, StepsFollowTheirOwnRateNotTheFrameRate) {
   for (int frame = 0; frame <= 60; ++frame) {  // 60 fps for one second
     engine::RenderGraph graph;
     simulation.addFramePasses(graph, frame / 60.0);
-    engine::testing::executeGraph(context(), graph);
+    engine::executeGraphNow(context(), graph);
     stepsAfterFrame.push_back(simulation.steps());
   }
   EXPECT_EQ(stepsAfterFrame.back(), 10u);
@@ -161,16 +161,16 @@ TEST_F(DensityGpuTest, StepsFollowTheirOwnRateNotTheFrameRate) {
   // A long stall runs at most maxStepsPerFrame steps in one frame.
   engine::RenderGraph graph;
   simulation.addFramePasses(graph, 100.0);
-  engine::testing::executeGraph(context(), graph);
+  engine::executeGraphNow(context(), graph);
   EXPECT_EQ(simulation.steps(), 14u);
 }
 
-TEST_F(DensityGpuTest, WarmUpRunsItsStepsAtCreationAndTheClockStartsThere) {
+TEST_F(DensityGpuTest, AWarmUpBeforeTheFirstFrameIsWhereTheClockStarts) {
   SimulationSettings settings;
   settings.ca.size = {40, 20, 24};
   settings.stepsPerSecond = 10.0;
-  settings.warmUpSteps = 25;
   CloudSimulation simulation(context(), shared(), settings, "warm");
+  simulation.runSteps(25);
   EXPECT_EQ(simulation.steps(), 25u);
   const CaState expected = developedState(settings.ca, 25);
   ASSERT_GT(expected.cloudFraction(), 0.0);
@@ -182,8 +182,8 @@ TEST_F(DensityGpuTest, WarmUpRunsItsStepsAtCreationAndTheClockStartsThere) {
   engine::RenderGraph first;
   simulation.addFramePasses(first, 0.0);
   EXPECT_EQ(first.passCount(), 3u);  // smooth, support, upload
-  engine::testing::executeGraph(context(), first);
-  engine::testing::runGraph(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.1); });
+  engine::executeGraphNow(context(), first);
+  engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.1); });
   EXPECT_EQ(simulation.steps(), 26u);
 }
 

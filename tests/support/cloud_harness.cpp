@@ -5,6 +5,7 @@
 
 #include "engine/gpu/context.h"
 #include "engine/gpu/transfer.h"
+#include "engine/graph/run_now.h"
 #include "engine/passes/readback_pass.h"
 
 namespace clouds::testing {
@@ -46,7 +47,6 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   const VkDeviceSize bytes = VkDeviceSize{scene.extent.width} * scene.extent.height * 8;  // RGBA16F
   engine::Buffer readback(context_, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "harness pixels");
   engine::ResourceState readbackState;
-  engine::TransientPool transients(context_);
   engine::RenderGraph graph;
 
   const DensityFrame pairs = cloudDensity.addPasses(graph);
@@ -81,7 +81,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth}, {cloud}, quality,
                                                uniforms.get(), result.frame, 0);
   engine::addReadbackPass(graph, "harness readback", drawn, readback, readbackState);
-  context_.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context_, cmd, transients, nullptr}); });
+  engine::executeGraphNow(context_, graph);
 
   const auto* halves = static_cast<const uint16_t*>(readback.mapped());
   result.pixels.resize(std::size_t{scene.extent.width} * scene.extent.height);

@@ -15,6 +15,7 @@ CloudInstance::CloudInstance(engine::GpuContext& context, const CloudPipelines& 
     if (!description.densityRadiusGiven) settings.densityRadius = quality.densityRadius;
     grid_ = settings.ca.size;
     simulation_ = std::make_unique<CloudSimulation>(context, pipelines.simulation, settings, name);
+    if (settings.dynamics && description.warmUpSteps > 0) simulation_->runSteps(description.warmUpSteps);
   }
   light_ = std::make_unique<CloudLight>(context, pipelines.light, grid_,
                                         LightSettings{quality.lightScale, quality.lightUpdateInterval}, name);

@@ -8,7 +8,7 @@
 
 #include "engine/gpu/context.h"
 #include "engine/gpu/transfer.h"
-#include "engine/graph/transient_pool.h"
+#include "engine/graph/run_now.h"
 #include "modules/clouds/sim/bit_packing.h"
 
 namespace clouds {
@@ -61,16 +61,8 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
     *support = engine::Buffer(context, {supportGrid_.count() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT},
                               name_ + (support == &stateSupport_ ? " state support" : " pair support"));
   resetState(initial ? *initial : initialState(settings.ca, field_));
-  if (settings_.dynamics && settings_.warmUpSteps > 0)
-    runNow([&](engine::RenderGraph& graph) { addSteps(graph, settings_.warmUpSteps); });
 }
 
-void CloudSimulation::runNow(const std::function<void(engine::RenderGraph&)>& build) {
-  engine::TransientPool transients(context_);
-  engine::RenderGraph graph;
-  build(graph);
-  context_.submitAndWait([&](VkCommandBuffer cmd) { graph.execute({context_, cmd, transients, nullptr}); });
-}
 
 void CloudSimulation::resetState(const CaState& state, uint64_t step) {
   // Both buffers: the steps never write the planes' trailing zero rows, so
@@ -118,6 +110,10 @@ void CloudSimulation::addSteps(engine::RenderGraph& graph, uint32_t count) {
   Imports imports = importAll(graph);
   for (uint32_t i = 0; i < count; ++i) addStep(graph, imports);
   if (count > 0) historyValid_ = false;
+}
+
+void CloudSimulation::runSteps(uint32_t count) {
+  engine::runGraphNow(context_, [&](engine::RenderGraph& graph) { addSteps(graph, count); });
 }
 
 void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset) {
@@ -182,11 +178,12 @@ DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
 }
 
 DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds) {
+  if (!clockOrigin_) clockOrigin_ = steps_;
   if (!historyValid_) return addDensityPasses(graph);  // first frame: previous = current = the start state
   float blend = 1.0f;
   uint32_t due = 0;
   if (settings_.dynamics) {
-    const double clock = settings_.warmUpSteps + std::max(seconds, 0.0) * settings_.stepsPerSecond;
+    const double clock = static_cast<double>(*clockOrigin_) + std::max(seconds, 0.0) * settings_.stepsPerSecond;
     const auto target = static_cast<uint64_t>(std::floor(clock));
     due = static_cast<uint32_t>(std::min<uint64_t>(target > steps_ ? target - steps_ : 0, settings_.maxStepsPerFrame));
     blend = static_cast<float>(std::clamp(clock - static_cast<double>(steps_ + due), 0.0, 1.0));
@@ -230,7 +227,7 @@ std::vector<float> CloudSimulation::readDensity(float a) {
   const std::size_t voxels = settings_.ca.size.voxels();
   const engine::Buffer density(context_, {voxels * sizeof(float), kStorageUpload}, name_ + " blended density");
   engine::ResourceState densityTracking;
-  runNow([&](engine::RenderGraph& graph) {
+  engine::runGraphNow(context_, [&](engine::RenderGraph& graph) {
     const engine::BufferHandle pairs = graph.importBuffer(name_ + " density pairs", engine::importOf(pairs_, pairsTracking_));
     const engine::BufferHandle target = graph.importBuffer(name_ + " blended density", engine::importOf(density, densityTracking));
     struct Data {

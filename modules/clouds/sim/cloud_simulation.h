@@ -5,8 +5,8 @@
 // a 3D image consumers sample), all persistent and imported into each
 // frame's graph. The CA steps at its own rate, independent of the frame
 // rate; a cloud with dynamics off adds no CA pass at all.
-#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -39,9 +39,6 @@ struct SimulationSettings {
   // A frame runs at most this many steps; further behind, the simulation
   // catches up over the following frames rather than stalling one.
   uint32_t maxStepsPerFrame = 4;
-  // CA steps run when the cloud is created (at load time, blocking), so a
-  // scene can open on a formed cloud; its clock starts there.
-  uint32_t warmUpSteps = 0;
 };
 
 // What a frame samples: the density pair image (previous, current smoothed
@@ -55,19 +52,21 @@ struct DensityFrame {
 
 class CloudSimulation {
  public:
-  // Starts from `initial`, or from initialState(config) when null, then runs
-  // the settings' warm-up steps.
+  // Starts from `initial`, or from initialState(config) when null.
   CloudSimulation(engine::GpuContext& context, const CloudKernels& kernels, const SimulationSettings& settings,
                   std::string name, const CaState* initial = nullptr);
 
   // Each graph gets one of the three add* calls (each imports the cloud's resources).
   //
   // This frame's passes for time `seconds`: the CA steps due and smoothing of
-  // the newest states into the pairs. The pair image is valid to sample in
+  // the newest states into the pairs. The clock counts from the step the
+  // simulation is at on its first frame (after a warm-up, say). The pair image is valid to sample in
   // later passes (it is imported: frames where nothing changed add no pass).
   DensityFrame addFramePasses(engine::RenderGraph& graph, double seconds);
   // Exactly `count` CA steps and nothing else (tools, tests, benchmarks).
   void addSteps(engine::RenderGraph& graph, uint32_t count);
+  // The same, submitted now and waited for (a warm-up at load time).
+  void runSteps(uint32_t count);
   // Smooths the current state into both halves of the pairs (tools, tests).
   DensityFrame addDensityPasses(engine::RenderGraph& graph);
 
@@ -95,7 +94,6 @@ class CloudSimulation {
     engine::BufferHandle stateSupport, pairSupport;
   };
   Imports importAll(engine::RenderGraph& graph);
-  void runNow(const std::function<void(engine::RenderGraph&)>& build);
   void addStep(engine::RenderGraph& graph, Imports& imports);
   void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset);
   void addPairCopy(engine::RenderGraph& graph, Imports& imports);
@@ -121,6 +119,7 @@ class CloudSimulation {
   engine::ResourceState pairImageTracking_;
 
   uint64_t steps_ = 0;
+  std::optional<uint64_t> clockOrigin_;  // steps_ at the first frame
   float blend_ = 0.0f;
   bool historyValid_ = false;  // the pairs hold the current state
 };
