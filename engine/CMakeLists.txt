@@ -1,6 +1,7 @@
 # The engine: GPU layer, render graph, scene loading, platform targets and
 # the generic passes (sky, terrain, tonemap). It knows nothing of clouds.
 add_library(engine STATIC
+  gpu/barriers.cpp
   gpu/buffer.cpp
   gpu/context.cpp
   gpu/descriptors.cpp

@@ -61,7 +61,6 @@ class GpuContext {
   void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
   // Commands from one pool, for callers that keep their own buffers.
-  VkCommandPool commandPool() const { return commandPool_.get(); }
 
  private:
   std::unique_ptr<Instance> instance_;

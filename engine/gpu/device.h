@@ -42,7 +42,6 @@ class Device {
   // Zero when the queue cannot write timestamps.
   uint32_t timestampValidBits() const { return timestampValidBits_; }
   const DeviceFunctions& functions() const { return functions_; }
-  bool presentationEnabled() const { return presentation_; }
 
  private:
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
@@ -50,7 +49,6 @@ class Device {
   VkQueue queue_ = VK_NULL_HANDLE;
   uint32_t queueFamily_ = 0;
   uint32_t timestampValidBits_ = 0;
-  bool presentation_ = false;
   VkPhysicalDeviceProperties properties_{};
   DeviceFunctions functions_;
 };

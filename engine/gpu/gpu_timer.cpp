@@ -65,11 +65,6 @@ void TimingStats::add(const std::vector<ScopeTime>& frame) {
   }
 }
 
-double TimingStats::meanMilliseconds(const std::string& name) const {
-  auto it = entries_.find(name);
-  return it == entries_.end() || it->second.count == 0 ? 0.0 : it->second.sum / it->second.count;
-}
-
 std::string TimingStats::table() const {
   std::string text = "pass                      mean ms    min ms    max ms  frames\n";
   char row[160];

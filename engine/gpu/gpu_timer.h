@@ -45,8 +45,6 @@ class TimingStats {
   void add(const std::vector<ScopeTime>& frame);
   // "pass  mean  min  max  frames" rows in first-seen order.
   std::string table() const;
-  double meanMilliseconds(const std::string& name) const;
-  std::vector<std::string> names() const { return order_; }
 
  private:
   struct Entry {

@@ -24,6 +24,10 @@ VkImageAspectFlags aspectOf(VkFormat format) {
   }
 }
 
+VkDeviceSize levelZeroBytes(const ImageDesc& desc) {
+  return VkDeviceSize{desc.extent.width} * desc.extent.height * desc.extent.depth * bytesPerTexel(desc.format);
+}
+
 uint32_t bytesPerTexel(VkFormat format) {
   switch (format) {
     case VK_FORMAT_R8_UNORM:

@@ -31,6 +31,8 @@ struct ImageDesc {
 VkImageAspectFlags aspectOf(VkFormat format);
 // Bytes per texel for the uncompressed formats vkclouds uses; throws otherwise.
 uint32_t bytesPerTexel(VkFormat format);
+// Bytes of mip level 0, texels tightly packed.
+VkDeviceSize levelZeroBytes(const ImageDesc& desc);
 // Mip levels down to 1x1 for a 2D extent.
 uint32_t fullMipCount(uint32_t width, uint32_t height);
 

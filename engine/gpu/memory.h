@@ -31,8 +31,6 @@ class MemoryAllocator {
   void release(Allocation& allocation) noexcept;
 
   VkDeviceSize heapSize(uint32_t heap) const { return properties_.memoryHeaps[heap].size; }
-  VkDeviceSize heapUsed(uint32_t heap) const { return used_[heap]; }
-  VkDeviceSize maxAllocationSize() const { return maxAllocationSize_; }
 
  private:
   uint32_t chooseType(uint32_t typeBits, MemoryUsage usage, std::string_view what) const;

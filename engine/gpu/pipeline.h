@@ -31,7 +31,6 @@ class Pipeline {
   VkPipelineBindPoint bindPoint() const { return bindPoint_; }
   const std::string& name() const { return name_; }
   const std::vector<ReflectedBinding>& bindings() const { return bindings_; }
-  std::array<uint32_t, 3> localSize() const { return localSize_; }
   const GpuContext& context() const { return *context_; }
 
   void bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, bindPoint_, pipeline_.get()); }

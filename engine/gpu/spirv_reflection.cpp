@@ -15,7 +15,7 @@ enum Op : uint32_t {
   OpDecorate = 71, OpMemberDecorate = 72, OpExecutionModeId = 331,
 };
 enum Decoration : uint32_t {
-  Block = 2, BufferBlock = 3, ArrayStride = 6, MatrixStride = 7, Binding = 33, DescriptorSet = 34, Offset = 35,
+  BufferBlock = 3, ArrayStride = 6, MatrixStride = 7, Binding = 33, DescriptorSet = 34, Offset = 35,
 };
 enum StorageClass : uint32_t { UniformConstant = 0, Uniform = 2, PushConstant = 9, StorageBuffer = 12 };
 constexpr uint32_t kExecutionModeLocalSize = 17;
@@ -30,7 +30,7 @@ struct Id {
   uint32_t matrixStride = 0;       // for a struct, the stride of its matrix members
   uint32_t arrayStride = 0;
   uint32_t set = UINT32_MAX, binding = UINT32_MAX;
-  bool block = false, bufferBlock = false;
+  bool bufferBlock = false;
   uint32_t constant = 0;
 };
 
@@ -113,7 +113,6 @@ class Parser {
 
   void decorate(Id& target, uint32_t decoration, uint32_t value) {
     switch (decoration) {
-      case Block: target.block = true; break;
       case BufferBlock: target.bufferBlock = true; break;
       case ArrayStride: target.arrayStride = value; break;
       case Binding: target.binding = value; break;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/gpu/barriers.h"
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/image.h"
@@ -18,41 +19,8 @@ Buffer stagingBuffer(GpuContext& context, VkDeviceSize size, MemoryUsage usage, 
   return Buffer(context, {size, flags, usage}, "staging for " + what);
 }
 
-// One barrier over every level, with the access masks the transfer needs.
-void transition(VkCommandBuffer cmd, const Image& image, VkImageLayout from, VkImageLayout to,
-                VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
-                VkAccessFlags2 dstAccess, uint32_t baseLevel = 0, uint32_t levels = VK_REMAINING_MIP_LEVELS) {
-  VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = srcStage;
-  barrier.srcAccessMask = srcAccess;
-  barrier.dstStageMask = dstStage;
-  barrier.dstAccessMask = dstAccess;
-  barrier.oldLayout = from;
-  barrier.newLayout = to;
-  barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.image = image.get();
-  barrier.subresourceRange = {aspectOf(image.format()), baseLevel, levels, 0, 1};
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.imageMemoryBarrierCount = 1;
-  dependency.pImageMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dependency);
-}
-
 constexpr VkPipelineStageFlags2 kAllCommands = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
 constexpr VkAccessFlags2 kAnyAccess = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
-
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = srcStage;
-  barrier.srcAccessMask = srcAccess;
-  barrier.dstStageMask = dstStage;
-  barrier.dstAccessMask = dstAccess;
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.memoryBarrierCount = 1;
-  dependency.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dependency);
-}
 
 // Makes transfer writes visible to the host once the submission's fence is waited on.
 void transferToHost(VkCommandBuffer cmd) {
@@ -64,7 +32,7 @@ void generateMipChain(VkCommandBuffer cmd, const Image& image, VkImageLayout fin
   const ImageDesc& desc = image.desc();
   int32_t width = static_cast<int32_t>(desc.extent.width), height = static_cast<int32_t>(desc.extent.height);
   for (uint32_t level = 1; level < desc.mipLevels; ++level) {
-    transition(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    imageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                VK_ACCESS_2_TRANSFER_READ_BIT, level - 1, 1);
     const int32_t nextWidth = std::max(1, width / 2), nextHeight = std::max(1, height / 2);
@@ -75,18 +43,13 @@ void generateMipChain(VkCommandBuffer cmd, const Image& image, VkImageLayout fin
     blit.dstOffsets[1] = {nextWidth, nextHeight, 1};
     vkCmdBlitImage(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.get(),
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
-    transition(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+    imageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                VK_ACCESS_2_TRANSFER_READ_BIT, kAllCommands, kAnyAccess, level - 1, 1);
     width = nextWidth;
     height = nextHeight;
   }
-  transition(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+  imageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
              VK_ACCESS_2_TRANSFER_WRITE_BIT, kAllCommands, kAnyAccess, desc.mipLevels - 1, 1);
-}
-
-VkDeviceSize levelZeroSize(const Image& image) {
-  const VkExtent3D e = image.extent();
-  return VkDeviceSize{e.width} * e.height * e.depth * bytesPerTexel(image.format());
 }
 
 }  // namespace
@@ -105,6 +68,14 @@ void uploadToBuffer(GpuContext& context, const Buffer& dst, std::span<const std:
   });
 }
 
+Buffer createStorageBuffer(GpuContext& context, std::span<const std::byte> bytes, const std::string& name) {
+  constexpr VkBufferUsageFlags kUsage =
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  Buffer buffer(context, {std::max<VkDeviceSize>(bytes.size(), 16), kUsage}, name);
+  uploadToBuffer(context, buffer, bytes);
+  return buffer;
+}
+
 std::vector<std::byte> readBuffer(GpuContext& context, const Buffer& src) {
   const Buffer staging = stagingBuffer(context, src.size(), MemoryUsage::HostReadback, src.name());
   context.submitAndWait([&](VkCommandBuffer cmd) {
@@ -120,13 +91,13 @@ std::vector<std::byte> readBuffer(GpuContext& context, const Buffer& src) {
 
 void uploadToImage(GpuContext& context, const Image& dst, std::span<const std::byte> texels, VkImageLayout finalLayout,
                    bool generateMips) {
-  if (texels.size() != levelZeroSize(dst))
+  if (texels.size() != levelZeroBytes(dst.desc()))
     throw std::invalid_argument("upload to image '" + dst.name() + "' got " + std::to_string(texels.size()) +
-                                " bytes, level 0 holds " + std::to_string(levelZeroSize(dst)));
+                                " bytes, level 0 holds " + std::to_string(levelZeroBytes(dst.desc())));
   const Buffer staging = stagingBuffer(context, texels.size(), MemoryUsage::HostUpload, dst.name());
   std::memcpy(staging.mapped(), texels.data(), texels.size());
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    transition(cmd, dst, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kAllCommands, 0,
+    imageBarrier(cmd, dst, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kAllCommands, 0,
                VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {aspectOf(dst.format()), 0, 0, 1};
@@ -135,21 +106,21 @@ void uploadToImage(GpuContext& context, const Image& dst, std::span<const std::b
     if (generateMips && dst.desc().mipLevels > 1)
       generateMipChain(cmd, dst, finalLayout);
     else
-      transition(cmd, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+      imageBarrier(cmd, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                  VK_ACCESS_2_TRANSFER_WRITE_BIT, kAllCommands, kAnyAccess);
   });
 }
 
 std::vector<std::byte> readImage(GpuContext& context, const Image& src, VkImageLayout currentLayout) {
-  const Buffer staging = stagingBuffer(context, levelZeroSize(src), MemoryUsage::HostReadback, src.name());
+  const Buffer staging = stagingBuffer(context, levelZeroBytes(src.desc()), MemoryUsage::HostReadback, src.name());
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    transition(cmd, src, currentLayout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kAllCommands,
+    imageBarrier(cmd, src, currentLayout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kAllCommands,
                VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {aspectOf(src.format()), 0, 0, 1};
     region.imageExtent = src.extent();
     vkCmdCopyImageToBuffer(cmd, src.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1, &region);
-    transition(cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, currentLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+    imageBarrier(cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, currentLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                VK_ACCESS_2_TRANSFER_READ_BIT, kAllCommands, kAnyAccess);
     transferToHost(cmd);
   });

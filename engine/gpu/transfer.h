@@ -4,7 +4,9 @@
 #include <vulkan/vulkan.h>
 
 #include <cstddef>
+#include <cstring>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace engine {
@@ -16,16 +18,24 @@ class Image;
 void uploadToBuffer(GpuContext& context, const Buffer& dst, std::span<const std::byte> data, VkDeviceSize offset = 0);
 std::vector<std::byte> readBuffer(GpuContext& context, const Buffer& src);
 
+// A device-local storage buffer (also a transfer source and destination)
+// holding `bytes`; at least 16 bytes long, as Vulkan has no empty buffers.
+Buffer createStorageBuffer(GpuContext& context, std::span<const std::byte> bytes, const std::string& name);
+
+// The buffer's contents as whole values of T.
+template <typename T>
+std::vector<T> readBufferAs(GpuContext& context, const Buffer& src) {
+  const std::vector<std::byte> bytes = readBuffer(context, src);
+  std::vector<T> values(bytes.size() / sizeof(T));
+  std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));
+  return values;
+}
+
 // Uploads level 0 (tightly packed texels), optionally generates the other
 // mip levels by blitting, and leaves every level in `finalLayout`.
 void uploadToImage(GpuContext& context, const Image& dst, std::span<const std::byte> texels, VkImageLayout finalLayout,
                    bool generateMips = false);
 // Reads level 0 back as tightly packed texels; `currentLayout` is kept.
 std::vector<std::byte> readImage(GpuContext& context, const Image& src, VkImageLayout currentLayout);
-
-template <typename T>
-std::span<const std::byte> asBytes(std::span<const T> values) {
-  return std::as_bytes(values);
-}
 
 }  // namespace engine

@@ -63,7 +63,6 @@ class PassResources {
  public:
   VkImage image(ImageHandle handle) const;
   VkImageView view(ImageHandle handle) const;
-  const ImageDesc& desc(ImageHandle handle) const;
   VkBuffer buffer(BufferHandle handle) const;
   VkDeviceSize size(BufferHandle handle) const;
 
@@ -128,9 +127,7 @@ class RenderGraph {
   const BufferDesc& bufferDesc(BufferHandle buffer) const;
 
   std::string_view passName(uint32_t pass) const { return passes_[pass].name; }
-  std::string_view resourceName(uint32_t resource) const { return resources_[resource].name; }
   uint32_t passCount() const { return static_cast<uint32_t>(passes_.size()); }
-  uint32_t resourceCount() const { return static_cast<uint32_t>(resources_.size()); }
   // The graph in Graphviz dot form, culled passes dashed (docs and debugging).
   std::string toDot();
 

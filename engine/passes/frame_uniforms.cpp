@@ -31,7 +31,6 @@ FrameUniformBuffer::FrameUniformBuffer(GpuContext& context)
               "frame uniforms") {}
 
 void FrameUniformBuffer::write(const shared::FrameUniforms& uniforms) {
-  current_ = uniforms;
   std::memcpy(buffer_.mapped(), &uniforms, sizeof(uniforms));
 }
 

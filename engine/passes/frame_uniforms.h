@@ -21,11 +21,9 @@ class FrameUniformBuffer {
   explicit FrameUniformBuffer(GpuContext& context);
   void write(const shared::FrameUniforms& uniforms);
   VkBuffer get() const { return buffer_.get(); }
-  const shared::FrameUniforms& current() const { return current_; }
 
  private:
   Buffer buffer_;
-  shared::FrameUniforms current_{};
 };
 
 }  // namespace engine

@@ -1,8 +1,14 @@
 #include "engine/passes/readback_pass.h"
 
+#include <stdexcept>
+
 namespace engine {
 
 void addReadbackPass(RenderGraph& graph, const std::string& name, ImageHandle image, Buffer& buffer, ResourceState& state) {
+  const ImageDesc& desc = graph.imageDesc(image);
+  if (buffer.size() < levelZeroBytes(desc))
+    throw std::logic_error("readback pass '" + name + "': buffer '" + buffer.name() + "' holds " +
+                           std::to_string(buffer.size()) + " bytes, the image needs " + std::to_string(levelZeroBytes(desc)));
   ImportedBuffer imported = importOf(buffer, state);
   imported.hasFinalAccess = true;
   imported.finalAccess = Access::HostRead;
@@ -17,7 +23,7 @@ void addReadbackPass(RenderGraph& graph, const std::string& name, ImageHandle im
         d.image = b.read(image, Access::TransferSrc);
         d.buffer = b.write(target, Access::TransferDst);
       },
-      [extent = graph.imageDesc(image).extent](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
+      [extent = desc.extent](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = extent;

@@ -9,7 +9,8 @@
 
 namespace engine {
 
-// `buffer` must hold the image's texels tightly packed; `state` tracks it across frames.
+// `buffer` must hold levelZeroBytes() of the image (else std::logic_error);
+// `state` tracks it across frames.
 void addReadbackPass(RenderGraph& graph, const std::string& name, ImageHandle image, Buffer& buffer, ResourceState& state);
 
 }  // namespace engine

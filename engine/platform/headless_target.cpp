@@ -11,7 +11,7 @@ HeadlessTarget::HeadlessTarget(GpuContext& context, VkExtent2D extent)
       image_(context, ImageDesc::image2D(extent.width, extent.height, kFormat,
                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
              "headless output"),
-      readback_(context, {VkDeviceSize{extent.width} * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::HostReadback},
+      readback_(context, {levelZeroBytes(image_.desc()), VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::HostReadback},
                 "headless readback") {}
 
 ImageHandle HeadlessTarget::importOutput(RenderGraph& graph) { return graph.importImage("output", importOf(image_, imageState_)); }

@@ -25,7 +25,6 @@ class Swapchain {
   VkSwapchainKHR get() const { return swapchain_; }
   VkExtent2D extent() const { return extent_; }
   VkFormat format() const { return format_; }
-  std::size_t imageCount() const { return images_.size(); }
   VkImage image(uint32_t index) const { return images_[index]; }
   VkImageView view(uint32_t index) const { return views_[index].get(); }
   VkSemaphore renderFinished(uint32_t index) const { return renderFinished_[index].get(); }

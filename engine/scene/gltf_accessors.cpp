@@ -95,10 +95,6 @@ float component(const View& view, const uint8_t* at) {
 
 }  // namespace
 
-std::size_t accessorCount(const tinygltf::Model& model, int accessor, const std::string& what) {
-  return accessorAt(model, accessor, what).count;
-}
-
 std::vector<glm::vec4> readFloats(const tinygltf::Model& model, int accessor, int minComponents, int maxComponents,
                                   const std::string& what) {
   const View view = viewOf(model, accessor, what);

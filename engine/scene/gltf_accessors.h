@@ -16,6 +16,5 @@ namespace engine::gltf {
 std::vector<glm::vec4> readFloats(const tinygltf::Model& model, int accessor, int minComponents, int maxComponents,
                                   const std::string& what);
 std::vector<uint32_t> readIndices(const tinygltf::Model& model, int accessor, const std::string& what);
-std::size_t accessorCount(const tinygltf::Model& model, int accessor, const std::string& what);
 
 }  // namespace engine::gltf

@@ -8,5 +8,4 @@
 namespace bench {
 // SPIR-V of shaders/bench/*.glsl (the benchmark baselines).
 std::span<const std::uint32_t> benchShader(std::string_view name);
-namespace shared_bench = clouds::shared;
 }  // namespace bench

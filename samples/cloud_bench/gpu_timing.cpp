@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "engine/gpu/barriers.h"
+
 namespace bench {
 namespace {
 
@@ -18,26 +20,14 @@ Timing summarise(std::vector<double> samples) {
 
 }  // namespace
 
-void computeBarrier(VkCommandBuffer cmd) {
-  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = barrier.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-  barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-  barrier.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.memoryBarrierCount = 1;
-  dependency.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dependency);
-}
-
-Timing timeGpu(engine::GpuContext& context, engine::FrameRecorder& recorder, int warmup, int iterations,
+Timing timeGpu(engine::FrameRecorder& recorder, int warmup, int iterations,
                const std::function<void(VkCommandBuffer, int)>& record) {
-  (void)context;
   VkCommandBuffer cmd = recorder.begin();
   for (int i = 0; i < warmup + iterations; ++i) {
     const uint32_t scope = i >= warmup ? recorder.timer().begin(cmd, "run") : UINT32_MAX;
     record(cmd, i);
     recorder.timer().end(cmd, scope);
-    computeBarrier(cmd);
+    engine::computeToComputeBarrier(cmd);
   }
   recorder.submit();
   recorder.finish();

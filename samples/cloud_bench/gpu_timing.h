@@ -16,12 +16,11 @@ struct Timing {
   int samples = 0;
 };
 
-Timing timeGpu(engine::GpuContext& context, engine::FrameRecorder& recorder, int warmup, int iterations,
+Timing timeGpu(engine::FrameRecorder& recorder, int warmup, int iterations,
                const std::function<void(VkCommandBuffer, int)>& record);
 // Wall-clock timing of CPU work (median of `iterations` after `warmup`).
 Timing timeCpu(int warmup, int iterations, const std::function<void(int)>& work);
 
 // A compute-to-compute barrier over all memory: iteration i+1 sees i's writes.
-void computeBarrier(VkCommandBuffer cmd);
 
 }  // namespace bench

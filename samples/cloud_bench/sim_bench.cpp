@@ -1,7 +1,6 @@
 #include "samples/cloud_bench/sim_bench.h"
 
-#include <cstring>
-
+#include "engine/gpu/barriers.h"
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/image.h"
@@ -22,17 +21,7 @@ constexpr VkBufferUsageFlags kStorage =
 
 template <typename T>
 engine::Buffer upload(engine::GpuContext& context, const std::vector<T>& values, const std::string& name) {
-  engine::Buffer buffer(context, {std::max<std::size_t>(values.size() * sizeof(T), 16), kStorage}, name);
-  engine::uploadToBuffer(context, buffer, std::as_bytes(std::span(values)));
-  return buffer;
-}
-
-template <typename T>
-std::vector<T> download(engine::GpuContext& context, const engine::Buffer& buffer) {
-  const std::vector<std::byte> bytes = engine::readBuffer(context, buffer);
-  std::vector<T> values(bytes.size() / sizeof(T));
-  std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));
-  return values;
+  return engine::createStorageBuffer(context, std::as_bytes(std::span(values)), name);
 }
 
 std::vector<uint32_t> naiveWords(const clouds::CaState& s) {
@@ -84,11 +73,11 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                 config, field, stepIndex);
     ++stepIndex;
   };
-  timeGpu(context, recorder, 40, 0, recordStep);
-  result.gpuStep = timeGpu(context, recorder, 2, options.gpuIterations, recordStep);
+  timeGpu(recorder, 40, 0, recordStep);
+  result.gpuStep = timeGpu(recorder, 2, options.gpuIterations, recordStep);
 
   const engine::Buffer& current = state[stepIndex % 2];
-  const clouds::CaState developed = clouds::unpackState(download<uint32_t>(context, current), config.size, layout);
+  const clouds::CaState developed = clouds::unpackState(engine::readBufferAs<uint32_t>(context, current), config.size, layout);
   result.cloudFraction = developed.cloudFraction();
   {
     // The same state stepped with every probability 0: what the rules alone cost.
@@ -97,7 +86,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     const clouds::ProbabilityField quietField = clouds::ProbabilityField::build(quiet);
     engine::Buffer scratch[2] = {upload(context, clouds::packState(developed, layout), "rules-only 0"),
                                  upload(context, clouds::packState(developed, layout), "rules-only 1")};
-    result.gpuStepRulesOnly = timeGpu(context, recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
+    result.gpuStepRulesOnly = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
       const auto from = static_cast<uint32_t>(i % 2);
       step.record(cmd, {scratch[from].get(), scratch[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()},
                   quiet, quietField, stepIndex + static_cast<uint32_t>(i));
@@ -113,22 +102,14 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                                                                    VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT),
                                 "bench pair image");
   const clouds::DensitySmoothKernel smooth(context);
-  result.gpuDensity = timeGpu(context, recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
+  result.gpuDensity = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
     smooth.record(cmd, current.get(), taps.get(), pairs.get(), config.size, layout, kernel, precision, i == 0);
   });
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.dstStageMask = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-    b.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    b.image = pairImage.get();
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.imageMemoryBarrierCount = 1;
-    dependency.pImageMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dependency);
+    engine::imageBarrier(cmd, pairImage, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   });
-  result.gpuUpload = timeGpu(context, recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int) {
+  result.gpuUpload = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int) {
     VkBufferImageCopy region{};
     region.bufferRowLength = clouds::pairRowLength(config.size);
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
@@ -151,12 +132,12 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   const engine::Buffer copySource(context, {std::size_t{writes} * folds * 16, kStorage}, "copy source");
   const engine::Buffer copyTarget(context, {std::size_t{writes} * 16, kStorage}, "copy target");
   const engine::Pipeline copy = engine::createComputePipeline(
-      context, {"copy_baseline", benchShader("copy_baseline.comp"), {shared_bench::kBenchWorkgroupSize, 1, 1},
-                sizeof(shared_bench::CopyBaselinePush)});
-  result.copyBaseline = timeGpu(context, recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int) {
+      context, {"copy_baseline", benchShader("copy_baseline.comp"), {clouds::shared::kBenchWorkgroupSize, 1, 1},
+                sizeof(clouds::shared::CopyBaselinePush)});
+  result.copyBaseline = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int) {
     copy.bind(cmd);
     engine::DescriptorWriter(copy).buffer(0, copySource.get()).buffer(1, copyTarget.get()).push(cmd);
-    copy.push(cmd, shared_bench::CopyBaselinePush{{writes, folds, 0u, 0u}});
+    copy.push(cmd, clouds::shared::CopyBaselinePush{{writes, folds, 0u, 0u}});
     copy.dispatch(cmd, writes);
   });
 
@@ -167,23 +148,23 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                              engine::Buffer(context, {config.size.voxels() * 4, kStorage}, "naive 1")};
   const engine::Buffer naiveCodes = upload(context, codes, "naive codes");
   const engine::Pipeline naivePipeline = engine::createComputePipeline(
-      context, {"ca_naive", benchShader("ca_naive.comp"), {shared_bench::kBenchWorkgroupSize, 1, 1}, sizeof(shared_bench::NaiveCaPush)});
+      context, {"ca_naive", benchShader("ca_naive.comp"), {clouds::shared::kBenchWorkgroupSize, 1, 1}, sizeof(clouds::shared::NaiveCaPush)});
   const uint32_t naiveStart = stepIndex;
   const int naiveIterations = std::max(4, options.gpuIterations / 4);
-  result.naiveBaseline = timeGpu(context, recorder, 1, naiveIterations, [&](VkCommandBuffer cmd, int i) {
+  result.naiveBaseline = timeGpu(recorder, 1, naiveIterations, [&](VkCommandBuffer cmd, int i) {
     const auto from = static_cast<uint32_t>(i % 2);
     naivePipeline.bind(cmd);
     engine::DescriptorWriter(naivePipeline).buffer(0, naive[from].get()).buffer(1, naive[from ^ 1].get()).buffer(2, naiveCodes.get()).push(cmd);
     const uint32_t t = naiveStart + static_cast<uint32_t>(i);
-    naivePipeline.push(cmd, shared_bench::NaiveCaPush{{edge, edge, edge, static_cast<uint32_t>(config.rule)},
+    naivePipeline.push(cmd, clouds::shared::NaiveCaPush{{edge, edge, edge, static_cast<uint32_t>(config.rule)},
                                                       {clouds::shared::caStepKey(config.seed, t), config.extinctionDelay, 0u, 0u},
                                                       {field.humUnit, field.actUnit, field.extUnit, 0u}});
     naivePipeline.dispatch(cmd, static_cast<uint32_t>(config.size.voxels()));
   });
   const int naiveSteps = 1 + naiveIterations;
-  const clouds::CaState naiveState = fromNaive(download<uint32_t>(context, naive[naiveSteps % 2]), config.size);
-  timeGpu(context, recorder, naiveSteps, 0, recordStep);  // the packed step over the same steps
-  result.naiveAgrees = clouds::unpackState(download<uint32_t>(context, state[stepIndex % 2]), config.size, layout) == naiveState;
+  const clouds::CaState naiveState = fromNaive(engine::readBufferAs<uint32_t>(context, naive[naiveSteps % 2]), config.size);
+  timeGpu(recorder, naiveSteps, 0, recordStep);  // the packed step over the same steps
+  result.naiveAgrees = clouds::unpackState(engine::readBufferAs<uint32_t>(context, state[stepIndex % 2]), config.size, layout) == naiveState;
 
   if (options.cpu) {
     const clouds::CpuAutomaton cpu(config, field);

@@ -53,7 +53,7 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
   const bool captureHdr = capture && capture->hdr;
   const VkExtent2D extent = target.extent();
   if (captureHdr) {
-    const VkDeviceSize bytes = VkDeviceSize{extent.width} * extent.height * 8;
+    const VkDeviceSize bytes = engine::levelZeroBytes(graph.imageDesc(hdr));
     if (hdrReadback_.size() != bytes)
       hdrReadback_ = engine::Buffer(context_, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "hdr readback");
     engine::addReadbackPass(graph, "hdr readback", hdr, hdrReadback_, hdrReadbackState_);

@@ -78,7 +78,6 @@ struct CaStepPush {
 // The result goes into a density pair (previous, current) per voxel, so the
 // temporal blend happens where the density is sampled.
 SHARED_CONST(uint, kDensityWorkgroupSize, 64u);
-SHARED_CONST(uint, kMaxKernelTaps, 512u);
 SHARED_CONST(uint, kPairHalf, 0u);   // pair stored as packHalf2x16 (rg16f)
 SHARED_CONST(uint, kPairFloat, 1u);  // pair stored as two floats (rg32f)
 struct DensityPush {

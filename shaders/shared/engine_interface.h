@@ -32,8 +32,6 @@ struct TonemapPush {
   vec4 params;  // x: exposure, y: 1 to encode sRGB in the shader (UNORM targets), z: dither amplitude
 };
 
-SHARED_CONST(uint, kTonemapEncodeSrgb, 1u);
-
 SHARED_END
 
 #endif

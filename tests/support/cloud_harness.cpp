@@ -44,8 +44,9 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
 
   StaticDensity cloudDensity(context_, scene.grid, density, "harness");
   CloudLight light(context_, pipelines_.light, scene.grid, {scene.quality.lightScale, 0.0}, "harness");
-  const VkDeviceSize bytes = VkDeviceSize{scene.extent.width} * scene.extent.height * 8;  // RGBA16F
-  engine::Buffer readback(context_, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "harness pixels");
+  const engine::ImageDesc targetDesc =
+      engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, CloudMarchPass::kTargetFormat);
+  engine::Buffer readback(context_, {engine::levelZeroBytes(targetDesc), VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "harness pixels");
   engine::ResourceState readbackState;
   engine::RenderGraph graph;
 
@@ -76,8 +77,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   CloudQuality quality = scene.quality;
   quality.renderScale = 1.0;
   // The pass draws into RGBA16F, as in a frame; cleared to no cloud (0, 0, 0, 1).
-  const engine::ImageHandle target =
-      graph.createImage("harness target", engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, CloudMarchPass::kTargetFormat));
+  const engine::ImageHandle target = graph.createImage("harness target", targetDesc);
   const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth}, {cloud}, quality,
                                                uniforms.get(), result.frame, 0);
   engine::addReadbackPass(graph, "harness readback", drawn, readback, readbackState);

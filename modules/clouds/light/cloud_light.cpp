@@ -1,7 +1,5 @@
 #include "modules/clouds/light/cloud_light.h"
 
-#include <cstring>
-
 #include "engine/gpu/context.h"
 #include "engine/gpu/sampler.h"
 #include "engine/gpu/transfer.h"
@@ -49,7 +47,6 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   if (!needsUpdate(inputs)) return image;
   last_ = inputs;
   densityChangedSince_ = false;
-  ++updates_;
 
   const engine::BufferHandle buffer = graph.importBuffer(name_ + " light buffer", engine::importOf(buffer_, bufferTracking_));
   struct Sweep {
@@ -85,9 +82,8 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
 }
 
 std::vector<float> CloudLight::read() {
-  const std::vector<std::byte> bytes = engine::readBuffer(context_, buffer_);
-  std::vector<float> values(size_.voxels());
-  std::memcpy(values.data(), bytes.data(), values.size() * sizeof(float));
+  std::vector<float> values = engine::readBufferAs<float>(context_, buffer_);
+  values.resize(size_.voxels());
   return values;
 }
 

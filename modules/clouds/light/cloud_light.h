@@ -37,7 +37,6 @@ class CloudLight {
   engine::ImageHandle addPasses(engine::RenderGraph& graph, const Inputs& inputs);
 
   const GridSize& size() const { return size_; }
-  uint64_t updates() const { return updates_; }
   // Between frames: the light volume, x fastest.
   std::vector<float> read();
 
@@ -56,7 +55,6 @@ class CloudLight {
   engine::DeviceHandle<VkSampler> densitySampler_;
   std::optional<Inputs> last_;  // what the current light was computed from
   bool densityChangedSince_ = false;
-  uint64_t updates_ = 0;
 };
 
 }  // namespace clouds

@@ -1,5 +1,6 @@
 #include "modules/clouds/light/light_gpu.h"
 
+#include "engine/gpu/barriers.h"
 #include "engine/gpu/descriptors.h"
 #include "modules/clouds/cloud_shaders.h"
 #include "shared/cloud_render_interface.h"
@@ -8,21 +9,6 @@ namespace clouds {
 namespace {
 
 uint32_t axisOf(const GridSize& size, int axis) { return axis == 0 ? size.x : axis == 1 ? size.y : size.z; }
-
-// The previous slice's writes before the next slice reads them.
-void sliceBarrier(VkCommandBuffer cmd, VkBuffer light) {
-  VkBufferMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-  barrier.srcStageMask = barrier.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-  barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-  barrier.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-  barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.buffer = light;
-  barrier.size = VK_WHOLE_SIZE;
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.bufferMemoryBarrierCount = 1;
-  dependency.pBufferMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dependency);
-}
 
 }  // namespace
 
@@ -50,7 +36,7 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkS
     push.size = {size.x, size.y, size.z, slice};
     pipeline_.push(cmd, push);
     pipeline_.dispatch(cmd, axisOf(size, g.b), axisOf(size, g.c));
-    if (k + 1 < slices) sliceBarrier(cmd, light);
+    if (k + 1 < slices) engine::computeToComputeBarrier(cmd);  // the next slice reads this one
   }
 }
 

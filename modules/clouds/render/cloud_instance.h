@@ -43,10 +43,7 @@ class CloudInstance {
 
   CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection);
 
-  const CloudDescription& description() const { return description_; }
-  CloudSimulation* simulation() { return simulation_.get(); }  // null for a static density
   CloudLight& light() { return *light_; }
-  const GridSize& grid() const { return grid_; }
 
  private:
   CloudDescription description_;

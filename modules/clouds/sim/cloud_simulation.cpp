@@ -17,12 +17,6 @@ namespace {
 constexpr VkBufferUsageFlags kStorageUpload =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 
-engine::Buffer uploaded(engine::GpuContext& context, std::span<const std::byte> bytes, const std::string& name) {
-  engine::Buffer buffer(context, {std::max<std::size_t>(bytes.size(), 16), kStorageUpload}, name);
-  engine::uploadToBuffer(context, buffer, bytes);
-  return buffer;
-}
-
 const SimulationSettings& validated(const SimulationSettings& settings) {
   settings.ca.validate();
   return settings;
@@ -42,14 +36,14 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
   const GridSize& size = settings.ca.size;
   for (uint32_t i = 0; i < 2; ++i) state_[i] = engine::Buffer(context, {layout_.bytes(), kStorageUpload}, name_ + " state " + std::to_string(i));
   const auto growth = packCodes(field_.growth, size, layout_), extinction = packCodes(field_.extinction, size, layout_);
-  growthCodes_ = uploaded(context, std::as_bytes(std::span(growth)), name_ + " growth codes");
-  extinctionCodes_ = uploaded(context, std::as_bytes(std::span(extinction)), name_ + " extinction codes");
+  growthCodes_ = engine::createStorageBuffer(context, std::as_bytes(std::span(growth)), name_ + " growth codes");
+  extinctionCodes_ = engine::createStorageBuffer(context, std::as_bytes(std::span(extinction)), name_ + " extinction codes");
   const auto masks = packEventMasks(field_, layout_);
-  eventMasks_ = uploaded(context, std::as_bytes(std::span(masks)), name_ + " event masks");
+  eventMasks_ = engine::createStorageBuffer(context, std::as_bytes(std::span(masks)), name_ + " event masks");
   const std::vector<uint32_t> wind = settings.ca.wind.ratesFixed(size.y);
-  windRates_ = uploaded(context, std::as_bytes(std::span(wind)), name_ + " wind rates");
+  windRates_ = engine::createStorageBuffer(context, std::as_bytes(std::span(wind)), name_ + " wind rates");
   const std::vector<float> taps = kernelTapsData(kernel_);
-  kernelTaps_ = uploaded(context, std::as_bytes(std::span(taps)), name_ + " density kernel");
+  kernelTaps_ = engine::createStorageBuffer(context, std::as_bytes(std::span(taps)), name_ + " density kernel");
   pairs_ = engine::Buffer(context, {pairBufferBytes(size, settings.densityPrecision), kStorageUpload}, name_ + " density pairs");
   pairImage_ = engine::Image(context,
                              engine::ImageDesc::image3D({size.x, size.y, size.z}, pairFormat(settings.densityPrecision),
@@ -60,19 +54,14 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
   for (engine::Buffer* support : {&stateSupport_, &pairSupport_})
     *support = engine::Buffer(context, {supportGrid_.count() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT},
                               name_ + (support == &stateSupport_ ? " state support" : " pair support"));
-  resetState(initial ? *initial : initialState(settings.ca, field_));
+  uploadState(initial ? *initial : initialState(settings.ca, field_));
 }
 
-
-void CloudSimulation::resetState(const CaState& state, uint64_t step) {
+void CloudSimulation::uploadState(const CaState& state) {
   // Both buffers: the steps never write the planes' trailing zero rows, so
   // those must start zero in the buffer that becomes the input next.
   const std::vector<uint32_t> words = packState(state, layout_);
   for (const engine::Buffer& buffer : state_) engine::uploadToBuffer(context_, buffer, std::as_bytes(std::span(words)));
-  current_ = 0;
-  stateTracking_[0] = stateTracking_[1] = engine::ResourceState{};
-  steps_ = step;
-  historyValid_ = false;
 }
 
 CloudSimulation::Imports CloudSimulation::importAll(engine::RenderGraph& graph) {
@@ -199,10 +188,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
 }
 
 CaState CloudSimulation::readState() {
-  const std::vector<std::byte> bytes = engine::readBuffer(context_, state_[current_]);
-  std::vector<uint32_t> words(bytes.size() / 4);
-  std::memcpy(words.data(), bytes.data(), words.size() * 4);
-  return unpackState(words, settings_.ca.size, layout_);
+  return unpackState(engine::readBufferAs<uint32_t>(context_, state_[current_]), settings_.ca.size, layout_);
 }
 
 std::vector<glm::vec2> CloudSimulation::readPairs() {
@@ -243,10 +229,7 @@ std::vector<float> CloudSimulation::readDensity(float a) {
           kernels_.blend.record(cmd, r.buffer(d.pairs), r.buffer(d.density), settings_.ca.size, settings_.densityPrecision, a);
         });
   });
-  const std::vector<std::byte> bytes = engine::readBuffer(context_, density);
-  std::vector<float> values(voxels);
-  std::memcpy(values.data(), bytes.data(), voxels * sizeof(float));
-  return values;
+  return engine::readBufferAs<float>(context_, density);
 }
 
 }  // namespace clouds

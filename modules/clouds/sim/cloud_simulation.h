@@ -73,9 +73,6 @@ class CloudSimulation {
   uint64_t steps() const { return steps_; }
   float blendFactor() const { return blend_; }
   const SimulationSettings& settings() const { return settings_; }
-  const ProbabilityField& field() const { return field_; }
-  const engine::Image& pairImage() const { return pairImage_; }
-  DensityPrecision precision() const { return settings_.densityPrecision; }
 
   // Between frames (the caller's last frame must have finished).
   CaState readState();
@@ -83,9 +80,9 @@ class CloudSimulation {
   std::vector<float> readDensity(float a);
   std::vector<float> readDensity() { return readDensity(blend_); }
   std::vector<glm::vec2> readPairs();
-  void resetState(const CaState& state, uint64_t step = 0);
 
  private:
+  void uploadState(const CaState& state);
   // The cloud's persistent resources in one graph, imported once.
   struct Imports {
     engine::BufferHandle state[2];
