@@ -4,14 +4,12 @@
 // so covered pixels cost nothing.
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
+#include "engine/passes/frame_formats.h"
 
 namespace engine {
 
 class SkyPass {
  public:
-  static constexpr VkFormat kHdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
-  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-
   explicit SkyPass(GpuContext& context);
   // Draws into `hdr` where `depth` is still clear; returns the new `hdr`.
   ImageHandle add(RenderGraph& graph, ImageHandle hdr, ImageHandle depth, VkBuffer frameUniforms) const;

@@ -4,7 +4,6 @@
 
 #include "engine/gpu/descriptors.h"
 #include "engine/passes/engine_shaders.h"
-#include "engine/passes/sky_pass.h"
 #include "engine/scene/gpu_mesh.h"
 #include "shared/engine_interface.h"
 
@@ -23,7 +22,7 @@ TerrainPass::TerrainPass(GpuContext& context) {
       {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
       {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, color)},
   };
-  desc.colorFormats = {SkyPass::kHdrFormat};
+  desc.colorFormats = {kHdrFormat};
   desc.depthFormat = kDepthFormat;
   desc.depthTest = true;
   desc.depthWrite = true;
@@ -39,7 +38,7 @@ TerrainPass::Output TerrainPass::add(RenderGraph& graph, VkExtent2D extent, cons
   return graph.addPass<Output>(
       "terrain",
       [&](PassBuilder& b, Output& out) {
-        out.color = b.colorAttachment(b.createImage("hdr", ImageDesc::image2D(extent.width, extent.height, SkyPass::kHdrFormat)),
+        out.color = b.colorAttachment(b.createImage("hdr", ImageDesc::image2D(extent.width, extent.height, kHdrFormat)),
                                       LoadOp::Clear);
         out.depth = b.depthAttachment(b.createImage("depth", ImageDesc::image2D(extent.width, extent.height, kDepthFormat)),
                                       LoadOp::Clear, 0.0f);

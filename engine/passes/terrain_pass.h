@@ -4,6 +4,7 @@
 // creates the HDR target (the sky pass then fills what it left clear).
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
+#include "engine/passes/frame_formats.h"
 
 namespace engine {
 
@@ -11,8 +12,6 @@ class GpuMesh;
 
 class TerrainPass {
  public:
-  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-
   struct Output {
     ImageHandle color;
     ImageHandle depth;  // reversed Z: 0 where nothing was drawn

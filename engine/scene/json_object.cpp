@@ -37,7 +37,7 @@ void JsonObject::fail(std::string_view key, const std::string& problem) const {
 
 const nlohmann::json& JsonObject::at(std::string_view key) const { return value_.at(std::string(key)); }
 
-void JsonObject::allowKeys(std::initializer_list<std::string_view> keys) const {
+void JsonObject::allowKeys(std::span<const std::string_view> keys) const {
   for (const auto& [key, unused] : value_.items()) {
     bool known = false;
     std::string list;

@@ -4,6 +4,7 @@
 // what was expected; unknown keys are errors too (a typo must not be ignored).
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,7 +21,8 @@ class JsonObject {
 
   const std::string& where() const { return where_; }
   bool has(std::string_view key) const { return value_.contains(key); }
-  void allowKeys(std::initializer_list<std::string_view> keys) const;
+  void allowKeys(std::span<const std::string_view> keys) const;
+  void allowKeys(std::initializer_list<std::string_view> keys) const { allowKeys(std::span(keys.begin(), keys.size())); }
 
   double number(std::string_view key, double fallback, double min, double max) const;
   std::optional<double> optionalNumber(std::string_view key, double min, double max) const;

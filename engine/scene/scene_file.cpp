@@ -1,8 +1,5 @@
 #include "engine/scene/scene_file.h"
 
-#include <algorithm>
-
-#include "engine/scene/input_error.h"
 #include "engine/scene/json_object.h"
 
 namespace engine {
@@ -10,15 +7,9 @@ namespace engine {
 SceneFile parseScene(const nlohmann::json& document, const std::string& name, const std::filesystem::path& baseDirectory,
                      const std::vector<std::string>& moduleKeys) {
   const JsonObject root(document, name);
-  for (const auto& [key, unused] : document.items()) {
-    const bool engineKey = key == "camera" || key == "sun" || key == "sky" || key == "terrain";
-    const bool moduleKey = std::find(moduleKeys.begin(), moduleKeys.end(), key) != moduleKeys.end();
-    if (!engineKey && !moduleKey) {
-      std::string known = "camera, sun, sky, terrain";
-      for (const std::string& k : moduleKeys) known += ", " + k;
-      throw InputError(name + ": unknown key '" + key + "' (known keys: " + known + ")");
-    }
-  }
+  std::vector<std::string_view> keys = {"camera", "sun", "sky", "terrain"};
+  keys.insert(keys.end(), moduleKeys.begin(), moduleKeys.end());
+  root.allowKeys(keys);
 
   SceneFile scene;
   scene.document = document;

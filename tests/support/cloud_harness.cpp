@@ -70,7 +70,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
       "clear depth",
       [&](engine::PassBuilder& b, Depth& d) {
         d.depth = b.depthAttachment(
-            b.createImage("depth", engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, VK_FORMAT_D32_SFLOAT)),
+            b.createImage("depth", engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, engine::kDepthFormat)),
             engine::LoadOp::Clear, 0.0f);
       },
       [](const engine::PassResources&, const Depth&, VkCommandBuffer) {}).depth;

@@ -7,7 +7,6 @@
 #include <glm/gtc/packing.hpp>
 
 #include "engine/gpu/buffer.h"
-#include "engine/graph/transient_pool.h"
 #include "engine/passes/frame_uniforms.h"
 #include "modules/clouds/light/light_volume.h"
 #include "modules/clouds/render/cloud_march_pass.h"

@@ -1,7 +1,6 @@
 #include "modules/clouds/light/cloud_light.h"
 
 #include "engine/gpu/context.h"
-#include "engine/gpu/sampler.h"
 #include "engine/gpu/transfer.h"
 
 namespace clouds {
@@ -27,12 +26,7 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
              // R32F: the sweep's floats copy straight in (a copy cannot convert to half).
              engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, VK_FORMAT_R32_SFLOAT,
                                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT),
-             name_ + " light"),
-      densitySampler_(engine::createSampler(context,
-                                            {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                             VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
-                                             VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
-                                            name_ + " density sampler")) {}
+             name_ + " light") {}
 
 bool CloudLight::needsUpdate(const Inputs& in) const {
   if (!last_) return true;
@@ -61,7 +55,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
         d.light = b.write(buffer, engine::Access::ComputeStorageWrite);  // every voxel is written
       },
       [this, params](const engine::PassResources& r, const Sweep& d, VkCommandBuffer cmd) {
-        kernel_.record(cmd, r.view(d.density), densitySampler_.get(), r.buffer(d.light), params);
+        kernel_.record(cmd, r.view(d.density), r.buffer(d.light), params);
       });
   struct Upload {
     engine::BufferHandle light;

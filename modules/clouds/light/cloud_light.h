@@ -52,7 +52,6 @@ class CloudLight {
   engine::ResourceState bufferTracking_;
   engine::Image image_;
   engine::ResourceState imageTracking_;
-  engine::DeviceHandle<VkSampler> densitySampler_;
   std::optional<Inputs> last_;  // what the current light was computed from
   bool densityChangedSince_ = false;
 };

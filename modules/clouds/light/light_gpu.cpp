@@ -2,23 +2,22 @@
 
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/descriptors.h"
+#include "engine/gpu/sampler.h"
 #include "modules/clouds/cloud_shaders.h"
 #include "shared/cloud_render_interface.h"
 
 namespace clouds {
-namespace {
-
-uint32_t axisOf(const GridSize& size, int axis) { return axis == 0 ? size.x : axis == 1 ? size.y : size.z; }
-
-}  // namespace
-
 LightSweepKernel::LightSweepKernel(engine::GpuContext& context)
     : pipeline_(engine::createComputePipeline(context, {"light_sweep", cloudShader("light_sweep.comp"),
                                                         {shared::kLightWorkgroupX, shared::kLightWorkgroupY, 1},
-                                                        sizeof(shared::LightSweepPush)})) {}
+                                                        sizeof(shared::LightSweepPush)})),
+      densitySampler_(engine::createSampler(context,
+                                            {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                             VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
+                                             VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
+                                            "light sweep density sampler")) {}
 
-void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkSampler sampler, VkBuffer light,
-                              const LightSweepParams& params) const {
+void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkBuffer light, const LightSweepParams& params) const {
   const LightSweepGeometry g = LightSweepGeometry::make(params.lightSize, params.boxSize, params.sunDirection);
   const GridSize& size = params.lightSize;
   shared::LightSweepPush push{};
@@ -29,13 +28,13 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkS
   push.optics = {static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.forwardFraction()),
                  params.densityBlend};
   pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_).image(0, densityPairs, sampler).buffer(1, light).push(cmd);
-  const uint32_t slices = axisOf(size, g.a);
+  engine::DescriptorWriter(pipeline_).image(0, densityPairs, densitySampler_.get()).buffer(1, light).push(cmd);
+  const uint32_t slices = size[g.a];
   for (uint32_t k = 0; k < slices; ++k) {
     const uint32_t slice = g.towardsPlus ? k : slices - 1 - k;
     push.size = {size.x, size.y, size.z, slice};
     pipeline_.push(cmd, push);
-    pipeline_.dispatch(cmd, axisOf(size, g.b), axisOf(size, g.c));
+    pipeline_.dispatch(cmd, size[g.b], size[g.c]);
     if (k + 1 < slices) engine::computeToComputeBarrier(cmd);  // the next slice reads this one
   }
 }

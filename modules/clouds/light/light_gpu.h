@@ -4,6 +4,7 @@
 // with a barrier between slices, all inside one record() call.
 #include <vulkan/vulkan.h>
 
+#include "engine/gpu/device_handle.h"
 #include "engine/gpu/pipeline.h"
 #include "modules/clouds/light/light_volume.h"
 
@@ -24,13 +25,13 @@ struct LightSweepParams {
 class LightSweepKernel {
  public:
   explicit LightSweepKernel(engine::GpuContext& context);
-  // `densityPairs`: the pair image, sampled with `sampler` (linear, transparent-black border),
-  // in SHADER_READ_ONLY_OPTIMAL; `light`: lightSize floats, x fastest.
-  void record(VkCommandBuffer cmd, VkImageView densityPairs, VkSampler sampler, VkBuffer light,
-              const LightSweepParams& params) const;
+  // `densityPairs`: the pair image in SHADER_READ_ONLY_OPTIMAL (sampled linearly,
+  // transparent black beyond the grid); `light`: lightSize floats, x fastest.
+  void record(VkCommandBuffer cmd, VkImageView densityPairs, VkBuffer light, const LightSweepParams& params) const;
 
  private:
   engine::Pipeline pipeline_;
+  engine::DeviceHandle<VkSampler> densitySampler_;
 };
 
 }  // namespace clouds

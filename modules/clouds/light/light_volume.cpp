@@ -6,12 +6,10 @@
 namespace clouds {
 namespace {
 
-double axisOf(const GridSize& size, int axis) { return axis == 0 ? size.x : axis == 1 ? size.y : size.z; }
-
 // Bilinear in a slice at fractional (u, v) of its axes b, c; 1 outside it.
 double slice(const std::vector<double>& light, const GridSize& size, const LightSweepGeometry& g, int sliceIndex,
              double u, double v) {
-  const int nb = static_cast<int>(axisOf(size, g.b)), nc = static_cast<int>(axisOf(size, g.c));
+  const int nb = static_cast<int>(size[g.b]), nc = static_cast<int>(size[g.c]);
   const int u0 = static_cast<int>(std::floor(u)), v0 = static_cast<int>(std::floor(v));
   const double fu = u - u0, fv = v - v0;
   auto at = [&](int iu, int iv) {
@@ -71,14 +69,14 @@ std::vector<double> lightVolumeCpu(const std::vector<float>& density, const Grid
                                    const glm::dvec3& boxSize, const glm::dvec3& sun, const Scattering& scattering) {
   const LightSweepGeometry g = LightSweepGeometry::make(lightSize, boxSize, sun);
   std::vector<double> light(lightSize.voxels(), 1.0);
-  const int na = static_cast<int>(axisOf(lightSize, g.a));
+  const int na = static_cast<int>(lightSize[g.a]);
   const glm::dvec3 cells(lightSize.x, lightSize.y, lightSize.z);
   for (int k = 0; k < na; ++k) {
     const int s = g.towardsPlus ? k : na - 1 - k;
     const int predecessor = s + static_cast<int>(g.step[g.a]);
     const bool inside = predecessor >= 0 && predecessor < na;
-    for (int iv = 0; iv < int(axisOf(lightSize, g.c)); ++iv)
-      for (int iu = 0; iu < int(axisOf(lightSize, g.b)); ++iu) {
+    for (int iv = 0; iv < int(lightSize[g.c]); ++iv)
+      for (int iu = 0; iu < int(lightSize[g.b]); ++iu) {
         glm::dvec3 q;
         q[g.a] = s;
         q[g.b] = iu;

@@ -6,6 +6,7 @@
 #include "engine/gpu/device_handle.h"
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
+#include "engine/passes/frame_formats.h"
 #include "modules/clouds/render/cloud_instance.h"
 #include "shared/engine_interface.h"
 
@@ -19,7 +20,7 @@ struct MarchTarget {
 
 class CloudMarchPass {
  public:
-  static constexpr VkFormat kTargetFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  static constexpr VkFormat kTargetFormat = engine::kHdrFormat;
 
   explicit CloudMarchPass(engine::GpuContext& context);
 

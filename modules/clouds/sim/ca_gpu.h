@@ -1,7 +1,7 @@
 #pragma once
 // The CA step on the GPU: a plain class that records one step into a
 // command buffer, given explicit buffers. It knows nothing of the render
-// graph (cloud_graph.h adds it as a pass), so an engine with its own
+// graph (CloudSimulation adds it as a pass), so an engine with its own
 // VkDevice and synchronisation can drive it directly.
 #include <vulkan/vulkan.h>
 

@@ -15,6 +15,8 @@ struct GridSize {
   std::size_t voxels() const { return std::size_t{x} * y * z; }
   // Linear voxel index, x fastest (the order of .npy dumps and of the random streams).
   uint32_t index(uint32_t vx, uint32_t vy, uint32_t vz) const { return (vz * y + vy) * x + vx; }
+  // The extent along axis 0 (x), 1 (y) or 2 (z).
+  uint32_t operator[](int axis) const { return axis == 0 ? x : axis == 1 ? y : z; }
   bool operator==(const GridSize&) const = default;
   std::string text() const { return std::to_string(x) + "x" + std::to_string(y) + "x" + std::to_string(z); }
 };
