@@ -12,12 +12,12 @@ namespace {
 
 class CpuBackend final : public Backend {
  public:
-  CpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial)
+  CpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState* initial)
       : settings_(settings),
         field_(clouds::ProbabilityField::build(settings.ca)),
         automaton_(settings.ca, field_),
-        state_(initial),
-        next_(initial.size) {}
+        state_(initial ? *initial : clouds::initialState(settings.ca, field_)),
+        next_(settings.ca.size) {}
 
   void step(uint32_t count) override {
     for (uint32_t i = 0; i < count; ++i) {
@@ -40,10 +40,10 @@ class CpuBackend final : public Backend {
 
 class GpuBackend final : public Backend {
  public:
-  GpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial, const std::string& device,
+  GpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState* initial, const std::string& device,
              bool validation)
       : context_(options(device, validation)), kernels_(context_),
-        simulation_(context_, kernels_, settings, "cloud", &initial) {
+        simulation_(context_, kernels_, settings, "cloud", initial) {
     std::cout << "device: " << context_.gpu().name() << "\n";
   }
 
@@ -70,11 +70,11 @@ class GpuBackend final : public Backend {
 
 }  // namespace
 
-std::unique_ptr<Backend> makeCpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial) {
+std::unique_ptr<Backend> makeCpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState* initial) {
   return std::make_unique<CpuBackend>(settings, initial);
 }
 
-std::unique_ptr<Backend> makeGpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial,
+std::unique_ptr<Backend> makeGpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState* initial,
                                         const std::string& device, bool validation) {
   return std::make_unique<GpuBackend>(settings, initial, device, validation);
 }

@@ -16,8 +16,9 @@ class Backend {
   virtual std::vector<float> density() = 0;
 };
 
-std::unique_ptr<Backend> makeCpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial);
-std::unique_ptr<Backend> makeGpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState& initial,
+// Both start from `initial`, or from initialState(settings.ca) when null.
+std::unique_ptr<Backend> makeCpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState* initial);
+std::unique_ptr<Backend> makeGpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState* initial,
                                         const std::string& device, bool validation);
 
 }  // namespace cloudsim

@@ -62,9 +62,9 @@ clouds::SimulationSettings settingsFrom(const Flags& f) {
 int run(const Flags& flags) {
   const clouds::SimulationSettings settings = settingsFrom(flags);
   const clouds::CaConfig& ca = settings.ca;
-  const clouds::ProbabilityField field = clouds::ProbabilityField::build(ca);
-  const clouds::CaState initial = flags.init.empty() ? clouds::initialState(ca, field)
-                                                     : clouds::loadState(flags.init, ca.size, ca.extinctionDelay);
+  std::optional<clouds::CaState> loaded;
+  if (!flags.init.empty()) loaded = clouds::loadState(flags.init, ca.size, ca.extinctionDelay);
+  const clouds::CaState* initial = loaded ? &*loaded : nullptr;
   std::cout << "cloudsim: grid " << ca.size.text() << ", rule " << clouds::ruleName(ca.rule) << ", t_ext "
             << ca.extinctionDelay << ", seed " << ca.seed << ", p_hum " << ca.probabilities.humidity << ", p_act "
             << ca.probabilities.activation << ", p_ext " << ca.probabilities.extinction

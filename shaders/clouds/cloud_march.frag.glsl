@@ -31,10 +31,8 @@ float sceneDistance(vec2 uv, vec3 direction) {
 
 void main() {
   vec2 uv = gl_FragCoord.xy * cloud.viewport.zw;
-  vec4 far = frame.inverseViewProjection * vec4(uv * 2.0 - 1.0, 0.0, 1.0);
-  vec4 near = frame.inverseViewProjection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
   vec3 origin = frame.cameraPosition.xyz;
-  vec3 direction = normalize(far.xyz * near.w - near.xyz * far.w);
+  vec3 direction = viewRay(uv, frame);
 
   vec3 boxMin = cloud.boxMin.xyz, boxSize = cloud.boxSize.xyz;
   vec2 hit = intersectBox(origin, direction, boxMin, boxMin + boxSize);
@@ -101,7 +99,7 @@ void main() {
   // does not shine through the last percent.
   if (transmittance < cloud.boxMin.w) transmittance = 0.0;
   // Aerial perspective: distant clouds fade into the horizon.
-  float haze = 1.0 - exp(-start * frame.fog.x * exp(-max(origin.y + start * direction.y, 0.0) * frame.fog.y));
+  float haze = hazeAmount(start, origin.y + start * direction.y, frame);
   radiance = mix(radiance, skyRadiance(direction, frame) * (1.0 - transmittance), haze);
   outColor = vec4(radiance, transmittance);
 }

@@ -1,7 +1,22 @@
 // The analytic sky: a zenith-to-horizon gradient, a glow around the sun and
-// the sun disk. Shared by the sky pass and the terrain's aerial perspective.
+// the sun disk, view rays and aerial perspective. Shared by the sky pass, the
+// terrain and any pass that composites into the sky (the clouds).
 #ifndef SKY_MODEL_GLSL
 #define SKY_MODEL_GLSL
+
+// The unit direction of the view ray through `uv` (0..1 across the viewport).
+vec3 viewRay(vec2 uv, FrameUniforms frame) {
+  // Reversed Z: depth 0 is infinitely far away.
+  vec4 far = frame.inverseViewProjection * vec4(uv * 2.0 - 1.0, 0.0, 1.0);
+  vec4 near = frame.inverseViewProjection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
+  return normalize(far.xyz * near.w - near.xyz * far.w);
+}
+
+// Aerial perspective: how much of what lies `distance` metres away, at height
+// `height`, is replaced by haze (height fog, thinner aloft).
+float hazeAmount(float distance, float height, FrameUniforms frame) {
+  return 1.0 - exp(-distance * frame.fog.x * exp(-max(height, 0.0) * frame.fog.y));
+}
 
 // Sky radiance seen along unit direction `dir` (no sun disk).
 vec3 skyRadiance(vec3 dir, FrameUniforms frame) {

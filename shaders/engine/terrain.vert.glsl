@@ -21,8 +21,7 @@ void main() {
   outColor = color;
   // Aerial perspective varies slowly across a triangle: evaluated per vertex.
   vec3 toVertex = position - frame.cameraPosition.xyz;
-  float heightFactor = exp(-max(position.y, 0.0) * frame.fog.y);
-  float haze = 1.0 - exp(-length(toVertex) * frame.fog.x * heightFactor);
+  float haze = hazeAmount(length(toVertex), position.y, frame);
   outHaze = vec4(skyRadiance(normalize(vec3(toVertex.x, max(toVertex.y, 0.0), toVertex.z) + vec3(0.0, 1e-6, 0.0)), frame), haze);
   gl_Position = frame.viewProjection * vec4(position, 1.0);
 }
