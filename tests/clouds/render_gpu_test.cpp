@@ -166,6 +166,9 @@ TEST_F(CloudRenderTest, OneStepAndManySteps) {
     expectSane(r, what);
     const CpuMarch centre = expectMonotoneCentre(r, scene, what);
     EXPECT_LE(centre.samples, static_cast<int>(steps)) << what;
+    // The GPU honours the same cap: its centre pixel matches the capped CPU march.
+    const glm::vec4 gpu = r.pixels[(scene.extent.height / 2) * scene.extent.width + scene.extent.width / 2];
+    EXPECT_NEAR(gpu.a, centre.transmittance, 0.005) << what;
   }
 }
 

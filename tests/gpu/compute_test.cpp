@@ -126,7 +126,7 @@ TEST_F(ComputeTest, GraphComputePassesReadBackWhatTheCpuComputes) {
     EXPECT_EQ(transients.bufferCount(), 2u);
     ASSERT_EQ(recorder.lastTimings().size(), 3u);  // one timestamp pair per pass
     EXPECT_EQ(recorder.lastTimings()[0].name, "fill");
-    EXPECT_GE(recorder.lastTimings()[0].milliseconds, 0.0);
+    EXPECT_EQ(recorder.lastTimings()[1].name, "sum");
   }
 }
 

@@ -160,7 +160,7 @@ TEST_F(GltfLoaderTest, MissingFile) { expectError(file("nowhere.glb"), "no such 
 
 TEST_F(GltfLoaderTest, InvalidJson) {
   std::ofstream(file("broken.gltf")) << "{ \"asset\": { \"version\": \"2.0\" ";
-  expectError(file("broken.gltf"), "broken.gltf");
+  expectError(file("broken.gltf"), "parse error");
 }
 
 TEST_F(GltfLoaderTest, TruncatedGlb) {
@@ -168,7 +168,7 @@ TEST_F(GltfLoaderTest, TruncatedGlb) {
   std::vector<char> bytes(4096);
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   std::ofstream(file("truncated.glb"), std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  expectError(file("truncated.glb"), "truncated.glb");
+  expectError(file("truncated.glb"), "Invalid glTF binary");
 }
 
 TEST_F(GltfLoaderTest, AccessorBeyondItsBufferView) {

@@ -4,6 +4,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "engine/gpu/context.h"
@@ -52,6 +53,8 @@ TEST(WindowTarget, PresentsResizesAndSurvivesIconify) {
   const int drawnIconified = drawSome(2);
   if (zeroSized) {
     EXPECT_EQ(drawnIconified, 0);
+  } else {
+    std::printf("note: the X server kept the iconified window's size (no window manager): minimise not exercised\n");
   }
   glfwRestoreWindow(window.handle());
   window.waitEvents();
