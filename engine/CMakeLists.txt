@@ -41,6 +41,7 @@ add_library(engine STATIC
   scene/camera.cpp
   scene/environment.cpp
   scene/gltf_accessors.cpp
+  scene/frustum.cpp
   scene/gltf_loader.cpp
   scene/gpu_mesh.cpp
   scene/json_object.cpp

@@ -34,7 +34,7 @@ vkclouds_test(gpu_tests
   LIBS test_support LABELS gpu)
 
 # Scene loading: glTF and scene files (CPU only; the terrain asset must exist).
-vkclouds_test(scene_tests SOURCES scene/gltf_loader_test.cpp scene/npy_test.cpp scene/scene_file_test.cpp LIBS engine LABELS cpu)
+vkclouds_test(scene_tests SOURCES scene/frustum_test.cpp scene/gltf_loader_test.cpp scene/npy_test.cpp scene/scene_file_test.cpp LIBS engine LABELS cpu)
 target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
 add_dependencies(scene_tests terrain_asset)
 

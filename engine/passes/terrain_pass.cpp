@@ -4,8 +4,8 @@
 
 #include "engine/gpu/descriptors.h"
 #include "engine/passes/engine_shaders.h"
+#include "engine/scene/frustum.h"
 #include "engine/scene/gpu_mesh.h"
-#include "shared/engine_interface.h"
 
 namespace engine {
 
@@ -33,8 +33,11 @@ TerrainPass::TerrainPass(GpuContext& context) {
   doubleSidedPipeline_ = createGraphicsPipeline(context, desc);
 }
 
-TerrainPass::Output TerrainPass::add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh,
-                                     VkBuffer frameUniforms) const {
+TerrainPass::Output TerrainPass::add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh, VkBuffer frameUniforms,
+                                     const shared::FrameUniforms& frame) const {
+  std::vector<uint32_t> drawOrder;
+  if (mesh != nullptr)
+    drawOrder = visibleFrontToBack(mesh->primitives(), Frustum(frame.viewProjection), glm::vec3(frame.cameraPosition));
   return graph.addPass<Output>(
       "terrain",
       [&](PassBuilder& b, Output& out) {
@@ -43,19 +46,24 @@ TerrainPass::Output TerrainPass::add(RenderGraph& graph, VkExtent2D extent, cons
         out.depth = b.depthAttachment(b.createImage("depth", ImageDesc::image2D(extent.width, extent.height, kDepthFormat)),
                                       LoadOp::Clear, 0.0f);
       },
-      [this, mesh, frameUniforms](const PassResources&, const Output&, VkCommandBuffer cmd) {
-        if (mesh == nullptr) return;
+      [this, mesh, frameUniforms, drawOrder = std::move(drawOrder)](const PassResources&, const Output&, VkCommandBuffer cmd) {
+        if (drawOrder.empty()) return;
         const VkDeviceSize offset = 0;
         const VkBuffer vertices = mesh->vertexBuffer();
         vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
         vkCmdBindIndexBuffer(cmd, mesh->indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
-        for (const Primitive& primitive : mesh->primitives()) {
+        const Material* bound = nullptr;
+        for (uint32_t index : drawOrder) {
+          const Primitive& primitive = mesh->primitives()[index];
           const Material& material = mesh->materials()[primitive.material];
-          const Pipeline& pipeline = material.doubleSided ? doubleSidedPipeline_ : pipeline_;
-          pipeline.bind(cmd);
-          DescriptorWriter(pipeline).buffer(0, frameUniforms).image(1, mesh->textureView(material), mesh->sampler()).push(cmd);
-          const shared::TerrainPush push{material.baseColorFactor, glm::uvec4(material.baseColorTexture >= 0 ? 1u : 0u, 0, 0, 0)};
-          pipeline.push(cmd, push);
+          if (&material != bound) {  // terrain chunks share one material: bind it once
+            const Pipeline& pipeline = material.doubleSided ? doubleSidedPipeline_ : pipeline_;
+            pipeline.bind(cmd);
+            DescriptorWriter(pipeline).buffer(0, frameUniforms).image(1, mesh->textureView(material), mesh->sampler()).push(cmd);
+            const shared::TerrainPush push{material.baseColorFactor, glm::uvec4(material.baseColorTexture >= 0 ? 1u : 0u, 0, 0, 0)};
+            pipeline.push(cmd, push);
+            bound = &material;
+          }
           vkCmdDrawIndexed(cmd, primitive.indexCount, 1, primitive.firstIndex, 0, 0);
         }
       });

@@ -5,6 +5,7 @@
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
 #include "engine/passes/frame_formats.h"
+#include "shared/engine_interface.h"
 
 namespace engine {
 
@@ -19,7 +20,10 @@ class TerrainPass {
 
   explicit TerrainPass(GpuContext& context);
   // `mesh` may be null (no terrain): colour and depth are then only cleared.
-  Output add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh, VkBuffer frameUniforms) const;
+  // Primitives outside the view of `frame` are not drawn; the rest are drawn
+  // nearest first. `frameUniforms` holds `frame` on the GPU.
+  Output add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh, VkBuffer frameUniforms,
+             const shared::FrameUniforms& frame) const;
 
  private:
   Pipeline pipeline_;            // back faces culled

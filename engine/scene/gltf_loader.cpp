@@ -83,7 +83,6 @@ class Loader {
     std::vector<bool> onPath(model_.nodes.size(), false);
     for (int root : roots) visit(root, glm::mat4(1.0f), onPath);
     if (result_.mesh.primitives.empty()) warn("contains no triangles vkclouds can draw");
-    computeBounds();
     return std::move(result_);
   }
 
@@ -230,18 +229,13 @@ class Loader {
       warn(where + " has no complete triangle; skipped");
       return;
     }
+    drawn.boundsMin = drawn.boundsMax = out.vertices[base].position;
+    for (std::size_t v = base; v < out.vertices.size(); ++v) {
+      drawn.boundsMin = glm::min(drawn.boundsMin, out.vertices[v].position);
+      drawn.boundsMax = glm::max(drawn.boundsMax, out.vertices[v].position);
+    }
     out.primitives.push_back(drawn);
     if (normals.empty()) computeNormals(out, drawn.firstIndex, drawn.indexCount);
-  }
-
-  void computeBounds() {
-    MeshData& mesh = result_.mesh;
-    if (mesh.vertices.empty()) return;
-    mesh.boundsMin = mesh.boundsMax = mesh.vertices.front().position;
-    for (const Vertex& v : mesh.vertices) {
-      mesh.boundsMin = glm::min(mesh.boundsMin, v.position);
-      mesh.boundsMax = glm::max(mesh.boundsMax, v.position);
-    }
   }
 
   const tinygltf::Model& model_;

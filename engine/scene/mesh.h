@@ -34,6 +34,8 @@ struct Primitive {
   uint32_t firstIndex = 0;
   uint32_t indexCount = 0;
   uint32_t material = 0;
+  glm::vec3 boundsMin{0.0f};  // world space, for culling
+  glm::vec3 boundsMax{0.0f};
 };
 
 struct MeshData {
@@ -42,8 +44,6 @@ struct MeshData {
   std::vector<Primitive> primitives;
   std::vector<Material> materials;  // never empty once loaded: index 0 is the default
   std::vector<TextureData> textures;
-  glm::vec3 boundsMin{0.0f};
-  glm::vec3 boundsMax{0.0f};
 };
 
 // Area-weighted vertex normals for the triangles in [firstIndex, firstIndex + count).

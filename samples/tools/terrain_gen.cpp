@@ -55,6 +55,7 @@ float fbm(glm::vec2 p, uint32_t seed, int octaves, bool ridged) {
 
 struct Settings {
   int grid = 129;           // vertices per side (lavapipe is triangle-bound: 257^2 costs 3x more)
+  int chunk = 16;           // cells per side of a chunk: the renderer culls chunks outside the view
   double extent = 4096.0;   // metres per side
   double relief = 700.0;    // metres from valley floor to the highest ridges
   double waterLevel = 35.0; // metres
@@ -115,6 +116,61 @@ int appendAccessor(tinygltf::Model& model, int view, int componentType, int type
   return static_cast<int>(model.accessors.size() - 1);
 }
 
+// The heightfield's vertices, row after row (n per row, rows along +z).
+struct GridVertices {
+  int n = 0;
+  std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec2> uvs;
+  std::vector<uint8_t> colors;  // RGBA8, linear
+};
+
+// One chunk of `width` x `depth` cells from cell (i0, j0) as a primitive with
+// its own vertices (shared edges are duplicated), so each chunk can be culled.
+tinygltf::Primitive chunkPrimitive(tinygltf::Model& model, const GridVertices& grid, int i0, int j0, int width, int depth) {
+  std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec2> uvs;
+  std::vector<uint8_t> colors;
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (int j = j0; j <= j0 + depth; ++j)
+    for (int i = i0; i <= i0 + width; ++i) {
+      const std::size_t v = std::size_t(j) * grid.n + i;
+      positions.push_back(grid.positions[v]);
+      normals.push_back(grid.normals[v]);
+      uvs.push_back(grid.uvs[v]);
+      colors.insert(colors.end(), grid.colors.begin() + std::ptrdiff_t(v * 4), grid.colors.begin() + std::ptrdiff_t(v * 4 + 4));
+      lo = glm::min(lo, grid.positions[v]);
+      hi = glm::max(hi, grid.positions[v]);
+    }
+  // Rows from +z to -z: from the default camera (at +z looking -z) near
+  // triangles come first, so the depth test rejects the hidden ones early.
+  std::vector<uint32_t> indices;
+  const auto row = static_cast<uint32_t>(width + 1);
+  for (int j = depth - 1; j >= 0; --j)
+    for (int i = 0; i < width; ++i) {
+      const auto v = static_cast<uint32_t>(j) * row + static_cast<uint32_t>(i);
+      indices.insert(indices.end(), {v, v + row, v + 1, v + 1, v + row, v + row + 1});  // counter-clockwise from above
+    }
+
+  const auto count = positions.size();
+  const int position = appendAccessor(model, appendView(model, positions, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count);
+  model.accessors[position].minValues = {lo.x, lo.y, lo.z};
+  model.accessors[position].maxValues = {hi.x, hi.y, hi.z};
+  const int normal = appendAccessor(model, appendView(model, normals, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count);
+  const int uv = appendAccessor(model, appendView(model, uvs, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                TINYGLTF_TYPE_VEC2, count);
+  const int color = appendAccessor(model, appendView(model, colors, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, count, true);
+  tinygltf::Primitive primitive;
+  primitive.attributes = {{"POSITION", position}, {"NORMAL", normal}, {"TEXCOORD_0", uv}, {"COLOR_0", color}};
+  primitive.indices = appendAccessor(model, appendView(model, indices, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
+  primitive.material = 0;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  return primitive;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -126,6 +182,8 @@ int main(int argc, char** argv) {
   app.add_option("--extent", s.extent, "metres per side")->check(CLI::Range(1.0, 1e6));
   app.add_option("--relief", s.relief, "height of the highest ridges in metres")->check(CLI::Range(0.0, 1e4));
   app.add_option("--seed", s.seed, "noise seed");
+  app.add_option("--chunk", s.chunk, "cells per side of a chunk (one glTF primitive each, culled separately)")
+      ->check(CLI::Range(1, 2048));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -142,69 +200,39 @@ int main(int argc, char** argv) {
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) at(i, j) = std::max(heightAt(s, xzOf(i, j)), static_cast<float>(s.waterLevel));
 
-  std::vector<glm::vec3> positions, normals;
-  std::vector<glm::vec2> uvs;
-  std::vector<uint8_t> colors;
+  GridVertices grid;
+  grid.n = n;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const glm::vec2 xz = xzOf(i, j);
       const float dx = at(std::min(i + 1, n - 1), j) - at(std::max(i - 1, 0), j);
       const float dz = at(i, std::min(j + 1, n - 1)) - at(i, std::max(j - 1, 0));
       const glm::vec3 normal = glm::normalize(glm::vec3(-dx, 2.0f * spacing, -dz));
-      positions.emplace_back(xz.x, at(i, j), xz.y);
-      normals.push_back(normal);
-      uvs.emplace_back(static_cast<float>(i) / static_cast<float>(n - 1), static_cast<float>(j) / static_cast<float>(n - 1));
+      grid.positions.emplace_back(xz.x, at(i, j), xz.y);
+      grid.normals.push_back(normal);
+      grid.uvs.emplace_back(static_cast<float>(i) / static_cast<float>(n - 1), static_cast<float>(j) / static_cast<float>(n - 1));
       const float variation = fbm(xz / 600.0f, s.seed + 31u, 4, false);
       const glm::vec4 c = colorFor(s, at(i, j), 1.0f - normal.y, variation);
       for (int k = 0; k < 4; ++k) {
         const float linear = k < 3 ? srgbToLinear(c[k]) : c[k];
-        colors.push_back(static_cast<uint8_t>(std::lround(glm::clamp(linear, 0.0f, 1.0f) * 255.0f)));
+        grid.colors.push_back(static_cast<uint8_t>(std::lround(glm::clamp(linear, 0.0f, 1.0f) * 255.0f)));
       }
-    }
-  // Rows from +z to -z: from the default camera (at +z looking -z) near
-  // triangles come first, so the depth test rejects the hidden ones early.
-  std::vector<uint32_t> indices;
-  for (int j = n - 2; j >= 0; --j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const auto v = static_cast<uint32_t>(j * n + i), row = static_cast<uint32_t>(n);
-      indices.insert(indices.end(), {v, v + row, v + 1, v + 1, v + row, v + row + 1});  // counter-clockwise from above
     }
 
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "vkclouds terrain_gen";
   model.buffers.emplace_back();
-  const auto count = positions.size();
-  const int position = appendAccessor(model, appendView(model, positions, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count);
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const glm::vec3& p : positions) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  model.accessors[position].minValues = {lo.x, lo.y, lo.z};
-  model.accessors[position].maxValues = {hi.x, hi.y, hi.z};
-  const int normal = appendAccessor(model, appendView(model, normals, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count);
-  const int uv = appendAccessor(model, appendView(model, uvs, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                TINYGLTF_TYPE_VEC2, count);
-  const int color = appendAccessor(model, appendView(model, colors, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, count, true);
-  const int index = appendAccessor(model, appendView(model, indices, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
-                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
-
   tinygltf::Material material;
   material.name = "terrain";
   material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
   model.materials.push_back(material);
-  tinygltf::Primitive primitive;
-  primitive.attributes = {{"POSITION", position}, {"NORMAL", normal}, {"TEXCOORD_0", uv}, {"COLOR_0", color}};
-  primitive.indices = index;
-  primitive.material = 0;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Mesh mesh;
   mesh.name = "terrain";
-  mesh.primitives.push_back(primitive);
+  const int cells = n - 1;
+  for (int cj = 0; cj < cells; cj += s.chunk)
+    for (int ci = 0; ci < cells; ci += s.chunk)
+      mesh.primitives.push_back(chunkPrimitive(model, grid, ci, cj, std::min(s.chunk, cells - ci), std::min(s.chunk, cells - cj)));
   model.meshes.push_back(mesh);
   tinygltf::Node node;
   node.name = "terrain";
@@ -219,6 +247,7 @@ int main(int argc, char** argv) {
     std::cerr << "terrain_gen: cannot write '" << out << "'\n";
     return 1;
   }
-  std::cout << "terrain_gen: wrote " << out << " (" << n << "x" << n << " vertices, " << s.extent << " m)\n";
+  std::cout << "terrain_gen: wrote " << out << " (" << n << "x" << n << " vertices, " << s.extent << " m, "
+            << mesh.primitives.size() << " chunks)\n";
   return 0;
 }

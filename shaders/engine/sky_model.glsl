@@ -27,8 +27,10 @@ vec3 skyRadiance(vec3 dir, FrameUniforms frame) {
   vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, t);
   sky = mix(sky, frame.skyHorizon.rgb * 0.55, smoothstep(0.0, -0.25, up));
   // Forward-scattering glow around the sun, stronger near the horizon.
-  float cosSun = clamp(dot(dir, sun), -1.0, 1.0);
-  float glow = pow(max(cosSun, 0.0), 12.0) * 0.35 + pow(max(cosSun, 0.0), 400.0) * 2.0;
+  // cos^12 and cos^400 by repeated squaring: lavapipe's pow is a log2 and an exp2.
+  float c = clamp(dot(dir, sun), 0.0, 1.0);
+  float c2 = c * c, c4 = c2 * c2, c8 = c4 * c4, c16 = c8 * c8, c32 = c16 * c16, c64 = c32 * c32, c128 = c64 * c64;
+  float glow = c8 * c4 * 0.35 + c128 * c128 * c128 * c16 * 2.0;
   float daylight = smoothstep(-0.12, 0.08, sun.y);
   return sky * mix(0.08, 1.0, daylight) + frame.sunRadiance.rgb * glow * 0.05 * daylight;
 }

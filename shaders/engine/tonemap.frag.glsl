@@ -13,12 +13,18 @@ vec3 aces(vec3 x) {
   return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
 }
 
+// The sRGB curve. Above the linear toe, 1.055 x^(1/2.4) - 0.055 is replaced by
+// a least-squares fit in x^(1/2), x^(1/4), x^(1/8) and x (within 0.012 of an
+// 8-bit step on [0.0031308, 1]): three square roots cost lavapipe far less
+// than pow's log2 and exp2.
 vec3 encodeSrgb(vec3 linear) {
-  return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+  vec3 s2 = sqrt(linear), s4 = sqrt(s2), s8 = sqrt(s4);
+  vec3 curve = 0.642368 * s2 + 0.712108 * s4 - 0.336869 * s8 - 0.017564 * linear;
+  return mix(linear * 12.92, curve, step(vec3(0.0031308), linear));
 }
 
 void main() {
-  vec3 hdr = texture(hdrColor, uv).rgb;
+  vec3 hdr = texelFetch(hdrColor, ivec2(gl_FragCoord.xy), 0).rgb;  // same extent as the output
   vec3 mapped = aces(hdr * tonemap.params.x);
   if (tonemap.params.y > 0.5) mapped = encodeSrgb(mapped);
   // Fixed per-pixel dither (interleaved gradient noise) against 8-bit banding in the sky.

@@ -81,8 +81,8 @@ TEST_F(GltfLoaderTest, ExternalBufferIndexedQuadUnderANodeHierarchy) {
   EXPECT_EQ(mesh_.indices.size(), 6u);
   ASSERT_EQ(mesh_.primitives.size(), 1u);
   EXPECT_EQ(mesh_.materials[mesh_.primitives[0].material].baseColorFactor, glm::vec4(0.5f, 0.25f, 1.0f, 1.0f));
-  EXPECT_EQ(mesh_.boundsMin, glm::vec3(10.0f, 0.0f, 0.0f));
-  EXPECT_EQ(mesh_.boundsMax, glm::vec3(12.0f, 0.0f, 2.0f));
+  EXPECT_EQ(mesh_.primitives[0].boundsMin, glm::vec3(10.0f, 0.0f, 0.0f));  // in world space
+  EXPECT_EQ(mesh_.primitives[0].boundsMax, glm::vec3(12.0f, 0.0f, 2.0f));
 }
 
 TEST_F(GltfLoaderTest, StripsAndFansBecomeTriangleLists) {
@@ -144,10 +144,20 @@ TEST_F(GltfLoaderTest, BaseColorTextureFromAnEmbeddedPng) {
 TEST_F(GltfLoaderTest, TheGeneratedTerrainLoads) {
   const GltfLoadResult result = loadGltf(fs::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb");
   EXPECT_TRUE(result.warnings.empty());
-  EXPECT_EQ(result.mesh.vertices.size(), 129u * 129u);
+  // 8 x 8 chunks of 16 x 16 cells, each with its own 17 x 17 vertices.
+  ASSERT_EQ(result.mesh.primitives.size(), 64u);
+  EXPECT_EQ(result.mesh.vertices.size(), 64u * 17u * 17u);
   EXPECT_EQ(result.mesh.indices.size(), 128u * 128u * 6u);
-  EXPECT_NEAR(result.mesh.boundsMax.x - result.mesh.boundsMin.x, 4096.0f, 1.0f);
-  EXPECT_GT(result.mesh.boundsMax.y, 300.0f);
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const Primitive& p : result.mesh.primitives) {
+    EXPECT_EQ(p.indexCount, 16u * 16u * 6u);
+    EXPECT_NEAR(p.boundsMax.x - p.boundsMin.x, 512.0f, 1e-3f);
+    lo = glm::min(lo, p.boundsMin);
+    hi = glm::max(hi, p.boundsMax);
+  }
+  EXPECT_NEAR(hi.x - lo.x, 4096.0f, 1.0f);
+  EXPECT_NEAR(hi.z - lo.z, 4096.0f, 1.0f);
+  EXPECT_GT(hi.y, 300.0f);
   bool coloured = false;
   for (const Vertex& v : result.mesh.vertices) {
     ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-3f);
