@@ -156,9 +156,10 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     naivePipeline.bind(cmd);
     engine::DescriptorWriter(naivePipeline).buffer(0, naive[from].get()).buffer(1, naive[from ^ 1].get()).buffer(2, naiveCodes.get()).push(cmd);
     const uint32_t t = naiveStart + static_cast<uint32_t>(i);
+    const uint32_t stepKey = clouds::shared::caStepKey(config.seed, t);
     naivePipeline.push(cmd, clouds::shared::NaiveCaPush{{edge, edge, edge, static_cast<uint32_t>(config.rule)},
-                                                      {clouds::shared::caStepKey(config.seed, t), config.extinctionDelay, 0u, 0u},
-                                                      {field.humUnit, field.actUnit, field.extUnit, 0u}});
+                                                      {stepKey, config.extinctionDelay, clouds::shared::caWordKey(stepKey), 0u},
+                                                      {field.humUnit, field.actUnit, field.extUnit, field.packedLevels()}});
     naivePipeline.dispatch(cmd, static_cast<uint32_t>(config.size.voxels()));
   });
   const int naiveSteps = 1 + naiveIterations;

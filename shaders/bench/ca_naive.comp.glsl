@@ -33,6 +33,14 @@ bool neighbourhood(ivec3 p, uint b) {
   return ((f >> b) & 1u) != 0u;
 }
 
+// The two-stage random event of one voxel (shared/clouds_interface.h).
+bool fires(uint v, ivec3 p, uint stream, uint levels, uint threshold) {
+  if (threshold == 0u) return false;
+  uint word = uint(p.z * size.y + p.y) * ((uint(size.x) + 31u) / 32u) + uint(p.x) / 32u;
+  return caCandidates(1u << (uint(p.x) % 32u), pc.random.z, word, stream, levels) != 0u &&
+         caFires(pc.random.x, v, stream, levels, threshold);
+}
+
 void main() {
   size = ivec3(pc.size.xyz);
   uint v = gl_GlobalInvocationID.x;
@@ -44,9 +52,9 @@ void main() {
   bool fAct = neighbourhood(p, 1u), fExt = neighbourhood(p, 3u);
   uint code = codes[v];
   uint growth = code & 0xffu, extinction = (code >> 8u) & 0xffu;
-  bool rAct = caRandom(pc.random.x, v, kStreamAct) < growth * pc.thresholds.y;
-  bool rHum = caRandom(pc.random.x, v, kStreamHum) < growth * pc.thresholds.x;
-  bool rExt = caRandom(pc.random.x, v, kStreamExt) < extinction * pc.thresholds.z;
+  bool rAct = fires(v, p, kStreamAct, (pc.thresholds.w >> 8u) & 0xffu, growth * pc.thresholds.y);
+  bool rHum = fires(v, p, kStreamHum, pc.thresholds.w & 0xffu, growth * pc.thresholds.x);
+  bool rExt = fires(v, p, kStreamExt, pc.thresholds.w >> 16u, extinction * pc.thresholds.z);
   uint delay = pc.random.y;
   bool dissolve = delay == 0u ? ext : timer == 1u;
   bool actN = !act && hum && (fAct || rAct);

@@ -53,18 +53,24 @@ uvec4 validBits(uint gx) {
   return mix(valid, uvec4(last), equal(word, uvec4(realWords - 1u)));
 }
 
-// Random events of one group: bit set where r < threshold for the stream.
-void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, uint voxelBase, inout uvec4 rAct,
-                  inout uvec4 rHum, inout uvec4 rExt) {
-  uint stepKey = pc.random.x;
+// Random events of one group: bit set where the stream's event fires
+// (caCandidates, then caFires for each candidate). `firstWord` numbers the
+// group's first word across the grid without padding.
+void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, uint firstWord, uint voxelBase,
+                  inout uvec4 rAct, inout uvec4 rHum, inout uvec4 rExt) {
+  uint stepKey = pc.random.x, wordKey = pc.random.w;
+  uint levelsHum = pc.thresholds.w & 0xffu, levelsAct = (pc.thresholds.w >> 8u) & 0xffu, levelsExt = pc.thresholds.w >> 16u;
   // Unrolled so every vector component index is a constant (no private-memory spills).
   [[unroll]] for (uint j = 0u; j < kWordsPerGroup; ++j) {
-    uint todo = needAct[j] | needHum[j] | needExt[j];
+    uint word = firstWord + j;
+    uint candidateAct = caCandidates(needAct[j], wordKey, word, kStreamAct, levelsAct);
+    uint candidateHum = caCandidates(needHum[j], wordKey, word, kStreamHum, levelsHum);
+    uint candidateExt = caCandidates(needExt[j], wordKey, word, kStreamExt, levelsExt);
+    uint todo = candidateAct | candidateHum | candidateExt;
     if (todo == 0u) continue;
     uint codeIndex = (centreWord + j) * 2u;
     uvec4 growthLow = growthCodes[codeIndex], growthHigh = growthCodes[codeIndex + 1u];
     uvec4 extLow = extinctionCodes[codeIndex], extHigh = extinctionCodes[codeIndex + 1u];
-    uint wantAct = needAct[j], wantHum = needHum[j], wantExt = needExt[j];
     uint firedAct = 0u, firedHum = 0u, firedExt = 0u;
     while (todo != 0u) {
       uint bit = uint(findLSB(todo));
@@ -72,10 +78,12 @@ void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, 
       uint mask = 1u << bit;
       uint voxel = voxelBase + j * 32u + bit;
       uint growth = codeByte(growthLow, growthHigh, bit);
-      if ((wantAct & mask) != 0u && caRandom(stepKey, voxel, kStreamAct) < growth * pc.thresholds.y) firedAct |= mask;
-      if ((wantHum & mask) != 0u && caRandom(stepKey, voxel, kStreamHum) < growth * pc.thresholds.x) firedHum |= mask;
-      if ((wantExt & mask) != 0u &&
-          caRandom(stepKey, voxel, kStreamExt) < codeByte(extLow, extHigh, bit) * pc.thresholds.z)
+      if ((candidateAct & mask) != 0u && caFires(stepKey, voxel, kStreamAct, levelsAct, growth * pc.thresholds.y))
+        firedAct |= mask;
+      if ((candidateHum & mask) != 0u && caFires(stepKey, voxel, kStreamHum, levelsHum, growth * pc.thresholds.x))
+        firedHum |= mask;
+      if ((candidateExt & mask) != 0u &&
+          caFires(stepKey, voxel, kStreamExt, levelsExt, codeByte(extLow, extHigh, bit) * pc.thresholds.z))
         firedExt |= mask;
     }
     rAct[j] = firedAct;
@@ -145,6 +153,7 @@ void main() {
     uvec4 needExt = pc.thresholds.z != 0u ? ~ext & cld & ~fExt & extinctionMask : uvec4(0u);
     if (any(notEqual(needAct | needHum | needExt, uvec4(0u))))
       randomEvents(needAct, needHum, needExt, here * kWordsPerGroup,
+                   (uint(z) * sizeY + uint(y)) * ((sizeX + 31u) / 32u) + gx * kWordsPerGroup,
                    (uint(z) * sizeY + uint(y)) * sizeX + gx * kWordsPerGroup * 32u, rAct, rHum, rExt);
   }
 

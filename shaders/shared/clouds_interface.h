@@ -47,6 +47,34 @@ SHARED_FUNCTION uint caRandom(uint stepKey, uint voxel, uint stream) {
   return caHash((voxel * kStreamCount + stream) ^ stepKey);
 }
 
+// Random events are drawn in two stages so the GPU hashes little where
+// events are rare (docs/clouds_simulation.md, "Random events"): a voxel of
+// stream s is a candidate when its bit is set in each of L_s random words of
+// its 32-voxel word (probability 2^-L_s), and a candidate fires when its own
+// random number, shifted right by L_s, is below its threshold t. With
+// t <= 2^(32 - L_s) that is probability 2^-L_s * t 2^L_s / 2^32 = t / 2^32,
+// as for one draw r < t, but only about 32 2^-L_s voxels per word need their
+// own number. L_s is at most kMaxCandidateLevels.
+SHARED_CONST(uint, kMaxCandidateLevels, 12u);
+
+// The key of the per-word random words of a step.
+SHARED_FUNCTION uint caWordKey(uint stepKey) { return caHash(stepKey ^ 0x68e31da4u); }
+
+// The voxels of `need` (bits of word `word`, numbered across the grid's rows
+// without padding) that are candidates of `stream` after `levels` levels.
+// Stopping once no bit is left gives the same mask as all levels would.
+SHARED_FUNCTION uint caCandidates(uint need, uint wordKey, uint word, uint stream, uint levels) {
+  for (uint level = 0u; level < levels && need != 0u; ++level)
+    need &= caHash(((word * kStreamCount + stream) * kMaxCandidateLevels + level) ^ wordKey);
+  return need;
+}
+
+// Whether a candidate of `stream` at voxel `voxel` with threshold
+// `threshold` fires (the second stage).
+SHARED_FUNCTION bool caFires(uint stepKey, uint voxel, uint stream, uint levels, uint threshold) {
+  return (caRandom(stepKey, voxel, stream) >> levels) < threshold;
+}
+
 // Whole cells layer y moves downwind during step t, for a rate in 16.16
 // fixed-point cells per step (at most one cell per step).
 SHARED_FUNCTION uint caWindShift(uint rateFixed, uint step) {
@@ -70,8 +98,8 @@ SHARED_FUNCTION uint caWindShift(uint rateFixed, uint step) {
 struct CaStepPush {
   uvec4 size;        // X, Y, Z, words per row (padded)
   uvec4 planes;      // words per plane, timer planes, T_ext, rule
-  uvec4 random;      // step key, step, wind on, unused
-  uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit), unused
+  uvec4 random;      // step key, step, wind on, word key (caWordKey)
+  uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit); candidate levels hum | act << 8 | ext << 16
 };
 
 // Smoothing cld into a density: one invocation per state word (32 voxels).
@@ -115,8 +143,8 @@ struct CopyBaselinePush {
 };
 struct NaiveCaPush {
   uvec4 size;        // X, Y, Z, rule
-  uvec4 random;      // step key, T_ext, unused, unused
-  uvec4 thresholds;  // per code unit: hum, act, ext, unused
+  uvec4 random;      // step key, T_ext, word key, unused
+  uvec4 thresholds;  // per code unit: hum, act, ext; candidate levels as in CaStepPush
 };
 
 SHARED_END

@@ -27,7 +27,9 @@ CpuAutomaton::CpuAutomaton(const CaConfig& config, const ProbabilityField& field
 void CpuAutomaton::step(const CaState& in, CaState& out, uint32_t step) const {
   const GridSize& g = config_.size;
   const std::vector<Offset>& offsets = neighbourOffsets(config_.rule);
-  const uint32_t key = shared::caStepKey(config_.seed, step);
+  const uint32_t key = shared::caStepKey(config_.seed, step), wordKey = shared::caWordKey(key);
+  const uint32_t wordsPerRow = (g.x + 31) / 32;
+  const uint32_t actLevels = field_.actLevels(), humLevels = field_.humLevels(), extLevels = field_.extLevels();
   const uint32_t delay = config_.extinctionDelay;
 
   // Advection first: layer y moves by shift[y] cells along +z this step.
@@ -55,9 +57,15 @@ void CpuAutomaton::step(const CaState& in, CaState& out, uint32_t step) const {
           fAct = fAct || in.act[n];
           fExt = fExt || in.ext[n];
         }
-        const bool rAct = shared::caRandom(key, v, shared::kStreamAct) < field_.actThreshold(v);
-        const bool rHum = shared::caRandom(key, v, shared::kStreamHum) < field_.humThreshold(v);
-        const bool rExt = shared::caRandom(key, v, shared::kStreamExt) < field_.extThreshold(v);
+        // The voxel's bit in its 32-voxel word, the words numbered row by row.
+        const uint32_t word = (uint32_t(z) * g.y + uint32_t(y)) * wordsPerRow + uint32_t(x) / 32u, bit = 1u << (x % 32);
+        auto fires = [&](uint32_t stream, uint32_t levels, uint32_t threshold) {
+          return threshold != 0 && shared::caCandidates(bit, wordKey, word, stream, levels) != 0 &&
+                 shared::caFires(key, v, stream, levels, threshold);
+        };
+        const bool rAct = fires(shared::kStreamAct, actLevels, field_.actThreshold(v));
+        const bool rHum = fires(shared::kStreamHum, humLevels, field_.humThreshold(v));
+        const bool rExt = fires(shared::kStreamExt, extLevels, field_.extThreshold(v));
         // T_ext = 0 is exactly eq. 8; otherwise an ext event starts a countdown
         // and cld drops when it reaches 1, T_ext steps later than eq. 8 would.
         const bool dissolve = delay == 0 ? ext : timer == 1;

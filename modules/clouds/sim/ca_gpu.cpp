@@ -20,8 +20,9 @@ void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, con
   shared::CaStepPush push{};
   push.size = {config.size.x, config.size.y, config.size.z, layout.wordsPerRow};
   push.planes = {layout.wordsPerPlane, layout.timerBits, config.extinctionDelay, static_cast<uint32_t>(config.rule)};
-  push.random = {shared::caStepKey(config.seed, step), step, config.wind.enabled ? 1u : 0u, 0u};
-  push.thresholds = {field.humUnit, field.actUnit, field.extUnit, 0u};
+  const uint32_t stepKey = shared::caStepKey(config.seed, step);
+  push.random = {stepKey, step, config.wind.enabled ? 1u : 0u, shared::caWordKey(stepKey)};
+  push.thresholds = {field.humUnit, field.actUnit, field.extUnit, field.packedLevels()};
   pipeline_.bind(cmd);
   engine::DescriptorWriter(pipeline_)
       .buffer(0, buffers.stateIn)

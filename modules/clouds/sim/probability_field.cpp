@@ -3,12 +3,25 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shared/clouds_interface.h"
+
 namespace clouds {
 
 uint32_t thresholdUnit(double p) {
   // 255 * unit must stay below 2^32.
   return static_cast<uint32_t>(std::min(std::floor(p * 4294967296.0 / 255.0), 16843009.0));
 }
+
+uint32_t candidateLevels(uint32_t unit) {
+  const uint64_t largest = uint64_t{255} * unit;
+  uint32_t levels = 0;
+  while (levels < shared::kMaxCandidateLevels && largest <= (uint64_t{1} << (31 - levels))) ++levels;
+  return levels;
+}
+
+uint32_t ProbabilityField::humLevels() const { return candidateLevels(humUnit); }
+uint32_t ProbabilityField::actLevels() const { return candidateLevels(actUnit); }
+uint32_t ProbabilityField::extLevels() const { return candidateLevels(extUnit); }
 
 ProbabilityField ProbabilityField::build(const CaConfig& config) {
   const GridSize& size = config.size;

@@ -1,7 +1,8 @@
 #pragma once
 // Per-voxel random-event thresholds, computed once on the CPU (in double)
 // and shared by both backends, so they agree bit for bit: an event of stream
-// s fires when caRandom(...) < code_s(voxel) * unit_s.
+// s fires with probability code_s(voxel) * unit_s / 2^32, drawn in two stages
+// (caCandidates, caFires in shared/clouds_interface.h) with levels_s.
 #include <cstdint>
 #include <vector>
 
@@ -23,9 +24,17 @@ struct ProbabilityField {
   uint32_t actThreshold(std::size_t voxel) const { return growth[voxel] * actUnit; }
   uint32_t extThreshold(std::size_t voxel) const { return extinction[voxel] * extUnit; }
   bool inside(std::size_t voxel) const { return growth[voxel] != 0; }
+  // Candidate levels of each stream (candidateLevels of its unit), and packed as CaStepPush::thresholds.w.
+  uint32_t humLevels() const;
+  uint32_t actLevels() const;
+  uint32_t extLevels() const;
+  uint32_t packedLevels() const { return humLevels() | actLevels() << 8 | extLevels() << 16; }
 };
 
 // The threshold unit for a code of 255 to mean probability `p` (exactly 0 for p = 0).
 uint32_t thresholdUnit(double p);
+// The most candidate levels L <= kMaxCandidateLevels for which every threshold
+// of a stream, 255 * unit at most, stays within 2^(32 - L).
+uint32_t candidateLevels(uint32_t unit);
 
 }  // namespace clouds
