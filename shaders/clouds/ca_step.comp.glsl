@@ -66,25 +66,31 @@ void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, 
     uint candidateAct = caCandidates(needAct[j], wordKey, word, kStreamAct, levelsAct);
     uint candidateHum = caCandidates(needHum[j], wordKey, word, kStreamHum, levelsHum);
     uint candidateExt = caCandidates(needExt[j], wordKey, word, kStreamExt, levelsExt);
-    uint todo = candidateAct | candidateHum | candidateExt;
-    if (todo == 0u) continue;
+    if ((candidateAct | candidateHum | candidateExt) == 0u) continue;
     uint codeIndex = (centreWord + j) * 2u;
     uvec4 growthLow = growthCodes[codeIndex], growthHigh = growthCodes[codeIndex + 1u];
-    uvec4 extLow = extinctionCodes[codeIndex], extHigh = extinctionCodes[codeIndex + 1u];
-    uint firedAct = 0u, firedHum = 0u, firedExt = 0u;
-    while (todo != 0u) {
+    uint voxelWord = voxelBase + j * 32u;
+    // Two loops: vapour candidates are the common ones (a few per word), the
+    // rest are rare, and a lane's loop body costs every lane its time.
+    uint firedHum = 0u;
+    for (uint todo = candidateHum; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
-      todo &= todo - 1u;
-      uint mask = 1u << bit;
-      uint voxel = voxelBase + j * 32u + bit;
-      uint growth = codeByte(growthLow, growthHigh, bit);
-      if ((candidateAct & mask) != 0u && caFires(stepKey, voxel, kStreamAct, levelsAct, growth * pc.thresholds.y))
-        firedAct |= mask;
-      if ((candidateHum & mask) != 0u && caFires(stepKey, voxel, kStreamHum, levelsHum, growth * pc.thresholds.x))
-        firedHum |= mask;
-      if ((candidateExt & mask) != 0u &&
-          caFires(stepKey, voxel, kStreamExt, levelsExt, codeByte(extLow, extHigh, bit) * pc.thresholds.z))
-        firedExt |= mask;
+      if (caFires(stepKey, voxelWord + bit, kStreamHum, levelsHum, codeByte(growthLow, growthHigh, bit) * pc.thresholds.x))
+        firedHum |= 1u << bit;
+    }
+    uint firedAct = 0u, firedExt = 0u;
+    uint rare = candidateAct | candidateExt;
+    if (rare != 0u) {
+      uvec4 extLow = extinctionCodes[codeIndex], extHigh = extinctionCodes[codeIndex + 1u];
+      for (uint todo = rare; todo != 0u; todo &= todo - 1u) {
+        uint bit = uint(findLSB(todo)), mask = 1u << bit, voxel = voxelWord + bit;
+        if ((candidateAct & mask) != 0u &&
+            caFires(stepKey, voxel, kStreamAct, levelsAct, codeByte(growthLow, growthHigh, bit) * pc.thresholds.y))
+          firedAct |= mask;
+        if ((candidateExt & mask) != 0u &&
+            caFires(stepKey, voxel, kStreamExt, levelsExt, codeByte(extLow, extHigh, bit) * pc.thresholds.z))
+          firedExt |= mask;
+      }
     }
     rAct[j] = firedAct;
     rHum[j] = firedHum;
