@@ -43,6 +43,8 @@ add_library(engine STATIC
   scene/gltf_accessors.cpp
   scene/frustum.cpp
   scene/gltf_loader.cpp
+  scene/gltf_lod.cpp
+  scene/gltf_materials.cpp
   scene/gpu_mesh.cpp
   scene/json_object.cpp
   scene/mesh.cpp

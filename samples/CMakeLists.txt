@@ -1,5 +1,6 @@
-add_executable(terrain_gen tools/terrain_gen.cpp)
+add_executable(terrain_gen tools/terrain_gen.cpp tools/terrain_chunks.cpp)
 target_link_libraries(terrain_gen PRIVATE TinyGLTF::TinyGLTF CLI11::CLI11 glm::glm)
+target_include_directories(terrain_gen PRIVATE ${PROJECT_SOURCE_DIR})
 vkclouds_warnings(terrain_gen)
 
 # The demo terrain is generated at build time, next to the executables.

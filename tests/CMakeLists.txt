@@ -37,6 +37,8 @@ vkclouds_test(gpu_tests
 vkclouds_test(scene_tests SOURCES scene/frustum_test.cpp scene/gltf_loader_test.cpp scene/npy_test.cpp scene/scene_file_test.cpp LIBS engine LABELS cpu)
 target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
 add_dependencies(scene_tests terrain_asset)
+vkclouds_test(tools_tests SOURCES tools/terrain_chunks_test.cpp ${PROJECT_SOURCE_DIR}/samples/tools/terrain_chunks.cpp LABELS cpu)
+target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Tier 3: images against goldens.
 target_sources(test_support PRIVATE support/golden_image.cpp)

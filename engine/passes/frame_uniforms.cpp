@@ -23,6 +23,7 @@ shared::FrameUniforms makeFrameUniforms(const Camera& camera, const Environment&
   u.viewport = glm::vec4(width, height, 1.0f / width, 1.0f / height);
   u.fog = glm::vec4(environment.fogDensity, environment.fogHeightFalloff, 0.0f, 0.0f);
   u.time = glm::vec4(static_cast<float>(seconds), static_cast<float>(frameIndex), 0.0f, 0.0f);
+  u.lens = glm::vec4(1.0f / std::tan(glm::radians(camera.fovYDegrees) * 0.5f), aspect, 0.0f, 0.0f);
   return u;
 }
 

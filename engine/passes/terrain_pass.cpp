@@ -34,10 +34,11 @@ TerrainPass::TerrainPass(GpuContext& context) {
 }
 
 TerrainPass::Output TerrainPass::add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh, VkBuffer frameUniforms,
-                                     const shared::FrameUniforms& frame) const {
+                                     const shared::FrameUniforms& frame, float detail) const {
   std::vector<uint32_t> drawOrder;
   if (mesh != nullptr)
-    drawOrder = visibleFrontToBack(mesh->primitives(), Frustum(frame.viewProjection), glm::vec3(frame.cameraPosition));
+    drawOrder = visibleFrontToBack(mesh->primitives(), mesh->lodGroups(),
+                                   {frame.viewProjection, glm::vec3(frame.cameraPosition), frame.lens.x, frame.lens.y, detail});
   return graph.addPass<Output>(
       "terrain",
       [&](PassBuilder& b, Output& out) {

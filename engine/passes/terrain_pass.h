@@ -20,10 +20,11 @@ class TerrainPass {
 
   explicit TerrainPass(GpuContext& context);
   // `mesh` may be null (no terrain): colour and depth are then only cleared.
-  // Primitives outside the view of `frame` are not drawn; the rest are drawn
-  // nearest first. `frameUniforms` holds `frame` on the GPU.
+  // Primitives outside the view of `frame` are not drawn, levels of detail
+  // are chosen with `detail` (ViewPoint::detail), the rest drawn nearest first.
+  // `frameUniforms` holds `frame` on the GPU.
   Output add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh, VkBuffer frameUniforms,
-             const shared::FrameUniforms& frame) const;
+             const shared::FrameUniforms& frame, float detail = 1.0f) const;
 
  private:
   Pipeline pipeline_;            // back faces culled

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "engine/scene/level_of_detail.h"
 #include "engine/scene/mesh.h"
 
 namespace engine {
@@ -21,14 +22,23 @@ bool Frustum::intersects(const glm::vec3& boxMin, const glm::vec3& boxMax) const
   return true;
 }
 
-std::vector<uint32_t> visibleFrontToBack(const std::vector<Primitive>& primitives, const Frustum& frustum,
-                                         const glm::vec3& eye) {
+std::vector<uint32_t> visibleFrontToBack(const std::vector<Primitive>& primitives, const std::vector<LodGroup>& groups,
+                                         const ViewPoint& view) {
+  const Frustum frustum(view.viewProjection);
+  std::vector<int> levels(groups.size());  // the level each group draws (-1: none)
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const glm::vec3 centre = (groups[g].boundsMin + groups[g].boundsMax) * 0.5f;
+    const float radius = glm::length(groups[g].boundsMax - groups[g].boundsMin) * 0.5f;
+    const float coverage = screenCoverage(radius, glm::length(centre - view.eye), view.cotHalfFovY, view.aspect);
+    levels[g] = selectLevel(groups[g].coverage, coverage * view.detail);
+  }
   std::vector<std::pair<float, uint32_t>> visible;
   for (uint32_t i = 0; i < primitives.size(); ++i) {
     const Primitive& p = primitives[i];
+    if (p.lodGroup >= 0 && levels[p.lodGroup] != static_cast<int>(p.lodLevel)) continue;
     if (!frustum.intersects(p.boundsMin, p.boundsMax)) continue;
-    const glm::vec3 nearest = glm::clamp(eye, p.boundsMin, p.boundsMax);
-    visible.emplace_back(glm::dot(nearest - eye, nearest - eye), i);
+    const glm::vec3 nearest = glm::clamp(view.eye, p.boundsMin, p.boundsMax);
+    visible.emplace_back(glm::dot(nearest - view.eye, nearest - view.eye), i);
   }
   std::stable_sort(visible.begin(), visible.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<uint32_t> order;

@@ -1,8 +1,9 @@
 #pragma once
-// View-frustum culling of world-space boxes, and the draw order that follows
-// from it: lavapipe is bound by triangle setup, so what the camera cannot see
-// is never submitted, and what it can see is drawn near to far so the depth
-// test rejects hidden fragments before they are shaded.
+// View-frustum culling of world-space boxes, level-of-detail choice, and the
+// draw order that follows: lavapipe is bound by triangle setup, so what the
+// camera cannot see is never submitted, distant objects are drawn at their
+// coarser levels, and the rest near to far so the depth test rejects hidden
+// fragments before they are shaded.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -11,6 +12,7 @@
 
 namespace engine {
 
+struct LodGroup;
 struct Primitive;
 
 class Frustum {
@@ -27,9 +29,19 @@ class Frustum {
   std::array<glm::vec4, 6> planes_;  // inside where dot(plane.xyz, p) + plane.w >= 0
 };
 
-// Indices of the primitives whose bounds intersect the frustum, nearest
-// first (by the distance from `eye` to the box, 0 inside it).
-std::vector<uint32_t> visibleFrontToBack(const std::vector<Primitive>& primitives, const Frustum& frustum,
-                                         const glm::vec3& eye);
+// What culling and the choice of levels need of a camera.
+struct ViewPoint {
+  glm::mat4 viewProjection{1.0f};
+  glm::vec3 eye{0.0f};
+  float cotHalfFovY = 1.0f;  // cot(fovY / 2)
+  float aspect = 1.0f;       // width / height
+  float detail = 1.0f;       // scales the screen coverage: above 1 keeps finer levels further away
+};
+
+// Indices of the primitives to draw: in the frustum, and of the level their
+// group's screen coverage selects (engine/scene/level_of_detail.h), nearest
+// first (by the distance from the eye to the box, 0 inside it).
+std::vector<uint32_t> visibleFrontToBack(const std::vector<Primitive>& primitives, const std::vector<LodGroup>& groups,
+                                         const ViewPoint& view);
 
 }  // namespace engine

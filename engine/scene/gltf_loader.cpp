@@ -9,6 +9,8 @@
 #include <tiny_gltf.h>
 
 #include "engine/scene/gltf_accessors.h"
+#include "engine/scene/gltf_lod.h"
+#include "engine/scene/gltf_materials.h"
 #include "engine/scene/input_error.h"
 
 namespace engine {
@@ -64,8 +66,9 @@ class Loader {
   Loader(const tinygltf::Model& model, const std::string& file) : model_(model), file_(file) {}
 
   GltfLoadResult run() {
-    loadTextures();
-    loadMaterials();
+    result_.mesh.textures = loadTextures(model_, [this](const std::string& w) { warn(w); });
+    result_.mesh.materials = loadMaterials(model_, result_.mesh.textures.size(), [this](const std::string& w) { warn(w); });
+    readLods();
     std::vector<int> roots;
     if (!model_.scenes.empty()) {
       const int scene = model_.defaultScene >= 0 && static_cast<std::size_t>(model_.defaultScene) < model_.scenes.size()
@@ -81,64 +84,16 @@ class Loader {
         if (!isChild[n]) roots.push_back(static_cast<int>(n));
     }
     std::vector<bool> onPath(model_.nodes.size(), false);
-    for (int root : roots) visit(root, glm::mat4(1.0f), onPath);
+    for (int root : roots)
+      if (!standsIn_[root]) visit(root, glm::mat4(1.0f), onPath);  // a coarser level is drawn through its base node
     if (result_.mesh.primitives.empty()) warn("contains no triangles vkclouds can draw");
+    computeLodBounds();
     return std::move(result_);
   }
 
  private:
   void warn(const std::string& message) { result_.warnings.push_back("glTF '" + file_ + "': " + message); }
   [[noreturn]] void fail(const std::string& message) const { throw InputError("glTF '" + file_ + "': " + message); }
-
-  void loadTextures() {
-    for (const tinygltf::Texture& texture : model_.textures) {
-      TextureData data;
-      data.name = texture.name;
-      if (texture.source < 0 || static_cast<std::size_t>(texture.source) >= model_.images.size()) {
-        warn("texture '" + texture.name + "' has no image; it reads as white");
-      } else {
-        const tinygltf::Image& image = model_.images[texture.source];
-        if (image.image.empty() || image.width <= 0 || image.height <= 0 || (image.bits != 8 && image.bits != 16)) {
-          warn("image '" + image.name + "' (" + image.uri + ") could not be decoded; it reads as white");
-        } else {
-          data.width = static_cast<uint32_t>(image.width);
-          data.height = static_cast<uint32_t>(image.height);
-          data.rgba.resize(std::size_t{data.width} * data.height * 4);
-          const int bytes = image.bits / 8;
-          for (std::size_t p = 0; p < std::size_t{data.width} * data.height; ++p)
-            for (int c = 0; c < 4; ++c) {
-              // Take the high byte of 16-bit channels; missing channels: grey for colour, opaque alpha.
-              const bool present = c < image.component;
-              const std::size_t at = (p * image.component + c) * bytes + (bytes - 1);
-              data.rgba[p * 4 + c] = present ? image.image[at] : (c == 3 ? 255 : data.rgba[p * 4]);
-            }
-        }
-      }
-      if (data.rgba.empty()) data = TextureData{texture.name, 1, 1, {255, 255, 255, 255}};
-      result_.mesh.textures.push_back(std::move(data));
-    }
-  }
-
-  void loadMaterials() {
-    result_.mesh.materials.push_back(Material{"default", glm::vec4(1.0f), -1});
-    for (const tinygltf::Material& material : model_.materials) {
-      const auto& pbr = material.pbrMetallicRoughness;
-      Material out;
-      out.name = material.name;
-      out.doubleSided = material.doubleSided;
-      out.baseColorFactor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
-      const int texture = pbr.baseColorTexture.index;
-      if (texture >= 0 && static_cast<std::size_t>(texture) < result_.mesh.textures.size()) {
-        out.baseColorTexture = texture;
-        if (pbr.baseColorTexture.texCoord != 0)
-          warn("material '" + material.name + "' samples TEXCOORD_" + std::to_string(pbr.baseColorTexture.texCoord) +
-               "; vkclouds reads TEXCOORD_0 instead");
-      } else if (texture >= 0) {
-        warn("material '" + material.name + "' names texture " + std::to_string(texture) + ", which does not exist");
-      }
-      result_.mesh.materials.push_back(out);
-    }
-  }
 
   void visit(int nodeIndex, const glm::mat4& parent, std::vector<bool>& onPath) {
     if (nodeIndex < 0 || static_cast<std::size_t>(nodeIndex) >= model_.nodes.size())
@@ -147,16 +102,59 @@ class Loader {
     onPath[nodeIndex] = true;
     const tinygltf::Node& node = model_.nodes[nodeIndex];
     const glm::mat4 world = parent * localTransform(node);
-    if (node.mesh >= 0) {
-      if (static_cast<std::size_t>(node.mesh) >= model_.meshes.size()) fail("node '" + node.name + "' names a missing mesh");
-      const tinygltf::Mesh& mesh = model_.meshes[node.mesh];
-      for (std::size_t p = 0; p < mesh.primitives.size(); ++p) addPrimitive(mesh, p, world);
+    const std::optional<NodeLod>& lod = lods_[nodeIndex];
+    if (!lod) {
+      addNodeMesh(node, world, {});
+    } else {
+      const auto group = static_cast<int32_t>(result_.mesh.lodGroups.size());
+      result_.mesh.lodGroups.push_back({lod->coverage});
+      addNodeMesh(node, world, {group, 0});
+      for (std::size_t k = 0; k < lod->coarser.size(); ++k) {
+        const tinygltf::Node& standIn = model_.nodes[lod->coarser[k]];
+        addNodeMesh(standIn, parent * localTransform(standIn), {group, static_cast<uint32_t>(k + 1)});
+      }
     }
     for (int child : node.children) visit(child, world, onPath);
     onPath[nodeIndex] = false;
   }
 
-  void addPrimitive(const tinygltf::Mesh& mesh, std::size_t index, const glm::mat4& world) {
+  struct Level {
+    int32_t group = -1;
+    uint32_t level = 0;
+  };
+
+  void addNodeMesh(const tinygltf::Node& node, const glm::mat4& world, Level level) {
+    if (node.mesh < 0) return;
+    if (static_cast<std::size_t>(node.mesh) >= model_.meshes.size()) fail("node '" + node.name + "' names a missing mesh");
+    const tinygltf::Mesh& mesh = model_.meshes[node.mesh];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) addPrimitive(mesh, p, world, level);
+  }
+
+  // MSFT_lod of every node, and which nodes are coarser levels of another.
+  void readLods() {
+    standsIn_.assign(model_.nodes.size(), false);
+    for (const tinygltf::Node& node : model_.nodes) {
+      std::vector<std::string> warnings;
+      lods_.push_back(readNodeLod(model_, node, warnings));
+      for (const std::string& w : warnings) warn(w);
+      if (lods_.back())
+        for (int id : lods_.back()->coarser) standsIn_[id] = true;
+    }
+  }
+
+  // A group's bounds hold all its levels.
+  void computeLodBounds() {
+    std::vector<bool> started(result_.mesh.lodGroups.size(), false);
+    for (const Primitive& p : result_.mesh.primitives) {
+      if (p.lodGroup < 0) continue;
+      LodGroup& group = result_.mesh.lodGroups[p.lodGroup];
+      group.boundsMin = started[p.lodGroup] ? glm::min(group.boundsMin, p.boundsMin) : p.boundsMin;
+      group.boundsMax = started[p.lodGroup] ? glm::max(group.boundsMax, p.boundsMax) : p.boundsMax;
+      started[p.lodGroup] = true;
+    }
+  }
+
+  void addPrimitive(const tinygltf::Mesh& mesh, std::size_t index, const glm::mat4& world, Level level) {
     const tinygltf::Primitive& primitive = mesh.primitives[index];
     const std::string where = "mesh '" + mesh.name + "' primitive " + std::to_string(index);
     if (primitive.extensions.count("KHR_draco_mesh_compression")) {
@@ -220,6 +218,8 @@ class Loader {
       for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) std::swap(triangles[t + 1], triangles[t + 2]);
 
     Primitive drawn;
+    drawn.lodGroup = level.group;
+    drawn.lodLevel = level.level;
     drawn.firstIndex = static_cast<uint32_t>(out.indices.size());
     drawn.indexCount = static_cast<uint32_t>(triangles.size());
     const int material = primitive.material;
@@ -241,6 +241,8 @@ class Loader {
   const tinygltf::Model& model_;
   std::string file_;
   GltfLoadResult result_;
+  std::vector<std::optional<NodeLod>> lods_;  // per node
+  std::vector<bool> standsIn_;               // per node: a coarser level of another node
 };
 
 }  // namespace

@@ -22,7 +22,7 @@ Image uploadTexture(GpuContext& context, const TextureData& texture, const std::
 }  // namespace
 
 GpuMesh::GpuMesh(GpuContext& context, const MeshData& mesh, const std::string& name)
-    : primitives_(mesh.primitives), materials_(mesh.materials) {
+    : primitives_(mesh.primitives), materials_(mesh.materials), lodGroups_(mesh.lodGroups) {
   if (mesh.vertices.empty() || mesh.indices.empty()) throw std::invalid_argument("mesh '" + name + "' is empty");
   vertices_ = Buffer(context, {mesh.vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT},
                      name + " vertices");

@@ -20,6 +20,7 @@ class GpuMesh {
   VkBuffer indexBuffer() const { return indices_.get(); }
   const std::vector<Primitive>& primitives() const { return primitives_; }
   const std::vector<Material>& materials() const { return materials_; }
+  const std::vector<LodGroup>& lodGroups() const { return lodGroups_; }
   // The texture a material samples (white when it has none).
   VkImageView textureView(const Material& material) const;
   VkSampler sampler() const { return sampler_.get(); }
@@ -29,6 +30,7 @@ class GpuMesh {
   Buffer indices_;
   std::vector<Primitive> primitives_;
   std::vector<Material> materials_;
+  std::vector<LodGroup> lodGroups_;
   std::vector<Image> textures_;
   Image white_;
   DeviceHandle<VkSampler> sampler_;

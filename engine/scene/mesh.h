@@ -36,6 +36,15 @@ struct Primitive {
   uint32_t material = 0;
   glm::vec3 boundsMin{0.0f};  // world space, for culling
   glm::vec3 boundsMax{0.0f};
+  int32_t lodGroup = -1;      // index into MeshData::lodGroups, or -1: always drawn
+  uint32_t lodLevel = 0;      // 0: the finest
+};
+
+// Primitives that are levels of detail of one object (glTF MSFT_lod): one level is drawn at a time.
+struct LodGroup {
+  std::vector<float> coverage;  // per level, the least screen coverage it is drawn at (MSFT_screencoverage)
+  glm::vec3 boundsMin{0.0f};    // world space, of the finest level
+  glm::vec3 boundsMax{0.0f};
 };
 
 struct MeshData {
@@ -44,6 +53,7 @@ struct MeshData {
   std::vector<Primitive> primitives;
   std::vector<Material> materials;  // never empty once loaded: index 0 is the default
   std::vector<TextureData> textures;
+  std::vector<LodGroup> lodGroups;
 };
 
 // Area-weighted vertex normals for the triangles in [firstIndex, firstIndex + count).

@@ -7,7 +7,7 @@ namespace engine {
 SceneFile parseScene(const nlohmann::json& document, const std::string& name, const std::filesystem::path& baseDirectory,
                      const std::vector<std::string>& moduleKeys) {
   const JsonObject root(document, name);
-  std::vector<std::string_view> keys = {"camera", "sun", "sky", "terrain"};
+  std::vector<std::string_view> keys = {"camera", "sun", "sky", "terrain", "terrain_detail"};
   keys.insert(keys.end(), moduleKeys.begin(), moduleKeys.end());
   root.allowKeys(keys);
 
@@ -43,6 +43,7 @@ SceneFile parseScene(const nlohmann::json& document, const std::string& name, co
     if (terrain.empty()) root.fail("terrain", "expected a file name");
     scene.terrain = terrain.is_absolute() ? terrain : baseDirectory / terrain;
   }
+  if (root.has("terrain_detail")) scene.terrainDetail = static_cast<float>(root.number("terrain_detail", 1.0, 0.01, 100));
   return scene;
 }
 

@@ -5,7 +5,7 @@
 //   { "camera": {"position": [0, 300, 2500], "yaw": 0, "pitch": 4, "fov": 60},
 //     "sun": {"azimuth": 135, "elevation": 35, "intensity": 3, "color": [1, 0.96, 0.9]},
 //     "sky": {"zenith": [...], "horizon": [...], "fog_density": 6e-5, "fog_height_falloff": 4e-4},
-//     "terrain": "terrain.glb" }
+//     "terrain": "terrain.glb", "terrain_detail": 1 }
 //
 // Relative asset paths are relative to the scene file.
 #include <filesystem>
@@ -24,6 +24,7 @@ struct SceneFile {
   Camera camera;
   Environment environment;
   std::optional<std::filesystem::path> terrain;
+  std::optional<float> terrainDetail;  // ViewPoint::detail of the terrain's levels of detail
   nlohmann::json document;  // the whole file, for modules' own sections
 };
 

@@ -117,6 +117,10 @@ ParseResult parseOptions(int argc, char** argv) {
   app.add_option("--sun-azimuth", sunAzimuth, "sun azimuth in degrees")->check(CLI::Range(-360.0f, 360.0f));
   app.add_option("--sun-elevation", sunElevation, "sun elevation in degrees")->check(CLI::Range(-90.0f, 90.0f));
   app.add_option("--exposure", o.scene.tonemap.exposure, "tonemap exposure")->check(CLI::Range(0.001f, 1000.0f));
+  std::optional<float> terrainDetail;
+  app.add_option("--terrain-detail", terrainDetail,
+                 "terrain level-of-detail scale: above 1 keeps finer levels further away (1: the asset's pixel error)")
+      ->check(CLI::Range(0.01f, 100.0f));
   CloudFlags cloudFlags;
   addCloudFlags(app, cloudFlags, o);
 
@@ -139,6 +143,7 @@ ParseResult parseOptions(int argc, char** argv) {
       o.scene.camera = scene.camera;
       o.scene.environment = scene.environment;
       if (scene.terrain) o.scene.terrain = *scene.terrain;
+      if (scene.terrainDetail) o.scene.terrainDetail = *scene.terrainDetail;
       const engine::JsonObject root(scene.document, sceneFile.string());
       if (root.has("clouds")) {
         o.scene.clouds.clear();
@@ -149,6 +154,7 @@ ParseResult parseOptions(int argc, char** argv) {
     }
     applyCloudFlags(cloudFlags, o.scene);
     if (!gltf.empty()) o.scene.terrain = gltf;
+    if (terrainDetail) o.scene.terrainDetail = *terrainDetail;
     if (!std::filesystem::exists(o.scene.terrain))
       throw engine::InputError("terrain '" + o.scene.terrain.string() + "' does not exist (pass --gltf FILE)");
     if (cameraPosition) {

@@ -47,7 +47,7 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
 
   engine::RenderGraph graph;
   const engine::ImageHandle output = target.importOutput(graph);
-  const engine::TerrainPass::Output scene = terrain_.add(graph, target.extent(), terrainMesh_.get(), uniforms_.get(), frame);
+  const engine::TerrainPass::Output scene = terrain_.add(graph, target.extent(), terrainMesh_.get(), uniforms_.get(), frame, settings_.terrainDetail);
   engine::ImageHandle hdr = sky_.add(graph, scene.color, scene.depth, uniforms_.get());
   hdr = cloudsRenderer_.add(graph, hdr, scene.depth, clouds(), {uniforms_.get(), frame, seconds, frames_, settings_.quality});
   const bool captureHdr = capture && capture->hdr;

@@ -21,6 +21,7 @@ struct SceneSettings {
   engine::Environment environment;
   engine::TonemapSettings tonemap;
   std::filesystem::path terrain;  // empty: no terrain
+  float terrainDetail = 1.0f;     // scales the screen coverage that picks the terrain's levels of detail
   std::vector<clouds::CloudDescription> clouds;
   clouds::CloudQuality quality;
 };

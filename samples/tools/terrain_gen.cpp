@@ -13,6 +13,9 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/scene/level_of_detail.h"
+#include "samples/tools/terrain_chunks.h"
+
 namespace {
 
 uint32_t hash(uint32_t x) {
@@ -56,6 +59,9 @@ float fbm(glm::vec2 p, uint32_t seed, int octaves, bool ridged) {
 struct Settings {
   int grid = 129;           // vertices per side (lavapipe is triangle-bound: 257^2 costs 3x more)
   int chunk = 16;           // cells per side of a chunk: the renderer culls chunks outside the view
+  int lodLevels = 3;        // levels of detail per chunk: cells of 1, 2, 4 grid cells
+  float lodPixelError = 1.0f;
+  int lodViewportHeight = 720;
   double extent = 4096.0;   // metres per side
   double relief = 700.0;    // metres from valley floor to the highest ridges
   double waterLevel = 35.0; // metres
@@ -124,33 +130,21 @@ struct GridVertices {
   std::vector<uint8_t> colors;  // RGBA8, linear
 };
 
-// One chunk of `width` x `depth` cells from cell (i0, j0) as a primitive with
-// its own vertices (shared edges are duplicated), so each chunk can be culled.
-tinygltf::Primitive chunkPrimitive(tinygltf::Model& model, const GridVertices& grid, int i0, int j0, int width, int depth) {
+// A chunk level's mesh as a primitive with its own vertices (vertices on
+// chunk edges are duplicated), so each chunk and level is drawn on its own.
+tinygltf::Primitive chunkPrimitive(tinygltf::Model& model, const GridVertices& grid, const terrain::ChunkMesh& mesh) {
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> uvs;
   std::vector<uint8_t> colors;
   glm::vec3 lo(1e30f), hi(-1e30f);
-  for (int j = j0; j <= j0 + depth; ++j)
-    for (int i = i0; i <= i0 + width; ++i) {
-      const std::size_t v = std::size_t(j) * grid.n + i;
-      positions.push_back(grid.positions[v]);
-      normals.push_back(grid.normals[v]);
-      uvs.push_back(grid.uvs[v]);
-      colors.insert(colors.end(), grid.colors.begin() + std::ptrdiff_t(v * 4), grid.colors.begin() + std::ptrdiff_t(v * 4 + 4));
-      lo = glm::min(lo, grid.positions[v]);
-      hi = glm::max(hi, grid.positions[v]);
-    }
-  // Rows from +z to -z: from the default camera (at +z looking -z) near
-  // triangles come first, so the depth test rejects the hidden ones early.
-  std::vector<uint32_t> indices;
-  const auto row = static_cast<uint32_t>(width + 1);
-  for (int j = depth - 1; j >= 0; --j)
-    for (int i = 0; i < width; ++i) {
-      const auto v = static_cast<uint32_t>(j) * row + static_cast<uint32_t>(i);
-      indices.insert(indices.end(), {v, v + row, v + 1, v + 1, v + row, v + row + 1});  // counter-clockwise from above
-    }
-
+  for (uint32_t v : mesh.gridVertices) {
+    positions.push_back(grid.positions[v]);
+    normals.push_back(grid.normals[v]);
+    uvs.push_back(grid.uvs[v]);
+    colors.insert(colors.end(), grid.colors.begin() + std::ptrdiff_t(v * 4), grid.colors.begin() + std::ptrdiff_t(v * 4 + 4));
+    lo = glm::min(lo, grid.positions[v]);
+    hi = glm::max(hi, grid.positions[v]);
+  }
   const auto count = positions.size();
   const int position = appendAccessor(model, appendView(model, positions, TINYGLTF_TARGET_ARRAY_BUFFER),
                                       TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count);
@@ -164,11 +158,63 @@ tinygltf::Primitive chunkPrimitive(tinygltf::Model& model, const GridVertices& g
                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, count, true);
   tinygltf::Primitive primitive;
   primitive.attributes = {{"POSITION", position}, {"NORMAL", normal}, {"TEXCOORD_0", uv}, {"COLOR_0", color}};
-  primitive.indices = appendAccessor(model, appendView(model, indices, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
-                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
+  primitive.indices = appendAccessor(model, appendView(model, mesh.indices, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, mesh.indices.size());
   primitive.material = 0;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   return primitive;
+}
+
+// Where each level of a chunk takes over (MSFT_screencoverage): level k is
+// good enough once its error `errors[k]` projects to at most `pixelError`
+// pixels on a `viewportHeight` pixel, 60 degree, 16:9 view.
+std::vector<double> levelCoverage(const std::vector<float>& errors, float radius, const Settings& s) {
+  const float cot = 1.0f / std::tan(glm::radians(30.0f)), aspect = 16.0f / 9.0f;
+  std::vector<double> coverage;
+  for (std::size_t k = 1; k < errors.size(); ++k) {
+    const float distance = errors[k] * cot * static_cast<float>(s.lodViewportHeight) / (2.0f * s.lodPixelError);
+    const float c = engine::screenCoverage(radius, distance, cot, aspect);
+    coverage.push_back(coverage.empty() ? c : std::min<double>(c, coverage.back()));
+  }
+  coverage.push_back(0.0);  // the coarsest level at any distance
+  return coverage;
+}
+
+// One chunk: a node and mesh per level, the first naming the others in MSFT_lod.
+int addChunk(tinygltf::Model& model, const GridVertices& grid, const terrain::Heightfield& field,
+             const terrain::ChunkRect& rect, const Settings& s, std::vector<std::size_t>& trianglesPerLevel) {
+  std::vector<float> errors;
+  std::vector<int> nodes;
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (int level = 0, step = 1; level < s.lodLevels; ++level, step *= 2) {
+    if (step > 1 && (rect.width % step != 0 || rect.depth % step != 0)) break;  // a level the chunk cannot take
+    const terrain::ChunkMesh mesh = terrain::chunkMesh(field, rect, step);
+    errors.push_back(terrain::chunkError(field, rect, mesh));
+    trianglesPerLevel[static_cast<std::size_t>(level)] += mesh.indices.size() / 3;
+    for (uint32_t v : mesh.gridVertices) {
+      lo = glm::min(lo, grid.positions[v]);
+      hi = glm::max(hi, grid.positions[v]);
+    }
+    tinygltf::Mesh gltfMesh;
+    gltfMesh.name = "terrain chunk " + std::to_string(rect.i0) + "," + std::to_string(rect.j0) + " level " + std::to_string(level);
+    gltfMesh.primitives.push_back(chunkPrimitive(model, grid, mesh));
+    model.meshes.push_back(gltfMesh);
+    tinygltf::Node node;
+    node.name = gltfMesh.name;
+    node.mesh = static_cast<int>(model.meshes.size() - 1);
+    model.nodes.push_back(node);
+    nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+  }
+  tinygltf::Node& base = model.nodes[static_cast<std::size_t>(nodes.front())];
+  if (nodes.size() > 1) {
+    tinygltf::Value::Array ids, coverage;
+    for (std::size_t k = 1; k < nodes.size(); ++k) ids.emplace_back(nodes[k]);
+    for (double c : levelCoverage(errors, glm::length(hi - lo) * 0.5f, s)) coverage.emplace_back(c);
+    tinygltf::Value::Object lod{{"ids", tinygltf::Value(ids)}};
+    base.extensions["MSFT_lod"] = tinygltf::Value(lod);
+    base.extras = tinygltf::Value(tinygltf::Value::Object{{"MSFT_screencoverage", tinygltf::Value(coverage)}});
+  }
+  return nodes.front();
 }
 
 }  // namespace
@@ -184,6 +230,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", s.seed, "noise seed");
   app.add_option("--chunk", s.chunk, "cells per side of a chunk (one glTF primitive each, culled separately)")
       ->check(CLI::Range(1, 2048));
+  app.add_option("--lod-levels", s.lodLevels, "levels of detail per chunk (1: none)")->check(CLI::Range(1, 6));
+  app.add_option("--lod-pixel-error", s.lodPixelError, "a coarser level takes over where its height error is this many pixels")
+      ->check(CLI::Range(0.01f, 100.0f));
+  app.add_option("--lod-viewport-height", s.lodViewportHeight, "the view height in pixels that --lod-pixel-error refers to")
+      ->check(CLI::Range(1, 16384));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -227,19 +278,16 @@ int main(int argc, char** argv) {
   material.name = "terrain";
   material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
   model.materials.push_back(material);
-  tinygltf::Mesh mesh;
-  mesh.name = "terrain";
+  terrain::Heightfield field{n, spacing, heights};
+  std::vector<std::size_t> trianglesPerLevel(static_cast<std::size_t>(s.lodLevels), 0);
+  model.scenes.push_back({});
   const int cells = n - 1;
   for (int cj = 0; cj < cells; cj += s.chunk)
-    for (int ci = 0; ci < cells; ci += s.chunk)
-      mesh.primitives.push_back(chunkPrimitive(model, grid, ci, cj, std::min(s.chunk, cells - ci), std::min(s.chunk, cells - cj)));
-  model.meshes.push_back(mesh);
-  tinygltf::Node node;
-  node.name = "terrain";
-  node.mesh = 0;
-  model.nodes.push_back(node);
-  model.scenes.push_back({});
-  model.scenes[0].nodes = {0};
+    for (int ci = 0; ci < cells; ci += s.chunk) {
+      const terrain::ChunkRect rect{ci, cj, std::min(s.chunk, cells - ci), std::min(s.chunk, cells - cj)};
+      model.scenes[0].nodes.push_back(addChunk(model, grid, field, rect, s, trianglesPerLevel));
+    }
+  model.extensionsUsed.push_back("MSFT_lod");
   model.defaultScene = 0;
 
   tinygltf::TinyGLTF writer;
@@ -248,6 +296,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cout << "terrain_gen: wrote " << out << " (" << n << "x" << n << " vertices, " << s.extent << " m, "
-            << mesh.primitives.size() << " chunks)\n";
+            << model.scenes[0].nodes.size() << " chunks; triangles per level:";
+  for (std::size_t t : trianglesPerLevel) std::cout << " " << t;
+  std::cout << ")\n";
   return 0;
 }

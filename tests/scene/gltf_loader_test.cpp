@@ -8,6 +8,7 @@
 
 #include "engine/scene/gltf_loader.h"
 #include "engine/scene/input_error.h"
+#include "engine/scene/level_of_detail.h"
 #include "tests/scene/gltf_builder.h"
 
 namespace engine {
@@ -144,26 +145,85 @@ TEST_F(GltfLoaderTest, BaseColorTextureFromAnEmbeddedPng) {
 TEST_F(GltfLoaderTest, TheGeneratedTerrainLoads) {
   const GltfLoadResult result = loadGltf(fs::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb");
   EXPECT_TRUE(result.warnings.empty());
-  // 8 x 8 chunks of 16 x 16 cells, each with its own 17 x 17 vertices.
-  ASSERT_EQ(result.mesh.primitives.size(), 64u);
-  EXPECT_EQ(result.mesh.vertices.size(), 64u * 17u * 17u);
-  EXPECT_EQ(result.mesh.indices.size(), 128u * 128u * 6u);
+  // 8 x 8 chunks of 16 x 16 cells, each in three levels of detail (MSFT_lod).
+  const MeshData& mesh = result.mesh;
+  ASSERT_EQ(mesh.lodGroups.size(), 64u);
+  ASSERT_EQ(mesh.primitives.size(), 64u * 3u);
+  const uint32_t trianglesPerLevel[3] = {16 * 16 * 2, 216, 104};  // full; then interiors of 2x2 and 4x4 cells
   glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const Primitive& p : result.mesh.primitives) {
-    EXPECT_EQ(p.indexCount, 16u * 16u * 6u);
+  for (const Primitive& p : mesh.primitives) {
+    ASSERT_GE(p.lodGroup, 0);
+    ASSERT_LT(p.lodLevel, 3u);
+    EXPECT_EQ(p.indexCount, trianglesPerLevel[p.lodLevel] * 3);
     EXPECT_NEAR(p.boundsMax.x - p.boundsMin.x, 512.0f, 1e-3f);
     lo = glm::min(lo, p.boundsMin);
     hi = glm::max(hi, p.boundsMax);
+  }
+  for (const LodGroup& group : mesh.lodGroups) {
+    ASSERT_EQ(group.coverage.size(), 3u);
+    EXPECT_GE(group.coverage[0], group.coverage[1]);
+    EXPECT_EQ(group.coverage[2], 0.0f);  // the coarsest level at any distance
+    EXPECT_NEAR(group.boundsMax.z - group.boundsMin.z, 512.0f, 1e-3f);
   }
   EXPECT_NEAR(hi.x - lo.x, 4096.0f, 1.0f);
   EXPECT_NEAR(hi.z - lo.z, 4096.0f, 1.0f);
   EXPECT_GT(hi.y, 300.0f);
   bool coloured = false;
-  for (const Vertex& v : result.mesh.vertices) {
+  for (const Vertex& v : mesh.vertices) {
     ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-3f);
     coloured = coloured || v.color != glm::vec4(1.0f);
   }
   EXPECT_TRUE(coloured);
+}
+
+// Three triangle meshes, each a level of one object, under a translated parent.
+struct LodFile {
+  GltfBuilder gltf;
+  int base = -1, coarser1 = -1, coarser2 = -1, parent = -1;
+  LodFile() {
+    const int position = gltf.floats({0, 0, 0, 0, 0, 1, 1, 0, 0}, "VEC3", 3);
+    for (int* node : {&base, &coarser1, &coarser2}) *node = gltf.node({{"mesh", gltf.mesh("level", {gltf.primitive({{"POSITION", position}})})}});
+    gltf.doc()["nodes"][base]["extensions"] = {{"MSFT_lod", {{"ids", {coarser1, coarser2}}}}};
+    parent = gltf.node({{"translation", {0.0, 5.0, 0.0}}, {"children", {base}}});
+  }
+};
+
+TEST_F(GltfLoaderTest, MsftLodLevelsFormOneGroupDrawnThroughTheirBaseNode) {
+  LodFile lod;
+  lod.gltf.doc()["nodes"][lod.base]["extras"] = {{"MSFT_screencoverage", {0.5, 0.1, 0.0}}};
+  lod.gltf.write(file("lod.gltf"), false);  // no scene: every node that is nobody's child is a root, stand-ins excepted
+  const GltfLoadResult result = loadGltf(file("lod.gltf"));
+  EXPECT_TRUE(result.warnings.empty());
+  ASSERT_EQ(result.mesh.lodGroups.size(), 1u);
+  EXPECT_EQ(result.mesh.lodGroups[0].coverage, (std::vector<float>{0.5f, 0.1f, 0.0f}));
+  ASSERT_EQ(result.mesh.primitives.size(), 3u);  // each level once, not the stand-ins again as roots
+  for (uint32_t level = 0; level < 3; ++level) {
+    EXPECT_EQ(result.mesh.primitives[level].lodGroup, 0);
+    EXPECT_EQ(result.mesh.primitives[level].lodLevel, level);
+    EXPECT_EQ(result.mesh.primitives[level].boundsMin.y, 5.0f) << "stand-ins take the base node's parent transform";
+  }
+  EXPECT_EQ(result.mesh.lodGroups[0].boundsMax, glm::vec3(1.0f, 5.0f, 1.0f));
+}
+
+TEST_F(GltfLoaderTest, MsftLodWithoutUsableCoverageDrawsItsFirstLevel) {
+  for (const nlohmann::json& coverage : {nlohmann::json(), nlohmann::json{0.5, 0.1}, nlohmann::json{0.1, 0.5, 0.0}}) {
+    LodFile lod;
+    if (!coverage.is_null()) lod.gltf.doc()["nodes"][lod.base]["extras"] = {{"MSFT_screencoverage", coverage}};
+    lod.gltf.write(file("lod_warn.gltf"), false);
+    const GltfLoadResult result = loadGltf(file("lod_warn.gltf"));
+    ASSERT_EQ(result.warnings.size(), 1u) << coverage;
+    EXPECT_NE(result.warnings[0].find("MSFT_screencoverage"), std::string::npos) << result.warnings[0];
+    ASSERT_EQ(result.mesh.lodGroups.size(), 1u);
+    EXPECT_EQ(selectLevel(result.mesh.lodGroups[0].coverage, 1.0f), 0);
+    EXPECT_EQ(selectLevel(result.mesh.lodGroups[0].coverage, 0.0f), 0) << "level 0 at any distance";
+  }
+}
+
+TEST_F(GltfLoaderTest, MsftLodIdsMustNameNodes) {
+  LodFile lod;
+  lod.gltf.doc()["nodes"][lod.base]["extensions"]["MSFT_lod"]["ids"] = {lod.coarser1, 99};
+  lod.gltf.write(file("lod_bad.gltf"), false);
+  expectError(file("lod_bad.gltf"), "MSFT_lod: id 1 names no node");
 }
 
 TEST_F(GltfLoaderTest, MissingFile) { expectError(file("nowhere.glb"), "no such file"); }

@@ -1,0 +1,26 @@
+#pragma once
+// Reading glTF's MSFT_lod node extension: a node names coarser nodes that
+// stand in for it, and its extras' MSFT_screencoverage says from which share
+// of the screen down each level is drawn (engine/scene/level_of_detail.h).
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tinygltf {
+class Model;
+struct Node;
+}  // namespace tinygltf
+
+namespace engine {
+
+struct NodeLod {
+  std::vector<int> coarser;     // node indices, finer first (level 1, 2, ...)
+  std::vector<float> coverage;  // per level, level 0 first
+};
+
+// The node's levels, or nothing without MSFT_lod. Ids that name no node
+// throw InputError; missing or malformed coverage gives a warning and draws
+// level 0 only (coverage 0 for it, 2 for the rest: never reached).
+std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, const tinygltf::Node& node, std::vector<std::string>& warnings);
+
+}  // namespace engine
