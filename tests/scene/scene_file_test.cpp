@@ -23,7 +23,7 @@ TEST(SceneFile, ReadsCameraSunSkyAndTerrain) {
     "camera": {"position": [1, 2, 3], "yaw": 10, "pitch": -5, "fov": 45},
     "sun": {"azimuth": 90, "elevation": 12, "intensity": 2, "color": [1, 0.5, 0.25]},
     "sky": {"zenith": [0.1, 0.2, 0.3], "fog_density": 0.001},
-    "terrain": "hills.glb",
+    "terrain": "hills.glb", "terrain_detail": 2.5,
     "clouds": []})");
   EXPECT_EQ(scene.camera.position, glm::vec3(1, 2, 3));
   EXPECT_FLOAT_EQ(scene.camera.yawDegrees, 10.0f);
@@ -33,6 +33,8 @@ TEST(SceneFile, ReadsCameraSunSkyAndTerrain) {
   EXPECT_FLOAT_EQ(scene.environment.fogDensity, 0.001f);
   EXPECT_EQ(scene.environment.skyHorizon, Environment{}.skyHorizon);  // default kept
   EXPECT_EQ(scene.terrain, std::filesystem::path("/scenes/hills.glb"));
+  EXPECT_EQ(scene.terrainDetail, 2.5f);
+  EXPECT_FALSE(parse("{}").terrainDetail.has_value());
   EXPECT_TRUE(scene.document.contains("clouds"));
 }
 
@@ -53,6 +55,7 @@ TEST(SceneFile, Errors) {
   expectError(R"({"sun": {"elevation": -91}})", "sun.elevation");
   expectError(R"({"sun": 5})", "expected a JSON object");
   expectError(R"({"terrain": 3})", "expected a string");
+  expectError(R"({"terrain_detail": 0})", "terrain_detail: 0 is out of range");
 }
 
 }  // namespace
