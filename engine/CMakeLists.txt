@@ -54,6 +54,7 @@ add_library(engine STATIC
 vkclouds_embed_shaders(engine FUNCTION engine::engineShader SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/engine/fullscreen.vert.glsl
   ${PROJECT_SOURCE_DIR}/shaders/engine/sky.frag.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/engine/sky.vert.glsl
   ${PROJECT_SOURCE_DIR}/shaders/engine/terrain.vert.glsl
   ${PROJECT_SOURCE_DIR}/shaders/engine/terrain.frag.glsl
   ${PROJECT_SOURCE_DIR}/shaders/engine/tonemap.frag.glsl

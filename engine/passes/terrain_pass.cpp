@@ -4,6 +4,7 @@
 
 #include "engine/gpu/descriptors.h"
 #include "engine/passes/engine_shaders.h"
+#include "engine/passes/sky_pass.h"
 #include "engine/scene/frustum.h"
 #include "engine/scene/gpu_mesh.h"
 
@@ -33,41 +34,48 @@ TerrainPass::TerrainPass(GpuContext& context) {
   doubleSidedPipeline_ = createGraphicsPipeline(context, desc);
 }
 
-TerrainPass::Output TerrainPass::add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh, VkBuffer frameUniforms,
-                                     const shared::FrameUniforms& frame, float detail) const {
+TerrainPass::Output TerrainPass::add(RenderGraph& graph, const Frame& frame) const {
   std::vector<uint32_t> drawOrder;
-  if (mesh != nullptr)
-    drawOrder = visibleFrontToBack(mesh->primitives(), mesh->lodGroups(),
-                                   {frame.viewProjection, glm::vec3(frame.cameraPosition), frame.lens.x, frame.lens.y, detail});
+  if (frame.mesh != nullptr)
+    drawOrder = visibleFrontToBack(frame.mesh->primitives(), frame.mesh->lodGroups(),
+                                   {frame.view.viewProjection, glm::vec3(frame.view.cameraPosition), frame.view.lens.x,
+                                    frame.view.lens.y, frame.detail});
+  const VkExtent2D extent = frame.extent;
   return graph.addPass<Output>(
-      "terrain",
+      "terrain and sky",
       [&](PassBuilder& b, Output& out) {
         out.color = b.colorAttachment(b.createImage("hdr", ImageDesc::image2D(extent.width, extent.height, kHdrFormat)),
                                       LoadOp::Clear);
         out.depth = b.depthAttachment(b.createImage("depth", ImageDesc::image2D(extent.width, extent.height, kDepthFormat)),
                                       LoadOp::Clear, 0.0f);
       },
-      [this, mesh, frameUniforms, drawOrder = std::move(drawOrder)](const PassResources&, const Output&, VkCommandBuffer cmd) {
-        if (drawOrder.empty()) return;
-        const VkDeviceSize offset = 0;
-        const VkBuffer vertices = mesh->vertexBuffer();
-        vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
-        vkCmdBindIndexBuffer(cmd, mesh->indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
-        const Material* bound = nullptr;
-        for (uint32_t index : drawOrder) {
-          const Primitive& primitive = mesh->primitives()[index];
-          const Material& material = mesh->materials()[primitive.material];
-          if (&material != bound) {  // terrain chunks share one material: bind it once
-            const Pipeline& pipeline = material.doubleSided ? doubleSidedPipeline_ : pipeline_;
-            pipeline.bind(cmd);
-            DescriptorWriter(pipeline).buffer(0, frameUniforms).image(1, mesh->textureView(material), mesh->sampler()).push(cmd);
-            const shared::TerrainPush push{material.baseColorFactor, glm::uvec4(material.baseColorTexture >= 0 ? 1u : 0u, 0, 0, 0)};
-            pipeline.push(cmd, push);
-            bound = &material;
-          }
-          vkCmdDrawIndexed(cmd, primitive.indexCount, 1, primitive.firstIndex, 0, 0);
-        }
+      [this, mesh = frame.mesh, uniforms = frame.uniforms, sky = frame.sky, drawOrder = std::move(drawOrder)](
+          const PassResources&, const Output&, VkCommandBuffer cmd) {
+        if (!drawOrder.empty()) drawMesh(cmd, *mesh, uniforms, drawOrder);
+        if (sky != nullptr) sky->draw(cmd, uniforms);
       });
+}
+
+void TerrainPass::drawMesh(VkCommandBuffer cmd, const GpuMesh& mesh, VkBuffer uniforms,
+                           const std::vector<uint32_t>& drawOrder) const {
+  const VkDeviceSize offset = 0;
+  const VkBuffer vertices = mesh.vertexBuffer();
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
+  vkCmdBindIndexBuffer(cmd, mesh.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+  const Material* bound = nullptr;
+  for (uint32_t index : drawOrder) {
+    const Primitive& primitive = mesh.primitives()[index];
+    const Material& material = mesh.materials()[primitive.material];
+    if (&material != bound) {  // terrain chunks share one material: bind it once
+      const Pipeline& pipeline = material.doubleSided ? doubleSidedPipeline_ : pipeline_;
+      pipeline.bind(cmd);
+      DescriptorWriter(pipeline).buffer(0, uniforms).image(1, mesh.textureView(material), mesh.sampler()).push(cmd);
+      const shared::TerrainPush push{material.baseColorFactor, glm::uvec4(material.baseColorTexture >= 0 ? 1u : 0u, 0, 0, 0)};
+      pipeline.push(cmd, push);
+      bound = &material;
+    }
+    vkCmdDrawIndexed(cmd, primitive.indexCount, 1, primitive.firstIndex, 0, 0);
+  }
 }
 
 }  // namespace engine

@@ -1,7 +1,7 @@
 #pragma once
 // Terrain: forward Lambert shading from the sun plus sky ambient and aerial
-// perspective, with a reversed-Z depth buffer. The first pass of a frame: it
-// creates the HDR target (the sky pass then fills what it left clear).
+// perspective, with a reversed-Z depth buffer, then the sky where the terrain
+// left the depth clear. The first pass of a frame: it creates the HDR target.
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
 #include "engine/passes/frame_formats.h"
@@ -10,6 +10,7 @@
 namespace engine {
 
 class GpuMesh;
+class SkyPass;
 
 class TerrainPass {
  public:
@@ -18,15 +19,24 @@ class TerrainPass {
     ImageHandle depth;  // reversed Z: 0 where nothing was drawn
   };
 
+  // What one frame's pass draws.
+  struct Frame {
+    VkExtent2D extent{};
+    const GpuMesh* mesh = nullptr;        // null: no terrain, only the sky (or the clear colour)
+    VkBuffer uniforms = VK_NULL_HANDLE;   // `view` on the GPU
+    shared::FrameUniforms view{};         // for culling and the choice of levels of detail
+    float detail = 1.0f;                  // ViewPoint::detail
+    const SkyPass* sky = nullptr;         // drawn after the terrain, where nothing was drawn
+  };
+
   explicit TerrainPass(GpuContext& context);
-  // `mesh` may be null (no terrain): colour and depth are then only cleared.
-  // Primitives outside the view of `frame` are not drawn, levels of detail
-  // are chosen with `detail` (ViewPoint::detail), the rest drawn nearest first.
-  // `frameUniforms` holds `frame` on the GPU.
-  Output add(RenderGraph& graph, VkExtent2D extent, const GpuMesh* mesh, VkBuffer frameUniforms,
-             const shared::FrameUniforms& frame, float detail = 1.0f) const;
+  // Primitives outside the view are not drawn, levels of detail are chosen
+  // by screen coverage, and the rest are drawn nearest first.
+  Output add(RenderGraph& graph, const Frame& frame) const;
 
  private:
+  void drawMesh(VkCommandBuffer cmd, const GpuMesh& mesh, VkBuffer uniforms, const std::vector<uint32_t>& drawOrder) const;
+
   Pipeline pipeline_;            // back faces culled
   Pipeline doubleSidedPipeline_;  // for glTF doubleSided materials
 };

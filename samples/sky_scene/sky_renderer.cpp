@@ -47,8 +47,9 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
 
   engine::RenderGraph graph;
   const engine::ImageHandle output = target.importOutput(graph);
-  const engine::TerrainPass::Output scene = terrain_.add(graph, target.extent(), terrainMesh_.get(), uniforms_.get(), frame, settings_.terrainDetail);
-  engine::ImageHandle hdr = sky_.add(graph, scene.color, scene.depth, uniforms_.get());
+  const engine::TerrainPass::Output scene =
+      terrain_.add(graph, {target.extent(), terrainMesh_.get(), uniforms_.get(), frame, settings_.terrainDetail, &sky_});
+  engine::ImageHandle hdr = scene.color;
   hdr = cloudsRenderer_.add(graph, hdr, scene.depth, clouds(), {uniforms_.get(), frame, seconds, frames_, settings_.quality});
   const bool captureHdr = capture && capture->hdr;
   const VkExtent2D extent = target.extent();

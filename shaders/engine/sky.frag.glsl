@@ -5,10 +5,10 @@
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 #include "engine/sky_model.glsl"
 
-layout(location = 0) in vec2 uv;
+layout(location = 0) in vec3 ray;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  vec3 dir = viewRay(uv, frame);
+  vec3 dir = normalize(ray);
   outColor = vec4(skyRadiance(dir, frame) + sunDisk(dir, frame), 1.0);
 }

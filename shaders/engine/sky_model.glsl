@@ -4,13 +4,19 @@
 #ifndef SKY_MODEL_GLSL
 #define SKY_MODEL_GLSL
 
-// The unit direction of the view ray through `uv` (0..1 across the viewport).
-vec3 viewRay(vec2 uv, FrameUniforms frame) {
+// The direction of the view ray through `uv` (0..1 across the viewport), not
+// normalised. With the infinite projection the far point is at infinity
+// (w = 0), so this is linear across the screen: a vertex shader may compute
+// it and let the rasteriser interpolate it.
+vec3 viewRayScaled(vec2 uv, FrameUniforms frame) {
   // Reversed Z: depth 0 is infinitely far away.
   vec4 far = frame.inverseViewProjection * vec4(uv * 2.0 - 1.0, 0.0, 1.0);
   vec4 near = frame.inverseViewProjection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
-  return normalize(far.xyz * near.w - near.xyz * far.w);
+  return far.xyz * near.w - near.xyz * far.w;
 }
+
+// The unit direction of the view ray through `uv`.
+vec3 viewRay(vec2 uv, FrameUniforms frame) { return normalize(viewRayScaled(uv, frame)); }
 
 // Aerial perspective: how much of what lies `distance` metres away, at height
 // `height`, is replaced by haze (height fog, thinner aloft).
