@@ -5,7 +5,6 @@
 // scene's depth or a transmittance cutoff. Output: premultiplied radiance and
 // transmittance, composited as dst = src.rgb + src.a * dst.
 #extension GL_GOOGLE_include_directive : require
-#extension GL_EXT_control_flow_attributes : require
 #include "shared/engine_interface.h"
 #include "shared/cloud_render_interface.h"
 #include "shared/clouds_interface.h"
@@ -65,7 +64,6 @@ void main() {
     c *= cloud.multiple.z;
   }
 
-  bool halvingExponents = cloud.multiple.w != 0.0;
   ivec3 bricks = ivec3(cloud.bricks.xyz);
   vec3 uvwOrigin = (origin - boxMin) / boxSize, uvwDirection = direction / boxSize;  // the ray in box coordinates
   vec3 radiance = vec3(0.0);
@@ -88,20 +86,9 @@ void main() {
     float segment = min(stepLength, end - t);
     float stepTransmittance = exp(-sigmaScale * density * segment);
     // Octave i sees light^(a^i): the light volume's transmittance at extinction a^i.
-    float light = texture(lightVolume, uvw).r, sunShare = 0.0;
-    // Unrolled with constant indices: a dynamically indexed array would live in memory.
-    if (halvingExponents) {
-      // a = 1/2 (the default): each octave's light is the square root of the
-      // previous one's, and a square root costs lavapipe far less than exp2 and log2.
-      [[unroll]] for (uint octave = 0u; octave < kMaxOctaves; ++octave) {
-        if (octave < octaves) sunShare += octavePhase[octave] * light;
-        light = sqrt(light);
-      }
-    } else {
-      float logLight = log2(max(light, 1e-30));
-      [[unroll]] for (uint octave = 0u; octave < kMaxOctaves; ++octave)
-        if (octave < octaves) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
-    }
+    float logLight = log2(max(texture(lightVolume, uvw).r, 1e-30));
+    float sunShare = 0.0;
+    for (uint octave = 0u; octave < octaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
     // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.
     vec3 scattered = albedo * (sunLight * sunShare + ambientLight * mix(0.35, 1.0, uvw.y));
     radiance += transmittance * scattered * (1.0 - stepTransmittance);

@@ -118,7 +118,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
                                   static_cast<uint32_t>(s.multiple.octaves));
           push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, 0u);
           push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
-                                    static_cast<float>(s.multiple.eccentricity), s.multiple.attenuation == 0.5 ? 1.0f : 0.0f);
+                                    static_cast<float>(s.multiple.eccentricity), 0.0f);
           push.viewport = glm::vec4(size.width, size.height, 1.0f / static_cast<float>(size.width),
                                     1.0f / static_cast<float>(size.height));
           pipeline_.push(cmd, push);
