@@ -101,6 +101,9 @@ struct GraphicsPipelineDesc {
   VkCompareOp depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed Z
   BlendMode blend = BlendMode::Opaque;
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+  // The fragment shader's specialization constants, 32 bits each: element i
+  // for constant_id i. They must name exactly the shader's constants.
+  std::vector<uint32_t> fragmentConstants;
 };
 
 Pipeline createComputePipeline(GpuContext& context, const ComputePipelineDesc& desc);

@@ -15,7 +15,7 @@ enum Op : uint32_t {
   OpDecorate = 71, OpMemberDecorate = 72, OpExecutionModeId = 331,
 };
 enum Decoration : uint32_t {
-  BufferBlock = 3, ArrayStride = 6, MatrixStride = 7, Binding = 33, DescriptorSet = 34, Offset = 35,
+  SpecId = 1, BufferBlock = 3, ArrayStride = 6, MatrixStride = 7, Binding = 33, DescriptorSet = 34, Offset = 35,
 };
 enum StorageClass : uint32_t { UniformConstant = 0, Uniform = 2, PushConstant = 9, StorageBuffer = 12 };
 constexpr uint32_t kExecutionModeLocalSize = 17;
@@ -51,6 +51,7 @@ class Parser {
     // LocalSizeId names constants that may be declared after the execution mode.
     if (localSizeIds_[0] != 0)
       for (int axis = 0; axis < 3; ++axis) result_.localSize[axis] = id(localSizeIds_[axis]).constant;
+    std::sort(result_.specializationIds.begin(), result_.specializationIds.end());
     std::sort(result_.bindings.begin(), result_.bindings.end(),
               [](const ReflectedBinding& a, const ReflectedBinding& b) { return a.binding < b.binding; });
     return result_;
@@ -113,6 +114,7 @@ class Parser {
 
   void decorate(Id& target, uint32_t decoration, uint32_t value) {
     switch (decoration) {
+      case SpecId: result_.specializationIds.push_back(value); break;
       case BufferBlock: target.bufferBlock = true; break;
       case ArrayStride: target.arrayStride = value; break;
       case Binding: target.binding = value; break;

@@ -1,7 +1,8 @@
 #pragma once
 // Just enough SPIR-V parsing to check a shader against the C++ that drives
-// it: the stage, the workgroup size, the push-constant block size and the
-// descriptor bindings (from which pipeline layouts are built).
+// it: the stage, the workgroup size, the push-constant block size, the
+// specialization constants and the descriptor bindings (from which pipeline
+// layouts are built).
 #include <vulkan/vulkan.h>
 
 #include <array>
@@ -25,6 +26,7 @@ struct ShaderReflection {
   VkShaderStageFlagBits stage = VK_SHADER_STAGE_ALL;
   std::array<uint32_t, 3> localSize{0, 0, 0};  // compute only
   uint32_t pushConstantSize = 0;               // bytes; 0 without a push-constant block
+  std::vector<uint32_t> specializationIds;     // constant_id of each specialization constant, ascending
   std::vector<ReflectedBinding> bindings;
 };
 

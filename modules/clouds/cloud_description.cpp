@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/scene/input_error.h"
+#include "shared/cloud_render_interface.h"
 
 namespace clouds {
 namespace {
@@ -88,7 +89,8 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   if (object.has("multiple_scattering")) {
     const engine::JsonObject ms = object.object("multiple_scattering");
     ms.allowKeys({"octaves", "attenuation", "contribution", "eccentricity"});
-    optics.multiple.octaves = ms.integer("octaves", optics.multiple.octaves, 1, 8);
+    optics.multiple.octaves =
+        ms.integer("octaves", optics.multiple.octaves, 1, static_cast<int>(shared::kMaxScatteringOctaves));
     optics.multiple.attenuation = ms.number("attenuation", optics.multiple.attenuation, 0, 1);
     optics.multiple.contribution = ms.number("contribution", optics.multiple.contribution, 0, 1);
     optics.multiple.eccentricity = ms.number("eccentricity", optics.multiple.eccentricity, 0, 1);

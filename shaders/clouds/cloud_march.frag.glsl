@@ -15,6 +15,10 @@ layout(set = 0, binding = 2) uniform sampler3D lightVolume;
 layout(set = 0, binding = 3) uniform sampler2D sceneDepth;
 layout(set = 0, binding = 4) readonly buffer Support { uint support[]; };  // one flag per brick (density_support.h)
 layout(push_constant) uniform Push { CloudDrawPush cloud; };
+// Multiple-scattering octaves: a specialization constant, so the per-sample
+// octave loop is unrolled with constant indices (a push-constant count made
+// lavapipe run it as a loop over a private array, ~8% of the pass).
+layout(constant_id = 0) const uint kOctaves = 3u;
 #include "engine/sky_model.glsl"
 #include "clouds/cloud_optics.glsl"
 
@@ -52,11 +56,9 @@ void main() {
   float sigmaScale = cloud.optics.x, albedo = cloud.optics.y, blend = cloud.optics.w;
 
   // The phase of each multiple-scattering octave depends on the view ray only.
-  const uint kMaxOctaves = 8u;
-  float octavePhase[kMaxOctaves], octaveExponent[kMaxOctaves];
-  uint octaves = min(cloud.march.w, kMaxOctaves);
+  float octavePhase[kOctaves], octaveExponent[kOctaves];
   float a = 1.0, b = 1.0, c = 1.0;
-  for (uint octave = 0u; octave < octaves; ++octave) {
+  for (uint octave = 0u; octave < kOctaves; ++octave) {
     octavePhase[octave] = b * phase(cosTheta, vec4(cloud.phase.xy * c, cloud.phase.z, 0.0));
     octaveExponent[octave] = a;
     a *= cloud.multiple.x;
@@ -88,7 +90,7 @@ void main() {
     // Octave i sees light^(a^i): the light volume's transmittance at extinction a^i.
     float logLight = log2(max(texture(lightVolume, uvw).r, 1e-30));
     float sunShare = 0.0;
-    for (uint octave = 0u; octave < octaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
+    for (uint octave = 0u; octave < kOctaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
     // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.
     vec3 scattered = albedo * (sunLight * sunShare + ambientLight * mix(0.35, 1.0, uvw.y));
     radiance += transmittance * scattered * (1.0 - stepTransmittance);

@@ -76,9 +76,11 @@ TEST_F(CloudRenderTest, LightVolumeMatchesTheCpuForEveryScaleAndSun) {
 }
 
 TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
-  for (double samples : {1.0, 2.5}) {
+  // The octave count is a specialization constant of the march: 3 (the default), single scattering, the most.
+  for (const auto& [samples, octaves] : {std::pair{1.0, 3}, std::pair{2.5, 1}, std::pair{1.0, 8}}) {
     HarnessScene scene = baseScene();
     scene.quality.samplesPerVoxel = samples;
+    scene.scattering.multiple.octaves = octaves;
     scene.scattering.phase.weight2 = 0.3;  // a two-lobe phase
     const HarnessResult r = shared().render(scene);
     expectSane(r, "comparison");

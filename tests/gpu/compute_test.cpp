@@ -40,6 +40,8 @@ TEST(SpirvReflection, ReadsWorkgroupPushConstantsAndBindings) {
   const ShaderReflection sample = reflectSpirv(tests::testShader("sample_image.frag"), "sample_image");
   EXPECT_EQ(sample.stage, VK_SHADER_STAGE_FRAGMENT_BIT);
   EXPECT_EQ(sample.bindings.at(0).type, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+  EXPECT_EQ(sample.specializationIds, std::vector<uint32_t>{0});
+  EXPECT_TRUE(fill.specializationIds.empty());
 
   const std::vector<uint32_t> garbage = {1, 2, 3, 4, 5, 6};
   EXPECT_THROW(reflectSpirv(garbage, "garbage"), std::runtime_error);

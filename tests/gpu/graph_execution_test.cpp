@@ -29,6 +29,13 @@ TEST_F(GraphExecutionTest, ComputeThenSampleThenReadback) {
   desc.vertexSpirv = engineShader("fullscreen.vert");
   desc.fragmentSpirv = tests::testShader("sample_image.frag");
   desc.colorFormats = {HeadlessTarget::kFormat};
+  try {
+    createGraphicsPipeline(context(), desc);  // the shader's specialization constant was not given
+    FAIL();
+  } catch (const std::logic_error& error) {
+    EXPECT_NE(std::string(error.what()).find("1 specialization constants"), std::string::npos) << error.what();
+  }
+  desc.fragmentConstants = {3};
   const Pipeline sample = createGraphicsPipeline(context(), desc);
   const DeviceHandle<VkSampler> sampler = createSampler(context(), {VK_FILTER_NEAREST}, "nearest");
   HeadlessTarget target(context(), {kSize, kSize});
@@ -81,7 +88,7 @@ TEST_F(GraphExecutionTest, ComputeThenSampleThenReadback) {
         const uint8_t* p = &pixels.pixels[(y * kSize + x) * 4];
         ASSERT_EQ(p[0], x) << x << "," << y;
         ASSERT_EQ(p[1], y) << x << "," << y;
-        ASSERT_EQ(p[2], frame + 1) << x << "," << y;
+        ASSERT_EQ(p[2], frame + 3) << x << "," << y;  // the specialization constant took effect
       }
     EXPECT_EQ(transients.imageCount(), 1u) << "the culled pass's image must not be allocated";
     EXPECT_EQ(recorder.lastTimings().size(), 3u);  // write, sample, readback

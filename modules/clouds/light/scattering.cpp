@@ -35,7 +35,7 @@ void Scattering::validate(const std::string& where) const {
   check(phase.g1, -1.0, 1.0, "phase_g", "HG asymmetry (|g| is clamped to 0.999)");
   check(phase.g2, -1.0, 1.0, "phase_g2", "HG asymmetry (|g| is clamped to 0.999)");
   check(phase.weight2, 0.0, 1.0, "phase_weight2", "the share of the second lobe");
-  check(multiple.octaves, 1, 8, "octaves", "multiple-scattering octaves (1: single scattering)");
+  check(multiple.octaves, 1, static_cast<int>(shared::kMaxScatteringOctaves), "octaves", "multiple-scattering octaves (1: single scattering)");
   check(multiple.attenuation, 0.0, 1.0, "ms_attenuation", "extinction scale per octave");
   check(multiple.contribution, 0.0, 1.0, "ms_contribution", "weight per octave");
   check(multiple.eccentricity, 0.0, 1.0, "ms_eccentricity", "phase asymmetry scale per octave");

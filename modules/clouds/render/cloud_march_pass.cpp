@@ -43,15 +43,7 @@ VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const engine::shared
   return {{x0, y0}, {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
 }
 
-CloudMarchPass::CloudMarchPass(engine::GpuContext& context) {
-  engine::GraphicsPipelineDesc desc;
-  desc.name = "cloud march";
-  desc.vertexSpirv = engine::engineShader("fullscreen.vert");
-  desc.fragmentSpirv = cloudShader("cloud_march.frag");
-  desc.pushConstantSize = sizeof(shared::CloudDrawPush);
-  desc.colorFormats = {kTargetFormat};
-  desc.blend = engine::BlendMode::AddScaledByTransmittance;
-  pipeline_ = engine::createGraphicsPipeline(context, desc);
+CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : context_(context) {
   densitySampler_ = engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
                                                     VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
@@ -62,6 +54,24 @@ CloudMarchPass::CloudMarchPass(engine::GpuContext& context) {
   depthSampler_ = engine::createSampler(context, {VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                   VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f},
                                         "cloud depth");
+}
+
+const engine::Pipeline& CloudMarchPass::pipelineFor(int octaves) const {
+  if (octaves < 1 || octaves > static_cast<int>(pipelines_.size()))
+    throw std::logic_error("cloud march: " + std::to_string(octaves) + " multiple-scattering octaves");
+  std::optional<engine::Pipeline>& pipeline = pipelines_[static_cast<std::size_t>(octaves - 1)];
+  if (!pipeline) {
+    engine::GraphicsPipelineDesc desc;
+    desc.name = "cloud march (" + std::to_string(octaves) + " octaves)";
+    desc.vertexSpirv = engine::engineShader("fullscreen.vert");
+    desc.fragmentSpirv = cloudShader("cloud_march.frag");
+    desc.pushConstantSize = sizeof(shared::CloudDrawPush);
+    desc.colorFormats = {kTargetFormat};
+    desc.blend = engine::BlendMode::AddScaledByTransmittance;
+    desc.fragmentConstants = {static_cast<uint32_t>(octaves)};
+    pipeline = engine::createGraphicsPipeline(context_, desc);
+  }
+  return *pipeline;
 }
 
 engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target,
@@ -78,6 +88,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
     return glm::length(a.boxMin + 0.5 * a.boxSize - eye) > glm::length(b.boxMin + 0.5 * b.boxSize - eye);
   });
   const VkExtent3D extent = graph.imageDesc(target.color).extent;
+  for (const CloudFrame& cloud : order) pipelineFor(cloud.scattering.multiple.octaves);  // created before recording
   return graph.addPass<Data>(
       "clouds",
       [&](engine::PassBuilder& b, Data& d) {
@@ -91,13 +102,16 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
       },
       [this, order, target, quality, frameUniforms, frame, frameIndex, extent](const engine::PassResources& r,
                                                                               const Data&, VkCommandBuffer cmd) {
-        pipeline_.bind(cmd);
         const VkExtent2D size{extent.width, extent.height};
+        const engine::Pipeline* bound = nullptr;
         for (const CloudFrame& cloud : order) {
           const VkRect2D scissor = projectedRect(frame.viewProjection, cloud.boxMin, cloud.boxSize, size);
           if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
+          const engine::Pipeline& pipeline = pipelineFor(cloud.scattering.multiple.octaves);
+          if (&pipeline != bound) pipeline.bind(cmd);
+          bound = &pipeline;
           vkCmdSetScissor(cmd, 0, 1, &scissor);
-          engine::DescriptorWriter(pipeline_)
+          engine::DescriptorWriter(pipeline)
               .buffer(0, frameUniforms)
               .image(1, r.view(cloud.pairs), densitySampler_.get())
               .image(2, r.view(cloud.light), clampSampler_.get())
@@ -114,14 +128,13 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
                                   cloud.blend);
           push.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2),
                                  static_cast<float>(s.phase.weight2), quality.jitter ? 1.0f : 0.0f);
-          push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), 0u,
-                                  static_cast<uint32_t>(s.multiple.octaves));
+          push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), 0u, 0u);
           push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, 0u);
           push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
                                     static_cast<float>(s.multiple.eccentricity), 0.0f);
           push.viewport = glm::vec4(size.width, size.height, 1.0f / static_cast<float>(size.width),
                                     1.0f / static_cast<float>(size.height));
-          pipeline_.push(cmd, push);
+          pipeline.push(cmd, push);
           vkCmdDraw(cmd, 3, 1, 0, 0);
         }
       }).color;

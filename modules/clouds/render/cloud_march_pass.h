@@ -1,6 +1,8 @@
 #pragma once
 // The clouds pass: each cloud's box ray marched in a full-screen draw limited
 // by a scissor to the box's projection, far to near, blended over the target.
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "engine/gpu/device_handle.h"
@@ -8,6 +10,7 @@
 #include "engine/graph/render_graph.h"
 #include "engine/passes/frame_formats.h"
 #include "modules/clouds/render/cloud_instance.h"
+#include "shared/cloud_render_interface.h"
 #include "shared/engine_interface.h"
 
 namespace clouds {
@@ -29,7 +32,12 @@ class CloudMarchPass {
                           uint64_t frameIndex) const;
 
  private:
-  engine::Pipeline pipeline_;
+  // The pipeline for a multiple-scattering octave count (a specialization
+  // constant of the march), created on first use: scenes use one or two.
+  const engine::Pipeline& pipelineFor(int octaves) const;
+
+  engine::GpuContext& context_;
+  mutable std::array<std::optional<engine::Pipeline>, shared::kMaxScatteringOctaves> pipelines_;
   engine::DeviceHandle<VkSampler> densitySampler_;  // linear, transparent-black border
   engine::DeviceHandle<VkSampler> clampSampler_;    // linear, clamp to edge (light)
   engine::DeviceHandle<VkSampler> depthSampler_;    // nearest
