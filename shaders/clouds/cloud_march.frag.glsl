@@ -19,6 +19,10 @@ layout(push_constant) uniform Push { CloudDrawPush cloud; };
 // octave loop is unrolled with constant indices (a push-constant count made
 // lavapipe run it as a loop over a private array, ~8% of the pass).
 layout(constant_id = 0) const uint kOctaves = 3u;
+// 1 when each octave halves the extinction (a = 1/2, the default): octave i's
+// light^(a^i) is then the square root of octave i-1's, and lavapipe takes a
+// square root far faster than a log2 and an exp2.
+layout(constant_id = 1) const uint kHalvingOctaves = 0u;
 #include "engine/sky_model.glsl"
 #include "clouds/cloud_optics.glsl"
 
@@ -88,9 +92,13 @@ void main() {
     float segment = min(stepLength, end - t);
     float stepTransmittance = exp(-sigmaScale * density * segment);
     // Octave i sees light^(a^i): the light volume's transmittance at extinction a^i.
-    float logLight = log2(max(texture(lightVolume, uvw).r, 1e-30));
-    float sunShare = 0.0;
-    for (uint octave = 0u; octave < kOctaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
+    float light = texture(lightVolume, uvw).r, sunShare = 0.0;
+    if (kHalvingOctaves != 0u) {
+      for (uint octave = 0u; octave < kOctaves; ++octave, light = sqrt(light)) sunShare += octavePhase[octave] * light;
+    } else {
+      float logLight = log2(max(light, 1e-30));
+      for (uint octave = 0u; octave < kOctaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
+    }
     // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.
     vec3 scattered = albedo * (sunLight * sunShare + ambientLight * mix(0.35, 1.0, uvw.y));
     radiance += transmittance * scattered * (1.0 - stepTransmittance);

@@ -76,11 +76,18 @@ TEST_F(CloudRenderTest, LightVolumeMatchesTheCpuForEveryScaleAndSun) {
 }
 
 TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
-  // The octave count is a specialization constant of the march: 3 (the default), single scattering, the most.
-  for (const auto& [samples, octaves] : {std::pair{1.0, 3}, std::pair{2.5, 1}, std::pair{1.0, 8}}) {
+  // The octave count and a = 1/2 are specialization constants of the march:
+  // 3 octaves halving (the default), single scattering, the most octaves with a != 1/2.
+  struct Case {
+    double samples;
+    int octaves;
+    double attenuation;
+  };
+  for (const Case& march : {Case{1.0, 3, 0.5}, Case{2.5, 1, 0.5}, Case{1.0, 8, 0.7}}) {
     HarnessScene scene = baseScene();
-    scene.quality.samplesPerVoxel = samples;
-    scene.scattering.multiple.octaves = octaves;
+    scene.quality.samplesPerVoxel = march.samples;
+    scene.scattering.multiple.octaves = march.octaves;
+    scene.scattering.multiple.attenuation = march.attenuation;
     scene.scattering.phase.weight2 = 0.3;  // a two-lobe phase
     const HarnessResult r = shared().render(scene);
     expectSane(r, "comparison");
@@ -104,8 +111,8 @@ TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
         worstTransmittance = std::max(worstTransmittance, std::abs(gpu.a - cpu.transmittance));
         peak = std::max(peak, cpu.radiance.r);
       }
-    std::printf("samples/voxel %.1f: %d of %u pixels hit; max |radiance difference| %.4f (peak %.3f), transmittance %.4f\n",
-                samples, hits, (scene.extent.width / 3 + 1) * (scene.extent.height / 3), worstRadiance, peak, worstTransmittance);
+    std::printf("samples/voxel %.1f, %d octaves, a %.1f: %d of %u pixels hit; max |radiance difference| %.4f (peak %.3f), transmittance %.4f\n",
+                march.samples, march.octaves, march.attenuation, hits, (scene.extent.width / 3 + 1) * (scene.extent.height / 3), worstRadiance, peak, worstTransmittance);
   }
 }
 

@@ -56,19 +56,21 @@ CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : context_(context) 
                                         "cloud depth");
 }
 
-const engine::Pipeline& CloudMarchPass::pipelineFor(int octaves) const {
-  if (octaves < 1 || octaves > static_cast<int>(pipelines_.size()))
+const engine::Pipeline& CloudMarchPass::pipelineFor(const MultipleScattering& multiple) const {
+  const int octaves = multiple.octaves;
+  if (octaves < 1 || octaves > static_cast<int>(shared::kMaxScatteringOctaves))
     throw std::logic_error("cloud march: " + std::to_string(octaves) + " multiple-scattering octaves");
-  std::optional<engine::Pipeline>& pipeline = pipelines_[static_cast<std::size_t>(octaves - 1)];
+  const bool halving = multiple.attenuation == 0.5;
+  std::optional<engine::Pipeline>& pipeline = pipelines_[static_cast<std::size_t>(octaves - 1)][halving ? 1 : 0];
   if (!pipeline) {
     engine::GraphicsPipelineDesc desc;
-    desc.name = "cloud march (" + std::to_string(octaves) + " octaves)";
+    desc.name = "cloud march (" + std::to_string(octaves) + (halving ? " halving" : "") + " octaves)";
     desc.vertexSpirv = engine::engineShader("fullscreen.vert");
     desc.fragmentSpirv = cloudShader("cloud_march.frag");
     desc.pushConstantSize = sizeof(shared::CloudDrawPush);
     desc.colorFormats = {kTargetFormat};
     desc.blend = engine::BlendMode::AddScaledByTransmittance;
-    desc.fragmentConstants = {static_cast<uint32_t>(octaves)};
+    desc.fragmentConstants = {static_cast<uint32_t>(octaves), halving ? 1u : 0u};
     pipeline = engine::createGraphicsPipeline(context_, desc);
   }
   return *pipeline;
@@ -88,7 +90,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
     return glm::length(a.boxMin + 0.5 * a.boxSize - eye) > glm::length(b.boxMin + 0.5 * b.boxSize - eye);
   });
   const VkExtent3D extent = graph.imageDesc(target.color).extent;
-  for (const CloudFrame& cloud : order) pipelineFor(cloud.scattering.multiple.octaves);  // created before recording
+  for (const CloudFrame& cloud : order) pipelineFor(cloud.scattering.multiple);  // created before recording
   return graph.addPass<Data>(
       "clouds",
       [&](engine::PassBuilder& b, Data& d) {
@@ -107,7 +109,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
         for (const CloudFrame& cloud : order) {
           const VkRect2D scissor = projectedRect(frame.viewProjection, cloud.boxMin, cloud.boxSize, size);
           if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
-          const engine::Pipeline& pipeline = pipelineFor(cloud.scattering.multiple.octaves);
+          const engine::Pipeline& pipeline = pipelineFor(cloud.scattering.multiple);
           if (&pipeline != bound) pipeline.bind(cmd);
           bound = &pipeline;
           vkCmdSetScissor(cmd, 0, 1, &scissor);

@@ -32,12 +32,12 @@ class CloudMarchPass {
                           uint64_t frameIndex) const;
 
  private:
-  // The pipeline for a multiple-scattering octave count (a specialization
-  // constant of the march), created on first use: scenes use one or two.
-  const engine::Pipeline& pipelineFor(int octaves) const;
+  // The pipeline for an octave count and whether a = 1/2 (specialization
+  // constants of the march), created on first use: scenes use one or two.
+  const engine::Pipeline& pipelineFor(const MultipleScattering& multiple) const;
 
   engine::GpuContext& context_;
-  mutable std::array<std::optional<engine::Pipeline>, shared::kMaxScatteringOctaves> pipelines_;
+  mutable std::array<std::array<std::optional<engine::Pipeline>, 2>, shared::kMaxScatteringOctaves> pipelines_;
   engine::DeviceHandle<VkSampler> densitySampler_;  // linear, transparent-black border
   engine::DeviceHandle<VkSampler> clampSampler_;    // linear, clamp to edge (light)
   engine::DeviceHandle<VkSampler> depthSampler_;    // nearest
