@@ -12,6 +12,7 @@
 #include "engine/graph/render_graph.h"
 #include "engine/graph/transient_pool.h"
 #include "engine/platform/frame_recorder.h"
+#include "tests/support/expect_throw.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_shaders.h"
 
@@ -48,18 +49,16 @@ TEST(SpirvReflection, ReadsWorkgroupPushConstantsAndBindings) {
 }
 
 TEST_F(ComputeTest, PipelineRejectsAWrongWorkgroupOrPushConstantSize) {
-  try {
-    createComputePipeline(context(), {"fill_squares", tests::testShader("fill_squares.comp"), {32, 1, 1}, 8});
-    FAIL();
-  } catch (const std::logic_error& error) {
-    EXPECT_NE(std::string(error.what()).find("64x1x1"), std::string::npos) << error.what();
-  }
-  try {
-    createComputePipeline(context(), {"fill_squares", tests::testShader("fill_squares.comp"), {64, 1, 1}, 16});
-    FAIL();
-  } catch (const std::logic_error& error) {
-    EXPECT_NE(std::string(error.what()).find("8 bytes"), std::string::npos) << error.what();
-  }
+  testing_support::expectThrowContaining<std::logic_error>(
+      [&] {
+        createComputePipeline(context(), {"fill_squares", tests::testShader("fill_squares.comp"), {32, 1, 1}, 8});
+      },
+      "64x1x1");
+  testing_support::expectThrowContaining<std::logic_error>(
+      [&] {
+        createComputePipeline(context(), {"fill_squares", tests::testShader("fill_squares.comp"), {64, 1, 1}, 16});
+      },
+      "8 bytes");
 }
 
 TEST_F(ComputeTest, GraphComputePassesReadBackWhatTheCpuComputes) {

@@ -5,6 +5,7 @@
 #include "engine/gpu/image.h"
 #include "engine/gpu/pipeline.h"
 #include "engine/gpu/vk_check.h"
+#include "tests/support/expect_throw.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_shaders.h"
 
@@ -59,34 +60,24 @@ class GpuContextTest : public GpuTest {};
 
 TEST_F(GpuContextTest, StorageBufferBeyondTheDeviceLimitFailsClearly) {
   const VkDeviceSize limit = context().limits().maxStorageBufferRange;
-  try {
-    Buffer tooBig(context(), {limit + 1, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "grid state");
-    FAIL() << "created a storage buffer beyond maxStorageBufferRange";
-  } catch (const std::runtime_error& error) {
-    const std::string message = error.what();
-    EXPECT_NE(message.find("'grid state'"), std::string::npos) << message;
-    EXPECT_NE(message.find("maxStorageBufferRange"), std::string::npos) << message;
-  }
+  const std::string message = testing_support::expectThrowContaining<std::runtime_error>(
+      [&] { Buffer tooBig(context(), {limit + 1, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "grid state"); }, "'grid state'");
+  EXPECT_NE(message.find("maxStorageBufferRange"), std::string::npos) << message;
 }
 
 TEST_F(GpuContextTest, AllocationBeyondTheHeapFailsClearly) {
   // Larger than any heap lavapipe or a desktop GPU has, but a valid buffer size.
   const VkDeviceSize huge = VkDeviceSize{1} << 46;
-  try {
-    Buffer tooBig(context(), {huge, VK_BUFFER_USAGE_TRANSFER_DST_BIT}, "huge");
-    FAIL();
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("'huge'"), std::string::npos) << error.what();
-  }
+  testing_support::expectThrowContaining<std::runtime_error>(
+      [&] { Buffer tooBig(context(), {huge, VK_BUFFER_USAGE_TRANSFER_DST_BIT}, "huge"); }, "'huge'");
 }
 
 TEST_F(GpuContextTest, UnsupportedImageUsageFailsClearly) {
-  try {
-    Image image(context(), ImageDesc::image2D(8, 8, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT), "depth as storage");
-    FAIL();
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("'depth as storage'"), std::string::npos) << error.what();
-  }
+  testing_support::expectThrowContaining<std::runtime_error>(
+      [&] {
+        Image image(context(), ImageDesc::image2D(8, 8, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT), "depth as storage");
+      },
+      "'depth as storage'");
 }
 
 TEST(VkCheck, NamesTheExpressionTheResultAndThePlace) {

@@ -13,6 +13,7 @@
 #include "engine/passes/engine_shaders.h"
 #include "engine/platform/frame_recorder.h"
 #include "engine/platform/headless_target.h"
+#include "tests/support/expect_throw.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_shaders.h"
 
@@ -29,12 +30,9 @@ TEST_F(GraphExecutionTest, ComputeThenSampleThenReadback) {
   desc.vertexSpirv = engineShader("fullscreen.vert");
   desc.fragmentSpirv = tests::testShader("sample_image.frag");
   desc.colorFormats = {HeadlessTarget::kFormat};
-  try {
-    createGraphicsPipeline(context(), desc);  // the shader's specialization constant was not given
-    FAIL();
-  } catch (const std::logic_error& error) {
-    EXPECT_NE(std::string(error.what()).find("1 specialization constants"), std::string::npos) << error.what();
-  }
+  // The shader's specialization constant was not given.
+  testing_support::expectThrowContaining<std::logic_error>([&] { createGraphicsPipeline(context(), desc); },
+                                                           "1 specialization constants");
   desc.fragmentConstants = {3};
   const Pipeline sample = createGraphicsPipeline(context(), desc);
   const DeviceHandle<VkSampler> sampler = createSampler(context(), {VK_FILTER_NEAREST}, "nearest");

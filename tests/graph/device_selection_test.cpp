@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/gpu/device_selection.h"
+#include "tests/support/expect_throw.h"
 
 namespace engine {
 namespace {
@@ -29,33 +30,18 @@ TEST(DeviceSelection, SkipsUnsuitableDevices) {
   std::vector<DeviceCandidate> machine = kMachine;
   machine[2].unsuitableReason = "supports Vulkan 1.2, 1.3 is required";
   EXPECT_EQ(chooseDevice(machine, ""), 1u);
-  try {
-    chooseDevice(machine, "rtx");
-    FAIL();
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("1.3 is required"), std::string::npos) << error.what();
-  }
+  testing_support::expectThrowContaining<std::runtime_error>([&] { chooseDevice(machine, "rtx"); }, "1.3 is required");
 }
 
 TEST(DeviceSelection, UnknownNameListsTheDevices) {
-  try {
-    chooseDevice(kMachine, "radeon");
-    FAIL();
-  } catch (const std::runtime_error& error) {
-    const std::string message = error.what();
-    EXPECT_NE(message.find("'radeon'"), std::string::npos);
-    EXPECT_NE(message.find("llvmpipe"), std::string::npos);
-    EXPECT_NE(message.find("RTX 4070 (discrete GPU)"), std::string::npos);
-  }
+  const std::string message =
+      testing_support::expectThrowContaining<std::runtime_error>([&] { chooseDevice(kMachine, "radeon"); }, "'radeon'");
+  EXPECT_NE(message.find("llvmpipe"), std::string::npos) << message;
+  EXPECT_NE(message.find("RTX 4070 (discrete GPU)"), std::string::npos) << message;
 }
 
 TEST(DeviceSelection, NoDeviceAtAll) {
-  try {
-    chooseDevice({}, "");
-    FAIL();
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("no Vulkan device found"), std::string::npos);
-  }
+  testing_support::expectThrowContaining<std::runtime_error>([&] { chooseDevice({}, ""); }, "no Vulkan device found");
 }
 
 }  // namespace

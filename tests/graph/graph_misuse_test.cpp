@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "tests/graph/graph_test_util.h"
+#include "tests/support/expect_throw.h"
 
 namespace engine {
 namespace {
@@ -19,14 +20,9 @@ auto noop = [](const PassResources&, const Handles&, VkCommandBuffer) {};
 
 // Expects `f` to throw std::logic_error whose message contains every fragment.
 void expectMisuse(const std::function<void()>& f, std::initializer_list<const char*> fragments) {
-  try {
-    f();
-    FAIL() << "no exception";
-  } catch (const std::logic_error& error) {
-    for (const char* fragment : fragments)
-      EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos)
-          << "message '" << error.what() << "' lacks '" << fragment << "'";
-  }
+  const std::string message = testing_support::expectThrowContaining<std::logic_error>(f, *fragments.begin());
+  for (const char* fragment : fragments)
+    EXPECT_NE(message.find(fragment), std::string::npos) << "message '" << message << "' lacks '" << fragment << "'";
 }
 
 TEST(GraphMisuse, ReadingAResourceNobodyWrote) {

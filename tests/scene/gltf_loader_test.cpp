@@ -10,6 +10,7 @@
 #include "engine/scene/input_error.h"
 #include "engine/scene/level_of_detail.h"
 #include "tests/scene/gltf_builder.h"
+#include "tests/support/expect_throw.h"
 
 namespace engine {
 namespace {
@@ -28,13 +29,8 @@ class GltfLoaderTest : public ::testing::Test {
 
   // Expects loading to throw InputError whose message contains `fragment`.
   void expectError(const fs::path& path, const std::string& fragment) {
-    try {
-      loadGltf(path);
-      FAIL() << "loaded " << path;
-    } catch (const InputError& error) {
-      EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
-      EXPECT_NE(std::string(error.what()).find(path.filename().string()), std::string::npos) << error.what();
-    }
+    const std::string message = testing_support::expectThrowContaining<InputError>([&] { loadGltf(path); }, fragment);
+    EXPECT_NE(message.find(path.filename().string()), std::string::npos) << message;
   }
 
   fs::path dir_;

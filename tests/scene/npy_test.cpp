@@ -7,6 +7,7 @@
 
 #include "engine/scene/input_error.h"
 #include "engine/scene/npy.h"
+#include "tests/support/expect_throw.h"
 
 namespace engine {
 namespace {
@@ -16,12 +17,7 @@ namespace fs = std::filesystem;
 fs::path tempFile(const std::string& name) { return fs::temp_directory_path() / ("vkclouds_npy_" + name); }
 
 void expectError(const fs::path& file, const std::string& fragment) {
-  try {
-    readNpy(file);
-    FAIL() << file;
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
-  }
+  testing_support::expectThrowContaining<InputError>([&] { readNpy(file); }, fragment);
 }
 
 TEST(Npy, RoundTripsFloatAndByteArrays) {

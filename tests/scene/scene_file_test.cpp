@@ -3,6 +3,7 @@
 
 #include "engine/scene/input_error.h"
 #include "engine/scene/scene_file.h"
+#include "tests/support/expect_throw.h"
 
 namespace engine {
 namespace {
@@ -10,12 +11,7 @@ namespace {
 SceneFile parse(const std::string& text) { return parseScene(nlohmann::json::parse(text), "scene.json", "/scenes", {"clouds"}); }
 
 void expectError(const std::string& text, const std::string& fragment) {
-  try {
-    parse(text);
-    FAIL() << text;
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
-  }
+  testing_support::expectThrowContaining<InputError>([&] { parse(text); }, fragment);
 }
 
 TEST(SceneFile, ReadsCameraSunSkyAndTerrain) {
