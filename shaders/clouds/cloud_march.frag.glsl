@@ -38,7 +38,7 @@ float sceneDistance(vec2 uv, vec3 direction) {
 }
 
 void main() {
-  vec2 uv = gl_FragCoord.xy * cloud.viewport.zw;
+  vec2 uv = gl_FragCoord.xy / vec2(cloud.march.zw);
   vec3 origin = frame.cameraPosition.xyz;
   vec3 direction = viewRay(uv, frame);
 
@@ -48,7 +48,7 @@ void main() {
   float end = min(hit.y, sceneDistance(uv, direction));
   if (end <= start) discard;
 
-  float stepLength = cloud.boxSize.w;
+  float stepLength = marchStepLength(direction, cloud.cells.xyz, cloud.boxSize.w);
   float jitter = cloud.phase.w * interleavedGradientNoise(gl_FragCoord.xy, cloud.march.y);
   vec3 sun = frame.sunDirection.xyz;
   float daylight = smoothstep(-0.05, 0.05, sun.y);  // below the horizon only the ambient light remains

@@ -20,6 +20,16 @@ float interleavedGradientNoise(vec2 pixel, uint frame) {
   return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
 }
 
+// The march's step along a unit ray `direction` through cells of
+// `cellsPerMetre`: 1 / samplesPerVoxel of a cell along the axis the ray
+// crosses fastest, so a ray takes samplesPerVoxel samples per cell it
+// advances along that axis, whatever the grid's aspect (a box twice as wide
+// as high does not get twice the samples across its width).
+float marchStepLength(vec3 direction, vec3 cellsPerMetre, float samplesPerVoxel) {
+  vec3 rate = abs(direction) * cellsPerMetre;  // cells crossed per metre along each axis
+  return 1.0 / (samplesPerVoxel * max(max(rate.x, rate.y), rate.z));
+}
+
 // Entry and exit distances of a ray against an axis-aligned box (t1 < t0: miss).
 vec2 intersectBox(vec3 origin, vec3 direction, vec3 boxMin, vec3 boxMax) {
   vec3 inverse = 1.0 / direction;

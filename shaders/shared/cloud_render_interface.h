@@ -26,11 +26,11 @@ SHARED_CONST(uint, kMaxScatteringOctaves, 8u);
 // Drawing one cloud: its box is rasterised (back faces) and ray marched.
 struct CloudDrawPush {
   vec4 boxMin;     // xyz world metres, w: transmittance at which the march stops
-  vec4 boxSize;    // xyz metres, w: step length in metres
+  vec4 boxSize;    // xyz metres, w: samples per voxel (along the ray's dominant axis, marchStepLength)
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
   vec4 phase;      // x: g1, y: g2, z: weight of lobe 2, w: jitter amplitude (0 or 1)
-  uvec4 march;     // x: max steps, y: frame index, z, w: unused (the octave count is a specialization constant)
-  vec4 viewport;   // xy: render-target size, zw: 1 / size
+  uvec4 march;     // x: max steps, y: frame index, zw: render-target size in pixels
+  vec4 cells;      // xyz: grid cells per metre along each axis, w: unused
   vec4 multiple;   // multiple scattering per octave: x extinction scale a, y weight b, z asymmetry scale c
   uvec4 bricks;    // occupancy brick counts X, Y, Z, unused
 };

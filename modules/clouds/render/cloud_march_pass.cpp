@@ -120,22 +120,19 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
               .image(3, r.view(target.depth), depthSampler_.get())
               .buffer(4, r.buffer(cloud.support))
               .push(cmd);
-          const glm::dvec3 cell = cloud.boxSize / glm::dvec3(cloud.grid.x, cloud.grid.y, cloud.grid.z);
-          const double step = std::min({cell.x, cell.y, cell.z}) / quality.samplesPerVoxel;
           const Scattering& s = cloud.scattering;
           shared::CloudDrawPush push{};
           push.boxMin = glm::vec4(glm::vec3(cloud.boxMin), static_cast<float>(quality.transmittanceCutoff));
-          push.boxSize = glm::vec4(glm::vec3(cloud.boxSize), static_cast<float>(step));
+          push.boxSize = glm::vec4(glm::vec3(cloud.boxSize), static_cast<float>(quality.samplesPerVoxel));
           push.optics = glm::vec4(static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.ambient),
                                   cloud.blend);
           push.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2),
                                  static_cast<float>(s.phase.weight2), quality.jitter ? 1.0f : 0.0f);
-          push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), 0u, 0u);
+          push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), size.width, size.height);
+          push.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize), 0.0f);
           push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, 0u);
           push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
                                     static_cast<float>(s.multiple.eccentricity), 0.0f);
-          push.viewport = glm::vec4(size.width, size.height, 1.0f / static_cast<float>(size.width),
-                                    1.0f / static_cast<float>(size.height));
           pipeline.push(cmd, push);
           vkCmdDraw(cmd, 3, 1, 0, 0);
         }

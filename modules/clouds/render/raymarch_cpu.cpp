@@ -36,7 +36,8 @@ CpuMarch marchRayCpu(const CpuCloud& cloud, const CpuSky& sky, const glm::dvec3&
   if (!(end > start)) return result;
 
   const glm::dvec3 cell = cloud.boxSize / glm::dvec3(cloud.grid.x, cloud.grid.y, cloud.grid.z);
-  const double step = std::min({cell.x, cell.y, cell.z}) / quality.samplesPerVoxel;
+  const glm::dvec3 rate = glm::abs(direction) / cell;  // as marchStepLength, in double
+  const double step = 1.0 / (quality.samplesPerVoxel * std::max({rate.x, rate.y, rate.z}));
   const Scattering& s = cloud.scattering;
   const double daylight = glm::smoothstep(-0.05, 0.05, sky.sunDirection.y);
   const glm::dvec3 sunLight = sky.sunRadiance * daylight * M_PI;
