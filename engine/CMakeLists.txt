@@ -27,7 +27,7 @@ add_library(engine STATIC
   graph/transient_pool.cpp
   passes/frame_uniforms.cpp
   passes/readback_pass.cpp
-  passes/sky_pass.cpp
+  passes/sky_background.cpp
   passes/terrain_pass.cpp
   passes/tonemap_pass.cpp
   platform/executable_path.cpp

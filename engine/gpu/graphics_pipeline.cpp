@@ -17,11 +17,13 @@ Pipeline createGraphicsPipeline(GpuContext& context, const GraphicsPipelineDesc&
     throw std::logic_error("pipeline '" + desc.name + "': vertex-shader specialization constants are not supported");
   std::vector<uint32_t> expectedIds(desc.fragmentConstants.size());
   std::iota(expectedIds.begin(), expectedIds.end(), 0u);
-  if (stages[1].specializationIds != expectedIds)
-    throw std::logic_error("pipeline '" + desc.name + "': the fragment shader has " +
-                           std::to_string(stages[1].specializationIds.size()) +
-                           " specialization constants (ids 0, 1, ... expected) but " +
-                           std::to_string(desc.fragmentConstants.size()) + " values were given");
+  if (stages[1].specializationIds != expectedIds) {
+    std::string ids;
+    for (uint32_t id : stages[1].specializationIds) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+    throw std::logic_error("pipeline '" + desc.name + "': the fragment shader's specialization constants have ids {" + ids +
+                           "} but " + std::to_string(desc.fragmentConstants.size()) +
+                           " values were given (for ids 0, 1, ...)");
+  }
   std::vector<VkSpecializationMapEntry> entries;
   for (uint32_t i = 0; i < desc.fragmentConstants.size(); ++i)
     entries.push_back({i, i * static_cast<uint32_t>(sizeof(uint32_t)), sizeof(uint32_t)});

@@ -8,7 +8,7 @@ namespace engine {
 shared::FrameUniforms makeFrameUniforms(const Camera& camera, const Environment& environment, VkExtent2D viewport,
                                         double seconds, uint64_t frameIndex) {
   shared::FrameUniforms u{};
-  const float aspect = static_cast<float>(viewport.width) / static_cast<float>(viewport.height);
+  const float aspect = aspectOf(viewport);
   // Rendering relative to the camera would be needed beyond ~100 km; at
   // vkclouds' scales float world coordinates are precise enough.
   u.viewProjection = camera.projection(aspect) * camera.view();
@@ -23,7 +23,6 @@ shared::FrameUniforms makeFrameUniforms(const Camera& camera, const Environment&
   u.viewport = glm::vec4(width, height, 1.0f / width, 1.0f / height);
   u.fog = glm::vec4(environment.fogDensity, environment.fogHeightFalloff, 0.0f, 0.0f);
   u.time = glm::vec4(static_cast<float>(seconds), static_cast<float>(frameIndex), 0.0f, 0.0f);
-  u.lens = glm::vec4(1.0f / std::tan(glm::radians(camera.fovYDegrees) * 0.5f), aspect, 0.0f, 0.0f);
   return u;
 }
 

@@ -13,6 +13,9 @@ namespace engine {
 
 class GpuContext;
 
+// Width over height of a viewport.
+inline float aspectOf(VkExtent2D extent) { return static_cast<float>(extent.width) / static_cast<float>(extent.height); }
+
 shared::FrameUniforms makeFrameUniforms(const Camera& camera, const Environment& environment, VkExtent2D viewport,
                                         double seconds, uint64_t frameIndex);
 

@@ -4,9 +4,9 @@
 
 #include "engine/gpu/descriptors.h"
 #include "engine/passes/engine_shaders.h"
-#include "engine/passes/sky_pass.h"
-#include "engine/scene/frustum.h"
+#include "engine/passes/sky_background.h"
 #include "engine/scene/gpu_mesh.h"
+#include "shared/engine_interface.h"
 
 namespace engine {
 
@@ -36,10 +36,7 @@ TerrainPass::TerrainPass(GpuContext& context) {
 
 TerrainPass::Output TerrainPass::add(RenderGraph& graph, const Frame& frame) const {
   std::vector<uint32_t> drawOrder;
-  if (frame.mesh != nullptr)
-    drawOrder = visibleFrontToBack(frame.mesh->primitives(), frame.mesh->lodGroups(),
-                                   {frame.view.viewProjection, glm::vec3(frame.view.cameraPosition), frame.view.lens.x,
-                                    frame.view.lens.y, frame.detail});
+  if (frame.mesh != nullptr) drawOrder = visibleFrontToBack(frame.mesh->primitives(), frame.mesh->lodGroups(), frame.view);
   const VkExtent2D extent = frame.extent;
   return graph.addPass<Output>(
       "terrain and sky",

@@ -5,12 +5,12 @@
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
 #include "engine/passes/frame_formats.h"
-#include "shared/engine_interface.h"
+#include "engine/scene/frustum.h"
 
 namespace engine {
 
 class GpuMesh;
-class SkyPass;
+class SkyBackground;
 
 class TerrainPass {
  public:
@@ -23,10 +23,9 @@ class TerrainPass {
   struct Frame {
     VkExtent2D extent{};
     const GpuMesh* mesh = nullptr;        // null: no terrain, only the sky (or the clear colour)
-    VkBuffer uniforms = VK_NULL_HANDLE;   // `view` on the GPU
-    shared::FrameUniforms view{};         // for culling and the choice of levels of detail
-    float detail = 1.0f;                  // ViewPoint::detail
-    const SkyPass* sky = nullptr;         // drawn after the terrain, where nothing was drawn
+    VkBuffer uniforms = VK_NULL_HANDLE;   // the frame's FrameUniforms
+    ViewPoint view;                       // for culling and the choice of levels of detail
+    const SkyBackground* sky = nullptr;   // drawn after the terrain, where nothing was drawn
   };
 
   explicit TerrainPass(GpuContext& context);

@@ -1,5 +1,8 @@
 #include "engine/passes/tonemap_pass.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/sampler.h"
 #include "engine/passes/engine_shaders.h"
@@ -30,6 +33,10 @@ ImageHandle TonemapPass::add(RenderGraph& graph, ImageHandle hdr, ImageHandle ou
   // Dithering is only meaningful where the shader writes encoded 8-bit values.
   const float dither = settings.dither && encodeInShader_ ? 1.0f / 255.0f : 0.0f;
   const shared::TonemapPush push{glm::vec4(settings.exposure, encodeInShader_ ? 1.0f : 0.0f, dither, 0.0f)};
+  const VkExtent3D in = graph.imageDesc(hdr).extent, out = graph.imageDesc(output).extent;
+  if (in.width != out.width || in.height != out.height)  // the shader reads the HDR pixel under each output pixel
+    throw std::logic_error("tonemap: the HDR image is " + std::to_string(in.width) + "x" + std::to_string(in.height) +
+                           " but the output " + std::to_string(out.width) + "x" + std::to_string(out.height));
   return graph.addPass<Data>(
       "tonemap",
       [&](PassBuilder& b, Data& d) {

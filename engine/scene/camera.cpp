@@ -17,8 +17,10 @@ glm::vec3 Camera::right() const { return glm::normalize(glm::cross(forward(), gl
 
 glm::mat4 Camera::view() const { return glm::lookAt(position, position + forward(), glm::vec3(0.0f, 1.0f, 0.0f)); }
 
+float Camera::cotHalfFovY() const { return 1.0f / std::tan(glm::radians(fovYDegrees) * 0.5f); }
+
 glm::mat4 Camera::projection(float aspect) const {
-  const float f = 1.0f / std::tan(glm::radians(fovYDegrees) * 0.5f);
+  const float f = cotHalfFovY();
   glm::mat4 p(0.0f);
   p[0][0] = f / aspect;
   p[1][1] = -f;  // Vulkan's clip space has y down

@@ -18,6 +18,7 @@ struct Camera {
   glm::vec3 right() const;
   glm::mat4 view() const;
   glm::mat4 projection(float aspect) const;
+  float cotHalfFovY() const;  // cot(fovY / 2): the projection's vertical scale
 };
 
 // A unit vector from azimuth (degrees clockwise from -z, seen from above) and

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "engine/scene/camera.h"
 #include "engine/scene/level_of_detail.h"
 #include "engine/scene/mesh.h"
 
@@ -22,13 +23,17 @@ bool Frustum::intersects(const glm::vec3& boxMin, const glm::vec3& boxMax) const
   return true;
 }
 
+ViewPoint viewPointOf(const Camera& camera, float aspect, float detail) {
+  return {camera.projection(aspect) * camera.view(), camera.position, camera.cotHalfFovY(), aspect, detail};
+}
+
 std::vector<uint32_t> visibleFrontToBack(const std::vector<Primitive>& primitives, const std::vector<LodGroup>& groups,
                                          const ViewPoint& view) {
   const Frustum frustum(view.viewProjection);
   std::vector<int> levels(groups.size());  // the level each group draws (-1: none)
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const glm::vec3 centre = (groups[g].boundsMin + groups[g].boundsMax) * 0.5f;
-    const float radius = glm::length(groups[g].boundsMax - groups[g].boundsMin) * 0.5f;
+    const float radius = boundingRadius(groups[g].boundsMin, groups[g].boundsMax);
     const float coverage = screenCoverage(radius, glm::length(centre - view.eye), view.cotHalfFovY, view.aspect);
     levels[g] = selectLevel(groups[g].coverage, coverage * view.detail);
   }

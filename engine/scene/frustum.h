@@ -12,6 +12,7 @@
 
 namespace engine {
 
+struct Camera;
 struct LodGroup;
 struct Primitive;
 
@@ -37,6 +38,8 @@ struct ViewPoint {
   float aspect = 1.0f;       // width / height
   float detail = 1.0f;       // scales the screen coverage: above 1 keeps finer levels further away
 };
+
+ViewPoint viewPointOf(const Camera& camera, float aspect, float detail);
 
 // Indices of the primitives to draw: in the frustum, and of the level their
 // group's screen coverage selects (engine/scene/level_of_detail.h), nearest

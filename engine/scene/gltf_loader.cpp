@@ -84,8 +84,7 @@ class Loader {
         if (!isChild[n]) roots.push_back(static_cast<int>(n));
     }
     std::vector<bool> onPath(model_.nodes.size(), false);
-    for (int root : roots)
-      if (!standsIn_[root]) visit(root, glm::mat4(1.0f), onPath);  // a coarser level is drawn through its base node
+    for (int root : roots) visit(root, glm::mat4(1.0f), onPath);
     if (result_.mesh.primitives.empty()) warn("contains no triangles vkclouds can draw");
     computeLodBounds();
     return std::move(result_);
@@ -99,6 +98,7 @@ class Loader {
     if (nodeIndex < 0 || static_cast<std::size_t>(nodeIndex) >= model_.nodes.size())
       fail("node " + std::to_string(nodeIndex) + " does not exist");
     if (onPath[nodeIndex]) fail("the node hierarchy has a cycle through node " + std::to_string(nodeIndex));
+    if (standsIn_[nodeIndex]) return;  // a coarser level: drawn through its base node, wherever else it appears
     onPath[nodeIndex] = true;
     const tinygltf::Node& node = model_.nodes[nodeIndex];
     const glm::mat4 world = parent * localTransform(node);
@@ -133,9 +133,9 @@ class Loader {
   // MSFT_lod of every node, and which nodes are coarser levels of another.
   void readLods() {
     standsIn_.assign(model_.nodes.size(), false);
-    for (const tinygltf::Node& node : model_.nodes) {
+    for (std::size_t n = 0; n < model_.nodes.size(); ++n) {
       std::vector<std::string> warnings;
-      lods_.push_back(readNodeLod(model_, node, warnings));
+      lods_.push_back(readNodeLod(model_, static_cast<int>(n), warnings));
       for (const std::string& w : warnings) warn(w);
       if (lods_.back())
         for (int id : lods_.back()->coarser) standsIn_[id] = true;

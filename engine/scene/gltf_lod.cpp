@@ -2,11 +2,14 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
+
 #include "engine/scene/input_error.h"
 
 namespace engine {
 
-std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, const tinygltf::Node& node, std::vector<std::string>& warnings) {
+std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, int index, std::vector<std::string>& warnings) {
+  const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(index)];
   const auto extension = node.extensions.find("MSFT_lod");
   if (extension == node.extensions.end()) return std::nullopt;
   const std::string where = "node '" + node.name + "' MSFT_lod: ";
@@ -15,9 +18,14 @@ std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, const tinygltf:
   NodeLod lod;
   for (std::size_t k = 0; k < ids.ArrayLen(); ++k) {
     const tinygltf::Value& id = ids.Get(static_cast<int>(k));
+    const std::string entry = "ids[" + std::to_string(k) + "]";
     if (!id.IsInt() || id.Get<int>() < 0 || static_cast<std::size_t>(id.Get<int>()) >= model.nodes.size())
-      throw InputError(where + "id " + std::to_string(k) + " names no node");
-    lod.coarser.push_back(id.Get<int>());
+      throw InputError(where + entry + " = " + (id.IsInt() ? std::to_string(id.Get<int>()) : std::string("a non-integer")) +
+                       " names no node (the file has " + std::to_string(model.nodes.size()) + ")");
+    const int coarser = id.Get<int>();
+    if (coarser == index || std::find(lod.coarser.begin(), lod.coarser.end(), coarser) != lod.coarser.end())
+      throw InputError(where + entry + " = " + std::to_string(coarser) + " names the node itself or a level already listed");
+    lod.coarser.push_back(coarser);
   }
   const std::size_t levels = lod.coarser.size() + 1;
   const tinygltf::Value& coverage = node.extras.Get("MSFT_screencoverage");

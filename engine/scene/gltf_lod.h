@@ -8,8 +8,7 @@
 
 namespace tinygltf {
 class Model;
-struct Node;
-}  // namespace tinygltf
+}
 
 namespace engine {
 
@@ -18,9 +17,10 @@ struct NodeLod {
   std::vector<float> coverage;  // per level, level 0 first
 };
 
-// The node's levels, or nothing without MSFT_lod. Ids that name no node
-// throw InputError; missing or malformed coverage gives a warning and draws
-// level 0 only (coverage 0 for it, 2 for the rest: never reached).
-std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, const tinygltf::Node& node, std::vector<std::string>& warnings);
+// The levels of node `index`, or nothing without MSFT_lod. Ids that name no
+// node, the node itself or one node twice throw InputError; missing or
+// malformed coverage gives a warning and draws level 0 only (coverage 0 for
+// it, 2 for the rest: never reached).
+std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, int index, std::vector<std::string>& warnings);
 
 }  // namespace engine

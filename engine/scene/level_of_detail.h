@@ -7,6 +7,8 @@
 #include <numbers>
 #include <span>
 
+#include <glm/glm.hpp>
+
 namespace engine {
 
 // The share of the viewport's area covered by a sphere of `radius` at
@@ -18,6 +20,9 @@ inline float screenCoverage(float radius, float distance, float cotHalfFovY, flo
   const float r = radius / std::sqrt(distance * distance - radius * radius) * cotHalfFovY;
   return std::fmin(1.0f, std::numbers::pi_v<float> * r * r / (4.0f * aspect));
 }
+
+// The radius of the sphere around a box that screenCoverage measures.
+inline float boundingRadius(const glm::vec3& boxMin, const glm::vec3& boxMax) { return glm::length(boxMax - boxMin) * 0.5f; }
 
 // The level to draw: the first whose threshold `coverage` reaches; -1 below
 // the last threshold (MSFT_lod draws nothing there; a last threshold of 0

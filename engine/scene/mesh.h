@@ -43,7 +43,7 @@ struct Primitive {
 // Primitives that are levels of detail of one object (glTF MSFT_lod): one level is drawn at a time.
 struct LodGroup {
   std::vector<float> coverage;  // per level, the least screen coverage it is drawn at (MSFT_screencoverage)
-  glm::vec3 boundsMin{0.0f};    // world space, of the finest level
+  glm::vec3 boundsMin{0.0f};    // world space, of all its levels
   glm::vec3 boundsMax{0.0f};
 };
 

@@ -48,7 +48,8 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
   engine::RenderGraph graph;
   const engine::ImageHandle output = target.importOutput(graph);
   const engine::TerrainPass::Output scene =
-      terrain_.add(graph, {target.extent(), terrainMesh_.get(), uniforms_.get(), frame, settings_.terrainDetail, &sky_});
+      terrain_.add(graph, {target.extent(), terrainMesh_.get(), uniforms_.get(),
+                           engine::viewPointOf(camera, engine::aspectOf(target.extent()), settings_.terrainDetail), &sky_});
   engine::ImageHandle hdr = scene.color;
   hdr = cloudsRenderer_.add(graph, hdr, scene.depth, clouds(), {uniforms_.get(), frame, seconds, frames_, settings_.quality});
   const bool captureHdr = capture && capture->hdr;

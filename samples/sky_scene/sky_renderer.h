@@ -1,12 +1,12 @@
 #pragma once
-// The sky scene's frame: sky, terrain and tonemap passes assembled into a
-// render graph each frame, drawn into any RenderTarget.
+// The sky scene's frame: the terrain-and-sky pass, the clouds and the
+// tonemap assembled into a render graph each frame, drawn into any RenderTarget.
 #include <filesystem>
 #include <memory>
 
 #include "engine/graph/transient_pool.h"
 #include "engine/passes/frame_uniforms.h"
-#include "engine/passes/sky_pass.h"
+#include "engine/passes/sky_background.h"
 #include "engine/passes/terrain_pass.h"
 #include "engine/passes/tonemap_pass.h"
 #include "engine/platform/frame_recorder.h"
@@ -49,7 +49,7 @@ class SkyRenderer {
   engine::GpuContext& context_;
   SceneSettings settings_;
   engine::FrameUniformBuffer uniforms_;
-  engine::SkyPass sky_;
+  engine::SkyBackground sky_;
   engine::TerrainPass terrain_;
   engine::TonemapPass tonemap_;
   engine::TransientPool transients_;

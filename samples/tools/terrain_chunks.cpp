@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <string>
 
 namespace terrain {
 namespace {
@@ -48,7 +49,8 @@ class MeshBuilder {
 
 ChunkMesh chunkMesh(const Heightfield& field, const ChunkRect& chunk, int step) {
   if (step < 1 || (step > 1 && (step % 2 != 0 || chunk.width % step != 0 || chunk.depth % step != 0)))
-    throw std::invalid_argument("terrain chunk: a level's step must be 1, or even and divide the chunk");
+    throw std::invalid_argument("terrain chunk " + std::to_string(chunk.width) + "x" + std::to_string(chunk.depth) +
+                                ": a level's step must be 1, or even and divide both sides (got " + std::to_string(step) + ")");
   MeshBuilder builder(field);
   const int iEnd = chunk.i0 + chunk.width, jEnd = chunk.j0 + chunk.depth;
   for (int j = jEnd - step; j >= chunk.j0; j -= step)

@@ -9,10 +9,9 @@
 
 namespace terrain {
 
-// The heightfield: n x n heights, row after row (rows along +z), cells of `spacing` metres.
+// The heightfield: n x n heights, row after row (rows along +z).
 struct Heightfield {
   int n = 0;
-  float spacing = 1.0f;
   std::vector<float> heights;
   float at(int i, int j) const { return heights[static_cast<std::size_t>(j) * n + i]; }
 };

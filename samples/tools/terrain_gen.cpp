@@ -124,7 +124,6 @@ int appendAccessor(tinygltf::Model& model, int view, int componentType, int type
 
 // The heightfield's vertices, row after row (n per row, rows along +z).
 struct GridVertices {
-  int n = 0;
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> uvs;
   std::vector<uint8_t> colors;  // RGBA8, linear
@@ -173,7 +172,8 @@ std::vector<double> levelCoverage(const std::vector<float>& errors, float radius
   std::vector<double> coverage;
   for (std::size_t k = 1; k < errors.size(); ++k) {
     const float distance = errors[k] * cot * static_cast<float>(s.lodViewportHeight) / (2.0f * s.lodPixelError);
-    const float c = engine::screenCoverage(radius, distance, cot, aspect);
+    // No error: the finer level is never needed (coverage never reaches 2).
+    const float c = errors[k] == 0.0f ? 2.0f : engine::screenCoverage(radius, distance, cot, aspect);
     coverage.push_back(coverage.empty() ? c : std::min<double>(c, coverage.back()));
   }
   coverage.push_back(0.0);  // the coarsest level at any distance
@@ -209,7 +209,7 @@ int addChunk(tinygltf::Model& model, const GridVertices& grid, const terrain::He
   if (nodes.size() > 1) {
     tinygltf::Value::Array ids, coverage;
     for (std::size_t k = 1; k < nodes.size(); ++k) ids.emplace_back(nodes[k]);
-    for (double c : levelCoverage(errors, glm::length(hi - lo) * 0.5f, s)) coverage.emplace_back(c);
+    for (double c : levelCoverage(errors, engine::boundingRadius(lo, hi), s)) coverage.emplace_back(c);
     tinygltf::Value::Object lod{{"ids", tinygltf::Value(ids)}};
     base.extensions["MSFT_lod"] = tinygltf::Value(lod);
     base.extras = tinygltf::Value(tinygltf::Value::Object{{"MSFT_screencoverage", tinygltf::Value(coverage)}});
@@ -252,7 +252,6 @@ int main(int argc, char** argv) {
     for (int i = 0; i < n; ++i) at(i, j) = std::max(heightAt(s, xzOf(i, j)), static_cast<float>(s.waterLevel));
 
   GridVertices grid;
-  grid.n = n;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const glm::vec2 xz = xzOf(i, j);
@@ -278,7 +277,7 @@ int main(int argc, char** argv) {
   material.name = "terrain";
   material.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
   model.materials.push_back(material);
-  terrain::Heightfield field{n, spacing, heights};
+  terrain::Heightfield field{n, heights};
   std::vector<std::size_t> trianglesPerLevel(static_cast<std::size_t>(s.lodLevels), 0);
   model.scenes.push_back({});
   const int cells = n - 1;

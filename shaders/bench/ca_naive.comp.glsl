@@ -34,11 +34,10 @@ bool neighbourhood(ivec3 p, uint b) {
 }
 
 // The two-stage random event of one voxel (shared/clouds_interface.h).
-bool fires(uint v, ivec3 p, uint stream, uint levels, uint threshold) {
-  if (threshold == 0u) return false;
-  uint word = uint(p.z * size.y + p.y) * ((uint(size.x) + 31u) / 32u) + uint(p.x) / 32u;
-  return caCandidates(1u << (uint(p.x) % 32u), pc.random.z, word, stream, levels) != 0u &&
-         caFires(pc.random.x, v, stream, levels, threshold);
+bool fires(uint v, ivec3 p, uint stream, uint threshold) {
+  uint word = uint(p.z * size.y + p.y) * caWordsPerRow(uint(size.x)) + uint(p.x) / 32u;
+  return caVoxelFires(pc.random.x, pc.random.z, word, uint(p.x) % 32u, v, stream, caStreamLevels(pc.thresholds.w, stream),
+                      threshold);
 }
 
 void main() {
@@ -52,9 +51,9 @@ void main() {
   bool fAct = neighbourhood(p, 1u), fExt = neighbourhood(p, 3u);
   uint code = codes[v];
   uint growth = code & 0xffu, extinction = (code >> 8u) & 0xffu;
-  bool rAct = fires(v, p, kStreamAct, (pc.thresholds.w >> 8u) & 0xffu, growth * pc.thresholds.y);
-  bool rHum = fires(v, p, kStreamHum, pc.thresholds.w & 0xffu, growth * pc.thresholds.x);
-  bool rExt = fires(v, p, kStreamExt, pc.thresholds.w >> 16u, extinction * pc.thresholds.z);
+  bool rAct = fires(v, p, kStreamAct, growth * pc.thresholds.y);
+  bool rHum = fires(v, p, kStreamHum, growth * pc.thresholds.x);
+  bool rExt = fires(v, p, kStreamExt, extinction * pc.thresholds.z);
   uint delay = pc.random.y;
   bool dissolve = delay == 0u ? ext : timer == 1u;
   bool actN = !act && hum && (fAct || rAct);

@@ -46,7 +46,7 @@ uint codeByte(uvec4 low, uvec4 high, uint bit) {
 // The bits of the group's words that are voxels of the grid (padding stays 0).
 uvec4 validBits(uint gx) {
   uvec4 word = gx * kWordsPerGroup + uvec4(0u, 1u, 2u, 3u);
-  uint realWords = (sizeX + 31u) / 32u;
+  uint realWords = caWordsPerRow(sizeX);
   uint tail = sizeX & 31u;
   uvec4 valid = mix(uvec4(0u), uvec4(0xffffffffu), lessThan(word, uvec4(realWords)));
   uint last = tail != 0u ? (1u << tail) - 1u : 0xffffffffu;
@@ -59,7 +59,8 @@ uvec4 validBits(uint gx) {
 void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, uint firstWord, uint voxelBase,
                   inout uvec4 rAct, inout uvec4 rHum, inout uvec4 rExt) {
   uint stepKey = pc.random.x, wordKey = pc.random.w;
-  uint levelsHum = pc.thresholds.w & 0xffu, levelsAct = (pc.thresholds.w >> 8u) & 0xffu, levelsExt = pc.thresholds.w >> 16u;
+  uint levelsHum = caStreamLevels(pc.thresholds.w, kStreamHum), levelsAct = caStreamLevels(pc.thresholds.w, kStreamAct);
+  uint levelsExt = caStreamLevels(pc.thresholds.w, kStreamExt);
   // Unrolled so every vector component index is a constant (no private-memory spills).
   [[unroll]] for (uint j = 0u; j < kWordsPerGroup; ++j) {
     uint word = firstWord + j;
@@ -159,7 +160,7 @@ void main() {
     uvec4 needExt = pc.thresholds.z != 0u ? ~ext & cld & ~fExt & extinctionMask : uvec4(0u);
     if (any(notEqual(needAct | needHum | needExt, uvec4(0u))))
       randomEvents(needAct, needHum, needExt, here * kWordsPerGroup,
-                   (uint(z) * sizeY + uint(y)) * ((sizeX + 31u) / 32u) + gx * kWordsPerGroup,
+                   (uint(z) * sizeY + uint(y)) * caWordsPerRow(sizeX) + gx * kWordsPerGroup,
                    (uint(z) * sizeY + uint(y)) * sizeX + gx * kWordsPerGroup * 32u, rAct, rHum, rExt);
   }
 

@@ -29,7 +29,7 @@ uint cldWord(int w, int y, int z) {
 
 void main() {
   ivec3 size = ivec3(pc.size.xyz);
-  uint realWords = (pc.size.x + 31u) / 32u;
+  uint realWords = caWordsPerRow(pc.size.x);
   rowsPerPlane = pc.kernel.z;
   uint id = gl_GlobalInvocationID.x;
   if (id >= realWords * uint(size.y * size.z)) return;

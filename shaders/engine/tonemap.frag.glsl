@@ -5,7 +5,6 @@
 layout(set = 0, binding = 0) uniform sampler2D hdrColor;
 layout(push_constant) uniform Push { TonemapPush tonemap; };
 
-layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 outColor;
 
 // Narkowicz's fit of the ACES filmic curve.

@@ -26,7 +26,7 @@ SHARED_CONST(uint, kMaxScatteringOctaves, 8u);
 // Drawing one cloud: its box is rasterised (back faces) and ray marched.
 struct CloudDrawPush {
   vec4 boxMin;     // xyz world metres, w: transmittance at which the march stops
-  vec4 boxSize;    // xyz metres, w: samples per voxel (along the ray's dominant axis, marchStepLength)
+  vec4 boxSize;    // xyz metres, w: samples per cell along the axis whose cells the ray crosses fastest (marchStepLength)
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
   vec4 phase;      // x: g1, y: g2, z: weight of lobe 2, w: jitter amplitude (0 or 1)
   uvec4 march;     // x: max steps, y: frame index, zw: render-target size in pixels

@@ -75,6 +75,20 @@ SHARED_FUNCTION bool caFires(uint stepKey, uint voxel, uint stream, uint levels,
   return (caRandom(stepKey, voxel, stream) >> levels) < threshold;
 }
 
+// Voxel by voxel (the CPU oracle, the naive baseline): whether the voxel
+// at bit `bit` of word `word` fires; `voxel` is its linear index.
+SHARED_FUNCTION bool caVoxelFires(uint stepKey, uint wordKey, uint word, uint bit, uint voxel, uint stream, uint levels,
+                                  uint threshold) {
+  return threshold != 0u && caCandidates(1u << bit, wordKey, word, stream, levels) != 0u &&
+         caFires(stepKey, voxel, stream, levels, threshold);
+}
+
+// 32-voxel words per row of a grid X voxels wide (the numbering of `word` above).
+SHARED_FUNCTION uint caWordsPerRow(uint sizeX) { return (sizeX + 31u) / 32u; }
+
+// The candidate levels of `stream` from CaStepPush::thresholds.w (8 bits a stream, in stream order).
+SHARED_FUNCTION uint caStreamLevels(uint packed, uint stream) { return (packed >> (8u * stream)) & 0xffu; }
+
 // Whole cells layer y moves downwind during step t, for a rate in 16.16
 // fixed-point cells per step (at most one cell per step).
 SHARED_FUNCTION uint caWindShift(uint rateFixed, uint step) {
@@ -99,7 +113,7 @@ struct CaStepPush {
   uvec4 size;        // X, Y, Z, words per row (padded)
   uvec4 planes;      // words per plane, timer planes, T_ext, rule
   uvec4 random;      // step key, step, wind on, word key (caWordKey)
-  uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit); candidate levels hum | act << 8 | ext << 16
+  uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit); w: candidate levels (caStreamLevels)
 };
 
 // Smoothing cld into a density: one invocation per state word (32 voxels).

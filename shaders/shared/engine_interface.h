@@ -19,7 +19,6 @@ struct FrameUniforms {
   vec4 viewport;         // width, height, 1/width, 1/height (of the HDR target)
   vec4 fog;              // x: aerial-perspective density per metre, y: its height falloff per metre
   vec4 time;             // x: seconds, y: frame index
-  vec4 lens;             // x: cot(fovY / 2), y: aspect (width / height)
 };
 
 // Terrain: per draw.

@@ -32,7 +32,7 @@ TEST_F(GraphExecutionTest, ComputeThenSampleThenReadback) {
   desc.colorFormats = {HeadlessTarget::kFormat};
   // The shader's specialization constant was not given.
   testing_support::expectThrowContaining<std::logic_error>([&] { createGraphicsPipeline(context(), desc); },
-                                                           "1 specialization constants");
+                                                           "have ids {0} but 0 values were given");
   desc.fragmentConstants = {3};
   const Pipeline sample = createGraphicsPipeline(context(), desc);
   const DeviceHandle<VkSampler> sampler = createSampler(context(), {VK_FILTER_NEAREST}, "nearest");

@@ -20,7 +20,7 @@ auto noop = [](const PassResources&, const Handles&, VkCommandBuffer) {};
 
 // Expects `f` to throw std::logic_error whose message contains every fragment.
 void expectMisuse(const std::function<void()>& f, std::initializer_list<const char*> fragments) {
-  const std::string message = testing_support::expectThrowContaining<std::logic_error>(f, *fragments.begin());
+  const std::string message = testing_support::expectThrowContaining<std::logic_error>(f, "");
   for (const char* fragment : fragments)
     EXPECT_NE(message.find(fragment), std::string::npos) << "message '" << message << "' lacks '" << fragment << "'";
 }

@@ -93,7 +93,8 @@ TEST(LevelOfDetail, DistantGroupsDrawCoarserLevelsAndDetailMovesTheSwitch) {
   EXPECT_EQ(drawnLevel(20.0f, 1.0f), 1);   // 0.0099
   EXPECT_EQ(drawnLevel(100.0f, 1.0f), 2);  // 0.0004
   EXPECT_EQ(drawnLevel(20.0f, 10.0f), 0);  // detail 10 keeps the finest level out to ~28
-  EXPECT_EQ(drawnLevel(100.0f, 0.1f), 2);
+  EXPECT_EQ(drawnLevel(10.0f, 1.0f), 1);   // 0.04
+  EXPECT_EQ(drawnLevel(10.0f, 0.1f), 2);   // detail 0.1 switches to the coarsest level at ~9
 }
 
 }  // namespace

@@ -219,7 +219,28 @@ TEST_F(GltfLoaderTest, MsftLodIdsMustNameNodes) {
   LodFile lod;
   lod.gltf.doc()["nodes"][lod.base]["extensions"]["MSFT_lod"]["ids"] = {lod.coarser1, 99};
   lod.gltf.write(file("lod_bad.gltf"), false);
-  expectError(file("lod_bad.gltf"), "MSFT_lod: id 1 names no node");
+  expectError(file("lod_bad.gltf"), "MSFT_lod: ids[1] = 99 names no node (the file has 4)");
+  lod.gltf.doc()["nodes"][lod.base]["extensions"]["MSFT_lod"]["ids"] = {lod.coarser1, lod.base};
+  lod.gltf.write(file("lod_self.gltf"), false);
+  expectError(file("lod_self.gltf"), "ids[1] = 0 names the node itself");
+}
+
+TEST_F(GltfLoaderTest, AStandInIsDrawnOnlyAsItsLevelEvenWhenItIsAChild) {
+  LodFile lod;
+  lod.gltf.doc()["nodes"][lod.base]["extras"] = {{"MSFT_screencoverage", {0.5, 0.1, 0.0}}};
+  lod.gltf.doc()["nodes"][lod.parent]["children"] = {lod.base, lod.coarser2};  // a coarser level listed as a child too
+  lod.gltf.scene({lod.parent});
+  lod.gltf.write(file("lod_child.gltf"), false);
+  const GltfLoadResult result = loadGltf(file("lod_child.gltf"));
+  ASSERT_EQ(result.mesh.primitives.size(), 3u);
+  for (const Primitive& p : result.mesh.primitives) EXPECT_EQ(p.lodGroup, 0);
+}
+
+TEST_F(GltfLoaderTest, ASceneNamingAMissingNodeFailsClearly) {
+  LodFile lod;
+  lod.gltf.scene({lod.parent, 42});
+  lod.gltf.write(file("missing_node.gltf"), false);
+  expectError(file("missing_node.gltf"), "node 42 does not exist");
 }
 
 TEST_F(GltfLoaderTest, MissingFile) { expectError(file("nowhere.glb"), "no such file"); }

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <set>
 
+#include <glm/glm.hpp>
+
 namespace terrain {
 namespace {
 
@@ -43,10 +45,12 @@ TEST(TerrainChunks, EveryLevelTilesItsChunkFacingUpWithAFullResolutionEdge) {
         if (p[k].i == rect.i0 || p[k].i == rect.i0 + rect.width || p[k].j == rect.j0 || p[k].j == rect.j0 + rect.depth)
           edge.insert(p[k]);
       }
-      // Twice the area, positive when the triangle faces +y (x = i, z = j).
-      const long twice = long(p[1].j - p[0].j) * (p[2].i - p[0].i) - long(p[1].i - p[0].i) * (p[2].j - p[0].j);
-      ASSERT_GT(twice, 0) << "step " << step << " triangle " << t / 3;
-      area += twice;
+      // The face normal in engine axes (x = i, y = height, z = j) must point up (the renderer culls back faces).
+      glm::vec3 corner[3];
+      for (int k = 0; k < 3; ++k) corner[k] = glm::vec3(float(p[k].i), f.at(p[k].i, p[k].j), float(p[k].j));
+      const glm::vec3 normal = glm::cross(corner[1] - corner[0], corner[2] - corner[0]);
+      ASSERT_GT(normal.y, 0.0f) << "step " << step << " triangle " << t / 3;
+      area += std::lround(normal.y);  // twice the triangle's area seen from above
     }
     EXPECT_EQ(area, 2L * rect.width * rect.depth) << "step " << step;  // no gaps, no overlaps
     EXPECT_EQ(edge.size(), std::size_t(2 * (rect.width + rect.depth))) << "every edge vertex, at step " << step;

@@ -60,7 +60,7 @@ const engine::Pipeline& CloudMarchPass::pipelineFor(const MultipleScattering& mu
   const int octaves = multiple.octaves;
   if (octaves < 1 || octaves > static_cast<int>(shared::kMaxScatteringOctaves))
     throw std::logic_error("cloud march: " + std::to_string(octaves) + " multiple-scattering octaves");
-  const bool halving = multiple.attenuation == 0.5;
+  const bool halving = octaves > 1 && multiple.attenuation == 0.5;  // one octave never raises the light
   std::optional<engine::Pipeline>& pipeline = pipelines_[static_cast<std::size_t>(octaves - 1)][halving ? 1 : 0];
   if (!pipeline) {
     engine::GraphicsPipelineDesc desc;

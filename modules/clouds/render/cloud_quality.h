@@ -11,7 +11,7 @@ class JsonObject;
 namespace clouds {
 
 struct CloudQuality {
-  double samplesPerVoxel = 1.0;       // raymarch samples per cell along the ray's dominant axis
+  double samplesPerVoxel = 1.0;       // raymarch samples per cell, along the axis whose cells a ray crosses fastest
   unsigned maxSteps = 1024;           // raymarch lattice steps per pixel and cloud at most (a safety cap)
   double lightScale = 0.5;            // light-volume resolution: 1, 1/2 or 1/4 of the density grid
   double lightUpdateInterval = 0.1;   // seconds between light updates while the density changes (0: every frame)

@@ -28,7 +28,7 @@ void CpuAutomaton::step(const CaState& in, CaState& out, uint32_t step) const {
   const GridSize& g = config_.size;
   const std::vector<Offset>& offsets = neighbourOffsets(config_.rule);
   const uint32_t key = shared::caStepKey(config_.seed, step), wordKey = shared::caWordKey(key);
-  const uint32_t wordsPerRow = (g.x + 31) / 32;
+  const uint32_t wordsPerRow = shared::caWordsPerRow(g.x);
   const uint32_t actLevels = field_.actLevels(), humLevels = field_.humLevels(), extLevels = field_.extLevels();
   const uint32_t delay = config_.extinctionDelay;
 
@@ -58,10 +58,9 @@ void CpuAutomaton::step(const CaState& in, CaState& out, uint32_t step) const {
           fExt = fExt || in.ext[n];
         }
         // The voxel's bit in its 32-voxel word, the words numbered row by row.
-        const uint32_t word = (uint32_t(z) * g.y + uint32_t(y)) * wordsPerRow + uint32_t(x) / 32u, bit = 1u << (x % 32);
+        const uint32_t word = (uint32_t(z) * g.y + uint32_t(y)) * wordsPerRow + uint32_t(x) / 32u, bit = x % 32;
         auto fires = [&](uint32_t stream, uint32_t levels, uint32_t threshold) {
-          return threshold != 0 && shared::caCandidates(bit, wordKey, word, stream, levels) != 0 &&
-                 shared::caFires(key, v, stream, levels, threshold);
+          return shared::caVoxelFires(key, wordKey, word, bit, v, stream, levels, threshold);
         };
         const bool rAct = fires(shared::kStreamAct, actLevels, field_.actThreshold(v));
         const bool rHum = fires(shared::kStreamHum, humLevels, field_.humThreshold(v));

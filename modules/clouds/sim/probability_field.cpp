@@ -22,6 +22,10 @@ uint32_t candidateLevels(uint32_t unit) {
 uint32_t ProbabilityField::humLevels() const { return candidateLevels(humUnit); }
 uint32_t ProbabilityField::actLevels() const { return candidateLevels(actUnit); }
 uint32_t ProbabilityField::extLevels() const { return candidateLevels(extUnit); }
+uint32_t ProbabilityField::packedLevels() const {
+  return humLevels() << (8 * shared::kStreamHum) | actLevels() << (8 * shared::kStreamAct) |
+         extLevels() << (8 * shared::kStreamExt);
+}
 
 ProbabilityField ProbabilityField::build(const CaConfig& config) {
   const GridSize& size = config.size;

@@ -28,7 +28,7 @@ struct ProbabilityField {
   uint32_t humLevels() const;
   uint32_t actLevels() const;
   uint32_t extLevels() const;
-  uint32_t packedLevels() const { return humLevels() | actLevels() << 8 | extLevels() << 16; }
+  uint32_t packedLevels() const;
 };
 
 // The threshold unit for a code of 255 to mean probability `p` (exactly 0 for p = 0).

@@ -1,4 +1,4 @@
-#include "engine/passes/sky_pass.h"
+#include "engine/passes/sky_background.h"
 
 #include "engine/gpu/descriptors.h"
 #include "engine/passes/engine_shaders.h"
@@ -6,7 +6,7 @@
 
 namespace engine {
 
-SkyPass::SkyPass(GpuContext& context) {
+SkyBackground::SkyBackground(GpuContext& context) {
   GraphicsPipelineDesc desc;
   desc.name = "sky";
   desc.vertexSpirv = engineShader("sky.vert");
@@ -18,7 +18,7 @@ SkyPass::SkyPass(GpuContext& context) {
   pipeline_ = createGraphicsPipeline(context, desc);
 }
 
-void SkyPass::draw(VkCommandBuffer cmd, VkBuffer frameUniforms) const {
+void SkyBackground::draw(VkCommandBuffer cmd, VkBuffer frameUniforms) const {
   pipeline_.bind(cmd);
   DescriptorWriter(pipeline_).buffer(0, frameUniforms).push(cmd);
   vkCmdDraw(cmd, 3, 1, 0, 0);
