@@ -29,7 +29,10 @@ vec3 skyRadiance(vec3 dir, FrameUniforms frame) {
   vec3 sun = frame.sunDirection.xyz;
   float up = clamp(dir.y, -1.0, 1.0);
   // Horizon band thins upwards; below the horizon fade to a darker haze.
-  float t = pow(max(up, 0.0), 0.45);
+  // up^0.45 by a least-squares fit in sqrt(up), up^(1/4) and up (within 0.0022
+  // on [0, 1]): two square roots cost lavapipe far less than pow.
+  float u = max(up, 0.0), s2 = sqrt(u), s4 = sqrt(s2);
+  float t = 1.006662 * s2 + 0.078262 * s4 - 0.087035 * u;
   vec3 sky = mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, t);
   sky = mix(sky, frame.skyHorizon.rgb * 0.55, smoothstep(0.0, -0.25, up));
   // Forward-scattering glow around the sun, stronger near the horizon.

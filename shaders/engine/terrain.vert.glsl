@@ -10,15 +10,27 @@ layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
 layout(location = 3) in vec4 color;
 
-layout(location = 0) out vec3 outNormal;
-layout(location = 1) out vec2 outUv;
-layout(location = 2) out vec4 outColor;
+// Lit vertex colour for the front and the back face: at the terrain's cell
+// sizes diffuse light varies too little across a triangle to need
+// per-pixel normals, and lavapipe pays for every per-pixel instruction.
+layout(location = 0) out vec3 outLitFront;
+layout(location = 1) out vec3 outLitBack;
+layout(location = 2) out vec2 outUv;
 layout(location = 3) out vec4 outHaze;  // rgb: haze colour, a: haze amount
 
+// Lambert from the sun plus a hemispherical ambient from the sky, for unit normal n.
+vec3 lighting(vec3 n) {
+  vec3 sun = frame.sunDirection.xyz;
+  float lambert = max(dot(n, sun), 0.0) * smoothstep(-0.05, 0.05, sun.y);
+  vec3 ambient = mix(frame.skyHorizon.rgb * 0.4, frame.skyZenith.rgb, 0.5 + 0.5 * n.y);
+  return frame.sunRadiance.rgb * lambert + ambient;
+}
+
 void main() {
-  outNormal = normal;
+  vec3 n = normalize(normal);
+  outLitFront = color.rgb * lighting(n);
+  outLitBack = color.rgb * lighting(-n);
   outUv = uv;
-  outColor = color;
   // Aerial perspective varies slowly across a triangle: evaluated per vertex.
   vec3 toVertex = position - frame.cameraPosition.xyz;
   float haze = hazeAmount(length(toVertex), position.y, frame);
