@@ -1,5 +1,3 @@
-#include <numeric>
-
 #include "engine/gpu/context.h"
 #include "engine/gpu/pipeline.h"
 #include "engine/gpu/vk_check.h"
@@ -15,21 +13,7 @@ Pipeline createGraphicsPipeline(GpuContext& context, const GraphicsPipelineDesc&
   pipeline.buildLayout(context, stages, desc.pushConstantSize);
   if (!stages[0].specializationIds.empty())
     throw std::logic_error("pipeline '" + desc.name + "': vertex-shader specialization constants are not supported");
-  std::vector<uint32_t> expectedIds(desc.fragmentConstants.size());
-  std::iota(expectedIds.begin(), expectedIds.end(), 0u);
-  if (stages[1].specializationIds != expectedIds) {
-    std::string ids;
-    for (uint32_t id : stages[1].specializationIds) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
-    throw std::logic_error("pipeline '" + desc.name + "': the fragment shader's specialization constants have ids {" + ids +
-                           "} but " + std::to_string(desc.fragmentConstants.size()) +
-                           " values were given (for ids 0, 1, ...)");
-  }
-  std::vector<VkSpecializationMapEntry> entries;
-  for (uint32_t i = 0; i < desc.fragmentConstants.size(); ++i)
-    entries.push_back({i, i * static_cast<uint32_t>(sizeof(uint32_t)), sizeof(uint32_t)});
-  const VkSpecializationInfo specialization{static_cast<uint32_t>(entries.size()), entries.data(),
-                                            desc.fragmentConstants.size() * sizeof(uint32_t),
-                                            desc.fragmentConstants.data()};
+  const Specialization specialization(stages[1], desc.fragmentConstants, desc.name);
 
   DeviceHandle<VkShaderModule> vertex = createShaderModule(context, desc.vertexSpirv, desc.name + ".vert");
   DeviceHandle<VkShaderModule> fragment = createShaderModule(context, desc.fragmentSpirv, desc.name + ".frag");
@@ -37,7 +21,7 @@ Pipeline createGraphicsPipeline(GpuContext& context, const GraphicsPipelineDesc&
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vertex.get(),
        "main", nullptr},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT,
-       fragment.get(), "main", entries.empty() ? nullptr : &specialization},
+       fragment.get(), "main", specialization.info()},
   };
 
   const VkVertexInputBindingDescription vertexBinding{0, desc.vertexLayout.stride, VK_VERTEX_INPUT_RATE_VERTEX};

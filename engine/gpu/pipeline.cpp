@@ -1,6 +1,7 @@
 #include "engine/gpu/pipeline.h"
 
 #include <algorithm>
+#include <numeric>
 
 #include "engine/gpu/context.h"
 #include "engine/gpu/vk_check.h"
@@ -95,6 +96,22 @@ void Pipeline::dispatch(VkCommandBuffer cmd, uint32_t threadsX, uint32_t threads
   vkCmdDispatch(cmd, groups(threadsX, localSize_[0]), groups(threadsY, localSize_[1]), groups(threadsZ, localSize_[2]));
 }
 
+Specialization::Specialization(const ShaderReflection& stage, std::span<const uint32_t> values,
+                               const std::string& pipelineName)
+    : values_(values.begin(), values.end()) {
+  std::vector<uint32_t> expectedIds(values.size());
+  std::iota(expectedIds.begin(), expectedIds.end(), 0u);
+  if (stage.specializationIds != expectedIds) {
+    std::string ids;
+    for (uint32_t id : stage.specializationIds) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+    throw std::logic_error("pipeline '" + pipelineName + "': the shader's specialization constants have ids {" + ids +
+                           "} but " + std::to_string(values.size()) + " values were given (for ids 0, 1, ...)");
+  }
+  for (uint32_t i = 0; i < values_.size(); ++i)
+    entries_.push_back({i, i * static_cast<uint32_t>(sizeof(uint32_t)), sizeof(uint32_t)});
+  info_ = {static_cast<uint32_t>(entries_.size()), entries_.data(), values_.size() * sizeof(uint32_t), values_.data()};
+}
+
 Pipeline createComputePipeline(GpuContext& context, const ComputePipelineDesc& desc) {
   const ShaderReflection reflection = reflectStage(desc.spirv, desc.name, VK_SHADER_STAGE_COMPUTE_BIT);
   if (reflection.localSize != desc.localSize)
@@ -111,6 +128,8 @@ Pipeline createComputePipeline(GpuContext& context, const ComputePipelineDesc& d
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = module.get();
   info.stage.pName = "main";
+  const Specialization specialization(reflection, desc.constants, desc.name);
+  info.stage.pSpecializationInfo = specialization.info();
   info.layout = pipeline.layout_.get();
   VkPipeline handle;
   VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &handle));

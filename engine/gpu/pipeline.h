@@ -73,6 +73,9 @@ struct ComputePipelineDesc {
   std::span<const uint32_t> spirv;
   std::array<uint32_t, 3> localSize{1, 1, 1};  // what the C++ side dispatches for
   uint32_t pushConstantSize = 0;               // sizeof the push-constant struct, or 0
+  // Specialization constants, 32 bits each: element i for constant_id i.
+  // They must name exactly the shader's constants.
+  std::vector<uint32_t> constants;
 };
 
 enum class BlendMode {
@@ -108,6 +111,20 @@ struct GraphicsPipelineDesc {
 
 Pipeline createComputePipeline(GpuContext& context, const ComputePipelineDesc& desc);
 Pipeline createGraphicsPipeline(GpuContext& context, const GraphicsPipelineDesc& desc);
+
+// A stage's specialization constants: `values[i]` for constant_id i, after
+// checking (std::logic_error naming the pipeline) that the shader declares
+// exactly ids 0 .. values.size() - 1.
+class Specialization {
+ public:
+  Specialization(const ShaderReflection& stage, std::span<const uint32_t> values, const std::string& pipelineName);
+  const VkSpecializationInfo* info() const { return entries_.empty() ? nullptr : &info_; }
+
+ private:
+  std::vector<VkSpecializationMapEntry> entries_;
+  std::vector<uint32_t> values_;
+  VkSpecializationInfo info_{};
+};
 
 // Building blocks shared by the two pipeline builders.
 DeviceHandle<VkShaderModule> createShaderModule(GpuContext& context, std::span<const uint32_t> spirv,

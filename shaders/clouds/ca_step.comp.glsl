@@ -19,6 +19,10 @@ layout(set = 0, binding = 4) readonly buffer WindRates { uint windRates[]; };
 // Two bit planes: growth code != 0, extinction code != 0 (where events can happen).
 layout(set = 0, binding = 5) readonly buffer EventMasks { uvec4 eventMasks[]; };
 layout(push_constant) uniform Push { CaStepPush pc; };
+// Per cloud, fixed for its life: specialization constants, so the timer
+// loops have constant bounds and the rule's branches fold away.
+layout(constant_id = 0) const uint kTimerBits = 0u;  // planes of the extinction timer (BitLayout::timerBits)
+layout(constant_id = 1) const uint kRule = kRuleFan2014;
 
 uint sizeX, sizeY, sizeZ, groupsPerRow, groupsPerPlane, rowsPerPlane, zeroRow;
 
@@ -114,7 +118,6 @@ void main() {
   int y = int(rowIndex % sizeY), z = int(rowIndex / sizeY);
 
   // Source rows after advection, for the cell's own row and the rule's neighbours.
-  uint rule = pc.planes.w;
   uint centre = sourceRow(y, z), below = sourceRow(y - 1, z), upwind = sourceRow(y, z - 1);
   bool first = gx == 0u, last = gx + 1u == groupsPerRow;
 
@@ -136,11 +139,11 @@ void main() {
                load(kPlaneAct, upwind, gx);
   uvec4 fExt = shiftPlus(ext, extAfter, 1u) | shiftMinus(ext, extBefore, 1u) | load(kPlaneExt, below, gx) |
                load(kPlaneExt, upwind, gx);
-  if (rule != kRuleFan2014) {
+  if (kRule != kRuleFan2014) {
     uint above = sourceRow(y + 1, z);
     fAct |= load(kPlaneAct, above, gx);
     fExt |= load(kPlaneExt, above, gx);
-    if (rule == kRuleDobashi) {
+    if (kRule == kRuleDobashi) {
       uint downwind = sourceRow(y, z + 1), upwind2 = sourceRow(y, z - 2), downwind2 = sourceRow(y, z + 2);
       uint below2 = sourceRow(y - 2, z);
       fAct |= shiftPlus(act, actAfter, 2u) | shiftMinus(act, actBefore, 2u) | load(kPlaneAct, downwind, gx) |
@@ -164,19 +167,19 @@ void main() {
                    (uint(z) * sizeY + uint(y)) * sizeX + gx * kWordsPerGroup * 32u, rAct, rHum, rExt);
   }
 
-  // The extinction timer, bit-sliced over timerBits planes (read twice rather
+  // The extinction timer, bit-sliced over kTimerBits planes (read twice rather
   // than kept in a private array, which lavapipe would spill to memory).
-  uint timerBits = pc.planes.y, delay = pc.planes.z;
+  uint delay = pc.planes.z;
   uvec4 counting = uvec4(0u), aboveOne = uvec4(0u), timer0 = uvec4(0u);
-  for (uint b = 0u; b < timerBits; ++b) {
+  [[unroll]] for (uint b = 0u; b < kTimerBits; ++b) {
     uvec4 plane = load(kPlaneTimer0 + b, centre, gx);
     counting |= plane;
     if (b == 0u) timer0 = plane; else aboveOne |= plane;
   }
-  uvec4 dissolve = timerBits == 0u ? ext : timer0 & ~aboveOne;  // T_ext = 0: eq. 8; else timer == 1
+  uvec4 dissolve = kTimerBits == 0u ? ext : timer0 & ~aboveOne;  // T_ext = 0: eq. 8; else timer == 1
   uvec4 start = ext & ~counting;
   uvec4 borrow = counting;  // subtract one where the timer runs, load T_ext where it starts
-  for (uint b = 0u; b < timerBits; ++b) {
+  [[unroll]] for (uint b = 0u; b < kTimerBits; ++b) {
     uvec4 plane = load(kPlaneTimer0 + b, centre, gx);
     uvec4 decremented = plane ^ borrow;
     borrow &= ~plane;

@@ -111,7 +111,7 @@ SHARED_FUNCTION uint caWindShift(uint rateFixed, uint step) {
 // One CA step.
 struct CaStepPush {
   uvec4 size;        // X, Y, Z, words per row (padded)
-  uvec4 planes;      // words per plane, timer planes, T_ext, rule
+  uvec4 planes;      // words per plane, unused, T_ext, unused (timer planes and rule are specialization constants)
   uvec4 random;      // step key, step, wind on, word key (caWordKey)
   uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit); w: candidate levels (caStreamLevels)
 };

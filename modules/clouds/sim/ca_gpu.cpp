@@ -10,21 +10,31 @@ static_assert(static_cast<uint32_t>(NeighbourRule::Dobashi) == shared::kRuleDoba
 static_assert(static_cast<uint32_t>(NeighbourRule::DobashiWind) == shared::kRuleDobashiWind);
 static_assert(static_cast<uint32_t>(NeighbourRule::Fan2014) == shared::kRuleFan2014);
 
-CaStepKernel::CaStepKernel(engine::GpuContext& context)
-    : pipeline_(engine::createComputePipeline(
-          context, {"ca_step", cloudShader("ca_step.comp"), {shared::kCaWorkgroupSize, 1, 1}, sizeof(shared::CaStepPush)})) {}
+CaStepKernel::CaStepKernel(engine::GpuContext& context) : context_(context) {}
+
+const engine::Pipeline& CaStepKernel::pipelineFor(uint32_t timerBits, NeighbourRule rule) const {
+  const auto ruleIndex = static_cast<uint32_t>(rule);
+  std::optional<engine::Pipeline>& pipeline = pipelines_.at(timerBits).at(ruleIndex);
+  if (!pipeline)
+    pipeline = engine::createComputePipeline(
+        context_, {"ca_step (" + std::to_string(timerBits) + " timer bits, rule " + std::to_string(ruleIndex) + ")",
+                   cloudShader("ca_step.comp"), {shared::kCaWorkgroupSize, 1, 1}, sizeof(shared::CaStepPush),
+                   {timerBits, ruleIndex}});
+  return *pipeline;
+}
 
 void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, const CaConfig& config,
                           const ProbabilityField& field, uint32_t step) const {
   const BitLayout layout = BitLayout::of(config.size, config.extinctionDelay);
   shared::CaStepPush push{};
   push.size = {config.size.x, config.size.y, config.size.z, layout.wordsPerRow};
-  push.planes = {layout.wordsPerPlane, layout.timerBits, config.extinctionDelay, static_cast<uint32_t>(config.rule)};
+  push.planes = {layout.wordsPerPlane, 0u, config.extinctionDelay, 0u};
   const uint32_t stepKey = shared::caStepKey(config.seed, step);
   push.random = {stepKey, step, config.wind.enabled ? 1u : 0u, shared::caWordKey(stepKey)};
   push.thresholds = {field.humUnit, field.actUnit, field.extUnit, field.packedLevels()};
-  pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_)
+  const engine::Pipeline& pipeline = pipelineFor(layout.timerBits, config.rule);
+  pipeline.bind(cmd);
+  engine::DescriptorWriter(pipeline)
       .buffer(0, buffers.stateIn)
       .buffer(1, buffers.stateOut)
       .buffer(2, buffers.growthCodes)
@@ -32,8 +42,8 @@ void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, con
       .buffer(4, buffers.windRates)
       .buffer(5, buffers.eventMasks)
       .push(cmd);
-  pipeline_.push(cmd, push);
-  pipeline_.dispatch(cmd, layout.wordsPerPlane / shared::kWordsPerGroup);  // one group of 4 words per invocation
+  pipeline.push(cmd, push);
+  pipeline.dispatch(cmd, layout.wordsPerPlane / shared::kWordsPerGroup);  // one group of 4 words per invocation
 }
 
 }  // namespace clouds

@@ -5,9 +5,13 @@
 // VkDevice and synchronisation can drive it directly.
 #include <vulkan/vulkan.h>
 
+#include <array>
+#include <optional>
+
 #include "engine/gpu/pipeline.h"
 #include "modules/clouds/sim/ca_config.h"
 #include "modules/clouds/sim/probability_field.h"
+#include "shared/clouds_interface.h"
 
 namespace engine {
 class GpuContext;
@@ -34,7 +38,12 @@ class CaStepKernel {
               const ProbabilityField& field, uint32_t step) const;
 
  private:
-  engine::Pipeline pipeline_;
+  // One pipeline per timer-plane count and rule (specialization constants
+  // of the step), made on first use: a scene's clouds share one or two.
+  const engine::Pipeline& pipelineFor(uint32_t timerBits, NeighbourRule rule) const;
+
+  engine::GpuContext& context_;
+  mutable std::array<std::array<std::optional<engine::Pipeline>, 3>, shared::kMaxTimerBits + 1> pipelines_;
 };
 
 }  // namespace clouds
