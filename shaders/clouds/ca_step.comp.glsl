@@ -23,6 +23,10 @@ layout(push_constant) uniform Push { CaStepPush pc; };
 // loops have constant bounds and the rule's branches fold away.
 layout(constant_id = 0) const uint kTimerBits = 0u;  // planes of the extinction timer (BitLayout::timerBits)
 layout(constant_id = 1) const uint kRule = kRuleFan2014;
+// Candidate levels of the random streams (caCandidates): constant trip counts.
+layout(constant_id = 2) const uint kLevelsHum = 0u;
+layout(constant_id = 3) const uint kLevelsAct = 0u;
+layout(constant_id = 4) const uint kLevelsExt = 0u;
 
 uint sizeX, sizeY, sizeZ, groupsPerRow, groupsPerPlane, rowsPerPlane, zeroRow;
 
@@ -63,14 +67,12 @@ uvec4 validBits(uint gx) {
 void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, uint firstWord, uint voxelBase,
                   inout uvec4 rAct, inout uvec4 rHum, inout uvec4 rExt) {
   uint stepKey = pc.random.x, wordKey = pc.random.w;
-  uint levelsHum = caStreamLevels(pc.thresholds.w, kStreamHum), levelsAct = caStreamLevels(pc.thresholds.w, kStreamAct);
-  uint levelsExt = caStreamLevels(pc.thresholds.w, kStreamExt);
   // Unrolled so every vector component index is a constant (no private-memory spills).
   [[unroll]] for (uint j = 0u; j < kWordsPerGroup; ++j) {
     uint word = firstWord + j;
-    uint candidateAct = caCandidates(needAct[j], wordKey, word, kStreamAct, levelsAct);
-    uint candidateHum = caCandidates(needHum[j], wordKey, word, kStreamHum, levelsHum);
-    uint candidateExt = caCandidates(needExt[j], wordKey, word, kStreamExt, levelsExt);
+    uint candidateAct = caCandidates(needAct[j], wordKey, word, kStreamAct, kLevelsAct);
+    uint candidateHum = caCandidates(needHum[j], wordKey, word, kStreamHum, kLevelsHum);
+    uint candidateExt = caCandidates(needExt[j], wordKey, word, kStreamExt, kLevelsExt);
     if ((candidateAct | candidateHum | candidateExt) == 0u) continue;
     uint codeIndex = (centreWord + j) * 2u;
     uvec4 growthLow = growthCodes[codeIndex], growthHigh = growthCodes[codeIndex + 1u];
@@ -80,7 +82,7 @@ void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, 
     uint firedHum = 0u;
     for (uint todo = candidateHum; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
-      if (caFires(stepKey, voxelWord + bit, kStreamHum, levelsHum, codeByte(growthLow, growthHigh, bit) * pc.thresholds.x))
+      if (caFires(stepKey, voxelWord + bit, kStreamHum, kLevelsHum, codeByte(growthLow, growthHigh, bit) * pc.thresholds.x))
         firedHum |= 1u << bit;
     }
     uint firedAct = 0u, firedExt = 0u;
@@ -90,10 +92,10 @@ void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, 
       for (uint todo = rare; todo != 0u; todo &= todo - 1u) {
         uint bit = uint(findLSB(todo)), mask = 1u << bit, voxel = voxelWord + bit;
         if ((candidateAct & mask) != 0u &&
-            caFires(stepKey, voxel, kStreamAct, levelsAct, codeByte(growthLow, growthHigh, bit) * pc.thresholds.y))
+            caFires(stepKey, voxel, kStreamAct, kLevelsAct, codeByte(growthLow, growthHigh, bit) * pc.thresholds.y))
           firedAct |= mask;
         if ((candidateExt & mask) != 0u &&
-            caFires(stepKey, voxel, kStreamExt, levelsExt, codeByte(extLow, extHigh, bit) * pc.thresholds.z))
+            caFires(stepKey, voxel, kStreamExt, kLevelsExt, codeByte(extLow, extHigh, bit) * pc.thresholds.z))
           firedExt |= mask;
       }
     }

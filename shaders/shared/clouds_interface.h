@@ -113,7 +113,7 @@ struct CaStepPush {
   uvec4 size;        // X, Y, Z, words per row (padded)
   uvec4 planes;      // words per plane, unused, T_ext, unused (timer planes and rule are specialization constants)
   uvec4 random;      // step key, step, wind on, word key (caWordKey)
-  uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit); w: candidate levels (caStreamLevels)
+  uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit); w unused (the levels are specialization constants)
 };
 
 // Smoothing cld into a density: one invocation per state word (32 voxels).

@@ -12,15 +12,20 @@ static_assert(static_cast<uint32_t>(NeighbourRule::Fan2014) == shared::kRuleFan2
 
 CaStepKernel::CaStepKernel(engine::GpuContext& context) : context_(context) {}
 
-const engine::Pipeline& CaStepKernel::pipelineFor(uint32_t timerBits, NeighbourRule rule) const {
+const engine::Pipeline& CaStepKernel::pipelineFor(uint32_t timerBits, NeighbourRule rule, const ProbabilityField& field) const {
   const auto ruleIndex = static_cast<uint32_t>(rule);
-  std::optional<engine::Pipeline>& pipeline = pipelines_.at(timerBits).at(ruleIndex);
-  if (!pipeline)
-    pipeline = engine::createComputePipeline(
-        context_, {"ca_step (" + std::to_string(timerBits) + " timer bits, rule " + std::to_string(ruleIndex) + ")",
-                   cloudShader("ca_step.comp"), {shared::kCaWorkgroupSize, 1, 1}, sizeof(shared::CaStepPush),
-                   {timerBits, ruleIndex}});
-  return *pipeline;
+  const std::vector<uint32_t> constants = {timerBits, ruleIndex, field.humLevels(), field.actLevels(), field.extLevels()};
+  auto found = pipelines_.find(constants);
+  if (found == pipelines_.end()) {
+    std::string name = "ca_step (";
+    for (uint32_t c : constants) name += (name.back() == '(' ? "" : ", ") + std::to_string(c);
+    found = pipelines_
+                .emplace(constants, engine::createComputePipeline(context_, {name + ")", cloudShader("ca_step.comp"),
+                                                                              {shared::kCaWorkgroupSize, 1, 1},
+                                                                              sizeof(shared::CaStepPush), constants}))
+                .first;
+  }
+  return found->second;
 }
 
 void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, const CaConfig& config,
@@ -31,8 +36,8 @@ void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, con
   push.planes = {layout.wordsPerPlane, 0u, config.extinctionDelay, 0u};
   const uint32_t stepKey = shared::caStepKey(config.seed, step);
   push.random = {stepKey, step, config.wind.enabled ? 1u : 0u, shared::caWordKey(stepKey)};
-  push.thresholds = {field.humUnit, field.actUnit, field.extUnit, field.packedLevels()};
-  const engine::Pipeline& pipeline = pipelineFor(layout.timerBits, config.rule);
+  push.thresholds = {field.humUnit, field.actUnit, field.extUnit, 0u};
+  const engine::Pipeline& pipeline = pipelineFor(layout.timerBits, config.rule, field);
   pipeline.bind(cmd);
   engine::DescriptorWriter(pipeline)
       .buffer(0, buffers.stateIn)

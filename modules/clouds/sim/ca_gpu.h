@@ -5,8 +5,8 @@
 // VkDevice and synchronisation can drive it directly.
 #include <vulkan/vulkan.h>
 
-#include <array>
-#include <optional>
+#include <map>
+#include <vector>
 
 #include "engine/gpu/pipeline.h"
 #include "modules/clouds/sim/ca_config.h"
@@ -38,12 +38,13 @@ class CaStepKernel {
               const ProbabilityField& field, uint32_t step) const;
 
  private:
-  // One pipeline per timer-plane count and rule (specialization constants
-  // of the step), made on first use: a scene's clouds share one or two.
-  const engine::Pipeline& pipelineFor(uint32_t timerBits, NeighbourRule rule) const;
+  // One pipeline per timer-plane count, rule and candidate levels
+  // (specialization constants of the step, in that order), made on first
+  // use: a scene's clouds share one or a few.
+  const engine::Pipeline& pipelineFor(uint32_t timerBits, NeighbourRule rule, const ProbabilityField& field) const;
 
   engine::GpuContext& context_;
-  mutable std::array<std::array<std::optional<engine::Pipeline>, 3>, shared::kMaxTimerBits + 1> pipelines_;
+  mutable std::map<std::vector<uint32_t>, engine::Pipeline> pipelines_;
 };
 
 }  // namespace clouds
