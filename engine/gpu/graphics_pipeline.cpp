@@ -13,7 +13,7 @@ Pipeline createGraphicsPipeline(GpuContext& context, const GraphicsPipelineDesc&
   pipeline.buildLayout(context, stages, desc.pushConstantSize);
   if (!stages[0].specializationIds.empty())
     throw std::logic_error("pipeline '" + desc.name + "': vertex-shader specialization constants are not supported");
-  const Specialization specialization(stages[1], desc.fragmentConstants, desc.name);
+  const Specialization specialization(stages[1], desc.constants, desc.name);
 
   DeviceHandle<VkShaderModule> vertex = createShaderModule(context, desc.vertexSpirv, desc.name + ".vert");
   DeviceHandle<VkShaderModule> fragment = createShaderModule(context, desc.fragmentSpirv, desc.name + ".frag");

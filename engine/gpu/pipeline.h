@@ -106,7 +106,7 @@ struct GraphicsPipelineDesc {
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
   // The fragment shader's specialization constants, 32 bits each: element i
   // for constant_id i. They must name exactly the shader's constants.
-  std::vector<uint32_t> fragmentConstants;
+  std::vector<uint32_t> constants;
 };
 
 Pipeline createComputePipeline(GpuContext& context, const ComputePipelineDesc& desc);

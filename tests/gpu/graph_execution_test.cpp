@@ -33,7 +33,7 @@ TEST_F(GraphExecutionTest, ComputeThenSampleThenReadback) {
   // The shader's specialization constant was not given.
   testing_support::expectThrowContaining<std::logic_error>([&] { createGraphicsPipeline(context(), desc); },
                                                            "have ids {0} but 0 values were given");
-  desc.fragmentConstants = {3};
+  desc.constants = {3};
   const Pipeline sample = createGraphicsPipeline(context(), desc);
   const DeviceHandle<VkSampler> sampler = createSampler(context(), {VK_FILTER_NEAREST}, "nearest");
   HeadlessTarget target(context(), {kSize, kSize});

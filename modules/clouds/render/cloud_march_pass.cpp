@@ -43,7 +43,22 @@ VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const engine::shared
   return {{x0, y0}, {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
 }
 
-CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : context_(context) {
+namespace {
+
+engine::GraphicsPipelineDesc marchPipeline() {
+  engine::GraphicsPipelineDesc desc;
+  desc.name = "cloud march";
+  desc.vertexSpirv = engine::engineShader("fullscreen.vert");
+  desc.fragmentSpirv = cloudShader("cloud_march.frag");
+  desc.pushConstantSize = sizeof(shared::CloudDrawPush);
+  desc.colorFormats = {CloudMarchPass::kTargetFormat};
+  desc.blend = engine::BlendMode::AddScaledByTransmittance;
+  return desc;
+}
+
+}  // namespace
+
+CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : pipelines_(context, marchPipeline()) {
   densitySampler_ = engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
                                                     VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
@@ -61,19 +76,7 @@ const engine::Pipeline& CloudMarchPass::pipelineFor(const MultipleScattering& mu
   if (octaves < 1 || octaves > static_cast<int>(shared::kMaxScatteringOctaves))
     throw std::logic_error("cloud march: " + std::to_string(octaves) + " multiple-scattering octaves");
   const bool halving = octaves > 1 && multiple.attenuation == 0.5;  // one octave never raises the light
-  std::optional<engine::Pipeline>& pipeline = pipelines_[static_cast<std::size_t>(octaves - 1)][halving ? 1 : 0];
-  if (!pipeline) {
-    engine::GraphicsPipelineDesc desc;
-    desc.name = "cloud march (" + std::to_string(octaves) + (halving ? " halving" : "") + " octaves)";
-    desc.vertexSpirv = engine::engineShader("fullscreen.vert");
-    desc.fragmentSpirv = cloudShader("cloud_march.frag");
-    desc.pushConstantSize = sizeof(shared::CloudDrawPush);
-    desc.colorFormats = {kTargetFormat};
-    desc.blend = engine::BlendMode::AddScaledByTransmittance;
-    desc.fragmentConstants = {static_cast<uint32_t>(octaves), halving ? 1u : 0u};
-    pipeline = engine::createGraphicsPipeline(context_, desc);
-  }
-  return *pipeline;
+  return pipelines_.get({static_cast<uint32_t>(octaves), halving ? 1u : 0u});
 }
 
 engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target,

@@ -1,12 +1,10 @@
 #pragma once
 // The clouds pass: each cloud's box ray marched in a full-screen draw limited
 // by a scissor to the box's projection, far to near, blended over the target.
-#include <array>
-#include <optional>
 #include <vector>
 
 #include "engine/gpu/device_handle.h"
-#include "engine/gpu/pipeline.h"
+#include "engine/gpu/pipeline_variants.h"
 #include "engine/graph/render_graph.h"
 #include "engine/passes/frame_formats.h"
 #include "modules/clouds/render/cloud_instance.h"
@@ -33,11 +31,10 @@ class CloudMarchPass {
 
  private:
   // The pipeline for an octave count and whether a = 1/2 (specialization
-  // constants of the march), created on first use: scenes use one or two.
+  // constants of the march): scenes use one or two.
   const engine::Pipeline& pipelineFor(const MultipleScattering& multiple) const;
 
-  engine::GpuContext& context_;
-  mutable std::array<std::array<std::optional<engine::Pipeline>, 2>, shared::kMaxScatteringOctaves> pipelines_;
+  engine::PipelineVariants<engine::GraphicsPipelineDesc> pipelines_;
   engine::DeviceHandle<VkSampler> densitySampler_;  // linear, transparent-black border
   engine::DeviceHandle<VkSampler> clampSampler_;    // linear, clamp to edge (light)
   engine::DeviceHandle<VkSampler> depthSampler_;    // nearest

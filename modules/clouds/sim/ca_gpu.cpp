@@ -10,23 +10,8 @@ static_assert(static_cast<uint32_t>(NeighbourRule::Dobashi) == shared::kRuleDoba
 static_assert(static_cast<uint32_t>(NeighbourRule::DobashiWind) == shared::kRuleDobashiWind);
 static_assert(static_cast<uint32_t>(NeighbourRule::Fan2014) == shared::kRuleFan2014);
 
-CaStepKernel::CaStepKernel(engine::GpuContext& context) : context_(context) {}
-
-const engine::Pipeline& CaStepKernel::pipelineFor(uint32_t timerBits, NeighbourRule rule, const ProbabilityField& field) const {
-  const auto ruleIndex = static_cast<uint32_t>(rule);
-  const std::vector<uint32_t> constants = {timerBits, ruleIndex, field.humLevels(), field.actLevels(), field.extLevels()};
-  auto found = pipelines_.find(constants);
-  if (found == pipelines_.end()) {
-    std::string name = "ca_step (";
-    for (uint32_t c : constants) name += (name.back() == '(' ? "" : ", ") + std::to_string(c);
-    found = pipelines_
-                .emplace(constants, engine::createComputePipeline(context_, {name + ")", cloudShader("ca_step.comp"),
-                                                                              {shared::kCaWorkgroupSize, 1, 1},
-                                                                              sizeof(shared::CaStepPush), constants}))
-                .first;
-  }
-  return found->second;
-}
+CaStepKernel::CaStepKernel(engine::GpuContext& context)
+    : pipelines_(context, {"ca_step", cloudShader("ca_step.comp"), {shared::kCaWorkgroupSize, 1, 1}, sizeof(shared::CaStepPush)}) {}
 
 void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, const CaConfig& config,
                           const ProbabilityField& field, uint32_t step) const {
@@ -37,7 +22,9 @@ void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, con
   const uint32_t stepKey = shared::caStepKey(config.seed, step);
   push.random = {stepKey, step, config.wind.enabled ? 1u : 0u, shared::caWordKey(stepKey)};
   push.thresholds = {field.humUnit, field.actUnit, field.extUnit, 0u};
-  const engine::Pipeline& pipeline = pipelineFor(layout.timerBits, config.rule, field);
+  // What the cloud fixes for its life, in the shader's constant_id order.
+  const engine::Pipeline& pipeline = pipelines_.get(
+      {layout.timerBits, static_cast<uint32_t>(config.rule), field.humLevels(), field.actLevels(), field.extLevels()});
   pipeline.bind(cmd);
   engine::DescriptorWriter(pipeline)
       .buffer(0, buffers.stateIn)

@@ -5,10 +5,8 @@
 // VkDevice and synchronisation can drive it directly.
 #include <vulkan/vulkan.h>
 
-#include <map>
-#include <vector>
 
-#include "engine/gpu/pipeline.h"
+#include "engine/gpu/pipeline_variants.h"
 #include "modules/clouds/sim/ca_config.h"
 #include "modules/clouds/sim/probability_field.h"
 #include "shared/clouds_interface.h"
@@ -38,13 +36,9 @@ class CaStepKernel {
               const ProbabilityField& field, uint32_t step) const;
 
  private:
-  // One pipeline per timer-plane count, rule and candidate levels
-  // (specialization constants of the step, in that order), made on first
-  // use: a scene's clouds share one or a few.
-  const engine::Pipeline& pipelineFor(uint32_t timerBits, NeighbourRule rule, const ProbabilityField& field) const;
-
-  engine::GpuContext& context_;
-  mutable std::map<std::vector<uint32_t>, engine::Pipeline> pipelines_;
+  // One per timer-plane count, rule and candidate levels (specialization
+  // constants of the step): a scene's clouds share one or a few.
+  engine::PipelineVariants<engine::ComputePipelineDesc> pipelines_;
 };
 
 }  // namespace clouds
