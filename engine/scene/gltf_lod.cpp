@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "engine/scene/input_error.h"
+#include "engine/scene/level_of_detail.h"
 
 namespace engine {
 
@@ -38,7 +39,7 @@ std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, int index, std:
   if (!valid) {
     warnings.push_back(where + "needs extras.MSFT_screencoverage with " + std::to_string(levels) +
                        " non-increasing numbers >= 0; drawing its first level only");
-    lod.coverage.assign(levels, 2.0f);  // coverage never exceeds 1
+    lod.coverage.assign(levels, kNeverCovered);
     lod.coverage[0] = 0.0f;
   }
   return lod;

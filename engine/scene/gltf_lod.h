@@ -20,7 +20,7 @@ struct NodeLod {
 // The levels of node `index`, or nothing without MSFT_lod. Ids that name no
 // node, the node itself or one node twice throw InputError; missing or
 // malformed coverage gives a warning and draws level 0 only (coverage 0 for
-// it, 2 for the rest: never reached).
+// it, kNeverCovered for the rest).
 std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, int index, std::vector<std::string>& warnings);
 
 }  // namespace engine

@@ -11,6 +11,9 @@
 
 namespace engine {
 
+// A coverage threshold no object reaches (coverage is at most 1): the level is never drawn.
+inline constexpr float kNeverCovered = 2.0f;
+
 // The share of the viewport's area covered by a sphere of `radius` at
 // `distance` from the eye (1 when the eye is inside it), for a perspective
 // projection with cot(fovY / 2) = `cotHalfFovY` and width / height = `aspect`.

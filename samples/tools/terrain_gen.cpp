@@ -172,8 +172,8 @@ std::vector<double> levelCoverage(const std::vector<float>& errors, float radius
   std::vector<double> coverage;
   for (std::size_t k = 1; k < errors.size(); ++k) {
     const float distance = errors[k] * cot * static_cast<float>(s.lodViewportHeight) / (2.0f * s.lodPixelError);
-    // No error: the finer level is never needed (coverage never reaches 2).
-    const float c = errors[k] == 0.0f ? 2.0f : engine::screenCoverage(radius, distance, cot, aspect);
+    // No error: the finer level is never needed.
+    const float c = errors[k] == 0.0f ? engine::kNeverCovered : engine::screenCoverage(radius, distance, cot, aspect);
     coverage.push_back(coverage.empty() ? c : std::min<double>(c, coverage.back()));
   }
   coverage.push_back(0.0);  // the coarsest level at any distance
