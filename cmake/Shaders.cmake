@@ -11,6 +11,8 @@
 function(vkclouds_embed_shaders target)
   cmake_parse_arguments(ARG "" "FUNCTION" "SOURCES" ${ARGN})
   set(spirv_files "")
+  # glslang does not create the output's folder (a lone `--target` build has nothing else that would).
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/spirv)
   foreach(source ${ARG_SOURCES})
     get_filename_component(source ${source} ABSOLUTE)
     get_filename_component(file_name ${source} NAME)

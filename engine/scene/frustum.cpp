@@ -23,8 +23,9 @@ bool Frustum::intersects(const glm::vec3& boxMin, const glm::vec3& boxMax) const
   return true;
 }
 
-ViewPoint viewPointOf(const Camera& camera, float aspect, float detail) {
-  return {camera.projection(aspect) * camera.view(), camera.position, camera.cotHalfFovY(), aspect, detail};
+ViewPoint viewPointOf(const Camera& camera, glm::vec2 viewport, float detail) {
+  const float aspect = viewport.x / viewport.y;
+  return {camera.projection(aspect) * camera.view(), camera.position, camera.cotHalfFovY(), aspect, viewport.y, detail};
 }
 
 std::vector<uint32_t> visibleFrontToBack(const std::vector<Primitive>& primitives, const std::vector<LodGroup>& groups,
@@ -34,7 +35,13 @@ std::vector<uint32_t> visibleFrontToBack(const std::vector<Primitive>& primitive
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const glm::vec3 centre = (groups[g].boundsMin + groups[g].boundsMax) * 0.5f;
     const float radius = boundingRadius(groups[g].boundsMin, groups[g].boundsMax);
-    const float coverage = screenCoverage(radius, glm::length(centre - view.eye), view.cotHalfFovY, view.aspect);
+    // A level's pixel error grows with the viewport's height: on a screen of
+    // h lines it matches that of the reference height h_ref at distance
+    // d h_ref / h, so that is the distance its thresholds are read at.
+    float distance = glm::length(centre - view.eye);
+    if (groups[g].viewportHeight > 0.0f && view.viewportHeight > 0.0f)
+      distance *= groups[g].viewportHeight / view.viewportHeight;
+    const float coverage = screenCoverage(radius, distance, view.cotHalfFovY, view.aspect);
     levels[g] = selectLevel(groups[g].coverage, coverage * view.detail);
   }
   std::vector<std::pair<float, uint32_t>> visible;

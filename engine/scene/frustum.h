@@ -36,10 +36,11 @@ struct ViewPoint {
   glm::vec3 eye{0.0f};
   float cotHalfFovY = 1.0f;  // cot(fovY / 2)
   float aspect = 1.0f;       // width / height
+  float viewportHeight = 0.0f;  // pixels; 0: unknown (levels ignore LodGroup::viewportHeight)
   float detail = 1.0f;       // scales the screen coverage: above 1 keeps finer levels further away
 };
 
-ViewPoint viewPointOf(const Camera& camera, float aspect, float detail);
+ViewPoint viewPointOf(const Camera& camera, glm::vec2 viewport, float detail);
 
 // Indices of the primitives to draw: in the frustum, and of the level their
 // group's screen coverage selects (engine/scene/level_of_detail.h), nearest

@@ -107,7 +107,7 @@ class Loader {
       addNodeMesh(node, world, {});
     } else {
       const auto group = static_cast<int32_t>(result_.mesh.lodGroups.size());
-      result_.mesh.lodGroups.push_back({lod->coverage});
+      result_.mesh.lodGroups.push_back({lod->coverage, lod->viewportHeight});
       addNodeMesh(node, world, {group, 0});
       for (std::size_t k = 0; k < lod->coarser.size(); ++k) {
         const tinygltf::Node& standIn = model_.nodes[lod->coarser[k]];

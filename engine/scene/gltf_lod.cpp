@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/scene/input_error.h"
 #include "engine/scene/level_of_detail.h"
@@ -42,6 +43,11 @@ std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, int index, std:
     lod.coverage.assign(levels, kNeverCovered);
     lod.coverage[0] = 0.0f;
   }
+  const tinygltf::Value& height = node.extras.Get("lod_viewport_height");
+  if (height.IsNumber() && height.GetNumberAsDouble() > 0.0 && std::isfinite(height.GetNumberAsDouble()))
+    lod.viewportHeight = static_cast<float>(height.GetNumberAsDouble());
+  else if (node.extras.Has("lod_viewport_height"))
+    warnings.push_back(where + "extras.lod_viewport_height must be a positive number of pixels; ignoring it");
   return lod;
 }
 

@@ -43,6 +43,10 @@ struct Primitive {
 // Primitives that are levels of detail of one object (glTF MSFT_lod): one level is drawn at a time.
 struct LodGroup {
   std::vector<float> coverage;  // per level, the least screen coverage it is drawn at (MSFT_screencoverage)
+  // The viewport height (pixels) the thresholds were chosen for, so a level
+  // keeps its pixel error on any screen (visibleFrontToBack); 0: thresholds
+  // taken as they are, whatever the resolution.
+  float viewportHeight = 0.0f;
   glm::vec3 boundsMin{0.0f};    // world space, of all its levels
   glm::vec3 boundsMax{0.0f};
 };

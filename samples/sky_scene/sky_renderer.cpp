@@ -49,7 +49,7 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
   const engine::ImageHandle output = target.importOutput(graph);
   const engine::TerrainPass::Output scene =
       terrain_.add(graph, {target.extent(), terrainMesh_.get(), uniforms_.get(),
-                           engine::viewPointOf(camera, engine::aspectOf(target.extent()), settings_.terrainDetail), &sky_});
+                           engine::viewPointOf(camera, {target.extent().width, target.extent().height}, settings_.terrainDetail), &sky_});
   engine::ImageHandle hdr = scene.color;
   hdr = cloudsRenderer_.add(graph, hdr, scene.depth, clouds(), {uniforms_.get(), frame, seconds, frames_, settings_.quality});
   const bool captureHdr = capture && capture->hdr;

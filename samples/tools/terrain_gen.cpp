@@ -212,7 +212,9 @@ int addChunk(tinygltf::Model& model, const GridVertices& grid, const terrain::He
     for (double c : levelCoverage(errors, engine::boundingRadius(lo, hi), s)) coverage.emplace_back(c);
     tinygltf::Value::Object lod{{"ids", tinygltf::Value(ids)}};
     base.extensions["MSFT_lod"] = tinygltf::Value(lod);
-    base.extras = tinygltf::Value(tinygltf::Value::Object{{"MSFT_screencoverage", tinygltf::Value(coverage)}});
+    base.extras = tinygltf::Value(tinygltf::Value::Object{
+        {"MSFT_screencoverage", tinygltf::Value(coverage)},
+        {"lod_viewport_height", tinygltf::Value(static_cast<double>(s.lodViewportHeight))}});
   }
   return nodes.front();
 }

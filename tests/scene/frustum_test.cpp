@@ -21,8 +21,8 @@ glm::mat4 originCamera() {
   return camera.projection(16.0f / 9.0f) * camera.view();
 }
 
-ViewPoint originView(float detail = 1.0f) {
-  return {originCamera(), glm::vec3(0.0f), 1.0f / std::tan(glm::radians(30.0f)), 16.0f / 9.0f, detail};
+ViewPoint originView(float detail = 1.0f, float viewportHeight = 0.0f) {
+  return {originCamera(), glm::vec3(0.0f), 1.0f / std::tan(glm::radians(30.0f)), 16.0f / 9.0f, viewportHeight, detail};
 }
 
 Primitive box(glm::vec3 centre, float halfSize, int32_t group = -1, uint32_t level = 0) {
@@ -79,12 +79,12 @@ TEST(LevelOfDetail, DistantGroupsDrawCoarserLevelsAndDetailMovesTheSwitch) {
   // One object in three levels, ahead of the camera; radius sqrt(3) of a unit box.
   std::vector<LodGroup> groups(1);
   groups[0].coverage = {0.05f, 0.005f, 0.0f};
-  auto drawnLevel = [&](float distance, float detail) {
+  auto drawnLevel = [&](float distance, float detail, float viewportHeight = 0.0f) {
     groups[0].boundsMin = glm::vec3(-1, -1, -distance - 1);
     groups[0].boundsMax = glm::vec3(1, 1, -distance + 1);
     const glm::vec3 centre(0, 0, -distance);
     const std::vector<Primitive> levels = {box(centre, 1, 0, 0), box(centre, 1, 0, 1), box(centre, 1, 0, 2), box(centre, 1)};
-    const std::vector<uint32_t> order = visibleFrontToBack(levels, groups, originView(detail));
+    const std::vector<uint32_t> order = visibleFrontToBack(levels, groups, originView(detail, viewportHeight));
     EXPECT_EQ(order.size(), 2u) << distance;  // one level and the primitive outside any group
     return order.empty() ? -1 : static_cast<int>(order.front() == 3 ? order.back() : order.front());
   };
@@ -95,6 +95,15 @@ TEST(LevelOfDetail, DistantGroupsDrawCoarserLevelsAndDetailMovesTheSwitch) {
   EXPECT_EQ(drawnLevel(20.0f, 10.0f), 0);  // detail 10 keeps the finest level out to ~28
   EXPECT_EQ(drawnLevel(10.0f, 1.0f), 1);   // 0.04
   EXPECT_EQ(drawnLevel(10.0f, 0.1f), 2);   // detail 0.1 switches to the coarsest level at ~9
+
+  // Thresholds set for 720 lines: a level's pixel error halves on 360 lines,
+  // so it holds out to twice the distance (the switch to level 1 at ~8.9 moves to ~4.5).
+  groups[0].viewportHeight = 720.0f;
+  EXPECT_EQ(drawnLevel(7.0f, 1.0f, 720.0f), 0);
+  EXPECT_EQ(drawnLevel(7.0f, 1.0f, 360.0f), 1);
+  EXPECT_EQ(drawnLevel(7.0f, 1.0f, 1440.0f), 0);
+  EXPECT_EQ(drawnLevel(14.0f, 1.0f, 1440.0f), 0);  // the switch moves out to ~17.8
+  EXPECT_EQ(drawnLevel(7.0f, 1.0f), 0) << "an unknown viewport height leaves the thresholds as they are";
 }
 
 }  // namespace

@@ -215,6 +215,26 @@ TEST_F(GltfLoaderTest, MsftLodWithoutUsableCoverageDrawsItsFirstLevel) {
   }
 }
 
+TEST_F(GltfLoaderTest, MsftLodReadsTheViewportHeightItsThresholdsWereSetFor) {
+  LodFile lod;
+  lod.gltf.doc()["nodes"][lod.base]["extras"] = {{"MSFT_screencoverage", {0.5, 0.1, 0.0}}, {"lod_viewport_height", 720}};
+  lod.gltf.write(file("lod_height.gltf"), false);
+  GltfLoadResult result = loadGltf(file("lod_height.gltf"));
+  EXPECT_TRUE(result.warnings.empty());
+  ASSERT_EQ(result.mesh.lodGroups.size(), 1u);
+  EXPECT_EQ(result.mesh.lodGroups[0].viewportHeight, 720.0f);
+
+  for (const nlohmann::json& bad : {nlohmann::json(-1), nlohmann::json(0), nlohmann::json("720")}) {
+    lod.gltf.doc()["nodes"][lod.base]["extras"]["lod_viewport_height"] = bad;
+    lod.gltf.write(file("lod_height_bad.gltf"), false);
+    result = loadGltf(file("lod_height_bad.gltf"));
+    ASSERT_EQ(result.warnings.size(), 1u) << bad;
+    EXPECT_NE(result.warnings[0].find("lod_viewport_height must be a positive number"), std::string::npos) << result.warnings[0];
+    EXPECT_EQ(result.mesh.lodGroups[0].viewportHeight, 0.0f) << "ignored: thresholds taken as they are";
+    EXPECT_EQ(result.mesh.lodGroups[0].coverage, (std::vector<float>{0.5f, 0.1f, 0.0f}));
+  }
+}
+
 TEST_F(GltfLoaderTest, MsftLodIdsMustNameNodes) {
   LodFile lod;
   lod.gltf.doc()["nodes"][lod.base]["extensions"]["MSFT_lod"]["ids"] = {lod.coarser1, 99};
