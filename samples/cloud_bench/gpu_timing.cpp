@@ -2,11 +2,23 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+
+#include <sys/resource.h>
 
 #include "engine/gpu/barriers.h"
 
 namespace bench {
 namespace {
+
+double processCpuMs() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto ms = [](const timeval& t) { return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_usec) * 1e-3; };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
+}  // namespace
 
 Timing summarise(std::vector<double> samples) {
   Timing timing;
@@ -18,22 +30,41 @@ Timing summarise(std::vector<double> samples) {
   return timing;
 }
 
-}  // namespace
+double medianRatio(const std::vector<double>& numerators, const std::vector<double>& denominators) {
+  if (numerators.size() != denominators.size() || numerators.empty())
+    throw std::logic_error("medianRatio: " + std::to_string(numerators.size()) + " numerators for " +
+                           std::to_string(denominators.size()) + " denominators");
+  std::vector<double> ratios;
+  for (std::size_t i = 0; i < numerators.size(); ++i) ratios.push_back(numerators[i] / denominators[i]);
+  return summarise(ratios).medianMs;
+}
 
-Timing timeGpu(engine::FrameRecorder& recorder, int warmup, int iterations,
-               const std::function<void(VkCommandBuffer, int)>& record) {
+std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, int warmup, int rounds,
+                                               const std::vector<RecordFunction>& kernels) {
   VkCommandBuffer cmd = recorder.begin();
-  for (int i = 0; i < warmup + iterations; ++i) {
-    const uint32_t scope = i >= warmup ? recorder.timer().begin(cmd, "run") : UINT32_MAX;
-    record(cmd, i);
-    recorder.timer().end(cmd, scope);
-    engine::computeToComputeBarrier(cmd);
-  }
+  for (int i = 0; i < warmup + rounds; ++i)
+    for (const RecordFunction& record : kernels) {
+      const uint32_t scope = i >= warmup ? recorder.timer().begin(cmd, "run") : UINT32_MAX;
+      record(cmd, i);
+      recorder.timer().end(cmd, scope);
+      engine::computeToComputeBarrier(cmd);
+    }
   recorder.submit();
   recorder.finish();
-  std::vector<double> samples;
-  for (const engine::ScopeTime& t : recorder.lastTimings()) samples.push_back(t.milliseconds);
-  return summarise(samples);
+  std::vector<std::vector<double>> samples(kernels.size());
+  const std::vector<engine::ScopeTime>& times = recorder.lastTimings();
+  for (std::size_t t = 0; t < times.size(); ++t) samples[t % kernels.size()].push_back(times[t].milliseconds);
+  return samples;
+}
+
+Timing timeGpu(engine::FrameRecorder& recorder, int warmup, int iterations, const RecordFunction& record) {
+  // The warm-up runs alone first: on lavapipe it includes compiling the shader.
+  if (warmup > 0) timeGpuRounds(recorder, warmup, 0, {record});
+  const double cpuStart = processCpuMs();
+  auto after = [&](VkCommandBuffer cmd, int i) { record(cmd, warmup + i); };
+  Timing timing = summarise(timeGpuRounds(recorder, 0, iterations, {after})[0]);
+  if (iterations > 0) timing.cpuMs = (processCpuMs() - cpuStart) / iterations;
+  return timing;
 }
 
 Timing timeCpu(int warmup, int iterations, const std::function<void(int)>& work) {

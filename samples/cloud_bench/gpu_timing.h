@@ -14,13 +14,26 @@ struct Timing {
   double medianMs = 0.0;
   double minMs = 0.0;
   int samples = 0;
+  // timeGpu only: this process's CPU time per run, all threads (on a CPU
+  // driver such as lavapipe, the device's work; unlike timestamps, time the
+  // machine gives to other guests does not count).
+  double cpuMs = 0.0;
 };
 
-Timing timeGpu(engine::FrameRecorder& recorder, int warmup, int iterations,
-               const std::function<void(VkCommandBuffer, int)>& record);
+using RecordFunction = std::function<void(VkCommandBuffer, int)>;
+
+Timing timeGpu(engine::FrameRecorder& recorder, int warmup, int iterations, const RecordFunction& record);
+
+// Several kernels timed in rounds, one of each per round in the order given,
+// so a shared machine that slows down for a while slows all of them alike:
+// per-kernel samples, whose per-round ratios (medianRatio) compare like with
+// like. The recorder needs a timer scope per kernel and round.
+std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, int warmup, int rounds,
+                                               const std::vector<RecordFunction>& kernels);
+Timing summarise(std::vector<double> samples);
+// The median over i of numerators[i] / denominators[i].
+double medianRatio(const std::vector<double>& numerators, const std::vector<double>& denominators);
 // Wall-clock timing of CPU work (median of `iterations` after `warmup`).
 Timing timeCpu(int warmup, int iterations, const std::function<void(int)>& work);
-
-// A compute-to-compute barrier over all memory: iteration i+1 sees i's writes.
 
 }  // namespace bench

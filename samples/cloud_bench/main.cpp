@@ -15,7 +15,9 @@
 
 namespace {
 
-nlohmann::json timingJson(const bench::Timing& t) { return {{"median_ms", t.medianMs}, {"min_ms", t.minMs}, {"samples", t.samples}}; }
+nlohmann::json timingJson(const bench::Timing& t) {
+  return {{"median_ms", t.medianMs}, {"min_ms", t.minMs}, {"samples", t.samples}, {"process_cpu_ms", t.cpuMs}};
+}
 
 void printSimulation(const std::vector<bench::SimBenchResult>& results) {
   std::printf("\nCA step and density (default cloud, density radius 1); GPU medians from timestamps\n");
@@ -26,12 +28,17 @@ void printSimulation(const std::vector<bench::SimBenchResult>& results) {
     std::printf("%-6s %8.2f %9.3f %9.3f %9.0f %8.3f %11.3f %9.3f %8.2f %9.3f %8.1f %7s %9.1f %9.1f\n",
                 (std::to_string(r.size) + "^3").c_str(), 100.0 * r.cloudFraction, r.gpuStep.medianMs, r.gpuStepRulesOnly.medianMs,
                 voxels / r.gpuStep.medianMs / 1e3, r.gpuDensity.medianMs, r.gpuUpload.medianMs, r.copyBaseline.medianMs,
-                r.gpuStep.medianMs / r.copyBaseline.medianMs, r.naiveBaseline.medianMs,
-                r.naiveBaseline.medianMs / r.gpuStep.medianMs, r.naiveAgrees ? "yes" : "NO", r.cpuStep.medianMs,
+                r.stepOverCopy, r.naiveBaseline.medianMs, r.naiveOverStep, r.naiveAgrees ? "yes" : "NO", r.cpuStep.medianMs,
                 r.cpuDensity.medianMs);
   }
+  std::printf("\nProcess CPU time per run (lavapipe's threads do the device's work; time the machine gives to other guests does not count)\n");
+  std::printf("%-6s %9s %9s %9s %8s\n", "grid", "step ms", "rules ms", "copy ms", "step/cp");
+  for (const bench::SimBenchResult& r : results)
+    std::printf("%-6s %9.3f %9.3f %9.3f %8.2f\n", (std::to_string(r.size) + "^3").c_str(), r.gpuStep.cpuMs,
+                r.gpuStepRulesOnly.cpuMs, r.copyBaseline.cpuMs, r.gpuStep.cpuMs / r.copyBaseline.cpuMs);
   std::printf("step/cp: CA step time over the copy baseline's (1.0 = memory bound); nv/step: how many times faster than "
-              "the naive shader; rules: the same step with every probability 0; dens: smoothing into the density pairs, "
+              "the naive shader (both the median of per-round ratios: the step runs in rounds with the rules-only step and "
+              "the copy, and again with the naive shader); rules: the same step with every probability 0; dens: smoothing into the density pairs, "
               "upload: their copy into the sampled image (both once per CA step).\ncopy moves what one step reads and writes: the "
               "state planes in and out, the two event-mask planes and the threshold codes of words inside the cloud's shape.\n");
 }
@@ -155,8 +162,7 @@ int main(int argc, char** argv) {
                                     {"copy_baseline", timingJson(r.copyBaseline)}, {"naive_baseline", timingJson(r.naiveBaseline)},
                                     {"bytes_moved_per_step", r.bytesMoved}, {"naive_agrees", r.naiveAgrees},
                                     {"cpu_step", timingJson(r.cpuStep)}, {"cpu_density", timingJson(r.cpuDensity)},
-                                    {"step_over_copy", r.gpuStep.medianMs / r.copyBaseline.medianMs},
-                                    {"naive_over_step", r.naiveBaseline.medianMs / r.gpuStep.medianMs}});
+                                    {"step_over_copy", r.stepOverCopy}, {"naive_over_step", r.naiveOverStep}});
     }
     printSimulation(results);
     if (!jsonFile.empty()) {

@@ -54,7 +54,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   config.rule = clouds::parseRule(options.rule);
   const clouds::ProbabilityField field = clouds::ProbabilityField::build(config);
   const clouds::BitLayout layout = clouds::BitLayout::of(config.size, config.extinctionDelay);
-  engine::FrameRecorder recorder(context, 128);
+  engine::FrameRecorder recorder(context, 256);  // timer scopes: three kernels a round
 
   // A developed cloud: 40 steps in, past the first fill of the shape.
   const clouds::CaState initial = clouds::initialState(config, field);
@@ -74,26 +74,62 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     ++stepIndex;
   };
   timeGpu(recorder, 40, 0, recordStep);
-  result.gpuStep = timeGpu(recorder, 2, options.gpuIterations, recordStep);
 
-  const engine::Buffer& current = state[stepIndex % 2];
-  const clouds::CaState developed = clouds::unpackState(engine::readBufferAs<uint32_t>(context, current), config.size, layout);
+  const clouds::CaState developed =
+      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state[stepIndex % 2]), config.size, layout);
   result.cloudFraction = developed.cloudFraction();
-  {
-    // The same state stepped with every probability 0: what the rules alone cost.
-    clouds::CaConfig quiet = config;
-    quiet.probabilities = {0.0, 0.0, 0.0, 0.0};
-    const clouds::ProbabilityField quietField = clouds::ProbabilityField::build(quiet);
-    engine::Buffer scratch[2] = {upload(context, clouds::packState(developed, layout), "rules-only 0"),
-                                 upload(context, clouds::packState(developed, layout), "rules-only 1")};
-    result.gpuStepRulesOnly = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
-      const auto from = static_cast<uint32_t>(i % 2);
-      step.record(cmd, {scratch[from].get(), scratch[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()},
-                  quiet, quietField, stepIndex + static_cast<uint32_t>(i));
-    });
-  }
+
+  // The same state stepped with every probability 0: what the rules alone cost.
+  clouds::CaConfig quiet = config;
+  quiet.probabilities = {0.0, 0.0, 0.0, 0.0};
+  const clouds::ProbabilityField quietField = clouds::ProbabilityField::build(quiet);
+  engine::Buffer scratch[2] = {upload(context, clouds::packState(developed, layout), "rules-only 0"),
+                               upload(context, clouds::packState(developed, layout), "rules-only 1")};
+  const uint32_t quietStart = stepIndex;
+  auto recordRulesOnly = [&](VkCommandBuffer cmd, int i) {
+    const auto from = static_cast<uint32_t>(i % 2);
+    step.record(cmd, {scratch[from].get(), scratch[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()},
+                quiet, quietField, quietStart + static_cast<uint32_t>(i));
+  };
+
+  // Baseline 1: a copy moving the bytes one step must read and write.
+  std::size_t codeWords = 0;  // state words whose voxels can have random events
+  for (uint32_t z = 0; z < edge; ++z)
+    for (uint32_t y = 0; y < edge; ++y)
+      for (uint32_t w = 0; w < layout.wordsPerRow; ++w) {
+        bool inside = false;
+        for (uint32_t x = w * 32; x < std::min(edge, w * 32 + 32) && !inside; ++x) inside = field.inside(config.size.index(x, y, z));
+        codeWords += inside;
+      }
+  const std::size_t written = layout.bytes(), read = layout.bytes() + std::size_t{layout.wordsPerPlane} * 8 + codeWords * 64;
+  result.bytesMoved = static_cast<double>(read + written);
+  const uint32_t writes = static_cast<uint32_t>(written / 16), folds = static_cast<uint32_t>((read + written - 1) / written);
+  const engine::Buffer copySource(context, {std::size_t{writes} * folds * 16, kStorage}, "copy source");
+  const engine::Buffer copyTarget(context, {std::size_t{writes} * 16, kStorage}, "copy target");
+  const engine::Pipeline copy = engine::createComputePipeline(
+      context, {"copy_baseline", benchShader("copy_baseline.comp"), {clouds::shared::kBenchWorkgroupSize, 1, 1},
+                sizeof(clouds::shared::CopyBaselinePush)});
+  auto recordCopy = [&](VkCommandBuffer cmd, int) {
+    copy.bind(cmd);
+    engine::DescriptorWriter(copy).buffer(0, copySource.get()).buffer(1, copyTarget.get()).push(cmd);
+    copy.push(cmd, clouds::shared::CopyBaselinePush{{writes, folds, 0u, 0u}});
+    copy.dispatch(cmd, writes);
+  };
+
+  // The step, the rules alone and the copy in rounds: their ratios come from the same minutes.
+  const std::vector<std::vector<double>> rounds =
+      timeGpuRounds(recorder, 2, options.gpuIterations, {recordStep, recordRulesOnly, recordCopy});
+  result.gpuStep = summarise(rounds[0]);
+  result.gpuStepRulesOnly = summarise(rounds[1]);
+  result.copyBaseline = summarise(rounds[2]);
+  result.stepOverCopy = medianRatio(rounds[0], rounds[2]);
+  // Each alone again, for the CPU time it takes (timeGpu).
+  result.gpuStep.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStep).cpuMs;
+  result.gpuStepRulesOnly.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordRulesOnly).cpuMs;
+  result.copyBaseline.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordCopy).cpuMs;
 
   // Density: smoothing into the pairs and their upload to the sampled image (per CA step).
+  const engine::Buffer& current = state[stepIndex % 2];
   const clouds::DensityKernel kernel = clouds::DensityKernel::make(1);
   const engine::Buffer taps = upload(context, clouds::kernelTapsData(kernel), "bench taps");
   const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
@@ -117,41 +153,19 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     vkCmdCopyBufferToImage(cmd, pairs.get(), pairImage.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   });
 
-  // Baseline 1: a copy moving the bytes one step must read and write.
-  std::size_t codeWords = 0;  // state words whose voxels can have random events
-  for (uint32_t z = 0; z < edge; ++z)
-    for (uint32_t y = 0; y < edge; ++y)
-      for (uint32_t w = 0; w < layout.wordsPerRow; ++w) {
-        bool inside = false;
-        for (uint32_t x = w * 32; x < std::min(edge, w * 32 + 32) && !inside; ++x) inside = field.inside(config.size.index(x, y, z));
-        codeWords += inside;
-      }
-  const std::size_t written = layout.bytes(), read = layout.bytes() + std::size_t{layout.wordsPerPlane} * 8 + codeWords * 64;
-  result.bytesMoved = static_cast<double>(read + written);
-  const uint32_t writes = static_cast<uint32_t>(written / 16), folds = static_cast<uint32_t>((read + written - 1) / written);
-  const engine::Buffer copySource(context, {std::size_t{writes} * folds * 16, kStorage}, "copy source");
-  const engine::Buffer copyTarget(context, {std::size_t{writes} * 16, kStorage}, "copy target");
-  const engine::Pipeline copy = engine::createComputePipeline(
-      context, {"copy_baseline", benchShader("copy_baseline.comp"), {clouds::shared::kBenchWorkgroupSize, 1, 1},
-                sizeof(clouds::shared::CopyBaselinePush)});
-  result.copyBaseline = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int) {
-    copy.bind(cmd);
-    engine::DescriptorWriter(copy).buffer(0, copySource.get()).buffer(1, copyTarget.get()).push(cmd);
-    copy.push(cmd, clouds::shared::CopyBaselinePush{{writes, folds, 0u, 0u}});
-    copy.dispatch(cmd, writes);
-  });
-
-  // Baseline 2: one word per voxel, one invocation per voxel; it must agree with the packed step.
+  // Baseline 2: one word per voxel, one invocation per voxel, stepped in
+  // rounds with the packed step from the same state; the two must agree.
   std::vector<uint32_t> codes(config.size.voxels());
   for (std::size_t v = 0; v < codes.size(); ++v) codes[v] = field.growth[v] | (uint32_t{field.extinction[v]} << 8);
-  engine::Buffer naive[2] = {upload(context, naiveWords(developed), "naive 0"),
+  const clouds::CaState start =
+      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state[stepIndex % 2]), config.size, layout);
+  engine::Buffer naive[2] = {upload(context, naiveWords(start), "naive 0"),
                              engine::Buffer(context, {config.size.voxels() * 4, kStorage}, "naive 1")};
   const engine::Buffer naiveCodes = upload(context, codes, "naive codes");
   const engine::Pipeline naivePipeline = engine::createComputePipeline(
       context, {"ca_naive", benchShader("ca_naive.comp"), {clouds::shared::kBenchWorkgroupSize, 1, 1}, sizeof(clouds::shared::NaiveCaPush)});
   const uint32_t naiveStart = stepIndex;
-  const int naiveIterations = std::max(4, options.gpuIterations / 4);
-  result.naiveBaseline = timeGpu(recorder, 1, naiveIterations, [&](VkCommandBuffer cmd, int i) {
+  auto recordNaive = [&](VkCommandBuffer cmd, int i) {
     const auto from = static_cast<uint32_t>(i % 2);
     naivePipeline.bind(cmd);
     engine::DescriptorWriter(naivePipeline).buffer(0, naive[from].get()).buffer(1, naive[from ^ 1].get()).buffer(2, naiveCodes.get()).push(cmd);
@@ -161,10 +175,12 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                                                       {stepKey, config.extinctionDelay, clouds::shared::caWordKey(stepKey), 0u},
                                                       {field.humUnit, field.actUnit, field.extUnit, field.packedLevels()}});
     naivePipeline.dispatch(cmd, static_cast<uint32_t>(config.size.voxels()));
-  });
-  const int naiveSteps = 1 + naiveIterations;
-  const clouds::CaState naiveState = fromNaive(engine::readBufferAs<uint32_t>(context, naive[naiveSteps % 2]), config.size);
-  timeGpu(recorder, naiveSteps, 0, recordStep);  // the packed step over the same steps
+  };
+  const int naiveRounds = std::max(4, options.gpuIterations / 4);
+  const std::vector<std::vector<double>> naiveTimes = timeGpuRounds(recorder, 1, naiveRounds, {recordStep, recordNaive});
+  result.naiveBaseline = summarise(naiveTimes[1]);
+  result.naiveOverStep = medianRatio(naiveTimes[1], naiveTimes[0]);
+  const clouds::CaState naiveState = fromNaive(engine::readBufferAs<uint32_t>(context, naive[(1 + naiveRounds) % 2]), config.size);
   result.naiveAgrees = clouds::unpackState(engine::readBufferAs<uint32_t>(context, state[stepIndex % 2]), config.size, layout) == naiveState;
 
   if (options.cpu) {

@@ -13,6 +13,8 @@ struct SimBenchResult {
   double cloudFraction = 0.0;  // when measured
   Timing gpuStep, gpuStepRulesOnly, gpuDensity, gpuUpload, cpuStep, cpuDensity;
   Timing copyBaseline, naiveBaseline;
+  double stepOverCopy = 0.0;   // median of per-round ratios (timeGpuRounds)
+  double naiveOverStep = 0.0;
   double bytesMoved = 0.0;     // per step, what the copy baseline moves
   bool naiveAgrees = false;    // the naive shader computes the same states
 };

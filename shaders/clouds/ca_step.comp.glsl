@@ -62,17 +62,18 @@ uvec4 validBits(uint gx) {
 }
 
 // Random events of one group: bit set where the stream's event fires
-// (caCandidates, then caFires for each candidate). `firstWord` numbers the
+// (caCandidates4 over the group's four words, then caFires for each candidate). `firstWord` numbers the
 // group's first word across the grid without padding.
 void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, uint firstWord, uint voxelBase,
                   inout uvec4 rAct, inout uvec4 rHum, inout uvec4 rExt) {
   uint stepKey = pc.random.x, wordKey = pc.random.w;
+  uvec4 words = firstWord + uvec4(0u, 1u, 2u, 3u);
+  uvec4 candidatesAct = caCandidates4(needAct, wordKey, words, kStreamAct, kLevelsAct);
+  uvec4 candidatesHum = caCandidates4(needHum, wordKey, words, kStreamHum, kLevelsHum);
+  uvec4 candidatesExt = caCandidates4(needExt, wordKey, words, kStreamExt, kLevelsExt);
   // Unrolled so every vector component index is a constant (no private-memory spills).
   [[unroll]] for (uint j = 0u; j < kWordsPerGroup; ++j) {
-    uint word = firstWord + j;
-    uint candidateAct = caCandidates(needAct[j], wordKey, word, kStreamAct, kLevelsAct);
-    uint candidateHum = caCandidates(needHum[j], wordKey, word, kStreamHum, kLevelsHum);
-    uint candidateExt = caCandidates(needExt[j], wordKey, word, kStreamExt, kLevelsExt);
+    uint candidateAct = candidatesAct[j], candidateHum = candidatesHum[j], candidateExt = candidatesExt[j];
     if ((candidateAct | candidateHum | candidateExt) == 0u) continue;
     uint codeIndex = (centreWord + j) * 2u;
     uvec4 growthLow = growthCodes[codeIndex], growthHigh = growthCodes[codeIndex + 1u];

@@ -28,15 +28,24 @@ SHARED_CONST(uint, kStreamAct, 1u);
 SHARED_CONST(uint, kStreamExt, 2u);
 SHARED_CONST(uint, kStreamCount, 3u);
 
-// Chris Wellons' lowbias32: a bijective 32-bit integer hash with low bias.
+// Chris Wellons' lowbias32: a bijective 32-bit integer hash with low bias;
+// caHash4 hashes four words at once (four independent chains, which a CPU
+// driver overlaps: one chain alone waits on each multiply's latency).
+#define CA_HASH_STEPS(x) \
+  x ^= x >> 16u;         \
+  x *= 0x7feb352du;      \
+  x ^= x >> 15u;         \
+  x *= 0x846ca68bu;      \
+  x ^= x >> 16u
 SHARED_FUNCTION uint caHash(uint x) {
-  x ^= x >> 16u;
-  x *= 0x7feb352du;
-  x ^= x >> 15u;
-  x *= 0x846ca68bu;
-  x ^= x >> 16u;
+  CA_HASH_STEPS(x);
   return x;
 }
+SHARED_FUNCTION uvec4 caHash4(uvec4 x) {
+  CA_HASH_STEPS(x);
+  return x;
+}
+#undef CA_HASH_STEPS
 
 // A key per (seed, step): the host computes it once per step.
 SHARED_FUNCTION uint caStepKey(uint seed, uint step) { return caHash(seed ^ caHash(step + 0x9e3779b9u)); }
@@ -66,6 +75,15 @@ SHARED_FUNCTION uint caWordKey(uint stepKey) { return caHash(stepKey ^ 0x68e31da
 SHARED_FUNCTION uint caCandidates(uint need, uint wordKey, uint word, uint stream, uint levels) {
   for (uint level = 0u; level < levels && need != 0u; ++level)
     need &= caHash(((word * kStreamCount + stream) * kMaxCandidateLevels + level) ^ wordKey);
+  return need;
+}
+
+// caCandidates for four words at once (`word` their numbers): the same
+// masks, with four hash chains the driver can overlap.
+SHARED_FUNCTION uvec4 caCandidates4(uvec4 need, uint wordKey, uvec4 word, uint stream, uint levels) {
+  const uvec4 first = (word * kStreamCount + stream) * kMaxCandidateLevels;
+  for (uint level = 0u; level < levels && (need.x | need.y | need.z | need.w) != 0u; ++level)
+    need &= caHash4((first + level) ^ wordKey);
   return need;
 }
 

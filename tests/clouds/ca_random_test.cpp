@@ -45,6 +45,22 @@ TEST(CaRandom, StoppingEarlyGivesTheMaskOfAllLevels) {
   }
 }
 
+TEST(CaRandom, FourWordsAtOnceGiveEachWordsMask) {
+  // The GPU step takes a group's four words together (caCandidates4), with
+  // early exit only once all four are empty; each word must still get its own mask.
+  const uint32_t wordKey = shared::caWordKey(shared::caStepKey(11, 5));
+  for (uint32_t group = 0; group < 2000; ++group) {
+    const glm::uvec4 words = glm::uvec4(4 * group) + glm::uvec4(0, 1, 2, 3);
+    // Some words need nothing, so the early exit is exercised with mixed lanes.
+    glm::uvec4 need(shared::caHash(group), group % 3 == 0 ? 0u : ~0u, shared::caHash(group + 99u) & 0x0f0f0f0fu, 1u << (group % 32));
+    for (uint32_t levels : {0u, 1u, 3u, 9u, shared::kMaxCandidateLevels}) {
+      const glm::uvec4 masks = shared::caCandidates4(need, wordKey, words, shared::kStreamExt, levels);
+      for (int j = 0; j < 4; ++j)
+        ASSERT_EQ(masks[j], caCandidates(need[j], wordKey, words[j], shared::kStreamExt, levels)) << group << " " << j;
+    }
+  }
+}
+
 // Fires the stream at every voxel of `words` words with one threshold.
 struct Counts {
   double fired = 0, pairs = 0, voxels = 0;
