@@ -10,9 +10,11 @@
 
 namespace engine {
 
-TerrainPass::TerrainPass(GpuContext& context) {
+namespace {
+
+GraphicsPipelineDesc terrainPipeline(VkCullModeFlags cullMode) {
   GraphicsPipelineDesc desc;
-  desc.name = "terrain";
+  desc.name = cullMode == VK_CULL_MODE_NONE ? "terrain double-sided" : "terrain";
   desc.vertexSpirv = engineShader("terrain.vert");
   desc.fragmentSpirv = engineShader("terrain.frag");
   desc.pushConstantSize = sizeof(shared::TerrainPush);
@@ -27,16 +29,26 @@ TerrainPass::TerrainPass(GpuContext& context) {
   desc.depthFormat = kDepthFormat;
   desc.depthTest = true;
   desc.depthWrite = true;
-  desc.cullMode = VK_CULL_MODE_BACK_BIT;  // lavapipe is triangle-bound: a fifth of a heightfield faces away
-  pipeline_ = createGraphicsPipeline(context, desc);
-  desc.name = "terrain double-sided";
-  desc.cullMode = VK_CULL_MODE_NONE;
-  doubleSidedPipeline_ = createGraphicsPipeline(context, desc);
+  desc.cullMode = cullMode;
+  return desc;
+}
+
+}  // namespace
+
+// lavapipe is triangle-bound: culling drops the fifth of a heightfield that faces away.
+TerrainPass::TerrainPass(GpuContext& context)
+    : singleSided_(context, terrainPipeline(VK_CULL_MODE_BACK_BIT)), doubleSided_(context, terrainPipeline(VK_CULL_MODE_NONE)) {}
+
+const Pipeline& TerrainPass::pipelineFor(const Material& material) const {
+  const uint32_t textured = material.baseColorTexture >= 0 ? 1u : 0u;
+  return material.doubleSided ? doubleSided_.get({1u, textured}) : singleSided_.get({0u, textured});
 }
 
 TerrainPass::Output TerrainPass::add(RenderGraph& graph, const Frame& frame) const {
   std::vector<uint32_t> drawOrder;
   if (frame.mesh != nullptr) drawOrder = visibleFrontToBack(frame.mesh->primitives(), frame.mesh->lodGroups(), frame.view);
+  for (uint32_t index : drawOrder)  // pipelines created before recording, not while the device waits
+    pipelineFor(frame.mesh->materials()[frame.mesh->primitives()[index].material]);
   const VkExtent2D extent = frame.extent;
   return graph.addPass<Output>(
       "terrain and sky",
@@ -64,11 +76,10 @@ void TerrainPass::drawMesh(VkCommandBuffer cmd, const GpuMesh& mesh, VkBuffer un
     const Primitive& primitive = mesh.primitives()[index];
     const Material& material = mesh.materials()[primitive.material];
     if (&material != bound) {  // terrain chunks share one material: bind it once
-      const Pipeline& pipeline = material.doubleSided ? doubleSidedPipeline_ : pipeline_;
+      const Pipeline& pipeline = pipelineFor(material);
       pipeline.bind(cmd);
       DescriptorWriter(pipeline).buffer(0, uniforms).image(1, mesh.textureView(material), mesh.sampler()).push(cmd);
-      const shared::TerrainPush push{material.baseColorFactor, glm::uvec4(material.baseColorTexture >= 0 ? 1u : 0u, 0, 0, 0)};
-      pipeline.push(cmd, push);
+      pipeline.push(cmd, shared::TerrainPush{material.baseColorFactor});
       bound = &material;
     }
     vkCmdDrawIndexed(cmd, primitive.indexCount, 1, primitive.firstIndex, 0, 0);

@@ -3,6 +3,7 @@
 // perspective, with a reversed-Z depth buffer, then the sky where the terrain
 // left the depth clear. The first pass of a frame: it creates the HDR target.
 #include "engine/gpu/pipeline.h"
+#include "engine/gpu/pipeline_variants.h"
 #include "engine/graph/render_graph.h"
 #include "engine/passes/frame_formats.h"
 #include "engine/scene/frustum.h"
@@ -11,6 +12,7 @@ namespace engine {
 
 class GpuMesh;
 class SkyBackground;
+struct Material;
 
 class TerrainPass {
  public:
@@ -35,9 +37,10 @@ class TerrainPass {
 
  private:
   void drawMesh(VkCommandBuffer cmd, const GpuMesh& mesh, VkBuffer uniforms, const std::vector<uint32_t>& drawOrder) const;
+  const Pipeline& pipelineFor(const Material& material) const;
 
-  Pipeline pipeline_;            // back faces culled
-  Pipeline doubleSidedPipeline_;  // for glTF doubleSided materials
+  PipelineVariants<GraphicsPipelineDesc> singleSided_;  // back faces culled
+  PipelineVariants<GraphicsPipelineDesc> doubleSided_;  // for glTF doubleSided materials
 };
 
 }  // namespace engine

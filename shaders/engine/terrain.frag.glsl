@@ -5,6 +5,10 @@
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1) uniform sampler2D baseColorTexture;
 layout(push_constant) uniform Push { TerrainPush draw; };
+// Per material, so a shader without a texture or back faces neither samples
+// nor interpolates what it does not use (on lavapipe, a quarter of the pass).
+layout(constant_id = 0) const bool kDoubleSided = false;
+layout(constant_id = 1) const bool kTextured = false;
 
 layout(location = 0) in vec3 litFront;  // vertex colour times the light (terrain.vert.glsl)
 layout(location = 1) in vec3 litBack;
@@ -14,7 +18,7 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
   vec3 albedo = draw.baseColorFactor.rgb;
-  if (draw.flags.x != 0u) albedo *= texture(baseColorTexture, uv).rgb;
-  vec3 lit = gl_FrontFacing ? litFront : litBack;  // back faces show only with double-sided materials
+  if (kTextured) albedo *= texture(baseColorTexture, uv).rgb;
+  vec3 lit = kDoubleSided && !gl_FrontFacing ? litBack : litFront;  // single-sided: back faces are culled
   outColor = vec4(mix(lit * albedo, haze.rgb, haze.a), 1.0);
 }

@@ -21,10 +21,9 @@ struct FrameUniforms {
   vec4 time;             // x: seconds, y: frame index
 };
 
-// Terrain: per draw.
+// Terrain: per material (whether it is double-sided or textured are specialization constants).
 struct TerrainPush {
   vec4 baseColorFactor;
-  uvec4 flags;  // x: has texture
 };
 
 // Tonemap.
