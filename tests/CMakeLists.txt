@@ -94,7 +94,7 @@ add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -E env VK_DRIVER_FIL
 set_tests_properties(cli.no_vulkan_driver PROPERTIES LABELS cli)
 
 # The cloud simulation.
-vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/lighting_test.cpp LIBS clouds LABELS cpu)
+vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/content_bounds_test.cpp clouds/lighting_test.cpp LIBS clouds LABELS cpu)
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp
   LIBS clouds test_support LABELS gpu)
 vkclouds_test(clouds_render_tests SOURCES clouds/render_gpu_test.cpp support/cloud_harness.cpp

@@ -20,6 +20,7 @@ add_library(clouds STATIC
   sim/ca_io.cpp
   sim/ca_state.cpp
   sim/cloud_simulation.cpp
+  sim/content_bounds.cpp
   sim/density.cpp
   sim/density_gpu.cpp
   sim/density_support.cpp

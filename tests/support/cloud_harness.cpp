@@ -51,15 +51,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   engine::RenderGraph graph;
 
   const DensityFrame pairs = cloudDensity.addPasses(graph);
-  CloudFrame cloud;
-  cloud.pairs = pairs.pairs;
-  cloud.blend = 1.0f;
-  cloud.boxMin = scene.boxMin;
-  cloud.boxSize = scene.boxSize;
-  cloud.grid = scene.grid;
-  cloud.scattering = scene.scattering;
-  cloud.support = pairs.support;
-  cloud.bricks = pairs.supportGrid.bricks;
+  CloudFrame cloud = cloudFrameOf(pairs, scene.boxMin, scene.boxSize, scene.grid, scene.scattering);
   const glm::dvec3 sun(result.frame.sunDirection);
   cloud.light = light.addPasses(graph, {pairs.pairs, 1.0f, false, scene.boxSize, sun, scene.scattering, 0.0});
 

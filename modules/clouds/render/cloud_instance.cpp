@@ -4,6 +4,23 @@
 
 namespace clouds {
 
+CloudFrame cloudFrameOf(const DensityFrame& density, const glm::dvec3& boxMin, const glm::dvec3& boxSize,
+                        const GridSize& grid, const Scattering& scattering) {
+  CloudFrame frame;
+  frame.pairs = density.pairs;
+  frame.blend = density.blend;
+  frame.support = density.support;
+  frame.bricks = density.supportGrid.bricks;
+  frame.boxMin = boxMin;
+  frame.boxSize = boxSize;
+  const glm::dvec3 voxel = boxSize / glm::dvec3(grid.x, grid.y, grid.z);
+  frame.contentMin = boxMin + glm::dvec3(density.content.min) * voxel;
+  frame.contentSize = density.content.empty() ? glm::dvec3(0.0) : glm::dvec3(density.content.max - density.content.min) * voxel;
+  frame.grid = grid;
+  frame.scattering = scattering;
+  return frame;
+}
+
 CloudInstance::CloudInstance(engine::GpuContext& context, const CloudPipelines& pipelines,
                              const CloudDescription& description, const CloudQuality& quality, std::string name)
     : description_(description) {
@@ -28,15 +45,8 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   lastSteps_ = steps;
   lastBlend_ = density.blend;
 
-  CloudFrame frame;
-  frame.pairs = density.pairs;
-  frame.blend = density.blend;
-  frame.boxMin = description_.placement.boxMin(seconds);
-  frame.boxSize = description_.placement.size;
-  frame.grid = grid_;
-  frame.scattering = description_.scattering;
-  frame.support = density.support;
-  frame.bricks = density.supportGrid.bricks;
+  CloudFrame frame = cloudFrameOf(density, description_.placement.boxMin(seconds), description_.placement.size, grid_,
+                                  description_.scattering);
   frame.light = light_->addPasses(graph, {density.pairs, density.blend, changed, frame.boxSize, sunDirection,
                                           frame.scattering, seconds});
   return frame;

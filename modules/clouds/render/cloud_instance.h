@@ -29,9 +29,17 @@ struct CloudFrame {
   float blend = 1.0f;
   glm::dvec3 boxMin{0.0};
   glm::dvec3 boxSize{1.0};
+  // The part of the box where the density can ever be non-zero (content_bounds.h):
+  // the pixels it covers are the only ones the clouds change.
+  glm::dvec3 contentMin{0.0};
+  glm::dvec3 contentSize{0.0};
   GridSize grid;
   Scattering scattering;
 };
+
+// A CloudFrame of `density` in the box at `boxMin`, everything but the light.
+CloudFrame cloudFrameOf(const DensityFrame& density, const glm::dvec3& boxMin, const glm::dvec3& boxSize,
+                        const GridSize& grid, const Scattering& scattering);
 
 class CloudInstance {
  public:

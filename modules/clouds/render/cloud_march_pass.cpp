@@ -29,10 +29,17 @@ VkRect2D projectedRect(const glm::mat4& viewProjection, const glm::dvec3& boxMin
   return {{x0, y0}, {static_cast<uint32_t>(std::max(0, x1 - x0)), static_cast<uint32_t>(std::max(0, y1 - y0))}};
 }
 
+namespace {
+
+bool hasContent(const CloudFrame& cloud) { return glm::all(glm::greaterThan(cloud.contentSize, glm::dvec3(0.0))); }
+
+}  // namespace
+
 VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const engine::shared::FrameUniforms& frame, VkExtent2D extent) {
   int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = 0, y1 = 0;
   for (const CloudFrame& cloud : clouds) {
-    const VkRect2D r = projectedRect(frame.viewProjection, cloud.boxMin, cloud.boxSize, extent);
+    if (!hasContent(cloud)) continue;
+    const VkRect2D r = projectedRect(frame.viewProjection, cloud.contentMin, cloud.contentSize, extent);
     if (r.extent.width == 0 || r.extent.height == 0) continue;
     x0 = std::min(x0, r.offset.x);
     y0 = std::min(y0, r.offset.y);
@@ -110,7 +117,9 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
         const VkExtent2D size{extent.width, extent.height};
         const engine::Pipeline* bound = nullptr;
         for (const CloudFrame& cloud : order) {
-          const VkRect2D scissor = projectedRect(frame.viewProjection, cloud.boxMin, cloud.boxSize, size);
+          if (!hasContent(cloud)) continue;
+          // Only the pixels of the box's content: elsewhere the ray meets no density.
+          const VkRect2D scissor = projectedRect(frame.viewProjection, cloud.contentMin, cloud.contentSize, size);
           if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
           const engine::Pipeline& pipeline = pipelineFor(cloud.scattering.multiple);
           if (&pipeline != bound) pipeline.bind(cmd);

@@ -23,11 +23,12 @@ StaticDensity::StaticDensity(engine::GpuContext& context, const GridSize& size, 
   support_ = engine::Buffer(context, {support.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT},
                             name_ + " support");
   engine::uploadToBuffer(context, support_, std::as_bytes(std::span(support)));
+  content_ = densityContent(size, density);
 }
 
 DensityFrame StaticDensity::addPasses(engine::RenderGraph& graph) {
   return {graph.importImage(name_ + " density pairs", engine::importOf(image_, tracking_)), 1.0f,
-          graph.importBuffer(name_ + " support", engine::importOf(support_, supportTracking_)), supportGrid_};
+          graph.importBuffer(name_ + " support", engine::importOf(support_, supportTracking_)), supportGrid_, content_};
 }
 
 }  // namespace clouds

@@ -25,6 +25,7 @@ class StaticDensity {
   SupportGrid supportGrid_;
   engine::Buffer support_;
   engine::ResourceState supportTracking_;
+  VoxelBox content_;
 };
 
 }  // namespace clouds

@@ -54,7 +54,9 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
   for (engine::Buffer* support : {&stateSupport_, &pairSupport_})
     *support = engine::Buffer(context, {supportGrid_.count() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT},
                               name_ + (support == &stateSupport_ ? " state support" : " pair support"));
-  uploadState(initial ? *initial : initialState(settings.ca, field_));
+  const CaState start = initial ? *initial : initialState(settings.ca, field_);
+  content_ = simulationContent(settings.ca, field_, start, settings.densityRadius);
+  uploadState(start);
 }
 
 void CloudSimulation::uploadState(const CaState& state) {
@@ -163,7 +165,7 @@ DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   addPairCopy(graph, imports);
   historyValid_ = true;
   blend_ = 1.0f;
-  return {imports.pairImage, blend_, imports.pairSupport, supportGrid_};
+  return {imports.pairImage, blend_, imports.pairSupport, supportGrid_, content_};
 }
 
 DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds) {
@@ -184,7 +186,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   }
   if (due > 0) addPairCopy(graph, imports);
   blend_ = blend;
-  return {imports.pairImage, blend_, imports.pairSupport, supportGrid_};
+  return {imports.pairImage, blend_, imports.pairSupport, supportGrid_, content_};
 }
 
 CaState CloudSimulation::readState() {

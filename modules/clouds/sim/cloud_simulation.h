@@ -16,6 +16,7 @@
 #include "engine/graph/render_graph.h"
 #include "modules/clouds/sim/ca_gpu.h"
 #include "modules/clouds/sim/ca_state.h"
+#include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/density_gpu.h"
 #include "modules/clouds/sim/density_support.h"
 
@@ -48,6 +49,7 @@ struct DensityFrame {
   float blend = 0.0f;  // density = blendDensityPair(texture(pairs).rg, blend)
   engine::BufferHandle support;     // one flag per brick where the density can be non-zero
   SupportGrid supportGrid;
+  VoxelBox content;                 // where the density can ever be non-zero (content_bounds.h)
 };
 
 class CloudSimulation {
@@ -119,6 +121,7 @@ class CloudSimulation {
   std::optional<uint64_t> clockOrigin_;  // steps_ at the first frame
   float blend_ = 0.0f;
   bool historyValid_ = false;  // the pairs hold the current state
+  VoxelBox content_;
 };
 
 }  // namespace clouds
