@@ -93,6 +93,14 @@ add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -E env VK_DRIVER_FIL
          VK_ICD_FILENAMES=/nonexistent/icd.json ${EXPECT} 1 "no Vulkan (driver|device) found" ${SKY} --headless)
 set_tests_properties(cli.no_vulkan_driver PROPERTIES LABELS cli)
 
+# cloud_bench: a variant of the step timed against the built-in one (here the built-in one itself).
+set(BENCH $<TARGET_FILE:cloud_bench>)
+vkclouds_cli_test(bench_compare_step 0 "compared step: .* same states: yes" ${BENCH} --sizes 16 --no-cpu --iterations 3
+                  --validation --compare-step ${PROJECT_BINARY_DIR}/modules/clouds/spirv/ca_step.comp.spv)
+vkclouds_cli_test(bench_compare_not_spirv 2 "is not SPIR-V" ${BENCH} --sizes 16 --compare-step ${DATA}/invalid.json)
+vkclouds_cli_test(bench_simulation_validation 0 "validation: 0 error" ${BENCH} --sizes 16 --iterations 3 --validation)
+vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --frame --sizes 16 --frames 2 --validation)
+
 # The cloud simulation.
 vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/content_bounds_test.cpp clouds/lighting_test.cpp LIBS clouds LABELS cpu)
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp

@@ -47,7 +47,10 @@ std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, 
       const uint32_t scope = i >= warmup ? recorder.timer().begin(cmd, "run") : UINT32_MAX;
       record(cmd, i);
       recorder.timer().end(cmd, scope);
-      engine::computeToComputeBarrier(cmd);
+      // Everything before, then everything after: the kernels are compute
+      // dispatches and transfers, each run after the last one's writes.
+      engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     }
   recorder.submit();
   recorder.finish();

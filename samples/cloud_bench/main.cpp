@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/gpu/context.h"
+#include "engine/scene/input_error.h"
 #include "samples/cloud_bench/frame_bench.h"
 #include "samples/cloud_bench/sim_bench.h"
 
@@ -36,6 +37,11 @@ void printSimulation(const std::vector<bench::SimBenchResult>& results) {
   for (const bench::SimBenchResult& r : results)
     std::printf("%-6s %9.3f %9.3f %9.3f %8.2f\n", (std::to_string(r.size) + "^3").c_str(), r.gpuStep.cpuMs,
                 r.gpuStepRulesOnly.cpuMs, r.copyBaseline.cpuMs, r.gpuStep.cpuMs / r.copyBaseline.cpuMs);
+  for (const bench::SimBenchResult& r : results)
+    if (r.comparedStep.samples > 0)
+      std::printf("\n%u^3 compared step: %.3f ms against the built-in %.3f ms in alternation: %.4f of its time "
+                  "(median of per-round ratios); same states: %s\n",
+                  r.size, r.comparedStep.medianMs, r.builtInStep.medianMs, r.comparedOverBuiltIn, r.comparedAgrees ? "yes" : "no");
   std::printf("step/cp: CA step time over the copy baseline's (1.0 = memory bound); nv/step: how many times faster than "
               "the naive shader (both the median of per-round ratios: the step runs in rounds with the rules-only step and "
               "the copy, and again with the naive shader); rules: the same step with every probability 0; dens: smoothing into the density pairs, "
@@ -82,6 +88,14 @@ std::vector<KnobVariant> knobVariants() {
   return variants;
 }
 
+// With --validation: the message count, and exit code 1 if there was any.
+int finish(engine::GpuContext& context) {
+  if (!context.validationEnabled()) return 0;
+  std::cout << "validation: " << context.validationLog().errorCount() << " error(s), "
+            << context.validationLog().warningCount() << " warning(s)\n";
+  return context.validationLog().messageCount() == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,6 +110,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-cpu", noCpu, "skip the (slow) CPU oracle timings");
   app.add_option("--rule", options.rule, "neighbour rule of the measured cloud")
       ->check(CLI::IsMember({"dobashi", "dobashi_wind", "fan2014"}));
+  app.add_option("--compare-step", options.compareStep,
+                 "SPIR-V of a ca_step.comp variant (glslangValidator --target-env vulkan1.3 -I shaders ...) to time "
+                 "against the built-in step, in alternation")
+      ->check(CLI::ExistingFile);
   app.add_option("--t-ext", options.extinctionDelay, "extinction delay of the measured cloud")->check(CLI::Range(0u, 255u));
   app.add_flag("--frame", frame, "measure the full sky-scene frame instead of the simulation kernels");
   app.add_flag("--knobs", knobs, "measure the frame for each quality knob and preset (first --sizes entry)");
@@ -104,6 +122,8 @@ int main(int argc, char** argv) {
   app.add_option("--frames", frameOptions.frames, "--frame: measured frames per grid")->check(CLI::Range(1, 1000));
   app.add_option("--json", jsonFile, "also write the results as JSON");
   app.add_option("--device", device, "Vulkan device name filter");
+  bool validation = false;
+  app.add_flag("--validation", validation, "enable Vulkan validation and synchronization validation (timings then mean little)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -116,6 +136,7 @@ int main(int argc, char** argv) {
   try {
     engine::GpuContextOptions contextOptions;
     contextOptions.deviceName = device;
+    contextOptions.validation = validation;
     engine::GpuContext context(contextOptions);
     std::cout << "device: " << context.gpu().name() << "\n";
     if (knobs) {
@@ -132,7 +153,7 @@ int main(int argc, char** argv) {
                                  {"real_time_frame_ms", r.realTimeFrameMs}, {"passes_ms", r.passMs}});
       }
       if (!jsonFile.empty()) std::ofstream(jsonFile) << json.dump(2) << "\n";
-      return 0;
+      return finish(context);
     }
     if (frame) {
       std::vector<bench::FrameBenchResult> frames;
@@ -146,7 +167,7 @@ int main(int argc, char** argv) {
       }
       printFrames(frames, frameOptions);
       if (!jsonFile.empty()) std::ofstream(jsonFile) << json.dump(2) << "\n";
-      return 0;
+      return finish(context);
     }
     std::vector<bench::SimBenchResult> results;
     std::cout << "cloud: rule " << options.rule << ", t_ext " << options.extinctionDelay << "\n";
@@ -163,13 +184,20 @@ int main(int argc, char** argv) {
                                     {"bytes_moved_per_step", r.bytesMoved}, {"naive_agrees", r.naiveAgrees},
                                     {"cpu_step", timingJson(r.cpuStep)}, {"cpu_density", timingJson(r.cpuDensity)},
                                     {"step_over_copy", r.stepOverCopy}, {"naive_over_step", r.naiveOverStep}});
+      if (r.comparedStep.samples > 0)
+        json["simulation"].back()["compared_step"] = {{"file", options.compareStep}, {"step", timingJson(r.comparedStep)},
+                                                     {"built_in_step", timingJson(r.builtInStep)},
+                                                     {"over_built_in", r.comparedOverBuiltIn}, {"same_states", r.comparedAgrees}};
     }
     printSimulation(results);
     if (!jsonFile.empty()) {
       std::ofstream(jsonFile) << json.dump(2) << "\n";
       std::cout << "wrote " << jsonFile << "\n";
     }
-    return 0;
+    return finish(context);
+  } catch (const engine::InputError& e) {  // bad input, as for a bad flag
+    std::cerr << "cloud_bench: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "cloud_bench: error: " << e.what() << "\n";
     return 1;

@@ -1,10 +1,15 @@
 #include "samples/cloud_bench/sim_bench.h"
 
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/transfer.h"
+#include "engine/scene/input_error.h"
 #include "modules/clouds/sim/bit_packing.h"
 #include "modules/clouds/sim/ca_cpu.h"
 #include "modules/clouds/sim/ca_gpu.h"
@@ -41,6 +46,19 @@ clouds::CaState fromNaive(const std::vector<uint32_t>& words, const clouds::Grid
     s.timer[v] = static_cast<uint8_t>(words[v] >> 8);
   }
   return s;
+}
+
+std::vector<uint32_t> readSpirvFile(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw engine::InputError("--compare-step: cannot open '" + file + "'");
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.empty() || bytes.size() % 4 != 0)
+    throw engine::InputError("--compare-step: '" + file + "' is not SPIR-V (" + std::to_string(bytes.size()) +
+                             " bytes, not a whole number of 32-bit words)");
+  std::vector<uint32_t> words(bytes.size() / 4);
+  std::memcpy(words.data(), bytes.data(), bytes.size());
+  if (words[0] != 0x07230203u) throw engine::InputError("--compare-step: '" + file + "' is not SPIR-V (bad magic number)");
+  return words;
 }
 
 }  // namespace
@@ -123,6 +141,29 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   result.gpuStepRulesOnly = summarise(rounds[1]);
   result.copyBaseline = summarise(rounds[2]);
   result.stepOverCopy = medianRatio(rounds[0], rounds[2]);
+  if (!options.compareStep.empty()) {
+    // The given step and the built-in one, each on its own copy of the developed state, in rounds.
+    const std::vector<uint32_t> spirv = readSpirvFile(options.compareStep);
+    const clouds::CaStepKernel compared(context, spirv);
+    engine::Buffer pairs[2][2];
+    for (auto& pair : pairs)
+      for (engine::Buffer& buffer : pair) buffer = upload(context, clouds::packState(developed, layout), "compared state");
+    auto recordWith = [&](const clouds::CaStepKernel& kernel, engine::Buffer (&buffers)[2]) {
+      return [&](VkCommandBuffer cmd, int i) {
+        const auto from = static_cast<uint32_t>(i % 2);
+        kernel.record(cmd, {buffers[from].get(), buffers[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()},
+                      config, field, quietStart + static_cast<uint32_t>(i));
+      };
+    };
+    const int comparedRounds = 2 * options.gpuIterations;
+    const std::vector<std::vector<double>> times =
+        timeGpuRounds(recorder, 2, comparedRounds, {recordWith(step, pairs[0]), recordWith(compared, pairs[1])});
+    result.builtInStep = summarise(times[0]);
+    result.comparedStep = summarise(times[1]);
+    result.comparedOverBuiltIn = medianRatio(times[1], times[0]);
+    const int last = (2 + comparedRounds) % 2;
+    result.comparedAgrees = engine::readBufferAs<uint32_t>(context, pairs[0][last]) == engine::readBufferAs<uint32_t>(context, pairs[1][last]);
+  }
   // Each alone again, for the CPU time it takes (timeGpu).
   result.gpuStep.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStep).cpuMs;
   result.gpuStepRulesOnly.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordRulesOnly).cpuMs;

@@ -17,6 +17,10 @@ struct SimBenchResult {
   double naiveOverStep = 0.0;
   double bytesMoved = 0.0;     // per step, what the copy baseline moves
   bool naiveAgrees = false;    // the naive shader computes the same states
+  // With SimBenchOptions::compareStep: that step and the built-in one in rounds.
+  Timing comparedStep, builtInStep;
+  double comparedOverBuiltIn = 0.0;  // median of per-round ratios
+  bool comparedAgrees = false;       // the same states after the rounds
 };
 
 struct SimBenchOptions {
@@ -24,6 +28,10 @@ struct SimBenchOptions {
   bool cpu = true;
   uint32_t extinctionDelay = 2;
   std::string rule = "fan2014";
+  // A SPIR-V build of a ca_step.comp variant to time against the built-in
+  // step (empty: none). On a shared machine this is the way to tell a 3%
+  // change: both run in alternation in one command buffer.
+  std::string compareStep;
 };
 
 SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t size, const SimBenchOptions& options);

@@ -10,8 +10,8 @@ static_assert(static_cast<uint32_t>(NeighbourRule::Dobashi) == shared::kRuleDoba
 static_assert(static_cast<uint32_t>(NeighbourRule::DobashiWind) == shared::kRuleDobashiWind);
 static_assert(static_cast<uint32_t>(NeighbourRule::Fan2014) == shared::kRuleFan2014);
 
-CaStepKernel::CaStepKernel(engine::GpuContext& context)
-    : pipelines_(context, {"ca_step", cloudShader("ca_step.comp"), {shared::kCaWorkgroupSize, 1, 1}, sizeof(shared::CaStepPush)}) {}
+CaStepKernel::CaStepKernel(engine::GpuContext& context, std::span<const uint32_t> spirv)
+    : pipelines_(context, {spirv.empty() ? "ca_step" : "ca_step (given SPIR-V)", spirv.empty() ? cloudShader("ca_step.comp") : spirv, {shared::kCaWorkgroupSize, 1, 1}, sizeof(shared::CaStepPush)}) {}
 
 void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, const CaConfig& config,
                           const ProbabilityField& field, uint32_t step) const {

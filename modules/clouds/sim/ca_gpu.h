@@ -6,6 +6,8 @@
 #include <vulkan/vulkan.h>
 
 
+#include <span>
+
 #include "engine/gpu/pipeline_variants.h"
 #include "modules/clouds/sim/ca_config.h"
 #include "modules/clouds/sim/probability_field.h"
@@ -28,7 +30,10 @@ struct CaStepBuffers {
 
 class CaStepKernel {
  public:
-  explicit CaStepKernel(engine::GpuContext& context);
+  // `spirv`: another build of ca_step.comp instead of the embedded one (a
+  // benchmark comparing variants); its bindings, push constants and
+  // specialization constants must match, or pipeline creation says which differ.
+  explicit CaStepKernel(engine::GpuContext& context, std::span<const uint32_t> spirv = {});
 
   // Records state(step) -> state(step + 1). The caller orders it after the
   // writes of stateIn and before the reads of stateOut.
