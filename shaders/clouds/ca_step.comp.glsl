@@ -12,9 +12,11 @@ layout(local_size_x = kCaWorkgroupSize) in;
 
 layout(set = 0, binding = 0) readonly buffer StateIn { uvec4 stateIn[]; };
 layout(set = 0, binding = 1) writeonly buffer StateOut { uvec4 stateOut[]; };
-// Per-voxel threshold codes, one byte a voxel, 2 uvec4 per state word.
+// Per-voxel threshold codes, one byte a voxel, 32 bytes per state word:
+// vapour candidates are a few per word, so its 32 growth codes are loaded at
+// once (2 uvec4); extinction candidates are rare, so each loads its own word.
 layout(set = 0, binding = 2) readonly buffer GrowthCodes { uvec4 growthCodes[]; };
-layout(set = 0, binding = 3) readonly buffer ExtinctionCodes { uvec4 extinctionCodes[]; };
+layout(set = 0, binding = 3) readonly buffer ExtinctionCodes { uint extinctionCodes[]; };
 layout(set = 0, binding = 4) readonly buffer WindRates { uint windRates[]; };
 // Two bit planes: growth code != 0, extinction code != 0 (where events can happen).
 layout(set = 0, binding = 5) readonly buffer EventMasks { uvec4 eventMasks[]; };
@@ -76,29 +78,29 @@ void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, 
     uint candidateAct = candidatesAct[j], candidateHum = candidatesHum[j], candidateExt = candidatesExt[j];
     if ((candidateAct | candidateHum | candidateExt) == 0u) continue;
     uint codeIndex = (centreWord + j) * 2u;
-    uvec4 growthLow = growthCodes[codeIndex], growthHigh = growthCodes[codeIndex + 1u];
+    uvec4 growthLow = uvec4(0u), growthHigh = uvec4(0u);
+    if ((candidateAct | candidateHum) != 0u) {
+      growthLow = growthCodes[codeIndex];
+      growthHigh = growthCodes[codeIndex + 1u];
+    }
     uint voxelWord = voxelBase + j * 32u;
-    // Two loops: vapour candidates are the common ones (a few per word), the
-    // rest are rare, and a lane's loop body costs every lane its time.
-    uint firedHum = 0u;
+    // A loop per event: a lane's loop body costs every lane its time, and
+    // vapour candidates are common, activation and extinction ones rare.
+    uint firedHum = 0u, firedAct = 0u, firedExt = 0u;
     for (uint todo = candidateHum; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
       if (caFires(stepKey, voxelWord + bit, kStreamHum, kLevelsHum, codeByte(growthLow, growthHigh, bit) * pc.thresholds.x))
         firedHum |= 1u << bit;
     }
-    uint firedAct = 0u, firedExt = 0u;
-    uint rare = candidateAct | candidateExt;
-    if (rare != 0u) {
-      uvec4 extLow = extinctionCodes[codeIndex], extHigh = extinctionCodes[codeIndex + 1u];
-      for (uint todo = rare; todo != 0u; todo &= todo - 1u) {
-        uint bit = uint(findLSB(todo)), mask = 1u << bit, voxel = voxelWord + bit;
-        if ((candidateAct & mask) != 0u &&
-            caFires(stepKey, voxel, kStreamAct, kLevelsAct, codeByte(growthLow, growthHigh, bit) * pc.thresholds.y))
-          firedAct |= mask;
-        if ((candidateExt & mask) != 0u &&
-            caFires(stepKey, voxel, kStreamExt, kLevelsExt, codeByte(extLow, extHigh, bit) * pc.thresholds.z))
-          firedExt |= mask;
-      }
+    for (uint todo = candidateAct; todo != 0u; todo &= todo - 1u) {
+      uint bit = uint(findLSB(todo));
+      if (caFires(stepKey, voxelWord + bit, kStreamAct, kLevelsAct, codeByte(growthLow, growthHigh, bit) * pc.thresholds.y))
+        firedAct |= 1u << bit;
+    }
+    for (uint todo = candidateExt; todo != 0u; todo &= todo - 1u) {
+      uint bit = uint(findLSB(todo));
+      uint code = (extinctionCodes[codeIndex * 4u + (bit >> 2u)] >> ((bit & 3u) * 8u)) & 0xffu;
+      if (caFires(stepKey, voxelWord + bit, kStreamExt, kLevelsExt, code * pc.thresholds.z)) firedExt |= 1u << bit;
     }
     rAct[j] = firedAct;
     rHum[j] = firedHum;
