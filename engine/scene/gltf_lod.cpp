@@ -30,7 +30,10 @@ std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, int index, std:
     lod.coarser.push_back(coarser);
   }
   const std::size_t levels = lod.coarser.size() + 1;
-  const tinygltf::Value& coverage = node.extras.Get("MSFT_screencoverage");
+  static const tinygltf::Value kNone;
+  // extras may be any JSON value; tinygltf's Get is only for objects.
+  auto extra = [&](const char* key) -> const tinygltf::Value& { return node.extras.IsObject() ? node.extras.Get(key) : kNone; };
+  const tinygltf::Value& coverage = extra("MSFT_screencoverage");
   bool valid = coverage.IsArray() && coverage.ArrayLen() == levels;
   for (std::size_t k = 0; valid && k < levels; ++k) {
     const tinygltf::Value& c = coverage.Get(static_cast<int>(k));
@@ -43,10 +46,10 @@ std::optional<NodeLod> readNodeLod(const tinygltf::Model& model, int index, std:
     lod.coverage.assign(levels, kNeverCovered);
     lod.coverage[0] = 0.0f;
   }
-  const tinygltf::Value& height = node.extras.Get("lod_viewport_height");
+  const tinygltf::Value& height = extra("lod_viewport_height");
   if (height.IsNumber() && height.GetNumberAsDouble() > 0.0 && std::isfinite(height.GetNumberAsDouble()))
     lod.viewportHeight = static_cast<float>(height.GetNumberAsDouble());
-  else if (node.extras.Has("lod_viewport_height"))
+  else if (height.Type() != static_cast<char>(tinygltf::NULL_TYPE))
     warnings.push_back(where + "extras.lod_viewport_height must be a positive number of pixels; ignoring it");
   return lod;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 #include <sys/resource.h>
@@ -24,16 +25,18 @@ Timing summarise(std::vector<double> samples) {
   Timing timing;
   if (samples.empty()) return timing;
   std::sort(samples.begin(), samples.end());
-  timing.medianMs = samples[samples.size() / 2];
+  const std::size_t middle = samples.size() / 2;
+  timing.medianMs = samples.size() % 2 != 0 ? samples[middle] : 0.5 * (samples[middle - 1] + samples[middle]);
   timing.minMs = samples.front();
   timing.samples = static_cast<int>(samples.size());
   return timing;
 }
 
 double medianRatio(const std::vector<double>& numerators, const std::vector<double>& denominators) {
-  if (numerators.size() != denominators.size() || numerators.empty())
+  if (numerators.size() != denominators.size())
     throw std::logic_error("medianRatio: " + std::to_string(numerators.size()) + " numerators for " +
                            std::to_string(denominators.size()) + " denominators");
+  if (numerators.empty()) return std::numeric_limits<double>::quiet_NaN();  // a device without timestamps
   std::vector<double> ratios;
   for (std::size_t i = 0; i < numerators.size(); ++i) ratios.push_back(numerators[i] / denominators[i]);
   return summarise(ratios).medianMs;
@@ -42,10 +45,13 @@ double medianRatio(const std::vector<double>& numerators, const std::vector<doub
 std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, int warmup, int rounds,
                                                const std::vector<RecordFunction>& kernels) {
   VkCommandBuffer cmd = recorder.begin();
+  const std::size_t count = kernels.size();
+  // Odd rounds run the kernels in reverse order, so none always finds the caches as another leaves them.
+  auto kernelAt = [count](int round, std::size_t position) { return round % 2 == 0 ? position : count - 1 - position; };
   for (int i = 0; i < warmup + rounds; ++i)
-    for (const RecordFunction& record : kernels) {
+    for (std::size_t position = 0; position < count; ++position) {
       const uint32_t scope = i >= warmup ? recorder.timer().begin(cmd, "run") : UINT32_MAX;
-      record(cmd, i);
+      kernels[kernelAt(i, position)](cmd, i);
       recorder.timer().end(cmd, scope);
       // Everything before, then everything after: the kernels are compute
       // dispatches and transfers, each run after the last one's writes.
@@ -54,9 +60,10 @@ std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, 
     }
   recorder.submit();
   recorder.finish();
-  std::vector<std::vector<double>> samples(kernels.size());
+  std::vector<std::vector<double>> samples(count);
   const std::vector<engine::ScopeTime>& times = recorder.lastTimings();
-  for (std::size_t t = 0; t < times.size(); ++t) samples[t % kernels.size()].push_back(times[t].milliseconds);
+  for (std::size_t t = 0; t < times.size(); ++t)
+    samples[kernelAt(warmup + static_cast<int>(t / count), t % count)].push_back(times[t].milliseconds);
   return samples;
 }
 

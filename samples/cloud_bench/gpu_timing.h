@@ -24,14 +24,14 @@ using RecordFunction = std::function<void(VkCommandBuffer, int)>;
 
 Timing timeGpu(engine::FrameRecorder& recorder, int warmup, int iterations, const RecordFunction& record);
 
-// Several kernels timed in rounds, one of each per round in the order given,
-// so a shared machine that slows down for a while slows all of them alike:
+// Several kernels timed in rounds, one of each per round (in the order given,
+// reversed in odd rounds), so a shared machine that slows down for a while slows all of them alike:
 // per-kernel samples, whose per-round ratios (medianRatio) compare like with
 // like. The recorder needs a timer scope per kernel and round.
 std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, int warmup, int rounds,
                                                const std::vector<RecordFunction>& kernels);
 Timing summarise(std::vector<double> samples);
-// The median over i of numerators[i] / denominators[i].
+// The median over i of numerators[i] / denominators[i] (NaN for none).
 double medianRatio(const std::vector<double>& numerators, const std::vector<double>& denominators);
 // Wall-clock timing of CPU work (median of `iterations` after `warmup`).
 Timing timeCpu(int warmup, int iterations, const std::function<void(int)>& work);

@@ -9,6 +9,7 @@
 #include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/density.h"
 #include "modules/clouds/sim/probability_field.h"
+#include "modules/clouds/render/cloud_march_pass.h"
 
 namespace clouds {
 namespace {
@@ -114,6 +115,39 @@ TEST(ContentBounds, ADensityVolumeKeepsItsNonZeroVoxelsAndOneAround) {
   EXPECT_EQ(box.min, glm::uvec3(2, 0, 3));  // clamped to the grid
   EXPECT_EQ(box.max, glm::uvec3(5, 2, 5));
   EXPECT_EQ(VoxelBox::of(size).grown(3, size).max, glm::uvec3(8, 6, 5));
+}
+
+// The composite upsamples half-resolution clouds as cloud_composite.frag.glsl
+// does: pixel p reads low texels floor((p + 0.5) low / full - 0.5) and the next
+// (clamped). Every pixel that reads a texel of the march's area must be in the
+// composite's area, or the image would lose it.
+TEST(ContentBounds, TheCompositeCoversEveryPixelThatReadsAMarchedTexel) {
+  for (const VkExtent2D full : {VkExtent2D{640, 360}, VkExtent2D{161, 91}, VkExtent2D{7, 5}}) {
+    const VkExtent2D low{(full.width + 1) / 2, (full.height + 1) / 2};
+    for (const VkRect2D lowRect : {VkRect2D{{3, 2}, {1, 1}}, VkRect2D{{0, 0}, {low.width, low.height}},
+                                   VkRect2D{{1, 0}, {low.width - 1, 2}}, VkRect2D{{static_cast<int32_t>(low.width) - 1, 1}, {1, 1}}}) {
+      const VkRect2D area = upsampledRect(lowRect, low, full);
+      auto reads = [&](uint32_t p, uint32_t fullSize, uint32_t lowSize, int32_t first, uint32_t count) {
+        const double texel = (p + 0.5) * lowSize / fullSize - 0.5;
+        for (int corner : {0, 1}) {
+          const int t = std::clamp(static_cast<int>(std::floor(texel)) + corner, 0, static_cast<int>(lowSize) - 1);
+          if (t >= first && t < first + static_cast<int>(count)) return true;
+        }
+        return false;
+      };
+      for (uint32_t y = 0; y < full.height; ++y)
+        for (uint32_t x = 0; x < full.width; ++x) {
+          if (!reads(x, full.width, low.width, lowRect.offset.x, lowRect.extent.width) ||
+              !reads(y, full.height, low.height, lowRect.offset.y, lowRect.extent.height))
+            continue;
+          ASSERT_TRUE(int(x) >= area.offset.x && x < area.offset.x + area.extent.width && int(y) >= area.offset.y &&
+                      y < area.offset.y + area.extent.height)
+              << x << "," << y << " of " << full.width << "x" << full.height;
+        }
+      EXPECT_LE(area.offset.x + area.extent.width, full.width);
+    }
+  }
+  EXPECT_EQ(upsampledRect({{0, 0}, {0, 0}}, {8, 8}, {16, 16}).extent.width, 0u);
 }
 
 }  // namespace

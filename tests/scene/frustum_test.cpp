@@ -97,7 +97,7 @@ TEST(LevelOfDetail, DistantGroupsDrawCoarserLevelsAndDetailMovesTheSwitch) {
   EXPECT_EQ(drawnLevel(10.0f, 0.1f), 2);   // detail 0.1 switches to the coarsest level at ~9
 
   // Thresholds set for 720 lines: a level's pixel error halves on 360 lines,
-  // so it holds out to twice the distance (the switch to level 1 at ~8.9 moves to ~4.5).
+  // so the coarser level is good enough from half the distance (the switch to level 1 moves from ~8.9 to ~4.5).
   groups[0].viewportHeight = 720.0f;
   EXPECT_EQ(drawnLevel(7.0f, 1.0f, 720.0f), 0);
   EXPECT_EQ(drawnLevel(7.0f, 1.0f, 360.0f), 1);

@@ -50,6 +50,22 @@ VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const engine::shared
   return {{x0, y0}, {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
 }
 
+VkRect2D upsampledRect(VkRect2D lowRect, VkExtent2D low, VkExtent2D full) {
+  if (lowRect.extent.width == 0 || lowRect.extent.height == 0) return {{0, 0}, {0, 0}};
+  // Full pixel p reads the low texels floor((p + 0.5) low / full - 0.5) and the one after: texel t reaches the
+  // pixels within one texel of its own, at full / low pixels a texel.
+  auto span = [](int32_t first, uint32_t count, uint32_t lowSize, uint32_t fullSize) {
+    const double scale = static_cast<double>(fullSize) / lowSize;
+    const auto from = static_cast<int32_t>(std::floor((first - 1) * scale));
+    const auto to = static_cast<int32_t>(std::ceil((first + static_cast<int32_t>(count) + 1) * scale));
+    const int32_t lo = std::clamp(from, 0, static_cast<int32_t>(fullSize)), hi = std::clamp(to, 0, static_cast<int32_t>(fullSize));
+    return std::pair{lo, static_cast<uint32_t>(hi - lo)};
+  };
+  const auto [x, width] = span(lowRect.offset.x, lowRect.extent.width, low.width, full.width);
+  const auto [y, height] = span(lowRect.offset.y, lowRect.extent.height, low.height, full.height);
+  return {{x, y}, {width, height}};
+}
+
 namespace {
 
 engine::GraphicsPipelineDesc marchPipeline() {

@@ -45,5 +45,9 @@ class CloudMarchPass {
 VkRect2D projectedRect(const glm::mat4& viewProjection, const glm::dvec3& boxMin, const glm::dvec3& boxSize, VkExtent2D extent);
 // The union of the clouds' rectangles.
 VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const engine::shared::FrameUniforms& frame, VkExtent2D extent);
+// The pixels of a `full` image that an upsample from `low` (each output
+// pixel reads the four low texels around it) can change when only the texels
+// in `lowRect` hold something.
+VkRect2D upsampledRect(VkRect2D lowRect, VkExtent2D low, VkExtent2D full);
 
 }  // namespace clouds

@@ -22,7 +22,9 @@ engine::ImageHandle CloudsRenderer::add(engine::RenderGraph& graph, engine::Imag
       graph.createImage("cloud target", engine::ImageDesc::image2D(low.width, low.height, CloudMarchPass::kTargetFormat));
   const engine::ImageHandle lowClouds = march_.add(graph, {target, engine::LoadOp::Clear, depth}, frames,
                                                    inputs.quality, inputs.frameUniforms, inputs.frame, inputs.frameIndex);
-  return upsample_.addComposite(graph, hdr, lowClouds, depth, coveredRect(frames, inputs.frame, {full.width, full.height}),
+  // Where the march drew (its scissors), grown by the upsample's reach.
+  const VkRect2D area = upsampledRect(coveredRect(frames, inputs.frame, low), low, {full.width, full.height});
+  return upsample_.addComposite(graph, hdr, lowClouds, depth, area,
                                 inputs.frameUniforms);
 }
 
