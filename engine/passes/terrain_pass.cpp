@@ -47,8 +47,13 @@ const Pipeline& TerrainPass::pipelineFor(const Material& material) const {
 TerrainPass::Output TerrainPass::add(RenderGraph& graph, const Frame& frame) const {
   std::vector<uint32_t> drawOrder;
   if (frame.mesh != nullptr) drawOrder = visibleFrontToBack(frame.mesh->primitives(), frame.mesh->lodGroups(), frame.view);
-  for (uint32_t index : drawOrder)  // pipelines created before recording, not while the device waits
-    pipelineFor(frame.mesh->materials()[frame.mesh->primitives()[index].material]);
+  // Pipelines created before recording, not while the device waits; once per run of one material (terrain has one).
+  const Material* previous = nullptr;
+  for (uint32_t index : drawOrder) {
+    const Material& material = frame.mesh->materials()[frame.mesh->primitives()[index].material];
+    if (&material != previous) pipelineFor(material);
+    previous = &material;
+  }
   const VkExtent2D extent = frame.extent;
   return graph.addPass<Output>(
       "terrain and sky",

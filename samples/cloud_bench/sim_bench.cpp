@@ -103,12 +103,17 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   const clouds::ProbabilityField quietField = clouds::ProbabilityField::build(quiet);
   engine::Buffer scratch[2] = {upload(context, clouds::packState(developed, layout), "rules-only 0"),
                                upload(context, clouds::packState(developed, layout), "rules-only 1")};
-  const uint32_t quietStart = stepIndex;
-  auto recordRulesOnly = [&](VkCommandBuffer cmd, int i) {
-    const auto from = static_cast<uint32_t>(i % 2);
-    step.record(cmd, {scratch[from].get(), scratch[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()},
-                quiet, quietField, quietStart + static_cast<uint32_t>(i));
+  // Run i of `kernel` on its own ping-pong pair, from the developed state's step on.
+  const uint32_t developedStep = stepIndex;
+  auto steppingOwnPair = [&](const clouds::CaStepKernel& kernel, engine::Buffer (&buffers)[2], const clouds::CaConfig& cloud,
+                             const clouds::ProbabilityField& probabilities) -> RecordFunction {
+    return [&, k = &kernel, b = &buffers, c = &cloud, f = &probabilities](VkCommandBuffer cmd, int i) {
+      const auto from = static_cast<uint32_t>(i % 2);
+      k->record(cmd, {(*b)[from].get(), (*b)[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()}, *c,
+                *f, developedStep + static_cast<uint32_t>(i));
+    };
   };
+  const RecordFunction recordRulesOnly = steppingOwnPair(step, scratch, quiet, quietField);
 
   // Baseline 1: a copy moving the bytes one step must read and write.
   std::size_t codeWords = 0;  // state words whose voxels can have random events
@@ -148,20 +153,15 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     engine::Buffer pairs[2][2];
     for (auto& pair : pairs)
       for (engine::Buffer& buffer : pair) buffer = upload(context, clouds::packState(developed, layout), "compared state");
-    auto recordWith = [&](const clouds::CaStepKernel& kernel, engine::Buffer (&buffers)[2]) {
-      return [&](VkCommandBuffer cmd, int i) {
-        const auto from = static_cast<uint32_t>(i % 2);
-        kernel.record(cmd, {buffers[from].get(), buffers[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()},
-                      config, field, quietStart + static_cast<uint32_t>(i));
-      };
-    };
+    constexpr int kWarmup = 2;
     const int comparedRounds = 2 * options.gpuIterations;
-    const std::vector<std::vector<double>> times =
-        timeGpuRounds(recorder, 2, comparedRounds, {recordWith(step, pairs[0]), recordWith(compared, pairs[1])});
+    const std::vector<std::vector<double>> times = timeGpuRounds(
+        recorder, kWarmup, comparedRounds,
+        {steppingOwnPair(step, pairs[0], config, field), steppingOwnPair(compared, pairs[1], config, field)});
     result.builtInStep = summarise(times[0]);
     result.comparedStep = summarise(times[1]);
     result.comparedOverBuiltIn = medianRatio(times[1], times[0]);
-    const int last = (2 + comparedRounds) % 2;
+    const int last = (kWarmup + comparedRounds) % 2;  // the buffer the last run wrote
     result.comparedAgrees = engine::readBufferAs<uint32_t>(context, pairs[0][last]) == engine::readBufferAs<uint32_t>(context, pairs[1][last]);
   }
   // Each alone again, for the CPU time it takes (timeGpu).
@@ -217,11 +217,13 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                                                       {field.humUnit, field.actUnit, field.extUnit, field.packedLevels()}});
     naivePipeline.dispatch(cmd, static_cast<uint32_t>(config.size.voxels()));
   };
+  constexpr int kNaiveWarmup = 1;
   const int naiveRounds = std::max(4, options.gpuIterations / 4);
-  const std::vector<std::vector<double>> naiveTimes = timeGpuRounds(recorder, 1, naiveRounds, {recordStep, recordNaive});
+  const std::vector<std::vector<double>> naiveTimes =
+      timeGpuRounds(recorder, kNaiveWarmup, naiveRounds, {recordStep, recordNaive});
   result.naiveBaseline = summarise(naiveTimes[1]);
   result.naiveOverStep = medianRatio(naiveTimes[1], naiveTimes[0]);
-  const clouds::CaState naiveState = fromNaive(engine::readBufferAs<uint32_t>(context, naive[(1 + naiveRounds) % 2]), config.size);
+  const clouds::CaState naiveState = fromNaive(engine::readBufferAs<uint32_t>(context, naive[(kNaiveWarmup + naiveRounds) % 2]), config.size);
   result.naiveAgrees = clouds::unpackState(engine::readBufferAs<uint32_t>(context, state[stepIndex % 2]), config.size, layout) == naiveState;
 
   if (options.cpu) {
