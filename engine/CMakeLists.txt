@@ -3,6 +3,7 @@
 add_library(engine STATIC
   gpu/barriers.cpp
   gpu/buffer.cpp
+  gpu/buffer_view.cpp
   gpu/context.cpp
   gpu/descriptors.cpp
   gpu/device.cpp

@@ -24,7 +24,8 @@ vkclouds_test(graph_tests
 # Shaders used only by the tests.
 add_library(test_support STATIC support/empty.cpp)
 vkclouds_embed_shaders(test_support FUNCTION tests::testShader SOURCES
-  shaders/fill_squares.comp.glsl shaders/sum_rows.comp.glsl shaders/write_image.comp.glsl shaders/sample_image.frag.glsl)
+  shaders/fill_squares.comp.glsl shaders/sum_rows.comp.glsl shaders/sum_texels.comp.glsl shaders/write_image.comp.glsl
+  shaders/sample_image.frag.glsl)
 target_link_libraries(test_support PUBLIC engine)
 target_include_directories(test_support PUBLIC ${PROJECT_SOURCE_DIR})
 

@@ -57,6 +57,16 @@ DescriptorWriter& DescriptorWriter::image(uint32_t binding, VkImageView view, Vk
   return *this;
 }
 
+DescriptorWriter& DescriptorWriter::texelBuffer(uint32_t binding, VkBufferView view) {
+  VkWriteDescriptorSet& write = add(binding);
+  if (write.descriptorType != VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER &&
+      write.descriptorType != VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER)
+    throw std::logic_error("pipeline '" + pipeline_.name() + "': binding " + std::to_string(binding) +
+                           " is not a texel buffer");
+  write.pTexelBufferView = &texelBufferViews_.emplace_back(view);
+  return *this;
+}
+
 void DescriptorWriter::push(VkCommandBuffer cmd) const {
   for (const ReflectedBinding& binding : pipeline_.bindings()) {
     const bool written = std::any_of(writes_.begin(), writes_.end(),

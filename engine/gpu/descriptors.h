@@ -20,6 +20,8 @@ class DescriptorWriter {
   // Storage images are bound in GENERAL, sampled ones in SHADER_READ_ONLY_OPTIMAL,
   // matching the render graph's layouts for those accesses.
   DescriptorWriter& image(uint32_t binding, VkImageView view, VkSampler sampler = VK_NULL_HANDLE);
+  // Uniform or storage texel buffers (engine/gpu/buffer_view.h).
+  DescriptorWriter& texelBuffer(uint32_t binding, VkBufferView view);
 
   void push(VkCommandBuffer cmd) const;
 
@@ -31,6 +33,7 @@ class DescriptorWriter {
   // Stable addresses for the infos the writes point at.
   std::list<VkDescriptorBufferInfo> bufferInfos_;
   std::list<VkDescriptorImageInfo> imageInfos_;
+  std::list<VkBufferView> texelBufferViews_;
 };
 
 }  // namespace engine

@@ -52,6 +52,7 @@ uint32_t bytesPerTexel(VkFormat format) {
     case VK_FORMAT_R32G32_SFLOAT:
       return 8;
     case VK_FORMAT_R32G32B32A32_SFLOAT:
+    case VK_FORMAT_R32G32B32A32_UINT:
       return 16;
     default:
       throw std::invalid_argument("bytesPerTexel: format " + std::to_string(format) + " is not supported");

@@ -155,10 +155,19 @@ class Parser {
   VkDescriptorType descriptorTypeOf(const Id& pointee, uint32_t storageClass) {
     if (storageClass == StorageBuffer) return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     if (storageClass == Uniform) return pointee.bufferBlock ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    // OpTypeImage operands: sampled type, Dim, depth, arrayed, MS, Sampled (1: with a sampler, 2: storage), format.
+    constexpr uint32_t kDimBuffer = 5;
     switch (pointee.opcode) {
-      case OpTypeSampledImage: return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      case OpTypeSampledImage: {
+        const Id& image = id(pointee.operands[0]);
+        return image.operands[1] == kDimBuffer ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
+                                               : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      }
       case OpTypeSampler: return VK_DESCRIPTOR_TYPE_SAMPLER;
-      case OpTypeImage: return pointee.operands[5] == 2 ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE : VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE;
+      case OpTypeImage:
+        if (pointee.operands[1] == kDimBuffer)
+          return pointee.operands[5] == 2 ? VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+        return pointee.operands[5] == 2 ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE : VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE;
       default: fail("has a resource variable of a kind this parser does not know (opcode " + std::to_string(pointee.opcode) + ")");
     }
   }

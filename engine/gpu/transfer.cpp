@@ -69,8 +69,8 @@ void uploadToBuffer(GpuContext& context, const Buffer& dst, std::span<const std:
 }
 
 Buffer createStorageBuffer(GpuContext& context, std::span<const std::byte> bytes, const std::string& name) {
-  constexpr VkBufferUsageFlags kUsage =
-      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  constexpr VkBufferUsageFlags kUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
   Buffer buffer(context, {std::max<VkDeviceSize>(bytes.size(), 16), kUsage}, name);
   uploadToBuffer(context, buffer, bytes);
   return buffer;

@@ -18,8 +18,9 @@ class Image;
 void uploadToBuffer(GpuContext& context, const Buffer& dst, std::span<const std::byte> data, VkDeviceSize offset = 0);
 std::vector<std::byte> readBuffer(GpuContext& context, const Buffer& src);
 
-// A device-local storage buffer (also a transfer source and destination)
-// holding `bytes`; at least 16 bytes long, as Vulkan has no empty buffers.
+// A device-local storage buffer (also a transfer source and destination,
+// and readable through uniform texel-buffer views) holding `bytes`; at least
+// 16 bytes long, as Vulkan has no empty buffers.
 Buffer createStorageBuffer(GpuContext& context, std::span<const std::byte> bytes, const std::string& name);
 
 // The buffer's contents as whole values of T.

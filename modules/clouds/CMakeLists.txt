@@ -17,6 +17,7 @@ add_library(clouds STATIC
   sim/ca_config.cpp
   sim/ca_cpu.cpp
   sim/ca_gpu.cpp
+  sim/ca_inputs.cpp
   sim/ca_io.cpp
   sim/ca_state.cpp
   sim/cloud_simulation.cpp

@@ -22,21 +22,22 @@ nlohmann::json timingJson(const bench::Timing& t) {
 
 void printSimulation(const std::vector<bench::SimBenchResult>& results) {
   std::printf("\nCA step and density (default cloud, density radius 1); GPU medians from timestamps\n");
-  std::printf("%-6s %8s %9s %9s %9s %8s %11s %9s %8s %9s %8s %7s %9s %9s\n", "grid", "cloud%", "step ms", "rules ms", "Mvox/s", "dens ms",
-              "upload ms", "copy ms", "step/cp", "naive ms", "nv/step", "agree", "cpu step", "cpu dens");
+  std::printf("%-6s %8s %9s %9s %9s %8s %11s %9s %8s %9s %8s %9s %8s %7s %9s %9s\n", "grid", "cloud%", "step ms", "rules ms", "Mvox/s",
+              "dens ms", "upload ms", "copy ms", "step/cp", "scopy ms", "step/scp", "naive ms", "nv/step", "agree", "cpu step", "cpu dens");
   for (const bench::SimBenchResult& r : results) {
     const double voxels = static_cast<double>(r.size) * r.size * r.size;
-    std::printf("%-6s %8.2f %9.3f %9.3f %9.0f %8.3f %11.3f %9.3f %8.2f %9.3f %8.1f %7s %9.1f %9.1f\n",
+    std::printf("%-6s %8.2f %9.3f %9.3f %9.0f %8.3f %11.3f %9.3f %8.2f %9.3f %8.2f %9.3f %8.1f %7s %9.1f %9.1f\n",
                 (std::to_string(r.size) + "^3").c_str(), 100.0 * r.cloudFraction, r.gpuStep.medianMs, r.gpuStepRulesOnly.medianMs,
                 voxels / r.gpuStep.medianMs / 1e3, r.gpuDensity.medianMs, r.gpuUpload.medianMs, r.copyBaseline.medianMs,
-                r.stepOverCopy, r.naiveBaseline.medianMs, r.naiveOverStep, r.naiveAgrees ? "yes" : "NO", r.cpuStep.medianMs,
+                r.stepOverCopy, r.storageCopyBaseline.medianMs, r.stepOverStorageCopy, r.naiveBaseline.medianMs, r.naiveOverStep, r.naiveAgrees ? "yes" : "NO", r.cpuStep.medianMs,
                 r.cpuDensity.medianMs);
   }
   std::printf("\nProcess CPU time per run (lavapipe's threads do the device's work; time the machine gives to other guests does not count)\n");
-  std::printf("%-6s %9s %9s %9s %8s\n", "grid", "step ms", "rules ms", "copy ms", "step/cp");
+  std::printf("%-6s %9s %9s %9s %8s %9s %8s\n", "grid", "step ms", "rules ms", "copy ms", "step/cp", "scopy ms", "step/scp");
   for (const bench::SimBenchResult& r : results)
-    std::printf("%-6s %9.3f %9.3f %9.3f %8.2f\n", (std::to_string(r.size) + "^3").c_str(), r.gpuStep.cpuMs,
-                r.gpuStepRulesOnly.cpuMs, r.copyBaseline.cpuMs, r.gpuStep.cpuMs / r.copyBaseline.cpuMs);
+    std::printf("%-6s %9.3f %9.3f %9.3f %8.2f %9.3f %8.2f\n", (std::to_string(r.size) + "^3").c_str(), r.gpuStep.cpuMs,
+                r.gpuStepRulesOnly.cpuMs, r.copyBaseline.cpuMs, r.gpuStep.cpuMs / r.copyBaseline.cpuMs,
+                r.storageCopyBaseline.cpuMs, r.gpuStep.cpuMs / r.storageCopyBaseline.cpuMs);
   for (const bench::SimBenchResult& r : results)
     if (r.comparedStep.samples > 0)
       std::printf("\n%u^3 compared step: %.3f ms against the built-in %.3f ms in alternation: %.4f of its time "
@@ -46,7 +47,8 @@ void printSimulation(const std::vector<bench::SimBenchResult>& results) {
               "the naive shader (both the median of per-round ratios: the step runs in rounds with the rules-only step and "
               "the copy, and again with the naive shader); rules: the same step with every probability 0; dens: smoothing into the density pairs, "
               "upload: their copy into the sampled image (both once per CA step).\ncopy moves what one step reads and writes: the "
-              "state planes in and out, the two event-mask planes and the threshold codes of words inside the cloud's shape.\n");
+              "state planes in and out, the two event-mask planes and the threshold codes of words inside the cloud's shape; "
+              "it reads through a texel-buffer view as the step does, scopy (step/scp) with storage-buffer loads.\n");
 }
 
 // Fan et al. 2014, Table 1 (GeForce GTX 550 Ti): frames per second by grid.
@@ -180,10 +182,12 @@ int main(int argc, char** argv) {
       const bench::SimBenchResult& r = results.back();
       json["simulation"].push_back({{"grid", size}, {"cloud_fraction", r.cloudFraction}, {"gpu_step", timingJson(r.gpuStep)}, {"gpu_step_rules_only", timingJson(r.gpuStepRulesOnly)},
                                     {"gpu_density", timingJson(r.gpuDensity)}, {"gpu_density_upload", timingJson(r.gpuUpload)},
-                                    {"copy_baseline", timingJson(r.copyBaseline)}, {"naive_baseline", timingJson(r.naiveBaseline)},
+                                    {"copy_baseline", timingJson(r.copyBaseline)}, {"storage_copy_baseline", timingJson(r.storageCopyBaseline)},
+                                    {"naive_baseline", timingJson(r.naiveBaseline)},
                                     {"bytes_moved_per_step", r.bytesMoved}, {"naive_agrees", r.naiveAgrees},
                                     {"cpu_step", timingJson(r.cpuStep)}, {"cpu_density", timingJson(r.cpuDensity)},
-                                    {"step_over_copy", r.stepOverCopy}, {"naive_over_step", r.naiveOverStep}});
+                                    {"step_over_copy", r.stepOverCopy}, {"step_over_storage_copy", r.stepOverStorageCopy},
+                                    {"naive_over_step", r.naiveOverStep}});
       if (r.comparedStep.samples > 0)
         json["simulation"].back()["compared_step"] = {{"file", options.compareStep}, {"step", timingJson(r.comparedStep)},
                                                      {"built_in_step", timingJson(r.builtInStep)},

@@ -12,7 +12,9 @@
 #include "engine/scene/input_error.h"
 #include "modules/clouds/sim/bit_packing.h"
 #include "modules/clouds/sim/ca_cpu.h"
+#include "engine/gpu/buffer_view.h"
 #include "modules/clouds/sim/ca_gpu.h"
+#include "modules/clouds/sim/ca_inputs.h"
 #include "modules/clouds/sim/density_gpu.h"
 #include "modules/clouds/sim/density.h"
 #include "samples/cloud_bench/bench_shaders.h"
@@ -27,6 +29,25 @@ constexpr VkBufferUsageFlags kStorage =
 template <typename T>
 engine::Buffer upload(engine::GpuContext& context, const std::vector<T>& values, const std::string& name) {
   return engine::createStorageBuffer(context, std::as_bytes(std::span(values)), name);
+}
+
+// A ping-pong pair of state buffers holding `start`, each with the texel
+// view the step reads it through.
+struct StatePair {
+  engine::Buffer buffers[2];
+  engine::DeviceHandle<VkBufferView> views[2];
+};
+
+StatePair statePair(engine::GpuContext& context, const clouds::CaState& start, const clouds::BitLayout& layout,
+                    const std::string& name) {
+  // Both from the packed state: the planes' zero rows must be zero in both.
+  const std::vector<uint32_t> words = clouds::packState(start, layout);
+  StatePair pair;
+  for (int i = 0; i < 2; ++i) {
+    pair.buffers[i] = upload(context, words, name + " " + std::to_string(i));
+    pair.views[i] = clouds::createStateView(context, pair.buffers[i]);
+  }
+  return pair;
 }
 
 std::vector<uint32_t> naiveWords(const clouds::CaState& s) {
@@ -76,41 +97,34 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
 
   // A developed cloud: 40 steps in, past the first fill of the shape.
   const clouds::CaState initial = clouds::initialState(config, field);
-  // Both from the packed state: the planes' zero rows must be zero in both.
-  engine::Buffer state[2] = {upload(context, clouds::packState(initial, layout), "bench state 0"),
-                             upload(context, clouds::packState(initial, layout), "bench state 1")};
-  const engine::Buffer growth = upload(context, clouds::packCodes(field.growth, config.size, layout), "bench growth");
-  const engine::Buffer extinction = upload(context, clouds::packCodes(field.extinction, config.size, layout), "bench extinction");
-  const engine::Buffer wind = upload(context, config.wind.ratesFixed(edge), "bench wind");
-  const engine::Buffer masks = upload(context, clouds::packEventMasks(field, layout), "bench event masks");
+  const StatePair state = statePair(context, initial, layout, "bench state");
+  const clouds::CaStepInputs inputs(context, config, field, layout, "bench");
   const clouds::CaStepKernel step(context);
   uint32_t stepIndex = 0;
   auto recordStep = [&](VkCommandBuffer cmd, int) {
     const uint32_t from = stepIndex % 2;
-    step.record(cmd, {state[from].get(), state[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()},
-                config, field, stepIndex);
+    step.record(cmd, inputs.forStep(state.views[from].get(), state.buffers[from ^ 1].get()), config, field, stepIndex);
     ++stepIndex;
   };
   timeGpu(recorder, 40, 0, recordStep);
 
   const clouds::CaState developed =
-      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state[stepIndex % 2]), config.size, layout);
+      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffers[stepIndex % 2]), config.size, layout);
   result.cloudFraction = developed.cloudFraction();
 
   // The same state stepped with every probability 0: what the rules alone cost.
   clouds::CaConfig quiet = config;
   quiet.probabilities = {0.0, 0.0, 0.0, 0.0};
   const clouds::ProbabilityField quietField = clouds::ProbabilityField::build(quiet);
-  engine::Buffer scratch[2] = {upload(context, clouds::packState(developed, layout), "rules-only 0"),
-                               upload(context, clouds::packState(developed, layout), "rules-only 1")};
+  const StatePair scratch = statePair(context, developed, layout, "rules-only");
   // Run i of `kernel` on its own ping-pong pair, from the developed state's step on.
   const uint32_t developedStep = stepIndex;
-  auto steppingOwnPair = [&](const clouds::CaStepKernel& kernel, engine::Buffer (&buffers)[2], const clouds::CaConfig& cloud,
+  auto steppingOwnPair = [&](const clouds::CaStepKernel& kernel, const StatePair& pair, const clouds::CaConfig& cloud,
                              const clouds::ProbabilityField& probabilities) -> RecordFunction {
-    return [&, k = &kernel, b = &buffers, c = &cloud, f = &probabilities](VkCommandBuffer cmd, int i) {
+    return [&, k = &kernel, p = &pair, c = &cloud, f = &probabilities](VkCommandBuffer cmd, int i) {
       const auto from = static_cast<uint32_t>(i % 2);
-      k->record(cmd, {(*b)[from].get(), (*b)[from ^ 1].get(), growth.get(), extinction.get(), wind.get(), masks.get()}, *c,
-                *f, developedStep + static_cast<uint32_t>(i));
+      k->record(cmd, inputs.forStep(p->views[from].get(), p->buffers[from ^ 1].get()), *c, *f,
+                developedStep + static_cast<uint32_t>(i));
     };
   };
   const RecordFunction recordRulesOnly = steppingOwnPair(step, scratch, quiet, quietField);
@@ -127,32 +141,42 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   const std::size_t written = layout.bytes(), read = layout.bytes() + std::size_t{layout.wordsPerPlane} * 8 + codeWords * 64;
   result.bytesMoved = static_cast<double>(read + written);
   const uint32_t writes = static_cast<uint32_t>(written / 16), folds = static_cast<uint32_t>((read + written - 1) / written);
-  const engine::Buffer copySource(context, {std::size_t{writes} * folds * 16, kStorage}, "copy source");
+  const engine::Buffer copySource(context, {std::size_t{writes} * folds * 16, kStorage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
+                                  "copy source");
   const engine::Buffer copyTarget(context, {std::size_t{writes} * 16, kStorage}, "copy target");
-  const engine::Pipeline copy = engine::createComputePipeline(
-      context, {"copy_baseline", benchShader("copy_baseline.comp"), {clouds::shared::kBenchWorkgroupSize, 1, 1},
-                sizeof(clouds::shared::CopyBaselinePush)});
-  auto recordCopy = [&](VkCommandBuffer cmd, int) {
-    copy.bind(cmd);
-    engine::DescriptorWriter(copy).buffer(0, copySource.get()).buffer(1, copyTarget.get()).push(cmd);
-    copy.push(cmd, clouds::shared::CopyBaselinePush{{writes, folds, 0u, 0u}});
-    copy.dispatch(cmd, writes);
+  const auto copyTexels = engine::createBufferView(context, copySource, VK_FORMAT_R32G32B32A32_UINT, "copy source texels");
+  // The copy reading as the step reads (texel fetches), and with storage-buffer loads.
+  auto copyPipeline = [&](bool texelReads) {
+    return engine::createComputePipeline(
+        context, {texelReads ? "copy_baseline (texel reads)" : "copy_baseline (storage reads)", benchShader("copy_baseline.comp"),
+                  {clouds::shared::kBenchWorkgroupSize, 1, 1}, sizeof(clouds::shared::CopyBaselinePush), {texelReads ? 1u : 0u}});
   };
+  const engine::Pipeline copies[2] = {copyPipeline(true), copyPipeline(false)};
+  auto recordingCopy = [&](const engine::Pipeline& copy) -> RecordFunction {
+    return [&, c = &copy](VkCommandBuffer cmd, int) {
+      c->bind(cmd);
+      engine::DescriptorWriter(*c).texelBuffer(0, copyTexels.get()).buffer(1, copySource.get()).buffer(2, copyTarget.get()).push(cmd);
+      c->push(cmd, clouds::shared::CopyBaselinePush{{writes, folds, 0u, 0u}});
+      c->dispatch(cmd, writes);
+    };
+  };
+  const RecordFunction recordCopy = recordingCopy(copies[0]), recordStorageCopy = recordingCopy(copies[1]);
 
-  // The step, the rules alone and the copy in rounds: their ratios come from the same minutes.
+  // The step, the rules alone and the copies in rounds: their ratios come from the same minutes.
   const std::vector<std::vector<double>> rounds =
-      timeGpuRounds(recorder, 2, options.gpuIterations, {recordStep, recordRulesOnly, recordCopy});
+      timeGpuRounds(recorder, 2, options.gpuIterations, {recordStep, recordRulesOnly, recordCopy, recordStorageCopy});
   result.gpuStep = summarise(rounds[0]);
   result.gpuStepRulesOnly = summarise(rounds[1]);
   result.copyBaseline = summarise(rounds[2]);
+  result.storageCopyBaseline = summarise(rounds[3]);
   result.stepOverCopy = medianRatio(rounds[0], rounds[2]);
+  result.stepOverStorageCopy = medianRatio(rounds[0], rounds[3]);
   if (!options.compareStep.empty()) {
     // The given step and the built-in one, each on its own copy of the developed state, in rounds.
     const std::vector<uint32_t> spirv = readSpirvFile(options.compareStep);
     const clouds::CaStepKernel compared(context, spirv);
-    engine::Buffer pairs[2][2];
-    for (auto& pair : pairs)
-      for (engine::Buffer& buffer : pair) buffer = upload(context, clouds::packState(developed, layout), "compared state");
+    const StatePair pairs[2] = {statePair(context, developed, layout, "built-in step"),
+                                statePair(context, developed, layout, "compared step")};
     constexpr int kWarmup = 2;
     const int comparedRounds = 2 * options.gpuIterations;
     const std::vector<std::vector<double>> times = timeGpuRounds(
@@ -162,15 +186,17 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     result.comparedStep = summarise(times[1]);
     result.comparedOverBuiltIn = medianRatio(times[1], times[0]);
     const int last = (kWarmup + comparedRounds) % 2;  // the buffer the last run wrote
-    result.comparedAgrees = engine::readBufferAs<uint32_t>(context, pairs[0][last]) == engine::readBufferAs<uint32_t>(context, pairs[1][last]);
+    result.comparedAgrees = engine::readBufferAs<uint32_t>(context, pairs[0].buffers[last]) ==
+                            engine::readBufferAs<uint32_t>(context, pairs[1].buffers[last]);
   }
   // Each alone again, for the CPU time it takes (timeGpu).
   result.gpuStep.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStep).cpuMs;
   result.gpuStepRulesOnly.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordRulesOnly).cpuMs;
   result.copyBaseline.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordCopy).cpuMs;
+  result.storageCopyBaseline.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStorageCopy).cpuMs;
 
   // Density: smoothing into the pairs and their upload to the sampled image (per CA step).
-  const engine::Buffer& current = state[stepIndex % 2];
+  const engine::Buffer& current = state.buffers[stepIndex % 2];
   const clouds::DensityKernel kernel = clouds::DensityKernel::make(1);
   const engine::Buffer taps = upload(context, clouds::kernelTapsData(kernel), "bench taps");
   const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
@@ -199,17 +225,25 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   std::vector<uint32_t> codes(config.size.voxels());
   for (std::size_t v = 0; v < codes.size(); ++v) codes[v] = field.growth[v] | (uint32_t{field.extinction[v]} << 8);
   const clouds::CaState start =
-      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state[stepIndex % 2]), config.size, layout);
+      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffers[stepIndex % 2]), config.size, layout);
   engine::Buffer naive[2] = {upload(context, naiveWords(start), "naive 0"),
-                             engine::Buffer(context, {config.size.voxels() * 4, kStorage}, "naive 1")};
+                             engine::Buffer(context, {config.size.voxels() * 4, kStorage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT}, "naive 1")};
   const engine::Buffer naiveCodes = upload(context, codes, "naive codes");
+  const engine::DeviceHandle<VkBufferView> naiveViews[2] = {
+      engine::createBufferView(context, naive[0], VK_FORMAT_R32_UINT, "naive 0 texels"),
+      engine::createBufferView(context, naive[1], VK_FORMAT_R32_UINT, "naive 1 texels")};
+  const auto naiveCodeTexels = engine::createBufferView(context, naiveCodes, VK_FORMAT_R32_UINT, "naive code texels");
   const engine::Pipeline naivePipeline = engine::createComputePipeline(
       context, {"ca_naive", benchShader("ca_naive.comp"), {clouds::shared::kBenchWorkgroupSize, 1, 1}, sizeof(clouds::shared::NaiveCaPush)});
   const uint32_t naiveStart = stepIndex;
   auto recordNaive = [&](VkCommandBuffer cmd, int i) {
     const auto from = static_cast<uint32_t>(i % 2);
     naivePipeline.bind(cmd);
-    engine::DescriptorWriter(naivePipeline).buffer(0, naive[from].get()).buffer(1, naive[from ^ 1].get()).buffer(2, naiveCodes.get()).push(cmd);
+    engine::DescriptorWriter(naivePipeline)
+        .texelBuffer(0, naiveViews[from].get())
+        .buffer(1, naive[from ^ 1].get())
+        .texelBuffer(2, naiveCodeTexels.get())
+        .push(cmd);
     const uint32_t t = naiveStart + static_cast<uint32_t>(i);
     const uint32_t stepKey = clouds::shared::caStepKey(config.seed, t);
     naivePipeline.push(cmd, clouds::shared::NaiveCaPush{{edge, edge, edge, static_cast<uint32_t>(config.rule)},
@@ -224,7 +258,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   result.naiveBaseline = summarise(naiveTimes[1]);
   result.naiveOverStep = medianRatio(naiveTimes[1], naiveTimes[0]);
   const clouds::CaState naiveState = fromNaive(engine::readBufferAs<uint32_t>(context, naive[(kNaiveWarmup + naiveRounds) % 2]), config.size);
-  result.naiveAgrees = clouds::unpackState(engine::readBufferAs<uint32_t>(context, state[stepIndex % 2]), config.size, layout) == naiveState;
+  result.naiveAgrees = clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffers[stepIndex % 2]), config.size, layout) == naiveState;
 
   if (options.cpu) {
     const clouds::CpuAutomaton cpu(config, field);

@@ -12,8 +12,11 @@ struct SimBenchResult {
   uint32_t size = 0;           // cube edge
   double cloudFraction = 0.0;  // when measured
   Timing gpuStep, gpuStepRulesOnly, gpuDensity, gpuUpload, cpuStep, cpuDensity;
-  Timing copyBaseline, naiveBaseline;
+  // The copy reads through a texel-buffer view as the step does (on lavapipe
+  // the faster way, so the ceiling); the storage copy with storage-buffer loads.
+  Timing copyBaseline, storageCopyBaseline, naiveBaseline;
   double stepOverCopy = 0.0;   // median of per-round ratios (timeGpuRounds)
+  double stepOverStorageCopy = 0.0;
   double naiveOverStep = 0.0;
   double bytesMoved = 0.0;     // per step, what the copy baseline moves
   bool naiveAgrees = false;    // the naive shader computes the same states

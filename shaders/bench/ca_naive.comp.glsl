@@ -1,21 +1,22 @@
 #version 460
 // Benchmark baseline: the same automaton with one 32-bit word per voxel
 // (bits: hum 0, act 1, cld 2, ext 3, timer 8..15) and one invocation per
-// voxel, the way it is usually first written. No wind.
+// voxel, the way it is usually first written, but reading through texel-buffer
+// views as the bit-packed step does (uint texels). No wind.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/clouds_interface.h"
 
 layout(local_size_x = kBenchWorkgroupSize) in;
-layout(set = 0, binding = 0) readonly buffer StateIn { uint stateIn[]; };
+layout(set = 0, binding = 0) uniform usamplerBuffer stateIn;
 layout(set = 0, binding = 1) writeonly buffer StateOut { uint stateOut[]; };
-layout(set = 0, binding = 2) readonly buffer Codes { uint codes[]; };  // growth | extinction << 8, per voxel
+layout(set = 0, binding = 2) uniform usamplerBuffer codes;  // growth | extinction << 8, per voxel
 layout(push_constant) uniform Push { NaiveCaPush pc; };
 
 ivec3 size;
 
 uint cell(ivec3 p) {
   if (any(lessThan(p, ivec3(0))) || any(greaterThanEqual(p, size))) return 0u;
-  return stateIn[(p.z * size.y + p.y) * size.x + p.x];
+  return texelFetch(stateIn, (p.z * size.y + p.y) * size.x + p.x).x;
 }
 
 // OR of bit `b` over the rule's neighbours.
@@ -45,11 +46,11 @@ void main() {
   uint v = gl_GlobalInvocationID.x;
   if (v >= uint(size.x * size.y * size.z)) return;
   ivec3 p = ivec3(int(v) % size.x, (int(v) / size.x) % size.y, int(v) / (size.x * size.y));
-  uint s = stateIn[v];
+  uint s = texelFetch(stateIn, int(v)).x;
   bool hum = (s & 1u) != 0u, act = (s & 2u) != 0u, cld = (s & 4u) != 0u, ext = (s & 8u) != 0u;
   uint timer = (s >> 8u) & 0xffu;
   bool fAct = neighbourhood(p, 1u), fExt = neighbourhood(p, 3u);
-  uint code = codes[v];
+  uint code = texelFetch(codes, int(v)).x;
   uint growth = code & 0xffu, extinction = (code >> 8u) & 0xffu;
   bool rAct = fires(v, p, kStreamAct, growth * pc.thresholds.y);
   bool rHum = fires(v, p, kStreamHum, growth * pc.thresholds.x);

@@ -10,16 +10,19 @@
 
 layout(local_size_x = kCaWorkgroupSize) in;
 
-layout(set = 0, binding = 0) readonly buffer StateIn { uvec4 stateIn[]; };
+// Inputs are read through texel-buffer views (uvec4 or uint texels): on
+// lavapipe a texel fetch is one vector gather, a storage-buffer load a
+// bounds-checked loop over the SIMD lanes (docs/render_graph.md, "Texel buffers").
+layout(set = 0, binding = 0) uniform usamplerBuffer stateIn;  // uvec4 texels
 layout(set = 0, binding = 1) writeonly buffer StateOut { uvec4 stateOut[]; };
 // Per-voxel threshold codes, one byte a voxel, 32 bytes per state word:
 // vapour candidates are a few per word, so its 32 growth codes are loaded at
-// once (2 uvec4); extinction candidates are rare, so each loads its own word.
-layout(set = 0, binding = 2) readonly buffer GrowthCodes { uvec4 growthCodes[]; };
-layout(set = 0, binding = 3) readonly buffer ExtinctionCodes { uint extinctionCodes[]; };
-layout(set = 0, binding = 4) readonly buffer WindRates { uint windRates[]; };
+// once (2 uvec4 texels); extinction candidates are rare, so each loads its own uint.
+layout(set = 0, binding = 2) uniform usamplerBuffer growthCodes;      // uvec4 texels
+layout(set = 0, binding = 3) uniform usamplerBuffer extinctionCodes;  // uint texels
+layout(set = 0, binding = 4) uniform usamplerBuffer windRates;        // uint texels
 // Two bit planes: growth code != 0, extinction code != 0 (where events can happen).
-layout(set = 0, binding = 5) readonly buffer EventMasks { uvec4 eventMasks[]; };
+layout(set = 0, binding = 5) uniform usamplerBuffer eventMasks;       // uvec4 texels
 layout(push_constant) uniform Push { CaStepPush pc; };
 // Per cloud, fixed for its life: specialization constants, so the timer
 // loops have constant bounds and the rule's branches fold away.
@@ -29,6 +32,7 @@ layout(constant_id = 1) const uint kRule = kRuleFan2014;
 layout(constant_id = 2) const uint kLevelsHum = 0u;
 layout(constant_id = 3) const uint kLevelsAct = 0u;
 layout(constant_id = 4) const uint kLevelsExt = 0u;
+layout(constant_id = 5) const bool kWind = false;  // height-dependent advection (10% of a still cloud's step to test for)
 
 uint sizeX, sizeY, sizeZ, groupsPerRow, groupsPerPlane, rowsPerPlane, zeroRow;
 
@@ -37,12 +41,12 @@ uint sizeX, sizeY, sizeZ, groupsPerRow, groupsPerPlane, rowsPerPlane, zeroRow;
 uint sourceRow(int y, int z) {
   if (y < 0 || z < 0 || y >= int(sizeY) || z >= int(sizeZ)) return zeroRow;
   int from = z;
-  if (pc.random.z != 0u) from -= int(caWindShift(windRates[y], pc.random.y));  // an `if`: a ?: would always load
+  if (kWind) from -= int(caWindShift(texelFetch(windRates, y).x, pc.random.y));
   return from < 0 ? zeroRow : uint(from) * sizeY + uint(y);
 }
 
 uint groupIndex(uint row, uint gx) { return gx * rowsPerPlane + row; }
-uvec4 load(uint plane, uint row, uint gx) { return stateIn[plane * groupsPerPlane + groupIndex(row, gx)]; }
+uvec4 load(uint plane, uint row, uint gx) { return texelFetch(stateIn, int(plane * groupsPerPlane + groupIndex(row, gx))); }
 
 // Each bit gets the value of the cell n steps towards +x (shiftPlus) or -x.
 uvec4 shiftPlus(uvec4 words, uint after, uint n) { return (words >> n) | (uvec4(words.yzw, after) << (32u - n)); }
@@ -80,8 +84,8 @@ void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, 
     uint codeIndex = (centreWord + j) * 2u;
     uvec4 growthLow = uvec4(0u), growthHigh = uvec4(0u);
     if ((candidateAct | candidateHum) != 0u) {
-      growthLow = growthCodes[codeIndex];
-      growthHigh = growthCodes[codeIndex + 1u];
+      growthLow = texelFetch(growthCodes, int(codeIndex));
+      growthHigh = texelFetch(growthCodes, int(codeIndex + 1u));
     }
     uint voxelWord = voxelBase + j * 32u;
     // A loop per event: a lane's loop body costs every lane its time, and
@@ -99,7 +103,7 @@ void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, 
     }
     for (uint todo = candidateExt; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
-      uint code = (extinctionCodes[codeIndex * 4u + (bit >> 2u)] >> ((bit & 3u) * 8u)) & 0xffu;
+      uint code = (texelFetch(extinctionCodes, int(codeIndex * 4u + (bit >> 2u))).x >> ((bit & 3u) * 8u)) & 0xffu;
       if (caFires(stepKey, voxelWord + bit, kStreamExt, kLevelsExt, code * pc.thresholds.z)) firedExt |= 1u << bit;
     }
     rAct[j] = firedAct;
@@ -162,7 +166,8 @@ void main() {
   uvec4 rAct = uvec4(0u), rHum = uvec4(0u), rExt = uvec4(0u);
   if (pc.thresholds.x != 0u || pc.thresholds.y != 0u || pc.thresholds.z != 0u) {
     // Only where events can happen (the shape) and can change the outcome.
-    uvec4 growthMask = eventMasks[here] & valid, extinctionMask = eventMasks[groupsPerPlane + here] & valid;
+    uvec4 growthMask = texelFetch(eventMasks, int(here)) & valid;
+    uvec4 extinctionMask = texelFetch(eventMasks, int(groupsPerPlane + here)) & valid;
     uvec4 needAct = pc.thresholds.y != 0u ? ~act & hum & ~fAct & growthMask : uvec4(0u);
     uvec4 needHum = pc.thresholds.x != 0u ? ~(hum & ~act) & growthMask : uvec4(0u);
     uvec4 needExt = pc.thresholds.z != 0u ? ~ext & cld & ~fExt & extinctionMask : uvec4(0u);

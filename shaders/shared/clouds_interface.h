@@ -126,11 +126,11 @@ SHARED_FUNCTION uint caWindShift(uint rateFixed, uint step) {
   return cellsB - cellsA;
 }
 
-// One CA step.
+// One CA step (wind on or off is a specialization constant).
 struct CaStepPush {
   uvec4 size;        // X, Y, Z, words per row (padded)
   uvec4 planes;      // words per plane, unused, T_ext, unused (timer planes and rule are specialization constants)
-  uvec4 random;      // step key, step, wind on, word key (caWordKey)
+  uvec4 random;      // step key, step, unused, word key (caWordKey)
   uvec4 thresholds;  // per code unit: hum, act, ext (threshold = code * unit); w unused (the levels are specialization constants)
 };
 

@@ -5,11 +5,13 @@
 #include <cstring>
 
 #include "engine/gpu/buffer.h"
+#include "engine/gpu/buffer_view.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/pipeline.h"
 #include "engine/gpu/spirv_reflection.h"
 #include "engine/gpu/transfer.h"
 #include "engine/graph/render_graph.h"
+#include "engine/graph/run_now.h"
 #include "engine/graph/transient_pool.h"
 #include "engine/platform/frame_recorder.h"
 #include "tests/support/expect_throw.h"
@@ -37,6 +39,10 @@ TEST(SpirvReflection, ReadsWorkgroupPushConstantsAndBindings) {
   const ShaderReflection image = reflectSpirv(tests::testShader("write_image.comp"), "write_image");
   EXPECT_EQ(image.localSize, (std::array<uint32_t, 3>{8, 8, 1}));
   EXPECT_EQ(image.bindings.at(0).type, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+
+  const ShaderReflection texels = reflectSpirv(tests::testShader("sum_texels.comp"), "sum_texels");
+  EXPECT_EQ(texels.bindings.at(0).type, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER);
+  EXPECT_EQ(texels.bindings.at(1).type, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
 
   const ShaderReflection sample = reflectSpirv(tests::testShader("sample_image.frag"), "sample_image");
   EXPECT_EQ(sample.stage, VK_SHADER_STAGE_FRAGMENT_BIT);
@@ -140,6 +146,63 @@ TEST_F(ComputeTest, UploadAndReadBackABuffer) {
   const std::vector<std::byte> back = readBuffer(context(), buffer);
   ASSERT_EQ(back.size(), values.size() * 4);
   EXPECT_EQ(std::memcmp(back.data(), values.data(), back.size()), 0);
+}
+
+// A pass reading a buffer through a uvec4 texel view (Access::ComputeSampled),
+// the view starting one row in: the sums are those of the rows after the first.
+TEST_F(ComputeTest, TexelBufferViewsReadTheirRangeOfTheBuffer) {
+  constexpr uint32_t kRows = 9, kTexelsPerRow = 3, kRowValues = kTexelsPerRow * 4;
+  std::vector<uint32_t> values((kRows + 1) * kRowValues);
+  for (uint32_t i = 0; i < values.size(); ++i) values[i] = i * 7u + 3u;
+  const Buffer source = createStorageBuffer(context(), std::as_bytes(std::span(values)), "texel values");
+  const auto view =
+      createBufferView(context(), source, VK_FORMAT_R32G32B32A32_UINT, "values from row 1", kRowValues * sizeof(uint32_t));
+  const std::vector<uint32_t> zeros(kRows);
+  const Buffer sums = createStorageBuffer(context(), std::as_bytes(std::span(zeros)), "texel sums");
+  ResourceState sourceState, sumsState;
+  const Pipeline sum = createComputePipeline(context(), {"sum_texels", tests::testShader("sum_texels.comp"), {64, 1, 1}, 8});
+  runGraphNow(context(), [&](RenderGraph& graph) {
+    struct Data {
+      BufferHandle values, sums;
+    };
+    const BufferHandle in = graph.importBuffer("texel values", importOf(source, sourceState));
+    const BufferHandle out = graph.importBuffer("texel sums", importOf(sums, sumsState));
+    graph.addPass<Data>(
+        "sum texels",
+        [&](PassBuilder& b, Data& d) {
+          d.values = b.read(in, Access::ComputeSampled);
+          d.sums = b.write(out, Access::ComputeStorageWrite);
+        },
+        [&](const PassResources& r, const Data& d, VkCommandBuffer cmd) {
+          sum.bind(cmd);
+          DescriptorWriter(sum).texelBuffer(0, view.get()).buffer(1, r.buffer(d.sums)).push(cmd);
+          sum.push(cmd, FillPush{kRows, kTexelsPerRow});
+          sum.dispatch(cmd, kRows);
+        });
+  });
+  const std::vector<uint32_t> gpu = readBufferAs<uint32_t>(context(), sums);
+  for (uint32_t row = 0; row < kRows; ++row) {
+    uint32_t expected = 0;
+    for (uint32_t i = (row + 1) * kRowValues; i < (row + 2) * kRowValues; ++i) expected += values[i];
+    EXPECT_EQ(gpu[row], expected) << "row " << row;
+  }
+  // A texel binding takes a view, not a buffer, and the other way round.
+  testing_support::expectThrowContaining<std::logic_error>(
+      [&] { DescriptorWriter(sum).buffer(0, source.get()); }, "binding 0 is not a buffer");
+  testing_support::expectThrowContaining<std::logic_error>(
+      [&] { DescriptorWriter(sum).texelBuffer(1, view.get()); }, "binding 1 is not a texel buffer");
+}
+
+TEST_F(ComputeTest, BufferViewsRejectWhatTheDeviceCannotRead) {
+  const Buffer plain(context(), {256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "plain storage");
+  testing_support::expectThrowContaining<std::runtime_error>(
+      [&] { createBufferView(context(), plain, VK_FORMAT_R32_UINT, "view"); }, "'plain storage': the buffer was not created with texel-buffer usage");
+  const std::vector<uint32_t> zeros(64);
+  const Buffer texels = createStorageBuffer(context(), std::as_bytes(std::span(zeros)), "texels");
+  testing_support::expectThrowContaining<std::runtime_error>(
+      [&] { createBufferView(context(), texels, VK_FORMAT_R32_UINT, "view", 2); }, "offset 2 is not a multiple of");
+  testing_support::expectThrowContaining<std::runtime_error>(
+      [&] { createBufferView(context(), texels, VK_FORMAT_R32_UINT, "view", 256); }, "past the end");
 }
 
 }  // namespace

@@ -20,19 +20,20 @@ void CaStepKernel::record(VkCommandBuffer cmd, const CaStepBuffers& buffers, con
   push.size = {config.size.x, config.size.y, config.size.z, layout.wordsPerRow};
   push.planes = {layout.wordsPerPlane, 0u, config.extinctionDelay, 0u};
   const uint32_t stepKey = shared::caStepKey(config.seed, step);
-  push.random = {stepKey, step, config.wind.enabled ? 1u : 0u, shared::caWordKey(stepKey)};
+  push.random = {stepKey, step, 0u, shared::caWordKey(stepKey)};
   push.thresholds = {field.humUnit, field.actUnit, field.extUnit, 0u};
   // What the cloud fixes for its life, in the shader's constant_id order.
   const engine::Pipeline& pipeline = pipelines_.get(
-      {layout.timerBits, static_cast<uint32_t>(config.rule), field.humLevels(), field.actLevels(), field.extLevels()});
+      {layout.timerBits, static_cast<uint32_t>(config.rule), field.humLevels(), field.actLevels(), field.extLevels(),
+       config.wind.enabled ? 1u : 0u});
   pipeline.bind(cmd);
   engine::DescriptorWriter(pipeline)
-      .buffer(0, buffers.stateIn)
+      .texelBuffer(0, buffers.stateIn)
       .buffer(1, buffers.stateOut)
-      .buffer(2, buffers.growthCodes)
-      .buffer(3, buffers.extinctionCodes)
-      .buffer(4, buffers.windRates)
-      .buffer(5, buffers.eventMasks)
+      .texelBuffer(2, buffers.growthCodes)
+      .texelBuffer(3, buffers.extinctionCodes)
+      .texelBuffer(4, buffers.windRates)
+      .texelBuffer(5, buffers.eventMasks)
       .push(cmd);
   pipeline.push(cmd, push);
   pipeline.dispatch(cmd, layout.wordsPerPlane / shared::kWordsPerGroup);  // one group of 4 words per invocation

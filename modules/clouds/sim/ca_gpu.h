@@ -19,13 +19,20 @@ class GpuContext;
 
 namespace clouds {
 
+// The step reads its inputs through texel-buffer views (a vector gather on
+// lavapipe, where a storage-buffer load loops over the SIMD lanes): views of
+// kCaWordTexels over the state, the growth codes and the event masks, of
+// kCaUintTexels over the extinction codes and the wind rates.
+inline constexpr VkFormat kCaWordTexels = VK_FORMAT_R32G32B32A32_UINT;  // one uvec4 group of state words a texel
+inline constexpr VkFormat kCaUintTexels = VK_FORMAT_R32_UINT;
+
 struct CaStepBuffers {
-  VkBuffer stateIn = VK_NULL_HANDLE;   // BitLayout::bytes(), read
-  VkBuffer stateOut = VK_NULL_HANDLE;  // same size, written
-  VkBuffer growthCodes = VK_NULL_HANDLE;
-  VkBuffer extinctionCodes = VK_NULL_HANDLE;
-  VkBuffer windRates = VK_NULL_HANDLE;  // one uint per layer (16.16 cells per step)
-  VkBuffer eventMasks = VK_NULL_HANDLE;  // packEventMasks()
+  VkBufferView stateIn = VK_NULL_HANDLE;  // BitLayout::bytes(), read (kCaWordTexels)
+  VkBuffer stateOut = VK_NULL_HANDLE;     // same size, written
+  VkBufferView growthCodes = VK_NULL_HANDLE;
+  VkBufferView extinctionCodes = VK_NULL_HANDLE;
+  VkBufferView windRates = VK_NULL_HANDLE;  // one uint per layer (16.16 cells per step)
+  VkBufferView eventMasks = VK_NULL_HANDLE;  // packEventMasks()
 };
 
 class CaStepKernel {

@@ -14,8 +14,8 @@
 namespace clouds {
 namespace {
 
-constexpr VkBufferUsageFlags kStorageUpload =
-    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+constexpr VkBufferUsageFlags kStorageUpload = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                              VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 
 const SimulationSettings& validated(const SimulationSettings& settings) {
   settings.ca.validate();
@@ -32,16 +32,13 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
       name_(std::move(name)),
       field_(ProbabilityField::build(settings.ca)),
       layout_(BitLayout::of(settings.ca.size, settings.ca.extinctionDelay)),
-      kernel_(DensityKernel::make(settings.densityRadius)) {
+      kernel_(DensityKernel::make(settings.densityRadius)),
+      stepInputs_(context, settings_.ca, field_, layout_, name_) {
   const GridSize& size = settings.ca.size;
-  for (uint32_t i = 0; i < 2; ++i) state_[i] = engine::Buffer(context, {layout_.bytes(), kStorageUpload}, name_ + " state " + std::to_string(i));
-  const auto growth = packCodes(field_.growth, size, layout_), extinction = packCodes(field_.extinction, size, layout_);
-  growthCodes_ = engine::createStorageBuffer(context, std::as_bytes(std::span(growth)), name_ + " growth codes");
-  extinctionCodes_ = engine::createStorageBuffer(context, std::as_bytes(std::span(extinction)), name_ + " extinction codes");
-  const auto masks = packEventMasks(field_, layout_);
-  eventMasks_ = engine::createStorageBuffer(context, std::as_bytes(std::span(masks)), name_ + " event masks");
-  const std::vector<uint32_t> wind = settings.ca.wind.ratesFixed(size.y);
-  windRates_ = engine::createStorageBuffer(context, std::as_bytes(std::span(wind)), name_ + " wind rates");
+  for (uint32_t i = 0; i < 2; ++i) {
+    state_[i] = engine::Buffer(context, {layout_.bytes(), kStorageUpload}, name_ + " state " + std::to_string(i));
+    stateViews_[i] = createStateView(context, state_[i]);
+  }
   const std::vector<float> taps = kernelTapsData(kernel_);
   kernelTaps_ = engine::createStorageBuffer(context, std::as_bytes(std::span(taps)), name_ + " density kernel");
   pairs_ = engine::Buffer(context, {pairBufferBytes(size, settings.densityPrecision), kStorageUpload}, name_ + " density pairs");
@@ -87,13 +84,11 @@ void CloudSimulation::addStep(engine::RenderGraph& graph, Imports& imports) {
   imports.state[current_] = graph.addPass<Data>(
       name_ + " ca step",
       [&](engine::PassBuilder& b, Data& d) {
-        d.in = b.read(imports.state[from], engine::Access::ComputeStorageRead);
+        d.in = b.read(imports.state[from], engine::Access::ComputeSampled);  // through stateViews_[from]
         d.out = b.write(imports.state[current_], engine::Access::ComputeStorageWrite);
       },
-      [this, step](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        const CaStepBuffers buffers{r.buffer(d.in), r.buffer(d.out), growthCodes_.get(), extinctionCodes_.get(),
-                                    windRates_.get(), eventMasks_.get()};
-        kernels_.step.record(cmd, buffers, settings_.ca, field_, step);
+      [this, step, from](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+        kernels_.step.record(cmd, stepInputs_.forStep(stateViews_[from].get(), r.buffer(d.out)), settings_.ca, field_, step);
       }).out;
 }
 

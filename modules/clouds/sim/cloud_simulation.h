@@ -15,6 +15,7 @@
 #include "engine/gpu/image.h"
 #include "engine/graph/render_graph.h"
 #include "modules/clouds/sim/ca_gpu.h"
+#include "modules/clouds/sim/ca_inputs.h"
 #include "modules/clouds/sim/ca_state.h"
 #include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/density_gpu.h"
@@ -108,7 +109,9 @@ class CloudSimulation {
   engine::Buffer state_[2];
   engine::ResourceState stateTracking_[2];
   uint32_t current_ = 0;
-  engine::Buffer growthCodes_, extinctionCodes_, eventMasks_, windRates_, kernelTaps_;
+  CaStepInputs stepInputs_;
+  engine::DeviceHandle<VkBufferView> stateViews_[2];  // what the step reads state_[i] through
+  engine::Buffer kernelTaps_;
   engine::Buffer pairs_;  // one pair per voxel, x fastest
   engine::ResourceState pairsTracking_;
   SupportGrid supportGrid_;
