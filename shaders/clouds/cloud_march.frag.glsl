@@ -13,7 +13,9 @@ layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1) uniform sampler3D densityPairs;
 layout(set = 0, binding = 2) uniform sampler3D lightVolume;
 layout(set = 0, binding = 3) uniform sampler2D sceneDepth;
-layout(set = 0, binding = 4) readonly buffer Support { uint support[]; };  // one flag per brick (density_support.h)
+// One flag per brick (density_support.h), through a uint texel view: on
+// lavapipe a gather, where a storage-buffer load loops over the lanes.
+layout(set = 0, binding = 4) uniform usamplerBuffer support;
 layout(push_constant) uniform Push { CloudDrawPush cloud; };
 // Multiple-scattering octaves: a specialization constant, so the per-sample
 // octave loop is unrolled with constant indices (a push-constant count made
@@ -79,7 +81,7 @@ void main() {
     if (t >= end || transmittance < cloud.boxMin.w) break;
     vec3 uvw = (origin + t * direction - boxMin) / boxSize;
     ivec3 brick = clamp(ivec3(uvw * vec3(bricks)), ivec3(0), bricks - 1);
-    if (support[(brick.z * bricks.y + brick.y) * bricks.x + brick.x] == 0u) {
+    if (texelFetch(support, (brick.z * bricks.y + brick.y) * bricks.x + brick.x).x == 0u) {
       // Empty brick: go on at the first sample past its far side (samples stay on the same lattice).
       vec3 far = (vec3(brick) + step(vec3(0.0), uvwDirection)) / vec3(bricks);
       vec3 leave = (far - uvwOrigin) / uvwDirection;

@@ -89,8 +89,8 @@ TEST(GraphMisuse, AccessThatDoesNotApplyToTheResourceKind) {
   FakeImport imported;
   const BufferHandle buffer = graph.importBuffer("cells", imported.buffer());
   expectMisuse(
-      [&] { graph.addPass<Handles>("shade", [&](PassBuilder& b, Handles&) { b.read(buffer, Access::FragmentSampled); }, noop); },
-      {"'shade'", "'cells'", "FragmentSampled does not apply to buffers"});
+      [&] { graph.addPass<Handles>("shade", [&](PassBuilder& b, Handles&) { b.read(buffer, Access::DepthAttachmentRead); }, noop); },
+      {"'shade'", "'cells'", "DepthAttachmentRead does not apply to buffers"});
 }
 
 TEST(GraphMisuse, ReadOnlyAccessDeclaredAsAWriteAndTheReverse) {

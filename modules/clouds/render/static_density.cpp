@@ -1,5 +1,6 @@
 #include "modules/clouds/render/static_density.h"
 
+#include "engine/gpu/buffer_view.h"
 #include "engine/gpu/transfer.h"
 #include "modules/clouds/sim/density_support.h"
 
@@ -20,15 +21,15 @@ StaticDensity::StaticDensity(engine::GpuContext& context, const GridSize& size, 
   tracking_.layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;  // the upload made it visible to every later command
   supportGrid_ = SupportGrid::of(size);
   const std::vector<uint32_t> support = supportCpu(density, size, supportGrid_);
-  support_ = engine::Buffer(context, {support.size() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT},
-                            name_ + " support");
-  engine::uploadToBuffer(context, support_, std::as_bytes(std::span(support)));
+  support_ = engine::createStorageBuffer(context, std::as_bytes(std::span(support)), name_ + " support");
+  supportTexels_ = engine::createBufferView(context, support_, VK_FORMAT_R32_UINT, name_ + " support texels");
   content_ = densityContent(size, density);
 }
 
 DensityFrame StaticDensity::addPasses(engine::RenderGraph& graph) {
   return {graph.importImage(name_ + " density pairs", engine::importOf(image_, tracking_)), 1.0f,
-          graph.importBuffer(name_ + " support", engine::importOf(support_, supportTracking_)), supportGrid_, content_};
+          graph.importBuffer(name_ + " support", engine::importOf(support_, supportTracking_)), supportTexels_.get(),
+          supportGrid_, content_};
 }
 
 }  // namespace clouds

@@ -24,6 +24,7 @@ class StaticDensity {
   engine::ResourceState tracking_;
   SupportGrid supportGrid_;
   engine::Buffer support_;
+  engine::DeviceHandle<VkBufferView> supportTexels_;
   engine::ResourceState supportTracking_;
   VoxelBox content_;
 };

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include "engine/gpu/buffer_view.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/transfer.h"
 #include "engine/graph/run_now.h"
@@ -49,8 +50,11 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
                              name_ + " density pairs");
   supportGrid_ = SupportGrid::of(size);
   for (engine::Buffer* support : {&stateSupport_, &pairSupport_})
-    *support = engine::Buffer(context, {supportGrid_.count() * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT},
+    *support = engine::Buffer(context,
+                              {supportGrid_.count() * sizeof(uint32_t),
+                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
                               name_ + (support == &stateSupport_ ? " state support" : " pair support"));
+  pairSupportTexels_ = engine::createBufferView(context, pairSupport_, VK_FORMAT_R32_UINT, pairSupport_.name() + " texels");
   const CaState start = initial ? *initial : initialState(settings.ca, field_);
   content_ = simulationContent(settings.ca, field_, start, settings.densityRadius);
   uploadState(start);
@@ -160,7 +164,7 @@ DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   addPairCopy(graph, imports);
   historyValid_ = true;
   blend_ = 1.0f;
-  return {imports.pairImage, blend_, imports.pairSupport, supportGrid_, content_};
+  return {imports.pairImage, blend_, imports.pairSupport, pairSupportTexels_.get(), supportGrid_, content_};
 }
 
 DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds) {
@@ -181,7 +185,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   }
   if (due > 0) addPairCopy(graph, imports);
   blend_ = blend;
-  return {imports.pairImage, blend_, imports.pairSupport, supportGrid_, content_};
+  return {imports.pairImage, blend_, imports.pairSupport, pairSupportTexels_.get(), supportGrid_, content_};
 }
 
 CaState CloudSimulation::readState() {

@@ -49,6 +49,7 @@ struct DensityFrame {
   engine::ImageHandle pairs;
   float blend = 0.0f;  // density = blendDensityPair(texture(pairs).rg, blend)
   engine::BufferHandle support;     // one flag per brick where the density can be non-zero
+  VkBufferView supportTexels = VK_NULL_HANDLE;  // an R32_UINT view of it (what the ray march reads)
   SupportGrid supportGrid;
   VoxelBox content;                 // where the density can ever be non-zero (content_bounds.h)
 };
@@ -116,6 +117,7 @@ class CloudSimulation {
   engine::ResourceState pairsTracking_;
   SupportGrid supportGrid_;
   engine::Buffer stateSupport_, pairSupport_;
+  engine::DeviceHandle<VkBufferView> pairSupportTexels_;
   engine::ResourceState stateSupportTracking_, pairSupportTracking_;
   engine::Image pairImage_;
   engine::ResourceState pairImageTracking_;
