@@ -35,7 +35,7 @@ engine::Buffer upload(engine::GpuContext& context, const std::vector<T>& values,
 // view the step reads it through.
 struct StatePair {
   engine::Buffer buffers[2];
-  engine::DeviceHandle<VkBufferView> views[2];
+  clouds::StateViews views[2];
 };
 
 StatePair statePair(engine::GpuContext& context, const clouds::CaState& start, const clouds::BitLayout& layout,
@@ -45,7 +45,7 @@ StatePair statePair(engine::GpuContext& context, const clouds::CaState& start, c
   StatePair pair;
   for (int i = 0; i < 2; ++i) {
     pair.buffers[i] = upload(context, words, name + " " + std::to_string(i));
-    pair.views[i] = clouds::createStateView(context, pair.buffers[i]);
+    pair.views[i] = clouds::createStateViews(context, pair.buffers[i]);
   }
   return pair;
 }
@@ -103,7 +103,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   uint32_t stepIndex = 0;
   auto recordStep = [&](VkCommandBuffer cmd, int) {
     const uint32_t from = stepIndex % 2;
-    step.record(cmd, inputs.forStep(state.views[from].get(), state.buffers[from ^ 1].get()), config, field, stepIndex);
+    step.record(cmd, inputs.forStep(state.views[from].groups.get(), state.buffers[from ^ 1].get()), config, field, stepIndex);
     ++stepIndex;
   };
   timeGpu(recorder, 40, 0, recordStep);
@@ -123,7 +123,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                              const clouds::ProbabilityField& probabilities) -> RecordFunction {
     return [&, k = &kernel, p = &pair, c = &cloud, f = &probabilities](VkCommandBuffer cmd, int i) {
       const auto from = static_cast<uint32_t>(i % 2);
-      k->record(cmd, inputs.forStep(p->views[from].get(), p->buffers[from ^ 1].get()), *c, *f,
+      k->record(cmd, inputs.forStep(p->views[from].groups.get(), p->buffers[from ^ 1].get()), *c, *f,
                 developedStep + static_cast<uint32_t>(i));
     };
   };
@@ -196,9 +196,10 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   result.storageCopyBaseline.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStorageCopy).cpuMs;
 
   // Density: smoothing into the pairs and their upload to the sampled image (per CA step).
-  const engine::Buffer& current = state.buffers[stepIndex % 2];
+  const VkBufferView current = state.views[stepIndex % 2].words.get();
   const clouds::DensityKernel kernel = clouds::DensityKernel::make(1);
   const engine::Buffer taps = upload(context, clouds::kernelTapsData(kernel), "bench taps");
+  const auto tapTexels = engine::createBufferView(context, taps, VK_FORMAT_R32G32B32A32_SFLOAT, "bench tap texels");
   const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
   const engine::Buffer pairs(context, {clouds::pairBufferBytes(config.size, precision), kStorage}, "bench pairs");
   const engine::Image pairImage(context, engine::ImageDesc::image3D({edge, edge, edge}, clouds::pairFormat(precision),
@@ -206,7 +207,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                                 "bench pair image");
   const clouds::DensitySmoothKernel smooth(context);
   result.gpuDensity = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
-    smooth.record(cmd, current.get(), taps.get(), pairs.get(), config.size, layout, kernel, precision, i == 0);
+    smooth.record(cmd, current, tapTexels.get(), pairs.get(), config.size, layout, kernel, precision, i == 0);
   });
   context.submitAndWait([&](VkCommandBuffer cmd) {
     engine::imageBarrier(cmd, pairImage, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,

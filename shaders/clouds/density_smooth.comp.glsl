@@ -10,9 +10,11 @@
 
 layout(local_size_x = kDensityWorkgroupSize) in;
 
-layout(set = 0, binding = 0) readonly buffer State { uint words[]; };
-// The kernel: pc.kernel.x class headers (first tap, tap count, weight), then tap offsets.
-layout(set = 0, binding = 1) readonly buffer Kernel { vec4 kernel[]; };
+// The state and the kernel through texel views (lavapipe: gathers, not
+// per-lane loops): the state as uint words, the kernel as vec4s, pc.kernel.x
+// class headers (first tap, tap count, weight), then tap offsets.
+layout(set = 0, binding = 0) uniform usamplerBuffer words;
+layout(set = 0, binding = 1) uniform samplerBuffer kernel;
 layout(set = 0, binding = 2) buffer HalfPairs { uvec4 halfPairs[]; };   // kPairHalf: packHalf2x16(previous, current), 4 voxels
 layout(set = 0, binding = 3) buffer FloatPairs { vec4 floatPairs[]; };  // kPairFloat: 2 voxels
 layout(push_constant) uniform Push { DensityPush pc; };
@@ -24,7 +26,7 @@ const uint kCounterBits = 6u;  // counts up to 63: the largest class (radius 4) 
 uint cldWord(int w, int y, int z) {
   if (w < 0 || uint(w) * 32u >= pc.size.x) return 0u;
   uint row = uint(z) * pc.size.y + uint(y);
-  return words[kPlaneCld * pc.kernel.y + ((uint(w) / 4u) * rowsPerPlane + row) * 4u + uint(w) % 4u];
+  return texelFetch(words, int(kPlaneCld * pc.kernel.y + ((uint(w) / 4u) * rowsPerPlane + row) * 4u + uint(w) % 4u)).x;
 }
 
 void main() {
@@ -44,12 +46,12 @@ void main() {
   [[unroll]] for (uint b = 0u; b < 32u; ++b) sum[b] = 0.0;
   uint classes = pc.kernel.x;
   for (uint c = 0u; c < classes; ++c) {
-    vec4 header = kernel[c];
+    vec4 header = texelFetch(kernel, int(c));
     uint first = uint(header.x), count = uint(header.y);
     uint counter[kCounterBits];
     [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) counter[k] = 0u;
     for (uint t = first; t < first + count; ++t) {
-      ivec3 o = ivec3(kernel[classes + t].xyz);
+      ivec3 o = ivec3(texelFetch(kernel, int(classes + t)).xyz);
       int ty = y + o.y, tz = z + o.z;
       if (ty < 0 || tz < 0 || ty >= size.y || tz >= size.z) continue;
       // The 32 bits at x + dx for this word's voxels, from the words around it.

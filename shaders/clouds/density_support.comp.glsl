@@ -6,7 +6,7 @@
 #include "shared/clouds_interface.h"
 
 layout(local_size_x = kSupportWorkgroupSize) in;
-layout(set = 0, binding = 0) readonly buffer State { uint words[]; };
+layout(set = 0, binding = 0) uniform usamplerBuffer words;  // the state as uint texels
 layout(set = 0, binding = 1) buffer StateSupport { uint stateSupport[]; };
 layout(set = 0, binding = 2) writeonly buffer PairSupport { uint pairSupport[]; };
 layout(push_constant) uniform Push { SupportPush pc; };
@@ -28,7 +28,7 @@ void main() {
         // Bits lo.x .. hi.x-1 of the row that fall in word w (BitLayout::wordIndex).
         int first = max(lo.x - w * 32, 0), last = min(hi.x - w * 32, 32);
         uint mask = (last - first == 32) ? 0xffffffffu : ((1u << uint(last - first)) - 1u) << uint(first);
-        uint word = words[cldPlane + ((uint(w) / 4u) * pc.planes.y + row) * 4u + uint(w) % 4u];
+        uint word = texelFetch(words, int(cldPlane + ((uint(w) / 4u) * pc.planes.y + row) * 4u + uint(w) % 4u)).x;
         found = found || (word & mask) != 0u;
       }
     }

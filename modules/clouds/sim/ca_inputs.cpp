@@ -27,8 +27,9 @@ CaStepInputs::CaStepInputs(engine::GpuContext& context, const CaConfig& config, 
       windView_(engine::createBufferView(context, wind_, kCaUintTexels, wind_.name())),
       masksView_(engine::createBufferView(context, masks_, kCaWordTexels, masks_.name())) {}
 
-engine::DeviceHandle<VkBufferView> createStateView(engine::GpuContext& context, const engine::Buffer& state) {
-  return engine::createBufferView(context, state, kCaWordTexels, state.name() + " texels");
+StateViews createStateViews(engine::GpuContext& context, const engine::Buffer& state) {
+  return {engine::createBufferView(context, state, kCaWordTexels, state.name() + " groups"),
+          engine::createBufferView(context, state, kCaUintTexels, state.name() + " words")};
 }
 
 }  // namespace clouds

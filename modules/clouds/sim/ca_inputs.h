@@ -33,7 +33,12 @@ class CaStepInputs {
   engine::DeviceHandle<VkBufferView> growthView_, extinctionView_, windView_, masksView_;
 };
 
-// A kCaWordTexels view of a state buffer (created with texel-buffer usage).
-engine::DeviceHandle<VkBufferView> createStateView(engine::GpuContext& context, const engine::Buffer& state);
+// The views a state buffer (created with texel-buffer usage) is read
+// through: by groups of four words (kCaWordTexels) in the step, by words
+// (kCaUintTexels) in the density kernels.
+struct StateViews {
+  engine::DeviceHandle<VkBufferView> groups, words;
+};
+StateViews createStateViews(engine::GpuContext& context, const engine::Buffer& state);
 
 }  // namespace clouds

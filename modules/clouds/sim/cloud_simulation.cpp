@@ -38,10 +38,11 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
   const GridSize& size = settings.ca.size;
   for (uint32_t i = 0; i < 2; ++i) {
     state_[i] = engine::Buffer(context, {layout_.bytes(), kStorageUpload}, name_ + " state " + std::to_string(i));
-    stateViews_[i] = createStateView(context, state_[i]);
+    stateViews_[i] = createStateViews(context, state_[i]);
   }
   const std::vector<float> taps = kernelTapsData(kernel_);
   kernelTaps_ = engine::createStorageBuffer(context, std::as_bytes(std::span(taps)), name_ + " density kernel");
+  kernelTapsTexels_ = engine::createBufferView(context, kernelTaps_, VK_FORMAT_R32G32B32A32_SFLOAT, kernelTaps_.name() + " texels");
   pairs_ = engine::Buffer(context, {pairBufferBytes(size, settings.densityPrecision), kStorageUpload}, name_ + " density pairs");
   pairImage_ = engine::Image(context,
                              engine::ImageDesc::image3D({size.x, size.y, size.z}, pairFormat(settings.densityPrecision),
@@ -92,7 +93,7 @@ void CloudSimulation::addStep(engine::RenderGraph& graph, Imports& imports) {
         d.out = b.write(imports.state[current_], engine::Access::ComputeStorageWrite);
       },
       [this, step, from](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        kernels_.step.record(cmd, stepInputs_.forStep(stateViews_[from].get(), r.buffer(d.out)), settings_.ca, field_, step);
+        kernels_.step.record(cmd, stepInputs_.forStep(stateViews_[from].groups.get(), r.buffer(d.out)), settings_.ca, field_, step);
       }).out;
 }
 
@@ -113,11 +114,11 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
   imports.pairs = graph.addPass<Data>(
       name_ + " density smooth",
       [&](engine::PassBuilder& b, Data& d) {
-        d.state = b.read(imports.state[current_], engine::Access::ComputeStorageRead);
+        d.state = b.read(imports.state[current_], engine::Access::ComputeSampled);  // through stateViews_
         d.pairs = b.write(imports.pairs, reset ? engine::Access::ComputeStorageWrite : engine::Access::ComputeStorageReadWrite);
       },
-      [this, reset](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        kernels_.smooth.record(cmd, r.buffer(d.state), kernelTaps_.get(), r.buffer(d.pairs), settings_.ca.size, layout_,
+      [this, reset, state = current_](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+        kernels_.smooth.record(cmd, stateViews_[state].words.get(), kernelTapsTexels_.get(), r.buffer(d.pairs), settings_.ca.size, layout_,
                                kernel_, settings_.densityPrecision, reset);
       }).pairs;
   struct Support {
@@ -126,12 +127,12 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
   const Support& support = graph.addPass<Support>(
       name_ + " density support",
       [&](engine::PassBuilder& b, Support& d) {
-        d.state = b.read(imports.state[current_], engine::Access::ComputeStorageRead);
+        d.state = b.read(imports.state[current_], engine::Access::ComputeSampled);  // through stateViews_
         d.stateSupport = b.write(imports.stateSupport, engine::Access::ComputeStorageReadWrite);
         d.pairSupport = b.write(imports.pairSupport, engine::Access::ComputeStorageWrite);
       },
-      [this, reset](const engine::PassResources& r, const Support& d, VkCommandBuffer cmd) {
-        kernels_.support.record(cmd, r.buffer(d.state), r.buffer(d.stateSupport), r.buffer(d.pairSupport), settings_.ca.size,
+      [this, reset, state = current_](const engine::PassResources& r, const Support& d, VkCommandBuffer cmd) {
+        kernels_.support.record(cmd, stateViews_[state].words.get(), r.buffer(d.stateSupport), r.buffer(d.pairSupport), settings_.ca.size,
                                 layout_, supportGrid_, settings_.densityRadius, reset);
       });
   imports.stateSupport = support.stateSupport;

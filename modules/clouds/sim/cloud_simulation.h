@@ -111,8 +111,9 @@ class CloudSimulation {
   engine::ResourceState stateTracking_[2];
   uint32_t current_ = 0;
   CaStepInputs stepInputs_;
-  engine::DeviceHandle<VkBufferView> stateViews_[2];  // what the step reads state_[i] through
+  StateViews stateViews_[2];  // what the kernels read state_[i] through
   engine::Buffer kernelTaps_;
+  engine::DeviceHandle<VkBufferView> kernelTapsTexels_;
   engine::Buffer pairs_;  // one pair per voxel, x fastest
   engine::ResourceState pairsTracking_;
   SupportGrid supportGrid_;

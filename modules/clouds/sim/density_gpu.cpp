@@ -39,7 +39,7 @@ std::vector<float> kernelTapsData(const DensityKernel& kernel) {
   return data;
 }
 
-void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBuffer state, VkBuffer taps, VkBuffer pairs,
+void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, VkBuffer pairs,
                                  const GridSize& size, const BitLayout& layout, const DensityKernel& kernel,
                                  DensityPrecision precision, bool reset) const {
   shared::DensityPush push{};
@@ -49,7 +49,7 @@ void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBuffer state, VkBuffer t
   push.scale = {kernel.inverseWeightSum, 0.0f, 0.0f, 0.0f};
   pipeline_.bind(cmd);
   // The pair buffer is bound under both element types; the shader uses one.
-  engine::DescriptorWriter(pipeline_).buffer(0, state).buffer(1, taps).buffer(2, pairs).buffer(3, pairs).push(cmd);
+  engine::DescriptorWriter(pipeline_).texelBuffer(0, stateWords).texelBuffer(1, taps).buffer(2, pairs).buffer(3, pairs).push(cmd);
   pipeline_.push(cmd, push);
   pipeline_.dispatch(cmd, (size.x + 31) / 32 * size.y * size.z);
 }

@@ -28,8 +28,10 @@ std::size_t pairBufferBytes(const GridSize& size, DensityPrecision precision);
 class DensitySmoothKernel {
  public:
   explicit DensitySmoothKernel(engine::GpuContext& context);
-  // `taps`: kernelTapsData(kernel). `reset` starts the history: previous = current.
-  void record(VkCommandBuffer cmd, VkBuffer state, VkBuffer taps, VkBuffer pairs, const GridSize& size,
+  // `stateWords`: a kCaUintTexels view of the state; `taps`: a
+  // VK_FORMAT_R32G32B32A32_SFLOAT view of kernelTapsData(kernel). `reset`
+  // starts the history: previous = current.
+  void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, VkBuffer pairs, const GridSize& size,
               const BitLayout& layout, const DensityKernel& kernel, DensityPrecision precision, bool reset) const;
 
  private:

@@ -42,7 +42,7 @@ DensitySupportKernel::DensitySupportKernel(engine::GpuContext& context)
                                                         {shared::kSupportWorkgroupSize, 1, 1},
                                                         sizeof(shared::SupportPush)})) {}
 
-void DensitySupportKernel::record(VkCommandBuffer cmd, VkBuffer state, VkBuffer stateSupport, VkBuffer pairSupport,
+void DensitySupportKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBuffer stateSupport, VkBuffer pairSupport,
                                   const GridSize& size, const BitLayout& layout, const SupportGrid& grid,
                                   uint32_t kernelRadius, bool reset) const {
   shared::SupportPush push{};
@@ -50,7 +50,7 @@ void DensitySupportKernel::record(VkCommandBuffer cmd, VkBuffer state, VkBuffer 
   push.planes = {layout.wordsPerPlane, layout.rowsPerPlane, reset ? 1u : 0u, 0u};
   push.bricks = {grid.bricks.x, grid.bricks.y, grid.bricks.z, grid.edge};
   pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_).buffer(0, state).buffer(1, stateSupport).buffer(2, pairSupport).push(cmd);
+  engine::DescriptorWriter(pipeline_).texelBuffer(0, stateWords).buffer(1, stateSupport).buffer(2, pairSupport).push(cmd);
   pipeline_.push(cmd, push);
   pipeline_.dispatch(cmd, static_cast<uint32_t>(grid.count()));
 }

@@ -33,7 +33,8 @@ std::vector<uint32_t> supportCpu(const std::vector<float>& density, const GridSi
 class DensitySupportKernel {
  public:
   explicit DensitySupportKernel(engine::GpuContext& context);
-  void record(VkCommandBuffer cmd, VkBuffer state, VkBuffer stateSupport, VkBuffer pairSupport, const GridSize& size,
+  // `stateWords`: a kCaUintTexels view of the state.
+  void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBuffer stateSupport, VkBuffer pairSupport, const GridSize& size,
               const BitLayout& layout, const SupportGrid& grid, uint32_t kernelRadius, bool reset) const;
 
  private:
