@@ -18,6 +18,7 @@
 #include "modules/clouds/sim/density_gpu.h"
 #include "modules/clouds/sim/density.h"
 #include "samples/cloud_bench/bench_shaders.h"
+#include "samples/cloud_bench/code_traffic.h"
 #include "shared/clouds_interface.h"
 
 namespace bench {
@@ -129,19 +130,16 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   };
   const RecordFunction recordRulesOnly = steppingOwnPair(step, scratch, quiet, quietField);
 
-  // Baseline 1: a copy moving the bytes one step must read and write.
-  std::size_t codeWords = 0;  // state words whose voxels can have random events
-  for (uint32_t z = 0; z < edge; ++z)
-    for (uint32_t y = 0; y < edge; ++y)
-      for (uint32_t w = 0; w < layout.wordsPerRow; ++w) {
-        bool inside = false;
-        for (uint32_t x = w * 32; x < std::min(edge, w * 32 + 32) && !inside; ++x) inside = field.inside(config.size.index(x, y, z));
-        codeWords += inside;
-      }
-  const std::size_t written = layout.bytes(), read = layout.bytes() + std::size_t{layout.wordsPerPlane} * 8 + codeWords * 64;
+  // Baseline 1: a copy moving the bytes one step reads and writes: the state
+  // in and out, the two event-mask planes and the code lines its candidates touch.
+  const std::size_t written = layout.bytes(),
+                    read = layout.bytes() + std::size_t{layout.wordsPerPlane} * 8 +
+                           codeBytesRead(developed, config, field, layout, developedStep);
   result.bytesMoved = static_cast<double>(read + written);
-  const uint32_t writes = static_cast<uint32_t>(written / 16), folds = static_cast<uint32_t>((read + written - 1) / written);
-  const engine::Buffer copySource(context, {std::size_t{writes} * folds * 16, kStorage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
+  // Each invocation writes one uvec4 and reads `folds` (or one more): `read` bytes in all.
+  const auto writes = static_cast<uint32_t>(written / 16), reads = static_cast<uint32_t>(read / 16);
+  const uint32_t folds = reads / writes, extraReads = reads % writes;
+  const engine::Buffer copySource(context, {std::size_t{reads} * 16, kStorage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
                                   "copy source");
   const engine::Buffer copyTarget(context, {std::size_t{writes} * 16, kStorage}, "copy target");
   const auto copyTexels = engine::createBufferView(context, copySource, VK_FORMAT_R32G32B32A32_UINT, "copy source texels");
@@ -156,7 +154,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     return [&, c = &copy](VkCommandBuffer cmd, int) {
       c->bind(cmd);
       engine::DescriptorWriter(*c).texelBuffer(0, copyTexels.get()).buffer(1, copySource.get()).buffer(2, copyTarget.get()).push(cmd);
-      c->push(cmd, clouds::shared::CopyBaselinePush{{writes, folds, 0u, 0u}});
+      c->push(cmd, clouds::shared::CopyBaselinePush{{writes, folds, extraReads, 0u}});
       c->dispatch(cmd, writes);
     };
   };

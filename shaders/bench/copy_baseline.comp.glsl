@@ -20,5 +20,6 @@ void main() {
   if (i >= pc.counts.x) return;
   uvec4 v = read(i);
   for (uint k = 1u; k < pc.counts.y; ++k) v ^= read(i + k * pc.counts.x);
+  if (i < pc.counts.z) v ^= read(i + pc.counts.y * pc.counts.x);
   target[i] = v;
 }

@@ -15,10 +15,10 @@ layout(local_size_x = kCaWorkgroupSize) in;
 // bounds-checked loop over the SIMD lanes (docs/render_graph.md, "Texel buffers").
 layout(set = 0, binding = 0) uniform usamplerBuffer stateIn;  // uvec4 texels
 layout(set = 0, binding = 1) writeonly buffer StateOut { uvec4 stateOut[]; };
-// Per-voxel threshold codes, one byte a voxel, 32 bytes per state word:
-// vapour candidates are a few per word, so its 32 growth codes are loaded at
-// once (2 uvec4 texels); extinction candidates are rare, so each loads its own uint.
-layout(set = 0, binding = 2) uniform usamplerBuffer growthCodes;      // uvec4 texels
+// Per-voxel threshold codes, one byte a voxel, 32 bytes (8 uint texels) per
+// state word; each candidate fetches the uint holding its byte (a gather of
+// the lanes' candidates, cheaper than loading the word's 32 codes up front).
+layout(set = 0, binding = 2) uniform usamplerBuffer growthCodes;      // uint texels
 layout(set = 0, binding = 3) uniform usamplerBuffer extinctionCodes;  // uint texels
 layout(set = 0, binding = 4) uniform usamplerBuffer windRates;        // uint texels
 // Two bit planes: growth code != 0, extinction code != 0 (where events can happen).
@@ -52,9 +52,9 @@ uvec4 load(uint plane, uint row, uint gx) { return texelFetch(stateIn, int(plane
 uvec4 shiftPlus(uvec4 words, uint after, uint n) { return (words >> n) | (uvec4(words.yzw, after) << (32u - n)); }
 uvec4 shiftMinus(uvec4 words, uint before, uint n) { return (words << n) | (uvec4(before, words.xyz) >> (32u - n)); }
 
-uint codeByte(uvec4 low, uvec4 high, uint bit) {
-  uvec4 v = bit < 16u ? low : high;
-  return (v[(bit >> 2u) & 3u] >> ((bit & 3u) * 8u)) & 0xffu;
+// The code of voxel `bit` of the word whose codes start at uint texel `first`.
+uint codeOf(usamplerBuffer codes, uint first, uint bit) {
+  return (texelFetch(codes, int(first + (bit >> 2u))).x >> ((bit & 3u) * 8u)) & 0xffu;
 }
 
 // The bits of the group's words that are voxels of the grid (padding stays 0).
@@ -81,30 +81,25 @@ void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, 
   [[unroll]] for (uint j = 0u; j < kWordsPerGroup; ++j) {
     uint candidateAct = candidatesAct[j], candidateHum = candidatesHum[j], candidateExt = candidatesExt[j];
     if ((candidateAct | candidateHum | candidateExt) == 0u) continue;
-    uint codeIndex = (centreWord + j) * 2u;
-    uvec4 growthLow = uvec4(0u), growthHigh = uvec4(0u);
-    if ((candidateAct | candidateHum) != 0u) {
-      growthLow = texelFetch(growthCodes, int(codeIndex));
-      growthHigh = texelFetch(growthCodes, int(codeIndex + 1u));
-    }
+    uint codes = (centreWord + j) * 8u;  // the word's first code texel
     uint voxelWord = voxelBase + j * 32u;
     // A loop per event: a lane's loop body costs every lane its time, and
     // vapour candidates are common, activation and extinction ones rare.
     uint firedHum = 0u, firedAct = 0u, firedExt = 0u;
     for (uint todo = candidateHum; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
-      if (caFires(stepKey, voxelWord + bit, kStreamHum, kLevelsHum, codeByte(growthLow, growthHigh, bit) * pc.thresholds.x))
+      if (caFires(stepKey, voxelWord + bit, kStreamHum, kLevelsHum, codeOf(growthCodes, codes, bit) * pc.thresholds.x))
         firedHum |= 1u << bit;
     }
     for (uint todo = candidateAct; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
-      if (caFires(stepKey, voxelWord + bit, kStreamAct, kLevelsAct, codeByte(growthLow, growthHigh, bit) * pc.thresholds.y))
+      if (caFires(stepKey, voxelWord + bit, kStreamAct, kLevelsAct, codeOf(growthCodes, codes, bit) * pc.thresholds.y))
         firedAct |= 1u << bit;
     }
     for (uint todo = candidateExt; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
-      uint code = (texelFetch(extinctionCodes, int(codeIndex * 4u + (bit >> 2u))).x >> ((bit & 3u) * 8u)) & 0xffu;
-      if (caFires(stepKey, voxelWord + bit, kStreamExt, kLevelsExt, code * pc.thresholds.z)) firedExt |= 1u << bit;
+      if (caFires(stepKey, voxelWord + bit, kStreamExt, kLevelsExt, codeOf(extinctionCodes, codes, bit) * pc.thresholds.z))
+        firedExt |= 1u << bit;
     }
     rAct[j] = firedAct;
     rHum[j] = firedHum;

@@ -171,7 +171,7 @@ SHARED_FUNCTION float blendDensityPair(vec2 pair, float a) { return pair.x * (1.
 // Benchmark baselines (samples/cloud_bench).
 SHARED_CONST(uint, kBenchWorkgroupSize, 64u);
 struct CopyBaselinePush {
-  uvec4 counts;  // uvec4s written, reads per write (folded), unused, unused
+  uvec4 counts;  // uvec4s written, whole reads per write (folded), invocations reading one more, unused
 };
 struct NaiveCaPush {
   uvec4 size;        // X, Y, Z, rule

@@ -21,8 +21,8 @@ namespace clouds {
 
 // The step reads its inputs through texel-buffer views (a vector gather on
 // lavapipe, where a storage-buffer load loops over the SIMD lanes): views of
-// kCaWordTexels over the state, the growth codes and the event masks, of
-// kCaUintTexels over the extinction codes and the wind rates.
+// kCaWordTexels over the state and the event masks, of kCaUintTexels over
+// the threshold codes and the wind rates.
 inline constexpr VkFormat kCaWordTexels = VK_FORMAT_R32G32B32A32_UINT;  // one uvec4 group of state words a texel
 inline constexpr VkFormat kCaUintTexels = VK_FORMAT_R32_UINT;
 

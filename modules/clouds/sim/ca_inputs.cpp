@@ -22,7 +22,7 @@ CaStepInputs::CaStepInputs(engine::GpuContext& context, const CaConfig& config, 
       extinction_(upload(context, packCodes(field.extinction, config.size, layout), name + " extinction codes")),
       wind_(upload(context, config.wind.ratesFixed(config.size.y), name + " wind rates")),
       masks_(upload(context, packEventMasks(field, layout), name + " event masks")),
-      growthView_(engine::createBufferView(context, growth_, kCaWordTexels, growth_.name())),
+      growthView_(engine::createBufferView(context, growth_, kCaUintTexels, growth_.name())),
       extinctionView_(engine::createBufferView(context, extinction_, kCaUintTexels, extinction_.name())),
       windView_(engine::createBufferView(context, wind_, kCaUintTexels, wind_.name())),
       masksView_(engine::createBufferView(context, masks_, kCaWordTexels, masks_.name())) {}
