@@ -47,7 +47,7 @@ void printSimulation(const std::vector<bench::SimBenchResult>& results) {
               "the naive shader (both the median of per-round ratios: the step runs in rounds with the rules-only step and "
               "the copy, and again with the naive shader); rules: the same step with every probability 0; dens: smoothing into the density pairs, "
               "upload: their copy into the sampled image (both once per CA step).\ncopy moves what one step reads and writes: the "
-              "state planes in and out, the two event-mask planes and the threshold codes of words inside the cloud's shape; "
+              "state planes in and out, the two event-mask planes and the 64-byte lines of threshold codes its candidates touch; "
               "it reads through a texel-buffer view as the step does, scopy (step/scp) with storage-buffer loads.\n");
 }
 
