@@ -25,13 +25,26 @@ DeviceHandle<VkBufferView> createBufferView(GpuContext& context, const Buffer& b
   if ((properties.bufferFeatures & needed) != needed)
     throw std::runtime_error(where + ": the device cannot use format " + std::to_string(format) +
                              " in a texel buffer");
+  uint32_t texelBytes = 0;
+  try {
+    texelBytes = bytesPerTexel(format);
+  } catch (const std::invalid_argument&) {
+    throw std::runtime_error(where + ": format " + std::to_string(format) + " has no known texel size");
+  }
   const VkDeviceSize alignment = context.limits().minTexelBufferOffsetAlignment;
   if (offset % alignment != 0)
     throw std::runtime_error(where + ": offset " + std::to_string(offset) + " is not a multiple of " +
                              std::to_string(alignment));
   if (offset >= buffer.size()) throw std::runtime_error(where + ": offset " + std::to_string(offset) + " is past the end");
-  const VkDeviceSize bytes = range == VK_WHOLE_SIZE ? buffer.size() - offset : range;
-  const VkDeviceSize texels = bytes / bytesPerTexel(format);
+  const VkDeviceSize rest = buffer.size() - offset;
+  if (range != VK_WHOLE_SIZE && (range == 0 || range > rest || range % texelBytes != 0))
+    throw std::runtime_error(where + ": range " + std::to_string(range) + " from offset " + std::to_string(offset) +
+                             " is not a whole, non-zero number of " + std::to_string(texelBytes) +
+                             "-byte texels inside the buffer's " + std::to_string(buffer.size()) + " bytes");
+  // The view's texels (the driver would round a whole-size view down the same
+  // way); explicit, so the limit below checks what is created.
+  const VkDeviceSize texels = (range == VK_WHOLE_SIZE ? rest : range) / texelBytes;
+  if (texels == 0) throw std::runtime_error(where + ": less than one texel from offset " + std::to_string(offset));
   if (texels > context.limits().maxTexelBufferElements)
     throw std::runtime_error(where + ": " + std::to_string(texels) + " texels exceed the device's maxTexelBufferElements (" +
                              std::to_string(context.limits().maxTexelBufferElements) + ")");
@@ -39,8 +52,7 @@ DeviceHandle<VkBufferView> createBufferView(GpuContext& context, const Buffer& b
   info.buffer = buffer.get();
   info.format = format;
   info.offset = offset;
-  // A whole number of texels: VK_WHOLE_SIZE would leave a partial last texel.
-  info.range = texels * bytesPerTexel(format);
+  info.range = texels * texelBytes;
   VkBufferView view;
   VK_CHECK(vkCreateBufferView(context.device(), &info, nullptr, &view));
   context.setDebugName(view, VK_OBJECT_TYPE_BUFFER_VIEW, name);

@@ -15,10 +15,12 @@ namespace engine {
 class Buffer;
 class GpuContext;
 
-// A view of `range` bytes of `buffer` from `offset` (VK_WHOLE_SIZE: to the
-// end). Throws std::runtime_error naming the buffer when it lacks texel-buffer
-// usage, the device cannot read `format` from a texel buffer, the offset is
-// misaligned or the range exceeds maxTexelBufferElements.
+// A view of `range` bytes of `buffer` from `offset` (VK_WHOLE_SIZE: the
+// whole texels to the end). Throws std::runtime_error naming the view and the
+// buffer when the buffer lacks texel-buffer usage, the device cannot use
+// `format` in a texel buffer, the offset is misaligned or past the end, the
+// range is not a whole, non-zero number of texels inside the buffer, or it
+// exceeds maxTexelBufferElements.
 DeviceHandle<VkBufferView> createBufferView(GpuContext& context, const Buffer& buffer, VkFormat format,
                                             std::string_view name, VkDeviceSize offset = 0,
                                             VkDeviceSize range = VK_WHOLE_SIZE);

@@ -63,6 +63,9 @@ DescriptorWriter& DescriptorWriter::texelBuffer(uint32_t binding, VkBufferView v
       write.descriptorType != VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER)
     throw std::logic_error("pipeline '" + pipeline_.name() + "': binding " + std::to_string(binding) +
                            " is not a texel buffer");
+  if (view == VK_NULL_HANDLE)
+    throw std::logic_error("pipeline '" + pipeline_.name() + "': binding " + std::to_string(binding) +
+                           " got a null buffer view");
   write.pTexelBufferView = &texelBufferViews_.emplace_back(view);
   return *this;
 }

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/gpu/buffer.h"
+
 namespace engine {
 
-class Buffer;
 class GpuContext;
 class Image;
 
@@ -22,6 +23,10 @@ std::vector<std::byte> readBuffer(GpuContext& context, const Buffer& src);
 // and readable through uniform texel-buffer views) holding `bytes`; at least
 // 16 bytes long, as Vulkan has no empty buffers.
 Buffer createStorageBuffer(GpuContext& context, std::span<const std::byte> bytes, const std::string& name);
+template <typename T>
+Buffer createStorageBuffer(GpuContext& context, const std::vector<T>& values, const std::string& name) {
+  return createStorageBuffer(context, std::as_bytes(std::span(values)), name);
+}
 
 // The buffer's contents as whole values of T.
 template <typename T>

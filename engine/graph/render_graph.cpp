@@ -117,6 +117,10 @@ RenderGraph::Use& RenderGraph::declare(uint32_t pass, uint32_t index, uint32_t v
   const bool readsPrevious = !write || info.reads || (attachment && !discard);
   if (readsPrevious && !node.imported && node.version == 0)
     misuse(pass, node.name, "is read but no pass has written it");
+  // A texel view is made for a Vulkan buffer: a transient has none to make it for.
+  if (!image && !node.imported && (info.accesses & VK_ACCESS_2_SHADER_SAMPLED_READ_BIT))
+    misuse(pass, node.name, std::string("access ") + info.name +
+                                " reads a buffer through a texel view, which needs an imported buffer, not a transient");
   if (node.imported && (image ? (node.imageDesc.usage & info.imageUsage) != info.imageUsage
                                : (node.bufferDesc.usage & info.bufferUsage) != info.bufferUsage))
     misuse(pass, node.name, std::string("the imported resource lacks the usage flags access ") + info.name + " needs");

@@ -25,6 +25,14 @@ struct BufferHandle {
   bool valid() const { return index != UINT32_MAX; }
 };
 
+// An imported buffer's handle and the texel view (engine/gpu/buffer_view.h) a
+// pass reads it through, as one value: what the graph orders and what the
+// shader binds cannot part.
+struct TexelBufferHandle {
+  BufferHandle buffer;
+  VkBufferView view = VK_NULL_HANDLE;
+};
+
 // Where a resource's last accesses left it; the graph emits the barriers
 // that take it from here to the next access and records the new state.
 struct ResourceState {

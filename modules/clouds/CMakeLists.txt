@@ -18,6 +18,7 @@ add_library(clouds STATIC
   sim/ca_cpu.cpp
   sim/ca_gpu.cpp
   sim/ca_inputs.cpp
+  sim/ca_state_buffers.cpp
   sim/ca_io.cpp
   sim/ca_state.cpp
   sim/cloud_simulation.cpp

@@ -6,15 +6,16 @@
 
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/buffer.h"
+#include "engine/gpu/buffer_view.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/transfer.h"
 #include "engine/scene/input_error.h"
 #include "modules/clouds/sim/bit_packing.h"
 #include "modules/clouds/sim/ca_cpu.h"
-#include "engine/gpu/buffer_view.h"
 #include "modules/clouds/sim/ca_gpu.h"
 #include "modules/clouds/sim/ca_inputs.h"
+#include "modules/clouds/sim/ca_state_buffers.h"
 #include "modules/clouds/sim/density_gpu.h"
 #include "modules/clouds/sim/density.h"
 #include "samples/cloud_bench/bench_shaders.h"
@@ -27,27 +28,12 @@ namespace {
 constexpr VkBufferUsageFlags kStorage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 
-template <typename T>
-engine::Buffer upload(engine::GpuContext& context, const std::vector<T>& values, const std::string& name) {
-  return engine::createStorageBuffer(context, std::as_bytes(std::span(values)), name);
-}
 
-// A ping-pong pair of state buffers holding `start`, each with the texel
-// view the step reads it through.
-struct StatePair {
-  engine::Buffer buffers[2];
-  clouds::StateViews views[2];
-};
-
-StatePair statePair(engine::GpuContext& context, const clouds::CaState& start, const clouds::BitLayout& layout,
-                    const std::string& name) {
-  // Both from the packed state: the planes' zero rows must be zero in both.
-  const std::vector<uint32_t> words = clouds::packState(start, layout);
-  StatePair pair;
-  for (int i = 0; i < 2; ++i) {
-    pair.buffers[i] = upload(context, words, name + " " + std::to_string(i));
-    pair.views[i] = clouds::createStateViews(context, pair.buffers[i]);
-  }
+// A ping-pong pair of state buffers holding `start`.
+clouds::CaStatePair statePair(engine::GpuContext& context, const clouds::CaState& start, const clouds::BitLayout& layout,
+                              const std::string& name) {
+  clouds::CaStatePair pair(context, layout, name);
+  pair.upload(start);
   return pair;
 }
 
@@ -98,33 +84,33 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
 
   // A developed cloud: 40 steps in, past the first fill of the shape.
   const clouds::CaState initial = clouds::initialState(config, field);
-  const StatePair state = statePair(context, initial, layout, "bench state");
+  const clouds::CaStatePair state = statePair(context, initial, layout, "bench state");
   const clouds::CaStepInputs inputs(context, config, field, layout, "bench");
   const clouds::CaStepKernel step(context);
   uint32_t stepIndex = 0;
   auto recordStep = [&](VkCommandBuffer cmd, int) {
     const uint32_t from = stepIndex % 2;
-    step.record(cmd, inputs.forStep(state.views[from].groups.get(), state.buffers[from ^ 1].get()), config, field, stepIndex);
+    step.record(cmd, inputs.forStep(state.groups(from), state.buffer(from ^ 1).get()), config, field, stepIndex);
     ++stepIndex;
   };
   timeGpu(recorder, 40, 0, recordStep);
 
   const clouds::CaState developed =
-      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffers[stepIndex % 2]), config.size, layout);
+      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffer(stepIndex % 2)), config.size, layout);
   result.cloudFraction = developed.cloudFraction();
 
   // The same state stepped with every probability 0: what the rules alone cost.
   clouds::CaConfig quiet = config;
   quiet.probabilities = {0.0, 0.0, 0.0, 0.0};
   const clouds::ProbabilityField quietField = clouds::ProbabilityField::build(quiet);
-  const StatePair scratch = statePair(context, developed, layout, "rules-only");
+  const clouds::CaStatePair scratch = statePair(context, developed, layout, "rules-only");
   // Run i of `kernel` on its own ping-pong pair, from the developed state's step on.
   const uint32_t developedStep = stepIndex;
-  auto steppingOwnPair = [&](const clouds::CaStepKernel& kernel, const StatePair& pair, const clouds::CaConfig& cloud,
+  auto steppingOwnPair = [&](const clouds::CaStepKernel& kernel, const clouds::CaStatePair& pair, const clouds::CaConfig& cloud,
                              const clouds::ProbabilityField& probabilities) -> RecordFunction {
     return [&, k = &kernel, p = &pair, c = &cloud, f = &probabilities](VkCommandBuffer cmd, int i) {
       const auto from = static_cast<uint32_t>(i % 2);
-      k->record(cmd, inputs.forStep(p->views[from].groups.get(), p->buffers[from ^ 1].get()), *c, *f,
+      k->record(cmd, inputs.forStep(p->groups(from), p->buffer(from ^ 1).get()), *c, *f,
                 developedStep + static_cast<uint32_t>(i));
     };
   };
@@ -173,8 +159,8 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     // The given step and the built-in one, each on its own copy of the developed state, in rounds.
     const std::vector<uint32_t> spirv = readSpirvFile(options.compareStep);
     const clouds::CaStepKernel compared(context, spirv);
-    const StatePair pairs[2] = {statePair(context, developed, layout, "built-in step"),
-                                statePair(context, developed, layout, "compared step")};
+    const clouds::CaStatePair pairs[2] = {statePair(context, developed, layout, "built-in step"),
+                                          statePair(context, developed, layout, "compared step")};
     constexpr int kWarmup = 2;
     const int comparedRounds = 2 * options.gpuIterations;
     const std::vector<std::vector<double>> times = timeGpuRounds(
@@ -184,8 +170,8 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     result.comparedStep = summarise(times[1]);
     result.comparedOverBuiltIn = medianRatio(times[1], times[0]);
     const int last = (kWarmup + comparedRounds) % 2;  // the buffer the last run wrote
-    result.comparedAgrees = engine::readBufferAs<uint32_t>(context, pairs[0].buffers[last]) ==
-                            engine::readBufferAs<uint32_t>(context, pairs[1].buffers[last]);
+    result.comparedAgrees = engine::readBufferAs<uint32_t>(context, pairs[0].buffer(last)) ==
+                            engine::readBufferAs<uint32_t>(context, pairs[1].buffer(last));
   }
   // Each alone again, for the CPU time it takes (timeGpu).
   result.gpuStep.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStep).cpuMs;
@@ -194,9 +180,9 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   result.storageCopyBaseline.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStorageCopy).cpuMs;
 
   // Density: smoothing into the pairs and their upload to the sampled image (per CA step).
-  const VkBufferView current = state.views[stepIndex % 2].words.get();
+  const VkBufferView current = state.words(stepIndex % 2);
   const clouds::DensityKernel kernel = clouds::DensityKernel::make(1);
-  const engine::Buffer taps = upload(context, clouds::kernelTapsData(kernel), "bench taps");
+  const engine::Buffer taps = engine::createStorageBuffer(context, clouds::kernelTapsData(kernel), "bench taps");
   const auto tapTexels = engine::createBufferView(context, taps, VK_FORMAT_R32G32B32A32_SFLOAT, "bench tap texels");
   const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
   const engine::Buffer pairs(context, {clouds::pairBufferBytes(config.size, precision), kStorage}, "bench pairs");
@@ -224,10 +210,10 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   std::vector<uint32_t> codes(config.size.voxels());
   for (std::size_t v = 0; v < codes.size(); ++v) codes[v] = field.growth[v] | (uint32_t{field.extinction[v]} << 8);
   const clouds::CaState start =
-      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffers[stepIndex % 2]), config.size, layout);
-  engine::Buffer naive[2] = {upload(context, naiveWords(start), "naive 0"),
+      clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffer(stepIndex % 2)), config.size, layout);
+  engine::Buffer naive[2] = {engine::createStorageBuffer(context, naiveWords(start), "naive 0"),
                              engine::Buffer(context, {config.size.voxels() * 4, kStorage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT}, "naive 1")};
-  const engine::Buffer naiveCodes = upload(context, codes, "naive codes");
+  const engine::Buffer naiveCodes = engine::createStorageBuffer(context, codes, "naive codes");
   const engine::DeviceHandle<VkBufferView> naiveViews[2] = {
       engine::createBufferView(context, naive[0], VK_FORMAT_R32_UINT, "naive 0 texels"),
       engine::createBufferView(context, naive[1], VK_FORMAT_R32_UINT, "naive 1 texels")};
@@ -257,7 +243,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   result.naiveBaseline = summarise(naiveTimes[1]);
   result.naiveOverStep = medianRatio(naiveTimes[1], naiveTimes[0]);
   const clouds::CaState naiveState = fromNaive(engine::readBufferAs<uint32_t>(context, naive[(kNaiveWarmup + naiveRounds) % 2]), config.size);
-  result.naiveAgrees = clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffers[stepIndex % 2]), config.size, layout) == naiveState;
+  result.naiveAgrees = clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffer(stepIndex % 2)), config.size, layout) == naiveState;
 
   if (options.cpu) {
     const clouds::CpuAutomaton cpu(config, field);

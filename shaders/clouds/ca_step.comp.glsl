@@ -81,24 +81,24 @@ void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, 
   [[unroll]] for (uint j = 0u; j < kWordsPerGroup; ++j) {
     uint candidateAct = candidatesAct[j], candidateHum = candidatesHum[j], candidateExt = candidatesExt[j];
     if ((candidateAct | candidateHum | candidateExt) == 0u) continue;
-    uint codes = (centreWord + j) * 8u;  // the word's first code texel
+    uint firstCode = (centreWord + j) * 8u;  // the word's first code texel
     uint voxelWord = voxelBase + j * 32u;
     // A loop per event: a lane's loop body costs every lane its time, and
     // vapour candidates are common, activation and extinction ones rare.
     uint firedHum = 0u, firedAct = 0u, firedExt = 0u;
     for (uint todo = candidateHum; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
-      if (caFires(stepKey, voxelWord + bit, kStreamHum, kLevelsHum, codeOf(growthCodes, codes, bit) * pc.thresholds.x))
+      if (caFires(stepKey, voxelWord + bit, kStreamHum, kLevelsHum, codeOf(growthCodes, firstCode, bit) * pc.thresholds.x))
         firedHum |= 1u << bit;
     }
     for (uint todo = candidateAct; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
-      if (caFires(stepKey, voxelWord + bit, kStreamAct, kLevelsAct, codeOf(growthCodes, codes, bit) * pc.thresholds.y))
+      if (caFires(stepKey, voxelWord + bit, kStreamAct, kLevelsAct, codeOf(growthCodes, firstCode, bit) * pc.thresholds.y))
         firedAct |= 1u << bit;
     }
     for (uint todo = candidateExt; todo != 0u; todo &= todo - 1u) {
       uint bit = uint(findLSB(todo));
-      if (caFires(stepKey, voxelWord + bit, kStreamExt, kLevelsExt, codeOf(extinctionCodes, codes, bit) * pc.thresholds.z))
+      if (caFires(stepKey, voxelWord + bit, kStreamExt, kLevelsExt, codeOf(extinctionCodes, firstCode, bit) * pc.thresholds.z))
         firedExt |= 1u << bit;
     }
     rAct[j] = firedAct;

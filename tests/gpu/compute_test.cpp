@@ -191,9 +191,11 @@ TEST_F(ComputeTest, TexelBufferViewsReadTheirRangeOfTheBuffer) {
       [&] { DescriptorWriter(sum).buffer(0, source.get()); }, "binding 0 is not a buffer");
   testing_support::expectThrowContaining<std::logic_error>(
       [&] { DescriptorWriter(sum).texelBuffer(1, view.get()); }, "binding 1 is not a texel buffer");
+  testing_support::expectThrowContaining<std::logic_error>(
+      [&] { DescriptorWriter(sum).texelBuffer(0, VK_NULL_HANDLE); }, "binding 0 got a null buffer view");
 }
 
-TEST_F(ComputeTest, BufferViewsRejectWhatTheDeviceCannotRead) {
+TEST_F(ComputeTest, BufferViewsRejectBuffersAndRangesTheyCannotView) {
   const Buffer plain(context(), {256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "plain storage");
   testing_support::expectThrowContaining<std::runtime_error>(
       [&] { createBufferView(context(), plain, VK_FORMAT_R32_UINT, "view"); }, "'plain storage': the buffer was not created with texel-buffer usage");
@@ -203,6 +205,17 @@ TEST_F(ComputeTest, BufferViewsRejectWhatTheDeviceCannotRead) {
       [&] { createBufferView(context(), texels, VK_FORMAT_R32_UINT, "view", 2); }, "offset 2 is not a multiple of");
   testing_support::expectThrowContaining<std::runtime_error>(
       [&] { createBufferView(context(), texels, VK_FORMAT_R32_UINT, "view", 256); }, "past the end");
+  // 256 bytes: ranges must be whole texels inside them.
+  for (const VkDeviceSize range : {VkDeviceSize{0}, VkDeviceSize{6}, VkDeviceSize{260}})
+    testing_support::expectThrowContaining<std::runtime_error>(
+        [&] { createBufferView(context(), texels, VK_FORMAT_R32_UINT, "view", 0, range); },
+        "range " + std::to_string(range) + " from offset 0 is not a whole, non-zero number of 4-byte texels");
+  const std::vector<uint32_t> tail(66);  // 264 bytes: 8 past offset 256, half a uvec4 texel
+  const Buffer shortTail = createStorageBuffer(context(), tail, "short tail");
+  testing_support::expectThrowContaining<std::runtime_error>(
+      [&] { createBufferView(context(), shortTail, VK_FORMAT_R32G32B32A32_UINT, "view", 256); }, "less than one texel");
+  testing_support::expectThrowContaining<std::runtime_error>(
+      [&] { createBufferView(context(), texels, VK_FORMAT_D32_SFLOAT, "view"); }, "cannot use format");
 }
 
 }  // namespace

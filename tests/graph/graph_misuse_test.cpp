@@ -151,6 +151,24 @@ TEST(GraphMisuse, ImportWithoutTheNeededUsage) {
       {"'store'", "'sampled_only'", "lacks the usage"});
 }
 
+TEST(GraphMisuse, TexelReadsOfABufferNeedAnImportWithTexelUsage) {
+  RenderGraph graph;
+  FakeImport imported;
+  const BufferHandle storageOnly = graph.importBuffer("storage_only", imported.buffer(VK_BUFFER_USAGE_STORAGE_BUFFER_BIT));
+  expectMisuse(
+      [&] { graph.addPass<Handles>("fetch", [&](PassBuilder& b, Handles&) { b.read(storageOnly, Access::ComputeSampled); }, noop); },
+      {"'fetch'", "'storage_only'", "lacks the usage flags access ComputeSampled needs"});
+  const Handles& written = graph.addPass<Handles>(
+      "transient texels",
+      [&](PassBuilder& b, Handles& h) { h.buffer = b.write(b.createBuffer("scratch", {256, 0}), Access::ComputeStorageWrite); },
+      noop);
+  expectMisuse(
+      [&] {
+        graph.addPass<Handles>("fetch scratch", [&](PassBuilder& b, Handles&) { b.read(written.buffer, Access::FragmentSampled); }, noop);
+      },
+      {"'fetch scratch'", "'scratch'", "needs an imported buffer"});
+}
+
 TEST(GraphMisuse, AttachmentsOfDifferentSizes) {
   RenderGraph graph;
   graph.addPass<Handles>(

@@ -10,7 +10,6 @@ CloudFrame cloudFrameOf(const DensityFrame& density, const glm::dvec3& boxMin, c
   frame.pairs = density.pairs;
   frame.blend = density.blend;
   frame.support = density.support;
-  frame.supportTexels = density.supportTexels;
   frame.bricks = density.supportGrid.bricks;
   frame.boxMin = boxMin;
   frame.boxSize = boxSize;

@@ -24,8 +24,7 @@ struct CloudPipelines {
 struct CloudFrame {
   engine::ImageHandle pairs;
   engine::ImageHandle light;
-  engine::BufferHandle support;  // empty-space flags, see density_support.h
-  VkBufferView supportTexels = VK_NULL_HANDLE;  // the R32_UINT view the march reads them through
+  engine::TexelBufferHandle support;  // empty-space flags (density_support.h) and the view the march reads them through
   GridSize bricks;
   float blend = 1.0f;
   glm::dvec3 boxMin{0.0};

@@ -124,7 +124,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
         for (const CloudFrame& cloud : order) {
           b.read(cloud.pairs, engine::Access::FragmentSampled);
           b.read(cloud.light, engine::Access::FragmentSampled);
-          b.read(cloud.support, engine::Access::FragmentSampled);  // through cloud.supportTexels
+          b.read(cloud.support.buffer, engine::Access::FragmentSampled);
         }
         d.color = b.colorAttachment(target.color, target.load, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
       },
@@ -146,7 +146,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
               .image(1, r.view(cloud.pairs), densitySampler_.get())
               .image(2, r.view(cloud.light), clampSampler_.get())
               .image(3, r.view(target.depth), depthSampler_.get())
-              .texelBuffer(4, cloud.supportTexels)
+              .texelBuffer(4, cloud.support.view)
               .push(cmd);
           const Scattering& s = cloud.scattering;
           shared::CloudDrawPush push{};

@@ -21,14 +21,14 @@ StaticDensity::StaticDensity(engine::GpuContext& context, const GridSize& size, 
   tracking_.layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;  // the upload made it visible to every later command
   supportGrid_ = SupportGrid::of(size);
   const std::vector<uint32_t> support = supportCpu(density, size, supportGrid_);
-  support_ = engine::createStorageBuffer(context, std::as_bytes(std::span(support)), name_ + " support");
+  support_ = engine::createStorageBuffer(context, support, name_ + " support");
   supportTexels_ = engine::createBufferView(context, support_, VK_FORMAT_R32_UINT, name_ + " support texels");
   content_ = densityContent(size, density);
 }
 
 DensityFrame StaticDensity::addPasses(engine::RenderGraph& graph) {
   return {graph.importImage(name_ + " density pairs", engine::importOf(image_, tracking_)), 1.0f,
-          graph.importBuffer(name_ + " support", engine::importOf(support_, supportTracking_)), supportTexels_.get(),
+          {graph.importBuffer(name_ + " support", engine::importOf(support_, supportTracking_)), supportTexels_.get()},
           supportGrid_, content_};
 }
 

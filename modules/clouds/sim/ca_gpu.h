@@ -1,6 +1,7 @@
 #pragma once
 // The CA step on the GPU: a plain class that records one step into a
-// command buffer, given explicit buffers. It knows nothing of the render
+// command buffer, given explicit buffers and texel views of them
+// (CaStatePair, CaStepInputs). It knows nothing of the render
 // graph (CloudSimulation adds it as a pass), so an engine with its own
 // VkDevice and synchronisation can drive it directly.
 #include <vulkan/vulkan.h>

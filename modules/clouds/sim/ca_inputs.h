@@ -23,7 +23,7 @@ class CaStepInputs {
   CaStepInputs(engine::GpuContext& context, const CaConfig& config, const ProbabilityField& field, const BitLayout& layout,
                const std::string& name);
 
-  // The step's buffers for state `in` -> `out` (`in` a kCaWordTexels view of the state).
+  // The step's buffers for state `in` -> `out` (`in` a kCaWordTexels view of the state, CaStatePair::groups).
   CaStepBuffers forStep(VkBufferView in, VkBuffer out) const {
     return {in, out, growthView_.get(), extinctionView_.get(), windView_.get(), masksView_.get()};
   }
@@ -32,13 +32,5 @@ class CaStepInputs {
   engine::Buffer growth_, extinction_, wind_, masks_;
   engine::DeviceHandle<VkBufferView> growthView_, extinctionView_, windView_, masksView_;
 };
-
-// The views a state buffer (created with texel-buffer usage) is read
-// through: by groups of four words (kCaWordTexels) in the step, by words
-// (kCaUintTexels) in the density kernels.
-struct StateViews {
-  engine::DeviceHandle<VkBufferView> groups, words;
-};
-StateViews createStateViews(engine::GpuContext& context, const engine::Buffer& state);
 
 }  // namespace clouds

@@ -15,8 +15,8 @@
 namespace clouds {
 namespace {
 
-constexpr VkBufferUsageFlags kStorageUpload = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-                                              VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+constexpr VkBufferUsageFlags kStorageUpload =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 
 const SimulationSettings& validated(const SimulationSettings& settings) {
   settings.ca.validate();
@@ -34,14 +34,11 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
       field_(ProbabilityField::build(settings.ca)),
       layout_(BitLayout::of(settings.ca.size, settings.ca.extinctionDelay)),
       kernel_(DensityKernel::make(settings.densityRadius)),
+      state_(context, layout_, name_ + " state"),
       stepInputs_(context, settings_.ca, field_, layout_, name_) {
   const GridSize& size = settings.ca.size;
-  for (uint32_t i = 0; i < 2; ++i) {
-    state_[i] = engine::Buffer(context, {layout_.bytes(), kStorageUpload}, name_ + " state " + std::to_string(i));
-    stateViews_[i] = createStateViews(context, state_[i]);
-  }
   const std::vector<float> taps = kernelTapsData(kernel_);
-  kernelTaps_ = engine::createStorageBuffer(context, std::as_bytes(std::span(taps)), name_ + " density kernel");
+  kernelTaps_ = engine::createStorageBuffer(context, taps, name_ + " density kernel");
   kernelTapsTexels_ = engine::createBufferView(context, kernelTaps_, VK_FORMAT_R32G32B32A32_SFLOAT, kernelTaps_.name() + " texels");
   pairs_ = engine::Buffer(context, {pairBufferBytes(size, settings.densityPrecision), kStorageUpload}, name_ + " density pairs");
   pairImage_ = engine::Image(context,
@@ -50,28 +47,21 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
                                                             VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
                              name_ + " density pairs");
   supportGrid_ = SupportGrid::of(size);
-  for (engine::Buffer* support : {&stateSupport_, &pairSupport_})
-    *support = engine::Buffer(context,
-                              {supportGrid_.count() * sizeof(uint32_t),
-                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
-                              name_ + (support == &stateSupport_ ? " state support" : " pair support"));
+  const VkDeviceSize supportBytes = supportGrid_.count() * sizeof(uint32_t);
+  stateSupport_ = engine::Buffer(context, {supportBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, name_ + " state support");
+  // The ray march reads the pair support through a texel view.
+  pairSupport_ = engine::Buffer(context, {supportBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
+                                name_ + " pair support");
   pairSupportTexels_ = engine::createBufferView(context, pairSupport_, VK_FORMAT_R32_UINT, pairSupport_.name() + " texels");
   const CaState start = initial ? *initial : initialState(settings.ca, field_);
   content_ = simulationContent(settings.ca, field_, start, settings.densityRadius);
-  uploadState(start);
-}
-
-void CloudSimulation::uploadState(const CaState& state) {
-  // Both buffers: the steps never write the planes' trailing zero rows, so
-  // those must start zero in the buffer that becomes the input next.
-  const std::vector<uint32_t> words = packState(state, layout_);
-  for (const engine::Buffer& buffer : state_) engine::uploadToBuffer(context_, buffer, std::as_bytes(std::span(words)));
+  state_.upload(start);
 }
 
 CloudSimulation::Imports CloudSimulation::importAll(engine::RenderGraph& graph) {
   Imports imports;
   for (uint32_t i = 0; i < 2; ++i)
-    imports.state[i] = graph.importBuffer(name_ + " state " + std::to_string(i), engine::importOf(state_[i], stateTracking_[i]));
+    imports.state[i] = graph.importBuffer(name_ + " state " + std::to_string(i), engine::importOf(state_.buffer(i), stateTracking_[i]));
   imports.pairs = graph.importBuffer(name_ + " density pairs", engine::importOf(pairs_, pairsTracking_));
   imports.pairImage = graph.importImage(name_ + " density pair image", engine::importOf(pairImage_, pairImageTracking_));
   imports.stateSupport = graph.importBuffer(name_ + " state support", engine::importOf(stateSupport_, stateSupportTracking_));
@@ -89,11 +79,11 @@ void CloudSimulation::addStep(engine::RenderGraph& graph, Imports& imports) {
   imports.state[current_] = graph.addPass<Data>(
       name_ + " ca step",
       [&](engine::PassBuilder& b, Data& d) {
-        d.in = b.read(imports.state[from], engine::Access::ComputeSampled);  // through stateViews_[from]
+        d.in = b.read(imports.state[from], engine::Access::ComputeSampled);  // through state_.groups(from)
         d.out = b.write(imports.state[current_], engine::Access::ComputeStorageWrite);
       },
       [this, step, from](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        kernels_.step.record(cmd, stepInputs_.forStep(stateViews_[from].groups.get(), r.buffer(d.out)), settings_.ca, field_, step);
+        kernels_.step.record(cmd, stepInputs_.forStep(state_.groups(from), r.buffer(d.out)), settings_.ca, field_, step);
       }).out;
 }
 
@@ -114,11 +104,11 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
   imports.pairs = graph.addPass<Data>(
       name_ + " density smooth",
       [&](engine::PassBuilder& b, Data& d) {
-        d.state = b.read(imports.state[current_], engine::Access::ComputeSampled);  // through stateViews_
+        d.state = b.read(imports.state[current_], engine::Access::ComputeSampled);  // through state_.words(current_)
         d.pairs = b.write(imports.pairs, reset ? engine::Access::ComputeStorageWrite : engine::Access::ComputeStorageReadWrite);
       },
       [this, reset, state = current_](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        kernels_.smooth.record(cmd, stateViews_[state].words.get(), kernelTapsTexels_.get(), r.buffer(d.pairs), settings_.ca.size, layout_,
+        kernels_.smooth.record(cmd, state_.words(state), kernelTapsTexels_.get(), r.buffer(d.pairs), settings_.ca.size, layout_,
                                kernel_, settings_.densityPrecision, reset);
       }).pairs;
   struct Support {
@@ -127,12 +117,12 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
   const Support& support = graph.addPass<Support>(
       name_ + " density support",
       [&](engine::PassBuilder& b, Support& d) {
-        d.state = b.read(imports.state[current_], engine::Access::ComputeSampled);  // through stateViews_
+        d.state = b.read(imports.state[current_], engine::Access::ComputeSampled);  // through state_.words(current_)
         d.stateSupport = b.write(imports.stateSupport, engine::Access::ComputeStorageReadWrite);
         d.pairSupport = b.write(imports.pairSupport, engine::Access::ComputeStorageWrite);
       },
       [this, reset, state = current_](const engine::PassResources& r, const Support& d, VkCommandBuffer cmd) {
-        kernels_.support.record(cmd, stateViews_[state].words.get(), r.buffer(d.stateSupport), r.buffer(d.pairSupport), settings_.ca.size,
+        kernels_.support.record(cmd, state_.words(state), r.buffer(d.stateSupport), r.buffer(d.pairSupport), settings_.ca.size,
                                 layout_, supportGrid_, settings_.densityRadius, reset);
       });
   imports.stateSupport = support.stateSupport;
@@ -165,7 +155,7 @@ DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   addPairCopy(graph, imports);
   historyValid_ = true;
   blend_ = 1.0f;
-  return {imports.pairImage, blend_, imports.pairSupport, pairSupportTexels_.get(), supportGrid_, content_};
+  return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
 }
 
 DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds) {
@@ -186,11 +176,11 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   }
   if (due > 0) addPairCopy(graph, imports);
   blend_ = blend;
-  return {imports.pairImage, blend_, imports.pairSupport, pairSupportTexels_.get(), supportGrid_, content_};
+  return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
 }
 
 CaState CloudSimulation::readState() {
-  return unpackState(engine::readBufferAs<uint32_t>(context_, state_[current_]), settings_.ca.size, layout_);
+  return unpackState(engine::readBufferAs<uint32_t>(context_, state_.buffer(current_)), settings_.ca.size, layout_);
 }
 
 std::vector<glm::vec2> CloudSimulation::readPairs() {

@@ -16,6 +16,7 @@
 #include "engine/graph/render_graph.h"
 #include "modules/clouds/sim/ca_gpu.h"
 #include "modules/clouds/sim/ca_inputs.h"
+#include "modules/clouds/sim/ca_state_buffers.h"
 #include "modules/clouds/sim/ca_state.h"
 #include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/density_gpu.h"
@@ -48,8 +49,7 @@ struct SimulationSettings {
 struct DensityFrame {
   engine::ImageHandle pairs;
   float blend = 0.0f;  // density = blendDensityPair(texture(pairs).rg, blend)
-  engine::BufferHandle support;     // one flag per brick where the density can be non-zero
-  VkBufferView supportTexels = VK_NULL_HANDLE;  // an R32_UINT view of it (what the ray march reads)
+  engine::TexelBufferHandle support;  // one flag per brick where the density can be non-zero (R32_UINT view)
   SupportGrid supportGrid;
   VoxelBox content;                 // where the density can ever be non-zero (content_bounds.h)
 };
@@ -86,7 +86,6 @@ class CloudSimulation {
   std::vector<glm::vec2> readPairs();
 
  private:
-  void uploadState(const CaState& state);
   // The cloud's persistent resources in one graph, imported once.
   struct Imports {
     engine::BufferHandle state[2];
@@ -107,11 +106,10 @@ class CloudSimulation {
   BitLayout layout_;
   DensityKernel kernel_;
 
-  engine::Buffer state_[2];
+  CaStatePair state_;
   engine::ResourceState stateTracking_[2];
   uint32_t current_ = 0;
   CaStepInputs stepInputs_;
-  StateViews stateViews_[2];  // what the kernels read state_[i] through
   engine::Buffer kernelTaps_;
   engine::DeviceHandle<VkBufferView> kernelTapsTexels_;
   engine::Buffer pairs_;  // one pair per voxel, x fastest
