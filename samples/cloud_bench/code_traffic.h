@@ -14,7 +14,7 @@ namespace bench {
 // Bytes of the growth and extinction code buffers that step `step` from
 // `state` touches, in whole 64-byte lines (what memory moves on a CPU): the
 // step fetches the code of each random-event candidate (caCandidates), so
-// this follows ca_step.comp's candidate masks. The cloud must have no wind
+// this follows ca_step.comp's candidate masks (the same caNeed* and caCandidates). The cloud must have no wind
 // (std::logic_error otherwise): the benchmark's default cloud has none.
 std::size_t codeBytesRead(const clouds::CaState& state, const clouds::CaConfig& config,
                           const clouds::ProbabilityField& field, const clouds::BitLayout& layout, uint32_t step);

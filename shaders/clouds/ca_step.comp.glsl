@@ -163,9 +163,9 @@ void main() {
     // Only where events can happen (the shape) and can change the outcome.
     uvec4 growthMask = texelFetch(eventMasks, int(here)) & valid;
     uvec4 extinctionMask = texelFetch(eventMasks, int(groupsPerPlane + here)) & valid;
-    uvec4 needAct = pc.thresholds.y != 0u ? ~act & hum & ~fAct & growthMask : uvec4(0u);
-    uvec4 needHum = pc.thresholds.x != 0u ? ~(hum & ~act) & growthMask : uvec4(0u);
-    uvec4 needExt = pc.thresholds.z != 0u ? ~ext & cld & ~fExt & extinctionMask : uvec4(0u);
+    uvec4 needAct = pc.thresholds.y != 0u ? caNeedAct(hum, act, fAct, growthMask) : uvec4(0u);
+    uvec4 needHum = pc.thresholds.x != 0u ? caNeedHum(hum, act, growthMask) : uvec4(0u);
+    uvec4 needExt = pc.thresholds.z != 0u ? caNeedExt(cld, ext, fExt, extinctionMask) : uvec4(0u);
     if (any(notEqual(needAct | needHum | needExt, uvec4(0u))))
       randomEvents(needAct, needHum, needExt, here * kWordsPerGroup,
                    (uint(z) * sizeY + uint(y)) * caWordsPerRow(sizeX) + gx * kWordsPerGroup,

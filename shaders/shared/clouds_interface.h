@@ -101,6 +101,21 @@ SHARED_FUNCTION bool caVoxelFires(uint stepKey, uint wordKey, uint word, uint bi
          caFires(stepKey, voxel, stream, levels, threshold);
 }
 
+// The voxels of a word (uint) or group of words (uvec4, GLSL) whose random
+// event of a stream can change the outcome, within the stream's event mask
+// (`mask`: code != 0): act' = !act & hum & (f_act | r_act) needs r_act only
+// where !act & hum & !f_act, and so on. ca_step.comp hashes only these; the
+// benchmark counts the codes they fetch (samples/cloud_bench/code_traffic.cpp).
+#define CA_NEED_FUNCTIONS(T)                                                                                        \
+  SHARED_FUNCTION T caNeedAct(T hum, T act, T fAct, T mask) { return ~act & hum & ~fAct & mask; }                 \
+  SHARED_FUNCTION T caNeedHum(T hum, T act, T mask) { return ~(hum & ~act) & mask; }                               \
+  SHARED_FUNCTION T caNeedExt(T cld, T ext, T fExt, T mask) { return ~ext & cld & ~fExt & mask; }
+CA_NEED_FUNCTIONS(uint)
+#ifndef __cplusplus
+CA_NEED_FUNCTIONS(uvec4)
+#endif
+#undef CA_NEED_FUNCTIONS
+
 // 32-voxel words per row of a grid X voxels wide (the numbering of `word` above).
 SHARED_FUNCTION uint caWordsPerRow(uint sizeX) { return (sizeX + 31u) / 32u; }
 

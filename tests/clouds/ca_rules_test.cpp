@@ -40,6 +40,33 @@ std::set<Cell> paperNeighbours(NeighbourRule rule) {
 
 const NeighbourRule kRules[] = {NeighbourRule::Dobashi, NeighbourRule::DobashiWind, NeighbourRule::Fan2014};
 
+// The need masks the GPU step hashes random numbers for (caNeed*): a voxel
+// needs stream s exactly where the rule's outcome depends on r_s (eqs. 1, 3, 7
+// with r = 0 and r = 1 differ) and its code is non-zero. Each of the 16 (or 8)
+// input combinations is one bit of the masks.
+TEST(NeedMasks, AreWhereTheOutcomeDependsOnTheRandomEvent) {
+  uint32_t hum = 0, act = 0, near = 0, mask = 0, wantAct = 0, wantHum = 0, wantExt = 0;
+  for (uint32_t bit = 0; bit < 16; ++bit) {
+    const bool h = bit & 1, a = bit & 2, n = bit & 4, m = bit & 8;  // for ext: h is cld, a is ext, n is f_ext
+    const uint32_t one = 1u << bit;
+    if (h) hum |= one;
+    if (a) act |= one;
+    if (n) near |= one;
+    if (m) mask |= one;
+    auto actNext = [&](bool r) { return !a && h && (n || r); };  // eq. 1
+    auto humNext = [&](bool r) { return (h && !a) || r; };       // eq. 3
+    auto extNext = [&](bool r) { return !a && h && (n || r); };  // eq. 7 with (cld, ext, f_ext) = (h, a, n)
+    if (m && actNext(false) != actNext(true)) wantAct |= one;
+    if (m && humNext(false) != humNext(true)) wantHum |= one;
+    if (m && extNext(false) != extNext(true)) wantExt |= one;
+  }
+  EXPECT_EQ(shared::caNeedAct(hum, act, near, mask), wantAct);
+  EXPECT_EQ(shared::caNeedHum(hum, act, mask), wantHum);
+  EXPECT_EQ(shared::caNeedExt(hum, act, near, mask), wantExt);
+  EXPECT_NE(wantAct, 0u);
+  EXPECT_NE(wantHum, 0u);
+}
+
 TEST(CaRules, TruthTablesOfEquations1To3And7To8) {
   for (NeighbourRule rule : kRules) {
     const GridSize size{7, 7, 7};
