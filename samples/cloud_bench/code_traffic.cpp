@@ -17,14 +17,16 @@ std::size_t codeBytesRead(const clouds::CaState& state, const clouds::CaConfig& 
   const auto& offsets = clouds::neighbourOffsets(config.rule);
   const uint32_t key = shared::caStepKey(config.seed, step), wordKey = shared::caWordKey(key);
   const uint32_t wordsPerRow = shared::caWordsPerRow(g.x);
-  // Whether any listed neighbour of (x, y, z) has its bit set in `plane`; cells outside are dropped.
-  auto neighbourSet = [&](const std::vector<uint8_t>& plane, int x, int y, int z) {
+  // f_act and f_ext of (x, y, z): the OR over its listed neighbours; cells outside are dropped.
+  auto neighbourhood = [&](int x, int y, int z, bool& fAct, bool& fExt) {
+    fAct = fExt = false;
     for (const clouds::Offset& o : offsets) {
       const int nx = x + o.x, ny = y + o.y, nz = z + o.z;
       if (nx < 0 || ny < 0 || nz < 0 || nx >= int(g.x) || ny >= int(g.y) || nz >= int(g.z)) continue;
-      if (plane[g.index(nx, ny, nz)]) return true;
+      const std::size_t n = g.index(nx, ny, nz);
+      fAct = fAct || state.act[n];
+      fExt = fExt || state.ext[n];
     }
-    return false;
   };
   std::unordered_set<std::size_t> growthLines, extinctionLines;
   for (uint32_t z = 0; z < g.z; ++z)
@@ -39,8 +41,10 @@ std::size_t codeBytesRead(const clouds::CaState& state, const clouds::CaConfig& 
           if (state.act[v]) act |= one;
           if (state.cld[v]) cld |= one;
           if (state.ext[v]) ext |= one;
-          if (neighbourSet(state.act, int(x), int(y), int(z))) fAct |= one;
-          if (neighbourSet(state.ext, int(x), int(y), int(z))) fExt |= one;
+          bool nearAct, nearExt;
+          neighbourhood(int(x), int(y), int(z), nearAct, nearExt);
+          if (nearAct) fAct |= one;
+          if (nearExt) fExt |= one;
           if (field.growth[v] != 0) growthMask |= one;
           if (field.extinction[v] != 0) extinctionMask |= one;
         }

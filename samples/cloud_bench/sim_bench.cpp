@@ -28,7 +28,6 @@ namespace {
 constexpr VkBufferUsageFlags kStorage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 
-
 // A ping-pong pair of state buffers holding `start`.
 clouds::CaStatePair statePair(engine::GpuContext& context, const clouds::CaState& start, const clouds::BitLayout& layout,
                               const std::string& name) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/sampler.h"
@@ -66,22 +67,20 @@ VkRect2D upsampledRect(VkRect2D lowRect, VkExtent2D low, VkExtent2D full) {
   return {{x, y}, {width, height}};
 }
 
-namespace {
-
-engine::GraphicsPipelineDesc marchPipeline() {
+engine::GraphicsPipelineDesc cloudCompositingPipeline(std::string name, std::span<const uint32_t> fragmentSpirv,
+                                                      uint32_t pushConstantSize) {
   engine::GraphicsPipelineDesc desc;
-  desc.name = "cloud march";
+  desc.name = std::move(name);
   desc.vertexSpirv = engine::engineShader("fullscreen.vert");
-  desc.fragmentSpirv = cloudShader("cloud_march.frag");
-  desc.pushConstantSize = sizeof(shared::CloudDrawPush);
+  desc.fragmentSpirv = fragmentSpirv;
+  desc.pushConstantSize = pushConstantSize;
   desc.colorFormats = {CloudMarchPass::kTargetFormat};
   desc.blend = engine::BlendMode::AddScaledByTransmittance;
   return desc;
 }
 
-}  // namespace
-
-CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : pipelines_(context, marchPipeline()) {
+CloudMarchPass::CloudMarchPass(engine::GpuContext& context)
+    : pipelines_(context, cloudCompositingPipeline("cloud march", cloudShader("cloud_march.frag"), sizeof(shared::CloudDrawPush))) {
   densitySampler_ = engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
                                                     VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},

@@ -1,9 +1,12 @@
 #pragma once
 // The clouds pass: each cloud's box ray marched in a full-screen draw limited
 // by a scissor to the box's projection, far to near, blended over the target.
+#include <span>
+#include <string>
 #include <vector>
 
 #include "engine/gpu/device_handle.h"
+#include "engine/gpu/pipeline.h"
 #include "engine/gpu/pipeline_variants.h"
 #include "engine/graph/render_graph.h"
 #include "engine/passes/frame_formats.h"
@@ -18,6 +21,12 @@ struct MarchTarget {
   engine::LoadOp load = engine::LoadOp::Load;
   engine::ImageHandle depth;  // the scene's full-resolution reversed-Z depth
 };
+
+// A full-screen pass that draws premultiplied cloud radiance and
+// transmittance onto a kTargetFormat image (dst = src.rgb + src.a * dst): the
+// march and the half-resolution composite.
+engine::GraphicsPipelineDesc cloudCompositingPipeline(std::string name, std::span<const uint32_t> fragmentSpirv,
+                                                      uint32_t pushConstantSize);
 
 class CloudMarchPass {
  public:

@@ -2,7 +2,6 @@
 
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/sampler.h"
-#include "engine/passes/engine_shaders.h"
 #include "modules/clouds/cloud_shaders.h"
 #include "modules/clouds/render/cloud_march_pass.h"
 #include "shared/cloud_render_interface.h"
@@ -10,14 +9,8 @@
 namespace clouds {
 
 CloudUpsample::CloudUpsample(engine::GpuContext& context) {
-  engine::GraphicsPipelineDesc up;
-  up.name = "cloud composite";
-  up.vertexSpirv = engine::engineShader("fullscreen.vert");
-  up.fragmentSpirv = cloudShader("cloud_composite.frag");
-  up.pushConstantSize = sizeof(shared::CompositePush);
-  up.colorFormats = {CloudMarchPass::kTargetFormat};
-  up.blend = engine::BlendMode::AddScaledByTransmittance;
-  composite_ = engine::createGraphicsPipeline(context, up);
+  composite_ = engine::createGraphicsPipeline(
+      context, cloudCompositingPipeline("cloud composite", cloudShader("cloud_composite.frag"), sizeof(shared::CompositePush)));
   nearest_ = engine::createSampler(context, {VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                              VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f},
                                    "cloud upsample");
