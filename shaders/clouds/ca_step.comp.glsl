@@ -67,44 +67,46 @@ uvec4 validBits(uint gx) {
   return mix(valid, uvec4(last), equal(word, uvec4(realWords - 1u)));
 }
 
-// Random events of one group: bit set where the stream's event fires
-// (caCandidates4 over the group's four words, then caFires for each candidate). `firstWord` numbers the
-// group's first word across the grid without padding.
-void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint centreWord, uint firstWord, uint voxelBase,
-                  inout uvec4 rAct, inout uvec4 rHum, inout uvec4 rExt) {
-  uint stepKey = pc.random.x, wordKey = pc.random.w;
-  uvec4 words = firstWord + uvec4(0u, 1u, 2u, 3u);
-  uvec4 candidatesAct = caCandidates4(needAct, wordKey, words, kStreamAct, kLevelsAct);
-  uvec4 candidatesHum = caCandidates4(needHum, wordKey, words, kStreamHum, kLevelsHum);
-  uvec4 candidatesExt = caCandidates4(needExt, wordKey, words, kStreamExt, kLevelsExt);
-  // Unrolled so every vector component index is a constant (no private-memory spills).
-  [[unroll]] for (uint j = 0u; j < kWordsPerGroup; ++j) {
-    uint candidateAct = candidatesAct[j], candidateHum = candidatesHum[j], candidateExt = candidatesExt[j];
-    if ((candidateAct | candidateHum | candidateExt) == 0u) continue;
-    uint firstCode = (centreWord + j) * 8u;  // the word's first code texel
-    uint voxelWord = voxelBase + j * 32u;
-    // A loop per event: a lane's loop body costs every lane its time, and
-    // vapour candidates are common, activation and extinction ones rare.
-    uint firedHum = 0u, firedAct = 0u, firedExt = 0u;
-    for (uint todo = candidateHum; todo != 0u; todo &= todo - 1u) {
-      uint bit = uint(findLSB(todo));
-      if (caFires(stepKey, voxelWord + bit, kStreamHum, kLevelsHum, codeOf(growthCodes, firstCode, bit) * pc.thresholds.x))
-        firedHum |= 1u << bit;
-    }
-    for (uint todo = candidateAct; todo != 0u; todo &= todo - 1u) {
-      uint bit = uint(findLSB(todo));
-      if (caFires(stepKey, voxelWord + bit, kStreamAct, kLevelsAct, codeOf(growthCodes, firstCode, bit) * pc.thresholds.y))
-        firedAct |= 1u << bit;
-    }
-    for (uint todo = candidateExt; todo != 0u; todo &= todo - 1u) {
-      uint bit = uint(findLSB(todo));
-      if (caFires(stepKey, voxelWord + bit, kStreamExt, kLevelsExt, codeOf(extinctionCodes, firstCode, bit) * pc.thresholds.z))
-        firedExt |= 1u << bit;
-    }
-    rAct[j] = firedAct;
-    rHum[j] = firedHum;
-    rExt[j] = firedExt;
+// The candidates of one stream in the group that fire (caFires). One loop
+// over the four words' candidates, lowest word first: a SIMD lane waits for
+// the busiest lane's count over the group, not for the busiest count of each
+// word in turn (0.89-0.91 of the step's time against a loop per word). The
+// selects pick by constant component index (a dynamic one spills to memory).
+// `firstCode` is each word's first code texel, `firstVoxel` its first voxel.
+uvec4 fireCandidates(usamplerBuffer codes, uvec4 todo, uint stream, uint levels, uint unit, uvec4 firstCode,
+                     uvec4 firstVoxel) {
+  uint stepKey = pc.random.x;
+  uvec4 fired = uvec4(0u);
+  while ((todo.x | todo.y | todo.z | todo.w) != 0u) {
+    bvec4 busy = notEqual(todo, uvec4(0u));
+    uint j = busy.x ? 0u : busy.y ? 1u : busy.z ? 2u : 3u;
+    uint word = busy.x ? todo.x : busy.y ? todo.y : busy.z ? todo.z : todo.w;
+    uint code = busy.x ? firstCode.x : busy.y ? firstCode.y : busy.z ? firstCode.z : firstCode.w;
+    uint voxel = busy.x ? firstVoxel.x : busy.y ? firstVoxel.y : busy.z ? firstVoxel.z : firstVoxel.w;
+    uint bit = uint(findLSB(word));
+    uvec4 candidate = mix(uvec4(0u), uvec4(1u << bit), equal(uvec4(j), uvec4(0u, 1u, 2u, 3u)));
+    todo &= ~candidate;
+    if (caFires(stepKey, voxel + bit, stream, levels, codeOf(codes, code, bit) * unit)) fired |= candidate;
   }
+  return fired;
+}
+
+// Random events of one group: bit set where the stream's event fires
+// (caCandidates4 over the group's four words, then caFires for each
+// candidate). `firstWord` numbers the group's first word across the grid
+// without padding, `firstVoxel` its first voxel.
+void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint here, uint firstWord, uint firstVoxel,
+                  inout uvec4 rAct, inout uvec4 rHum, inout uvec4 rExt) {
+  uint wordKey = pc.random.w;
+  uvec4 words = firstWord + uvec4(0u, 1u, 2u, 3u);
+  uvec4 codes = (here * kWordsPerGroup + uvec4(0u, 1u, 2u, 3u)) * 8u;  // each word's first code texel
+  uvec4 voxels = firstVoxel + uvec4(0u, 32u, 64u, 96u);
+  rHum = fireCandidates(growthCodes, caCandidates4(needHum, wordKey, words, kStreamHum, kLevelsHum), kStreamHum,
+                        kLevelsHum, pc.thresholds.x, codes, voxels);
+  rAct = fireCandidates(growthCodes, caCandidates4(needAct, wordKey, words, kStreamAct, kLevelsAct), kStreamAct,
+                        kLevelsAct, pc.thresholds.y, codes, voxels);
+  rExt = fireCandidates(extinctionCodes, caCandidates4(needExt, wordKey, words, kStreamExt, kLevelsExt), kStreamExt,
+                        kLevelsExt, pc.thresholds.z, codes, voxels);
 }
 
 void main() {
@@ -167,7 +169,7 @@ void main() {
     uvec4 needHum = pc.thresholds.x != 0u ? caNeedHum(hum, act, growthMask) : uvec4(0u);
     uvec4 needExt = pc.thresholds.z != 0u ? caNeedExt(cld, ext, fExt, extinctionMask) : uvec4(0u);
     if (any(notEqual(needAct | needHum | needExt, uvec4(0u))))
-      randomEvents(needAct, needHum, needExt, here * kWordsPerGroup,
+      randomEvents(needAct, needHum, needExt, here,
                    (uint(z) * sizeY + uint(y)) * caWordsPerRow(sizeX) + gx * kWordsPerGroup,
                    (uint(z) * sizeY + uint(y)) * sizeX + gx * kWordsPerGroup * 32u, rAct, rHum, rExt);
   }
