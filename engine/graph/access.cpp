@@ -49,6 +49,9 @@ constexpr AccessInfo kAccessTable[kAccessCount] = {
      false, 0, 0},
     {"HostRead", VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED, true, false,
      false, true, 0, 0},
+    {"ComputeSampledStorageWrite", VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED, true, true,
+     false, true, 0, kStorageBuffer | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
 };
 
 }  // namespace

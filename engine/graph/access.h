@@ -22,8 +22,12 @@ enum class Access : uint8_t {
   TransferDst,
   Present,
   HostRead,
+  // A buffer read through a uniform texel view and written with storage
+  // writes in one compute pass (a read-modify-write whose reads are texel
+  // fetches, the cheap reads on lavapipe).
+  ComputeSampledStorageWrite,
 };
-inline constexpr uint32_t kAccessCount = 13;
+inline constexpr uint32_t kAccessCount = 14;
 
 struct AccessInfo {
   const char* name;

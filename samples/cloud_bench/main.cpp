@@ -20,6 +20,14 @@ nlohmann::json timingJson(const bench::Timing& t) {
   return {{"median_ms", t.medianMs}, {"min_ms", t.minMs}, {"samples", t.samples}, {"process_cpu_ms", t.cpuMs}};
 }
 
+// A --compare-* result, when one was measured.
+void printComparison(uint32_t size, const char* kernel, const char* results, const bench::Comparison& c) {
+  if (c.file.empty()) return;
+  std::printf("\n%u^3 compared %s: %.3f ms against the built-in %.3f ms in alternation: %.4f of its time "
+              "(median of per-round ratios); same %s: %s\n",
+              size, kernel, c.compared.medianMs, c.builtIn.medianMs, c.comparedOverBuiltIn, results, c.agrees ? "yes" : "no");
+}
+
 void printSimulation(const std::vector<bench::SimBenchResult>& results) {
   std::printf("\nCA step and density (default cloud, density radius 1); GPU medians from timestamps\n");
   std::printf("%-6s %8s %9s %9s %9s %8s %11s %9s %8s %9s %8s %9s %8s %7s %9s %9s\n", "grid", "cloud%", "step ms", "rules ms", "Mvox/s",
@@ -38,11 +46,10 @@ void printSimulation(const std::vector<bench::SimBenchResult>& results) {
     std::printf("%-6s %9.3f %9.3f %9.3f %8.2f %9.3f %8.2f\n", (std::to_string(r.size) + "^3").c_str(), r.gpuStep.cpuMs,
                 r.gpuStepRulesOnly.cpuMs, r.copyBaseline.cpuMs, r.gpuStep.cpuMs / r.copyBaseline.cpuMs,
                 r.storageCopyBaseline.cpuMs, r.gpuStep.cpuMs / r.storageCopyBaseline.cpuMs);
-  for (const bench::SimBenchResult& r : results)
-    if (r.comparedStep.samples > 0)
-      std::printf("\n%u^3 compared step: %.3f ms against the built-in %.3f ms in alternation: %.4f of its time "
-                  "(median of per-round ratios); same states: %s\n",
-                  r.size, r.comparedStep.medianMs, r.builtInStep.medianMs, r.comparedOverBuiltIn, r.comparedAgrees ? "yes" : "no");
+  for (const bench::SimBenchResult& r : results) {
+    printComparison(r.size, "step", "states", r.comparedStep);
+    printComparison(r.size, "density smoothing", "density pairs", r.comparedDensity);
+  }
   std::printf("step/cp: CA step time over the copy baseline's (1.0 = memory bound); nv/step: how many times faster than "
               "the naive shader (both the median of per-round ratios: the step runs in rounds with the rules-only step and "
               "the copy, and again with the naive shader); rules: the same step with every probability 0; dens: smoothing into the density pairs, "
@@ -116,6 +123,9 @@ int main(int argc, char** argv) {
                  "SPIR-V of a ca_step.comp variant (glslangValidator --target-env vulkan1.3 -I shaders ...) to time "
                  "against the built-in step, in alternation")
       ->check(CLI::ExistingFile);
+  app.add_option("--compare-density", options.compareDensity,
+                 "SPIR-V of a density_smooth.comp variant to time against the built-in smoothing, in alternation")
+      ->check(CLI::ExistingFile);
   app.add_option("--t-ext", options.extinctionDelay, "extinction delay of the measured cloud")->check(CLI::Range(0u, 255u));
   app.add_flag("--frame", frame, "measure the full sky-scene frame instead of the simulation kernels");
   app.add_flag("--knobs", knobs, "measure the frame for each quality knob and preset (first --sizes entry)");
@@ -188,10 +198,11 @@ int main(int argc, char** argv) {
                                     {"cpu_step", timingJson(r.cpuStep)}, {"cpu_density", timingJson(r.cpuDensity)},
                                     {"step_over_copy", r.stepOverCopy}, {"step_over_storage_copy", r.stepOverStorageCopy},
                                     {"naive_over_step", r.naiveOverStep}});
-      if (r.comparedStep.samples > 0)
-        json["simulation"].back()["compared_step"] = {{"file", options.compareStep}, {"step", timingJson(r.comparedStep)},
-                                                     {"built_in_step", timingJson(r.builtInStep)},
-                                                     {"over_built_in", r.comparedOverBuiltIn}, {"same_states", r.comparedAgrees}};
+      for (const auto& [key, c] : {std::pair{"compared_step", &r.comparedStep}, std::pair{"compared_density", &r.comparedDensity}})
+        if (!c->file.empty())
+          json["simulation"].back()[key] = {{"file", c->file}, {"compared", timingJson(c->compared)},
+                                            {"built_in", timingJson(c->builtIn)}, {"over_built_in", c->comparedOverBuiltIn},
+                                            {"same_results", c->agrees}};
     }
     printSimulation(results);
     if (!jsonFile.empty()) {

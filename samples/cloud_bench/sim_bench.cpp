@@ -57,15 +57,23 @@ clouds::CaState fromNaive(const std::vector<uint32_t>& words, const clouds::Grid
 
 std::vector<uint32_t> readSpirvFile(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw engine::InputError("--compare-step: cannot open '" + file + "'");
+  if (!in) throw engine::InputError("cannot open the SPIR-V file '" + file + "'");
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty() || bytes.size() % 4 != 0)
-    throw engine::InputError("--compare-step: '" + file + "' is not SPIR-V (" + std::to_string(bytes.size()) +
+    throw engine::InputError("'" + file + "' is not SPIR-V (" + std::to_string(bytes.size()) +
                              " bytes, not a whole number of 32-bit words)");
   std::vector<uint32_t> words(bytes.size() / 4);
   std::memcpy(words.data(), bytes.data(), bytes.size());
-  if (words[0] != 0x07230203u) throw engine::InputError("--compare-step: '" + file + "' is not SPIR-V (bad magic number)");
+  if (words[0] != 0x07230203u) throw engine::InputError("'" + file + "' is not SPIR-V (bad magic number)");
   return words;
+}
+
+// Rounds of a comparison: warm-up runs, then twice the timed runs of a kernel alone.
+constexpr int kWarmup = 2;
+
+// The comparison of `file`'s kernel (times[1]) with the built-in one (times[0]).
+Comparison compared(const std::string& file, const std::vector<std::vector<double>>& times, bool agrees) {
+  return {file, summarise(times[1]), summarise(times[0]), medianRatio(times[1], times[0]), agrees};
 }
 
 }  // namespace
@@ -154,23 +162,19 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   result.storageCopyBaseline = summarise(rounds[3]);
   result.stepOverCopy = medianRatio(rounds[0], rounds[2]);
   result.stepOverStorageCopy = medianRatio(rounds[0], rounds[3]);
+  const int comparedRounds = 2 * options.gpuIterations;
   if (!options.compareStep.empty()) {
     // The given step and the built-in one, each on its own copy of the developed state, in rounds.
     const std::vector<uint32_t> spirv = readSpirvFile(options.compareStep);
-    const clouds::CaStepKernel compared(context, spirv);
+    const clouds::CaStepKernel variant(context, spirv);
     const clouds::CaStatePair pairs[2] = {statePair(context, developed, layout, "built-in step"),
                                           statePair(context, developed, layout, "compared step")};
-    constexpr int kWarmup = 2;
-    const int comparedRounds = 2 * options.gpuIterations;
     const std::vector<std::vector<double>> times = timeGpuRounds(
         recorder, kWarmup, comparedRounds,
-        {steppingOwnPair(step, pairs[0], config, field), steppingOwnPair(compared, pairs[1], config, field)});
-    result.builtInStep = summarise(times[0]);
-    result.comparedStep = summarise(times[1]);
-    result.comparedOverBuiltIn = medianRatio(times[1], times[0]);
+        {steppingOwnPair(step, pairs[0], config, field), steppingOwnPair(variant, pairs[1], config, field)});
     const int last = (kWarmup + comparedRounds) % 2;  // the buffer the last run wrote
-    result.comparedAgrees = engine::readBufferAs<uint32_t>(context, pairs[0].buffer(last)) ==
-                            engine::readBufferAs<uint32_t>(context, pairs[1].buffer(last));
+    result.comparedStep = compared(options.compareStep, times, engine::readBufferAs<uint32_t>(context, pairs[0].buffer(last)) ==
+                                                                   engine::readBufferAs<uint32_t>(context, pairs[1].buffer(last)));
   }
   // Each alone again, for the CPU time it takes (timeGpu).
   result.gpuStep.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStep).cpuMs;
@@ -184,14 +188,38 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   const engine::Buffer taps = engine::createStorageBuffer(context, clouds::kernelTapsData(kernel), "bench taps");
   const auto tapTexels = engine::createBufferView(context, taps, VK_FORMAT_R32G32B32A32_SFLOAT, "bench tap texels");
   const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
-  const engine::Buffer pairs(context, {clouds::pairBufferBytes(config.size, precision), kStorage}, "bench pairs");
+  // A pair buffer (written by the smoothing, read back through its texel view) and the view.
+  auto pairBuffer = [&](const std::string& name) {
+    return engine::Buffer(context, {clouds::pairBufferBytes(config.size, precision), kStorage | clouds::kPairUsage}, name);
+  };
+  const engine::Buffer pairs = pairBuffer("bench pairs");
+  const auto pairTexels = engine::createBufferView(context, pairs, clouds::kPairTexels, "bench pair texels");
   const engine::Image pairImage(context, engine::ImageDesc::image3D({edge, edge, edge}, clouds::pairFormat(precision),
                                                                    VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT),
                                 "bench pair image");
   const clouds::DensitySmoothKernel smooth(context);
   result.gpuDensity = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
-    smooth.record(cmd, current, tapTexels.get(), pairs.get(), config.size, layout, kernel, precision, i == 0);
+    smooth.record(cmd, current, tapTexels.get(), pairs.get(), pairTexels.get(), config.size, layout, kernel, precision, i == 0);
   });
+  if (!options.compareDensity.empty()) {
+    // The given smoothing and the built-in one, each into its own pairs, from
+    // the last two states in turn (so both halves of a pair are checked).
+    const clouds::DensitySmoothKernel variant(context, readSpirvFile(options.compareDensity));
+    const engine::Buffer ownPairs[2] = {pairBuffer("built-in pairs"), pairBuffer("compared pairs")};
+    const engine::DeviceHandle<VkBufferView> ownTexels[2] = {
+        engine::createBufferView(context, ownPairs[0], clouds::kPairTexels, "built-in pair texels"),
+        engine::createBufferView(context, ownPairs[1], clouds::kPairTexels, "compared pair texels")};
+    auto smoothing = [&](const clouds::DensitySmoothKernel& k, int which) -> RecordFunction {
+      return [&, kernelOf = &k, which](VkCommandBuffer cmd, int i) {
+        kernelOf->record(cmd, state.words(static_cast<uint32_t>(i) % 2), tapTexels.get(), ownPairs[which].get(),
+                         ownTexels[which].get(), config.size, layout, kernel, precision, i == 0);
+      };
+    };
+    const std::vector<std::vector<double>> times =
+        timeGpuRounds(recorder, kWarmup, comparedRounds, {smoothing(smooth, 0), smoothing(variant, 1)});
+    result.comparedDensity = compared(options.compareDensity, times, engine::readBufferAs<uint32_t>(context, ownPairs[0]) ==
+                                                                         engine::readBufferAs<uint32_t>(context, ownPairs[1]));
+  }
   context.submitAndWait([&](VkCommandBuffer cmd) {
     engine::imageBarrier(cmd, pairImage, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                          VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);

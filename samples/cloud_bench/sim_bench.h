@@ -8,6 +8,15 @@
 
 namespace bench {
 
+// A variant kernel (given as SPIR-V) timed against the built-in one in
+// alternation, each on its own copy of the same input.
+struct Comparison {
+  std::string file;        // empty: not measured
+  Timing compared, builtIn;
+  double comparedOverBuiltIn = 0.0;  // median of per-round ratios
+  bool agrees = false;               // the same results after the rounds
+};
+
 struct SimBenchResult {
   uint32_t size = 0;           // cube edge
   double cloudFraction = 0.0;  // when measured
@@ -20,10 +29,8 @@ struct SimBenchResult {
   double naiveOverStep = 0.0;
   double bytesMoved = 0.0;     // per step, what the copy baseline moves
   bool naiveAgrees = false;    // the naive shader computes the same states
-  // With SimBenchOptions::compareStep: that step and the built-in one in rounds.
-  Timing comparedStep, builtInStep;
-  double comparedOverBuiltIn = 0.0;  // median of per-round ratios
-  bool comparedAgrees = false;       // the same states after the rounds
+  // SimBenchOptions::compareStep / compareDensity against the built-in kernels.
+  Comparison comparedStep, comparedDensity;
 };
 
 struct SimBenchOptions {
@@ -35,6 +42,8 @@ struct SimBenchOptions {
   // step (empty: none). On a shared machine this is the way to tell a 3%
   // change: both run in alternation in one command buffer.
   std::string compareStep;
+  // The same for a density_smooth.comp variant (the same pairs after the rounds).
+  std::string compareDensity;
 };
 
 SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t size, const SimBenchOptions& options);

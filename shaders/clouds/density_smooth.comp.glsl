@@ -15,8 +15,13 @@ layout(local_size_x = kDensityWorkgroupSize) in;
 // class headers (first tap, tap count, weight), then tap offsets.
 layout(set = 0, binding = 0) uniform usamplerBuffer words;
 layout(set = 0, binding = 1) uniform samplerBuffer kernel;
-layout(set = 0, binding = 2) buffer HalfPairs { uvec4 halfPairs[]; };   // kPairHalf: packHalf2x16(previous, current), 4 voxels
-layout(set = 0, binding = 3) buffer FloatPairs { vec4 floatPairs[]; };  // kPairFloat: 2 voxels
+// The pairs are read (their old current becomes previous) through a uvec4
+// texel view of the buffer they are written to: each invocation fetches its
+// own texels before it stores them. Storage-buffer loads of them took a third
+// of the smoothing's time at 256^3.
+layout(set = 0, binding = 2) writeonly buffer HalfPairs { uvec4 halfPairs[]; };   // kPairHalf: packHalf2x16(previous, current), 4 voxels
+layout(set = 0, binding = 3) writeonly buffer FloatPairs { vec4 floatPairs[]; };  // kPairFloat: 2 voxels
+layout(set = 0, binding = 4) uniform usamplerBuffer oldPairs;                     // the same buffer, uvec4 texels
 layout(push_constant) uniform Push { DensityPush pc; };
 
 uint rowsPerPlane, wordsPerRow;
@@ -82,7 +87,7 @@ void main() {
   if (pc.options.y == kPairHalf) {
     [[unroll]] for (uint q = 0u; q < 8u; ++q) {
       uint at = base / 4u + q;
-      uvec4 old = reset ? uvec4(0u) : halfPairs[at];
+      uvec4 old = reset ? uvec4(0u) : texelFetch(oldPairs, int(at));
       uvec4 packed;
       [[unroll]] for (uint c = 0u; c < 4u; ++c) {
         float value = sum[q * 4u + c] * scale;
@@ -93,7 +98,7 @@ void main() {
   } else {
     [[unroll]] for (uint q = 0u; q < 16u; ++q) {
       uint at = base / 2u + q;
-      vec4 old = reset ? vec4(0.0) : floatPairs[at];
+      vec4 old = reset ? vec4(0.0) : uintBitsToFloat(texelFetch(oldPairs, int(at)));
       float a = sum[q * 2u] * scale, b = sum[q * 2u + 1u] * scale;
       floatPairs[at] = vec4(reset ? a : old.y, a, reset ? b : old.w, b);
     }

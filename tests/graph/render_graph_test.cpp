@@ -179,7 +179,7 @@ TEST(AccessTable, EntriesFollowTheEnumOrder) {
                                         "ComputeSampled",     "FragmentSampled",     "FragmentStorageRead",
                                         "ColorAttachment",    "DepthAttachment",     "DepthAttachmentRead",
                                         "TransferSrc",        "TransferDst",         "Present",
-                                        "HostRead"};
+                                        "HostRead",           "ComputeSampledStorageWrite"};
   for (uint32_t i = 0; i < kAccessCount; ++i) EXPECT_STREQ(accessInfo(static_cast<Access>(i)).name, expected[i]);
 }
 

@@ -40,7 +40,9 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
   const std::vector<float> taps = kernelTapsData(kernel_);
   kernelTaps_ = engine::createStorageBuffer(context, taps, name_ + " density kernel");
   kernelTapsTexels_ = engine::createBufferView(context, kernelTaps_, VK_FORMAT_R32G32B32A32_SFLOAT, kernelTaps_.name() + " texels");
-  pairs_ = engine::Buffer(context, {pairBufferBytes(size, settings.densityPrecision), kStorageUpload}, name_ + " density pairs");
+  pairs_ = engine::Buffer(context, {pairBufferBytes(size, settings.densityPrecision), kStorageUpload | kPairUsage},
+                          name_ + " density pairs");
+  pairTexels_ = engine::createBufferView(context, pairs_, kPairTexels, pairs_.name() + " texels");
   pairImage_ = engine::Image(context,
                              engine::ImageDesc::image3D({size.x, size.y, size.z}, pairFormat(settings.densityPrecision),
                                                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
@@ -105,10 +107,10 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
       name_ + " density smooth",
       [&](engine::PassBuilder& b, Data& d) {
         d.state = b.read(imports.state[current_], engine::Access::ComputeSampled);  // through state_.words(current_)
-        d.pairs = b.write(imports.pairs, reset ? engine::Access::ComputeStorageWrite : engine::Access::ComputeStorageReadWrite);
+        d.pairs = b.write(imports.pairs, reset ? engine::Access::ComputeStorageWrite : engine::Access::ComputeSampledStorageWrite);
       },
       [this, reset, state = current_](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        kernels_.smooth.record(cmd, state_.words(state), kernelTapsTexels_.get(), r.buffer(d.pairs), settings_.ca.size, layout_,
+        kernels_.smooth.record(cmd, state_.words(state), kernelTapsTexels_.get(), r.buffer(d.pairs), pairTexels_.get(), settings_.ca.size, layout_,
                                kernel_, settings_.densityPrecision, reset);
       }).pairs;
   struct Support {

@@ -113,6 +113,7 @@ class CloudSimulation {
   engine::Buffer kernelTaps_;
   engine::DeviceHandle<VkBufferView> kernelTapsTexels_;
   engine::Buffer pairs_;  // one pair per voxel, x fastest
+  engine::DeviceHandle<VkBufferView> pairTexels_;  // kPairTexels, what the smoothing reads the old pairs through
   engine::ResourceState pairsTracking_;
   SupportGrid supportGrid_;
   engine::Buffer stateSupport_, pairSupport_;

@@ -24,8 +24,9 @@ uint32_t shaderFormat(DensityPrecision precision) {
 }
 }  // namespace
 
-DensitySmoothKernel::DensitySmoothKernel(engine::GpuContext& context)
-    : pipeline_(engine::createComputePipeline(context, {"density_smooth", cloudShader("density_smooth.comp"),
+DensitySmoothKernel::DensitySmoothKernel(engine::GpuContext& context, std::span<const uint32_t> spirv)
+    : pipeline_(engine::createComputePipeline(context, {spirv.empty() ? "density_smooth" : "density_smooth (given SPIR-V)",
+                                                        spirv.empty() ? cloudShader("density_smooth.comp") : spirv,
                                                         {shared::kDensityWorkgroupSize, 1, 1},
                                                         sizeof(shared::DensityPush)})) {}
 
@@ -40,8 +41,8 @@ std::vector<float> kernelTapsData(const DensityKernel& kernel) {
 }
 
 void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, VkBuffer pairs,
-                                 const GridSize& size, const BitLayout& layout, const DensityKernel& kernel,
-                                 DensityPrecision precision, bool reset) const {
+                                 VkBufferView pairTexels, const GridSize& size, const BitLayout& layout,
+                                 const DensityKernel& kernel, DensityPrecision precision, bool reset) const {
   shared::DensityPush push{};
   push.size = {size.x, size.y, size.z, layout.wordsPerRow};
   push.kernel = {static_cast<uint32_t>(kernel.classes.size()), layout.wordsPerPlane, layout.rowsPerPlane, 0u};
@@ -49,7 +50,13 @@ void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, V
   push.scale = {kernel.inverseWeightSum, 0.0f, 0.0f, 0.0f};
   pipeline_.bind(cmd);
   // The pair buffer is bound under both element types; the shader uses one.
-  engine::DescriptorWriter(pipeline_).texelBuffer(0, stateWords).texelBuffer(1, taps).buffer(2, pairs).buffer(3, pairs).push(cmd);
+  engine::DescriptorWriter(pipeline_)
+      .texelBuffer(0, stateWords)
+      .texelBuffer(1, taps)
+      .buffer(2, pairs)
+      .buffer(3, pairs)
+      .texelBuffer(4, pairTexels)
+      .push(cmd);
   pipeline_.push(cmd, push);
   pipeline_.dispatch(cmd, (size.x + 31) / 32 * size.y * size.z);
 }

@@ -24,15 +24,26 @@ uint32_t pairBytes(DensityPrecision precision);
 // Pair buffers hold rows of whole words: x is padded to a multiple of 32.
 uint32_t pairRowLength(const GridSize& size);
 std::size_t pairBufferBytes(const GridSize& size, DensityPrecision precision);
+// The view format the smoothing reads a pair buffer through (16 bytes a texel:
+// four half pairs or two float pairs).
+inline constexpr VkFormat kPairTexels = VK_FORMAT_R32G32B32A32_UINT;
+// The usage a pair buffer needs: written by the smoothing, read through a texel view.
+inline constexpr VkBufferUsageFlags kPairUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
 
 class DensitySmoothKernel {
  public:
-  explicit DensitySmoothKernel(engine::GpuContext& context);
+  // `spirv`: another build of density_smooth.comp instead of the embedded one
+  // (a benchmark comparing variants), with the same bindings and push constants.
+  explicit DensitySmoothKernel(engine::GpuContext& context, std::span<const uint32_t> spirv = {});
   // `stateWords`: a kCaUintTexels view of the state; `taps`: a
-  // VK_FORMAT_R32G32B32A32_SFLOAT view of kernelTapsData(kernel). `reset`
-  // starts the history: previous = current.
-  void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, VkBuffer pairs, const GridSize& size,
-              const BitLayout& layout, const DensityKernel& kernel, DensityPrecision precision, bool reset) const;
+  // VK_FORMAT_R32G32B32A32_SFLOAT view of kernelTapsData(kernel); `pairTexels`:
+  // a kPairTexels view of `pairs` (kPairUsage), which the shader reads the old
+  // pairs through before it writes them (the caller declares the pass's access
+  // to `pairs` as a sampled read and a storage write). `reset` starts the
+  // history: previous = current, and nothing is read.
+  void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, VkBuffer pairs, VkBufferView pairTexels,
+              const GridSize& size, const BitLayout& layout, const DensityKernel& kernel, DensityPrecision precision,
+              bool reset) const;
 
  private:
   engine::Pipeline pipeline_;
