@@ -17,6 +17,7 @@
 #include "modules/clouds/sim/ca_inputs.h"
 #include "modules/clouds/sim/ca_state_buffers.h"
 #include "modules/clouds/sim/density_gpu.h"
+#include "modules/clouds/sim/density_support.h"
 #include "modules/clouds/sim/density.h"
 #include "samples/cloud_bench/bench_shaders.h"
 #include "samples/cloud_bench/code_traffic.h"
@@ -183,42 +184,56 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   result.storageCopyBaseline.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStorageCopy).cpuMs;
 
   // Density: smoothing into the pairs and their upload to the sampled image (per CA step).
-  const VkBufferView current = state.words(stepIndex % 2);
-  const clouds::DensityKernel kernel = clouds::DensityKernel::make(1);
+  constexpr uint32_t kRadius = 1;  // the default
+  const clouds::DensityKernel kernel = clouds::DensityKernel::make(kRadius);
   const engine::Buffer taps = engine::createStorageBuffer(context, clouds::kernelTapsData(kernel), "bench taps");
   const auto tapTexels = engine::createBufferView(context, taps, VK_FORMAT_R32G32B32A32_SFLOAT, "bench tap texels");
   const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
-  // A pair buffer (written by the smoothing, read back through its texel view) and the view.
-  auto pairBuffer = [&](const std::string& name) {
-    return engine::Buffer(context, {clouds::pairBufferBytes(config.size, precision), kStorage | clouds::kPairUsage}, name);
+  // The pair support of the last two states, as the simulation's support pass
+  // leaves it for the next smoothing: it covers both halves of every pair below.
+  const clouds::SupportGrid grid = clouds::SupportGrid::of(config.size);
+  const engine::Buffer stateSupport(context, {grid.count() * 4, kStorage}, "bench state support");
+  const engine::Buffer pairSupport(context, {grid.count() * 4, kStorage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
+                                   "bench pair support");
+  const auto supportTexels = engine::createBufferView(context, pairSupport, VK_FORMAT_R32_UINT, "bench pair support texels");
+  const clouds::DensitySupportKernel support(context);
+  context.submitAndWait([&](VkCommandBuffer cmd) {
+    support.record(cmd, state.words(0), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, true);
+    engine::computeToComputeBarrier(cmd);
+    support.record(cmd, state.words(1), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, false);
+  });
+  // Pair buffers (written by the smoothing, read back through a texel view); run i
+  // smooths state i % 2, the last two states in turn, as consecutive steps do.
+  struct OwnPairs {
+    engine::Buffer buffer;
+    engine::DeviceHandle<VkBufferView> texels;
   };
-  const engine::Buffer pairs = pairBuffer("bench pairs");
-  const auto pairTexels = engine::createBufferView(context, pairs, clouds::kPairTexels, "bench pair texels");
+  auto pairBuffer = [&](const std::string& name) {
+    engine::Buffer buffer(context, {clouds::pairBufferBytes(config.size, precision), kStorage | clouds::kPairUsage}, name);
+    auto texels = engine::createBufferView(context, buffer, clouds::kPairTexels, name + " texels");
+    return OwnPairs{std::move(buffer), std::move(texels)};
+  };
+  auto smoothing = [&](const clouds::DensitySmoothKernel& k, const OwnPairs& into) -> RecordFunction {
+    return [&, kernelOf = &k, target = &into](VkCommandBuffer cmd, int i) {
+      const clouds::DensitySmoothKernel::Pairs pairs{target->buffer.get(), target->texels.get(), supportTexels.get()};
+      kernelOf->record(cmd, state.words(static_cast<uint32_t>(i) % 2), tapTexels.get(), pairs, grid, config.size, layout, kernel,
+                       precision, i == 0);
+    };
+  };
+  const OwnPairs pairs = pairBuffer("bench pairs");
   const engine::Image pairImage(context, engine::ImageDesc::image3D({edge, edge, edge}, clouds::pairFormat(precision),
                                                                    VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT),
                                 "bench pair image");
   const clouds::DensitySmoothKernel smooth(context);
-  result.gpuDensity = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int i) {
-    smooth.record(cmd, current, tapTexels.get(), pairs.get(), pairTexels.get(), config.size, layout, kernel, precision, i == 0);
-  });
+  result.gpuDensity = timeGpu(recorder, 2, options.gpuIterations, smoothing(smooth, pairs));
   if (!options.compareDensity.empty()) {
-    // The given smoothing and the built-in one, each into its own pairs, from
-    // the last two states in turn (so both halves of a pair are checked).
+    // The given smoothing and the built-in one, each into its own pairs.
     const clouds::DensitySmoothKernel variant(context, readSpirvFile(options.compareDensity));
-    const engine::Buffer ownPairs[2] = {pairBuffer("built-in pairs"), pairBuffer("compared pairs")};
-    const engine::DeviceHandle<VkBufferView> ownTexels[2] = {
-        engine::createBufferView(context, ownPairs[0], clouds::kPairTexels, "built-in pair texels"),
-        engine::createBufferView(context, ownPairs[1], clouds::kPairTexels, "compared pair texels")};
-    auto smoothing = [&](const clouds::DensitySmoothKernel& k, int which) -> RecordFunction {
-      return [&, kernelOf = &k, which](VkCommandBuffer cmd, int i) {
-        kernelOf->record(cmd, state.words(static_cast<uint32_t>(i) % 2), tapTexels.get(), ownPairs[which].get(),
-                         ownTexels[which].get(), config.size, layout, kernel, precision, i == 0);
-      };
-    };
+    const OwnPairs own[2] = {pairBuffer("built-in pairs"), pairBuffer("compared pairs")};
     const std::vector<std::vector<double>> times =
-        timeGpuRounds(recorder, kWarmup, comparedRounds, {smoothing(smooth, 0), smoothing(variant, 1)});
-    result.comparedDensity = compared(options.compareDensity, times, engine::readBufferAs<uint32_t>(context, ownPairs[0]) ==
-                                                                         engine::readBufferAs<uint32_t>(context, ownPairs[1]));
+        timeGpuRounds(recorder, kWarmup, comparedRounds, {smoothing(smooth, own[0]), smoothing(variant, own[1])});
+    result.comparedDensity = compared(options.compareDensity, times, engine::readBufferAs<uint32_t>(context, own[0].buffer) ==
+                                                                         engine::readBufferAs<uint32_t>(context, own[1].buffer));
   }
   context.submitAndWait([&](VkCommandBuffer cmd) {
     engine::imageBarrier(cmd, pairImage, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -229,7 +244,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     region.bufferRowLength = clouds::pairRowLength(config.size);
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {edge, edge, edge};
-    vkCmdCopyBufferToImage(cmd, pairs.get(), pairImage.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    vkCmdCopyBufferToImage(cmd, pairs.buffer.get(), pairImage.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   });
 
   // Baseline 2: one word per voxel, one invocation per voxel, stepped in

@@ -22,6 +22,11 @@ layout(set = 0, binding = 1) uniform samplerBuffer kernel;
 layout(set = 0, binding = 2) writeonly buffer HalfPairs { uvec4 halfPairs[]; };   // kPairHalf: packHalf2x16(previous, current), 4 voxels
 layout(set = 0, binding = 3) writeonly buffer FloatPairs { vec4 floatPairs[]; };  // kPairFloat: 2 voxels
 layout(set = 0, binding = 4) uniform usamplerBuffer oldPairs;                     // the same buffer, uvec4 texels
+// Where the old pairs can be non-zero: the pair support of the last step (a
+// brick flag per uint), written after the last smoothing. A word whose bricks
+// are all clear holds (0, 0): it reads nothing, and writes only if its new
+// density is not all 0. Most of a sky's grid is such words.
+layout(set = 0, binding = 5) uniform usamplerBuffer oldSupport;
 layout(push_constant) uniform Push { DensityPush pc; };
 
 uint rowsPerPlane, wordsPerRow;
@@ -43,6 +48,15 @@ void main() {
   int w = int(id % realWords);
   uint row = id / realWords;
   int y = int(row % uint(size.y)), z = int(row / uint(size.y));
+
+  bool reset = pc.options.x != 0u;
+  bool oldEmpty = !reset;
+  if (!reset) {
+    uint edge = pc.support.z;
+    uint brickRow = (uint(z) / edge * pc.support.y + uint(y) / edge) * pc.support.x;
+    uint lastX = min(uint(w) * 32u + 31u, pc.size.x - 1u);
+    for (uint bx = uint(w) * 32u / edge; bx <= lastX / edge; ++bx) oldEmpty = oldEmpty && texelFetch(oldSupport, int(brickRow + bx)).x == 0u;
+  }
 
   // Per distance class, count the cloudy taps of all 32 voxels at once in a
   // bit-sliced counter (plane k holds bit k of each voxel's count), then add
@@ -82,23 +96,27 @@ void main() {
   // Rows of the pair buffers are padded to whole words (32 voxels), so the
   // 32 results go out as 8 (half) or 16 (float) wide stores.
   uint base = row * realWords * 32u + uint(w) * 32u;
-  bool reset = pc.options.x != 0u;
+  if (oldEmpty) {
+    bool anyDensity = false;
+    [[unroll]] for (uint b = 0u; b < 32u; ++b) anyDensity = anyDensity || sum[b] != 0.0;
+    if (!anyDensity) return;  // (0, 0) already
+  }
+  bool fresh = reset || oldEmpty;  // nothing to read: the old current is 0 or gone
   float scale = pc.scale.x;
   if (pc.options.y == kPairHalf) {
     [[unroll]] for (uint q = 0u; q < 8u; ++q) {
       uint at = base / 4u + q;
-      uvec4 old = reset ? uvec4(0u) : texelFetch(oldPairs, int(at));
-      uvec4 packed;
-      [[unroll]] for (uint c = 0u; c < 4u; ++c) {
-        float value = sum[q * 4u + c] * scale;
-        packed[c] = packHalf2x16(vec2(reset ? value : unpackHalf2x16(old[c]).y, value));
-      }
-      halfPairs[at] = packed;
+      uvec4 old = fresh ? uvec4(0u) : texelFetch(oldPairs, int(at));
+      // A pair's old current (its high half) becomes its previous (low half)
+      // as bits, with no conversion.
+      uvec4 current;
+      [[unroll]] for (uint c = 0u; c < 4u; ++c) current[c] = densityHalfBits(sum[q * 4u + c] * scale) << 16u;
+      halfPairs[at] = current | ((reset ? current : old) >> 16u);
     }
   } else {
     [[unroll]] for (uint q = 0u; q < 16u; ++q) {
       uint at = base / 2u + q;
-      vec4 old = reset ? vec4(0.0) : uintBitsToFloat(texelFetch(oldPairs, int(at)));
+      vec4 old = fresh ? vec4(0.0) : uintBitsToFloat(texelFetch(oldPairs, int(at)));
       float a = sum[q * 2u] * scale, b = sum[q * 2u + 1u] * scale;
       floatPairs[at] = vec4(reset ? a : old.y, a, reset ? b : old.w, b);
     }

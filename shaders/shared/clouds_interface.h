@@ -160,6 +160,7 @@ struct DensityPush {
   uvec4 kernel;   // distance classes, words per state plane, rows per plane, unused
   uvec4 options;  // x: 1 to start the history (previous = current), y: pair format (kPairHalf, kPairFloat)
   vec4 scale;     // x: 1 / sum of the kernel weights
+  uvec4 support;  // the pair support's bricks along x and y, its brick edge; w unused (SupportPush)
 };
 
 // Density support for empty-space skipping: a brick is flagged when a cld bit
@@ -182,6 +183,17 @@ struct BlendPush {
 // The density at a fraction `a` of the step interval between the previous
 // (pair.x) and current (pair.y) CA states. Every consumer blends with this.
 SHARED_FUNCTION float blendDensityPair(vec2 pair, float a) { return pair.x * (1.0f - a) + pair.y * a; }
+
+// The half-precision bits of a density (non-negative, below 65504), rounded
+// to nearest even as packHalf2x16 rounds, in a few integer operations:
+// lavapipe's packHalf2x16 and unpackHalf2x16 took about a fifth of the
+// density smoothing's time at 256^3.
+SHARED_FUNCTION uint densityHalfBits(float density) {
+  uint bits = floatBitsToUint(density);
+  if (bits < 0x38800000u) return uint(roundEven(density * 16777216.0f));  // below 2^-14: multiples of 2^-24
+  uint rebiased = bits - 0x38000000u;                                       // exponent bias 127 -> 15
+  return (rebiased + 0x0fffu + ((rebiased >> 13u) & 1u)) >> 13u;
+}
 
 // Benchmark baselines (samples/cloud_bench).
 SHARED_CONST(uint, kBenchWorkgroupSize, 64u);

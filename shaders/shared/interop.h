@@ -18,7 +18,9 @@
   using ivec4 = glm::ivec4;   \
   using vec2 = glm::vec2;     \
   using vec4 = glm::vec4;     \
-  using mat4 = glm::mat4;
+  using mat4 = glm::mat4;      \
+  using glm::floatBitsToUint; \
+  using glm::roundEven;
 #define SHARED_END }
 #define SHARED_CONST(type, name, value) inline constexpr type name = value
 #define SHARED_FUNCTION inline

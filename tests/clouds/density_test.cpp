@@ -5,11 +5,14 @@
 #include <cmath>
 #include <memory>
 
+#include <glm/gtc/packing.hpp>  // unpackHalf1x16
+
 #include "modules/clouds/sim/ca_cpu.h"
 #include "modules/clouds/sim/cloud_simulation.h"
 #include "modules/clouds/sim/density.h"
 #include "tests/support/gpu_test.h"
 #include "engine/graph/run_now.h"
+#include "shared/clouds_interface.h"
 
 namespace clouds {
 namespace {
@@ -33,6 +36,21 @@ TEST(DensityKernel, RadiusZeroIsTheBinaryFieldAndWeightsFallOff) {
     EXPECT_LE(t.weight, 1.0f);
   }
   EXPECT_THROW(DensityKernel::make(DensityKernel::kMaxRadius + 1), std::runtime_error);
+}
+
+TEST(DensityHalf, BitsAreThoseOfARoundToNearestEvenConversion) {
+  // Every half value from 0 to 1 (subnormals included), the points just
+  // either side of the midpoint to the next one, and the midpoint itself,
+  // which goes to the even neighbour.
+  for (uint32_t h = 0; h < 0x3c00u; ++h) {
+    const float low = glm::unpackHalf1x16(static_cast<uint16_t>(h)), high = glm::unpackHalf1x16(static_cast<uint16_t>(h + 1));
+    const float mid = (low + high) / 2;  // exact in float
+    ASSERT_EQ(shared::densityHalfBits(low), h);
+    ASSERT_EQ(shared::densityHalfBits(std::nextafter(mid, 0.0f)), h) << low;
+    ASSERT_EQ(shared::densityHalfBits(std::nextafter(mid, 1.0f)), h + 1) << low;
+    ASSERT_EQ(shared::densityHalfBits(mid), h % 2 == 0 ? h : h + 1) << low;
+  }
+  EXPECT_EQ(shared::densityHalfBits(1.0f), 0x3c00u);
 }
 
 TEST(DensityCpu, FullCloudIsOneInsideAndFadesAtTheGridEdge) {

@@ -101,16 +101,20 @@ void CloudSimulation::runSteps(uint32_t count) {
 
 void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset) {
   struct Data {
-    engine::BufferHandle state, pairs;
+    engine::BufferHandle state, pairs, support;
   };
   imports.pairs = graph.addPass<Data>(
       name_ + " density smooth",
       [&](engine::PassBuilder& b, Data& d) {
         d.state = b.read(imports.state[current_], engine::Access::ComputeSampled);  // through state_.words(current_)
-        d.pairs = b.write(imports.pairs, reset ? engine::Access::ComputeStorageWrite : engine::Access::ComputeSampledStorageWrite);
+        // The old pairs, and the last support pass's flags of where they are (0, 0) (neither is read when resetting,
+        // but the shader binds both).
+        d.pairs = b.write(imports.pairs, engine::Access::ComputeSampledStorageWrite);
+        d.support = b.read(imports.pairSupport, engine::Access::ComputeSampled);
       },
       [this, reset, state = current_](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        kernels_.smooth.record(cmd, state_.words(state), kernelTapsTexels_.get(), r.buffer(d.pairs), pairTexels_.get(), settings_.ca.size, layout_,
+        const DensitySmoothKernel::Pairs pairs{r.buffer(d.pairs), pairTexels_.get(), pairSupportTexels_.get()};
+        kernels_.smooth.record(cmd, state_.words(state), kernelTapsTexels_.get(), pairs, supportGrid_, settings_.ca.size, layout_,
                                kernel_, settings_.densityPrecision, reset);
       }).pairs;
   struct Support {

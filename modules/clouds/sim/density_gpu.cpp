@@ -40,22 +40,24 @@ std::vector<float> kernelTapsData(const DensityKernel& kernel) {
   return data;
 }
 
-void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, VkBuffer pairs,
-                                 VkBufferView pairTexels, const GridSize& size, const BitLayout& layout,
+void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, const Pairs& pairs,
+                                 const SupportGrid& grid, const GridSize& size, const BitLayout& layout,
                                  const DensityKernel& kernel, DensityPrecision precision, bool reset) const {
   shared::DensityPush push{};
   push.size = {size.x, size.y, size.z, layout.wordsPerRow};
   push.kernel = {static_cast<uint32_t>(kernel.classes.size()), layout.wordsPerPlane, layout.rowsPerPlane, 0u};
   push.options = {reset ? 1u : 0u, shaderFormat(precision), 0u, 0u};
   push.scale = {kernel.inverseWeightSum, 0.0f, 0.0f, 0.0f};
+  push.support = {grid.bricks.x, grid.bricks.y, grid.edge, 0u};
   pipeline_.bind(cmd);
   // The pair buffer is bound under both element types; the shader uses one.
   engine::DescriptorWriter(pipeline_)
       .texelBuffer(0, stateWords)
       .texelBuffer(1, taps)
-      .buffer(2, pairs)
-      .buffer(3, pairs)
-      .texelBuffer(4, pairTexels)
+      .buffer(2, pairs.buffer)
+      .buffer(3, pairs.buffer)
+      .texelBuffer(4, pairs.texels)
+      .texelBuffer(5, pairs.support)
       .push(cmd);
   pipeline_.push(cmd, push);
   pipeline_.dispatch(cmd, (size.x + 31) / 32 * size.y * size.z);

@@ -8,6 +8,7 @@
 
 #include "engine/gpu/pipeline.h"
 #include "modules/clouds/sim/density.h"
+#include "modules/clouds/sim/density_support.h"
 
 namespace engine {
 class GpuContext;
@@ -35,13 +36,21 @@ class DensitySmoothKernel {
   // `spirv`: another build of density_smooth.comp instead of the embedded one
   // (a benchmark comparing variants), with the same bindings and push constants.
   explicit DensitySmoothKernel(engine::GpuContext& context, std::span<const uint32_t> spirv = {});
+  // The pairs' own buffer and the views the smoothing reads through.
+  struct Pairs {
+    VkBuffer buffer = VK_NULL_HANDLE;     // kPairUsage
+    VkBufferView texels = VK_NULL_HANDLE;  // kPairTexels view of it: the old pairs are read through it before each write
+    // A VK_FORMAT_R32_UINT view of the pair support (DensitySupportKernel) the
+    // last support pass wrote for these pairs: words in clear bricks hold
+    // (0, 0), are not read, and are written only where the new density is not 0.
+    VkBufferView support = VK_NULL_HANDLE;
+  };
   // `stateWords`: a kCaUintTexels view of the state; `taps`: a
-  // VK_FORMAT_R32G32B32A32_SFLOAT view of kernelTapsData(kernel); `pairTexels`:
-  // a kPairTexels view of `pairs` (kPairUsage), which the shader reads the old
-  // pairs through before it writes them (the caller declares the pass's access
-  // to `pairs` as a sampled read and a storage write). `reset` starts the
-  // history: previous = current, and nothing is read.
-  void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, VkBuffer pairs, VkBufferView pairTexels,
+  // VK_FORMAT_R32G32B32A32_SFLOAT view of kernelTapsData(kernel). The caller
+  // declares the pass's access to the pair buffer as a sampled read and a
+  // storage write, and to the support as a sampled read. `reset` starts the
+  // history: previous = current; it reads neither the pairs nor the support.
+  void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, const Pairs& pairs, const SupportGrid& grid,
               const GridSize& size, const BitLayout& layout, const DensityKernel& kernel, DensityPrecision precision,
               bool reset) const;
 
