@@ -189,6 +189,9 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   const engine::Buffer taps = engine::createStorageBuffer(context, clouds::kernelTapsData(kernel), "bench taps");
   const auto tapTexels = engine::createBufferView(context, taps, VK_FORMAT_R32G32B32A32_SFLOAT, "bench tap texels");
   const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
+  // As CloudSimulation does: after a first, whole run, smoothing and upload
+  // cover the content box (outside it the pairs stay (0, 0)).
+  const clouds::VoxelBox content = clouds::simulationContent(config, field, initial, kRadius);
   // The pair support of the last two states, as the simulation's support pass
   // leaves it for the next smoothing: it covers both halves of every pair below.
   const clouds::SupportGrid grid = clouds::SupportGrid::of(config.size);
@@ -217,7 +220,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     return [&, kernelOf = &k, target = &into](VkCommandBuffer cmd, int i) {
       const clouds::DensitySmoothKernel::Pairs pairs{target->buffer.get(), target->texels.get(), supportTexels.get()};
       kernelOf->record(cmd, state.words(static_cast<uint32_t>(i) % 2), tapTexels.get(), pairs, grid, config.size, layout, kernel,
-                       precision, i == 0);
+                       precision, i == 0, i == 0 ? clouds::VoxelBox::of(config.size) : content);
     };
   };
   const OwnPairs pairs = pairBuffer("bench pairs");
@@ -240,10 +243,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                          VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   });
   result.gpuUpload = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int) {
-    VkBufferImageCopy region{};
-    region.bufferRowLength = clouds::pairRowLength(config.size);
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {edge, edge, edge};
+    const VkBufferImageCopy region = clouds::pairUploadRegion(config.size, precision, content);
     vkCmdCopyBufferToImage(cmd, pairs.buffer.get(), pairImage.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   });
 

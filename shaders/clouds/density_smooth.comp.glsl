@@ -43,11 +43,15 @@ void main() {
   ivec3 size = ivec3(pc.size.xyz);
   uint realWords = caWordsPerRow(pc.size.x);
   rowsPerPlane = pc.kernel.z;
+  // One invocation per word of the region (words, layers, slices; the
+  // pairs outside it keep what they hold), words fastest.
   uint id = gl_GlobalInvocationID.x;
-  if (id >= realWords * uint(size.y * size.z)) return;
-  int w = int(id % realWords);
-  uint row = id / realWords;
-  int y = int(row % uint(size.y)), z = int(row / uint(size.y));
+  uvec3 count = pc.regionCount.xyz;
+  if (id >= count.x * count.y * count.z) return;
+  int w = int(pc.regionFirst.x + id % count.x);
+  id /= count.x;
+  int y = int(pc.regionFirst.y + id % count.y), z = int(pc.regionFirst.z + id / count.y);
+  uint row = uint(z * size.y + y);
 
   bool reset = pc.options.x != 0u;
   bool oldEmpty = !reset;

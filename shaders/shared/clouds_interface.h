@@ -161,6 +161,8 @@ struct DensityPush {
   uvec4 options;  // x: 1 to start the history (previous = current), y: pair format (kPairHalf, kPairFloat)
   vec4 scale;     // x: 1 / sum of the kernel weights
   uvec4 support;  // the pair support's bricks along x and y, its brick edge; w unused (SupportPush)
+  uvec4 regionFirst;  // the words smoothed: first word, layer y, slice z; unused
+  uvec4 regionCount;  // their count along x (words), y, z; unused
 };
 
 // Density support for empty-space skipping: a brick is flagged when a cld bit

@@ -146,6 +146,28 @@ TEST_F(DensityGpuTest, TemporalBlendEndpointsAreTheTwoStates) {
   EXPECT_LE(maxDifference(simulation.readDensity(), blendDensity(before, after, simulation.blendFactor())), 1e-6f);
 }
 
+TEST_F(DensityGpuTest, TheSampledImageHoldsEveryPairAfterUploadsOfTheContentBoxOnly) {
+  SimulationSettings settings;
+  settings.ca.size = {48, 32, 40};
+  settings.ca.shape = {{{0.5f, 0.45f, 0.5f}, {0.22f, 0.2f, 0.22f}}};
+  settings.stepsPerSecond = 10.0;
+  CloudSimulation simulation(context(), shared(), settings, "box upload");
+  for (int frame = 0; frame <= 12; ++frame) {
+    engine::RenderGraph graph;
+    const DensityFrame density = simulation.addFramePasses(graph, frame * 0.1);
+    const GridSize& g = settings.ca.size;
+    ASSERT_LT(uint64_t{density.content.max.x - density.content.min.x} * (density.content.max.y - density.content.min.y) *
+                  (density.content.max.z - density.content.min.z),
+              g.voxels() / 2)
+        << "the box must leave most of the grid out, or this tests nothing";
+    engine::executeGraphNow(context(), graph);
+    const std::vector<glm::vec2> image = simulation.readPairImage(), pairs = simulation.readPairs();
+    ASSERT_EQ(image, pairs) << "frame " << frame;
+  }
+  EXPECT_GE(simulation.steps(), 10u);
+  EXPECT_GT(simulation.readState().cloudFraction(), 0.0) << "a cloud must have formed";
+}
+
 TEST_F(DensityGpuTest, AStaticCloudAddsNoPassAfterItsFirstFrame) {
   SimulationSettings settings;
   settings.ca.size = {32, 16, 16};

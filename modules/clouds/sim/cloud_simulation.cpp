@@ -114,8 +114,9 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
       },
       [this, reset, state = current_](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         const DensitySmoothKernel::Pairs pairs{r.buffer(d.pairs), pairTexels_.get(), pairSupportTexels_.get()};
+        // Outside the content box the pairs stay (0, 0) once the first, whole smoothing has written them.
         kernels_.smooth.record(cmd, state_.words(state), kernelTapsTexels_.get(), pairs, supportGrid_, settings_.ca.size, layout_,
-                               kernel_, settings_.densityPrecision, reset);
+                               kernel_, settings_.densityPrecision, reset, reset ? VoxelBox::of(settings_.ca.size) : content_);
       }).pairs;
   struct Support {
     engine::BufferHandle state, stateSupport, pairSupport;
@@ -135,7 +136,7 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
   imports.pairSupport = support.pairSupport;
 }
 
-void CloudSimulation::addPairCopy(engine::RenderGraph& graph, Imports& imports) {
+void CloudSimulation::addPairCopy(engine::RenderGraph& graph, Imports& imports, bool whole) {
   struct Data {
     engine::BufferHandle pairs;
     engine::ImageHandle image;
@@ -146,11 +147,14 @@ void CloudSimulation::addPairCopy(engine::RenderGraph& graph, Imports& imports) 
         d.pairs = b.read(imports.pairs, engine::Access::TransferSrc);
         d.image = b.write(imports.pairImage, engine::Access::TransferDst);
       },
-      [this](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
-        VkBufferImageCopy region{};
-        region.bufferRowLength = pairRowLength(settings_.ca.size);
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = pairImage_.extent();
+      [this, whole](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+        // Outside the content box the pairs are always (0, 0): after the
+        // first, whole copy, only the box changes (half the grid or less for
+        // the default cloud).
+        const GridSize& size = settings_.ca.size;
+        const VoxelBox box = whole ? VoxelBox::of(size) : content_;
+        if (box.empty()) return;
+        const VkBufferImageCopy region = pairUploadRegion(size, settings_.densityPrecision, box);
         vkCmdCopyBufferToImage(cmd, r.buffer(d.pairs), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
       }).image;
 }
@@ -158,7 +162,7 @@ void CloudSimulation::addPairCopy(engine::RenderGraph& graph, Imports& imports) 
 DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   Imports imports = importAll(graph);
   addSmooth(graph, imports, true);
-  addPairCopy(graph, imports);
+  addPairCopy(graph, imports, true);
   historyValid_ = true;
   blend_ = 1.0f;
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
@@ -180,7 +184,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
     addStep(graph, imports);
     if (due - i <= 2) addSmooth(graph, imports, false);  // only the last two states are blended
   }
-  if (due > 0) addPairCopy(graph, imports);
+  if (due > 0) addPairCopy(graph, imports, false);
   blend_ = blend;
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
 }
@@ -189,10 +193,14 @@ CaState CloudSimulation::readState() {
   return unpackState(engine::readBufferAs<uint32_t>(context_, state_.buffer(current_)), settings_.ca.size, layout_);
 }
 
-std::vector<glm::vec2> CloudSimulation::readPairs() {
-  const std::vector<std::byte> bytes = engine::readBuffer(context_, pairs_);
+std::vector<glm::vec2> CloudSimulation::readPairs() { return decodePairs(engine::readBuffer(context_, pairs_), pairRowLength(settings_.ca.size)); }
+
+std::vector<glm::vec2> CloudSimulation::readPairImage() {
+  return decodePairs(engine::readImage(context_, pairImage_, pairImageTracking_.layout), settings_.ca.size.x);
+}
+
+std::vector<glm::vec2> CloudSimulation::decodePairs(const std::vector<std::byte>& bytes, uint32_t rowLength) const {
   const GridSize& size = settings_.ca.size;
-  const uint32_t rowLength = pairRowLength(size);
   std::vector<glm::vec2> pairs(size.voxels());
   for (std::size_t v = 0; v < pairs.size(); ++v) {
     const std::size_t at = v / size.x * rowLength + v % size.x;

@@ -84,6 +84,8 @@ class CloudSimulation {
   std::vector<float> readDensity(float a);
   std::vector<float> readDensity() { return readDensity(blend_); }
   std::vector<glm::vec2> readPairs();
+  // The pairs as the sampled image holds them (what consumers see), x fastest.
+  std::vector<glm::vec2> readPairImage();
 
  private:
   // The cloud's persistent resources in one graph, imported once.
@@ -96,7 +98,10 @@ class CloudSimulation {
   Imports importAll(engine::RenderGraph& graph);
   void addStep(engine::RenderGraph& graph, Imports& imports);
   void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset);
-  void addPairCopy(engine::RenderGraph& graph, Imports& imports);
+  // `whole`: the whole grid, else the content box (the pairs are (0, 0) outside it).
+  void addPairCopy(engine::RenderGraph& graph, Imports& imports, bool whole);
+  // Pairs stored `rowLength` to a row of x, in this cloud's precision.
+  std::vector<glm::vec2> decodePairs(const std::vector<std::byte>& bytes, uint32_t rowLength) const;
 
   engine::GpuContext& context_;
   const CloudKernels& kernels_;

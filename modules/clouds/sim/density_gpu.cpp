@@ -18,6 +18,17 @@ std::size_t pairBufferBytes(const GridSize& size, DensityPrecision precision) {
   return std::size_t{pairRowLength(size)} * size.y * size.z * pairBytes(precision);
 }
 
+VkBufferImageCopy pairUploadRegion(const GridSize& size, DensityPrecision precision, const VoxelBox& box) {
+  VkBufferImageCopy region{};
+  region.bufferOffset = ((VkDeviceSize{box.min.z} * size.y + box.min.y) * pairRowLength(size) + box.min.x) * pairBytes(precision);
+  region.bufferRowLength = pairRowLength(size);
+  region.bufferImageHeight = size.y;
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageOffset = {static_cast<int32_t>(box.min.x), static_cast<int32_t>(box.min.y), static_cast<int32_t>(box.min.z)};
+  region.imageExtent = {box.max.x - box.min.x, box.max.y - box.min.y, box.max.z - box.min.z};
+  return region;
+}
+
 namespace {
 uint32_t shaderFormat(DensityPrecision precision) {
   return precision == DensityPrecision::Half ? shared::kPairHalf : shared::kPairFloat;
@@ -42,13 +53,18 @@ std::vector<float> kernelTapsData(const DensityKernel& kernel) {
 
 void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, const Pairs& pairs,
                                  const SupportGrid& grid, const GridSize& size, const BitLayout& layout,
-                                 const DensityKernel& kernel, DensityPrecision precision, bool reset) const {
+                                 const DensityKernel& kernel, DensityPrecision precision, bool reset,
+                                 const VoxelBox& region) const {
+  if (region.empty()) return;
   shared::DensityPush push{};
   push.size = {size.x, size.y, size.z, layout.wordsPerRow};
   push.kernel = {static_cast<uint32_t>(kernel.classes.size()), layout.wordsPerPlane, layout.rowsPerPlane, 0u};
   push.options = {reset ? 1u : 0u, shaderFormat(precision), 0u, 0u};
   push.scale = {kernel.inverseWeightSum, 0.0f, 0.0f, 0.0f};
   push.support = {grid.bricks.x, grid.bricks.y, grid.edge, 0u};
+  const uint32_t firstWord = region.min.x / 32, words = (region.max.x + 31) / 32 - firstWord;
+  push.regionFirst = {firstWord, region.min.y, region.min.z, 0u};
+  push.regionCount = {words, region.max.y - region.min.y, region.max.z - region.min.z, 0u};
   pipeline_.bind(cmd);
   // The pair buffer is bound under both element types; the shader uses one.
   engine::DescriptorWriter(pipeline_)
@@ -60,7 +76,7 @@ void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, V
       .texelBuffer(5, pairs.support)
       .push(cmd);
   pipeline_.push(cmd, push);
-  pipeline_.dispatch(cmd, (size.x + 31) / 32 * size.y * size.z);
+  pipeline_.dispatch(cmd, push.regionCount.x * push.regionCount.y * push.regionCount.z);
 }
 
 DensityBlendKernel::DensityBlendKernel(engine::GpuContext& context)

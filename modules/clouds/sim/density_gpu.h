@@ -7,6 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include "engine/gpu/pipeline.h"
+#include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/density.h"
 #include "modules/clouds/sim/density_support.h"
 
@@ -25,6 +26,8 @@ uint32_t pairBytes(DensityPrecision precision);
 // Pair buffers hold rows of whole words: x is padded to a multiple of 32.
 uint32_t pairRowLength(const GridSize& size);
 std::size_t pairBufferBytes(const GridSize& size, DensityPrecision precision);
+// The copy of the pairs of `box` from a pair buffer into the pair image (of the grid's size).
+VkBufferImageCopy pairUploadRegion(const GridSize& size, DensityPrecision precision, const VoxelBox& box);
 // The view format the smoothing reads a pair buffer through (16 bytes a texel:
 // four half pairs or two float pairs).
 inline constexpr VkFormat kPairTexels = VK_FORMAT_R32G32B32A32_UINT;
@@ -50,9 +53,12 @@ class DensitySmoothKernel {
   // declares the pass's access to the pair buffer as a sampled read and a
   // storage write, and to the support as a sampled read. `reset` starts the
   // history: previous = current; it reads neither the pairs nor the support.
+  // Only the words (32 voxels along x) that `region` touches are smoothed;
+  // the pairs elsewhere keep what they hold (a cloud's content box, outside
+  // which the pairs stay (0, 0) after a first, whole smoothing).
   void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, const Pairs& pairs, const SupportGrid& grid,
               const GridSize& size, const BitLayout& layout, const DensityKernel& kernel, DensityPrecision precision,
-              bool reset) const;
+              bool reset, const VoxelBox& region) const;
 
  private:
   engine::Pipeline pipeline_;
