@@ -53,7 +53,7 @@ void printSimulation(const std::vector<bench::SimBenchResult>& results) {
   std::printf("step/cp: CA step time over the copy baseline's (1.0 = memory bound); nv/step: how many times faster than "
               "the naive shader (both the median of per-round ratios: the step runs in rounds with the rules-only step and "
               "the copy, and again with the naive shader); rules: the same step with every probability 0; dens: smoothing into the density pairs, "
-              "upload: their copy into the sampled image (both once per CA step).\ncopy moves what one step reads and writes: the "
+              "upload: their copy into the sampled image (both once per CA step, over the cloud's content box after a first whole pass, as a simulation runs them).\ncopy moves what one step reads and writes: the "
               "state planes in and out, the two event-mask planes and the 64-byte lines of threshold codes its candidates touch; "
               "it reads through a texel-buffer view as the step does, scopy (step/scp) with storage-buffer loads.\n");
 }
