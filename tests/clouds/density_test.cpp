@@ -152,6 +152,8 @@ TEST_F(DensityGpuTest, TheSampledImageHoldsEveryPairAfterUploadsOfTheContentBoxO
   settings.ca.shape = {{{0.5f, 0.45f, 0.5f}, {0.22f, 0.2f, 0.22f}}};
   settings.stepsPerSecond = 10.0;
   CloudSimulation simulation(context(), shared(), settings, "box upload");
+  const DensityKernel kernel = DensityKernel::make(settings.densityRadius);
+  std::vector<float> previous = smoothDensity(simulation.readState(), kernel);
   for (int frame = 0; frame <= 12; ++frame) {
     engine::RenderGraph graph;
     const DensityFrame density = simulation.addFramePasses(graph, frame * 0.1);
@@ -162,7 +164,19 @@ TEST_F(DensityGpuTest, TheSampledImageHoldsEveryPairAfterUploadsOfTheContentBoxO
         << "the box must leave most of the grid out, or this tests nothing";
     engine::executeGraphNow(context(), graph);
     const std::vector<glm::vec2> image = simulation.readPairImage(), pairs = simulation.readPairs();
+    ASSERT_EQ(simulation.steps(), uint64_t(frame));
     ASSERT_EQ(image, pairs) << "frame " << frame;
+    // One step a frame: the pairs hold the last two states' densities, also
+    // where the smoothing skipped words the pair support had cleared.
+    const std::vector<float> current = smoothDensity(simulation.readState(), kernel);
+    std::vector<float> gpuPrevious, gpuCurrent;
+    for (const glm::vec2& p : pairs) {
+      gpuPrevious.push_back(p.x);
+      gpuCurrent.push_back(p.y);
+    }
+    EXPECT_LE(maxDifference(gpuCurrent, current), 1.0f / 2048.0f) << "frame " << frame;
+    EXPECT_LE(maxDifference(gpuPrevious, frame == 0 ? current : previous), 1.0f / 2048.0f) << "frame " << frame;
+    previous = current;
   }
   EXPECT_GE(simulation.steps(), 10u);
   EXPECT_GT(simulation.readState().cloudFraction(), 0.0) << "a cloud must have formed";
