@@ -19,17 +19,17 @@ layout(set = 0, binding = 1) uniform samplerBuffer kernel;
 // texel view of the buffer they are written to: each invocation fetches its
 // own texels before it stores them. Storage-buffer loads of them took a third
 // of the smoothing's time at 256^3.
-layout(set = 0, binding = 2) writeonly buffer HalfPairs { uvec4 halfPairs[]; };   // kPairHalf: packHalf2x16(previous, current), 4 voxels
+layout(set = 0, binding = 2) writeonly buffer HalfPairs { uvec4 halfPairs[]; };   // kPairHalf: half bits, previous low, current high (packHalf2x16's layout), 4 voxels
 layout(set = 0, binding = 3) writeonly buffer FloatPairs { vec4 floatPairs[]; };  // kPairFloat: 2 voxels
 layout(set = 0, binding = 4) uniform usamplerBuffer oldPairs;                     // the same buffer, uvec4 texels
 // Where the old pairs can be non-zero: the pair support of the last step (a
 // brick flag per uint), written after the last smoothing. A word whose bricks
 // are all clear holds (0, 0): it reads nothing, and writes only if its new
-// density is not all 0. Most of a sky's grid is such words.
+// density is not all 0. Much of a cloud's content box is such words.
 layout(set = 0, binding = 5) uniform usamplerBuffer oldSupport;
 layout(push_constant) uniform Push { DensityPush pc; };
 
-uint rowsPerPlane, wordsPerRow;
+uint rowsPerPlane;
 const uint kCounterBits = 6u;  // counts up to 63: the largest class (radius 4) has 30 taps
 
 // Word `w` of row (y, z) of the cld plane (BitLayout::wordIndex); 0 outside the row.
