@@ -10,7 +10,11 @@
 layout(local_size_x = kLightWorkgroupX, local_size_y = kLightWorkgroupY) in;
 
 layout(set = 0, binding = 0) uniform sampler3D densityPairs;  // linear, transparent-black border
-layout(set = 0, binding = 1) buffer Light { float light[]; };
+layout(set = 0, binding = 1) writeonly buffer Light { float light[]; };
+// The same buffer as float texels: the previous slice is read through it (on
+// lavapipe a texel fetch is one gather, a storage-buffer load a loop over the
+// SIMD lanes; docs/render_graph.md, "Texel buffers").
+layout(set = 0, binding = 2) uniform samplerBuffer lightIn;
 layout(push_constant) uniform Push { LightSweepPush pc; };
 
 uint indexOf(ivec3 q) { return (uint(q.z) * pc.size.y + uint(q.y)) * pc.size.x + uint(q.x); }
@@ -22,7 +26,7 @@ float lightAt(int a, int b, int c, int sliceIndex, int u, int v) {
   q[a] = sliceIndex;
   q[b] = u;
   q[c] = v;
-  return light[indexOf(q)];
+  return texelFetch(lightIn, int(indexOf(q))).x;
 }
 
 void main() {

@@ -1,5 +1,6 @@
 #include "modules/clouds/light/cloud_light.h"
 
+#include "engine/gpu/buffer_view.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/transfer.h"
 
@@ -20,8 +21,11 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
       settings_(settings),
       name_(std::move(name)),
       size_(lightGridSize(densitySize, settings.resolutionScale)),
-      buffer_(context, {size_.voxels() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
+      buffer_(context,
+              {size_.voxels() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
               name_ + " light"),
+      bufferTexels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32_SFLOAT, name_ + " light texels")),
       image_(context,
              // R32F: the sweep's floats copy straight in (a copy cannot convert to half).
              engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, VK_FORMAT_R32_SFLOAT,
@@ -52,10 +56,11 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
       name_ + " light sweep",
       [&](engine::PassBuilder& b, Sweep& d) {
         d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
-        d.light = b.write(buffer, engine::Access::ComputeStorageWrite);  // every voxel is written
+        // Every voxel is written; each slice reads the one before it through a texel view.
+        d.light = b.write(buffer, engine::Access::ComputeSampledStorageWrite);
       },
       [this, params](const engine::PassResources& r, const Sweep& d, VkCommandBuffer cmd) {
-        kernel_.record(cmd, r.view(d.density), r.buffer(d.light), params);
+        kernel_.record(cmd, r.view(d.density), r.buffer(d.light), bufferTexels_.get(), params);
       });
   struct Upload {
     engine::BufferHandle light;

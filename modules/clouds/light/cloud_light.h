@@ -49,6 +49,7 @@ class CloudLight {
   std::string name_;
   GridSize size_;
   engine::Buffer buffer_;
+  engine::DeviceHandle<VkBufferView> bufferTexels_;  // R32F: the sweep reads the previous slice through it
   engine::ResourceState bufferTracking_;
   engine::Image image_;
   engine::ResourceState imageTracking_;

@@ -17,7 +17,8 @@ LightSweepKernel::LightSweepKernel(engine::GpuContext& context)
                                              VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
                                             "light sweep density sampler")) {}
 
-void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkBuffer light, const LightSweepParams& params) const {
+void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkBuffer light, VkBufferView lightTexels,
+                              const LightSweepParams& params) const {
   const LightSweepGeometry g = LightSweepGeometry::make(params.lightSize, params.boxSize, params.sunDirection);
   const GridSize& size = params.lightSize;
   shared::LightSweepPush push{};
@@ -28,14 +29,22 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkB
   push.optics = {static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.forwardFraction()),
                  params.densityBlend};
   pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_).image(0, densityPairs, densitySampler_.get()).buffer(1, light).push(cmd);
+  engine::DescriptorWriter(pipeline_)
+      .image(0, densityPairs, densitySampler_.get())
+      .buffer(1, light)
+      .texelBuffer(2, lightTexels)
+      .push(cmd);
   const uint32_t slices = size[g.a];
   for (uint32_t k = 0; k < slices; ++k) {
     const uint32_t slice = g.towardsPlus ? k : slices - 1 - k;
     push.size = {size.x, size.y, size.z, slice};
     pipeline_.push(cmd, push);
     pipeline_.dispatch(cmd, size[g.b], size[g.c]);
-    if (k + 1 < slices) engine::computeToComputeBarrier(cmd);  // the next slice reads this one
+    // The next slice reads this one through the texel view.
+    if (k + 1 < slices)
+      engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   }
 }
 

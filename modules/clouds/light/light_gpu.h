@@ -27,7 +27,12 @@ class LightSweepKernel {
   explicit LightSweepKernel(engine::GpuContext& context);
   // `densityPairs`: the pair image in SHADER_READ_ONLY_OPTIMAL (sampled linearly,
   // transparent black beyond the grid); `light`: lightSize floats, x fastest.
-  void record(VkCommandBuffer cmd, VkImageView densityPairs, VkBuffer light, const LightSweepParams& params) const;
+  // `lightTexels`: a VK_FORMAT_R32_SFLOAT view of `light` (which needs
+  // UNIFORM_TEXEL_BUFFER usage): each slice reads the previous one through it,
+  // so the caller declares the pass's access to `light` as a sampled read and
+  // a storage write.
+  void record(VkCommandBuffer cmd, VkImageView densityPairs, VkBuffer light, VkBufferView lightTexels,
+              const LightSweepParams& params) const;
 
  private:
   engine::Pipeline pipeline_;
