@@ -17,41 +17,46 @@ layout(set = 0, binding = 1) writeonly buffer Light { float light[]; };
 layout(set = 0, binding = 2) uniform samplerBuffer lightIn;
 layout(push_constant) uniform Push { LightSweepPush pc; };
 
-uint indexOf(ivec3 q) { return (uint(q.z) * pc.size.y + uint(q.y)) * pc.size.x + uint(q.x); }
+// The axes a, b, c are push constants: a vector indexed by one would live in
+// private memory on lavapipe, so components are picked by one-hot masks.
+ivec3 oneHot(int axis) { return ivec3(equal(ivec3(axis), ivec3(0, 1, 2))); }
+int along(ivec3 v, ivec3 axis) { return v.x * axis.x + v.y * axis.y + v.z * axis.z; }
+float along(vec3 v, ivec3 axis) { return dot(v, vec3(axis)); }
 
-float lightAt(int a, int b, int c, int sliceIndex, int u, int v) {
-  ivec3 size = ivec3(pc.size.xyz);
-  if (u < 0 || v < 0 || u >= size[b] || v >= size[c]) return 1.0;
-  ivec3 q;
-  q[a] = sliceIndex;
-  q[b] = u;
-  q[c] = v;
-  return texelFetch(lightIn, int(indexOf(q))).x;
+ivec3 strides, eA, eB, eC;  // index strides of x, y, z; one-hot a, b, c
+int sizeB, sizeC;
+
+// The light at cell (slice, u, v) of axes (a, b, c); 1 outside the grid's slice.
+float lightAt(int sliceIndex, int u, int v) {
+  if (u < 0 || v < 0 || u >= sizeB || v >= sizeC) return 1.0;
+  return texelFetch(lightIn, sliceIndex * along(strides, eA) + u * along(strides, eB) + v * along(strides, eC)).x;
 }
 
 void main() {
-  int a = int(pc.axes.x), b = int(pc.axes.y), c = int(pc.axes.z);
   ivec3 size = ivec3(pc.size.xyz);
+  strides = ivec3(1, size.x, size.x * size.y);
+  eA = oneHot(int(pc.axes.x));
+  eB = oneHot(int(pc.axes.y));
+  eC = oneHot(int(pc.axes.z));
+  sizeB = along(size, eB);
+  sizeC = along(size, eC);
   ivec2 uv = ivec2(gl_GlobalInvocationID.xy);
-  if (uv.x >= size[b] || uv.y >= size[c]) return;
+  if (uv.x >= sizeB || uv.y >= sizeC) return;
   int s = int(pc.size.w);
-  ivec3 q;
-  q[a] = s;
-  q[b] = uv.x;
-  q[c] = uv.y;
+  ivec3 q = s * eA + uv.x * eB + uv.y * eC;
   vec3 step = pc.step.xyz;
-  int predecessor = s + int(step[a]);
+  int predecessor = s + int(along(step, eA));
   float incoming = 1.0;
-  if (predecessor >= 0 && predecessor < size[a]) {
+  if (predecessor >= 0 && predecessor < along(size, eA)) {
     vec3 from = vec3(q) + step;
-    float u = from[b], v = from[c];
+    float u = along(from, eB), v = along(from, eC);
     int u0 = int(floor(u)), v0 = int(floor(v));
     float fu = u - float(u0), fv = v - float(v0);
-    incoming = mix(mix(lightAt(a, b, c, predecessor, u0, v0), lightAt(a, b, c, predecessor, u0 + 1, v0), fu),
-                   mix(lightAt(a, b, c, predecessor, u0, v0 + 1), lightAt(a, b, c, predecessor, u0 + 1, v0 + 1), fu), fv);
+    incoming = mix(mix(lightAt(predecessor, u0, v0), lightAt(predecessor, u0 + 1, v0), fu),
+                   mix(lightAt(predecessor, u0, v0 + 1), lightAt(predecessor, u0 + 1, v0 + 1), fu), fv);
   }
   vec3 uvw = (vec3(q) + 0.5 * step + 0.5) / vec3(size);
   float density = blendDensityPair(textureLod(densityPairs, uvw, 0.0).rg, pc.optics.w);
   float transmittance = exp(-pc.optics.x * density * pc.step.w);
-  light[indexOf(q)] = incoming * (transmittance + pc.optics.y * (1.0 - transmittance) * pc.optics.z);
+  light[along(q, strides)] = incoming * (transmittance + pc.optics.y * (1.0 - transmittance) * pc.optics.z);
 }
