@@ -279,7 +279,10 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     naivePipeline.dispatch(cmd, static_cast<uint32_t>(config.size.voxels()));
   };
   constexpr int kNaiveWarmup = 1;
-  const int naiveRounds = std::max(4, options.gpuIterations / 4);
+  // Ten rounds by default: a burst of load on a shared host slows the short
+  // step more than the long naive shader, and with five rounds a few such
+  // rounds moved the median ratio from about 40x to 23x.
+  const int naiveRounds = std::max(4, options.gpuIterations / 2);
   const std::vector<std::vector<double>> naiveTimes =
       timeGpuRounds(recorder, kNaiveWarmup, naiveRounds, {recordStep, recordNaive});
   result.naiveBaseline = summarise(naiveTimes[1]);
