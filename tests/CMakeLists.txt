@@ -98,6 +98,8 @@ set_tests_properties(cli.no_vulkan_driver PROPERTIES LABELS cli)
 set(BENCH $<TARGET_FILE:cloud_bench>)
 vkclouds_cli_test(bench_compare_step 0 "compared step: .* same states: yes" ${BENCH} --sizes 16 --no-cpu --iterations 3
                   --validation --compare-step ${PROJECT_BINARY_DIR}/modules/clouds/spirv/ca_step.comp.spv)
+vkclouds_cli_test(bench_compare_density 0 "compared density smoothing: .* same density pairs: yes" ${BENCH} --sizes 16 --no-cpu
+                  --iterations 3 --validation --compare-density ${PROJECT_BINARY_DIR}/modules/clouds/spirv/density_smooth.comp.spv)
 vkclouds_cli_test(bench_compare_not_spirv 2 "is not SPIR-V" ${BENCH} --sizes 16 --compare-step ${DATA}/invalid.json)
 vkclouds_cli_test(bench_simulation_validation 0 "validation: 0 error" ${BENCH} --sizes 16 --iterations 3 --validation)
 vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --frame --sizes 16 --frames 2 --validation)
