@@ -278,15 +278,31 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                                                       {field.humUnit, field.actUnit, field.extUnit, field.packedLevels()}});
     naivePipeline.dispatch(cmd, static_cast<uint32_t>(config.size.voxels()));
   };
-  constexpr int kNaiveWarmup = 1;
-  // Ten rounds by default: a burst of load on a shared host slows the short
-  // step more than the long naive shader, and with five rounds a few such
-  // rounds moved the median ratio from about 40x to 23x.
+  // Each round sets one naive step against kStepsPerRound packed steps (on
+  // their own copy of the state), so a burst of load on the shared host falls
+  // on a window of comparable length on both sides: against single steps
+  // (6 ms at 256^3, the naive one 250 ms) busy minutes had moved the median
+  // ratio from about 40x to 23x.
+  constexpr int kNaiveWarmup = 1, kStepsPerRound = 8;
   const int naiveRounds = std::max(4, options.gpuIterations / 2);
+  const clouds::CaStatePair burstPair = statePair(context, start, layout, "step burst");
+  auto recordStepBurst = [&](VkCommandBuffer cmd, int i) {
+    for (int k = 0; k < kStepsPerRound; ++k) {
+      const auto n = static_cast<uint32_t>(i * kStepsPerRound + k);
+      if (k > 0)  // the next step reads this one's state through texel views
+        engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+      step.record(cmd, inputs.forStep(burstPair.groups(n % 2), burstPair.buffer((n % 2) ^ 1).get()), config, field,
+                  naiveStart + n);
+    }
+  };
   const std::vector<std::vector<double>> naiveTimes =
-      timeGpuRounds(recorder, kNaiveWarmup, naiveRounds, {recordStep, recordNaive});
+      timeGpuRounds(recorder, kNaiveWarmup, naiveRounds, {recordStepBurst, recordNaive});
   result.naiveBaseline = summarise(naiveTimes[1]);
-  result.naiveOverStep = medianRatio(naiveTimes[1], naiveTimes[0]);
+  result.naiveOverStep = medianRatio(naiveTimes[1], naiveTimes[0]) * kStepsPerRound;
+  // The naive shader took kNaiveWarmup + naiveRounds steps from `start`: so does the packed step, for the check.
+  timeGpu(recorder, kNaiveWarmup + naiveRounds, 0, recordStep);
   const clouds::CaState naiveState = fromNaive(engine::readBufferAs<uint32_t>(context, naive[(kNaiveWarmup + naiveRounds) % 2]), config.size);
   result.naiveAgrees = clouds::unpackState(engine::readBufferAs<uint32_t>(context, state.buffer(stepIndex % 2)), config.size, layout) == naiveState;
 
