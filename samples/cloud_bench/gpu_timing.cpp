@@ -42,6 +42,29 @@ double medianRatio(const std::vector<double>& numerators, const std::vector<doub
   return summarise(ratios).medianMs;
 }
 
+namespace {
+// Everything before, then everything after: the kernels are compute dispatches
+// and transfers, each run after the last one's writes.
+void afterEverything(VkCommandBuffer cmd) {
+  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+}
+}  // namespace
+
+RecordFunction repeated(RecordFunction record, int times) {
+  return [record = std::move(record), times](VkCommandBuffer cmd, int i) {
+    for (int k = 0; k < times; ++k) {
+      if (k > 0) afterEverything(cmd);
+      record(cmd, i * times + k);
+    }
+  };
+}
+
+std::vector<double> perRun(std::vector<double> samples, int times) {
+  for (double& sample : samples) sample /= times;
+  return samples;
+}
+
 std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, int warmup, int rounds,
                                                const std::vector<RecordFunction>& kernels) {
   VkCommandBuffer cmd = recorder.begin();
@@ -53,10 +76,7 @@ std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, 
       const uint32_t scope = i >= warmup ? recorder.timer().begin(cmd, "run") : UINT32_MAX;
       kernels[kernelAt(i, position)](cmd, i);
       recorder.timer().end(cmd, scope);
-      // Everything before, then everything after: the kernels are compute
-      // dispatches and transfers, each run after the last one's writes.
-      engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                            VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+      afterEverything(cmd);
     }
   recorder.submit();
   recorder.finish();

@@ -30,6 +30,12 @@ Timing timeGpu(engine::FrameRecorder& recorder, int warmup, int iterations, cons
 // like. The recorder needs a timer scope per kernel and round.
 std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, int warmup, int rounds,
                                                const std::vector<RecordFunction>& kernels);
+// `record` run `times` times in a row (runs i * times ... i * times + times - 1),
+// each after the last one's writes: in timeGpuRounds one timed scope then covers
+// a window `times` runs long, less exposed to a burst of load on a shared
+// machine than a single short run. perRun() turns its samples into per-run times.
+RecordFunction repeated(RecordFunction record, int times);
+std::vector<double> perRun(std::vector<double> samples, int times);
 Timing summarise(std::vector<double> samples);
 // The median over i of numerators[i] / denominators[i] (NaN for none).
 double medianRatio(const std::vector<double>& numerators, const std::vector<double>& denominators);

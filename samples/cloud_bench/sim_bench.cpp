@@ -154,9 +154,15 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   };
   const RecordFunction recordCopy = recordingCopy(copies[0]), recordStorageCopy = recordingCopy(copies[1]);
 
-  // The step, the rules alone and the copies in rounds: their ratios come from the same minutes.
-  const std::vector<std::vector<double>> rounds =
-      timeGpuRounds(recorder, 2, options.gpuIterations, {recordStep, recordRulesOnly, recordCopy, recordStorageCopy});
+  // The step, the rules alone and the copies in rounds, kRunsPerRound runs of
+  // each a round: their ratios come from the same minutes, and each side of a
+  // ratio from a window a few runs long.
+  constexpr int kRunsPerRound = 4;
+  std::vector<std::vector<double>> rounds =
+      timeGpuRounds(recorder, 2, options.gpuIterations,
+                    {repeated(recordStep, kRunsPerRound), repeated(recordRulesOnly, kRunsPerRound),
+                     repeated(recordCopy, kRunsPerRound), repeated(recordStorageCopy, kRunsPerRound)});
+  for (std::vector<double>& samples : rounds) samples = perRun(std::move(samples), kRunsPerRound);
   result.gpuStep = summarise(rounds[0]);
   result.gpuStepRulesOnly = summarise(rounds[1]);
   result.copyBaseline = summarise(rounds[2]);
@@ -286,21 +292,15 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   constexpr int kNaiveWarmup = 1, kStepsPerRound = 8;
   const int naiveRounds = std::max(4, options.gpuIterations / 2);
   const clouds::CaStatePair burstPair = statePair(context, start, layout, "step burst");
-  auto recordStepBurst = [&](VkCommandBuffer cmd, int i) {
-    for (int k = 0; k < kStepsPerRound; ++k) {
-      const auto n = static_cast<uint32_t>(i * kStepsPerRound + k);
-      if (k > 0)  // the next step reads this one's state through texel views
-        engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-      step.record(cmd, inputs.forStep(burstPair.groups(n % 2), burstPair.buffer((n % 2) ^ 1).get()), config, field,
-                  naiveStart + n);
-    }
+  auto recordBurstStep = [&](VkCommandBuffer cmd, int n) {
+    const auto from = static_cast<uint32_t>(n % 2);
+    step.record(cmd, inputs.forStep(burstPair.groups(from), burstPair.buffer(from ^ 1).get()), config, field,
+                naiveStart + static_cast<uint32_t>(n));
   };
   const std::vector<std::vector<double>> naiveTimes =
-      timeGpuRounds(recorder, kNaiveWarmup, naiveRounds, {recordStepBurst, recordNaive});
+      timeGpuRounds(recorder, kNaiveWarmup, naiveRounds, {repeated(recordBurstStep, kStepsPerRound), recordNaive});
   result.naiveBaseline = summarise(naiveTimes[1]);
-  result.naiveOverStep = medianRatio(naiveTimes[1], naiveTimes[0]) * kStepsPerRound;
+  result.naiveOverStep = medianRatio(naiveTimes[1], perRun(naiveTimes[0], kStepsPerRound));
   // The naive shader took kNaiveWarmup + naiveRounds steps from `start`: so does the packed step, for the check.
   timeGpu(recorder, kNaiveWarmup + naiveRounds, 0, recordStep);
   const clouds::CaState naiveState = fromNaive(engine::readBufferAs<uint32_t>(context, naive[(kNaiveWarmup + naiveRounds) % 2]), config.size);
