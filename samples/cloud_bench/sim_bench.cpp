@@ -207,9 +207,11 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   const auto supportTexels = engine::createBufferView(context, pairSupport, VK_FORMAT_R32_UINT, "bench pair support texels");
   const clouds::DensitySupportKernel support(context);
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    support.record(cmd, state.words(0), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, true);
+    support.record(cmd, state.words(0), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, true,
+                   clouds::VoxelBox::of(config.size));
     engine::computeToComputeBarrier(cmd);
-    support.record(cmd, state.words(1), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, false);
+    support.record(cmd, state.words(1), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, false,
+                   content);
   });
   // Pair buffers (written by the smoothing, read back through a texel view); run i
   // smooths state i % 2, the last two states in turn, as consecutive steps do.

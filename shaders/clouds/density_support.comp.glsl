@@ -12,10 +12,12 @@ layout(set = 0, binding = 2) writeonly buffer PairSupport { uint pairSupport[]; 
 layout(push_constant) uniform Push { SupportPush pc; };
 
 void main() {
-  uint brick = gl_GlobalInvocationID.x;
-  uvec3 bricks = pc.bricks.xyz;
-  if (brick >= bricks.x * bricks.y * bricks.z) return;
-  ivec3 b = ivec3(brick % bricks.x, (brick / bricks.x) % bricks.y, brick / (bricks.x * bricks.y));
+  // One invocation per brick of the region, x fastest.
+  uint id = gl_GlobalInvocationID.x;
+  uvec3 bricks = pc.bricks.xyz, count = pc.regionCount.xyz;
+  if (id >= count.x * count.y * count.z) return;
+  ivec3 b = ivec3(pc.regionFirst.xyz + uvec3(id % count.x, (id / count.x) % count.y, id / (count.x * count.y)));
+  uint brick = (uint(b.z) * bricks.y + uint(b.y)) * bricks.x + uint(b.x);
   int edge = int(pc.bricks.w), margin = int(pc.size.w);
   ivec3 size = ivec3(pc.size.xyz);
   ivec3 lo = max(b * edge - margin, ivec3(0)), hi = min((b + 1) * edge + margin, size);

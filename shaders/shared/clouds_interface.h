@@ -173,6 +173,8 @@ struct SupportPush {
   uvec4 size;     // X, Y, Z, margin in voxels (kernel radius + 1)
   uvec4 planes;   // words per state plane, rows per plane, 1 to start the history, unused
   uvec4 bricks;   // brick counts X, Y, Z, brick edge in voxels
+  uvec4 regionFirst;  // the bricks computed: first brick x, y, z; unused (the others keep their flags)
+  uvec4 regionCount;  // their count along x, y, z; unused
 };
 
 // Blending a density pair into one density (tools, tests, host engines).

@@ -129,8 +129,10 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
         d.pairSupport = b.write(imports.pairSupport, engine::Access::ComputeStorageWrite);
       },
       [this, reset, state = current_](const engine::PassResources& r, const Support& d, VkCommandBuffer cmd) {
+        // Outside the content box no cld comes within the kernel's reach: the flags stay 0 after the first, whole pass.
         kernels_.support.record(cmd, state_.words(state), r.buffer(d.stateSupport), r.buffer(d.pairSupport), settings_.ca.size,
-                                layout_, supportGrid_, settings_.densityRadius, reset);
+                                layout_, supportGrid_, settings_.densityRadius, reset,
+                                reset ? VoxelBox::of(settings_.ca.size) : content_);
       });
   imports.stateSupport = support.stateSupport;
   imports.pairSupport = support.pairSupport;

@@ -44,15 +44,20 @@ DensitySupportKernel::DensitySupportKernel(engine::GpuContext& context)
 
 void DensitySupportKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBuffer stateSupport, VkBuffer pairSupport,
                                   const GridSize& size, const BitLayout& layout, const SupportGrid& grid,
-                                  uint32_t kernelRadius, bool reset) const {
+                                  uint32_t kernelRadius, bool reset, const VoxelBox& region) const {
+  if (region.empty()) return;
   shared::SupportPush push{};
   push.size = {size.x, size.y, size.z, kernelRadius + 1};
   push.planes = {layout.wordsPerPlane, layout.rowsPerPlane, reset ? 1u : 0u, 0u};
   push.bricks = {grid.bricks.x, grid.bricks.y, grid.bricks.z, grid.edge};
+  // The bricks the region touches.
+  const glm::uvec3 first = region.min / grid.edge, last = (region.max - 1u) / grid.edge;
+  push.regionFirst = {first, 0u};
+  push.regionCount = {last - first + 1u, 0u};
   pipeline_.bind(cmd);
   engine::DescriptorWriter(pipeline_).texelBuffer(0, stateWords).buffer(1, stateSupport).buffer(2, pairSupport).push(cmd);
   pipeline_.push(cmd, push);
-  pipeline_.dispatch(cmd, static_cast<uint32_t>(grid.count()));
+  pipeline_.dispatch(cmd, push.regionCount.x * push.regionCount.y * push.regionCount.z);
 }
 
 }  // namespace clouds

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/gpu/pipeline.h"
+#include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/grid.h"
 
 namespace engine {
@@ -33,9 +34,12 @@ std::vector<uint32_t> supportCpu(const std::vector<float>& density, const GridSi
 class DensitySupportKernel {
  public:
   explicit DensitySupportKernel(engine::GpuContext& context);
-  // `stateWords`: a kCaUintTexels view of the state.
+  // `stateWords`: a kCaUintTexels view of the state. Only the bricks that
+  // `region` touches are computed; the others keep their flags (a cloud's
+  // content box, outside which the flags stay 0 after a first, whole pass).
   void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBuffer stateSupport, VkBuffer pairSupport, const GridSize& size,
-              const BitLayout& layout, const SupportGrid& grid, uint32_t kernelRadius, bool reset) const;
+              const BitLayout& layout, const SupportGrid& grid, uint32_t kernelRadius, bool reset,
+              const VoxelBox& region) const;
 
  private:
   engine::Pipeline pipeline_;
