@@ -12,7 +12,8 @@ class Image;
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
-// Compute storage writes before the next dispatch's storage reads and writes.
+// Compute storage writes before the next dispatch's storage reads, texel-view
+// reads and writes.
 void computeToComputeBarrier(VkCommandBuffer cmd);
 
 // A layout transition of `levels` mip levels from `baseLevel`, layer 0.

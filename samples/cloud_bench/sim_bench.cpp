@@ -208,7 +208,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   const clouds::DensitySupportKernel support(context);
   context.submitAndWait([&](VkCommandBuffer cmd) {
     support.record(cmd, state.words(0), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, true,
-                   clouds::VoxelBox::of(config.size));
+                   content);
     engine::computeToComputeBarrier(cmd);
     support.record(cmd, state.words(1), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, false,
                    content);
@@ -228,7 +228,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     return [&, kernelOf = &k, target = &into](VkCommandBuffer cmd, int i) {
       const clouds::DensitySmoothKernel::Pairs pairs{target->buffer.get(), target->texels.get(), supportTexels.get()};
       kernelOf->record(cmd, state.words(static_cast<uint32_t>(i) % 2), tapTexels.get(), pairs, grid, config.size, layout, kernel,
-                       precision, i == 0, i == 0 ? clouds::VoxelBox::of(config.size) : content);
+                       precision, i == 0, content);
     };
   };
   const OwnPairs pairs = pairBuffer("bench pairs");

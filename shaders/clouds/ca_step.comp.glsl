@@ -96,7 +96,7 @@ uvec4 fireCandidates(usamplerBuffer codes, uvec4 todo, uint stream, uint levels,
 // candidate). `firstWord` numbers the group's first word across the grid
 // without padding, `firstVoxel` its first voxel.
 void randomEvents(uvec4 needAct, uvec4 needHum, uvec4 needExt, uint here, uint firstWord, uint firstVoxel,
-                  inout uvec4 rAct, inout uvec4 rHum, inout uvec4 rExt) {
+                  out uvec4 rAct, out uvec4 rHum, out uvec4 rExt) {
   uint wordKey = pc.random.w;
   uvec4 words = firstWord + uvec4(0u, 1u, 2u, 3u);
   uvec4 codes = (here * kWordsPerGroup + uvec4(0u, 1u, 2u, 3u)) * 8u;  // each word's first code texel

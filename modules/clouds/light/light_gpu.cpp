@@ -40,11 +40,7 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkB
     push.size = {size.x, size.y, size.z, slice};
     pipeline_.push(cmd, push);
     pipeline_.dispatch(cmd, size[g.b], size[g.c]);
-    // The next slice reads this one through the texel view.
-    if (k + 1 < slices)
-      engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    if (k + 1 < slices) engine::computeToComputeBarrier(cmd);  // the next slice reads this one through the texel view
   }
 }
 

@@ -5,10 +5,6 @@
 #include "modules/clouds/sim/bit_packing.h"
 
 namespace clouds {
-namespace {
-
-
-}  // namespace
 
 CaStepInputs::CaStepInputs(engine::GpuContext& context, const CaConfig& config, const ProbabilityField& field,
                            const BitLayout& layout, const std::string& name)

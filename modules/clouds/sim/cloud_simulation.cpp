@@ -114,9 +114,8 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
       },
       [this, reset, state = current_](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         const DensitySmoothKernel::Pairs pairs{r.buffer(d.pairs), pairTexels_.get(), pairSupportTexels_.get()};
-        // Outside the content box the pairs stay (0, 0) once the first, whole smoothing has written them.
         kernels_.smooth.record(cmd, state_.words(state), kernelTapsTexels_.get(), pairs, supportGrid_, settings_.ca.size, layout_,
-                               kernel_, settings_.densityPrecision, reset, reset ? VoxelBox::of(settings_.ca.size) : content_);
+                               kernel_, settings_.densityPrecision, reset, content_);
       }).pairs;
   struct Support {
     engine::BufferHandle state, stateSupport, pairSupport;
@@ -129,10 +128,8 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
         d.pairSupport = b.write(imports.pairSupport, engine::Access::ComputeStorageWrite);
       },
       [this, reset, state = current_](const engine::PassResources& r, const Support& d, VkCommandBuffer cmd) {
-        // Outside the content box no cld comes within the kernel's reach: the flags stay 0 after the first, whole pass.
         kernels_.support.record(cmd, state_.words(state), r.buffer(d.stateSupport), r.buffer(d.pairSupport), settings_.ca.size,
-                                layout_, supportGrid_, settings_.densityRadius, reset,
-                                reset ? VoxelBox::of(settings_.ca.size) : content_);
+                                layout_, supportGrid_, settings_.densityRadius, reset, content_);
       });
   imports.stateSupport = support.stateSupport;
   imports.pairSupport = support.pairSupport;

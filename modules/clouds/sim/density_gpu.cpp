@@ -54,7 +54,8 @@ std::vector<float> kernelTapsData(const DensityKernel& kernel) {
 void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, const Pairs& pairs,
                                  const SupportGrid& grid, const GridSize& size, const BitLayout& layout,
                                  const DensityKernel& kernel, DensityPrecision precision, bool reset,
-                                 const VoxelBox& region) const {
+                                 const VoxelBox& content) const {
+  const VoxelBox region = reset ? VoxelBox::of(size) : content;
   if (region.empty()) return;
   shared::DensityPush push{};
   push.size = {size.x, size.y, size.z, layout.wordsPerRow};

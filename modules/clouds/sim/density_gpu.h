@@ -52,13 +52,13 @@ class DensitySmoothKernel {
   // VK_FORMAT_R32G32B32A32_SFLOAT view of kernelTapsData(kernel). The caller
   // declares the pass's access to the pair buffer as a sampled read and a
   // storage write, and to the support as a sampled read. `reset` starts the
-  // history: previous = current; it reads neither the pairs nor the support.
-  // Only the words (32 voxels along x) that `region` touches are smoothed;
-  // the pairs elsewhere keep what they hold (a cloud's content box, outside
-  // which the pairs stay (0, 0) after a first, whole smoothing).
+  // history: previous = current; it reads neither the pairs nor the support,
+  // and smooths the whole grid. Later runs smooth only the words (32 voxels
+  // along x) that `content` touches, the cloud's content box: outside it the
+  // pairs stay the (0, 0) the reset wrote.
   void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, const Pairs& pairs, const SupportGrid& grid,
               const GridSize& size, const BitLayout& layout, const DensityKernel& kernel, DensityPrecision precision,
-              bool reset, const VoxelBox& region) const;
+              bool reset, const VoxelBox& content) const;
 
  private:
   engine::Pipeline pipeline_;

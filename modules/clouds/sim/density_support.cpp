@@ -44,7 +44,8 @@ DensitySupportKernel::DensitySupportKernel(engine::GpuContext& context)
 
 void DensitySupportKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBuffer stateSupport, VkBuffer pairSupport,
                                   const GridSize& size, const BitLayout& layout, const SupportGrid& grid,
-                                  uint32_t kernelRadius, bool reset, const VoxelBox& region) const {
+                                  uint32_t kernelRadius, bool reset, const VoxelBox& content) const {
+  const VoxelBox region = reset ? VoxelBox::of(size) : content;
   if (region.empty()) return;
   shared::SupportPush push{};
   push.size = {size.x, size.y, size.z, kernelRadius + 1};

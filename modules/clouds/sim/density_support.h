@@ -34,12 +34,12 @@ std::vector<uint32_t> supportCpu(const std::vector<float>& density, const GridSi
 class DensitySupportKernel {
  public:
   explicit DensitySupportKernel(engine::GpuContext& context);
-  // `stateWords`: a kCaUintTexels view of the state. Only the bricks that
-  // `region` touches are computed; the others keep their flags (a cloud's
-  // content box, outside which the flags stay 0 after a first, whole pass).
+  // `stateWords`: a kCaUintTexels view of the state. A `reset` run computes
+  // every brick; later runs only the bricks that `content` (the cloud's
+  // content box) touches: outside it the flags stay the 0 the reset wrote.
   void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBuffer stateSupport, VkBuffer pairSupport, const GridSize& size,
               const BitLayout& layout, const SupportGrid& grid, uint32_t kernelRadius, bool reset,
-              const VoxelBox& region) const;
+              const VoxelBox& content) const;
 
  private:
   engine::Pipeline pipeline_;
