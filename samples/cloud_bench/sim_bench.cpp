@@ -192,8 +192,8 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   // Density: smoothing into the pairs and their upload to the sampled image (per CA step).
   constexpr uint32_t kRadius = 1;  // the default
   const clouds::DensityKernel kernel = clouds::DensityKernel::make(kRadius);
-  const engine::Buffer taps = engine::createStorageBuffer(context, clouds::kernelTapsData(kernel), "bench taps");
-  const auto tapTexels = engine::createBufferView(context, taps, VK_FORMAT_R32G32B32A32_SFLOAT, "bench tap texels");
+  const engine::Buffer weights = engine::createStorageBuffer(context, clouds::densityWeightsData(kernel), "bench weights");
+  const auto weightTexels = engine::createBufferView(context, weights, VK_FORMAT_R32G32B32A32_SFLOAT, "bench weight texels");
   const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
   // As CloudSimulation does: after a first, whole run, smoothing and upload
   // cover the content box (outside it the pairs stay (0, 0)).
@@ -227,7 +227,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   auto smoothing = [&](const clouds::DensitySmoothKernel& k, const OwnPairs& into) -> RecordFunction {
     return [&, kernelOf = &k, target = &into](VkCommandBuffer cmd, int i) {
       const clouds::DensitySmoothKernel::Pairs pairs{target->buffer.get(), target->texels.get(), supportTexels.get()};
-      kernelOf->record(cmd, state.words(static_cast<uint32_t>(i) % 2), tapTexels.get(), pairs, grid, config.size, layout, kernel,
+      kernelOf->record(cmd, state.words(static_cast<uint32_t>(i) % 2), weightTexels.get(), pairs, grid, config.size, layout, kernel,
                        precision, i == 0, content);
     };
   };

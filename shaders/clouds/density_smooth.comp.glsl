@@ -1,6 +1,6 @@
 #version 460
 // Dobashi et al. 2000's continuous density: cld smoothed by a field-function
-// kernel (weights and offsets from the host), 32 voxels (one state word) per
+// kernel (weights from the host), 32 voxels (one state word) per
 // invocation. Terms outside the grid are dropped: the air beyond the grid
 // holds no cloud. Mirrors smoothDensity(). The result becomes the `current`
 // half of each voxel's density pair; the old current becomes `previous`.
@@ -10,11 +10,20 @@
 
 layout(local_size_x = kDensityWorkgroupSize) in;
 
-// The state and the kernel through texel views (lavapipe: gathers, not
-// per-lane loops): the state as uint words, the kernel as vec4s, pc.kernel.x
-// class headers (first tap, tap count, weight), then tap offsets.
+// The kernel radius and the pair format are specialization constants, so the
+// taps unroll and only one format's stores are compiled. At 256^3 unrolling
+// took the smoothing to 0.68 of its time with the taps in a buffer, and one
+// format to 0.45: lavapipe runs both sides of a branch on a uniform value,
+// masking the inactive one, so the float stores had run beside the half ones.
+layout(constant_id = 0) const int kRadius = 1;
+layout(constant_id = 1) const uint kPairFormat = kPairHalf;
+const int kMaxD2 = kRadius * kRadius;  // the squared distances of the taps: 0 .. kMaxD2
+
+// The state and the weights through texel views (lavapipe: gathers, not
+// per-lane loops): the state as uint words, the weights as one vec4 per
+// squared distance (the weight in x; densityWeightsData).
 layout(set = 0, binding = 0) uniform usamplerBuffer words;
-layout(set = 0, binding = 1) uniform samplerBuffer kernel;
+layout(set = 0, binding = 1) uniform samplerBuffer weights;
 // The pairs are read (their old current becomes previous) through a uvec4
 // texel view of the buffer they are written to: each invocation fetches its
 // own texels before it stores them. Storage-buffer loads of them took a third
@@ -30,19 +39,20 @@ layout(set = 0, binding = 5) uniform usamplerBuffer oldSupport;
 layout(push_constant) uniform Push { DensityPush pc; };
 
 uint rowsPerPlane;
-const uint kCounterBits = 6u;  // counts up to 63: the largest class (radius 4) has 30 taps
+// Bits of a class's tap count: the largest class has 1, 6, 12, 30, 48 taps at radius 0 .. 4.
+const uint kCounterBits = kRadius == 0 ? 1u : kRadius == 1 ? 3u : uint(kRadius) + 2u;
 
 // Word `w` of row (y, z) of the cld plane (BitLayout::wordIndex); 0 outside the row.
 uint cldWord(int w, int y, int z) {
   if (w < 0 || uint(w) * 32u >= pc.size.x) return 0u;
   uint row = uint(z) * pc.size.y + uint(y);
-  return texelFetch(words, int(kPlaneCld * pc.kernel.y + ((uint(w) / 4u) * rowsPerPlane + row) * 4u + uint(w) % 4u)).x;
+  return texelFetch(words, int(kPlaneCld * pc.planes.x + ((uint(w) / 4u) * rowsPerPlane + row) * 4u + uint(w) % 4u)).x;
 }
 
 void main() {
   ivec3 size = ivec3(pc.size.xyz);
   uint realWords = caWordsPerRow(pc.size.x);
-  rowsPerPlane = pc.kernel.z;
+  rowsPerPlane = pc.planes.y;
   // One invocation per word of the region (words, layers, slices; the
   // pairs outside it keep what they hold), words fastest.
   uint id = gl_GlobalInvocationID.x;
@@ -53,7 +63,7 @@ void main() {
   int y = int(pc.regionFirst.y + id % count.y), z = int(pc.regionFirst.z + id / count.y);
   uint row = uint(z * size.y + y);
 
-  bool reset = pc.options.x != 0u;
+  bool reset = pc.planes.z != 0u;
   bool oldEmpty = !reset;
   if (!reset) {
     uint edge = pc.support.z;
@@ -62,39 +72,47 @@ void main() {
     for (uint bx = uint(w) * 32u / edge; bx <= lastX / edge; ++bx) oldEmpty = oldEmpty && texelFetch(oldSupport, int(brickRow + bx)).x == 0u;
   }
 
-  // Per distance class, count the cloudy taps of all 32 voxels at once in a
-  // bit-sliced counter (plane k holds bit k of each voxel's count), then add
-  // weight * count: a handful of word operations per tap instead of 32.
-  float sum[32];
-  [[unroll]] for (uint b = 0u; b < 32u; ++b) sum[b] = 0.0;
-  uint classes = pc.kernel.x;
-  for (uint c = 0u; c < classes; ++c) {
-    vec4 header = texelFetch(kernel, int(c));
-    uint first = uint(header.x), count = uint(header.y);
-    uint counter[kCounterBits];
-    [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) counter[k] = 0u;
-    for (uint t = first; t < first + count; ++t) {
-      ivec3 o = ivec3(texelFetch(kernel, int(classes + t)).xyz);
-      int ty = y + o.y, tz = z + o.z;
-      if (ty < 0 || tz < 0 || ty >= size.y || tz >= size.z) continue;
-      // The 32 bits at x + dx for this word's voxels, from the words around it.
-      uint current = cldWord(w, ty, tz);
-      uint bits = o.x == 0 ? current
-                : o.x > 0 ? (current >> uint(o.x)) | (cldWord(w + 1, ty, tz) << uint(32 - o.x))
-                          : (current << uint(-o.x)) | (cldWord(w - 1, ty, tz) >> uint(32 + o.x));
-      uint carry = bits;
-      [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) {
-        uint next = counter[k] & carry;
-        counter[k] ^= carry;
-        carry = next;
+  // Per squared distance d2 (a class of taps sharing a weight), count the
+  // cloudy taps of all 32 voxels at once in a bit-sliced counter (plane k
+  // holds bit k of each voxel's count): a handful of word operations per tap
+  // instead of 32. The taps are unrolled at compile time (kRadius), row by
+  // row, so each row's words are fetched once for all its taps.
+  uint counter[kMaxD2 + 1][kCounterBits];
+  [[unroll]] for (int d2 = 0; d2 <= kMaxD2; ++d2)
+    [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) counter[d2][k] = 0u;
+  [[unroll]] for (int oz = -kRadius; oz <= kRadius; ++oz)
+    [[unroll]] for (int oy = -kRadius; oy <= kRadius; ++oy) {
+      if (oy * oy + oz * oz > kMaxD2) continue;
+      int ty = y + oy, tz = z + oz;
+      bool inside = ty >= 0 && tz >= 0 && ty < size.y && tz < size.z;  // rows outside the grid count nothing
+      uint current = inside ? cldWord(w, ty, tz) : 0u;
+      uint after = inside ? cldWord(w + 1, ty, tz) : 0u, before = inside ? cldWord(w - 1, ty, tz) : 0u;
+      [[unroll]] for (int ox = -kRadius; ox <= kRadius; ++ox) {
+        int d2 = ox * ox + oy * oy + oz * oz;
+        if (d2 > kMaxD2) continue;
+        // The 32 bits at x + ox for this word's voxels.
+        uint carry = ox == 0 ? current
+                   : ox > 0 ? (current >> uint(ox)) | (after << uint(32 - ox))
+                            : (current << uint(-ox)) | (before >> uint(32 + ox));
+        [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) {
+          uint next = counter[d2][k] & carry;
+          counter[d2][k] ^= carry;
+          carry = next;
+        }
       }
     }
-    float weight = header.z;
+
+  // sum = weight * count over the classes in increasing distance, as the CPU
+  // sums them (a distance no tap has adds weight * 0, which changes no sum).
+  float sum[32];
+  [[unroll]] for (uint b = 0u; b < 32u; ++b) sum[b] = 0.0;
+  [[unroll]] for (int d2 = 0; d2 <= kMaxD2; ++d2) {
+    float weight = texelFetch(weights, d2).x;
     // Transposed 8 voxels at a time: byte j of `counts` is the count of voxel
     // b + 8 j (kCounterBits fits a byte); 0.93 of the time of a bit at a time.
     [[unroll]] for (uint b = 0u; b < 8u; ++b) {
       uint counts = 0u;
-      [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) counts |= ((counter[k] >> b) & 0x01010101u) << k;
+      [[unroll]] for (uint k = 0u; k < kCounterBits; ++k) counts |= ((counter[d2][k] >> b) & 0x01010101u) << k;
       [[unroll]] for (uint j = 0u; j < 4u; ++j) sum[b + 8u * j] += weight * float((counts >> (8u * j)) & 0xffu);
     }
   }
@@ -109,7 +127,7 @@ void main() {
   }
   bool fresh = reset || oldEmpty;  // nothing to read: the old current is 0 or gone
   float scale = pc.scale.x;
-  if (pc.options.y == kPairHalf) {
+  if (kPairFormat == kPairHalf) {
     [[unroll]] for (uint q = 0u; q < 8u; ++q) {
       uint at = base / 4u + q;
       uvec4 old = fresh ? uvec4(0u) : texelFetch(oldPairs, int(at));

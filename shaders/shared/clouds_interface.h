@@ -153,12 +153,12 @@ struct CaStepPush {
 // The result goes into a density pair (previous, current) per voxel, so the
 // temporal blend happens where the density is sampled.
 SHARED_CONST(uint, kDensityWorkgroupSize, 64u);
+// The pair formats (density_smooth.comp's constant_id 1, the blend's push constant).
 SHARED_CONST(uint, kPairHalf, 0u);   // pair stored as packHalf2x16 (rg16f)
 SHARED_CONST(uint, kPairFloat, 1u);  // pair stored as two floats (rg32f)
 struct DensityPush {
   uvec4 size;     // X, Y, Z, words per row (padded)
-  uvec4 kernel;   // distance classes, words per state plane, rows per plane, unused
-  uvec4 options;  // x: 1 to start the history (previous = current), y: pair format (kPairHalf, kPairFloat)
+  uvec4 planes;   // words per state plane, rows per plane, 1 to start the history (previous = current), unused
   vec4 scale;     // x: 1 / sum of the kernel weights
   uvec4 support;  // the pair support's bricks along x and y, its brick edge; w unused (SupportPush)
   uvec4 regionFirst;  // the words smoothed: first word, layer y, slice z; unused

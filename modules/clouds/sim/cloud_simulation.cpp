@@ -37,9 +37,9 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
       state_(context, layout_, name_ + " state"),
       stepInputs_(context, settings_.ca, field_, layout_, name_) {
   const GridSize& size = settings.ca.size;
-  const std::vector<float> taps = kernelTapsData(kernel_);
-  kernelTaps_ = engine::createStorageBuffer(context, taps, name_ + " density kernel");
-  kernelTapsTexels_ = engine::createBufferView(context, kernelTaps_, VK_FORMAT_R32G32B32A32_SFLOAT, kernelTaps_.name() + " texels");
+  kernelWeights_ = engine::createStorageBuffer(context, densityWeightsData(kernel_), name_ + " density weights");
+  kernelWeightTexels_ =
+      engine::createBufferView(context, kernelWeights_, VK_FORMAT_R32G32B32A32_SFLOAT, kernelWeights_.name() + " texels");
   pairs_ = engine::Buffer(context, {pairBufferBytes(size, settings.densityPrecision), kStorageUpload | kPairUsage},
                           name_ + " density pairs");
   pairTexels_ = engine::createBufferView(context, pairs_, kPairTexels, pairs_.name() + " texels");
@@ -114,7 +114,7 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
       },
       [this, reset, state = current_](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         const DensitySmoothKernel::Pairs pairs{r.buffer(d.pairs), pairTexels_.get(), pairSupportTexels_.get()};
-        kernels_.smooth.record(cmd, state_.words(state), kernelTapsTexels_.get(), pairs, supportGrid_, settings_.ca.size, layout_,
+        kernels_.smooth.record(cmd, state_.words(state), kernelWeightTexels_.get(), pairs, supportGrid_, settings_.ca.size, layout_,
                                kernel_, settings_.densityPrecision, reset, content_);
       }).pairs;
   struct Support {

@@ -115,8 +115,8 @@ class CloudSimulation {
   engine::ResourceState stateTracking_[2];
   uint32_t current_ = 0;
   CaStepInputs stepInputs_;
-  engine::Buffer kernelTaps_;
-  engine::DeviceHandle<VkBufferView> kernelTapsTexels_;
+  engine::Buffer kernelWeights_;
+  engine::DeviceHandle<VkBufferView> kernelWeightTexels_;
   engine::Buffer pairs_;  // one pair per voxel, x fastest
   engine::DeviceHandle<VkBufferView> pairTexels_;  // kPairTexels, what the smoothing reads the old pairs through
   engine::ResourceState pairsTracking_;

@@ -12,6 +12,7 @@ DensityKernel DensityKernel::make(uint32_t radius) {
     throw engine::InputError("density radius " + std::to_string(radius) + " exceeds the maximum of " +
                              std::to_string(kMaxRadius));
   DensityKernel kernel;
+  kernel.radius = radius;
   const int r = static_cast<int>(radius);
   const double effective = radius + 1.0;
   double sum = 0.0;

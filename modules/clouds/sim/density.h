@@ -26,6 +26,7 @@ struct KernelClass {
 };
 
 struct DensityKernel {
+  uint32_t radius = 0;
   std::vector<KernelTap> taps;       // sorted by distance
   std::vector<KernelClass> classes;  // by increasing distance
   float inverseWeightSum = 1.0f;

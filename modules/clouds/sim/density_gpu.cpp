@@ -36,22 +36,21 @@ uint32_t shaderFormat(DensityPrecision precision) {
 }  // namespace
 
 DensitySmoothKernel::DensitySmoothKernel(engine::GpuContext& context, std::span<const uint32_t> spirv)
-    : pipeline_(engine::createComputePipeline(context, {spirv.empty() ? "density_smooth" : "density_smooth (given SPIR-V)",
-                                                        spirv.empty() ? cloudShader("density_smooth.comp") : spirv,
-                                                        {shared::kDensityWorkgroupSize, 1, 1},
-                                                        sizeof(shared::DensityPush)})) {}
+    : pipelines_(context, {spirv.empty() ? "density_smooth" : "density_smooth (given SPIR-V)",
+                           spirv.empty() ? cloudShader("density_smooth.comp") : spirv,
+                           {shared::kDensityWorkgroupSize, 1, 1},
+                           sizeof(shared::DensityPush)}) {}
 
-std::vector<float> kernelTapsData(const DensityKernel& kernel) {
-  // The class headers (first tap, tap count, weight), then the taps' offsets.
-  std::vector<float> data;
-  for (const KernelClass& c : kernel.classes)
-    data.insert(data.end(), {static_cast<float>(c.firstTap), static_cast<float>(c.tapCount), c.weight, 0.0f});
-  for (const KernelTap& t : kernel.taps)
-    data.insert(data.end(), {static_cast<float>(t.dx), static_cast<float>(t.dy), static_cast<float>(t.dz), 0.0f});
+std::vector<float> densityWeightsData(const DensityKernel& kernel) {
+  std::vector<float> data(4 * (kernel.radius * kernel.radius + 1), 0.0f);
+  for (const KernelClass& c : kernel.classes) {
+    const KernelTap& tap = kernel.taps[c.firstTap];
+    data[4 * (tap.dx * tap.dx + tap.dy * tap.dy + tap.dz * tap.dz)] = c.weight;
+  }
   return data;
 }
 
-void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, const Pairs& pairs,
+void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView weights, const Pairs& pairs,
                                  const SupportGrid& grid, const GridSize& size, const BitLayout& layout,
                                  const DensityKernel& kernel, DensityPrecision precision, bool reset,
                                  const VoxelBox& content) const {
@@ -59,25 +58,26 @@ void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, V
   if (region.empty()) return;
   shared::DensityPush push{};
   push.size = {size.x, size.y, size.z, layout.wordsPerRow};
-  push.kernel = {static_cast<uint32_t>(kernel.classes.size()), layout.wordsPerPlane, layout.rowsPerPlane, 0u};
-  push.options = {reset ? 1u : 0u, shaderFormat(precision), 0u, 0u};
+  push.planes = {layout.wordsPerPlane, layout.rowsPerPlane, reset ? 1u : 0u, 0u};
   push.scale = {kernel.inverseWeightSum, 0.0f, 0.0f, 0.0f};
   push.support = {grid.bricks.x, grid.bricks.y, grid.edge, 0u};
   const uint32_t firstWord = region.min.x / 32, words = (region.max.x + 31) / 32 - firstWord;
   push.regionFirst = {firstWord, region.min.y, region.min.z, 0u};
   push.regionCount = {words, region.max.y - region.min.y, region.max.z - region.min.z, 0u};
-  pipeline_.bind(cmd);
+  // What the shader fixes, in its constant_id order.
+  const engine::Pipeline& pipeline = pipelines_.get({kernel.radius, shaderFormat(precision)});
+  pipeline.bind(cmd);
   // The pair buffer is bound under both element types; the shader uses one.
-  engine::DescriptorWriter(pipeline_)
+  engine::DescriptorWriter(pipeline)
       .texelBuffer(0, stateWords)
-      .texelBuffer(1, taps)
+      .texelBuffer(1, weights)
       .buffer(2, pairs.buffer)
       .buffer(3, pairs.buffer)
       .texelBuffer(4, pairs.texels)
       .texelBuffer(5, pairs.support)
       .push(cmd);
-  pipeline_.push(cmd, push);
-  pipeline_.dispatch(cmd, push.regionCount.x * push.regionCount.y * push.regionCount.z);
+  pipeline.push(cmd, push);
+  pipeline.dispatch(cmd, push.regionCount.x * push.regionCount.y * push.regionCount.z);
 }
 
 DensityBlendKernel::DensityBlendKernel(engine::GpuContext& context)

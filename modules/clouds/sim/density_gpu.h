@@ -7,6 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include "engine/gpu/pipeline.h"
+#include "engine/gpu/pipeline_variants.h"
 #include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/density.h"
 #include "modules/clouds/sim/density_support.h"
@@ -37,7 +38,8 @@ inline constexpr VkBufferUsageFlags kPairUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_
 class DensitySmoothKernel {
  public:
   // `spirv`: another build of density_smooth.comp instead of the embedded one
-  // (a benchmark comparing variants), with the same bindings and push constants.
+  // (a benchmark comparing variants), with the same bindings, push constants
+  // and specialization constants (0: the kernel radius, 1: the pair format).
   explicit DensitySmoothKernel(engine::GpuContext& context, std::span<const uint32_t> spirv = {});
   // The pairs' own buffer and the views the smoothing reads through.
   struct Pairs {
@@ -48,24 +50,27 @@ class DensitySmoothKernel {
     // (0, 0), are not read, and are written only where the new density is not 0.
     VkBufferView support = VK_NULL_HANDLE;
   };
-  // `stateWords`: a kCaUintTexels view of the state; `taps`: a
-  // VK_FORMAT_R32G32B32A32_SFLOAT view of kernelTapsData(kernel). The caller
+  // `stateWords`: a kCaUintTexels view of the state; `weights`: a
+  // VK_FORMAT_R32G32B32A32_SFLOAT view of densityWeightsData(kernel). The caller
   // declares the pass's access to the pair buffer as a sampled read and a
   // storage write, and to the support as a sampled read. `reset` starts the
   // history: previous = current; it reads neither the pairs nor the support,
   // and smooths the whole grid. Later runs smooth only the words (32 voxels
   // along x) that `content` touches, the cloud's content box: outside it the
   // pairs stay the (0, 0) the reset wrote.
-  void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView taps, const Pairs& pairs, const SupportGrid& grid,
+  void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBufferView weights, const Pairs& pairs, const SupportGrid& grid,
               const GridSize& size, const BitLayout& layout, const DensityKernel& kernel, DensityPrecision precision,
               bool reset, const VoxelBox& content) const;
 
  private:
-  engine::Pipeline pipeline_;
+  // One per kernel radius and pair format (specialization constants: the
+  // shader unrolls the kernel's taps and compiles one format's stores).
+  engine::PipelineVariants<engine::ComputePipelineDesc> pipelines_;
 };
 
-// The kernel as the shader reads it: vec4 class headers, then vec4 tap offsets.
-std::vector<float> kernelTapsData(const DensityKernel& kernel);
+// The kernel's weights as the smoothing reads them: a vec4 per squared
+// distance 0 .. radius^2, the weight of its class in x (0 where no tap lies).
+std::vector<float> densityWeightsData(const DensityKernel& kernel);
 
 class DensityBlendKernel {
  public:
