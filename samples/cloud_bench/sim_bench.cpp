@@ -269,7 +269,8 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
       engine::createBufferView(context, naive[1], VK_FORMAT_R32_UINT, "naive 1 texels")};
   const auto naiveCodeTexels = engine::createBufferView(context, naiveCodes, VK_FORMAT_R32_UINT, "naive code texels");
   const engine::Pipeline naivePipeline = engine::createComputePipeline(
-      context, {"ca_naive", benchShader("ca_naive.comp"), {clouds::shared::kBenchWorkgroupSize, 1, 1}, sizeof(clouds::shared::NaiveCaPush)});
+      context, {"ca_naive", benchShader("ca_naive.comp"), {clouds::shared::kBenchWorkgroupSize, 1, 1},
+                sizeof(clouds::shared::NaiveCaPush), {static_cast<uint32_t>(config.rule)}});
   const uint32_t naiveStart = stepIndex;
   auto recordNaive = [&](VkCommandBuffer cmd, int i) {
     const auto from = static_cast<uint32_t>(i % 2);
@@ -281,7 +282,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
         .push(cmd);
     const uint32_t t = naiveStart + static_cast<uint32_t>(i);
     const uint32_t stepKey = clouds::shared::caStepKey(config.seed, t);
-    naivePipeline.push(cmd, clouds::shared::NaiveCaPush{{edge, edge, edge, static_cast<uint32_t>(config.rule)},
+    naivePipeline.push(cmd, clouds::shared::NaiveCaPush{{edge, edge, edge, 0u},
                                                       {stepKey, config.extinctionDelay, clouds::shared::caWordKey(stepKey), 0u},
                                                       {field.humUnit, field.actUnit, field.extUnit, field.packedLevels()}});
     naivePipeline.dispatch(cmd, static_cast<uint32_t>(config.size.voxels()));

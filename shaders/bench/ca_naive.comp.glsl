@@ -11,6 +11,10 @@ layout(set = 0, binding = 0) uniform usamplerBuffer stateIn;
 layout(set = 0, binding = 1) writeonly buffer StateOut { uint stateOut[]; };
 layout(set = 0, binding = 2) uniform usamplerBuffer codes;  // growth | extinction << 8, per voxel
 layout(push_constant) uniform Push { NaiveCaPush pc; };
+// The rule is a specialization constant, as in the packed step: lavapipe runs
+// both sides of a branch on a uniform value (the inactive one masked), so a
+// rule read from push constants would also fetch the other rules' neighbours.
+layout(constant_id = 0) const uint kRule = kRuleFan2014;
 
 ivec3 size;
 
@@ -21,13 +25,12 @@ uint cell(ivec3 p) {
 
 // OR of bit `b` over the rule's neighbours.
 bool neighbourhood(ivec3 p, uint b) {
-  uint rule = pc.size.w;
   uint f = cell(p + ivec3(1, 0, 0)) | cell(p + ivec3(-1, 0, 0)) | cell(p + ivec3(0, -1, 0));
-  if (rule == kRuleFan2014) {
+  if (kRule == kRuleFan2014) {
     f |= cell(p + ivec3(0, 0, -1));
   } else {
     f |= cell(p + ivec3(0, 1, 0)) | cell(p + ivec3(0, 0, -1));
-    if (rule == kRuleDobashi)
+    if (kRule == kRuleDobashi)
       f |= cell(p + ivec3(0, 0, 1)) | cell(p + ivec3(2, 0, 0)) | cell(p + ivec3(-2, 0, 0)) | cell(p + ivec3(0, 0, 2)) |
            cell(p + ivec3(0, 0, -2)) | cell(p + ivec3(0, -2, 0));
   }

@@ -205,7 +205,7 @@ struct CopyBaselinePush {
   uvec4 counts;  // uvec4s written, whole reads per write (folded), invocations reading one more, unused
 };
 struct NaiveCaPush {
-  uvec4 size;        // X, Y, Z, rule
+  uvec4 size;        // X, Y, Z, unused (the rule is a specialization constant)
   uvec4 random;      // step key, T_ext, word key, unused
   uvec4 thresholds;  // per code unit: hum, act, ext; candidate levels as in CaStepPush
 };
