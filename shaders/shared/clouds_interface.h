@@ -153,7 +153,7 @@ struct CaStepPush {
 // The result goes into a density pair (previous, current) per voxel, so the
 // temporal blend happens where the density is sampled.
 SHARED_CONST(uint, kDensityWorkgroupSize, 64u);
-// The pair formats (density_smooth.comp's constant_id 1, the blend's push constant).
+// The pair formats (density_smooth.comp's constant_id 1, density_blend.comp's 0).
 SHARED_CONST(uint, kPairHalf, 0u);   // pair stored as packHalf2x16 (rg16f)
 SHARED_CONST(uint, kPairFloat, 1u);  // pair stored as two floats (rg32f)
 struct DensityPush {
@@ -180,7 +180,7 @@ struct SupportPush {
 // Blending a density pair into one density (tools, tests, host engines).
 SHARED_CONST(uint, kBlendWorkgroupSize, 64u);
 struct BlendPush {
-  uvec4 size;   // voxels, pair format, X, pair row length (X padded to whole words)
+  uvec4 size;   // voxels, unused (the pair format is a specialization constant), X, pair row length (X padded to whole words)
   vec4 blend;   // x: fraction of the step interval elapsed (0: previous state, 1: current)
 };
 

@@ -81,19 +81,19 @@ void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, V
 }
 
 DensityBlendKernel::DensityBlendKernel(engine::GpuContext& context)
-    : pipeline_(engine::createComputePipeline(context, {"density_blend", cloudShader("density_blend.comp"),
-                                                        {shared::kBlendWorkgroupSize, 1, 1},
-                                                        sizeof(shared::BlendPush)})) {}
+    : pipelines_(context, {"density_blend", cloudShader("density_blend.comp"), {shared::kBlendWorkgroupSize, 1, 1},
+                           sizeof(shared::BlendPush)}) {}
 
 void DensityBlendKernel::record(VkCommandBuffer cmd, VkBuffer pairs, VkBuffer density, const GridSize& size,
                                 DensityPrecision precision, float a) const {
   shared::BlendPush push{};
-  push.size = {static_cast<uint32_t>(size.voxels()), shaderFormat(precision), size.x, pairRowLength(size)};
+  push.size = {static_cast<uint32_t>(size.voxels()), 0u, size.x, pairRowLength(size)};
   push.blend = {a, 0.0f, 0.0f, 0.0f};
-  pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_).buffer(0, pairs).buffer(1, pairs).buffer(2, density).push(cmd);
-  pipeline_.push(cmd, push);
-  pipeline_.dispatch(cmd, static_cast<uint32_t>(size.voxels()));
+  const engine::Pipeline& pipeline = pipelines_.get({shaderFormat(precision)});
+  pipeline.bind(cmd);
+  engine::DescriptorWriter(pipeline).buffer(0, pairs).buffer(1, pairs).buffer(2, density).push(cmd);
+  pipeline.push(cmd, push);
+  pipeline.dispatch(cmd, static_cast<uint32_t>(size.voxels()));
 }
 
 }  // namespace clouds

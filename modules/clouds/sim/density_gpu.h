@@ -80,7 +80,7 @@ class DensityBlendKernel {
               float a) const;
 
  private:
-  engine::Pipeline pipeline_;
+  engine::PipelineVariants<engine::ComputePipelineDesc> pipelines_;  // one per pair format
 };
 
 }  // namespace clouds
