@@ -170,11 +170,11 @@ struct DensityPush {
 // the current or the previous state; the smoothed density is 0 elsewhere.
 SHARED_CONST(uint, kSupportWorkgroupSize, 64u);
 struct SupportPush {
-  uvec4 size;     // X, Y, Z, margin in voxels (kernel radius + 1)
+  uvec4 size;     // X, Y, Z, unused
   uvec4 planes;   // words per state plane, rows per plane, 1 to start the history, unused
-  uvec4 bricks;   // brick counts X, Y, Z, brick edge in voxels
-  uvec4 regionFirst;  // the bricks computed: first brick x, y, z; unused (the others keep their flags)
-  uvec4 regionCount;  // their count along x, y, z; unused
+  uvec4 bricks;   // brick counts X, Y, Z, unused (the count along x, the edge and the margin are specialization constants)
+  uvec4 regionFirst;  // the rows of bricks computed (every brick along x): unused, first brick y, z, unused
+  uvec4 regionCount;  // their count: unused, along y, z, unused (the other rows keep their flags)
 };
 
 // Blending a density pair into one density (tools, tests, host engines).

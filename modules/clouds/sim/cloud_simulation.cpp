@@ -51,8 +51,10 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
   supportGrid_ = SupportGrid::of(size);
   const VkDeviceSize supportBytes = supportGrid_.count() * sizeof(uint32_t);
   stateSupport_ = engine::Buffer(context, {supportBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, name_ + " state support");
-  // The ray march reads the pair support through a texel view.
-  pairSupport_ = engine::Buffer(context, {supportBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
+  // The ray march reads the pair support through a texel view (tests read it back).
+  pairSupport_ = engine::Buffer(context,
+                                {supportBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
                                 name_ + " pair support");
   pairSupportTexels_ = engine::createBufferView(context, pairSupport_, VK_FORMAT_R32_UINT, pairSupport_.name() + " texels");
   const CaState start = initial ? *initial : initialState(settings.ca, field_);
@@ -193,6 +195,8 @@ CaState CloudSimulation::readState() {
 }
 
 std::vector<glm::vec2> CloudSimulation::readPairs() { return decodePairs(engine::readBuffer(context_, pairs_), pairRowLength(settings_.ca.size)); }
+
+std::vector<uint32_t> CloudSimulation::readPairSupport() { return engine::readBufferAs<uint32_t>(context_, pairSupport_); }
 
 std::vector<glm::vec2> CloudSimulation::readPairImage() {
   return decodePairs(engine::readImage(context_, pairImage_, pairImageTracking_.layout), settings_.ca.size.x);

@@ -86,6 +86,8 @@ class CloudSimulation {
   std::vector<glm::vec2> readPairs();
   // The pairs as the sampled image holds them (what consumers see), x fastest.
   std::vector<glm::vec2> readPairImage();
+  // The pair support's flags, one per brick (SupportGrid's x-fastest order).
+  std::vector<uint32_t> readPairSupport();
 
  private:
   // The cloud's persistent resources in one graph, imported once.

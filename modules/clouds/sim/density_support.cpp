@@ -38,9 +38,8 @@ std::vector<uint32_t> supportCpu(const std::vector<float>& density, const GridSi
 }
 
 DensitySupportKernel::DensitySupportKernel(engine::GpuContext& context)
-    : pipeline_(engine::createComputePipeline(context, {"density_support", cloudShader("density_support.comp"),
-                                                        {shared::kSupportWorkgroupSize, 1, 1},
-                                                        sizeof(shared::SupportPush)})) {}
+    : pipelines_(context, {"density_support", cloudShader("density_support.comp"), {shared::kSupportWorkgroupSize, 1, 1},
+                           sizeof(shared::SupportPush)}) {}
 
 void DensitySupportKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, VkBuffer stateSupport, VkBuffer pairSupport,
                                   const GridSize& size, const BitLayout& layout, const SupportGrid& grid,
@@ -48,17 +47,20 @@ void DensitySupportKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, 
   const VoxelBox region = reset ? VoxelBox::of(size) : content;
   if (region.empty()) return;
   shared::SupportPush push{};
-  push.size = {size.x, size.y, size.z, kernelRadius + 1};
+  push.size = {size.x, size.y, size.z, 0u};
   push.planes = {layout.wordsPerPlane, layout.rowsPerPlane, reset ? 1u : 0u, 0u};
-  push.bricks = {grid.bricks.x, grid.bricks.y, grid.bricks.z, grid.edge};
-  // The bricks the region touches.
+  push.bricks = {grid.bricks.x, grid.bricks.y, grid.bricks.z, 0u};
+  // The rows of bricks the region touches (each computed along the whole x axis).
   const glm::uvec3 first = region.min / grid.edge, last = (region.max - 1u) / grid.edge;
-  push.regionFirst = {first, 0u};
-  push.regionCount = {last - first + 1u, 0u};
-  pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_).texelBuffer(0, stateWords).buffer(1, stateSupport).buffer(2, pairSupport).push(cmd);
-  pipeline_.push(cmd, push);
-  pipeline_.dispatch(cmd, push.regionCount.x * push.regionCount.y * push.regionCount.z);
+  push.regionFirst = {0u, first.y, first.z, 0u};
+  push.regionCount = {0u, last.y - first.y + 1u, last.z - first.z + 1u, 0u};
+  // What the shader fixes, in its constant_id order: a row's words are ORed eight at a time.
+  const uint32_t chunkWords = std::min(shared::caWordsPerRow(size.x), 8u);
+  const engine::Pipeline& pipeline = pipelines_.get({chunkWords, grid.bricks.x, grid.edge, kernelRadius + 1});
+  pipeline.bind(cmd);
+  engine::DescriptorWriter(pipeline).texelBuffer(0, stateWords).buffer(1, stateSupport).buffer(2, pairSupport).push(cmd);
+  pipeline.push(cmd, push);
+  pipeline.dispatch(cmd, push.regionCount.y * push.regionCount.z);
 }
 
 }  // namespace clouds

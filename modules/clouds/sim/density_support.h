@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/gpu/pipeline.h"
+#include "engine/gpu/pipeline_variants.h"
 #include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/grid.h"
 
@@ -35,14 +36,16 @@ class DensitySupportKernel {
  public:
   explicit DensitySupportKernel(engine::GpuContext& context);
   // `stateWords`: a kCaUintTexels view of the state. A `reset` run computes
-  // every brick; later runs only the bricks that `content` (the cloud's
-  // content box) touches: outside it the flags stay the 0 the reset wrote.
+  // every brick; later runs only the rows of bricks (along x) that `content`
+  // (the cloud's content box) touches: outside them the flags stay the 0 the
+  // reset wrote.
   void record(VkCommandBuffer cmd, VkBufferView stateWords, VkBuffer stateSupport, VkBuffer pairSupport, const GridSize& size,
               const BitLayout& layout, const SupportGrid& grid, uint32_t kernelRadius, bool reset,
               const VoxelBox& content) const;
 
  private:
-  engine::Pipeline pipeline_;
+  // One per grid shape along x and kernel radius (specialization constants).
+  engine::PipelineVariants<engine::ComputePipelineDesc> pipelines_;
 };
 
 }  // namespace clouds
