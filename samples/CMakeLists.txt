@@ -26,7 +26,8 @@ target_link_libraries(cloudsim PRIVATE clouds CLI11::CLI11)
 vkclouds_warnings(cloudsim)
 
 # cloud_bench: timings with same-run baselines.
-add_executable(cloud_bench cloud_bench/main.cpp cloud_bench/code_traffic.cpp cloud_bench/frame_bench.cpp cloud_bench/gpu_timing.cpp cloud_bench/sim_bench.cpp)
+add_executable(cloud_bench cloud_bench/main.cpp cloud_bench/code_traffic.cpp cloud_bench/comparison.cpp cloud_bench/density_bench.cpp
+  cloud_bench/frame_bench.cpp cloud_bench/gpu_timing.cpp cloud_bench/sim_bench.cpp)
 vkclouds_embed_shaders(cloud_bench FUNCTION bench::benchShader SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/bench/copy_baseline.comp.glsl
   ${PROJECT_SOURCE_DIR}/shaders/bench/ca_naive.comp.glsl)

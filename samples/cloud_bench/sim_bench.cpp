@@ -1,26 +1,18 @@
 #include "samples/cloud_bench/sim_bench.h"
 
-#include <cstring>
-#include <fstream>
-#include <iterator>
-
-#include "engine/gpu/barriers.h"
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/buffer_view.h"
 #include "engine/gpu/descriptors.h"
-#include "engine/gpu/image.h"
 #include "engine/gpu/transfer.h"
-#include "engine/scene/input_error.h"
 #include "modules/clouds/sim/bit_packing.h"
 #include "modules/clouds/sim/ca_cpu.h"
 #include "modules/clouds/sim/ca_gpu.h"
 #include "modules/clouds/sim/ca_inputs.h"
 #include "modules/clouds/sim/ca_state_buffers.h"
-#include "modules/clouds/sim/density_gpu.h"
-#include "modules/clouds/sim/density_support.h"
 #include "modules/clouds/sim/density.h"
 #include "samples/cloud_bench/bench_shaders.h"
 #include "samples/cloud_bench/code_traffic.h"
+#include "samples/cloud_bench/density_bench.h"
 #include "shared/clouds_interface.h"
 
 namespace bench {
@@ -54,27 +46,6 @@ clouds::CaState fromNaive(const std::vector<uint32_t>& words, const clouds::Grid
     s.timer[v] = static_cast<uint8_t>(words[v] >> 8);
   }
   return s;
-}
-
-std::vector<uint32_t> readSpirvFile(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw engine::InputError("cannot open the SPIR-V file '" + file + "'");
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.empty() || bytes.size() % 4 != 0)
-    throw engine::InputError("'" + file + "' is not SPIR-V (" + std::to_string(bytes.size()) +
-                             " bytes, not a whole number of 32-bit words)");
-  std::vector<uint32_t> words(bytes.size() / 4);
-  std::memcpy(words.data(), bytes.data(), bytes.size());
-  if (words[0] != 0x07230203u) throw engine::InputError("'" + file + "' is not SPIR-V (bad magic number)");
-  return words;
-}
-
-// Rounds of a comparison: warm-up runs, then twice the timed runs of a kernel alone.
-constexpr int kWarmup = 2;
-
-// The comparison of `file`'s kernel (times[1]) with the built-in one (times[0]).
-Comparison compared(const std::string& file, const std::vector<std::vector<double>>& times, bool agrees) {
-  return {file, summarise(times[1]), summarise(times[0]), medianRatio(times[1], times[0]), agrees};
 }
 
 }  // namespace
@@ -177,9 +148,9 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
     const clouds::CaStatePair pairs[2] = {statePair(context, developed, layout, "built-in step"),
                                           statePair(context, developed, layout, "compared step")};
     const std::vector<std::vector<double>> times = timeGpuRounds(
-        recorder, kWarmup, comparedRounds,
+        recorder, kComparisonWarmup, comparedRounds,
         {steppingOwnPair(step, pairs[0], config, field), steppingOwnPair(variant, pairs[1], config, field)});
-    const int last = (kWarmup + comparedRounds) % 2;  // the buffer the last run wrote
+    const int last = (kComparisonWarmup + comparedRounds) % 2;  // the buffer the last run wrote
     result.comparedStep = compared(options.compareStep, times, engine::readBufferAs<uint32_t>(context, pairs[0].buffer(last)) ==
                                                                    engine::readBufferAs<uint32_t>(context, pairs[1].buffer(last)));
   }
@@ -189,71 +160,11 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   result.copyBaseline.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordCopy).cpuMs;
   result.storageCopyBaseline.cpuMs = timeGpu(recorder, 0, options.gpuIterations, recordStorageCopy).cpuMs;
 
-  // Density: smoothing into the pairs and their upload to the sampled image (per CA step).
-  constexpr uint32_t kRadius = 1;  // the default
-  const clouds::DensityKernel kernel = clouds::DensityKernel::make(kRadius);
-  const engine::Buffer weights = engine::createStorageBuffer(context, clouds::densityWeightsData(kernel), "bench weights");
-  const auto weightTexels = engine::createBufferView(context, weights, VK_FORMAT_R32G32B32A32_SFLOAT, "bench weight texels");
-  const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
-  // As CloudSimulation does: after a first, whole run, smoothing and upload
-  // cover the content box (outside it the pairs stay (0, 0)).
-  const clouds::VoxelBox content = clouds::simulationContent(config, field, initial, kRadius);
-  // The pair support of the last two states, as the simulation's support pass
-  // leaves it for the next smoothing: it covers both halves of every pair below.
-  const clouds::SupportGrid grid = clouds::SupportGrid::of(config.size);
-  const engine::Buffer stateSupport(context, {grid.count() * 4, kStorage}, "bench state support");
-  const engine::Buffer pairSupport(context, {grid.count() * 4, kStorage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
-                                   "bench pair support");
-  const auto supportTexels = engine::createBufferView(context, pairSupport, VK_FORMAT_R32_UINT, "bench pair support texels");
-  const clouds::DensitySupportKernel support(context);
-  context.submitAndWait([&](VkCommandBuffer cmd) {
-    support.record(cmd, state.words(0), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, true,
-                   content);
-    engine::computeToComputeBarrier(cmd);
-    support.record(cmd, state.words(1), stateSupport.get(), pairSupport.get(), config.size, layout, grid, kRadius, false,
-                   content);
-  });
-  // Pair buffers (written by the smoothing, read back through a texel view); run i
-  // smooths state i % 2, the last two states in turn, as consecutive steps do.
-  struct OwnPairs {
-    engine::Buffer buffer;
-    engine::DeviceHandle<VkBufferView> texels;
-  };
-  auto pairBuffer = [&](const std::string& name) {
-    engine::Buffer buffer(context, {clouds::pairBufferBytes(config.size, precision), kStorage | clouds::kPairUsage}, name);
-    auto texels = engine::createBufferView(context, buffer, clouds::kPairTexels, name + " texels");
-    return OwnPairs{std::move(buffer), std::move(texels)};
-  };
-  auto smoothing = [&](const clouds::DensitySmoothKernel& k, const OwnPairs& into) -> RecordFunction {
-    return [&, kernelOf = &k, target = &into](VkCommandBuffer cmd, int i) {
-      const clouds::DensitySmoothKernel::Pairs pairs{target->buffer.get(), target->texels.get(), supportTexels.get()};
-      kernelOf->record(cmd, state.words(static_cast<uint32_t>(i) % 2), weightTexels.get(), pairs, grid, config.size, layout, kernel,
-                       precision, i == 0, content);
-    };
-  };
-  const OwnPairs pairs = pairBuffer("bench pairs");
-  const engine::Image pairImage(context, engine::ImageDesc::image3D({edge, edge, edge}, clouds::pairFormat(precision),
-                                                                   VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT),
-                                "bench pair image");
-  const clouds::DensitySmoothKernel smooth(context);
-  result.gpuDensity = timeGpu(recorder, 2, options.gpuIterations, smoothing(smooth, pairs));
-  if (!options.compareDensity.empty()) {
-    // The given smoothing and the built-in one, each into its own pairs.
-    const clouds::DensitySmoothKernel variant(context, readSpirvFile(options.compareDensity));
-    const OwnPairs own[2] = {pairBuffer("built-in pairs"), pairBuffer("compared pairs")};
-    const std::vector<std::vector<double>> times =
-        timeGpuRounds(recorder, kWarmup, comparedRounds, {smoothing(smooth, own[0]), smoothing(variant, own[1])});
-    result.comparedDensity = compared(options.compareDensity, times, engine::readBufferAs<uint32_t>(context, own[0].buffer) ==
-                                                                         engine::readBufferAs<uint32_t>(context, own[1].buffer));
-  }
-  context.submitAndWait([&](VkCommandBuffer cmd) {
-    engine::imageBarrier(cmd, pairImage, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  });
-  result.gpuUpload = timeGpu(recorder, 2, options.gpuIterations, [&](VkCommandBuffer cmd, int) {
-    const VkBufferImageCopy region = clouds::pairUploadRegion(config.size, precision, content);
-    vkCmdCopyBufferToImage(cmd, pairs.buffer.get(), pairImage.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-  });
+  const DensityBenchResult density = benchmarkDensity(context, recorder, {config, field, initial, state, layout},
+                                                     options.gpuIterations, comparedRounds, options.compareDensity);
+  result.gpuDensity = density.smoothing;
+  result.gpuUpload = density.upload;
+  result.comparedDensity = density.compared;
 
   // Baseline 2: one word per voxel, one invocation per voxel, stepped in
   // rounds with the packed step from the same state; the two must agree.
@@ -317,6 +228,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
       cpu.step(a, b, stepIndex + static_cast<uint32_t>(i));
       std::swap(a, b);
     });
+    const clouds::DensityKernel kernel = clouds::DensityKernel::make(kBenchDensityRadius);
     result.cpuDensity = timeCpu(0, iterations, [&](int) { clouds::smoothDensity(a, kernel); });
   }
   return result;

@@ -4,18 +4,10 @@
 #include <string>
 
 #include "engine/gpu/context.h"
+#include "samples/cloud_bench/comparison.h"
 #include "samples/cloud_bench/gpu_timing.h"
 
 namespace bench {
-
-// A variant kernel (given as SPIR-V) timed against the built-in one in
-// alternation, each on its own copy of the same input.
-struct Comparison {
-  std::string file;        // empty: not measured
-  Timing compared, builtIn;
-  double comparedOverBuiltIn = 0.0;  // median of per-round ratios
-  bool agrees = false;               // the same results after the rounds
-};
 
 struct SimBenchResult {
   uint32_t size = 0;           // cube edge
