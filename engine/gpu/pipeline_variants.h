@@ -20,6 +20,11 @@ class PipelineVariants {
   // SPIR-V is copied: pipelines are created later, when the caller's words
   // may be gone.
   PipelineVariants(GpuContext& context, Desc base) : context_(context), base_(std::move(base)) { keepCode(base_); }
+  // base_'s spans point into code_: a copy would share the original's words.
+  // A move keeps them (a vector's move keeps its storage); a moved-from object must not create pipelines.
+  PipelineVariants(const PipelineVariants&) = delete;
+  PipelineVariants& operator=(const PipelineVariants&) = delete;
+  PipelineVariants(PipelineVariants&&) noexcept = default;
 
   const Pipeline& get(const std::vector<uint32_t>& constants) const {
     auto found = variants_.find(constants);

@@ -17,7 +17,7 @@ DensityBenchResult benchmarkDensity(engine::GpuContext& context, engine::FrameRe
   DensityBenchResult result;
   const clouds::DensityKernel kernel = clouds::DensityKernel::make(kBenchDensityRadius);
   const engine::Buffer weights = engine::createStorageBuffer(context, clouds::densityWeightsData(kernel), "bench weights");
-  const auto weightTexels = engine::createBufferView(context, weights, VK_FORMAT_R32G32B32A32_SFLOAT, "bench weight texels");
+  const auto weightTexels = engine::createBufferView(context, weights, VK_FORMAT_R32_SFLOAT, "bench weight texels");
   const clouds::DensityPrecision precision = clouds::DensityPrecision::Half;
   // As CloudSimulation does: after a first, whole run, smoothing and upload
   // cover the content box (outside it the pairs stay (0, 0)).

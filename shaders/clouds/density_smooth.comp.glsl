@@ -20,8 +20,8 @@ layout(constant_id = 1) const uint kPairFormat = kPairHalf;
 const int kMaxD2 = kRadius * kRadius;  // the squared distances of the taps: 0 .. kMaxD2
 
 // The state and the weights through texel views (lavapipe: gathers, not
-// per-lane loops): the state as uint words, the weights as one vec4 per
-// squared distance (the weight in x; densityWeightsData).
+// per-lane loops): the state as uint words, the weights as one float per
+// squared distance (densityWeightsData).
 layout(set = 0, binding = 0) uniform usamplerBuffer words;
 layout(set = 0, binding = 1) uniform samplerBuffer weights;
 // The pairs are read (their old current becomes previous) through a uvec4

@@ -37,9 +37,9 @@ uint bitRange(int first, int last) {
 
 void main() {
   uint id = gl_GlobalInvocationID.x;
-  uvec2 count = pc.regionCount.yz;
+  uvec2 count = pc.rows.zw;
   if (id >= count.x * count.y) return;
-  ivec2 b = ivec2(pc.regionFirst.yz + uvec2(id % count.x, id / count.x));  // the brick row's y and z
+  ivec2 b = ivec2(pc.rows.xy + uvec2(id % count.x, id / count.x));  // the brick row's y and z
   ivec2 size = ivec2(pc.size.yz);
   int edge = int(kEdge);
   ivec2 lo = max(b * edge - kMargin, ivec2(0)), hi = min((b + 1) * edge + kMargin, size);
@@ -69,7 +69,7 @@ void main() {
     }
   }
 
-  uint rowStart = (uint(b.y) * pc.bricks.y + uint(b.x)) * kBricksX;
+  uint rowStart = (uint(b.y) * pc.size.w + uint(b.x)) * kBricksX;
   bool reset = pc.planes.z != 0u;
   [[unroll]] for (uint bx = 0u; bx < kBricksX; ++bx) {
     uint brick = rowStart + bx, current = (found >> bx) & 1u;

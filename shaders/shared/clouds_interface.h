@@ -157,7 +157,7 @@ SHARED_CONST(uint, kDensityWorkgroupSize, 64u);
 SHARED_CONST(uint, kPairHalf, 0u);   // pair stored as packHalf2x16 (rg16f)
 SHARED_CONST(uint, kPairFloat, 1u);  // pair stored as two floats (rg32f)
 struct DensityPush {
-  uvec4 size;     // X, Y, Z, words per row (padded)
+  uvec4 size;     // X, Y, Z, unused
   uvec4 planes;   // words per state plane, rows per plane, 1 to start the history (previous = current), unused
   vec4 scale;     // x: 1 / sum of the kernel weights
   uvec4 support;  // the pair support's bricks along x and y, its brick edge; w unused (SupportPush)
@@ -170,11 +170,11 @@ struct DensityPush {
 // the current or the previous state; the smoothed density is 0 elsewhere.
 SHARED_CONST(uint, kSupportWorkgroupSize, 64u);
 struct SupportPush {
-  uvec4 size;     // X, Y, Z, unused
-  uvec4 planes;   // words per state plane, rows per plane, 1 to start the history, unused
-  uvec4 bricks;   // brick counts X, Y, Z, unused (the count along x, the edge and the margin are specialization constants)
-  uvec4 regionFirst;  // the rows of bricks computed (every brick along x): unused, first brick y, z, unused
-  uvec4 regionCount;  // their count: unused, along y, z, unused (the other rows keep their flags)
+  uvec4 size;    // X, Y, Z, bricks along y (the count along x, the edge and the margin are specialization constants)
+  uvec4 planes;  // words per state plane, rows per plane, 1 to start the history, unused
+  // The rows of bricks computed, each along the whole x axis (the other rows
+  // keep their flags): first brick y, first brick z, count along y, along z.
+  uvec4 rows;
 };
 
 // Blending a density pair into one density (tools, tests, host engines).

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include <glm/glm.hpp>
+
 #include "engine/graph/run_now.h"
 #include "modules/clouds/sim/cloud_simulation.h"
 #include "tests/support/gpu_test.h"
@@ -37,9 +39,18 @@ std::vector<uint32_t> stateSupport(const CaState& state, const SupportGrid& grid
 
 class DensitySupportTest : public engine::testing::GpuTestWith<CloudKernels> {
  protected:
-  // A state holding only scattered single cld voxels, so many bricks are
-  // flagged by a voxel at exactly the margin's distance (or left clear by one
-  // just beyond it), on every side.
+  // The flags the GPU computes for the start state `state`.
+  std::vector<uint32_t> gpuSupport(const CaState& state, uint32_t radius) {
+    SimulationSettings settings;
+    settings.ca.size = state.size;
+    settings.densityRadius = radius;
+    settings.dynamics = false;
+    CloudSimulation simulation(context(), shared(), settings, "support of a given state", &state);
+    engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.0); });
+    return simulation.readPairSupport();
+  }
+
+  // A state holding only scattered single cld voxels, against the definition.
   void expectScatteredVoxelsFlagTheirBricks(const GridSize& size, uint32_t radius, uint32_t oneIn) {
     CaState state(size);
     uint32_t seeds = 0;
@@ -49,18 +60,34 @@ class DensitySupportTest : public engine::testing::GpuTestWith<CloudKernels> {
         ++seeds;
       }
     ASSERT_GE(seeds, 8u);
-    SimulationSettings settings;
-    settings.ca.size = size;
-    settings.densityRadius = radius;
-    settings.dynamics = false;
-    CloudSimulation simulation(context(), shared(), settings, "scattered support", &state);
-    engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, 0.0); });
-    const SupportGrid grid = SupportGrid::of(size);
-    const std::vector<uint32_t> expected = stateSupport(state, grid, static_cast<int>(radius) + 1);
-    EXPECT_EQ(simulation.readPairSupport(), expected);
+    const std::vector<uint32_t> expected = stateSupport(state, SupportGrid::of(size), static_cast<int>(radius) + 1);
+    EXPECT_EQ(gpuSupport(state, radius), expected) << size.text() << ", radius " << radius;
     const auto flagged = std::count(expected.begin(), expected.end(), 1u);
     EXPECT_GT(flagged, 0);
     EXPECT_LT(flagged, static_cast<long>(expected.size()));
+  }
+
+  // One cld voxel at the margin's distance from brick `b` below or above it on
+  // one axis flags the brick; one voxel further it does not.
+  void expectTheMarginIsExact(const GridSize& size, uint32_t radius, glm::uvec3 b) {
+    const SupportGrid grid = SupportGrid::of(size);
+    const int e = static_cast<int>(grid.edge), margin = static_cast<int>(radius) + 1;
+    const uint32_t brick = grid.bricks.index(b.x, b.y, b.z);
+    for (int axis = 0; axis < 3; ++axis)
+      for (bool above : {false, true})
+        for (int distance : {margin, margin + 1}) {
+          glm::ivec3 voxel = glm::ivec3(b) * e + e / 2;
+          voxel[axis] = above ? (int(b[axis]) + 1) * e - 1 + distance : int(b[axis]) * e - distance;
+          ASSERT_TRUE(glm::all(glm::greaterThanEqual(voxel, glm::ivec3(0))) &&
+                      glm::all(glm::lessThan(voxel, glm::ivec3(size.x, size.y, size.z))))
+              << "pick a brick with room for the voxel";
+          CaState state(size);
+          state.cld[size.index(voxel.x, voxel.y, voxel.z)] = 1;
+          const std::vector<uint32_t> gpu = gpuSupport(state, radius);
+          EXPECT_EQ(gpu, stateSupport(state, grid, margin)) << size.text() << ", voxel " << voxel.x << "," << voxel.y << "," << voxel.z;
+          EXPECT_EQ(gpu[brick], distance == margin ? 1u : 0u)
+              << size.text() << ", axis " << axis << (above ? " above" : " below") << ", distance " << distance;
+        }
   }
 
   // Steps the cloud one step a frame and checks the flags after every frame.
@@ -88,9 +115,18 @@ class DensitySupportTest : public engine::testing::GpuTestWith<CloudKernels> {
   }
 };
 
+TEST_F(DensitySupportTest, AVoxelAtTheMarginsDistanceFlagsABrickAndOneFurtherDoesNot) {
+  expectTheMarginIsExact({48, 32, 40}, 1, {5, 3, 4});    // 4-voxel bricks, margin 2
+  expectTheMarginIsExact({60, 44, 52}, 4, {7, 5, 6});    // 4-voxel bricks, margin 5: more than a brick
+  expectTheMarginIsExact({300, 64, 64}, 2, {13, 1, 1});  // 19-voxel brick [247, 266) across the chunks' edge at 256
+}
+
 TEST_F(DensitySupportTest, ScatteredVoxelsFlagExactlyTheBricksWithinTheMargin) {
   expectScatteredVoxelsFlagTheirBricks({48, 32, 40}, 1, 211);    // 4-voxel bricks, margin 2
+  expectScatteredVoxelsFlagTheirBricks({60, 44, 52}, 4, 1499);   // 4-voxel bricks, margin 5: a brick's range spans three more
   expectScatteredVoxelsFlagTheirBricks({300, 40, 40}, 2, 8009);  // 19-voxel bricks across word edges, two chunks, margin 3
+  expectScatteredVoxelsFlagTheirBricks({256, 40, 36}, 3, 4001);  // 16-voxel bricks, one whole chunk of 8 words, margin 4
+  expectScatteredVoxelsFlagTheirBricks({520, 36, 36}, 2, 9001);  // 33-voxel bricks, chunks of 8, 8 and 1 words
   expectScatteredVoxelsFlagTheirBricks({33, 5, 7}, 0, 131);      // a partial word, margin 1
 }
 

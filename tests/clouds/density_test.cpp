@@ -81,28 +81,33 @@ class DensityGpuTest : public engine::testing::GpuTestWith<CloudKernels> {
 };
 
 TEST_F(DensityGpuTest, MatchesTheCpuForEveryRadius) {
-  CaConfig config;
-  config.size = {45, 30, 27};
-  const CaState state = developedState(config, 40);
-  ASSERT_GT(state.cloudFraction(), 0.01);
-  for (uint32_t radius = 0; radius <= DensityKernel::kMaxRadius; ++radius) {
-    SimulationSettings settings;
-    settings.ca = config;
-    settings.densityRadius = radius;
-    settings.densityPrecision = DensityPrecision::Float;
-    CloudSimulation simulation(context(), shared(), settings, "density test", &state);
-    engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph); });
-    const std::vector<float> cpu = smoothDensity(state, DensityKernel::make(radius));
-    EXPECT_LE(maxDifference(simulation.readDensity(), cpu), 1e-6f) << "radius " << radius;
-    if (radius == 0) {
-      std::vector<float> binary(state.cld.begin(), state.cld.end());
-      EXPECT_EQ(simulation.readDensity(), binary);
+  // x not a multiple of 32; then a row of ten words in three groups of four,
+  // so the taps' neighbour words cross groups.
+  for (const GridSize size : {GridSize{45, 30, 27}, GridSize{300, 10, 8}}) {
+    CaConfig config;
+    config.size = size;
+    const CaState state = developedState(config, 40);
+    ASSERT_GT(state.cloudFraction(), 0.01) << size.text();
+    for (uint32_t radius = 0; radius <= DensityKernel::kMaxRadius; ++radius) {
+      const std::string where = size.text() + ", radius " + std::to_string(radius);
+      SimulationSettings settings;
+      settings.ca = config;
+      settings.densityRadius = radius;
+      settings.densityPrecision = DensityPrecision::Float;
+      CloudSimulation simulation(context(), shared(), settings, "density test", &state);
+      engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addDensityPasses(graph); });
+      const std::vector<float> cpu = smoothDensity(state, DensityKernel::make(radius));
+      EXPECT_LE(maxDifference(simulation.readDensity(), cpu), 1e-6f) << where;
+      if (radius == 0) {
+        std::vector<float> binary(state.cld.begin(), state.cld.end());
+        EXPECT_EQ(simulation.readDensity(), binary) << where;
+      }
+      // Half precision: within half's rounding (2^-11 relative).
+      settings.densityPrecision = DensityPrecision::Half;
+      CloudSimulation half(context(), shared(), settings, "density test half", &state);
+      engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { half.addDensityPasses(graph); });
+      EXPECT_LE(maxDifference(half.readDensity(), cpu), 1.0f / 2048.0f) << where;
     }
-    // Half precision: within half's rounding (2^-11 relative).
-    settings.densityPrecision = DensityPrecision::Half;
-    CloudSimulation half(context(), shared(), settings, "density test half", &state);
-    engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { half.addDensityPasses(graph); });
-    EXPECT_LE(maxDifference(half.readDensity(), cpu), 1.0f / 2048.0f) << "radius " << radius;
   }
 }
 

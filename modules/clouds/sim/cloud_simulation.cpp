@@ -39,7 +39,7 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
   const GridSize& size = settings.ca.size;
   kernelWeights_ = engine::createStorageBuffer(context, densityWeightsData(kernel_), name_ + " density weights");
   kernelWeightTexels_ =
-      engine::createBufferView(context, kernelWeights_, VK_FORMAT_R32G32B32A32_SFLOAT, kernelWeights_.name() + " texels");
+      engine::createBufferView(context, kernelWeights_, VK_FORMAT_R32_SFLOAT, kernelWeights_.name() + " texels");
   pairs_ = engine::Buffer(context, {pairBufferBytes(size, settings.densityPrecision), kStorageUpload | kPairUsage},
                           name_ + " density pairs");
   pairTexels_ = engine::createBufferView(context, pairs_, kPairTexels, pairs_.name() + " texels");

@@ -42,10 +42,10 @@ DensitySmoothKernel::DensitySmoothKernel(engine::GpuContext& context, std::span<
                            sizeof(shared::DensityPush)}) {}
 
 std::vector<float> densityWeightsData(const DensityKernel& kernel) {
-  std::vector<float> data(4 * (kernel.radius * kernel.radius + 1), 0.0f);
+  std::vector<float> data(kernel.radius * kernel.radius + 1, 0.0f);
   for (const KernelClass& c : kernel.classes) {
     const KernelTap& tap = kernel.taps[c.firstTap];
-    data[4 * (tap.dx * tap.dx + tap.dy * tap.dy + tap.dz * tap.dz)] = c.weight;
+    data[tap.dx * tap.dx + tap.dy * tap.dy + tap.dz * tap.dz] = c.weight;
   }
   return data;
 }
@@ -57,7 +57,7 @@ void DensitySmoothKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, V
   const VoxelBox region = reset ? VoxelBox::of(size) : content;
   if (region.empty()) return;
   shared::DensityPush push{};
-  push.size = {size.x, size.y, size.z, layout.wordsPerRow};
+  push.size = {size.x, size.y, size.z, 0u};
   push.planes = {layout.wordsPerPlane, layout.rowsPerPlane, reset ? 1u : 0u, 0u};
   push.scale = {kernel.inverseWeightSum, 0.0f, 0.0f, 0.0f};
   push.support = {grid.bricks.x, grid.bricks.y, grid.edge, 0u};

@@ -6,7 +6,6 @@
 // (blendDensityPair in shared/clouds_interface.h) and no per-frame pass is needed.
 #include <vulkan/vulkan.h>
 
-#include "engine/gpu/pipeline.h"
 #include "engine/gpu/pipeline_variants.h"
 #include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/density.h"
@@ -51,7 +50,7 @@ class DensitySmoothKernel {
     VkBufferView support = VK_NULL_HANDLE;
   };
   // `stateWords`: a kCaUintTexels view of the state; `weights`: a
-  // VK_FORMAT_R32G32B32A32_SFLOAT view of densityWeightsData(kernel). The caller
+  // VK_FORMAT_R32_SFLOAT view of densityWeightsData(kernel). The caller
   // declares the pass's access to the pair buffer as a sampled read and a
   // storage write, and to the support as a sampled read. `reset` starts the
   // history: previous = current; it reads neither the pairs nor the support,
@@ -68,8 +67,9 @@ class DensitySmoothKernel {
   engine::PipelineVariants<engine::ComputePipelineDesc> pipelines_;
 };
 
-// The kernel's weights as the smoothing reads them: a vec4 per squared
-// distance 0 .. radius^2, the weight of its class in x (0 where no tap lies).
+// The kernel's weights as the smoothing reads them (a VK_FORMAT_R32_SFLOAT
+// view): one per squared distance 0 .. radius^2, the weight of its class (0
+// where no tap lies).
 std::vector<float> densityWeightsData(const DensityKernel& kernel);
 
 class DensityBlendKernel {

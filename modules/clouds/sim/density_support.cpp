@@ -47,20 +47,18 @@ void DensitySupportKernel::record(VkCommandBuffer cmd, VkBufferView stateWords, 
   const VoxelBox region = reset ? VoxelBox::of(size) : content;
   if (region.empty()) return;
   shared::SupportPush push{};
-  push.size = {size.x, size.y, size.z, 0u};
+  push.size = {size.x, size.y, size.z, grid.bricks.y};
   push.planes = {layout.wordsPerPlane, layout.rowsPerPlane, reset ? 1u : 0u, 0u};
-  push.bricks = {grid.bricks.x, grid.bricks.y, grid.bricks.z, 0u};
   // The rows of bricks the region touches (each computed along the whole x axis).
   const glm::uvec3 first = region.min / grid.edge, last = (region.max - 1u) / grid.edge;
-  push.regionFirst = {0u, first.y, first.z, 0u};
-  push.regionCount = {0u, last.y - first.y + 1u, last.z - first.z + 1u, 0u};
+  push.rows = {first.y, first.z, last.y - first.y + 1u, last.z - first.z + 1u};
   // What the shader fixes, in its constant_id order: a row's words are ORed eight at a time.
   const uint32_t chunkWords = std::min(shared::caWordsPerRow(size.x), 8u);
   const engine::Pipeline& pipeline = pipelines_.get({chunkWords, grid.bricks.x, grid.edge, kernelRadius + 1});
   pipeline.bind(cmd);
   engine::DescriptorWriter(pipeline).texelBuffer(0, stateWords).buffer(1, stateSupport).buffer(2, pairSupport).push(cmd);
   pipeline.push(cmd, push);
-  pipeline.dispatch(cmd, push.regionCount.y * push.regionCount.z);
+  pipeline.dispatch(cmd, push.rows.z * push.rows.w);
 }
 
 }  // namespace clouds

@@ -6,7 +6,6 @@
 // the march skips is one it would have ignored anyway: the image is the same.
 #include <vector>
 
-#include "engine/gpu/pipeline.h"
 #include "engine/gpu/pipeline_variants.h"
 #include "modules/clouds/sim/content_bounds.h"
 #include "modules/clouds/sim/grid.h"
