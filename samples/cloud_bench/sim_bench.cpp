@@ -83,17 +83,16 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   quiet.probabilities = {0.0, 0.0, 0.0, 0.0};
   const clouds::ProbabilityField quietField = clouds::ProbabilityField::build(quiet);
   const clouds::CaStatePair scratch = statePair(context, developed, layout, "rules-only");
-  // Run i of `kernel` on its own ping-pong pair, from the developed state's step on.
+  // Run i of `kernel` on its own ping-pong pair, which holds the state of step `first`.
   const uint32_t developedStep = stepIndex;
   auto steppingOwnPair = [&](const clouds::CaStepKernel& kernel, const clouds::CaStatePair& pair, const clouds::CaConfig& cloud,
-                             const clouds::ProbabilityField& probabilities) -> RecordFunction {
-    return [&, k = &kernel, p = &pair, c = &cloud, f = &probabilities](VkCommandBuffer cmd, int i) {
+                             const clouds::ProbabilityField& probabilities, uint32_t first) -> RecordFunction {
+    return [&, k = &kernel, p = &pair, c = &cloud, f = &probabilities, first](VkCommandBuffer cmd, int i) {
       const auto from = static_cast<uint32_t>(i % 2);
-      k->record(cmd, inputs.forStep(p->groups(from), p->buffer(from ^ 1).get()), *c, *f,
-                developedStep + static_cast<uint32_t>(i));
+      k->record(cmd, inputs.forStep(p->groups(from), p->buffer(from ^ 1).get()), *c, *f, first + static_cast<uint32_t>(i));
     };
   };
-  const RecordFunction recordRulesOnly = steppingOwnPair(step, scratch, quiet, quietField);
+  const RecordFunction recordRulesOnly = steppingOwnPair(step, scratch, quiet, quietField, developedStep);
 
   // Baseline 1: a copy moving the bytes one step reads and writes: the state
   // in and out, the two event-mask planes and the code lines its candidates touch.
@@ -149,7 +148,8 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
                                           statePair(context, developed, layout, "compared step")};
     const std::vector<std::vector<double>> times = timeGpuRounds(
         recorder, kComparisonWarmup, comparedRounds,
-        {steppingOwnPair(step, pairs[0], config, field), steppingOwnPair(variant, pairs[1], config, field)});
+        {steppingOwnPair(step, pairs[0], config, field, developedStep),
+         steppingOwnPair(variant, pairs[1], config, field, developedStep)});
     const int last = (kComparisonWarmup + comparedRounds) % 2;  // the buffer the last run wrote
     result.comparedStep = compared(options.compareStep, times, engine::readBufferAs<uint32_t>(context, pairs[0].buffer(last)) ==
                                                                    engine::readBufferAs<uint32_t>(context, pairs[1].buffer(last)));
@@ -206,13 +206,9 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   constexpr int kNaiveWarmup = 1, kStepsPerRound = 8;
   const int naiveRounds = std::max(4, options.gpuIterations / 2);
   const clouds::CaStatePair burstPair = statePair(context, start, layout, "step burst");
-  auto recordBurstStep = [&](VkCommandBuffer cmd, int n) {
-    const auto from = static_cast<uint32_t>(n % 2);
-    step.record(cmd, inputs.forStep(burstPair.groups(from), burstPair.buffer(from ^ 1).get()), config, field,
-                naiveStart + static_cast<uint32_t>(n));
-  };
-  const std::vector<std::vector<double>> naiveTimes =
-      timeGpuRounds(recorder, kNaiveWarmup, naiveRounds, {repeated(recordBurstStep, kStepsPerRound), recordNaive});
+  const std::vector<std::vector<double>> naiveTimes = timeGpuRounds(
+      recorder, kNaiveWarmup, naiveRounds,
+      {repeated(steppingOwnPair(step, burstPair, config, field, naiveStart), kStepsPerRound), recordNaive});
   result.naiveBaseline = summarise(naiveTimes[1]);
   result.naiveOverStep = medianRatio(naiveTimes[1], perRun(naiveTimes[0], kStepsPerRound));
   // The naive shader took kNaiveWarmup + naiveRounds steps from `start`: so does the packed step, for the check.

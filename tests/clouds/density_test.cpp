@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include <glm/gtc/packing.hpp>  // unpackHalf1x16
 
@@ -22,6 +23,16 @@ float maxDifference(const std::vector<float>& a, const std::vector<float>& b) {
   float worst = 0.0f;
   for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
   return worst;
+}
+
+// The previous and current halves of density pairs, as two densities.
+std::pair<std::vector<float>, std::vector<float>> halves(const std::vector<glm::vec2>& pairs) {
+  std::pair<std::vector<float>, std::vector<float>> out;
+  for (const glm::vec2& p : pairs) {
+    out.first.push_back(p.x);
+    out.second.push_back(p.y);
+  }
+  return out;
 }
 
 TEST(DensityKernel, RadiusZeroIsTheBinaryFieldAndWeightsFallOff) {
@@ -134,11 +145,7 @@ TEST_F(DensityGpuTest, TemporalBlendEndpointsAreTheTwoStates) {
   ASSERT_GT(maxDifference(before, after), 0.01f) << "one step should change the cloud";
   EXPECT_FLOAT_EQ(simulation.blendFactor(), 0.0f);
   const std::vector<glm::vec2> pairs = simulation.readPairs();
-  std::vector<float> previous, current;
-  for (const glm::vec2& p : pairs) {
-    previous.push_back(p.x);
-    current.push_back(p.y);
-  }
+  const auto [previous, current] = halves(pairs);
   EXPECT_LE(maxDifference(previous, before), 1e-6f);
   EXPECT_LE(maxDifference(current, after), 1e-6f);
   // The blend's endpoints are the two states exactly.
@@ -174,11 +181,7 @@ TEST_F(DensityGpuTest, TheSampledImageHoldsEveryPairAfterUploadsOfTheContentBoxO
     // One step a frame: the pairs hold the last two states' densities, also
     // where the smoothing skipped words the pair support had cleared.
     const std::vector<float> current = smoothDensity(simulation.readState(), kernel);
-    std::vector<float> gpuPrevious, gpuCurrent;
-    for (const glm::vec2& p : pairs) {
-      gpuPrevious.push_back(p.x);
-      gpuCurrent.push_back(p.y);
-    }
+    const auto [gpuPrevious, gpuCurrent] = halves(pairs);
     EXPECT_LE(maxDifference(gpuCurrent, current), 1.0f / 2048.0f) << "frame " << frame;
     EXPECT_LE(maxDifference(gpuPrevious, frame == 0 ? current : previous), 1.0f / 2048.0f) << "frame " << frame;
     previous = current;

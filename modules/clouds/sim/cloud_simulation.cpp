@@ -194,7 +194,9 @@ CaState CloudSimulation::readState() {
   return unpackState(engine::readBufferAs<uint32_t>(context_, state_.buffer(current_)), settings_.ca.size, layout_);
 }
 
-std::vector<glm::vec2> CloudSimulation::readPairs() { return decodePairs(engine::readBuffer(context_, pairs_), pairRowLength(settings_.ca.size)); }
+std::vector<glm::vec2> CloudSimulation::readPairs() {
+  return decodePairs(engine::readBuffer(context_, pairs_), pairRowLength(settings_.ca.size));
+}
 
 std::vector<uint32_t> CloudSimulation::readPairSupport() { return engine::readBufferAs<uint32_t>(context_, pairSupport_); }
 
