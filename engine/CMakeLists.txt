@@ -1,6 +1,6 @@
-# The engine: GPU layer, render graph, scene loading, platform targets and
-# the generic passes (sky, terrain, tonemap). It knows nothing of clouds.
-add_library(engine STATIC
+# The engine core: the GPU layer and the render graph, all a drawing module
+# needs (the clouds module depends on this and nothing else of the engine).
+add_library(engine_core STATIC
   gpu/barriers.cpp
   gpu/buffer.cpp
   gpu/buffer_view.cpp
@@ -26,6 +26,18 @@ add_library(engine STATIC
   graph/render_graph.cpp
   graph/run_now.cpp
   graph/transient_pool.cpp
+)
+vkclouds_embed_shaders(engine_core FUNCTION engine::coreShader SOURCES
+  ${PROJECT_SOURCE_DIR}/shaders/engine/fullscreen.vert.glsl
+)
+target_include_directories(engine_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
+target_link_libraries(engine_core PUBLIC Vulkan::Vulkan glm::glm)
+target_compile_definitions(engine_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+vkclouds_warnings(engine_core)
+
+# The rest of the engine: scene loading, platform targets and the generic
+# passes (sky, terrain, tonemap). It knows nothing of clouds.
+add_library(engine STATIC
   passes/frame_uniforms.cpp
   passes/readback_pass.cpp
   passes/sky_background.cpp
@@ -53,15 +65,12 @@ add_library(engine STATIC
   scene/scene_file.cpp
 )
 vkclouds_embed_shaders(engine FUNCTION engine::engineShader SOURCES
-  ${PROJECT_SOURCE_DIR}/shaders/engine/fullscreen.vert.glsl
   ${PROJECT_SOURCE_DIR}/shaders/engine/sky.frag.glsl
   ${PROJECT_SOURCE_DIR}/shaders/engine/sky.vert.glsl
   ${PROJECT_SOURCE_DIR}/shaders/engine/terrain.vert.glsl
   ${PROJECT_SOURCE_DIR}/shaders/engine/terrain.frag.glsl
   ${PROJECT_SOURCE_DIR}/shaders/engine/tonemap.frag.glsl
 )
-target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
-target_link_libraries(engine PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
+target_link_libraries(engine PUBLIC engine_core nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
                              PRIVATE glfw PkgConfig::STB)
-target_compile_definitions(engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 vkclouds_warnings(engine)

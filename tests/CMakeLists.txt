@@ -108,9 +108,9 @@ vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --fram
 vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/content_bounds_test.cpp clouds/lighting_test.cpp LIBS clouds LABELS cpu)
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp
   clouds/density_support_test.cpp
-  LIBS clouds test_support LABELS gpu)
+  LIBS clouds test_support sky_scene_lib LABELS gpu)
 vkclouds_test(clouds_render_tests SOURCES clouds/render_gpu_test.cpp support/cloud_harness.cpp
-  LIBS clouds test_support LABELS gpu)
+  LIBS clouds test_support sky_scene_lib LABELS gpu)
 
 # cloudsim's command line and dumps.
 set(CLOUDSIM $<TARGET_FILE:cloudsim>)
@@ -168,3 +168,6 @@ set_tests_properties(cli.sky_static_density PROPERTIES FIXTURES_REQUIRED gpu_dum
 add_test(NAME cli.sky_time_lapse COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DDIR=${OUT}/time_lapse
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_time_lapse.cmake)
 set_tests_properties(cli.sky_time_lapse PROPERTIES LABELS cli)
+
+# The public API (vkclouds::clouds) on a device it is lent: requirements, misuse, the raw path.
+vkclouds_test(api_tests SOURCES api/api_misuse_test.cpp api/api_render_test.cpp LIBS test_support sky_scene_lib LABELS gpu)

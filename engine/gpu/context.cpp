@@ -2,6 +2,9 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/gpu/vk_check.h"
 
@@ -21,18 +24,50 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
   instanceOptions.validation = options.validation;
   instanceOptions.extensions = options.instanceExtensions;
   instanceOptions.log = options.validationLog;
-  instance_ = std::make_unique<Instance>(instanceOptions);
-  if (options.createSurface) surface_ = options.createSurface(instance_->get());
+  ownedInstance_ = std::make_unique<Instance>(instanceOptions);
+  if (options.createSurface) surface_ = options.createSurface(ownedInstance_->get());
 
   DeviceOptions deviceOptions;
   deviceOptions.preferredName = options.deviceName;
   deviceOptions.surface = surface_;
-  device_ = std::make_unique<Device>(*instance_, deviceOptions);
-  memory_ = std::make_unique<MemoryAllocator>(device_->physical(), device_->get());
+  ownedDevice_ = std::make_unique<Device>(*ownedInstance_, deviceOptions);
+  instance_ = ownedInstance_->get();
+  physical_ = ownedDevice_->physical();
+  device_ = ownedDevice_->get();
+  queue_ = ownedDevice_->queue();
+  queueFamily_ = ownedDevice_->queueFamily();
+  timestampValidBits_ = ownedDevice_->timestampValidBits();
+  functions_ = ownedDevice_->functions();
+  validationLog_ = ownedInstance_->sharedValidationLog();
+  finishSetup();
+}
+
+GpuContext::GpuContext(const BorrowedDevice& borrowed)
+    : instance_(borrowed.instance),
+      physical_(borrowed.physicalDevice),
+      device_(borrowed.device),
+      queue_(borrowed.queue),
+      queueFamily_(borrowed.queueFamily),
+      validationLog_(std::make_shared<ValidationLog>()) {
+  uint32_t familyCount = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
+  std::vector<VkQueueFamilyProperties> families(familyCount);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, families.data());
+  if (queueFamily_ >= familyCount)
+    throw std::invalid_argument("queue family " + std::to_string(queueFamily_) + " does not exist (the device has " +
+                                std::to_string(familyCount) + ")");
+  timestampValidBits_ = families[queueFamily_].timestampValidBits;
+  functions_ = loadDeviceFunctions(borrowed.getInstanceProcAddr, instance_, device_, borrowed.debugUtils);
+  finishSetup();
+}
+
+void GpuContext::finishSetup() {
+  vkGetPhysicalDeviceProperties(physical_, &properties_);
+  memory_ = std::make_unique<MemoryAllocator>(physical_, device_);
 
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  poolInfo.queueFamilyIndex = device_->queueFamily();
+  poolInfo.queueFamilyIndex = queueFamily_;
   VkCommandPool pool;
   VK_CHECK(vkCreateCommandPool(device(), &poolInfo, nullptr, &pool));
   commandPool_ = DeviceHandle<VkCommandPool>(device(), pool, vkDestroyCommandPool);
@@ -44,11 +79,12 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
 }
 
 GpuContext::~GpuContext() {
-  if (device_) vkDeviceWaitIdle(device());
+  // A borrowed device's frames are the host's to wait for (it destroys the module first).
+  if (ownedDevice_) vkDeviceWaitIdle(device());
   immediateFence_.reset();
   commandPool_.reset();
   memory_.reset();
-  device_.reset();
+  ownedDevice_.reset();
   if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance(), surface_, nullptr);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // GpuContext: instance, device, memory and the helpers every module needs
 // (debug names, one-off submissions). Created once; everything GPU-side
-// borrows it by reference.
+// borrows it by reference. It either creates its own instance and device
+// (the engine's samples) or borrows a host engine's (BorrowedDevice).
 #include <vulkan/vulkan.h>
 
 #include <functional>
@@ -26,28 +27,49 @@ struct GpuContextOptions {
   std::shared_ptr<ValidationLog> validationLog;  // optional, see InstanceOptions::log
 };
 
+// A host's instance and device, which the context uses but never destroys.
+// The device must have Vulkan 1.3 with dynamicRendering, synchronization2 and
+// maintenance4, and VK_KHR_push_descriptor (the caller checks).
+struct BorrowedDevice {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  uint32_t queueFamily = 0;
+  VkQueue queue = VK_NULL_HANDLE;
+  PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;  // loads the extension entry points
+  bool debugUtils = false;  // VK_EXT_debug_utils is enabled on the instance: objects get names, passes labels
+};
+
 // Validation is on when VKCLOUDS_VALIDATION=1, or by default in debug builds.
 bool validationRequestedByEnvironment();
 
 class GpuContext {
  public:
   explicit GpuContext(const GpuContextOptions& options);
+  explicit GpuContext(const BorrowedDevice& borrowed);
   ~GpuContext();
   GpuContext(const GpuContext&) = delete;
   GpuContext& operator=(const GpuContext&) = delete;
 
-  VkInstance instance() const { return instance_->get(); }
-  VkDevice device() const { return device_->get(); }
-  VkPhysicalDevice physicalDevice() const { return device_->physical(); }
-  VkQueue queue() const { return device_->queue(); }
-  uint32_t queueFamily() const { return device_->queueFamily(); }
+  VkInstance instance() const { return instance_; }
+  VkDevice device() const { return device_; }
+  VkPhysicalDevice physicalDevice() const { return physical_; }
+  VkQueue queue() const { return queue_; }
+  uint32_t queueFamily() const { return queueFamily_; }
   VkSurfaceKHR surface() const { return surface_; }
-  const Device& gpu() const { return *device_; }
-  const VkPhysicalDeviceLimits& limits() const { return device_->limits(); }
-  const DeviceFunctions& functions() const { return device_->functions(); }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
+  std::string deviceName() const { return properties_.deviceName; }
+  uint32_t timestampValidBits() const { return timestampValidBits_; }  // 0: the queue writes no timestamps
+  const DeviceFunctions& functions() const { return functions_; }
+  // The device's own creation (null and empty for a borrowed device): what a module is told was enabled.
+  const Device* ownedDevice() const { return ownedDevice_.get(); }
+  bool debugUtilsEnabled() const { return functions_.cmdBeginDebugUtilsLabel != nullptr; }
   MemoryAllocator& memory() { return *memory_; }
-  ValidationLog& validationLog() { return instance_->validationLog(); }
-  bool validationEnabled() const { return instance_->validationEnabled(); }
+  const MemoryAllocator& memory() const { return *memory_; }
+  // What the validation layers said; always empty for a borrowed device (the host's layers report to the host).
+  ValidationLog& validationLog() { return *validationLog_; }
+  bool validationEnabled() const { return ownedInstance_ && ownedInstance_->validationEnabled(); }
 
   // Names an object for validation messages and RenderDoc.
   void setDebugName(VkObjectType type, uint64_t handle, std::string_view name) const;
@@ -60,12 +82,23 @@ class GpuContext {
   // For uploads and readbacks outside the frame loop.
   void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
-  // Commands from one pool, for callers that keep their own buffers.
 
  private:
-  std::unique_ptr<Instance> instance_;
+  // What both constructors do once the device exists.
+  void finishSetup();
+
+  std::unique_ptr<Instance> ownedInstance_;
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;
-  std::unique_ptr<Device> device_;
+  std::unique_ptr<Device> ownedDevice_;
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queueFamily_ = 0;
+  VkPhysicalDeviceProperties properties_{};
+  uint32_t timestampValidBits_ = 0;
+  DeviceFunctions functions_;
+  std::shared_ptr<ValidationLog> validationLog_;
   std::unique_ptr<MemoryAllocator> memory_;
   DeviceHandle<VkCommandPool> commandPool_;
   DeviceHandle<VkFence> immediateFence_;

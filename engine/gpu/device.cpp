@@ -77,12 +77,25 @@ Evaluation evaluate(VkPhysicalDevice device, VkSurfaceKHR surface) {
   return result;
 }
 
-template <typename Function>
-Function loadDevice(VkDevice device, const char* name) {
-  return reinterpret_cast<Function>(vkGetDeviceProcAddr(device, name));
-}
-
 }  // namespace
+
+DeviceFunctions loadDeviceFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAddr, VkInstance instance, VkDevice device,
+                                    bool debugUtils) {
+  auto getDeviceProcAddr =
+      reinterpret_cast<PFN_vkGetDeviceProcAddr>(getInstanceProcAddr(instance, "vkGetDeviceProcAddr"));
+  DeviceFunctions functions;
+  functions.cmdPushDescriptorSet =
+      reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(getDeviceProcAddr(device, "vkCmdPushDescriptorSetKHR"));
+  if (debugUtils) {
+    functions.setDebugUtilsObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+        getInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
+    functions.cmdBeginDebugUtilsLabel = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
+        getInstanceProcAddr(instance, "vkCmdBeginDebugUtilsLabelEXT"));
+    functions.cmdEndDebugUtilsLabel = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
+        getInstanceProcAddr(instance, "vkCmdEndDebugUtilsLabelEXT"));
+  }
+  return functions;
+}
 
 Device::Device(Instance& instance, const DeviceOptions& options) {
   uint32_t count = 0;
@@ -117,34 +130,24 @@ Device::Device(Instance& instance, const DeviceOptions& options) {
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
 
-  std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
-  if (options.surface != VK_NULL_HANDLE) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  extensions_ = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+  if (options.surface != VK_NULL_HANDLE) extensions_.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
 
-  VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  features13.dynamicRendering = VK_TRUE;
-  features13.synchronization2 = VK_TRUE;
-  features13.maintenance4 = VK_TRUE;  // glslang emits LocalSizeId for local_size_x_id under Vulkan 1.3
-  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+  enabled13_.dynamicRendering = VK_TRUE;
+  enabled13_.synchronization2 = VK_TRUE;
+  enabled13_.maintenance4 = VK_TRUE;  // glslang emits LocalSizeId for local_size_x_id under Vulkan 1.3
   // Lets one shader write storage images of several formats (r16f, r32f).
-  features.features.shaderStorageImageWriteWithoutFormat = VK_TRUE;
+  enabledFeatures_.features.shaderStorageImageWriteWithoutFormat = VK_TRUE;
 
-  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
+  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &enabledFeatures_};
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queueInfo;
-  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
-  info.ppEnabledExtensionNames = extensions.data();
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions_.size());
+  info.ppEnabledExtensionNames = extensions_.data();
   VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 
-  functions_.cmdPushDescriptorSet = loadDevice<PFN_vkCmdPushDescriptorSetKHR>(device_, "vkCmdPushDescriptorSetKHR");
-  if (instance.debugUtilsEnabled()) {
-    functions_.setDebugUtilsObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
-        vkGetInstanceProcAddr(instance.get(), "vkSetDebugUtilsObjectNameEXT"));
-    functions_.cmdBeginDebugUtilsLabel = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
-        vkGetInstanceProcAddr(instance.get(), "vkCmdBeginDebugUtilsLabelEXT"));
-    functions_.cmdEndDebugUtilsLabel = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
-        vkGetInstanceProcAddr(instance.get(), "vkCmdEndDebugUtilsLabelEXT"));
-  }
+  functions_ = loadDeviceFunctions(vkGetInstanceProcAddr, instance.get(), device_, instance.debugUtilsEnabled());
 }
 
 Device::~Device() {

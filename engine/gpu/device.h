@@ -5,6 +5,7 @@
 #include <vulkan/vulkan.h>
 
 #include <string>
+#include <vector>
 
 namespace engine {
 
@@ -25,6 +26,11 @@ struct DeviceFunctions {
   PFN_vkCmdEndDebugUtilsLabelEXT cmdEndDebugUtilsLabel = nullptr;
 };
 
+// Loads the entry points above through `getInstanceProcAddr` (the debug
+// ones only when VK_EXT_debug_utils is enabled on the instance).
+DeviceFunctions loadDeviceFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAddr, VkInstance instance, VkDevice device,
+                                    bool debugUtils);
+
 class Device {
  public:
   Device(Instance& instance, const DeviceOptions& options);
@@ -42,6 +48,9 @@ class Device {
   // Zero when the queue cannot write timestamps.
   uint32_t timestampValidBits() const { return timestampValidBits_; }
   const DeviceFunctions& functions() const { return functions_; }
+  // What vkCreateDevice was given: the feature chain (a VkPhysicalDeviceFeatures2) and the extensions.
+  const void* enabledFeatureChain() const { return &enabledFeatures_; }
+  const std::vector<const char*>& enabledExtensions() const { return extensions_; }
 
  private:
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
@@ -51,6 +60,9 @@ class Device {
   uint32_t timestampValidBits_ = 0;
   VkPhysicalDeviceProperties properties_{};
   DeviceFunctions functions_;
+  VkPhysicalDeviceVulkan13Features enabled13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceFeatures2 enabledFeatures_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enabled13_};
+  std::vector<const char*> extensions_;
 };
 
 }  // namespace engine

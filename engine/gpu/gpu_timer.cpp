@@ -9,7 +9,7 @@
 namespace engine {
 
 GpuTimer::GpuTimer(GpuContext& context, uint32_t maxScopes) : context_(context), capacity_(maxScopes) {
-  validBits_ = context.gpu().timestampValidBits();
+  validBits_ = context.timestampValidBits();
   nanosecondsPerTick_ = context.limits().timestampPeriod;
   if (!supported()) return;
   VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};

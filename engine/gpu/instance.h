@@ -33,6 +33,7 @@ class Instance {
   bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
   bool debugUtilsEnabled() const { return debugUtils_; }
   ValidationLog& validationLog() { return *log_; }
+  std::shared_ptr<ValidationLog> sharedValidationLog() const { return log_; }
 
  private:
   VkInstance instance_ = VK_NULL_HANDLE;

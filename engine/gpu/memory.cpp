@@ -62,10 +62,10 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
   const uint32_t type = chooseType(requirements.memoryTypeBits, usage, what);
   const uint32_t heap = properties_.memoryTypes[type].heapIndex;
   if (requirements.size > maxAllocationSize_)
-    throw std::runtime_error("'" + std::string(what) + "' needs " + mebibytes(requirements.size) +
+    throw OutOfDeviceMemoryError("'" + std::string(what) + "' needs " + mebibytes(requirements.size) +
                              " in one allocation; the device allows at most " + mebibytes(maxAllocationSize_));
   if (used_[heap] + requirements.size > heapSize(heap))
-    throw std::runtime_error("out of GPU memory: '" + std::string(what) + "' needs " + mebibytes(requirements.size) +
+    throw OutOfDeviceMemoryError("out of GPU memory: '" + std::string(what) + "' needs " + mebibytes(requirements.size) +
                              " but heap " + std::to_string(heap) + " has " + mebibytes(used_[heap]) + " of " +
                              mebibytes(heapSize(heap)) + " in use");
 
@@ -75,13 +75,14 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
   Allocation allocation;
   const VkResult result = vkAllocateMemory(device_, &info, nullptr, &allocation.memory);
   if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-    throw std::runtime_error("out of memory allocating " + mebibytes(requirements.size) + " for '" +
+    throw OutOfDeviceMemoryError("out of memory allocating " + mebibytes(requirements.size) + " for '" +
                              std::string(what) + "' (" + vkResultName(result) + ")");
   VK_CHECK(result);
   allocation.size = requirements.size;
   allocation.heap = heap;
   if (usage != MemoryUsage::DeviceLocal) VK_CHECK(vkMapMemory(device_, allocation.memory, 0, VK_WHOLE_SIZE, 0, &allocation.mapped));
   used_[heap] += requirements.size;
+  ++allocations_;
   return allocation;
 }
 
@@ -89,7 +90,14 @@ void MemoryAllocator::release(Allocation& allocation) noexcept {
   if (allocation.memory == VK_NULL_HANDLE) return;
   vkFreeMemory(device_, allocation.memory, nullptr);  // also unmaps
   used_[allocation.heap] -= allocation.size;
+  --allocations_;
   allocation = Allocation{};
+}
+
+VkDeviceSize MemoryAllocator::usedBytes() const {
+  VkDeviceSize total = 0;
+  for (VkDeviceSize bytes : used_) total += bytes;
+  return total;
 }
 
 }  // namespace engine

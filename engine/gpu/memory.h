@@ -4,6 +4,8 @@
 // what matters is failing clearly when a heap is full (lavapipe: one 2 GiB heap).
 #include <vulkan/vulkan.h>
 
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -22,6 +24,12 @@ struct Allocation {
   void* mapped = nullptr;  // set for host usages
 };
 
+// An allocation that the device (or one of its limits) cannot hold.
+class OutOfDeviceMemoryError : public std::runtime_error {
+ public:
+  explicit OutOfDeviceMemoryError(const std::string& message) : std::runtime_error(message) {}
+};
+
 class MemoryAllocator {
  public:
   MemoryAllocator(VkPhysicalDevice physical, VkDevice device);
@@ -31,6 +39,9 @@ class MemoryAllocator {
   void release(Allocation& allocation) noexcept;
 
   VkDeviceSize heapSize(uint32_t heap) const { return properties_.memoryHeaps[heap].size; }
+  // What this allocator holds now, over every heap.
+  VkDeviceSize usedBytes() const;
+  uint32_t allocationCount() const { return allocations_; }
 
  private:
   uint32_t chooseType(uint32_t typeBits, MemoryUsage usage, std::string_view what) const;
@@ -39,6 +50,7 @@ class MemoryAllocator {
   VkPhysicalDeviceMemoryProperties properties_{};
   VkDeviceSize maxAllocationSize_ = 0;
   std::vector<VkDeviceSize> used_;
+  uint32_t allocations_ = 0;
 };
 
 }  // namespace engine

@@ -26,8 +26,13 @@ enum class Access : uint8_t {
   // writes in one compute pass (a read-modify-write whose reads are texel
   // fetches, the cheap reads on lavapipe).
   ComputeSampledStorageWrite,
+  // A colour image that the pass's own code renders into and blends over
+  // (a module that records its own render passes into the graph's command
+  // buffer): the attachment's layout and stages without the graph beginning
+  // rendering. Declared with write().
+  ColorAttachmentByPass,
 };
-inline constexpr uint32_t kAccessCount = 14;
+inline constexpr uint32_t kAccessCount = 15;
 
 struct AccessInfo {
   const char* name;

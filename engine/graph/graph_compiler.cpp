@@ -183,6 +183,25 @@ void RenderGraph::assignTransientSlots() {
 // Walks the kept passes in order, tracking each physical resource's state
 // (imported resources start from their recorded state, transient slots from
 // nothing), and records the barrier each access needs.
+namespace {
+
+GraphBarrier handOffBarrier(uint32_t resource, ResourceState& state, const ExternalState& to) {
+  GraphBarrier barrier;
+  barrier.resource = resource;
+  barrier.image = true;
+  // After every use of the frame: writes made available, reads finished before later writes.
+  barrier.srcStages = state.writeStages | state.readStages;
+  barrier.srcAccesses = state.writeAccesses;
+  barrier.dstStages = to.stages;
+  barrier.dstAccesses = to.accesses;
+  barrier.oldLayout = state.layout;
+  barrier.newLayout = to.layout;
+  state = ResourceState{to.layout, to.stages, 0, 0, to.stages, to.accesses};
+  return barrier;
+}
+
+}  // namespace
+
 void RenderGraph::placeBarriers() {
   const auto slotCount = static_cast<uint32_t>(compiled_.transientSlots.size());
   std::vector<ResourceState> slotStates(slotCount);
@@ -224,6 +243,8 @@ void RenderGraph::placeBarriers() {
       if (transition(importStates[r], node.image, info, false, false, barrier))
         compiled_.finalBarriers.push_back(barrier);
     }
+    if (!hasFinal && node.image && node.importedImage.hasHandOff)
+      compiled_.finalBarriers.push_back(handOffBarrier(r, importStates[r], node.importedImage.handOff));
     compiled_.finalStates[r] = importStates[r];
   }
 }

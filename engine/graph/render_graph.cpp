@@ -223,6 +223,7 @@ const PassResources::Physical& PassResources::at(uint32_t index, bool image) con
 
 VkImage PassResources::image(ImageHandle handle) const { return at(handle.index, true).image; }
 VkImageView PassResources::view(ImageHandle handle) const { return at(handle.index, true).view; }
+const ImageDesc& PassResources::imageDesc(ImageHandle handle) const { return at(handle.index, true).imageDesc; }
 VkBuffer PassResources::buffer(BufferHandle handle) const { return at(handle.index, false).buffer; }
 VkDeviceSize PassResources::size(BufferHandle handle) const { return at(handle.index, false).bufferDesc.size; }
 

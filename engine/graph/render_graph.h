@@ -63,6 +63,8 @@ class PassResources {
  public:
   VkImage image(ImageHandle handle) const;
   VkImageView view(ImageHandle handle) const;
+  // The physical image's description: for a transient, the usage is every declared access's.
+  const ImageDesc& imageDesc(ImageHandle handle) const;
   VkBuffer buffer(BufferHandle handle) const;
   VkDeviceSize size(BufferHandle handle) const;
 

@@ -46,6 +46,15 @@ struct ResourceState {
   bool operator==(const ResourceState&) const = default;
 };
 
+// How an owner outside the graph (a host engine) uses an image after the
+// graph's last pass: the layout it expects and the stages and accesses that
+// come next. The graph's final barrier makes its writes visible to them.
+struct ExternalState {
+  VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkAccessFlags2 accesses = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+};
+
 // A resource that lives outside the graph (persistent simulation state, the
 // swapchain image, a readback buffer). The graph reads and updates `state`,
 // which the owner keeps alive across frames.
@@ -58,6 +67,10 @@ struct ImportedImage {
   // (e.g. Access::Present for a swapchain image).
   bool hasFinalAccess = false;
   Access finalAccess = Access::Present;
+  // When set (and hasFinalAccess is not), the last barrier hands the image
+  // back in `handOff`, whether or not a pass used it.
+  bool hasHandOff = false;
+  ExternalState handOff;
 };
 
 struct ImportedBuffer {

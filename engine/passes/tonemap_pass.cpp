@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/gpu/core_shaders.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/sampler.h"
 #include "engine/passes/engine_shaders.h"
@@ -17,7 +18,7 @@ bool isSrgbFormat(VkFormat format) {
 TonemapPass::TonemapPass(GpuContext& context, VkFormat outputFormat) : encodeInShader_(!isSrgbFormat(outputFormat)) {
   GraphicsPipelineDesc desc;
   desc.name = "tonemap";
-  desc.vertexSpirv = engineShader("fullscreen.vert");
+  desc.vertexSpirv = coreShader("fullscreen.vert");
   desc.fragmentSpirv = engineShader("tonemap.frag");
   desc.pushConstantSize = sizeof(shared::TonemapPush);
   desc.colorFormats = {outputFormat};

@@ -4,7 +4,7 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 
 namespace engine {
 

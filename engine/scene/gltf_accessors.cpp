@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 
 namespace engine::gltf {
 namespace {

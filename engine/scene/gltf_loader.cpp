@@ -11,7 +11,7 @@
 #include "engine/scene/gltf_accessors.h"
 #include "engine/scene/gltf_lod.h"
 #include "engine/scene/gltf_materials.h"
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 
 namespace engine {
 namespace {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "engine/scene/level_of_detail.h"
 
 namespace engine {

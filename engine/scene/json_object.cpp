@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 
 namespace engine {
 namespace {

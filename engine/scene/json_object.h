@@ -20,6 +20,7 @@ class JsonObject {
   JsonObject(const nlohmann::json& value, std::string where);
 
   const std::string& where() const { return where_; }
+  const nlohmann::json& value() const { return value_; }
   bool has(std::string_view key) const { return value_.contains(key); }
   void allowKeys(std::span<const std::string_view> keys) const;
   void allowKeys(std::initializer_list<std::string_view> keys) const { allowKeys(std::span(keys.begin(), keys.size())); }

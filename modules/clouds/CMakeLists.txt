@@ -1,7 +1,10 @@
 # The clouds module: simulation, lighting and rendering of dynamic clouds.
-# It depends on the engine's public headers only.
+#
+#   clouds                 the module's own code; depends on the engine core (GPU layer, render graph) only
+#   vkclouds::clouds       the public API (include/vkclouds/), what hosts and samples link
+#   vkclouds::clouds_json  optional: cloud descriptions and quality from JSON (brings nlohmann-json)
+#   clouds_io              the readers behind it and the tools' .npy files (uses the engine's scene helpers)
 add_library(clouds STATIC
-  cloud_description.cpp
   light/cloud_light.cpp
   light/light_gpu.cpp
   light/light_volume.cpp
@@ -10,6 +13,7 @@ add_library(clouds STATIC
   render/cloud_march_pass.cpp
   render/cloud_quality.cpp
   render/cloud_upsample.cpp
+  render/cloud_view.cpp
   render/raymarch_cpu.cpp
   render/clouds_renderer.cpp
   render/static_density.cpp
@@ -19,7 +23,6 @@ add_library(clouds STATIC
   sim/ca_gpu.cpp
   sim/ca_inputs.cpp
   sim/ca_state_buffers.cpp
-  sim/ca_io.cpp
   sim/ca_state.cpp
   sim/cloud_simulation.cpp
   sim/content_bounds.cpp
@@ -38,5 +41,27 @@ vkclouds_embed_shaders(clouds FUNCTION clouds::cloudShader SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/clouds/cloud_composite.frag.glsl
   ${PROJECT_SOURCE_DIR}/shaders/clouds/density_support.comp.glsl
 )
-target_link_libraries(clouds PUBLIC engine)
+target_link_libraries(clouds PUBLIC engine_core)
 vkclouds_warnings(clouds)
+
+add_library(vkclouds STATIC
+  api/api_errors.cpp
+  api/context.cpp
+  api/context_impl.cpp
+  api/conversion.cpp
+  api/device_requirements.cpp
+  api/host_targets.cpp
+)
+add_library(vkclouds::clouds ALIAS vkclouds)
+target_include_directories(vkclouds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vkclouds PUBLIC Vulkan::Vulkan PRIVATE clouds)
+vkclouds_warnings(vkclouds)
+
+add_library(clouds_io STATIC io/ca_io.cpp io/cloud_json.cpp)
+target_link_libraries(clouds_io PUBLIC clouds engine)
+vkclouds_warnings(clouds_io)
+
+add_library(vkclouds_json STATIC io/cloud_json_api.cpp)
+add_library(vkclouds::clouds_json ALIAS vkclouds_json)
+target_link_libraries(vkclouds_json PUBLIC vkclouds PRIVATE clouds_io)
+vkclouds_warnings(vkclouds_json)

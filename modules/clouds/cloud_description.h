@@ -17,13 +17,12 @@
 //
 // Every key is optional; defaults are documented in docs/clouds_simulation.md
 // and docs/clouds_rendering.md. File paths are relative to the describing file.
-#include <filesystem>
-#include <optional>
+// (io/cloud_json.h reads it; the public API's vkclouds::CloudDesc converts to it.)
+#include <memory>
+#include <vector>
 
 #include <glm/glm.hpp>
-#include <nlohmann/json.hpp>
 
-#include "engine/scene/json_object.h"
 #include "modules/clouds/light/scattering.h"
 #include "modules/clouds/sim/cloud_simulation.h"
 
@@ -36,6 +35,12 @@ struct CloudPlacement {
   glm::dvec3 boxMin(double seconds = 0.0) const { return center + velocity * seconds - 0.5 * size; }
 };
 
+// A density that does not evolve, values in [0, 1], x fastest.
+struct StaticVolume {
+  GridSize grid;
+  std::vector<float> values;
+};
+
 struct CloudDescription {
   SimulationSettings simulation;
   // CA steps a scene runs when it creates the cloud (at load time), so it
@@ -44,11 +49,7 @@ struct CloudDescription {
   bool densityRadiusGiven = false;  // else the quality setting's radius applies
   CloudPlacement placement;
   Scattering scattering;
-  std::optional<std::filesystem::path> densityFile;  // static density (.npy float32 (Z, Y, X))
+  std::shared_ptr<const StaticVolume> staticDensity;  // instead of the CA when set
 };
-
-// Throws engine::InputError naming `where` and the key for bad values.
-CloudDescription parseCloud(const engine::JsonObject& object, const std::filesystem::path& baseDirectory = {});
-CloudDescription loadCloudFile(const std::string& file);
 
 }  // namespace clouds

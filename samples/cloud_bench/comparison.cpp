@@ -4,7 +4,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 
 namespace bench {
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/platform/executable_path.h"
+#include "modules/clouds/api/conversion.h"
 #include "engine/platform/headless_target.h"
 #include "samples/sky_scene/sky_options.h"
 #include "samples/sky_scene/sky_renderer.h"
@@ -25,9 +26,9 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
                                 const clouds::CloudQuality& quality) {
   sky_scene::SceneSettings scene;
   scene.terrain = engine::executableDirectory() / "terrain.glb";
-  scene.quality = quality;
-  clouds::CloudDescription cloud = sky_scene::defaultCloud();
-  cloud.simulation.ca.size = {grid, grid, grid};
+  scene.quality = clouds::api::toPublic(quality);
+  vkclouds::CloudDesc cloud = sky_scene::defaultCloud();
+  cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = grid;
   cloud.simulation.stepsPerSecond = 10.0;  // with 0.1 s frames: one CA step every frame
   scene.clouds = {cloud};
 
@@ -48,6 +49,12 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
       if (!samples.count(pass.name)) result.passes.push_back(pass.name);
       samples[pass.name].push_back(pass.milliseconds);
       total += pass.milliseconds;
+    }
+    // Inside the "clouds" pass (the module's timestamps, a frame behind): in the breakdown, not in the total.
+    for (const vkclouds::PassTime& pass : renderer.clouds().lastFrameTimes()) {
+      const std::string name = "  " + pass.name;
+      if (!samples.count(name)) result.passes.push_back(name);
+      samples[name].push_back(pass.milliseconds);
     }
     totals.push_back(total);
   }

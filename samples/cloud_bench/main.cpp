@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/gpu/context.h"
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "samples/cloud_bench/frame_bench.h"
 #include "samples/cloud_bench/sim_bench.h"
 
@@ -150,13 +150,13 @@ int main(int argc, char** argv) {
     contextOptions.deviceName = device;
     contextOptions.validation = validation;
     engine::GpuContext context(contextOptions);
-    std::cout << "device: " << context.gpu().name() << "\n";
+    std::cout << "device: " << context.deviceName() << "\n";
     if (knobs) {
       const uint32_t grid = sizes.front();
       std::printf("\nQuality knobs at %u^3, %ux%u: GPU ms per frame, medians (each knob moved alone from medium)\n", grid,
                   frameOptions.width, frameOptions.height);
       std::printf("%-22s %-8s %16s %18s\n", "knob", "value", "stepping ms/frame", "10 steps/s, 60 Hz");
-      nlohmann::json json = {{"device", context.gpu().name()}, {"grid", grid}, {"knobs", nlohmann::json::array()}};
+      nlohmann::json json = {{"device", context.deviceName()}, {"grid", grid}, {"knobs", nlohmann::json::array()}};
       for (const KnobVariant& v : knobVariants()) {
         const bench::FrameBenchResult r = bench::benchmarkFrame(context, grid, frameOptions, v.quality);
         std::printf("%-22s %-8s %16.2f %18.2f\n", v.knob.c_str(), v.value.c_str(), r.frameMs, r.realTimeFrameMs);
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
     }
     if (frame) {
       std::vector<bench::FrameBenchResult> frames;
-      nlohmann::json json = {{"device", context.gpu().name()}, {"quality", frameOptions.quality},
+      nlohmann::json json = {{"device", context.deviceName()}, {"quality", frameOptions.quality},
                              {"width", frameOptions.width}, {"height", frameOptions.height}, {"frames", nlohmann::json::array()}};
       for (uint32_t size : sizes) {
         frames.push_back(bench::benchmarkFrame(context, size, frameOptions));
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
     }
     std::vector<bench::SimBenchResult> results;
     std::cout << "cloud: rule " << options.rule << ", t_ext " << options.extinctionDelay << "\n";
-    nlohmann::json json = {{"device", context.gpu().name()}, {"rule", options.rule}, {"t_ext", options.extinctionDelay},
+    nlohmann::json json = {{"device", context.deviceName()}, {"rule", options.rule}, {"t_ext", options.extinctionDelay},
                            {"simulation", nlohmann::json::array()}};
     for (uint32_t size : sizes) {
       std::cout << "measuring " << size << "^3 ..." << std::flush;

@@ -44,7 +44,7 @@ class GpuBackend final : public Backend {
              bool validation)
       : context_(options(device, validation)), kernels_(context_),
         simulation_(context_, kernels_, settings, "cloud", initial) {
-    std::cout << "device: " << context_.gpu().name() << "\n";
+    std::cout << "device: " << context_.deviceName() << "\n";
   }
 
   void step(uint32_t count) override {

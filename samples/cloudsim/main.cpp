@@ -7,9 +7,9 @@
 #include <iostream>
 #include <optional>
 
-#include "engine/scene/input_error.h"
-#include "modules/clouds/cloud_description.h"
-#include "modules/clouds/sim/ca_io.h"
+#include "engine/core/input_error.h"
+#include "modules/clouds/io/cloud_json.h"
+#include "modules/clouds/io/ca_io.h"
 #include "samples/cloudsim/backends.h"
 #include "samples/cloudsim/projection.h"
 

@@ -1,7 +1,7 @@
 // sky_scene: the vkclouds demo. See README.md for the flags.
 #include <iostream>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "samples/sky_scene/sky_app.h"
 #include "samples/sky_scene/sky_options.h"
 

@@ -10,12 +10,12 @@
 #include "engine/gpu/context.h"
 #include "engine/gpu/device_selection.h"
 #include "engine/platform/fly_camera.h"
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "engine/platform/headless_target.h"
 #include "engine/platform/window.h"
 #include "engine/platform/window_target.h"
 #include "engine/scene/npy.h"
-#include "modules/clouds/sim/ca_io.h"
+#include "samples/sky_scene/clouds_adapter.h"
 
 namespace sky_scene {
 namespace {
@@ -30,34 +30,43 @@ engine::GpuContextOptions contextOptions(const Options& options) {
 }
 
 void printDevice(const engine::GpuContext& context) {
-  const auto& properties = context.gpu().properties();
+  const auto& properties = context.properties();
   std::cout << "device: " << properties.deviceName << " (" << engine::deviceTypeName(properties.deviceType) << ")"
             << (context.validationEnabled() ? ", validation on" : "") << "\n";
 }
 
 void printClouds(const SceneSettings& scene) {
   std::cout << "clouds: " << scene.clouds.size();
-  for (const clouds::CloudDescription& cloud : scene.clouds) {
-    const clouds::SimulationSettings& sim = cloud.simulation;
-    if (cloud.densityFile) {
-      std::cout << "  [static " << cloud.densityFile->filename().string() << "]";
+  static constexpr const char* kRules[] = {"dobashi", "dobashi_wind", "fan2014"};
+  for (const vkclouds::CloudDesc& cloud : scene.clouds) {
+    const vkclouds::Simulation& sim = cloud.simulation;
+    if (cloud.isStatic) {
+      const vkclouds::StaticDensity& d = cloud.staticDensity;
+      std::cout << "  [static " << d.gridX << "x" << d.gridY << "x" << d.gridZ << "]";
       continue;
     }
-    std::cout << "  [" << sim.ca.size.text() << " " << clouds::ruleName(sim.ca.rule) << ", " << sim.stepsPerSecond
-              << " steps/s, warm-up " << cloud.warmUpSteps << (sim.ca.wind.enabled ? ", wind" : "") << "]";
+    std::cout << "  [" << sim.gridX << "x" << sim.gridY << "x" << sim.gridZ << " " << kRules[static_cast<int>(sim.rule)]
+              << ", " << sim.stepsPerSecond << " steps/s, warm-up " << sim.warmUpSteps << (sim.wind ? ", wind" : "") << "]";
   }
-  std::cout << "\ncloud quality: " << scene.quality.describe() << "\n";
+  std::cout << "\ncloud quality: " << vkclouds::describe(scene.quality) << "\n";
+}
+
+void writeFloats(const std::filesystem::path& file, std::vector<std::size_t> shape, const std::vector<float>& values) {
+  engine::NpyArray array{"<f4", std::move(shape), std::vector<std::byte>(values.size() * sizeof(float))};
+  std::memcpy(array.data.data(), values.data(), array.data.size());
+  engine::writeNpy(file, array);
 }
 
 void writeRaw(const std::filesystem::path& file, VkExtent2D extent, const std::vector<float>& pixels) {
-  engine::NpyArray array{"<f4", {extent.height, extent.width, 4}, std::vector<std::byte>(pixels.size() * 4)};
-  std::memcpy(array.data.data(), pixels.data(), array.data.size());
-  engine::writeNpy(file, array);
+  writeFloats(file, {extent.height, extent.width, 4}, pixels);
   std::cout << "wrote " << file.string() << " (linear HDR, float32 " << extent.height << "x" << extent.width << "x4)\n";
 }
 
-void printSummary(engine::GpuContext& context, const engine::FrameRecorder& recorder) {
+void printSummary(engine::GpuContext& context, const engine::FrameRecorder& recorder, const SkyRenderer& renderer) {
   std::cout << "GPU time per pass over " << recorder.framesSubmitted() << " frame(s):\n" << recorder.stats().table();
+  const std::string cloudTable = renderer.cloudStats().table();
+  if (cloudTable.find('\n') + 1 < cloudTable.size())  // more than the header
+    std::cout << "of which the clouds module's passes (the frames before the last):\n" << cloudTable;
   if (context.validationEnabled())
     std::cout << "validation: " << context.validationLog().errorCount() << " error(s), "
               << context.validationLog().warningCount() << " warning(s)\n";
@@ -89,14 +98,17 @@ int runHeadless(const Options& options) {
   if (!options.timeLapse.empty()) std::cout << "wrote " << frames << " frames to " << options.timeLapse.string() << "\n";
   if (!options.outRaw.empty()) writeRaw(options.outRaw, target.extent(), capture.hdrPixels);
   if (!options.dumpLight.empty()) {
-    if (renderer.clouds().empty()) throw engine::InputError("--dump-light: the scene has no cloud");
-    clouds::CloudLight& light = renderer.clouds().front()->light();
-    clouds::saveDensity(options.dumpLight, light.size(), light.read());
-    std::cout << "wrote " << options.dumpLight.string() << " (light volume " << light.size().text() << ")\n";
+    if (renderer.cloudIds().empty()) throw engine::InputError("--dump-light: the scene has no cloud");
+    std::vector<float> light;
+    uint32_t size[3];
+    throwOnError(renderer.clouds().readLightVolume(renderer.cloudIds().front(), light, size));
+    writeFloats(options.dumpLight, {size[2], size[1], size[0]}, light);
+    std::cout << "wrote " << options.dumpLight.string() << " (light volume " << size[0] << "x" << size[1] << "x" << size[2]
+              << ")\n";
   }
   std::cout << "wrote " << options.out.string() << " (" << options.width << "x" << options.height << ", frame " << frames
             << ")\n";
-  printSummary(context, recorder);
+  printSummary(context, recorder, renderer);
   return context.validationLog().messageCount() == 0 ? 0 : 1;
 }
 
@@ -128,7 +140,7 @@ int runWindowed(const Options& options) {
       window.waitEvents();  // minimised or swapchain rebuilt: nothing to draw now
   }
   recorder.finish();
-  printSummary(context, recorder);
+  printSummary(context, recorder, renderer);
   return context.validationLog().messageCount() == 0 ? 0 : 1;
 }
 

@@ -2,26 +2,34 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 
 #include "engine/platform/executable_path.h"
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "engine/scene/json_object.h"
 #include "engine/scene/scene_file.h"
+#include "samples/sky_scene/clouds_adapter.h"
+#include "vkclouds/cloud_json.h"
 
 namespace sky_scene {
 
-clouds::CloudDescription defaultCloud() {
-  clouds::CloudDescription cloud;
+vkclouds::CloudDesc defaultCloud() {
+  vkclouds::CloudDesc cloud;
   // Forms from a few seeds over a few seconds, then lives on, drifting across
   // the view; the CA's own wind shears it a little, faster aloft. The scene
   // opens on it formed (--warm-up 0 shows it forming).
-  cloud.simulation.ca.initial = {true, 0.6, 0.0005};
-  cloud.warmUpSteps = 60;
-  cloud.simulation.ca.wind = {true, 0.0, 0.03, {}};
-  cloud.placement.center = {-400.0, 1250.0, -800.0};
-  cloud.placement.velocity = {12.0, 0.0, 0.0};
+  vkclouds::Simulation& s = cloud.simulation;
+  s.dobashiInitialState = true;
+  s.initialHumidity = 0.6;
+  s.initialActivation = 0.0005;
+  s.warmUpSteps = 60;
+  s.wind = true;
+  s.windBottom = 0.0;
+  s.windTop = 0.03;
+  cloud.placement.center = {-400.0f, 1250.0f, -800.0f};
+  cloud.placement.velocity = {12.0f, 0.0f, 0.0f};
   return cloud;
 }
 
@@ -62,8 +70,12 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
 
 // Flags override the scene file, which overrides the defaults.
 void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
-  if (f.quality) scene.quality = clouds::CloudQuality::preset(*f.quality);
-  clouds::CloudQuality& q = scene.quality;
+  if (f.quality) {
+    const std::string presets[] = {"low", "medium", "high", "ultra"};
+    const auto index = std::find(std::begin(presets), std::end(presets), *f.quality) - std::begin(presets);
+    scene.quality = vkclouds::qualityPreset(static_cast<vkclouds::QualityPreset>(index));
+  }
+  vkclouds::Quality& q = scene.quality;
   if (f.samplesPerVoxel) q.samplesPerVoxel = *f.samplesPerVoxel;
   if (f.maxSteps) q.maxSteps = *f.maxSteps;
   if (f.lightScale) q.lightScale = *f.lightScale;
@@ -72,20 +84,28 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.renderScale) q.renderScale = *f.renderScale;
   if (f.cutoff) q.transmittanceCutoff = *f.cutoff;
   if (f.noJitter) q.jitter = false;
-  q.validate();
   if (!f.cloudFiles.empty()) {
     scene.clouds.clear();
-    for (const auto& file : f.cloudFiles) scene.clouds.push_back(clouds::loadCloudFile(file.string()));
+    for (const auto& file : f.cloudFiles) {
+      vkclouds::CloudDesc cloud;
+      throwOnError(vkclouds::loadCloudFile(file.string(), cloud));
+      scene.clouds.push_back(cloud);
+    }
   }
   if (!f.density.empty()) {
     if (scene.clouds.empty()) scene.clouds.push_back(defaultCloud());
-    for (clouds::CloudDescription& cloud : scene.clouds) cloud.densityFile = f.density;
+    vkclouds::StaticDensity density;
+    throwOnError(vkclouds::loadStaticDensity(f.density.string(), density));
+    for (vkclouds::CloudDesc& cloud : scene.clouds) {
+      cloud.isStatic = true;
+      cloud.staticDensity = density;
+    }
   }
   if (f.noClouds) scene.clouds.clear();
   if (f.warmUp)
-    for (clouds::CloudDescription& cloud : scene.clouds) cloud.warmUpSteps = *f.warmUp;
+    for (vkclouds::CloudDesc& cloud : scene.clouds) cloud.simulation.warmUpSteps = *f.warmUp;
   if (f.densityRadius)
-    for (clouds::CloudDescription& cloud : scene.clouds) cloud.densityRadiusGiven = false;
+    for (vkclouds::CloudDesc& cloud : scene.clouds) cloud.simulation.densityRadius = 0;  // the quality's radius
 }
 
 }  // namespace
@@ -147,10 +167,16 @@ ParseResult parseOptions(int argc, char** argv) {
       const engine::JsonObject root(scene.document, sceneFile.string());
       if (root.has("clouds")) {
         o.scene.clouds.clear();
-        for (const engine::JsonObject& cloud : root.objects("clouds"))
-          o.scene.clouds.push_back(clouds::parseCloud(cloud, sceneFile.parent_path()));
+        for (const engine::JsonObject& entry : root.objects("clouds")) {
+          vkclouds::CloudDesc cloud;
+          throwOnError(vkclouds::parseCloudJson(entry.value().dump(), entry.where(), sceneFile.parent_path().string(), cloud));
+          o.scene.clouds.push_back(cloud);
+        }
       }
-      if (root.has("cloud_quality")) o.scene.quality.apply(root.object("cloud_quality"));
+      if (root.has("cloud_quality")) {
+        const engine::JsonObject quality = root.object("cloud_quality");
+        throwOnError(vkclouds::parseQualityJson(quality.value().dump(), quality.where(), o.scene.quality));
+      }
     }
     applyCloudFlags(cloudFlags, o.scene);
     if (!gltf.empty()) o.scene.terrain = gltf;

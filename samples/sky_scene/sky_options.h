@@ -32,6 +32,6 @@ struct ParseResult {
 ParseResult parseOptions(int argc, char** argv);
 
 // The cloud sky_scene shows without a scene file: the default cloud, drifting.
-clouds::CloudDescription defaultCloud();
+vkclouds::CloudDesc defaultCloud();
 
 }  // namespace sky_scene

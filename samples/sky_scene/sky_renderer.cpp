@@ -7,6 +7,7 @@
 #include "engine/gpu/context.h"
 #include "engine/passes/readback_pass.h"
 #include "engine/scene/gltf_loader.h"
+#include "samples/sky_scene/clouds_adapter.h"
 
 namespace sky_scene {
 
@@ -17,23 +18,23 @@ SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& setti
       sky_(context),
       terrain_(context),
       tonemap_(context, outputFormat),
-      transients_(context),
-      cloudsRenderer_(context) {
+      transients_(context) {
   if (!settings.terrain.empty()) {
     engine::GltfLoadResult loaded = engine::loadGltf(settings.terrain);
     for (const std::string& warning : loaded.warnings) std::cerr << "warning: " << warning << "\n";
     if (!loaded.mesh.primitives.empty())
       terrainMesh_ = std::make_unique<engine::GpuMesh>(context, loaded.mesh, settings.terrain.filename().string());
   }
-  for (std::size_t i = 0; i < settings.clouds.size(); ++i)
-    clouds_.push_back(std::make_unique<clouds::CloudInstance>(context, cloudsRenderer_.pipelines(), settings.clouds[i],
-                                                              settings.quality, "cloud " + std::to_string(i)));
-}
-
-std::vector<clouds::CloudInstance*> SkyRenderer::clouds() {
-  std::vector<clouds::CloudInstance*> list;
-  for (const auto& cloud : clouds_) list.push_back(cloud.get());
-  return list;
+  vkclouds::ContextDesc desc;
+  desc.device = hostDeviceOf(context);
+  desc.framesInFlight = 1;  // FrameRecorder::begin waits for the previous frame
+  desc.quality = settings.quality;
+  throwOnError(vkclouds::Context::create(desc, clouds_));
+  for (const vkclouds::CloudDesc& cloud : settings.clouds) {
+    vkclouds::CloudId id;
+    throwOnError(clouds_->addCloud(cloud, id));
+    cloudIds_.push_back(id);
+  }
 }
 
 
@@ -51,7 +52,10 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
       terrain_.add(graph, {target.extent(), terrainMesh_.get(), uniforms_.get(),
                            engine::viewPointOf(camera, {target.extent().width, target.extent().height}, settings_.terrainDetail), &sky_});
   engine::ImageHandle hdr = scene.color;
-  hdr = cloudsRenderer_.add(graph, hdr, scene.depth, clouds(), {uniforms_.get(), frame, seconds, frames_, settings_.quality});
+  if (clouds_->cloudCount() > 0) {
+    throwOnError(clouds_->update(seconds));
+    hdr = addCloudsPass(graph, *clouds_, hdr, scene.depth, viewOf(camera, settings_.environment, target.extent(), frames_));
+  }
   const bool captureHdr = capture && capture->hdr;
   const VkExtent2D extent = target.extent();
   if (captureHdr) {
@@ -67,6 +71,9 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
   recorder.submit(target.submitSync());
   target.finishFrame();
   ++frames_;
+  std::vector<engine::ScopeTime> cloudTimes;  // of the last frame the module has timestamps of
+  for (const vkclouds::PassTime& pass : clouds_->lastFrameTimes()) cloudTimes.push_back({pass.name, pass.milliseconds});
+  cloudStats_.add(cloudTimes);
   if (captureHdr) {
     recorder.finish();
     const auto* halves = static_cast<const uint16_t*>(hdrReadback_.mapped());

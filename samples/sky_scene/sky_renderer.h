@@ -12,7 +12,7 @@
 #include "engine/platform/frame_recorder.h"
 #include "engine/platform/render_target.h"
 #include "engine/scene/gpu_mesh.h"
-#include "modules/clouds/render/clouds_renderer.h"
+#include "vkclouds/vkclouds.h"
 
 namespace sky_scene {
 
@@ -22,8 +22,8 @@ struct SceneSettings {
   engine::TonemapSettings tonemap;
   std::filesystem::path terrain;  // empty: no terrain
   float terrainDetail = 1.0f;     // scales the screen coverage that picks the terrain's levels of detail
-  std::vector<clouds::CloudDescription> clouds;
-  clouds::CloudQuality quality;
+  std::vector<vkclouds::CloudDesc> clouds;
+  vkclouds::Quality quality = vkclouds::qualityPreset(vkclouds::QualityPreset::Medium);
 };
 
 // Host copies of a frame's intermediate results, when asked for.
@@ -34,7 +34,8 @@ struct FrameCapture {
 
 class SkyRenderer {
  public:
-  // Loads the terrain (printing the loader's warnings to stderr).
+  // Loads the terrain (printing the loader's warnings to stderr) and adds
+  // the clouds to a vkclouds context on `context`'s device.
   SkyRenderer(engine::GpuContext& context, const SceneSettings& settings, VkFormat outputFormat);
 
   // Records, submits and presents/reads back one frame. Returns false when
@@ -43,7 +44,10 @@ class SkyRenderer {
                  double seconds, FrameCapture* capture = nullptr);
 
   uint64_t framesDrawn() const { return frames_; }
-  std::vector<clouds::CloudInstance*> clouds();
+  vkclouds::Context& clouds() { return *clouds_; }
+  const std::vector<vkclouds::CloudId>& cloudIds() const { return cloudIds_; }
+  // GPU time of the clouds module's own passes over the frames drawn (inside the "clouds" pass).
+  const engine::TimingStats& cloudStats() const { return cloudStats_; }
 
  private:
   engine::GpuContext& context_;
@@ -54,8 +58,9 @@ class SkyRenderer {
   engine::TonemapPass tonemap_;
   engine::TransientPool transients_;
   std::unique_ptr<engine::GpuMesh> terrainMesh_;
-  clouds::CloudsRenderer cloudsRenderer_;
-  std::vector<std::unique_ptr<clouds::CloudInstance>> clouds_;
+  std::unique_ptr<vkclouds::Context> clouds_;
+  std::vector<vkclouds::CloudId> cloudIds_;
+  engine::TimingStats cloudStats_;
   engine::Buffer hdrReadback_;  // created on the first capture
   engine::ResourceState hdrReadbackState_;
   uint64_t frames_ = 0;

@@ -4,21 +4,18 @@
 // pixel's weigh most (an edge-aware upsample), so clouds stay behind the
 // terrain's silhouettes. Output blended as dst = src.rgb + src.a * dst.
 #extension GL_GOOGLE_include_directive : require
-#include "shared/engine_interface.h"
 #include "shared/cloud_render_interface.h"
 
-layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = 0) uniform View { CloudViewUniforms view; };
 layout(set = 0, binding = 1) uniform sampler2D clouds;      // rgb radiance, a transmittance (half resolution)
-layout(set = 0, binding = 2) uniform sampler2D sceneDepth;  // full-resolution reversed Z (nearest)
+layout(set = 0, binding = 2) uniform sampler2D sceneDepth;  // the host's full-resolution depth (nearest)
 layout(push_constant) uniform Push { CompositePush pc; };
 layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 outColor;
+#include "clouds/cloud_view.glsl"
 
-// View depth in metres (+inf for sky) of the full-resolution texel nearest `at`.
-float viewDepth(vec2 at) {
-  float depth = texture(sceneDepth, at).r;
-  return depth <= 0.0 ? 1.0 / 0.0 : frame.cameraForward.w / depth;
-}
+// Distance in metres (+inf where the host drew nothing) of the full-resolution texel nearest `at`.
+float viewDepth(vec2 at) { return distanceAtDepth(at, texture(sceneDepth, at).r); }
 
 void main() {
   float here = viewDepth(uv);

@@ -5,11 +5,10 @@
 // scene's depth or a transmittance cutoff. Output: premultiplied radiance and
 // transmittance, composited as dst = src.rgb + src.a * dst.
 #extension GL_GOOGLE_include_directive : require
-#include "shared/engine_interface.h"
 #include "shared/cloud_render_interface.h"
 #include "shared/clouds_interface.h"
 
-layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = 0) uniform View { CloudViewUniforms view; };
 layout(set = 0, binding = 1) uniform sampler3D densityPairs;
 layout(set = 0, binding = 2) uniform sampler3D lightVolume;
 layout(set = 0, binding = 3) uniform sampler2D sceneDepth;
@@ -25,40 +24,35 @@ layout(constant_id = 0) const uint kOctaves = 3u;
 // light^(a^i) is then the square root of octave i-1's, and lavapipe takes a
 // square root far faster than a log2 and an exp2.
 layout(constant_id = 1) const uint kHalvingOctaves = 0u;
-#include "engine/sky_model.glsl"
+#include "clouds/cloud_view.glsl"
 #include "clouds/cloud_optics.glsl"
 
 layout(location = 0) out vec4 outColor;
 
-// Distance along the (unit) view ray to the terrain, or +inf for sky. At
+// Distance along the view ray to what the host drew, or +inf where it drew nothing. At
 // half resolution this reads the full-resolution depth nearest the pixel's
 // centre, as the composite does.
-float sceneDistance(vec2 uv, vec3 direction) {
-  float depth = texture(sceneDepth, uv).r;
-  if (depth <= 0.0) return 1.0 / 0.0;
-  return frame.cameraForward.w / depth / dot(direction, frame.cameraForward.xyz);
-}
+float sceneDistance(vec2 uv) { return distanceAtDepth(uv, texture(sceneDepth, uv).r); }
 
 void main() {
   vec2 uv = gl_FragCoord.xy / vec2(cloud.march.zw);
-  vec3 origin = frame.cameraPosition.xyz;
-  vec3 direction = viewRay(uv, frame);
+  vec3 origin = view.cameraPosition.xyz;
+  vec3 direction = viewRay(uv);
 
   vec3 boxMin = cloud.boxMin.xyz, boxSize = cloud.boxSize.xyz;
   vec2 hit = intersectBox(origin, direction, boxMin, boxMin + boxSize);
   float start = max(hit.x, 0.0);
-  float end = min(hit.y, sceneDistance(uv, direction));
+  float end = min(hit.y, sceneDistance(uv));
   if (end <= start) discard;
 
   float stepLength = marchStepLength(direction, cloud.cells.xyz, cloud.boxSize.w);
   float jitter = cloud.phase.w * interleavedGradientNoise(gl_FragCoord.xy, cloud.march.y);
-  vec3 sun = frame.sunDirection.xyz;
-  float daylight = smoothstep(-0.05, 0.05, sun.y);  // below the horizon only the ambient light remains
+  vec3 sun = view.sunDirection.xyz;
   // sunRadiance is what a white Lambertian surface facing the sun sends back,
   // E / pi: the cloud scatters E p, hence the pi.
-  vec3 sunLight = frame.sunRadiance.rgb * daylight * kPi;
+  vec3 sunLight = view.sunRadiance.rgb * kPi;
   float cosTheta = dot(direction, sun);
-  vec3 ambientLight = 0.5 * (frame.skyZenith.rgb + frame.skyHorizon.rgb) * cloud.optics.z * mix(0.08, 1.0, daylight);
+  vec3 ambientLight = view.ambientRadiance.rgb * cloud.optics.z;
   float sigmaScale = cloud.optics.x, albedo = cloud.optics.y, blend = cloud.optics.w;
 
   // The phase of each multiple-scattering octave depends on the view ray only.
@@ -111,7 +105,7 @@ void main() {
   // does not shine through the last percent.
   if (transmittance < cloud.boxMin.w) transmittance = 0.0;
   // Aerial perspective: distant clouds fade into the horizon.
-  float haze = hazeAmount(start, origin.y + start * direction.y, frame);
-  radiance = mix(radiance, skyRadiance(direction, frame) * (1.0 - transmittance), haze);
+  float haze = hazeAmount(start, origin.y + start * direction.y);
+  radiance = mix(radiance, hazeRadiance(direction) * (1.0 - transmittance), haze);
   outColor = vec4(radiance, transmittance);
 }

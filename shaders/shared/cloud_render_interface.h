@@ -20,6 +20,22 @@ struct LightSweepPush {
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: forward fraction, w: density blend factor
 };
 
+// What the clouds' passes know of the host's view (uniform buffer, binding 0):
+// the module's own block, filled from the public vkclouds::View, so it depends
+// on no engine's frame layout or sky model. Only vec4/mat4 members (std140 = C++).
+struct CloudViewUniforms {
+  mat4 viewProjection;         // world to Vulkan clip space (y down, depth in [0, 1])
+  mat4 inverseViewProjection;
+  vec4 cameraPosition;         // xyz metres, w unused
+  vec4 depth;                  // x: depth of the near plane, y: depth where nothing was drawn (the far plane), z: 1 when reversed, w unused
+  vec4 sunDirection;           // xyz unit vector towards the sun, w unused
+  vec4 sunRadiance;            // rgb: E / pi, what a white Lambertian surface facing the sun sends back
+  vec4 ambientRadiance;        // rgb: the sky light a cloud's ambient term scales
+  vec4 hazeZenith;             // rgb haze radiance looking up, w: haze density per metre at height 0
+  vec4 hazeHorizon;            // rgb haze radiance at the horizon, w: the density's height falloff per metre
+  vec4 viewport;               // width, height, 1 / width, 1 / height of the full-resolution target
+};
+
 // Multiple-scattering octaves a cloud may use (1: single scattering).
 SHARED_CONST(uint, kMaxScatteringOctaves, 8u);
 

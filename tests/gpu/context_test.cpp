@@ -29,7 +29,7 @@ TEST(GpuContextLifetime, CreateUseAndDestroyWithoutLeaks) {
     options.validationLog = log;
     GpuContext context(options);
     EXPECT_TRUE(context.validationEnabled());
-    EXPECT_FALSE(context.gpu().name().empty());
+    EXPECT_FALSE(context.deviceName().empty());
     Buffer buffer(context, {4096, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "leak test buffer");
     Image image(context, ImageDesc::image3D({8, 8, 8}, VK_FORMAT_R16_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT), "leak test image");
     Pipeline pipeline = createComputePipeline(

@@ -10,7 +10,7 @@
 #include "engine/gpu/sampler.h"
 #include "engine/graph/render_graph.h"
 #include "engine/graph/transient_pool.h"
-#include "engine/passes/engine_shaders.h"
+#include "engine/gpu/core_shaders.h"
 #include "engine/platform/frame_recorder.h"
 #include "engine/platform/headless_target.h"
 #include "tests/support/expect_throw.h"
@@ -27,7 +27,7 @@ TEST_F(GraphExecutionTest, ComputeThenSampleThenReadback) {
   const Pipeline write = createComputePipeline(context(), {"write_image", tests::testShader("write_image.comp"), {8, 8, 1}, 4});
   GraphicsPipelineDesc desc;
   desc.name = "sample_image";
-  desc.vertexSpirv = engineShader("fullscreen.vert");
+  desc.vertexSpirv = coreShader("fullscreen.vert");
   desc.fragmentSpirv = tests::testShader("sample_image.frag");
   desc.colorFormats = {HeadlessTarget::kFormat};
   // The shader's specialization constant was not given.

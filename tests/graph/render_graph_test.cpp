@@ -179,7 +179,8 @@ TEST(AccessTable, EntriesFollowTheEnumOrder) {
                                         "ComputeSampled",     "FragmentSampled",     "FragmentStorageRead",
                                         "ColorAttachment",    "DepthAttachment",     "DepthAttachmentRead",
                                         "TransferSrc",        "TransferDst",         "Present",
-                                        "HostRead",           "ComputeSampledStorageWrite"};
+                                        "HostRead",           "ComputeSampledStorageWrite",
+                                        "ColorAttachmentByPass"};
   for (uint32_t i = 0; i < kAccessCount; ++i) EXPECT_STREQ(accessInfo(static_cast<Access>(i)).name, expected[i]);
 }
 

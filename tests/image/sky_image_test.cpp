@@ -132,7 +132,8 @@ TEST_F(SkyImageTest, TexturesAreSampledAndOnlyDoubleSidedBackFacesAreDrawnLitFro
 sky_scene::SceneSettings cloudScene(const std::string& quality) {
   sky_scene::SceneSettings settings = terrainScene();
   settings.clouds = {sky_scene::defaultCloud()};
-  settings.quality = clouds::CloudQuality::preset(quality);
+  const vkclouds::QualityPreset preset = quality == "high" ? vkclouds::QualityPreset::High : vkclouds::QualityPreset::Medium;
+  settings.quality = vkclouds::qualityPreset(preset);
   return settings;
 }
 
@@ -155,7 +156,7 @@ TEST_F(SkyImageTest, SameSeedSameCloudImageBitForBit) {
   const Rgba8Image second = render(cloudScene("medium"), {96, 54}, 12, 0.1);
   EXPECT_EQ(first.pixels, second.pixels);
   sky_scene::SceneSettings otherSeed = cloudScene("medium");
-  otherSeed.clouds[0].simulation.ca.seed = 2;
+  otherSeed.clouds[0].simulation.seed = 2;
   EXPECT_NE(render(otherSeed, {96, 54}, 12, 0.1).pixels, first.pixels) << "the seed must matter";
 }
 

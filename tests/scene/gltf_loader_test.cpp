@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "engine/scene/gltf_loader.h"
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "engine/scene/level_of_detail.h"
 #include "tests/scene/gltf_builder.h"
 #include "tests/support/expect_throw.h"

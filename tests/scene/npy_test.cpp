@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "engine/scene/npy.h"
 #include "tests/support/expect_throw.h"
 

@@ -1,7 +1,7 @@
 // Scene files: values, defaults, and clear errors for bad ones.
 #include <gtest/gtest.h>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "engine/scene/scene_file.h"
 #include "tests/support/expect_throw.h"
 

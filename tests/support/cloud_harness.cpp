@@ -7,6 +7,8 @@
 #include "engine/gpu/transfer.h"
 #include "engine/graph/run_now.h"
 #include "engine/passes/readback_pass.h"
+#include "modules/clouds/api/conversion.h"
+#include "samples/sky_scene/clouds_adapter.h"
 
 namespace clouds::testing {
 
@@ -25,11 +27,11 @@ CloudHarness::CloudHarness(engine::GpuContext& context) : context_(context), pip
 
 CpuMarch HarnessResult::cpuPixel(uint32_t x, uint32_t y, VkExtent2D extent, const CloudQuality& quality) const {
   const glm::dvec2 uv((x + 0.5) / extent.width, (y + 0.5) / extent.height);
-  const glm::dmat4 inverse(frame.inverseViewProjection);
+  const glm::dmat4 inverse = glm::inverse(view.projection * view.view);
   const glm::dvec4 far = inverse * glm::dvec4(uv * 2.0 - 1.0, 0.0, 1.0);
   const glm::dvec4 near = inverse * glm::dvec4(uv * 2.0 - 1.0, 1.0, 1.0);
   const glm::dvec3 direction = glm::normalize(glm::dvec3(far) * near.w - glm::dvec3(near) * far.w);
-  return marchRayCpu(cpuCloud, cpuSky, glm::dvec3(frame.cameraPosition), direction,
+  return marchRayCpu(cpuCloud, cpuSky, view.cameraPosition, direction,
                      std::numeric_limits<double>::infinity(), quality, 0.0);
 }
 
@@ -38,21 +40,23 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   const std::vector<float> density = scene.density.empty() ? blobDensity(scene.grid) : scene.density;
   engine::Environment environment = scene.environment;
   environment.fogDensity = 0.0f;
-  result.frame = engine::makeFrameUniforms(scene.camera, environment, scene.extent, 0.0, 0);
-  engine::FrameUniformBuffer uniforms(context_);
-  uniforms.write(result.frame);
+  result.view = api::toModule(sky_scene::viewOf(scene.camera, environment, scene.extent, 0));
+  const shared::CloudViewUniforms uniformValues = viewUniformsOf(result.view, scene.extent);
+  const engine::Buffer uniforms(context_, {sizeof(uniformValues), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryUsage::HostUpload},
+                                "harness view");
+  std::memcpy(uniforms.mapped(), &uniformValues, sizeof(uniformValues));
 
   StaticDensity cloudDensity(context_, scene.grid, density, "harness");
   CloudLight light(context_, pipelines_.light, scene.grid, {scene.quality.lightScale, 0.0}, "harness");
   const engine::ImageDesc targetDesc =
-      engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, CloudMarchPass::kTargetFormat);
+      engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, CloudMarchPass::kLowTargetFormat);
   engine::Buffer readback(context_, {engine::levelZeroBytes(targetDesc), VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "harness pixels");
   engine::ResourceState readbackState;
   engine::RenderGraph graph;
 
   const DensityFrame pairs = cloudDensity.addPasses(graph);
   CloudFrame cloud = cloudFrameOf(pairs, scene.boxMin, scene.boxSize, scene.grid, scene.scattering);
-  const glm::dvec3 sun(result.frame.sunDirection);
+  const glm::dvec3 sun = result.view.sunDirection;
   cloud.light = light.addPasses(graph, {pairs.pairs, 1.0f, false, scene.boxSize, sun, scene.scattering, 0.0});
 
   struct Depth {
@@ -62,7 +66,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
       "clear depth",
       [&](engine::PassBuilder& b, Depth& d) {
         d.depth = b.depthAttachment(
-            b.createImage("depth", engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, engine::kDepthFormat)),
+            b.createImage("depth", engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, VK_FORMAT_D32_SFLOAT)),
             engine::LoadOp::Clear, 0.0f);
       },
       [](const engine::PassResources&, const Depth&, VkCommandBuffer) {}).depth;
@@ -71,7 +75,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   // The pass draws into RGBA16F, as in a frame; cleared to no cloud (0, 0, 0, 1).
   const engine::ImageHandle target = graph.createImage("harness target", targetDesc);
   const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth}, {cloud}, quality,
-                                               uniforms.get(), result.frame, 0);
+                                               uniforms.get(), result.view);
   engine::addReadbackPass(graph, "harness readback", drawn, readback, readbackState);
   engine::executeGraphNow(context_, graph);
 
@@ -84,8 +88,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   result.cpuCloud = {scene.grid, density, light.size(), {}, scene.boxMin, scene.boxSize, scene.scattering};
   result.cpuLight = lightVolumeCpu(density, scene.grid, light.size(), scene.boxSize, sun, scene.scattering);
   result.cpuCloud.light = result.cpuLight;
-  result.cpuSky = {sun, glm::dvec3(result.frame.sunRadiance), glm::dvec3(result.frame.skyZenith),
-                   glm::dvec3(result.frame.skyHorizon)};
+  result.cpuSky = {sun, result.view.sunRadiance, result.view.ambientRadiance};
   return result;
 }
 

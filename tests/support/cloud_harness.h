@@ -7,9 +7,11 @@
 #include <glm/gtc/packing.hpp>
 
 #include "engine/gpu/buffer.h"
-#include "engine/passes/frame_uniforms.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/environment.h"
 #include "modules/clouds/light/light_volume.h"
 #include "modules/clouds/render/cloud_march_pass.h"
+#include "modules/clouds/render/cloud_view.h"
 #include "modules/clouds/render/raymarch_cpu.h"
 #include "modules/clouds/render/static_density.h"
 
@@ -35,7 +37,7 @@ struct HarnessResult {
   std::vector<double> cpuLight;     // CPU light volume
   CpuCloud cpuCloud;
   CpuSky cpuSky;
-  engine::shared::FrameUniforms frame;
+  CloudView view;  // as the sky scene hands it to the module (sky_scene::viewOf), without haze
 
   // The CPU march of pixel (x, y) (through its centre, like the shader).
   CpuMarch cpuPixel(uint32_t x, uint32_t y, VkExtent2D extent, const CloudQuality& quality) const;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "shared/cloud_render_interface.h"
 
 namespace clouds {

@@ -1,6 +1,6 @@
 #include "modules/clouds/render/cloud_instance.h"
 
-#include "modules/clouds/sim/ca_io.h"
+#include <utility>
 
 namespace clouds {
 
@@ -23,19 +23,34 @@ CloudFrame cloudFrameOf(const DensityFrame& density, const glm::dvec3& boxMin, c
 
 CloudInstance::CloudInstance(engine::GpuContext& context, const CloudPipelines& pipelines,
                              const CloudDescription& description, const CloudQuality& quality, std::string name)
-    : description_(description) {
-  if (description.densityFile) {
-    const std::vector<float> density = loadDensity(*description.densityFile, grid_);
-    static_ = std::make_unique<StaticDensity>(context, grid_, density, name);
+    : context_(context), pipelines_(pipelines), name_(std::move(name)), description_(description) {
+  if (description.staticDensity) {
+    grid_ = description.staticDensity->grid;
+    static_ = std::make_unique<StaticDensity>(context, grid_, description.staticDensity->values, name_);
   } else {
     SimulationSettings settings = description.simulation;
     if (!description.densityRadiusGiven) settings.densityRadius = quality.densityRadius;
     grid_ = settings.ca.size;
-    simulation_ = std::make_unique<CloudSimulation>(context, pipelines.simulation, settings, name);
+    simulation_ = std::make_unique<CloudSimulation>(context, pipelines.simulation, settings, name_);
     if (settings.dynamics && description.warmUpSteps > 0) simulation_->runSteps(description.warmUpSteps);
   }
-  light_ = std::make_unique<CloudLight>(context, pipelines.light, grid_,
-                                        LightSettings{quality.lightScale, quality.lightUpdateInterval}, name);
+  rebuildLight(quality);  // the first light: nothing to keep
+}
+
+void CloudInstance::setPlacement(const CloudPlacement& placement, double seconds) {
+  description_.placement = placement;
+  placementTime_ = seconds;
+}
+
+void CloudInstance::setScattering(const Scattering& scattering) {
+  description_.scattering = scattering;  // the light sees the optics change and sweeps again
+}
+
+std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
+  auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid_,
+                                            LightSettings{quality.lightScale, quality.lightUpdateInterval}, name_);
+  std::swap(light, light_);
+  return light;
 }
 
 CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection) {
@@ -45,8 +60,8 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   lastSteps_ = steps;
   lastBlend_ = density.blend;
 
-  CloudFrame frame = cloudFrameOf(density, description_.placement.boxMin(seconds), description_.placement.size, grid_,
-                                  description_.scattering);
+  CloudFrame frame = cloudFrameOf(density, description_.placement.boxMin(seconds - placementTime_),
+                                  description_.placement.size, grid_, description_.scattering);
   frame.light = light_->addPasses(graph, {density.pairs, density.blend, changed, frame.boxSize, sunDirection,
                                           frame.scattering, seconds});
   return frame;

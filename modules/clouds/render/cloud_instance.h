@@ -43,18 +43,32 @@ CloudFrame cloudFrameOf(const DensityFrame& density, const glm::dvec3& boxMin, c
 
 class CloudInstance {
  public:
-  // Simulates `description` (or shows its density_file); `quality` gives the
+  // Simulates `description` (or shows its static density); `quality` gives the
   // light resolution and update interval, and the density radius unless the
   // description sets one.
   CloudInstance(engine::GpuContext& context, const CloudPipelines& pipelines, const CloudDescription& description,
                 const CloudQuality& quality, std::string name);
 
+  // `seconds` is the cloud's own clock: 0 on its first frame.
   CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection);
 
+  // The box is at `placement.center` at time `seconds` and drifts on from there.
+  void setPlacement(const CloudPlacement& placement, double seconds);
+  // New optics: the next frame lights the cloud again.
+  void setScattering(const Scattering& scattering);
+  // A light volume of the quality's resolution and update interval (lit on
+  // the next frame). Returns the old one, which frames in flight may still read.
+  std::unique_ptr<CloudLight> rebuildLight(const CloudQuality& quality);
+
   CloudLight& light() { return *light_; }
+  const CloudDescription& description() const { return description_; }
 
  private:
+  engine::GpuContext& context_;
+  const CloudPipelines& pipelines_;
+  std::string name_;
   CloudDescription description_;
+  double placementTime_ = 0.0;  // the cloud's clock when description_.placement was set
   GridSize grid_;
   std::unique_ptr<CloudSimulation> simulation_;
   std::unique_ptr<StaticDensity> static_;

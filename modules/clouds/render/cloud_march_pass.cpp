@@ -6,7 +6,7 @@
 
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/sampler.h"
-#include "engine/passes/engine_shaders.h"
+#include "engine/gpu/core_shaders.h"
 #include "modules/clouds/cloud_shaders.h"
 #include "shared/cloud_render_interface.h"
 
@@ -36,11 +36,11 @@ bool hasContent(const CloudFrame& cloud) { return glm::all(glm::greaterThan(clou
 
 }  // namespace
 
-VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const engine::shared::FrameUniforms& frame, VkExtent2D extent) {
+VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const glm::mat4& viewProjection, VkExtent2D extent) {
   int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = 0, y1 = 0;
   for (const CloudFrame& cloud : clouds) {
     if (!hasContent(cloud)) continue;
-    const VkRect2D r = projectedRect(frame.viewProjection, cloud.contentMin, cloud.contentSize, extent);
+    const VkRect2D r = projectedRect(viewProjection, cloud.contentMin, cloud.contentSize, extent);
     if (r.extent.width == 0 || r.extent.height == 0) continue;
     x0 = std::min(x0, r.offset.x);
     y0 = std::min(y0, r.offset.y);
@@ -68,19 +68,18 @@ VkRect2D upsampledRect(VkRect2D lowRect, VkExtent2D low, VkExtent2D full) {
 }
 
 engine::GraphicsPipelineDesc cloudCompositingPipeline(std::string name, std::span<const uint32_t> fragmentSpirv,
-                                                      uint32_t pushConstantSize) {
+                                                      uint32_t pushConstantSize, VkFormat format) {
   engine::GraphicsPipelineDesc desc;
   desc.name = std::move(name);
-  desc.vertexSpirv = engine::engineShader("fullscreen.vert");
+  desc.vertexSpirv = engine::coreShader("fullscreen.vert");
   desc.fragmentSpirv = fragmentSpirv;
   desc.pushConstantSize = pushConstantSize;
-  desc.colorFormats = {CloudMarchPass::kTargetFormat};
+  desc.colorFormats = {format};
   desc.blend = engine::BlendMode::AddScaledByTransmittance;
   return desc;
 }
 
-CloudMarchPass::CloudMarchPass(engine::GpuContext& context)
-    : pipelines_(context, cloudCompositingPipeline("cloud march", cloudShader("cloud_march.frag"), sizeof(shared::CloudDrawPush))) {
+CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : context_(context) {
   densitySampler_ = engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
                                                     VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
@@ -93,29 +92,38 @@ CloudMarchPass::CloudMarchPass(engine::GpuContext& context)
                                         "cloud depth");
 }
 
-const engine::Pipeline& CloudMarchPass::pipelineFor(const MultipleScattering& multiple) const {
+const engine::Pipeline& CloudMarchPass::pipelineFor(VkFormat format, const MultipleScattering& multiple) const {
   const int octaves = multiple.octaves;
   if (octaves < 1 || octaves > static_cast<int>(shared::kMaxScatteringOctaves))
     throw std::logic_error("cloud march: " + std::to_string(octaves) + " multiple-scattering octaves");
   const bool halving = octaves > 1 && multiple.attenuation == 0.5;  // one octave never raises the light
-  return pipelines_.get({static_cast<uint32_t>(octaves), halving ? 1u : 0u});
+  auto variants = pipelines_.find(format);
+  if (variants == pipelines_.end())
+    variants = pipelines_
+                   .try_emplace(format, context_,
+                                cloudCompositingPipeline("cloud march", cloudShader("cloud_march.frag"),
+                                                         sizeof(shared::CloudDrawPush), format))
+                   .first;
+  return variants->second.get({static_cast<uint32_t>(octaves), halving ? 1u : 0u});
 }
 
 engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target,
                                         const std::vector<CloudFrame>& clouds, const CloudQuality& quality,
-                                        VkBuffer frameUniforms, const engine::shared::FrameUniforms& frame,
-                                        uint64_t frameIndex) const {
+                                        VkBuffer viewUniforms, const CloudView& view) const {
   struct Data {
     engine::ImageHandle color;
   };
   // Far to near: each cloud composites over the ones behind it.
   std::vector<CloudFrame> order = clouds;
-  const glm::dvec3 eye(frame.cameraPosition);
+  const glm::dvec3 eye = view.cameraPosition;
   std::sort(order.begin(), order.end(), [&](const CloudFrame& a, const CloudFrame& b) {
     return glm::length(a.boxMin + 0.5 * a.boxSize - eye) > glm::length(b.boxMin + 0.5 * b.boxSize - eye);
   });
   const VkExtent3D extent = graph.imageDesc(target.color).extent;
-  for (const CloudFrame& cloud : order) pipelineFor(cloud.scattering.multiple);  // created before recording
+  const VkFormat format = graph.imageDesc(target.color).format;
+  const glm::mat4 viewProjection = view.viewProjection();
+  const uint64_t frameIndex = view.frameIndex;
+  for (const CloudFrame& cloud : order) pipelineFor(format, cloud.scattering.multiple);  // created before recording
   return graph.addPass<Data>(
       "clouds",
       [&](engine::PassBuilder& b, Data& d) {
@@ -127,21 +135,21 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
         }
         d.color = b.colorAttachment(target.color, target.load, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
       },
-      [this, order, target, quality, frameUniforms, frame, frameIndex, extent](const engine::PassResources& r,
-                                                                              const Data&, VkCommandBuffer cmd) {
+      [this, order, target, quality, viewUniforms, viewProjection, frameIndex, extent, format](
+          const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
         const VkExtent2D size{extent.width, extent.height};
         const engine::Pipeline* bound = nullptr;
         for (const CloudFrame& cloud : order) {
           if (!hasContent(cloud)) continue;
           // Only the pixels of the box's content: elsewhere the ray meets no density.
-          const VkRect2D scissor = projectedRect(frame.viewProjection, cloud.contentMin, cloud.contentSize, size);
+          const VkRect2D scissor = projectedRect(viewProjection, cloud.contentMin, cloud.contentSize, size);
           if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
-          const engine::Pipeline& pipeline = pipelineFor(cloud.scattering.multiple);
+          const engine::Pipeline& pipeline = pipelineFor(format, cloud.scattering.multiple);
           if (&pipeline != bound) pipeline.bind(cmd);
           bound = &pipeline;
           vkCmdSetScissor(cmd, 0, 1, &scissor);
           engine::DescriptorWriter(pipeline)
-              .buffer(0, frameUniforms)
+              .buffer(0, viewUniforms)
               .image(1, r.view(cloud.pairs), densitySampler_.get())
               .image(2, r.view(cloud.light), clampSampler_.get())
               .image(3, r.view(target.depth), depthSampler_.get())

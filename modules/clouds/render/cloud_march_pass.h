@@ -1,6 +1,7 @@
 #pragma once
 // The clouds pass: each cloud's box ray marched in a full-screen draw limited
 // by a scissor to the box's projection, far to near, blended over the target.
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -9,41 +10,41 @@
 #include "engine/gpu/pipeline.h"
 #include "engine/gpu/pipeline_variants.h"
 #include "engine/graph/render_graph.h"
-#include "engine/passes/frame_formats.h"
 #include "modules/clouds/render/cloud_instance.h"
+#include "modules/clouds/render/cloud_view.h"
 #include "shared/cloud_render_interface.h"
-#include "shared/engine_interface.h"
 
 namespace clouds {
 
 struct MarchTarget {
-  engine::ImageHandle color;  // HDR image, or a half-resolution cloud target
+  engine::ImageHandle color;  // the host's colour image, or a half-resolution cloud target
   engine::LoadOp load = engine::LoadOp::Load;
-  engine::ImageHandle depth;  // the scene's full-resolution reversed-Z depth
+  engine::ImageHandle depth;  // the host's full-resolution depth (CloudView::depth says its convention)
 };
 
 // A full-screen pass that draws premultiplied cloud radiance and
-// transmittance onto a kTargetFormat image (dst = src.rgb + src.a * dst): the
+// transmittance onto a `format` image (dst = src.rgb + src.a * dst): the
 // march and the half-resolution composite.
 engine::GraphicsPipelineDesc cloudCompositingPipeline(std::string name, std::span<const uint32_t> fragmentSpirv,
-                                                      uint32_t pushConstantSize);
+                                                      uint32_t pushConstantSize, VkFormat format);
 
 class CloudMarchPass {
  public:
-  static constexpr VkFormat kTargetFormat = engine::kHdrFormat;
+  // The half-resolution target's format (and the format tests read back).
+  static constexpr VkFormat kLowTargetFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
   explicit CloudMarchPass(engine::GpuContext& context);
 
   engine::ImageHandle add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,
-                          const CloudQuality& quality, VkBuffer frameUniforms, const engine::shared::FrameUniforms& frame,
-                          uint64_t frameIndex) const;
+                          const CloudQuality& quality, VkBuffer viewUniforms, const CloudView& view) const;
 
  private:
-  // The pipeline for an octave count and whether a = 1/2 (specialization
-  // constants of the march): scenes use one or two.
-  const engine::Pipeline& pipelineFor(const MultipleScattering& multiple) const;
+  // The pipeline for a target format, an octave count and whether a = 1/2
+  // (specialization constants of the march): scenes use one or two.
+  const engine::Pipeline& pipelineFor(VkFormat format, const MultipleScattering& multiple) const;
 
-  engine::PipelineVariants<engine::GraphicsPipelineDesc> pipelines_;
+  engine::GpuContext& context_;
+  mutable std::map<VkFormat, engine::PipelineVariants<engine::GraphicsPipelineDesc>> pipelines_;  // a cache, per format
   engine::DeviceHandle<VkSampler> densitySampler_;  // linear, transparent-black border
   engine::DeviceHandle<VkSampler> clampSampler_;    // linear, clamp to edge (light)
   engine::DeviceHandle<VkSampler> depthSampler_;    // nearest
@@ -53,7 +54,7 @@ class CloudMarchPass {
 // reaches behind the camera).
 VkRect2D projectedRect(const glm::mat4& viewProjection, const glm::dvec3& boxMin, const glm::dvec3& boxSize, VkExtent2D extent);
 // The union of the clouds' rectangles.
-VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const engine::shared::FrameUniforms& frame, VkExtent2D extent);
+VkRect2D coveredRect(const std::vector<CloudFrame>& clouds, const glm::mat4& viewProjection, VkExtent2D extent);
 // The pixels of a `full` image that an upsample from `low` (each output
 // pixel reads the four low texels around it) can change when only the texels
 // in `lowRect` hold something.

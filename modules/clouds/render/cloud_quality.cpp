@@ -2,8 +2,7 @@
 
 #include <cstdio>
 
-#include "engine/scene/input_error.h"
-#include "engine/scene/json_object.h"
+#include "engine/core/input_error.h"
 
 namespace clouds {
 
@@ -36,21 +35,6 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     throw engine::InputError("unknown cloud quality '" + name + "' (expected low, medium, high or ultra)");
   }
   return q;
-}
-
-void CloudQuality::apply(const engine::JsonObject& o) {
-  o.allowKeys({"preset", "samples_per_voxel", "max_steps", "light_scale", "light_update_interval", "density_radius",
-               "render_scale", "jitter", "transmittance_cutoff"});
-  if (o.has("preset")) *this = preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
-  samplesPerVoxel = o.number("samples_per_voxel", samplesPerVoxel, 0.01, 64);
-  maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(maxSteps), 1, 4096));
-  lightScale = o.number("light_scale", lightScale, 0.25, 1);
-  lightUpdateInterval = o.number("light_update_interval", lightUpdateInterval, 0, 3600);
-  densityRadius = static_cast<unsigned>(o.integer("density_radius", static_cast<int>(densityRadius), 0, 4));
-  renderScale = o.number("render_scale", renderScale, 0.5, 1);
-  jitter = o.boolean("jitter", jitter);
-  transmittanceCutoff = o.number("transmittance_cutoff", transmittanceCutoff, 0, 1);
-  validate();
 }
 
 void CloudQuality::validate() const {

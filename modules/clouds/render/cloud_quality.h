@@ -4,10 +4,6 @@
 // measured cost.
 #include <string>
 
-namespace engine {
-class JsonObject;
-}
-
 namespace clouds {
 
 struct CloudQuality {
@@ -22,8 +18,6 @@ struct CloudQuality {
 
   // "low", "medium" (the default), "high", "ultra"; throws engine::InputError otherwise.
   static CloudQuality preset(const std::string& name);
-  // Overrides from a scene file's "cloud_quality" object.
-  void apply(const engine::JsonObject& object);
   void validate() const;
   std::string describe() const;
 };

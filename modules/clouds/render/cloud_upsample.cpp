@@ -8,20 +8,30 @@
 
 namespace clouds {
 
-CloudUpsample::CloudUpsample(engine::GpuContext& context) {
-  composite_ = engine::createGraphicsPipeline(
-      context, cloudCompositingPipeline("cloud composite", cloudShader("cloud_composite.frag"), sizeof(shared::CompositePush)));
+CloudUpsample::CloudUpsample(engine::GpuContext& context) : context_(context) {
   nearest_ = engine::createSampler(context, {VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                              VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f},
                                    "cloud upsample");
 }
 
-engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engine::ImageHandle hdr,
+const engine::Pipeline& CloudUpsample::pipelineFor(VkFormat format) const {
+  auto found = composite_.find(format);
+  if (found == composite_.end())
+    found = composite_
+                .emplace(format, engine::createGraphicsPipeline(
+                                     context_, cloudCompositingPipeline("cloud composite", cloudShader("cloud_composite.frag"),
+                                                                        sizeof(shared::CompositePush), format)))
+                .first;
+  return found->second;
+}
+
+engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engine::ImageHandle color,
                                                 engine::ImageHandle clouds, engine::ImageHandle depth, VkRect2D area,
-                                                VkBuffer frameUniforms) const {
+                                                VkBuffer viewUniforms) const {
   struct Data {
-    engine::ImageHandle hdr, clouds, depth;
+    engine::ImageHandle color, clouds, depth;
   };
+  const engine::Pipeline& composite = pipelineFor(graph.imageDesc(color).format);  // created before recording
   const VkExtent3D low = graph.imageDesc(clouds).extent;
   const shared::CompositePush push{glm::vec4(static_cast<float>(low.width), static_cast<float>(low.height),
                                              1.0f / static_cast<float>(low.width), 1.0f / static_cast<float>(low.height))};
@@ -30,20 +40,20 @@ engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engi
       [&](engine::PassBuilder& b, Data& d) {
         d.clouds = b.read(clouds, engine::Access::FragmentSampled);
         d.depth = b.read(depth, engine::Access::FragmentSampled);
-        d.hdr = b.colorAttachment(hdr, engine::LoadOp::Load);
+        d.color = b.colorAttachment(color, engine::LoadOp::Load);
       },
-      [this, frameUniforms, push, area](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+      [this, &composite, viewUniforms, push, area](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         if (area.extent.width == 0 || area.extent.height == 0) return;
         vkCmdSetScissor(cmd, 0, 1, &area);  // outside every cloud's box the composite would change nothing
-        composite_.bind(cmd);
-        engine::DescriptorWriter(composite_)
-            .buffer(0, frameUniforms)
+        composite.bind(cmd);
+        engine::DescriptorWriter(composite)
+            .buffer(0, viewUniforms)
             .image(1, r.view(d.clouds), nearest_.get())
             .image(2, r.view(d.depth), nearest_.get())
             .push(cmd);
-        composite_.push(cmd, push);
+        composite.push(cmd, push);
         vkCmdDraw(cmd, 3, 1, 0, 0);
-      }).hdr;
+      }).color;
 }
 
 }  // namespace clouds

@@ -1,6 +1,8 @@
 #pragma once
 // Half-resolution cloud rendering: the edge-aware composite of the half-size
-// cloud image over the full-size HDR image, limited to where clouds are.
+// cloud image over the host's full-size colour image, limited to where clouds are.
+#include <map>
+
 #include "engine/gpu/device_handle.h"
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
@@ -11,13 +13,16 @@ class CloudUpsample {
  public:
   explicit CloudUpsample(engine::GpuContext& context);
 
-  // Blends `clouds` (half resolution: radiance, transmittance) over `hdr`
-  // inside `area` (full-resolution pixels), reading the scene's depth.
-  engine::ImageHandle addComposite(engine::RenderGraph& graph, engine::ImageHandle hdr, engine::ImageHandle clouds,
-                                   engine::ImageHandle depth, VkRect2D area, VkBuffer frameUniforms) const;
+  // Blends `clouds` (half resolution: radiance, transmittance) over `color`
+  // inside `area` (full-resolution pixels), reading the host's depth.
+  engine::ImageHandle addComposite(engine::RenderGraph& graph, engine::ImageHandle color, engine::ImageHandle clouds,
+                                   engine::ImageHandle depth, VkRect2D area, VkBuffer viewUniforms) const;
 
  private:
-  engine::Pipeline composite_;
+  const engine::Pipeline& pipelineFor(VkFormat format) const;
+
+  engine::GpuContext& context_;
+  mutable std::map<VkFormat, engine::Pipeline> composite_;  // a cache, per target format
   engine::DeviceHandle<VkSampler> nearest_;
 };
 

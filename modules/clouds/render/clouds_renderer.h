@@ -1,23 +1,23 @@
 #pragma once
-// The clouds module in a frame: a function from handles to handles.
+// The clouds' drawing in a frame: a function from handles to handles.
 //
-//   hdr = clouds.add(graph, hdr, depth, instances, inputs);
+//   color = renderer.add(graph, color, depth, frames, inputs);
 //
-// Each cloud adds its simulation and light passes; then the clouds are ray
-// marched over the HDR image (full resolution) or into a half-resolution
-// image composited with an edge-aware upsample.
+// Given each cloud's frame (its simulation and light passes already added,
+// CloudInstance::addPasses), the clouds are ray marched over the colour
+// image (full resolution) or into a half-resolution image composited with
+// an edge-aware upsample.
 #include <vector>
 
 #include "modules/clouds/render/cloud_march_pass.h"
 #include "modules/clouds/render/cloud_upsample.h"
+#include "modules/clouds/render/cloud_view.h"
 
 namespace clouds {
 
 struct CloudFrameInputs {
-  VkBuffer frameUniforms = VK_NULL_HANDLE;
-  engine::shared::FrameUniforms frame{};
-  double seconds = 0.0;
-  uint64_t frameIndex = 0;
+  VkBuffer viewUniforms = VK_NULL_HANDLE;  // CloudViewUniforms of `view` for the colour image's size
+  CloudView view;
   CloudQuality quality;
 };
 
@@ -27,8 +27,8 @@ class CloudsRenderer {
 
   const CloudPipelines& pipelines() const { return pipelines_; }
 
-  engine::ImageHandle add(engine::RenderGraph& graph, engine::ImageHandle hdr, engine::ImageHandle depth,
-                          const std::vector<CloudInstance*>& clouds, const CloudFrameInputs& inputs) const;
+  engine::ImageHandle add(engine::RenderGraph& graph, engine::ImageHandle color, engine::ImageHandle depth,
+                          const std::vector<CloudFrame>& frames, const CloudFrameInputs& inputs) const;
 
  private:
   CloudPipelines pipelines_;

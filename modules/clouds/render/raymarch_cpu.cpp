@@ -39,9 +39,8 @@ CpuMarch marchRayCpu(const CpuCloud& cloud, const CpuSky& sky, const glm::dvec3&
   const glm::dvec3 rate = glm::abs(direction) / cell;  // as marchStepLength, in double
   const double step = 1.0 / (quality.samplesPerVoxel * std::max({rate.x, rate.y, rate.z}));
   const Scattering& s = cloud.scattering;
-  const double daylight = glm::smoothstep(-0.05, 0.05, sky.sunDirection.y);
-  const glm::dvec3 sunLight = sky.sunRadiance * daylight * M_PI;
-  const glm::dvec3 ambientLight = 0.5 * (sky.skyZenith + sky.skyHorizon) * s.ambient * glm::mix(0.08, 1.0, daylight);
+  const glm::dvec3 sunLight = sky.sunRadiance * M_PI;
+  const glm::dvec3 ambientLight = sky.ambientRadiance * s.ambient;
   const double cosTheta = glm::dot(direction, sky.sunDirection);
 
   for (unsigned i = 0; i < quality.maxSteps; ++i) {

@@ -26,9 +26,8 @@ struct CpuCloud {
 
 struct CpuSky {
   glm::dvec3 sunDirection{0.0, 1.0, 0.0};
-  glm::dvec3 sunRadiance{1.0};  // E / pi, as in FrameUniforms
-  glm::dvec3 skyZenith{0.0};
-  glm::dvec3 skyHorizon{0.0};
+  glm::dvec3 sunRadiance{1.0};      // E / pi, as CloudView has it
+  glm::dvec3 ambientRadiance{0.0};  // as CloudView has it
 };
 
 struct CpuMarch {

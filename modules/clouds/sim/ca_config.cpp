@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "shared/clouds_interface.h"
 
 namespace clouds {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 
 namespace clouds {
 

@@ -1,9 +1,9 @@
-#include "modules/clouds/sim/ca_io.h"
+#include "modules/clouds/io/ca_io.h"
 
 #include <cmath>
 #include <cstring>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
 #include "engine/scene/npy.h"
 
 namespace clouds {

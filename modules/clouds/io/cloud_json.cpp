@@ -1,8 +1,9 @@
-#include "modules/clouds/cloud_description.h"
+#include "modules/clouds/io/cloud_json.h"
 
 #include <cmath>
 
-#include "engine/scene/input_error.h"
+#include "engine/core/input_error.h"
+#include "modules/clouds/io/ca_io.h"
 #include "shared/cloud_render_interface.h"
 
 namespace clouds {
@@ -99,7 +100,9 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   if (object.has("density_file")) {
     std::filesystem::path file = object.string("density_file", "");
     if (file.empty()) object.fail("density_file", "expected a file name");
-    cloud.densityFile = file.is_absolute() ? file : baseDirectory / file;
+    auto volume = std::make_shared<StaticVolume>();
+    volume->values = loadDensity(file.is_absolute() ? file : baseDirectory / file, volume->grid);
+    cloud.staticDensity = volume;
   }
   try {
     ca.validate();
@@ -112,6 +115,21 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
 CloudDescription loadCloudFile(const std::string& file) {
   const nlohmann::json document = engine::readJsonFile(file);
   return parseCloud(engine::JsonObject(document, file), std::filesystem::path(file).parent_path());
+}
+
+void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
+  o.allowKeys({"preset", "samples_per_voxel", "max_steps", "light_scale", "light_update_interval", "density_radius",
+               "render_scale", "jitter", "transmittance_cutoff"});
+  if (o.has("preset")) quality = CloudQuality::preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
+  quality.samplesPerVoxel = o.number("samples_per_voxel", quality.samplesPerVoxel, 0.01, 64);
+  quality.maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(quality.maxSteps), 1, 4096));
+  quality.lightScale = o.number("light_scale", quality.lightScale, 0.25, 1);
+  quality.lightUpdateInterval = o.number("light_update_interval", quality.lightUpdateInterval, 0, 3600);
+  quality.densityRadius = static_cast<unsigned>(o.integer("density_radius", static_cast<int>(quality.densityRadius), 0, 4));
+  quality.renderScale = o.number("render_scale", quality.renderScale, 0.5, 1);
+  quality.jitter = o.boolean("jitter", quality.jitter);
+  quality.transmittanceCutoff = o.number("transmittance_cutoff", quality.transmittanceCutoff, 0, 1);
+  quality.validate();
 }
 
 }  // namespace clouds

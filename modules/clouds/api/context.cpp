@@ -1,0 +1,140 @@
+// vkclouds::Context's entry points: each checks its arguments, runs through
+// guarded() (no exception crosses the API) and reports errors to the host's
+// message callback as well as returning them.
+#include <cmath>
+#include <string>
+
+#include "engine/core/input_error.h"
+#include "engine/gpu/vk_check.h"
+#include "modules/clouds/api/api_errors.h"
+#include "modules/clouds/api/context_impl.h"
+#include "modules/clouds/api/conversion.h"
+#include "modules/clouds/api/device_requirements.h"
+
+namespace vkclouds {
+namespace {
+
+Error reported(const Context::Impl& impl, Error error) {
+  if (error) impl.message(Severity::Error, error.message());
+  return error;
+}
+
+}  // namespace
+
+Quality qualityPreset(QualityPreset preset) {
+  static constexpr const char* kNames[] = {"low", "medium", "high", "ultra"};
+  return clouds::api::toPublic(clouds::CloudQuality::preset(kNames[static_cast<int>(preset) & 3]));
+}
+
+std::string describe(const Quality& quality) { return clouds::api::toModule(quality, false).describe(); }
+
+std::vector<std::string> Context::requirements() { return clouds::api::deviceRequirements(); }
+
+Context::Context(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Context::~Context() = default;
+
+Error Context::create(const ContextDesc& desc, std::unique_ptr<Context>& context) {
+  Error error = clouds::api::guarded("vkclouds::Context::create", [&] {
+    if (desc.framesInFlight < 1 || desc.framesInFlight > 8)
+      throw engine::InputError("framesInFlight must be 1 to 8, got " + std::to_string(desc.framesInFlight));
+    const std::vector<std::string> missing = clouds::api::missingRequirements(desc.device);
+    if (!missing.empty()) {
+      std::string list;
+      for (const std::string& item : missing) list += (list.empty() ? "" : "; ") + item;
+      throw clouds::api::MissingFeatureError("the host's device does not meet the module's needs: " + list);
+    }
+    context.reset(new Context(std::make_unique<Impl>(desc, clouds::api::toModule(desc.quality))));
+  });
+  if (error && desc.onMessage) desc.onMessage(desc.messageUser, Severity::Error, error.message().c_str());
+  return error;
+}
+
+Error Context::addCloud(const CloudDesc& desc, CloudId& id) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::addCloud", [&] {
+    const uint64_t value = impl_->nextId;
+    impl_->cloudsById[value] = {impl_->makeCloud(desc, value), impl_->seconds};
+    ++impl_->nextId;
+    id = CloudId{value};
+  }));
+}
+
+Error Context::updateCloud(CloudId id, const CloudDesc& desc) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::updateCloud", [&] {
+    clouds::api::CloudEntry& entry = impl_->cloud(id, "updateCloud");
+    auto replacement = impl_->makeCloud(desc, id.value);  // first, so a bad description changes nothing
+    impl_->retired.add(impl_->recordedFrames, std::move(entry.instance));
+    entry = {std::move(replacement), impl_->seconds};
+  }));
+}
+
+Error Context::setPlacement(CloudId id, const Placement& placement) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::setPlacement", [&] {
+    clouds::api::CloudEntry& entry = impl_->cloud(id, "setPlacement");
+    entry.instance->setPlacement(clouds::api::toModule(placement), impl_->seconds - entry.addedAt);
+  }));
+}
+
+Error Context::setOptics(CloudId id, const Optics& optics) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::setOptics", [&] {
+    impl_->cloud(id, "setOptics").instance->setScattering(clouds::api::toModule(optics));
+  }));
+}
+
+Error Context::removeCloud(CloudId id) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::removeCloud", [&] {
+    clouds::api::CloudEntry& entry = impl_->cloud(id, "removeCloud");
+    impl_->retired.add(impl_->recordedFrames, std::move(entry.instance));
+    impl_->cloudsById.erase(id.value);
+  }));
+}
+
+uint32_t Context::cloudCount() const { return static_cast<uint32_t>(impl_->cloudsById.size()); }
+
+Error Context::setQuality(const Quality& quality) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::setQuality", [&] {
+    const clouds::CloudQuality next = clouds::api::toModule(quality);
+    const bool relight = next.lightScale != impl_->quality.lightScale ||
+                         next.lightUpdateInterval != impl_->quality.lightUpdateInterval;
+    impl_->quality = next;
+    if (!relight) return;
+    for (auto& [value, entry] : impl_->cloudsById)
+      impl_->retired.add(impl_->recordedFrames, std::shared_ptr<void>(entry.instance->rebuildLight(next)));
+  }));
+}
+
+Quality Context::quality() const { return clouds::api::toPublic(impl_->quality); }
+
+Error Context::update(double seconds) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::update", [&] {
+    if (!std::isfinite(seconds)) throw engine::InputError("seconds must be finite, got " + std::to_string(seconds));
+    if (seconds < impl_->seconds)
+      throw clouds::api::UsageError("time went back from " + std::to_string(impl_->seconds) + " to " +
+                                    std::to_string(seconds) + " s");
+    impl_->seconds = seconds;
+  }));
+}
+
+Error Context::record(VkCommandBuffer commandBuffer, const View& view, const Targets& targets) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::record", [&] { impl_->record(commandBuffer, view, targets); }));
+}
+
+MemoryReport Context::memory() const {
+  const engine::MemoryAllocator& memory = impl_->gpu->memory();
+  return {memory.usedBytes(), memory.allocationCount()};
+}
+
+std::vector<PassTime> Context::lastFrameTimes() const { return impl_->lastTimes; }
+
+Error Context::readLightVolume(CloudId id, std::vector<float>& values, uint32_t size[3]) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::readLightVolume", [&] {
+    if (size == nullptr) throw engine::InputError("size is null");
+    clouds::CloudLight& light = impl_->cloud(id, "readLightVolume").instance->light();
+    VK_CHECK(vkQueueWaitIdle(impl_->gpu->queue()));
+    values = light.read();
+    size[0] = light.size().x;
+    size[1] = light.size().y;
+    size[2] = light.size().z;
+  }));
+}
+
+}  // namespace vkclouds

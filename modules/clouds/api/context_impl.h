@@ -1,0 +1,71 @@
+#pragma once
+// vkclouds::Context's state: the borrowed device, the clouds by id, one set
+// of per-frame resources per frame in flight, and what waits for those
+// frames to finish before it is destroyed.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/context.h"
+#include "engine/gpu/gpu_timer.h"
+#include "engine/graph/transient_pool.h"
+#include "modules/clouds/render/cloud_instance.h"
+#include "modules/clouds/render/clouds_renderer.h"
+#include "vkclouds/context.h"
+
+namespace clouds::api {
+
+// Objects that frames in flight may still use, destroyed once `framesInFlight` later frames were recorded.
+class DeferredRelease {
+ public:
+  void add(uint64_t recordedFrames, std::shared_ptr<void> object) { pending_.push_back({recordedFrames, std::move(object)}); }
+  // Releases what was retired `framesInFlight` or more record() calls before `recordedFrames`.
+  void collect(uint64_t recordedFrames, uint32_t framesInFlight);
+  std::size_t size() const { return pending_.size(); }
+
+ private:
+  struct Entry {
+    uint64_t retiredAt;
+    std::shared_ptr<void> object;
+  };
+  std::vector<Entry> pending_;
+};
+
+// What one frame in flight writes: its transients, its view uniforms and its timestamps.
+struct FrameSlot {
+  explicit FrameSlot(engine::GpuContext& gpu);
+  engine::TransientPool transients;
+  engine::Buffer viewUniforms;
+  engine::GpuTimer timer;
+  bool timed = false;  // the timer holds a recorded frame's scopes
+};
+
+struct CloudEntry {
+  std::shared_ptr<CloudInstance> instance;
+  double addedAt = 0.0;  // the context's clock when it was added: the cloud's clock starts there
+};
+
+}  // namespace clouds::api
+
+struct vkclouds::Context::Impl {
+  Impl(const ContextDesc& desc, const clouds::CloudQuality& quality);
+
+  clouds::api::CloudEntry& cloud(CloudId id, const char* what);
+  std::shared_ptr<clouds::CloudInstance> makeCloud(const CloudDesc& desc, uint64_t id);
+  void record(VkCommandBuffer cmd, const View& view, const Targets& targets);
+  void message(Severity severity, const std::string& text) const;
+
+  ContextDesc desc;
+  std::unique_ptr<engine::GpuContext> gpu;
+  clouds::CloudQuality quality;
+  std::unique_ptr<clouds::CloudsRenderer> renderer;
+  std::map<uint64_t, clouds::api::CloudEntry> cloudsById;
+  uint64_t nextId = 1;
+  std::vector<std::unique_ptr<clouds::api::FrameSlot>> slots;
+  clouds::api::DeferredRelease retired;
+  uint64_t recordedFrames = 0;
+  double seconds = 0.0;
+  std::vector<PassTime> lastTimes;
+};

@@ -1,0 +1,81 @@
+#pragma once
+// vkclouds: what one cloud is, as plain data. A cloud is a cellular-automaton
+// simulation (Fan et al. 2014) or a static density, placed in the world and
+// lit with its own optics. Every field has a working default; ranges are
+// checked by Context::addCloud, which names the field it rejects.
+#include <cstdint>
+#include <vector>
+
+namespace vkclouds {
+
+struct Vec3 {
+  float x = 0.0f, y = 0.0f, z = 0.0f;
+};
+
+enum class Rule {
+  Dobashi,      // Dobashi et al. 2000, eq. 4
+  DobashiWind,  // eq. 5
+  Fan2014,      // the paper's rule with upward convection (eq. 6)
+};
+
+// An ellipsoid of the cloud's shape, in fractions of the grid (0..1 per axis):
+// the CA's probabilities fall off from its centre and are 0 outside every ellipsoid.
+struct Ellipsoid {
+  Vec3 center{0.5f, 0.5f, 0.5f};
+  Vec3 radii{0.4f, 0.4f, 0.4f};
+};
+
+struct Simulation {
+  uint32_t gridX = 64, gridY = 64, gridZ = 64;  // cells; x fastest in memory
+  Rule rule = Rule::Fan2014;
+  uint32_t extinctionDelay = 2;  // T_ext in steps
+  uint32_t seed = 1;
+  std::vector<Ellipsoid> shape;  // empty: the default cumulus (a body, a tower, two shoulders)
+  double humidity = 0.1, activation = 0.001, extinction = 0.01;  // probabilities at an ellipsoid's centre
+  double extinctionTopBoost = 1.0;  // how much faster clouds dissolve at their tops
+  // Initial state: random 0/1 (the paper), or Dobashi's thresholds on hum and act.
+  bool dobashiInitialState = false;
+  double initialHumidity = 0.5, initialActivation = 0.5;
+  // Height-dependent advection along +z, cells per step, bottom to top (or one value per layer).
+  bool wind = false;
+  double windBottom = 0.0, windTop = 0.2;
+  std::vector<double> windLayers;
+  uint32_t densityRadius = 0;  // smoothing kernel radius in cells; 0: the context quality's radius
+  bool floatDensity = false;   // rg32f density pairs instead of rg16f
+  double stepsPerSecond = 10.0;
+  bool dynamics = true;        // false: frozen, no CA pass at all
+  uint32_t warmUpSteps = 0;    // steps run when the cloud is added, so it opens formed
+};
+
+// A density that does not evolve: gridX * gridY * gridZ values in [0, 1], x fastest.
+struct StaticDensity {
+  uint32_t gridX = 0, gridY = 0, gridZ = 0;
+  std::vector<float> values;
+};
+
+struct Placement {
+  Vec3 center{300.0f, 1250.0f, -800.0f};  // metres, world: the box's centre when the placement is set
+  Vec3 size{2400.0f, 1600.0f, 2400.0f};   // metres
+  Vec3 velocity{0.0f, 0.0f, 0.0f};        // metres per second: the cloud drifts from `center`
+};
+
+struct Optics {
+  double extinction = 0.04;        // per metre at density 1
+  double albedo = 0.95;            // single-scattering albedo, in [0, 1]
+  double ambient = 0.6;            // scale of the view's ambient radiance
+  double forwardSolidAngle = 0.4;  // Harris's forward cone, steradians
+  double phaseG = 0.3, phaseG2 = 0.8, phaseWeight2 = 0.0;  // Henyey-Greenstein lobes, |g| < 1
+  // Multiple-scattering octaves (1: single scattering): extinction a^i, weight b^i, asymmetry c^i.
+  int octaves = 3;
+  double octaveAttenuation = 0.5, octaveContribution = 0.5, octaveEccentricity = 0.5;
+};
+
+struct CloudDesc {
+  Simulation simulation;
+  bool isStatic = false;  // true: `staticDensity` instead of the simulation
+  StaticDensity staticDensity;
+  Placement placement;
+  Optics optics;
+};
+
+}  // namespace vkclouds

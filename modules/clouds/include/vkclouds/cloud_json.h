@@ -1,0 +1,24 @@
+#pragma once
+// vkclouds: an optional helper (target vkclouds::clouds_json, which brings
+// nlohmann-json) that reads cloud descriptions and quality settings from
+// JSON as vkclouds' scene files write them; the keys are listed in
+// docs/clouds_simulation.md and docs/clouds_rendering.md. The core library
+// needs none of it.
+#include <string>
+
+#include "vkclouds/cloud.h"
+#include "vkclouds/error.h"
+#include "vkclouds/frame.h"
+
+namespace vkclouds {
+
+// `where` names the text in messages ("scene.json: clouds[0]"); a
+// "density_file" is read relative to `baseDirectory` (a .npy of float32 (Z, Y, X)).
+Error parseCloudJson(const std::string& json, const std::string& where, const std::string& baseDirectory, CloudDesc& cloud);
+Error loadCloudFile(const std::string& path, CloudDesc& cloud);
+// A static density from a .npy file of float32 (Z, Y, X) values in [0, 1].
+Error loadStaticDensity(const std::string& path, StaticDensity& density);
+// A "cloud_quality" object: {"preset": "high", "samples_per_voxel": 2, ...}, applied over `quality`.
+Error parseQualityJson(const std::string& json, const std::string& where, Quality& quality);
+
+}  // namespace vkclouds

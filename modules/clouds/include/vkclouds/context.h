@@ -1,0 +1,123 @@
+#pragma once
+// vkclouds: the clouds module on the host's own Vulkan device.
+//
+//   vkclouds::ContextDesc desc;
+//   desc.device = {instance, physicalDevice, device, queueFamily, queue, vkGetInstanceProcAddr};
+//   std::unique_ptr<vkclouds::Context> clouds;
+//   if (vkclouds::Error e = vkclouds::Context::create(desc, clouds)) log(e.message());
+//   vkclouds::CloudId cumulus;
+//   clouds->addCloud(vkclouds::CloudDesc{}, cumulus);
+//   ... each frame, on the render thread:
+//   clouds->update(seconds);
+//   clouds->record(commandBuffer, view, targets);
+//
+// The contract (inputs, barriers, frames in flight, threading, memory) is in
+// docs/integration.md.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vkclouds/cloud.h"
+#include "vkclouds/error.h"
+#include "vkclouds/frame.h"
+
+namespace vkclouds {
+
+enum class Severity { Info, Warning, Error };
+using MessageCallback = void (*)(void* user, Severity severity, const char* message);
+
+// The host's Vulkan objects; the module creates no instance, device, window
+// or swapchain. The device must have been created with what the module needs
+// (Context::requirements lists it) and the host says what it enabled.
+struct HostDevice {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  uint32_t queueFamily = 0;  // graphics and compute
+  VkQueue queue = VK_NULL_HANDLE;  // the queue the host submits the module's commands to
+  PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
+  uint32_t apiVersion = VK_API_VERSION_1_3;  // the version the instance was created for
+  // The pNext chain of VkDeviceCreateInfo as the host passed it (the features it enabled).
+  const void* enabledFeatures = nullptr;
+  std::vector<const char*> enabledExtensions;  // device extensions the host enabled
+};
+
+struct ContextDesc {
+  HostDevice device;
+  uint32_t framesInFlight = 2;  // command buffers of record() that may be pending at once
+  Quality quality;
+  MessageCallback onMessage = nullptr;  // optional: warnings and errors, also returned as values
+  void* messageUser = nullptr;
+};
+
+struct CloudId {
+  uint64_t value = 0;  // 0 is never a cloud
+};
+
+struct MemoryReport {
+  uint64_t deviceBytes = 0;  // device memory the module holds now
+  uint32_t allocations = 0;
+};
+
+struct PassTime {
+  std::string name;
+  double milliseconds = 0.0;
+};
+
+class Context {
+ public:
+  // The versions, features and extensions the module needs, one per line.
+  static std::vector<std::string> requirements();
+
+  // Checks the host's device against requirements() and reports each thing it lacks by name.
+  static Error create(const ContextDesc& desc, std::unique_ptr<Context>& context);
+  // The host must have waited for every frame that recorded the module's
+  // commands (e.g. vkDeviceWaitIdle) before destroying the context.
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  // Creates the cloud's resources; warm-up steps and static densities are
+  // submitted to the host's queue and waited for here (not while the host uses that queue).
+  Error addCloud(const CloudDesc& desc, CloudId& id);
+  // Replaces the whole description: the simulation starts again.
+  Error updateCloud(CloudId id, const CloudDesc& desc);
+  // Moves the cloud (it drifts on from the new centre); the simulation goes on.
+  Error setPlacement(CloudId id, const Placement& placement);
+  // Changes the optics: the light is computed again, the simulation goes on.
+  Error setOptics(CloudId id, const Optics& optics);
+  // The cloud is destroyed once the framesInFlight record() calls after this one have been made.
+  Error removeCloud(CloudId id);
+  uint32_t cloudCount() const;
+
+  // Applies at once; the light volumes are rebuilt when lightScale or
+  // lightUpdateInterval change; densityRadius applies to clouds added later.
+  Error setQuality(const Quality& quality);
+  Quality quality() const;
+
+  // The time of the frame about to be recorded, seconds on the host's clock (never decreasing).
+  Error update(double seconds);
+  // Records this frame's cloud work into `commandBuffer` (begun, outside any
+  // render pass): simulation steps due, light updates, the ray march over
+  // targets.color. Leaves every target in its layoutAfter. Submit it to the
+  // queue of HostDevice, in the order of the record() calls.
+  Error record(VkCommandBuffer commandBuffer, const View& view, const Targets& targets);
+
+  MemoryReport memory() const;
+  // GPU time of each of the module's passes in the last frame whose
+  // timestamps are available (framesInFlight frames back); empty without timestamps.
+  std::vector<PassTime> lastFrameTimes() const;
+  // Tools: the cloud's light volume (x fastest) and its size; waits for the device to idle.
+  Error readLightVolume(CloudId id, std::vector<float>& values, uint32_t size[3]);
+
+  struct Impl;
+
+ private:
+  explicit Context(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vkclouds

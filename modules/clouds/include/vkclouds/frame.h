@@ -1,0 +1,75 @@
+#pragma once
+// vkclouds: what the host hands the module each frame, as plain data it owns:
+// the view (matrices, depth convention, light) and its target images.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <string>
+
+#include "vkclouds/cloud.h"
+
+namespace vkclouds {
+
+enum class DepthDirection {
+  Standard,  // 0 at the near plane, 1 at the far plane (depth test LESS)
+  Reversed,  // 1 at the near plane, 0 at the far plane (depth test GREATER)
+};
+
+struct View {
+  // Column-major 4x4 matrices (as GLM and GLSL store them): world to view,
+  // and view to Vulkan clip space (x right, y down, depth in [0, 1] as `depth` says).
+  float view[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  float projection[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  Vec3 cameraPosition;  // world metres; must match `view`
+  DepthDirection depth = DepthDirection::Reversed;
+  bool infiniteFar = true;  // the projection has no far plane (what the host clears depth to is "nothing")
+  Vec3 sunDirection{0.0f, 1.0f, 0.0f};  // towards the sun (normalised by the module)
+  Vec3 sunRadiance{1.0f, 1.0f, 1.0f};   // E / pi: what a white Lambertian surface facing the sun sends back
+  Vec3 ambientRadiance{0.3f, 0.35f, 0.45f};  // the sky light that clouds' ambient term scales
+  // Aerial perspective over the clouds (0: none): density per metre at height 0, thinning with height.
+  float hazeDensity = 0.0f, hazeHeightFalloff = 0.0f;
+  Vec3 hazeZenith, hazeHorizon;  // the haze's radiance looking up and at the horizon
+  uint64_t frameIndex = 0;       // moves the march's jitter along
+};
+
+// One of the host's images, the state it is in when the module's commands
+// start and the state it must be left in. The module's first barrier on it
+// waits for `stagesBefore`/`accessBefore` (defaults: everything before), its
+// last one makes its writes visible to `stagesAfter`/`accessAfter`.
+struct TargetImage {
+  VkImage image = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;  // 2D, one level and layer; for depth, the depth aspect only
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  VkImageUsageFlags usage = 0;  // as created: colour needs COLOR_ATTACHMENT, depth needs SAMPLED
+  uint32_t width = 0, height = 0;
+  VkImageLayout layoutBefore = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkImageLayout layoutAfter = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkPipelineStageFlags2 stagesBefore = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkAccessFlags2 accessBefore = VK_ACCESS_2_MEMORY_WRITE_BIT;
+  VkPipelineStageFlags2 stagesAfter = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkAccessFlags2 accessAfter = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+};
+
+struct Targets {
+  TargetImage color;  // the clouds blend over it: a float, UNORM or sRGB format that supports blending
+  TargetImage depth;  // read only: what the host drew stops the clouds' rays
+};
+
+// The speed/accuracy knobs (docs/clouds_rendering.md measures each).
+struct Quality {
+  double samplesPerVoxel = 1.0;       // ray-march samples per cell
+  uint32_t maxSteps = 1024;           // ray-march steps per pixel and cloud at most
+  double lightScale = 0.5;            // light-volume resolution: 1, 0.5 or 0.25 of the density grid
+  double lightUpdateInterval = 0.1;   // seconds between light updates while a density changes (0: every frame)
+  uint32_t densityRadius = 1;         // density smoothing radius, cells (clouds that set none)
+  double renderScale = 0.5;           // 1: full resolution; 0.5: half, with an edge-aware upsample
+  bool jitter = true;                 // per-frame jittered ray start against banding
+  double transmittanceCutoff = 0.01;  // a ray stops when less than this shows through
+};
+
+enum class QualityPreset { Low, Medium, High, Ultra };
+Quality qualityPreset(QualityPreset preset);
+// One line naming every knob and its value, for logs.
+std::string describe(const Quality& quality);
+
+}  // namespace vkclouds

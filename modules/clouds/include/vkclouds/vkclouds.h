@@ -1,0 +1,6 @@
+#pragma once
+// vkclouds: dynamic clouds for a Vulkan engine. See docs/integration.md.
+#include "vkclouds/cloud.h"
+#include "vkclouds/context.h"
+#include "vkclouds/error.h"
+#include "vkclouds/frame.h"

@@ -1,0 +1,22 @@
+#include "modules/clouds/render/cloud_view.h"
+
+namespace clouds {
+
+shared::CloudViewUniforms viewUniformsOf(const CloudView& view, VkExtent2D viewport) {
+  shared::CloudViewUniforms u{};
+  const glm::dmat4 viewProjection = view.projection * view.view;
+  u.viewProjection = glm::mat4(viewProjection);
+  u.inverseViewProjection = glm::mat4(glm::inverse(viewProjection));  // inverted in double: a far plane at infinity
+  u.cameraPosition = glm::vec4(glm::vec3(view.cameraPosition), 1.0f);
+  u.depth = glm::vec4(view.depth.nearDepth(), view.depth.farDepth(), view.depth.reversed ? 1.0f : 0.0f, 0.0f);
+  u.sunDirection = glm::vec4(glm::vec3(glm::normalize(view.sunDirection)), 0.0f);
+  u.sunRadiance = glm::vec4(glm::vec3(view.sunRadiance), 0.0f);
+  u.ambientRadiance = glm::vec4(glm::vec3(view.ambientRadiance), 0.0f);
+  u.hazeZenith = glm::vec4(glm::vec3(view.haze.zenith), static_cast<float>(view.haze.density));
+  u.hazeHorizon = glm::vec4(glm::vec3(view.haze.horizon), static_cast<float>(view.haze.heightFalloff));
+  const float width = static_cast<float>(viewport.width), height = static_cast<float>(viewport.height);
+  u.viewport = glm::vec4(width, height, 1.0f / width, 1.0f / height);
+  return u;
+}
+
+}  // namespace clouds

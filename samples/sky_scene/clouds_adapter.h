@@ -1,0 +1,28 @@
+#pragma once
+// Our engine's side of the vkclouds API, as any host writes it: the device it
+// lends the module, the camera and environment as a vkclouds::View, and one
+// render-graph pass that records the module (the graph declares its write of
+// the HDR image and its read of the depth).
+#include "engine/gpu/context.h"
+#include "engine/graph/render_graph.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/environment.h"
+#include "vkclouds/vkclouds.h"
+
+namespace sky_scene {
+
+// Invalid arguments become engine::InputError (the samples exit with 2), anything else std::runtime_error.
+void throwOnError(const vkclouds::Error& error);
+
+vkclouds::HostDevice hostDeviceOf(const engine::GpuContext& context);
+
+// Reversed Z with an infinite far plane, the sun and sky light of our sky model (daylight fading included).
+vkclouds::View viewOf(const engine::Camera& camera, const engine::Environment& environment, VkExtent2D extent,
+                      uint64_t frameIndex);
+
+// The clouds over `hdr` (kHdrFormat, drawn) with the scene's `depth` (kDepthFormat).
+[[nodiscard]] engine::ImageHandle addCloudsPass(engine::RenderGraph& graph, vkclouds::Context& clouds,
+                                                engine::ImageHandle hdr, engine::ImageHandle depth,
+                                                const vkclouds::View& view);
+
+}  // namespace sky_scene

@@ -1,0 +1,141 @@
+// The public API on a device it is lent: what it requires is reported by
+// name, and misuse comes back as an error value naming the problem.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "samples/sky_scene/clouds_adapter.h"
+#include "tests/support/gpu_test.h"
+#include "vkclouds/vkclouds.h"
+
+namespace {
+
+using engine::testing::GpuTest;
+using vkclouds::ErrorCode;
+
+vkclouds::CloudDesc smallCloud() {
+  vkclouds::CloudDesc cloud;
+  cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = 16;
+  return cloud;
+}
+
+class ApiTest : public GpuTest {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    vkclouds::ContextDesc desc;
+    desc.device = sky_scene::hostDeviceOf(context());
+    const vkclouds::Error error = vkclouds::Context::create(desc, clouds_);
+    ASSERT_TRUE(error.ok()) << error.message();
+  }
+  void TearDown() override {
+    clouds_.reset();
+    GpuTest::TearDown();
+  }
+  std::unique_ptr<vkclouds::Context> clouds_;
+};
+
+void expectError(const vkclouds::Error& error, ErrorCode code, const std::string& mentions) {
+  EXPECT_EQ(error.code, code) << error.message();
+  EXPECT_NE(error.what.find(mentions), std::string::npos) << error.message();
+  EXPECT_FALSE(error.where.empty());
+}
+
+TEST(ApiRequirements, ListsWhatTheModuleNeeds) {
+  const std::vector<std::string> lines = vkclouds::Context::requirements();
+  std::string all;
+  for (const std::string& line : lines) all += line + "\n";
+  for (const char* need : {"Vulkan 1.3", "dynamicRendering", "synchronization2", "maintenance4", VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME})
+    EXPECT_NE(all.find(need), std::string::npos) << need;
+}
+
+TEST(ApiRequirements, NullHandlesAreNamed) {
+  std::unique_ptr<vkclouds::Context> clouds;
+  const vkclouds::Error error = vkclouds::Context::create({}, clouds);
+  expectError(error, ErrorCode::MissingFeature, "HostDevice::instance is null");
+  for (const char* name : {"physicalDevice", "device", "queue", "getInstanceProcAddr"})
+    EXPECT_NE(error.what.find(std::string("HostDevice::") + name + " is null"), std::string::npos) << name;
+  EXPECT_EQ(clouds, nullptr);
+}
+
+TEST_F(GpuTest, ApiCreationNamesEveryFeatureAndExtensionTheHostDidNotEnable) {
+  vkclouds::ContextDesc desc;
+  desc.device = sky_scene::hostDeviceOf(context());
+  desc.device.enabledFeatures = nullptr;
+  desc.device.enabledExtensions.clear();
+  std::string messages;
+  desc.onMessage = [](void* user, vkclouds::Severity, const char* text) { *static_cast<std::string*>(user) += text; };
+  desc.messageUser = &messages;
+  std::unique_ptr<vkclouds::Context> clouds;
+  const vkclouds::Error error = vkclouds::Context::create(desc, clouds);
+  EXPECT_EQ(error.code, ErrorCode::MissingFeature);
+  for (const char* name : {"dynamicRendering", "synchronization2", "maintenance4", "shaderStorageImageWriteWithoutFormat",
+                           VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME})
+    EXPECT_NE(error.what.find(name), std::string::npos) << name << " in: " << error.what;
+  EXPECT_EQ(clouds, nullptr);
+  EXPECT_NE(messages.find("dynamicRendering"), std::string::npos) << "the message callback hears it too";
+}
+
+TEST_F(GpuTest, ApiCreationRejectsFramesInFlightOutOfRange) {
+  vkclouds::ContextDesc desc;
+  desc.device = sky_scene::hostDeviceOf(context());
+  desc.framesInFlight = 0;
+  std::unique_ptr<vkclouds::Context> clouds;
+  expectError(vkclouds::Context::create(desc, clouds), ErrorCode::InvalidArgument, "framesInFlight");
+}
+
+TEST_F(ApiTest, BadDescriptionsNameTheField) {
+  vkclouds::CloudId id;
+  vkclouds::CloudDesc cloud = smallCloud();
+  cloud.optics.albedo = 1.5;
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "albedo");
+  cloud = smallCloud();
+  cloud.simulation.gridY = 0;
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "grid");
+  cloud = smallCloud();
+  cloud.placement.center.x = std::numeric_limits<float>::quiet_NaN();
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "placement.center");
+  cloud = smallCloud();
+  cloud.isStatic = true;
+  cloud.staticDensity = {4, 4, 4, std::vector<float>(63, 0.5f)};
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "63 values");
+  cloud.staticDensity.values.assign(64, 2.0f);
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "outside [0, 1]");
+  EXPECT_EQ(clouds_->cloudCount(), 0u) << "a rejected cloud is not added";
+}
+
+TEST_F(ApiTest, RemovedAndUnknownIdsAreReported) {
+  vkclouds::CloudId id;
+  ASSERT_TRUE(clouds_->addCloud(smallCloud(), id).ok());
+  EXPECT_TRUE(clouds_->removeCloud(id).ok());
+  expectError(clouds_->removeCloud(id), ErrorCode::InvalidUsage, "was removed");
+  expectError(clouds_->setOptics(id, {}), ErrorCode::InvalidUsage, "was removed");
+  expectError(clouds_->setPlacement(vkclouds::CloudId{999}, {}), ErrorCode::InvalidUsage, "never added");
+  expectError(clouds_->updateCloud(vkclouds::CloudId{0}, smallCloud()), ErrorCode::InvalidUsage, "never added");
+}
+
+TEST_F(ApiTest, TimeMustNotGoBack) {
+  EXPECT_TRUE(clouds_->update(2.0).ok());
+  expectError(clouds_->update(1.0), ErrorCode::InvalidUsage, "time went back");
+  expectError(clouds_->update(std::numeric_limits<double>::infinity()), ErrorCode::InvalidArgument, "finite");
+}
+
+TEST_F(ApiTest, QualityOutOfRangeIsRejectedAndKeepsTheOld) {
+  vkclouds::Quality quality = clouds_->quality();
+  quality.lightScale = 0.3;
+  expectError(clouds_->setQuality(quality), ErrorCode::InvalidArgument, "light scale");
+  EXPECT_EQ(clouds_->quality().lightScale, 0.5);
+}
+
+TEST_F(ApiTest, ARemovedCloudIsDestroyedOnlyAfterTheFramesInFlight) {
+  const vkclouds::MemoryReport empty = clouds_->memory();
+  vkclouds::CloudId id;
+  ASSERT_TRUE(clouds_->addCloud(smallCloud(), id).ok());
+  const vkclouds::MemoryReport withCloud = clouds_->memory();
+  EXPECT_GT(withCloud.deviceBytes, empty.deviceBytes);
+  ASSERT_TRUE(clouds_->removeCloud(id).ok());
+  EXPECT_EQ(clouds_->memory().deviceBytes, withCloud.deviceBytes) << "frames in flight may still read it";
+}
+
+}  // namespace

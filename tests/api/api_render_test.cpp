@@ -1,0 +1,248 @@
+// The raw path of the public API, as a host that is not our engine uses it:
+// its own colour (UNORM) and depth images, its own layouts, its own depth
+// convention. The clouds land on the same pixels whichever convention the
+// host uses, the host's depth stops them, and misused targets are named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/image.h"
+#include "engine/gpu/transfer.h"
+#include "samples/sky_scene/clouds_adapter.h"
+#include "tests/support/gpu_test.h"
+#include "vkclouds/vkclouds.h"
+
+namespace {
+
+using engine::testing::GpuTest;
+
+constexpr uint32_t kWidth = 64, kHeight = 40;
+constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+const VkClearColorValue kSky{{0.25f, 0.4f, 0.7f, 1.0f}};
+
+// The host's two images, cleared with transfers and left for the module in TRANSFER_DST.
+struct HostImages {
+  explicit HostImages(engine::GpuContext& context)
+      : color(context, engine::ImageDesc::image2D(kWidth, kHeight, kColorFormat, kColorUsage), "host colour"),
+        depth(context, engine::ImageDesc::image2D(kWidth, kHeight, VK_FORMAT_D32_SFLOAT, kDepthUsage), "host depth") {}
+
+  void clear(VkCommandBuffer cmd, float depthValue) const {
+    const VkImageSubresourceRange colorRange{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    const VkImageSubresourceRange depthRange{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+    for (const engine::Image* image : {&color, &depth})
+      engine::imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vkCmdClearColorImage(cmd, color.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &kSky, 1, &colorRange);
+    const VkClearDepthStencilValue clearDepth{depthValue, 0};
+    vkCmdClearDepthStencilImage(cmd, depth.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clearDepth, 1, &depthRange);
+  }
+
+  vkclouds::Targets targets() const {
+    auto target = [](const engine::Image& image, VkImageUsageFlags usage, VkImageLayout after) {
+      vkclouds::TargetImage t;
+      t.image = image.get();
+      t.view = image.view();
+      t.format = image.format();
+      t.usage = usage;
+      t.width = kWidth;
+      t.height = kHeight;
+      t.layoutBefore = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+      t.stagesBefore = VK_PIPELINE_STAGE_2_CLEAR_BIT;
+      t.accessBefore = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+      t.layoutAfter = after;
+      t.stagesAfter = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
+      t.accessAfter = VK_ACCESS_2_TRANSFER_READ_BIT;
+      return t;
+    };
+    return {target(color, kColorUsage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL),
+            target(depth, kDepthUsage, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)};
+  }
+
+  static constexpr VkImageUsageFlags kColorUsage =
+      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  static constexpr VkImageUsageFlags kDepthUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  engine::Image color, depth;
+};
+
+// Looking north (-z) at a static cloud 2 km away, with either depth convention.
+vkclouds::View viewWith(vkclouds::DepthDirection direction) {
+  const glm::vec3 eye(0.0f, 1000.0f, 0.0f);
+  const glm::mat4 view = glm::lookAt(eye, eye + glm::vec3(0.0f, 0.1f, -1.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+  const float fovY = glm::radians(50.0f), aspect = static_cast<float>(kWidth) / kHeight;
+  glm::mat4 projection;
+  if (direction == vkclouds::DepthDirection::Standard) {
+    projection = glm::perspectiveRH_ZO(fovY, aspect, 0.5f, 20000.0f);  // finite far plane
+  } else {
+    projection = glm::mat4(0.0f);  // reversed, infinite: depth = near / distance
+    projection[0][0] = 1.0f / (std::tan(fovY / 2) * aspect);
+    projection[1][1] = 1.0f / std::tan(fovY / 2);
+    projection[2][3] = -1.0f;
+    projection[3][2] = 0.5f;
+  }
+  projection[1][1] *= -1.0f;  // Vulkan's clip space has y down
+  vkclouds::View v;
+  std::copy_n(glm::value_ptr(view), 16, v.view);
+  std::copy_n(glm::value_ptr(projection), 16, v.projection);
+  v.cameraPosition = {eye.x, eye.y, eye.z};
+  v.depth = direction;
+  v.infiniteFar = direction == vkclouds::DepthDirection::Reversed;
+  v.sunDirection = {0.3f, 0.8f, 0.2f};
+  v.sunRadiance = {0.6f, 0.6f, 0.55f};
+  return v;
+}
+
+// The depth the view's projection gives a point `distance` metres straight ahead.
+float depthAt(const vkclouds::View& view, float distance) {
+  const glm::vec4 clip = glm::make_mat4(view.projection) * glm::vec4(0.0f, 0.0f, -distance, 1.0f);
+  return clip.z / clip.w;
+}
+
+vkclouds::CloudDesc staticCloud() {
+  vkclouds::CloudDesc cloud;
+  cloud.isStatic = true;
+  cloud.staticDensity = {12, 8, 12, std::vector<float>(12 * 8 * 12, 0.0f)};
+  for (uint32_t z = 2; z < 10; ++z)
+    for (uint32_t y = 2; y < 6; ++y)
+      for (uint32_t x = 2; x < 10; ++x) cloud.staticDensity.values[(z * 8 + y) * 12 + x] = 0.8f;
+  cloud.placement.center = {200.0f, 1300.0f, -2000.0f};
+  cloud.placement.size = {900.0f, 400.0f, 900.0f};
+  return cloud;
+}
+
+struct Coverage {
+  int pixels = 0;
+  glm::dvec2 centroid{0.0};
+};
+
+class ApiRenderTest : public GpuTest {
+ protected:
+  std::unique_ptr<vkclouds::Context> makeContext(uint32_t framesInFlight = 2) {
+    vkclouds::ContextDesc desc;
+    desc.device = sky_scene::hostDeviceOf(context());
+    desc.framesInFlight = framesInFlight;
+    desc.quality.renderScale = 1.0;
+    desc.quality.jitter = false;
+    std::unique_ptr<vkclouds::Context> clouds;
+    const vkclouds::Error error = vkclouds::Context::create(desc, clouds);
+    EXPECT_TRUE(error.ok()) << error.message();
+    return clouds;
+  }
+
+  // One frame into the host's images; the pixels that are not the sky's colour.
+  Coverage render(vkclouds::Context& clouds, const vkclouds::View& view, float depthValue) {
+    HostImages images(context());
+    vkclouds::Error error;
+    context().submitAndWait([&](VkCommandBuffer cmd) {
+      images.clear(cmd, depthValue);
+      error = clouds.record(cmd, view, images.targets());
+    });
+    EXPECT_TRUE(error.ok()) << error.message();
+    const std::vector<std::byte> bytes = engine::readImage(context(), images.color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    Coverage coverage;
+    const auto sky = [](float c) { return static_cast<int>(std::lround(c * 255.0f)); };
+    for (uint32_t y = 0; y < kHeight; ++y)
+      for (uint32_t x = 0; x < kWidth; ++x) {
+        const auto* p = reinterpret_cast<const uint8_t*>(bytes.data()) + (y * kWidth + x) * 4;
+        int difference = 0;
+        for (int c = 0; c < 3; ++c) difference += std::abs(int(p[c]) - sky(kSky.float32[c]));
+        if (difference <= 6) continue;
+        ++coverage.pixels;
+        coverage.centroid += glm::dvec2(x + 0.5, y + 0.5);
+      }
+    if (coverage.pixels > 0) coverage.centroid /= coverage.pixels;
+    return coverage;
+  }
+};
+
+TEST_F(ApiRenderTest, TheCloudLandsOnTheSamePixelsWithEitherDepthConvention) {
+  auto clouds = makeContext();
+  vkclouds::CloudId id;
+  ASSERT_TRUE(clouds->addCloud(staticCloud(), id).ok());
+  const vkclouds::View reversed = viewWith(vkclouds::DepthDirection::Reversed);
+  const vkclouds::View standard = viewWith(vkclouds::DepthDirection::Standard);
+  const Coverage a = render(*clouds, reversed, 0.0f);  // nothing drawn: the far plane at infinity
+  const Coverage b = render(*clouds, standard, 1.0f);
+  ASSERT_GT(a.pixels, 40) << "the cloud covers a good part of the image";
+  EXPECT_NEAR(b.pixels, a.pixels, 0.03 * a.pixels);
+  EXPECT_NEAR(b.centroid.x, a.centroid.x, 0.3);
+  EXPECT_NEAR(b.centroid.y, a.centroid.y, 0.3);
+}
+
+TEST_F(ApiRenderTest, TheHostsDepthHidesTheCloudInEitherConvention) {
+  auto clouds = makeContext();
+  vkclouds::CloudId id;
+  ASSERT_TRUE(clouds->addCloud(staticCloud(), id).ok());
+  for (vkclouds::DepthDirection direction : {vkclouds::DepthDirection::Reversed, vkclouds::DepthDirection::Standard}) {
+    const vkclouds::View view = viewWith(direction);
+    EXPECT_EQ(render(*clouds, view, depthAt(view, 500.0f)).pixels, 0) << "a wall 500 m away hides the cloud 2 km away";
+    EXPECT_GT(render(*clouds, view, depthAt(view, 8000.0f)).pixels, 40) << "a wall 8 km away does not";
+  }
+}
+
+TEST_F(ApiRenderTest, ARemovedCloudIsFreedAfterFramesInFlightMoreFrames) {
+  auto clouds = makeContext(2);
+  const vkclouds::View view = viewWith(vkclouds::DepthDirection::Reversed);
+  const uint64_t before = clouds->memory().deviceBytes;
+  vkclouds::CloudId id;
+  ASSERT_TRUE(clouds->addCloud(staticCloud(), id).ok());
+  render(*clouds, view, 0.0f);
+  const uint64_t withCloud = clouds->memory().deviceBytes;
+  ASSERT_TRUE(clouds->removeCloud(id).ok());
+  render(*clouds, view, 0.0f);
+  EXPECT_GE(clouds->memory().deviceBytes, withCloud - (withCloud - before) / 2) << "one frame later it may be in flight";
+  render(*clouds, view, 0.0f);
+  EXPECT_LT(clouds->memory().deviceBytes, withCloud) << "two frames later it is gone";
+}
+
+TEST_F(ApiRenderTest, MisusedTargetsAreNamed) {
+  auto clouds = makeContext();
+  const vkclouds::View view = viewWith(vkclouds::DepthDirection::Reversed);
+  HostImages images(context());
+  vkclouds::Targets targets = images.targets();
+  auto recordWith = [&](const vkclouds::Targets& t, const vkclouds::View& v) {
+    vkclouds::Error error;
+    context().submitAndWait([&](VkCommandBuffer cmd) {
+      images.clear(cmd, 0.0f);
+      error = clouds->record(cmd, v, t);  // rejected before it records anything
+    });
+    return error;
+  };
+  vkclouds::Targets t = targets;
+  t.color.usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  vkclouds::Error error = recordWith(t, view);
+  EXPECT_EQ(error.code, vkclouds::ErrorCode::InvalidArgument);
+  EXPECT_NE(error.what.find("COLOR_ATTACHMENT"), std::string::npos) << error.message();
+  t = targets;
+  t.depth.usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  EXPECT_NE(recordWith(t, view).what.find("SAMPLED"), std::string::npos);
+  t = targets;
+  t.color.format = VK_FORMAT_R8G8B8A8_UINT;  // integer formats do not blend
+  error = recordWith(t, view);
+  EXPECT_EQ(error.code, vkclouds::ErrorCode::InvalidUsage);
+  EXPECT_NE(error.what.find("cannot be blended"), std::string::npos) << error.message();
+  t = targets;
+  t.depth.width = kWidth / 2;
+  EXPECT_NE(recordWith(t, view).what.find("differ in size"), std::string::npos);
+  t = targets;
+  t.depth.layoutAfter = VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;  // the image is no depth attachment
+  error = recordWith(t, view);
+  EXPECT_EQ(error.code, vkclouds::ErrorCode::InvalidUsage);
+  EXPECT_NE(error.what.find("layoutAfter"), std::string::npos) << error.message();
+  EXPECT_NE(error.what.find("DEPTH_STENCIL_ATTACHMENT"), std::string::npos) << error.message();
+  t = targets;
+  t.depth.format = kColorFormat;
+  EXPECT_NE(recordWith(t, view).what.find("not a depth format"), std::string::npos);
+  vkclouds::View wrong = view;
+  wrong.depth = vkclouds::DepthDirection::Standard;  // the projection is reversed
+  EXPECT_NE(recordWith(targets, wrong).what.find("does not run as view.depth says"), std::string::npos);
+  error = vkclouds::Error{};
+  context().submitAndWait([&](VkCommandBuffer) { error = clouds->record(VK_NULL_HANDLE, view, targets); });
+  EXPECT_NE(error.what.find("command buffer is null"), std::string::npos) << error.message();
+}
+
+}  // namespace
