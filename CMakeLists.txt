@@ -9,19 +9,31 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(VKCLOUDS_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
-option(VKCLOUDS_BUILD_TESTS "Build the test suite" ON)
+# Used from another project (add_subdirectory), vkclouds builds the clouds module alone by default:
+# then it needs only Vulkan, GLM and glslang.
+option(VKCLOUDS_BUILD_SAMPLES "Build the engine's scene and platform layers, the samples and the tools" ${PROJECT_IS_TOP_LEVEL})
+option(VKCLOUDS_BUILD_TESTS "Build the test suite (needs the samples)" ${PROJECT_IS_TOP_LEVEL})
+if(VKCLOUDS_BUILD_TESTS AND NOT VKCLOUDS_BUILD_SAMPLES)
+  message(FATAL_ERROR "VKCLOUDS_BUILD_TESTS needs VKCLOUDS_BUILD_SAMPLES (the tests render the samples)")
+endif()
 
 # Every dependency is a Debian 12 package; scripts/install_deps.sh installs them.
 find_package(Vulkan REQUIRED)
-find_package(glfw3 REQUIRED)
 find_package(glm REQUIRED)
-find_package(TinyGLTF REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # Debian builds stb as libstb
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+if(VKCLOUDS_BUILD_SAMPLES)
+  find_package(glfw3 REQUIRED)
+  find_package(TinyGLTF REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # Debian builds stb as libstb
+endif()
+
+# The clouds module is a shared library built from the static internals.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 
 include(cmake/Warnings.cmake)
 include(cmake/Shaders.cmake)
@@ -31,7 +43,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_subdirectory(engine)
 add_subdirectory(modules/clouds)
-add_subdirectory(samples)
+if(VKCLOUDS_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
 
 if(VKCLOUDS_BUILD_TESTS)
   enable_testing()

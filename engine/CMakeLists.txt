@@ -35,6 +35,10 @@ target_link_libraries(engine_core PUBLIC Vulkan::Vulkan glm::glm)
 target_compile_definitions(engine_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 vkclouds_warnings(engine_core)
 
+if(NOT VKCLOUDS_BUILD_SAMPLES)
+  return()
+endif()
+
 # The rest of the engine: scene loading, platform targets and the generic
 # passes (sky, terrain, tonemap). It knows nothing of clouds.
 add_library(engine STATIC

@@ -33,6 +33,7 @@ add_executable(cloud_bench cloud_bench/main.cpp cloud_bench/code_traffic.cpp clo
 vkclouds_embed_shaders(cloud_bench FUNCTION bench::benchShader SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/bench/copy_baseline.comp.glsl
   ${PROJECT_SOURCE_DIR}/shaders/bench/ca_naive.comp.glsl)
-target_link_libraries(cloud_bench PRIVATE clouds_io sky_scene_lib CLI11::CLI11)
+target_link_libraries(cloud_bench PRIVATE clouds_io vkclouds_impl sky_scene_lib CLI11::CLI11)
 add_dependencies(cloud_bench terrain_asset)
 vkclouds_warnings(cloud_bench)
+add_subdirectory(host_engine)

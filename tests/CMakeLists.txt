@@ -108,9 +108,9 @@ vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --fram
 vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/content_bounds_test.cpp clouds/lighting_test.cpp LIBS clouds LABELS cpu)
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp
   clouds/density_support_test.cpp
-  LIBS clouds test_support sky_scene_lib LABELS gpu)
+  LIBS clouds vkclouds_impl test_support sky_scene_lib LABELS gpu)
 vkclouds_test(clouds_render_tests SOURCES clouds/render_gpu_test.cpp support/cloud_harness.cpp
-  LIBS clouds test_support sky_scene_lib LABELS gpu)
+  LIBS clouds vkclouds_impl test_support sky_scene_lib LABELS gpu)
 
 # cloudsim's command line and dumps.
 set(CLOUDSIM $<TARGET_FILE:cloudsim>)

@@ -1,8 +1,10 @@
 # The clouds module: simulation, lighting and rendering of dynamic clouds.
 #
 #   clouds                 the module's own code; depends on the engine core (GPU layer, render graph) only
-#   vkclouds::clouds       the public API (include/vkclouds/), what hosts and samples link
-#   vkclouds::clouds_json  optional: cloud descriptions and quality from JSON (brings nlohmann-json)
+#   vkclouds_impl          the public API's implementation (static, for the shared library and white-box tests)
+#   vkclouds::clouds       the public API as a shared library (include/vkclouds/): what hosts and samples link;
+#                          it exports the API alone and needs only the Vulkan headers and loader
+#   vkclouds::clouds_json  optional: cloud descriptions and quality from JSON (with the samples; not installed)
 #   clouds_io              the readers behind it and the tools' .npy files (uses the engine's scene helpers)
 add_library(clouds STATIC
   light/cloud_light.cpp
@@ -44,24 +46,45 @@ vkclouds_embed_shaders(clouds FUNCTION clouds::cloudShader SOURCES
 target_link_libraries(clouds PUBLIC engine_core)
 vkclouds_warnings(clouds)
 
-add_library(vkclouds STATIC
+add_library(vkclouds_impl STATIC
   api/api_errors.cpp
-  api/context.cpp
   api/context_impl.cpp
   api/conversion.cpp
   api/device_requirements.cpp
   api/host_targets.cpp
 )
+target_include_directories(vkclouds_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vkclouds_impl PUBLIC clouds)
+vkclouds_warnings(vkclouds_impl)
+
+add_library(vkclouds SHARED api/context.cpp api/public_types.cpp)
 add_library(vkclouds::clouds ALIAS vkclouds)
-target_include_directories(vkclouds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vkclouds PUBLIC Vulkan::Vulkan PRIVATE clouds)
+target_include_directories(vkclouds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The internals are static archives linked in and hidden (--exclude-libs): only VKCLOUDS_API is exported.
+target_link_libraries(vkclouds PUBLIC Vulkan::Headers PRIVATE vkclouds_impl Vulkan::Vulkan "-Wl,--exclude-libs,ALL")
+set_target_properties(vkclouds PROPERTIES EXPORT_NAME clouds CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                          VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 vkclouds_warnings(vkclouds)
 
-add_library(clouds_io STATIC io/ca_io.cpp io/cloud_json.cpp)
-target_link_libraries(clouds_io PUBLIC clouds engine)
-vkclouds_warnings(clouds_io)
+install(TARGETS vkclouds EXPORT vkcloudsTargets)
+install(DIRECTORY include/vkclouds DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN cloud_json.h EXCLUDE)
+install(EXPORT vkcloudsTargets NAMESPACE vkclouds:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkclouds)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vkcloudsConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/vkcloudsConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkclouds)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vkcloudsConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vkcloudsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/vkcloudsConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vkclouds)
 
-add_library(vkclouds_json STATIC io/cloud_json_api.cpp)
-add_library(vkclouds::clouds_json ALIAS vkclouds_json)
-target_link_libraries(vkclouds_json PUBLIC vkclouds PRIVATE clouds_io)
-vkclouds_warnings(vkclouds_json)
+if(TARGET engine)  # the samples' layers are configured
+  add_library(clouds_io STATIC io/ca_io.cpp io/cloud_json.cpp)
+  target_link_libraries(clouds_io PUBLIC clouds engine)
+  vkclouds_warnings(clouds_io)
+
+  add_library(vkclouds_json STATIC io/cloud_json_api.cpp)
+  add_library(vkclouds::clouds_json ALIAS vkclouds_json)
+  target_link_libraries(vkclouds_json PUBLIC vkclouds PRIVATE clouds_io vkclouds_impl)
+  vkclouds_warnings(vkclouds_json)
+endif()

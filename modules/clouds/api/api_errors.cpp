@@ -7,27 +7,6 @@
 #include "engine/gpu/memory.h"
 #include "engine/gpu/vk_check.h"
 
-namespace vkclouds {
-
-const char* errorCodeName(ErrorCode code) {
-  switch (code) {
-    case ErrorCode::None: return "none";
-    case ErrorCode::InvalidArgument: return "invalid argument";
-    case ErrorCode::InvalidUsage: return "invalid usage";
-    case ErrorCode::MissingFeature: return "missing feature";
-    case ErrorCode::OutOfMemory: return "out of memory";
-    case ErrorCode::VulkanError: return "Vulkan error";
-  }
-  return "unknown error code";
-}
-
-std::string Error::message() const {
-  if (ok()) return where + ": no error";
-  return where + ": " + what + " (" + errorCodeName(code) + ")";
-}
-
-}  // namespace vkclouds
-
 namespace clouds::api {
 
 vkclouds::Error guarded(const char* where, const std::function<void()>& body) noexcept {

@@ -21,13 +21,6 @@ Error reported(const Context::Impl& impl, Error error) {
 
 }  // namespace
 
-Quality qualityPreset(QualityPreset preset) {
-  static constexpr const char* kNames[] = {"low", "medium", "high", "ultra"};
-  return clouds::api::toPublic(clouds::CloudQuality::preset(kNames[static_cast<int>(preset) & 3]));
-}
-
-std::string describe(const Quality& quality) { return clouds::api::toModule(quality, false).describe(); }
-
 std::vector<std::string> Context::requirements() { return clouds::api::deviceRequirements(); }
 
 Context::Context(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

@@ -8,17 +8,18 @@
 
 #include "vkclouds/cloud.h"
 #include "vkclouds/error.h"
+#include "vkclouds/export.h"
 #include "vkclouds/frame.h"
 
 namespace vkclouds {
 
 // `where` names the text in messages ("scene.json: clouds[0]"); a
 // "density_file" is read relative to `baseDirectory` (a .npy of float32 (Z, Y, X)).
-Error parseCloudJson(const std::string& json, const std::string& where, const std::string& baseDirectory, CloudDesc& cloud);
-Error loadCloudFile(const std::string& path, CloudDesc& cloud);
+VKCLOUDS_API Error parseCloudJson(const std::string& json, const std::string& where, const std::string& baseDirectory, CloudDesc& cloud);
+VKCLOUDS_API Error loadCloudFile(const std::string& path, CloudDesc& cloud);
 // A static density from a .npy file of float32 (Z, Y, X) values in [0, 1].
-Error loadStaticDensity(const std::string& path, StaticDensity& density);
+VKCLOUDS_API Error loadStaticDensity(const std::string& path, StaticDensity& density);
 // A "cloud_quality" object: {"preset": "high", "samples_per_voxel": 2, ...}, applied over `quality`.
-Error parseQualityJson(const std::string& json, const std::string& where, Quality& quality);
+VKCLOUDS_API Error parseQualityJson(const std::string& json, const std::string& where, Quality& quality);
 
 }  // namespace vkclouds

@@ -22,6 +22,7 @@
 
 #include "vkclouds/cloud.h"
 #include "vkclouds/error.h"
+#include "vkclouds/export.h"
 #include "vkclouds/frame.h"
 
 namespace vkclouds {
@@ -67,7 +68,7 @@ struct PassTime {
   double milliseconds = 0.0;
 };
 
-class Context {
+class VKCLOUDS_API Context {
  public:
   // The versions, features and extensions the module needs, one per line.
   static std::vector<std::string> requirements();

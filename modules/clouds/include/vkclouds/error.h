@@ -2,6 +2,8 @@
 // vkclouds: errors cross the API as values, never as exceptions.
 #include <string>
 
+#include "vkclouds/export.h"
+
 namespace vkclouds {
 
 enum class ErrorCode {
@@ -13,7 +15,7 @@ enum class ErrorCode {
   VulkanError,       // a Vulkan call failed (the message names the call and the VkResult)
 };
 
-const char* errorCodeName(ErrorCode code);
+VKCLOUDS_API const char* errorCodeName(ErrorCode code);
 
 struct Error {
   ErrorCode code = ErrorCode::None;
@@ -23,7 +25,7 @@ struct Error {
   bool ok() const { return code == ErrorCode::None; }
   explicit operator bool() const { return !ok(); }  // true when there is an error
   // "where: what (code)", for logs.
-  std::string message() const;
+  VKCLOUDS_API std::string message() const;
 };
 
 }  // namespace vkclouds

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "vkclouds/cloud.h"
+#include "vkclouds/export.h"
 
 namespace vkclouds {
 
@@ -68,8 +69,8 @@ struct Quality {
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };
-Quality qualityPreset(QualityPreset preset);
+VKCLOUDS_API Quality qualityPreset(QualityPreset preset);
 // One line naming every knob and its value, for logs.
-std::string describe(const Quality& quality);
+VKCLOUDS_API std::string describe(const Quality& quality);
 
 }  // namespace vkclouds
