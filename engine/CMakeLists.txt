@@ -5,6 +5,7 @@ add_library(engine_core STATIC
   gpu/buffer.cpp
   gpu/buffer_view.cpp
   gpu/context.cpp
+  gpu/descriptor_arena.cpp
   gpu/descriptors.cpp
   gpu/device.cpp
   gpu/device_selection.cpp

@@ -45,7 +45,8 @@ target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_sources(test_support PRIVATE support/golden_image.cpp)
 target_compile_definitions(test_support PUBLIC VKCLOUDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                VKCLOUDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
-vkclouds_test(image_tests SOURCES image/sky_image_test.cpp LIBS test_support sky_scene_lib LABELS image)
+vkclouds_test(image_tests SOURCES image/sky_image_test.cpp image/host_engine_test.cpp LIBS test_support sky_scene_lib LABELS image)
+add_dependencies(image_tests host_engine)
 add_dependencies(image_tests terrain_asset)
 
 # Re-renders every golden image (look at tests/golden/*.png before committing).
@@ -171,3 +172,15 @@ set_tests_properties(cli.sky_time_lapse PROPERTIES LABELS cli)
 
 # The public API (vkclouds::clouds) on a device it is lent: requirements, misuse, the raw path.
 vkclouds_test(api_tests SOURCES api/api_misuse_test.cpp api/api_render_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
+
+# The example in docs/integration.md is the host sample's clouds_example.cpp, which the sample compiles.
+add_test(NAME docs.integration_example
+         COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/integration.md
+                 -DEXAMPLE=${PROJECT_SOURCE_DIR}/samples/host_engine/clouds_example.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_example.cmake)
+set_tests_properties(docs.integration_example PROPERTIES LABELS cpu)
+
+# A project of its own (samples/host_engine) built against `cmake --install` of this build, and run.
+add_test(NAME consumer.install_tree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/consumer)
+set_tests_properties(consumer.install_tree PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "consumer: built and ran")

@@ -58,12 +58,14 @@ GpuContext::GpuContext(const BorrowedDevice& borrowed)
                                 std::to_string(familyCount) + ")");
   timestampValidBits_ = families[queueFamily_].timestampValidBits;
   functions_ = loadDeviceFunctions(borrowed.getInstanceProcAddr, instance_, device_, borrowed.debugUtils);
+  if (!borrowed.pushDescriptors) functions_.cmdPushDescriptorSet = nullptr;  // not enabled: not to be called
   finishSetup();
 }
 
 void GpuContext::finishSetup() {
   vkGetPhysicalDeviceProperties(physical_, &properties_);
   memory_ = std::make_unique<MemoryAllocator>(physical_, device_);
+  descriptorArena_ = std::make_unique<DescriptorArena>(device_);
 
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -83,6 +85,7 @@ GpuContext::~GpuContext() {
   if (ownedDevice_) vkDeviceWaitIdle(device());
   immediateFence_.reset();
   commandPool_.reset();
+  descriptorArena_.reset();
   memory_.reset();
   ownedDevice_.reset();
   if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance(), surface_, nullptr);
@@ -111,6 +114,15 @@ void GpuContext::submitAndWait(const std::function<void(VkCommandBuffer)>& recor
     VkCommandBuffer cmd;
     ~FreeOnExit() { vkFreeCommandBuffers(device, pool, 1, &cmd); }
   } freeOnExit{device(), commandPool_.get(), cmd};
+
+  // Descriptor sets (without push descriptors) of this submission only, freed once it is waited for.
+  struct ImmediateSets {
+    DescriptorArena& arena;
+    uint32_t previous;
+    ~ImmediateSets() { arena.select(previous); }
+  } immediateSets{*descriptorArena_, descriptorArena_->selected()};
+  descriptorArena_->reset(DescriptorArena::kImmediateSlot);
+  descriptorArena_->select(DescriptorArena::kImmediateSlot);
 
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/gpu/descriptor_arena.h"
 #include "engine/gpu/device.h"
 #include "engine/gpu/device_handle.h"
 #include "engine/gpu/instance.h"
@@ -29,7 +30,7 @@ struct GpuContextOptions {
 
 // A host's instance and device, which the context uses but never destroys.
 // The device must have Vulkan 1.3 with dynamicRendering, synchronization2 and
-// maintenance4, and VK_KHR_push_descriptor (the caller checks).
+// maintenance4 (the caller checks).
 struct BorrowedDevice {
   VkInstance instance = VK_NULL_HANDLE;
   VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
@@ -38,6 +39,7 @@ struct BorrowedDevice {
   VkQueue queue = VK_NULL_HANDLE;
   PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;  // loads the extension entry points
   bool debugUtils = false;  // VK_EXT_debug_utils is enabled on the instance: objects get names, passes labels
+  bool pushDescriptors = false;  // VK_KHR_push_descriptor is enabled; else descriptor sets come from pools
 };
 
 // Validation is on when VKCLOUDS_VALIDATION=1, or by default in debug builds.
@@ -65,6 +67,9 @@ class GpuContext {
   // The device's own creation (null and empty for a borrowed device): what a module is told was enabled.
   const Device* ownedDevice() const { return ownedDevice_.get(); }
   bool debugUtilsEnabled() const { return functions_.cmdBeginDebugUtilsLabel != nullptr; }
+  // Pipelines take push descriptors when the device has them, else sets from this arena (DescriptorWriter).
+  bool pushDescriptors() const { return functions_.cmdPushDescriptorSet != nullptr; }
+  DescriptorArena& descriptorArena() const { return *descriptorArena_; }
   MemoryAllocator& memory() { return *memory_; }
   const MemoryAllocator& memory() const { return *memory_; }
   // What the validation layers said; always empty for a borrowed device (the host's layers report to the host).
@@ -100,6 +105,7 @@ class GpuContext {
   DeviceFunctions functions_;
   std::shared_ptr<ValidationLog> validationLog_;
   std::unique_ptr<MemoryAllocator> memory_;
+  std::unique_ptr<DescriptorArena> descriptorArena_;
   DeviceHandle<VkCommandPool> commandPool_;
   DeviceHandle<VkFence> immediateFence_;
 };

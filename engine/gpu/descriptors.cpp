@@ -78,8 +78,18 @@ void DescriptorWriter::push(VkCommandBuffer cmd) const {
       throw std::logic_error("pipeline '" + pipeline_.name() + "': binding " + std::to_string(binding.binding) +
                              " ('" + binding.name + "') has no resource");
   }
-  pipeline_.context().functions().cmdPushDescriptorSet(cmd, pipeline_.bindPoint(), pipeline_.layout(), 0,
-                                                       static_cast<uint32_t>(writes_.size()), writes_.data());
+  const GpuContext& context = pipeline_.context();
+  if (context.pushDescriptors()) {
+    context.functions().cmdPushDescriptorSet(cmd, pipeline_.bindPoint(), pipeline_.layout(), 0,
+                                             static_cast<uint32_t>(writes_.size()), writes_.data());
+    return;
+  }
+  // Without push descriptors: a set of the current frame slot, written and bound.
+  const VkDescriptorSet set = context.descriptorArena().allocate(pipeline_.setLayout());
+  std::vector<VkWriteDescriptorSet> writes = writes_;
+  for (VkWriteDescriptorSet& write : writes) write.dstSet = set;
+  vkUpdateDescriptorSets(context.device(), static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
+  vkCmdBindDescriptorSets(cmd, pipeline_.bindPoint(), pipeline_.layout(), 0, 1, &set, 0, nullptr);
 }
 
 }  // namespace engine

@@ -1,7 +1,9 @@
 #pragma once
-// Push descriptors for one pipeline: name each binding's resource, then push.
+// Descriptors for one pipeline: name each binding's resource, then push.
 // The descriptor type of each binding comes from the pipeline's reflection;
-// pushing checks that every binding the shaders use got a resource.
+// pushing checks that every binding the shaders use got a resource. Pushed
+// with VK_KHR_push_descriptor where the device has it, else written into a
+// set of the context's DescriptorArena and bound.
 #include <vulkan/vulkan.h>
 
 #include <list>

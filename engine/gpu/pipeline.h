@@ -28,6 +28,7 @@ class Pipeline {
 
   VkPipeline get() const { return pipeline_.get(); }
   VkPipelineLayout layout() const { return layout_.get(); }
+  VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
   VkPipelineBindPoint bindPoint() const { return bindPoint_; }
   const std::string& name() const { return name_; }
   const std::vector<ReflectedBinding>& bindings() const { return bindings_; }

@@ -27,10 +27,13 @@ constexpr uint32_t kFramesInFlight = 2;
 constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+enum class CloudSet { All, Example, None };
+
 struct Options {
   uint32_t width = 640, height = 360, frames = 24;
   std::string out = "host_engine.png";
   bool validation = false;
+  CloudSet clouds = CloudSet::All;  // all: the example's cloud, two static lumps, one removed mid-run
 };
 
 Options parse(int argc, char** argv) {
@@ -53,7 +56,14 @@ Options parse(int argc, char** argv) {
     else if (arg == "--frames") o.frames = count(1, 10000);
     else if (arg == "--out") o.out = value();
     else if (arg == "--validation") o.validation = true;
-    else throw std::invalid_argument("unknown argument '" + arg + "' (--width, --height, --frames, --out, --validation)");
+    else if (arg == "--clouds") {
+      const std::string set = value();
+      if (set == "all") o.clouds = CloudSet::All;
+      else if (set == "example") o.clouds = CloudSet::Example;
+      else if (set == "none") o.clouds = CloudSet::None;
+      else throw std::invalid_argument("--clouds must be all, example or none, got '" + set + "'");
+    }
+    else throw std::invalid_argument("unknown argument '" + arg + "' (--width, --height, --frames, --out, --clouds, --validation)");
   }
   return o;
 }
@@ -180,18 +190,19 @@ int run(const Options& options) {
     std::unique_ptr<vkclouds::Context> clouds = createClouds(vulkan.hostDevice());
     if (!clouds) return 1;
     vkclouds::CloudId lump, passing;
-    for (auto [desc, id] : {std::pair{staticCloud({-2600.0f, 1100.0f, -4200.0f}, {1800.0f, 700.0f, 1800.0f}), &lump},
-                            std::pair{staticCloud({2200.0f, 900.0f, -2500.0f}, {1200.0f, 500.0f, 1200.0f}), &passing}})
-      if (vkclouds::Error error = clouds->addCloud(desc, *id)) {
-        std::fprintf(stderr, "%s\n", error.message().c_str());
-        return 1;
-      }
+    if (options.clouds == CloudSet::All)
+      for (auto [desc, id] : {std::pair{staticCloud({-2600.0f, 1100.0f, -4200.0f}, {1800.0f, 700.0f, 1800.0f}), &lump},
+                              std::pair{staticCloud({2200.0f, 900.0f, -2500.0f}, {1200.0f, 500.0f, 1200.0f}), &passing}})
+        if (vkclouds::Error error = clouds->addCloud(desc, *id)) {
+          std::fprintf(stderr, "%s\n", error.message().c_str());
+          return 1;
+        }
     const host::HostCamera camera;
     for (uint32_t frame = 0; frame < options.frames && status == 0; ++frame) {
       const uint32_t slot = frame % kFramesInFlight;
       host::check(vkWaitForFences(vulkan.device(), 1, &fences[slot], VK_TRUE, UINT64_MAX), "vkWaitForFences");
       host::check(vkResetFences(vulkan.device(), 1, &fences[slot]), "vkResetFences");
-      if (frame == options.frames / 2) {
+      if (frame == options.frames / 2 && options.clouds == CloudSet::All) {
         // Mid-run the second lump goes: the frame still in flight may use it, the module waits it out.
         if (vkclouds::Error error = clouds->removeCloud(passing)) std::fprintf(stderr, "%s\n", error.message().c_str());
       }
@@ -202,8 +213,12 @@ int run(const Options& options) {
       host::check(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
       drawScene(cmd, colors[slot], depths[slot], extent, camera);
       const float sunAzimuth = 100.0f + 2.0f * static_cast<float>(frame);  // the sun moves across the sky
-      if (!drawClouds(*clouds, cmd, 0.1 * frame, host::cloudView(camera, extent, sunAzimuth, frame),
-                      targetsOf(colors[slot], depths[slot], extent)))
+      if (options.clouds == CloudSet::None)  // the scene alone, as the module would have left it
+        imageBarrier(cmd, colors[slot].image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+      else if (!drawClouds(*clouds, cmd, 0.1 * frame, host::cloudView(camera, extent, sunAzimuth, frame),
+                           targetsOf(colors[slot], depths[slot], extent)))
         status = 1;
       if (frame + 1 == options.frames) {
         const VkBufferImageCopy region{0, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {extent.width, extent.height, 1}};

@@ -46,7 +46,7 @@ TEST(ApiRequirements, ListsWhatTheModuleNeeds) {
   const std::vector<std::string> lines = vkclouds::Context::requirements();
   std::string all;
   for (const std::string& line : lines) all += line + "\n";
-  for (const char* need : {"Vulkan 1.3", "dynamicRendering", "synchronization2", "maintenance4", VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME})
+  for (const char* need : {"Vulkan 1.3", "dynamicRendering", "synchronization2", "maintenance4", "shaderStorageImageWriteWithoutFormat"})
     EXPECT_NE(all.find(need), std::string::npos) << need;
 }
 
@@ -59,7 +59,7 @@ TEST(ApiRequirements, NullHandlesAreNamed) {
   EXPECT_EQ(clouds, nullptr);
 }
 
-TEST_F(GpuTest, ApiCreationNamesEveryFeatureAndExtensionTheHostDidNotEnable) {
+TEST_F(GpuTest, ApiCreationNamesEveryFeatureTheHostDidNotEnable) {
   vkclouds::ContextDesc desc;
   desc.device = sky_scene::hostDeviceOf(context());
   desc.device.enabledFeatures = nullptr;
@@ -70,8 +70,7 @@ TEST_F(GpuTest, ApiCreationNamesEveryFeatureAndExtensionTheHostDidNotEnable) {
   std::unique_ptr<vkclouds::Context> clouds;
   const vkclouds::Error error = vkclouds::Context::create(desc, clouds);
   EXPECT_EQ(error.code, ErrorCode::MissingFeature);
-  for (const char* name : {"dynamicRendering", "synchronization2", "maintenance4", "shaderStorageImageWriteWithoutFormat",
-                           VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME})
+  for (const char* name : {"dynamicRendering", "synchronization2", "maintenance4", "shaderStorageImageWriteWithoutFormat"})
     EXPECT_NE(error.what.find(name), std::string::npos) << name << " in: " << error.what;
   EXPECT_EQ(clouds, nullptr);
   EXPECT_NE(messages.find("dynamicRendering"), std::string::npos) << "the message callback hears it too";

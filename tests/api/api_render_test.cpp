@@ -117,13 +117,15 @@ vkclouds::CloudDesc staticCloud() {
 struct Coverage {
   int pixels = 0;
   glm::dvec2 centroid{0.0};
+  std::vector<std::byte> image;  // the colour target, RGBA8
 };
 
 class ApiRenderTest : public GpuTest {
  protected:
-  std::unique_ptr<vkclouds::Context> makeContext(uint32_t framesInFlight = 2) {
+  std::unique_ptr<vkclouds::Context> makeContext(uint32_t framesInFlight = 2, bool pushDescriptors = true) {
     vkclouds::ContextDesc desc;
     desc.device = sky_scene::hostDeviceOf(context());
+    if (!pushDescriptors) desc.device.enabledExtensions.clear();  // as a host without VK_KHR_push_descriptor says
     desc.framesInFlight = framesInFlight;
     desc.quality.renderScale = 1.0;
     desc.quality.jitter = false;
@@ -144,6 +146,7 @@ class ApiRenderTest : public GpuTest {
     EXPECT_TRUE(error.ok()) << error.message();
     const std::vector<std::byte> bytes = engine::readImage(context(), images.color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     Coverage coverage;
+    coverage.image = bytes;
     const auto sky = [](float c) { return static_cast<int>(std::lround(c * 255.0f)); };
     for (uint32_t y = 0; y < kHeight; ++y)
       for (uint32_t x = 0; x < kWidth; ++x) {
@@ -171,6 +174,28 @@ TEST_F(ApiRenderTest, TheCloudLandsOnTheSamePixelsWithEitherDepthConvention) {
   EXPECT_NEAR(b.pixels, a.pixels, 0.03 * a.pixels);
   EXPECT_NEAR(b.centroid.x, a.centroid.x, 0.3);
   EXPECT_NEAR(b.centroid.y, a.centroid.y, 0.3);
+}
+
+TEST_F(ApiRenderTest, WithoutPushDescriptorsTheSameCloud) {
+  const vkclouds::View view = viewWith(vkclouds::DepthDirection::Reversed);
+  Coverage frames[2];
+  for (bool push : {true, false}) {
+    auto clouds = makeContext(2, push);
+    vkclouds::CloudDesc cloud = staticCloud();
+    vkclouds::CloudId id;
+    ASSERT_TRUE(clouds->addCloud(cloud, id).ok());
+    cloud.isStatic = false;  // and a simulated one, whose warm-up also binds sets (in a one-off submission)
+    cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = 16;
+    cloud.simulation.warmUpSteps = 3;
+    cloud.placement.center.x -= 600.0f;
+    ASSERT_TRUE(clouds->addCloud(cloud, id).ok());
+    for (int frame = 0; frame < 3; ++frame) {  // three frames over two slots: the pools are reused
+      ASSERT_TRUE(clouds->update(0.2 * frame).ok());
+      frames[push ? 0 : 1] = render(*clouds, view, 0.0f);
+    }
+  }
+  ASSERT_GT(frames[0].pixels, 40);
+  EXPECT_TRUE(frames[1].image == frames[0].image) << "the same image, bit for bit";
 }
 
 TEST_F(ApiRenderTest, TheHostsDepthHidesTheCloudInEitherConvention) {

@@ -7,6 +7,7 @@
 #include "engine/core/input_error.h"
 #include "modules/clouds/api/api_errors.h"
 #include "modules/clouds/api/conversion.h"
+#include "modules/clouds/api/device_requirements.h"
 #include "modules/clouds/api/host_targets.h"
 
 namespace clouds::api {
@@ -35,9 +36,10 @@ Context::Impl::Impl(const ContextDesc& contextDesc, const clouds::CloudQuality& 
   const HostDevice& host = desc.device;
   // Names and labels only where the instance has the extension's entry points.
   const bool debugUtils = host.getInstanceProcAddr(host.instance, "vkCmdBeginDebugUtilsLabelEXT") != nullptr;
+  const bool pushDescriptors = clouds::api::hasExtension(host, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
   gpu = std::make_unique<engine::GpuContext>(engine::BorrowedDevice{host.instance, host.physicalDevice, host.device,
-                                                                    host.queueFamily, host.queue,
-                                                                    host.getInstanceProcAddr, debugUtils});
+                                                                    host.queueFamily, host.queue, host.getInstanceProcAddr,
+                                                                    debugUtils, pushDescriptors});
   renderer = std::make_unique<clouds::CloudsRenderer>(*gpu);
   for (uint32_t i = 0; i < desc.framesInFlight; ++i) slots.push_back(std::make_unique<clouds::api::FrameSlot>(*gpu));
 }
@@ -69,7 +71,11 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   if (cmd == VK_NULL_HANDLE) throw engine::InputError("the command buffer is null");
   const clouds::CloudView view = clouds::api::toModule(publicView);
   clouds::api::checkTargets(gpu->physicalDevice(), targets);
-  clouds::api::FrameSlot& slot = *slots[recordedFrames % slots.size()];
+  const auto slotIndex = static_cast<uint32_t>(recordedFrames % slots.size());
+  clouds::api::FrameSlot& slot = *slots[slotIndex];
+  // Descriptor sets of this slot's last frame (without push descriptors) are free again: that frame finished.
+  gpu->descriptorArena().reset(slotIndex);
+  gpu->descriptorArena().select(slotIndex);
 
   // The host waited for this slot's previous frame before reusing it (framesInFlight), so its timestamps are ready.
   if (slot.timed) {

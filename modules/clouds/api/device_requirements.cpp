@@ -81,7 +81,7 @@ std::vector<std::string> deviceRequirements() {
       "VkPhysicalDeviceVulkan13Features::synchronization2 enabled",
       "VkPhysicalDeviceVulkan13Features::maintenance4 enabled",
       "VkPhysicalDeviceFeatures::shaderStorageImageWriteWithoutFormat enabled (in a VkPhysicalDeviceFeatures2 of the chain)",
-      "device extension " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME " enabled",
+      "optional: device extension " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME " (used when enabled, else descriptor pools)",
   };
   for (const FormatNeed& need : kFormats) lines.push_back(std::string(need.name) + " for " + need.why);
   return lines;
@@ -118,10 +118,6 @@ std::vector<std::string> missingRequirements(const vkclouds::HostDevice& host) {
   if (!enabled.synchronization2) missing.emplace_back("feature synchronization2 is not enabled");
   if (!enabled.maintenance4) missing.emplace_back("feature maintenance4 is not enabled");
   if (!enabled.storageImageWriteWithoutFormat) missing.emplace_back("feature shaderStorageImageWriteWithoutFormat is not enabled");
-  bool pushDescriptor = false;
-  for (const char* extension : host.enabledExtensions)
-    pushDescriptor |= extension != nullptr && std::strcmp(extension, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0;
-  if (!pushDescriptor) missing.emplace_back("device extension " VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME " is not enabled");
 
   for (const FormatNeed& need : kFormats) {
     VkFormatProperties format;
@@ -131,6 +127,12 @@ std::vector<std::string> missingRequirements(const vkclouds::HostDevice& host) {
       missing.push_back(std::string(need.name) + " lacks the " + (need.image ? "image" : "buffer") + " features for " + need.why);
   }
   return missing;
+}
+
+bool hasExtension(const vkclouds::HostDevice& host, const char* name) {
+  for (const char* extension : host.enabledExtensions)
+    if (extension != nullptr && std::strcmp(extension, name) == 0) return true;
+  return false;
 }
 
 }  // namespace clouds::api

@@ -15,4 +15,7 @@ std::vector<std::string> deviceRequirements();
 // Null handles are reported too.
 std::vector<std::string> missingRequirements(const vkclouds::HostDevice& host);
 
+// Whether the host enabled the device extension `name`.
+bool hasExtension(const vkclouds::HostDevice& host, const char* name);
+
 }  // namespace clouds::api
