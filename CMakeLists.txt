@@ -45,6 +45,7 @@ add_subdirectory(engine)
 add_subdirectory(modules/clouds)
 if(VKCLOUDS_BUILD_SAMPLES)
   add_subdirectory(samples)
+  add_subdirectory(tools)
 endif()
 
 if(VKCLOUDS_BUILD_TESTS)

@@ -1,4 +1,5 @@
-# vkclouds_embed_shaders(<target> FUNCTION <qualified::name> SOURCES <file.stage.glsl>...)
+# vkclouds_embed_shaders(<target> FUNCTION <qualified::name> SOURCES <file.stage.glsl>...
+#                        [INCLUDES <folder>...])
 #
 # Compiles each GLSL file with glslangValidator for Vulkan 1.3 (stage from the
 # name: tonemap.frag.glsl is a fragment shader) and embeds the SPIR-V words
@@ -6,10 +7,16 @@
 # directory. The generated lookup function has the signature
 #   std::span<const std::uint32_t> <qualified::name>(std::string_view shader)
 # where `shader` is the file name without ".glsl" (e.g. "tonemap.frag").
+# `#include "x"` looks beside the including file first, then in INCLUDES
+# (each owner's shaders folder, whose shared/ holds the C++/GLSL headers).
 # Include dependencies come from glslang's depfile, so editing a shared
 # header recompiles exactly the shaders that include it.
 function(vkclouds_embed_shaders target)
-  cmake_parse_arguments(ARG "" "FUNCTION" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "FUNCTION" "SOURCES;INCLUDES" ${ARGN})
+  set(include_flags "")
+  foreach(folder ${ARG_INCLUDES})
+    list(APPEND include_flags -I${folder})
+  endforeach()
   set(spirv_files "")
   # glslang does not create the output's folder (a lone `--target` build has nothing else that would).
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/spirv)
@@ -22,7 +29,7 @@ function(vkclouds_embed_shaders target)
     add_custom_command(
       OUTPUT ${spirv}
       COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.3 -S ${stage}
-              -I${PROJECT_SOURCE_DIR}/shaders --depfile ${spirv}.d -o ${spirv} ${source}
+              ${include_flags} --depfile ${spirv}.d -o ${spirv} ${source}
       MAIN_DEPENDENCY ${source}
       DEPFILE ${spirv}.d
       COMMENT "Compiling shader ${shader_name}"

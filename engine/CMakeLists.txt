@@ -28,10 +28,11 @@ add_library(engine_core STATIC
   graph/run_now.cpp
   graph/transient_pool.cpp
 )
-vkclouds_embed_shaders(engine_core FUNCTION engine::coreShader SOURCES
-  ${PROJECT_SOURCE_DIR}/shaders/engine/fullscreen.vert.glsl
-)
-target_include_directories(engine_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
+# shaders/shared/ holds the headers C++ and GLSL both include (interop.h, the engine's layouts).
+set(VKCLOUDS_ENGINE_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/shaders CACHE INTERNAL "the engine's shader folder")
+vkclouds_embed_shaders(engine_core FUNCTION engine::coreShader SOURCES shaders/fullscreen.vert.glsl
+                       INCLUDES ${VKCLOUDS_ENGINE_SHADERS})
+target_include_directories(engine_core PUBLIC ${PROJECT_SOURCE_DIR} ${VKCLOUDS_ENGINE_SHADERS})
 target_link_libraries(engine_core PUBLIC Vulkan::Vulkan glm::glm)
 target_compile_definitions(engine_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 vkclouds_warnings(engine_core)
@@ -69,13 +70,8 @@ add_library(engine STATIC
   scene/npy.cpp
   scene/scene_file.cpp
 )
-vkclouds_embed_shaders(engine FUNCTION engine::engineShader SOURCES
-  ${PROJECT_SOURCE_DIR}/shaders/engine/sky.frag.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/engine/sky.vert.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/engine/terrain.vert.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/engine/terrain.frag.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/engine/tonemap.frag.glsl
-)
+vkclouds_embed_shaders(engine FUNCTION engine::engineShader INCLUDES ${VKCLOUDS_ENGINE_SHADERS} SOURCES
+  shaders/sky.frag.glsl shaders/sky.vert.glsl shaders/terrain.vert.glsl shaders/terrain.frag.glsl shaders/tonemap.frag.glsl)
 target_link_libraries(engine PUBLIC engine_core nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
                              PRIVATE glfw PkgConfig::STB)
 vkclouds_warnings(engine)

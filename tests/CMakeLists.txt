@@ -25,7 +25,7 @@ vkclouds_test(graph_tests
 add_library(test_support STATIC support/empty.cpp)
 vkclouds_embed_shaders(test_support FUNCTION tests::testShader SOURCES
   shaders/fill_squares.comp.glsl shaders/sum_rows.comp.glsl shaders/sum_texels.comp.glsl shaders/write_image.comp.glsl
-  shaders/sample_image.frag.glsl)
+  shaders/sample_image.frag.glsl INCLUDES ${VKCLOUDS_ENGINE_SHADERS})
 target_link_libraries(test_support PUBLIC engine)
 target_include_directories(test_support PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -38,7 +38,7 @@ vkclouds_test(gpu_tests
 vkclouds_test(scene_tests SOURCES scene/frustum_test.cpp scene/gltf_loader_test.cpp scene/npy_test.cpp scene/scene_file_test.cpp LIBS engine LABELS cpu)
 target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
 add_dependencies(scene_tests terrain_asset)
-vkclouds_test(tools_tests SOURCES tools/terrain_chunks_test.cpp ${PROJECT_SOURCE_DIR}/samples/tools/terrain_chunks.cpp LABELS cpu)
+vkclouds_test(tools_tests SOURCES tools/terrain_chunks_test.cpp ${PROJECT_SOURCE_DIR}/tools/terrain_gen/terrain_chunks.cpp LABELS cpu)
 target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Tier 3: images against goldens.
@@ -184,3 +184,11 @@ add_test(NAME consumer.install_tree
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR}/consumer)
 set_tests_properties(consumer.install_tree PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "consumer: built and ran")
+
+# host_engine's command line: bad input exits with code 2 and says why.
+set(HOST $<TARGET_FILE:host_engine>)
+vkclouds_cli_test(host_unknown_flag 2 "unknown argument '--colour'" ${HOST} --colour red)
+vkclouds_cli_test(host_bad_width 2 "--width must be a whole number in \\[16, 4096\\], got 'wide'" ${HOST} --width wide)
+vkclouds_cli_test(host_bad_clouds 2 "--clouds must be all, example or none" ${HOST} --clouds some)
+vkclouds_cli_test(host_missing_value 2 "--frames needs a value" ${HOST} --frames)
+vkclouds_cli_test(host_unwritable 1 "could not write" ${HOST} --frames 1 --width 32 --height 32 --out /nonexistent/dir/x.png)

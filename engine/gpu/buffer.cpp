@@ -20,7 +20,7 @@ Buffer::Buffer(GpuContext& context, const BufferDesc& desc, std::string name)
   info.size = desc.size;
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  if (const VkResult result = vkCreateBuffer(context.device(), &info, nullptr, &buffer_); result != VK_SUCCESS)
+  if (const VkResult result = vkCreateBuffer(context.device(), &info, context.allocator(), &buffer_); result != VK_SUCCESS)
     throw std::runtime_error("cannot create buffer '" + name_ + "' of " + std::to_string(desc.size >> 20) +
                              " MiB: vkCreateBuffer returned " + vkResultName(result));
   VkMemoryRequirements requirements;
@@ -58,7 +58,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 
 void Buffer::destroy() noexcept {
   if (!context_) return;
-  if (buffer_ != VK_NULL_HANDLE) vkDestroyBuffer(context_->device(), buffer_, nullptr);
+  if (buffer_ != VK_NULL_HANDLE) vkDestroyBuffer(context_->device(), buffer_, context_->allocator());
   context_->memory().release(allocation_);
   buffer_ = VK_NULL_HANDLE;
 }

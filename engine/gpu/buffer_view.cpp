@@ -54,9 +54,9 @@ DeviceHandle<VkBufferView> createBufferView(GpuContext& context, const Buffer& b
   info.offset = offset;
   info.range = texels * texelBytes;
   VkBufferView view;
-  VK_CHECK(vkCreateBufferView(context.device(), &info, nullptr, &view));
+  VK_CHECK(vkCreateBufferView(context.device(), &info, context.allocator(), &view));
   context.setDebugName(view, VK_OBJECT_TYPE_BUFFER_VIEW, name);
-  return {context.device(), view, vkDestroyBufferView};
+  return {context.device(), view, vkDestroyBufferView, context.allocator()};
 }
 
 }  // namespace engine

@@ -48,6 +48,7 @@ GpuContext::GpuContext(const BorrowedDevice& borrowed)
       device_(borrowed.device),
       queue_(borrowed.queue),
       queueFamily_(borrowed.queueFamily),
+      allocator_(borrowed.allocator),
       validationLog_(std::make_shared<ValidationLog>()) {
   uint32_t familyCount = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
@@ -64,20 +65,20 @@ GpuContext::GpuContext(const BorrowedDevice& borrowed)
 
 void GpuContext::finishSetup() {
   vkGetPhysicalDeviceProperties(physical_, &properties_);
-  memory_ = std::make_unique<MemoryAllocator>(physical_, device_);
-  descriptorArena_ = std::make_unique<DescriptorArena>(device_);
+  memory_ = std::make_unique<MemoryAllocator>(physical_, device_, allocator_);
+  descriptorArena_ = std::make_unique<DescriptorArena>(device_, allocator_);
 
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   poolInfo.queueFamilyIndex = queueFamily_;
   VkCommandPool pool;
-  VK_CHECK(vkCreateCommandPool(device(), &poolInfo, nullptr, &pool));
-  commandPool_ = DeviceHandle<VkCommandPool>(device(), pool, vkDestroyCommandPool);
+  VK_CHECK(vkCreateCommandPool(device(), &poolInfo, allocator_, &pool));
+  commandPool_ = DeviceHandle<VkCommandPool>(device(), pool, vkDestroyCommandPool, allocator_);
 
   VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   VkFence fence;
-  VK_CHECK(vkCreateFence(device(), &fenceInfo, nullptr, &fence));
-  immediateFence_ = DeviceHandle<VkFence>(device(), fence, vkDestroyFence);
+  VK_CHECK(vkCreateFence(device(), &fenceInfo, allocator_, &fence));
+  immediateFence_ = DeviceHandle<VkFence>(device(), fence, vkDestroyFence, allocator_);
 }
 
 GpuContext::~GpuContext() {

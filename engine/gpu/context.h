@@ -40,6 +40,7 @@ struct BorrowedDevice {
   PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;  // loads the extension entry points
   bool debugUtils = false;  // VK_EXT_debug_utils is enabled on the instance: objects get names, passes labels
   bool pushDescriptors = false;  // VK_KHR_push_descriptor is enabled; else descriptor sets come from pools
+  const VkAllocationCallbacks* allocator = nullptr;  // for every object and allocation the context makes
 };
 
 // Validation is on when VKCLOUDS_VALIDATION=1, or by default in debug builds.
@@ -59,6 +60,8 @@ class GpuContext {
   VkQueue queue() const { return queue_; }
   uint32_t queueFamily() const { return queueFamily_; }
   VkSurfaceKHR surface() const { return surface_; }
+  // The host's allocation callbacks (null: the driver's): every vkCreate, vkDestroy and vkAllocateMemory passes them.
+  const VkAllocationCallbacks* allocator() const { return allocator_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
   std::string deviceName() const { return properties_.deviceName; }
@@ -100,6 +103,7 @@ class GpuContext {
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
   uint32_t queueFamily_ = 0;
+  const VkAllocationCallbacks* allocator_ = nullptr;
   VkPhysicalDeviceProperties properties_{};
   uint32_t timestampValidBits_ = 0;
   DeviceFunctions functions_;

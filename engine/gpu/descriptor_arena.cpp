@@ -6,7 +6,7 @@ namespace engine {
 
 DescriptorArena::~DescriptorArena() {
   for (auto& [index, slot] : slots_)
-    for (VkDescriptorPool pool : slot.pools) vkDestroyDescriptorPool(device_, pool, nullptr);
+    for (VkDescriptorPool pool : slot.pools) vkDestroyDescriptorPool(device_, pool, allocator_);
 }
 
 VkDescriptorPool DescriptorArena::createPool() const {
@@ -22,7 +22,7 @@ VkDescriptorPool DescriptorArena::createPool() const {
   info.poolSizeCount = static_cast<uint32_t>(std::size(sizes));
   info.pPoolSizes = sizes;
   VkDescriptorPool pool;
-  VK_CHECK(vkCreateDescriptorPool(device_, &info, nullptr, &pool));
+  VK_CHECK(vkCreateDescriptorPool(device_, &info, allocator_, &pool));
   return pool;
 }
 

@@ -17,7 +17,7 @@ class DescriptorArena {
   // Sets for one-off submissions (GpuContext::submitAndWait), reset after each wait.
   static constexpr uint32_t kImmediateSlot = UINT32_MAX;
 
-  explicit DescriptorArena(VkDevice device) : device_(device) {}
+  DescriptorArena(VkDevice device, const VkAllocationCallbacks* allocator) : device_(device), allocator_(allocator) {}
   ~DescriptorArena();
   DescriptorArena(const DescriptorArena&) = delete;
   DescriptorArena& operator=(const DescriptorArena&) = delete;
@@ -37,6 +37,7 @@ class DescriptorArena {
   VkDescriptorPool createPool() const;
 
   VkDevice device_;
+  const VkAllocationCallbacks* allocator_;
   std::map<uint32_t, Slot> slots_;
   uint32_t current_ = 0;
 };

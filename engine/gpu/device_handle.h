@@ -12,16 +12,21 @@ class DeviceHandle {
   using Destroy = void (*)(VkDevice, Handle, const VkAllocationCallbacks*);
 
   DeviceHandle() = default;
-  DeviceHandle(VkDevice device, Handle handle, Destroy destroy) noexcept
-      : device_(device), handle_(handle), destroy_(destroy) {}
+  // `allocator`: the callbacks the handle was created with (a host engine's), or null.
+  DeviceHandle(VkDevice device, Handle handle, Destroy destroy, const VkAllocationCallbacks* allocator = nullptr) noexcept
+      : device_(device), handle_(handle), destroy_(destroy), allocator_(allocator) {}
   DeviceHandle(DeviceHandle&& other) noexcept
-      : device_(other.device_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)), destroy_(other.destroy_) {}
+      : device_(other.device_),
+        handle_(std::exchange(other.handle_, VK_NULL_HANDLE)),
+        destroy_(other.destroy_),
+        allocator_(other.allocator_) {}
   DeviceHandle& operator=(DeviceHandle&& other) noexcept {
     if (this != &other) {
       reset();
       device_ = other.device_;
       handle_ = std::exchange(other.handle_, VK_NULL_HANDLE);
       destroy_ = other.destroy_;
+      allocator_ = other.allocator_;
     }
     return *this;
   }
@@ -33,7 +38,7 @@ class DeviceHandle {
   explicit operator bool() const noexcept { return handle_ != VK_NULL_HANDLE; }
 
   void reset() noexcept {
-    if (handle_ != VK_NULL_HANDLE) destroy_(device_, handle_, nullptr);
+    if (handle_ != VK_NULL_HANDLE) destroy_(device_, handle_, allocator_);
     handle_ = VK_NULL_HANDLE;
   }
 
@@ -41,6 +46,7 @@ class DeviceHandle {
   VkDevice device_ = VK_NULL_HANDLE;
   Handle handle_ = VK_NULL_HANDLE;
   Destroy destroy_ = nullptr;
+  const VkAllocationCallbacks* allocator_ = nullptr;
 };
 
 }  // namespace engine

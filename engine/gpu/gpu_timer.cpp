@@ -16,8 +16,8 @@ GpuTimer::GpuTimer(GpuContext& context, uint32_t maxScopes) : context_(context),
   info.queryType = VK_QUERY_TYPE_TIMESTAMP;
   info.queryCount = 2 * capacity_;
   VkQueryPool pool;
-  VK_CHECK(vkCreateQueryPool(context.device(), &info, nullptr, &pool));
-  pool_ = DeviceHandle<VkQueryPool>(context.device(), pool, vkDestroyQueryPool);
+  VK_CHECK(vkCreateQueryPool(context.device(), &info, context.allocator(), &pool));
+  pool_ = DeviceHandle<VkQueryPool>(context.device(), pool, vkDestroyQueryPool, context.allocator());
 }
 
 void GpuTimer::reset(VkCommandBuffer cmd) {

@@ -90,8 +90,8 @@ Pipeline createGraphicsPipeline(GpuContext& context, const GraphicsPipelineDesc&
   info.pDynamicState = &dynamic;
   info.layout = pipeline.layout();
   VkPipeline handle;
-  VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &handle));
-  pipeline.pipeline_ = DeviceHandle<VkPipeline>(context.device(), handle, vkDestroyPipeline);
+  VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, context.allocator(), &handle));
+  pipeline.pipeline_ = DeviceHandle<VkPipeline>(context.device(), handle, vkDestroyPipeline, context.allocator());
   context.setDebugName(handle, VK_OBJECT_TYPE_PIPELINE, desc.name);
   return pipeline;
 }

@@ -93,7 +93,7 @@ Image::Image(GpuContext& context, const ImageDesc& desc, std::string name)
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  if (const VkResult result = vkCreateImage(context.device(), &info, nullptr, &image_); result != VK_SUCCESS)
+  if (const VkResult result = vkCreateImage(context.device(), &info, context.allocator(), &image_); result != VK_SUCCESS)
     throw std::runtime_error("cannot create image '" + name_ + "': vkCreateImage returned " + vkResultName(result));
   try {
     VkMemoryRequirements requirements;
@@ -106,7 +106,7 @@ Image::Image(GpuContext& context, const ImageDesc& desc, std::string name)
     viewInfo.viewType = desc.type == VK_IMAGE_TYPE_3D ? VK_IMAGE_VIEW_TYPE_3D : VK_IMAGE_VIEW_TYPE_2D;
     viewInfo.format = desc.format;
     viewInfo.subresourceRange = {aspectOf(desc.format), 0, desc.mipLevels, 0, 1};
-    VK_CHECK(vkCreateImageView(context.device(), &viewInfo, nullptr, &view_));
+    VK_CHECK(vkCreateImageView(context.device(), &viewInfo, context.allocator(), &view_));
   } catch (...) {
     destroy();
     throw;
@@ -140,8 +140,8 @@ Image& Image::operator=(Image&& other) noexcept {
 
 void Image::destroy() noexcept {
   if (!context_) return;
-  if (view_ != VK_NULL_HANDLE) vkDestroyImageView(context_->device(), view_, nullptr);
-  if (image_ != VK_NULL_HANDLE) vkDestroyImage(context_->device(), image_, nullptr);
+  if (view_ != VK_NULL_HANDLE) vkDestroyImageView(context_->device(), view_, context_->allocator());
+  if (image_ != VK_NULL_HANDLE) vkDestroyImage(context_->device(), image_, context_->allocator());
   context_->memory().release(allocation_);
   view_ = VK_NULL_HANDLE;
   image_ = VK_NULL_HANDLE;

@@ -32,7 +32,8 @@ TypePreference preferenceFor(MemoryUsage usage) {
 
 }  // namespace
 
-MemoryAllocator::MemoryAllocator(VkPhysicalDevice physical, VkDevice device) : device_(device) {
+MemoryAllocator::MemoryAllocator(VkPhysicalDevice physical, VkDevice device, const VkAllocationCallbacks* allocator)
+    : device_(device), allocator_(allocator) {
   vkGetPhysicalDeviceMemoryProperties(physical, &properties_);
   used_.assign(properties_.memoryHeapCount, 0);
   VkPhysicalDeviceMaintenance3Properties maintenance3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
@@ -73,7 +74,7 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
   info.allocationSize = requirements.size;
   info.memoryTypeIndex = type;
   Allocation allocation;
-  const VkResult result = vkAllocateMemory(device_, &info, nullptr, &allocation.memory);
+  const VkResult result = vkAllocateMemory(device_, &info, allocator_, &allocation.memory);
   if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
     throw OutOfDeviceMemoryError("out of memory allocating " + mebibytes(requirements.size) + " for '" +
                              std::string(what) + "' (" + vkResultName(result) + ")");
@@ -88,7 +89,7 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
 
 void MemoryAllocator::release(Allocation& allocation) noexcept {
   if (allocation.memory == VK_NULL_HANDLE) return;
-  vkFreeMemory(device_, allocation.memory, nullptr);  // also unmaps
+  vkFreeMemory(device_, allocation.memory, allocator_);  // also unmaps
   used_[allocation.heap] -= allocation.size;
   --allocations_;
   allocation = Allocation{};

@@ -32,7 +32,8 @@ class OutOfDeviceMemoryError : public std::runtime_error {
 
 class MemoryAllocator {
  public:
-  MemoryAllocator(VkPhysicalDevice physical, VkDevice device);
+  // `allocator`: a host engine's callbacks for vkAllocateMemory, or null.
+  MemoryAllocator(VkPhysicalDevice physical, VkDevice device, const VkAllocationCallbacks* allocator = nullptr);
 
   // Throws std::runtime_error naming `what`, the size and the heap when it cannot.
   Allocation allocate(const VkMemoryRequirements& requirements, MemoryUsage usage, std::string_view what);
@@ -47,6 +48,7 @@ class MemoryAllocator {
   uint32_t chooseType(uint32_t typeBits, MemoryUsage usage, std::string_view what) const;
 
   VkDevice device_;
+  const VkAllocationCallbacks* allocator_;
   VkPhysicalDeviceMemoryProperties properties_{};
   VkDeviceSize maxAllocationSize_ = 0;
   std::vector<VkDeviceSize> used_;

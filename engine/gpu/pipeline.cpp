@@ -21,9 +21,9 @@ DeviceHandle<VkShaderModule> createShaderModule(GpuContext& context, std::span<c
   info.codeSize = spirv.size_bytes();
   info.pCode = spirv.data();
   VkShaderModule module;
-  VK_CHECK(vkCreateShaderModule(context.device(), &info, nullptr, &module));
+  VK_CHECK(vkCreateShaderModule(context.device(), &info, context.allocator(), &module));
   context.setDebugName(module, VK_OBJECT_TYPE_SHADER_MODULE, name);
-  return {context.device(), module, vkDestroyShaderModule};
+  return {context.device(), module, vkDestroyShaderModule, context.allocator()};
 }
 
 ShaderReflection reflectStage(std::span<const uint32_t> spirv, const std::string& pipelineName,
@@ -74,8 +74,8 @@ void Pipeline::buildLayout(GpuContext& context, std::span<const ShaderReflection
   setInfo.bindingCount = static_cast<uint32_t>(layoutBindings.size());
   setInfo.pBindings = layoutBindings.data();
   VkDescriptorSetLayout set;
-  VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &setInfo, nullptr, &set));
-  setLayout_ = DeviceHandle<VkDescriptorSetLayout>(context.device(), set, vkDestroyDescriptorSetLayout);
+  VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &setInfo, context.allocator(), &set));
+  setLayout_ = DeviceHandle<VkDescriptorSetLayout>(context.device(), set, vkDestroyDescriptorSetLayout, context.allocator());
 
   const VkPushConstantRange range{pushStages_, 0, pushConstantSize_};
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -84,8 +84,8 @@ void Pipeline::buildLayout(GpuContext& context, std::span<const ShaderReflection
   layoutInfo.pushConstantRangeCount = pushConstantSize_ ? 1 : 0;
   layoutInfo.pPushConstantRanges = &range;
   VkPipelineLayout pipelineLayout;
-  VK_CHECK(vkCreatePipelineLayout(context.device(), &layoutInfo, nullptr, &pipelineLayout));
-  layout_ = DeviceHandle<VkPipelineLayout>(context.device(), pipelineLayout, vkDestroyPipelineLayout);
+  VK_CHECK(vkCreatePipelineLayout(context.device(), &layoutInfo, context.allocator(), &pipelineLayout));
+  layout_ = DeviceHandle<VkPipelineLayout>(context.device(), pipelineLayout, vkDestroyPipelineLayout, context.allocator());
   context.setDebugName(pipelineLayout, VK_OBJECT_TYPE_PIPELINE_LAYOUT, name_);
 }
 
@@ -132,8 +132,8 @@ Pipeline createComputePipeline(GpuContext& context, const ComputePipelineDesc& d
   info.stage.pSpecializationInfo = specialization.info();
   info.layout = pipeline.layout_.get();
   VkPipeline handle;
-  VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &handle));
-  pipeline.pipeline_ = DeviceHandle<VkPipeline>(context.device(), handle, vkDestroyPipeline);
+  VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, context.allocator(), &handle));
+  pipeline.pipeline_ = DeviceHandle<VkPipeline>(context.device(), handle, vkDestroyPipeline, context.allocator());
   context.setDebugName(handle, VK_OBJECT_TYPE_PIPELINE, desc.name);
   return pipeline;
 }

@@ -34,15 +34,13 @@ add_library(clouds STATIC
   sim/grid.cpp
   sim/probability_field.cpp
 )
-vkclouds_embed_shaders(clouds FUNCTION clouds::cloudShader SOURCES
-  ${PROJECT_SOURCE_DIR}/shaders/clouds/ca_step.comp.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/clouds/density_smooth.comp.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/clouds/density_blend.comp.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/clouds/light_sweep.comp.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/clouds/cloud_march.frag.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/clouds/cloud_composite.frag.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/clouds/density_support.comp.glsl
-)
+# Every shaders/*.{comp,frag,vert}.glsl is a pass's shader, embedded and found by cloudShader("name.stage"):
+# a new pass is one shader file and one call. Other .glsl files there are included pieces.
+file(GLOB cloud_shaders CONFIGURE_DEPENDS shaders/*.comp.glsl shaders/*.frag.glsl shaders/*.vert.glsl)
+set(VKCLOUDS_CLOUD_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/shaders CACHE INTERNAL "the clouds module's shader folder")
+vkclouds_embed_shaders(clouds FUNCTION clouds::cloudShader SOURCES ${cloud_shaders}
+                       INCLUDES ${VKCLOUDS_CLOUD_SHADERS} ${VKCLOUDS_ENGINE_SHADERS})
+target_include_directories(clouds PUBLIC ${VKCLOUDS_CLOUD_SHADERS})
 target_link_libraries(clouds PUBLIC engine_core)
 vkclouds_warnings(clouds)
 

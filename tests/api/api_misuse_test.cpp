@@ -2,6 +2,10 @@
 // name, and misuse comes back as an error value naming the problem.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -82,6 +86,51 @@ TEST_F(GpuTest, ApiCreationRejectsFramesInFlightOutOfRange) {
   desc.framesInFlight = 0;
   std::unique_ptr<vkclouds::Context> clouds;
   expectError(vkclouds::Context::create(desc, clouds), ErrorCode::InvalidArgument, "framesInFlight");
+}
+
+// Allocation callbacks that count what is still allocated.
+struct CountingAllocator {
+  static CountingAllocator& of(void* user) { return *static_cast<CountingAllocator*>(user); }
+  static void* allocate(void* user, size_t size, size_t alignment, VkSystemAllocationScope) {
+    void* memory = std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+    if (memory) {
+      of(user).sizes[memory] = size;
+      ++of(user).total;
+    }
+    return memory;
+  }
+  static void* reallocate(void* user, void* original, size_t size, size_t alignment, VkSystemAllocationScope scope) {
+    if (original == nullptr) return allocate(user, size, alignment, scope);
+    void* memory = size == 0 ? nullptr : allocate(user, size, alignment, scope);
+    if (memory) std::memcpy(memory, original, std::min(size, of(user).sizes.at(original)));
+    if (memory || size == 0) release(user, original);
+    return memory;
+  }
+  static void release(void* user, void* memory) {
+    if (memory == nullptr) return;
+    of(user).sizes.erase(memory);
+    std::free(memory);
+  }
+  VkAllocationCallbacks callbacks() { return {this, allocate, reallocate, release, nullptr, nullptr}; }
+  std::map<void*, size_t> sizes;  // what is allocated now
+  long total = 0;
+};
+
+TEST_F(GpuTest, ApiUsesTheHostsAllocationCallbacksForEverythingAndFreesIt) {
+  CountingAllocator counter;
+  const VkAllocationCallbacks callbacks = counter.callbacks();
+  {
+    vkclouds::ContextDesc desc;
+    desc.device = sky_scene::hostDeviceOf(context());
+    desc.device.allocator = &callbacks;
+    std::unique_ptr<vkclouds::Context> clouds;
+    ASSERT_TRUE(vkclouds::Context::create(desc, clouds).ok());
+    vkclouds::CloudId id;
+    ASSERT_TRUE(clouds->addCloud(smallCloud(), id).ok());
+    EXPECT_GT(counter.total, 0) << "the driver allocated through the host's callbacks";
+    EXPECT_FALSE(counter.sizes.empty());
+  }
+  EXPECT_TRUE(counter.sizes.empty()) << counter.sizes.size() << " allocations left: " << "everything the module allocated it freed through the same callbacks";
 }
 
 TEST_F(ApiTest, BadDescriptionsNameTheField) {

@@ -15,9 +15,10 @@ fi
 cmake -S "$source/samples/host_engine" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
 cmake --build "$work/build" > "$work/build.log" || { cat "$work/build.log"; exit 1; }
-if ! ldd "$work/build/host_engine" | grep -q "$work/prefix/.*libvkclouds"; then
+libraries=$(ldd "$work/build/host_engine")  # whole, before grep: grep -q would cut ldd's pipe short
+if ! grep -q "$work/prefix/.*libvkclouds" <<< "$libraries"; then
   echo "consumer: host_engine does not load the installed libvkclouds:"
-  ldd "$work/build/host_engine"
+  echo "$libraries"
   exit 1
 fi
 "$work/build/host_engine" --validation --width 96 --height 54 --frames 6 --out "$work/host_engine.png"

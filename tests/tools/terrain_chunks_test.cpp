@@ -1,8 +1,8 @@
-// The demo terrain's levels of detail (samples/tools/terrain_chunks.h):
+// The demo terrain's levels of detail (tools/terrain_gen/terrain_chunks.h):
 // every level covers its chunk exactly, faces up, keeps the chunk's edge at
 // full resolution (so neighbours at any levels do not crack), and reports
 // its height error correctly.
-#include "samples/tools/terrain_chunks.h"
+#include "tools/terrain_gen/terrain_chunks.h"
 
 #include <gtest/gtest.h>
 

@@ -39,7 +39,7 @@ Context::Impl::Impl(const ContextDesc& contextDesc, const clouds::CloudQuality& 
   const bool pushDescriptors = clouds::api::hasExtension(host, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
   gpu = std::make_unique<engine::GpuContext>(engine::BorrowedDevice{host.instance, host.physicalDevice, host.device,
                                                                     host.queueFamily, host.queue, host.getInstanceProcAddr,
-                                                                    debugUtils, pushDescriptors});
+                                                                    debugUtils, pushDescriptors, host.allocator});
   renderer = std::make_unique<clouds::CloudsRenderer>(*gpu);
   for (uint32_t i = 0; i < desc.framesInFlight; ++i) slots.push_back(std::make_unique<clouds::api::FrameSlot>(*gpu));
 }

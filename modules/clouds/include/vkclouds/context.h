@@ -44,6 +44,8 @@ struct HostDevice {
   // The pNext chain of VkDeviceCreateInfo as the host passed it (the features it enabled).
   const void* enabledFeatures = nullptr;
   std::vector<const char*> enabledExtensions;  // device extensions the host enabled
+  // Optional: passed to every vkCreate*, vkDestroy* and vkAllocateMemory the module calls (must outlive the context).
+  const VkAllocationCallbacks* allocator = nullptr;
 };
 
 struct ContextDesc {

@@ -14,7 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/scene/level_of_detail.h"
-#include "samples/tools/terrain_chunks.h"
+#include "tools/terrain_gen/terrain_chunks.h"
 
 namespace {
 

@@ -105,7 +105,7 @@ SHARED_FUNCTION bool caVoxelFires(uint stepKey, uint wordKey, uint word, uint bi
 // event of a stream can change the outcome, within the stream's event mask
 // (`mask`: code != 0): act' = !act & hum & (f_act | r_act) needs r_act only
 // where !act & hum & !f_act, and so on. ca_step.comp hashes only these; the
-// benchmark counts the codes they fetch (samples/cloud_bench/code_traffic.cpp).
+// benchmark counts the codes they fetch (tools/cloud_bench/code_traffic.cpp).
 #define CA_NEED_FUNCTIONS(T)                                                                                        \
   SHARED_FUNCTION T caNeedAct(T hum, T act, T fAct, T mask) { return ~act & hum & ~fAct & mask; }                 \
   SHARED_FUNCTION T caNeedHum(T hum, T act, T mask) { return ~(hum & ~act) & mask; }                               \
@@ -199,7 +199,7 @@ SHARED_FUNCTION uint densityHalfBits(float density) {
   return (rebiased + 0x0fffu + ((rebiased >> 13u) & 1u)) >> 13u;
 }
 
-// Benchmark baselines (samples/cloud_bench).
+// Benchmark baselines (tools/cloud_bench).
 SHARED_CONST(uint, kBenchWorkgroupSize, 64u);
 struct CopyBaselinePush {
   uvec4 counts;  // uvec4s written, whole reads per write (folded), invocations reading one more, unused

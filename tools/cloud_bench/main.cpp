@@ -11,8 +11,8 @@
 
 #include "engine/gpu/context.h"
 #include "engine/core/input_error.h"
-#include "samples/cloud_bench/frame_bench.h"
-#include "samples/cloud_bench/sim_bench.h"
+#include "tools/cloud_bench/frame_bench.h"
+#include "tools/cloud_bench/sim_bench.h"
 
 namespace {
 
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
   app.add_option("--rule", options.rule, "neighbour rule of the measured cloud")
       ->check(CLI::IsMember({"dobashi", "dobashi_wind", "fan2014"}));
   app.add_option("--compare-step", options.compareStep,
-                 "SPIR-V of a ca_step.comp variant (glslangValidator --target-env vulkan1.3 -I shaders ...) to time "
+                 "SPIR-V of a ca_step.comp variant (glslangValidator --target-env vulkan1.3 -I modules/clouds/shaders -I engine/shaders ...) to time "
                  "against the built-in step, in alternation")
       ->check(CLI::ExistingFile);
   app.add_option("--compare-density", options.compareDensity,

@@ -1,4 +1,4 @@
-#include "samples/cloud_bench/density_bench.h"
+#include "tools/cloud_bench/density_bench.h"
 
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/buffer.h"

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "engine/gpu/context.h"
-#include "samples/cloud_bench/comparison.h"
-#include "samples/cloud_bench/gpu_timing.h"
+#include "tools/cloud_bench/comparison.h"
+#include "tools/cloud_bench/gpu_timing.h"
 
 namespace bench {
 

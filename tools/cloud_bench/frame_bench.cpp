@@ -1,4 +1,4 @@
-#include "samples/cloud_bench/frame_bench.h"
+#include "tools/cloud_bench/frame_bench.h"
 
 #include <algorithm>
 

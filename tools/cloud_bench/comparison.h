@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "samples/cloud_bench/gpu_timing.h"
+#include "tools/cloud_bench/gpu_timing.h"
 
 namespace bench {
 

@@ -1,4 +1,4 @@
-#include "samples/cloud_bench/code_traffic.h"
+#include "tools/cloud_bench/code_traffic.h"
 
 #include <stdexcept>
 #include <unordered_set>

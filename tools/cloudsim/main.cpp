@@ -10,8 +10,8 @@
 #include "engine/core/input_error.h"
 #include "modules/clouds/io/cloud_json.h"
 #include "modules/clouds/io/ca_io.h"
-#include "samples/cloudsim/backends.h"
-#include "samples/cloudsim/projection.h"
+#include "tools/cloudsim/backends.h"
+#include "tools/cloudsim/projection.h"
 
 namespace {
 

@@ -6,6 +6,6 @@
 #include "shared/clouds_interface.h"
 
 namespace bench {
-// SPIR-V of shaders/bench/*.glsl (the benchmark baselines).
+// SPIR-V of tools/cloud_bench/shaders/*.glsl (the benchmark baselines).
 std::span<const std::uint32_t> benchShader(std::string_view name);
 }  // namespace bench

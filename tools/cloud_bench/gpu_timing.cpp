@@ -1,4 +1,4 @@
-#include "samples/cloud_bench/gpu_timing.h"
+#include "tools/cloud_bench/gpu_timing.h"
 
 #include <algorithm>
 #include <chrono>

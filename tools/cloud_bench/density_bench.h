@@ -11,7 +11,7 @@
 #include "modules/clouds/sim/ca_state_buffers.h"
 #include "modules/clouds/sim/grid.h"
 #include "modules/clouds/sim/probability_field.h"
-#include "samples/cloud_bench/comparison.h"
+#include "tools/cloud_bench/comparison.h"
 
 namespace bench {
 

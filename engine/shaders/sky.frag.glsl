@@ -3,7 +3,7 @@
 #include "shared/engine_interface.h"
 
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
-#include "engine/sky_model.glsl"
+#include "sky_model.glsl"
 
 layout(location = 0) in vec3 ray;
 layout(location = 0) out vec4 outColor;

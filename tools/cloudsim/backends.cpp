@@ -1,4 +1,4 @@
-#include "samples/cloudsim/backends.h"
+#include "tools/cloudsim/backends.h"
 
 #include <iostream>
 

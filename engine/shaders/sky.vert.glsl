@@ -6,7 +6,7 @@
 #include "shared/engine_interface.h"
 
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
-#include "engine/sky_model.glsl"
+#include "sky_model.glsl"
 
 layout(location = 0) out vec3 outRay;
 

@@ -1,4 +1,4 @@
-#include "samples/cloud_bench/comparison.h"
+#include "tools/cloud_bench/comparison.h"
 
 #include <cstring>
 #include <fstream>

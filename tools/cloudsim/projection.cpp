@@ -1,4 +1,4 @@
-#include "samples/cloudsim/projection.h"
+#include "tools/cloudsim/projection.h"
 
 #include <algorithm>
 #include <cmath>

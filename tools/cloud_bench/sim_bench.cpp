@@ -1,4 +1,4 @@
-#include "samples/cloud_bench/sim_bench.h"
+#include "tools/cloud_bench/sim_bench.h"
 
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/buffer_view.h"
@@ -10,9 +10,9 @@
 #include "modules/clouds/sim/ca_inputs.h"
 #include "modules/clouds/sim/ca_state_buffers.h"
 #include "modules/clouds/sim/density.h"
-#include "samples/cloud_bench/bench_shaders.h"
-#include "samples/cloud_bench/code_traffic.h"
-#include "samples/cloud_bench/density_bench.h"
+#include "tools/cloud_bench/bench_shaders.h"
+#include "tools/cloud_bench/code_traffic.h"
+#include "tools/cloud_bench/density_bench.h"
 #include "shared/clouds_interface.h"
 
 namespace bench {

@@ -24,8 +24,8 @@ layout(constant_id = 0) const uint kOctaves = 3u;
 // light^(a^i) is then the square root of octave i-1's, and lavapipe takes a
 // square root far faster than a log2 and an exp2.
 layout(constant_id = 1) const uint kHalvingOctaves = 0u;
-#include "clouds/cloud_view.glsl"
-#include "clouds/cloud_optics.glsl"
+#include "cloud_view.glsl"
+#include "cloud_optics.glsl"
 
 layout(location = 0) out vec4 outColor;
 

@@ -12,7 +12,7 @@ layout(set = 0, binding = 2) uniform sampler2D sceneDepth;  // the host's full-r
 layout(push_constant) uniform Push { CompositePush pc; };
 layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 outColor;
-#include "clouds/cloud_view.glsl"
+#include "cloud_view.glsl"
 
 // Distance in metres (+inf where the host drew nothing) of the full-resolution texel nearest `at`.
 float viewDepth(vec2 at) { return distanceAtDepth(at, texture(sceneDepth, at).r); }

@@ -1,4 +1,4 @@
-#include "samples/tools/terrain_chunks.h"
+#include "tools/terrain_gen/terrain_chunks.h"
 
 #include <algorithm>
 #include <cmath>
