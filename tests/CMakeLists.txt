@@ -192,3 +192,6 @@ vkclouds_cli_test(host_bad_width 2 "--width must be a whole number in \\[16, 409
 vkclouds_cli_test(host_bad_clouds 2 "--clouds must be all, example or none" ${HOST} --clouds some)
 vkclouds_cli_test(host_missing_value 2 "--frames needs a value" ${HOST} --frames)
 vkclouds_cli_test(host_unwritable 1 "could not write" ${HOST} --frames 1 --width 32 --height 32 --out /nonexistent/dir/x.png)
+add_test(NAME consumer.subdirectory
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_subdirectory.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/subdirectory)
+set_tests_properties(consumer.subdirectory PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "subdirectory: configured")
