@@ -5,4 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 scripts/build.sh -DVKCLOUDS_WERROR=ON
-ctest --test-dir build --output-on-failure --parallel "$(nproc)" "$@"
+# A failed test runs once more (both attempts are printed): a GPU test process has crashed in lavapipe's device
+# teardown once in several hundred runs on this machine, after its test had passed (docs/testing.md).
+ctest --test-dir build --output-on-failure --parallel "$(nproc)" --repeat until-pass:2 "$@"

@@ -69,7 +69,6 @@ class GpuContext {
   const DeviceFunctions& functions() const { return functions_; }
   // The device's own creation (null and empty for a borrowed device): what a module is told was enabled.
   const Device* ownedDevice() const { return ownedDevice_.get(); }
-  bool debugUtilsEnabled() const { return functions_.cmdBeginDebugUtilsLabel != nullptr; }
   // Pipelines take push descriptors when the device has them, else sets from this arena (DescriptorWriter).
   bool pushDescriptors() const { return functions_.cmdPushDescriptorSet != nullptr; }
   DescriptorArena& descriptorArena() const { return *descriptorArena_; }

@@ -115,6 +115,7 @@ vkclouds::HostDevice VulkanHost::hostDevice() const {
   host.apiVersion = VK_API_VERSION_1_3;
   host.enabledFeatures = &features_;
   host.enabledExtensions = extensions_;
+  host.debugUtilsEnabled = messenger_ != VK_NULL_HANDLE;  // with --validation the instance has VK_EXT_debug_utils
   return host;
 }
 

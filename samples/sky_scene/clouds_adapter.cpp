@@ -53,6 +53,7 @@ vkclouds::HostDevice hostDeviceOf(const engine::GpuContext& context) {
   host.apiVersion = VK_API_VERSION_1_3;
   host.enabledFeatures = context.ownedDevice()->enabledFeatureChain();
   host.enabledExtensions = context.ownedDevice()->enabledExtensions();
+  host.debugUtilsEnabled = context.functions().cmdBeginDebugUtilsLabel != nullptr;  // loaded only when enabled
   return host;
 }
 

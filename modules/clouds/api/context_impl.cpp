@@ -34,12 +34,10 @@ namespace vkclouds {
 Context::Impl::Impl(const ContextDesc& contextDesc, const clouds::CloudQuality& cloudQuality)
     : desc(contextDesc), quality(cloudQuality) {
   const HostDevice& host = desc.device;
-  // Names and labels only where the instance has the extension's entry points.
-  const bool debugUtils = host.getInstanceProcAddr(host.instance, "vkCmdBeginDebugUtilsLabelEXT") != nullptr;
   const bool pushDescriptors = clouds::api::hasExtension(host, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
   gpu = std::make_unique<engine::GpuContext>(engine::BorrowedDevice{host.instance, host.physicalDevice, host.device,
                                                                     host.queueFamily, host.queue, host.getInstanceProcAddr,
-                                                                    debugUtils, pushDescriptors, host.allocator});
+                                                                    host.debugUtilsEnabled, pushDescriptors, host.allocator});
   renderer = std::make_unique<clouds::CloudsRenderer>(*gpu);
   for (uint32_t i = 0; i < desc.framesInFlight; ++i) slots.push_back(std::make_unique<clouds::api::FrameSlot>(*gpu));
 }

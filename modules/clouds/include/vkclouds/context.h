@@ -46,6 +46,8 @@ struct HostDevice {
   std::vector<const char*> enabledExtensions;  // device extensions the host enabled
   // Optional: passed to every vkCreate*, vkDestroy* and vkAllocateMemory the module calls (must outlive the context).
   const VkAllocationCallbacks* allocator = nullptr;
+  // The instance has VK_EXT_debug_utils enabled: the module names its objects and labels its passes for debuggers.
+  bool debugUtilsEnabled = false;
 };
 
 struct ContextDesc {
