@@ -5,6 +5,7 @@ add_library(engine_core STATIC
   gpu/buffer.cpp
   gpu/buffer_view.cpp
   gpu/context.cpp
+  gpu/context_owned.cpp
   gpu/descriptor_arena.cpp
   gpu/descriptors.cpp
   gpu/device.cpp
@@ -20,6 +21,7 @@ add_library(engine_core STATIC
   gpu/transfer.cpp
   gpu/validation_log.cpp
   gpu/vk_check.cpp
+  gpu/vulkan_functions.cpp
   graph/access.cpp
   graph/graph_compiler.cpp
   graph/graph_dot.cpp

@@ -195,3 +195,5 @@ vkclouds_cli_test(host_unwritable 1 "could not write" ${HOST} --frames 1 --width
 add_test(NAME consumer.subdirectory
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_subdirectory.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/subdirectory)
 set_tests_properties(consumer.subdirectory PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "subdirectory: configured")
+add_test(NAME consumer.library COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_library.sh $<TARGET_FILE:vkclouds>)
+set_tests_properties(consumer.library PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "needs no Vulkan loader")

@@ -20,14 +20,14 @@ Buffer::Buffer(GpuContext& context, const BufferDesc& desc, std::string name)
   info.size = desc.size;
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  if (const VkResult result = vkCreateBuffer(context.device(), &info, context.allocator(), &buffer_); result != VK_SUCCESS)
+  if (const VkResult result = context.vk().CreateBuffer(context.device(), &info, context.allocator(), &buffer_); result != VK_SUCCESS)
     throw std::runtime_error("cannot create buffer '" + name_ + "' of " + std::to_string(desc.size >> 20) +
                              " MiB: vkCreateBuffer returned " + vkResultName(result));
   VkMemoryRequirements requirements;
-  vkGetBufferMemoryRequirements(context.device(), buffer_, &requirements);
+  context.vk().GetBufferMemoryRequirements(context.device(), buffer_, &requirements);
   try {
     allocation_ = context.memory().allocate(requirements, desc.memory, name_);
-    VK_CHECK(vkBindBufferMemory(context.device(), buffer_, allocation_.memory, 0));
+    VK_CHECK(context.vk().BindBufferMemory(context.device(), buffer_, allocation_.memory, 0));
   } catch (...) {
     destroy();
     throw;
@@ -58,7 +58,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 
 void Buffer::destroy() noexcept {
   if (!context_) return;
-  if (buffer_ != VK_NULL_HANDLE) vkDestroyBuffer(context_->device(), buffer_, context_->allocator());
+  if (buffer_ != VK_NULL_HANDLE) context_->vk().DestroyBuffer(context_->device(), buffer_, context_->allocator());
   context_->memory().release(allocation_);
   buffer_ = VK_NULL_HANDLE;
 }

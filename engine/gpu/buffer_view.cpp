@@ -18,7 +18,7 @@ DeviceHandle<VkBufferView> createBufferView(GpuContext& context, const Buffer& b
   if ((buffer.desc().usage & kTexelUsage) == 0)
     throw std::runtime_error(where + ": the buffer was not created with texel-buffer usage");
   VkFormatProperties properties;
-  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &properties);
+  context.vk().GetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &properties);
   VkFormatFeatureFlags needed = 0;
   if (buffer.desc().usage & VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT) needed |= VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT;
   if (buffer.desc().usage & VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT) needed |= VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_BIT;
@@ -54,9 +54,9 @@ DeviceHandle<VkBufferView> createBufferView(GpuContext& context, const Buffer& b
   info.offset = offset;
   info.range = texels * texelBytes;
   VkBufferView view;
-  VK_CHECK(vkCreateBufferView(context.device(), &info, context.allocator(), &view));
+  VK_CHECK(context.vk().CreateBufferView(context.device(), &info, context.allocator(), &view));
   context.setDebugName(view, VK_OBJECT_TYPE_BUFFER_VIEW, name);
-  return {context.device(), view, vkDestroyBufferView, context.allocator()};
+  return {context.device(), view, context.vk().DestroyBufferView, context.allocator()};
 }
 
 }  // namespace engine

@@ -16,6 +16,7 @@
 #include "engine/gpu/device_handle.h"
 #include "engine/gpu/instance.h"
 #include "engine/gpu/memory.h"
+#include "engine/gpu/vulkan_functions.h"
 
 namespace engine {
 
@@ -37,7 +38,7 @@ struct BorrowedDevice {
   VkDevice device = VK_NULL_HANDLE;
   uint32_t queueFamily = 0;
   VkQueue queue = VK_NULL_HANDLE;
-  PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;  // loads the extension entry points
+  PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;  // loads every command the context calls
   bool debugUtils = false;  // VK_EXT_debug_utils is enabled on the instance: objects get names, passes labels
   bool pushDescriptors = false;  // VK_KHR_push_descriptor is enabled; else descriptor sets come from pools
   const VkAllocationCallbacks* allocator = nullptr;  // for every object and allocation the context makes
@@ -48,7 +49,9 @@ bool validationRequestedByEnvironment();
 
 class GpuContext {
  public:
+  // Creates an instance and a device through the Vulkan loader (context_owned.cpp).
   explicit GpuContext(const GpuContextOptions& options);
+  // Uses a host's; every command goes through borrowed.getInstanceProcAddr.
   explicit GpuContext(const BorrowedDevice& borrowed);
   ~GpuContext();
   GpuContext(const GpuContext&) = delete;
@@ -67,8 +70,10 @@ class GpuContext {
   std::string deviceName() const { return properties_.deviceName; }
   uint32_t timestampValidBits() const { return timestampValidBits_; }  // 0: the queue writes no timestamps
   const DeviceFunctions& functions() const { return functions_; }
+  // The core commands, loaded through the instance's vkGetInstanceProcAddr (the host's for a borrowed device).
+  const VulkanFunctions& vk() const { return vk_; }
   // The device's own creation (null and empty for a borrowed device): what a module is told was enabled.
-  const Device* ownedDevice() const { return ownedDevice_.get(); }
+  const Device* ownedDevice() const { return ownedDevice_; }
   // Pipelines take push descriptors when the device has them, else sets from this arena (DescriptorWriter).
   bool pushDescriptors() const { return functions_.cmdPushDescriptorSet != nullptr; }
   DescriptorArena& descriptorArena() const { return *descriptorArena_; }
@@ -94,9 +99,12 @@ class GpuContext {
   // What both constructors do once the device exists.
   void finishSetup();
 
-  std::unique_ptr<Instance> ownedInstance_;
+  // The instance, surface and device this context created (none for a borrowed device), type-erased so
+  // that a borrowing context never refers to the loader-linked code that made them; destroyed last.
+  std::shared_ptr<void> owned_;
+  const Instance* ownedInstance_ = nullptr;  // in owned_
+  const Device* ownedDevice_ = nullptr;      // in owned_
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;
-  std::unique_ptr<Device> ownedDevice_;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
   VkDevice device_ = VK_NULL_HANDLE;
@@ -106,6 +114,7 @@ class GpuContext {
   VkPhysicalDeviceProperties properties_{};
   uint32_t timestampValidBits_ = 0;
   DeviceFunctions functions_;
+  VulkanFunctions vk_;
   std::shared_ptr<ValidationLog> validationLog_;
   std::unique_ptr<MemoryAllocator> memory_;
   std::unique_ptr<DescriptorArena> descriptorArena_;

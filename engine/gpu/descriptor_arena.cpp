@@ -6,7 +6,7 @@ namespace engine {
 
 DescriptorArena::~DescriptorArena() {
   for (auto& [index, slot] : slots_)
-    for (VkDescriptorPool pool : slot.pools) vkDestroyDescriptorPool(device_, pool, allocator_);
+    for (VkDescriptorPool pool : slot.pools) vk_.DestroyDescriptorPool(device_, pool, allocator_);
 }
 
 VkDescriptorPool DescriptorArena::createPool() const {
@@ -22,13 +22,13 @@ VkDescriptorPool DescriptorArena::createPool() const {
   info.poolSizeCount = static_cast<uint32_t>(std::size(sizes));
   info.pPoolSizes = sizes;
   VkDescriptorPool pool;
-  VK_CHECK(vkCreateDescriptorPool(device_, &info, allocator_, &pool));
+  VK_CHECK(vk_.CreateDescriptorPool(device_, &info, allocator_, &pool));
   return pool;
 }
 
 void DescriptorArena::reset(uint32_t index) {
   Slot& slot = slots_[index];
-  for (VkDescriptorPool pool : slot.pools) VK_CHECK(vkResetDescriptorPool(device_, pool, 0));
+  for (VkDescriptorPool pool : slot.pools) VK_CHECK(vk_.ResetDescriptorPool(device_, pool, 0));
   slot.inUse = 0;
 }
 
@@ -41,7 +41,7 @@ VkDescriptorSet DescriptorArena::allocate(VkDescriptorSetLayout layout) {
     info.descriptorSetCount = 1;
     info.pSetLayouts = &layout;
     VkDescriptorSet set;
-    const VkResult result = VK_CHECK_ALLOW(vkAllocateDescriptorSets(device_, &info, &set), VK_ERROR_OUT_OF_POOL_MEMORY,
+    const VkResult result = VK_CHECK_ALLOW(vk_.AllocateDescriptorSets(device_, &info, &set), VK_ERROR_OUT_OF_POOL_MEMORY,
                                            VK_ERROR_FRAGMENTED_POOL);
     if (result == VK_SUCCESS) return set;
     ++slot.inUse;  // this pool is full: the next one

@@ -10,6 +10,8 @@
 #include <map>
 #include <vector>
 
+#include "engine/gpu/vulkan_functions.h"
+
 namespace engine {
 
 class DescriptorArena {
@@ -17,7 +19,8 @@ class DescriptorArena {
   // Sets for one-off submissions (GpuContext::submitAndWait), reset after each wait.
   static constexpr uint32_t kImmediateSlot = UINT32_MAX;
 
-  DescriptorArena(VkDevice device, const VkAllocationCallbacks* allocator) : device_(device), allocator_(allocator) {}
+  DescriptorArena(const VulkanFunctions& vk, VkDevice device, const VkAllocationCallbacks* allocator)
+      : vk_(vk), device_(device), allocator_(allocator) {}
   ~DescriptorArena();
   DescriptorArena(const DescriptorArena&) = delete;
   DescriptorArena& operator=(const DescriptorArena&) = delete;
@@ -36,6 +39,7 @@ class DescriptorArena {
   };
   VkDescriptorPool createPool() const;
 
+  const VulkanFunctions& vk_;
   VkDevice device_;
   const VkAllocationCallbacks* allocator_;
   std::map<uint32_t, Slot> slots_;

@@ -88,8 +88,8 @@ void DescriptorWriter::push(VkCommandBuffer cmd) const {
   const VkDescriptorSet set = context.descriptorArena().allocate(pipeline_.setLayout());
   std::vector<VkWriteDescriptorSet> writes = writes_;
   for (VkWriteDescriptorSet& write : writes) write.dstSet = set;
-  vkUpdateDescriptorSets(context.device(), static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
-  vkCmdBindDescriptorSets(cmd, pipeline_.bindPoint(), pipeline_.layout(), 0, 1, &set, 0, nullptr);
+  context.vk().UpdateDescriptorSets(context.device(), static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
+  context.vk().CmdBindDescriptorSets(cmd, pipeline_.bindPoint(), pipeline_.layout(), 0, 1, &set, 0, nullptr);
 }
 
 }  // namespace engine

@@ -79,24 +79,6 @@ Evaluation evaluate(VkPhysicalDevice device, VkSurfaceKHR surface) {
 
 }  // namespace
 
-DeviceFunctions loadDeviceFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAddr, VkInstance instance, VkDevice device,
-                                    bool debugUtils) {
-  auto getDeviceProcAddr =
-      reinterpret_cast<PFN_vkGetDeviceProcAddr>(getInstanceProcAddr(instance, "vkGetDeviceProcAddr"));
-  DeviceFunctions functions;
-  functions.cmdPushDescriptorSet =
-      reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(getDeviceProcAddr(device, "vkCmdPushDescriptorSetKHR"));
-  if (debugUtils) {
-    functions.setDebugUtilsObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
-        getInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
-    functions.cmdBeginDebugUtilsLabel = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
-        getInstanceProcAddr(instance, "vkCmdBeginDebugUtilsLabelEXT"));
-    functions.cmdEndDebugUtilsLabel = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
-        getInstanceProcAddr(instance, "vkCmdEndDebugUtilsLabelEXT"));
-  }
-  return functions;
-}
-
 Device::Device(Instance& instance, const DeviceOptions& options) {
   uint32_t count = 0;
   VK_CHECK(vkEnumeratePhysicalDevices(instance.get(), &count, nullptr));

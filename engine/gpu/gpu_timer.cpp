@@ -16,33 +16,33 @@ GpuTimer::GpuTimer(GpuContext& context, uint32_t maxScopes) : context_(context),
   info.queryType = VK_QUERY_TYPE_TIMESTAMP;
   info.queryCount = 2 * capacity_;
   VkQueryPool pool;
-  VK_CHECK(vkCreateQueryPool(context.device(), &info, context.allocator(), &pool));
-  pool_ = DeviceHandle<VkQueryPool>(context.device(), pool, vkDestroyQueryPool, context.allocator());
+  VK_CHECK(context.vk().CreateQueryPool(context.device(), &info, context.allocator(), &pool));
+  pool_ = DeviceHandle<VkQueryPool>(context.device(), pool, context.vk().DestroyQueryPool, context.allocator());
 }
 
 void GpuTimer::reset(VkCommandBuffer cmd) {
   names_.clear();
-  if (supported()) vkCmdResetQueryPool(cmd, pool_.get(), 0, 2 * capacity_);
+  if (supported()) context_.vk().CmdResetQueryPool(cmd, pool_.get(), 0, 2 * capacity_);
 }
 
 uint32_t GpuTimer::begin(VkCommandBuffer cmd, std::string name) {
   const auto scope = static_cast<uint32_t>(names_.size());
   if (!supported() || scope >= capacity_) return UINT32_MAX;
   names_.push_back(std::move(name));
-  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_.get(), 2 * scope);
+  context_.vk().CmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_.get(), 2 * scope);
   return scope;
 }
 
 void GpuTimer::end(VkCommandBuffer cmd, uint32_t scope) {
   if (scope == UINT32_MAX) return;
-  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_.get(), 2 * scope + 1);
+  context_.vk().CmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_.get(), 2 * scope + 1);
 }
 
 std::vector<ScopeTime> GpuTimer::collect() {
   std::vector<ScopeTime> times;
   if (names_.empty()) return times;
   std::vector<uint64_t> ticks(2 * names_.size());
-  VK_CHECK(vkGetQueryPoolResults(context_.device(), pool_.get(), 0, static_cast<uint32_t>(ticks.size()),
+  VK_CHECK(context_.vk().GetQueryPoolResults(context_.device(), pool_.get(), 0, static_cast<uint32_t>(ticks.size()),
                                  ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
   const uint64_t mask = validBits_ >= 64 ? ~0ull : (1ull << validBits_) - 1;

@@ -90,8 +90,8 @@ Pipeline createGraphicsPipeline(GpuContext& context, const GraphicsPipelineDesc&
   info.pDynamicState = &dynamic;
   info.layout = pipeline.layout();
   VkPipeline handle;
-  VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, context.allocator(), &handle));
-  pipeline.pipeline_ = DeviceHandle<VkPipeline>(context.device(), handle, vkDestroyPipeline, context.allocator());
+  VK_CHECK(context.vk().CreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, context.allocator(), &handle));
+  pipeline.pipeline_ = DeviceHandle<VkPipeline>(context.device(), handle, context.vk().DestroyPipeline, context.allocator());
   context.setDebugName(handle, VK_OBJECT_TYPE_PIPELINE, desc.name);
   return pipeline;
 }

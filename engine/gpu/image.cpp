@@ -76,7 +76,7 @@ Image::Image(GpuContext& context, const ImageDesc& desc, std::string name)
                              std::to_string(maxDimension));
 
   VkImageFormatProperties supported;
-  if (vkGetPhysicalDeviceImageFormatProperties(context.physicalDevice(), desc.format, desc.type,
+  if (context.vk().GetPhysicalDeviceImageFormatProperties(context.physicalDevice(), desc.format, desc.type,
                                                VK_IMAGE_TILING_OPTIMAL, desc.usage, 0, &supported) != VK_SUCCESS)
     throw std::runtime_error("image '" + name_ + "': the device does not support format " +
                              std::to_string(desc.format) + " with usage flags " + std::to_string(desc.usage) +
@@ -93,20 +93,20 @@ Image::Image(GpuContext& context, const ImageDesc& desc, std::string name)
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  if (const VkResult result = vkCreateImage(context.device(), &info, context.allocator(), &image_); result != VK_SUCCESS)
+  if (const VkResult result = context.vk().CreateImage(context.device(), &info, context.allocator(), &image_); result != VK_SUCCESS)
     throw std::runtime_error("cannot create image '" + name_ + "': vkCreateImage returned " + vkResultName(result));
   try {
     VkMemoryRequirements requirements;
-    vkGetImageMemoryRequirements(context.device(), image_, &requirements);
+    context.vk().GetImageMemoryRequirements(context.device(), image_, &requirements);
     allocation_ = context.memory().allocate(requirements, MemoryUsage::DeviceLocal, name_);
-    VK_CHECK(vkBindImageMemory(context.device(), image_, allocation_.memory, 0));
+    VK_CHECK(context.vk().BindImageMemory(context.device(), image_, allocation_.memory, 0));
 
     VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     viewInfo.image = image_;
     viewInfo.viewType = desc.type == VK_IMAGE_TYPE_3D ? VK_IMAGE_VIEW_TYPE_3D : VK_IMAGE_VIEW_TYPE_2D;
     viewInfo.format = desc.format;
     viewInfo.subresourceRange = {aspectOf(desc.format), 0, desc.mipLevels, 0, 1};
-    VK_CHECK(vkCreateImageView(context.device(), &viewInfo, context.allocator(), &view_));
+    VK_CHECK(context.vk().CreateImageView(context.device(), &viewInfo, context.allocator(), &view_));
   } catch (...) {
     destroy();
     throw;
@@ -140,8 +140,8 @@ Image& Image::operator=(Image&& other) noexcept {
 
 void Image::destroy() noexcept {
   if (!context_) return;
-  if (view_ != VK_NULL_HANDLE) vkDestroyImageView(context_->device(), view_, context_->allocator());
-  if (image_ != VK_NULL_HANDLE) vkDestroyImage(context_->device(), image_, context_->allocator());
+  if (view_ != VK_NULL_HANDLE) context_->vk().DestroyImageView(context_->device(), view_, context_->allocator());
+  if (image_ != VK_NULL_HANDLE) context_->vk().DestroyImage(context_->device(), image_, context_->allocator());
   context_->memory().release(allocation_);
   view_ = VK_NULL_HANDLE;
   image_ = VK_NULL_HANDLE;

@@ -32,13 +32,14 @@ TypePreference preferenceFor(MemoryUsage usage) {
 
 }  // namespace
 
-MemoryAllocator::MemoryAllocator(VkPhysicalDevice physical, VkDevice device, const VkAllocationCallbacks* allocator)
-    : device_(device), allocator_(allocator) {
-  vkGetPhysicalDeviceMemoryProperties(physical, &properties_);
+MemoryAllocator::MemoryAllocator(const VulkanFunctions& vk, VkPhysicalDevice physical, VkDevice device,
+                                 const VkAllocationCallbacks* allocator)
+    : vk_(vk), device_(device), allocator_(allocator) {
+  vk_.GetPhysicalDeviceMemoryProperties(physical, &properties_);
   used_.assign(properties_.memoryHeapCount, 0);
   VkPhysicalDeviceMaintenance3Properties maintenance3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
   VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &maintenance3};
-  vkGetPhysicalDeviceProperties2(physical, &properties);
+  vk_.GetPhysicalDeviceProperties2(physical, &properties);
   maxAllocationSize_ = maintenance3.maxMemoryAllocationSize;
 }
 
@@ -74,14 +75,14 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
   info.allocationSize = requirements.size;
   info.memoryTypeIndex = type;
   Allocation allocation;
-  const VkResult result = vkAllocateMemory(device_, &info, allocator_, &allocation.memory);
+  const VkResult result = vk_.AllocateMemory(device_, &info, allocator_, &allocation.memory);
   if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
     throw OutOfDeviceMemoryError("out of memory allocating " + mebibytes(requirements.size) + " for '" +
                              std::string(what) + "' (" + vkResultName(result) + ")");
   VK_CHECK(result);
   allocation.size = requirements.size;
   allocation.heap = heap;
-  if (usage != MemoryUsage::DeviceLocal) VK_CHECK(vkMapMemory(device_, allocation.memory, 0, VK_WHOLE_SIZE, 0, &allocation.mapped));
+  if (usage != MemoryUsage::DeviceLocal) VK_CHECK(vk_.MapMemory(device_, allocation.memory, 0, VK_WHOLE_SIZE, 0, &allocation.mapped));
   used_[heap] += requirements.size;
   ++allocations_;
   return allocation;
@@ -89,7 +90,7 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
 
 void MemoryAllocator::release(Allocation& allocation) noexcept {
   if (allocation.memory == VK_NULL_HANDLE) return;
-  vkFreeMemory(device_, allocation.memory, allocator_);  // also unmaps
+  vk_.FreeMemory(device_, allocation.memory, allocator_);  // also unmaps
   used_[allocation.heap] -= allocation.size;
   --allocations_;
   allocation = Allocation{};

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/gpu/vulkan_functions.h"
+
 namespace engine {
 
 enum class MemoryUsage {
@@ -33,7 +35,8 @@ class OutOfDeviceMemoryError : public std::runtime_error {
 class MemoryAllocator {
  public:
   // `allocator`: a host engine's callbacks for vkAllocateMemory, or null.
-  MemoryAllocator(VkPhysicalDevice physical, VkDevice device, const VkAllocationCallbacks* allocator = nullptr);
+  MemoryAllocator(const VulkanFunctions& vk, VkPhysicalDevice physical, VkDevice device,
+                  const VkAllocationCallbacks* allocator = nullptr);
 
   // Throws std::runtime_error naming `what`, the size and the heap when it cannot.
   Allocation allocate(const VkMemoryRequirements& requirements, MemoryUsage usage, std::string_view what);
@@ -47,6 +50,7 @@ class MemoryAllocator {
  private:
   uint32_t chooseType(uint32_t typeBits, MemoryUsage usage, std::string_view what) const;
 
+  const VulkanFunctions& vk_;
   VkDevice device_;
   const VkAllocationCallbacks* allocator_;
   VkPhysicalDeviceMemoryProperties properties_{};

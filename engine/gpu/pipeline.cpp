@@ -7,6 +7,9 @@
 #include "engine/gpu/vk_check.h"
 
 namespace engine {
+
+Pipeline::Pipeline(GpuContext& context, std::string name, VkPipelineBindPoint bindPoint)
+    : context_(&context), vk_(&context.vk()), name_(std::move(name)), bindPoint_(bindPoint) {}
 namespace {
 
 std::string sizeText(const std::array<uint32_t, 3>& size) {
@@ -21,9 +24,9 @@ DeviceHandle<VkShaderModule> createShaderModule(GpuContext& context, std::span<c
   info.codeSize = spirv.size_bytes();
   info.pCode = spirv.data();
   VkShaderModule module;
-  VK_CHECK(vkCreateShaderModule(context.device(), &info, context.allocator(), &module));
+  VK_CHECK(context.vk().CreateShaderModule(context.device(), &info, context.allocator(), &module));
   context.setDebugName(module, VK_OBJECT_TYPE_SHADER_MODULE, name);
-  return {context.device(), module, vkDestroyShaderModule, context.allocator()};
+  return {context.device(), module, context.vk().DestroyShaderModule, context.allocator()};
 }
 
 ShaderReflection reflectStage(std::span<const uint32_t> spirv, const std::string& pipelineName,
@@ -74,8 +77,8 @@ void Pipeline::buildLayout(GpuContext& context, std::span<const ShaderReflection
   setInfo.bindingCount = static_cast<uint32_t>(layoutBindings.size());
   setInfo.pBindings = layoutBindings.data();
   VkDescriptorSetLayout set;
-  VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &setInfo, context.allocator(), &set));
-  setLayout_ = DeviceHandle<VkDescriptorSetLayout>(context.device(), set, vkDestroyDescriptorSetLayout, context.allocator());
+  VK_CHECK(context.vk().CreateDescriptorSetLayout(context.device(), &setInfo, context.allocator(), &set));
+  setLayout_ = DeviceHandle<VkDescriptorSetLayout>(context.device(), set, context.vk().DestroyDescriptorSetLayout, context.allocator());
 
   const VkPushConstantRange range{pushStages_, 0, pushConstantSize_};
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -84,8 +87,8 @@ void Pipeline::buildLayout(GpuContext& context, std::span<const ShaderReflection
   layoutInfo.pushConstantRangeCount = pushConstantSize_ ? 1 : 0;
   layoutInfo.pPushConstantRanges = &range;
   VkPipelineLayout pipelineLayout;
-  VK_CHECK(vkCreatePipelineLayout(context.device(), &layoutInfo, context.allocator(), &pipelineLayout));
-  layout_ = DeviceHandle<VkPipelineLayout>(context.device(), pipelineLayout, vkDestroyPipelineLayout, context.allocator());
+  VK_CHECK(context.vk().CreatePipelineLayout(context.device(), &layoutInfo, context.allocator(), &pipelineLayout));
+  layout_ = DeviceHandle<VkPipelineLayout>(context.device(), pipelineLayout, context.vk().DestroyPipelineLayout, context.allocator());
   context.setDebugName(pipelineLayout, VK_OBJECT_TYPE_PIPELINE_LAYOUT, name_);
 }
 
@@ -93,7 +96,7 @@ void Pipeline::dispatch(VkCommandBuffer cmd, uint32_t threadsX, uint32_t threads
   if (bindPoint_ != VK_PIPELINE_BIND_POINT_COMPUTE)
     throw std::logic_error("pipeline '" + name_ + "' is not a compute pipeline");
   auto groups = [](uint32_t threads, uint32_t size) { return (threads + size - 1) / size; };
-  vkCmdDispatch(cmd, groups(threadsX, localSize_[0]), groups(threadsY, localSize_[1]), groups(threadsZ, localSize_[2]));
+  context_->vk().CmdDispatch(cmd, groups(threadsX, localSize_[0]), groups(threadsY, localSize_[1]), groups(threadsZ, localSize_[2]));
 }
 
 Specialization::Specialization(const ShaderReflection& stage, std::span<const uint32_t> values,
@@ -132,8 +135,8 @@ Pipeline createComputePipeline(GpuContext& context, const ComputePipelineDesc& d
   info.stage.pSpecializationInfo = specialization.info();
   info.layout = pipeline.layout_.get();
   VkPipeline handle;
-  VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, context.allocator(), &handle));
-  pipeline.pipeline_ = DeviceHandle<VkPipeline>(context.device(), handle, vkDestroyPipeline, context.allocator());
+  VK_CHECK(context.vk().CreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, context.allocator(), &handle));
+  pipeline.pipeline_ = DeviceHandle<VkPipeline>(context.device(), handle, context.vk().DestroyPipeline, context.allocator());
   context.setDebugName(handle, VK_OBJECT_TYPE_PIPELINE, desc.name);
   return pipeline;
 }

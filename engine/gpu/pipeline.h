@@ -15,6 +15,7 @@
 
 #include "engine/gpu/device_handle.h"
 #include "engine/gpu/spirv_reflection.h"
+#include "engine/gpu/vulkan_functions.h"
 
 namespace engine {
 
@@ -34,14 +35,14 @@ class Pipeline {
   const std::vector<ReflectedBinding>& bindings() const { return bindings_; }
   const GpuContext& context() const { return *context_; }
 
-  void bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, bindPoint_, pipeline_.get()); }
+  void bind(VkCommandBuffer cmd) const { vk_->CmdBindPipeline(cmd, bindPoint_, pipeline_.get()); }
 
   template <typename PushConstants>
   void push(VkCommandBuffer cmd, const PushConstants& constants) const {
     if (sizeof(PushConstants) != pushConstantSize_)
       throw std::logic_error("pipeline '" + name_ + "': pushing " + std::to_string(sizeof(PushConstants)) +
                              " bytes but the shaders declare " + std::to_string(pushConstantSize_));
-    vkCmdPushConstants(cmd, layout_.get(), pushStages_, 0, sizeof(PushConstants), &constants);
+    vk_->CmdPushConstants(cmd, layout_.get(), pushStages_, 0, sizeof(PushConstants), &constants);
   }
 
   // Dispatches enough workgroups to cover the given number of threads per axis.
@@ -51,13 +52,13 @@ class Pipeline {
   friend Pipeline createComputePipeline(GpuContext&, const ComputePipelineDesc&);
   friend Pipeline createGraphicsPipeline(GpuContext&, const GraphicsPipelineDesc&);
 
-  Pipeline(GpuContext& context, std::string name, VkPipelineBindPoint bindPoint)
-      : context_(&context), name_(std::move(name)), bindPoint_(bindPoint) {}
+  Pipeline(GpuContext& context, std::string name, VkPipelineBindPoint bindPoint);
   // Merges the stages' bindings into one push-descriptor set layout, checks
   // the push-constant block against the C++ size and creates the layout.
   void buildLayout(GpuContext& context, std::span<const ShaderReflection> stages, uint32_t expectedPushSize);
 
   const GpuContext* context_ = nullptr;
+  const VulkanFunctions* vk_ = nullptr;  // the context's, for the commands recorded inline
   std::string name_;
   VkPipelineBindPoint bindPoint_ = VK_PIPELINE_BIND_POINT_COMPUTE;
   std::vector<ReflectedBinding> bindings_;

@@ -13,9 +13,9 @@ DeviceHandle<VkSampler> createSampler(GpuContext& context, const SamplerDesc& de
   info.maxLod = desc.maxLod;
   info.borderColor = desc.borderColor;
   VkSampler sampler;
-  VK_CHECK(vkCreateSampler(context.device(), &info, context.allocator(), &sampler));
+  VK_CHECK(context.vk().CreateSampler(context.device(), &info, context.allocator(), &sampler));
   context.setDebugName(sampler, VK_OBJECT_TYPE_SAMPLER, name);
-  return {context.device(), sampler, vkDestroySampler, context.allocator()};
+  return {context.device(), sampler, context.vk().DestroySampler, context.allocator()};
 }
 
 }  // namespace engine

@@ -23,16 +23,16 @@ constexpr VkPipelineStageFlags2 kAllCommands = VK_PIPELINE_STAGE_2_ALL_COMMANDS_
 constexpr VkAccessFlags2 kAnyAccess = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
 
 // Makes transfer writes visible to the host once the submission's fence is waited on.
-void transferToHost(VkCommandBuffer cmd) {
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+void transferToHost(const VulkanFunctions& vk, VkCommandBuffer cmd) {
+  memoryBarrier(vk, cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                 VK_ACCESS_2_HOST_READ_BIT);
 }
 
-void generateMipChain(VkCommandBuffer cmd, const Image& image, VkImageLayout finalLayout) {
+void generateMipChain(const VulkanFunctions& vk, VkCommandBuffer cmd, const Image& image, VkImageLayout finalLayout) {
   const ImageDesc& desc = image.desc();
   int32_t width = static_cast<int32_t>(desc.extent.width), height = static_cast<int32_t>(desc.extent.height);
   for (uint32_t level = 1; level < desc.mipLevels; ++level) {
-    imageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    imageBarrier(vk, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                VK_ACCESS_2_TRANSFER_READ_BIT, level - 1, 1);
     const int32_t nextWidth = std::max(1, width / 2), nextHeight = std::max(1, height / 2);
@@ -41,14 +41,14 @@ void generateMipChain(VkCommandBuffer cmd, const Image& image, VkImageLayout fin
     blit.srcOffsets[1] = {width, height, 1};
     blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
     blit.dstOffsets[1] = {nextWidth, nextHeight, 1};
-    vkCmdBlitImage(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.get(),
+    vk.CmdBlitImage(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.get(),
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
-    imageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+    imageBarrier(vk, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                VK_ACCESS_2_TRANSFER_READ_BIT, kAllCommands, kAnyAccess, level - 1, 1);
     width = nextWidth;
     height = nextHeight;
   }
-  imageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+  imageBarrier(vk, cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
              VK_ACCESS_2_TRANSFER_WRITE_BIT, kAllCommands, kAnyAccess, desc.mipLevels - 1, 1);
 }
 
@@ -63,8 +63,8 @@ void uploadToBuffer(GpuContext& context, const Buffer& dst, std::span<const std:
   std::memcpy(staging.mapped(), data.data(), data.size());
   context.submitAndWait([&](VkCommandBuffer cmd) {
     const VkBufferCopy region{0, offset, data.size()};
-    vkCmdCopyBuffer(cmd, staging.get(), dst.get(), 1, &region);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kAllCommands, kAnyAccess);
+    context.vk().CmdCopyBuffer(cmd, staging.get(), dst.get(), 1, &region);
+    memoryBarrier(context.vk(), cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kAllCommands, kAnyAccess);
   });
 }
 
@@ -79,11 +79,11 @@ Buffer createStorageBuffer(GpuContext& context, std::span<const std::byte> bytes
 std::vector<std::byte> readBuffer(GpuContext& context, const Buffer& src) {
   const Buffer staging = stagingBuffer(context, src.size(), MemoryUsage::HostReadback, src.name());
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    memoryBarrier(cmd, kAllCommands, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+    memoryBarrier(context.vk(), cmd, kAllCommands, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                   VK_ACCESS_2_TRANSFER_READ_BIT);
     const VkBufferCopy region{0, 0, src.size()};
-    vkCmdCopyBuffer(cmd, src.get(), staging.get(), 1, &region);
-    transferToHost(cmd);
+    context.vk().CmdCopyBuffer(cmd, src.get(), staging.get(), 1, &region);
+    transferToHost(context.vk(), cmd);
   });
   const auto bytes = staging.bytes();
   return {bytes.begin(), bytes.end()};
@@ -97,16 +97,16 @@ void uploadToImage(GpuContext& context, const Image& dst, std::span<const std::b
   const Buffer staging = stagingBuffer(context, texels.size(), MemoryUsage::HostUpload, dst.name());
   std::memcpy(staging.mapped(), texels.data(), texels.size());
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    imageBarrier(cmd, dst, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kAllCommands, 0,
+    imageBarrier(context.vk(), cmd, dst, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kAllCommands, 0,
                VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {aspectOf(dst.format()), 0, 0, 1};
     region.imageExtent = dst.extent();
-    vkCmdCopyBufferToImage(cmd, staging.get(), dst.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    context.vk().CmdCopyBufferToImage(cmd, staging.get(), dst.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     if (generateMips && dst.desc().mipLevels > 1)
-      generateMipChain(cmd, dst, finalLayout);
+      generateMipChain(context.vk(), cmd, dst, finalLayout);
     else
-      imageBarrier(cmd, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+      imageBarrier(context.vk(), cmd, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                  VK_ACCESS_2_TRANSFER_WRITE_BIT, kAllCommands, kAnyAccess);
   });
 }
@@ -114,15 +114,15 @@ void uploadToImage(GpuContext& context, const Image& dst, std::span<const std::b
 std::vector<std::byte> readImage(GpuContext& context, const Image& src, VkImageLayout currentLayout) {
   const Buffer staging = stagingBuffer(context, levelZeroBytes(src.desc()), MemoryUsage::HostReadback, src.name());
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    imageBarrier(cmd, src, currentLayout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kAllCommands,
+    imageBarrier(context.vk(), cmd, src, currentLayout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kAllCommands,
                VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {aspectOf(src.format()), 0, 0, 1};
     region.imageExtent = src.extent();
-    vkCmdCopyImageToBuffer(cmd, src.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1, &region);
-    imageBarrier(cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, currentLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+    context.vk().CmdCopyImageToBuffer(cmd, src.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1, &region);
+    imageBarrier(context.vk(), cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, currentLayout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                VK_ACCESS_2_TRANSFER_READ_BIT, kAllCommands, kAnyAccess);
-    transferToHost(cmd);
+    transferToHost(context.vk(), cmd);
   });
   const auto bytes = staging.bytes();
   return {bytes.begin(), bytes.end()};

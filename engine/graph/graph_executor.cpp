@@ -9,7 +9,7 @@
 
 namespace engine {
 
-void RenderGraph::recordBarriers(VkCommandBuffer cmd, const std::vector<GraphBarrier>& barriers,
+void RenderGraph::recordBarriers(const VulkanFunctions& vk, VkCommandBuffer cmd, const std::vector<GraphBarrier>& barriers,
                                  const PassResources& resources) const {
   if (barriers.empty()) return;
   std::vector<VkImageMemoryBarrier2> images;
@@ -45,7 +45,7 @@ void RenderGraph::recordBarriers(VkCommandBuffer cmd, const std::vector<GraphBar
   dependency.pImageMemoryBarriers = images.data();
   dependency.bufferMemoryBarrierCount = static_cast<uint32_t>(buffers.size());
   dependency.pBufferMemoryBarriers = buffers.data();
-  vkCmdPipelineBarrier2(cmd, &dependency);
+  vk.CmdPipelineBarrier2(cmd, &dependency);
 }
 
 namespace {
@@ -109,7 +109,7 @@ void RenderGraph::recordPass(const ExecuteContext& ctx, const CompiledPass& comp
   const PassNode& pass = passes_[compiled.pass];
   ScopedLabel label(ctx.gpu, ctx.cmd, pass.name);
   const uint32_t scope = ctx.timer ? ctx.timer->begin(ctx.cmd, pass.name) : UINT32_MAX;
-  recordBarriers(ctx.cmd, compiled.barriers, resources);
+  recordBarriers(ctx.gpu.vk(), ctx.cmd, compiled.barriers, resources);
 
   const bool raster = !pass.colorAttachments.empty() || pass.hasDepth;
   if (raster) {
@@ -139,13 +139,13 @@ void RenderGraph::recordPass(const ExecuteContext& ctx, const CompiledPass& comp
     rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
     rendering.pColorAttachments = colors.data();
     rendering.pDepthAttachment = pass.hasDepth ? &depth : nullptr;
-    vkCmdBeginRendering(ctx.cmd, &rendering);
+    ctx.gpu.vk().CmdBeginRendering(ctx.cmd, &rendering);
     const VkViewport viewport{0, 0, static_cast<float>(extent.width), static_cast<float>(extent.height), 0, 1};
-    vkCmdSetViewport(ctx.cmd, 0, 1, &viewport);
-    vkCmdSetScissor(ctx.cmd, 0, 1, &rendering.renderArea);
+    ctx.gpu.vk().CmdSetViewport(ctx.cmd, 0, 1, &viewport);
+    ctx.gpu.vk().CmdSetScissor(ctx.cmd, 0, 1, &rendering.renderArea);
   }
   pass.run(resources, ctx.cmd);
-  if (raster) vkCmdEndRendering(ctx.cmd);
+  if (raster) ctx.gpu.vk().CmdEndRendering(ctx.cmd);
   if (ctx.timer) ctx.timer->end(ctx.cmd, scope);
 }
 
@@ -154,7 +154,7 @@ void RenderGraph::execute(const ExecuteContext& ctx) {
   ctx.transients.beginFrame();
   const PassResources resources = bindPhysicalResources(ctx.transients);
   for (const CompiledPass& compiled : compiled_.passes) recordPass(ctx, compiled, resources);
-  recordBarriers(ctx.cmd, compiled_.finalBarriers, resources);
+  recordBarriers(ctx.gpu.vk(), ctx.cmd, compiled_.finalBarriers, resources);
   for (uint32_t r = 0; r < resources_.size(); ++r) {
     ResourceNode& node = resources_[r];
     if (node.imported) *(node.image ? node.importedImage.state : node.importedBuffer.state) = compiled_.finalStates[r];

@@ -28,6 +28,7 @@ class GpuTimer;
 class PassResources;
 class RenderGraph;
 class TransientPool;
+struct VulkanFunctions;
 
 class PassBuilder {
  public:
@@ -190,7 +191,7 @@ class RenderGraph {
   // execute() steps (graph_executor.cpp).
   PassResources bindPhysicalResources(TransientPool& transients) const;
   void recordPass(const ExecuteContext& ctx, const CompiledPass& compiled, const PassResources& resources);
-  void recordBarriers(VkCommandBuffer cmd, const std::vector<GraphBarrier>& barriers,
+  void recordBarriers(const VulkanFunctions& vk, VkCommandBuffer cmd, const std::vector<GraphBarrier>& barriers,
                       const PassResources& resources) const;
 
   std::vector<PassNode> passes_;

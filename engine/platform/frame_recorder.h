@@ -31,6 +31,7 @@ class FrameRecorder {
   void finish();
 
   GpuTimer& timer() { return timer_; }
+  const GpuContext& context() const { return context_; }
   const std::vector<ScopeTime>& lastTimings() const { return lastTimings_; }
   const TimingStats& stats() const { return stats_; }
   uint64_t framesSubmitted() const { return submitted_; }

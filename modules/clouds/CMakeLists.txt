@@ -60,7 +60,10 @@ add_library(vkclouds::clouds ALIAS vkclouds)
 target_include_directories(vkclouds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The internals are static archives linked in and hidden (--exclude-libs): only VKCLOUDS_API is exported.
-target_link_libraries(vkclouds PUBLIC Vulkan::Headers PRIVATE vkclouds_impl Vulkan::Vulkan "-Wl,--exclude-libs,ALL")
+# Every Vulkan command goes through the host's vkGetInstanceProcAddr, so the library needs no loader
+# (--as-needed drops the one the engine core's interface brings; tests/consumer/check_library.sh checks).
+target_link_libraries(vkclouds PUBLIC Vulkan::Headers PRIVATE vkclouds_impl "-Wl,--exclude-libs,ALL")
+target_link_options(vkclouds PRIVATE -Wl,--as-needed -Wl,--no-undefined)
 set_target_properties(vkclouds PROPERTIES EXPORT_NAME clouds CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                           VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 vkclouds_warnings(vkclouds)

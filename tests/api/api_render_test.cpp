@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -28,14 +29,15 @@ const VkClearColorValue kSky{{0.25f, 0.4f, 0.7f, 1.0f}};
 // The host's two images, cleared with transfers and left for the module in TRANSFER_DST.
 struct HostImages {
   explicit HostImages(engine::GpuContext& context)
-      : color(context, engine::ImageDesc::image2D(kWidth, kHeight, kColorFormat, kColorUsage), "host colour"),
+      : vk(context.vk()),
+        color(context, engine::ImageDesc::image2D(kWidth, kHeight, kColorFormat, kColorUsage), "host colour"),
         depth(context, engine::ImageDesc::image2D(kWidth, kHeight, VK_FORMAT_D32_SFLOAT, kDepthUsage), "host depth") {}
 
   void clear(VkCommandBuffer cmd, float depthValue) const {
     const VkImageSubresourceRange colorRange{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     const VkImageSubresourceRange depthRange{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
     for (const engine::Image* image : {&color, &depth})
-      engine::imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+      engine::imageBarrier(vk, cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                            VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     vkCmdClearColorImage(cmd, color.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &kSky, 1, &colorRange);
     const VkClearDepthStencilValue clearDepth{depthValue, 0};
@@ -66,6 +68,7 @@ struct HostImages {
   static constexpr VkImageUsageFlags kColorUsage =
       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   static constexpr VkImageUsageFlags kDepthUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  const engine::VulkanFunctions& vk;
   engine::Image color, depth;
 };
 
@@ -122,9 +125,11 @@ struct Coverage {
 
 class ApiRenderTest : public GpuTest {
  protected:
-  std::unique_ptr<vkclouds::Context> makeContext(uint32_t framesInFlight = 2, bool pushDescriptors = true) {
+  std::unique_ptr<vkclouds::Context> makeContext(uint32_t framesInFlight = 2, bool pushDescriptors = true,
+                                                 PFN_vkGetInstanceProcAddr getInstanceProcAddr = vkGetInstanceProcAddr) {
     vkclouds::ContextDesc desc;
     desc.device = sky_scene::hostDeviceOf(context());
+    desc.device.getInstanceProcAddr = getInstanceProcAddr;
     if (!pushDescriptors) desc.device.enabledExtensions.clear();  // as a host without VK_KHR_push_descriptor says
     desc.framesInFlight = framesInFlight;
     desc.quality.renderScale = 1.0;
@@ -196,6 +201,41 @@ TEST_F(ApiRenderTest, WithoutPushDescriptorsTheSameCloud) {
   }
   ASSERT_GT(frames[0].pixels, 40);
   EXPECT_TRUE(frames[1].image == frames[0].image) << "the same image, bit for bit";
+}
+
+// A host's own dispatch: vkGetInstanceProcAddr and vkGetDeviceProcAddr that hand out the loader's commands,
+// except vkCmdDraw, which counts its calls first (static: a Vulkan function pointer carries no user data).
+struct CountingDispatch {
+  static inline int draws = 0;
+  static inline PFN_vkCmdDraw loaderDraw = nullptr;
+  static inline PFN_vkGetDeviceProcAddr loaderGetDeviceProcAddr = nullptr;
+  static void VKAPI_CALL draw(VkCommandBuffer cmd, uint32_t vertices, uint32_t instances, uint32_t firstVertex,
+                              uint32_t firstInstance) {
+    ++draws;
+    loaderDraw(cmd, vertices, instances, firstVertex, firstInstance);
+  }
+  static PFN_vkVoidFunction VKAPI_CALL getDeviceProcAddr(VkDevice device, const char* name) {
+    if (std::strcmp(name, "vkCmdDraw") != 0) return loaderGetDeviceProcAddr(device, name);
+    loaderDraw = reinterpret_cast<PFN_vkCmdDraw>(loaderGetDeviceProcAddr(device, name));
+    return reinterpret_cast<PFN_vkVoidFunction>(draw);
+  }
+  static PFN_vkVoidFunction VKAPI_CALL getInstanceProcAddr(VkInstance instance, const char* name) {
+    if (std::strcmp(name, "vkGetDeviceProcAddr") != 0) return vkGetInstanceProcAddr(instance, name);
+    loaderGetDeviceProcAddr = reinterpret_cast<PFN_vkGetDeviceProcAddr>(vkGetInstanceProcAddr(instance, name));
+    return reinterpret_cast<PFN_vkVoidFunction>(getDeviceProcAddr);
+  }
+};
+
+TEST_F(ApiRenderTest, EveryCommandGoesThroughTheHostsGetInstanceProcAddr) {
+  auto clouds = makeContext(2, true, CountingDispatch::getInstanceProcAddr);
+  vkclouds::CloudId id;
+  ASSERT_TRUE(clouds->addCloud(staticCloud(), id).ok());
+  const vkclouds::View view = viewWith(vkclouds::DepthDirection::Reversed);
+  CountingDispatch::draws = 0;
+  ASSERT_GT(render(*clouds, view, 0.0f).pixels, 40);
+  EXPECT_EQ(CountingDispatch::draws, 1) << "the full-resolution march: one draw for the one cloud, through the host's pointer";
+  render(*clouds, view, 0.0f);
+  EXPECT_EQ(CountingDispatch::draws, 2);
 }
 
 TEST_F(ApiRenderTest, TheHostsDepthHidesTheCloudInEitherConvention) {

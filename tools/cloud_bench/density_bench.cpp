@@ -33,7 +33,7 @@ DensityBenchResult benchmarkDensity(engine::GpuContext& context, engine::FrameRe
   const clouds::DensitySupportKernel support(context);
   context.submitAndWait([&](VkCommandBuffer cmd) {
     for (uint32_t s = 0; s < 2; ++s) {
-      if (s > 0) engine::computeToComputeBarrier(cmd);
+      if (s > 0) engine::computeToComputeBarrier(context.vk(), cmd);
       support.record(cmd, in.states.words(s), stateSupport.get(), pairSupport.get(), in.config.size, in.layout, grid,
                      kBenchDensityRadius, s == 0, content);
     }
@@ -77,7 +77,7 @@ DensityBenchResult benchmarkDensity(engine::GpuContext& context, engine::FrameRe
                                    engine::readBufferAs<uint32_t>(context, own[1].buffer));
   }
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    engine::imageBarrier(cmd, pairImage, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+    engine::imageBarrier(context.vk(), cmd, pairImage, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                          VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   });
   result.upload = timeGpu(recorder, 2, iterations, [&](VkCommandBuffer cmd, int) {

@@ -45,16 +45,16 @@ double medianRatio(const std::vector<double>& numerators, const std::vector<doub
 namespace {
 // Everything before, then everything after: the kernels are compute dispatches
 // and transfers, each run after the last one's writes.
-void afterEverything(VkCommandBuffer cmd) {
-  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+void afterEverything(const engine::VulkanFunctions& vk, VkCommandBuffer cmd) {
+  engine::memoryBarrier(vk, cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
 }
 }  // namespace
 
-RecordFunction repeated(RecordFunction record, int times) {
-  return [record = std::move(record), times](VkCommandBuffer cmd, int i) {
+RecordFunction repeated(const engine::VulkanFunctions& vk, RecordFunction record, int times) {
+  return [&vk, record = std::move(record), times](VkCommandBuffer cmd, int i) {
     for (int k = 0; k < times; ++k) {
-      if (k > 0) afterEverything(cmd);
+      if (k > 0) afterEverything(vk, cmd);
       record(cmd, i * times + k);
     }
   };
@@ -76,7 +76,7 @@ std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, 
       const uint32_t scope = i >= warmup ? recorder.timer().begin(cmd, "run") : UINT32_MAX;
       kernels[kernelAt(i, position)](cmd, i);
       recorder.timer().end(cmd, scope);
-      afterEverything(cmd);
+      afterEverything(recorder.context().vk(), cmd);
     }
   recorder.submit();
   recorder.finish();

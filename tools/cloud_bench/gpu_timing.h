@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/gpu/context.h"
+#include "engine/gpu/vulkan_functions.h"
 #include "engine/platform/frame_recorder.h"
 
 namespace bench {
@@ -34,7 +35,7 @@ std::vector<std::vector<double>> timeGpuRounds(engine::FrameRecorder& recorder, 
 // each after the last one's writes: in timeGpuRounds one timed scope then covers
 // a window `times` runs long, less exposed to a burst of load on a shared
 // machine than a single short run. perRun() turns its samples into per-run times.
-RecordFunction repeated(RecordFunction record, int times);
+RecordFunction repeated(const engine::VulkanFunctions& vk, RecordFunction record, int times);
 std::vector<double> perRun(std::vector<double> samples, int times);
 Timing summarise(std::vector<double> samples);
 // The median over i of numerators[i] / denominators[i] (NaN for none).

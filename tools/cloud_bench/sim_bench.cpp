@@ -130,8 +130,8 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   constexpr int kRunsPerRound = 4;
   std::vector<std::vector<double>> rounds =
       timeGpuRounds(recorder, 2, options.gpuIterations,
-                    {repeated(recordStep, kRunsPerRound), repeated(recordRulesOnly, kRunsPerRound),
-                     repeated(recordCopy, kRunsPerRound), repeated(recordStorageCopy, kRunsPerRound)});
+                    {repeated(context.vk(), recordStep, kRunsPerRound), repeated(context.vk(), recordRulesOnly, kRunsPerRound),
+                     repeated(context.vk(), recordCopy, kRunsPerRound), repeated(context.vk(), recordStorageCopy, kRunsPerRound)});
   for (std::vector<double>& samples : rounds) samples = perRun(std::move(samples), kRunsPerRound);
   result.gpuStep = summarise(rounds[0]);
   result.gpuStepRulesOnly = summarise(rounds[1]);
@@ -208,7 +208,7 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   const clouds::CaStatePair burstPair = statePair(context, start, layout, "step burst");
   const std::vector<std::vector<double>> naiveTimes = timeGpuRounds(
       recorder, kNaiveWarmup, naiveRounds,
-      {repeated(steppingOwnPair(step, burstPair, config, field, naiveStart), kStepsPerRound), recordNaive});
+      {repeated(context.vk(), steppingOwnPair(step, burstPair, config, field, naiveStart), kStepsPerRound), recordNaive});
   result.naiveBaseline = summarise(naiveTimes[1]);
   result.naiveOverStep = medianRatio(naiveTimes[1], perRun(naiveTimes[0], kStepsPerRound));
   // The naive shader took kNaiveWarmup + naiveRounds steps from `start`: so does the packed step, for the check.

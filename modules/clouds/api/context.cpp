@@ -122,7 +122,7 @@ Error Context::readLightVolume(CloudId id, std::vector<float>& values, uint32_t 
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::readLightVolume", [&] {
     if (size == nullptr) throw engine::InputError("size is null");
     clouds::CloudLight& light = impl_->cloud(id, "readLightVolume").instance->light();
-    VK_CHECK(vkQueueWaitIdle(impl_->gpu->queue()));
+    VK_CHECK(impl_->gpu->vk().QueueWaitIdle(impl_->gpu->queue()));
     values = light.read();
     size[0] = light.size().x;
     size[1] = light.size().y;

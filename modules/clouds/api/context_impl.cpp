@@ -68,7 +68,7 @@ std::shared_ptr<clouds::CloudInstance> Context::Impl::makeCloud(const CloudDesc&
 void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Targets& targets) {
   if (cmd == VK_NULL_HANDLE) throw engine::InputError("the command buffer is null");
   const clouds::CloudView view = clouds::api::toModule(publicView);
-  clouds::api::checkTargets(gpu->physicalDevice(), targets);
+  clouds::api::checkTargets(*gpu, targets);
   const auto slotIndex = static_cast<uint32_t>(recordedFrames % slots.size());
   clouds::api::FrameSlot& slot = *slots[slotIndex];
   // Descriptor sets of this slot's last frame (without push descriptors) are free again: that frame finished.

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <utility>
 
+#include "engine/gpu/vulkan_functions.h"
+
 namespace clouds::api {
 namespace {
 
@@ -94,19 +96,21 @@ std::vector<std::string> missingRequirements(const vkclouds::HostDevice& host) {
   if (host.device == VK_NULL_HANDLE) missing.emplace_back("HostDevice::device is null");
   if (host.queue == VK_NULL_HANDLE) missing.emplace_back("HostDevice::queue is null");
   if (host.getInstanceProcAddr == nullptr) missing.emplace_back("HostDevice::getInstanceProcAddr is null");
-  if (host.physicalDevice == VK_NULL_HANDLE) return missing;
+  if (host.physicalDevice == VK_NULL_HANDLE || host.instance == VK_NULL_HANDLE || host.getInstanceProcAddr == nullptr)
+    return missing;
+  const engine::VulkanFunctions vk = engine::VulkanFunctions::forInstance(host.getInstanceProcAddr, host.instance);
 
   if (host.apiVersion < VK_API_VERSION_1_3)
     missing.push_back("Vulkan 1.3: the instance was created for " + versionText(host.apiVersion));
   VkPhysicalDeviceProperties properties;
-  vkGetPhysicalDeviceProperties(host.physicalDevice, &properties);
+  vk.GetPhysicalDeviceProperties(host.physicalDevice, &properties);
   if (properties.apiVersion < VK_API_VERSION_1_3)
     missing.push_back("Vulkan 1.3: the device supports " + versionText(properties.apiVersion));
 
   uint32_t familyCount = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(host.physicalDevice, &familyCount, nullptr);
+  vk.GetPhysicalDeviceQueueFamilyProperties(host.physicalDevice, &familyCount, nullptr);
   std::vector<VkQueueFamilyProperties> families(familyCount);
-  vkGetPhysicalDeviceQueueFamilyProperties(host.physicalDevice, &familyCount, families.data());
+  vk.GetPhysicalDeviceQueueFamilyProperties(host.physicalDevice, &familyCount, families.data());
   const VkQueueFlags needed = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
   if (host.queueFamily >= familyCount)
     missing.push_back("queue family " + std::to_string(host.queueFamily) + ": the device has " + std::to_string(familyCount));
@@ -121,7 +125,7 @@ std::vector<std::string> missingRequirements(const vkclouds::HostDevice& host) {
 
   for (const FormatNeed& need : kFormats) {
     VkFormatProperties format;
-    vkGetPhysicalDeviceFormatProperties(host.physicalDevice, need.format, &format);
+    vk.GetPhysicalDeviceFormatProperties(host.physicalDevice, need.format, &format);
     const VkFormatFeatureFlags have = need.image ? format.optimalTilingFeatures : format.bufferFeatures;
     if ((have & need.features) != need.features)
       missing.push_back(std::string(need.name) + " lacks the " + (need.image ? "image" : "buffer") + " features for " + need.why);

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "engine/core/input_error.h"
+#include "engine/gpu/context.h"
 #include "engine/gpu/image.h"
 #include "modules/clouds/api/api_errors.h"
 
@@ -67,7 +68,7 @@ void checkImage(const vkclouds::TargetImage& target, const char* name) {
 
 }  // namespace
 
-void checkTargets(VkPhysicalDevice physical, const vkclouds::Targets& targets) {
+void checkTargets(const engine::GpuContext& gpu, const vkclouds::Targets& targets) {
   checkImage(targets.color, "color");
   checkImage(targets.depth, "depth");
   const vkclouds::TargetImage& color = targets.color;
@@ -92,8 +93,8 @@ void checkTargets(VkPhysicalDevice physical, const vkclouds::Targets& targets) {
   }
 
   VkFormatProperties colorFeatures, depthFeatures;
-  vkGetPhysicalDeviceFormatProperties(physical, color.format, &colorFeatures);
-  vkGetPhysicalDeviceFormatProperties(physical, depth.format, &depthFeatures);
+  gpu.vk().GetPhysicalDeviceFormatProperties(gpu.physicalDevice(), color.format, &colorFeatures);
+  gpu.vk().GetPhysicalDeviceFormatProperties(gpu.physicalDevice(), depth.format, &depthFeatures);
   if (!(colorFeatures.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
     throw UsageError("targets.color: format " + std::to_string(color.format) +
                      " cannot be blended into on this device (the clouds composite by blending)");

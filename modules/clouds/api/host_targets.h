@@ -2,13 +2,14 @@
 // The host's colour and depth images in the module's frame graph: checked
 // against what the passes need (formats, usage, sizes, layouts), imported with
 // the state the host says they are in, and handed back in the state it asks for.
+#include "engine/gpu/context.h"
 #include "engine/graph/render_graph.h"
 #include "vkclouds/frame.h"
 
 namespace clouds::api {
 
 // Throws InputError / UsageError naming the target and the problem.
-void checkTargets(VkPhysicalDevice physical, const vkclouds::Targets& targets);
+void checkTargets(const engine::GpuContext& gpu, const vkclouds::Targets& targets);
 
 struct ImportedTargets {
   engine::ImageHandle color, depth;

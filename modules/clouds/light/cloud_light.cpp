@@ -76,7 +76,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {size_.x, size_.y, size_.z};
-        vkCmdCopyBufferToImage(cmd, r.buffer(d.light), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        context_.vk().CmdCopyBufferToImage(cmd, r.buffer(d.light), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
       }).image;
 }
 

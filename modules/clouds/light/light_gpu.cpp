@@ -1,6 +1,7 @@
 #include "modules/clouds/light/light_gpu.h"
 
 #include "engine/gpu/barriers.h"
+#include "engine/gpu/context.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/sampler.h"
 #include "modules/clouds/cloud_shaders.h"
@@ -40,7 +41,7 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkB
     push.size = {size.x, size.y, size.z, slice};
     pipeline_.push(cmd, push);
     pipeline_.dispatch(cmd, size[g.b], size[g.c]);
-    if (k + 1 < slices) engine::computeToComputeBarrier(cmd);  // the next slice reads this one through the texel view
+    if (k + 1 < slices) engine::computeToComputeBarrier(pipeline_.context().vk(), cmd);  // the next slice reads this one through the texel view
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "engine/gpu/context.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/sampler.h"
 #include "engine/gpu/core_shaders.h"
@@ -147,7 +148,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
           const engine::Pipeline& pipeline = pipelineFor(format, cloud.scattering.multiple);
           if (&pipeline != bound) pipeline.bind(cmd);
           bound = &pipeline;
-          vkCmdSetScissor(cmd, 0, 1, &scissor);
+          context_.vk().CmdSetScissor(cmd, 0, 1, &scissor);
           engine::DescriptorWriter(pipeline)
               .buffer(0, viewUniforms)
               .image(1, r.view(cloud.pairs), densitySampler_.get())
@@ -169,7 +170,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
           push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
                                     static_cast<float>(s.multiple.eccentricity), 0.0f);
           pipeline.push(cmd, push);
-          vkCmdDraw(cmd, 3, 1, 0, 0);
+          context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
         }
       }).color;
 }

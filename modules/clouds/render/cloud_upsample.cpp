@@ -1,5 +1,6 @@
 #include "modules/clouds/render/cloud_upsample.h"
 
+#include "engine/gpu/context.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/sampler.h"
 #include "modules/clouds/cloud_shaders.h"
@@ -44,7 +45,7 @@ engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engi
       },
       [this, &composite, viewUniforms, push, area](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         if (area.extent.width == 0 || area.extent.height == 0) return;
-        vkCmdSetScissor(cmd, 0, 1, &area);  // outside every cloud's box the composite would change nothing
+        context_.vk().CmdSetScissor(cmd, 0, 1, &area);  // outside every cloud's box the composite would change nothing
         composite.bind(cmd);
         engine::DescriptorWriter(composite)
             .buffer(0, viewUniforms)
@@ -52,7 +53,7 @@ engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engi
             .image(2, r.view(d.depth), nearest_.get())
             .push(cmd);
         composite.push(cmd, push);
-        vkCmdDraw(cmd, 3, 1, 0, 0);
+        context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
       }).color;
 }
 

@@ -156,7 +156,7 @@ void CloudSimulation::addPairCopy(engine::RenderGraph& graph, Imports& imports, 
         const VoxelBox box = whole ? VoxelBox::of(size) : content_;
         if (box.empty()) return;
         const VkBufferImageCopy region = pairUploadRegion(size, settings_.densityPrecision, box);
-        vkCmdCopyBufferToImage(cmd, r.buffer(d.pairs), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        context_.vk().CmdCopyBufferToImage(cmd, r.buffer(d.pairs), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
       }).image;
 }
 
