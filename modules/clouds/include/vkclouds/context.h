@@ -39,6 +39,7 @@ struct HostDevice {
   VkDevice device = VK_NULL_HANDLE;
   uint32_t queueFamily = 0;  // graphics and compute
   VkQueue queue = VK_NULL_HANDLE;  // the queue the host submits the module's commands to
+  // Every Vulkan command the module calls is loaded through it (and the vkGetDeviceProcAddr it returns).
   PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
   uint32_t apiVersion = VK_API_VERSION_1_3;  // the version the instance was created for
   // The pNext chain of VkDeviceCreateInfo as the host passed it (the features it enabled).
