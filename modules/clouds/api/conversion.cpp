@@ -190,6 +190,9 @@ CloudView toModule(const vkclouds::View& v) {
   for (int i = 0; i < 16; ++i)
     if (!std::isfinite(v.view[i]) || !std::isfinite(v.projection[i]))
       throw engine::InputError("view: the view and projection matrices must be finite");
+  const glm::dmat4& p = view.projection;
+  if (!(std::abs(p[2][3]) == 1.0 && p[3][3] == 0.0 && p[0][3] == 0.0 && p[1][3] == 0.0))
+    throw engine::InputError("view: the projection must be a perspective one whose clip w is +-view z (column 3 = (0, 0, +-1, 0))");
   const glm::dmat4 viewProjection = view.projection * view.view;
   if (!(std::abs(glm::determinant(viewProjection)) > 0.0))
     throw engine::InputError("view: projection * view is not invertible");
@@ -197,8 +200,9 @@ CloudView toModule(const vkclouds::View& v) {
   requireFinite(view.cameraPosition, "view.cameraPosition");
   view.depth = {v.depth == vkclouds::DepthDirection::Reversed, v.infiniteFar};
   // A point a little in front of the camera must project nearer than one far in front of it.
-  const glm::dvec4 nearClip = view.projection * glm::dvec4(0.0, 0.0, -1.0, 1.0);
-  const glm::dvec4 farClip = view.projection * glm::dvec4(0.0, 0.0, -1000.0, 1.0);
+  const double ahead = -p[2][3];  // view-space z in front of the camera: -1 for clip w = -z (right-handed)
+  const glm::dvec4 nearClip = view.projection * glm::dvec4(0.0, 0.0, -ahead, 1.0);
+  const glm::dvec4 farClip = view.projection * glm::dvec4(0.0, 0.0, -1000.0 * ahead, 1.0);
   const double nearDepth = nearClip.z / nearClip.w, farDepth = farClip.z / farClip.w;
   if (view.depth.reversed ? !(nearDepth > farDepth) : !(nearDepth < farDepth))
     throw engine::InputError(std::string("view: the projection's depth does not run as view.depth says (") +

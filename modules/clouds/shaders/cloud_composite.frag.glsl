@@ -14,8 +14,8 @@ layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 outColor;
 #include "cloud_view.glsl"
 
-// Distance in metres (+inf where the host drew nothing) of the full-resolution texel nearest `at`.
-float viewDepth(vec2 at) { return distanceAtDepth(at, texture(sceneDepth, at).r); }
+// View depth in metres (+inf where the host drew nothing) of the full-resolution texel nearest `at`.
+float viewDepth(vec2 at) { return forwardDistance(texture(sceneDepth, at).r); }
 
 void main() {
   float here = viewDepth(uv);

@@ -32,7 +32,9 @@ layout(location = 0) out vec4 outColor;
 // Distance along the view ray to what the host drew, or +inf where it drew nothing. At
 // half resolution this reads the full-resolution depth nearest the pixel's
 // centre, as the composite does.
-float sceneDistance(vec2 uv) { return distanceAtDepth(uv, texture(sceneDepth, uv).r); }
+float sceneDistance(vec2 uv, vec3 direction) {
+  return forwardDistance(texture(sceneDepth, uv).r) / dot(direction, view.cameraForward.xyz);
+}
 
 void main() {
   vec2 uv = gl_FragCoord.xy / vec2(cloud.march.zw);
@@ -42,7 +44,7 @@ void main() {
   vec3 boxMin = cloud.boxMin.xyz, boxSize = cloud.boxSize.xyz;
   vec2 hit = intersectBox(origin, direction, boxMin, boxMin + boxSize);
   float start = max(hit.x, 0.0);
-  float end = min(hit.y, sceneDistance(uv));
+  float end = min(hit.y, sceneDistance(uv, direction));
   if (end <= start) discard;
 
   float stepLength = marchStepLength(direction, cloud.cells.xyz, cloud.boxSize.w);

@@ -18,11 +18,12 @@ vec3 viewRay(vec2 uv) { return normalize(viewRayScaled(uv)); }
 // Whether the host drew nothing at this depth (it holds the far plane's depth).
 bool isFarDepth(float depth) { return view.depth.z != 0.0 ? depth <= view.depth.y : depth >= view.depth.y; }
 
-// Distance from the camera to what the host drew at `uv` with depth `depth`, +inf for nothing.
-float distanceAtDepth(vec2 uv, float depth) {
+// How far along the camera's forward axis what the host drew at depth
+// `depth` lies, +inf for nothing: exact for any perspective projection
+// (clip w = +-view z), standard or reversed, finite or infinite.
+float forwardDistance(float depth) {
   if (isFarDepth(depth)) return 1.0 / 0.0;
-  vec4 point = view.inverseViewProjection * vec4(uv * 2.0 - 1.0, depth, 1.0);
-  return length(point.xyz / point.w - view.cameraPosition.xyz);
+  return view.depthToDistance.y / (depth + view.depthToDistance.x);
 }
 
 // Aerial perspective: how much of what lies `distance` metres away, at

@@ -27,6 +27,8 @@ struct CloudViewUniforms {
   mat4 viewProjection;         // world to Vulkan clip space (y down, depth in [0, 1])
   mat4 inverseViewProjection;
   vec4 cameraPosition;         // xyz metres, w unused
+  vec4 cameraForward;          // xyz: the unit direction the camera looks along (world), w unused
+  vec4 depthToDistance;        // distance along cameraForward of what lies at depth d: y / (d + x) (perspective)
   vec4 depth;                  // x: depth of the near plane, y: depth where nothing was drawn (the far plane), z: 1 when reversed, w unused
   vec4 sunDirection;           // xyz unit vector towards the sun, w unused
   vec4 sunRadiance;            // rgb: E / pi, what a white Lambertian surface facing the sun sends back
