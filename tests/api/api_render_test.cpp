@@ -305,6 +305,11 @@ TEST_F(ApiRenderTest, MisusedTargetsAreNamed) {
   vkclouds::View wrong = view;
   wrong.depth = vkclouds::DepthDirection::Standard;  // the projection is reversed
   EXPECT_NE(recordWith(targets, wrong).what.find("does not run as view.depth says"), std::string::npos);
+  vkclouds::View orthographic = view;
+  const glm::mat4 box = glm::orthoRH_ZO(-100.0f, 100.0f, -100.0f, 100.0f, 1.0f, 1000.0f);
+  std::copy_n(glm::value_ptr(box), 16, orthographic.projection);
+  orthographic.depth = vkclouds::DepthDirection::Standard;
+  EXPECT_NE(recordWith(targets, orthographic).what.find("must be a perspective one"), std::string::npos);
   error = vkclouds::Error{};
   context().submitAndWait([&](VkCommandBuffer) { error = clouds->record(VK_NULL_HANDLE, view, targets); });
   EXPECT_NE(error.what.find("command buffer is null"), std::string::npos) << error.message();
