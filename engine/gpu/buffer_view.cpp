@@ -17,8 +17,7 @@ DeviceHandle<VkBufferView> createBufferView(GpuContext& context, const Buffer& b
       VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT;
   if ((buffer.desc().usage & kTexelUsage) == 0)
     throw std::runtime_error(where + ": the buffer was not created with texel-buffer usage");
-  VkFormatProperties properties;
-  context.vk().GetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &properties);
+  const VkFormatProperties& properties = context.formatProperties(format);
   VkFormatFeatureFlags needed = 0;
   if (buffer.desc().usage & VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT) needed |= VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT;
   if (buffer.desc().usage & VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT) needed |= VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_BIT;

@@ -27,8 +27,8 @@ GpuContext::GpuContext(const BorrowedDevice& borrowed)
     throw std::invalid_argument("queue family " + std::to_string(queueFamily_) + " does not exist (the device has " +
                                 std::to_string(familyCount) + ")");
   timestampValidBits_ = families[queueFamily_].timestampValidBits;
-  functions_ = loadDeviceFunctions(borrowed.getInstanceProcAddr, instance_, device_, borrowed.debugUtils);
-  if (!borrowed.pushDescriptors) functions_.cmdPushDescriptorSet = nullptr;  // not enabled: not to be called
+  functions_ = loadDeviceFunctions(borrowed.getInstanceProcAddr, instance_, device_, borrowed.pushDescriptors,
+                                   borrowed.debugUtils);
   finishSetup();
 }
 
@@ -58,6 +58,16 @@ GpuContext::~GpuContext() {
   descriptorArena_.reset();
   memory_.reset();
   owned_.reset();  // the device, surface and instance this context made, in that order
+}
+
+const VkFormatProperties& GpuContext::formatProperties(VkFormat format) const {
+  auto found = formatProperties_.find(format);
+  if (found == formatProperties_.end()) {
+    VkFormatProperties properties;
+    vk_.GetPhysicalDeviceFormatProperties(physical_, format, &properties);
+    found = formatProperties_.emplace(format, properties).first;
+  }
+  return found->second;
 }
 
 void GpuContext::setDebugName(VkObjectType type, uint64_t handle, std::string_view name) const {

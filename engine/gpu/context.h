@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -67,6 +68,8 @@ class GpuContext {
   const VkAllocationCallbacks* allocator() const { return allocator_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   const VkPhysicalDeviceLimits& limits() const { return properties_.limits; }
+  // The device's features for `format`, asked of the driver once per format (callers check formats every frame).
+  const VkFormatProperties& formatProperties(VkFormat format) const;
   std::string deviceName() const { return properties_.deviceName; }
   uint32_t timestampValidBits() const { return timestampValidBits_; }  // 0: the queue writes no timestamps
   const DeviceFunctions& functions() const { return functions_; }
@@ -116,6 +119,7 @@ class GpuContext {
   DeviceFunctions functions_;
   VulkanFunctions vk_;
   std::shared_ptr<ValidationLog> validationLog_;
+  mutable std::map<VkFormat, VkFormatProperties> formatProperties_;  // a cache: filling it changes no observable state
   std::unique_ptr<MemoryAllocator> memory_;
   std::unique_ptr<DescriptorArena> descriptorArena_;
   DeviceHandle<VkCommandPool> commandPool_;

@@ -129,7 +129,9 @@ Device::Device(Instance& instance, const DeviceOptions& options) {
   VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 
-  functions_ = loadDeviceFunctions(vkGetInstanceProcAddr, instance.get(), device_, instance.debugUtilsEnabled());
+  // Push descriptors: this device always enables VK_KHR_push_descriptor (extensions_ above).
+  functions_ = loadDeviceFunctions(vkGetInstanceProcAddr, instance.get(), device_, /*pushDescriptors=*/true,
+                                   instance.debugUtilsEnabled());
 }
 
 Device::~Device() {

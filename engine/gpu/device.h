@@ -26,10 +26,11 @@ struct DeviceFunctions {
   PFN_vkCmdEndDebugUtilsLabelEXT cmdEndDebugUtilsLabel = nullptr;
 };
 
-// Loads the entry points above through `getInstanceProcAddr` (the debug
-// ones only when VK_EXT_debug_utils is enabled on the instance).
+// Loads the entry points above through `getInstanceProcAddr`: push descriptors
+// only when the device has VK_KHR_push_descriptor enabled, the debug ones only
+// when the instance has VK_EXT_debug_utils.
 DeviceFunctions loadDeviceFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAddr, VkInstance instance, VkDevice device,
-                                    bool debugUtils);
+                                    bool pushDescriptors, bool debugUtils);
 
 class Device {
  public:

@@ -35,12 +35,13 @@ VulkanFunctions VulkanFunctions::forDevice(PFN_vkGetInstanceProcAddr getInstance
 }
 
 DeviceFunctions loadDeviceFunctions(PFN_vkGetInstanceProcAddr getInstanceProcAddr, VkInstance instance, VkDevice device,
-                                    bool debugUtils) {
+                                    bool pushDescriptors, bool debugUtils) {
   auto getDeviceProcAddr =
       reinterpret_cast<PFN_vkGetDeviceProcAddr>(getInstanceProcAddr(instance, "vkGetDeviceProcAddr"));
   DeviceFunctions functions;
-  functions.cmdPushDescriptorSet =
-      reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(getDeviceProcAddr(device, "vkCmdPushDescriptorSetKHR"));
+  if (pushDescriptors)
+    functions.cmdPushDescriptorSet =
+        reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(getDeviceProcAddr(device, "vkCmdPushDescriptorSetKHR"));
   if (debugUtils) {
     functions.setDebugUtilsObjectName = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
         getInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));

@@ -41,7 +41,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   engine::Environment environment = scene.environment;
   environment.fogDensity = 0.0f;
   result.view = api::toModule(sky_scene::viewOf(scene.camera, environment, scene.extent, 0));
-  const shared::CloudViewUniforms uniformValues = viewUniformsOf(result.view, scene.extent);
+  const shared::CloudViewUniforms uniformValues = viewUniformsOf(result.view);
   const engine::Buffer uniforms(context_, {sizeof(uniformValues), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryUsage::HostUpload},
                                 "harness view");
   std::memcpy(uniforms.mapped(), &uniformValues, sizeof(uniformValues));

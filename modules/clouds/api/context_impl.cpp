@@ -82,7 +82,7 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   }
   slot.timer.reset(cmd);
   slot.timed = slot.timer.supported();
-  const clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view, {targets.color.width, targets.color.height});
+  const clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view);
   std::memcpy(slot.viewUniforms.mapped(), &uniforms, sizeof(uniforms));
 
   engine::RenderGraph graph;

@@ -92,9 +92,8 @@ void checkTargets(const engine::GpuContext& gpu, const vkclouds::Targets& target
     checkLayout(where, target->layoutAfter, target->usage, "layoutAfter");
   }
 
-  VkFormatProperties colorFeatures, depthFeatures;
-  gpu.vk().GetPhysicalDeviceFormatProperties(gpu.physicalDevice(), color.format, &colorFeatures);
-  gpu.vk().GetPhysicalDeviceFormatProperties(gpu.physicalDevice(), depth.format, &depthFeatures);
+  const VkFormatProperties& colorFeatures = gpu.formatProperties(color.format);
+  const VkFormatProperties& depthFeatures = gpu.formatProperties(depth.format);
   if (!(colorFeatures.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT))
     throw UsageError("targets.color: format " + std::to_string(color.format) +
                      " cannot be blended into on this device (the clouds composite by blending)");

@@ -2,7 +2,7 @@
 
 namespace clouds {
 
-shared::CloudViewUniforms viewUniformsOf(const CloudView& view, VkExtent2D viewport) {
+shared::CloudViewUniforms viewUniformsOf(const CloudView& view) {
   shared::CloudViewUniforms u{};
   const glm::dmat4 viewProjection = view.projection * view.view;
   u.viewProjection = glm::mat4(viewProjection);
@@ -19,8 +19,6 @@ shared::CloudViewUniforms viewUniformsOf(const CloudView& view, VkExtent2D viewp
   u.ambientRadiance = glm::vec4(glm::vec3(view.ambientRadiance), 0.0f);
   u.hazeZenith = glm::vec4(glm::vec3(view.haze.zenith), static_cast<float>(view.haze.density));
   u.hazeHorizon = glm::vec4(glm::vec3(view.haze.horizon), static_cast<float>(view.haze.heightFalloff));
-  const float width = static_cast<float>(viewport.width), height = static_cast<float>(viewport.height);
-  u.viewport = glm::vec4(width, height, 1.0f / width, 1.0f / height);
   return u;
 }
 

@@ -44,6 +44,6 @@ struct CloudView {
   glm::mat4 viewProjection() const { return glm::mat4(projection * view); }
 };
 
-shared::CloudViewUniforms viewUniformsOf(const CloudView& view, VkExtent2D viewport);
+shared::CloudViewUniforms viewUniformsOf(const CloudView& view);
 
 }  // namespace clouds

@@ -16,7 +16,7 @@
 namespace clouds {
 
 struct CloudFrameInputs {
-  VkBuffer viewUniforms = VK_NULL_HANDLE;  // CloudViewUniforms of `view` for the colour image's size
+  VkBuffer viewUniforms = VK_NULL_HANDLE;  // CloudViewUniforms of `view`
   CloudView view;
   CloudQuality quality;
 };

@@ -35,7 +35,6 @@ struct CloudViewUniforms {
   vec4 ambientRadiance;        // rgb: the sky light a cloud's ambient term scales
   vec4 hazeZenith;             // rgb haze radiance looking up, w: haze density per metre at height 0
   vec4 hazeHorizon;            // rgb haze radiance at the horizon, w: the density's height falloff per metre
-  vec4 viewport;               // width, height, 1 / width, 1 / height of the full-resolution target
 };
 
 // Multiple-scattering octaves a cloud may use (1: single scattering).
