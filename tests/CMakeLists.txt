@@ -31,7 +31,7 @@ target_include_directories(test_support PUBLIC ${PROJECT_SOURCE_DIR})
 
 # Tier 2: GPU work on lavapipe, validation on.
 vkclouds_test(gpu_tests
-  SOURCES gpu/context_test.cpp gpu/compute_test.cpp gpu/graph_execution_test.cpp
+  SOURCES gpu/context_test.cpp gpu/compute_test.cpp gpu/gpu_timer_test.cpp gpu/graph_execution_test.cpp
   LIBS test_support LABELS gpu)
 
 # Scene loading: glTF and scene files (CPU only; the terrain asset must exist).
@@ -106,7 +106,8 @@ vkclouds_cli_test(bench_simulation_validation 0 "validation: 0 error" ${BENCH} -
 vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --frame --sizes 16 --frames 2 --validation)
 
 # The cloud simulation.
-vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/content_bounds_test.cpp clouds/lighting_test.cpp LIBS clouds LABELS cpu)
+vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/cloud_schedule_test.cpp clouds/content_bounds_test.cpp
+  clouds/lighting_test.cpp LIBS clouds vkclouds_impl LABELS cpu)
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp
   clouds/density_support_test.cpp
   LIBS clouds vkclouds_impl test_support sky_scene_lib LABELS gpu)
@@ -171,7 +172,7 @@ add_test(NAME cli.sky_time_lapse COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DDIR=${O
 set_tests_properties(cli.sky_time_lapse PROPERTIES LABELS cli)
 
 # The public API (vkclouds::clouds) on a device it is lent: requirements, misuse, the raw path.
-vkclouds_test(api_tests SOURCES api/api_misuse_test.cpp api/api_render_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
+vkclouds_test(api_tests SOURCES api/api_misuse_test.cpp api/api_render_test.cpp api/api_scene_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
 
 # The example in docs/integration.md is the host sample's clouds_example.cpp, which the sample compiles.
 add_test(NAME docs.integration_example

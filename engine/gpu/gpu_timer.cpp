@@ -8,26 +8,39 @@
 
 namespace engine {
 
-GpuTimer::GpuTimer(GpuContext& context, uint32_t maxScopes) : context_(context), capacity_(maxScopes) {
+GpuTimer::GpuTimer(GpuContext& context, uint32_t maxScopes) : context_(context), capacity_(std::max(maxScopes, 1u)) {
   validBits_ = context.timestampValidBits();
   nanosecondsPerTick_ = context.limits().timestampPeriod;
-  if (!supported()) return;
+  if (supported()) createPool();
+}
+
+void GpuTimer::createPool() {
   VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   info.queryType = VK_QUERY_TYPE_TIMESTAMP;
   info.queryCount = 2 * capacity_;
   VkQueryPool pool;
-  VK_CHECK(context.vk().CreateQueryPool(context.device(), &info, context.allocator(), &pool));
-  pool_ = DeviceHandle<VkQueryPool>(context.device(), pool, context.vk().DestroyQueryPool, context.allocator());
+  VK_CHECK(context_.vk().CreateQueryPool(context_.device(), &info, context_.allocator(), &pool));
+  pool_ = DeviceHandle<VkQueryPool>(context_.device(), pool, context_.vk().DestroyQueryPool, context_.allocator());
 }
 
 void GpuTimer::reset(VkCommandBuffer cmd) {
+  if (!supported()) return;
+  if (untimed_ > 0) {  // the last frame did not fit: the queries of that finished frame are no longer needed
+    while (capacity_ < names_.size() + untimed_) capacity_ *= 2;
+    createPool();
+  }
   names_.clear();
-  if (supported()) context_.vk().CmdResetQueryPool(cmd, pool_.get(), 0, 2 * capacity_);
+  untimed_ = 0;
+  context_.vk().CmdResetQueryPool(cmd, pool_.get(), 0, 2 * capacity_);
 }
 
 uint32_t GpuTimer::begin(VkCommandBuffer cmd, std::string name) {
   const auto scope = static_cast<uint32_t>(names_.size());
-  if (!supported() || scope >= capacity_) return UINT32_MAX;
+  if (!supported()) return UINT32_MAX;
+  if (scope >= capacity_) {
+    ++untimed_;
+    return UINT32_MAX;
+  }
   names_.push_back(std::move(name));
   context_.vk().CmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_.get(), 2 * scope);
   return scope;

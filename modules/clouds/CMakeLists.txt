@@ -14,6 +14,7 @@ add_library(clouds STATIC
   render/cloud_instance.cpp
   render/cloud_march_pass.cpp
   render/cloud_quality.cpp
+  render/cloud_schedule.cpp
   render/cloud_upsample.cpp
   render/cloud_view.cpp
   render/raymarch_cpu.cpp

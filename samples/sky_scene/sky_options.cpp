@@ -37,8 +37,8 @@ namespace {
 
 struct CloudFlags {
   std::optional<std::string> quality;
-  std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff;
-  std::optional<unsigned> maxSteps, densityRadius, warmUp;
+  std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget;
+  std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp;
   bool noJitter = false, noClouds = false;
   std::vector<std::filesystem::path> cloudFiles;
   std::filesystem::path density;
@@ -57,6 +57,12 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
       ->check(CLI::IsMember({"1", "0.5"}));
   app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(CLI::Range(0.0, 1.0));
   app.add_flag("--no-jitter", f.noJitter, "no jittered ray start (bands instead of noise)");
+  app.add_option("--max-distance", f.maxDistance, "metres: farther clouds are not drawn, lit or stepped")
+      ->check(CLI::Range(1.0, 1e7));
+  app.add_option("--update-budget", f.updateBudget, "estimated GPU ms a frame for CA steps and light updates (0: no limit)")
+      ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--catch-up-steps", f.catchUp, "missed CA steps a cloud runs at most when back in view")
+      ->check(CLI::Range(0u, 10000u));
   app.add_option("--cloud", f.cloudFiles, "a cloud description (JSON); repeat for more clouds")->check(CLI::ExistingFile);
   app.add_option("--density", f.density, "render this static density (.npy float32 (Z, Y, X)) instead of the CA")
       ->check(CLI::ExistingFile);
@@ -84,6 +90,9 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.renderScale) q.renderScale = *f.renderScale;
   if (f.cutoff) q.transmittanceCutoff = *f.cutoff;
   if (f.noJitter) q.jitter = false;
+  if (f.maxDistance) q.maxDistance = *f.maxDistance;
+  if (f.updateBudget) q.updateBudgetMs = *f.updateBudget;
+  if (f.catchUp) q.catchUpSteps = *f.catchUp;
   if (!f.cloudFiles.empty()) {
     scene.clouds.clear();
     for (const auto& file : f.cloudFiles) {

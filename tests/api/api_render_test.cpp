@@ -15,89 +15,14 @@
 #include "engine/gpu/image.h"
 #include "engine/gpu/transfer.h"
 #include "samples/sky_scene/clouds_adapter.h"
+#include "tests/api/api_host.h"
 #include "tests/support/gpu_test.h"
 #include "vkclouds/vkclouds.h"
 
 namespace {
 
 using engine::testing::GpuTest;
-
-constexpr uint32_t kWidth = 64, kHeight = 40;
-constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
-const VkClearColorValue kSky{{0.25f, 0.4f, 0.7f, 1.0f}};
-
-// The host's two images, cleared with transfers and left for the module in TRANSFER_DST.
-struct HostImages {
-  explicit HostImages(engine::GpuContext& context)
-      : vk(context.vk()),
-        color(context, engine::ImageDesc::image2D(kWidth, kHeight, kColorFormat, kColorUsage), "host colour"),
-        depth(context, engine::ImageDesc::image2D(kWidth, kHeight, VK_FORMAT_D32_SFLOAT, kDepthUsage), "host depth") {}
-
-  void clear(VkCommandBuffer cmd, float depthValue) const {
-    const VkImageSubresourceRange colorRange{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    const VkImageSubresourceRange depthRange{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-    for (const engine::Image* image : {&color, &depth})
-      engine::imageBarrier(vk, cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    vkCmdClearColorImage(cmd, color.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &kSky, 1, &colorRange);
-    const VkClearDepthStencilValue clearDepth{depthValue, 0};
-    vkCmdClearDepthStencilImage(cmd, depth.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clearDepth, 1, &depthRange);
-  }
-
-  vkclouds::Targets targets() const {
-    auto target = [](const engine::Image& image, VkImageUsageFlags usage, VkImageLayout after) {
-      vkclouds::TargetImage t;
-      t.image = image.get();
-      t.view = image.view();
-      t.format = image.format();
-      t.usage = usage;
-      t.width = kWidth;
-      t.height = kHeight;
-      t.layoutBefore = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-      t.stagesBefore = VK_PIPELINE_STAGE_2_CLEAR_BIT;
-      t.accessBefore = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-      t.layoutAfter = after;
-      t.stagesAfter = VK_PIPELINE_STAGE_2_TRANSFER_BIT;
-      t.accessAfter = VK_ACCESS_2_TRANSFER_READ_BIT;
-      return t;
-    };
-    return {target(color, kColorUsage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL),
-            target(depth, kDepthUsage, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)};
-  }
-
-  static constexpr VkImageUsageFlags kColorUsage =
-      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  static constexpr VkImageUsageFlags kDepthUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-  const engine::VulkanFunctions& vk;
-  engine::Image color, depth;
-};
-
-// Looking north (-z) at a static cloud 2 km away, with either depth convention.
-vkclouds::View viewWith(vkclouds::DepthDirection direction) {
-  const glm::vec3 eye(0.0f, 1000.0f, 0.0f);
-  const glm::mat4 view = glm::lookAt(eye, eye + glm::vec3(0.0f, 0.1f, -1.0f), glm::vec3(0.0f, 1.0f, 0.0f));
-  const float fovY = glm::radians(50.0f), aspect = static_cast<float>(kWidth) / kHeight;
-  glm::mat4 projection;
-  if (direction == vkclouds::DepthDirection::Standard) {
-    projection = glm::perspectiveRH_ZO(fovY, aspect, 0.5f, 20000.0f);  // finite far plane
-  } else {
-    projection = glm::mat4(0.0f);  // reversed, infinite: depth = near / distance
-    projection[0][0] = 1.0f / (std::tan(fovY / 2) * aspect);
-    projection[1][1] = 1.0f / std::tan(fovY / 2);
-    projection[2][3] = -1.0f;
-    projection[3][2] = 0.5f;
-  }
-  projection[1][1] *= -1.0f;  // Vulkan's clip space has y down
-  vkclouds::View v;
-  std::copy_n(glm::value_ptr(view), 16, v.view);
-  std::copy_n(glm::value_ptr(projection), 16, v.projection);
-  v.cameraPosition = {eye.x, eye.y, eye.z};
-  v.depth = direction;
-  v.infiniteFar = direction == vkclouds::DepthDirection::Reversed;
-  v.sunDirection = {0.3f, 0.8f, 0.2f};
-  v.sunRadiance = {0.6f, 0.6f, 0.55f};
-  return v;
-}
+using namespace api_test;
 
 // The depth the view's projection gives a point `distance` metres straight ahead.
 float depthAt(const vkclouds::View& view, float distance) {

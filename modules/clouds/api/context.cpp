@@ -1,6 +1,7 @@
 // vkclouds::Context's entry points: each checks its arguments, runs through
 // guarded() (no exception crosses the API) and reports errors to the host's
 // message callback as well as returning them.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -117,6 +118,16 @@ MemoryReport Context::memory() const {
 }
 
 std::vector<PassTime> Context::lastFrameTimes() const { return impl_->lastTimes; }
+
+FrameStats Context::lastFrameStats() const { return impl_->lastStats; }
+
+Error Context::cloudStatus(CloudId id, CloudStatus& status) const {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::cloudStatus", [&] {
+    const clouds::api::CloudEntry& entry = impl_->cloud(id, "cloudStatus");
+    status = {entry.culled, entry.instance->steps(), entry.instance->lightUpdates(),
+              std::max(entry.stepsWaited, entry.lightWaited)};
+  }));
+}
 
 Error Context::readLightVolume(CloudId id, std::vector<float>& values, uint32_t size[3]) {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::readLightVolume", [&] {

@@ -1,6 +1,7 @@
 #include "modules/clouds/api/context_impl.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -11,6 +12,23 @@
 #include "modules/clouds/api/host_targets.h"
 
 namespace clouds::api {
+
+std::vector<vkclouds::PassTime> passTimesByKind(const std::vector<engine::ScopeTime>& scopes) {
+  std::vector<vkclouds::PassTime> kinds;
+  for (const engine::ScopeTime& scope : scopes) {
+    std::string kind = scope.name;
+    // Per-cloud passes are named "cloud <id> <kind>" (Context::Impl::makeCloud).
+    if (kind.rfind("cloud ", 0) == 0) {
+      const std::size_t digits = kind.find_first_not_of("0123456789", 6);
+      if (digits > 6 && digits != std::string::npos && kind[digits] == ' ') kind.erase(0, digits + 1);
+    }
+    auto found = std::find_if(kinds.begin(), kinds.end(), [&](const vkclouds::PassTime& t) { return t.name == kind; });
+    if (found == kinds.end()) found = kinds.insert(kinds.end(), {kind, 0.0, 0});
+    found->milliseconds += scope.milliseconds;
+    ++found->count;
+  }
+  return kinds;
+}
 
 void DeferredRelease::collect(uint64_t recordedFrames, uint32_t framesInFlight) {
   std::erase_if(pending_, [&](const Entry& e) { return recordedFrames >= e.retiredAt + framesInFlight; });
@@ -61,8 +79,57 @@ std::shared_ptr<clouds::CloudInstance> Context::Impl::makeCloud(const CloudDesc&
   if (grid.x > maxSide || grid.y > maxSide || grid.z > maxSide)
     throw clouds::api::MissingFeatureError("a " + grid.text() + " grid exceeds the device's 3D images (" +
                                            std::to_string(maxSide) + " texels a side at most)");
+  // Clouds of one rate step on different frames: the golden ratio spreads any number of phases evenly.
+  const double phase = std::fmod(static_cast<double>(id - 1) * 0.6180339887498949, 1.0);
   return std::make_shared<clouds::CloudInstance>(*gpu, renderer->pipelines(), description, quality,
-                                                 "cloud " + std::to_string(id));
+                                                 "cloud " + std::to_string(id), phase);
+}
+
+std::vector<clouds::CloudFrame> Context::Impl::addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view,
+                                                              VkExtent2D extent) {
+  struct Visible {
+    clouds::api::CloudEntry* entry;
+    double seconds;  // the cloud's own clock
+  };
+  std::vector<Visible> visible;
+  std::vector<clouds::WorkDemand> demands;
+  const glm::mat4 viewProjection = view.viewProjection();
+  lastStats = {};
+  lastStats.clouds = static_cast<uint32_t>(cloudsById.size());
+  for (auto& [id, entry] : cloudsById) {
+    const double cloudSeconds = std::max(0.0, seconds - entry.addedAt);
+    const glm::dvec3 boxMin = entry.instance->boxMin(cloudSeconds), boxSize = entry.instance->boxSize();
+    entry.culled = !clouds::boxInView(viewProjection, view.cameraPosition, boxMin, boxSize, quality.maxDistance);
+    if (entry.culled) {
+      ++lastStats.culled;  // its simulation pauses: the clock's steps it misses are forgotten beyond catchUpSteps
+      continue;
+    }
+    clouds::WorkDemand demand = entry.instance->demand(cloudSeconds, view.sunDirection, quality.catchUpSteps);
+    const VkRect2D rect = clouds::projectedRect(viewProjection, boxMin, boxSize, extent);
+    const double pixels = static_cast<double>(rect.extent.width) * rect.extent.height;
+    demand.priority = clouds::workPriority(pixels, entry.stepsWaited);
+    demand.lightPriority = clouds::workPriority(pixels, entry.lightWaited);
+    visible.push_back({&entry, cloudSeconds});
+    demands.push_back(demand);
+  }
+  const std::vector<clouds::WorkGrant> grants = clouds::grantWork(demands, quality.updateBudgetMs);
+  std::vector<clouds::CloudFrame> frames;
+  for (std::size_t i = 0; i < visible.size(); ++i) {
+    clouds::CloudInstance& cloud = *visible[i].entry->instance;
+    const uint64_t stepsBefore = cloud.steps(), lightsBefore = cloud.lightUpdates();
+    frames.push_back(cloud.addPasses(graph, visible[i].seconds, view.sunDirection, grants[i], quality.catchUpSteps));
+    const auto steps = static_cast<uint32_t>(cloud.steps() - stepsBefore);
+    const auto lights = static_cast<uint32_t>(cloud.lightUpdates() - lightsBefore);
+    // Deferred: due work left for later. Waiting (what raises an item's priority): due and none of it ran.
+    clouds::api::CloudEntry& entry = *visible[i].entry;
+    entry.stepsWaited = demands[i].steps > 0 && steps == 0 ? entry.stepsWaited + 1 : 0;
+    entry.lightWaited = demands[i].light && lights == 0 ? entry.lightWaited + 1 : 0;
+    lastStats.deferred += grants[i].steps < demands[i].steps || (demands[i].light && lights == 0);
+    lastStats.caSteps += steps;
+    lastStats.lightUpdates += lights;
+    lastStats.estimatedUpdateMs += steps * demands[i].stepMs + lights * demands[i].lightMs;
+  }
+  return frames;
 }
 
 void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Targets& targets) {
@@ -77,8 +144,7 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
 
   // The host waited for this slot's previous frame before reusing it (framesInFlight), so its timestamps are ready.
   if (slot.timed) {
-    lastTimes.clear();
-    for (const engine::ScopeTime& scope : slot.timer.collect()) lastTimes.push_back({scope.name, scope.milliseconds});
+    lastTimes = clouds::api::passTimesByKind(slot.timer.collect());
   }
   slot.timer.reset(cmd);
   slot.timed = slot.timer.supported();
@@ -88,9 +154,7 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   engine::RenderGraph graph;
   engine::ResourceState colorState, depthState;
   const clouds::api::ImportedTargets imported = clouds::api::importTargets(graph, targets, colorState, depthState);
-  std::vector<clouds::CloudFrame> frames;
-  for (auto& [id, entry] : cloudsById)
-    frames.push_back(entry.instance->addPasses(graph, std::max(0.0, seconds - entry.addedAt), view.sunDirection));
+  const std::vector<clouds::CloudFrame> frames = addCloudPasses(graph, view, {targets.color.width, targets.color.height});
   // The passes write the imported colour image, so the graph keeps them; its final barriers hand both targets back.
   renderer->add(graph, imported.color, imported.depth, frames, {slot.viewUniforms.get(), view, quality});
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});

@@ -45,7 +45,13 @@ struct FrameSlot {
 struct CloudEntry {
   std::shared_ptr<CloudInstance> instance;
   double addedAt = 0.0;  // the context's clock when it was added: the cloud's clock starts there
+  // Frames in a row its due steps, or its due light, got none of the budget.
+  uint32_t stepsWaited = 0, lightWaited = 0;
+  bool culled = false;        // in the last frame
 };
+
+// Per-kind sums of a frame's pass times: "cloud 12 light sweep" counts as "light sweep".
+std::vector<vkclouds::PassTime> passTimesByKind(const std::vector<engine::ScopeTime>& scopes);
 
 }  // namespace clouds::api
 
@@ -55,6 +61,8 @@ struct vkclouds::Context::Impl {
   clouds::api::CloudEntry& cloud(CloudId id, const char* what);
   std::shared_ptr<clouds::CloudInstance> makeCloud(const CloudDesc& desc, uint64_t id);
   void record(VkCommandBuffer cmd, const View& view, const Targets& targets);
+  // This frame's passes of every cloud the view needs, within the update budget.
+  std::vector<clouds::CloudFrame> addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view, VkExtent2D extent);
   void message(Severity severity, const std::string& text) const;
 
   ContextDesc desc;
@@ -68,4 +76,5 @@ struct vkclouds::Context::Impl {
   uint64_t recordedFrames = 0;
   double seconds = 0.0;
   std::vector<PassTime> lastTimes;
+  FrameStats lastStats;
 };

@@ -174,13 +174,16 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.renderScale = q.renderScale;
   quality.jitter = q.jitter;
   quality.transmittanceCutoff = q.transmittanceCutoff;
+  quality.maxDistance = q.maxDistance;
+  quality.updateBudgetMs = q.updateBudgetMs;
+  quality.catchUpSteps = q.catchUpSteps;
   if (validate) quality.validate();
   return quality;
 }
 
 vkclouds::Quality toPublic(const CloudQuality& q) {
   return {q.samplesPerVoxel, q.maxSteps, q.lightScale, q.lightUpdateInterval, q.densityRadius, q.renderScale, q.jitter,
-          q.transmittanceCutoff};
+          q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps};
 }
 
 CloudView toModule(const vkclouds::View& v) {

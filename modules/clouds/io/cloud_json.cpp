@@ -119,7 +119,7 @@ CloudDescription loadCloudFile(const std::string& file) {
 
 void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   o.allowKeys({"preset", "samples_per_voxel", "max_steps", "light_scale", "light_update_interval", "density_radius",
-               "render_scale", "jitter", "transmittance_cutoff"});
+               "render_scale", "jitter", "transmittance_cutoff", "max_distance", "update_budget_ms", "catch_up_steps"});
   if (o.has("preset")) quality = CloudQuality::preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
   quality.samplesPerVoxel = o.number("samples_per_voxel", quality.samplesPerVoxel, 0.01, 64);
   quality.maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(quality.maxSteps), 1, 4096));
@@ -129,6 +129,9 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   quality.renderScale = o.number("render_scale", quality.renderScale, 0.5, 1);
   quality.jitter = o.boolean("jitter", quality.jitter);
   quality.transmittanceCutoff = o.number("transmittance_cutoff", quality.transmittanceCutoff, 0, 1);
+  quality.maxDistance = o.number("max_distance", quality.maxDistance, 1, 1e7);
+  quality.updateBudgetMs = o.number("update_budget_ms", quality.updateBudgetMs, 0, 1000);
+  quality.catchUpSteps = static_cast<unsigned>(o.integer("catch_up_steps", static_cast<int>(quality.catchUpSteps), 0, 10000));
   quality.validate();
 }
 

@@ -36,15 +36,17 @@ bool CloudLight::needsUpdate(const Inputs& in) const {
   if (!last_) return true;
   if (in.sunDirection != last_->sunDirection || in.boxSize != last_->boxSize || !sameScattering(in.scattering, last_->scattering))
     return true;
-  return densityChangedSince_ && in.seconds - last_->seconds >= settings_.updateInterval;
+  return (densityChangedSince_ || in.densityChanged) && in.seconds - last_->seconds >= settings_.updateInterval;
 }
 
-engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inputs& inputs) {
-  densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
+engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inputs& inputs, bool mayUpdate) {
   const engine::ImageHandle image = graph.importImage(name_ + " light image", engine::importOf(image_, imageTracking_));
-  if (!needsUpdate(inputs)) return image;
+  const bool due = needsUpdate(inputs) && (mayUpdate || !lit());
+  densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
+  if (!due) return image;
   last_ = inputs;
   densityChangedSince_ = false;
+  ++sweeps_;
 
   const engine::BufferHandle buffer = graph.importBuffer(name_ + " light buffer", engine::importOf(buffer_, bufferTracking_));
   struct Sweep {

@@ -33,16 +33,20 @@ class CloudLight {
     Scattering scattering;
     double seconds = 0.0;
   };
-  // The light image for this frame (imported; a new version when it was swept).
-  engine::ImageHandle addPasses(engine::RenderGraph& graph, const Inputs& inputs);
+  // The light image for this frame (imported; a new version when it was
+  // swept). With `mayUpdate` false it sweeps only if it never did (a
+  // scheduler deferred it; the changes wait for a later frame).
+  engine::ImageHandle addPasses(engine::RenderGraph& graph, const Inputs& inputs, bool mayUpdate = true);
+  // Whether addPasses would sweep, given what changed since the last frame.
+  bool needsUpdate(const Inputs& inputs) const;
+  bool lit() const { return last_.has_value(); }
+  uint64_t sweeps() const { return sweeps_; }  // since creation
 
   const GridSize& size() const { return size_; }
   // Between frames: the light volume, x fastest.
   std::vector<float> read();
 
  private:
-  bool needsUpdate(const Inputs& inputs) const;
-
   engine::GpuContext& context_;
   const LightSweepKernel& kernel_;
   LightSettings settings_;
@@ -55,6 +59,7 @@ class CloudLight {
   engine::ResourceState imageTracking_;
   std::optional<Inputs> last_;  // what the current light was computed from
   bool densityChangedSince_ = false;
+  uint64_t sweeps_ = 0;
 };
 
 }  // namespace clouds

@@ -22,7 +22,7 @@ CloudFrame cloudFrameOf(const DensityFrame& density, const glm::dvec3& boxMin, c
 }
 
 CloudInstance::CloudInstance(engine::GpuContext& context, const CloudPipelines& pipelines,
-                             const CloudDescription& description, const CloudQuality& quality, std::string name)
+                             const CloudDescription& description, const CloudQuality& quality, std::string name, double clockPhase)
     : context_(context), pipelines_(pipelines), name_(std::move(name)), description_(description) {
   if (description.staticDensity) {
     grid_ = description.staticDensity->grid;
@@ -30,6 +30,7 @@ CloudInstance::CloudInstance(engine::GpuContext& context, const CloudPipelines& 
   } else {
     SimulationSettings settings = description.simulation;
     if (!description.densityRadiusGiven) settings.densityRadius = quality.densityRadius;
+    settings.clockPhase = clockPhase;
     grid_ = settings.ca.size;
     simulation_ = std::make_unique<CloudSimulation>(context, pipelines.simulation, settings, name_);
     if (settings.dynamics && description.warmUpSteps > 0) simulation_->runSteps(description.warmUpSteps);
@@ -53,17 +54,42 @@ std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& qual
   return light;
 }
 
-CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection) {
-  const DensityFrame density = simulation_ ? simulation_->addFramePasses(graph, seconds) : static_->addPasses(graph);
+CloudLight::Inputs CloudInstance::lightInputs(double seconds, const glm::dvec3& sunDirection, bool densityChanged) const {
+  CloudLight::Inputs inputs;
+  inputs.densityChanged = densityChanged;
+  inputs.boxSize = description_.placement.size;
+  inputs.sunDirection = sunDirection;
+  inputs.scattering = description_.scattering;
+  inputs.seconds = seconds;
+  return inputs;
+}
+
+WorkDemand CloudInstance::demand(double seconds, const glm::dvec3& sunDirection, uint32_t maxLag) const {
+  WorkDemand d;
+  d.steps = simulation_ ? simulation_->stepsDue(seconds, maxLag) : 0;
+  d.stepMs = WorkCost::caStep(grid_);
+  // A simulated density changes every frame (the blend between its states moves) while it has dynamics.
+  const bool changing = simulation_ && simulation_->settings().dynamics;
+  d.light = light_->needsUpdate(lightInputs(seconds, sunDirection, changing));
+  d.lightRequired = !light_->lit();
+  d.lightMs = WorkCost::lightUpdate(light_->size());
+  return d;
+}
+
+CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
+                                    const WorkGrant& grant, uint32_t maxLag) {
+  const DensityFrame density =
+      simulation_ ? simulation_->addFramePasses(graph, seconds, grant.steps, maxLag) : static_->addPasses(graph);
   const uint64_t steps = simulation_ ? simulation_->steps() : 0;
   const bool changed = steps != lastSteps_ || density.blend != lastBlend_;
   lastSteps_ = steps;
   lastBlend_ = density.blend;
 
-  CloudFrame frame = cloudFrameOf(density, description_.placement.boxMin(seconds - placementTime_),
-                                  description_.placement.size, grid_, description_.scattering);
-  frame.light = light_->addPasses(graph, {density.pairs, density.blend, changed, frame.boxSize, sunDirection,
-                                          frame.scattering, seconds});
+  CloudFrame frame = cloudFrameOf(density, boxMin(seconds), description_.placement.size, grid_, description_.scattering);
+  CloudLight::Inputs inputs = lightInputs(seconds, sunDirection, changed);
+  inputs.densityPairs = density.pairs;
+  inputs.densityBlend = density.blend;
+  frame.light = light_->addPasses(graph, inputs, grant.light);
   return frame;
 }
 

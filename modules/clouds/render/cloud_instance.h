@@ -9,6 +9,7 @@
 #include "modules/clouds/cloud_description.h"
 #include "modules/clouds/light/cloud_light.h"
 #include "modules/clouds/render/cloud_quality.h"
+#include "modules/clouds/render/cloud_schedule.h"
 #include "modules/clouds/render/static_density.h"
 
 namespace clouds {
@@ -45,12 +46,26 @@ class CloudInstance {
  public:
   // Simulates `description` (or shows its static density); `quality` gives the
   // light resolution and update interval, and the density radius unless the
-  // description sets one.
+  // description sets one. `clockPhase` (in [0, 1)) is where in a CA step the
+  // cloud's clock starts: clouds of one rate with different phases step on
+  // different frames.
   CloudInstance(engine::GpuContext& context, const CloudPipelines& pipelines, const CloudDescription& description,
-                const CloudQuality& quality, std::string name);
+                const CloudQuality& quality, std::string name, double clockPhase = 0.0);
 
-  // `seconds` is the cloud's own clock: 0 on its first frame.
-  CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection);
+  // `seconds` is the cloud's own clock: 0 on its first frame. At most
+  // `grant.steps` CA steps run, the light only if `grant.light` (or never
+  // computed), and a simulation more than `maxLag` steps behind its clock
+  // forgets the rest.
+  CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
+                       const WorkGrant& grant = {UINT32_MAX, true}, uint32_t maxLag = UINT32_MAX);
+  // What addPasses would run at `seconds` without limits (the priority is the caller's).
+  WorkDemand demand(double seconds, const glm::dvec3& sunDirection, uint32_t maxLag) const;
+  // The box at `seconds` (it drifts).
+  glm::dvec3 boxMin(double seconds) const { return description_.placement.boxMin(seconds - placementTime_); }
+  const glm::dvec3& boxSize() const { return description_.placement.size; }
+  // Work done since creation.
+  uint64_t steps() const { return simulation_ ? simulation_->steps() : 0; }
+  uint64_t lightUpdates() const { return light_->sweeps(); }
 
   // The box is at `placement.center` at time `seconds` and drifts on from there.
   void setPlacement(const CloudPlacement& placement, double seconds);
@@ -61,6 +76,7 @@ class CloudInstance {
   std::unique_ptr<CloudLight> rebuildLight(const CloudQuality& quality);
 
   CloudLight& light() { return *light_; }
+  const GridSize& grid() const { return grid_; }
   const CloudDescription& description() const { return description_; }
 
  private:
@@ -73,6 +89,8 @@ class CloudInstance {
   std::unique_ptr<CloudSimulation> simulation_;
   std::unique_ptr<StaticDensity> static_;
   std::unique_ptr<CloudLight> light_;
+  // The light's inputs at `seconds` but the density, which addPasses fills in.
+  CloudLight::Inputs lightInputs(double seconds, const glm::dvec3& sunDirection, bool densityChanged) const;
   uint64_t lastSteps_ = ~0ull;
   float lastBlend_ = -1.0f;
 };

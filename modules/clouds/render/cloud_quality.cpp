@@ -14,6 +14,8 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.lightScale = 0.25;
     q.lightUpdateInterval = 0.2;
     q.transmittanceCutoff = 0.03;
+    q.maxDistance = 60000.0;
+    q.updateBudgetMs = 2.0;
   } else if (name == "medium") {
     // the defaults
   } else if (name == "high") {
@@ -23,6 +25,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.densityRadius = 2;
     q.renderScale = 1.0;
     q.transmittanceCutoff = 0.005;
+    q.updateBudgetMs = 8.0;
   } else if (name == "ultra") {
     q.samplesPerVoxel = 4.0;
     q.maxSteps = 4096;
@@ -31,6 +34,8 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.densityRadius = 2;
     q.renderScale = 1.0;
     q.transmittanceCutoff = 0.001;
+    q.maxDistance = 200000.0;
+    q.updateBudgetMs = 0.0;  // every step and light update when due: the reference
   } else {
     throw engine::InputError("unknown cloud quality '" + name + "' (expected low, medium, high or ultra)");
   }
@@ -46,15 +51,19 @@ void CloudQuality::validate() const {
   if (densityRadius > 4) fail("density radius must be 0 to 4");
   if (renderScale != 1.0 && renderScale != 0.5) fail("render scale must be 1 or 0.5");
   if (!(transmittanceCutoff >= 0.0 && transmittanceCutoff <= 1.0)) fail("transmittance cutoff must be in [0, 1]");
+  if (!(maxDistance > 0.0 && maxDistance <= 1e7)) fail("max distance must be in (0, 1e7] metres");
+  if (!(updateBudgetMs >= 0.0 && updateBudgetMs <= 1000.0)) fail("the update budget must be in [0, 1000] ms (0: no limit)");
+  if (catchUpSteps > 10000) fail("catch-up steps must be 0 to 10000");
 }
 
 std::string CloudQuality::describe() const {
-  char text[320];
+  char text[420];
   std::snprintf(text, sizeof(text),
                 "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s, density radius %u, "
-                "render scale %.2f, jitter %s, transmittance cutoff %.3f",
+                "render scale %.2f, jitter %s, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
+                "catch-up %u steps",
                 samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, densityRadius, renderScale,
-                jitter ? "on" : "off", transmittanceCutoff);
+                jitter ? "on" : "off", transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps);
   return text;
 }
 

@@ -15,6 +15,10 @@ struct CloudQuality {
   double renderScale = 0.5;           // 1: full resolution; 0.5: half, with an edge-aware upsample
   bool jitter = true;                 // per-frame jittered ray start against banding
   double transmittanceCutoff = 0.01;  // a ray stops when less than this shows through
+  // Large scenes (cloud_schedule.h): what the view does not need does not run.
+  double maxDistance = 100000.0;  // metres: a cloud farther from the camera is not drawn, lit or stepped
+  double updateBudgetMs = 4.0;    // estimated GPU ms a frame for all clouds' CA steps and light updates; 0: no limit
+  unsigned catchUpSteps = 8;      // missed CA steps a cloud runs at most when back in view or behind its budget
 
   // "low", "medium" (the default), "high", "ultra"; throws engine::InputError otherwise.
   static CloudQuality preset(const std::string& name);

@@ -169,15 +169,27 @@ DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
 }
 
-DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds) {
-  if (!clockOrigin_) clockOrigin_ = steps_;
+double CloudSimulation::stepsBehind(double seconds) const {
+  const double clock = *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
+  return std::floor(clock) - static_cast<double>(steps_);
+}
+
+uint32_t CloudSimulation::stepsDue(double seconds, uint32_t maxLag) const {
+  if (!settings_.dynamics || !historyValid_ || !clockOrigin_) return 0;
+  const double behind = std::min(stepsBehind(seconds), static_cast<double>(maxLag));
+  return behind <= 0.0 ? 0u : static_cast<uint32_t>(std::min(behind, static_cast<double>(settings_.maxStepsPerFrame)));
+}
+
+DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps, uint32_t maxLag) {
+  if (!clockOrigin_) clockOrigin_ = static_cast<double>(steps_) + settings_.clockPhase;
   if (!historyValid_) return addDensityPasses(graph);  // first frame: previous = current = the start state
   float blend = 1.0f;
   uint32_t due = 0;
   if (settings_.dynamics) {
-    const double clock = static_cast<double>(*clockOrigin_) + std::max(seconds, 0.0) * settings_.stepsPerSecond;
-    const auto target = static_cast<uint64_t>(std::floor(clock));
-    due = static_cast<uint32_t>(std::min<uint64_t>(target > steps_ ? target - steps_ : 0, settings_.maxStepsPerFrame));
+    const double lag = stepsBehind(seconds) - static_cast<double>(maxLag);
+    if (lag > 0.0) *clockOrigin_ -= lag;  // forgotten: from here the clock runs on
+    due = std::min(stepsDue(seconds, maxLag), maxSteps);
+    const double clock = *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
     blend = static_cast<float>(std::clamp(clock - static_cast<double>(steps_ + due), 0.0, 1.0));
   }
   Imports imports = importAll(graph);

@@ -42,6 +42,9 @@ struct SimulationSettings {
   // A frame runs at most this many steps; further behind, the simulation
   // catches up over the following frames rather than stalling one.
   uint32_t maxStepsPerFrame = 4;
+  // Where in a step the clock starts, in [0, 1): clouds of one rate given
+  // different phases step on different frames.
+  double clockPhase = 0.0;
 };
 
 // What a frame samples: the density pair image (previous, current smoothed
@@ -66,7 +69,12 @@ class CloudSimulation {
   // the newest states into the pairs. The clock counts from the step the
   // simulation is at on its first frame (after a warm-up, say). The pair image is valid to sample in
   // later passes (it is imported: frames where nothing changed add no pass).
-  DensityFrame addFramePasses(engine::RenderGraph& graph, double seconds);
+  // At most `maxSteps` steps run; a simulation more than `maxLag` steps behind
+  // its clock forgets the rest (it slows down rather than racing to catch up).
+  DensityFrame addFramePasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps = UINT32_MAX,
+                              uint32_t maxLag = UINT32_MAX);
+  // The steps addFramePasses would run at `seconds` without a `maxSteps`.
+  uint32_t stepsDue(double seconds, uint32_t maxLag = UINT32_MAX) const;
   // Exactly `count` CA steps and nothing else (tools, tests, benchmarks).
   void addSteps(engine::RenderGraph& graph, uint32_t count);
   // The same, submitted now and waited for (a warm-up at load time).
@@ -98,6 +106,8 @@ class CloudSimulation {
     engine::BufferHandle stateSupport, pairSupport;
   };
   Imports importAll(engine::RenderGraph& graph);
+  // How many whole steps the simulation is behind its clock at `seconds` (negative: ahead).
+  double stepsBehind(double seconds) const;
   void addStep(engine::RenderGraph& graph, Imports& imports);
   void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset);
   // `whole`: the whole grid, else the content box (the pairs are (0, 0) outside it).
@@ -130,7 +140,8 @@ class CloudSimulation {
   engine::ResourceState pairImageTracking_;
 
   uint64_t steps_ = 0;
-  std::optional<uint64_t> clockOrigin_;  // steps_ at the first frame
+  // The clock's step at time 0: steps_ at the first frame plus the phase, less the steps forgotten.
+  std::optional<double> clockOrigin_;
   float blend_ = 0.0f;
   bool historyValid_ = false;  // the pairs hold the current state
   VoxelBox content_;

@@ -68,9 +68,31 @@ struct MemoryReport {
   uint32_t allocations = 0;
 };
 
+// GPU time of one kind of pass in a frame ("ca step", "light sweep",
+// "clouds", ...): the sum over the `count` passes of that kind (one per cloud
+// for per-cloud passes).
 struct PassTime {
   std::string name;
   double milliseconds = 0.0;
+  uint32_t count = 0;
+};
+
+// What one record() did: the clouds the view needed and the work they ran.
+struct FrameStats {
+  uint32_t clouds = 0;        // in the context
+  uint32_t culled = 0;        // outside the view or beyond Quality::maxDistance: nothing recorded for them
+  uint32_t caSteps = 0;       // CA steps recorded, all clouds together
+  uint32_t lightUpdates = 0;  // light volumes recomputed
+  uint32_t deferred = 0;      // clouds in view with due work left for a later frame by the update budget
+  double estimatedUpdateMs = 0.0;  // the budget's cost model for the steps and light updates recorded
+};
+
+// One cloud's state (Context::cloudStatus).
+struct CloudStatus {
+  bool culled = false;        // in the last record(): outside the view or too far
+  uint64_t steps = 0;         // CA steps run since it was added (its warm-up included)
+  uint64_t lightUpdates = 0;  // light volumes computed since it was added
+  uint32_t framesWaited = 0;  // frames in a row the update budget deferred its due work
 };
 
 class VKCLOUDS_API Context {
@@ -116,6 +138,9 @@ class VKCLOUDS_API Context {
   // GPU time of each of the module's passes in the last frame whose
   // timestamps are available (framesInFlight frames back); empty without timestamps.
   std::vector<PassTime> lastFrameTimes() const;
+  // The last record()'s culling and scheduling.
+  FrameStats lastFrameStats() const;
+  Error cloudStatus(CloudId id, CloudStatus& status) const;
   // Tools: the cloud's light volume (x fastest) and its size; waits for the device to idle.
   Error readLightVolume(CloudId id, std::vector<float>& values, uint32_t size[3]);
 

@@ -66,6 +66,12 @@ struct Quality {
   double renderScale = 0.5;           // 1: full resolution; 0.5: half, with an edge-aware upsample
   bool jitter = true;                 // per-frame jittered ray start against banding
   double transmittanceCutoff = 0.01;  // a ray stops when less than this shows through
+  // Large scenes: a cloud outside the view or farther than maxDistance is not
+  // drawn, lit or stepped (its simulation pauses); the CA steps and light
+  // updates of the clouds in view share a budget, nearest and largest first.
+  double maxDistance = 100000.0;  // metres
+  double updateBudgetMs = 4.0;    // estimated GPU ms a frame (docs/large_scenes.md); 0: no limit
+  uint32_t catchUpSteps = 8;      // missed CA steps a cloud runs at most when back in view or behind its budget
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };

@@ -1,0 +1,70 @@
+#include "modules/clouds/render/cloud_schedule.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace clouds {
+
+bool boxInView(const glm::mat4& viewProjection, const glm::dvec3& eye, const glm::dvec3& boxMin,
+               const glm::dvec3& boxSize, double maxDistance) {
+  const glm::dvec3 nearest = glm::clamp(eye, boxMin, boxMin + boxSize);
+  if (glm::length(nearest - eye) > maxDistance) return false;
+  // Outside when all eight corners are beyond the same plane: behind the eye (w <= 0) or past a side (|x|, |y| > w).
+  int behind = 0, left = 0, right = 0, below = 0, above = 0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 p = boxMin + boxSize * glm::dvec3(corner & 1, (corner >> 1) & 1, corner >> 2);
+    const glm::dvec4 clip = glm::dmat4(viewProjection) * glm::dvec4(p, 1.0);
+    behind += clip.w <= 0.0;
+    left += clip.x < -clip.w;
+    right += clip.x > clip.w;
+    below += clip.y < -clip.w;
+    above += clip.y > clip.w;
+  }
+  return behind < 8 && left < 8 && right < 8 && below < 8 && above < 8;
+}
+
+double WorkCost::caStep(const GridSize& grid) {
+  // The step, the smoothing and the support pass each dispatch once; the pair upload is a copy.
+  return of(grid.voxels(), 4);
+}
+
+double WorkCost::lightUpdate(const GridSize& light) {
+  const uint32_t slices = std::max({light.x, light.y, light.z});  // the sun's dominant axis, at worst the longest
+  return of(light.voxels(), slices + 1);
+}
+
+std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs) {
+  struct Item {
+    std::size_t cloud;
+    bool light;
+    double priority;
+  };
+  std::vector<Item> items;
+  for (std::size_t i = 0; i < demands.size(); ++i) {
+    if (demands[i].steps > 0) items.push_back({i, false, demands[i].priority});
+    if (demands[i].light) items.push_back({i, true, demands[i].lightPriority});
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.priority > b.priority; });
+  const bool unlimited = budgetMs <= 0.0;
+  std::vector<WorkGrant> grants(demands.size());
+  double spent = 0.0;
+  bool served = false;  // some item ran: from now on only what fits
+  for (const Item& item : items) {
+    const WorkDemand& d = demands[item.cloud];
+    WorkGrant& g = grants[item.cloud];
+    if (item.light) {
+      g.light = d.lightRequired || unlimited || spent + d.lightMs <= budgetMs || !served;
+      if (g.light) spent += d.lightMs;
+      served = served || g.light;
+    } else {
+      const double fit = std::floor((budgetMs - spent) / std::max(d.stepMs, 1e-9));
+      g.steps = unlimited ? d.steps : static_cast<uint32_t>(std::clamp(fit, 0.0, static_cast<double>(d.steps)));
+      if (g.steps == 0 && !served) g.steps = 1;
+      spent += g.steps * d.stepMs;
+      served = served || g.steps > 0;
+    }
+  }
+  return grants;
+}
+
+}  // namespace clouds

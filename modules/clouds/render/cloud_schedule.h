@@ -1,0 +1,63 @@
+#pragma once
+// What the view needs of each cloud this frame, and how much of its due work
+// runs. A cloud outside the frustum or beyond the quality's distance records
+// nothing (no march, no light, no CA step: its simulation pauses and, back in
+// view, catches up at most CloudQuality::catchUpSteps). The CA steps and
+// light updates of the clouds in view share a per-frame budget, handed out
+// nearest and largest on screen first; what does not fit waits for a later
+// frame, and waiting raises a cloud's priority so none starves.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "modules/clouds/sim/grid.h"
+
+namespace clouds {
+
+// Whether any of the box may be seen: in front of the camera, inside the
+// frustum's side planes (read from the clip coordinates' x, y and w, which
+// every depth convention shares), and within `maxDistance` of the eye.
+bool boxInView(const glm::mat4& viewProjection, const glm::dvec3& eye, const glm::dvec3& boxMin,
+               const glm::dvec3& boxSize, double maxDistance);
+
+// The cost model the budget is spent in: estimated GPU milliseconds from the
+// cells a pass touches and its dispatches (each with a barrier after it).
+// Calibrated on lavapipe (docs/large_scenes.md): about 1 ns a cell for a CA
+// step and its smoothing together, 60 us a dispatch.
+struct WorkCost {
+  static double of(uint64_t cells, uint32_t dispatches) { return static_cast<double>(cells) * 1e-6 + dispatches * 0.06; }
+  static double caStep(const GridSize& grid);      // step, smoothing, support and upload
+  static double lightUpdate(const GridSize& light);  // one sweep (a dispatch a slice) and its upload
+};
+
+// A cloud's due work as two items, steps and light, each with its priority
+// (larger first: projected pixels, raised by the frames the item waited).
+struct WorkDemand {
+  double priority = 0.0;   // of the steps
+  uint32_t steps = 0;      // CA steps due
+  double stepMs = 0.0;     // each
+  bool light = false;      // a light update is due
+  bool lightRequired = false;  // the light was never computed: runs whatever the budget
+  double lightMs = 0.0;
+  double lightPriority = 0.0;
+};
+
+// The priority of a cloud's item: its size on screen, doubled, tripled, ...
+// by the frames it waited, so every item is served within a bounded wait.
+inline double workPriority(double projectedPixels, uint32_t framesWaited) {
+  return (1.0 + projectedPixels) * (1.0 + framesWaited);
+}
+
+struct WorkGrant {
+  uint32_t steps = 0;
+  bool light = false;
+};
+
+// Grants items in priority order while `budgetMs` lasts (0: no limit). The
+// first item served always runs (one step, or the light), so a cloud larger
+// than the budget still moves; a light never computed always runs.
+std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs);
+
+}  // namespace clouds

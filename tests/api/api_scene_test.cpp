@@ -1,0 +1,159 @@
+// Large scenes through the public API: a cloud the view does not need records
+// nothing and catches up a bounded number of steps when it is back; clouds of
+// one rate step on different frames; the update budget caps each frame's
+// steps and light updates without starving any cloud.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include "samples/sky_scene/clouds_adapter.h"
+#include "tests/api/api_host.h"
+#include "tests/support/gpu_test.h"
+#include "vkclouds/vkclouds.h"
+
+namespace {
+
+using engine::testing::GpuTest;
+using namespace api_test;
+
+const glm::vec3 kNorth{0.0f, 0.1f, -1.0f}, kSouth{0.0f, 0.1f, 1.0f};
+
+// A small simulated cloud `metres` north of the viewer (or south, for negative distances), `x` metres east.
+vkclouds::CloudDesc cloudAt(float x, float metres) {
+  vkclouds::CloudDesc cloud;
+  cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = 16;
+  cloud.placement.center = {x, 1200.0f, -metres};
+  cloud.placement.size = {400.0f, 300.0f, 400.0f};
+  return cloud;
+}
+
+class ApiSceneTest : public GpuTest {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    images_ = std::make_unique<HostImages>(context());
+  }
+  void TearDown() override {
+    clouds_.reset();
+    images_.reset();
+    GpuTest::TearDown();
+  }
+
+  void makeContext(const vkclouds::Quality& quality) {
+    vkclouds::ContextDesc desc;
+    desc.device = sky_scene::hostDeviceOf(context());
+    desc.framesInFlight = 1;
+    desc.quality = quality;
+    ASSERT_TRUE(vkclouds::Context::create(desc, clouds_).ok());
+  }
+  vkclouds::CloudId add(const vkclouds::CloudDesc& cloud) {
+    vkclouds::CloudId id;
+    const vkclouds::Error error = clouds_->addCloud(cloud, id);
+    EXPECT_TRUE(error.ok()) << error.message();
+    return id;
+  }
+  vkclouds::CloudStatus status(vkclouds::CloudId id) const {
+    vkclouds::CloudStatus s;
+    EXPECT_TRUE(clouds_->cloudStatus(id, s).ok());
+    return s;
+  }
+  // One frame at `seconds` looking `forward`, submitted and waited for.
+  vkclouds::FrameStats frame(double seconds, glm::vec3 forward = kNorth) {
+    EXPECT_TRUE(clouds_->update(seconds).ok());
+    vkclouds::Error error;
+    context().submitAndWait([&](VkCommandBuffer cmd) {
+      images_->clear(cmd, 0.0f);
+      error = clouds_->record(cmd, viewWith(vkclouds::DepthDirection::Reversed, forward), images_->targets());
+    });
+    EXPECT_TRUE(error.ok()) << error.message();
+    return clouds_->lastFrameStats();
+  }
+
+  std::unique_ptr<HostImages> images_;
+  std::unique_ptr<vkclouds::Context> clouds_;
+};
+
+TEST_F(ApiSceneTest, ACloudOutsideTheViewOrTooFarRecordsNothing) {
+  makeContext({});
+  const vkclouds::CloudId ahead = add(cloudAt(0.0f, 2000.0f)), behind = add(cloudAt(0.0f, -2000.0f));
+  const vkclouds::FrameStats first = frame(0.0);
+  EXPECT_EQ(first.clouds, 2u);
+  EXPECT_EQ(first.culled, 1u);
+  EXPECT_EQ(first.lightUpdates, 1u) << "only the cloud in view is lit";
+  for (int i = 1; i <= 10; ++i) frame(0.1 * i);
+  EXPECT_TRUE(status(behind).culled);
+  EXPECT_EQ(status(behind).steps, 0u) << "its simulation paused";
+  EXPECT_EQ(status(behind).lightUpdates, 0u);
+  EXPECT_GE(status(ahead).steps, 9u) << "10 steps a second for a second";
+
+  vkclouds::Quality nearOnly;
+  nearOnly.maxDistance = 1500.0;
+  ASSERT_TRUE(clouds_->setQuality(nearOnly).ok());
+  const uint64_t steps = status(ahead).steps;
+  EXPECT_EQ(frame(1.5).culled, 2u) << "1.8 km away is beyond 1.5 km";
+  EXPECT_EQ(status(ahead).steps, steps);
+}
+
+TEST_F(ApiSceneTest, ACloudBackInViewCatchesUpAtMostCatchUpSteps) {
+  for (uint32_t catchUp : {8u, 3u}) {
+    vkclouds::Quality quality;
+    quality.catchUpSteps = catchUp;
+    makeContext(quality);
+    const vkclouds::CloudId id = add(cloudAt(0.0f, 2000.0f));
+    frame(0.0);
+    for (double t = 1.0; t <= 10.0; t += 1.0) EXPECT_EQ(frame(t, kSouth).culled, 1u);
+    const uint64_t before = status(id).steps;
+    uint32_t caughtUp = 0;
+    for (int i = 0; i < 5; ++i) caughtUp += frame(10.0).caSteps;  // the same instant: only missed steps run
+    EXPECT_EQ(caughtUp, catchUp) << "100 steps were missed; at most catchUpSteps run, 4 a frame";
+    EXPECT_EQ(status(id).steps, before + catchUp);
+    uint32_t after = 0;
+    for (int i = 1; i <= 10; ++i) after += frame(10.0 + 0.1 * i).caSteps;
+    EXPECT_GE(after, 9u) << "and the clock runs on from there";
+    EXPECT_LE(after, 11u);
+  }
+}
+
+TEST_F(ApiSceneTest, CloudsOfOneRateStepOnDifferentFrames) {
+  vkclouds::Quality quality;
+  quality.updateBudgetMs = 0.0;  // no budget: the spreading is the clocks' phases alone
+  makeContext(quality);
+  for (int i = 0; i < 12; ++i) add(cloudAt(-1100.0f + 200.0f * static_cast<float>(i), 3000.0f));
+  frame(0.0);
+  uint32_t total = 0, worst = 0;
+  for (int f = 1; f <= 60; ++f) {  // one second at 60 Hz, 10 steps a second each: 2 steps a frame on average
+    const vkclouds::FrameStats stats = frame(f / 60.0);
+    EXPECT_EQ(stats.culled, 0u);
+    total += stats.caSteps;
+    worst = std::max(worst, stats.caSteps);
+  }
+  EXPECT_GE(total, 12u * 9u);
+  EXPECT_LE(worst, 4u) << "in phase, all 12 would step on every sixth frame";
+}
+
+TEST_F(ApiSceneTest, TheUpdateBudgetCapsEachFrameAndStarvesNoCloud) {
+  vkclouds::Quality quality;
+  quality.updateBudgetMs = 0.6;  // about two 16^3 steps (0.24 ms each by the cost model) or one light (0.54 ms)
+  makeContext(quality);
+  std::vector<vkclouds::CloudId> ids;
+  for (int i = 0; i < 12; ++i) ids.push_back(add(cloudAt(-1100.0f + 200.0f * static_cast<float>(i), 3000.0f + 300.0f * static_cast<float>(i % 3))));
+  const vkclouds::FrameStats first = frame(0.0);
+  EXPECT_EQ(first.lightUpdates, 12u) << "a cloud is never drawn unlit: first lights run whatever the budget";
+  uint32_t deferredFrames = 0;
+  for (int f = 1; f <= 120; ++f) {
+    const vkclouds::FrameStats stats = frame(f / 60.0);
+    EXPECT_LE(stats.estimatedUpdateMs, quality.updateBudgetMs + 1e-9) << "frame " << f;
+    deferredFrames += stats.deferred > 0;
+  }
+  EXPECT_GT(deferredFrames, 60u) << "12 clouds want about 5 ms a frame: the budget bites";
+  for (const vkclouds::CloudId id : ids) {
+    const vkclouds::CloudStatus s = status(id);
+    EXPECT_GE(s.steps, 2u) << "cloud " << id.value << " was served";
+    EXPECT_GE(s.lightUpdates, 2u) << "cloud " << id.value;
+    EXPECT_LT(s.framesWaited, 60u);
+  }
+}
+
+}  // namespace

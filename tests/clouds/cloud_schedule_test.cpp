@@ -1,0 +1,124 @@
+// The large-scene scheduler's logic: which boxes the view needs, and how a
+// frame's update budget is handed out.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "modules/clouds/api/context_impl.h"
+#include "modules/clouds/render/cloud_schedule.h"
+
+namespace {
+
+using clouds::WorkDemand;
+using clouds::WorkGrant;
+
+// Looking along -z from the origin, 60 degrees vertically, Vulkan's y-down clip space.
+glm::mat4 viewProjection(bool reversedInfinite) {
+  glm::mat4 projection = glm::perspectiveRH_ZO(glm::radians(60.0f), 16.0f / 9.0f, 1.0f, 50000.0f);
+  if (reversedInfinite) {
+    projection = glm::mat4(0.0f);
+    projection[0][0] = 1.0f / (std::tan(glm::radians(30.0f)) * 16.0f / 9.0f);
+    projection[1][1] = 1.0f / std::tan(glm::radians(30.0f));
+    projection[2][3] = -1.0f;
+    projection[3][2] = 1.0f;
+  }
+  projection[1][1] *= -1.0f;
+  return projection * glm::lookAt(glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, -1.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+bool seen(bool reversed, glm::dvec3 center, double side = 100.0, double maxDistance = 1e6) {
+  return clouds::boxInView(viewProjection(reversed), glm::dvec3(0.0), center - 0.5 * side, glm::dvec3(side), maxDistance);
+}
+
+TEST(BoxInView, InFrontIsSeenBehindAndBesideAreNotInEitherDepthConvention) {
+  for (bool reversed : {false, true}) {
+    EXPECT_TRUE(seen(reversed, {0, 0, -1000})) << reversed;
+    EXPECT_FALSE(seen(reversed, {0, 0, 1000})) << "behind the camera";
+    EXPECT_FALSE(seen(reversed, {3000, 0, -1000})) << "far to the right";
+    EXPECT_FALSE(seen(reversed, {-3000, 0, -1000})) << "far to the left";
+    EXPECT_FALSE(seen(reversed, {0, 2000, -1000})) << "far above";
+    EXPECT_FALSE(seen(reversed, {0, -2000, -1000})) << "far below";
+    EXPECT_TRUE(seen(reversed, {0, 0, 0}, 500.0)) << "around the camera";
+    EXPECT_TRUE(seen(reversed, {1000, 0, -1000}, 400.0)) << "just inside the right edge (half-width 1.03 at distance 1)";
+  }
+  EXPECT_TRUE(seen(false, {0, 0, -1000}, 100.0, 1000.0)) << "its near face is 950 m away";
+  EXPECT_FALSE(seen(false, {0, 0, -1000}, 100.0, 900.0)) << "beyond the cull distance";
+}
+
+WorkDemand demand(double priority, uint32_t steps, double stepMs, bool light = false, double lightMs = 1.0) {
+  WorkDemand d;
+  d.priority = d.lightPriority = priority;
+  d.steps = steps;
+  d.stepMs = stepMs;
+  d.light = light;
+  d.lightMs = lightMs;
+  return d;
+}
+
+TEST(GrantWork, TheBudgetGoesToTheHighestPriorityFirst) {
+  const std::vector<WorkDemand> demands = {demand(1, 1, 1.0), demand(10, 1, 1.0), demand(5, 1, 1.0)};
+  const std::vector<WorkGrant> grants = clouds::grantWork(demands, 2.0);
+  EXPECT_EQ(grants[1].steps, 1u);
+  EXPECT_EQ(grants[2].steps, 1u);
+  EXPECT_EQ(grants[0].steps, 0u) << "the lowest priority waits";
+}
+
+TEST(GrantWork, NoLimitGrantsEverything) {
+  const std::vector<WorkDemand> demands = {demand(1, 3, 5.0, true, 9.0), demand(2, 2, 5.0, true, 9.0)};
+  for (const WorkGrant& g : clouds::grantWork(demands, 0.0)) {
+    EXPECT_GT(g.steps, 1u);
+    EXPECT_TRUE(g.light);
+  }
+}
+
+TEST(GrantWork, ACloudLargerThanTheBudgetStillMovesOneStepAtATime) {
+  const std::vector<WorkDemand> demands = {demand(1, 3, 10.0, true, 10.0), demand(0.5, 1, 0.1)};
+  const std::vector<WorkGrant> grants = clouds::grantWork(demands, 1.0);
+  EXPECT_EQ(grants[0].steps, 1u);
+  EXPECT_FALSE(grants[0].light) << "the step spent the budget";
+  EXPECT_EQ(grants[1].steps, 0u);
+}
+
+TEST(GrantWork, ANeverComputedLightRunsRegardless) {
+  std::vector<WorkDemand> demands = {demand(3, 1, 1.0, true, 1.0), demand(2, 0, 1.0, true, 5.0), demand(1, 0, 1.0, true, 5.0)};
+  demands[2].lightRequired = true;
+  const std::vector<WorkGrant> grants = clouds::grantWork(demands, 2.5);
+  EXPECT_EQ(grants[0].steps, 1u);
+  EXPECT_TRUE(grants[0].light) << "step and light fit in 2.5";
+  EXPECT_FALSE(grants[1].light) << "5 ms do not fit what is left";
+  EXPECT_TRUE(grants[2].light) << "a cloud is never drawn without a light";
+}
+
+TEST(GrantWork, AWaitingItemOvertakesALargerOneAndStepsAndLightWaitApart) {
+  // A cloud of 1000 pixels against one of 100 that waited 10 frames: 1001 against 101 * 11.
+  EXPECT_GT(clouds::workPriority(100, 10), clouds::workPriority(1000, 0));
+  WorkDemand big = demand(clouds::workPriority(1000, 0), 1, 1.0, true, 1.0);
+  WorkDemand small = demand(clouds::workPriority(100, 0), 1, 1.0, true, 1.0);
+  small.lightPriority = clouds::workPriority(100, 10);
+  const std::vector<WorkGrant> grants = clouds::grantWork(std::vector<WorkDemand>{big, small}, 2.0);
+  EXPECT_TRUE(grants[1].light) << "the light that waited goes first";
+  EXPECT_EQ(grants[0].steps, 1u) << "then the larger cloud's step";
+  EXPECT_FALSE(grants[0].light);
+  EXPECT_EQ(grants[1].steps, 0u);
+}
+
+TEST(WorkCost, GrowsWithCellsAndDispatches) {
+  EXPECT_GT(clouds::WorkCost::caStep({64, 64, 64}), clouds::WorkCost::caStep({32, 32, 32}));
+  // 32 slices of a 32^3 light volume: the dispatches dominate (60 us each).
+  EXPECT_NEAR(clouds::WorkCost::lightUpdate({32, 32, 32}), 33 * 0.06 + 32768e-6, 1e-9);
+}
+
+TEST(PassTimesByKind, SumsEveryCloudsPassesOfAKindWithTheirCount) {
+  const std::vector<engine::ScopeTime> scopes = {
+      {"cloud 1 ca step", 1.0}, {"cloud 12 ca step", 2.0}, {"cloud 3 light sweep", 4.0}, {"clouds", 0.5}, {"cloud x y", 1.0}};
+  const std::vector<vkclouds::PassTime> kinds = clouds::api::passTimesByKind(scopes);
+  ASSERT_EQ(kinds.size(), 4u);
+  EXPECT_EQ(kinds[0].name, "ca step");
+  EXPECT_DOUBLE_EQ(kinds[0].milliseconds, 3.0);
+  EXPECT_EQ(kinds[0].count, 2u);
+  EXPECT_EQ(kinds[1].name, "light sweep");
+  EXPECT_EQ(kinds[2].name, "clouds") << "the march of all clouds is one pass";
+  EXPECT_EQ(kinds[3].name, "cloud x y") << "not a cloud's pass: kept whole";
+}
+
+}  // namespace
