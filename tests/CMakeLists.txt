@@ -161,6 +161,13 @@ vkclouds_cli_test(sky_bad_density 2 "not a .npy file" ${SKY} --headless --densit
 vkclouds_cli_test(sky_bad_cloud 2 "clouds\\[0\\].albedo: 1.5 is out of range" ${SKY} --headless --scene ${DATA}/scene_bad_cloud.json)
 vkclouds_cli_test(sky_two_clouds 0 "clouds: 2" ${SKY} --headless --validation --width 64 --height 40 --frames 4
                   --frame-seconds 0.1 --scene ${DATA}/scene_clouds.json --out ${OUT}/two_clouds.png)
+vkclouds_cli_test(sky_cloud_field 0 "last frame: 64 clouds, 0 culled" ${SKY} --headless --width 320 --height 180
+                  --frames 3 --scene ${PROJECT_SOURCE_DIR}/samples/scenes/cumulus_field.json --out ${OUT}/cumulus_field.png)
+vkclouds_cli_test(sky_cloud_field_validation 0 "validation: 0 error\\(s\\), 0 warning\\(s\\)" ${SKY} --headless --validation
+                  --width 160 --height 90 --frames 2 --scene ${PROJECT_SOURCE_DIR}/samples/scenes/cumulus_field.json
+                  --out ${OUT}/cumulus_field_small.png)
+vkclouds_cli_test(sky_crowded_field 2 "only [0-9]+ of 64 clouds fit the 1000 x 1000 m area" ${SKY} --headless
+                  --scene ${DATA}/scene_crowded_field.json)
 vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s, density radius 2, render scale 1.00, jitter off"
                   ${SKY} --headless --width 48 --height 32 --samples-per-voxel 3 --max-steps 77 --light-scale 0.25
                   --light-interval 0 --density-radius 2 --render-scale 1 --no-jitter --out ${OUT}/knobs.png)
@@ -172,7 +179,7 @@ add_test(NAME cli.sky_time_lapse COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DDIR=${O
 set_tests_properties(cli.sky_time_lapse PROPERTIES LABELS cli)
 
 # The public API (vkclouds::clouds) on a device it is lent: requirements, misuse, the raw path.
-vkclouds_test(api_tests SOURCES api/api_misuse_test.cpp api/api_render_test.cpp api/api_scene_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
+vkclouds_test(api_tests SOURCES api/api_misuse_test.cpp api/api_render_test.cpp api/api_scene_test.cpp api/api_field_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
 
 # The example in docs/integration.md is the host sample's clouds_example.cpp, which the sample compiles.
 add_test(NAME docs.integration_example

@@ -56,7 +56,7 @@ target_include_directories(vkclouds_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(vkclouds_impl PUBLIC clouds)
 vkclouds_warnings(vkclouds_impl)
 
-add_library(vkclouds SHARED api/context.cpp api/public_types.cpp)
+add_library(vkclouds SHARED api/cloud_field.cpp api/context.cpp api/public_types.cpp)
 add_library(vkclouds::clouds ALIAS vkclouds)
 target_include_directories(vkclouds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -38,6 +38,20 @@ void printDevice(const engine::GpuContext& context) {
 void printClouds(const SceneSettings& scene) {
   std::cout << "clouds: " << scene.clouds.size();
   static constexpr const char* kRules[] = {"dobashi", "dobashi_wind", "fan2014"};
+  if (scene.clouds.size() > 8) {  // a field: the ranges, not a line per cloud
+    uint32_t fewest = UINT32_MAX, most = 0, simulated = 0;
+    for (const vkclouds::CloudDesc& cloud : scene.clouds) {
+      if (cloud.isStatic) continue;
+      ++simulated;
+      const vkclouds::Simulation& sim = cloud.simulation;
+      fewest = std::min({fewest, sim.gridX, sim.gridY, sim.gridZ});
+      most = std::max({most, sim.gridX, sim.gridY, sim.gridZ});
+    }
+    std::cout << " (" << simulated << " simulated";
+    if (simulated > 0) std::cout << ", " << fewest << " to " << most << " cells a side";
+    std::cout << ")\ncloud quality: " << vkclouds::describe(scene.quality) << "\n";
+    return;
+  }
   for (const vkclouds::CloudDesc& cloud : scene.clouds) {
     const vkclouds::Simulation& sim = cloud.simulation;
     if (cloud.isStatic) {
@@ -67,6 +81,11 @@ void printSummary(engine::GpuContext& context, const engine::FrameRecorder& reco
   const std::string cloudTable = renderer.cloudStats().table();
   if (cloudTable.find('\n') + 1 < cloudTable.size())  // more than the header
     std::cout << "of which the clouds module's passes (the frames before the last):\n" << cloudTable;
+  const vkclouds::FrameStats s = renderer.clouds().lastFrameStats();
+  if (s.clouds > 0)
+    std::cout << "last frame: " << s.clouds << " clouds, " << s.culled << " culled, " << s.caSteps << " CA steps, "
+              << s.lightUpdates << " light updates, " << s.deferred << " with work deferred (estimated "
+              << s.estimatedUpdateMs << " ms)\n";
   if (context.validationEnabled())
     std::cout << "validation: " << context.validationLog().errorCount() << " error(s), "
               << context.validationLog().warningCount() << " warning(s)\n";

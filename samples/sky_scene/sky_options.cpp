@@ -168,7 +168,7 @@ ParseResult parseOptions(int argc, char** argv) {
     o.scene.terrain = engine::executableDirectory() / "terrain.glb";
     o.scene.clouds = {defaultCloud()};
     if (!sceneFile.empty()) {
-      const engine::SceneFile scene = engine::loadSceneFile(sceneFile, {"clouds", "cloud_quality"});
+      const engine::SceneFile scene = engine::loadSceneFile(sceneFile, {"clouds", "cloud_field", "cloud_quality"});
       o.scene.camera = scene.camera;
       o.scene.environment = scene.environment;
       if (scene.terrain) o.scene.terrain = *scene.terrain;
@@ -181,6 +181,15 @@ ParseResult parseOptions(int argc, char** argv) {
           throwOnError(vkclouds::parseCloudJson(entry.value().dump(), entry.where(), sceneFile.parent_path().string(), cloud));
           o.scene.clouds.push_back(cloud);
         }
+      }
+      if (root.has("cloud_field")) {  // generated clouds after the listed ones
+        if (!root.has("clouds")) o.scene.clouds.clear();
+        const engine::JsonObject entry = root.object("cloud_field");
+        vkclouds::CloudField field;
+        throwOnError(vkclouds::parseFieldJson(entry.value().dump(), entry.where(), sceneFile.parent_path().string(), field));
+        std::vector<vkclouds::CloudDesc> generated;
+        throwOnError(vkclouds::generateField(field, generated));
+        o.scene.clouds.insert(o.scene.clouds.end(), generated.begin(), generated.end());
       }
       if (root.has("cloud_quality")) {
         const engine::JsonObject quality = root.object("cloud_quality");

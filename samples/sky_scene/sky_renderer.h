@@ -45,6 +45,7 @@ class SkyRenderer {
 
   uint64_t framesDrawn() const { return frames_; }
   vkclouds::Context& clouds() { return *clouds_; }
+  const vkclouds::Context& clouds() const { return *clouds_; }
   const std::vector<vkclouds::CloudId>& cloudIds() const { return cloudIds_; }
   // GPU time of the clouds module's own passes over the frames drawn (inside the "clouds" pass).
   const engine::TimingStats& cloudStats() const { return cloudStats_; }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "vkclouds/cloud.h"
+#include "vkclouds/cloud_field.h"
 #include "vkclouds/error.h"
 #include "vkclouds/export.h"
 #include "vkclouds/frame.h"
@@ -19,6 +20,12 @@ VKCLOUDS_API Error parseCloudJson(const std::string& json, const std::string& wh
 VKCLOUDS_API Error loadCloudFile(const std::string& path, CloudDesc& cloud);
 // A static density from a .npy file of float32 (Z, Y, X) values in [0, 1].
 VKCLOUDS_API Error loadStaticDensity(const std::string& path, StaticDensity& density);
+// A "cloud_field" object over `field`'s defaults:
+//   {"count": 64, "area": {"center": [0, -6000], "size": [12000, 10000]}, "altitude": [1100, 1600],
+//    "size_min": [700, 450, 700], "size_max": [1600, 900, 1600], "grid": [20, 36], "seed": 1,
+//    "wind": [6, 0, 0], "overlap": 0, "warm_up": [20, 90], "cloud": { a cloud description: the template }}
+VKCLOUDS_API Error parseFieldJson(const std::string& json, const std::string& where, const std::string& baseDirectory,
+                                  CloudField& field);
 // A "cloud_quality" object: {"preset": "high", "samples_per_voxel": 2, ...}, applied over `quality`.
 VKCLOUDS_API Error parseQualityJson(const std::string& json, const std::string& where, Quality& quality);
 
