@@ -103,10 +103,12 @@ vkclouds_cli_test(bench_compare_density 0 "compared density smoothing: .* same d
                   --iterations 3 --validation --compare-density ${PROJECT_BINARY_DIR}/modules/clouds/spirv/density_smooth.comp.spv)
 vkclouds_cli_test(bench_compare_not_spirv 2 "is not SPIR-V" ${BENCH} --sizes 16 --compare-step ${DATA}/invalid.json)
 vkclouds_cli_test(bench_simulation_validation 0 "validation: 0 error" ${BENCH} --sizes 16 --iterations 3 --validation)
+vkclouds_cli_test(bench_field_validation 0 "validation: 0 error" ${BENCH} --field --field-counts 1,4 --frames 3 --validation)
+vkclouds_cli_test(bench_field_not_square 2 "3 is not a perfect square" ${BENCH} --field --field-counts 3 --frames 2)
 vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --frame --sizes 16 --frames 2 --validation)
 
 # The cloud simulation.
-vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/cloud_schedule_test.cpp clouds/content_bounds_test.cpp
+vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/cloud_clusters_test.cpp clouds/cloud_schedule_test.cpp clouds/content_bounds_test.cpp
   clouds/lighting_test.cpp LIBS clouds vkclouds_impl LABELS cpu)
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp
   clouds/density_support_test.cpp
@@ -166,6 +168,8 @@ vkclouds_cli_test(sky_cloud_field 0 "last frame: 64 clouds, 0 culled" ${SKY} --h
 vkclouds_cli_test(sky_cloud_field_validation 0 "validation: 0 error\\(s\\), 0 warning\\(s\\)" ${SKY} --headless --validation
                   --width 160 --height 90 --frames 2 --scene ${PROJECT_SOURCE_DIR}/samples/scenes/cumulus_field.json
                   --out ${OUT}/cumulus_field_small.png)
+vkclouds_cli_test(sky_interpenetrating_validation 0 "validation: 0 error\\(s\\), 0 warning\\(s\\)" ${SKY} --headless --validation
+                  --width 96 --height 64 --frames 3 --scene ${DATA}/scene_interpenetrating.json --out ${OUT}/interpenetrating.png)
 vkclouds_cli_test(sky_crowded_field 2 "only [0-9]+ of 64 clouds fit the 1000 x 1000 m area" ${SKY} --headless
                   --scene ${DATA}/scene_crowded_field.json)
 vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s, density radius 2, render scale 1.00, jitter off"

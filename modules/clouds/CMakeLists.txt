@@ -11,6 +11,8 @@ add_library(clouds STATIC
   light/light_gpu.cpp
   light/light_volume.cpp
   light/scattering.cpp
+  render/cloud_cluster_march.cpp
+  render/cloud_clusters.cpp
   render/cloud_instance.cpp
   render/cloud_march_pass.cpp
   render/cloud_quality.cpp

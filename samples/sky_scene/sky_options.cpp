@@ -8,9 +8,8 @@
 
 #include "engine/platform/executable_path.h"
 #include "engine/core/input_error.h"
-#include "engine/scene/json_object.h"
-#include "engine/scene/scene_file.h"
 #include "samples/sky_scene/clouds_adapter.h"
+#include "samples/sky_scene/scene_loader.h"
 #include "vkclouds/cloud_json.h"
 
 namespace sky_scene {
@@ -167,35 +166,7 @@ ParseResult parseOptions(int argc, char** argv) {
   try {
     o.scene.terrain = engine::executableDirectory() / "terrain.glb";
     o.scene.clouds = {defaultCloud()};
-    if (!sceneFile.empty()) {
-      const engine::SceneFile scene = engine::loadSceneFile(sceneFile, {"clouds", "cloud_field", "cloud_quality"});
-      o.scene.camera = scene.camera;
-      o.scene.environment = scene.environment;
-      if (scene.terrain) o.scene.terrain = *scene.terrain;
-      if (scene.terrainDetail) o.scene.terrainDetail = *scene.terrainDetail;
-      const engine::JsonObject root(scene.document, sceneFile.string());
-      if (root.has("clouds")) {
-        o.scene.clouds.clear();
-        for (const engine::JsonObject& entry : root.objects("clouds")) {
-          vkclouds::CloudDesc cloud;
-          throwOnError(vkclouds::parseCloudJson(entry.value().dump(), entry.where(), sceneFile.parent_path().string(), cloud));
-          o.scene.clouds.push_back(cloud);
-        }
-      }
-      if (root.has("cloud_field")) {  // generated clouds after the listed ones
-        if (!root.has("clouds")) o.scene.clouds.clear();
-        const engine::JsonObject entry = root.object("cloud_field");
-        vkclouds::CloudField field;
-        throwOnError(vkclouds::parseFieldJson(entry.value().dump(), entry.where(), sceneFile.parent_path().string(), field));
-        std::vector<vkclouds::CloudDesc> generated;
-        throwOnError(vkclouds::generateField(field, generated));
-        o.scene.clouds.insert(o.scene.clouds.end(), generated.begin(), generated.end());
-      }
-      if (root.has("cloud_quality")) {
-        const engine::JsonObject quality = root.object("cloud_quality");
-        throwOnError(vkclouds::parseQualityJson(quality.value().dump(), quality.where(), o.scene.quality));
-      }
-    }
+    if (!sceneFile.empty()) applySceneFile(sceneFile, o.scene);
     applyCloudFlags(cloudFlags, o.scene);
     if (!gltf.empty()) o.scene.terrain = gltf;
     if (terrainDetail) o.scene.terrainDetail = *terrainDetail;

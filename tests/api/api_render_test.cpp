@@ -163,6 +163,23 @@ TEST_F(ApiRenderTest, EveryCommandGoesThroughTheHostsGetInstanceProcAddr) {
   EXPECT_EQ(CountingDispatch::draws, 2);
 }
 
+TEST_F(ApiRenderTest, InterpenetratingCloudsAreMarchedInOneDrawAndCloudsApartInOneEach) {
+  auto clouds = makeContext(2, true, CountingDispatch::getInstanceProcAddr);
+  vkclouds::CloudId first, second;
+  ASSERT_TRUE(clouds->addCloud(staticCloud(), first).ok());
+  vkclouds::CloudDesc through = staticCloud();
+  through.placement.center.x += 300.0f;  // the boxes share a third of their width
+  ASSERT_TRUE(clouds->addCloud(through, second).ok());
+  const vkclouds::View view = viewWith(vkclouds::DepthDirection::Reversed);
+  CountingDispatch::draws = 0;
+  ASSERT_GT(render(*clouds, view, 0.0f).pixels, 40);
+  EXPECT_EQ(CountingDispatch::draws, 1) << "one cluster, one march";
+  through.placement.center.x += 1500.0f;  // now apart
+  ASSERT_TRUE(clouds->setPlacement(second, through.placement).ok());
+  render(*clouds, view, 0.0f);
+  EXPECT_EQ(CountingDispatch::draws, 3) << "two boxes apart, two marches";
+}
+
 TEST_F(ApiRenderTest, TheHostsDepthHidesTheCloudInEitherConvention) {
   auto clouds = makeContext();
   vkclouds::CloudId id;

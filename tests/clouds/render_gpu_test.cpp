@@ -14,6 +14,7 @@ namespace clouds {
 namespace {
 
 using testing::CloudHarness;
+using testing::HarnessCloud;
 using testing::HarnessResult;
 using testing::HarnessScene;
 
@@ -114,6 +115,53 @@ TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
     std::printf("samples/voxel %.1f, %d octaves, a %.1f: %d of %u pixels hit; max |radiance difference| %.4f (peak %.3f), transmittance %.4f\n",
                 march.samples, march.octaves, march.attenuation, hits, (scene.extent.width / 3 + 1) * (scene.extent.height / 3), worstRadiance, peak, worstTransmittance);
   }
+}
+
+// The worst per-pixel differences between the GPU image and the CPU march of every cloud together: radiance in
+// units of the single-cloud tolerance (0.005 + 1% of the CPU's), transmittance absolute.
+struct Difference {
+  double radiance = 0.0, transmittance = 0.0;
+  int hits = 0;
+};
+Difference againstCpu(const HarnessResult& r, const HarnessScene& scene) {
+  Difference d;
+  for (uint32_t y = 0; y < scene.extent.height; ++y)
+    for (uint32_t x = 0; x < scene.extent.width; ++x) {
+      const CpuMarch cpu = r.cpuPixel(x, y, scene.extent, scene.quality);
+      const glm::vec4 gpu = r.pixels[y * scene.extent.width + x];
+      d.hits += cpu.samples > 0;
+      d.transmittance = std::max(d.transmittance, std::abs(gpu.a - cpu.transmittance));
+      for (int c = 0; c < 3; ++c)
+        d.radiance = std::max(d.radiance, std::abs(gpu[c] - cpu.radiance[c]) / (0.005 + 0.01 * cpu.radiance[c]));
+    }
+  return d;
+}
+
+TEST_F(CloudRenderTest, InterpenetratingCloudsCompositeSampleBySample) {
+  HarnessScene scene = baseScene();
+  scene.extent = {48, 36};
+  scene.scattering.extinction = 0.06;
+  // A dark second cloud through the first, nearer the camera on one side, with another grid (another step
+  // length): where the two mix, which is in front changes sample by sample.
+  HarnessCloud second;
+  second.scattering = scene.scattering;
+  second.scattering.albedo = 0.3;
+  second.grid = {12, 10, 12};
+  second.boxMin = {-60.0, 860.0, -60.0};
+  second.boxSize = {380.0, 260.0, 330.0};
+  scene.more = {second};
+  const HarnessResult together = shared().render(scene);
+  expectSane(together, "cluster");
+  const Difference cluster = againstCpu(together, scene);
+  scene.clusters = false;
+  const Difference apart = againstCpu(shared().render(scene), scene);
+  std::printf("two interpenetrating clouds, %d pixels hit: marched together, worst radiance difference %.2f tolerances, "
+              "transmittance %.4f; drawn one over the other %.2f, %.4f\n",
+              cluster.hits, cluster.radiance, cluster.transmittance, apart.radiance, apart.transmittance);
+  EXPECT_GT(cluster.hits, 200);
+  EXPECT_LT(cluster.transmittance, 0.005);
+  EXPECT_LT(cluster.radiance, 1.0) << "radiance within 0.005 + 1% of the CPU march of both, as a single cloud";
+  EXPECT_GT(apart.radiance, 2.0) << "one box over the other is not the same image";
 }
 
 TEST_F(CloudRenderTest, ExtremeExtinctionAndAlbedo) {

@@ -1,6 +1,7 @@
 #include "tests/support/cloud_harness.h"
 
 #include <cstring>
+#include <memory>
 #include <limits>
 
 #include "engine/gpu/context.h"
@@ -31,8 +32,9 @@ CpuMarch HarnessResult::cpuPixel(uint32_t x, uint32_t y, VkExtent2D extent, cons
   const glm::dvec4 far = inverse * glm::dvec4(uv * 2.0 - 1.0, 0.0, 1.0);
   const glm::dvec4 near = inverse * glm::dvec4(uv * 2.0 - 1.0, 1.0, 1.0);
   const glm::dvec3 direction = glm::normalize(glm::dvec3(far) * near.w - glm::dvec3(near) * far.w);
-  return marchRayCpu(cpuCloud, cpuSky, view.cameraPosition, direction,
-                     std::numeric_limits<double>::infinity(), quality, 0.0);
+  std::vector<const CpuCloud*> clouds = {&cpuCloud};
+  for (const CpuCloud& cloud : moreCpuClouds) clouds.push_back(&cloud);
+  return marchCloudsCpu(clouds, cpuSky, view.cameraPosition, direction, std::numeric_limits<double>::infinity(), quality, 0.0);
 }
 
 HarnessResult CloudHarness::render(const HarnessScene& scene) {
@@ -58,6 +60,21 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   CloudFrame cloud = cloudFrameOf(pairs, scene.boxMin, scene.boxSize, scene.grid, scene.scattering);
   const glm::dvec3 sun = result.view.sunDirection;
   cloud.light = light.addPasses(graph, {pairs.pairs, 1.0f, false, scene.boxSize, sun, scene.scattering, 0.0});
+  std::vector<CloudFrame> frames = {cloud};
+  std::vector<std::unique_ptr<StaticDensity>> moreDensities;
+  std::vector<std::unique_ptr<CloudLight>> moreLights;
+  std::vector<std::vector<float>> moreValues;
+  for (const HarnessCloud& more : scene.more) {
+    moreValues.push_back(more.density.empty() ? blobDensity(more.grid) : more.density);
+    moreDensities.push_back(std::make_unique<StaticDensity>(context_, more.grid, moreValues.back(), "harness more"));
+    moreLights.push_back(std::make_unique<CloudLight>(context_, pipelines_.light, more.grid, LightSettings{scene.quality.lightScale, 0.0},
+                                                      "harness more"));
+    const DensityFrame morePairs = moreDensities.back()->addPasses(graph);
+    CloudFrame frame = cloudFrameOf(morePairs, more.boxMin, more.boxSize, more.grid, more.scattering);
+    frame.light = moreLights.back()->addPasses(graph, {morePairs.pairs, 1.0f, false, more.boxSize, sun, more.scattering, 0.0});
+    frames.push_back(frame);
+  }
+  ClusterBlocks clusterBlocks(context_, 4);
 
   struct Depth {
     engine::ImageHandle depth;
@@ -74,8 +91,8 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   quality.renderScale = 1.0;
   // The pass draws into RGBA16F, as in a frame; cleared to no cloud (0, 0, 0, 1).
   const engine::ImageHandle target = graph.createImage("harness target", targetDesc);
-  const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth}, {cloud}, quality,
-                                               uniforms.get(), result.view);
+  const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth}, frames, quality,
+                                               uniforms.get(), result.view, scene.clusters ? &clusterBlocks : nullptr);
   engine::addReadbackPass(graph, "harness readback", drawn, readback, readbackState);
   engine::executeGraphNow(context_, graph);
 
@@ -89,6 +106,13 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   result.cpuLight = lightVolumeCpu(density, scene.grid, light.size(), scene.boxSize, sun, scene.scattering);
   result.cpuCloud.light = result.cpuLight;
   result.cpuSky = {sun, result.view.sunRadiance, result.view.ambientRadiance};
+  for (std::size_t i = 0; i < scene.more.size(); ++i) {
+    const HarnessCloud& more = scene.more[i];
+    const GridSize lightGrid = moreLights[i]->size();
+    const std::vector<double> moreLight =
+        lightVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, sun, more.scattering);
+    result.moreCpuClouds.push_back({more.grid, moreValues[i], lightGrid, moreLight, more.boxMin, more.boxSize, more.scattering});
+  }
   return result;
 }
 

@@ -17,6 +17,15 @@
 
 namespace clouds::testing {
 
+// A further cloud of a scene.
+struct HarnessCloud {
+  GridSize grid{16, 12, 14};
+  std::vector<float> density;  // empty: a smooth blob
+  glm::dvec3 boxMin{0.0};
+  glm::dvec3 boxSize{1.0};
+  Scattering scattering;
+};
+
 struct HarnessScene {
   GridSize grid{16, 12, 14};
   std::vector<float> density;       // empty: a smooth blob
@@ -27,6 +36,8 @@ struct HarnessScene {
   engine::Camera camera;
   engine::Environment environment;  // fog is forced off (the CPU reference has none)
   VkExtent2D extent{40, 30};
+  std::vector<HarnessCloud> more;  // drawn with the first
+  bool clusters = true;            // interpenetrating clouds marched together (else one by one)
 };
 
 std::vector<float> blobDensity(const GridSize& size);
@@ -36,10 +47,11 @@ struct HarnessResult {
   std::vector<float> light;         // GPU light volume
   std::vector<double> cpuLight;     // CPU light volume
   CpuCloud cpuCloud;
+  std::vector<CpuCloud> moreCpuClouds;  // HarnessScene::more
   CpuSky cpuSky;
   CloudView view;  // as the sky scene hands it to the module (sky_scene::viewOf), without haze
 
-  // The CPU march of pixel (x, y) (through its centre, like the shader).
+  // The CPU march of pixel (x, y) (through its centre, like the shader), of every cloud together.
   CpuMarch cpuPixel(uint32_t x, uint32_t y, VkExtent2D extent, const CloudQuality& quality) const;
 };
 

@@ -11,6 +11,7 @@
 
 #include "engine/gpu/context.h"
 #include "engine/core/input_error.h"
+#include "tools/cloud_bench/field_bench.h"
 #include "tools/cloud_bench/frame_bench.h"
 #include "tools/cloud_bench/sim_bench.h"
 
@@ -111,8 +112,10 @@ int main(int argc, char** argv) {
   std::vector<uint32_t> sizes = {64, 128, 256};
   std::string jsonFile, device;
   bench::SimBenchOptions options;
-  bool noCpu = false, frame = false, knobs = false;
+  bool noCpu = false, frame = false, knobs = false, field = false;
   bench::FrameBenchOptions frameOptions;
+  bench::FieldBenchOptions fieldOptions;
+  fieldOptions.scene = VKCLOUDS_SCENES_DIR "/cumulus_field.json";
   CLI::App app{"cloud_bench: cloud simulation timings with same-run baselines"};
   app.add_option("--sizes", sizes, "cube grid edges")->delimiter(',')->check(CLI::Range(8u, 512u));
   app.add_option("--iterations", options.gpuIterations, "timed GPU runs per kernel")->check(CLI::Range(3, 60));
@@ -132,6 +135,10 @@ int main(int argc, char** argv) {
   app.add_option("--quality", frameOptions.quality, "--frame: cloud quality preset")
       ->check(CLI::IsMember({"low", "medium", "high", "ultra"}));
   app.add_option("--frames", frameOptions.frames, "--frame: measured frames per grid")->check(CLI::Range(1, 1000));
+  app.add_flag("--field", field, "measure large scenes: N clouds at equal covered pixels, then --field-scene");
+  app.add_option("--field-counts", fieldOptions.counts, "--field: cloud counts (perfect squares)")
+      ->delimiter(',')->check(CLI::Range(1u, 4096u));
+  app.add_option("--field-scene", fieldOptions.scene, "--field: a scene file measured after the counts (\"\": none)");
   app.add_option("--json", jsonFile, "also write the results as JSON");
   app.add_option("--device", device, "Vulkan device name filter");
   bool validation = false;
@@ -164,6 +171,16 @@ int main(int argc, char** argv) {
         json["knobs"].push_back({{"knob", v.knob}, {"value", v.value}, {"frame_ms", r.frameMs},
                                  {"real_time_frame_ms", r.realTimeFrameMs}, {"passes_ms", r.passMs}});
       }
+      if (!jsonFile.empty()) std::ofstream(jsonFile) << json.dump(2) << "\n";
+      return finish(context);
+    }
+    if (field) {
+      fieldOptions.quality = frameOptions.quality;
+      fieldOptions.frames = frameOptions.frames;
+      const std::vector<bench::FieldRun> runs = bench::benchmarkFields(context, fieldOptions);
+      const nlohmann::json json = {{"device", context.deviceName()}, {"quality", fieldOptions.quality},
+                                   {"width", fieldOptions.width}, {"height", fieldOptions.height},
+                                   {"frames", fieldOptions.frames}, {"runs", bench::fieldJson(runs)}};
       if (!jsonFile.empty()) std::ofstream(jsonFile) << json.dump(2) << "\n";
       return finish(context);
     }

@@ -37,12 +37,15 @@ void DeferredRelease::collect(uint64_t recordedFrames, uint32_t framesInFlight) 
 namespace {
 // Timestamped scopes per frame: a few passes per cloud (step, smoothing, support, uploads, light) and the march.
 constexpr uint32_t kTimedScopes = 512;
+// Clusters of interpenetrating clouds marched together per frame; more are drawn cloud by cloud.
+constexpr uint32_t kClusters = 64;
 }  // namespace
 
 FrameSlot::FrameSlot(engine::GpuContext& gpu)
     : transients(gpu),
       viewUniforms(gpu, {sizeof(shared::CloudViewUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryUsage::HostUpload},
                    "cloud view uniforms"),
+      clusters(gpu, kClusters),
       timer(gpu, kTimedScopes) {}
 
 }  // namespace clouds::api
@@ -156,7 +159,7 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   const clouds::api::ImportedTargets imported = clouds::api::importTargets(graph, targets, colorState, depthState);
   const std::vector<clouds::CloudFrame> frames = addCloudPasses(graph, view, {targets.color.width, targets.color.height});
   // The passes write the imported colour image, so the graph keeps them; its final barriers hand both targets back.
-  renderer->add(graph, imported.color, imported.depth, frames, {slot.viewUniforms.get(), view, quality});
+  renderer->add(graph, imported.color, imported.depth, frames, {slot.viewUniforms.get(), &slot.clusters, view, quality});
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});
   ++recordedFrames;
   retired.collect(recordedFrames, desc.framesInFlight);

@@ -38,6 +38,7 @@ struct FrameSlot {
   explicit FrameSlot(engine::GpuContext& gpu);
   engine::TransientPool transients;
   engine::Buffer viewUniforms;
+  clouds::ClusterBlocks clusters;
   engine::GpuTimer timer;
   bool timed = false;  // the timer holds a recorded frame's scopes
 };

@@ -9,6 +9,7 @@
 #include "engine/gpu/sampler.h"
 #include "engine/gpu/core_shaders.h"
 #include "modules/clouds/cloud_shaders.h"
+#include "modules/clouds/render/cloud_clusters.h"
 #include "shared/cloud_render_interface.h"
 
 namespace clouds {
@@ -34,6 +35,28 @@ VkRect2D projectedRect(const glm::mat4& viewProjection, const glm::dvec3& boxMin
 namespace {
 
 bool hasContent(const CloudFrame& cloud) { return glm::all(glm::greaterThan(cloud.contentSize, glm::dvec3(0.0))); }
+
+std::vector<CloudFrame> subset(const std::vector<CloudFrame>& clouds, const std::vector<std::size_t>& indices) {
+  std::vector<CloudFrame> chosen;
+  for (std::size_t i : indices) chosen.push_back(clouds[i]);
+  return chosen;
+}
+
+shared::CloudDrawPush drawPushOf(const CloudFrame& cloud, const CloudQuality& quality, uint64_t frameIndex, VkExtent2D size) {
+  const Scattering& s = cloud.scattering;
+  shared::CloudDrawPush push{};
+  push.boxMin = glm::vec4(glm::vec3(cloud.boxMin), static_cast<float>(quality.transmittanceCutoff));
+  push.boxSize = glm::vec4(glm::vec3(cloud.boxSize), static_cast<float>(quality.samplesPerVoxel));
+  push.optics = glm::vec4(static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.ambient), cloud.blend);
+  push.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2), static_cast<float>(s.phase.weight2),
+                         quality.jitter ? 1.0f : 0.0f);
+  push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), size.width, size.height);
+  push.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize), 0.0f);
+  push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, 0u);
+  push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
+                            static_cast<float>(s.multiple.eccentricity), 0.0f);
+  return push;
+}
 
 }  // namespace
 
@@ -80,7 +103,7 @@ engine::GraphicsPipelineDesc cloudCompositingPipeline(std::string name, std::spa
   return desc;
 }
 
-CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : context_(context) {
+CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : context_(context), clusterMarch_(context) {
   densitySampler_ = engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
                                                     VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
@@ -110,66 +133,82 @@ const engine::Pipeline& CloudMarchPass::pipelineFor(VkFormat format, const Multi
 
 engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target,
                                         const std::vector<CloudFrame>& clouds, const CloudQuality& quality,
-                                        VkBuffer viewUniforms, const CloudView& view) const {
+                                        VkBuffer viewUniforms, const CloudView& view, ClusterBlocks* clusters) const {
   struct Data {
     engine::ImageHandle color;
   };
-  // Far to near: each cloud composites over the ones behind it.
-  std::vector<CloudFrame> order = clouds;
-  const glm::dvec3 eye = view.cameraPosition;
-  std::sort(order.begin(), order.end(), [&](const CloudFrame& a, const CloudFrame& b) {
-    return glm::length(a.boxMin + 0.5 * a.boxSize - eye) > glm::length(b.boxMin + 0.5 * b.boxSize - eye);
-  });
   const VkExtent3D extent = graph.imageDesc(target.color).extent;
+  const VkExtent2D size{extent.width, extent.height};
   const VkFormat format = graph.imageDesc(target.color).format;
   const glm::mat4 viewProjection = view.viewProjection();
-  const uint64_t frameIndex = view.frameIndex;
-  for (const CloudFrame& cloud : order) pipelineFor(format, cloud.scattering.multiple);  // created before recording
+
+  // Far to near, each unit over the ones behind it: a cloud alone, or a cluster marched together.
+  std::vector<CloudFrame> drawn;
+  std::vector<CompositeBox> boxes;
+  for (const CloudFrame& cloud : clouds)
+    if (hasContent(cloud)) {
+      drawn.push_back(cloud);
+      boxes.push_back({cloud.contentMin, cloud.contentSize});
+    }
+  struct Unit {
+    std::vector<std::size_t> clouds;
+    VkDeviceSize blockOffset = 0;  // of a cluster's uniform block
+  };
+  std::vector<Unit> units;
+  uint32_t blocks = 0;
+  for (std::vector<std::size_t>& members :
+       compositeUnits(boxes, view.cameraPosition, clusters ? shared::kMaxClusterClouds : 1)) {
+    if (members.size() > 1 && blocks < clusters->capacity()) {
+      std::vector<const CloudFrame*> unit;
+      for (std::size_t i : members) unit.push_back(&drawn[i]);
+      const VkDeviceSize offset = clusters->write(blocks++, ClusterMarch::blockOf(unit, quality, view.frameIndex, size));
+      clusterMarch_.pipeline(format, unit.size());  // created before recording
+      units.push_back({std::move(members), offset});
+      continue;
+    }
+    for (std::size_t i : members) units.push_back({{i}});  // no room left: one by one, in distance order
+  }
+  for (const CloudFrame& cloud : drawn) pipelineFor(format, cloud.scattering.multiple);  // created before recording
+  const VkBuffer blockBuffer = clusters ? clusters->buffer() : VK_NULL_HANDLE;
+  const MarchSamplers samplers{densitySampler_.get(), clampSampler_.get(), depthSampler_.get()};
   return graph.addPass<Data>(
       "clouds",
       [&](engine::PassBuilder& b, Data& d) {
         b.read(target.depth, engine::Access::FragmentSampled);
-        for (const CloudFrame& cloud : order) {
+        for (const CloudFrame& cloud : drawn) {
           b.read(cloud.pairs, engine::Access::FragmentSampled);
           b.read(cloud.light, engine::Access::FragmentSampled);
           b.read(cloud.support.buffer, engine::Access::FragmentSampled);
         }
         d.color = b.colorAttachment(target.color, target.load, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
       },
-      [this, order, target, quality, viewUniforms, viewProjection, frameIndex, extent, format](
-          const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
-        const VkExtent2D size{extent.width, extent.height};
+      [this, drawn, units, target, quality, viewUniforms, viewProjection, frameIndex = view.frameIndex, size, format,
+       blockBuffer, samplers](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
         const engine::Pipeline* bound = nullptr;
-        for (const CloudFrame& cloud : order) {
-          if (!hasContent(cloud)) continue;
-          // Only the pixels of the box's content: elsewhere the ray meets no density.
-          const VkRect2D scissor = projectedRect(viewProjection, cloud.contentMin, cloud.contentSize, size);
+        for (const Unit& unit : units) {
+          // Only the pixels of the content: elsewhere the ray meets no density.
+          const VkRect2D scissor = coveredRect(subset(drawn, unit.clouds), viewProjection, size);
           if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
+          context_.vk().CmdSetScissor(cmd, 0, 1, &scissor);
+          if (unit.clouds.size() > 1) {
+            std::vector<const CloudFrame*> members;
+            for (std::size_t i : unit.clouds) members.push_back(&drawn[i]);
+            clusterMarch_.draw(cmd, r, format, members, viewUniforms, target.depth, blockBuffer, unit.blockOffset, samplers);
+            bound = nullptr;
+            continue;
+          }
+          const CloudFrame& cloud = drawn[unit.clouds.front()];
           const engine::Pipeline& pipeline = pipelineFor(format, cloud.scattering.multiple);
           if (&pipeline != bound) pipeline.bind(cmd);
           bound = &pipeline;
-          context_.vk().CmdSetScissor(cmd, 0, 1, &scissor);
           engine::DescriptorWriter(pipeline)
               .buffer(0, viewUniforms)
-              .image(1, r.view(cloud.pairs), densitySampler_.get())
-              .image(2, r.view(cloud.light), clampSampler_.get())
-              .image(3, r.view(target.depth), depthSampler_.get())
+              .image(1, r.view(cloud.pairs), samplers.density)
+              .image(2, r.view(cloud.light), samplers.light)
+              .image(3, r.view(target.depth), samplers.depth)
               .texelBuffer(4, cloud.support.view)
               .push(cmd);
-          const Scattering& s = cloud.scattering;
-          shared::CloudDrawPush push{};
-          push.boxMin = glm::vec4(glm::vec3(cloud.boxMin), static_cast<float>(quality.transmittanceCutoff));
-          push.boxSize = glm::vec4(glm::vec3(cloud.boxSize), static_cast<float>(quality.samplesPerVoxel));
-          push.optics = glm::vec4(static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.ambient),
-                                  cloud.blend);
-          push.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2),
-                                 static_cast<float>(s.phase.weight2), quality.jitter ? 1.0f : 0.0f);
-          push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), size.width, size.height);
-          push.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize), 0.0f);
-          push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, 0u);
-          push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
-                                    static_cast<float>(s.multiple.eccentricity), 0.0f);
-          pipeline.push(cmd, push);
+          pipeline.push(cmd, drawPushOf(cloud, quality, frameIndex, size));
           context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
         }
       }).color;

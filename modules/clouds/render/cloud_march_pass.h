@@ -1,6 +1,7 @@
 #pragma once
 // The clouds pass: each cloud's box ray marched in a full-screen draw limited
-// by a scissor to the box's projection, far to near, blended over the target.
+// by a scissor to the box's projection, far to near, blended over the target;
+// clouds whose boxes interpenetrate marched together (cloud_clusters.h).
 #include <map>
 #include <span>
 #include <string>
@@ -10,6 +11,7 @@
 #include "engine/gpu/pipeline.h"
 #include "engine/gpu/pipeline_variants.h"
 #include "engine/graph/render_graph.h"
+#include "modules/clouds/render/cloud_cluster_march.h"
 #include "modules/clouds/render/cloud_instance.h"
 #include "modules/clouds/render/cloud_view.h"
 #include "shared/cloud_render_interface.h"
@@ -35,8 +37,11 @@ class CloudMarchPass {
 
   explicit CloudMarchPass(engine::GpuContext& context);
 
+  // With `clusters`, interpenetrating clouds are marched together (as many
+  // clusters as it has room for); without, every cloud alone, far to near.
   engine::ImageHandle add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,
-                          const CloudQuality& quality, VkBuffer viewUniforms, const CloudView& view) const;
+                          const CloudQuality& quality, VkBuffer viewUniforms, const CloudView& view,
+                          ClusterBlocks* clusters = nullptr) const;
 
  private:
   // The pipeline for a target format, an octave count and whether a = 1/2
@@ -45,6 +50,7 @@ class CloudMarchPass {
 
   engine::GpuContext& context_;
   mutable std::map<VkFormat, engine::PipelineVariants<engine::GraphicsPipelineDesc>> pipelines_;  // a cache, per format
+  ClusterMarch clusterMarch_;
   engine::DeviceHandle<VkSampler> densitySampler_;  // linear, transparent-black border
   engine::DeviceHandle<VkSampler> clampSampler_;    // linear, clamp to edge (light)
   engine::DeviceHandle<VkSampler> depthSampler_;    // nearest

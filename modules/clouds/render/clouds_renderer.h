@@ -17,6 +17,7 @@ namespace clouds {
 
 struct CloudFrameInputs {
   VkBuffer viewUniforms = VK_NULL_HANDLE;  // CloudViewUniforms of `view`
+  ClusterBlocks* clusters = nullptr;       // this frame's: interpenetrating clouds are marched together
   CloudView view;
   CloudQuality quality;
 };

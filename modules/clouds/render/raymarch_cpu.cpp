@@ -22,48 +22,83 @@ double sampleLight(const std::vector<double>& light, const GridSize& size, const
   return sum;
 }
 
+namespace {
+
+// What cloud `c` adds at `p`: its extinction (m^-1) and scattered radiance per unit extinction.
+struct Source {
+  double sigma = 0.0;
+  glm::dvec3 scattered{0.0};
+};
+
+Source sourceAt(const CpuCloud& c, const CpuSky& sky, const glm::dvec3& p, double cosTheta) {
+  const glm::dvec3 uvw = (p - c.boxMin) / c.boxSize;
+  Source source;
+  if (glm::any(glm::lessThan(uvw, glm::dvec3(0.0))) || glm::any(glm::greaterThan(uvw, glm::dvec3(1.0)))) return source;
+  const double density = sampleDensity(c.density, c.grid, uvw);
+  if (density <= 1e-4) return source;
+  const Scattering& s = c.scattering;
+  const double light = sampleLight(c.light, c.lightGrid, uvw);
+  double sunShare = 0.0, a = 1.0, b = 1.0, g = 1.0;
+  for (int octave = 0; octave < s.multiple.octaves; ++octave) {
+    Phase scaled = s.phase;
+    scaled.g1 *= g;
+    scaled.g2 *= g;
+    sunShare += b * scaled.evaluate(cosTheta) * std::pow(light, a);
+    a *= s.multiple.attenuation;
+    b *= s.multiple.contribution;
+    g *= s.multiple.eccentricity;
+  }
+  source.sigma = s.extinction * density;
+  source.scattered = s.albedo * (sky.sunRadiance * M_PI * sunShare + sky.ambientRadiance * s.ambient * glm::mix(0.35, 1.0, uvw.y));
+  return source;
+}
+
+}  // namespace
+
 CpuMarch marchRayCpu(const CpuCloud& cloud, const CpuSky& sky, const glm::dvec3& origin, const glm::dvec3& direction,
                      double sceneDistance, const CloudQuality& quality, double jitter) {
+  const CpuCloud* clouds[] = {&cloud};
+  return marchCloudsCpu(clouds, sky, origin, direction, sceneDistance, quality, jitter);
+}
+
+CpuMarch marchCloudsCpu(std::span<const CpuCloud* const> clouds, const CpuSky& sky, const glm::dvec3& origin,
+                        const glm::dvec3& direction, double sceneDistance, const CloudQuality& quality, double jitter) {
   CpuMarch result;
-  const glm::dvec3 boxMax = cloud.boxMin + cloud.boxSize;
-  double near = -std::numeric_limits<double>::infinity(), far = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a) {
-    const double t0 = (cloud.boxMin[a] - origin[a]) / direction[a], t1 = (boxMax[a] - origin[a]) / direction[a];
-    near = std::max(near, std::min(t0, t1));
-    far = std::min(far, std::max(t0, t1));
+  double start = std::numeric_limits<double>::infinity(), end = 0.0, step = std::numeric_limits<double>::infinity();
+  for (const CpuCloud* cloud : clouds) {
+    const glm::dvec3 boxMax = cloud->boxMin + cloud->boxSize;
+    double near = -std::numeric_limits<double>::infinity(), far = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      const double t0 = (cloud->boxMin[a] - origin[a]) / direction[a], t1 = (boxMax[a] - origin[a]) / direction[a];
+      near = std::max(near, std::min(t0, t1));
+      far = std::min(far, std::max(t0, t1));
+    }
+    if (!(far > std::max(near, 0.0))) continue;
+    start = std::min(start, std::max(near, 0.0));
+    end = std::max(end, far);
+    const glm::dvec3 cell = cloud->boxSize / glm::dvec3(cloud->grid.x, cloud->grid.y, cloud->grid.z);
+    const glm::dvec3 rate = glm::abs(direction) / cell;  // as marchStepLength, in double
+    step = std::min(step, 1.0 / (quality.samplesPerVoxel * std::max({rate.x, rate.y, rate.z})));
   }
-  const double start = std::max(near, 0.0), end = std::min(far, sceneDistance);
+  end = std::min(end, sceneDistance);
   if (!(end > start)) return result;
 
-  const glm::dvec3 cell = cloud.boxSize / glm::dvec3(cloud.grid.x, cloud.grid.y, cloud.grid.z);
-  const glm::dvec3 rate = glm::abs(direction) / cell;  // as marchStepLength, in double
-  const double step = 1.0 / (quality.samplesPerVoxel * std::max({rate.x, rate.y, rate.z}));
-  const Scattering& s = cloud.scattering;
-  const glm::dvec3 sunLight = sky.sunRadiance * M_PI;
-  const glm::dvec3 ambientLight = sky.ambientRadiance * s.ambient;
   const double cosTheta = glm::dot(direction, sky.sunDirection);
-
   for (unsigned i = 0; i < quality.maxSteps; ++i) {
     const double t = start + (i + jitter) * step;
     if (t >= end || result.transmittance < quality.transmittanceCutoff) break;
-    const glm::dvec3 uvw = (origin + t * direction - cloud.boxMin) / cloud.boxSize;
-    const double density = sampleDensity(cloud.density, cloud.grid, uvw);
-    if (density <= 1e-4) continue;
-    const double segment = std::min(step, end - t);
-    const double stepTransmittance = std::exp(-s.extinction * density * segment);
-    const double light = sampleLight(cloud.light, cloud.lightGrid, uvw);
-    double sunShare = 0.0, a = 1.0, b = 1.0, c = 1.0;
-    for (int octave = 0; octave < s.multiple.octaves; ++octave) {
-      Phase scaled = s.phase;
-      scaled.g1 *= c;
-      scaled.g2 *= c;
-      sunShare += b * scaled.evaluate(cosTheta) * std::pow(light, a);
-      a *= s.multiple.attenuation;
-      b *= s.multiple.contribution;
-      c *= s.multiple.eccentricity;
+    // Several media at one point: extinctions add, sources mix by extinction.
+    double sigma = 0.0;
+    glm::dvec3 source(0.0);
+    for (const CpuCloud* cloud : clouds) {
+      const Source s = sourceAt(*cloud, sky, origin + t * direction, cosTheta);
+      sigma += s.sigma;
+      source += s.sigma * s.scattered;
     }
-    const glm::dvec3 scattered = s.albedo * (sunLight * sunShare + ambientLight * glm::mix(0.35, 1.0, uvw.y));
-    result.radiance += result.transmittance * scattered * (1.0 - stepTransmittance);
+    if (sigma <= 0.0) continue;
+    const double segment = std::min(step, end - t);
+    const double stepTransmittance = std::exp(-sigma * segment);
+    result.radiance += result.transmittance * (source / sigma) * (1.0 - stepTransmittance);
     result.transmittance *= stepTransmittance;
     result.transmittances.push_back(result.transmittance);
     ++result.samples;

@@ -4,6 +4,7 @@
 // numerical properties (transmittance in [0, 1], never increasing along a
 // ray, finite radiance) are tested step by step. It leaves out the aerial
 // perspective (test with fog density 0).
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -40,6 +41,11 @@ struct CpuMarch {
 // `sceneDistance`: where the terrain stops the ray (+inf for sky). `jitter` in [0, 1).
 CpuMarch marchRayCpu(const CpuCloud& cloud, const CpuSky& sky, const glm::dvec3& origin, const glm::dvec3& direction,
                      double sceneDistance, const CloudQuality& quality, double jitter = 0.0);
+// Several clouds marched together, as cloud_march_cluster.frag.glsl does: from
+// the nearest box entry to the farthest exit at the finest of their steps,
+// extinctions added and sources mixed by extinction at each sample.
+CpuMarch marchCloudsCpu(std::span<const CpuCloud* const> clouds, const CpuSky& sky, const glm::dvec3& origin,
+                        const glm::dvec3& direction, double sceneDistance, const CloudQuality& quality, double jitter = 0.0);
 
 // Trilinear with clamp-to-edge, as the light volume's sampler reads it.
 double sampleLight(const std::vector<double>& light, const GridSize& size, const glm::dvec3& uvw);

@@ -52,6 +52,27 @@ struct CloudDrawPush {
   uvec4 bricks;    // occupancy brick counts X, Y, Z, unused
 };
 
+// Clouds whose boxes interpenetrate are marched together, sample by sample
+// (cloud_march_cluster.frag.glsl), up to this many in one draw.
+SHARED_CONST(uint, kMaxClusterClouds, 4u);
+
+// One cloud of a cluster (std140: vec4 members only).
+struct ClusterCloud {
+  vec4 boxMin;    // xyz world metres
+  vec4 boxSize;   // xyz metres
+  vec4 optics;    // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
+  vec4 phase;     // x: g1, y: g2, z: weight of lobe 2, w: multiple-scattering octaves
+  vec4 multiple;  // per octave: x extinction scale a, y weight b, z asymmetry scale c
+  vec4 cells;     // xyz: grid cells per metre along each axis
+};
+
+// A cluster's uniform block: its clouds and the march's settings.
+struct ClusterUniforms {
+  ClusterCloud clouds[kMaxClusterClouds];
+  uvec4 march;   // x: max steps, y: frame index, zw: render-target size in pixels
+  vec4 params;   // x: transmittance at which the march stops, y: samples per cell, z: jitter amplitude, w: clouds
+};
+
 // Empty-space skipping: one flag per brick of density voxels, set where any
 // voxel of the brick or its one-voxel border exceeds kEmptyDensity in either
 // half of the density pair. A sample in an unflagged brick is at most

@@ -1,0 +1,102 @@
+#version 460
+// Ray marches the clouds of a cluster (boxes that interpenetrate) together:
+// at each sample every cloud's density adds its extinction and its scattered
+// light, so the nearer density is in front sample by sample, which drawing
+// the boxes one over another cannot give. The sources mix as
+// S = sum_i sigma_i S_i over sigma = sum_i sigma_i, integrated over each step as
+// S (1 - T) / sigma, the single-cloud march's rule (cloud_march.frag.glsl) for
+// several media. No empty-space skipping: clusters are few.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/cloud_render_interface.h"
+#include "shared/clouds_interface.h"
+
+layout(set = 0, binding = 0) uniform View { CloudViewUniforms view; };
+layout(set = 0, binding = 1) uniform sampler2D sceneDepth;
+layout(set = 0, binding = 2) uniform Cluster { ClusterUniforms cluster; };
+// One binding a cloud, indexed only by literals (CLOUD below): arrays of
+// samplers indexed by a loop counter would need a device feature.
+layout(set = 0, binding = 3) uniform sampler3D pairs0;
+layout(set = 0, binding = 4) uniform sampler3D pairs1;
+layout(set = 0, binding = 5) uniform sampler3D pairs2;
+layout(set = 0, binding = 6) uniform sampler3D pairs3;
+layout(set = 0, binding = 7) uniform sampler3D light0;
+layout(set = 0, binding = 8) uniform sampler3D light1;
+layout(set = 0, binding = 9) uniform sampler3D light2;
+layout(set = 0, binding = 10) uniform sampler3D light3;
+// The clouds drawn: 2 to kMaxClusterClouds (unused bindings hold cloud 0's images).
+layout(constant_id = 0) const uint kClouds = 2u;
+#include "cloud_view.glsl"
+#include "cloud_optics.glsl"
+
+layout(location = 0) out vec4 outColor;
+
+// Cloud i's extinction (m^-1) and scattered radiance per unit extinction at `position`.
+vec4 cloudSource(ClusterCloud c, float density, float light, float cosTheta, vec3 sunLight, vec3 ambient, float height) {
+  float sunShare = 0.0, a = 1.0, b = 1.0, g = 1.0, logLight = log2(max(light, 1e-30));
+  for (uint octave = 0u; octave < uint(c.phase.w); ++octave) {
+    sunShare += b * phase(cosTheta, vec4(c.phase.xy * g, c.phase.z, 0.0)) * exp2(a * logLight);
+    a *= c.multiple.x;
+    b *= c.multiple.y;
+    g *= c.multiple.z;
+  }
+  vec3 scattered = c.optics.y * (sunLight * sunShare + ambient * c.optics.z * mix(0.35, 1.0, height));
+  return vec4(scattered, c.optics.x * density);
+}
+
+void main() {
+  vec2 uv = gl_FragCoord.xy / vec2(cluster.march.zw);
+  vec3 origin = view.cameraPosition.xyz;
+  vec3 direction = viewRay(uv);
+  // The march covers every box the ray meets, at the finest of their steps.
+  float start = 1.0 / 0.0, end = 0.0, stepLength = 1.0 / 0.0;
+  for (uint i = 0u; i < kClouds; ++i) {
+    ClusterCloud c = cluster.clouds[i];
+    vec2 hit = intersectBox(origin, direction, c.boxMin.xyz, c.boxMin.xyz + c.boxSize.xyz);
+    if (hit.y <= max(hit.x, 0.0)) continue;
+    start = min(start, max(hit.x, 0.0));
+    end = max(end, hit.y);
+    stepLength = min(stepLength, marchStepLength(direction, c.cells.xyz, cluster.params.y));
+  }
+  end = min(end, forwardDistance(texture(sceneDepth, uv).r) / dot(direction, view.cameraForward.xyz));
+  if (end <= start) discard;
+
+  float jitter = cluster.params.z * interleavedGradientNoise(gl_FragCoord.xy, cluster.march.y);
+  vec3 sunLight = view.sunRadiance.rgb * kPi;
+  float cosTheta = dot(direction, view.sunDirection.xyz);
+  vec3 ambient = view.ambientRadiance.rgb;
+  vec3 radiance = vec3(0.0);
+  float transmittance = 1.0;
+  for (uint i = 0u; i < cluster.march.x; ++i) {
+    float t = start + (float(i) + jitter) * stepLength;
+    if (t >= end || transmittance < cluster.params.x) break;
+    vec3 position = origin + t * direction;
+    float sigma = 0.0;
+    vec3 source = vec3(0.0);
+    // Outside its box a cloud's density reads 0 (transparent-black border).
+#define CLOUD(k)                                                                                         \
+    if (k < kClouds) {                                                                                   \
+      ClusterCloud c = cluster.clouds[k];                                                                \
+      vec3 uvw = (position - c.boxMin.xyz) / c.boxSize.xyz;                                              \
+      float density = blendDensityPair(texture(pairs##k, uvw).rg, c.optics.w);                           \
+      if (density > kEmptyDensity) {                                                                     \
+        vec4 s = cloudSource(c, density, texture(light##k, uvw).r, cosTheta, sunLight, ambient, uvw.y);  \
+        sigma += s.w;                                                                                    \
+        source += s.w * s.rgb;                                                                           \
+      }                                                                                                  \
+    }
+    CLOUD(0)
+    CLOUD(1)
+    CLOUD(2)
+    CLOUD(3)
+#undef CLOUD
+    if (sigma <= 0.0) continue;
+    float segment = min(stepLength, end - t);
+    float stepTransmittance = exp(-sigma * segment);
+    radiance += transmittance * (source / sigma) * (1.0 - stepTransmittance);
+    transmittance *= stepTransmittance;
+  }
+  if (transmittance < cluster.params.x) transmittance = 0.0;
+  float haze = hazeAmount(start, origin.y + start * direction.y);
+  radiance = mix(radiance, hazeRadiance(direction) * (1.0 - transmittance), haze);
+  outColor = vec4(radiance, transmittance);
+}

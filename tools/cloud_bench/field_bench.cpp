@@ -1,0 +1,150 @@
+#include "tools/cloud_bench/field_bench.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "engine/core/input_error.h"
+#include "engine/platform/executable_path.h"
+#include "engine/platform/headless_target.h"
+#include "samples/sky_scene/scene_loader.h"
+#include "samples/sky_scene/sky_options.h"
+
+namespace bench {
+namespace {
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values.empty() ? 0.0 : values[values.size() / 2];
+}
+
+vkclouds::Quality presetNamed(const std::string& name) {
+  const std::string names[] = {"low", "medium", "high", "ultra"};
+  const auto index = std::find(std::begin(names), std::end(names), name) - std::begin(names);
+  if (index == 4) throw engine::InputError("unknown quality '" + name + "'");
+  return vkclouds::qualityPreset(static_cast<vkclouds::QualityPreset>(index));
+}
+
+}  // namespace
+
+sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Quality& quality) {
+  const auto side = static_cast<uint32_t>(std::lround(std::sqrt(static_cast<double>(count))));
+  if (side * side != count) throw engine::InputError("--field-counts: " + std::to_string(count) + " is not a perfect square");
+  sky_scene::SceneSettings scene;
+  scene.terrain = engine::executableDirectory() / "terrain.glb";
+  scene.quality = quality;
+  const vkclouds::CloudDesc whole = sky_scene::defaultCloud();
+  // Equal cells in all: a cloud has 1/N of the default's, at least 8 a side.
+  const auto cells = std::max(8u, static_cast<uint32_t>(std::lround(whole.simulation.gridX / std::cbrt(double(count)))));
+  const auto sides = static_cast<float>(side);
+  const vkclouds::Vec3 size{whole.placement.size.x / sides, whole.placement.size.y / sides, whole.placement.size.z / sides};
+  for (uint32_t row = 0; row < side; ++row)
+    for (uint32_t column = 0; column < side; ++column) {
+      vkclouds::CloudDesc cloud = whole;
+      cloud.simulation.gridX = cloud.simulation.gridZ = cells;
+      cloud.simulation.gridY = std::max(8u, cells * whole.simulation.gridY / whole.simulation.gridX);
+      cloud.simulation.seed = whole.simulation.seed + row * side + column;
+      cloud.placement.size = size;
+      // A wall facing the camera where the default box stands: the same pixels covered.
+      cloud.placement.center = {whole.placement.center.x + size.x * (static_cast<float>(column) + 0.5f - 0.5f * sides),
+                                whole.placement.center.y + size.y * (static_cast<float>(row) + 0.5f - 0.5f * sides),
+                                whole.placement.center.z};
+      scene.clouds.push_back(cloud);
+    }
+  return scene;
+}
+
+FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, const sky_scene::SceneSettings& scene,
+                        const FieldBenchOptions& options) {
+  engine::HeadlessTarget target(context, {options.width, options.height});
+  sky_scene::SkyRenderer renderer(context, scene, target.format());
+  engine::FrameRecorder recorder(context);
+  FieldRun run;
+  run.name = name;
+  run.clouds = static_cast<uint32_t>(scene.clouds.size());
+  for (const vkclouds::CloudDesc& c : scene.clouds)
+    run.grid = std::max({run.grid, c.simulation.gridX, c.simulation.gridY, c.simulation.gridZ});
+  std::vector<double> totals, cloudPass;
+  for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
+    renderer.drawFrame(recorder, target, scene.camera, frame / 60.0);
+    recorder.finish();
+    if (frame < options.warmup) continue;
+    double total = 0.0;
+    for (const engine::ScopeTime& pass : recorder.lastTimings()) {
+      total += pass.milliseconds;
+      if (pass.name == "clouds") cloudPass.push_back(pass.milliseconds);
+    }
+    totals.push_back(total);
+    for (const vkclouds::PassTime& kind : renderer.clouds().lastFrameTimes()) {
+      run.kindMs[kind.name] += kind.milliseconds / options.frames;
+      run.passesPerFrame += static_cast<double>(kind.count) / options.frames;
+    }
+    const vkclouds::FrameStats stats = renderer.clouds().lastFrameStats();
+    run.stepsPerFrame += static_cast<double>(stats.caSteps) / options.frames;
+    run.lightsPerFrame += static_cast<double>(stats.lightUpdates) / options.frames;
+    run.deferredPerFrame += static_cast<double>(stats.deferred) / options.frames;
+    run.culledPerFrame += static_cast<double>(stats.culled) / options.frames;
+  }
+  double askedPerFrame = 0.0;
+  for (const vkclouds::CloudDesc& c : scene.clouds)
+    if (!c.isStatic && c.simulation.dynamics) askedPerFrame += c.simulation.stepsPerSecond / 60.0;
+  run.stepRate = askedPerFrame > 0.0 ? run.stepsPerFrame / askedPerFrame : 1.0;
+  run.frameMs = median(totals);
+  run.minMs = *std::min_element(totals.begin(), totals.end());
+  run.maxMs = *std::max_element(totals.begin(), totals.end());
+  run.cloudsMs = median(cloudPass);
+  run.deviceBytes = renderer.clouds().memory().deviceBytes;
+  return run;
+}
+
+std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBenchOptions& options) {
+  const vkclouds::Quality quality = presetNamed(options.quality);
+  std::vector<FieldRun> runs;
+  std::printf("\nLarge scenes at %ux%u, quality %s, 60 Hz frames over %d frames (after %d): GPU ms per frame\n",
+              options.width, options.height, options.quality.c_str(), options.frames, options.warmup);
+  std::printf("%-20s %6s %5s %8s %15s %6s %8s %7s %6s %5s %7s %8s %8s %9s %7s\n", "scene", "clouds", "grid", "median",
+              "range", "worst", "clouds", "passes", "steps", "rate", "lights", "deferred", "MB", "MB/cloud", "x first");
+  auto print = [&](const FieldRun& r) {
+    const double mb = static_cast<double>(r.deviceBytes) / (1 << 20);
+    std::printf("%-20s %6u %5u %8.2f %7.2f-%-7.2f %6.2f %8.2f %7.1f %6.2f %5.2f %7.2f %8.1f %8.1f %9.3f %7.2f\n",
+                r.name.c_str(), r.clouds, r.grid, r.frameMs, r.minMs, r.maxMs, r.maxMs / r.frameMs, r.cloudsMs,
+                r.passesPerFrame, r.stepsPerFrame, r.stepRate, r.lightsPerFrame, r.deferredPerFrame, mb, mb / r.clouds,
+                r.frameMs / runs.front().frameMs);
+    std::fflush(stdout);
+  };
+  for (uint32_t count : options.counts) {
+    runs.push_back(benchmarkScene(context, "equal coverage", equalCoverageScene(count, quality), options));
+    print(runs.back());
+  }
+  if (!options.scene.empty()) {
+    sky_scene::SceneSettings scene;
+    scene.terrain = engine::executableDirectory() / "terrain.glb";
+    scene.clouds = {sky_scene::defaultCloud()};
+    sky_scene::applySceneFile(options.scene, scene);
+    scene.quality = quality;
+    runs.push_back(benchmarkScene(context, options.scene.filename().string(), scene, options));
+    print(runs.back());
+  }
+  std::printf("median: of the frames' summed GPU passes; worst: slowest frame / median; clouds: the module's whole pass;\n"
+              "passes, steps, lights, deferred: the module's per frame (mean); rate: steps run / steps the clouds'\n"
+              "rates ask for; x first: median against the first row\n");
+  return runs;
+}
+
+nlohmann::json fieldJson(const std::vector<FieldRun>& runs) {
+  nlohmann::json json = nlohmann::json::array();
+  for (const FieldRun& r : runs)
+    json.push_back({{"scene", r.name}, {"clouds", r.clouds}, {"grid", r.grid}, {"frame_ms", r.frameMs},
+                    {"min_frame_ms", r.minMs}, {"max_frame_ms", r.maxMs}, {"worst_over_median", r.maxMs / r.frameMs},
+                    {"clouds_pass_ms", r.cloudsMs}, {"module_passes_per_frame", r.passesPerFrame},
+                    {"ca_steps_per_frame", r.stepsPerFrame}, {"step_rate", r.stepRate},
+                    {"light_updates_per_frame", r.lightsPerFrame},
+                    {"deferred_per_frame", r.deferredPerFrame}, {"culled_per_frame", r.culledPerFrame},
+                    {"pass_kinds_ms", r.kindMs}, {"device_bytes", r.deviceBytes},
+                    {"device_bytes_per_cloud", r.deviceBytes / std::max(1u, r.clouds)},
+                    {"over_first", r.frameMs / runs.front().frameMs}});
+  return json;
+}
+
+}  // namespace bench

@@ -1,0 +1,52 @@
+#pragma once
+// Large scenes: the whole sky-scene frame with N clouds at equal covered
+// pixels (the single default cloud's box split into an s x s wall of boxes,
+// N = s^2, each with 1/N of its cells), and a scene file's sky (the Fig. 9
+// field). 60 Hz frames, each cloud at its own steps per second; per frame the
+// GPU time, the clouds' share, the module's passes by kind, the work the
+// scheduler ran and the memory held.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/gpu/context.h"
+#include "samples/sky_scene/sky_renderer.h"
+
+namespace bench {
+
+struct FieldBenchOptions {
+  uint32_t width = 640, height = 360;
+  std::string quality = "medium";
+  int warmup = 10, frames = 120;
+  std::vector<uint32_t> counts = {1, 16, 64, 256, 1024};  // perfect squares
+  std::filesystem::path scene;  // a scene file measured after the walls; empty: none
+};
+
+struct FieldRun {
+  std::string name;
+  uint32_t clouds = 0;
+  uint32_t grid = 0;  // cells along a cloud's longest side (the largest, for a scene file)
+  double frameMs = 0.0, minMs = 0.0, maxMs = 0.0;  // median, fastest and slowest frame (summed GPU passes)
+  double cloudsMs = 0.0;                           // median of the clouds pass (all the module's work)
+  double passesPerFrame = 0.0;                     // the module's passes, mean
+  double stepsPerFrame = 0.0, lightsPerFrame = 0.0, deferredPerFrame = 0.0, culledPerFrame = 0.0;
+  double stepRate = 0.0;  // CA steps run against the steps the clouds' rates ask for (1: none deferred)
+  std::map<std::string, double> kindMs;            // the module's pass kinds, mean ms a frame
+  uint64_t deviceBytes = 0;                        // the module's device memory at the end
+};
+
+// The sky scene's default camera looking at N clouds (N a perfect square) with
+// the default cloud's total box and cells.
+sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Quality& quality);
+
+FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, const sky_scene::SceneSettings& scene,
+                        const FieldBenchOptions& options);
+
+// Every run of `options`, printed as a table (ratios against the first run) and returned.
+std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBenchOptions& options);
+nlohmann::json fieldJson(const std::vector<FieldRun>& runs);
+
+}  // namespace bench
