@@ -31,8 +31,9 @@ enum class Access : uint8_t {
   // buffer): the attachment's layout and stages without the graph beginning
   // rendering. Declared with write().
   ColorAttachmentByPass,
+  VertexSampled,  // an image sampled in a vertex shader (and the fragment shader after it)
 };
-inline constexpr uint32_t kAccessCount = 15;
+inline constexpr uint32_t kAccessCount = 16;
 
 struct AccessInfo {
   const char* name;

@@ -3,6 +3,8 @@
 #include <cstddef>
 
 #include "engine/gpu/descriptors.h"
+#include "engine/gpu/sampler.h"
+#include "engine/gpu/transfer.h"
 #include "engine/passes/engine_shaders.h"
 #include "engine/passes/sky_background.h"
 #include "engine/scene/gpu_mesh.h"
@@ -37,7 +39,17 @@ GraphicsPipelineDesc terrainPipeline(VkCullModeFlags cullMode) {
 
 // lavapipe is triangle-bound: culling drops the fifth of a heightfield that faces away.
 TerrainPass::TerrainPass(GpuContext& context)
-    : singleSided_(context, terrainPipeline(VK_CULL_MODE_BACK_BIT)), doubleSided_(context, terrainPipeline(VK_CULL_MODE_NONE)) {}
+    : singleSided_(context, terrainPipeline(VK_CULL_MODE_BACK_BIT)),
+      doubleSided_(context, terrainPipeline(VK_CULL_MODE_NONE)),
+      fullSun_(context, ImageDesc::image2D(1, 1, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT),
+               "full sun"),
+      visibilitySampler_(createSampler(context,
+                                       {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER,
+                                        0.0f, VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE},
+                                       "sun visibility")) {
+  const std::byte white[] = {std::byte{255}};
+  uploadToImage(context, fullSun_, white, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+}
 
 const Pipeline& TerrainPass::pipelineFor(const Material& material) const {
   const uint32_t textured = material.baseColorTexture >= 0 ? 1u : 0u;
@@ -58,19 +70,21 @@ TerrainPass::Output TerrainPass::add(RenderGraph& graph, const Frame& frame) con
   return graph.addPass<Output>(
       "terrain and sky",
       [&](PassBuilder& b, Output& out) {
+        if (frame.sunVisibility.valid()) b.read(frame.sunVisibility, Access::VertexSampled);
         out.color = b.colorAttachment(b.createImage("hdr", ImageDesc::image2D(extent.width, extent.height, kHdrFormat)),
                                       LoadOp::Clear);
         out.depth = b.depthAttachment(b.createImage("depth", ImageDesc::image2D(extent.width, extent.height, kDepthFormat)),
                                       LoadOp::Clear, 0.0f);
       },
-      [this, mesh = frame.mesh, uniforms = frame.uniforms, sky = frame.sky, drawOrder = std::move(drawOrder)](
-          const PassResources&, const Output&, VkCommandBuffer cmd) {
-        if (!drawOrder.empty()) drawMesh(cmd, *mesh, uniforms, drawOrder);
+      [this, mesh = frame.mesh, uniforms = frame.uniforms, sky = frame.sky, visibility = frame.sunVisibility,
+       drawOrder = std::move(drawOrder)](const PassResources& r, const Output&, VkCommandBuffer cmd) {
+        const VkImageView sunVisibility = visibility.valid() ? r.view(visibility) : fullSun_.view();
+        if (!drawOrder.empty()) drawMesh(cmd, *mesh, uniforms, sunVisibility, drawOrder);
         if (sky != nullptr) sky->draw(cmd, uniforms);
       });
 }
 
-void TerrainPass::drawMesh(VkCommandBuffer cmd, const GpuMesh& mesh, VkBuffer uniforms,
+void TerrainPass::drawMesh(VkCommandBuffer cmd, const GpuMesh& mesh, VkBuffer uniforms, VkImageView sunVisibility,
                            const std::vector<uint32_t>& drawOrder) const {
   const VkDeviceSize offset = 0;
   const VkBuffer vertices = mesh.vertexBuffer();
@@ -83,7 +97,11 @@ void TerrainPass::drawMesh(VkCommandBuffer cmd, const GpuMesh& mesh, VkBuffer un
     if (&material != bound) {  // terrain chunks share one material: bind it once
       const Pipeline& pipeline = pipelineFor(material);
       pipeline.bind(cmd);
-      DescriptorWriter(pipeline).buffer(0, uniforms).image(1, mesh.textureView(material), mesh.sampler()).push(cmd);
+      DescriptorWriter(pipeline)
+          .buffer(0, uniforms)
+          .image(1, mesh.textureView(material), mesh.sampler())
+          .image(2, sunVisibility, visibilitySampler_.get())
+          .push(cmd);
       pipeline.push(cmd, shared::TerrainPush{material.baseColorFactor});
       bound = &material;
     }

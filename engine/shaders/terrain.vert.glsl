@@ -3,6 +3,8 @@
 #include "shared/engine_interface.h"
 
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
+// The share of the sun's light that reaches the ground (1 outside the map: clamp to a white border).
+layout(set = 0, binding = 2) uniform sampler2D sunVisibility;
 #include "sky_model.glsl"
 
 layout(location = 0) in vec3 position;
@@ -18,18 +20,21 @@ layout(location = 1) out vec3 outLitBack;
 layout(location = 2) out vec2 outUv;
 layout(location = 3) out vec4 outHaze;  // rgb: haze colour, a: haze amount
 
-// Lambert from the sun plus a hemispherical ambient from the sky, for unit normal n.
-vec3 lighting(vec3 n) {
+// Lambert from the sun (times its visibility) plus a hemispherical ambient from the sky, for unit normal n.
+vec3 lighting(vec3 n, float visibility) {
   vec3 sun = frame.sunDirection.xyz;
-  float lambert = max(dot(n, sun), 0.0) * smoothstep(-0.05, 0.05, sun.y);
+  float lambert = max(dot(n, sun), 0.0) * smoothstep(-0.05, 0.05, sun.y) * visibility;
   vec3 ambient = mix(frame.skyHorizon.rgb * 0.4, frame.skyZenith.rgb, 0.5 + 0.5 * n.y);
   return frame.sunRadiance.rgb * lambert + ambient;
 }
 
 void main() {
   vec3 n = normalize(normal);
-  outLitFront = color.rgb * lighting(n);
-  outLitBack = color.rgb * lighting(-n);
+  // Per vertex, like the rest of the light: cloud shadows are far wider than the terrain's cells.
+  float visibility = 1.0;
+  if (frame.sunShadow.x != 0.0) visibility = textureLod(sunVisibility, (frame.sunShadowMatrix * vec4(position, 1.0)).xy, 0.0).r;
+  outLitFront = color.rgb * lighting(n, visibility);
+  outLitBack = color.rgb * lighting(-n, visibility);
   outUv = uv;
   // Aerial perspective varies slowly across a triangle: evaluated per vertex.
   vec3 toVertex = position - frame.cameraPosition.xyz;

@@ -17,6 +17,7 @@ add_library(clouds STATIC
   render/cloud_march_pass.cpp
   render/cloud_quality.cpp
   render/cloud_schedule.cpp
+  render/cloud_shadow_map.cpp
   render/cloud_upsample.cpp
   render/cloud_view.cpp
   render/raymarch_cpu.cpp
@@ -52,7 +53,9 @@ add_library(vkclouds_impl STATIC
   api/context_impl.cpp
   api/conversion.cpp
   api/device_requirements.cpp
+  api/frame_work.cpp
   api/host_targets.cpp
+  api/shadows.cpp
 )
 target_include_directories(vkclouds_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vkclouds_impl PUBLIC clouds)

@@ -98,4 +98,18 @@ engine::ImageHandle addCloudsPass(engine::RenderGraph& graph, vkclouds::Context&
       }).hdr;
 }
 
+engine::ImageHandle importShadowMap(engine::RenderGraph& graph, const vkclouds::ShadowMap& map, engine::ResourceState& state) {
+  // The module's last barrier made it visible to these stages' sampled reads: the graph adds none before the terrain.
+  state = {};
+  state.layout = map.layout;
+  state.visibleStages = map.stages;
+  state.visibleAccesses = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+  engine::ImportedImage imported;
+  imported.image = map.image;
+  imported.view = map.view;
+  imported.desc = engine::ImageDesc::image2D(map.size, map.size, map.format, VK_IMAGE_USAGE_SAMPLED_BIT);
+  imported.state = &state;
+  return graph.importImage("cloud shadow map", imported);
+}
+
 }  // namespace sky_scene

@@ -25,4 +25,8 @@ vkclouds::View viewOf(const engine::Camera& camera, const engine::Environment& e
                                                 engine::ImageHandle hdr, engine::ImageHandle depth,
                                                 const vkclouds::View& view);
 
+// The module's shadow map (recorded into this frame's command buffer before the graph runs) as an image of the
+// graph, readable by the terrain's shaders; `state` lives as long as the graph.
+engine::ImageHandle importShadowMap(engine::RenderGraph& graph, const vkclouds::ShadowMap& map, engine::ResourceState& state);
+
 }  // namespace sky_scene

@@ -36,9 +36,9 @@ namespace {
 
 struct CloudFlags {
   std::optional<std::string> quality;
-  std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget;
-  std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp;
-  bool noJitter = false, noClouds = false;
+  std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance;
+  std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize;
+  bool noJitter = false, noClouds = false, noShadows = false;
   std::vector<std::filesystem::path> cloudFiles;
   std::filesystem::path density;
 };
@@ -56,6 +56,9 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
       ->check(CLI::IsMember({"1", "0.5"}));
   app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(CLI::Range(0.0, 1.0));
   app.add_flag("--no-jitter", f.noJitter, "no jittered ray start (bands instead of noise)");
+  app.add_flag("--no-cloud-shadows", f.noShadows, "the clouds cast no shadow on the terrain");
+  app.add_option("--shadow-map-size", f.shadowMapSize, "cloud shadow map texels a side")->check(CLI::Range(16u, 8192u));
+  app.add_option("--shadow-distance", f.shadowDistance, "metres the cloud shadow map covers a side")->check(CLI::Range(100.0, 1e6));
   app.add_option("--max-distance", f.maxDistance, "metres: farther clouds are not drawn, lit or stepped")
       ->check(CLI::Range(1.0, 1e7));
   app.add_option("--update-budget", f.updateBudget, "estimated GPU ms a frame for CA steps and light updates (0: no limit)")
@@ -92,6 +95,9 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.maxDistance) q.maxDistance = *f.maxDistance;
   if (f.updateBudget) q.updateBudgetMs = *f.updateBudget;
   if (f.catchUp) q.catchUpSteps = *f.catchUp;
+  if (f.shadowMapSize) q.shadowMapSize = *f.shadowMapSize;
+  if (f.shadowDistance) q.shadowDistance = *f.shadowDistance;
+  if (f.noShadows) scene.cloudShadows = false;
   if (!f.cloudFiles.empty()) {
     scene.clouds.clear();
     for (const auto& file : f.cloudFiles) {

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include <glm/gtc/packing.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "engine/gpu/context.h"
 #include "engine/passes/readback_pass.h"
@@ -42,20 +43,30 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
                             double seconds, FrameCapture* capture) {
   if (!target.acquire()) return false;
   VkCommandBuffer cmd = recorder.begin();  // waits for the previous frame: uniforms are free to rewrite
-  const engine::shared::FrameUniforms frame =
+  engine::shared::FrameUniforms frame =
       engine::makeFrameUniforms(camera, settings_.environment, target.extent(), seconds, frames_);
-  uniforms_.write(frame);
+  const vkclouds::View view = viewOf(camera, settings_.environment, target.extent(), frames_);
+  const bool clouds = clouds_->cloudCount() > 0;
+  if (clouds) throwOnError(clouds_->update(seconds));
 
   engine::RenderGraph graph;
   const engine::ImageHandle output = target.importOutput(graph);
-  const engine::TerrainPass::Output scene =
-      terrain_.add(graph, {target.extent(), terrainMesh_.get(), uniforms_.get(),
-                           engine::viewPointOf(camera, {target.extent().width, target.extent().height}, settings_.terrainDetail), &sky_});
-  engine::ImageHandle hdr = scene.color;
-  if (clouds_->cloudCount() > 0) {
-    throwOnError(clouds_->update(seconds));
-    hdr = addCloudsPass(graph, *clouds_, hdr, scene.depth, viewOf(camera, settings_.environment, target.extent(), frames_));
+  engine::ResourceState shadowState;
+  engine::ImageHandle sunVisibility;
+  if (clouds && settings_.cloudShadows) {  // recorded first: the terrain samples it
+    vkclouds::ShadowMap map;
+    throwOnError(clouds_->recordShadows(cmd, view, map));
+    sunVisibility = importShadowMap(graph, map, shadowState);
+    frame.sunShadowMatrix = glm::make_mat4(map.worldToMap);
+    frame.sunShadow = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
   }
+  uniforms_.write(frame);
+  const engine::TerrainPass::Output scene = terrain_.add(
+      graph, {target.extent(), terrainMesh_.get(), uniforms_.get(),
+              engine::viewPointOf(camera, {target.extent().width, target.extent().height}, settings_.terrainDetail), &sky_,
+              sunVisibility});
+  engine::ImageHandle hdr = scene.color;
+  if (clouds) hdr = addCloudsPass(graph, *clouds_, hdr, scene.depth, view);
   const bool captureHdr = capture && capture->hdr;
   const VkExtent2D extent = target.extent();
   if (captureHdr) {

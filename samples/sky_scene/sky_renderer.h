@@ -22,6 +22,7 @@ struct SceneSettings {
   engine::TonemapSettings tonemap;
   std::filesystem::path terrain;  // empty: no terrain
   float terrainDetail = 1.0f;     // scales the screen coverage that picks the terrain's levels of detail
+  bool cloudShadows = true;       // the clouds' shadow map darkens the terrain's sunlight
   std::vector<vkclouds::CloudDesc> clouds;
   vkclouds::Quality quality = vkclouds::qualityPreset(vkclouds::QualityPreset::Medium);
 };

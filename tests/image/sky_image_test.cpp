@@ -1,6 +1,7 @@
 // Tier 3: the sky scene rendered headless on lavapipe against golden images.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include <stb/stb_image_write.h>
@@ -149,6 +150,30 @@ TEST_F(SkyImageTest, CloudAtFullResolutionTowardsTheSun) {
   settings.environment.sunElevationDegrees = 20.0f;
   const std::string problem = testing::checkGolden("cloud_towards_sun", render(settings, {160, 90}, 15, 0.1));  // frame 15: steps after the warm-up, blended
   EXPECT_TRUE(problem.empty()) << problem;
+}
+
+// The terrain's sunlight passes through the cloud's shadow map: under the cloud (towards the sun, where its
+// shadow falls on the near ground) the terrain is darker; nothing is brighter and the sky does not change.
+TEST_F(SkyImageTest, TheCloudShadowsTheTerrainOnlyWhereItsShadowFalls) {
+  sky_scene::SceneSettings settings = cloudScene("medium");
+  settings.environment.sunAzimuthDegrees = 15.0f;
+  settings.environment.sunElevationDegrees = 20.0f;
+  const VkExtent2D extent{160, 90};
+  const Rgba8Image shadowed = render(settings, extent);
+  settings.cloudShadows = false;
+  const Rgba8Image sunlit = render(settings, extent);
+  int darker = 0, brighter = 0;
+  for (std::size_t p = 0; p < std::size_t{extent.width} * extent.height; ++p) {
+    int difference = 0;
+    for (int c = 0; c < 3; ++c) difference += int(shadowed.pixels[p * 4 + c]) - int(sunlit.pixels[p * 4 + c]);
+    darker += difference < -15;
+    brighter += difference > 3;
+  }
+  std::printf("cloud shadow: %d of %u pixels darker, %d brighter\n", darker, extent.width * extent.height, brighter);
+  EXPECT_GT(darker, 500) << "the cloud's shadow darkens a good part of the near terrain";
+  EXPECT_EQ(brighter, 0);
+  for (std::size_t p = 0; p < 30u * extent.width * 4; ++p)  // the top third is sky and cloud: no shadow there
+    ASSERT_EQ(shadowed.pixels[p], sunlit.pixels[p]) << "byte " << p;
 }
 
 TEST_F(SkyImageTest, SameSeedSameCloudImageBitForBit) {

@@ -19,6 +19,11 @@ struct FrameUniforms {
   vec4 viewport;         // width, height, 1/width, 1/height (of the HDR target)
   vec4 fog;              // x: aerial-perspective density per metre, y: its height falloff per metre
   vec4 time;             // x: seconds, y: frame index
+  // The sun's visibility map (what a module such as the clouds casts on the
+  // ground): world (x, y, z, 1) to map (u, v); sunShadow.x is 1 when the map
+  // is sampled, 0 when every point sees the sun.
+  mat4 sunShadowMatrix;
+  vec4 sunShadow;
 };
 
 // Terrain: per material (whether it is double-sided or textured are specialization constants).

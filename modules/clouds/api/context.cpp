@@ -3,9 +3,13 @@
 // message callback as well as returning them.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "engine/core/input_error.h"
+#include <glm/gtc/packing.hpp>
+
+#include "engine/gpu/transfer.h"
 #include "engine/gpu/vk_check.h"
 #include "modules/clouds/api/api_errors.h"
 #include "modules/clouds/api/context_impl.h"
@@ -112,6 +116,11 @@ Error Context::record(VkCommandBuffer commandBuffer, const View& view, const Tar
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::record", [&] { impl_->record(commandBuffer, view, targets); }));
 }
 
+Error Context::recordShadows(VkCommandBuffer commandBuffer, const View& view, ShadowMap& map) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::recordShadows",
+                                               [&] { impl_->recordShadows(commandBuffer, view, map); }));
+}
+
 MemoryReport Context::memory() const {
   const engine::MemoryAllocator& memory = impl_->gpu->memory();
   return {memory.usedBytes(), memory.allocationCount()};
@@ -126,6 +135,22 @@ Error Context::cloudStatus(CloudId id, CloudStatus& status) const {
     const clouds::api::CloudEntry& entry = impl_->cloud(id, "cloudStatus");
     status = {entry.culled, entry.instance->steps(), entry.instance->lightUpdates(),
               std::max(entry.stepsWaited, entry.lightWaited)};
+  }));
+}
+
+Error Context::readShadowMap(std::vector<float>& values, uint32_t& size) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::readShadowMap", [&] {
+    const clouds::api::FrameSlot* slot = impl_->lastShadowSlot;
+    if (slot == nullptr || !slot->shadow) throw clouds::api::UsageError("readShadowMap: no shadow map was recorded");
+    VK_CHECK(impl_->gpu->vk().QueueWaitIdle(impl_->gpu->queue()));
+    const std::vector<std::byte> bytes = engine::readImage(*impl_->gpu, *slot->shadow, slot->shadowState.layout);
+    size = slot->shadow->desc().extent.width;
+    values.resize(bytes.size() / 2);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      uint16_t half;
+      std::memcpy(&half, bytes.data() + 2 * i, 2);
+      values[i] = glm::unpackHalf1x16(half);
+    }
   }));
 }
 

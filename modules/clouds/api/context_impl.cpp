@@ -60,6 +60,7 @@ Context::Impl::Impl(const ContextDesc& contextDesc, const clouds::CloudQuality& 
                                                                     host.queueFamily, host.queue, host.getInstanceProcAddr,
                                                                     host.debugUtilsEnabled, pushDescriptors, host.allocator});
   renderer = std::make_unique<clouds::CloudsRenderer>(*gpu);
+  shadows = std::make_unique<clouds::CloudShadowPass>(*gpu);
   for (uint32_t i = 0; i < desc.framesInFlight; ++i) slots.push_back(std::make_unique<clouds::api::FrameSlot>(*gpu));
 }
 
@@ -88,76 +89,33 @@ std::shared_ptr<clouds::CloudInstance> Context::Impl::makeCloud(const CloudDesc&
                                                  "cloud " + std::to_string(id), phase);
 }
 
-std::vector<clouds::CloudFrame> Context::Impl::addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view,
-                                                              VkExtent2D extent) {
-  struct Visible {
-    clouds::api::CloudEntry* entry;
-    double seconds;  // the cloud's own clock
-  };
-  std::vector<Visible> visible;
-  std::vector<clouds::WorkDemand> demands;
-  const glm::mat4 viewProjection = view.viewProjection();
-  lastStats = {};
-  lastStats.clouds = static_cast<uint32_t>(cloudsById.size());
-  for (auto& [id, entry] : cloudsById) {
-    const double cloudSeconds = std::max(0.0, seconds - entry.addedAt);
-    const glm::dvec3 boxMin = entry.instance->boxMin(cloudSeconds), boxSize = entry.instance->boxSize();
-    entry.culled = !clouds::boxInView(viewProjection, view.cameraPosition, boxMin, boxSize, quality.maxDistance);
-    if (entry.culled) {
-      ++lastStats.culled;  // its simulation pauses: the clock's steps it misses are forgotten beyond catchUpSteps
-      continue;
-    }
-    clouds::WorkDemand demand = entry.instance->demand(cloudSeconds, view.sunDirection, quality.catchUpSteps);
-    const VkRect2D rect = clouds::projectedRect(viewProjection, boxMin, boxSize, extent);
-    const double pixels = static_cast<double>(rect.extent.width) * rect.extent.height;
-    demand.priority = clouds::workPriority(pixels, entry.stepsWaited);
-    demand.lightPriority = clouds::workPriority(pixels, entry.lightWaited);
-    visible.push_back({&entry, cloudSeconds});
-    demands.push_back(demand);
-  }
-  const std::vector<clouds::WorkGrant> grants = clouds::grantWork(demands, quality.updateBudgetMs);
-  std::vector<clouds::CloudFrame> frames;
-  for (std::size_t i = 0; i < visible.size(); ++i) {
-    clouds::CloudInstance& cloud = *visible[i].entry->instance;
-    const uint64_t stepsBefore = cloud.steps(), lightsBefore = cloud.lightUpdates();
-    frames.push_back(cloud.addPasses(graph, visible[i].seconds, view.sunDirection, grants[i], quality.catchUpSteps));
-    const auto steps = static_cast<uint32_t>(cloud.steps() - stepsBefore);
-    const auto lights = static_cast<uint32_t>(cloud.lightUpdates() - lightsBefore);
-    // Deferred: due work left for later. Waiting (what raises an item's priority): due and none of it ran.
-    clouds::api::CloudEntry& entry = *visible[i].entry;
-    entry.stepsWaited = demands[i].steps > 0 && steps == 0 ? entry.stepsWaited + 1 : 0;
-    entry.lightWaited = demands[i].light && lights == 0 ? entry.lightWaited + 1 : 0;
-    lastStats.deferred += grants[i].steps < demands[i].steps || (demands[i].light && lights == 0);
-    lastStats.caSteps += steps;
-    lastStats.lightUpdates += lights;
-    lastStats.estimatedUpdateMs += steps * demands[i].stepMs + lights * demands[i].lightMs;
-  }
-  return frames;
+clouds::api::FrameSlot& Context::Impl::beginFrame(VkCommandBuffer cmd) {
+  const auto slotIndex = static_cast<uint32_t>(recordedFrames % slots.size());
+  clouds::api::FrameSlot& slot = *slots[slotIndex];
+  if (begunFrame == recordedFrames) return slot;
+  begunFrame = recordedFrames;
+  // Descriptor sets of this slot's last frame (without push descriptors) are free again: that frame finished.
+  gpu->descriptorArena().reset(slotIndex);
+  gpu->descriptorArena().select(slotIndex);
+  // The host waited for this slot's previous frame before reusing it (framesInFlight), so its timestamps are ready.
+  if (slot.timed) lastTimes = clouds::api::passTimesByKind(slot.timer.collect());
+  slot.timer.reset(cmd);
+  slot.timed = slot.timer.supported();
+  return slot;
 }
 
 void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Targets& targets) {
   if (cmd == VK_NULL_HANDLE) throw engine::InputError("the command buffer is null");
   const clouds::CloudView view = clouds::api::toModule(publicView);
   clouds::api::checkTargets(*gpu, targets);
-  const auto slotIndex = static_cast<uint32_t>(recordedFrames % slots.size());
-  clouds::api::FrameSlot& slot = *slots[slotIndex];
-  // Descriptor sets of this slot's last frame (without push descriptors) are free again: that frame finished.
-  gpu->descriptorArena().reset(slotIndex);
-  gpu->descriptorArena().select(slotIndex);
-
-  // The host waited for this slot's previous frame before reusing it (framesInFlight), so its timestamps are ready.
-  if (slot.timed) {
-    lastTimes = clouds::api::passTimesByKind(slot.timer.collect());
-  }
-  slot.timer.reset(cmd);
-  slot.timed = slot.timer.supported();
+  clouds::api::FrameSlot& slot = beginFrame(cmd);
   const clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view);
   std::memcpy(slot.viewUniforms.mapped(), &uniforms, sizeof(uniforms));
 
   engine::RenderGraph graph;
   engine::ResourceState colorState, depthState;
   const clouds::api::ImportedTargets imported = clouds::api::importTargets(graph, targets, colorState, depthState);
-  const std::vector<clouds::CloudFrame> frames = addCloudPasses(graph, view, {targets.color.width, targets.color.height});
+  const std::vector<clouds::CloudFrame> frames = addCloudPasses(graph, view);
   // The passes write the imported colour image, so the graph keeps them; its final barriers hand both targets back.
   renderer->add(graph, imported.color, imported.depth, frames, {slot.viewUniforms.get(), &slot.clusters, view, quality});
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});

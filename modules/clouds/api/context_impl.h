@@ -4,6 +4,7 @@
 // frames to finish before it is destroyed.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <memory>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "engine/gpu/gpu_timer.h"
 #include "engine/graph/transient_pool.h"
 #include "modules/clouds/render/cloud_instance.h"
+#include "modules/clouds/render/cloud_shadow_map.h"
 #include "modules/clouds/render/clouds_renderer.h"
 #include "vkclouds/context.h"
 
@@ -41,6 +43,8 @@ struct FrameSlot {
   clouds::ClusterBlocks clusters;
   engine::GpuTimer timer;
   bool timed = false;  // the timer holds a recorded frame's scopes
+  std::unique_ptr<engine::Image> shadow;  // made at the first recordShadows, again when the size changes
+  engine::ResourceState shadowState;
 };
 
 struct CloudEntry {
@@ -62,19 +66,28 @@ struct vkclouds::Context::Impl {
   clouds::api::CloudEntry& cloud(CloudId id, const char* what);
   std::shared_ptr<clouds::CloudInstance> makeCloud(const CloudDesc& desc, uint64_t id);
   void record(VkCommandBuffer cmd, const View& view, const Targets& targets);
-  // This frame's passes of every cloud the view needs, within the update budget.
-  std::vector<clouds::CloudFrame> addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view, VkExtent2D extent);
+  void recordShadows(VkCommandBuffer cmd, const View& view, ShadowMap& map);
+  // The slot of the frame being recorded, made ready once a frame (by recordShadows or record, whichever is first):
+  // the timestamps of its last frame collected, its descriptor sets freed, its timer reset.
+  clouds::api::FrameSlot& beginFrame(VkCommandBuffer cmd);
+  // What the march samples of every cloud the view needs; the first call of a frame also adds the frame's CA
+  // steps and light updates within the update budget (frame_work.cpp).
+  std::vector<clouds::CloudFrame> addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view);
   void message(Severity severity, const std::string& text) const;
 
   ContextDesc desc;
   std::unique_ptr<engine::GpuContext> gpu;
   clouds::CloudQuality quality;
   std::unique_ptr<clouds::CloudsRenderer> renderer;
+  std::unique_ptr<clouds::CloudShadowPass> shadows;
   std::map<uint64_t, clouds::api::CloudEntry> cloudsById;
   uint64_t nextId = 1;
   std::vector<std::unique_ptr<clouds::api::FrameSlot>> slots;
   clouds::api::DeferredRelease retired;
   uint64_t recordedFrames = 0;
+  std::optional<uint64_t> begunFrame;  // the recordedFrames value beginFrame last prepared a slot for
+  std::optional<uint64_t> updatedFrame;  // the recordedFrames value addCloudPasses last ran the work for
+  const clouds::api::FrameSlot* lastShadowSlot = nullptr;
   double seconds = 0.0;
   std::vector<PassTime> lastTimes;
   FrameStats lastStats;

@@ -177,13 +177,16 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.maxDistance = q.maxDistance;
   quality.updateBudgetMs = q.updateBudgetMs;
   quality.catchUpSteps = q.catchUpSteps;
+  quality.shadowMapSize = q.shadowMapSize;
+  quality.shadowDistance = q.shadowDistance;
   if (validate) quality.validate();
   return quality;
 }
 
 vkclouds::Quality toPublic(const CloudQuality& q) {
   return {q.samplesPerVoxel, q.maxSteps, q.lightScale, q.lightUpdateInterval, q.densityRadius, q.renderScale, q.jitter,
-          q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps};
+          q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.shadowMapSize,
+          q.shadowDistance};
 }
 
 CloudView toModule(const vkclouds::View& v) {

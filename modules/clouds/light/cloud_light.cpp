@@ -39,8 +39,12 @@ bool CloudLight::needsUpdate(const Inputs& in) const {
   return (densityChangedSince_ || in.densityChanged) && in.seconds - last_->seconds >= settings_.updateInterval;
 }
 
+engine::ImageHandle CloudLight::importImage(engine::RenderGraph& graph) {
+  return graph.importImage(name_ + " light image", engine::importOf(image_, imageTracking_));
+}
+
 engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inputs& inputs, bool mayUpdate) {
-  const engine::ImageHandle image = graph.importImage(name_ + " light image", engine::importOf(image_, imageTracking_));
+  const engine::ImageHandle image = importImage(graph);
   const bool due = needsUpdate(inputs) && (mayUpdate || !lit());
   densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
   if (!due) return image;

@@ -40,6 +40,8 @@ class CloudLight {
   // Whether addPasses would sweep, given what changed since the last frame.
   bool needsUpdate(const Inputs& inputs) const;
   bool lit() const { return last_.has_value(); }
+  // The light image as the last sweep left it (valid to sample once lit()), with no pass added.
+  engine::ImageHandle importImage(engine::RenderGraph& graph);
   uint64_t sweeps() const { return sweeps_; }  // since creation
 
   const GridSize& size() const { return size_; }

@@ -19,6 +19,9 @@ struct CloudQuality {
   double maxDistance = 100000.0;  // metres: a cloud farther from the camera is not drawn, lit or stepped
   double updateBudgetMs = 4.0;    // estimated GPU ms a frame for all clouds' CA steps and light updates; 0: no limit
   unsigned catchUpSteps = 8;      // missed CA steps a cloud runs at most when back in view or behind its budget
+  // The shadow map (cloud_shadow_map.h), for hosts that ask for it.
+  unsigned shadowMapSize = 512;     // texels a side
+  double shadowDistance = 20000.0;  // metres a side, centred under the camera
 
   // "low", "medium" (the default), "high", "ultra"; throws engine::InputError otherwise.
   static CloudQuality preset(const std::string& name);

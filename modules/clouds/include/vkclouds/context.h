@@ -87,6 +87,20 @@ struct FrameStats {
   double estimatedUpdateMs = 0.0;  // the budget's cost model for the steps and light updates recorded
 };
 
+// The clouds' shadow on the ground (Context::recordShadows): a sun-space map
+// of the share of the sun's light that passes the clouds (1: no cloud).
+struct ShadowMap {
+  VkImage image = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+  VkFormat format = VK_FORMAT_UNDEFINED;  // one channel (R16_SFLOAT): sample .r
+  uint32_t size = 0;                      // texels a side
+  VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // SHADER_READ_ONLY_OPTIMAL once recorded
+  VkPipelineStageFlags2 stages = 0;  // the shader reads it was made visible to: vertex and fragment shaders
+  // Column-major: world (x, y, z, 1) to (u, v, 0, 1), u and v in [0, 1] across the map;
+  // sample with a linear filter and a white border (outside the map: no shadow).
+  float worldToMap[16] = {};
+};
+
 // One cloud's state (Context::cloudStatus).
 struct CloudStatus {
   bool culled = false;        // in the last record(): outside the view or too far
@@ -133,6 +147,12 @@ class VKCLOUDS_API Context {
   // targets.color. Leaves every target in its layoutAfter. Submit it to the
   // queue of HostDevice, in the order of the record() calls.
   Error record(VkCommandBuffer commandBuffer, const View& view, const Targets& targets);
+  // Optional, before the host's passes that light the ground and before
+  // record(), in the same command buffer: draws the clouds' shadow map for
+  // this frame (Quality::shadowMapSize and shadowDistance) from their current
+  // light volumes and positions. The map belongs to the frame in flight; the
+  // host samples it in vertex or fragment shaders until it submits the frame.
+  Error recordShadows(VkCommandBuffer commandBuffer, const View& view, ShadowMap& map);
 
   MemoryReport memory() const;
   // GPU time of each of the module's passes in the last frame whose
@@ -143,6 +163,8 @@ class VKCLOUDS_API Context {
   Error cloudStatus(CloudId id, CloudStatus& status) const;
   // Tools: the cloud's light volume (x fastest) and its size; waits for the device to idle.
   Error readLightVolume(CloudId id, std::vector<float>& values, uint32_t size[3]);
+  // Tools: the last recorded shadow map (x fastest); waits for the device to idle.
+  Error readShadowMap(std::vector<float>& values, uint32_t& size);
 
   struct Impl;
 

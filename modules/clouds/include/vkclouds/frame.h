@@ -72,6 +72,9 @@ struct Quality {
   double maxDistance = 100000.0;  // metres
   double updateBudgetMs = 4.0;    // estimated GPU ms a frame (docs/large_scenes.md); 0: no limit
   uint32_t catchUpSteps = 8;      // missed CA steps a cloud runs at most when back in view or behind its budget
+  // The clouds' shadow on the ground (Context::recordShadows).
+  uint32_t shadowMapSize = 512;     // texels a side
+  double shadowDistance = 20000.0;  // metres a side, centred under the camera
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };

@@ -52,6 +52,19 @@ struct CloudDrawPush {
   uvec4 bricks;    // occupancy brick counts X, Y, Z, unused
 };
 
+// The clouds' shadow map: one draw a cloud into a sun-space map, each texel a
+// ray towards the sun; the cloud multiplies in the light its light volume has
+// where that ray leaves its box on the ground side.
+struct CloudShadowPush {
+  vec4 origin;   // xyz: the world point at the map's centre
+  vec4 axisU;    // xyz: world metres from the map's left edge to its right
+  vec4 axisV;    // xyz: from the top edge to the bottom
+  vec4 sun;      // xyz: unit direction towards the sun
+  vec4 boxMin;   // xyz world metres
+  vec4 boxSize;  // xyz metres
+  uvec4 size;    // xy: map texels
+};
+
 // Clouds whose boxes interpenetrate are marched together, sample by sample
 // (cloud_march_cluster.frag.glsl), up to this many in one draw.
 SHARED_CONST(uint, kMaxClusterClouds, 4u);

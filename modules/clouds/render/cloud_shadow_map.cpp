@@ -1,0 +1,115 @@
+#include "modules/clouds/render/cloud_shadow_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/gpu/context.h"
+#include "engine/gpu/descriptors.h"
+#include "engine/gpu/sampler.h"
+#include "modules/clouds/cloud_shaders.h"
+#include "modules/clouds/render/cloud_march_pass.h"
+#include "shared/cloud_render_interface.h"
+
+namespace clouds {
+
+ShadowMapFrame shadowMapFrame(const glm::dvec3& camera, const glm::dvec3& sun, double metres, uint32_t texels) {
+  // Axes across the map, perpendicular to the sun (any pair for a sun straight up).
+  const glm::dvec3 reference = std::abs(sun.y) < 0.999 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0);
+  const glm::dvec3 u = glm::normalize(glm::cross(reference, sun)), v = glm::cross(sun, u);
+  // Snapped to whole texels across the map: the texels stay put in the world as the camera moves.
+  const double texel = metres / texels;
+  const glm::dvec2 centre(std::round(glm::dot(camera, u) / texel) * texel, std::round(glm::dot(camera, v) / texel) * texel);
+  ShadowMapFrame frame;
+  frame.origin = centre.x * u + centre.y * v + glm::dot(camera, sun) * sun;
+  frame.axisU = u * metres;
+  frame.axisV = v * metres;
+  frame.texels = texels;
+  // u = (p - origin) . U / metres + 0.5, v likewise; GLM is column-major: m[column][row].
+  glm::dmat4 m(0.0);
+  for (int axis = 0; axis < 3; ++axis) {
+    m[axis][0] = u[axis] / metres;
+    m[axis][1] = v[axis] / metres;
+  }
+  m[3][0] = 0.5 - glm::dot(frame.origin, u) / metres;
+  m[3][1] = 0.5 - glm::dot(frame.origin, v) / metres;
+  m[3][3] = 1.0;
+  frame.worldToMap = m;
+  return frame;
+}
+
+namespace {
+
+engine::GraphicsPipelineDesc shadowPipeline() {
+  // dst *= alpha: the compositing blend with a black source.
+  return cloudCompositingPipeline("cloud shadow", cloudShader("cloud_shadow.frag"), sizeof(shared::CloudShadowPush),
+                                  CloudShadowPass::kFormat);
+}
+
+// The map texels the box's shadow falls on.
+VkRect2D footprint(const ShadowMapFrame& frame, const glm::dvec3& boxMin, const glm::dvec3& boxSize) {
+  glm::dvec2 lo(1e30), hi(-1e30);
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 p = boxMin + boxSize * glm::dvec3(corner & 1, (corner >> 1) & 1, corner >> 2);
+    const glm::dvec2 uv(frame.worldToMap * glm::dvec4(p, 1.0));
+    lo = glm::min(lo, uv);
+    hi = glm::max(hi, uv);
+  }
+  const double n = frame.texels;
+  const auto x0 = static_cast<int32_t>(std::clamp(std::floor(lo.x * n) - 1.0, 0.0, n));
+  const auto y0 = static_cast<int32_t>(std::clamp(std::floor(lo.y * n) - 1.0, 0.0, n));
+  const auto x1 = static_cast<int32_t>(std::clamp(std::ceil(hi.x * n) + 1.0, 0.0, n));
+  const auto y1 = static_cast<int32_t>(std::clamp(std::ceil(hi.y * n) + 1.0, 0.0, n));
+  return {{x0, y0}, {static_cast<uint32_t>(std::max(0, x1 - x0)), static_cast<uint32_t>(std::max(0, y1 - y0))}};
+}
+
+}  // namespace
+
+CloudShadowPass::CloudShadowPass(engine::GpuContext& context)
+    : context_(context),
+      pipeline_(engine::createGraphicsPipeline(context, shadowPipeline())),
+      lightSampler_(engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                                    VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f},
+                                          "cloud shadow light")) {}
+
+engine::ImageHandle CloudShadowPass::add(engine::RenderGraph& graph, engine::ImageHandle map,
+                                         const std::vector<ShadowCaster>& casters, const ShadowMapFrame& frame,
+                                         const glm::dvec3& sun) const {
+  struct Data {
+    engine::ImageHandle map;
+  };
+  struct Draw {
+    ShadowCaster caster;
+    VkRect2D scissor;
+  };
+  std::vector<Draw> draws;
+  for (const ShadowCaster& caster : casters) {
+    const VkRect2D scissor = footprint(frame, caster.boxMin, caster.boxSize);
+    if (scissor.extent.width > 0 && scissor.extent.height > 0) draws.push_back({caster, scissor});
+  }
+  return graph.addPass<Data>(
+      "cloud shadows",
+      [&](engine::PassBuilder& b, Data& d) {
+        for (const Draw& draw : draws) b.read(draw.caster.light, engine::Access::FragmentSampled);
+        d.map = b.colorAttachment(map, engine::LoadOp::Clear, VkClearColorValue{{1.0f, 1.0f, 1.0f, 1.0f}});
+      },
+      [this, draws, frame, sun](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
+        if (draws.empty()) return;
+        pipeline_.bind(cmd);
+        shared::CloudShadowPush push{};
+        push.origin = glm::vec4(glm::vec3(frame.origin), 0.0f);
+        push.axisU = glm::vec4(glm::vec3(frame.axisU), 0.0f);
+        push.axisV = glm::vec4(glm::vec3(frame.axisV), 0.0f);
+        push.sun = glm::vec4(glm::vec3(sun), 0.0f);
+        push.size = glm::uvec4(frame.texels, frame.texels, 0u, 0u);
+        for (const Draw& draw : draws) {
+          context_.vk().CmdSetScissor(cmd, 0, 1, &draw.scissor);
+          engine::DescriptorWriter(pipeline_).image(0, r.view(draw.caster.light), lightSampler_.get()).push(cmd);
+          push.boxMin = glm::vec4(glm::vec3(draw.caster.boxMin), 0.0f);
+          push.boxSize = glm::vec4(glm::vec3(draw.caster.boxSize), 0.0f);
+          pipeline_.push(cmd, push);
+          context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
+        }
+      }).map;
+}
+
+}  // namespace clouds
