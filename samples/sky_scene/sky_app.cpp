@@ -76,16 +76,31 @@ void writeRaw(const std::filesystem::path& file, VkExtent2D extent, const std::v
   std::cout << "wrote " << file.string() << " (linear HDR, float32 " << extent.height << "x" << extent.width << "x4)\n";
 }
 
+// What the module culled, ran and deferred in the last frame, and the clouds' levels of detail.
+void printCloudWork(const SkyRenderer& renderer) {
+  const vkclouds::FrameStats s = renderer.clouds().lastFrameStats();
+  if (s.clouds == 0) return;
+  double finest = 0.0, coarsest = 1.0;
+  for (const vkclouds::CloudId id : renderer.cloudIds()) {
+    vkclouds::CloudStatus status;
+    throwOnError(renderer.clouds().cloudStatus(id, status));
+    if (status.culled) continue;
+    finest = std::max(finest, status.levelOfDetail);
+    coarsest = std::min(coarsest, status.levelOfDetail);
+  }
+  std::cout << "last frame: " << s.clouds << " clouds, " << s.culled << " culled, " << s.caSteps << " CA steps, "
+            << s.lightUpdates << " light updates, " << s.deferred << " with work deferred (estimated "
+            << s.estimatedUpdateMs << " ms)";
+  if (s.culled < s.clouds) std::cout << ", level of detail " << coarsest << " to " << finest;
+  std::cout << "\n";
+}
+
 void printSummary(engine::GpuContext& context, const engine::FrameRecorder& recorder, const SkyRenderer& renderer) {
   std::cout << "GPU time per pass over " << recorder.framesSubmitted() << " frame(s):\n" << recorder.stats().table();
   const std::string cloudTable = renderer.cloudStats().table();
   if (cloudTable.find('\n') + 1 < cloudTable.size())  // more than the header
     std::cout << "of which the clouds module's passes (the frames before the last):\n" << cloudTable;
-  const vkclouds::FrameStats s = renderer.clouds().lastFrameStats();
-  if (s.clouds > 0)
-    std::cout << "last frame: " << s.clouds << " clouds, " << s.culled << " culled, " << s.caSteps << " CA steps, "
-              << s.lightUpdates << " light updates, " << s.deferred << " with work deferred (estimated "
-              << s.estimatedUpdateMs << " ms)\n";
+  printCloudWork(renderer);
   if (context.validationEnabled())
     std::cout << "validation: " << context.validationLog().errorCount() << " error(s), "
               << context.validationLog().warningCount() << " warning(s)\n";

@@ -36,7 +36,8 @@ namespace {
 
 struct CloudFlags {
   std::optional<std::string> quality;
-  std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance;
+  std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance,
+      lodPixels, lodMinimum;
   std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize;
   bool noJitter = false, noClouds = false, noShadows = false;
   std::vector<std::filesystem::path> cloudFiles;
@@ -56,6 +57,9 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
       ->check(CLI::IsMember({"1", "0.5"}));
   app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(CLI::Range(0.0, 1.0));
   app.add_flag("--no-jitter", f.noJitter, "no jittered ray start (bands instead of noise)");
+  app.add_option("--lod-pixels-per-cell", f.lodPixels, "clouds whose cells cover fewer pixels march and relight less (0: off)")
+      ->check(CLI::Range(0.0, 64.0));
+  app.add_option("--lod-minimum", f.lodMinimum, "the least share of march samples a small cloud keeps")->check(CLI::Range(0.01, 1.0));
   app.add_flag("--no-cloud-shadows", f.noShadows, "the clouds cast no shadow on the terrain");
   app.add_option("--shadow-map-size", f.shadowMapSize, "cloud shadow map texels a side")->check(CLI::Range(16u, 8192u));
   app.add_option("--shadow-distance", f.shadowDistance, "metres the cloud shadow map covers a side")->check(CLI::Range(100.0, 1e6));
@@ -95,6 +99,8 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.maxDistance) q.maxDistance = *f.maxDistance;
   if (f.updateBudget) q.updateBudgetMs = *f.updateBudget;
   if (f.catchUp) q.catchUpSteps = *f.catchUp;
+  if (f.lodPixels) q.lodPixelsPerCell = *f.lodPixels;
+  if (f.lodMinimum) q.lodMinimum = *f.lodMinimum;
   if (f.shadowMapSize) q.shadowMapSize = *f.shadowMapSize;
   if (f.shadowDistance) q.shadowDistance = *f.shadowDistance;
   if (f.noShadows) scene.cloudShadows = false;

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
+#include "engine/gpu/transfer.h"
 #include "samples/sky_scene/clouds_adapter.h"
 #include "tests/api/api_host.h"
 #include "tests/support/gpu_test.h"
@@ -154,6 +156,84 @@ TEST_F(ApiSceneTest, TheUpdateBudgetCapsEachFrameAndStarvesNoCloud) {
     EXPECT_GE(s.lightUpdates, 2u) << "cloud " << id.value;
     EXPECT_LT(s.framesWaited, 60u);
   }
+}
+
+// A static cloud (deterministic) straight ahead, `metres` away, in a context of `quality`; the frame's image.
+struct LodFrame {
+  std::vector<std::byte> pixels;
+  double lod = 1.0;
+};
+
+TEST_F(ApiSceneTest, TheLevelOfDetailFallsWithSizeOnScreenAndNeverPops) {
+  vkclouds::Quality withLod;
+  withLod.renderScale = 1.0;
+  withLod.jitter = false;
+  vkclouds::Quality without = withLod;
+  without.lodPixelsPerCell = 0.0;
+  auto render = [&](const vkclouds::Quality& quality, float metres) {
+    makeContext(quality);
+    vkclouds::CloudDesc cloud;
+    cloud.isStatic = true;
+    cloud.staticDensity = {12, 8, 12, std::vector<float>(12 * 8 * 12, 0.0f)};
+    for (uint32_t z = 0; z < 12; ++z)  // a smooth blob, as clouds are
+      for (uint32_t y = 0; y < 8; ++y)
+        for (uint32_t x = 0; x < 12; ++x) {
+          const glm::vec3 p = (glm::vec3(x, y, z) + 0.5f) / glm::vec3(12.0f, 8.0f, 12.0f) - 0.5f;
+          cloud.staticDensity.values[(z * 8 + y) * 12 + x] = std::exp(-glm::dot(p, p) / 0.06f);
+        }
+    cloud.placement.center = {0.0f, 1000.0f + 0.1f * metres, -metres};
+    cloud.placement.size = {900.0f, 400.0f, 900.0f};
+    const vkclouds::CloudId id = add(cloud);
+    frame(0.0);
+    LodFrame result{engine::readImage(context(), images_->color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL), status(id).levelOfDetail};
+    clouds_.reset();
+    return result;
+  };
+  double previousLod = 1.0;
+  for (float metres = 1000.0f; metres <= 16000.0f; metres *= 1.41421356f) {
+    const LodFrame lod = render(withLod, metres), full = render(without, metres);
+    EXPECT_LE(lod.lod, previousLod + 1e-9) << "farther, never finer";
+    previousLod = lod.lod;
+    // Over the cloud's pixels (those the full-detail march changed from the sky): the mean and the worst difference.
+    int worst = 0, covered = 0;
+    double sum = 0.0;
+    const auto sky = [](float c) { return static_cast<int>(std::lround(c * 255.0f)); };
+    for (std::size_t p = 0; p < lod.pixels.size() / 4; ++p) {
+      int fromSky = 0, d = 0;
+      for (int c = 0; c < 3; ++c) {
+        fromSky += std::abs(int(full.pixels[p * 4 + c]) - sky(api_test::kSky.float32[c]));
+        d = std::max(d, std::abs(int(lod.pixels[p * 4 + c]) - int(full.pixels[p * 4 + c])));
+      }
+      if (fromSky <= 3) continue;
+      ++covered;
+      worst = std::max(worst, d);
+      sum += d;
+    }
+    const double mean = covered > 0 ? sum / covered : 0.0;
+    std::printf("%6.0f m: level of detail %.2f, %d cloud pixels; against full detail: mean %.2f / 255, worst %d\n", metres,
+                lod.lod, covered, mean, worst);
+    EXPECT_GT(covered, 0);
+    EXPECT_LT(mean, 3.0) << "at " << metres << " m the reduced march looks like the full one";
+    EXPECT_LE(worst, 8) << "no pixel pops";
+  }
+  EXPECT_LT(previousLod, 0.5) << "16 km away the cloud marches far fewer samples";
+}
+
+TEST_F(ApiSceneTest, AFarCloudRelightsAsRarelyAsItsLevelOfDetailSays) {
+  vkclouds::Quality quality;
+  quality.updateBudgetMs = 0.0;  // no budget: the intervals alone
+  makeContext(quality);
+  const vkclouds::CloudId near = add(cloudAt(0.0f, 600.0f)), far = add(cloudAt(0.0f, 30000.0f));
+  for (int f = 0; f <= 120; ++f) frame(f / 60.0);
+  const vkclouds::CloudStatus n = status(near), d = status(far);
+  std::printf("near: level of detail %.2f, %llu light updates; far: %.2f, %llu\n", n.levelOfDetail,
+              static_cast<unsigned long long>(n.lightUpdates), d.levelOfDetail, static_cast<unsigned long long>(d.lightUpdates));
+  EXPECT_EQ(n.levelOfDetail, 1.0);
+  EXPECT_EQ(d.levelOfDetail, quality.lodMinimum);
+  // Every 0.1 s near, every 0.4 s far, over 2 s (plus the first light each).
+  EXPECT_GE(n.lightUpdates, 15u);
+  EXPECT_LE(d.lightUpdates, 7u);
+  EXPECT_GE(d.lightUpdates, 4u);
 }
 
 }  // namespace

@@ -102,6 +102,15 @@ TEST(GrantWork, AWaitingItemOvertakesALargerOneAndStepsAndLightWaitApart) {
   EXPECT_EQ(grants[1].steps, 0u);
 }
 
+TEST(LevelOfDetail, FallsInProportionBelowThePixelsPerCellToTheMinimum) {
+  // 100 m cells at 10 km through cot(fovY/2) = 2 on 1000 lines: 100 / 10000 * 2 * 500 = 10 pixels a cell.
+  EXPECT_DOUBLE_EQ(clouds::levelOfDetail(100, 10000, 2, 1000, 2.0, 0.25), 1.0);
+  EXPECT_DOUBLE_EQ(clouds::levelOfDetail(100, 100000, 2, 1000, 2.0, 0.25), 0.5) << "1 pixel a cell of 2";
+  EXPECT_DOUBLE_EQ(clouds::levelOfDetail(100, 1000000, 2, 1000, 2.0, 0.25), 0.25) << "never below the minimum";
+  EXPECT_DOUBLE_EQ(clouds::levelOfDetail(100, 100000, 2, 1000, 0.0, 0.25), 1.0) << "off";
+  EXPECT_DOUBLE_EQ(clouds::levelOfDetail(100, 0, 2, 1000, 2.0, 0.25), 1.0) << "inside the box";
+}
+
 TEST(WorkCost, GrowsWithCellsAndDispatches) {
   EXPECT_GT(clouds::WorkCost::caStep({64, 64, 64}), clouds::WorkCost::caStep({32, 32, 32}));
   // 32 slices of a 32^3 light volume: the dispatches dominate (60 us each).

@@ -134,7 +134,7 @@ Error Context::cloudStatus(CloudId id, CloudStatus& status) const {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::cloudStatus", [&] {
     const clouds::api::CloudEntry& entry = impl_->cloud(id, "cloudStatus");
     status = {entry.culled, entry.instance->steps(), entry.instance->lightUpdates(),
-              std::max(entry.stepsWaited, entry.lightWaited)};
+              std::max(entry.stepsWaited, entry.lightWaited), entry.instance->levelOfDetail()};
   }));
 }
 

@@ -109,6 +109,7 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   const clouds::CloudView view = clouds::api::toModule(publicView);
   clouds::api::checkTargets(*gpu, targets);
   clouds::api::FrameSlot& slot = beginFrame(cmd);
+  viewportHeight = targets.color.height;
   const clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view);
   std::memcpy(slot.viewUniforms.mapped(), &uniforms, sizeof(uniforms));
 

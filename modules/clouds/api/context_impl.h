@@ -73,6 +73,8 @@ struct vkclouds::Context::Impl {
   // What the march samples of every cloud the view needs; the first call of a frame also adds the frame's CA
   // steps and light updates within the update budget (frame_work.cpp).
   std::vector<clouds::CloudFrame> addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view);
+  // The cloud's level of detail for its size on the last target recorded into (viewportHeight).
+  void setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds) const;
   void message(Severity severity, const std::string& text) const;
 
   ContextDesc desc;
@@ -86,7 +88,8 @@ struct vkclouds::Context::Impl {
   clouds::api::DeferredRelease retired;
   uint64_t recordedFrames = 0;
   std::optional<uint64_t> begunFrame;  // the recordedFrames value beginFrame last prepared a slot for
-  std::optional<uint64_t> updatedFrame;  // the recordedFrames value addCloudPasses last ran the work for
+  std::optional<uint64_t> updatedFrame;
+  uint32_t viewportHeight = 1080;  // of the last record()'s target: the level of detail counts its pixels  // the recordedFrames value addCloudPasses last ran the work for
   const clouds::api::FrameSlot* lastShadowSlot = nullptr;
   double seconds = 0.0;
   std::vector<PassTime> lastTimes;

@@ -177,6 +177,8 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.maxDistance = q.maxDistance;
   quality.updateBudgetMs = q.updateBudgetMs;
   quality.catchUpSteps = q.catchUpSteps;
+  quality.lodPixelsPerCell = q.lodPixelsPerCell;
+  quality.lodMinimum = q.lodMinimum;
   quality.shadowMapSize = q.shadowMapSize;
   quality.shadowDistance = q.shadowDistance;
   if (validate) quality.validate();
@@ -185,8 +187,8 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
 
 vkclouds::Quality toPublic(const CloudQuality& q) {
   return {q.samplesPerVoxel, q.maxSteps, q.lightScale, q.lightUpdateInterval, q.densityRadius, q.renderScale, q.jitter,
-          q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.shadowMapSize,
-          q.shadowDistance};
+          q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.lodPixelsPerCell,
+          q.lodMinimum, q.shadowMapSize, q.shadowDistance};
 }
 
 CloudView toModule(const vkclouds::View& v) {

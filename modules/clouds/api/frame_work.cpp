@@ -2,6 +2,7 @@
 // how much of their due simulation and light work runs (cloud_schedule.h),
 // once a frame, by recordShadows or record, whichever comes first.
 #include <algorithm>
+#include <cmath>
 
 #include "modules/clouds/api/context_impl.h"
 
@@ -11,13 +12,24 @@ namespace {
 constexpr VkExtent2D kPriorityExtent{1024, 1024};
 }  // namespace
 
+void Context::Impl::setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds) const {
+  const glm::dvec3 boxMin = cloud.boxMin(cloudSeconds), boxSize = cloud.boxSize();
+  const glm::dvec3 cells = boxSize / glm::dvec3(cloud.grid().x, cloud.grid().y, cloud.grid().z);
+  const double distance = glm::length(glm::clamp(view.cameraPosition, boxMin, boxMin + boxSize) - view.cameraPosition);
+  cloud.setLevelOfDetail(clouds::levelOfDetail(std::cbrt(cells.x * cells.y * cells.z), distance, std::abs(view.projection[1][1]),
+                                               viewportHeight, quality.lodPixelsPerCell, quality.lodMinimum));
+}
+
 std::vector<clouds::CloudFrame> Context::Impl::addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view) {
   std::vector<clouds::CloudFrame> frames;
   if (updatedFrame == recordedFrames) {  // the work ran this frame (recordShadows): what the march samples, no pass
-    for (auto& [id, entry] : cloudsById)
-      if (!entry.culled)
-        frames.push_back(entry.instance->addPasses(graph, std::max(0.0, seconds - entry.addedAt), view.sunDirection,
-                                                   clouds::WorkGrant{0, false}, quality.catchUpSteps));
+    for (auto& [id, entry] : cloudsById) {
+      if (entry.culled) continue;
+      const double cloudSeconds = std::max(0.0, seconds - entry.addedAt);
+      setLevelOfDetail(*entry.instance, view, cloudSeconds);  // for this target's lines, which record() knows
+      frames.push_back(entry.instance->addPasses(graph, cloudSeconds, view.sunDirection, clouds::WorkGrant{0, false},
+                                                 quality.catchUpSteps));
+    }
     return frames;
   }
   updatedFrame = recordedFrames;
@@ -38,6 +50,7 @@ std::vector<clouds::CloudFrame> Context::Impl::addCloudPasses(engine::RenderGrap
       ++lastStats.culled;  // its simulation pauses: the clock's steps it misses are forgotten beyond catchUpSteps
       continue;
     }
+    setLevelOfDetail(*entry.instance, view, cloudSeconds);
     clouds::WorkDemand demand = entry.instance->demand(cloudSeconds, view.sunDirection, quality.catchUpSteps);
     const VkRect2D rect = clouds::projectedRect(viewProjection, boxMin, boxSize, kPriorityExtent);
     const double pixels = static_cast<double>(rect.extent.width) * rect.extent.height;

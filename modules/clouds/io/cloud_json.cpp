@@ -120,7 +120,7 @@ CloudDescription loadCloudFile(const std::string& file) {
 void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   o.allowKeys({"preset", "samples_per_voxel", "max_steps", "light_scale", "light_update_interval", "density_radius",
                "render_scale", "jitter", "transmittance_cutoff", "max_distance", "update_budget_ms", "catch_up_steps",
-               "shadow_map_size", "shadow_distance"});
+               "lod_pixels_per_cell", "lod_minimum", "shadow_map_size", "shadow_distance"});
   if (o.has("preset")) quality = CloudQuality::preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
   quality.samplesPerVoxel = o.number("samples_per_voxel", quality.samplesPerVoxel, 0.01, 64);
   quality.maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(quality.maxSteps), 1, 4096));
@@ -133,6 +133,8 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   quality.maxDistance = o.number("max_distance", quality.maxDistance, 1, 1e7);
   quality.updateBudgetMs = o.number("update_budget_ms", quality.updateBudgetMs, 0, 1000);
   quality.catchUpSteps = static_cast<unsigned>(o.integer("catch_up_steps", static_cast<int>(quality.catchUpSteps), 0, 10000));
+  quality.lodPixelsPerCell = o.number("lod_pixels_per_cell", quality.lodPixelsPerCell, 0, 64);
+  quality.lodMinimum = o.number("lod_minimum", quality.lodMinimum, 0.01, 1);
   quality.shadowMapSize = static_cast<unsigned>(o.integer("shadow_map_size", static_cast<int>(quality.shadowMapSize), 16, 8192));
   quality.shadowDistance = o.number("shadow_distance", quality.shadowDistance, 100, 1e6);
   quality.validate();

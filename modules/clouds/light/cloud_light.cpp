@@ -36,7 +36,7 @@ bool CloudLight::needsUpdate(const Inputs& in) const {
   if (!last_) return true;
   if (in.sunDirection != last_->sunDirection || in.boxSize != last_->boxSize || !sameScattering(in.scattering, last_->scattering))
     return true;
-  return (densityChangedSince_ || in.densityChanged) && in.seconds - last_->seconds >= settings_.updateInterval;
+  return (densityChangedSince_ || in.densityChanged) && in.seconds - last_->seconds >= settings_.updateInterval * in.intervalScale;
 }
 
 engine::ImageHandle CloudLight::importImage(engine::RenderGraph& graph) {

@@ -32,6 +32,7 @@ class CloudLight {
     glm::dvec3 sunDirection{0.0, 1.0, 0.0};
     Scattering scattering;
     double seconds = 0.0;
+    double intervalScale = 1.0;  // the update interval is this many times the settings' (level of detail)
   };
   // The light image for this frame (imported; a new version when it was
   // swept). With `mayUpdate` false it sweeps only if it never did (a

@@ -1,5 +1,6 @@
 #include "modules/clouds/render/cloud_cluster_march.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -31,7 +32,9 @@ shared::ClusterUniforms ClusterMarch::blockOf(const std::vector<const CloudFrame
   if (clouds.size() < 2 || clouds.size() > shared::kMaxClusterClouds)
     throw std::logic_error("a cluster of " + std::to_string(clouds.size()) + " clouds");
   shared::ClusterUniforms block{};
+  double lod = 0.0;  // the finest of the members' (one step length serves them all)
   for (std::size_t i = 0; i < clouds.size(); ++i) {
+    lod = std::max(lod, clouds[i]->lod);
     const CloudFrame& cloud = *clouds[i];
     const Scattering& s = cloud.scattering;
     shared::ClusterCloud& c = block.clouds[i];
@@ -45,7 +48,7 @@ shared::ClusterUniforms ClusterMarch::blockOf(const std::vector<const CloudFrame
     c.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize), 0.0f);
   }
   block.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), size.width, size.height);
-  block.params = glm::vec4(static_cast<float>(quality.transmittanceCutoff), static_cast<float>(quality.samplesPerVoxel),
+  block.params = glm::vec4(static_cast<float>(quality.transmittanceCutoff), static_cast<float>(quality.samplesPerVoxel * lod),
                            quality.jitter ? 1.0f : 0.0f, static_cast<float>(clouds.size()));
   return block;
 }

@@ -61,6 +61,7 @@ CloudLight::Inputs CloudInstance::lightInputs(double seconds, const glm::dvec3& 
   inputs.sunDirection = sunDirection;
   inputs.scattering = description_.scattering;
   inputs.seconds = seconds;
+  inputs.intervalScale = 1.0 / lod_;
   return inputs;
 }
 
@@ -86,6 +87,7 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   lastBlend_ = density.blend;
 
   CloudFrame frame = cloudFrameOf(density, boxMin(seconds), description_.placement.size, grid_, description_.scattering);
+  frame.lod = lod_;
   CloudLight::Inputs inputs = lightInputs(seconds, sunDirection, changed);
   inputs.densityPairs = density.pairs;
   inputs.densityBlend = density.blend;

@@ -36,6 +36,7 @@ struct CloudFrame {
   glm::dvec3 contentSize{0.0};
   GridSize grid;
   Scattering scattering;
+  double lod = 1.0;  // level of detail: the share of the quality's march samples this cloud takes
 };
 
 // A CloudFrame of `density` in the box at `boxMin`, everything but the light.
@@ -63,6 +64,10 @@ class CloudInstance {
   // The box at `seconds` (it drifts).
   glm::dvec3 boxMin(double seconds) const { return description_.placement.boxMin(seconds - placementTime_); }
   const glm::dvec3& boxSize() const { return description_.placement.size; }
+  // This frame's level of detail in (0, 1] (1: full): scales the march's
+  // samples and divides the light's update rate. Set before demand() and addPasses().
+  void setLevelOfDetail(double lod) { lod_ = lod; }
+  double levelOfDetail() const { return lod_; }
   // Work done since creation.
   uint64_t steps() const { return simulation_ ? simulation_->steps() : 0; }
   uint64_t lightUpdates() const { return light_->sweeps(); }
@@ -91,6 +96,7 @@ class CloudInstance {
   std::unique_ptr<CloudLight> light_;
   // The light's inputs at `seconds` but the density, which addPasses fills in.
   CloudLight::Inputs lightInputs(double seconds, const glm::dvec3& sunDirection, bool densityChanged) const;
+  double lod_ = 1.0;
   uint64_t lastSteps_ = ~0ull;
   float lastBlend_ = -1.0f;
 };

@@ -46,7 +46,7 @@ shared::CloudDrawPush drawPushOf(const CloudFrame& cloud, const CloudQuality& qu
   const Scattering& s = cloud.scattering;
   shared::CloudDrawPush push{};
   push.boxMin = glm::vec4(glm::vec3(cloud.boxMin), static_cast<float>(quality.transmittanceCutoff));
-  push.boxSize = glm::vec4(glm::vec3(cloud.boxSize), static_cast<float>(quality.samplesPerVoxel));
+  push.boxSize = glm::vec4(glm::vec3(cloud.boxSize), static_cast<float>(quality.samplesPerVoxel * cloud.lod));
   push.optics = glm::vec4(static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.ambient), cloud.blend);
   push.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2), static_cast<float>(s.phase.weight2),
                          quality.jitter ? 1.0f : 0.0f);

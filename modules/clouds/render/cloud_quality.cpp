@@ -38,6 +38,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.transmittanceCutoff = 0.001;
     q.maxDistance = 200000.0;
     q.updateBudgetMs = 0.0;  // every step and light update when due: the reference
+    q.lodPixelsPerCell = 0.0;
     q.shadowMapSize = 2048;
   } else {
     throw engine::InputError("unknown cloud quality '" + name + "' (expected low, medium, high or ultra)");
@@ -57,18 +58,21 @@ void CloudQuality::validate() const {
   if (!(maxDistance > 0.0 && maxDistance <= 1e7)) fail("max distance must be in (0, 1e7] metres");
   if (!(updateBudgetMs >= 0.0 && updateBudgetMs <= 1000.0)) fail("the update budget must be in [0, 1000] ms (0: no limit)");
   if (catchUpSteps > 10000) fail("catch-up steps must be 0 to 10000");
+  if (!(lodPixelsPerCell >= 0.0 && lodPixelsPerCell <= 64.0)) fail("LOD pixels per cell must be in [0, 64] (0: off)");
+  if (!(lodMinimum >= 0.01 && lodMinimum <= 1.0)) fail("the LOD minimum must be in [0.01, 1]");
   if (shadowMapSize < 16 || shadowMapSize > 8192) fail("the shadow map size must be 16 to 8192 texels");
   if (!(shadowDistance >= 100.0 && shadowDistance <= 1e6)) fail("the shadow distance must be in [100, 1e6] metres");
 }
 
 std::string CloudQuality::describe() const {
-  char text[480];
+  char text[560];
   std::snprintf(text, sizeof(text),
                 "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s, density radius %u, "
                 "render scale %.2f, jitter %s, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
-                "catch-up %u steps, shadow map %u over %.0f m",
+                "catch-up %u steps, LOD below %.2f px a cell down to %.2f, shadow map %u over %.0f m",
                 samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, densityRadius, renderScale,
-                jitter ? "on" : "off", transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, shadowMapSize,
+                jitter ? "on" : "off", transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
+                lodMinimum, shadowMapSize,
                 shadowDistance);
   return text;
 }

@@ -19,6 +19,12 @@ struct CloudQuality {
   double maxDistance = 100000.0;  // metres: a cloud farther from the camera is not drawn, lit or stepped
   double updateBudgetMs = 4.0;    // estimated GPU ms a frame for all clouds' CA steps and light updates; 0: no limit
   unsigned catchUpSteps = 8;      // missed CA steps a cloud runs at most when back in view or behind its budget
+  // Level of detail by size on screen: a cloud whose cells cover fewer than
+  // lodPixelsPerCell pixels marches lod = pixels / lodPixelsPerCell as many
+  // samples (never below lodMinimum) and updates its light 1 / lod as rarely.
+  // Continuous in distance, so nothing pops. 0: off.
+  double lodPixelsPerCell = 2.0;
+  double lodMinimum = 0.25;
   // The shadow map (cloud_shadow_map.h), for hosts that ask for it.
   unsigned shadowMapSize = 512;     // texels a side
   double shadowDistance = 20000.0;  // metres a side, centred under the camera

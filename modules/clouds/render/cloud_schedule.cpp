@@ -23,6 +23,12 @@ bool boxInView(const glm::mat4& viewProjection, const glm::dvec3& eye, const glm
   return behind < 8 && left < 8 && right < 8 && below < 8 && above < 8;
 }
 
+double levelOfDetail(double cellSize, double distance, double focal, uint32_t height, double pixelsPerCell, double minimum) {
+  if (pixelsPerCell <= 0.0 || distance <= 0.0) return 1.0;
+  const double pixels = cellSize / distance * focal * 0.5 * height;
+  return std::clamp(pixels / pixelsPerCell, minimum, 1.0);
+}
+
 double WorkCost::caStep(const GridSize& grid) {
   // The step, the smoothing and the support pass each dispatch once; the pair upload is a copy.
   return of(grid.voxels(), 4);

@@ -22,6 +22,14 @@ namespace clouds {
 bool boxInView(const glm::mat4& viewProjection, const glm::dvec3& eye, const glm::dvec3& boxMin,
                const glm::dvec3& boxSize, double maxDistance);
 
+// Level of detail: the share of the march's samples (and of the light's
+// update rate) a cloud takes. Its cells, `cellSize` metres at `distance`,
+// cover cellSize / distance * focal * height / 2 pixels through a projection
+// of vertical scale `focal` (cot(fovY / 2)) on `height` lines; below
+// `pixelsPerCell` the share falls in proportion, to `minimum` at least.
+// 1 with pixelsPerCell 0 (off) or the camera inside the box (distance 0).
+double levelOfDetail(double cellSize, double distance, double focal, uint32_t height, double pixelsPerCell, double minimum);
+
 // The cost model the budget is spent in: estimated GPU milliseconds from the
 // cells a pass touches and its dispatches (each with a barrier after it).
 // Calibrated on lavapipe (docs/large_scenes.md): about 1 ns a cell for a CA

@@ -107,6 +107,7 @@ struct CloudStatus {
   uint64_t steps = 0;         // CA steps run since it was added (its warm-up included)
   uint64_t lightUpdates = 0;  // light volumes computed since it was added
   uint32_t framesWaited = 0;  // frames in a row the update budget deferred its due work
+  double levelOfDetail = 1.0; // in the last frame it was in view: its share of the march's samples (Quality::lodPixelsPerCell)
 };
 
 class VKCLOUDS_API Context {

@@ -72,6 +72,11 @@ struct Quality {
   double maxDistance = 100000.0;  // metres
   double updateBudgetMs = 4.0;    // estimated GPU ms a frame (docs/large_scenes.md); 0: no limit
   uint32_t catchUpSteps = 8;      // missed CA steps a cloud runs at most when back in view or behind its budget
+  // Level of detail: a cloud whose cells cover fewer than lodPixelsPerCell
+  // pixels marches proportionally fewer samples (never below lodMinimum of
+  // them) and relights proportionally more rarely; continuous, so nothing pops. 0: off.
+  double lodPixelsPerCell = 2.0;
+  double lodMinimum = 0.25;
   // The clouds' shadow on the ground (Context::recordShadows).
   uint32_t shadowMapSize = 512;     // texels a side
   double shadowDistance = 20000.0;  // metres a side, centred under the camera
