@@ -15,10 +15,14 @@ void applySceneFile(const std::filesystem::path& file, SceneSettings& settings) 
   if (scene.terrainDetail) settings.terrainDetail = *scene.terrainDetail;
   const engine::JsonObject root(scene.document, file.string());
   const std::string base = file.parent_path().string();
-  if (root.has("clouds") || root.has("cloud_field")) settings.clouds.clear();
+  if (root.has("clouds") || root.has("cloud_field")) {
+    settings.clouds.clear();
+    settings.densityOf.clear();
+  }
   for (const engine::JsonObject& entry : root.objects("clouds")) {
     vkclouds::CloudDesc cloud;
     throwOnError(vkclouds::parseCloudJson(entry.value().dump(), entry.where(), base, cloud));
+    settings.densityOf.push_back(static_cast<uint32_t>(settings.clouds.size()));
     settings.clouds.push_back(cloud);
   }
   if (root.has("cloud_field")) {  // generated clouds after the listed ones
@@ -26,7 +30,10 @@ void applySceneFile(const std::filesystem::path& file, SceneSettings& settings) 
     vkclouds::CloudField field;
     throwOnError(vkclouds::parseFieldJson(entry.value().dump(), entry.where(), base, field));
     std::vector<vkclouds::CloudDesc> generated;
-    throwOnError(vkclouds::generateField(field, generated));
+    std::vector<uint32_t> densityOf;
+    throwOnError(vkclouds::generateField(field, generated, &densityOf));
+    const auto first = static_cast<uint32_t>(settings.clouds.size());
+    for (uint32_t source : densityOf) settings.densityOf.push_back(first + source);
     settings.clouds.insert(settings.clouds.end(), generated.begin(), generated.end());
   }
   if (root.has("cloud_quality")) {

@@ -106,6 +106,7 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.noShadows) scene.cloudShadows = false;
   if (!f.cloudFiles.empty()) {
     scene.clouds.clear();
+    scene.densityOf.clear();
     for (const auto& file : f.cloudFiles) {
       vkclouds::CloudDesc cloud;
       throwOnError(vkclouds::loadCloudFile(file.string(), cloud));
@@ -121,7 +122,10 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
       cloud.staticDensity = density;
     }
   }
-  if (f.noClouds) scene.clouds.clear();
+  if (f.noClouds) {
+    scene.clouds.clear();
+    scene.densityOf.clear();
+  }
   if (f.warmUp)
     for (vkclouds::CloudDesc& cloud : scene.clouds) cloud.simulation.warmUpSteps = *f.warmUp;
   if (f.densityRadius)

@@ -31,9 +31,15 @@ SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& setti
   desc.framesInFlight = 1;  // FrameRecorder::begin waits for the previous frame
   desc.quality = settings.quality;
   throwOnError(vkclouds::Context::create(desc, clouds_));
-  for (const vkclouds::CloudDesc& cloud : settings.clouds) {
+  for (std::size_t i = 0; i < settings.clouds.size(); ++i) {
+    const std::size_t source = i < settings.densityOf.size() ? settings.densityOf[i] : i;
     vkclouds::CloudId id;
-    throwOnError(clouds_->addCloud(cloud, id));
+    if (source == i)
+      throwOnError(clouds_->addCloud(settings.clouds[i], id));
+    else if (source < i)
+      throwOnError(clouds_->addInstance(cloudIds_[source], settings.clouds[i].placement, id));
+    else
+      throw std::logic_error("cloud " + std::to_string(i) + " shows a later cloud's simulation");
     cloudIds_.push_back(id);
   }
 }

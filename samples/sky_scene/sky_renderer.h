@@ -24,6 +24,9 @@ struct SceneSettings {
   float terrainDetail = 1.0f;     // scales the screen coverage that picks the terrain's levels of detail
   bool cloudShadows = true;       // the clouds' shadow map darkens the terrain's sunlight
   std::vector<vkclouds::CloudDesc> clouds;
+  // Optional, one per cloud: the cloud whose simulation it shows (vkclouds::Context::addInstance); its own index
+  // (or an empty list) for a simulation of its own. A cloud shows an earlier cloud's only.
+  std::vector<uint32_t> densityOf;
   vkclouds::Quality quality = vkclouds::qualityPreset(vkclouds::QualityPreset::Medium);
 };
 

@@ -103,12 +103,27 @@ TEST(CloudField, AFieldThatCannotFitOrHasEmptyRangesIsRefusedByName) {
   EXPECT_NE(vkclouds::generateField(nan, clouds).what.find("wind"), std::string::npos);
 }
 
+TEST(CloudField, CloudsShareTheSimulationsAskedFor) {
+  vkclouds::CloudField field;
+  field.simulations = 8;
+  std::vector<vkclouds::CloudDesc> clouds;
+  std::vector<uint32_t> densityOf;
+  ASSERT_TRUE(vkclouds::generateField(field, clouds, &densityOf).ok());
+  ASSERT_EQ(densityOf.size(), clouds.size());
+  for (uint32_t i = 0; i < densityOf.size(); ++i) EXPECT_EQ(densityOf[i], i % 8);
+  field.simulations = 0;
+  ASSERT_TRUE(vkclouds::generateField(field, clouds, &densityOf).ok());
+  for (uint32_t i = 0; i < densityOf.size(); ++i) EXPECT_EQ(densityOf[i], i) << "one each";
+  field.simulations = 65;
+  EXPECT_NE(vkclouds::generateField(field, clouds, &densityOf).what.find("simulations"), std::string::npos);
+}
+
 TEST(CloudFieldJson, ReadsEveryKeyAndNamesABadOne) {
   vkclouds::CloudField field;
   const vkclouds::Error error = vkclouds::parseFieldJson(
       R"({"count": 12, "area": {"center": [100, -200], "size": [5000, 4000]}, "altitude": [900, 1000],
           "size_min": [500, 300, 500], "size_max": [800, 400, 800], "grid": [16, 24], "seed": 5, "wind": [1, 0, -2],
-          "overlap": 0.5, "warm_up": [3, 4], "cloud": {"steps_per_second": 5, "albedo": 0.9}})",
+          "overlap": 0.5, "warm_up": [3, 4], "simulations": 4, "cloud": {"steps_per_second": 5, "albedo": 0.9}})",
       "scene.json: cloud_field", "", field);
   ASSERT_TRUE(error.ok()) << error.message();
   EXPECT_EQ(field.count, 12u);
@@ -121,6 +136,7 @@ TEST(CloudFieldJson, ReadsEveryKeyAndNamesABadOne) {
   EXPECT_EQ(field.wind.z, -2.0f);
   EXPECT_EQ(field.overlap, 0.5f);
   EXPECT_EQ(field.warmUpMax, 4u);
+  EXPECT_EQ(field.simulations, 4u);
   EXPECT_EQ(field.cloud.simulation.stepsPerSecond, 5.0);
   EXPECT_EQ(field.cloud.optics.albedo, 0.9);
 

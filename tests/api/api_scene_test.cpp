@@ -236,4 +236,86 @@ TEST_F(ApiSceneTest, AFarCloudRelightsAsRarelyAsItsLevelOfDetailSays) {
   EXPECT_GE(d.lightUpdates, 4u);
 }
 
+TEST_F(ApiSceneTest, InstancesShareOneSimulationSteppedOnceForAll) {
+  vkclouds::Quality quality;
+  quality.updateBudgetMs = 0.0;
+  makeContext(quality);
+  const uint64_t empty = clouds_->memory().deviceBytes;
+  const vkclouds::CloudId source = add(cloudAt(-600.0f, 3000.0f));
+  const uint64_t oneCloud = clouds_->memory().deviceBytes - empty;
+  std::vector<vkclouds::CloudId> instances;
+  for (int i = 0; i < 3; ++i) {
+    vkclouds::Placement placement = cloudAt(static_cast<float>(i) * 500.0f, 3200.0f).placement;
+    vkclouds::CloudId id;
+    ASSERT_TRUE(clouds_->addInstance(source, placement, id).ok());
+    instances.push_back(id);
+  }
+  const uint64_t perInstance = (clouds_->memory().deviceBytes - empty - oneCloud) / 3;
+  std::printf("a 16^3 cloud holds %llu bytes, an instance of it %llu\n", static_cast<unsigned long long>(oneCloud),
+              static_cast<unsigned long long>(perInstance));
+  EXPECT_LT(perInstance, oneCloud / 3) << "an instance holds a light volume, not a simulation";
+  uint32_t steps = 0;
+  for (int f = 0; f <= 60; ++f) {
+    const vkclouds::FrameStats stats = frame(f / 60.0);
+    EXPECT_EQ(stats.culled, 0u);
+    steps += stats.caSteps;
+  }
+  EXPECT_GE(steps, 9u);
+  EXPECT_LE(steps, 11u) << "one simulation at 10 steps a second, however many clouds show it";
+  for (const vkclouds::CloudId id : instances) {
+    EXPECT_EQ(status(id).steps, status(source).steps);
+    EXPECT_GE(status(id).lightUpdates, 2u) << "each relights its own volume (at its level of detail's interval)";
+  }
+}
+
+TEST_F(ApiSceneTest, AnInstanceKeepsItsSimulationGoingWhenTheSourceIsCulledOrRemoved) {
+  vkclouds::Quality quality;
+  quality.updateBudgetMs = 0.0;
+  makeContext(quality);
+  const vkclouds::CloudId source = add(cloudAt(0.0f, -2000.0f));  // behind the camera
+  vkclouds::CloudId instance;
+  ASSERT_TRUE(clouds_->addInstance(source, cloudAt(0.0f, 2000.0f).placement, instance).ok());
+  for (int f = 0; f <= 30; ++f) frame(f / 60.0);
+  EXPECT_TRUE(status(source).culled);
+  EXPECT_FALSE(status(instance).culled);
+  const uint64_t steps = status(instance).steps;
+  EXPECT_GE(steps, 4u) << "in view through its instance, the simulation steps";
+  ASSERT_TRUE(clouds_->removeCloud(source).ok());
+  for (int f = 31; f <= 60; ++f) frame(f / 60.0);
+  EXPECT_GE(status(instance).steps, steps + 4u) << "the instance holds the simulation";
+}
+
+TEST_F(ApiSceneTest, AnInstanceLooksLikeItsSourcePlacedThere) {
+  vkclouds::Quality quality;
+  quality.renderScale = 1.0;
+  quality.jitter = false;
+  vkclouds::CloudDesc cloud = cloudAt(0.0f, 2000.0f);
+  cloud.isStatic = true;
+  cloud.staticDensity = {8, 8, 8, std::vector<float>(512, 0.0f)};
+  for (uint32_t i = 0; i < 512; ++i)
+    if ((i % 8) > 1 && (i % 8) < 6 && (i / 8 % 8) > 1 && (i / 8 % 8) < 6 && i / 64 > 1 && i / 64 < 6) cloud.staticDensity.values[i] = 0.7f;
+  const vkclouds::Placement there = cloudAt(150.0f, 1800.0f).placement;
+  makeContext(quality);
+  vkclouds::CloudId source = add(cloud), instance;
+  ASSERT_TRUE(clouds_->addInstance(source, there, instance).ok());
+  ASSERT_TRUE(clouds_->removeCloud(source).ok());  // only the instance is drawn
+  frame(0.0);
+  frame(0.0);
+  const std::vector<std::byte> instanced = engine::readImage(context(), images_->color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  makeContext(quality);
+  cloud.placement = there;
+  add(cloud);
+  frame(0.0);
+  const std::vector<std::byte> placed = engine::readImage(context(), images_->color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  int covered = 0;  // pixels the cloud changed from the sky
+  for (std::size_t p = 0; p < placed.size() / 4; ++p)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(placed[p * 4 + c]) - static_cast<int>(std::lround(api_test::kSky.float32[c] * 255.0f))) > 2) {
+        ++covered;
+        break;
+      }
+  EXPECT_GT(covered, 10) << "the cloud is on screen";
+  EXPECT_TRUE(instanced == placed) << "the same density, box and light: the same image, bit for bit";
+}
+
 }  // namespace

@@ -28,7 +28,7 @@ vkclouds::Quality presetNamed(const std::string& name) {
 
 }  // namespace
 
-sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Quality& quality) {
+sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Quality& quality, uint32_t simulations) {
   const auto side = static_cast<uint32_t>(std::lround(std::sqrt(static_cast<double>(count))));
   if (side * side != count) throw engine::InputError("--field-counts: " + std::to_string(count) + " is not a perfect square");
   sky_scene::SceneSettings scene;
@@ -50,6 +50,7 @@ sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Qual
       cloud.placement.center = {whole.placement.center.x + size.x * (static_cast<float>(column) + 0.5f - 0.5f * sides),
                                 whole.placement.center.y + size.y * (static_cast<float>(row) + 0.5f - 0.5f * sides),
                                 whole.placement.center.z};
+      scene.densityOf.push_back(simulations == 0 ? row * side + column : (row * side + column) % simulations);
       scene.clouds.push_back(cloud);
     }
   return scene;
@@ -87,8 +88,11 @@ FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, co
     run.culledPerFrame += static_cast<double>(stats.culled) / options.frames;
   }
   double askedPerFrame = 0.0;
-  for (const vkclouds::CloudDesc& c : scene.clouds)
-    if (!c.isStatic && c.simulation.dynamics) askedPerFrame += c.simulation.stepsPerSecond / 60.0;
+  for (std::size_t i = 0; i < scene.clouds.size(); ++i) {  // once a simulation
+    const vkclouds::CloudDesc& c = scene.clouds[i];
+    const bool own = i >= scene.densityOf.size() || scene.densityOf[i] == i;
+    if (own && !c.isStatic && c.simulation.dynamics) askedPerFrame += c.simulation.stepsPerSecond / 60.0;
+  }
   run.stepRate = askedPerFrame > 0.0 ? run.stepsPerFrame / askedPerFrame : 1.0;
   run.frameMs = median(totals);
   run.minMs = *std::min_element(totals.begin(), totals.end());
@@ -114,7 +118,13 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
     std::fflush(stdout);
   };
   for (uint32_t count : options.counts) {
-    runs.push_back(benchmarkScene(context, "equal coverage", equalCoverageScene(count, quality), options));
+    runs.push_back(benchmarkScene(context, "equal coverage", equalCoverageScene(count, quality, 0), options));
+    print(runs.back());
+  }
+  // The largest count again, its clouds sharing a few simulations (Context::addInstance).
+  if (options.simulations > 0 && options.counts.back() > options.simulations) {
+    runs.push_back(benchmarkScene(context, std::to_string(options.simulations) + " simulations",
+                                  equalCoverageScene(options.counts.back(), quality, options.simulations), options));
     print(runs.back());
   }
   if (!options.scene.empty()) {

@@ -23,6 +23,7 @@ struct FieldBenchOptions {
   int warmup = 10, frames = 120;
   std::vector<uint32_t> counts = {1, 16, 64, 256, 1024};  // perfect squares
   std::filesystem::path scene;  // a scene file measured after the walls; empty: none
+  uint32_t simulations = 32;    // the largest count again over this many simulations (instances); 0: not
 };
 
 struct FieldRun {
@@ -39,8 +40,9 @@ struct FieldRun {
 };
 
 // The sky scene's default camera looking at N clouds (N a perfect square) with
-// the default cloud's total box and cells.
-sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Quality& quality);
+// the default cloud's total box and cells; with `simulations` > 0 cloud i
+// shows simulation i % simulations (instances of the first clouds).
+sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Quality& quality, uint32_t simulations);
 
 FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, const sky_scene::SceneSettings& scene,
                         const FieldBenchOptions& options);

@@ -138,6 +138,9 @@ int main(int argc, char** argv) {
   app.add_flag("--field", field, "measure large scenes: N clouds at equal covered pixels, then --field-scene");
   app.add_option("--field-counts", fieldOptions.counts, "--field: cloud counts (perfect squares)")
       ->delimiter(',')->check(CLI::Range(1u, 4096u));
+  app.add_option("--field-simulations", fieldOptions.simulations,
+                 "--field: the largest count again, its clouds sharing this many simulations (0: not)")
+      ->check(CLI::Range(0u, 4096u));
   app.add_option("--field-scene", fieldOptions.scene, "--field: a scene file measured after the counts (\"\": none)");
   app.add_option("--json", jsonFile, "also write the results as JSON");
   app.add_option("--device", device, "Vulkan device name filter");

@@ -52,6 +52,8 @@ void validate(const CloudField& f) {
         "the wind must be finite and within 1e4 m/s");
   check(f.overlap >= 0.0f && f.overlap <= 1.0f, "overlap must be in [0, 1]");
   check(f.warmUpMin <= f.warmUpMax && f.warmUpMax <= 100000, "warm-up steps must be 0 to 100000, fewest first");
+  check(f.simulations <= f.count, "simulations must be 0 (one a cloud) to count (" + std::to_string(f.count) + "), got " +
+                                      std::to_string(f.simulations));
 }
 
 struct Footprint {
@@ -71,7 +73,7 @@ uint32_t cells(float side, float longest, uint32_t longestCells) {
 
 }  // namespace
 
-Error generateField(const CloudField& field, std::vector<CloudDesc>& clouds) {
+Error generateField(const CloudField& field, std::vector<CloudDesc>& clouds, std::vector<uint32_t>* densityOf) {
   return clouds::api::guarded("vkclouds::generateField", [&] {
     validate(field);
     Random random(field.seed * 0x2545f4914f6cdd1dull + 1);
@@ -115,6 +117,9 @@ Error generateField(const CloudField& field, std::vector<CloudDesc>& clouds) {
                                std::to_string(field.overlap) + " (" + std::to_string(attempts) +
                                " tries): enlarge the area, shrink the boxes or allow more overlap");
     clouds = std::move(result);
+    if (densityOf == nullptr) return;
+    densityOf->clear();
+    for (uint32_t i = 0; i < clouds.size(); ++i) densityOf->push_back(field.simulations == 0 ? i : i % field.simulations);
   });
 }
 

@@ -50,7 +50,19 @@ Error Context::create(const ContextDesc& desc, std::unique_ptr<Context>& context
 Error Context::addCloud(const CloudDesc& desc, CloudId& id) {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::addCloud", [&] {
     const uint64_t value = impl_->nextId;
-    impl_->cloudsById[value] = {impl_->makeCloud(desc, value), impl_->seconds};
+    impl_->cloudsById[value] = {impl_->makeCloud(desc, value), impl_->seconds, impl_->seconds};
+    ++impl_->nextId;
+    id = CloudId{value};
+  }));
+}
+
+Error Context::addInstance(CloudId source, const Placement& placement, CloudId& id) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::addInstance", [&] {
+    const clouds::api::CloudEntry& from = impl_->cloud(source, "addInstance");
+    const uint64_t value = impl_->nextId;
+    auto instance = std::make_shared<clouds::CloudInstance>(*from.instance, clouds::api::toModule(placement), impl_->quality,
+                                                            "cloud " + std::to_string(value));
+    impl_->cloudsById[value] = {std::move(instance), impl_->seconds, from.densityAddedAt};
     ++impl_->nextId;
     id = CloudId{value};
   }));
@@ -61,7 +73,7 @@ Error Context::updateCloud(CloudId id, const CloudDesc& desc) {
     clouds::api::CloudEntry& entry = impl_->cloud(id, "updateCloud");
     auto replacement = impl_->makeCloud(desc, id.value);  // first, so a bad description changes nothing
     impl_->retired.add(impl_->recordedFrames, std::move(entry.instance));
-    entry = {std::move(replacement), impl_->seconds};
+    entry = {std::move(replacement), impl_->seconds, impl_->seconds};
   }));
 }
 

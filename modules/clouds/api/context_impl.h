@@ -50,6 +50,7 @@ struct FrameSlot {
 struct CloudEntry {
   std::shared_ptr<CloudInstance> instance;
   double addedAt = 0.0;  // the context's clock when it was added: the cloud's clock starts there
+  double densityAddedAt = 0.0;  // where its density's clock starts: its own addedAt, or its source's (an instance)
   // Frames in a row its due steps, or its due light, got none of the budget.
   uint32_t stepsWaited = 0, lightWaited = 0;
   bool culled = false;        // in the last frame

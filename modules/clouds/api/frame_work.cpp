@@ -3,6 +3,8 @@
 // once a frame, by recordShadows or record, whichever comes first.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "modules/clouds/api/context_impl.h"
 
@@ -21,50 +23,60 @@ void Context::Impl::setLevelOfDetail(clouds::CloudInstance& cloud, const clouds:
 }
 
 std::vector<clouds::CloudFrame> Context::Impl::addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view) {
-  std::vector<clouds::CloudFrame> frames;
-  if (updatedFrame == recordedFrames) {  // the work ran this frame (recordShadows): what the march samples, no pass
-    for (auto& [id, entry] : cloudsById) {
-      if (entry.culled) continue;
-      const double cloudSeconds = std::max(0.0, seconds - entry.addedAt);
-      setLevelOfDetail(*entry.instance, view, cloudSeconds);  // for this target's lines, which record() knows
-      frames.push_back(entry.instance->addPasses(graph, cloudSeconds, view.sunDirection, clouds::WorkGrant{0, false},
-                                                 quality.catchUpSteps));
-    }
-    return frames;
-  }
-  updatedFrame = recordedFrames;
   struct Visible {
     clouds::api::CloudEntry* entry;
-    double seconds;  // the cloud's own clock
+    double seconds;         // the cloud's own clock
+    double densitySeconds;  // its density's clock
   };
+  const bool work = updatedFrame != recordedFrames;  // else recordShadows ran it: only what the march samples
+  updatedFrame = recordedFrames;
   std::vector<Visible> visible;
   std::vector<clouds::WorkDemand> demands;
+  std::set<const void*> demanded;  // densities whose steps are asked for (once, by their first cloud in view)
   const glm::mat4 viewProjection = view.viewProjection();
-  lastStats = {};
-  lastStats.clouds = static_cast<uint32_t>(cloudsById.size());
+  if (work) {
+    lastStats = {};
+    lastStats.clouds = static_cast<uint32_t>(cloudsById.size());
+  }
   for (auto& [id, entry] : cloudsById) {
     const double cloudSeconds = std::max(0.0, seconds - entry.addedAt);
+    const double densitySeconds = std::max(0.0, seconds - entry.densityAddedAt);
     const glm::dvec3 boxMin = entry.instance->boxMin(cloudSeconds), boxSize = entry.instance->boxSize();
-    entry.culled = !clouds::boxInView(viewProjection, view.cameraPosition, boxMin, boxSize, quality.maxDistance);
-    if (entry.culled) {
-      ++lastStats.culled;  // its simulation pauses: the clock's steps it misses are forgotten beyond catchUpSteps
-      continue;
+    if (work) {
+      entry.culled = !clouds::boxInView(viewProjection, view.cameraPosition, boxMin, boxSize, quality.maxDistance);
+      lastStats.culled += entry.culled;  // its simulation pauses unless another cloud of it is in view
     }
-    setLevelOfDetail(*entry.instance, view, cloudSeconds);
-    clouds::WorkDemand demand = entry.instance->demand(cloudSeconds, view.sunDirection, quality.catchUpSteps);
-    const VkRect2D rect = clouds::projectedRect(viewProjection, boxMin, boxSize, kPriorityExtent);
-    const double pixels = static_cast<double>(rect.extent.width) * rect.extent.height;
-    demand.priority = clouds::workPriority(pixels, entry.stepsWaited);
-    demand.lightPriority = clouds::workPriority(pixels, entry.lightWaited);
-    visible.push_back({&entry, cloudSeconds});
+    if (entry.culled) continue;
+    setLevelOfDetail(*entry.instance, view, cloudSeconds);  // record() knows its target's lines: set again there
+    clouds::WorkDemand demand;
+    if (work) {
+      demand = entry.instance->demand(cloudSeconds, densitySeconds, view.sunDirection, quality.catchUpSteps);
+      if (!demanded.insert(entry.instance->density()).second) demand.steps = 0;
+      const VkRect2D rect = clouds::projectedRect(viewProjection, boxMin, boxSize, kPriorityExtent);
+      const double pixels = static_cast<double>(rect.extent.width) * rect.extent.height;
+      demand.priority = clouds::workPriority(pixels, entry.stepsWaited);
+      demand.lightPriority = clouds::workPriority(pixels, entry.lightWaited);
+    }
+    visible.push_back({&entry, cloudSeconds, densitySeconds});
     demands.push_back(demand);
   }
-  const std::vector<clouds::WorkGrant> grants = clouds::grantWork(demands, quality.updateBudgetMs);
+  const std::vector<clouds::WorkGrant> grants =
+      work ? clouds::grantWork(demands, quality.updateBudgetMs) : std::vector<clouds::WorkGrant>(visible.size());
+  std::map<const void*, clouds::DensityFrame> densities;  // this frame's, once for the clouds that share one
+  std::vector<clouds::CloudFrame> frames;
   for (std::size_t i = 0; i < visible.size(); ++i) {
     clouds::CloudInstance& cloud = *visible[i].entry->instance;
     const uint64_t stepsBefore = cloud.steps(), lightsBefore = cloud.lightUpdates();
-    frames.push_back(cloud.addPasses(graph, visible[i].seconds, view.sunDirection, grants[i], quality.catchUpSteps));
-    const auto steps = static_cast<uint32_t>(cloud.steps() - stepsBefore);
+    auto density = densities.find(cloud.density());
+    const bool first = density == densities.end();
+    if (first)
+      density = densities
+                    .emplace(cloud.density(), cloud.addDensityPasses(graph, visible[i].densitySeconds, grants[i].steps,
+                                                                     quality.catchUpSteps))
+                    .first;
+    frames.push_back(cloud.addPasses(graph, visible[i].seconds, view.sunDirection, density->second, grants[i].light));
+    if (!work) continue;
+    const auto steps = first ? static_cast<uint32_t>(cloud.steps() - stepsBefore) : 0u;
     const auto lights = static_cast<uint32_t>(cloud.lightUpdates() - lightsBefore);
     // Deferred: due work left for later. Waiting (what raises an item's priority): due and none of it ran.
     clouds::api::CloudEntry& entry = *visible[i].entry;

@@ -40,7 +40,8 @@ Error parseFieldJson(const std::string& json, const std::string& where, const st
   return clouds::api::guarded("vkclouds::parseFieldJson", [&] {
     const nlohmann::json document = parseText(json, where);
     const engine::JsonObject o(document, where);
-    o.allowKeys({"count", "area", "altitude", "size_min", "size_max", "grid", "seed", "wind", "overlap", "warm_up", "cloud"});
+    o.allowKeys({"count", "area", "altitude", "size_min", "size_max", "grid", "seed", "wind", "overlap", "warm_up", "cloud",
+                 "simulations"});
     CloudField f = field;
     f.count = static_cast<uint32_t>(o.integer("count", static_cast<int>(f.count), 1, 4096));
     if (o.has("area")) {
@@ -67,6 +68,7 @@ Error parseFieldJson(const std::string& json, const std::string& where, const st
     const auto [warmLo, warmHi] = two(o, "warm_up", {f.warmUpMin, f.warmUpMax}, 0, 100000, true);
     f.warmUpMin = static_cast<uint32_t>(warmLo);
     f.warmUpMax = static_cast<uint32_t>(warmHi);
+    f.simulations = static_cast<uint32_t>(o.integer("simulations", static_cast<int>(f.simulations), 0, 4096));
     if (o.has("cloud")) f.cloud = clouds::api::toPublic(clouds::parseCloud(o.object("cloud"), baseDirectory));
     field = f;
   });

@@ -26,16 +26,29 @@ CloudInstance::CloudInstance(engine::GpuContext& context, const CloudPipelines& 
     : context_(context), pipelines_(pipelines), name_(std::move(name)), description_(description) {
   if (description.staticDensity) {
     grid_ = description.staticDensity->grid;
-    static_ = std::make_unique<StaticDensity>(context, grid_, description.staticDensity->values, name_);
+    static_ = std::make_shared<StaticDensity>(context, grid_, description.staticDensity->values, name_);
   } else {
     SimulationSettings settings = description.simulation;
     if (!description.densityRadiusGiven) settings.densityRadius = quality.densityRadius;
     settings.clockPhase = clockPhase;
     grid_ = settings.ca.size;
-    simulation_ = std::make_unique<CloudSimulation>(context, pipelines.simulation, settings, name_);
+    simulation_ = std::make_shared<CloudSimulation>(context, pipelines.simulation, settings, name_);
     if (settings.dynamics && description.warmUpSteps > 0) simulation_->runSteps(description.warmUpSteps);
   }
   rebuildLight(quality);  // the first light: nothing to keep
+}
+
+CloudInstance::CloudInstance(const CloudInstance& source, const CloudPlacement& placement, const CloudQuality& quality,
+                             std::string name)
+    : context_(source.context_),
+      pipelines_(source.pipelines_),
+      name_(std::move(name)),
+      description_(source.description_),
+      grid_(source.grid_),
+      simulation_(source.simulation_),
+      static_(source.static_) {
+  description_.placement = placement;
+  rebuildLight(quality);
 }
 
 void CloudInstance::setPlacement(const CloudPlacement& placement, double seconds) {
@@ -65,9 +78,9 @@ CloudLight::Inputs CloudInstance::lightInputs(double seconds, const glm::dvec3& 
   return inputs;
 }
 
-WorkDemand CloudInstance::demand(double seconds, const glm::dvec3& sunDirection, uint32_t maxLag) const {
+WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const glm::dvec3& sunDirection, uint32_t maxLag) const {
   WorkDemand d;
-  d.steps = simulation_ ? simulation_->stepsDue(seconds, maxLag) : 0;
+  d.steps = simulation_ ? simulation_->stepsDue(densitySeconds, maxLag) : 0;
   d.stepMs = WorkCost::caStep(grid_);
   // A simulated density changes every frame (the blend between its states moves) while it has dynamics.
   const bool changing = simulation_ && simulation_->settings().dynamics;
@@ -77,10 +90,12 @@ WorkDemand CloudInstance::demand(double seconds, const glm::dvec3& sunDirection,
   return d;
 }
 
+DensityFrame CloudInstance::addDensityPasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps, uint32_t maxLag) {
+  return simulation_ ? simulation_->addFramePasses(graph, seconds, maxSteps, maxLag) : static_->addPasses(graph);
+}
+
 CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
-                                    const WorkGrant& grant, uint32_t maxLag) {
-  const DensityFrame density =
-      simulation_ ? simulation_->addFramePasses(graph, seconds, grant.steps, maxLag) : static_->addPasses(graph);
+                                    const DensityFrame& density, bool mayLight) {
   const uint64_t steps = simulation_ ? simulation_->steps() : 0;
   const bool changed = steps != lastSteps_ || density.blend != lastBlend_;
   lastSteps_ = steps;
@@ -91,8 +106,13 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   CloudLight::Inputs inputs = lightInputs(seconds, sunDirection, changed);
   inputs.densityPairs = density.pairs;
   inputs.densityBlend = density.blend;
-  frame.light = light_->addPasses(graph, inputs, grant.light);
+  frame.light = light_->addPasses(graph, inputs, mayLight);
   return frame;
+}
+
+CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
+                                    const WorkGrant& grant, uint32_t maxLag) {
+  return addPasses(graph, seconds, sunDirection, addDensityPasses(graph, seconds, grant.steps, maxLag), grant.light);
 }
 
 }  // namespace clouds

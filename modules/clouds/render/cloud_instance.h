@@ -52,6 +52,19 @@ class CloudInstance {
   // different frames.
   CloudInstance(engine::GpuContext& context, const CloudPipelines& pipelines, const CloudDescription& description,
                 const CloudQuality& quality, std::string name, double clockPhase = 0.0);
+  // Another cloud of `source`'s density (the same simulation, stepped once for
+  // both) at `placement`, with `source`'s optics and a light volume of its own.
+  CloudInstance(const CloudInstance& source, const CloudPlacement& placement, const CloudQuality& quality, std::string name);
+
+  // Clouds that draw one density share it: the simulation (or static volume) they both show.
+  const void* density() const { return simulation_ ? static_cast<const void*>(simulation_.get()) : static_.get(); }
+  // This frame's density at `seconds` of the density's own clock (at most `maxSteps` CA steps; see
+  // CloudSimulation::addFramePasses), once a frame for all the clouds that share it.
+  DensityFrame addDensityPasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps, uint32_t maxLag);
+  // The rest of this frame for a density already added: the light (only if `mayLight`, or never computed) and what
+  // the march samples. `seconds` is the cloud's own clock (its drift, its light's update interval).
+  CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection, const DensityFrame& density,
+                       bool mayLight);
 
   // `seconds` is the cloud's own clock: 0 on its first frame. At most
   // `grant.steps` CA steps run, the light only if `grant.light` (or never
@@ -59,8 +72,9 @@ class CloudInstance {
   // forgets the rest.
   CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
                        const WorkGrant& grant = {UINT32_MAX, true}, uint32_t maxLag = UINT32_MAX);
-  // What addPasses would run at `seconds` without limits (the priority is the caller's).
-  WorkDemand demand(double seconds, const glm::dvec3& sunDirection, uint32_t maxLag) const;
+  // What addPasses would run at `seconds` (`densitySeconds` on the density's clock) without limits (the priority is
+  // the caller's).
+  WorkDemand demand(double seconds, double densitySeconds, const glm::dvec3& sunDirection, uint32_t maxLag) const;
   // The box at `seconds` (it drifts).
   glm::dvec3 boxMin(double seconds) const { return description_.placement.boxMin(seconds - placementTime_); }
   const glm::dvec3& boxSize() const { return description_.placement.size; }
@@ -91,8 +105,8 @@ class CloudInstance {
   CloudDescription description_;
   double placementTime_ = 0.0;  // the cloud's clock when description_.placement was set
   GridSize grid_;
-  std::unique_ptr<CloudSimulation> simulation_;
-  std::unique_ptr<StaticDensity> static_;
+  std::shared_ptr<CloudSimulation> simulation_;  // shared with the clouds instanced from this one
+  std::shared_ptr<StaticDensity> static_;
   std::unique_ptr<CloudLight> light_;
   // The light's inputs at `seconds` but the density, which addPasses fills in.
   CloudLight::Inputs lightInputs(double seconds, const glm::dvec3& sunDirection, bool densityChanged) const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <utility>
 
 #include "engine/gpu/context.h"
@@ -175,10 +176,13 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
       "clouds",
       [&](engine::PassBuilder& b, Data& d) {
         b.read(target.depth, engine::Access::FragmentSampled);
+        // Instances share a density: each resource is declared once.
+        std::set<std::pair<uint32_t, uint32_t>> images, buffers;
         for (const CloudFrame& cloud : drawn) {
-          b.read(cloud.pairs, engine::Access::FragmentSampled);
-          b.read(cloud.light, engine::Access::FragmentSampled);
-          b.read(cloud.support.buffer, engine::Access::FragmentSampled);
+          for (const engine::ImageHandle image : {cloud.pairs, cloud.light})
+            if (images.insert({image.index, image.version}).second) b.read(image, engine::Access::FragmentSampled);
+          if (buffers.insert({cloud.support.buffer.index, cloud.support.buffer.version}).second)
+            b.read(cloud.support.buffer, engine::Access::FragmentSampled);
         }
         d.color = b.colorAttachment(target.color, target.load, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
       },

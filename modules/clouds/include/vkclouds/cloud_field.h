@@ -35,11 +35,15 @@ struct CloudField {
   // Warm-up steps drawn per cloud: some are still forming, some formed, some older.
   uint32_t warmUpMin = 20, warmUpMax = 90;
   CloudDesc cloud;  // the template: rule, probabilities, shape, steps per second, optics
+  // Simulations the clouds share (Context::addInstance): 0, one each; else cloud i shows simulation i % simulations.
+  uint32_t simulations = 0;
 };
 
 // Places field.count clouds; fails (naming the limit) when the area cannot hold
 // them with the overlap allowed, or when a range is empty or out of bounds.
 // The same field always gives the same clouds.
-VKCLOUDS_API Error generateField(const CloudField& field, std::vector<CloudDesc>& clouds);
+// `densityOf`, when given, says for each cloud which cloud's simulation it shows (its own index when it has one).
+VKCLOUDS_API Error generateField(const CloudField& field, std::vector<CloudDesc>& clouds,
+                                 std::vector<uint32_t>* densityOf = nullptr);
 
 }  // namespace vkclouds

@@ -23,7 +23,7 @@ VKCLOUDS_API Error loadStaticDensity(const std::string& path, StaticDensity& den
 // A "cloud_field" object over `field`'s defaults:
 //   {"count": 64, "area": {"center": [0, -6000], "size": [12000, 10000]}, "altitude": [1100, 1600],
 //    "size_min": [700, 450, 700], "size_max": [1600, 900, 1600], "grid": [20, 36], "seed": 1,
-//    "wind": [6, 0, 0], "overlap": 0, "warm_up": [20, 90], "cloud": { a cloud description: the template }}
+//    "wind": [6, 0, 0], "overlap": 0, "warm_up": [20, 90], "simulations": 0, "cloud": { a cloud description: the template }}
 VKCLOUDS_API Error parseFieldJson(const std::string& json, const std::string& where, const std::string& baseDirectory,
                                   CloudField& field);
 // A "cloud_quality" object: {"preset": "high", "samples_per_voxel": 2, ...}, applied over `quality`.

@@ -126,6 +126,11 @@ class VKCLOUDS_API Context {
   // Creates the cloud's resources; warm-up steps and static densities are
   // submitted to the host's queue and waited for here (not while the host uses that queue).
   Error addCloud(const CloudDesc& desc, CloudId& id);
+  // Another cloud of `source`'s density at `placement` (scaled to its size):
+  // the simulation steps once for all the clouds that share it, each has its
+  // own light volume (and so its own drift, optics changes and culling). It
+  // lives on when `source` is removed.
+  Error addInstance(CloudId source, const Placement& placement, CloudId& id);
   // Replaces the whole description: the simulation starts again.
   Error updateCloud(CloudId id, const CloudDesc& desc);
   // Moves the cloud (it drifts on from the new centre); the simulation goes on.
