@@ -31,7 +31,7 @@ enum class Access : uint8_t {
   // buffer): the attachment's layout and stages without the graph beginning
   // rendering. Declared with write().
   ColorAttachmentByPass,
-  VertexSampled,  // an image sampled in a vertex shader (and the fragment shader after it)
+  VertexSampled,  // an image sampled in vertex and fragment shaders (what a host may do with a map it is handed)
 };
 inline constexpr uint32_t kAccessCount = 16;
 

@@ -70,7 +70,7 @@ TerrainPass::Output TerrainPass::add(RenderGraph& graph, const Frame& frame) con
   return graph.addPass<Output>(
       "terrain and sky",
       [&](PassBuilder& b, Output& out) {
-        if (frame.sunVisibility.valid()) b.read(frame.sunVisibility, Access::VertexSampled);
+        if (frame.sunVisibility.valid()) b.read(frame.sunVisibility, Access::FragmentSampled);
         out.color = b.colorAttachment(b.createImage("hdr", ImageDesc::image2D(extent.width, extent.height, kHdrFormat)),
                                       LoadOp::Clear);
         out.depth = b.depthAttachment(b.createImage("depth", ImageDesc::image2D(extent.width, extent.height, kDepthFormat)),

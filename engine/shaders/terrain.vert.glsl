@@ -3,8 +3,6 @@
 #include "shared/engine_interface.h"
 
 layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
-// The share of the sun's light that reaches the ground (1 outside the map: clamp to a white border).
-layout(set = 0, binding = 2) uniform sampler2D sunVisibility;
 #include "sky_model.glsl"
 
 layout(location = 0) in vec3 position;
@@ -19,22 +17,29 @@ layout(location = 0) out vec3 outLitFront;
 layout(location = 1) out vec3 outLitBack;
 layout(location = 2) out vec2 outUv;
 layout(location = 3) out vec4 outHaze;  // rgb: haze colour, a: haze amount
+// The sun's part of the light for each face, and where the vertex lies in the
+// sun-visibility map: the fragment shader takes out what the map shadows.
+// (Sampling the map here, per vertex, made lavapipe leak host memory every frame.)
+layout(location = 4) out vec3 outSunFront;
+layout(location = 5) out vec3 outSunBack;
+layout(location = 6) out vec2 outShadowUv;
 
-// Lambert from the sun (times its visibility) plus a hemispherical ambient from the sky, for unit normal n.
-vec3 lighting(vec3 n, float visibility) {
+// Lambert from the sun, for unit normal n.
+vec3 sunLight(vec3 n) {
   vec3 sun = frame.sunDirection.xyz;
-  float lambert = max(dot(n, sun), 0.0) * smoothstep(-0.05, 0.05, sun.y) * visibility;
-  vec3 ambient = mix(frame.skyHorizon.rgb * 0.4, frame.skyZenith.rgb, 0.5 + 0.5 * n.y);
-  return frame.sunRadiance.rgb * lambert + ambient;
+  return frame.sunRadiance.rgb * max(dot(n, sun), 0.0) * smoothstep(-0.05, 0.05, sun.y);
 }
+
+// A hemispherical ambient from the sky.
+vec3 skyLight(vec3 n) { return mix(frame.skyHorizon.rgb * 0.4, frame.skyZenith.rgb, 0.5 + 0.5 * n.y); }
 
 void main() {
   vec3 n = normalize(normal);
-  // Per vertex, like the rest of the light: cloud shadows are far wider than the terrain's cells.
-  float visibility = 1.0;
-  if (frame.sunShadow.x != 0.0) visibility = textureLod(sunVisibility, (frame.sunShadowMatrix * vec4(position, 1.0)).xy, 0.0).r;
-  outLitFront = color.rgb * lighting(n, visibility);
-  outLitBack = color.rgb * lighting(-n, visibility);
+  outSunFront = color.rgb * sunLight(n);
+  outSunBack = color.rgb * sunLight(-n);
+  outLitFront = outSunFront + color.rgb * skyLight(n);
+  outLitBack = outSunBack + color.rgb * skyLight(-n);
+  outShadowUv = (frame.sunShadowMatrix * vec4(position, 1.0)).xy;
   outUv = uv;
   // Aerial perspective varies slowly across a triangle: evaluated per vertex.
   vec3 toVertex = position - frame.cameraPosition.xyz;
