@@ -20,8 +20,9 @@ TEST(CompositeUnits, BoxesApartAreDrawnOneByOneFarthestFirst) {
 }
 
 TEST(CompositeUnits, InterpenetratingBoxesAndChainsFormOneUnit) {
-  // 0 and 1 overlap, 1 and 2 overlap (0 and 2 do not): one chain; 3 is apart; touching faces do not count.
-  const std::vector<CompositeBox> boxes = {at(0, -1000), at(50, -1000), at(120, -1000), at(1000, -1000), at(1100, -1000)};
+  // 0 and 1 overlap, 1 and 2 overlap (0 and 2 do not): one chain; 3 is apart; faces that meet (up to rounding) do not count.
+  const std::vector<CompositeBox> boxes = {at(0, -1000), at(50, -1000), at(120, -1000), at(1000, -1000),
+                                           at(1100 - 1e-6, -1000)};
   const auto units = clouds::compositeUnits(boxes, glm::dvec3(0.0), 4);
   ASSERT_EQ(units.size(), 3u);
   std::size_t chain = 0;

@@ -53,20 +53,22 @@ shared::ClusterUniforms ClusterMarch::blockOf(const std::vector<const CloudFrame
   return block;
 }
 
-const engine::Pipeline& ClusterMarch::pipeline(VkFormat format, std::size_t clouds) const {
+const engine::Pipeline& ClusterMarch::pipeline(VkFormat format, const std::vector<const CloudFrame*>& clouds) const {
+  int octaves = 1;
+  for (const CloudFrame* cloud : clouds) octaves = std::max(octaves, cloud->scattering.multiple.octaves);
   auto variants = pipelines_.find(format);
   if (variants == pipelines_.end())
     variants = pipelines_
                    .try_emplace(format, context_,
                                 cloudCompositingPipeline("cloud cluster march", cloudShader("cloud_march_cluster.frag"), 0, format))
                    .first;
-  return variants->second.get({static_cast<uint32_t>(clouds)});
+  return variants->second.get({static_cast<uint32_t>(clouds.size()), static_cast<uint32_t>(octaves)});
 }
 
 void ClusterMarch::draw(VkCommandBuffer cmd, const engine::PassResources& r, VkFormat format,
                         const std::vector<const CloudFrame*>& clouds, VkBuffer viewUniforms, engine::ImageHandle depth,
                         VkBuffer blocks, VkDeviceSize offset, const MarchSamplers& samplers) const {
-  const engine::Pipeline& p = pipeline(format, clouds.size());
+  const engine::Pipeline& p = pipeline(format, clouds);
   p.bind(cmd);
   engine::DescriptorWriter writer(p);
   writer.buffer(0, viewUniforms).image(1, r.view(depth), samplers.depth).buffer(2, blocks, offset, sizeof(shared::ClusterUniforms));

@@ -41,8 +41,8 @@ class ClusterMarch {
   // The uniform block of `clouds` (2 to kMaxClusterClouds).
   static shared::ClusterUniforms blockOf(const std::vector<const CloudFrame*>& clouds, const CloudQuality& quality,
                                          uint64_t frameIndex, VkExtent2D size);
-  // Creates the pipeline before recording.
-  const engine::Pipeline& pipeline(VkFormat format, std::size_t clouds) const;
+  // The pipeline for `clouds`, created before recording.
+  const engine::Pipeline& pipeline(VkFormat format, const std::vector<const CloudFrame*>& clouds) const;
   void draw(VkCommandBuffer cmd, const engine::PassResources& r, VkFormat format, const std::vector<const CloudFrame*>& clouds,
             VkBuffer viewUniforms, engine::ImageHandle depth, VkBuffer blocks, VkDeviceSize offset,
             const MarchSamplers& samplers) const;

@@ -6,8 +6,11 @@
 namespace clouds {
 namespace {
 
+// Interpenetrating: overlapping by more than a thousandth of the smaller box on every axis, so that boxes side by
+// side (a wall of clouds, whose faces meet up to rounding) stay apart and keep their own, cheaper draws.
 bool intersect(const CompositeBox& a, const CompositeBox& b) {
-  return glm::all(glm::lessThan(a.min, b.min + b.size)) && glm::all(glm::lessThan(b.min, a.min + a.size));
+  const glm::dvec3 depth = glm::min(a.min + a.size, b.min + b.size) - glm::max(a.min, b.min);
+  return glm::all(glm::greaterThan(depth, 1e-3 * glm::min(a.size, b.size)));
 }
 
 double distance(const CompositeBox& box, const glm::dvec3& eye) { return glm::length(box.min + 0.5 * box.size - eye); }

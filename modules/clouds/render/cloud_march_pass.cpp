@@ -163,7 +163,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
       std::vector<const CloudFrame*> unit;
       for (std::size_t i : members) unit.push_back(&drawn[i]);
       const VkDeviceSize offset = clusters->write(blocks++, ClusterMarch::blockOf(unit, quality, view.frameIndex, size));
-      clusterMarch_.pipeline(format, unit.size());  // created before recording
+      clusterMarch_.pipeline(format, unit);  // created before recording
       units.push_back({std::move(members), offset});
       continue;
     }

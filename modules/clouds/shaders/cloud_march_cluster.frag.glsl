@@ -25,6 +25,9 @@ layout(set = 0, binding = 9) uniform sampler3D light2;
 layout(set = 0, binding = 10) uniform sampler3D light3;
 // The clouds drawn: 2 to kMaxClusterClouds (unused bindings hold cloud 0's images).
 layout(constant_id = 0) const uint kClouds = 2u;
+// The most multiple-scattering octaves of the cluster's clouds; each cloud weighs the octaves past its own count by 0.
+// (A loop bound read from the uniform block made lavapipe leak host memory every frame.)
+layout(constant_id = 1) const uint kOctaves = 3u;
 #include "cloud_view.glsl"
 #include "cloud_optics.glsl"
 
@@ -33,8 +36,9 @@ layout(location = 0) out vec4 outColor;
 // Cloud i's extinction (m^-1) and scattered radiance per unit extinction at `position`.
 vec4 cloudSource(ClusterCloud c, float density, float light, float cosTheta, vec3 sunLight, vec3 ambient, float height) {
   float sunShare = 0.0, a = 1.0, b = 1.0, g = 1.0, logLight = log2(max(light, 1e-30));
-  for (uint octave = 0u; octave < uint(c.phase.w); ++octave) {
-    sunShare += b * phase(cosTheta, vec4(c.phase.xy * g, c.phase.z, 0.0)) * exp2(a * logLight);
+  for (uint octave = 0u; octave < kOctaves; ++octave) {
+    float weight = octave < uint(c.phase.w) ? b : 0.0;
+    sunShare += weight * phase(cosTheta, vec4(c.phase.xy * g, c.phase.z, 0.0)) * exp2(a * logLight);
     a *= c.multiple.x;
     b *= c.multiple.y;
     g *= c.multiple.z;
