@@ -66,7 +66,10 @@ set(XVFB ${CMAKE_CURRENT_SOURCE_DIR}/window/run_under_xvfb.sh)
 add_test(NAME window.target COMMAND ${XVFB} $<TARGET_FILE:window_tests>)
 add_test(NAME window.sky_scene COMMAND ${XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "validation: 0 error\\(s\\), 0 warning\\(s\\)"
          $<TARGET_FILE:sky_scene> --frames 5 --validation --width 320 --height 200)
-set_tests_properties(window.target window.sky_scene PROPERTIES SKIP_RETURN_CODE 77 LABELS window RESOURCE_LOCK xvfb)
+add_test(NAME window.cloud_field COMMAND ${XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "validation: 0 error\\(s\\), 0 warning\\(s\\)"
+         $<TARGET_FILE:sky_scene> --frames 3 --validation --width 320 --height 180
+         --scene ${PROJECT_SOURCE_DIR}/samples/scenes/cumulus_field.json)
+set_tests_properties(window.target window.sky_scene window.cloud_field PROPERTIES SKIP_RETURN_CODE 77 LABELS window RESOURCE_LOCK xvfb)
 
 # The sample's command line: bad input exits with code 2 and says why.
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
