@@ -148,4 +148,25 @@ TEST(CloudFieldJson, ReadsEveryKeyAndNamesABadOne) {
   EXPECT_NE(shortArea.what.find("[x, z]"), std::string::npos) << shortArea.message();
 }
 
+TEST(QualityJson, ReadsTheLargeSceneKnobsAndRefusesOutOfRange) {
+  vkclouds::Quality q;
+  const vkclouds::Error error = vkclouds::parseQualityJson(
+      R"({"max_distance": 5000, "update_budget_ms": 1.5, "catch_up_steps": 3, "lod_pixels_per_cell": 4,
+          "lod_minimum": 0.5, "shadow_map_size": 256, "shadow_distance": 9000})",
+      "scene.json: cloud_quality", q);
+  ASSERT_TRUE(error.ok()) << error.message();
+  EXPECT_EQ(q.maxDistance, 5000.0);
+  EXPECT_EQ(q.updateBudgetMs, 1.5);
+  EXPECT_EQ(q.catchUpSteps, 3u);
+  EXPECT_EQ(q.lodPixelsPerCell, 4.0);
+  EXPECT_EQ(q.lodMinimum, 0.5);
+  EXPECT_EQ(q.shadowMapSize, 256u);
+  EXPECT_EQ(q.shadowDistance, 9000.0);
+  for (const char* bad : {R"({"shadow_map_size": 8})", R"({"lod_minimum": 0})", R"({"update_budget_ms": -1})"}) {
+    const vkclouds::Error refused = vkclouds::parseQualityJson(bad, "q", q);
+    EXPECT_EQ(refused.code, vkclouds::ErrorCode::InvalidArgument) << bad;
+    EXPECT_NE(refused.what.find("out of range"), std::string::npos) << refused.message();
+  }
+}
+
 }  // namespace
