@@ -68,7 +68,7 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--update-budget", f.updateBudget, "estimated GPU ms a frame for CA steps and light updates (0: no limit)")
       ->check(CLI::Range(0.0, 1000.0));
   app.add_option("--catch-up-steps", f.catchUp, "missed CA steps a cloud runs at most when back in view")
-      ->check(CLI::Range(0u, 10000u));
+      ->check(CLI::Range(1u, 10000u));
   app.add_option("--cloud", f.cloudFiles, "a cloud description (JSON); repeat for more clouds")->check(CLI::ExistingFile);
   app.add_option("--density", f.density, "render this static density (.npy float32 (Z, Y, X)) instead of the CA")
       ->check(CLI::ExistingFile);

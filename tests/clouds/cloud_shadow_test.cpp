@@ -163,5 +163,29 @@ TEST_F(CloudShadowTest, TheShadowMovesWithTheCloud) {
   EXPECT_NEAR(moved.z, across.z, 20.0);
 }
 
+// A host may draw only the shadows some frames: each recordShadows then ends the frame the last one began.
+TEST_F(CloudShadowTest, ShadowsAloneStillStepTheCloudsAndFreeWhatWasRemoved) {
+  vkclouds::CloudDesc cloud;
+  cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = 16;
+  cloud.placement = staticBlob().placement;
+  vkclouds::CloudId id, removed;
+  ASSERT_TRUE(clouds_->addCloud(cloud, id).ok());
+  ASSERT_TRUE(clouds_->addCloud(cloud, removed).ok());
+  const vkclouds::View view = api_test::viewWith(vkclouds::DepthDirection::Reversed);
+  auto shadowsOnly = [&](double seconds) {
+    EXPECT_TRUE(clouds_->update(seconds).ok());
+    vkclouds::ShadowMap map;
+    context().submitAndWait([&](VkCommandBuffer cmd) { EXPECT_TRUE(clouds_->recordShadows(cmd, view, map).ok()); });
+  };
+  shadowsOnly(0.0);
+  const uint64_t withBoth = clouds_->memory().deviceBytes;
+  ASSERT_TRUE(clouds_->removeCloud(removed).ok());
+  for (int f = 1; f <= 30; ++f) shadowsOnly(f / 30.0);
+  vkclouds::CloudStatus status;
+  ASSERT_TRUE(clouds_->cloudStatus(id, status).ok());
+  EXPECT_GE(status.steps, 8u) << "a second at 10 steps a second";
+  EXPECT_LT(clouds_->memory().deviceBytes, withBoth) << "the removed cloud was freed";
+}
+
 }  // namespace
 }  // namespace clouds

@@ -72,7 +72,7 @@ Error Context::updateCloud(CloudId id, const CloudDesc& desc) {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::updateCloud", [&] {
     clouds::api::CloudEntry& entry = impl_->cloud(id, "updateCloud");
     auto replacement = impl_->makeCloud(desc, id.value);  // first, so a bad description changes nothing
-    impl_->retired.add(impl_->recordedFrames, std::move(entry.instance));
+    impl_->retired.add(impl_->retireStamp(), std::move(entry.instance));
     entry = {std::move(replacement), impl_->seconds, impl_->seconds};
   }));
 }
@@ -93,7 +93,7 @@ Error Context::setOptics(CloudId id, const Optics& optics) {
 Error Context::removeCloud(CloudId id) {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::removeCloud", [&] {
     clouds::api::CloudEntry& entry = impl_->cloud(id, "removeCloud");
-    impl_->retired.add(impl_->recordedFrames, std::move(entry.instance));
+    impl_->retired.add(impl_->retireStamp(), std::move(entry.instance));
     impl_->cloudsById.erase(id.value);
   }));
 }
@@ -108,7 +108,7 @@ Error Context::setQuality(const Quality& quality) {
     impl_->quality = next;
     if (!relight) return;
     for (auto& [value, entry] : impl_->cloudsById)
-      impl_->retired.add(impl_->recordedFrames, std::shared_ptr<void>(entry.instance->rebuildLight(next)));
+      impl_->retired.add(impl_->retireStamp(), std::shared_ptr<void>(entry.instance->rebuildLight(next)));
   }));
 }
 

@@ -120,7 +120,12 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   // The passes write the imported colour image, so the graph keeps them; its final barriers hand both targets back.
   renderer->add(graph, imported.color, imported.depth, frames, {slot.viewUniforms.get(), &slot.clusters, view, quality});
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});
+  endFrame();
+}
+
+void Context::Impl::endFrame() {
   ++recordedFrames;
+  shadowsOpen = false;
   retired.collect(recordedFrames, desc.framesInFlight);
 }
 

@@ -71,6 +71,10 @@ struct vkclouds::Context::Impl {
   // The slot of the frame being recorded, made ready once a frame (by recordShadows or record, whichever is first):
   // the timestamps of its last frame collected, its descriptor sets freed, its timer reset.
   clouds::api::FrameSlot& beginFrame(VkCommandBuffer cmd);
+  // Ends the frame being recorded: the next call begins another.
+  void endFrame();
+  // The frame an object retired now may still be used by: the one being recorded once recordShadows opened it.
+  uint64_t retireStamp() const { return begunFrame == recordedFrames ? recordedFrames + 1 : recordedFrames; }
   // What the march samples of every cloud the view needs; the first call of a frame also adds the frame's CA
   // steps and light updates within the update budget (frame_work.cpp).
   std::vector<clouds::CloudFrame> addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view);
@@ -89,7 +93,8 @@ struct vkclouds::Context::Impl {
   clouds::api::DeferredRelease retired;
   uint64_t recordedFrames = 0;
   std::optional<uint64_t> begunFrame;  // the recordedFrames value beginFrame last prepared a slot for
-  std::optional<uint64_t> updatedFrame;
+  std::optional<uint64_t> updatedFrame;  // the recordedFrames value addCloudPasses last ran the work for
+  bool shadowsOpen = false;  // recordShadows began a frame that record() has not ended yet
   uint32_t viewportHeight = 1080;  // of the last record()'s target: the level of detail counts its pixels  // the recordedFrames value addCloudPasses last ran the work for
   const clouds::api::FrameSlot* lastShadowSlot = nullptr;
   double seconds = 0.0;

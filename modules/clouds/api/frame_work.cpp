@@ -45,6 +45,7 @@ std::vector<clouds::CloudFrame> Context::Impl::addCloudPasses(engine::RenderGrap
     if (work) {
       entry.culled = !clouds::boxInView(viewProjection, view.cameraPosition, boxMin, boxSize, quality.maxDistance);
       lastStats.culled += entry.culled;  // its simulation pauses unless another cloud of it is in view
+      if (entry.culled) entry.stepsWaited = entry.lightWaited = 0;  // it waits for nothing while out of view
     }
     if (entry.culled) continue;
     setLevelOfDetail(*entry.instance, view, cloudSeconds);  // record() knows its target's lines: set again there

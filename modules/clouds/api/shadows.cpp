@@ -17,7 +17,10 @@ void Context::Impl::recordShadows(VkCommandBuffer cmd, const View& publicView, S
   if (texels > gpu->limits().maxImageDimension2D)
     throw clouds::api::MissingFeatureError("a shadow map of " + std::to_string(texels) + " texels exceeds the device's 2D images (" +
                                            std::to_string(gpu->limits().maxImageDimension2D) + ")");
+  // A frame recordShadows began and no record() ended (a host drawing shadows alone): it ends here.
+  if (shadowsOpen) endFrame();
   clouds::api::FrameSlot& slot = beginFrame(cmd);
+  shadowsOpen = true;
   if (!slot.shadow || slot.shadow->desc().extent.width != texels) {  // the slot's last frame finished: free to replace
     slot.shadow = std::make_unique<engine::Image>(
         *gpu,

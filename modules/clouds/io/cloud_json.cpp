@@ -132,7 +132,7 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   quality.transmittanceCutoff = o.number("transmittance_cutoff", quality.transmittanceCutoff, 0, 1);
   quality.maxDistance = o.number("max_distance", quality.maxDistance, 1, 1e7);
   quality.updateBudgetMs = o.number("update_budget_ms", quality.updateBudgetMs, 0, 1000);
-  quality.catchUpSteps = static_cast<unsigned>(o.integer("catch_up_steps", static_cast<int>(quality.catchUpSteps), 0, 10000));
+  quality.catchUpSteps = static_cast<unsigned>(o.integer("catch_up_steps", static_cast<int>(quality.catchUpSteps), 1, 10000));
   quality.lodPixelsPerCell = o.number("lod_pixels_per_cell", quality.lodPixelsPerCell, 0, 64);
   quality.lodMinimum = o.number("lod_minimum", quality.lodMinimum, 0.01, 1);
   quality.shadowMapSize = static_cast<unsigned>(o.integer("shadow_map_size", static_cast<int>(quality.shadowMapSize), 16, 8192));

@@ -57,7 +57,7 @@ void CloudQuality::validate() const {
   if (!(transmittanceCutoff >= 0.0 && transmittanceCutoff <= 1.0)) fail("transmittance cutoff must be in [0, 1]");
   if (!(maxDistance > 0.0 && maxDistance <= 1e7)) fail("max distance must be in (0, 1e7] metres");
   if (!(updateBudgetMs >= 0.0 && updateBudgetMs <= 1000.0)) fail("the update budget must be in [0, 1000] ms (0: no limit)");
-  if (catchUpSteps > 10000) fail("catch-up steps must be 0 to 10000");
+  if (catchUpSteps < 1 || catchUpSteps > 10000) fail("catch-up steps must be 1 to 10000");
   if (!(lodPixelsPerCell >= 0.0 && lodPixelsPerCell <= 64.0)) fail("LOD pixels per cell must be in [0, 64] (0: off)");
   if (!(lodMinimum >= 0.01 && lodMinimum <= 1.0)) fail("the LOD minimum must be in [0.01, 1]");
   if (shadowMapSize < 16 || shadowMapSize > 8192) fail("the shadow map size must be 16 to 8192 texels");

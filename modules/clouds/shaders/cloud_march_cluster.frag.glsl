@@ -76,12 +76,13 @@ void main() {
     vec3 position = origin + t * direction;
     float sigma = 0.0;
     vec3 source = vec3(0.0);
-    // Outside its box a cloud's density reads 0 (transparent-black border).
+    // Only inside its box, as a cloud alone is marched (the border would lend half an edge voxel outside).
 #define CLOUD(k)                                                                                         \
     if (k < kClouds) {                                                                                   \
       ClusterCloud c = cluster.clouds[k];                                                                \
       vec3 uvw = (position - c.boxMin.xyz) / c.boxSize.xyz;                                              \
-      float density = blendDensityPair(texture(pairs##k, uvw).rg, c.optics.w);                           \
+      bool inside = all(greaterThanEqual(uvw, vec3(0.0))) && all(lessThanEqual(uvw, vec3(1.0)));       \
+      float density = inside ? blendDensityPair(texture(pairs##k, uvw).rg, c.optics.w) : 0.0;            \
       if (density > kEmptyDensity) {                                                                     \
         vec4 s = cloudSource(c, density, texture(light##k, uvw).r, cosTheta, sunLight, ambient, uvw.y);  \
         sigma += s.w;                                                                                    \

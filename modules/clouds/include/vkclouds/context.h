@@ -104,7 +104,7 @@ struct ShadowMap {
 // One cloud's state (Context::cloudStatus).
 struct CloudStatus {
   bool culled = false;        // in the last record(): outside the view or too far
-  uint64_t steps = 0;         // CA steps run since it was added (its warm-up included)
+  uint64_t steps = 0;         // CA steps its simulation ran (its warm-up included; an instance: its source's simulation's)
   uint64_t lightUpdates = 0;  // light volumes computed since it was added
   uint32_t framesWaited = 0;  // frames in a row the update budget deferred its due work
   double levelOfDetail = 1.0; // in the last frame it was in view: its share of the march's samples (Quality::lodPixelsPerCell)
@@ -154,7 +154,8 @@ class VKCLOUDS_API Context {
   // queue of HostDevice, in the order of the record() calls.
   Error record(VkCommandBuffer commandBuffer, const View& view, const Targets& targets);
   // Optional, before the host's passes that light the ground and before
-  // record(), in the same command buffer: draws the clouds' shadow map for
+  // record(), in the same command buffer (a recordShadows not followed by a
+  // record() ends its frame at the next recordShadows): draws the clouds' shadow map for
   // this frame (Quality::shadowMapSize and shadowDistance) from their current
   // light volumes and positions. The map belongs to the frame in flight; the
   // host samples it in vertex or fragment shaders until it submits the frame.
@@ -169,7 +170,7 @@ class VKCLOUDS_API Context {
   Error cloudStatus(CloudId id, CloudStatus& status) const;
   // Tools: the cloud's light volume (x fastest) and its size; waits for the device to idle.
   Error readLightVolume(CloudId id, std::vector<float>& values, uint32_t size[3]);
-  // Tools: the last recorded shadow map (x fastest); waits for the device to idle.
+  // Tools: the last recorded shadow map (x fastest), once the frame that recorded it was submitted; waits for the device to idle.
   Error readShadowMap(std::vector<float>& values, uint32_t& size);
 
   struct Impl;
