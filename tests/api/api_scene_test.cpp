@@ -318,4 +318,18 @@ TEST_F(ApiSceneTest, AnInstanceLooksLikeItsSourcePlacedThere) {
   EXPECT_TRUE(instanced == placed) << "the same density, box and light: the same image, bit for bit";
 }
 
+TEST_F(ApiSceneTest, AStoppedClockAsksForNoWork) {
+  makeContext({});
+  const vkclouds::CloudId id = add(cloudAt(0.0f, 600.0f));
+  for (int f = 0; f <= 30; ++f) frame(f / 30.0);
+  const uint64_t lights = status(id).lightUpdates, steps = status(id).steps;
+  for (int f = 0; f < 10; ++f) {  // the host paused: the same time every frame
+    const vkclouds::FrameStats stats = frame(1.0);
+    EXPECT_EQ(stats.caSteps + stats.lightUpdates + stats.deferred, 0u) << "nothing changes, nothing is due";
+  }
+  EXPECT_EQ(status(id).lightUpdates, lights);
+  EXPECT_EQ(status(id).steps, steps);
+  EXPECT_EQ(status(id).framesWaited, 0u);
+}
+
 }  // namespace

@@ -82,8 +82,9 @@ WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const gl
   WorkDemand d;
   d.steps = simulation_ ? simulation_->stepsDue(densitySeconds, maxLag) : 0;
   d.stepMs = WorkCost::caStep(grid_);
-  // A simulated density changes every frame (the blend between its states moves) while it has dynamics.
-  const bool changing = simulation_ && simulation_->settings().dynamics;
+  // As addPasses will judge it: a step, or the blend between the states moving (not while the clock stands still).
+  const bool changing = simulation_ && (d.steps > 0 || simulation_->steps() != lastSteps_ ||
+                                        simulation_->blendAt(densitySeconds) != lastBlend_);
   d.light = light_->needsUpdate(lightInputs(seconds, sunDirection, changing));
   d.lightRequired = !light_->lit();
   d.lightMs = WorkCost::lightUpdate(light_->size());

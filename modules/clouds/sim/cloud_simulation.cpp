@@ -180,6 +180,12 @@ uint32_t CloudSimulation::stepsDue(double seconds, uint32_t maxLag) const {
   return behind <= 0.0 ? 0u : static_cast<uint32_t>(std::min(behind, static_cast<double>(settings_.maxStepsPerFrame)));
 }
 
+float CloudSimulation::blendAt(double seconds) const {
+  if (!settings_.dynamics || !historyValid_ || !clockOrigin_) return blend_;
+  const double clock = *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
+  return static_cast<float>(std::clamp(clock - static_cast<double>(steps_), 0.0, 1.0));
+}
+
 DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps, uint32_t maxLag) {
   if (!clockOrigin_) clockOrigin_ = static_cast<double>(steps_) + settings_.clockPhase;
   if (!historyValid_) return addDensityPasses(graph);  // first frame: previous = current = the start state

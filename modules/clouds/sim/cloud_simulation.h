@@ -75,6 +75,8 @@ class CloudSimulation {
                               uint32_t maxLag = UINT32_MAX);
   // The steps addFramePasses would run at `seconds` without a `maxSteps`.
   uint32_t stepsDue(double seconds, uint32_t maxLag = UINT32_MAX) const;
+  // The blend factor a frame at `seconds` would get if it ran no step (the current one before the first frame).
+  float blendAt(double seconds) const;
   // Exactly `count` CA steps and nothing else (tools, tests, benchmarks).
   void addSteps(engine::RenderGraph& graph, uint32_t count);
   // The same, submitted now and waited for (a warm-up at load time).
