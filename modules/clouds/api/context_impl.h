@@ -95,7 +95,7 @@ struct vkclouds::Context::Impl {
   std::optional<uint64_t> begunFrame;  // the recordedFrames value beginFrame last prepared a slot for
   std::optional<uint64_t> updatedFrame;  // the recordedFrames value addCloudPasses last ran the work for
   bool shadowsOpen = false;  // recordShadows began a frame that record() has not ended yet
-  uint32_t viewportHeight = 1080;  // of the last record()'s target: the level of detail counts its pixels  // the recordedFrames value addCloudPasses last ran the work for
+  uint32_t viewportHeight = 1080;  // of the last record()'s target: the level of detail counts its pixels
   const clouds::api::FrameSlot* lastShadowSlot = nullptr;
   double seconds = 0.0;
   std::vector<PassTime> lastTimes;
