@@ -33,7 +33,6 @@ class GpuTimer {
   // Reads the scopes of the last recorded frame; call after its fence signalled.
   std::vector<ScopeTime> collect();
   uint32_t untimed() const { return untimed_; }  // scopes of the last frame past the capacity
-  uint32_t capacity() const { return capacity_; }
 
  private:
   void createPool();

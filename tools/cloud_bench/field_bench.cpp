@@ -8,6 +8,7 @@
 #include "engine/core/input_error.h"
 #include "engine/platform/executable_path.h"
 #include "engine/platform/headless_target.h"
+#include "modules/clouds/api/conversion.h"
 #include "samples/sky_scene/scene_loader.h"
 #include "samples/sky_scene/sky_options.h"
 
@@ -17,13 +18,6 @@ namespace {
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   return values.empty() ? 0.0 : values[values.size() / 2];
-}
-
-vkclouds::Quality presetNamed(const std::string& name) {
-  const std::string names[] = {"low", "medium", "high", "ultra"};
-  const auto index = std::find(std::begin(names), std::end(names), name) - std::begin(names);
-  if (index == 4) throw engine::InputError("unknown quality '" + name + "'");
-  return vkclouds::qualityPreset(static_cast<vkclouds::QualityPreset>(index));
 }
 
 }  // namespace
@@ -103,7 +97,7 @@ FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, co
 }
 
 std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBenchOptions& options) {
-  const vkclouds::Quality quality = presetNamed(options.quality);
+  const vkclouds::Quality quality = clouds::api::toPublic(clouds::CloudQuality::preset(options.quality));
   std::vector<FieldRun> runs;
   std::printf("\nLarge scenes at %ux%u, quality %s, 60 Hz frames over %d frames (after %d): GPU ms per frame\n",
               options.width, options.height, options.quality.c_str(), options.frames, options.warmup);

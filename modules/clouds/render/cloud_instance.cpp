@@ -111,9 +111,4 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   return frame;
 }
 
-CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
-                                    const WorkGrant& grant, uint32_t maxLag) {
-  return addPasses(graph, seconds, sunDirection, addDensityPasses(graph, seconds, grant.steps, maxLag), grant.light);
-}
-
 }  // namespace clouds

@@ -66,12 +66,6 @@ class CloudInstance {
   CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection, const DensityFrame& density,
                        bool mayLight);
 
-  // `seconds` is the cloud's own clock: 0 on its first frame. At most
-  // `grant.steps` CA steps run, the light only if `grant.light` (or never
-  // computed), and a simulation more than `maxLag` steps behind its clock
-  // forgets the rest.
-  CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
-                       const WorkGrant& grant = {UINT32_MAX, true}, uint32_t maxLag = UINT32_MAX);
   // What addPasses would run at `seconds` (`densitySeconds` on the density's clock) without limits (the priority is
   // the caller's).
   WorkDemand demand(double seconds, double densitySeconds, const glm::dvec3& sunDirection, uint32_t maxLag) const;
