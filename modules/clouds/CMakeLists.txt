@@ -17,6 +17,7 @@ add_library(clouds STATIC
   render/cloud_march_pass.cpp
   render/cloud_quality.cpp
   render/cloud_schedule.cpp
+  render/cloud_occluders.cpp
   render/cloud_shadow_map.cpp
   render/cloud_upsample.cpp
   render/cloud_view.cpp

@@ -39,7 +39,7 @@ struct CloudFlags {
   std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance,
       lodPixels, lodMinimum;
   std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize;
-  bool noJitter = false, noClouds = false, noShadows = false;
+  bool noJitter = false, noClouds = false, noShadows = false, noInterCloudShadows = false;
   std::vector<std::filesystem::path> cloudFiles;
   std::filesystem::path density;
 };
@@ -61,6 +61,7 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
       ->check(CLI::Range(0.0, 64.0));
   app.add_option("--lod-minimum", f.lodMinimum, "the least share of march samples a small cloud keeps")->check(CLI::Range(0.01, 1.0));
   app.add_flag("--no-cloud-shadows", f.noShadows, "the clouds cast no shadow on the terrain");
+  app.add_flag("--no-inter-cloud-shadows", f.noInterCloudShadows, "a cloud's light ignores the clouds between it and the sun");
   app.add_option("--shadow-map-size", f.shadowMapSize, "cloud shadow map texels a side")->check(CLI::Range(16u, 8192u));
   app.add_option("--shadow-distance", f.shadowDistance, "metres the cloud shadow map covers a side")->check(CLI::Range(100.0, 1e6));
   app.add_option("--max-distance", f.maxDistance, "metres: farther clouds are not drawn, lit or stepped")
@@ -104,6 +105,7 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.shadowMapSize) q.shadowMapSize = *f.shadowMapSize;
   if (f.shadowDistance) q.shadowDistance = *f.shadowDistance;
   if (f.noShadows) scene.cloudShadows = false;
+  if (f.noInterCloudShadows) q.interCloudShadows = false;
   if (!f.cloudFiles.empty()) {
     scene.clouds.clear();
     scene.densityOf.clear();

@@ -152,7 +152,7 @@ TEST(QualityJson, ReadsTheLargeSceneKnobsAndRefusesOutOfRange) {
   vkclouds::Quality q;
   const vkclouds::Error error = vkclouds::parseQualityJson(
       R"({"max_distance": 5000, "update_budget_ms": 1.5, "catch_up_steps": 3, "lod_pixels_per_cell": 4,
-          "lod_minimum": 0.5, "shadow_map_size": 256, "shadow_distance": 9000})",
+          "lod_minimum": 0.5, "shadow_map_size": 256, "shadow_distance": 9000, "inter_cloud_shadows": false})",
       "scene.json: cloud_quality", q);
   ASSERT_TRUE(error.ok()) << error.message();
   EXPECT_EQ(q.maxDistance, 5000.0);
@@ -162,6 +162,7 @@ TEST(QualityJson, ReadsTheLargeSceneKnobsAndRefusesOutOfRange) {
   EXPECT_EQ(q.lodMinimum, 0.5);
   EXPECT_EQ(q.shadowMapSize, 256u);
   EXPECT_EQ(q.shadowDistance, 9000.0);
+  EXPECT_FALSE(q.interCloudShadows);
   for (const char* bad : {R"({"shadow_map_size": 8})", R"({"lod_minimum": 0})", R"({"update_budget_ms": -1})"}) {
     const vkclouds::Error refused = vkclouds::parseQualityJson(bad, "q", q);
     EXPECT_EQ(refused.code, vkclouds::ErrorCode::InvalidArgument) << bad;

@@ -129,6 +129,9 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
     scene.quality = quality;
     runs.push_back(benchmarkScene(context, options.scene.filename().string(), scene, options));
     print(runs.back());
+    scene.quality.interCloudShadows = false;  // what the clouds' shadows on each other cost
+    runs.push_back(benchmarkScene(context, "  no inter-cloud", scene, options));
+    print(runs.back());
   }
   std::printf("median: of the frames' summed GPU passes; worst: slowest frame / median; clouds: the module's whole pass;\n"
               "passes, steps, lights, deferred: the module's per frame (mean); rate: steps run / steps the clouds'\n"

@@ -116,7 +116,7 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   engine::RenderGraph graph;
   engine::ResourceState colorState, depthState;
   const clouds::api::ImportedTargets imported = clouds::api::importTargets(graph, targets, colorState, depthState);
-  const std::vector<clouds::CloudFrame> frames = addCloudPasses(graph, view);
+  const std::vector<clouds::CloudFrame> frames = addCloudPasses(graph, view).visible;
   // The passes write the imported colour image, so the graph keeps them; its final barriers hand both targets back.
   renderer->add(graph, imported.color, imported.depth, frames, {slot.viewUniforms.get(), &slot.clusters, view, quality});
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});

@@ -56,6 +56,14 @@ struct CloudEntry {
   bool culled = false;        // in the last frame
 };
 
+// This frame's clouds: what the march samples of those in view (in id order),
+// and the light image of every cloud lit so far that a pass of this frame's
+// graph uses, by id (a graph imports each image once).
+struct FrameClouds {
+  std::vector<CloudFrame> visible;
+  std::map<uint64_t, engine::ImageHandle> lights;
+};
+
 // Per-kind sums of a frame's pass times: "cloud 12 light sweep" counts as "light sweep".
 std::vector<vkclouds::PassTime> passTimesByKind(const std::vector<engine::ScopeTime>& scopes);
 
@@ -77,7 +85,7 @@ struct vkclouds::Context::Impl {
   uint64_t retireStamp() const { return begunFrame == recordedFrames ? recordedFrames + 1 : recordedFrames; }
   // What the march samples of every cloud the view needs; the first call of a frame also adds the frame's CA
   // steps and light updates within the update budget (frame_work.cpp).
-  std::vector<clouds::CloudFrame> addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view);
+  clouds::api::FrameClouds addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view);
   // The cloud's level of detail for its size on the last target recorded into (viewportHeight).
   void setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds) const;
   void message(Severity severity, const std::string& text) const;

@@ -181,6 +181,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.lodMinimum = q.lodMinimum;
   quality.shadowMapSize = q.shadowMapSize;
   quality.shadowDistance = q.shadowDistance;
+  quality.interCloudShadows = q.interCloudShadows;
   if (validate) quality.validate();
   return quality;
 }
@@ -188,7 +189,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
 vkclouds::Quality toPublic(const CloudQuality& q) {
   return {q.samplesPerVoxel, q.maxSteps, q.lightScale, q.lightUpdateInterval, q.densityRadius, q.renderScale, q.jitter,
           q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.lodPixelsPerCell,
-          q.lodMinimum, q.shadowMapSize, q.shadowDistance};
+          q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows};
 }
 
 CloudView toModule(const vkclouds::View& v) {

@@ -1,17 +1,40 @@
 // vkclouds::Context::Impl's per-frame work: which clouds the view needs and
 // how much of their due simulation and light work runs (cloud_schedule.h),
-// once a frame, by recordShadows or record, whichever comes first.
+// once a frame, by recordShadows or record, whichever comes first; and the
+// shadow of the clouds between each relit cloud and the sun (cloud_occluders.h).
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <set>
+#include <string>
 
 #include "modules/clouds/api/context_impl.h"
+#include "modules/clouds/render/cloud_occluders.h"
 
 namespace vkclouds {
 namespace {
 // Priorities compare the share of the view a box covers: any extent ranks them alike.
 constexpr VkExtent2D kPriorityExtent{1024, 1024};
+// The clouds nearest above a cloud whose shadow its light takes: each holds the shadow of those above it.
+constexpr std::size_t kOccluders = 8;
+
+struct Cloud {
+  uint64_t id;
+  clouds::api::CloudEntry* entry;
+  double seconds;         // the cloud's own clock
+  double densitySeconds;  // its density's clock
+  clouds::SunBox box;     // this frame
+};
+
+// What shadows a cloud, as CloudLight::Inputs::sunlitVersion: its occluders and how often each was lit (0: none).
+uint64_t sunlitVersion(const std::vector<std::size_t>& occluders, const std::vector<Cloud>& clouds) {
+  uint64_t version = 0;
+  for (std::size_t c : occluders)
+    version = version * 1099511628211ull ^ (clouds[c].id * 0x9E3779B97F4A7C15ull + clouds[c].entry->instance->lightUpdates() + 1);
+  return version;
+}
+
 }  // namespace
 
 void Context::Impl::setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds) const {
@@ -22,73 +45,121 @@ void Context::Impl::setLevelOfDetail(clouds::CloudInstance& cloud, const clouds:
                                                viewportHeight, quality.lodPixelsPerCell, quality.lodMinimum));
 }
 
-std::vector<clouds::CloudFrame> Context::Impl::addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view) {
-  struct Visible {
-    clouds::api::CloudEntry* entry;
-    double seconds;         // the cloud's own clock
-    double densitySeconds;  // its density's clock
-  };
+clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view) {
   const bool work = updatedFrame != recordedFrames;  // else recordShadows ran it: only what the march samples
   updatedFrame = recordedFrames;
-  std::vector<Visible> visible;
-  std::vector<clouds::WorkDemand> demands;
-  std::set<const void*> demanded;  // densities whose steps are asked for (once, by their first cloud in view)
   const glm::mat4 viewProjection = view.viewProjection();
   if (work) {
     lastStats = {};
     lastStats.clouds = static_cast<uint32_t>(cloudsById.size());
   }
+  // The clouds in view first, then the culled ones that can still cast a shadow (lit once).
+  std::vector<Cloud> clouds, culled;
   for (auto& [id, entry] : cloudsById) {
-    const double cloudSeconds = std::max(0.0, seconds - entry.addedAt);
-    const double densitySeconds = std::max(0.0, seconds - entry.densityAddedAt);
-    const glm::dvec3 boxMin = entry.instance->boxMin(cloudSeconds), boxSize = entry.instance->boxSize();
+    Cloud cloud{id, &entry, std::max(0.0, seconds - entry.addedAt), std::max(0.0, seconds - entry.densityAddedAt), {}};
+    cloud.box = {entry.instance->boxMin(cloud.seconds), entry.instance->boxSize()};
     if (work) {
-      entry.culled = !clouds::boxInView(viewProjection, view.cameraPosition, boxMin, boxSize, quality.maxDistance);
+      entry.culled = !clouds::boxInView(viewProjection, view.cameraPosition, cloud.box.min, cloud.box.size, quality.maxDistance);
       lastStats.culled += entry.culled;  // its simulation pauses unless another cloud of it is in view
       if (entry.culled) entry.stepsWaited = entry.lightWaited = 0;  // it waits for nothing while out of view
     }
-    if (entry.culled) continue;
-    setLevelOfDetail(*entry.instance, view, cloudSeconds);  // record() knows its target's lines: set again there
-    clouds::WorkDemand demand;
-    if (work) {
-      demand = entry.instance->demand(cloudSeconds, densitySeconds, view.sunDirection, quality.catchUpSteps);
-      if (!demanded.insert(entry.instance->density()).second) demand.steps = 0;
-      const VkRect2D rect = clouds::projectedRect(viewProjection, boxMin, boxSize, kPriorityExtent);
-      const double pixels = static_cast<double>(rect.extent.width) * rect.extent.height;
-      demand.priority = clouds::workPriority(pixels, entry.stepsWaited);
-      demand.lightPriority = clouds::workPriority(pixels, entry.lightWaited);
+    if (!entry.culled) {
+      setLevelOfDetail(*entry.instance, view, cloud.seconds);  // record() knows its target's lines: set again there
+      clouds.push_back(cloud);
+    } else if (entry.instance->light().lit()) {
+      culled.push_back(cloud);
     }
-    visible.push_back({&entry, cloudSeconds, densitySeconds});
-    demands.push_back(demand);
+  }
+  const std::size_t visible = clouds.size();
+  clouds.insert(clouds.end(), culled.begin(), culled.end());
+  std::vector<clouds::SunBox> boxes;
+  for (const Cloud& cloud : clouds) boxes.push_back(cloud.box);
+  const std::vector<std::vector<std::size_t>> occluders =
+      quality.interCloudShadows ? clouds::occludersOf(boxes, view.sunDirection, kOccluders)
+                                : std::vector<std::vector<std::size_t>>(clouds.size());
+
+  std::vector<clouds::WorkDemand> demands(visible);
+  if (work) {
+    std::set<const void*> demanded;  // densities whose steps are asked for (once, by their first cloud in view)
+    for (std::size_t i = 0; i < visible; ++i) {
+      clouds::CloudInstance& cloud = *clouds[i].entry->instance;
+      cloud.setShadowing(sunlitVersion(occluders[i], clouds));
+      clouds::WorkDemand& demand = demands[i];
+      demand = cloud.demand(clouds[i].seconds, clouds[i].densitySeconds, view.sunDirection, quality.catchUpSteps);
+      if (!demanded.insert(cloud.density()).second) demand.steps = 0;
+      const VkRect2D rect = clouds::projectedRect(viewProjection, clouds[i].box.min, clouds[i].box.size, kPriorityExtent);
+      const double pixels = static_cast<double>(rect.extent.width) * rect.extent.height;
+      demand.priority = clouds::workPriority(pixels, clouds[i].entry->stepsWaited);
+      demand.lightPriority = clouds::workPriority(pixels, clouds[i].entry->lightWaited);
+    }
   }
   const std::vector<clouds::WorkGrant> grants =
-      work ? clouds::grantWork(demands, quality.updateBudgetMs) : std::vector<clouds::WorkGrant>(visible.size());
-  std::map<const void*, clouds::DensityFrame> densities;  // this frame's, once for the clouds that share one
-  std::vector<clouds::CloudFrame> frames;
-  for (std::size_t i = 0; i < visible.size(); ++i) {
-    clouds::CloudInstance& cloud = *visible[i].entry->instance;
-    const uint64_t stepsBefore = cloud.steps(), lightsBefore = cloud.lightUpdates();
-    auto density = densities.find(cloud.density());
-    const bool first = density == densities.end();
-    if (first)
-      density = densities
-                    .emplace(cloud.density(), cloud.addDensityPasses(graph, visible[i].densitySeconds, grants[i].steps,
-                                                                     quality.catchUpSteps))
-                    .first;
-    frames.push_back(cloud.addPasses(graph, visible[i].seconds, view.sunDirection, density->second, grants[i].light));
+      work ? clouds::grantWork(demands, quality.updateBudgetMs) : std::vector<clouds::WorkGrant>(visible);
+
+  // This frame's densities, once for the clouds that share one, in id order (the first in view was granted the steps).
+  std::map<const void*, clouds::DensityFrame> densities;
+  std::vector<uint32_t> steps(visible, 0);
+  for (std::size_t i = 0; i < visible; ++i) {
+    clouds::CloudInstance& cloud = *clouds[i].entry->instance;
+    if (densities.contains(cloud.density())) continue;
+    const uint64_t before = cloud.steps();
+    densities.emplace(cloud.density(), cloud.addDensityPasses(graph, clouds[i].densitySeconds, grants[i].steps, quality.catchUpSteps));
+    steps[i] = static_cast<uint32_t>(cloud.steps() - before);
+  }
+
+  // Lights nearest the sun first: a cloud's shadow map then reads the lights of this frame above it.
+  std::vector<std::size_t> order(visible);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return glm::dot(boxes[a].center(), view.sunDirection) > glm::dot(boxes[b].center(), view.sunDirection);
+  });
+  clouds::api::FrameClouds frame;
+  frame.visible.resize(visible);
+  std::vector<bool> done(clouds.size(), false);
+  for (std::size_t c = visible; c < clouds.size(); ++c) done[c] = true;  // culled: their last light
+  auto lightOf = [&](std::size_t c) {
+    auto found = frame.lights.find(clouds[c].id);
+    if (found == frame.lights.end())
+      found = frame.lights.emplace(clouds[c].id, clouds[c].entry->instance->light().importImage(graph)).first;
+    return found->second;
+  };
+  for (std::size_t i : order) {
+    clouds::CloudInstance& cloud = *clouds[i].entry->instance;
+    const uint64_t lightsBefore = cloud.lightUpdates();
+    std::optional<clouds::CloudLight::Sunlit> sunlit;
+    std::vector<clouds::ShadowCaster> casters;
+    if (!cloud.light().lit() || grants[i].light)  // it may sweep: the shadow it sweeps through
+      for (std::size_t c : occluders[i])
+        if (done[c]) casters.push_back({lightOf(c), boxes[c].min, boxes[c].size});  // else below in the order (rare): left out
+    if (!casters.empty()) {
+      const clouds::GridSize& cells = cloud.light().size();
+      const glm::dvec3 cellMetres = boxes[i].size / glm::dvec3(cells.x, cells.y, cells.z);
+      const clouds::ShadowMapFrame map =
+          clouds::sunlitFrame(boxes[i], view.sunDirection, 0.5 * std::min({cellMetres.x, cellMetres.y, cellMetres.z}));
+      const std::string name = "cloud " + std::to_string(clouds[i].id) + " sunlit map";
+      const engine::ImageHandle target =
+          graph.createImage(name, engine::ImageDesc::image2D(map.texels, map.texels, clouds::CloudShadowPass::kFormat));
+      sunlit = {shadows->add(graph, name, target, casters, map, view.sunDirection, clouds::ShadowBlend::Nearest),
+                map.worldToMap};
+    }
+    cloud.setShadowing(sunlitVersion(occluders[i], clouds));  // the lights above as this frame leaves them
+    frame.visible[i] =
+        cloud.addPasses(graph, clouds[i].seconds, view.sunDirection, densities.at(cloud.density()), grants[i].light, sunlit);
+    frame.lights.emplace(clouds[i].id, frame.visible[i].light);
+    done[i] = true;
     if (!work) continue;
-    const auto steps = first ? static_cast<uint32_t>(cloud.steps() - stepsBefore) : 0u;
     const auto lights = static_cast<uint32_t>(cloud.lightUpdates() - lightsBefore);
     // Deferred: due work left for later. Waiting (what raises an item's priority): due and none of it ran.
-    clouds::api::CloudEntry& entry = *visible[i].entry;
-    entry.stepsWaited = demands[i].steps > 0 && steps == 0 ? entry.stepsWaited + 1 : 0;
+    clouds::api::CloudEntry& entry = *clouds[i].entry;
+    entry.stepsWaited = demands[i].steps > 0 && steps[i] == 0 ? entry.stepsWaited + 1 : 0;
     entry.lightWaited = demands[i].light && lights == 0 ? entry.lightWaited + 1 : 0;
     lastStats.deferred += grants[i].steps < demands[i].steps || (demands[i].light && lights == 0);
-    lastStats.caSteps += steps;
+    lastStats.caSteps += steps[i];
     lastStats.lightUpdates += lights;
-    lastStats.estimatedUpdateMs += steps * demands[i].stepMs + lights * demands[i].lightMs;
+    lastStats.shadowedLights += lights > 0 && sunlit.has_value();
+    lastStats.estimatedUpdateMs += steps[i] * demands[i].stepMs + lights * demands[i].lightMs;
   }
-  return frames;
+  return frame;
 }
 
 }  // namespace vkclouds

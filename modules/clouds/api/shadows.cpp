@@ -39,19 +39,23 @@ void Context::Impl::recordShadows(VkCommandBuffer cmd, const View& publicView, S
   imported.handOff = {read.layout, read.stages, read.accesses};
   const engine::ImageHandle target = graph.importImage("cloud shadow map", imported);
   // The clouds in view step and light first (the shadow is of this frame's light); the others cast with their last light.
-  const std::vector<clouds::CloudFrame> frames = addCloudPasses(graph, view);
+  clouds::api::FrameClouds frames = addCloudPasses(graph, view);
   std::vector<clouds::ShadowCaster> casters;
   std::size_t next = 0;
   for (auto& [id, entry] : cloudsById) {
     clouds::CloudInstance& cloud = *entry.instance;
     if (!entry.culled) {
-      const clouds::CloudFrame& f = frames[next++];
+      const clouds::CloudFrame& f = frames.visible[next++];
       casters.push_back({f.light, f.boxMin, f.boxSize});
     } else if (cloud.light().lit()) {  // never lit (never in view): no light to cast with yet
-      casters.push_back({cloud.light().importImage(graph), cloud.boxMin(std::max(0.0, seconds - entry.addedAt)), cloud.boxSize()});
+      auto light = frames.lights.find(id);
+      if (light == frames.lights.end()) light = frames.lights.emplace(id, cloud.light().importImage(graph)).first;
+      casters.push_back({light->second, cloud.boxMin(std::max(0.0, seconds - entry.addedAt)), cloud.boxSize()});
     }
   }
-  shadows->add(graph, target, casters, frame, view.sunDirection);
+  // With inter-cloud shadows a cloud's light holds the shadow of those above it: the lowest cloud's light counts.
+  shadows->add(graph, "cloud shadows", target, casters, frame, view.sunDirection,
+               quality.interCloudShadows ? clouds::ShadowBlend::Nearest : clouds::ShadowBlend::Product);
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});
   lastShadowSlot = &slot;
 

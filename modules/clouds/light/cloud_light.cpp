@@ -36,7 +36,8 @@ bool CloudLight::needsUpdate(const Inputs& in) const {
   if (!last_) return true;
   if (in.sunDirection != last_->sunDirection || in.boxSize != last_->boxSize || !sameScattering(in.scattering, last_->scattering))
     return true;
-  return (densityChangedSince_ || in.densityChanged) && in.seconds - last_->seconds >= settings_.updateInterval * in.intervalScale;
+  const bool changed = densityChangedSince_ || in.densityChanged || in.sunlitVersion != last_->sunlitVersion;
+  return changed && in.seconds - last_->seconds >= settings_.updateInterval * in.intervalScale;
 }
 
 engine::ImageHandle CloudLight::importImage(engine::RenderGraph& graph) {
@@ -56,17 +57,24 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   struct Sweep {
     engine::ImageHandle density;
     engine::BufferHandle light;
+    engine::ImageHandle sunlit;
   };
   LightSweepParams params{size_, inputs.boxSize, inputs.sunDirection, inputs.scattering, inputs.densityBlend};
+  params.boxMin = inputs.boxMin;
+  if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
   const Sweep& sweep = graph.addPass<Sweep>(
       name_ + " light sweep",
       [&](engine::PassBuilder& b, Sweep& d) {
         d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
         // Every voxel is written; each slice reads the one before it through a texel view.
         d.light = b.write(buffer, engine::Access::ComputeSampledStorageWrite);
+        if (inputs.sunlit) d.sunlit = b.read(inputs.sunlit->map, engine::Access::ComputeSampled);
       },
-      [this, params](const engine::PassResources& r, const Sweep& d, VkCommandBuffer cmd) {
-        kernel_.record(cmd, r.view(d.density), r.buffer(d.light), bufferTexels_.get(), params);
+      [this, params, shadowed = inputs.sunlit.has_value()](const engine::PassResources& r, const Sweep& d,
+                                                           VkCommandBuffer cmd) {
+        LightSweepParams p = params;
+        if (shadowed) p.sunlitMap = r.view(d.sunlit);
+        kernel_.record(cmd, r.view(d.density), r.buffer(d.light), bufferTexels_.get(), p);
       });
   struct Upload {
     engine::BufferHandle light;

@@ -24,6 +24,12 @@ class CloudLight {
   CloudLight(engine::GpuContext& context, const LightSweepKernel& kernel, const GridSize& densitySize,
              const LightSettings& settings, std::string name);
 
+  // The light arriving from outside the box: a sun-space map (shadowMapFrame's
+  // worldToMap) of what the clouds between this one and the sun let through.
+  struct Sunlit {
+    engine::ImageHandle map;  // sampled in compute
+    glm::dmat4 worldToMap{1.0};
+  };
   struct Inputs {
     engine::ImageHandle densityPairs;  // sampled in compute
     float densityBlend = 1.0f;
@@ -33,6 +39,11 @@ class CloudLight {
     Scattering scattering;
     double seconds = 0.0;
     double intervalScale = 1.0;  // the update interval is this many times the settings' (level of detail)
+    glm::dvec3 boxMin{0.0};      // the box in the world, where the sunlit map is read
+    std::optional<Sunlit> sunlit;  // none: the light entering the box is 1
+    // Changes when what shadows the cloud does (other clouds' lights, or which
+    // clouds): the light then sweeps again once the update interval has passed.
+    uint64_t sunlitVersion = 0;
   };
   // The light image for this frame (imported; a new version when it was
   // swept). With `mayUpdate` false it sweeps only if it never did (a

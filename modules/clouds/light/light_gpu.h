@@ -1,10 +1,13 @@
 #pragma once
 // The light volume on the GPU: a plain recorder given explicit resources
 // (like CaStepKernel). One dispatch per slice along the sun's dominant axis,
-// with a barrier between slices, all inside one record() call.
+// with a barrier between slices, all inside one record() call. The light
+// entering the box is 1, or what a sun-space map of the clouds between the
+// box and the sun lets through (inter-cloud shadows).
 #include <vulkan/vulkan.h>
 
 #include "engine/gpu/device_handle.h"
+#include "engine/gpu/image.h"
 #include "engine/gpu/pipeline.h"
 #include "modules/clouds/light/light_volume.h"
 
@@ -20,6 +23,11 @@ struct LightSweepParams {
   glm::dvec3 sunDirection{0.0, 1.0, 0.0};
   Scattering scattering;
   float densityBlend = 1.0f;  // where between the density pair's two states
+  // The light arriving from outside the box: a sun-space map (sampled
+  // linearly, in SHADER_READ_ONLY_OPTIMAL) and the box in its frame; none: 1.
+  VkImageView sunlitMap = VK_NULL_HANDLE;
+  glm::dvec3 boxMin{0.0};
+  glm::dmat4 worldToMap{1.0};  // world (x, y, z, 1) to the map's (u, v, 0, 1)
 };
 
 class LightSweepKernel {
@@ -37,6 +45,8 @@ class LightSweepKernel {
  private:
   engine::Pipeline pipeline_;
   engine::DeviceHandle<VkSampler> densitySampler_;
+  engine::DeviceHandle<VkSampler> sunlitSampler_;
+  engine::Image fullSun_;  // 1x1 of 1: the map of a cloud nothing shadows
 };
 
 }  // namespace clouds

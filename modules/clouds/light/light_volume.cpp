@@ -6,18 +6,18 @@
 namespace clouds {
 namespace {
 
-// Bilinear in a slice at fractional (u, v) of its axes b, c; 1 outside it.
+// Bilinear in a slice at fractional (u, v) of its axes b, c; what arrives from outside beyond it.
 double slice(const std::vector<double>& light, const GridSize& size, const LightSweepGeometry& g, int sliceIndex,
-             double u, double v) {
+             double u, double v, const SunlitFunction& sunlit) {
   const int nb = static_cast<int>(size[g.b]), nc = static_cast<int>(size[g.c]);
   const int u0 = static_cast<int>(std::floor(u)), v0 = static_cast<int>(std::floor(v));
   const double fu = u - u0, fv = v - v0;
   auto at = [&](int iu, int iv) {
-    if (iu < 0 || iv < 0 || iu >= nb || iv >= nc) return 1.0;
     int index[3];
     index[g.a] = sliceIndex;
     index[g.b] = iu;
     index[g.c] = iv;
+    if (iu < 0 || iv < 0 || iu >= nb || iv >= nc) return sunlit(glm::dvec3(index[0], index[1], index[2]));
     return light[size.index(index[0], index[1], index[2])];
   };
   return (at(u0, v0) * (1 - fu) + at(u0 + 1, v0) * fu) * (1 - fv) + (at(u0, v0 + 1) * (1 - fu) + at(u0 + 1, v0 + 1) * fu) * fv;
@@ -66,7 +66,8 @@ double sampleDensity(const std::vector<float>& density, const GridSize& size, co
 }
 
 std::vector<double> lightVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
-                                   const glm::dvec3& boxSize, const glm::dvec3& sun, const Scattering& scattering) {
+                                   const glm::dvec3& boxSize, const glm::dvec3& sun, const Scattering& scattering,
+                                   const SunlitFunction& sunlit) {
   const LightSweepGeometry g = LightSweepGeometry::make(lightSize, boxSize, sun);
   std::vector<double> light(lightSize.voxels(), 1.0);
   const int na = static_cast<int>(lightSize[g.a]);
@@ -82,7 +83,7 @@ std::vector<double> lightVolumeCpu(const std::vector<float>& density, const Grid
         q[g.b] = iu;
         q[g.c] = iv;
         const glm::dvec3 from = q + g.step;
-        const double incoming = inside ? slice(light, lightSize, g, predecessor, from[g.b], from[g.c]) : 1.0;
+        const double incoming = inside ? slice(light, lightSize, g, predecessor, from[g.b], from[g.c], sunlit) : sunlit(from);
         const double rho = sampleDensity(density, densitySize, (q + 0.5 * g.step + 0.5) / cells);
         light[lightSize.index(int(q.x), int(q.y), int(q.z))] = incoming * stepFactor(rho, g.segment, scattering);
       }

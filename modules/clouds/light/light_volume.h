@@ -9,9 +9,11 @@
 //
 // The volume is swept slice by slice along the sun's dominant axis: a voxel's
 // predecessor is where the ray towards the sun crosses the previous slice
-// (bilinear there; outside the box the light is 1), and the step's density
-// is sampled at the segment's midpoint (trilinear, 0 outside the grid). Any
-// sun direction works; the GPU (light_gpu.h) sweeps the same way.
+// (bilinear there; outside the box the light is 1, or what the shadow of
+// other clouds lets through), and the step's density is sampled at the
+// segment's midpoint (trilinear, 0 outside the grid). Any sun direction
+// works; the GPU (light_gpu.h) sweeps the same way.
+#include <functional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -37,9 +39,15 @@ GridSize lightGridSize(const GridSize& density, double scale);
 // (texel centres at (i + 0.5) / n, 0 outside the grid), as a sampler does.
 double sampleDensity(const std::vector<float>& density, const GridSize& size, const glm::dvec3& uvw);
 
+// The light arriving at a point outside the box, given in light cells (cell
+// q's centre at q): the shadow of what lies between the box and the sun.
+using SunlitFunction = std::function<double(const glm::dvec3& lightCells)>;
+inline double fullSun(const glm::dvec3&) { return 1.0; }
+
 // The swept light volume in double precision: the CPU reference of the GPU's.
 std::vector<double> lightVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
-                                   const glm::dvec3& boxSize, const glm::dvec3& sunDirection, const Scattering& scattering);
+                                   const glm::dvec3& boxSize, const glm::dvec3& sunDirection, const Scattering& scattering,
+                                   const SunlitFunction& sunlit = fullSun);
 
 // The same model marched exactly per voxel (small steps to the box boundary,
 // no slice interpolation): what the sweep approximates.

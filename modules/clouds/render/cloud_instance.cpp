@@ -75,6 +75,8 @@ CloudLight::Inputs CloudInstance::lightInputs(double seconds, const glm::dvec3& 
   inputs.scattering = description_.scattering;
   inputs.seconds = seconds;
   inputs.intervalScale = 1.0 / lod_;
+  inputs.boxMin = boxMin(seconds);
+  inputs.sunlitVersion = sunlitVersion_;
   return inputs;
 }
 
@@ -96,7 +98,8 @@ DensityFrame CloudInstance::addDensityPasses(engine::RenderGraph& graph, double 
 }
 
 CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
-                                    const DensityFrame& density, bool mayLight) {
+                                    const DensityFrame& density, bool mayLight,
+                                    const std::optional<CloudLight::Sunlit>& sunlit) {
   const uint64_t steps = simulation_ ? simulation_->steps() : 0;
   const bool changed = steps != lastSteps_ || density.blend != lastBlend_;
   lastSteps_ = steps;
@@ -107,6 +110,7 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   CloudLight::Inputs inputs = lightInputs(seconds, sunDirection, changed);
   inputs.densityPairs = density.pairs;
   inputs.densityBlend = density.blend;
+  inputs.sunlit = sunlit;
   frame.light = light_->addPasses(graph, inputs, mayLight);
   return frame;
 }

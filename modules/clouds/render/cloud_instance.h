@@ -4,6 +4,7 @@
 // passes it needs (none for a static cloud under a still sun) and says what
 // the ray march samples.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "modules/clouds/cloud_description.h"
@@ -62,9 +63,10 @@ class CloudInstance {
   // CloudSimulation::addFramePasses), once a frame for all the clouds that share it.
   DensityFrame addDensityPasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps, uint32_t maxLag);
   // The rest of this frame for a density already added: the light (only if `mayLight`, or never computed) and what
-  // the march samples. `seconds` is the cloud's own clock (its drift, its light's update interval).
+  // the march samples. `seconds` is the cloud's own clock (its drift, its light's update interval). `sunlit`: the
+  // shadow of the clouds between this one and the sun, if any, for a light sweep.
   CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection, const DensityFrame& density,
-                       bool mayLight);
+                       bool mayLight, const std::optional<CloudLight::Sunlit>& sunlit = {});
 
   // What addPasses would run at `seconds` (`densitySeconds` on the density's clock) without limits (the priority is
   // the caller's).
@@ -76,6 +78,8 @@ class CloudInstance {
   // samples and divides the light's update rate. Set before demand() and addPasses().
   void setLevelOfDetail(double lod) { lod_ = lod; }
   double levelOfDetail() const { return lod_; }
+  // What shadows the cloud this frame (CloudLight::Inputs::sunlitVersion; 0: nothing). Set before demand() and addPasses().
+  void setShadowing(uint64_t sunlitVersion) { sunlitVersion_ = sunlitVersion; }
   // Work done since creation.
   uint64_t steps() const { return simulation_ ? simulation_->steps() : 0; }
   uint64_t lightUpdates() const { return light_->sweeps(); }
@@ -105,6 +109,7 @@ class CloudInstance {
   // The light's inputs at `seconds` but the density, which addPasses fills in.
   CloudLight::Inputs lightInputs(double seconds, const glm::dvec3& sunDirection, bool densityChanged) const;
   double lod_ = 1.0;
+  uint64_t sunlitVersion_ = 0;
   uint64_t lastSteps_ = ~0ull;
   float lastBlend_ = -1.0f;
 };

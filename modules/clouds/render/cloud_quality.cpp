@@ -65,15 +65,14 @@ void CloudQuality::validate() const {
 }
 
 std::string CloudQuality::describe() const {
-  char text[560];
+  char text[640];
   std::snprintf(text, sizeof(text),
                 "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s, density radius %u, "
                 "render scale %.2f, jitter %s, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
-                "catch-up %u steps, LOD below %.2f px a cell down to %.2f, shadow map %u over %.0f m",
+                "catch-up %u steps, LOD below %.2f px a cell down to %.2f, shadow map %u over %.0f m, inter-cloud shadows %s",
                 samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, densityRadius, renderScale,
                 jitter ? "on" : "off", transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
-                lodMinimum, shadowMapSize,
-                shadowDistance);
+                lodMinimum, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off");
   return text;
 }
 

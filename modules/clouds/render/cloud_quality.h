@@ -28,6 +28,8 @@ struct CloudQuality {
   // The shadow map (cloud_shadow_map.h), for hosts that ask for it.
   unsigned shadowMapSize = 512;     // texels a side
   double shadowDistance = 20000.0;  // metres a side, centred under the camera
+  // A cloud's light holds the shadow of the clouds between it and the sun (cloud_occluders.h).
+  bool interCloudShadows = true;
 
   // "low", "medium" (the default), "high", "ultra"; throws engine::InputError otherwise.
   static CloudQuality preset(const std::string& name);

@@ -12,10 +12,15 @@
 
 namespace clouds {
 
-ShadowMapFrame shadowMapFrame(const glm::dvec3& camera, const glm::dvec3& sun, double metres, uint32_t texels) {
-  // Axes across the map, perpendicular to the sun (any pair for a sun straight up).
+std::pair<glm::dvec3, glm::dvec3> sunPlaneAxes(const glm::dvec3& sun) {
+  // Any pair for a sun straight up.
   const glm::dvec3 reference = std::abs(sun.y) < 0.999 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0);
-  const glm::dvec3 u = glm::normalize(glm::cross(reference, sun)), v = glm::cross(sun, u);
+  const glm::dvec3 u = glm::normalize(glm::cross(reference, sun));
+  return {u, glm::cross(sun, u)};
+}
+
+ShadowMapFrame shadowMapFrame(const glm::dvec3& camera, const glm::dvec3& sun, double metres, uint32_t texels) {
+  const auto [u, v] = sunPlaneAxes(sun);
   // Snapped to whole texels across the map: the texels stay put in the world as the camera moves.
   const double texel = metres / texels;
   const glm::dvec2 centre(std::round(glm::dot(camera, u) / texel) * texel, std::round(glm::dot(camera, v) / texel) * texel);
@@ -39,10 +44,12 @@ ShadowMapFrame shadowMapFrame(const glm::dvec3& camera, const glm::dvec3& sun, d
 
 namespace {
 
-engine::GraphicsPipelineDesc shadowPipeline() {
-  // dst *= alpha: the compositing blend with a black source.
-  return cloudCompositingPipeline("cloud shadow", cloudShader("cloud_shadow.frag"), sizeof(shared::CloudShadowPush),
-                                  CloudShadowPass::kFormat);
+engine::GraphicsPipelineDesc shadowPipeline(ShadowBlend blend) {
+  // Product: dst *= alpha, the compositing blend with a black source.
+  engine::GraphicsPipelineDesc desc = cloudCompositingPipeline(
+      "cloud shadow", cloudShader("cloud_shadow.frag"), sizeof(shared::CloudShadowPush), CloudShadowPass::kFormat);
+  if (blend == ShadowBlend::Nearest) desc.blend = engine::BlendMode::Minimum;
+  return desc;
 }
 
 // The map texels the box's shadow falls on.
@@ -66,14 +73,15 @@ VkRect2D footprint(const ShadowMapFrame& frame, const glm::dvec3& boxMin, const 
 
 CloudShadowPass::CloudShadowPass(engine::GpuContext& context)
     : context_(context),
-      pipeline_(engine::createGraphicsPipeline(context, shadowPipeline())),
+      product_(engine::createGraphicsPipeline(context, shadowPipeline(ShadowBlend::Product))),
+      nearest_(engine::createGraphicsPipeline(context, shadowPipeline(ShadowBlend::Nearest))),
       lightSampler_(engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f},
                                           "cloud shadow light")) {}
 
-engine::ImageHandle CloudShadowPass::add(engine::RenderGraph& graph, engine::ImageHandle map,
+engine::ImageHandle CloudShadowPass::add(engine::RenderGraph& graph, std::string name, engine::ImageHandle map,
                                          const std::vector<ShadowCaster>& casters, const ShadowMapFrame& frame,
-                                         const glm::dvec3& sun) const {
+                                         const glm::dvec3& sun, ShadowBlend blend) const {
   struct Data {
     engine::ImageHandle map;
   };
@@ -87,26 +95,27 @@ engine::ImageHandle CloudShadowPass::add(engine::RenderGraph& graph, engine::Ima
     if (scissor.extent.width > 0 && scissor.extent.height > 0) draws.push_back({caster, scissor});
   }
   return graph.addPass<Data>(
-      "cloud shadows",
+      std::move(name),
       [&](engine::PassBuilder& b, Data& d) {
         for (const Draw& draw : draws) b.read(draw.caster.light, engine::Access::FragmentSampled);
         d.map = b.colorAttachment(map, engine::LoadOp::Clear, VkClearColorValue{{1.0f, 1.0f, 1.0f, 1.0f}});
       },
-      [this, draws, frame, sun](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
+      [this, draws, frame, sun, blend](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
         if (draws.empty()) return;
-        pipeline_.bind(cmd);
+        const engine::Pipeline& pipeline = blend == ShadowBlend::Nearest ? nearest_ : product_;
+        pipeline.bind(cmd);
         shared::CloudShadowPush push{};
         push.origin = glm::vec4(glm::vec3(frame.origin), 0.0f);
         push.axisU = glm::vec4(glm::vec3(frame.axisU), 0.0f);
         push.axisV = glm::vec4(glm::vec3(frame.axisV), 0.0f);
         push.sun = glm::vec4(glm::vec3(sun), 0.0f);
-        push.size = glm::uvec4(frame.texels, frame.texels, 0u, 0u);
+        push.size = glm::uvec4(frame.texels, frame.texels, blend == ShadowBlend::Nearest ? 1u : 0u, 0u);
         for (const Draw& draw : draws) {
           context_.vk().CmdSetScissor(cmd, 0, 1, &draw.scissor);
-          engine::DescriptorWriter(pipeline_).image(0, r.view(draw.caster.light), lightSampler_.get()).push(cmd);
+          engine::DescriptorWriter(pipeline).image(0, r.view(draw.caster.light), lightSampler_.get()).push(cmd);
           push.boxMin = glm::vec4(glm::vec3(draw.caster.boxMin), 0.0f);
           push.boxSize = glm::vec4(glm::vec3(draw.caster.boxSize), 0.0f);
-          pipeline_.push(cmd, push);
+          pipeline.push(cmd, push);
           context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
         }
       }).map;

@@ -7,6 +7,8 @@
 // already holds what its forward-scattering model lets through, so no ray is
 // marched. A receiver is taken to be below the clouds (terrain under a cloud
 // layer): a point inside or above a box is shaded as if under it.
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -28,6 +30,9 @@ struct ShadowMapFrame {
   uint32_t texels = 0;         // a side
 };
 
+// Unit axes across the sun (unit, towards it), the map's u and v.
+std::pair<glm::dvec3, glm::dvec3> sunPlaneAxes(const glm::dvec3& sun);
+
 // The map of `metres` a side and `texels` a side around `camera` for a sun along `sun` (unit, towards it).
 ShadowMapFrame shadowMapFrame(const glm::dvec3& camera, const glm::dvec3& sun, double metres, uint32_t texels);
 
@@ -36,18 +41,23 @@ struct ShadowCaster {
   glm::dvec3 boxMin{0.0}, boxSize{0.0};
 };
 
+// How the casters of one map combine: each lets through its own share (Product), or each light already holds the
+// shadow of the clouds above it (inter-cloud shadows) and the lowest one's counts (Nearest: the minimum).
+enum class ShadowBlend { Product, Nearest };
+
 class CloudShadowPass {
  public:
   static constexpr VkFormat kFormat = VK_FORMAT_R16_SFLOAT;
 
   explicit CloudShadowPass(engine::GpuContext& context);
-  // Clears `map` to 1 (full sun) and multiplies in every caster.
-  engine::ImageHandle add(engine::RenderGraph& graph, engine::ImageHandle map, const std::vector<ShadowCaster>& casters,
-                          const ShadowMapFrame& frame, const glm::dvec3& sun) const;
+  // A pass `name` that clears `map` to 1 (full sun) and draws in every caster.
+  engine::ImageHandle add(engine::RenderGraph& graph, std::string name, engine::ImageHandle map,
+                          const std::vector<ShadowCaster>& casters,
+                          const ShadowMapFrame& frame, const glm::dvec3& sun, ShadowBlend blend) const;
 
  private:
   engine::GpuContext& context_;
-  engine::Pipeline pipeline_;
+  engine::Pipeline product_, nearest_;
   engine::DeviceHandle<VkSampler> lightSampler_;
 };
 

@@ -3,6 +3,8 @@
 // light = light at the predecessor (bilinear in the previous slice, 1 outside
 // the box) times T + albedo (1 - T) F for the segment between them, with the
 // segment's density sampled at its midpoint. Mirrors lightVolumeCpu().
+// Outside the box the light is what the sunlit map says (the shadow of the
+// clouds between this one and the sun; a 1x1 map of 1 when none).
 #extension GL_GOOGLE_include_directive : require
 #include "shared/cloud_render_interface.h"
 #include "shared/clouds_interface.h"
@@ -15,6 +17,7 @@ layout(set = 0, binding = 1) writeonly buffer Light { float light[]; };
 // lavapipe a texel fetch is one gather, a storage-buffer load a loop over the
 // SIMD lanes; docs/render_graph.md, "Texel buffers").
 layout(set = 0, binding = 2) uniform samplerBuffer lightIn;
+layout(set = 0, binding = 3) uniform sampler2D sunlitMap;  // linear, clamp to edge
 layout(push_constant) uniform Push { LightSweepPush pc; };
 
 // The axes a, b, c are push constants: a vector indexed by one would live in
@@ -26,9 +29,14 @@ float along(vec3 v, ivec3 axis) { return dot(v, vec3(axis)); }
 ivec3 strides, eA, eB, eC;  // index strides of x, y, z; one-hot a, b, c
 int sizeB, sizeC;
 
-// The light at cell (slice, u, v) of axes (a, b, c); 1 outside the grid's slice.
+// The light arriving from outside the box at point p (light cells).
+float sunlitAt(vec3 p) {
+  return textureLod(sunlitMap, vec2(dot(pc.sunlitU.xyz, p) + pc.sunlitU.w, dot(pc.sunlitV.xyz, p) + pc.sunlitV.w), 0.0).r;
+}
+
+// The light at cell (slice, u, v) of axes (a, b, c); what arrives from outside beyond the grid's slice.
 float lightAt(int sliceIndex, int u, int v) {
-  if (u < 0 || v < 0 || u >= sizeB || v >= sizeC) return 1.0;
+  if (u < 0 || v < 0 || u >= sizeB || v >= sizeC) return sunlitAt(vec3(sliceIndex * eA + u * eB + v * eC));
   return texelFetch(lightIn, sliceIndex * along(strides, eA) + u * along(strides, eB) + v * along(strides, eC)).x;
 }
 
@@ -46,9 +54,11 @@ void main() {
   ivec3 q = s * eA + uv.x * eB + uv.y * eC;
   vec3 step = pc.step.xyz;
   int predecessor = s + int(along(step, eA));
-  float incoming = 1.0;
-  if (predecessor >= 0 && predecessor < along(size, eA)) {
-    vec3 from = vec3(q) + step;
+  vec3 from = vec3(q) + step;
+  float incoming;
+  if (predecessor < 0 || predecessor >= along(size, eA)) {
+    incoming = sunlitAt(from);
+  } else {
     float u = along(from, eB), v = along(from, eC);
     int u0 = int(floor(u)), v0 = int(floor(v));
     float fu = u - float(u0), fv = v - float(v0);

@@ -83,6 +83,7 @@ struct FrameStats {
   uint32_t culled = 0;        // outside the view or beyond Quality::maxDistance: nothing recorded for them
   uint32_t caSteps = 0;       // CA steps recorded, all clouds together
   uint32_t lightUpdates = 0;  // light volumes recomputed
+  uint32_t shadowedLights = 0;  // of them, lit through the shadow of other clouds (Quality::interCloudShadows)
   uint32_t deferred = 0;      // clouds in view with due work left for a later frame by the update budget
   double estimatedUpdateMs = 0.0;  // the budget's cost model for the steps and light updates recorded
 };

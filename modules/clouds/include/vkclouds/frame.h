@@ -80,6 +80,8 @@ struct Quality {
   // The clouds' shadow on the ground (Context::recordShadows).
   uint32_t shadowMapSize = 512;     // texels a side
   double shadowDistance = 20000.0;  // metres a side, centred under the camera
+  // A cloud in another's shadow is darker: its light holds the shadow of the clouds between it and the sun.
+  bool interCloudShadows = true;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };

@@ -18,6 +18,11 @@ struct LightSweepPush {
   uvec4 axes;      // a (dominant), b, c (the slice's axes), sweep sign (1: towards +a, 0: towards -a)
   vec4 step;       // the offset to the predecessor point, in light cells (xyz), w: segment length in metres
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: forward fraction, w: density blend factor
+  // The light arriving from outside the box (other clouds' shadow, or 1): a
+  // sun-space map sampled at (dot(sunlitU.xyz, p) + sunlitU.w, dot(sunlitV.xyz, p) + sunlitV.w)
+  // for a point p in light cells (cell q's centre at q).
+  vec4 sunlitU;
+  vec4 sunlitV;
 };
 
 // What the clouds' passes know of the host's view (uniform buffer, binding 0):
@@ -53,8 +58,9 @@ struct CloudDrawPush {
 };
 
 // The clouds' shadow map: one draw a cloud into a sun-space map, each texel a
-// ray towards the sun; the cloud multiplies in the light its light volume has
-// where that ray leaves its box on the ground side.
+// ray towards the sun; the cloud multiplies in (or, in a nearest-cloud map,
+// takes the minimum with) the light its light volume has where that ray
+// leaves its box on the ground side.
 struct CloudShadowPush {
   vec4 origin;   // xyz: the world point at the map's centre
   vec4 axisU;    // xyz: world metres from the map's left edge to its right
@@ -62,7 +68,7 @@ struct CloudShadowPush {
   vec4 sun;      // xyz: unit direction towards the sun
   vec4 boxMin;   // xyz world metres
   vec4 boxSize;  // xyz metres
-  uvec4 size;    // xy: map texels
+  uvec4 size;    // xy: map texels, z: 1 in a nearest-cloud map (minimum blend), 0 in a product map
 };
 
 // Clouds whose boxes interpenetrate are marched together, sample by sample

@@ -1,0 +1,78 @@
+#include "modules/clouds/render/cloud_occluders.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+namespace clouds {
+namespace {
+
+// The widest the box's shadow is across the sun: the longest of its diagonals seen along the sun.
+double shadowDiameter(const glm::dvec3& size, const glm::dvec3& sun) {
+  double widest = 0.0;
+  for (int signs = 0; signs < 4; ++signs) {
+    const glm::dvec3 diagonal = size * glm::dvec3(1.0, signs & 1 ? -1.0 : 1.0, signs & 2 ? -1.0 : 1.0);
+    widest = std::max(widest, glm::length(diagonal - glm::dot(diagonal, sun) * sun));
+  }
+  return widest;
+}
+
+}  // namespace
+
+bool castsShadowOn(const SunBox& caster, const SunBox& receiver, const glm::dvec3& sun) {
+  bool apart = false;
+  for (int axis = 0; axis < 3; ++axis) {
+    const bool above = caster.min[axis] >= receiver.min[axis] + receiver.size[axis];
+    const bool below = caster.min[axis] + caster.size[axis] <= receiver.min[axis];
+    if (!above && !below) continue;
+    apart = true;
+    // Apart along this axis: a ray towards the sun goes from the receiver to the caster only if it moves their way.
+    if (above ? sun[axis] <= 0.0 : sun[axis] >= 0.0) return false;
+  }
+  if (!apart) return false;
+  const glm::dvec3 between = caster.center() - receiver.center();
+  const double across = glm::length(between - glm::dot(between, sun) * sun);
+  return across <= 0.5 * (shadowDiameter(caster.size, sun) + shadowDiameter(receiver.size, sun));
+}
+
+std::vector<std::vector<std::size_t>> occludersOf(std::span<const SunBox> boxes, const glm::dvec3& sun, std::size_t limit) {
+  const auto [u, v] = sunPlaneAxes(sun);
+  // Bins across the sun as wide as the widest shadow: boxes whose shadows overlap sit in neighbouring bins.
+  double bin = 1e-6;
+  for (const SunBox& box : boxes) bin = std::max(bin, shadowDiameter(box.size, sun));
+  auto binOf = [&](const SunBox& box) {
+    const glm::dvec3 c = box.center();
+    return glm::i64vec2(std::floor(glm::dot(c, u) / bin), std::floor(glm::dot(c, v) / bin));
+  };
+  auto key = [](glm::i64vec2 b) { return (static_cast<uint64_t>(b.x) << 32) ^ static_cast<uint32_t>(b.y); };
+  std::unordered_map<uint64_t, std::vector<std::size_t>> bins;
+  for (std::size_t i = 0; i < boxes.size(); ++i) bins[key(binOf(boxes[i]))].push_back(i);
+
+  std::vector<std::vector<std::size_t>> occluders(boxes.size());
+  for (std::size_t r = 0; r < boxes.size(); ++r) {
+    const glm::i64vec2 home = binOf(boxes[r]);
+    std::vector<std::size_t>& found = occluders[r];
+    for (int64_t dy = -1; dy <= 1; ++dy)
+      for (int64_t dx = -1; dx <= 1; ++dx) {
+        const auto candidates = bins.find(key(home + glm::i64vec2(dx, dy)));
+        if (candidates == bins.end()) continue;
+        for (std::size_t c : candidates->second)
+          if (c != r && castsShadowOn(boxes[c], boxes[r], sun)) found.push_back(c);
+      }
+    const glm::dvec3 centre = boxes[r].center();
+    auto height = [&](std::size_t c) { return glm::dot(boxes[c].center() - centre, sun); };
+    std::sort(found.begin(), found.end(), [&](std::size_t a, std::size_t b) { return height(a) < height(b); });
+    if (found.size() > limit) found.resize(limit);
+  }
+  return occluders;
+}
+
+ShadowMapFrame sunlitFrame(const SunBox& receiver, const glm::dvec3& sun, double texelMetres) {
+  const double side = shadowDiameter(receiver.size, sun);
+  const auto texels = static_cast<uint32_t>(std::clamp(std::ceil(side / texelMetres) + 2.0, 8.0, 256.0));
+  // A texel to spare each side: the frame's centre snaps to whole texels.
+  return shadowMapFrame(receiver.center(), sun, side * texels / (texels - 2.0), texels);
+}
+
+}  // namespace clouds
