@@ -18,6 +18,7 @@ add_library(clouds STATIC
   render/cloud_quality.cpp
   render/cloud_schedule.cpp
   render/cloud_occluders.cpp
+  render/cloud_orientation.cpp
   render/cloud_shadow_map.cpp
   render/cloud_upsample.cpp
   render/cloud_view.cpp

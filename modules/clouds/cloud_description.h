@@ -32,6 +32,7 @@ struct CloudPlacement {
   glm::dvec3 center{300.0, 1250.0, -800.0};  // metres, world, at time 0
   glm::dvec3 size{2400.0, 1600.0, 2400.0};
   glm::dvec3 velocity{0.0};                   // metres per second: the whole cloud drifts
+  uint32_t orientation = 0;  // the density turned or mirrored in the box (render/cloud_orientation.h)
   glm::dvec3 boxMin(double seconds = 0.0) const { return center + velocity * seconds - 0.5 * size; }
 };
 

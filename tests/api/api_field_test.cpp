@@ -118,12 +118,34 @@ TEST(CloudField, CloudsShareTheSimulationsAskedFor) {
   EXPECT_NE(vkclouds::generateField(field, clouds, &densityOf).what.find("simulations"), std::string::npos);
 }
 
+TEST(CloudField, RandomOrientationTurnsTheCloudsWithoutMovingThem) {
+  vkclouds::CloudField field;
+  field.count = 40;
+  field.simulations = 4;
+  std::vector<vkclouds::CloudDesc> plain, oriented;
+  ASSERT_TRUE(vkclouds::generateField(field, plain).ok());
+  field.randomOrientation = true;
+  ASSERT_TRUE(vkclouds::generateField(field, oriented).ok());
+  ASSERT_EQ(plain.size(), oriented.size());
+  bool seen[8] = {};
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_EQ(plain[i].placement.center.x, oriented[i].placement.center.x);
+    EXPECT_EQ(plain[i].placement.center.z, oriented[i].placement.center.z);
+    EXPECT_EQ(plain[i].placement.quarterTurns + plain[i].placement.mirrored, 0u);
+    seen[oriented[i].placement.quarterTurns + (oriented[i].placement.mirrored ? 4 : 0)] = true;
+  }
+  int kinds = 0;
+  for (bool s : seen) kinds += s;
+  EXPECT_GE(kinds, 6) << "40 clouds take most of the 8 orientations";
+}
+
 TEST(CloudFieldJson, ReadsEveryKeyAndNamesABadOne) {
   vkclouds::CloudField field;
   const vkclouds::Error error = vkclouds::parseFieldJson(
       R"({"count": 12, "area": {"center": [100, -200], "size": [5000, 4000]}, "altitude": [900, 1000],
           "size_min": [500, 300, 500], "size_max": [800, 400, 800], "grid": [16, 24], "seed": 5, "wind": [1, 0, -2],
-          "overlap": 0.5, "warm_up": [3, 4], "simulations": 4, "cloud": {"steps_per_second": 5, "albedo": 0.9}})",
+          "overlap": 0.5, "warm_up": [3, 4], "simulations": 4, "random_orientation": true,
+          "cloud": {"steps_per_second": 5, "albedo": 0.9, "quarter_turns": 3, "mirrored": true}})",
       "scene.json: cloud_field", "", field);
   ASSERT_TRUE(error.ok()) << error.message();
   EXPECT_EQ(field.count, 12u);
@@ -137,6 +159,9 @@ TEST(CloudFieldJson, ReadsEveryKeyAndNamesABadOne) {
   EXPECT_EQ(field.overlap, 0.5f);
   EXPECT_EQ(field.warmUpMax, 4u);
   EXPECT_EQ(field.simulations, 4u);
+  EXPECT_TRUE(field.randomOrientation);
+  EXPECT_EQ(field.cloud.placement.quarterTurns, 3u);
+  EXPECT_TRUE(field.cloud.placement.mirrored);
   EXPECT_EQ(field.cloud.simulation.stepsPerSecond, 5.0);
   EXPECT_EQ(field.cloud.optics.albedo, 0.9);
 
@@ -144,6 +169,8 @@ TEST(CloudFieldJson, ReadsEveryKeyAndNamesABadOne) {
   EXPECT_NE(typo.what.find("cuont"), std::string::npos) << typo.message();
   const vkclouds::Error reversed = vkclouds::parseFieldJson(R"({"grid": [30, 20]})", "f", "", field);
   EXPECT_NE(reversed.what.find("lowest, highest"), std::string::npos) << reversed.message();
+  const vkclouds::Error turns = vkclouds::parseFieldJson(R"({"cloud": {"quarter_turns": 4}})", "f", "", field);
+  EXPECT_NE(turns.what.find("quarter_turns"), std::string::npos) << turns.message();
   const vkclouds::Error shortArea = vkclouds::parseFieldJson(R"({"area": {"size": [3]}})", "f", "", field);
   EXPECT_NE(shortArea.what.find("[x, z]"), std::string::npos) << shortArea.message();
 }

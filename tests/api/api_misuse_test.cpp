@@ -145,6 +145,9 @@ TEST_F(ApiTest, BadDescriptionsNameTheField) {
   cloud.placement.center.x = std::numeric_limits<float>::quiet_NaN();
   expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "placement.center");
   cloud = smallCloud();
+  cloud.placement.quarterTurns = 4;
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "quarterTurns must be 0 to 3");
+  cloud = smallCloud();
   cloud.isStatic = true;
   cloud.staticDensity = {4, 4, 4, std::vector<float>(63, 0.5f)};
   expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "63 values");

@@ -318,6 +318,73 @@ TEST_F(ApiSceneTest, AnInstanceLooksLikeItsSourcePlacedThere) {
   EXPECT_TRUE(instanced == placed) << "the same density, box and light: the same image, bit for bit";
 }
 
+// Pixels that differ from the cleared sky by more than 2/255 in a channel.
+int skyChanged(const std::vector<std::byte>& image) {
+  int covered = 0;
+  for (std::size_t p = 0; p < image.size() / 4; ++p)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(image[p * 4 + c]) - static_cast<int>(std::lround(kSky.float32[c] * 255.0f))) > 2) {
+        ++covered;
+        break;
+      }
+  return covered;
+}
+
+// An instance turned a quarter clockwise (seen from above) and mirrored looks like a cloud whose density was turned
+// so on the CPU: mirrored in x first, then the density's +x turned to the world's +z.
+TEST_F(ApiSceneTest, ATurnedMirroredInstanceLooksLikeItsDensityTurnedSo) {
+  vkclouds::Quality quality;
+  quality.renderScale = 1.0;
+  quality.jitter = false;
+  const uint32_t nx = 10, ny = 6, nz = 8;
+  vkclouds::CloudDesc cloud = cloudAt(0.0f, 1800.0f);
+  cloud.isStatic = true;
+  cloud.staticDensity = {nx, ny, nz, std::vector<float>(nx * ny * nz, 0.0f)};
+  for (uint32_t z = 1; z + 1 < nz; ++z)  // a wedge: thick at low x and z, thin towards high x and z
+    for (uint32_t y = 1; y + 1 < ny; ++y)
+      for (uint32_t x = 1; x + 1 < nx; ++x)
+        if (x + z < 10) cloud.staticDensity.values[(z * ny + y) * nx + x] = 0.9f - 0.08f * static_cast<float>(x + z);
+  vkclouds::Placement there = cloudAt(150.0f, 1700.0f).placement;
+  auto render = [&](const vkclouds::CloudDesc& desc, const vkclouds::Placement* instanceAt) {
+    makeContext(quality);
+    vkclouds::CloudId id = add(desc);
+    if (instanceAt) {
+      vkclouds::CloudId instance;
+      EXPECT_TRUE(clouds_->addInstance(id, *instanceAt, instance).ok());
+      EXPECT_TRUE(clouds_->removeCloud(id).ok());
+    }
+    frame(0.0);
+    frame(0.0);
+    return engine::readImage(context(), images_->color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  };
+  const std::vector<std::byte> unturned = render(cloud, &there);
+  there.quarterTurns = 1;
+  there.mirrored = true;
+  const std::vector<std::byte> turned = render(cloud, &there);
+
+  vkclouds::CloudDesc byHand = cloud;  // world cell (i, j, k) of a grid nz x ny x nx shows density cell (nx-1-k, j, nz-1-i)
+  byHand.staticDensity = {nz, ny, nx, std::vector<float>(nx * ny * nz)};
+  for (uint32_t k = 0; k < nx; ++k)
+    for (uint32_t j = 0; j < ny; ++j)
+      for (uint32_t i = 0; i < nz; ++i)
+        byHand.staticDensity.values[(k * ny + j) * nz + i] = cloud.staticDensity.values[((nz - 1 - i) * ny + j) * nx + (nx - 1 - k)];
+  byHand.placement = there;
+  byHand.placement.quarterTurns = 0;
+  byHand.placement.mirrored = false;
+  const std::vector<std::byte> expected = render(byHand, nullptr);
+
+  int worst = 0, differs = 0;
+  for (std::size_t b = 0; b < expected.size(); ++b) {
+    worst = std::max(worst, std::abs(int(turned[b]) - int(expected[b])));
+    differs += std::abs(int(unturned[b]) - int(expected[b])) > 8;
+  }
+  std::printf("turned instance against the density turned by hand: %d pixels of cloud, worst %d/255; %d bytes differ from the unturned\n",
+              skyChanged(expected), worst, differs);
+  EXPECT_GT(skyChanged(expected), 20) << "the cloud is on screen";
+  EXPECT_LE(worst, 2) << "the same density, turned on the GPU or by hand (0 on lavapipe; filter weights may round apart)";
+  EXPECT_GT(differs, 20) << "and not the unturned cloud";
+}
+
 TEST_F(ApiSceneTest, AStoppedClockAsksForNoWork) {
   makeContext({});
   const vkclouds::CloudId id = add(cloudAt(0.0f, 600.0f));

@@ -164,6 +164,64 @@ TEST_F(CloudRenderTest, InterpenetratingCloudsCompositeSampleBySample) {
   EXPECT_GT(apart.radiance, 2.0) << "one box over the other is not the same image";
 }
 
+// A lump off the centre of a box that is not a cube: every turn and mirror of it looks different.
+std::vector<float> lopsidedDensity(const GridSize& size) {
+  std::vector<float> density(size.voxels());
+  for (uint32_t z = 0; z < size.z; ++z)
+    for (uint32_t y = 0; y < size.y; ++y)
+      for (uint32_t x = 0; x < size.x; ++x) {
+        const glm::dvec3 p = glm::dvec3((x + 0.5) / size.x, (y + 0.5) / size.y, (z + 0.5) / size.z);
+        const glm::dvec3 big = p - glm::dvec3(0.4, 0.5, 0.45), small = p - glm::dvec3(0.78, 0.55, 0.25);
+        density[size.index(x, y, z)] =
+            static_cast<float>(std::exp(-glm::dot(big, big) / 0.03) + 0.8 * std::exp(-glm::dot(small, small) / 0.006));
+      }
+  return density;
+}
+
+// Every orientation of a cloud (quarter turns, mirrored or not), alone and in a cluster, lights and marches
+// as the CPU reference turns it; each looks different from the unturned cloud.
+TEST_F(CloudRenderTest, TurnedAndMirroredCloudsMatchTheCpu) {
+  HarnessScene scene = baseScene();
+  scene.grid = {18, 12, 10};
+  scene.density = lopsidedDensity(scene.grid);
+  scene.extent = {48, 36};
+  scene.scattering.extinction = 0.06;
+  scene.environment.sunAzimuthDegrees = 60.0f;
+  scene.environment.sunElevationDegrees = 35.0f;
+  const HarnessResult unturned = shared().render(scene);
+  for (uint32_t orientation = 0; orientation < 8; ++orientation) {
+    scene.orientation = orientation;
+    scene.more.clear();
+    const HarnessResult r = shared().render(scene);
+    expectSane(r, "orientation " + std::to_string(orientation));
+    double light = 0.0, changed = 0.0;
+    for (std::size_t i = 0; i < r.light.size(); ++i) light = std::max(light, std::abs(r.light[i] - r.cpuLight[i]));
+    for (std::size_t i = 0; i < r.pixels.size(); ++i) changed += std::abs(r.pixels[i].a - unturned.pixels[i].a);
+    const Difference alone = againstCpu(r, scene);
+    // The same turned cloud through another box, marched together with it.
+    HarnessCloud second;
+    second.scattering = scene.scattering;
+    second.grid = {12, 10, 12};
+    second.boxMin = {-60.0, 860.0, -60.0};
+    second.boxSize = {380.0, 260.0, 330.0};
+    second.density = lopsidedDensity(second.grid);
+    second.orientation = 7 - orientation;
+    scene.more = {second};
+    const Difference cluster = againstCpu(shared().render(scene), scene);
+    std::printf("orientation %u: light %.4f from the CPU, march %.2f tolerances (%d pixels), in a cluster %.2f; "
+                "transmittance moved %.1f over the image from the unturned cloud\n",
+                orientation, light, alone.radiance, alone.hits, cluster.radiance, changed);
+    EXPECT_LT(light, 5e-3) << orientation;
+    EXPECT_GT(alone.hits, 200) << orientation;
+    EXPECT_LT(alone.transmittance, 0.005) << orientation;
+    EXPECT_LT(alone.radiance, 1.0) << orientation;
+    EXPECT_LT(cluster.transmittance, 0.005) << orientation;
+    EXPECT_LT(cluster.radiance, 1.0) << orientation;
+    if (orientation == 0) EXPECT_EQ(changed, 0.0) << "orientation 0 is the unturned cloud, bit for bit";
+    else EXPECT_GT(changed, 5.0) << orientation << " looks different";
+  }
+}
+
 TEST_F(CloudRenderTest, ExtremeExtinctionAndAlbedo) {
   for (double extinction : {0.0, 1e-6, 1.0, 1e4})
     for (double albedo : {0.0, 1.0}) {

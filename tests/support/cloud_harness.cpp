@@ -9,6 +9,7 @@
 #include "engine/graph/run_now.h"
 #include "engine/passes/readback_pass.h"
 #include "modules/clouds/api/conversion.h"
+#include "modules/clouds/render/cloud_orientation.h"
 #include "samples/sky_scene/clouds_adapter.h"
 
 namespace clouds::testing {
@@ -49,7 +50,8 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   std::memcpy(uniforms.mapped(), &uniformValues, sizeof(uniformValues));
 
   StaticDensity cloudDensity(context_, scene.grid, density, "harness");
-  CloudLight light(context_, pipelines_.light, scene.grid, {scene.quality.lightScale, 0.0}, "harness");
+  CloudLight light(context_, pipelines_.light, orientedGrid(scene.grid, scene.orientation), {scene.quality.lightScale, 0.0},
+                   "harness");
   const engine::ImageDesc targetDesc =
       engine::ImageDesc::image2D(scene.extent.width, scene.extent.height, CloudMarchPass::kLowTargetFormat);
   engine::Buffer readback(context_, {engine::levelZeroBytes(targetDesc), VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "harness pixels");
@@ -57,9 +59,14 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   engine::RenderGraph graph;
 
   const DensityFrame pairs = cloudDensity.addPasses(graph);
-  CloudFrame cloud = cloudFrameOf(pairs, scene.boxMin, scene.boxSize, scene.grid, scene.scattering);
+  CloudFrame cloud = cloudFrameOf(pairs, scene.boxMin, scene.boxSize, scene.grid, scene.orientation, scene.scattering);
   const glm::dvec3 sun = result.view.sunDirection;
-  cloud.light = light.addPasses(graph, {pairs.pairs, 1.0f, false, scene.boxSize, sun, scene.scattering, 0.0});
+  auto lightInputs = [&](const DensityFrame& frame, const glm::dvec3& boxSize, const Scattering& scattering, uint32_t orientation) {
+    CloudLight::Inputs inputs{frame.pairs, 1.0f, false, boxSize, sun, scattering, 0.0};
+    inputs.orientation = orientation;
+    return inputs;
+  };
+  cloud.light = light.addPasses(graph, lightInputs(pairs, scene.boxSize, scene.scattering, scene.orientation));
   std::vector<CloudFrame> frames = {cloud};
   std::vector<std::unique_ptr<StaticDensity>> moreDensities;
   std::vector<std::unique_ptr<CloudLight>> moreLights;
@@ -67,11 +74,11 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   for (const HarnessCloud& more : scene.more) {
     moreValues.push_back(more.density.empty() ? blobDensity(more.grid) : more.density);
     moreDensities.push_back(std::make_unique<StaticDensity>(context_, more.grid, moreValues.back(), "harness more"));
-    moreLights.push_back(std::make_unique<CloudLight>(context_, pipelines_.light, more.grid, LightSettings{scene.quality.lightScale, 0.0},
-                                                      "harness more"));
+    moreLights.push_back(std::make_unique<CloudLight>(context_, pipelines_.light, orientedGrid(more.grid, more.orientation),
+                                                      LightSettings{scene.quality.lightScale, 0.0}, "harness more"));
     const DensityFrame morePairs = moreDensities.back()->addPasses(graph);
-    CloudFrame frame = cloudFrameOf(morePairs, more.boxMin, more.boxSize, more.grid, more.scattering);
-    frame.light = moreLights.back()->addPasses(graph, {morePairs.pairs, 1.0f, false, more.boxSize, sun, more.scattering, 0.0});
+    CloudFrame frame = cloudFrameOf(morePairs, more.boxMin, more.boxSize, more.grid, more.orientation, more.scattering);
+    frame.light = moreLights.back()->addPasses(graph, lightInputs(morePairs, more.boxSize, more.scattering, more.orientation));
     frames.push_back(frame);
   }
   ClusterBlocks clusterBlocks(context_, 4);
@@ -102,16 +109,17 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
     for (int c = 0; c < 4; ++c) result.pixels[i][c] = glm::unpackHalf1x16(halves[i * 4 + c]);
   result.light = light.read();
 
-  result.cpuCloud = {scene.grid, density, light.size(), {}, scene.boxMin, scene.boxSize, scene.scattering};
-  result.cpuLight = lightVolumeCpu(density, scene.grid, light.size(), scene.boxSize, sun, scene.scattering);
+  result.cpuCloud = {scene.grid, density, light.size(), {}, scene.boxMin, scene.boxSize, scene.scattering, scene.orientation};
+  result.cpuLight = lightVolumeCpu(density, scene.grid, light.size(), scene.boxSize, sun, scene.scattering, fullSun, scene.orientation);
   result.cpuCloud.light = result.cpuLight;
   result.cpuSky = {sun, result.view.sunRadiance, result.view.ambientRadiance};
   for (std::size_t i = 0; i < scene.more.size(); ++i) {
     const HarnessCloud& more = scene.more[i];
     const GridSize lightGrid = moreLights[i]->size();
     const std::vector<double> moreLight =
-        lightVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, sun, more.scattering);
-    result.moreCpuClouds.push_back({more.grid, moreValues[i], lightGrid, moreLight, more.boxMin, more.boxSize, more.scattering});
+        lightVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, sun, more.scattering, fullSun, more.orientation);
+    result.moreCpuClouds.push_back(
+        {more.grid, moreValues[i], lightGrid, moreLight, more.boxMin, more.boxSize, more.scattering, more.orientation});
   }
   return result;
 }

@@ -24,6 +24,7 @@ struct HarnessCloud {
   glm::dvec3 boxMin{0.0};
   glm::dvec3 boxSize{1.0};
   Scattering scattering;
+  uint32_t orientation = 0;  // of the density in the box (cloud_orientation.h)
 };
 
 struct HarnessScene {
@@ -32,6 +33,7 @@ struct HarnessScene {
   glm::dvec3 boxMin{-200.0, 800.0, -200.0};
   glm::dvec3 boxSize{400.0, 300.0, 350.0};
   Scattering scattering;
+  uint32_t orientation = 0;         // of the density in the box (cloud_orientation.h)
   CloudQuality quality;             // render scale is ignored: always full resolution
   engine::Camera camera;
   engine::Environment environment;  // fog is forced off (the CPU reference has none)

@@ -17,6 +17,7 @@
   using uvec4 = glm::uvec4;   \
   using ivec4 = glm::ivec4;   \
   using vec2 = glm::vec2;     \
+  using vec3 = glm::vec3;     \
   using vec4 = glm::vec4;     \
   using mat4 = glm::mat4;      \
   using glm::floatBitsToUint; \

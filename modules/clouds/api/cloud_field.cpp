@@ -77,6 +77,7 @@ Error generateField(const CloudField& field, std::vector<CloudDesc>& clouds, std
   return clouds::api::guarded("vkclouds::generateField", [&] {
     validate(field);
     Random random(field.seed * 0x2545f4914f6cdd1dull + 1);
+    Random turns(field.seed * 0x2545f4914f6cdd1dull + 2);  // a sequence of its own: orientation leaves positions alone
     std::vector<Footprint> placed;
     std::vector<CloudDesc> result;
     const uint32_t attempts = 200 * field.count;
@@ -99,6 +100,11 @@ Error generateField(const CloudField& field, std::vector<CloudDesc>& clouds, std
       cloud.placement.center = {candidate.x, bottom + 0.5f * size.y, candidate.z};
       cloud.placement.size = size;
       cloud.placement.velocity = field.wind;
+      if (field.randomOrientation) {
+        const auto orientation = static_cast<uint32_t>(turns.uniform() * 8.0);
+        cloud.placement.quarterTurns = orientation & 3u;
+        cloud.placement.mirrored = orientation >= 4u;
+      }
       const float longest = std::max({size.x, size.y, size.z});
       const auto longestCells =
           static_cast<uint32_t>(std::lround(field.gridMin + (field.gridMax - field.gridMin) * static_cast<double>(scale)));

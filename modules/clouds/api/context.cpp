@@ -80,7 +80,9 @@ Error Context::updateCloud(CloudId id, const CloudDesc& desc) {
 Error Context::setPlacement(CloudId id, const Placement& placement) {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::setPlacement", [&] {
     clouds::api::CloudEntry& entry = impl_->cloud(id, "setPlacement");
-    entry.instance->setPlacement(clouds::api::toModule(placement), impl_->seconds - entry.addedAt);
+    std::unique_ptr<clouds::CloudLight> old =
+        entry.instance->setPlacement(clouds::api::toModule(placement), impl_->seconds - entry.addedAt, impl_->quality);
+    if (old) impl_->retired.add(impl_->retireStamp(), std::shared_ptr<void>(std::move(old)));  // frames in flight may read it
   }));
 }
 

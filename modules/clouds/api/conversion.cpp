@@ -107,6 +107,9 @@ CloudPlacement toModule(const vkclouds::Placement& p) {
   requireFinite(placement.size, "placement.size");
   if (!(placement.size.x > 0.0 && placement.size.y > 0.0 && placement.size.z > 0.0))
     throw engine::InputError("placement.size must be positive on every axis");
+  if (p.quarterTurns > 3)
+    throw engine::InputError("placement.quarterTurns must be 0 to 3, got " + std::to_string(p.quarterTurns));
+  placement.orientation = p.quarterTurns + (p.mirrored ? 4u : 0u);
   return placement;
 }
 
@@ -157,7 +160,8 @@ vkclouds::CloudDesc toPublic(const CloudDescription& cloud) {
     desc.staticDensity = {cloud.staticDensity->grid.x, cloud.staticDensity->grid.y, cloud.staticDensity->grid.z,
                           cloud.staticDensity->values};
   }
-  desc.placement = {toPublic(cloud.placement.center), toPublic(cloud.placement.size), toPublic(cloud.placement.velocity)};
+  desc.placement = {toPublic(cloud.placement.center), toPublic(cloud.placement.size), toPublic(cloud.placement.velocity),
+                    cloud.placement.orientation & 3u, (cloud.placement.orientation & 4u) != 0u};
   const Scattering& s = cloud.scattering;
   desc.optics = {s.extinction, s.albedo, s.ambient, s.forwardSolidAngle, s.phase.g1, s.phase.g2, s.phase.weight2,
                  s.multiple.octaves, s.multiple.attenuation, s.multiple.contribution, s.multiple.eccentricity};

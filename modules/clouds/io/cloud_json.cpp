@@ -23,7 +23,8 @@ GridSize parseGrid(const engine::JsonObject& object) {
 CloudDescription parseCloud(const engine::JsonObject& object, const std::filesystem::path& baseDirectory) {
   object.allowKeys({"grid", "rule", "t_ext", "seed", "steps_per_second", "warm_up_steps", "dynamics", "shape", "probabilities", "init",
                     "wind", "density", "position", "size", "extinction", "albedo", "ambient", "phase_g", "phase_g2",
-                    "phase_weight2", "forward_solid_angle", "multiple_scattering", "density_file", "velocity"});
+                    "phase_weight2", "forward_solid_angle", "multiple_scattering", "density_file", "velocity", "quarter_turns",
+                    "mirrored"});
   CloudDescription cloud;
   SimulationSettings& s = cloud.simulation;
   CaConfig& ca = s.ca;
@@ -79,6 +80,7 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   place.center = glm::dvec3(object.vec3("position", glm::vec3(place.center), -1e7f, 1e7f));
   place.size = glm::dvec3(object.vec3("size", glm::vec3(place.size), 1e-3f, 1e6f));
   place.velocity = glm::dvec3(object.vec3("velocity", glm::vec3(place.velocity), -1e4f, 1e4f));
+  place.orientation = static_cast<uint32_t>(object.integer("quarter_turns", 0, 0, 3)) + (object.boolean("mirrored", false) ? 4u : 0u);
   Scattering& optics = cloud.scattering;
   optics.extinction = object.number("extinction", optics.extinction, 0, 1e6);
   optics.albedo = object.number("albedo", optics.albedo, 0, 1);

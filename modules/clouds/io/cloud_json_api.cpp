@@ -41,7 +41,7 @@ Error parseFieldJson(const std::string& json, const std::string& where, const st
     const nlohmann::json document = parseText(json, where);
     const engine::JsonObject o(document, where);
     o.allowKeys({"count", "area", "altitude", "size_min", "size_max", "grid", "seed", "wind", "overlap", "warm_up", "cloud",
-                 "simulations"});
+                 "simulations", "random_orientation"});
     CloudField f = field;
     f.count = static_cast<uint32_t>(o.integer("count", static_cast<int>(f.count), 1, 4096));
     if (o.has("area")) {
@@ -69,6 +69,7 @@ Error parseFieldJson(const std::string& json, const std::string& where, const st
     f.warmUpMin = static_cast<uint32_t>(warmLo);
     f.warmUpMax = static_cast<uint32_t>(warmHi);
     f.simulations = static_cast<uint32_t>(o.integer("simulations", static_cast<int>(f.simulations), 0, 4096));
+    f.randomOrientation = o.boolean("random_orientation", f.randomOrientation);
     if (o.has("cloud")) f.cloud = clouds::api::toPublic(clouds::parseCloud(o.object("cloud"), baseDirectory));
     field = f;
   });

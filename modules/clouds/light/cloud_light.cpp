@@ -34,7 +34,8 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
 
 bool CloudLight::needsUpdate(const Inputs& in) const {
   if (!last_) return true;
-  if (in.sunDirection != last_->sunDirection || in.boxSize != last_->boxSize || !sameScattering(in.scattering, last_->scattering))
+  if (in.sunDirection != last_->sunDirection || in.boxSize != last_->boxSize || in.orientation != last_->orientation ||
+      !sameScattering(in.scattering, last_->scattering))
     return true;
   const bool changed = densityChangedSince_ || in.densityChanged || in.sunlitVersion != last_->sunlitVersion;
   return changed && in.seconds - last_->seconds >= settings_.updateInterval * in.intervalScale;
@@ -61,6 +62,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   };
   LightSweepParams params{size_, inputs.boxSize, inputs.sunDirection, inputs.scattering, inputs.densityBlend};
   params.boxMin = inputs.boxMin;
+  params.orientation = inputs.orientation;
   if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
   const Sweep& sweep = graph.addPass<Sweep>(
       name_ + " light sweep",

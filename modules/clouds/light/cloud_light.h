@@ -40,6 +40,7 @@ class CloudLight {
     double seconds = 0.0;
     double intervalScale = 1.0;  // the update interval is this many times the settings' (level of detail)
     glm::dvec3 boxMin{0.0};      // the box in the world, where the sunlit map is read
+    uint32_t orientation = 0;    // of the density in the box (cloud_orientation.h); the light lies along the world's axes
     std::optional<Sunlit> sunlit;  // none: the light entering the box is 1
     // Changes when what shadows the cloud does (other clouds' lights, or which
     // clouds): the light then sweeps again once the update interval has passed.

@@ -58,6 +58,7 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkB
   const Scattering& s = params.scattering;
   push.optics = {static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.forwardFraction()),
                  params.densityBlend};
+  push.orientation = glm::uvec4(params.orientation, 0u, 0u, 0u);
   if (params.sunlitMap != VK_NULL_HANDLE) sunlitRows(params, push);  // else the 1x1 map: any coordinates read 1
   pipeline_.bind(cmd);
   engine::DescriptorWriter(pipeline_)

@@ -28,6 +28,8 @@ struct LightSweepParams {
   VkImageView sunlitMap = VK_NULL_HANDLE;
   glm::dvec3 boxMin{0.0};
   glm::dmat4 worldToMap{1.0};  // world (x, y, z, 1) to the map's (u, v, 0, 1)
+  // The density turned or mirrored in the box (cloud_orientation.h); `lightSize` is along the world's axes.
+  uint32_t orientation = 0;
 };
 
 class LightSweepKernel {

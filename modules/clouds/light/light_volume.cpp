@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "modules/clouds/render/cloud_orientation.h"
+
 namespace clouds {
 namespace {
 
@@ -67,7 +69,7 @@ double sampleDensity(const std::vector<float>& density, const GridSize& size, co
 
 std::vector<double> lightVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
                                    const glm::dvec3& boxSize, const glm::dvec3& sun, const Scattering& scattering,
-                                   const SunlitFunction& sunlit) {
+                                   const SunlitFunction& sunlit, uint32_t orientation) {
   const LightSweepGeometry g = LightSweepGeometry::make(lightSize, boxSize, sun);
   std::vector<double> light(lightSize.voxels(), 1.0);
   const int na = static_cast<int>(lightSize[g.a]);
@@ -84,7 +86,7 @@ std::vector<double> lightVolumeCpu(const std::vector<float>& density, const Grid
         q[g.c] = iv;
         const glm::dvec3 from = q + g.step;
         const double incoming = inside ? slice(light, lightSize, g, predecessor, from[g.b], from[g.c], sunlit) : sunlit(from);
-        const double rho = sampleDensity(density, densitySize, (q + 0.5 * g.step + 0.5) / cells);
+        const double rho = sampleDensity(density, densitySize, densityCoordinates((q + 0.5 * g.step + 0.5) / cells, orientation));
         light[lightSize.index(int(q.x), int(q.y), int(q.z))] = incoming * stepFactor(rho, g.segment, scattering);
       }
   }

@@ -45,9 +45,11 @@ using SunlitFunction = std::function<double(const glm::dvec3& lightCells)>;
 inline double fullSun(const glm::dvec3&) { return 1.0; }
 
 // The swept light volume in double precision: the CPU reference of the GPU's.
+// With an `orientation` (render/cloud_orientation.h) the density is turned in
+// the box and `lightSize` is along the world's axes.
 std::vector<double> lightVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
                                    const glm::dvec3& boxSize, const glm::dvec3& sunDirection, const Scattering& scattering,
-                                   const SunlitFunction& sunlit = fullSun);
+                                   const SunlitFunction& sunlit = fullSun, uint32_t orientation = 0);
 
 // The same model marched exactly per voxel (small steps to the box boundary,
 // no slice interpolation): what the sweep approximates.

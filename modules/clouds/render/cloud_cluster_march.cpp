@@ -45,7 +45,8 @@ shared::ClusterUniforms ClusterMarch::blockOf(const std::vector<const CloudFrame
                         static_cast<float>(s.multiple.octaves));
     c.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
                            static_cast<float>(s.multiple.eccentricity), 0.0f);
-    c.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize), 0.0f);
+    c.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize),
+                        static_cast<float>(cloud.orientation));
   }
   block.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), size.width, size.height);
   block.params = glm::vec4(static_cast<float>(quality.transmittanceCutoff), static_cast<float>(quality.samplesPerVoxel * lod),

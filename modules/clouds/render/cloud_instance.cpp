@@ -2,10 +2,12 @@
 
 #include <utility>
 
+#include "modules/clouds/render/cloud_orientation.h"
+
 namespace clouds {
 
 CloudFrame cloudFrameOf(const DensityFrame& density, const glm::dvec3& boxMin, const glm::dvec3& boxSize,
-                        const GridSize& grid, const Scattering& scattering) {
+                        const GridSize& grid, uint32_t orientation, const Scattering& scattering) {
   CloudFrame frame;
   frame.pairs = density.pairs;
   frame.blend = density.blend;
@@ -13,10 +15,14 @@ CloudFrame cloudFrameOf(const DensityFrame& density, const glm::dvec3& boxMin, c
   frame.bricks = density.supportGrid.bricks;
   frame.boxMin = boxMin;
   frame.boxSize = boxSize;
-  const glm::dvec3 voxel = boxSize / glm::dvec3(grid.x, grid.y, grid.z);
-  frame.contentMin = boxMin + glm::dvec3(density.content.min) * voxel;
-  frame.contentSize = density.content.empty() ? glm::dvec3(0.0) : glm::dvec3(density.content.max - density.content.min) * voxel;
-  frame.grid = grid;
+  // The content's corners, in the density's coordinates, as a box along the world's axes.
+  const glm::dvec3 cells(grid.x, grid.y, grid.z);
+  const glm::dvec3 a = worldCoordinates(glm::dvec3(density.content.min) / cells, orientation);
+  const glm::dvec3 b = worldCoordinates(glm::dvec3(density.content.max) / cells, orientation);
+  frame.contentMin = boxMin + glm::min(a, b) * boxSize;
+  frame.contentSize = density.content.empty() ? glm::dvec3(0.0) : glm::abs(b - a) * boxSize;
+  frame.grid = orientedGrid(grid, orientation);
+  frame.orientation = orientation;
   frame.scattering = scattering;
   return frame;
 }
@@ -51,9 +57,12 @@ CloudInstance::CloudInstance(const CloudInstance& source, const CloudPlacement& 
   rebuildLight(quality);
 }
 
-void CloudInstance::setPlacement(const CloudPlacement& placement, double seconds) {
+std::unique_ptr<CloudLight> CloudInstance::setPlacement(const CloudPlacement& placement, double seconds,
+                                                        const CloudQuality& quality) {
+  const bool turned = orientedGrid(grid_, placement.orientation) != orientedGrid(grid_, description_.placement.orientation);
   description_.placement = placement;
   placementTime_ = seconds;
+  return turned ? rebuildLight(quality) : nullptr;  // the light volume lies along the world's axes
 }
 
 void CloudInstance::setScattering(const Scattering& scattering) {
@@ -61,7 +70,7 @@ void CloudInstance::setScattering(const Scattering& scattering) {
 }
 
 std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
-  auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid_,
+  auto light = std::make_unique<CloudLight>(context_, pipelines_.light, orientedGrid(grid_, description_.placement.orientation),
                                             LightSettings{quality.lightScale, quality.lightUpdateInterval}, name_);
   std::swap(light, light_);
   return light;
@@ -76,6 +85,7 @@ CloudLight::Inputs CloudInstance::lightInputs(double seconds, const glm::dvec3& 
   inputs.seconds = seconds;
   inputs.intervalScale = 1.0 / lod_;
   inputs.boxMin = boxMin(seconds);
+  inputs.orientation = description_.placement.orientation;
   inputs.sunlitVersion = sunlitVersion_;
   return inputs;
 }
@@ -105,7 +115,8 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   lastSteps_ = steps;
   lastBlend_ = density.blend;
 
-  CloudFrame frame = cloudFrameOf(density, boxMin(seconds), description_.placement.size, grid_, description_.scattering);
+  CloudFrame frame = cloudFrameOf(density, boxMin(seconds), description_.placement.size, grid_,
+                                  description_.placement.orientation, description_.scattering);
   frame.lod = lod_;
   CloudLight::Inputs inputs = lightInputs(seconds, sunDirection, changed);
   inputs.densityPairs = density.pairs;

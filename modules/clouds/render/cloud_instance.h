@@ -35,14 +35,15 @@ struct CloudFrame {
   // the pixels it covers are the only ones the clouds change.
   glm::dvec3 contentMin{0.0};
   glm::dvec3 contentSize{0.0};
-  GridSize grid;
+  GridSize grid;            // the density's cells along the world's axes (cloud_orientation.h)
+  uint32_t orientation = 0;  // of the density in the box
   Scattering scattering;
   double lod = 1.0;  // level of detail: the share of the quality's march samples this cloud takes
 };
 
-// A CloudFrame of `density` in the box at `boxMin`, everything but the light.
+// A CloudFrame of `density` (of `grid`, turned by `orientation`) in the box at `boxMin`, everything but the light.
 CloudFrame cloudFrameOf(const DensityFrame& density, const glm::dvec3& boxMin, const glm::dvec3& boxSize,
-                        const GridSize& grid, const Scattering& scattering);
+                        const GridSize& grid, uint32_t orientation, const Scattering& scattering);
 
 class CloudInstance {
  public:
@@ -84,8 +85,10 @@ class CloudInstance {
   uint64_t steps() const { return simulation_ ? simulation_->steps() : 0; }
   uint64_t lightUpdates() const { return light_->sweeps(); }
 
-  // The box is at `placement.center` at time `seconds` and drifts on from there.
-  void setPlacement(const CloudPlacement& placement, double seconds);
+  // The box is at `placement.center` at time `seconds` and drifts on from there. A new orientation that
+  // swaps the grid's x and z makes a new light volume (lit on the next frame): the old one is returned,
+  // as rebuildLight does; else null.
+  std::unique_ptr<CloudLight> setPlacement(const CloudPlacement& placement, double seconds, const CloudQuality& quality);
   // New optics: the next frame lights the cloud again.
   void setScattering(const Scattering& scattering);
   // A light volume of the quality's resolution and update interval (lit on

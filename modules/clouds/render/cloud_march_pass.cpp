@@ -53,7 +53,7 @@ shared::CloudDrawPush drawPushOf(const CloudFrame& cloud, const CloudQuality& qu
                          quality.jitter ? 1.0f : 0.0f);
   push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), size.width, size.height);
   push.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize), 0.0f);
-  push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, 0u);
+  push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, cloud.orientation);
   push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
                             static_cast<float>(s.multiple.eccentricity), 0.0f);
   return push;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "modules/clouds/light/light_volume.h"
+#include "modules/clouds/render/cloud_orientation.h"
 
 namespace clouds {
 
@@ -34,7 +35,7 @@ Source sourceAt(const CpuCloud& c, const CpuSky& sky, const glm::dvec3& p, doubl
   const glm::dvec3 uvw = (p - c.boxMin) / c.boxSize;
   Source source;
   if (glm::any(glm::lessThan(uvw, glm::dvec3(0.0))) || glm::any(glm::greaterThan(uvw, glm::dvec3(1.0)))) return source;
-  const double density = sampleDensity(c.density, c.grid, uvw);
+  const double density = sampleDensity(c.density, c.grid, densityCoordinates(uvw, c.orientation));
   if (density <= 1e-4) return source;
   const Scattering& s = c.scattering;
   const double light = sampleLight(c.light, c.lightGrid, uvw);
@@ -76,7 +77,8 @@ CpuMarch marchCloudsCpu(std::span<const CpuCloud* const> clouds, const CpuSky& s
     if (!(far > std::max(near, 0.0))) continue;
     start = std::min(start, std::max(near, 0.0));
     end = std::max(end, far);
-    const glm::dvec3 cell = cloud->boxSize / glm::dvec3(cloud->grid.x, cloud->grid.y, cloud->grid.z);
+    const GridSize cells = orientedGrid(cloud->grid, cloud->orientation);
+    const glm::dvec3 cell = cloud->boxSize / glm::dvec3(cells.x, cells.y, cells.z);
     const glm::dvec3 rate = glm::abs(direction) / cell;  // as marchStepLength, in double
     step = std::min(step, 1.0 / (quality.samplesPerVoxel * std::max({rate.x, rate.y, rate.z})));
   }

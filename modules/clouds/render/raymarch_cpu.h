@@ -18,11 +18,12 @@ namespace clouds {
 struct CpuCloud {
   GridSize grid;
   std::vector<float> density;  // blended, x fastest
-  GridSize lightGrid;
+  GridSize lightGrid;          // along the world's axes
   std::vector<double> light;
   glm::dvec3 boxMin{0.0};
   glm::dvec3 boxSize{1.0};
   Scattering scattering;
+  uint32_t orientation = 0;  // of the density in the box (cloud_orientation.h)
 };
 
 struct CpuSky {

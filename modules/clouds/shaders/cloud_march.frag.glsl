@@ -68,14 +68,20 @@ void main() {
     c *= cloud.multiple.z;
   }
 
+  // The ray in the density's coordinates (the box's, turned or mirrored: densityCoordinates); the light volume and
+  // the height are along the world's axes.
   ivec3 bricks = ivec3(cloud.bricks.xyz);
-  vec3 uvwOrigin = (origin - boxMin) / boxSize, uvwDirection = direction / boxSize;  // the ray in box coordinates
+  uint orientation = cloud.bricks.w;
+  vec3 boxOrigin = (origin - boxMin) / boxSize;
+  vec3 uvwOrigin = densityCoordinates(boxOrigin, orientation);
+  vec3 uvwDirection = densityDirection(direction / boxSize, orientation);
   vec3 radiance = vec3(0.0);
   float transmittance = 1.0;
   for (uint i = 0u; i < cloud.march.x; ++i) {
     float t = start + (float(i) + jitter) * stepLength;
     if (t >= end || transmittance < cloud.boxMin.w) break;
-    vec3 uvw = (origin + t * direction - boxMin) / boxSize;
+    vec3 box = (origin + t * direction - boxMin) / boxSize;
+    vec3 uvw = densityCoordinates(box, orientation);
     ivec3 brick = clamp(ivec3(uvw * vec3(bricks)), ivec3(0), bricks - 1);
     if (texelFetch(support, (brick.z * bricks.y + brick.y) * bricks.x + brick.x).x == 0u) {
       // Empty brick: go on at the first sample past its far side (samples stay on the same lattice).
@@ -90,7 +96,7 @@ void main() {
     float segment = min(stepLength, end - t);
     float stepTransmittance = exp(-sigmaScale * density * segment);
     // Octave i sees light^(a^i): the light volume's transmittance at extinction a^i.
-    float light = texture(lightVolume, uvw).r, sunShare = 0.0;
+    float light = texture(lightVolume, box).r, sunShare = 0.0;
     if (kHalvingOctaves != 0u) {
       for (uint octave = 0u; octave < kOctaves; ++octave, light = sqrt(light)) sunShare += octavePhase[octave] * light;
     } else {
@@ -98,7 +104,7 @@ void main() {
       for (uint octave = 0u; octave < kOctaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
     }
     // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.
-    vec3 scattered = albedo * (sunLight * sunShare + ambientLight * mix(0.35, 1.0, uvw.y));
+    vec3 scattered = albedo * (sunLight * sunShare + ambientLight * mix(0.35, 1.0, box.y));
     radiance += transmittance * scattered * (1.0 - stepTransmittance);
     transmittance *= stepTransmittance;
   }

@@ -82,7 +82,8 @@ void main() {
       ClusterCloud c = cluster.clouds[k];                                                                \
       vec3 uvw = (position - c.boxMin.xyz) / c.boxSize.xyz;                                              \
       bool inside = all(greaterThanEqual(uvw, vec3(0.0))) && all(lessThanEqual(uvw, vec3(1.0)));       \
-      float density = inside ? blendDensityPair(texture(pairs##k, uvw).rg, c.optics.w) : 0.0;            \
+      vec3 local = densityCoordinates(uvw, uint(c.cells.w));                                             \
+      float density = inside ? blendDensityPair(texture(pairs##k, local).rg, c.optics.w) : 0.0;          \
       if (density > kEmptyDensity) {                                                                     \
         vec4 s = cloudSource(c, density, texture(light##k, uvw).r, cosTheta, sunLight, ambient, uvw.y);  \
         sigma += s.w;                                                                                    \

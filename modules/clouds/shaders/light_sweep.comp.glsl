@@ -65,7 +65,7 @@ void main() {
     incoming = mix(mix(lightAt(predecessor, u0, v0), lightAt(predecessor, u0 + 1, v0), fu),
                    mix(lightAt(predecessor, u0, v0 + 1), lightAt(predecessor, u0 + 1, v0 + 1), fu), fv);
   }
-  vec3 uvw = (vec3(q) + 0.5 * step + 0.5) / vec3(size);
+  vec3 uvw = densityCoordinates((vec3(q) + 0.5 * step + 0.5) / vec3(size), pc.orientation.x);
   float density = blendDensityPair(textureLod(densityPairs, uvw, 0.0).rg, pc.optics.w);
   float transmittance = exp(-pc.optics.x * density * pc.step.w);
   light[along(q, strides)] = incoming * (transmittance + pc.optics.y * (1.0 - transmittance) * pc.optics.z);

@@ -57,6 +57,11 @@ struct Placement {
   Vec3 center{300.0f, 1250.0f, -800.0f};  // metres, world: the box's centre when the placement is set
   Vec3 size{2400.0f, 1600.0f, 2400.0f};   // metres
   Vec3 velocity{0.0f, 0.0f, 0.0f};        // metres per second: the cloud drifts from `center`
+  // The density turned in the box about the vertical, in quarter turns clockwise seen from above (0-3; the
+  // density's +x turns to the world's +z), and mirrored (its x flipped) first: instances that share a
+  // simulation look different. The box stays axis-aligned: with an odd turn `size` is along the turned axes.
+  uint32_t quarterTurns = 0;
+  bool mirrored = false;
 };
 
 struct Optics {

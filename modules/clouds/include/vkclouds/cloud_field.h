@@ -37,6 +37,9 @@ struct CloudField {
   CloudDesc cloud;  // the template: rule, probabilities, shape, steps per second, optics
   // Simulations the clouds share (Context::addInstance): 0, one each; else cloud i shows simulation i % simulations.
   uint32_t simulations = 0;
+  // Each cloud turned by a random number of quarter turns and mirrored at random (Placement::quarterTurns,
+  // mirrored), so that clouds sharing a simulation look different. The positions do not change.
+  bool randomOrientation = false;
 };
 
 // Places field.count clouds; fails (naming the limit) when the area cannot hold

@@ -10,6 +10,32 @@ SHARED_CONST(float, kPi, 3.14159265358979f);
 // delta and its peak infinite; at 0.999 the peak is 1.6e5 / sr, finite in float.
 SHARED_CONST(float, kMaxPhaseG, 0.999f);
 
+// A cloud drawn turned about the vertical by quarter turns, or mirrored (an
+// instance that looks different from its source): its box stays axis-aligned
+// in the world and every density lookup maps the box's coordinates (uvw in
+// [0, 1]^3, world axes) to the density's. `orientation`: quarter turns
+// clockwise seen from above (0-3; the density's +x turns to the world's +z),
+// plus 4 to mirror the density's x first. 0 is the identity, bit for bit.
+SHARED_FUNCTION vec3 densityCoordinates(vec3 uvw, uint orientation) {
+  uint turns = orientation & 3u;
+  float x = uvw.x, z = uvw.z;
+  if (turns == 1u) { x = uvw.z; z = 1.0f - uvw.x; }
+  if (turns == 2u) { x = 1.0f - uvw.x; z = 1.0f - uvw.z; }
+  if (turns == 3u) { x = 1.0f - uvw.z; z = uvw.x; }
+  if ((orientation & 4u) != 0u) x = 1.0f - x;
+  return vec3(x, uvw.y, z);
+}
+// The same map's linear part, for directions (exact: components swap and change sign).
+SHARED_FUNCTION vec3 densityDirection(vec3 d, uint orientation) {
+  uint turns = orientation & 3u;
+  float x = d.x, z = d.z;
+  if (turns == 1u) { x = d.z; z = -d.x; }
+  if (turns == 2u) { x = -d.x; z = -d.z; }
+  if (turns == 3u) { x = -d.z; z = d.x; }
+  if ((orientation & 4u) != 0u) x = -x;
+  return vec3(x, d.y, z);
+}
+
 // The light volume: one dispatch per slice along the sun's dominant axis.
 SHARED_CONST(uint, kLightWorkgroupX, 8u);
 SHARED_CONST(uint, kLightWorkgroupY, 8u);
@@ -23,6 +49,7 @@ struct LightSweepPush {
   // for a point p in light cells (cell q's centre at q).
   vec4 sunlitU;
   vec4 sunlitV;
+  uvec4 orientation;  // x: the density's orientation in the box (densityCoordinates); the light grid is along the world's axes
 };
 
 // What the clouds' passes know of the host's view (uniform buffer, binding 0):
@@ -52,9 +79,9 @@ struct CloudDrawPush {
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
   vec4 phase;      // x: g1, y: g2, z: weight of lobe 2, w: jitter amplitude (0 or 1)
   uvec4 march;     // x: max steps, y: frame index, zw: render-target size in pixels
-  vec4 cells;      // xyz: grid cells per metre along each axis, w: unused
+  vec4 cells;      // xyz: grid cells per metre along each world axis, w: unused
   vec4 multiple;   // multiple scattering per octave: x extinction scale a, y weight b, z asymmetry scale c
-  uvec4 bricks;    // occupancy brick counts X, Y, Z, unused
+  uvec4 bricks;    // occupancy brick counts X, Y, Z of the density grid, w: the density's orientation (densityCoordinates)
 };
 
 // The clouds' shadow map: one draw a cloud into a sun-space map, each texel a
@@ -82,7 +109,7 @@ struct ClusterCloud {
   vec4 optics;    // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
   vec4 phase;     // x: g1, y: g2, z: weight of lobe 2, w: multiple-scattering octaves
   vec4 multiple;  // per octave: x extinction scale a, y weight b, z asymmetry scale c
-  vec4 cells;     // xyz: grid cells per metre along each axis
+  vec4 cells;     // xyz: grid cells per metre along each world axis, w: the density's orientation (densityCoordinates)
 };
 
 // A cluster's uniform block: its clouds and the march's settings.
