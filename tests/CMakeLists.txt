@@ -175,9 +175,10 @@ vkclouds_cli_test(sky_interpenetrating_validation 0 "validation: 0 error\\(s\\),
                   --width 96 --height 64 --frames 3 --scene ${DATA}/scene_interpenetrating.json --out ${OUT}/interpenetrating.png)
 vkclouds_cli_test(sky_crowded_field 2 "only [0-9]+ of 64 clouds fit the 1000 x 1000 m area" ${SKY} --headless
                   --scene ${DATA}/scene_crowded_field.json)
-vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s, density radius 2, render scale 1.00, jitter off"
+vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s, density radius 2, render scale 1.00, jitter off.*inter-cloud shadows off"
                   ${SKY} --headless --width 48 --height 32 --samples-per-voxel 3 --max-steps 77 --light-scale 0.25
-                  --light-interval 0 --density-radius 2 --render-scale 1 --no-jitter --out ${OUT}/knobs.png)
+                  --light-interval 0 --density-radius 2 --render-scale 1 --no-jitter --no-inter-cloud-shadows
+                  --out ${OUT}/knobs.png)
 add_test(NAME cli.sky_static_density COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_static_density.sh ${SKY}
          ${SYSTEM_PYTHON} ${OUT}/gpu_density.npy ${OUT})
 set_tests_properties(cli.sky_static_density PROPERTIES FIXTURES_REQUIRED gpu_dump LABELS cli)

@@ -32,6 +32,14 @@ TEST(CloudOccluders, ASideSunShadowsAlongItsDirectionOnly) {
   EXPECT_FALSE(clouds::castsShadowOn(boxAt(1500, 1000, 4000), west, east)) << "far to the side";
 }
 
+TEST(CloudOccluders, ANeighbourShadowsOnlyUnderASunLowEnoughToReachIt) {
+  // Side by side, 200 m apart at one height: a high sun's rays climb out of the box before they reach the neighbour.
+  const SunBox west = boxAt(0, 1000, 0), east = boxAt(700, 1000, 0);  // boxes 500 m wide, 300 m tall
+  EXPECT_FALSE(clouds::castsShadowOn(east, west, glm::normalize(glm::dvec3(0.3, 0.8, 0.2))));
+  EXPECT_TRUE(clouds::castsShadowOn(east, west, glm::normalize(glm::dvec3(0.95, 0.3, 0.0))));
+  EXPECT_FALSE(clouds::castsShadowOn(east, west, glm::normalize(glm::dvec3(0.3, 1.0, 0.0)))) << "rises 670 m over the gap";
+}
+
 TEST(CloudOccluders, InterpenetratingOrFarApartAcrossTheSunDoNotShadow) {
   const SunBox a = boxAt(0, 1000, 0), b = boxAt(200, 1100, 100);
   EXPECT_FALSE(clouds::castsShadowOn(a, b, kHighSun));

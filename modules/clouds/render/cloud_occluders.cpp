@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 
 namespace clouds {
@@ -22,18 +23,24 @@ double shadowDiameter(const glm::dvec3& size, const glm::dvec3& sun) {
 
 bool castsShadowOn(const SunBox& caster, const SunBox& receiver, const glm::dvec3& sun) {
   bool apart = false;
-  for (int axis = 0; axis < 3; ++axis) {
-    const bool above = caster.min[axis] >= receiver.min[axis] + receiver.size[axis];
-    const bool below = caster.min[axis] + caster.size[axis] <= receiver.min[axis];
-    if (!above && !below) continue;
-    apart = true;
-    // Apart along this axis: a ray towards the sun goes from the receiver to the caster only if it moves their way.
-    if (above ? sun[axis] <= 0.0 : sun[axis] >= 0.0) return false;
-  }
+  for (int axis = 0; axis < 3; ++axis)
+    apart = apart || caster.min[axis] >= receiver.min[axis] + receiver.size[axis] ||
+            caster.min[axis] + caster.size[axis] <= receiver.min[axis];
   if (!apart) return false;
-  const glm::dvec3 between = caster.center() - receiver.center();
-  const double across = glm::length(between - glm::dot(between, sun) * sun);
-  return across <= 0.5 * (shadowDiameter(caster.size, sun) + shadowDiameter(receiver.size, sun));
+  // A ray towards the sun meets the receiver at p and then the caster at p + t sun (t > 0) exactly when
+  // t sun lies in the box of differences caster - receiver: a ray from the origin against that box.
+  const glm::dvec3 lo = caster.min - (receiver.min + receiver.size), hi = caster.min + caster.size - receiver.min;
+  double near = 0.0, far = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis) {
+    if (sun[axis] == 0.0) {
+      if (lo[axis] >= 0.0 || hi[axis] <= 0.0) return false;  // the rays never move along this axis
+      continue;
+    }
+    const double t0 = lo[axis] / sun[axis], t1 = hi[axis] / sun[axis];
+    near = std::max(near, std::min(t0, t1));
+    far = std::min(far, std::max(t0, t1));
+  }
+  return far > near;
 }
 
 std::vector<std::vector<std::size_t>> occludersOf(std::span<const SunBox> boxes, const glm::dvec3& sun, std::size_t limit) {

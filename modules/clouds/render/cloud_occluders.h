@@ -21,9 +21,9 @@ struct SunBox {
 };
 
 // Whether `caster` shadows part of `receiver`: the boxes are apart (boxes that
-// interpenetrate do not shadow each other's light), every ray towards the sun
-// that meets both meets the receiver first, and their shadows across the sun
-// may overlap (a conservative test).
+// interpenetrate do not shadow each other's light) and some ray towards the
+// sun meets the receiver and then the caster (exact; for boxes apart, every
+// ray that meets both then meets them in that order).
 bool castsShadowOn(const SunBox& caster, const SunBox& receiver, const glm::dvec3& sun);
 
 // For each box, the indices of the boxes that shadow it, nearest the box
