@@ -158,65 +158,96 @@ TEST_F(ApiSceneTest, TheUpdateBudgetCapsEachFrameAndStarvesNoCloud) {
   }
 }
 
-// A static cloud (deterministic) straight ahead, `metres` away, in a context of `quality`; the frame's image.
-struct LodFrame {
-  std::vector<std::byte> pixels;
+// A static blob of `grid` cells (deterministic) straight ahead, `metres` away, drawn with the level of detail and
+// without it: the level of detail, the light volume's cells, and the difference over the cloud's pixels.
+struct LodRun {
   double lod = 1.0;
+  uint64_t lightCells = 0, fullLightCells = 0;
+  int covered = 0, worst = 0;  // pixels the full-detail march changed from the sky; the largest channel difference there
+  double mean = 0.0;
 };
 
-TEST_F(ApiSceneTest, TheLevelOfDetailFallsWithSizeOnScreenAndNeverPops) {
-  vkclouds::Quality withLod;
-  withLod.renderScale = 1.0;
-  withLod.jitter = false;
-  vkclouds::Quality without = withLod;
-  without.lodPixelsPerCell = 0.0;
-  auto render = [&](const vkclouds::Quality& quality, float metres) {
-    makeContext(quality);
-    vkclouds::CloudDesc cloud;
-    cloud.isStatic = true;
-    cloud.staticDensity = {12, 8, 12, std::vector<float>(12 * 8 * 12, 0.0f)};
-    for (uint32_t z = 0; z < 12; ++z)  // a smooth blob, as clouds are
-      for (uint32_t y = 0; y < 8; ++y)
-        for (uint32_t x = 0; x < 12; ++x) {
-          const glm::vec3 p = (glm::vec3(x, y, z) + 0.5f) / glm::vec3(12.0f, 8.0f, 12.0f) - 0.5f;
-          cloud.staticDensity.values[(z * 8 + y) * 12 + x] = std::exp(-glm::dot(p, p) / 0.06f);
-        }
-    cloud.placement.center = {0.0f, 1000.0f + 0.1f * metres, -metres};
-    cloud.placement.size = {900.0f, 400.0f, 900.0f};
-    const vkclouds::CloudId id = add(cloud);
-    frame(0.0);
-    LodFrame result{engine::readImage(context(), images_->color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL), status(id).levelOfDetail};
-    clouds_.reset();
-    return result;
-  };
-  double previousLod = 1.0;
-  for (float metres = 1000.0f; metres <= 16000.0f; metres *= 1.41421356f) {
-    const LodFrame lod = render(withLod, metres), full = render(without, metres);
-    EXPECT_LE(lod.lod, previousLod + 1e-9) << "farther, never finer";
-    previousLod = lod.lod;
-    // Over the cloud's pixels (those the full-detail march changed from the sky): the mean and the worst difference.
-    int worst = 0, covered = 0;
-    double sum = 0.0;
+class ApiLodTest : public ApiSceneTest {
+ protected:
+  LodRun runAt(glm::uvec3 grid, float metres) {
+    vkclouds::Quality withLod;
+    withLod.renderScale = 1.0;
+    withLod.jitter = false;
+    vkclouds::Quality without = withLod;
+    without.lodPixelsPerCell = 0.0;
+    LodRun run;
+    std::vector<std::byte> pixels[2];
+    for (int full = 0; full < 2; ++full) {
+      makeContext(full ? without : withLod);
+      vkclouds::CloudDesc cloud;
+      cloud.isStatic = true;
+      cloud.staticDensity = {grid.x, grid.y, grid.z, std::vector<float>(grid.x * grid.y * grid.z, 0.0f)};
+      for (uint32_t z = 0; z < grid.z; ++z)  // a smooth blob, as clouds are
+        for (uint32_t y = 0; y < grid.y; ++y)
+          for (uint32_t x = 0; x < grid.x; ++x) {
+            const glm::vec3 p = (glm::vec3(x, y, z) + 0.5f) / glm::vec3(grid) - 0.5f;
+            cloud.staticDensity.values[(z * grid.y + y) * grid.x + x] = std::exp(-glm::dot(p, p) / 0.06f);
+          }
+      cloud.placement.center = {0.0f, 1000.0f + 0.1f * metres, -metres};
+      cloud.placement.size = {900.0f, 400.0f, 900.0f};
+      const vkclouds::CloudId id = add(cloud);
+      frame(0.0);
+      pixels[full] = engine::readImage(context(), images_->color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+      (full ? run.fullLightCells : run.lightCells) = status(id).lightCells;
+      if (!full) run.lod = status(id).levelOfDetail;
+      clouds_.reset();
+    }
     const auto sky = [](float c) { return static_cast<int>(std::lround(c * 255.0f)); };
-    for (std::size_t p = 0; p < lod.pixels.size() / 4; ++p) {
+    double sum = 0.0;
+    for (std::size_t p = 0; p < pixels[0].size() / 4; ++p) {
       int fromSky = 0, d = 0;
       for (int c = 0; c < 3; ++c) {
-        fromSky += std::abs(int(full.pixels[p * 4 + c]) - sky(api_test::kSky.float32[c]));
-        d = std::max(d, std::abs(int(lod.pixels[p * 4 + c]) - int(full.pixels[p * 4 + c])));
+        fromSky += std::abs(int(pixels[1][p * 4 + c]) - sky(api_test::kSky.float32[c]));
+        d = std::max(d, std::abs(int(pixels[0][p * 4 + c]) - int(pixels[1][p * 4 + c])));
       }
       if (fromSky <= 3) continue;
-      ++covered;
-      worst = std::max(worst, d);
+      ++run.covered;
+      run.worst = std::max(run.worst, d);
       sum += d;
     }
-    const double mean = covered > 0 ? sum / covered : 0.0;
-    std::printf("%6.0f m: level of detail %.2f, %d cloud pixels; against full detail: mean %.2f / 255, worst %d\n", metres,
-                lod.lod, covered, mean, worst);
-    EXPECT_GT(covered, 0);
-    EXPECT_LT(mean, 3.0) << "at " << metres << " m the reduced march looks like the full one";
-    EXPECT_LE(worst, 8) << "no pixel pops";
+    run.mean = run.covered > 0 ? sum / run.covered : 0.0;
+    std::printf("%6.0f m: level of detail %.2f, light cells %llu of %llu, %d cloud pixels; against full detail: mean %.2f / 255, "
+                "worst %d\n", metres, run.lod, static_cast<unsigned long long>(run.lightCells),
+                static_cast<unsigned long long>(run.fullLightCells), run.covered, run.mean, run.worst);
+    return run;
+  }
+};
+
+TEST_F(ApiLodTest, TheLevelOfDetailFallsWithSizeOnScreenAndNeverPops) {
+  double previousLod = 1.0;
+  for (float metres = 1000.0f; metres <= 16000.0f; metres *= 1.41421356f) {
+    const LodRun run = runAt({12, 8, 12}, metres);
+    EXPECT_LE(run.lod, previousLod + 1e-9) << "farther, never finer";
+    previousLod = run.lod;
+    EXPECT_GT(run.covered, 0);
+    EXPECT_LT(run.mean, 3.0) << "at " << metres << " m the reduced march looks like the full one";
+    EXPECT_LE(run.worst, 8) << "no pixel pops";
+    EXPECT_EQ(run.lightCells, run.fullLightCells) << "a 6x4x6 light volume is not made coarser";
   }
   EXPECT_LT(previousLod, 0.5) << "16 km away the cloud marches far fewer samples";
+}
+
+// A cloud of a fine grid far away lights a volume half as fine on each axis, and still looks like the full one.
+TEST_F(ApiLodTest, AFarFineCloudLightsACoarserVolumeWithoutPopping) {
+  bool coarse = false;
+  for (float metres = 700.0f; metres <= 8000.0f; metres *= 1.41421356f) {
+    const LodRun run = runAt({32, 32, 32}, metres);
+    EXPECT_EQ(run.fullLightCells, 16u * 16u * 16u);
+    if (run.lod < 0.45) {
+      EXPECT_EQ(run.lightCells, 8u * 8u * 8u) << "half as fine on each axis";
+    } else if (run.lod > 0.55) {
+      EXPECT_EQ(run.lightCells, run.fullLightCells);
+    }
+    coarse = coarse || run.lightCells < run.fullLightCells;
+    EXPECT_LT(run.mean, 3.0) << "at " << metres << " m";
+    EXPECT_LE(run.worst, 8) << "no pixel pops";
+  }
+  EXPECT_TRUE(coarse) << "the far cloud's light was made coarser";
 }
 
 TEST_F(ApiSceneTest, AFarCloudRelightsAsRarelyAsItsLevelOfDetailSays) {

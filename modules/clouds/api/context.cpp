@@ -148,7 +148,8 @@ Error Context::cloudStatus(CloudId id, CloudStatus& status) const {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::cloudStatus", [&] {
     const clouds::api::CloudEntry& entry = impl_->cloud(id, "cloudStatus");
     status = {entry.culled, entry.instance->steps(), entry.instance->lightUpdates(),
-              std::max(entry.stepsWaited, entry.lightWaited), entry.instance->levelOfDetail()};
+              std::max(entry.stepsWaited, entry.lightWaited), entry.instance->levelOfDetail(),
+              entry.instance->light().size().voxels()};
   }));
 }
 

@@ -87,7 +87,8 @@ struct vkclouds::Context::Impl {
   // steps and light updates within the update budget (frame_work.cpp).
   clouds::api::FrameClouds addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view);
   // The cloud's level of detail for its size on the last target recorded into (viewportHeight).
-  void setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds) const;
+  // A light it replaces (a coarser or finer one) waits for the frames in flight.
+  void setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds);
   void message(Severity severity, const std::string& text) const;
 
   ContextDesc desc;

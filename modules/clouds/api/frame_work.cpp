@@ -37,12 +37,15 @@ uint64_t sunlitVersion(const std::vector<std::size_t>& occluders, const std::vec
 
 }  // namespace
 
-void Context::Impl::setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds) const {
+void Context::Impl::setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds) {
   const glm::dvec3 boxMin = cloud.boxMin(cloudSeconds), boxSize = cloud.boxSize();
   const glm::dvec3 cells = boxSize / glm::dvec3(cloud.grid().x, cloud.grid().y, cloud.grid().z);
   const double distance = glm::length(glm::clamp(view.cameraPosition, boxMin, boxMin + boxSize) - view.cameraPosition);
-  cloud.setLevelOfDetail(clouds::levelOfDetail(std::cbrt(cells.x * cells.y * cells.z), distance, std::abs(view.projection[1][1]),
-                                               viewportHeight, quality.lodPixelsPerCell, quality.lodMinimum));
+  std::unique_ptr<clouds::CloudLight> replaced = cloud.setLevelOfDetail(
+      clouds::levelOfDetail(std::cbrt(cells.x * cells.y * cells.z), distance, std::abs(view.projection[1][1]), viewportHeight,
+                            quality.lodPixelsPerCell, quality.lodMinimum),
+      quality);
+  if (replaced) retired.add(retireStamp(), std::shared_ptr<void>(std::move(replaced)));
 }
 
 clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view) {

@@ -1,5 +1,6 @@
 #include "modules/clouds/render/cloud_instance.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "modules/clouds/render/cloud_orientation.h"
@@ -69,9 +70,21 @@ void CloudInstance::setScattering(const Scattering& scattering) {
   description_.scattering = scattering;  // the light sees the optics change and sweeps again
 }
 
+std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const CloudQuality& quality) {
+  lod_ = lod;
+  // Only where the coarse volume keeps 8 cells a side: coarser ones blur a small cloud's light visibly.
+  const GridSize halved = lightGridSize(grid_, quality.lightScale * 0.5);
+  const bool coarse = std::min({halved.x, halved.y, halved.z}) >= 8 && (coarseLight_ ? lod < 0.55 : lod < 0.45);
+  if (coarse == coarseLight_) return nullptr;
+  coarseLight_ = coarse;
+  return rebuildLight(quality);
+}
+
 std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
+  const double scale = quality.lightScale * (coarseLight_ ? 0.5 : 1.0);
   auto light = std::make_unique<CloudLight>(context_, pipelines_.light, orientedGrid(grid_, description_.placement.orientation),
-                                            LightSettings{quality.lightScale, quality.lightUpdateInterval}, name_);
+                                            LightSettings{scale, quality.lightUpdateInterval}, name_);
+  if (light_) earlierSweeps_ += light_->sweeps();
   std::swap(light, light_);
   return light;
 }

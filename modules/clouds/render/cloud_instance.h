@@ -76,14 +76,19 @@ class CloudInstance {
   glm::dvec3 boxMin(double seconds) const { return description_.placement.boxMin(seconds - placementTime_); }
   const glm::dvec3& boxSize() const { return description_.placement.size; }
   // This frame's level of detail in (0, 1] (1: full): scales the march's
-  // samples and divides the light's update rate. Set before demand() and addPasses().
-  void setLevelOfDetail(double lod) { lod_ = lod; }
+  // samples and divides the light's update rate; below 1/2 the light volume
+  // is half as fine on each axis where that keeps 8 cells a side (switching
+  // at 0.45 and back at 0.55, so a cloud at the threshold does not switch
+  // every frame). Set before demand()
+  // and addPasses(). Returns the old light when it made a new one (frames in
+  // flight may still read it), else null.
+  std::unique_ptr<CloudLight> setLevelOfDetail(double lod, const CloudQuality& quality);
   double levelOfDetail() const { return lod_; }
   // What shadows the cloud this frame (CloudLight::Inputs::sunlitVersion; 0: nothing). Set before demand() and addPasses().
   void setShadowing(uint64_t sunlitVersion) { sunlitVersion_ = sunlitVersion; }
   // Work done since creation.
   uint64_t steps() const { return simulation_ ? simulation_->steps() : 0; }
-  uint64_t lightUpdates() const { return light_->sweeps(); }
+  uint64_t lightUpdates() const { return earlierSweeps_ + light_->sweeps(); }
 
   // The box is at `placement.center` at time `seconds` and drifts on from there. A new orientation that
   // swaps the grid's x and z makes a new light volume (lit on the next frame): the old one is returned,
@@ -91,8 +96,9 @@ class CloudInstance {
   std::unique_ptr<CloudLight> setPlacement(const CloudPlacement& placement, double seconds, const CloudQuality& quality);
   // New optics: the next frame lights the cloud again.
   void setScattering(const Scattering& scattering);
-  // A light volume of the quality's resolution and update interval (lit on
-  // the next frame). Returns the old one, which frames in flight may still read.
+  // A light volume of the quality's resolution (halved for a coarse level of
+  // detail) and update interval (lit on the next frame). Returns the old one,
+  // which frames in flight may still read.
   std::unique_ptr<CloudLight> rebuildLight(const CloudQuality& quality);
 
   CloudLight& light() { return *light_; }
@@ -112,6 +118,8 @@ class CloudInstance {
   // The light's inputs at `seconds` but the density, which addPasses fills in.
   CloudLight::Inputs lightInputs(double seconds, const glm::dvec3& sunDirection, bool densityChanged) const;
   double lod_ = 1.0;
+  bool coarseLight_ = false;
+  uint64_t earlierSweeps_ = 0;  // of the light volumes it replaced  // the light volume at half the quality's resolution (a small cloud on screen)
   uint64_t sunlitVersion_ = 0;
   uint64_t lastSteps_ = ~0ull;
   float lastBlend_ = -1.0f;
