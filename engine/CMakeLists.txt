@@ -77,3 +77,8 @@ vkclouds_embed_shaders(engine FUNCTION engine::engineShader INCLUDES ${VKCLOUDS_
 target_link_libraries(engine PUBLIC engine_core nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
                              PRIVATE glfw PkgConfig::STB)
 vkclouds_warnings(engine)
+
+# The programs' shared command-line checks (header only).
+add_library(engine_cli INTERFACE)
+target_include_directories(engine_cli INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(engine_cli INTERFACE CLI11::CLI11)

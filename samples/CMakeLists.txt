@@ -2,7 +2,7 @@
 add_library(sky_scene_lib STATIC sky_scene/clouds_adapter.cpp sky_scene/sky_app.cpp sky_scene/sky_options.cpp sky_scene/scene_loader.cpp
                               sky_scene/sky_renderer.cpp)
 # The clouds through their public API only (vkclouds::clouds, and the JSON helper for scene files).
-target_link_libraries(sky_scene_lib PUBLIC engine vkclouds::clouds vkclouds::clouds_json PRIVATE CLI11::CLI11 glfw)
+target_link_libraries(sky_scene_lib PUBLIC engine vkclouds::clouds vkclouds::clouds_json PRIVATE engine_cli glfw)
 vkclouds_warnings(sky_scene_lib)
 add_executable(sky_scene sky_scene/main.cpp)
 target_link_libraries(sky_scene PRIVATE sky_scene_lib)

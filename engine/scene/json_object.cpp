@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <utility>
 
 #include "engine/core/input_error.h"
 
@@ -139,14 +140,30 @@ std::vector<JsonObject> JsonObject::objects(std::string_view key) const {
   return out;
 }
 
+namespace {
+
+template <typename Input>
+nlohmann::json parseChecked(Input&& input, const std::string& where) {
+  const nlohmann::json::parser_callback_t depthLimit = [&where](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth > kMaxJsonDepth)
+      throw InputError(where + ": JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    return true;
+  };
+  try {
+    return nlohmann::json::parse(std::forward<Input>(input), depthLimit);
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(where + ": invalid JSON: " + error.what());
+  }
+}
+
+}  // namespace
+
+nlohmann::json parseJson(const std::string& text, const std::string& where) { return parseChecked(text, where); }
+
 nlohmann::json readJsonFile(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw InputError("'" + file + "': cannot open the file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError("'" + file + "': invalid JSON: " + error.what());
-  }
+  return parseChecked(in, "'" + file + "'");
 }
 
 }  // namespace engine

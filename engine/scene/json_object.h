@@ -47,7 +47,16 @@ class JsonObject {
   std::string where_;
 };
 
-// Parses a whole file; InputError when it is missing or not valid JSON.
+// The deepest nesting a document may have. Deeper ones are refused while
+// parsing, before they are built: walking, copying or destroying a document
+// nested 10^5 deep overflows the stack.
+inline constexpr int kMaxJsonDepth = 64;
+
+// Parses `text` (`where` names it in errors); InputError when it is not valid
+// JSON, nests deeper than kMaxJsonDepth or holds a number a double cannot
+// (1e400): every parser exception becomes an input error.
+nlohmann::json parseJson(const std::string& text, const std::string& where);
+// The same for a whole file; InputError too when it cannot be opened.
 nlohmann::json readJsonFile(const std::string& file);
 
 }  // namespace engine

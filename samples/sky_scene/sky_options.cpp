@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "engine/cli/checks.h"
 #include "engine/platform/executable_path.h"
 #include "engine/core/input_error.h"
 #include "samples/sky_scene/clouds_adapter.h"
@@ -46,33 +47,33 @@ struct CloudFlags {
 
 void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--quality", f.quality, "cloud quality preset")->check(CLI::IsMember({"low", "medium", "high", "ultra"}));
-  app.add_option("--samples-per-voxel", f.samplesPerVoxel, "raymarch samples per voxel")->check(CLI::Range(0.01, 64.0));
+  app.add_option("--samples-per-voxel", f.samplesPerVoxel, "raymarch samples per voxel")->check(engine::cli::FiniteRange(0.01, 64.0));
   app.add_option("--max-steps", f.maxSteps, "raymarch steps per pixel at most")->check(CLI::Range(1u, 4096u));
   app.add_option("--light-scale", f.lightScale, "light-volume resolution: 1, 0.5 or 0.25 of the density grid")
       ->check(CLI::IsMember({"1", "0.5", "0.25"}));
   app.add_option("--light-interval", f.lightInterval, "seconds between light updates while the density changes (0: every frame)")
-      ->check(CLI::Range(0.0, 3600.0));
+      ->check(engine::cli::FiniteRange(0.0, 3600.0));
   app.add_option("--density-radius", f.densityRadius, "density smoothing radius in cells")->check(CLI::Range(0u, 4u));
   app.add_option("--render-scale", f.renderScale, "cloud render scale: 1 or 0.5 (edge-aware upsample)")
       ->check(CLI::IsMember({"1", "0.5"}));
-  app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(engine::cli::FiniteRange(0.0, 1.0));
   app.add_flag("--no-jitter", f.noJitter, "no jittered ray start (bands instead of noise)");
   app.add_option("--lod-pixels-per-cell", f.lodPixels, "clouds whose cells cover fewer pixels march and relight less (0: off)")
-      ->check(CLI::Range(0.0, 64.0));
-  app.add_option("--lod-minimum", f.lodMinimum, "the least share of march samples a small cloud keeps")->check(CLI::Range(0.01, 1.0));
+      ->check(engine::cli::FiniteRange(0.0, 64.0));
+  app.add_option("--lod-minimum", f.lodMinimum, "the least share of march samples a small cloud keeps")->check(engine::cli::FiniteRange(0.01, 1.0));
   app.add_flag("--no-cloud-shadows", f.noShadows, "the clouds cast no shadow on the terrain");
   app.add_flag("--no-inter-cloud-shadows", f.noInterCloudShadows, "a cloud's light ignores the clouds between it and the sun");
   app.add_option("--shadow-map-size", f.shadowMapSize, "cloud shadow map texels a side")->check(CLI::Range(16u, 8192u));
-  app.add_option("--shadow-distance", f.shadowDistance, "metres the cloud shadow map covers a side")->check(CLI::Range(100.0, 1e6));
+  app.add_option("--shadow-distance", f.shadowDistance, "metres the cloud shadow map covers a side")->check(engine::cli::FiniteRange(100.0, 1e6));
   app.add_option("--max-distance", f.maxDistance, "metres: farther clouds are not drawn, lit or stepped")
-      ->check(CLI::Range(1.0, 1e7));
+      ->check(engine::cli::FiniteRange(1.0, 1e7));
   app.add_option("--update-budget", f.updateBudget, "estimated GPU ms a frame for CA steps and light updates (0: no limit)")
-      ->check(CLI::Range(0.0, 1000.0));
+      ->check(engine::cli::FiniteRange(0.0, 1000.0));
   app.add_option("--catch-up-steps", f.catchUp, "missed CA steps a cloud runs at most when back in view")
       ->check(CLI::Range(1u, 10000u));
-  app.add_option("--cloud", f.cloudFiles, "a cloud description (JSON); repeat for more clouds")->check(CLI::ExistingFile);
+  app.add_option("--cloud", f.cloudFiles, "a cloud description (JSON); repeat for more clouds")->check(engine::cli::RegularFile());
   app.add_option("--density", f.density, "render this static density (.npy float32 (Z, Y, X)) instead of the CA")
-      ->check(CLI::ExistingFile);
+      ->check(engine::cli::RegularFile());
   app.add_flag("--no-clouds", f.noClouds, "no clouds");
   app.add_option("--warm-up", f.warmUp, "CA steps every cloud runs before the first frame (default: the cloud's own)")
       ->check(CLI::Range(0u, 100000u));
@@ -149,24 +150,24 @@ ParseResult parseOptions(int argc, char** argv) {
   app.add_option("--height", o.height, "output height in pixels")->check(CLI::Range(16u, 8192u));
   app.add_option("--frames", o.frames, "headless: render N frames and write the last; window: quit after N frames")
       ->check(CLI::Range(1u, 1000000u));
-  app.add_option("--frame-seconds", o.frameSeconds, "simulated seconds per headless frame")->check(CLI::Range(0.0, 60.0));
+  app.add_option("--frame-seconds", o.frameSeconds, "simulated seconds per headless frame")->check(engine::cli::FiniteRange(0.0, 60.0));
   app.add_option("--out", o.out, "PNG written in headless mode");
   app.add_option("--gltf", gltf, "terrain glTF (.gltf or .glb); default: the generated terrain.glb")
-      ->check(CLI::ExistingFile);
-  app.add_option("--scene", sceneFile, "scene file (JSON): camera, sun, sky, terrain")->check(CLI::ExistingFile);
+      ->check(engine::cli::RegularFile());
+  app.add_option("--scene", sceneFile, "scene file (JSON): camera, sun, sky, terrain")->check(engine::cli::RegularFile());
   app.add_option("--device", o.device, "use the Vulkan device whose name contains this text (also $VKCLOUDS_DEVICE)");
   app.add_flag("--validation", o.validation, "enable Vulkan validation and synchronization validation");
   app.add_option("--camera-position", cameraPosition, "camera position x,y,z in metres")->delimiter(',')->expected(3);
-  app.add_option("--yaw", yaw, "camera yaw in degrees")->check(CLI::Range(-360.0f, 360.0f));
-  app.add_option("--pitch", pitch, "camera pitch in degrees")->check(CLI::Range(-89.0f, 89.0f));
-  app.add_option("--fov", fov, "vertical field of view in degrees")->check(CLI::Range(1.0f, 170.0f));
-  app.add_option("--sun-azimuth", sunAzimuth, "sun azimuth in degrees")->check(CLI::Range(-360.0f, 360.0f));
-  app.add_option("--sun-elevation", sunElevation, "sun elevation in degrees")->check(CLI::Range(-90.0f, 90.0f));
-  app.add_option("--exposure", o.scene.tonemap.exposure, "tonemap exposure")->check(CLI::Range(0.001f, 1000.0f));
+  app.add_option("--yaw", yaw, "camera yaw in degrees")->check(engine::cli::FiniteRange(-360.0f, 360.0f));
+  app.add_option("--pitch", pitch, "camera pitch in degrees")->check(engine::cli::FiniteRange(-89.0f, 89.0f));
+  app.add_option("--fov", fov, "vertical field of view in degrees")->check(engine::cli::FiniteRange(1.0f, 170.0f));
+  app.add_option("--sun-azimuth", sunAzimuth, "sun azimuth in degrees")->check(engine::cli::FiniteRange(-360.0f, 360.0f));
+  app.add_option("--sun-elevation", sunElevation, "sun elevation in degrees")->check(engine::cli::FiniteRange(-90.0f, 90.0f));
+  app.add_option("--exposure", o.scene.tonemap.exposure, "tonemap exposure")->check(engine::cli::FiniteRange(0.001f, 1000.0f));
   std::optional<float> terrainDetail;
   app.add_option("--terrain-detail", terrainDetail,
                  "terrain level-of-detail scale: above 1 keeps finer levels further away (1: the asset's pixel error)")
-      ->check(CLI::Range(0.01f, 100.0f));
+      ->check(engine::cli::FiniteRange(0.01f, 100.0f));
   CloudFlags cloudFlags;
   addCloudFlags(app, cloudFlags, o);
 

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/cli/checks.h"
 #include "engine/gpu/context.h"
 #include "engine/core/input_error.h"
 #include "tools/cloud_bench/field_bench.h"
@@ -125,10 +126,10 @@ int main(int argc, char** argv) {
   app.add_option("--compare-step", options.compareStep,
                  "SPIR-V of a ca_step.comp variant (glslangValidator --target-env vulkan1.3 -I modules/clouds/shaders -I engine/shaders ...) to time "
                  "against the built-in step, in alternation")
-      ->check(CLI::ExistingFile);
+      ->check(engine::cli::RegularFile());
   app.add_option("--compare-density", options.compareDensity,
                  "SPIR-V of a density_smooth.comp variant to time against the built-in smoothing, in alternation")
-      ->check(CLI::ExistingFile);
+      ->check(engine::cli::RegularFile());
   app.add_option("--t-ext", options.extinctionDelay, "extinction delay of the measured cloud")->check(CLI::Range(0u, 255u));
   app.add_flag("--frame", frame, "measure the full sky-scene frame instead of the simulation kernels");
   app.add_flag("--knobs", knobs, "measure the frame for each quality knob and preset (first --sizes entry)");

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 
+#include "engine/cli/checks.h"
 #include "engine/core/input_error.h"
 #include "modules/clouds/io/cloud_json.h"
 #include "modules/clouds/io/ca_io.h"
@@ -123,15 +124,15 @@ int main(int argc, char** argv) {
   app.add_option("--seed", f.seed, "random seed");
   app.add_option("--rule", f.rule, "neighbour rule")->check(CLI::IsMember({"dobashi", "dobashi_wind", "fan2014"}));
   app.add_option("--t-ext", f.extinctionDelay, "extinction delay T_ext in steps")->check(CLI::Range(0u, 255u));
-  app.add_option("--p-hum", f.humidity, "vapour supply probability at the shape's centre")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--p-act", f.activation, "random activation probability at the centre")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--p-ext", f.extinction, "extinction probability scale")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--ext-top-boost", f.topBoost, "extra extinction towards the top")->check(CLI::Range(0.0, 100.0));
-  app.add_option("--wind", f.wind, "advection BOTTOM,TOP in cells per step")->delimiter(',')->check(CLI::Range(0.0, 1.0));
+  app.add_option("--p-hum", f.humidity, "vapour supply probability at the shape's centre")->check(engine::cli::FiniteRange(0.0, 1.0));
+  app.add_option("--p-act", f.activation, "random activation probability at the centre")->check(engine::cli::FiniteRange(0.0, 1.0));
+  app.add_option("--p-ext", f.extinction, "extinction probability scale")->check(engine::cli::FiniteRange(0.0, 1.0));
+  app.add_option("--ext-top-boost", f.topBoost, "extra extinction towards the top")->check(engine::cli::FiniteRange(0.0, 100.0));
+  app.add_option("--wind", f.wind, "advection BOTTOM,TOP in cells per step")->delimiter(',')->check(engine::cli::FiniteRange(0.0, 1.0));
   app.add_option("--density-radius", f.radius, "smoothing kernel radius in cells (0: binary)")->check(CLI::Range(0u, 4u));
-  app.add_option("--cloud", f.cloudFile, "cloud description (JSON), as in scene files; flags override it")->check(CLI::ExistingFile);
+  app.add_option("--cloud", f.cloudFile, "cloud description (JSON), as in scene files; flags override it")->check(engine::cli::RegularFile());
   app.add_option("--backend", f.backend, "gpu or cpu")->check(CLI::IsMember({"gpu", "cpu"}));
-  app.add_option("--init", f.init, "initial state (.npy uint8 (Z, Y, X, 5))")->check(CLI::ExistingFile);
+  app.add_option("--init", f.init, "initial state (.npy uint8 (Z, Y, X, 5))")->check(engine::cli::RegularFile());
   app.add_option("--dump", f.dump, "write the final state (.npy uint8 (Z, Y, X, 5): hum, act, cld, ext, ext_timer)");
   app.add_option("--dump-density", f.dumpDensity, "write the final density (.npy float32 (Z, Y, X))");
   app.add_option("--report-every", f.reportEvery, "print the cloud fraction every N steps")->check(CLI::Range(1u, 100000000u));

@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/cli/checks.h"
 #include "engine/scene/level_of_detail.h"
 #include "tools/terrain_gen/terrain_chunks.h"
 
@@ -227,14 +228,14 @@ int main(int argc, char** argv) {
   CLI::App app{"Writes the vkclouds demo terrain as a binary glTF heightfield."};
   app.add_option("--out", out, "output .glb file");
   app.add_option("--grid", s.grid, "vertices per side")->check(CLI::Range(2, 2049));
-  app.add_option("--extent", s.extent, "metres per side")->check(CLI::Range(1.0, 1e6));
-  app.add_option("--relief", s.relief, "height of the highest ridges in metres")->check(CLI::Range(0.0, 1e4));
+  app.add_option("--extent", s.extent, "metres per side")->check(engine::cli::FiniteRange(1.0, 1e6));
+  app.add_option("--relief", s.relief, "height of the highest ridges in metres")->check(engine::cli::FiniteRange(0.0, 1e4));
   app.add_option("--seed", s.seed, "noise seed");
   app.add_option("--chunk", s.chunk, "cells per side of a chunk (one glTF primitive each, culled separately)")
       ->check(CLI::Range(1, 2048));
   app.add_option("--lod-levels", s.lodLevels, "levels of detail per chunk (1: none)")->check(CLI::Range(1, 6));
   app.add_option("--lod-pixel-error", s.lodPixelError, "a coarser level takes over where its height error is this many pixels")
-      ->check(CLI::Range(0.01f, 100.0f));
+      ->check(engine::cli::FiniteRange(0.01f, 100.0f));
   app.add_option("--lod-viewport-height", s.lodViewportHeight, "the view height in pixels that --lod-pixel-error refers to")
       ->check(CLI::Range(1, 16384));
   try {

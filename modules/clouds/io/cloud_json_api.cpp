@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/input_error.h"
+#include "engine/scene/json_object.h"
 #include "modules/clouds/api/api_errors.h"
 #include "modules/clouds/api/conversion.h"
 #include "modules/clouds/io/ca_io.h"
@@ -12,14 +13,6 @@
 
 namespace vkclouds {
 namespace {
-
-nlohmann::json parseText(const std::string& json, const std::string& where) {
-  try {
-    return nlohmann::json::parse(json);
-  } catch (const nlohmann::json::exception& e) {
-    throw engine::InputError(where + ": not valid JSON (" + e.what() + ")");
-  }
-}
 
 // Two numbers of `key`: [lowest, highest] when `ordered`, else e.g. [x, z].
 std::pair<double, double> two(const engine::JsonObject& o, std::string_view key, std::pair<double, double> fallback,
@@ -38,7 +31,7 @@ glm::vec3 glmOf(Vec3 v) { return {v.x, v.y, v.z}; }
 
 Error parseFieldJson(const std::string& json, const std::string& where, const std::string& baseDirectory, CloudField& field) {
   return clouds::api::guarded("vkclouds::parseFieldJson", [&] {
-    const nlohmann::json document = parseText(json, where);
+    const nlohmann::json document = engine::parseJson(json, where);
     const engine::JsonObject o(document, where);
     o.allowKeys({"count", "area", "altitude", "size_min", "size_max", "grid", "seed", "wind", "overlap", "warm_up", "cloud",
                  "simulations", "random_orientation"});
@@ -77,7 +70,7 @@ Error parseFieldJson(const std::string& json, const std::string& where, const st
 
 Error parseCloudJson(const std::string& json, const std::string& where, const std::string& baseDirectory, CloudDesc& cloud) {
   return clouds::api::guarded("vkclouds::parseCloudJson", [&] {
-    const nlohmann::json document = parseText(json, where);
+    const nlohmann::json document = engine::parseJson(json, where);
     cloud = clouds::api::toPublic(clouds::parseCloud(engine::JsonObject(document, where), baseDirectory));
   });
 }
@@ -98,7 +91,7 @@ Error loadStaticDensity(const std::string& path, StaticDensity& density) {
 
 Error parseQualityJson(const std::string& json, const std::string& where, Quality& quality) {
   return clouds::api::guarded("vkclouds::parseQualityJson", [&] {
-    const nlohmann::json document = parseText(json, where);
+    const nlohmann::json document = engine::parseJson(json, where);
     clouds::CloudQuality q = clouds::api::toModule(quality);
     clouds::applyQuality(q, engine::JsonObject(document, where));
     quality = clouds::api::toPublic(q);
