@@ -61,11 +61,6 @@ Pipeline createGraphicsPipeline(GpuContext& context, const GraphicsPipelineDesc&
     blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
     blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
     blend.alphaBlendOp = VK_BLEND_OP_ADD;
-  } else if (desc.blend == BlendMode::Minimum) {
-    blend.blendEnable = VK_TRUE;  // MIN ignores the factors; they must still be valid
-    blend.srcColorBlendFactor = blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend.srcAlphaBlendFactor = blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_MIN;
   }
   const std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size(), blend);
   VkPipelineColorBlendStateCreateInfo colorBlend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};

@@ -86,8 +86,6 @@ enum class BlendMode {
   // premultiplied, src.a the transmittance of what was drawn (clouds over the
   // scene); drawing back to front composites correctly.
   AddScaledByTransmittance,
-  // dst = min(src, dst) per channel: the nearest of several layers drawn in any order.
-  Minimum,
 };
 
 struct VertexLayout {

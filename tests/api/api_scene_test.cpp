@@ -250,6 +250,41 @@ TEST_F(ApiLodTest, AFarFineCloudLightsACoarserVolumeWithoutPopping) {
   EXPECT_TRUE(coarse) << "the far cloud's light was made coarser";
 }
 
+// In one context: a fine cloud moved far gets the coarse light, keeps it inside the band between the two thresholds,
+// and gets the fine one back when it comes near; each new light is lit in the frame it is made.
+TEST_F(ApiLodTest, TheCoarseLightSwitchesOnlyAcrossTheBand) {
+  makeContext({});
+  vkclouds::CloudDesc cloud;
+  cloud.isStatic = true;
+  cloud.staticDensity = {32, 32, 32, std::vector<float>(32 * 32 * 32, 0.3f)};
+  cloud.placement.size = {900.0f, 400.0f, 900.0f};
+  auto at = [&](float metres) {
+    vkclouds::Placement p = cloud.placement;
+    p.center = {0.0f, 1000.0f + 0.1f * metres, -metres};
+    return p;
+  };
+  cloud.placement = at(700.0f);
+  const vkclouds::CloudId id = add(cloud);
+  frame(0.0);
+  const uint64_t fine = status(id).lightCells;
+  struct Step {
+    float metres;
+    bool coarse;
+  };
+  double t = 0.0;
+  // The level of detail: 1 at 700 m, 0.25 at 3 km, 0.47 at 1.42 km (in the band), 0.71 at 1.1 km.
+  for (const Step& step : {Step{3000.0f, true}, Step{1420.0f, true}, Step{1100.0f, false}, Step{1420.0f, false}}) {
+    ASSERT_TRUE(clouds_->setPlacement(id, at(step.metres)).ok());
+    const uint64_t lights = status(id).lightUpdates;
+    frame(t += 0.5);
+    const vkclouds::CloudStatus s = status(id);
+    std::printf("%5.0f m: level of detail %.2f, light cells %llu\n", step.metres, s.levelOfDetail,
+                static_cast<unsigned long long>(s.lightCells));
+    EXPECT_EQ(s.lightCells, step.coarse ? fine / 8 : fine) << step.metres << " m";
+    EXPECT_GE(s.lightUpdates, lights) << "light updates are counted across the volumes";
+  }
+}
+
 TEST_F(ApiSceneTest, AFarCloudRelightsAsRarelyAsItsLevelOfDetailSays) {
   vkclouds::Quality quality;
   quality.updateBudgetMs = 0.0;  // no budget: the intervals alone

@@ -65,6 +65,21 @@ TEST(CloudOccluders, AFieldFindsItsNeighboursNearestFirstWithinTheLimit) {
   EXPECT_TRUE(occluders[boxes.size() - 1].empty()) << "nothing is above the top";
 }
 
+TEST(CloudOccluders, LightsComeAfterWhatShadowsThemEvenWhereTheirCentresSayOtherwise) {
+  // A tall box, and beside it a flat one whose centre is lower along the sun but which a steep sun's rays from the
+  // tall box's foot still reach: the flat one shadows the tall one and must be lit first.
+  const glm::dvec3 sun = glm::normalize(glm::dvec3(1.0, 10.0, 0.0));
+  const std::vector<SunBox> boxes = {{{0.0, 0.0, 0.0}, {100.0, 1000.0, 100.0}}, {{110.0, -500.0, 0.0}, {100.0, 1000.0, 100.0}}};
+  ASSERT_TRUE(clouds::castsShadowOn(boxes[1], boxes[0], sun));
+  ASSERT_LT(glm::dot(boxes[1].center(), sun), glm::dot(boxes[0].center(), sun));
+  const auto occluders = clouds::occludersOf(boxes, sun, 8);
+  EXPECT_EQ(clouds::lightingOrder(boxes, 2, occluders, sun), (std::vector<std::size_t>{1, 0}));
+  // A cycle (long boxes can form one) is broken at its box nearest the sun; every box is lit once.
+  const std::vector<SunBox> three = {boxAt(0, 1000, 0), boxAt(0, 2000, 0), boxAt(0, 3000, 0)};
+  const std::vector<std::vector<std::size_t>> cycle = {{1}, {2}, {0}};
+  EXPECT_EQ(clouds::lightingOrder(three, 3, cycle, glm::dvec3(0.0, 1.0, 0.0)), (std::vector<std::size_t>{2, 1, 0}));
+}
+
 TEST(CloudOccluders, TheSunlitMapCoversTheWholeShadowOfTheBox) {
   const SunBox box = boxAt(300, 1500, -700);
   const glm::dvec3 sun = glm::normalize(glm::dvec3(0.6, 0.5, -0.3));
@@ -74,9 +89,9 @@ TEST(CloudOccluders, TheSunlitMapCoversTheWholeShadowOfTheBox) {
   for (int corner = 0; corner < 8; ++corner) {
     const glm::dvec3 p = box.min + box.size * glm::dvec3(corner & 1, (corner >> 1) & 1, corner >> 2);
     const glm::dvec4 uv = frame.worldToMap * glm::dvec4(p, 1.0);
-    const double margin = 1.0 / frame.texels;  // a texel to spare
-    EXPECT_GE(std::min(uv.x, uv.y), margin * 0.5) << corner;
-    EXPECT_LE(std::max(uv.x, uv.y), 1.0 - margin * 0.5) << corner;
+    const double margin = 1.5 / frame.texels;  // two texels to spare, less half a texel of snapping
+    EXPECT_GE(std::min(uv.x, uv.y), margin) << corner;
+    EXPECT_LE(std::max(uv.x, uv.y), 1.0 - margin) << corner;
   }
   EXPECT_EQ(clouds::sunlitFrame(boxAt(0, 0, 0, 1e5), sun, 1.0).texels, 256u) << "at most 256 texels";
 }

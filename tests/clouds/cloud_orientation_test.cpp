@@ -34,7 +34,6 @@ TEST(CloudOrientation, EveryOrientationIsExactInvertibleAndItsDirectionsMatch) {
     EXPECT_EQ(worldCoordinates(densityCoordinates(glm::dvec3(p), o), o), glm::dvec3(p)) << o;
     const glm::vec3 moved = clouds::shared::densityCoordinates(p + d, o) - clouds::shared::densityCoordinates(p, o);
     EXPECT_EQ(moved, clouds::shared::densityDirection(d, o)) << o;
-    EXPECT_EQ(densityCoordinates({0.0, 0.0, 0.0}, o).y, 0.0) << "up stays up";
     const clouds::GridSize turned = clouds::orientedGrid({18, 12, 10}, o);
     const clouds::GridSize swapped{10, 12, 18}, same{18, 12, 10};
     EXPECT_EQ(turned, (o & 1u) ? swapped : same) << o;

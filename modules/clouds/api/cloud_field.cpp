@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "engine/core/input_error.h"
 #include "modules/clouds/api/api_errors.h"
@@ -112,6 +113,7 @@ Error generateField(const CloudField& field, std::vector<CloudDesc>& clouds, std
       s.gridX = cells(size.x, longest, longestCells);
       s.gridY = cells(size.y, longest, longestCells);
       s.gridZ = cells(size.z, longest, longestCells);
+      if (cloud.placement.quarterTurns % 2 == 1) std::swap(s.gridX, s.gridZ);  // the density's x lies along the world's z
       s.seed = field.cloud.simulation.seed + static_cast<uint32_t>(result.size()) * 7919u;
       s.warmUpSteps = field.warmUpMin + static_cast<uint32_t>(std::lround((field.warmUpMax - field.warmUpMin) * age));
       result.push_back(cloud);

@@ -87,8 +87,9 @@ struct vkclouds::Context::Impl {
   // steps and light updates within the update budget (frame_work.cpp).
   clouds::api::FrameClouds addCloudPasses(engine::RenderGraph& graph, const clouds::CloudView& view);
   // The cloud's level of detail for its size on the last target recorded into (viewportHeight).
-  // A light it replaces (a coarser or finer one) waits for the frames in flight.
-  void setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds);
+  // With `mayChangeLight` (the frame's first call) it may make the light coarser or finer; the light it
+  // replaces waits for the frames in flight.
+  void setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds, bool mayChangeLight);
   void message(Severity severity, const std::string& text) const;
 
   ContextDesc desc;

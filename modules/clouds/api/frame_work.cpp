@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <set>
 #include <string>
 
@@ -27,24 +26,25 @@ struct Cloud {
   clouds::SunBox box;     // this frame
 };
 
-// What shadows a cloud, as CloudLight::Inputs::sunlitVersion: its occluders and how often each was lit (0: none).
-uint64_t sunlitVersion(const std::vector<std::size_t>& occluders, const std::vector<Cloud>& clouds) {
+// What shadows a cloud, as CloudLight::Inputs::sunlitVersion: its casters and how often each was lit (0: none).
+uint64_t sunlitVersion(const std::vector<std::size_t>& casters, const std::vector<Cloud>& clouds) {
   uint64_t version = 0;
-  for (std::size_t c : occluders)
+  for (std::size_t c : casters)
     version = version * 1099511628211ull ^ (clouds[c].id * 0x9E3779B97F4A7C15ull + clouds[c].entry->instance->lightUpdates() + 1);
   return version;
 }
 
 }  // namespace
 
-void Context::Impl::setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds) {
+void Context::Impl::setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds,
+                                     bool mayChangeLight) {
   const glm::dvec3 boxMin = cloud.boxMin(cloudSeconds), boxSize = cloud.boxSize();
   const glm::dvec3 cells = boxSize / glm::dvec3(cloud.grid().x, cloud.grid().y, cloud.grid().z);
   const double distance = glm::length(glm::clamp(view.cameraPosition, boxMin, boxMin + boxSize) - view.cameraPosition);
   std::unique_ptr<clouds::CloudLight> replaced = cloud.setLevelOfDetail(
       clouds::levelOfDetail(std::cbrt(cells.x * cells.y * cells.z), distance, std::abs(view.projection[1][1]), viewportHeight,
                             quality.lodPixelsPerCell, quality.lodMinimum),
-      quality);
+      quality, mayChangeLight);
   if (replaced) retired.add(retireStamp(), std::shared_ptr<void>(std::move(replaced)));
 }
 
@@ -67,7 +67,7 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
       if (entry.culled) entry.stepsWaited = entry.lightWaited = 0;  // it waits for nothing while out of view
     }
     if (!entry.culled) {
-      setLevelOfDetail(*entry.instance, view, cloud.seconds);  // record() knows its target's lines: set again there
+      setLevelOfDetail(*entry.instance, view, cloud.seconds, work);  // record() knows its target's lines: set again there
       clouds.push_back(cloud);
     } else if (entry.instance->light().lit()) {
       culled.push_back(cloud);
@@ -80,13 +80,22 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
   const std::vector<std::vector<std::size_t>> occluders =
       quality.interCloudShadows ? clouds::occludersOf(boxes, view.sunDirection, kOccluders)
                                 : std::vector<std::vector<std::size_t>>(clouds.size());
+  // Lights in an order where a cloud comes after those that shadow it: its sunlit map then reads their lights of
+  // this frame. Its casters: the occluders lit before it, and the culled ones (their last light).
+  const std::vector<std::size_t> order = clouds::lightingOrder(boxes, visible, occluders, view.sunDirection);
+  std::vector<std::size_t> rank(clouds.size(), 0);
+  for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = k;
+  std::vector<std::vector<std::size_t>> casters(visible);
+  for (std::size_t i = 0; i < visible; ++i)
+    for (std::size_t c : occluders[i])
+      if (c >= visible || rank[c] < rank[i]) casters[i].push_back(c);
 
   std::vector<clouds::WorkDemand> demands(visible);
   if (work) {
     std::set<const void*> demanded;  // densities whose steps are asked for (once, by their first cloud in view)
     for (std::size_t i = 0; i < visible; ++i) {
       clouds::CloudInstance& cloud = *clouds[i].entry->instance;
-      cloud.setShadowing(sunlitVersion(occluders[i], clouds));
+      cloud.setShadowing(sunlitVersion(casters[i], clouds));
       clouds::WorkDemand& demand = demands[i];
       demand = cloud.demand(clouds[i].seconds, clouds[i].densitySeconds, view.sunDirection, quality.catchUpSteps);
       if (!demanded.insert(cloud.density()).second) demand.steps = 0;
@@ -110,16 +119,8 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     steps[i] = static_cast<uint32_t>(cloud.steps() - before);
   }
 
-  // Lights nearest the sun first: a cloud's shadow map then reads the lights of this frame above it.
-  std::vector<std::size_t> order(visible);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return glm::dot(boxes[a].center(), view.sunDirection) > glm::dot(boxes[b].center(), view.sunDirection);
-  });
   clouds::api::FrameClouds frame;
   frame.visible.resize(visible);
-  std::vector<bool> done(clouds.size(), false);
-  for (std::size_t c = visible; c < clouds.size(); ++c) done[c] = true;  // culled: their last light
   auto lightOf = [&](std::size_t c) {
     auto found = frame.lights.find(clouds[c].id);
     if (found == frame.lights.end())
@@ -130,11 +131,10 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     clouds::CloudInstance& cloud = *clouds[i].entry->instance;
     const uint64_t lightsBefore = cloud.lightUpdates();
     std::optional<clouds::CloudLight::Sunlit> sunlit;
-    std::vector<clouds::ShadowCaster> casters;
+    std::vector<clouds::ShadowCaster> shadow;
     if (!cloud.light().lit() || grants[i].light)  // it may sweep: the shadow it sweeps through
-      for (std::size_t c : occluders[i])
-        if (done[c]) casters.push_back({lightOf(c), boxes[c].min, boxes[c].size});  // else below in the order (rare): left out
-    if (!casters.empty()) {
+      for (std::size_t c : casters[i]) shadow.push_back({lightOf(c), boxes[c].min, boxes[c].size});
+    if (!shadow.empty()) {
       const clouds::GridSize& cells = cloud.light().size();
       const glm::dvec3 cellMetres = boxes[i].size / glm::dvec3(cells.x, cells.y, cells.z);
       const clouds::ShadowMapFrame map =
@@ -142,14 +142,12 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
       const std::string name = "cloud " + std::to_string(clouds[i].id) + " sunlit map";
       const engine::ImageHandle target =
           graph.createImage(name, engine::ImageDesc::image2D(map.texels, map.texels, clouds::CloudShadowPass::kFormat));
-      sunlit = {shadows->add(graph, name, target, casters, map, view.sunDirection, clouds::ShadowBlend::Nearest),
-                map.worldToMap};
+      sunlit = {shadows->add(graph, name, target, shadow, map, view.sunDirection), map.worldToMap};
     }
-    cloud.setShadowing(sunlitVersion(occluders[i], clouds));  // the lights above as this frame leaves them
+    cloud.setShadowing(sunlitVersion(casters[i], clouds));  // the lights above as this frame leaves them
     frame.visible[i] =
         cloud.addPasses(graph, clouds[i].seconds, view.sunDirection, densities.at(cloud.density()), grants[i].light, sunlit);
     frame.lights.emplace(clouds[i].id, frame.visible[i].light);
-    done[i] = true;
     if (!work) continue;
     const auto lights = static_cast<uint32_t>(cloud.lightUpdates() - lightsBefore);
     // Deferred: due work left for later. Waiting (what raises an item's priority): due and none of it ran.

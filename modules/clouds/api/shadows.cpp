@@ -53,9 +53,7 @@ void Context::Impl::recordShadows(VkCommandBuffer cmd, const View& publicView, S
       casters.push_back({light->second, cloud.boxMin(std::max(0.0, seconds - entry.addedAt)), cloud.boxSize()});
     }
   }
-  // With inter-cloud shadows a cloud's light holds the shadow of those above it: the lowest cloud's light counts.
-  shadows->add(graph, "cloud shadows", target, casters, frame, view.sunDirection,
-               quality.interCloudShadows ? clouds::ShadowBlend::Nearest : clouds::ShadowBlend::Product);
+  shadows->add(graph, "cloud shadows", target, casters, frame, view.sunDirection);
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});
   lastShadowSlot = &slot;
 

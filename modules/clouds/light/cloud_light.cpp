@@ -22,13 +22,13 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
       name_(std::move(name)),
       size_(lightGridSize(densitySize, settings.resolutionScale)),
       buffer_(context,
-              {size_.voxels() * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+              {size_.voxels() * 2 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
                                                    VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
               name_ + " light"),
-      bufferTexels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32_SFLOAT, name_ + " light texels")),
+      bufferTexels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32_SFLOAT, name_ + " light texels")),
       image_(context,
-             // R32F: the sweep's floats copy straight in (a copy cannot convert to half).
-             engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, VK_FORMAT_R32_SFLOAT,
+             // RG32F: the sweep's float pairs copy straight in (a copy cannot convert to half).
+             engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, VK_FORMAT_R32G32_SFLOAT,
                                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT),
              name_ + " light") {}
 
@@ -96,9 +96,10 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
       }).image;
 }
 
-std::vector<float> CloudLight::read() {
-  std::vector<float> values = engine::readBufferAs<float>(context_, buffer_);
-  values.resize(size_.voxels());
+std::vector<float> CloudLight::read(bool own) {
+  const std::vector<float> pairs = engine::readBufferAs<float>(context_, buffer_);
+  std::vector<float> values(size_.voxels());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = pairs[2 * i + (own ? 1 : 0)];
   return values;
 }
 

@@ -58,8 +58,9 @@ class CloudLight {
   uint64_t sweeps() const { return sweeps_; }  // since creation
 
   const GridSize& size() const { return size_; }
-  // Between frames: the light volume, x fastest.
-  std::vector<float> read();
+  // Between frames: the light volume, x fastest: the light the march uses (with the shadow of the clouds
+  // between this one and the sun), or with `own` the cloud's own share (what it casts).
+  std::vector<float> read(bool own = false);
 
  private:
   engine::GpuContext& context_;

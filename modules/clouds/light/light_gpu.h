@@ -36,8 +36,9 @@ class LightSweepKernel {
  public:
   explicit LightSweepKernel(engine::GpuContext& context);
   // `densityPairs`: the pair image in SHADER_READ_ONLY_OPTIMAL (sampled linearly,
-  // transparent black beyond the grid); `light`: lightSize floats, x fastest.
-  // `lightTexels`: a VK_FORMAT_R32_SFLOAT view of `light` (which needs
+  // transparent black beyond the grid); `light`: lightSize float pairs, x
+  // fastest (the light with the sunlit map, and the cloud's own share, with 1
+  // entering the box). `lightTexels`: a VK_FORMAT_R32G32_SFLOAT view of `light` (which needs
   // UNIFORM_TEXEL_BUFFER usage): each slice reads the previous one through it,
   // so the caller declares the pass's access to `light` as a sampled read and
   // a storage write.

@@ -70,8 +70,9 @@ void CloudInstance::setScattering(const Scattering& scattering) {
   description_.scattering = scattering;  // the light sees the optics change and sweeps again
 }
 
-std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const CloudQuality& quality) {
+std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const CloudQuality& quality, bool mayChangeLight) {
   lod_ = lod;
+  if (!mayChangeLight) return nullptr;
   // Only where the coarse volume keeps 8 cells a side: coarser ones blur a small cloud's light visibly.
   const GridSize halved = lightGridSize(grid_, quality.lightScale * 0.5);
   const bool coarse = std::min({halved.x, halved.y, halved.z}) >= 8 && (coarseLight_ ? lod < 0.55 : lod < 0.45);

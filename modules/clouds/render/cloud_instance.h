@@ -79,10 +79,10 @@ class CloudInstance {
   // samples and divides the light's update rate; below 1/2 the light volume
   // is half as fine on each axis where that keeps 8 cells a side (switching
   // at 0.45 and back at 0.55, so a cloud at the threshold does not switch
-  // every frame). Set before demand()
-  // and addPasses(). Returns the old light when it made a new one (frames in
-  // flight may still read it), else null.
-  std::unique_ptr<CloudLight> setLevelOfDetail(double lod, const CloudQuality& quality);
+  // every frame), decided only where `mayChangeLight` (once a frame). Set
+  // before demand() and addPasses(). Returns the old light when it made a new
+  // one (frames in flight may still read it), else null.
+  std::unique_ptr<CloudLight> setLevelOfDetail(double lod, const CloudQuality& quality, bool mayChangeLight);
   double levelOfDetail() const { return lod_; }
   // What shadows the cloud this frame (CloudLight::Inputs::sunlitVersion; 0: nothing). Set before demand() and addPasses().
   void setShadowing(uint64_t sunlitVersion) { sunlitVersion_ = sunlitVersion; }
@@ -118,8 +118,8 @@ class CloudInstance {
   // The light's inputs at `seconds` but the density, which addPasses fills in.
   CloudLight::Inputs lightInputs(double seconds, const glm::dvec3& sunDirection, bool densityChanged) const;
   double lod_ = 1.0;
-  bool coarseLight_ = false;
-  uint64_t earlierSweeps_ = 0;  // of the light volumes it replaced  // the light volume at half the quality's resolution (a small cloud on screen)
+  bool coarseLight_ = false;    // the light volume at half the quality's resolution (a small cloud on screen)
+  uint64_t earlierSweeps_ = 0;  // of the light volumes it replaced
   uint64_t sunlitVersion_ = 0;
   uint64_t lastSteps_ = ~0ull;
   float lastBlend_ = -1.0f;

@@ -75,11 +75,51 @@ std::vector<std::vector<std::size_t>> occludersOf(std::span<const SunBox> boxes,
   return occluders;
 }
 
+std::vector<std::size_t> lightingOrder(std::span<const SunBox> boxes, std::size_t count,
+                                       const std::vector<std::vector<std::size_t>>& occluders, const glm::dvec3& sun) {
+  auto height = [&](std::size_t i) { return glm::dot(boxes[i].center(), sun); };
+  std::vector<uint32_t> waitingFor(count, 0);  // occluders among the first `count` not yet ordered
+  std::vector<std::vector<std::size_t>> shadows(count);  // whom each shadows
+  for (std::size_t r = 0; r < count; ++r)
+    for (std::size_t c : occluders[r])
+      if (c < count) {
+        ++waitingFor[r];
+        shadows[c].push_back(r);
+      }
+  auto lower = [&](std::size_t a, std::size_t b) { return height(a) < height(b); };
+  std::vector<std::size_t> ready, order;  // ready: a heap, nearest the sun on top
+  std::vector<bool> placed(count, false);
+  for (std::size_t i = 0; i < count; ++i)
+    if (waitingFor[i] == 0) ready.push_back(i);
+  std::make_heap(ready.begin(), ready.end(), lower);
+  while (order.size() < count) {
+    if (ready.empty()) {  // a cycle: start it at its box nearest the sun
+      std::size_t next = count;
+      for (std::size_t i = 0; i < count; ++i)
+        if (!placed[i] && (next == count || height(i) > height(next))) next = i;
+      ready.push_back(next);
+    }
+    std::pop_heap(ready.begin(), ready.end(), lower);
+    const std::size_t i = ready.back();
+    ready.pop_back();
+    if (placed[i]) continue;
+    placed[i] = true;
+    order.push_back(i);
+    for (std::size_t r : shadows[i])
+      if (!placed[r] && --waitingFor[r] == 0) {
+        ready.push_back(r);
+        std::push_heap(ready.begin(), ready.end(), lower);
+      }
+  }
+  return order;
+}
+
 ShadowMapFrame sunlitFrame(const SunBox& receiver, const glm::dvec3& sun, double texelMetres) {
-  const double side = shadowDiameter(receiver.size, sun);
-  const auto texels = static_cast<uint32_t>(std::clamp(std::ceil(side / texelMetres) + 2.0, 8.0, 256.0));
-  // A texel to spare each side: the frame's centre snaps to whole texels.
-  return shadowMapFrame(receiver.center(), sun, side * texels / (texels - 2.0), texels);
+  // Two texels to spare each side: the sweep reads up to half a light cell (a texel at the callers' scale) beyond
+  // the box, and the frame's centre snaps to whole texels.
+  const double side = shadowDiameter(receiver.size, sun) + 4.0 * texelMetres;
+  const auto texels = static_cast<uint32_t>(std::clamp(std::ceil(side / texelMetres), 8.0, 256.0));
+  return shadowMapFrame(receiver.center(), sun, side, texels);
 }
 
 }  // namespace clouds

@@ -31,8 +31,16 @@ bool castsShadowOn(const SunBox& caster, const SunBox& receiver, const glm::dvec
 // thousand clouds costs a few candidates a box, not a thousand.
 std::vector<std::vector<std::size_t>> occludersOf(std::span<const SunBox> boxes, const glm::dvec3& sun, std::size_t limit);
 
-// The sunlit map for `receiver`: its whole shadow across the sun with a texel
-// to spare each side, about `texelMetres` a texel (8 to 256 texels a side).
+// An order of the first `count` boxes (the clouds to light) in which each
+// comes after those among them that shadow it (`occluders`, as occludersOf
+// gives), the one nearest the sun first wherever the order is free. Boxes
+// long enough can shadow one another in a cycle; it is broken at its box
+// nearest the sun.
+std::vector<std::size_t> lightingOrder(std::span<const SunBox> boxes, std::size_t count,
+                                       const std::vector<std::vector<std::size_t>>& occluders, const glm::dvec3& sun);
+
+// The sunlit map for `receiver`: its whole shadow across the sun with two
+// texels to spare each side, about `texelMetres` a texel (8 to 256 texels a side).
 ShadowMapFrame sunlitFrame(const SunBox& receiver, const glm::dvec3& sun, double texelMetres);
 
 }  // namespace clouds

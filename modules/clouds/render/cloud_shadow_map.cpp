@@ -44,12 +44,10 @@ ShadowMapFrame shadowMapFrame(const glm::dvec3& camera, const glm::dvec3& sun, d
 
 namespace {
 
-engine::GraphicsPipelineDesc shadowPipeline(ShadowBlend blend) {
-  // Product: dst *= alpha, the compositing blend with a black source.
-  engine::GraphicsPipelineDesc desc = cloudCompositingPipeline(
-      "cloud shadow", cloudShader("cloud_shadow.frag"), sizeof(shared::CloudShadowPush), CloudShadowPass::kFormat);
-  if (blend == ShadowBlend::Nearest) desc.blend = engine::BlendMode::Minimum;
-  return desc;
+engine::GraphicsPipelineDesc shadowPipeline() {
+  // dst *= alpha: the compositing blend with a black source.
+  return cloudCompositingPipeline("cloud shadow", cloudShader("cloud_shadow.frag"), sizeof(shared::CloudShadowPush),
+                                  CloudShadowPass::kFormat);
 }
 
 // The map texels the box's shadow falls on.
@@ -73,15 +71,14 @@ VkRect2D footprint(const ShadowMapFrame& frame, const glm::dvec3& boxMin, const 
 
 CloudShadowPass::CloudShadowPass(engine::GpuContext& context)
     : context_(context),
-      product_(engine::createGraphicsPipeline(context, shadowPipeline(ShadowBlend::Product))),
-      nearest_(engine::createGraphicsPipeline(context, shadowPipeline(ShadowBlend::Nearest))),
+      pipeline_(engine::createGraphicsPipeline(context, shadowPipeline())),
       lightSampler_(engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f},
                                           "cloud shadow light")) {}
 
 engine::ImageHandle CloudShadowPass::add(engine::RenderGraph& graph, std::string name, engine::ImageHandle map,
                                          const std::vector<ShadowCaster>& casters, const ShadowMapFrame& frame,
-                                         const glm::dvec3& sun, ShadowBlend blend) const {
+                                         const glm::dvec3& sun) const {
   struct Data {
     engine::ImageHandle map;
   };
@@ -100,22 +97,21 @@ engine::ImageHandle CloudShadowPass::add(engine::RenderGraph& graph, std::string
         for (const Draw& draw : draws) b.read(draw.caster.light, engine::Access::FragmentSampled);
         d.map = b.colorAttachment(map, engine::LoadOp::Clear, VkClearColorValue{{1.0f, 1.0f, 1.0f, 1.0f}});
       },
-      [this, draws, frame, sun, blend](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
+      [this, draws, frame, sun](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
         if (draws.empty()) return;
-        const engine::Pipeline& pipeline = blend == ShadowBlend::Nearest ? nearest_ : product_;
-        pipeline.bind(cmd);
+        pipeline_.bind(cmd);
         shared::CloudShadowPush push{};
         push.origin = glm::vec4(glm::vec3(frame.origin), 0.0f);
         push.axisU = glm::vec4(glm::vec3(frame.axisU), 0.0f);
         push.axisV = glm::vec4(glm::vec3(frame.axisV), 0.0f);
         push.sun = glm::vec4(glm::vec3(sun), 0.0f);
-        push.size = glm::uvec4(frame.texels, frame.texels, blend == ShadowBlend::Nearest ? 1u : 0u, 0u);
+        push.size = glm::uvec4(frame.texels, frame.texels, 0u, 0u);
         for (const Draw& draw : draws) {
           context_.vk().CmdSetScissor(cmd, 0, 1, &draw.scissor);
-          engine::DescriptorWriter(pipeline).image(0, r.view(draw.caster.light), lightSampler_.get()).push(cmd);
+          engine::DescriptorWriter(pipeline_).image(0, r.view(draw.caster.light), lightSampler_.get()).push(cmd);
           push.boxMin = glm::vec4(glm::vec3(draw.caster.boxMin), 0.0f);
           push.boxSize = glm::vec4(glm::vec3(draw.caster.boxSize), 0.0f);
-          pipeline.push(cmd, push);
+          pipeline_.push(cmd, push);
           context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
         }
       }).map;

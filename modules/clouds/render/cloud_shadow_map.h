@@ -3,9 +3,10 @@
 // sun, centred under the camera, snapped to whole texels so it does not
 // shimmer as the camera moves) of the share of the sun's light that passes
 // every cloud, for the host's ground lighting. Each cloud with a light volume
-// draws its box's footprint (cloud_shadow.frag.glsl); the light volume
-// already holds what its forward-scattering model lets through, so no ray is
-// marched. A receiver is taken to be below the clouds (terrain under a cloud
+// draws its box's footprint (cloud_shadow.frag.glsl); its light volume
+// already holds what its forward-scattering model lets through (its own
+// share, without the shadow of other clouds: the product counts each once),
+// so no ray is marched. A receiver is taken to be below the clouds (terrain under a cloud
 // layer): a point inside or above a box is shaded as if under it.
 #include <string>
 #include <utility>
@@ -41,23 +42,18 @@ struct ShadowCaster {
   glm::dvec3 boxMin{0.0}, boxSize{0.0};
 };
 
-// How the casters of one map combine: each lets through its own share (Product), or each light already holds the
-// shadow of the clouds above it (inter-cloud shadows) and the lowest one's counts (Nearest: the minimum).
-enum class ShadowBlend { Product, Nearest };
-
 class CloudShadowPass {
  public:
   static constexpr VkFormat kFormat = VK_FORMAT_R16_SFLOAT;
 
   explicit CloudShadowPass(engine::GpuContext& context);
-  // A pass `name` that clears `map` to 1 (full sun) and draws in every caster.
+  // A pass `name` that clears `map` to 1 (full sun) and multiplies in every caster's own share.
   engine::ImageHandle add(engine::RenderGraph& graph, std::string name, engine::ImageHandle map,
-                          const std::vector<ShadowCaster>& casters,
-                          const ShadowMapFrame& frame, const glm::dvec3& sun, ShadowBlend blend) const;
+                          const std::vector<ShadowCaster>& casters, const ShadowMapFrame& frame, const glm::dvec3& sun) const;
 
  private:
   engine::GpuContext& context_;
-  engine::Pipeline product_, nearest_;
+  engine::Pipeline pipeline_;
   engine::DeviceHandle<VkSampler> lightSampler_;
 };
 

@@ -2,10 +2,9 @@
 // One cloud's shadow in the sun-space map: the texel's ray towards the sun
 // meets the box; the light the light volume holds where the ray leaves the box
 // on the ground side is the share of the sun's light the cloud passes (its
-// forward scattering included, as the march lights the cloud itself). Drawn
-// with dst *= alpha, so the map holds the product over the clouds; or, where
-// each cloud's light already holds the shadow of the clouds above it, with
-// dst = min(src, dst), so the map holds the light below the lowest cloud.
+// forward scattering included, as the march lights the cloud itself; its own
+// share, without the shadow of other clouds). Drawn with dst *= alpha, so the
+// map holds the product over the clouds, each counted once.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/cloud_render_interface.h"
 
@@ -22,6 +21,7 @@ void main() {
   vec2 hit = intersectBox(point, sun, shadow.boxMin.xyz, shadow.boxMin.xyz + shadow.boxSize.xyz);
   float visibility = 1.0;
   // The smaller parameter is where the ray, coming from the sun, leaves the box.
-  if (hit.y > hit.x) visibility = texture(lightVolume, (point + hit.x * sun - shadow.boxMin.xyz) / shadow.boxSize.xyz).r;
-  outColor = shadow.size.z == 1u ? vec4(visibility) : vec4(0.0, 0.0, 0.0, visibility);
+  // The cloud's own share (.g): the product over the clouds then counts each once.
+  if (hit.y > hit.x) visibility = texture(lightVolume, (point + hit.x * sun - shadow.boxMin.xyz) / shadow.boxSize.xyz).g;
+  outColor = vec4(0.0, 0.0, 0.0, visibility);
 }

@@ -1,10 +1,13 @@
 #version 460
 // One slice of the light volume (see modules/clouds/light/light_volume.h):
-// light = light at the predecessor (bilinear in the previous slice, 1 outside
-// the box) times T + albedo (1 - T) F for the segment between them, with the
-// segment's density sampled at its midpoint. Mirrors lightVolumeCpu().
-// Outside the box the light is what the sunlit map says (the shadow of the
-// clouds between this one and the sun; a 1x1 map of 1 when none).
+// light = light at the predecessor (bilinear in the previous slice) times
+// T + albedo (1 - T) F for the segment between them, with the segment's
+// density sampled at its midpoint. Mirrors lightVolumeCpu(). Two lights at
+// once: x with the light outside the box that the sunlit map says (the
+// shadow of the clouds between this one and the sun; a 1x1 map of 1 when
+// none), what the march lights the cloud with; y with 1 outside, the cloud's
+// own share, what it casts on the ground and on other clouds (so that a
+// product of the clouds' shares counts each cloud once).
 #extension GL_GOOGLE_include_directive : require
 #include "shared/cloud_render_interface.h"
 #include "shared/clouds_interface.h"
@@ -12,8 +15,8 @@
 layout(local_size_x = kLightWorkgroupX, local_size_y = kLightWorkgroupY) in;
 
 layout(set = 0, binding = 0) uniform sampler3D densityPairs;  // linear, transparent-black border
-layout(set = 0, binding = 1) writeonly buffer Light { float light[]; };
-// The same buffer as float texels: the previous slice is read through it (on
+layout(set = 0, binding = 1) writeonly buffer Light { vec2 light[]; };
+// The same buffer as RG32F texels: the previous slice is read through it (on
 // lavapipe a texel fetch is one gather, a storage-buffer load a loop over the
 // SIMD lanes; docs/render_graph.md, "Texel buffers").
 layout(set = 0, binding = 2) uniform samplerBuffer lightIn;
@@ -34,10 +37,10 @@ float sunlitAt(vec3 p) {
   return textureLod(sunlitMap, vec2(dot(pc.sunlitU.xyz, p) + pc.sunlitU.w, dot(pc.sunlitV.xyz, p) + pc.sunlitV.w), 0.0).r;
 }
 
-// The light at cell (slice, u, v) of axes (a, b, c); what arrives from outside beyond the grid's slice.
-float lightAt(int sliceIndex, int u, int v) {
-  if (u < 0 || v < 0 || u >= sizeB || v >= sizeC) return sunlitAt(vec3(sliceIndex * eA + u * eB + v * eC));
-  return texelFetch(lightIn, sliceIndex * along(strides, eA) + u * along(strides, eB) + v * along(strides, eC)).x;
+// The two lights at cell (slice, u, v) of axes (a, b, c); what arrives from outside beyond the grid's slice.
+vec2 lightAt(int sliceIndex, int u, int v) {
+  if (u < 0 || v < 0 || u >= sizeB || v >= sizeC) return vec2(sunlitAt(vec3(sliceIndex * eA + u * eB + v * eC)), 1.0);
+  return texelFetch(lightIn, sliceIndex * along(strides, eA) + u * along(strides, eB) + v * along(strides, eC)).xy;
 }
 
 void main() {
@@ -55,9 +58,9 @@ void main() {
   vec3 step = pc.step.xyz;
   int predecessor = s + int(along(step, eA));
   vec3 from = vec3(q) + step;
-  float incoming;
+  vec2 incoming;
   if (predecessor < 0 || predecessor >= along(size, eA)) {
-    incoming = sunlitAt(from);
+    incoming = vec2(sunlitAt(from), 1.0);
   } else {
     float u = along(from, eB), v = along(from, eC);
     int u0 = int(floor(u)), v0 = int(floor(v));

@@ -109,7 +109,8 @@ struct CloudStatus {
   uint64_t lightUpdates = 0;  // light volumes computed since it was added
   uint32_t framesWaited = 0;  // frames in a row the update budget deferred its due work
   double levelOfDetail = 1.0; // in the last frame it was in view: its share of the march's samples (Quality::lodPixelsPerCell)
-  uint64_t lightCells = 0;    // of its light volume: half as fine on each axis below a level of detail of 1/2 (if 8 cells a side remain)
+  uint64_t lightCells = 0;    // of its light volume: half as fine on each axis below a level of detail of 0.45 (back above
+                              // 0.55), where 8 cells a side remain
 };
 
 class VKCLOUDS_API Context {

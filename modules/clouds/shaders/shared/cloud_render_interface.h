@@ -25,14 +25,16 @@ SHARED_FUNCTION vec3 densityCoordinates(vec3 uvw, uint orientation) {
   if ((orientation & 4u) != 0u) x = 1.0f - x;
   return vec3(x, uvw.y, z);
 }
-// The same map's linear part, for directions (exact: components swap and change sign).
+// The same map's linear part, for directions (exact: components swap and
+// change sign; 0 - v rather than -v, so a zero stays +0 and the march's
+// brick skipping, which divides by the direction, keeps its sign).
 SHARED_FUNCTION vec3 densityDirection(vec3 d, uint orientation) {
   uint turns = orientation & 3u;
   float x = d.x, z = d.z;
-  if (turns == 1u) { x = d.z; z = -d.x; }
-  if (turns == 2u) { x = -d.x; z = -d.z; }
-  if (turns == 3u) { x = -d.z; z = d.x; }
-  if ((orientation & 4u) != 0u) x = -x;
+  if (turns == 1u) { x = d.z; z = 0.0f - d.x; }
+  if (turns == 2u) { x = 0.0f - d.x; z = 0.0f - d.z; }
+  if (turns == 3u) { x = 0.0f - d.z; z = d.x; }
+  if ((orientation & 4u) != 0u) x = 0.0f - x;
   return vec3(x, d.y, z);
 }
 
@@ -85,9 +87,9 @@ struct CloudDrawPush {
 };
 
 // The clouds' shadow map: one draw a cloud into a sun-space map, each texel a
-// ray towards the sun; the cloud multiplies in (or, in a nearest-cloud map,
-// takes the minimum with) the light its light volume has where that ray
-// leaves its box on the ground side.
+// ray towards the sun; the cloud multiplies in its own share of the light
+// (its light volume's second channel) where that ray leaves its box on the
+// ground side.
 struct CloudShadowPush {
   vec4 origin;   // xyz: the world point at the map's centre
   vec4 axisU;    // xyz: world metres from the map's left edge to its right
@@ -95,7 +97,7 @@ struct CloudShadowPush {
   vec4 sun;      // xyz: unit direction towards the sun
   vec4 boxMin;   // xyz world metres
   vec4 boxSize;  // xyz metres
-  uvec4 size;    // xy: map texels, z: 1 in a nearest-cloud map (minimum blend), 0 in a product map
+  uvec4 size;    // xy: map texels
 };
 
 // Clouds whose boxes interpenetrate are marched together, sample by sample
