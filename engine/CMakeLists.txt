@@ -55,6 +55,7 @@ add_library(engine STATIC
   platform/fly_camera.cpp
   platform/frame_recorder.cpp
   platform/headless_target.cpp
+  platform/file_output.cpp
   platform/png.cpp
   platform/swapchain.cpp
   platform/window.cpp
@@ -70,6 +71,7 @@ add_library(engine STATIC
   scene/json_object.cpp
   scene/mesh.cpp
   scene/npy.cpp
+  scene/npy_header.cpp
   scene/scene_file.cpp
 )
 vkclouds_embed_shaders(engine FUNCTION engine::engineShader INCLUDES ${VKCLOUDS_ENGINE_SHADERS} SOURCES

@@ -35,7 +35,8 @@ vkclouds_test(gpu_tests
   LIBS test_support LABELS gpu)
 
 # Scene loading: glTF and scene files (CPU only; the terrain asset must exist).
-vkclouds_test(scene_tests SOURCES scene/frustum_test.cpp scene/gltf_loader_test.cpp scene/npy_test.cpp scene/scene_file_test.cpp LIBS engine LABELS cpu)
+vkclouds_test(scene_tests SOURCES scene/file_output_test.cpp scene/frustum_test.cpp scene/gltf_loader_test.cpp scene/npy_test.cpp
+  scene/scene_file_test.cpp LIBS engine LABELS cpu)
 target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
 add_dependencies(scene_tests terrain_asset)
 vkclouds_test(tools_tests SOURCES tools/terrain_chunks_test.cpp ${PROJECT_SOURCE_DIR}/tools/terrain_gen/terrain_chunks.cpp LABELS cpu)
@@ -94,6 +95,15 @@ execute_process(COMMAND mkfifo ${OUT}/fifo.json ERROR_QUIET)  # made again by ea
 vkclouds_cli_test(fifo_scene 2 "fifo.json' is not a regular file" timeout 20 ${SKY} --headless
                   --scene ${OUT}/fifo.json)
 vkclouds_cli_test(directory_gltf 2 "is not a regular file" ${SKY} --headless --gltf ${DATA})
+# Output paths are checked before the work: a missing folder, a file in the way, a folder as the file.
+vkclouds_cli_test(out_missing_folder 2 "--out '/nonexistent-vkclouds/sky.png': the folder '/nonexistent-vkclouds' does not exist"
+                  ${SKY} --headless --out /nonexistent-vkclouds/sky.png)
+vkclouds_cli_test(out_under_a_file 2 "is not a folder" ${SKY} --headless --out ${DATA}/invalid.json/sky.png)
+vkclouds_cli_test(out_raw_is_a_folder 2 "--out-raw.*is a folder, not a file" ${SKY} --headless --out-raw ${OUT})
+vkclouds_cli_test(terrain_gen_out_missing 2 "--out '/nonexistent-vkclouds/t.glb'" $<TARGET_FILE:terrain_gen>
+                  --out /nonexistent-vkclouds/t.glb)
+vkclouds_cli_test(cloud_bench_json_missing 2 "--json '/nonexistent-vkclouds/b.json'" $<TARGET_FILE:cloud_bench>
+                  --json /nonexistent-vkclouds/b.json)
 vkclouds_cli_test(terrain_gen_nan 2 "--relief.*'nan' is not a finite number" $<TARGET_FILE:terrain_gen> --relief nan
                   --out ${OUT}/never.glb)
 vkclouds_cli_test(unknown_flag 2 "--colour" ${SKY} --headless --colour red)
@@ -146,6 +156,8 @@ vkclouds_cli_test(cloudsim_rule 2 "--rule" ${CLOUDSIM} --rule conway)
 vkclouds_cli_test(cloudsim_t_ext 2 "--t-ext" ${CLOUDSIM} --t-ext 300)
 vkclouds_cli_test(cloudsim_probability 2 "--p-hum" ${CLOUDSIM} --p-hum 2)
 vkclouds_cli_test(cloudsim_nan 2 "--p-act.*'nan' is not a finite number" ${CLOUDSIM} --p-act nan)
+vkclouds_cli_test(cloudsim_dump_missing 2 "--dump '/nonexistent-vkclouds/s.npy'" ${CLOUDSIM} --size 8,8,8 --steps 1
+                  --dump /nonexistent-vkclouds/s.npy)
 vkclouds_cli_test(cloudsim_fifo 2 "is not a regular file" timeout 20 ${CLOUDSIM} --init ${OUT}/fifo.json)
 vkclouds_cli_test(cloudsim_bad_init 2 "not a .npy file" ${CLOUDSIM} --init ${DATA}/invalid.json)
 vkclouds_cli_test(cloudsim_cloud_key 2 "unknown key 'colour'" ${CLOUDSIM} --cloud ${DATA}/cloud_bad_key.json)

@@ -1,7 +1,7 @@
 # The tools: the demo terrain's generator, the CA headless (cloudsim) and the benchmarks (cloud_bench).
 # cloudsim and cloud_bench drive the module's kernels directly (its internals), as tools over it do.
 add_executable(terrain_gen terrain_gen/terrain_gen.cpp terrain_gen/terrain_chunks.cpp)
-target_link_libraries(terrain_gen PRIVATE TinyGLTF::TinyGLTF engine_cli glm::glm)
+target_link_libraries(terrain_gen PRIVATE engine engine_cli glm::glm)
 target_include_directories(terrain_gen PRIVATE ${PROJECT_SOURCE_DIR})
 vkclouds_warnings(terrain_gen)
 

@@ -5,6 +5,7 @@
 #include <stb/stb_image_write.h>
 
 #include "engine/core/input_error.h"
+#include "engine/platform/file_output.h"
 
 namespace engine {
 
@@ -12,9 +13,16 @@ void writePng(const std::filesystem::path& file, const Rgba8Image& image) {
   if (image.pixels.size() != std::size_t{image.width} * image.height * 4)
     throw std::invalid_argument("writePng: pixel count does not match the size");
   const int stride = static_cast<int>(image.width * 4);
-  if (!stbi_write_png(file.string().c_str(), static_cast<int>(image.width), static_cast<int>(image.height), 4,
-                      image.pixels.data(), stride))
-    throw InputError("cannot write PNG '" + file.string() + "'");
+  std::vector<std::byte> encoded;
+  auto append = [](void* context, void* data, int size) {
+    auto* bytes = static_cast<const std::byte*>(data);
+    static_cast<std::vector<std::byte>*>(context)->insert(static_cast<std::vector<std::byte>*>(context)->end(), bytes,
+                                                           bytes + size);
+  };
+  if (!stbi_write_png_to_func(append, &encoded, static_cast<int>(image.width), static_cast<int>(image.height), 4,
+                              image.pixels.data(), stride))
+    throw InputError("cannot encode PNG '" + file.string() + "'");
+  writeFileAtomically(file, encoded);
 }
 
 Rgba8Image readPng(const std::filesystem::path& file) {

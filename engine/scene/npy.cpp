@@ -1,10 +1,13 @@
 #include "engine/scene/npy.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <regex>
 
 #include "engine/core/input_error.h"
+#include "engine/platform/file_output.h"
+#include "engine/scene/npy_header.h"
 
 namespace engine {
 namespace {
@@ -37,21 +40,27 @@ void writeNpy(const std::filesystem::path& file, const NpyArray& array) {
   const std::size_t unpadded = 10 + header.size() + 1;
   header.append((64 - unpadded % 64) % 64, ' ');
   header += '\n';
-  std::ofstream out(file, std::ios::binary);
-  if (!out) throw InputError("cannot write '" + file.string() + "'");
-  const uint16_t length = static_cast<uint16_t>(header.size());
-  out.write(kMagic, 6);
-  out.put(1).put(0);
-  out.put(static_cast<char>(length & 0xff)).put(static_cast<char>(length >> 8));
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  out.write(reinterpret_cast<const char*>(array.data.data()), static_cast<std::streamsize>(array.data.size()));
-  if (!out) throw InputError("cannot write '" + file.string() + "' (disk full?)");
+  const auto length = static_cast<uint16_t>(header.size());
+  std::vector<std::byte> bytes;
+  auto put = [&](const void* data, std::size_t size) {
+    const auto* b = static_cast<const std::byte*>(data);
+    bytes.insert(bytes.end(), b, b + size);
+  };
+  const char version[4] = {1, 0, static_cast<char>(length & 0xff), static_cast<char>(length >> 8)};
+  put(kMagic, 6);
+  put(version, 4);
+  put(header.data(), header.size());
+  put(array.data.data(), array.data.size());
+  writeFileAtomically(file, bytes);
 }
 
-NpyArray readNpy(const std::filesystem::path& file) {
+NpyArray readNpy(const std::filesystem::path& file, std::size_t maxBytes) {
   const std::string name = "'" + file.string() + "'";
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(name + ": cannot open the file");
+  std::error_code error;
+  const uintmax_t fileBytes = std::filesystem::file_size(file, error);
+  if (error) throw InputError(name + ": cannot tell its size (" + error.message() + ")");
   char prefix[8];
   if (!in.read(prefix, 8) || std::memcmp(prefix, kMagic, 6) != 0) throw InputError(name + ": not a .npy file");
   const int major = static_cast<unsigned char>(prefix[6]);
@@ -61,25 +70,33 @@ NpyArray readNpy(const std::filesystem::path& file) {
   if (major < 1 || major > 3 || !in.read(reinterpret_cast<char*>(lengthBytes), lengthSize))
     throw InputError(name + ": unsupported .npy version " + std::to_string(major));
   for (int i = 0; i < lengthSize; ++i) headerLength |= uint32_t{lengthBytes[i]} << (8 * i);
-  if (headerLength > 65536) throw InputError(name + ": implausible header length");
-  std::string header(headerLength, '\0');
-  if (!in.read(header.data(), headerLength)) throw InputError(name + ": truncated header");
+  if (headerLength > kMaxNpyHeader)
+    throw InputError(name + ": a .npy header of " + std::to_string(headerLength) + " bytes (numpy writes a few hundred; at most " +
+                     std::to_string(kMaxNpyHeader) + ")");
+  std::string headerText(headerLength, '\0');
+  if (!in.read(headerText.data(), headerLength)) throw InputError(name + ": truncated header");
+  const NpyHeader header = parseNpyHeader(headerText, name);
 
-  std::smatch match;
   NpyArray array;
-  if (!std::regex_search(header, match, std::regex("'descr':\\s*'([^']*)'"))) throw InputError(name + ": header has no descr");
-  array.dtype = match[1];
-  if (itemSize(array.dtype) == 0)
-    throw InputError(name + ": dtype '" + array.dtype + "' is not supported (use uint8 '|u1' or float32 '<f4')");
-  if (!std::regex_search(header, match, std::regex("'fortran_order':\\s*(True|False)")) || match[1] == "True")
-    throw InputError(name + ": only C-order arrays are supported (numpy.ascontiguousarray)");
-  if (!std::regex_search(header, match, std::regex("'shape':\\s*\\(([^)]*)\\)"))) throw InputError(name + ": header has no shape");
-  const std::string dims = match[1];
-  const std::regex number("\\d+");
-  for (std::sregex_iterator it(dims.begin(), dims.end(), number), end; it != end; ++it)
-    array.shape.push_back(std::stoull(it->str()));
-  const std::size_t bytes = array.elements() * itemSize(array.dtype);
-  array.data.resize(bytes);
+  array.dtype = header.dtype;
+  const std::size_t item = itemSize(array.dtype);
+  if (item == 0) throw InputError(name + ": dtype '" + array.dtype + "' is not supported (use uint8 '|u1' or float32 '<f4')");
+  if (header.fortranOrder) throw InputError(name + ": only C-order arrays are supported (numpy.ascontiguousarray)");
+  // The size the shape claims, without overflow, against the file and the caller's limit before anything is allocated.
+  uint64_t bytes = item;
+  for (uint64_t d : header.shape) {
+    if (d != 0 && bytes > UINT64_MAX / d) throw InputError(name + ": its shape claims more than 2^64 bytes");
+    bytes *= d;
+    array.shape.push_back(static_cast<std::size_t>(d));
+  }
+  const uintmax_t dataBytes = fileBytes - std::min<uintmax_t>(fileBytes, 6 + 2 + lengthSize + headerLength);
+  if (bytes != dataBytes)
+    throw InputError(name + ": its shape needs " + std::to_string(bytes) + " bytes of data but the file has " +
+                     std::to_string(dataBytes) + (bytes > dataBytes ? " (truncated data)" : ""));
+  if (bytes > maxBytes)
+    throw InputError(name + ": " + std::to_string(bytes) + " bytes of data, more than the " + std::to_string(maxBytes) +
+                     " it may hold here");
+  array.data.resize(static_cast<std::size_t>(bytes));
   if (!in.read(reinterpret_cast<char*>(array.data.data()), static_cast<std::streamsize>(bytes)))
     throw InputError(name + ": truncated data (expected " + std::to_string(bytes) + " bytes)");
   return array;

@@ -3,6 +3,7 @@
 // simulation dumps and the renderer reads, so anyone can check the numbers
 // with numpy.load.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,8 +20,12 @@ struct NpyArray {
 
 // Throws InputError naming the file when it cannot be written.
 void writeNpy(const std::filesystem::path& file, const NpyArray& array);
-// Throws InputError naming the file and the problem (not .npy, unsupported
-// dtype, Fortran order, truncated data).
-NpyArray readNpy(const std::filesystem::path& file);
+// The longest header readNpy takes (numpy writes a few hundred bytes).
+inline constexpr std::size_t kMaxNpyHeader = 16384;
+
+// Throws InputError naming the file and the problem (not .npy, a bad header,
+// unsupported dtype, Fortran order, a shape that does not match the file's
+// size, more than `maxBytes` of data), all before the data is allocated.
+NpyArray readNpy(const std::filesystem::path& file, std::size_t maxBytes = SIZE_MAX);
 
 }  // namespace engine

@@ -8,6 +8,7 @@
 
 #include "engine/cli/checks.h"
 #include "engine/platform/executable_path.h"
+#include "engine/platform/file_output.h"
 #include "engine/core/input_error.h"
 #include "samples/sky_scene/clouds_adapter.h"
 #include "samples/sky_scene/scene_loader.h"
@@ -80,6 +81,16 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--out-raw", o.outRaw, "headless: also write the linear HDR image (.npy float32 (H, W, 4))");
   app.add_option("--dump-light", o.dumpLight, "headless: write the first cloud's light volume (.npy float32 (Z, Y, X))");
   app.add_option("--time-lapse", o.timeLapse, "headless: write every frame as DIR/frame_NNNNN.png");
+}
+
+// Where the run will write can take the files, before any rendering (a time-lapse folder is made if missing).
+void checkOutputs(const Options& o) {
+  if (o.headless) engine::checkOutputPath(o.out, "--out");
+  if (!o.outRaw.empty()) engine::checkOutputPath(o.outRaw, "--out-raw");
+  if (!o.dumpLight.empty()) engine::checkOutputPath(o.dumpLight, "--dump-light");
+  if (!o.timeLapse.empty())
+    engine::checkOutputPath(std::filesystem::is_directory(o.timeLapse) ? o.timeLapse / "frame_00000.png" : o.timeLapse,
+                            "--time-lapse");
 }
 
 // Flags override the scene file, which overrides the defaults.
@@ -201,6 +212,7 @@ ParseResult parseOptions(int argc, char** argv) {
     if (fov) o.scene.camera.fovYDegrees = *fov;
     if (sunAzimuth) o.scene.environment.sunAzimuthDegrees = *sunAzimuth;
     if (sunElevation) o.scene.environment.sunElevationDegrees = *sunElevation;
+    checkOutputs(o);
   } catch (const engine::InputError& e) {
     std::cerr << "sky_scene: " << e.what() << "\n";
     result.exitCode = 2;

@@ -62,5 +62,40 @@ TEST(Npy, RejectsBadFiles) {
   expectError(variant("short.npy", "<f4", "<f4", 8), "truncated data");
 }
 
+// A .npy file of format 1.0 (or 2.0 for headers of 64 KB and more) with `header` as it is and `dataBytes` zero bytes.
+fs::path rawNpy(const std::string& name, const std::string& header, std::size_t dataBytes) {
+  std::ofstream out(tempFile(name), std::ios::binary);
+  const bool wide = header.size() >= 65536;
+  out.write("\x93NUMPY", 6);
+  out.put(wide ? 2 : 1).put(0);
+  const auto length = static_cast<uint32_t>(header.size());
+  for (int i = 0; i < (wide ? 4 : 2); ++i) out.put(static_cast<char>((length >> (8 * i)) & 0xff));
+  out << header << std::string(dataBytes, '\0');
+  return tempFile(name);
+}
+
+TEST(Npy, HeadersAreParsedStrictlyAndCheckedAgainstTheFileBeforeAnyAllocation) {
+  const std::string ok = "{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2), }\n";
+  EXPECT_EQ(readNpy(rawNpy("ok.npy", ok, 16)).shape, (std::vector<std::size_t>{2, 2}));
+  EXPECT_EQ(readNpy(rawNpy("spaces.npy", "{ \"shape\":(4,),'descr':'<f4' ,'fortran_order':False}", 16)).shape,
+            std::vector<std::size_t>{4}) << "any order, either quote, any spacing";
+  expectError(rawNpy("long.npy", "{" + std::string(70000, ' ') + "}", 0), "a .npy header of 70002 bytes");
+  expectError(rawNpy("huge.npy", "{'descr': '<f4', 'fortran_order': False, 'shape': (100000, 100000, 100000), }", 64),
+              "needs 4000000000000000 bytes of data but the file has 64 (truncated data)");
+  expectError(rawNpy("overflow.npy", "{'descr': '<f4', 'fortran_order': False, 'shape': (4294967296, 4294967296, 16), }", 64),
+              "more than 2^64 bytes");
+  expectError(rawNpy("negative.npy", "{'descr': '<f4', 'fortran_order': False, 'shape': (-3,), }", 12), "a negative dimension");
+  expectError(rawNpy("digits.npy", "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::string(40, '9') + ",), }", 0),
+              "more than 18 digits");
+  expectError(rawNpy("unknown.npy", "{'descr': '<f4', 'fortran_order': False, 'shape': (1,), 'colour': 'red'}", 4),
+              "unknown key 'colour'");
+  expectError(rawNpy("twice.npy", "{'descr': '<f4', 'descr': '<f4', 'fortran_order': False, 'shape': (1,)}", 4),
+              "key 'descr' given twice");
+  expectError(rawNpy("noshape.npy", "{'descr': '<f4', 'fortran_order': False}", 4), "lacks 'shape'");
+  expectError(rawNpy("trailing.npy", ok, 20), "needs 16 bytes of data but the file has 20");
+  testing_support::expectThrowContaining<InputError>([&] { readNpy(rawNpy("limit.npy", ok, 16), 8); },
+                                                     "16 bytes of data, more than the 8 it may hold here");
+}
+
 }  // namespace
 }  // namespace engine

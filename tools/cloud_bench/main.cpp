@@ -12,6 +12,7 @@
 #include "engine/cli/checks.h"
 #include "engine/gpu/context.h"
 #include "engine/core/input_error.h"
+#include "engine/platform/file_output.h"
 #include "tools/cloud_bench/field_bench.h"
 #include "tools/cloud_bench/frame_bench.h"
 #include "tools/cloud_bench/sim_bench.h"
@@ -157,6 +158,7 @@ int main(int argc, char** argv) {
   }
   options.cpu = !noCpu;
   try {
+    if (!jsonFile.empty()) engine::checkOutputPath(jsonFile, "--json");  // before minutes of measuring
     engine::GpuContextOptions contextOptions;
     contextOptions.deviceName = device;
     contextOptions.validation = validation;
@@ -175,7 +177,7 @@ int main(int argc, char** argv) {
         json["knobs"].push_back({{"knob", v.knob}, {"value", v.value}, {"frame_ms", r.frameMs},
                                  {"real_time_frame_ms", r.realTimeFrameMs}, {"passes_ms", r.passMs}});
       }
-      if (!jsonFile.empty()) std::ofstream(jsonFile) << json.dump(2) << "\n";
+      if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
       return finish(context);
     }
     if (field) {
@@ -185,7 +187,7 @@ int main(int argc, char** argv) {
       const nlohmann::json json = {{"device", context.deviceName()}, {"quality", fieldOptions.quality},
                                    {"width", fieldOptions.width}, {"height", fieldOptions.height},
                                    {"frames", fieldOptions.frames}, {"runs", bench::fieldJson(runs)}};
-      if (!jsonFile.empty()) std::ofstream(jsonFile) << json.dump(2) << "\n";
+      if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
       return finish(context);
     }
     if (frame) {
@@ -199,7 +201,7 @@ int main(int argc, char** argv) {
                                   {"paper_fps", paperFps(size)}, {"passes_ms", r.passMs}});
       }
       printFrames(frames, frameOptions);
-      if (!jsonFile.empty()) std::ofstream(jsonFile) << json.dump(2) << "\n";
+      if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
       return finish(context);
     }
     std::vector<bench::SimBenchResult> results;
@@ -227,7 +229,7 @@ int main(int argc, char** argv) {
     }
     printSimulation(results);
     if (!jsonFile.empty()) {
-      std::ofstream(jsonFile) << json.dump(2) << "\n";
+      engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
       std::cout << "wrote " << jsonFile << "\n";
     }
     return finish(context);

@@ -9,6 +9,7 @@
 
 #include "engine/cli/checks.h"
 #include "engine/core/input_error.h"
+#include "engine/platform/file_output.h"
 #include "modules/clouds/io/cloud_json.h"
 #include "modules/clouds/io/ca_io.h"
 #include "tools/cloudsim/backends.h"
@@ -152,6 +153,10 @@ int main(int argc, char** argv) {
     if (!f.snapshotPng.empty() && f.snapshots.empty()) throw engine::InputError("--snapshot-png needs --snapshots");
     for (uint32_t s : f.snapshots)
       if (s > f.steps) throw engine::InputError("--snapshots: step " + std::to_string(s) + " is beyond --steps " + std::to_string(f.steps));
+    // Where the run will write can take the files, before any step is run.
+    if (!f.dump.empty()) engine::checkOutputPath(f.dump, "--dump");
+    if (!f.dumpDensity.empty()) engine::checkOutputPath(f.dumpDensity, "--dump-density");
+    if (!f.snapshotPng.empty()) engine::checkOutputPath(f.snapshotPng, "--snapshot-png");
     return run(f);
   } catch (const engine::InputError& e) {
     std::cerr << "cloudsim: " << e.what() << "\n";

@@ -9,11 +9,14 @@
 #include <cstdint>
 #include <cstring>
 #include <iostream>
+#include <sstream>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "engine/cli/checks.h"
+#include "engine/core/input_error.h"
+#include "engine/platform/file_output.h"
 #include "engine/scene/level_of_detail.h"
 #include "tools/terrain_gen/terrain_chunks.h"
 
@@ -243,6 +246,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
   }
+  try {
+    engine::checkOutputPath(out, "--out");  // before the terrain is built
+  } catch (const engine::InputError& e) {
+    std::cerr << "terrain_gen: " << e.what() << "\n";
+    return 2;
+  }
 
   const int n = s.grid;
   const float spacing = static_cast<float>(s.extent) / static_cast<float>(n - 1);
@@ -293,9 +302,13 @@ int main(int argc, char** argv) {
   model.defaultScene = 0;
 
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToFile(&model, out, true, true, false, true)) {
-    std::cerr << "terrain_gen: cannot write '" << out << "'\n";
-    return 1;
+  std::ostringstream glb;
+  try {
+    if (!writer.WriteGltfSceneToStream(&model, glb, false, true)) throw engine::InputError("cannot encode '" + out + "'");
+    engine::writeFileAtomically(out, glb.str());
+  } catch (const engine::InputError& e) {
+    std::cerr << "terrain_gen: " << e.what() << "\n";
+    return 2;
   }
   std::cout << "terrain_gen: wrote " << out << " (" << n << "x" << n << " vertices, " << s.extent << " m, "
             << model.scenes[0].nodes.size() << " chunks; triangles per level:";

@@ -7,6 +7,10 @@
 #include "engine/scene/npy.h"
 
 namespace clouds {
+namespace {
+// A static density of at most 4 GiB (1024^3 float32).
+constexpr std::size_t kMaxDensityBytes = std::size_t{1} << 32;
+}  // namespace
 
 void saveState(const std::filesystem::path& file, const CaState& state) {
   engine::NpyArray array{"|u1", {state.size.z, state.size.y, state.size.x, 5}, {}};
@@ -19,7 +23,7 @@ void saveState(const std::filesystem::path& file, const CaState& state) {
 }
 
 CaState loadState(const std::filesystem::path& file, const GridSize& expected, uint32_t maxTimer) {
-  const engine::NpyArray array = engine::readNpy(file);
+  const engine::NpyArray array = engine::readNpy(file);  // no more than the file holds (a wrong shape is named below)
   const std::string name = "'" + file.string() + "'";
   const std::vector<std::size_t> wanted = {expected.z, expected.y, expected.x, 5};
   if (array.dtype != "|u1" && array.dtype != "<u1") throw engine::InputError(name + ": state must be uint8");
@@ -57,7 +61,7 @@ void saveDensity(const std::filesystem::path& file, const GridSize& size, const 
 }
 
 std::vector<float> loadDensity(const std::filesystem::path& file, GridSize& size) {
-  const engine::NpyArray array = engine::readNpy(file);
+  const engine::NpyArray array = engine::readNpy(file, kMaxDensityBytes);
   const std::string name = "'" + file.string() + "'";
   if (array.dtype != "<f4") throw engine::InputError(name + ": density must be float32");
   if (array.shape.size() != 3 || array.elements() == 0)

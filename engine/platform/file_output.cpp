@@ -1,0 +1,46 @@
+#include "engine/platform/file_output.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "engine/core/input_error.h"
+
+namespace engine {
+
+void checkOutputPath(const std::filesystem::path& file, std::string_view what) {
+  const std::filesystem::path folder = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  const std::string where = std::string(what) + " '" + file.string() + "'";
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(folder, error);
+  if (!std::filesystem::exists(status)) throw InputError(where + ": the folder '" + folder.string() + "' does not exist");
+  if (!std::filesystem::is_directory(status)) throw InputError(where + ": '" + folder.string() + "' is not a folder");
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw InputError(where + ": cannot write in '" + folder.string() + "' (" + std::strerror(errno) + ")");
+  if (std::filesystem::is_directory(std::filesystem::status(file, error)))
+    throw InputError(where + ": is a folder, not a file");
+}
+
+void writeFileAtomically(const std::filesystem::path& file, std::span<const std::byte> bytes) {
+  const std::filesystem::path part = file.string() + ".part";
+  auto fail = [&](const char* doing, int code) {
+    std::remove(part.c_str());
+    throw InputError("cannot write '" + file.string() + "': " + doing + " failed (" + std::strerror(code) + ")");
+  };
+  std::FILE* out = std::fopen(part.c_str(), "wb");
+  if (out == nullptr) fail("creating it", errno);
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size() && std::fflush(out) == 0 &&
+                       ::fsync(::fileno(out)) == 0;
+  const int writeError = errno;
+  if (std::fclose(out) != 0 || !written) fail("writing it", written ? errno : writeError);
+  if (std::rename(part.c_str(), file.c_str()) != 0) fail("renaming it into place", errno);
+}
+
+void writeFileAtomically(const std::filesystem::path& file, std::string_view text) {
+  writeFileAtomically(file, std::as_bytes(std::span(text.data(), text.size())));
+}
+
+}  // namespace engine

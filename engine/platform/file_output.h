@@ -1,0 +1,23 @@
+#pragma once
+// Output files that are whole or absent: a program checks where it will write
+// before it does the work, and writes through a temporary file beside the
+// target that is renamed over it only once every byte is written, so a full
+// disk or an unwritable place is an error that names the file and the
+// reason, never a report of success or a partial file.
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <string_view>
+
+namespace engine {
+
+// Throws InputError unless `file` can be created: its folder exists, is a
+// folder and takes files (`what` names the flag or purpose in the message).
+void checkOutputPath(const std::filesystem::path& file, std::string_view what);
+
+// Writes `bytes` to `file` (replacing it) through `file`.part; throws
+// InputError naming the file and the reason, and leaves no .part behind.
+void writeFileAtomically(const std::filesystem::path& file, std::span<const std::byte> bytes);
+void writeFileAtomically(const std::filesystem::path& file, std::string_view text);
+
+}  // namespace engine

@@ -1,0 +1,56 @@
+// Output files are whole or absent: written through a .part file renamed into place, errors name the file and
+// the reason and leave nothing behind; output paths are checked before any work.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "engine/core/input_error.h"
+#include "engine/platform/file_output.h"
+#include "tests/support/expect_throw.h"
+
+namespace engine {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string contents(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(FileOutput, ReplacesAFileWholeAndLeavesNoPartFile) {
+  const fs::path file = fs::temp_directory_path() / "vkclouds_output_test.txt";
+  writeFileAtomically(file, std::string("first"));
+  writeFileAtomically(file, std::string("second, longer"));
+  EXPECT_EQ(contents(file), "second, longer");
+  EXPECT_FALSE(fs::exists(file.string() + ".part"));
+}
+
+TEST(FileOutput, AFailedWriteNamesTheFileAndTheReasonAndLeavesNothing) {
+  const fs::path folder = fs::temp_directory_path() / "vkclouds_output_test_folder";
+  fs::create_directories(folder);
+  testing_support::expectThrowContaining<InputError>([&] { writeFileAtomically(folder, std::string("x")); },
+                                                     "cannot write '" + folder.string() + "': renaming it into place failed");
+  EXPECT_FALSE(fs::exists(folder.string() + ".part"));
+  EXPECT_TRUE(fs::is_directory(folder)) << "the folder in the way is untouched";
+  testing_support::expectThrowContaining<InputError>(
+      [&] { writeFileAtomically("/nonexistent-vkclouds/out.png", std::string("x")); }, "creating it failed (No such file");
+}
+
+TEST(FileOutput, OutputPathsAreCheckedBeforeTheWork) {
+  EXPECT_NO_THROW(checkOutputPath(fs::temp_directory_path() / "new.png", "--out"));
+  EXPECT_NO_THROW(checkOutputPath("relative.png", "--out")) << "the current folder";
+  testing_support::expectThrowContaining<InputError>([] { checkOutputPath("/nonexistent-vkclouds/out.png", "--out"); },
+                                                     "--out '/nonexistent-vkclouds/out.png': the folder '/nonexistent-vkclouds' does not exist");
+  const fs::path file = fs::temp_directory_path() / "vkclouds_output_test.txt";
+  writeFileAtomically(file, std::string("a file, not a folder"));
+  testing_support::expectThrowContaining<InputError>([&] { checkOutputPath(file / "out.png", "--dump"); }, "is not a folder");
+  testing_support::expectThrowContaining<InputError>([] { checkOutputPath(fs::temp_directory_path(), "--json"); },
+                                                     "is a folder, not a file");
+}
+
+}  // namespace
+}  // namespace engine
