@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "engine/core/input_error.h"
 
@@ -73,6 +76,16 @@ int JsonObject::integer(std::string_view key, int fallback, int min, int max) co
   return static_cast<int>(number);
 }
 
+uint32_t JsonObject::unsignedInteger(std::string_view key, uint32_t fallback) const {
+  if (!has(key)) return fallback;
+  const nlohmann::json& v = at(key);
+  // A whole number: 5.0 is taken, 5.5 is refused rather than cut to 5.
+  const double number = v.is_number() ? v.get<double>() : -1.0;
+  if (!v.is_number() || number != std::floor(number) || number < 0.0 || number > 4294967295.0)
+    fail(key, "expected a whole number in [0, 4294967295], got " + describe(v));
+  return static_cast<uint32_t>(number);
+}
+
 bool JsonObject::boolean(std::string_view key, bool fallback) const {
   if (!has(key)) return fallback;
   if (!at(key).is_boolean()) fail(key, "expected true or false, got " + describe(at(key)));
@@ -104,9 +117,9 @@ glm::vec3 JsonObject::vec3(std::string_view key, glm::vec3 fallback, float min, 
   glm::vec3 out;
   for (int i = 0; i < 3; ++i) {
     const double c = v[i].get<double>();
-    if (!std::isfinite(c) || c < min || c > max)
+    out[i] = static_cast<float>(c);  // compared as stored: 0.001 is in [0.001f, ...]
+    if (!std::isfinite(c) || !(out[i] >= min && out[i] <= max))
       fail(key, describe(v) + " is out of range: each component must be " + rangeText(min, max));
-    out[i] = static_cast<float>(c);
   }
   return out;
 }
@@ -144,13 +157,20 @@ namespace {
 
 template <typename Input>
 nlohmann::json parseChecked(Input&& input, const std::string& where) {
-  const nlohmann::json::parser_callback_t depthLimit = [&where](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-    if (depth > kMaxJsonDepth)
+  // Keys seen in each object being parsed: a key given twice would silently keep its last value.
+  std::vector<std::set<std::string>> keys;
+  const nlohmann::json::parser_callback_t check = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (depth >= kMaxJsonDepth)  // the outermost value is at depth 0
       throw InputError(where + ": JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    if (event == Event::object_start) keys.emplace_back();
+    if (event == Event::object_end && !keys.empty()) keys.pop_back();
+    if (event == Event::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
+      throw InputError(where + ": key '" + parsed.get<std::string>() + "' appears twice in one object");
     return true;
   };
   try {
-    return nlohmann::json::parse(std::forward<Input>(input), depthLimit);
+    return nlohmann::json::parse(std::forward<Input>(input), check);
   } catch (const nlohmann::json::exception& error) {
     throw InputError(where + ": invalid JSON: " + error.what());
   }

@@ -2,6 +2,7 @@
 // Typed, range-checked reading of JSON objects for scene and cloud files.
 // Every error is an InputError naming the file, the key path, the value and
 // what was expected; unknown keys are errors too (a typo must not be ignored).
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <span>
@@ -28,6 +29,7 @@ class JsonObject {
   double number(std::string_view key, double fallback, double min, double max) const;
   std::optional<double> optionalNumber(std::string_view key, double min, double max) const;
   int integer(std::string_view key, int fallback, int min, int max) const;
+  uint32_t unsignedInteger(std::string_view key, uint32_t fallback) const;  // [0, 2^32 - 1], e.g. a seed
   bool boolean(std::string_view key, bool fallback) const;
   std::string string(std::string_view key, const std::string& fallback) const;
   // One of `choices`.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/input_error.h"
+#include "engine/scene/json_object.h"
 #include "engine/scene/scene_file.h"
 #include "tests/support/expect_throw.h"
 
@@ -52,6 +53,27 @@ TEST(SceneFile, Errors) {
   expectError(R"({"sun": 5})", "expected a JSON object");
   expectError(R"({"terrain": 3})", "expected a string");
   expectError(R"({"terrain_detail": 0})", "terrain_detail: 0 is out of range");
+}
+
+TEST(Json, DuplicateKeysDeepNestingAndHugeNumbersAreInputErrors) {
+  EXPECT_NO_THROW(parseJson(R"({"a": {"b": 1}, "c": {"b": 2}})", "t.json")) << "one key in two objects";
+  testing_support::expectThrowContaining<InputError>([] { parseJson(R"({"a": 1, "b": {"c": 2, "c": 3}})", "t.json"); },
+                                                     "t.json: key 'c' appears twice in one object");
+  const std::string deep = std::string(64, '[') + std::string(64, ']'), deeper = "[" + deep + "]";
+  EXPECT_NO_THROW(parseJson(deep, "t.json")) << "64 levels";
+  testing_support::expectThrowContaining<InputError>([&] { parseJson(deeper, "t.json"); }, "nested deeper than 64 levels");
+  testing_support::expectThrowContaining<InputError>([] { parseJson(R"({"x": 1e400})", "t.json"); }, "number overflow");
+}
+
+TEST(Json, WholeNumbersAndFloatBoundsAreReadAsStored) {
+  const nlohmann::json doc = parseJson(R"({"seed": 4294967295, "half": 5.5, "whole": 7.0, "minus": -1,
+                                          "tiny": [0.001, 0.001, 0.001]})", "t.json");
+  const JsonObject o(doc, "t.json");
+  EXPECT_EQ(o.unsignedInteger("seed", 0), 4294967295u);
+  EXPECT_EQ(o.unsignedInteger("whole", 0), 7u);
+  testing_support::expectThrowContaining<InputError>([&] { o.unsignedInteger("half", 0); }, "expected a whole number");
+  testing_support::expectThrowContaining<InputError>([&] { o.unsignedInteger("minus", 0); }, "expected a whole number");
+  EXPECT_EQ(o.vec3("tiny", glm::vec3(1.0f), 1e-3f, 1e6f).x, 1e-3f) << "0.001 is inside [0.001f, 1e6]";
 }
 
 }  // namespace

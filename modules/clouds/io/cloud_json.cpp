@@ -31,7 +31,7 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   ca.size = parseGrid(object);
   ca.rule = parseRule(object.choice("rule", ruleName(ca.rule), {"dobashi", "dobashi_wind", "fan2014"}));
   ca.extinctionDelay = static_cast<uint32_t>(object.integer("t_ext", static_cast<int>(ca.extinctionDelay), 0, 255));
-  ca.seed = static_cast<uint32_t>(object.number("seed", ca.seed, 0, 4294967295.0));
+  ca.seed = object.unsignedInteger("seed", ca.seed);
   s.stepsPerSecond = object.number("steps_per_second", s.stepsPerSecond, 0.001, 10000);
   cloud.warmUpSteps = static_cast<uint32_t>(object.integer("warm_up_steps", static_cast<int>(cloud.warmUpSteps), 0, 100000));
   s.dynamics = object.boolean("dynamics", s.dynamics);

@@ -55,7 +55,7 @@ Error parseFieldJson(const std::string& json, const std::string& where, const st
     const auto [gridLo, gridHi] = two(o, "grid", {f.gridMin, f.gridMax}, 8, 512, true);
     f.gridMin = static_cast<uint32_t>(gridLo);
     f.gridMax = static_cast<uint32_t>(gridHi);
-    f.seed = static_cast<uint32_t>(o.integer("seed", static_cast<int>(f.seed), 0, 0x7fffffff));
+    f.seed = o.unsignedInteger("seed", f.seed);
     f.wind = vec3Of(o.vec3("wind", glmOf(f.wind), -1e4f, 1e4f));
     f.overlap = static_cast<float>(o.number("overlap", f.overlap, 0, 1));
     const auto [warmLo, warmHi] = two(o, "warm_up", {f.warmUpMin, f.warmUpMax}, 0, 100000, true);
