@@ -9,6 +9,7 @@ packages=(
   libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev
   googletest libgtest-dev
   xvfb xauth python3-numpy
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 
 missing=()

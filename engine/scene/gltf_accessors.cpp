@@ -49,7 +49,8 @@ View viewOf(const tinygltf::Model& model, int index, const std::string& what) {
   if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size())
     throw InputError(name + ": buffer view " + std::to_string(accessor.bufferView) + " names no valid buffer");
   const tinygltf::Buffer& buffer = model.buffers[view.buffer];
-  if (view.byteOffset + view.byteLength > buffer.data.size())
+  // Every bound below is checked without a sum or product that could wrap (offsets near 2^64, counts near 2^62).
+  if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
     throw InputError(name + ": buffer view " + std::to_string(accessor.bufferView) + " spans bytes [" +
                      std::to_string(view.byteOffset) + ", " + std::to_string(view.byteOffset + view.byteLength) +
                      ") but buffer " + std::to_string(view.buffer) + " holds " + std::to_string(buffer.data.size()));
@@ -58,13 +59,11 @@ View viewOf(const tinygltf::Model& model, int index, const std::string& what) {
   if (components <= 0 || size == 0) throw InputError(name + ": has an unknown type or component type");
   const std::size_t elementSize = static_cast<std::size_t>(components) * size;
   const std::size_t stride = view.byteStride ? view.byteStride : elementSize;
-  if (accessor.count > 0) {
-    const std::size_t end = accessor.byteOffset + stride * (accessor.count - 1) + elementSize;
-    if (end > view.byteLength)
-      throw InputError(name + ": reads " + std::to_string(accessor.count) + " elements up to byte " +
-                       std::to_string(end) + " of buffer view " + std::to_string(accessor.bufferView) + ", which holds " +
-                       std::to_string(view.byteLength));
-  }
+  if (accessor.count > 0 && (accessor.byteOffset > view.byteLength || elementSize > view.byteLength - accessor.byteOffset ||
+                             accessor.count - 1 > (view.byteLength - accessor.byteOffset - elementSize) / stride))
+    throw InputError(name + ": reads " + std::to_string(accessor.count) + " elements of " + std::to_string(elementSize) +
+                     " bytes every " + std::to_string(stride) + " from byte " + std::to_string(accessor.byteOffset) +
+                     " of buffer view " + std::to_string(accessor.bufferView) + ", which holds " + std::to_string(view.byteLength));
   return {buffer.data.data() + view.byteOffset + accessor.byteOffset, stride, accessor.count, accessor.componentType,
           components, accessor.normalized};
 }

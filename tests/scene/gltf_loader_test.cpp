@@ -286,6 +286,21 @@ TEST_F(GltfLoaderTest, AccessorBeyondItsBufferView) {
   expectError(file("overrun.gltf"), "POSITION of mesh 'long' primitive 0 (accessor 0): reads 300 elements");
 }
 
+// Offsets near 2^64 and counts near 2^62 must not wrap the bounds checks (a crash, or a mesh read from before the buffer).
+TEST_F(GltfLoaderTest, OffsetsAndCountsThatWouldWrapAreRefused) {
+  for (const char* what : {"view offset", "accessor offset", "count"}) {
+    GltfBuilder gltf;
+    const int position = gltf.accessor(gltf.view(kTriangle), GltfBuilder::kFloat, "VEC3", 3);
+    gltf.scene({gltf.node({{"mesh", gltf.mesh("wrap", {gltf.primitive({{"POSITION", position}})})}})});
+    const std::string w = what;
+    if (w == "view offset") gltf.doc()["bufferViews"][0]["byteOffset"] = 18446744073709551600ull;
+    if (w == "accessor offset") gltf.doc()["accessors"][0]["byteOffset"] = 18446744073709551600ull;
+    if (w == "count") gltf.doc()["accessors"][0]["count"] = 4611686018427387904ull;
+    gltf.write(file("wrap.gltf"));
+    testing_support::expectThrowContaining<InputError>([&] { loadGltf(file("wrap.gltf")); }, "(accessor 0)");
+  }
+}
+
 TEST_F(GltfLoaderTest, IndexBeyondTheVertices) {
   GltfBuilder gltf;
   const int position = gltf.floats(kTriangle, "VEC3", 3);
