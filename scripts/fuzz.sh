@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Fuzzes the loaders with libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer (clang-14): the .npy reader,
-# the scene-file reader and the glTF loader (tests/fuzz/). Each runs for RUNS executions (default 10^6), or with
-# --smoke for 30 seconds. Seeds: tests/fuzz/corpus/<target>; the corpus grows in build-fuzz/corpus/<target>, and
-# an input that crashes a target is kept as build-fuzz/findings/<target>-crash-* (the script then fails).
+# the scene-file reader, the cloud-description reader and the glTF loader (tests/fuzz/). Each runs for RUNS
+# executions (default 10^6), or with --smoke for 30 seconds. Seeds: tests/fuzz/corpus/<target>; the corpus grows
+# in build-fuzz/corpus/<target>, and an input that crashes a target is kept as build-fuzz/findings/<target>-crash-*
+# (the script then fails).
 #   scripts/fuzz.sh [--smoke] [RUNS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,7 +12,7 @@ if [ "${1:-}" = "--smoke" ]; then limit=(-max_total_time=30); fi
 cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 > /dev/null
 cmake --build build-fuzz
 mkdir -p build-fuzz/findings
-for target in npy scene gltf; do
+for target in npy scene cloud gltf; do
   mkdir -p "build-fuzz/corpus/$target"
   cp -n tests/fuzz/corpus/"$target"/* "build-fuzz/corpus/$target/"
   echo "fuzz: ${target}_fuzz ${limit[*]}"
