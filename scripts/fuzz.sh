@@ -16,10 +16,12 @@ for target in npy scene cloud gltf; do
   mkdir -p "build-fuzz/corpus/$target"
   cp -n tests/fuzz/corpus/"$target"/* "build-fuzz/corpus/$target/"
   echo "fuzz: ${target}_fuzz ${limit[*]}"
-  build-fuzz/"${target}_fuzz" "${limit[@]}" -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$target-" \
-    "build-fuzz/corpus/$target" 2>&1 | grep -E "^(Done|stat::number_of_executed_units|==[0-9]+==ERROR|SUMMARY)" || true
-  if ls build-fuzz/findings/"$target"-* > /dev/null 2>&1; then
-    echo "fuzz: $target found inputs that crash it: build-fuzz/findings/$target-*" >&2
+  log="build-fuzz/$target.log"
+  if ! build-fuzz/"${target}_fuzz" "${limit[@]}" -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$target-" \
+      "build-fuzz/corpus/$target" > "$log" 2>&1; then
+    tail -n 40 "$log"
+    echo "fuzz: $target failed (inputs that crash it, if any: build-fuzz/findings/$target-*; log: $log)" >&2
     exit 1
   fi
+  grep -E "^(Done|stat::number_of_executed_units)" "$log"
 done
