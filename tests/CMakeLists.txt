@@ -88,6 +88,8 @@ vkclouds_cli_test(bad_number 2 "--width" ${SKY} --headless --width abc)
 vkclouds_cli_test(out_of_range 2 "--width" ${SKY} --headless --width 5)
 # Every float flag is checked for a finite number (CLI11's ranges let "nan" through), every file flag for a regular
 # file (a FIFO would block the open).
+vkclouds_cli_test(empty_display 0 "no display found" env DISPLAY= WAYLAND_DISPLAY= ${SKY} --width 32 --height 32
+                  --out ${OUT}/empty_display.png)
 vkclouds_cli_test(nan_flag 2 "--exposure.*'nan' is not a finite number" ${SKY} --headless --exposure nan)
 vkclouds_cli_test(inf_flag 2 "--sun-elevation.*'inf' is not a finite number" ${SKY} --headless --sun-elevation inf)
 vkclouds_cli_test(huge_flag 2 "--fov.*'1e400' is not a finite number" ${SKY} --headless --fov 1e400)

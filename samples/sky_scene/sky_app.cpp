@@ -20,7 +20,14 @@
 namespace sky_scene {
 namespace {
 
-bool displayAvailable() { return std::getenv("DISPLAY") != nullptr || std::getenv("WAYLAND_DISPLAY") != nullptr; }
+// A display variable that is set but empty (DISPLAY= scripts/sky.sh) names no display.
+bool displayAvailable() {
+  auto named = [](const char* variable) {
+    const char* value = std::getenv(variable);
+    return value != nullptr && *value != '\0';
+  };
+  return named("DISPLAY") || named("WAYLAND_DISPLAY");
+}
 
 engine::GpuContextOptions contextOptions(const Options& options) {
   engine::GpuContextOptions context;
@@ -182,7 +189,7 @@ int runWindowed(const Options& options) {
 
 int run(const Options& options) {
   if (!options.headless && displayAvailable()) return runWindowed(options);
-  if (!options.headless) std::cout << "no display found ($DISPLAY unset): rendering headless to " << options.out.string() << "\n";
+  if (!options.headless) std::cout << "no display found ($DISPLAY unset or empty): rendering headless to " << options.out.string() << "\n";
   return runHeadless(options);
 }
 
