@@ -147,12 +147,19 @@ inline glm::dvec3 texelPoint(const glm::dmat4& m, uint32_t i, uint32_t j, uint32
 
 const glm::dvec3 kSun = glm::normalize(glm::dvec3(0.3, 0.8, 0.2));
 
+// `cloud` moved `rise` metres up (down where negative) along the ray towards the sun.
+inline vkclouds::CloudDesc alongTheSun(vkclouds::CloudDesc cloud, double rise) {
+  const vkclouds::Vec3 c = cloud.placement.center;
+  const glm::vec3 moved = glm::vec3(c.x, c.y, c.z) + glm::vec3(rise / kSun.y * kSun);
+  cloud.placement.center = {moved.x, moved.y, moved.z};
+  return cloud;
+}
+
 // Two blobs, the lower `z` metres north, the upper 900 m above it towards the sun: its shadow covers the lower.
 inline std::pair<vkclouds::CloudDesc, vkclouds::CloudDesc> stack(float z) {
-  vkclouds::CloudDesc upper = staticBlob(), lower = staticBlob();
+  vkclouds::CloudDesc lower = staticBlob();
   lower.placement.center = {0.0f, 1500.0f, z};
-  const glm::vec3 above = glm::vec3(0.0f, 1500.0f, z) + glm::vec3(900.0 / kSun.y * kSun);
-  upper.placement.center = {above.x, above.y, above.z};
+  vkclouds::CloudDesc upper = alongTheSun(lower, 900.0);
   upper.placement.size = {1200.0f, 600.0f, 1200.0f};  // wider: its shadow covers the lower one
   return {upper, lower};
 }

@@ -21,10 +21,7 @@ namespace {
 // without; the lower two lights then read the shadow of those above them.
 TEST_F(CloudShadowTest, UnderStackedCloudsTheGroundCountsEachCloudOnce) {
   const auto [upper, middle] = stack(-1500.0f);
-  vkclouds::CloudDesc lower = middle;  // 900 m below the middle one, away from the sun
-  const glm::vec3 below = glm::vec3(middle.placement.center.x, middle.placement.center.y, middle.placement.center.z) -
-                          glm::vec3(900.0 / kSun.y * kSun);
-  lower.placement.center = {below.x, below.y, below.z};
+  const vkclouds::CloudDesc lower = alongTheSun(middle, -900.0);  // 900 m below the middle one, away from the sun
   const CpuLight cpu[3] = {cpuLight(upper, kSun), cpuLight(middle, kSun), cpuLight(lower, kSun)};
   for (bool interCloud : {true, false}) {
     makeContext(interCloud);

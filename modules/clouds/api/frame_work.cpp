@@ -77,9 +77,13 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
   clouds.insert(clouds.end(), culled.begin(), culled.end());
   std::vector<clouds::SunBox> boxes;
   for (const Cloud& cloud : clouds) boxes.push_back(cloud.box);
+  // Who shadows whom matters only where a light may sweep: in the frame's work, or for a light never computed (the
+  // frame's second call, record() after recordShadows, sweeps nothing else).
+  const bool maySweep = work || std::any_of(clouds.begin(), clouds.begin() + static_cast<std::ptrdiff_t>(visible),
+                                            [](const Cloud& c) { return !c.entry->instance->light().lit(); });
   const std::vector<std::vector<std::size_t>> occluders =
-      quality.interCloudShadows ? clouds::occludersOf(boxes, view.sunDirection, kOccluders)
-                                : std::vector<std::vector<std::size_t>>(clouds.size());
+      quality.interCloudShadows && maySweep ? clouds::occludersOf(boxes, view.sunDirection, kOccluders)
+                                            : std::vector<std::vector<std::size_t>>(clouds.size());
   // Lights in an order where a cloud comes after those that shadow it: its sunlit map then reads their lights of
   // this frame. Its casters: the occluders lit before it, and the culled ones (their last light).
   const std::vector<std::size_t> order = clouds::lightingOrder(boxes, visible, occluders, view.sunDirection);

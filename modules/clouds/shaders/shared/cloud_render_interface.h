@@ -16,18 +16,9 @@ SHARED_CONST(float, kMaxPhaseG, 0.999f);
 // [0, 1]^3, world axes) to the density's. `orientation`: quarter turns
 // clockwise seen from above (0-3; the density's +x turns to the world's +z),
 // plus 4 to mirror the density's x first. 0 is the identity, bit for bit.
-SHARED_FUNCTION vec3 densityCoordinates(vec3 uvw, uint orientation) {
-  uint turns = orientation & 3u;
-  float x = uvw.x, z = uvw.z;
-  if (turns == 1u) { x = uvw.z; z = 1.0f - uvw.x; }
-  if (turns == 2u) { x = 1.0f - uvw.x; z = 1.0f - uvw.z; }
-  if (turns == 3u) { x = 1.0f - uvw.z; z = uvw.x; }
-  if ((orientation & 4u) != 0u) x = 1.0f - x;
-  return vec3(x, uvw.y, z);
-}
-// The same map's linear part, for directions (exact: components swap and
-// change sign; 0 - v rather than -v, so a zero stays +0 and the march's
-// brick skipping, which divides by the direction, keeps its sign).
+// The map's linear part, for directions (exact: components swap and change
+// sign; 0 - v rather than -v, so a zero stays +0 and the march's brick
+// skipping, which divides by the direction, keeps its sign).
 SHARED_FUNCTION vec3 densityDirection(vec3 d, uint orientation) {
   uint turns = orientation & 3u;
   float x = d.x, z = d.z;
@@ -36,6 +27,11 @@ SHARED_FUNCTION vec3 densityDirection(vec3 d, uint orientation) {
   if (turns == 3u) { x = 0.0f - d.z; z = d.x; }
   if ((orientation & 4u) != 0u) x = 0.0f - x;
   return vec3(x, d.y, z);
+}
+// The map: the linear part, then 1 added on each axis it flips (where the
+// direction of (-1, -1, -1) comes out +1), so a flipped u is 1 - u exactly.
+SHARED_FUNCTION vec3 densityCoordinates(vec3 uvw, uint orientation) {
+  return densityDirection(uvw, orientation) + max(densityDirection(vec3(-1.0f), orientation), vec3(0.0f));
 }
 
 // The light volume: one dispatch per slice along the sun's dominant axis.
