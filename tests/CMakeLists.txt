@@ -39,6 +39,8 @@ vkclouds_test(scene_tests SOURCES scene/file_output_test.cpp scene/frustum_test.
   scene/scene_file_test.cpp LIBS engine LABELS cpu)
 target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
 add_dependencies(scene_tests terrain_asset)
+# The clouds' JSON readers and writers (CPU only).
+vkclouds_test(json_tests SOURCES api/cloud_json_round_trip_test.cpp LIBS engine vkclouds::clouds_json LABELS cpu)
 vkclouds_test(tools_tests SOURCES tools/terrain_chunks_test.cpp ${PROJECT_SOURCE_DIR}/tools/terrain_gen/terrain_chunks.cpp LABELS cpu)
 target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
@@ -221,7 +223,7 @@ add_test(NAME cli.sky_time_lapse COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DDIR=${O
 set_tests_properties(cli.sky_time_lapse PROPERTIES LABELS cli)
 
 # The public API (vkclouds::clouds) on a device it is lent: requirements, misuse, the raw path.
-vkclouds_test(api_tests SOURCES api/api_misuse_test.cpp api/api_render_test.cpp api/api_scene_test.cpp api/api_field_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
+vkclouds_test(api_tests SOURCES api/api_edit_test.cpp api/api_misuse_test.cpp api/api_render_test.cpp api/api_scene_test.cpp api/api_field_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
 
 # The example in docs/integration.md is the host sample's clouds_example.cpp, which the sample compiles.
 add_test(NAME docs.integration_example

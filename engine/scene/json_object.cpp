@@ -1,6 +1,8 @@
 #include "engine/scene/json_object.h"
 
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <string>
@@ -185,5 +187,15 @@ nlohmann::json readJsonFile(const std::string& file) {
   if (!in) throw InputError("'" + file + "': cannot open the file");
   return parseChecked(in, "'" + file + "'");
 }
+
+nlohmann::json jsonNumber(float value) {
+  if (!std::isfinite(value)) throw InputError("a value to write is not finite: " + std::to_string(value));
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof(text) - 1, value).ptr;  // shortest round-trip form
+  *end = '\0';
+  return std::strtod(text, nullptr);
+}
+
+nlohmann::json jsonArray(const glm::vec3& value) { return {jsonNumber(value.x), jsonNumber(value.y), jsonNumber(value.z)}; }
 
 }  // namespace engine

@@ -61,4 +61,9 @@ nlohmann::json parseJson(const std::string& text, const std::string& where);
 // The same for a whole file; InputError too when it cannot be opened.
 nlohmann::json readJsonFile(const std::string& file);
 
+// For writers: a float as the shortest decimal that reads back as the same float (0.4f is written 0.4, not
+// 0.4000000059604645), and a vector as an array of three such numbers.
+nlohmann::json jsonNumber(float value);
+nlohmann::json jsonArray(const glm::vec3& value);
+
 }  // namespace engine

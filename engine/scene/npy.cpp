@@ -54,6 +54,12 @@ void writeNpy(const std::filesystem::path& file, const NpyArray& array) {
   writeFileAtomically(file, bytes);
 }
 
+void writeNpyFloats(const std::filesystem::path& file, std::vector<std::size_t> shape, const std::vector<float>& values) {
+  NpyArray array{"<f4", std::move(shape), std::vector<std::byte>(values.size() * sizeof(float))};
+  std::memcpy(array.data.data(), values.data(), array.data.size());
+  writeNpy(file, array);
+}
+
 NpyArray readNpy(const std::filesystem::path& file, std::size_t maxBytes) {
   const std::string name = "'" + file.string() + "'";
   std::ifstream in(file, std::ios::binary);

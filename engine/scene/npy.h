@@ -20,6 +20,8 @@ struct NpyArray {
 
 // Throws InputError naming the file when it cannot be written.
 void writeNpy(const std::filesystem::path& file, const NpyArray& array);
+// float32 values of `shape` (C order); the same errors.
+void writeNpyFloats(const std::filesystem::path& file, std::vector<std::size_t> shape, const std::vector<float>& values);
 // The longest header readNpy takes (numpy writes a few hundred bytes).
 inline constexpr std::size_t kMaxNpyHeader = 16384;
 

@@ -47,6 +47,32 @@ SceneFile parseScene(const nlohmann::json& document, const std::string& name, co
   return scene;
 }
 
+nlohmann::json sceneJson(const SceneFile& scene, const std::filesystem::path& baseDirectory) {
+  const Camera& camera = scene.camera;
+  const Environment& env = scene.environment;
+  nlohmann::json root = {
+      {"camera", {{"position", jsonArray(camera.position)},
+                  {"yaw", jsonNumber(camera.yawDegrees)},
+                  {"pitch", jsonNumber(camera.pitchDegrees)},
+                  {"fov", jsonNumber(camera.fovYDegrees)}}},
+      {"sun", {{"azimuth", jsonNumber(env.sunAzimuthDegrees)},
+               {"elevation", jsonNumber(env.sunElevationDegrees)},
+               {"intensity", jsonNumber(env.sunIntensity)},
+               {"color", jsonArray(env.sunColor)}}},
+      {"sky", {{"zenith", jsonArray(env.skyZenith)},
+               {"horizon", jsonArray(env.skyHorizon)},
+               {"fog_density", jsonNumber(env.fogDensity)},
+               {"fog_height_falloff", jsonNumber(env.fogHeightFalloff)}}}};
+  if (scene.terrain) {
+    const std::filesystem::path terrain = std::filesystem::absolute(*scene.terrain).lexically_normal();
+    const std::filesystem::path relative = terrain.lexically_relative(std::filesystem::absolute(baseDirectory).lexically_normal());
+    const bool below = !relative.empty() && *relative.begin() != "..";
+    root["terrain"] = (below ? relative : terrain).generic_string();
+  }
+  if (scene.terrainDetail) root["terrain_detail"] = jsonNumber(*scene.terrainDetail);
+  return root;
+}
+
 SceneFile loadSceneFile(const std::filesystem::path& file, const std::vector<std::string>& moduleKeys) {
   return parseScene(readJsonFile(file.string()), file.string(), file.parent_path(), moduleKeys);
 }

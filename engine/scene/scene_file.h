@@ -33,4 +33,8 @@ SceneFile loadSceneFile(const std::filesystem::path& file, const std::vector<std
 SceneFile parseScene(const nlohmann::json& document, const std::string& name, const std::filesystem::path& baseDirectory,
                      const std::vector<std::string>& moduleKeys = {});
 
+// The engine's keys of `scene` (not its document), which parseScene reads back to the same values; the
+// terrain is written relative to `baseDirectory` (the saved file's folder) when it lies below it.
+nlohmann::json sceneJson(const SceneFile& scene, const std::filesystem::path& baseDirectory);
+
 }  // namespace engine

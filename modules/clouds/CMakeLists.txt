@@ -92,7 +92,7 @@ if(TARGET engine)  # the samples' layers are configured
   target_link_libraries(clouds_io PUBLIC clouds engine)
   vkclouds_warnings(clouds_io)
 
-  add_library(vkclouds_json STATIC io/cloud_json_api.cpp)
+  add_library(vkclouds_json STATIC io/cloud_json_api.cpp io/cloud_json_writer.cpp)
   add_library(vkclouds::clouds_json ALIAS vkclouds_json)
   target_link_libraries(vkclouds_json PUBLIC vkclouds PRIVATE clouds_io vkclouds_impl)
   vkclouds_warnings(vkclouds_json)

@@ -43,6 +43,24 @@ TEST(SceneFile, SunDirectionFollowsAzimuthAndElevation) {
   EXPECT_NEAR(parse(R"({"sun": {"elevation": 90}})").environment.sunDirection().y, 1.0f, 1e-6f);
 }
 
+TEST(SceneFile, WrittenScenesReadBackToTheSameValues) {
+  const SceneFile scene = parse(R"({
+    "camera": {"position": [1.5, 2, -3], "yaw": 10.25, "pitch": -5, "fov": 45},
+    "sun": {"azimuth": 91, "elevation": 12.5, "intensity": 2, "color": [1, 0.5, 0.25]},
+    "sky": {"zenith": [0.1, 0.2, 0.3], "horizon": [0.6, 0.7, 0.8], "fog_density": 0.001, "fog_height_falloff": 0.002},
+    "terrain": "land/hills.glb", "terrain_detail": 2.5})");
+  const nlohmann::json written = sceneJson(scene, "/scenes");
+  EXPECT_EQ(written["terrain"], "land/hills.glb") << "below the saved file's folder: relative";
+  const SceneFile back = parse(written.dump());
+  EXPECT_EQ(sceneJson(back, "/scenes"), written);
+  EXPECT_EQ(back.camera.position, scene.camera.position);
+  EXPECT_EQ(back.environment.skyHorizon, glm::vec3(0.6f, 0.7f, 0.8f));
+  EXPECT_FLOAT_EQ(back.environment.fogHeightFalloff, 0.002f);
+  EXPECT_EQ(back.terrain, scene.terrain);
+  EXPECT_EQ(sceneJson(scene, "/elsewhere")["terrain"], "/scenes/land/hills.glb") << "outside it: absolute";
+  EXPECT_FALSE(sceneJson(parse("{}"), "/scenes").contains("terrain_detail"));
+}
+
 TEST(SceneFile, Errors) {
   expectError(R"({"camra": {}})", "unknown key 'camra'");
   expectError(R"({"camera": {"fov": 500}})", "scene.json.camera.fov: 500 is out of range");

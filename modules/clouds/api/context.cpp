@@ -86,6 +86,63 @@ Error Context::setPlacement(CloudId id, const Placement& placement) {
   }));
 }
 
+namespace {
+
+// The simulation `cloud` shows; InputError for a static density.
+clouds::CloudSimulation& simulationOf(const clouds::api::CloudEntry& entry, CloudId id) {
+  clouds::CloudSimulation* simulation = entry.instance->simulation();
+  if (!simulation) throw engine::InputError("cloud " + std::to_string(id.value) + " shows a static density: it has no simulation");
+  return *simulation;
+}
+
+// What only a simulation's start uses must stay as it is in a simulation that goes on.
+void checkStartUnchanged(const clouds::CloudDescription& now, const clouds::CloudDescription& asked, uint32_t densityRadius) {
+  const clouds::CaConfig& a = asked.simulation.ca;
+  const clouds::CaConfig& b = now.simulation.ca;
+  const char* changed = nullptr;
+  if (a.size != b.size) changed = "the grid";
+  else if (a.seed != b.seed) changed = "the seed";
+  else if (a.initial.dobashiThresholds != b.initial.dobashiThresholds || a.initial.humidity != b.initial.humidity ||
+           a.initial.activation != b.initial.activation)
+    changed = "the initial state";
+  else if (asked.warmUpSteps != now.warmUpSteps) changed = "warmUpSteps";
+  else if (asked.simulation.densityPrecision != now.simulation.densityPrecision) changed = "floatDensity";
+  else if (asked.densityRadiusGiven && asked.simulation.densityRadius != densityRadius) changed = "densityRadius";
+  if (changed)
+    throw engine::InputError(std::string(changed) + " changed: it shapes how a simulation starts (updateCloud starts it again)");
+}
+
+}  // namespace
+
+Error Context::setSimulation(CloudId id, const Simulation& simulation) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::setSimulation", [&] {
+    clouds::api::CloudEntry& entry = impl_->cloud(id, "setSimulation");
+    clouds::CloudSimulation& current = simulationOf(entry, id);
+    CloudDesc asked = clouds::api::toPublic(entry.instance->description());
+    asked.simulation = simulation;
+    const clouds::CloudDescription next = clouds::api::toModule(asked);  // checks every value
+    checkStartUnchanged(entry.instance->description(), next, current.settings().densityRadius);
+    clouds::SimulationSettings settings = current.settings();
+    settings.ca = next.simulation.ca;
+    settings.stepsPerSecond = next.simulation.stepsPerSecond;
+    settings.dynamics = next.simulation.dynamics;
+    const std::shared_ptr<clouds::CloudSimulation> continued = current.continued(settings);
+    const clouds::CloudSimulation* shown = &current;
+    for (auto& [value, other] : impl_->cloudsById) {
+      if (other.instance->simulation() != shown) continue;
+      impl_->retired.add(impl_->retireStamp(), other.instance->showSimulation(continued));  // frames in flight may use it
+      other.densityAddedAt = impl_->seconds;  // the continued simulation's clock starts now
+    }
+  }));
+}
+
+Error Context::stepSimulation(CloudId id, uint32_t steps) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::stepSimulation", [&] {
+    if (steps < 1 || steps > 10000) throw engine::InputError("steps must be 1 to 10000, got " + std::to_string(steps));
+    simulationOf(impl_->cloud(id, "stepSimulation"), id).runSteps(steps);
+  }));
+}
+
 Error Context::setOptics(CloudId id, const Optics& optics) {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::setOptics", [&] {
     impl_->cloud(id, "setOptics").instance->setScattering(clouds::api::toModule(optics));

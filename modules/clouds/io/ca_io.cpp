@@ -54,10 +54,7 @@ CaState loadState(const std::filesystem::path& file, const GridSize& expected, u
 }
 
 void saveDensity(const std::filesystem::path& file, const GridSize& size, const std::vector<float>& density) {
-  engine::NpyArray array{"<f4", {size.z, size.y, size.x}, {}};
-  array.data.resize(density.size() * 4);
-  std::memcpy(array.data.data(), density.data(), array.data.size());
-  engine::writeNpy(file, array);
+  engine::writeNpyFloats(file, {size.z, size.y, size.x}, density);
 }
 
 std::vector<float> loadDensity(const std::filesystem::path& file, GridSize& size) {

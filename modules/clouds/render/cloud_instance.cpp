@@ -40,7 +40,8 @@ CloudInstance::CloudInstance(engine::GpuContext& context, const CloudPipelines& 
     settings.clockPhase = clockPhase;
     grid_ = settings.ca.size;
     simulation_ = std::make_shared<CloudSimulation>(context, pipelines.simulation, settings, name_);
-    if (settings.dynamics && description.warmUpSteps > 0) simulation_->runSteps(description.warmUpSteps);
+    // A frozen cloud (dynamics off) is warmed up too: it opens formed and stays so.
+    if (description.warmUpSteps > 0) simulation_->runSteps(description.warmUpSteps);
   }
   rebuildLight(quality);  // the first light: nothing to keep
 }
@@ -64,6 +65,12 @@ std::unique_ptr<CloudLight> CloudInstance::setPlacement(const CloudPlacement& pl
   description_.placement = placement;
   placementTime_ = seconds;
   return turned ? rebuildLight(quality) : nullptr;  // the light volume lies along the world's axes
+}
+
+std::shared_ptr<CloudSimulation> CloudInstance::showSimulation(std::shared_ptr<CloudSimulation> next) {
+  description_.simulation = next->settings();
+  std::swap(simulation_, next);
+  return next;
 }
 
 void CloudInstance::setScattering(const Scattering& scattering) {

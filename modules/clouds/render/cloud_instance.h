@@ -94,6 +94,10 @@ class CloudInstance {
   // swaps the grid's x and z makes a new light volume (lit on the next frame): the old one is returned,
   // as rebuildLight does; else null.
   std::unique_ptr<CloudLight> setPlacement(const CloudPlacement& placement, double seconds, const CloudQuality& quality);
+  // The simulation it shows from now on (Context::setSimulation hands every cloud that shows the old one its
+  // continuation, CloudSimulation::continued); returns the old one, which frames in flight may still use.
+  std::shared_ptr<CloudSimulation> showSimulation(std::shared_ptr<CloudSimulation> next);
+  CloudSimulation* simulation() const { return simulation_.get(); }
   // New optics: the next frame lights the cloud again.
   void setScattering(const Scattering& scattering);
   // A light volume of the quality's resolution (halved for a coarse level of

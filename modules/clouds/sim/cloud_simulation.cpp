@@ -208,6 +208,16 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
 }
 
+std::shared_ptr<CloudSimulation> CloudSimulation::continued(const SimulationSettings& settings) {
+  if (settings.ca.size != settings_.ca.size)
+    throw std::invalid_argument(name_ + ": a simulation goes on only on its own grid");
+  CaState state = readState();
+  for (uint8_t& timer : state.timer) timer = static_cast<uint8_t>(std::min<uint32_t>(timer, settings.ca.extinctionDelay));
+  auto next = std::make_shared<CloudSimulation>(context_, kernels_, settings, name_, &state);
+  next->steps_ = steps_;  // the step index seeds each step's random numbers
+  return next;
+}
+
 CaState CloudSimulation::readState() {
   return unpackState(engine::readBufferAs<uint32_t>(context_, state_.buffer(current_)), settings_.ca.size, layout_);
 }

@@ -84,6 +84,11 @@ class CloudSimulation {
   // Smooths the current state into both halves of the pairs (tools, tests).
   DensityFrame addDensityPasses(engine::RenderGraph& graph);
 
+  // A simulation of `settings` (the same grid) that goes on from this one's current state and step count: the
+  // same random numbers follow. Timers longer than a shorter t_ext are cut to it. Reads the state back (the
+  // frames that step this one must have been submitted, to this queue); this one stays valid for them.
+  std::shared_ptr<CloudSimulation> continued(const SimulationSettings& settings);
+
   uint64_t steps() const { return steps_; }
   float blendFactor() const { return blend_; }
   const SimulationSettings& settings() const { return settings_; }

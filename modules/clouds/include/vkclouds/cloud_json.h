@@ -1,6 +1,6 @@
 #pragma once
 // vkclouds: an optional helper (target vkclouds::clouds_json, which brings
-// nlohmann-json) that reads cloud descriptions and quality settings from
+// nlohmann-json) that reads and writes cloud descriptions and quality settings as
 // JSON as vkclouds' scene files write them; the keys are listed in
 // docs/clouds_simulation.md and docs/clouds_rendering.md. The core library
 // needs none of it.
@@ -28,5 +28,11 @@ VKCLOUDS_API Error parseFieldJson(const std::string& json, const std::string& wh
                                   CloudField& field);
 // A "cloud_quality" object: {"preset": "high", "samples_per_voxel": 2, ...}, applied over `quality`.
 VKCLOUDS_API Error parseQualityJson(const std::string& json, const std::string& where, Quality& quality);
+
+// The writers: JSON that the readers above read back to the same value. A static cloud's density is not
+// written into the text: `densityFile` names the .npy the caller saves it to (engine::writeNpy, (Z, Y, X) float32).
+VKCLOUDS_API Error writeCloudJson(const CloudDesc& cloud, const std::string& densityFile, std::string& json);
+// Every knob (no preset name), so that later changes of the presets do not change a saved scene.
+VKCLOUDS_API Error writeQualityJson(const Quality& quality, std::string& json);
 
 }  // namespace vkclouds

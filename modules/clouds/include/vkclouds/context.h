@@ -138,6 +138,14 @@ class VKCLOUDS_API Context {
   Error updateCloud(CloudId id, const CloudDesc& desc);
   // Moves the cloud (it drifts on from the new centre); the simulation goes on.
   Error setPlacement(CloudId id, const Placement& placement);
+  // Changes the simulation's rule, t_ext, probabilities, shape, wind, rate or dynamics (false: paused) and
+  // goes on from its current state, for every cloud that shows it; the light is computed again. The grid,
+  // seed, initial state, warm-up and density settings shape a simulation's start: changing one is an
+  // error that says to use updateCloud. Reads the state back and waits for that (an edit, not a per-frame
+  // call): call it between a frame's submit and the next record().
+  Error setSimulation(CloudId id, const Simulation& simulation);
+  // Runs `steps` (1 to 10000) CA steps of the cloud's simulation now, a paused one too, and waits for them.
+  Error stepSimulation(CloudId id, uint32_t steps);
   // Changes the optics: the light is computed again, the simulation goes on.
   Error setOptics(CloudId id, const Optics& optics);
   // The cloud is destroyed once the framesInFlight record() calls after this one have been made.
