@@ -41,6 +41,9 @@ target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
 add_dependencies(scene_tests terrain_asset)
 # The clouds' JSON readers and writers (CPU only).
 vkclouds_test(json_tests SOURCES api/cloud_json_round_trip_test.cpp LIBS engine vkclouds::clouds_json LABELS cpu)
+# sky_scene's scene files, saved and loaded (CPU only).
+vkclouds_test(samples_tests SOURCES samples/scene_saver_test.cpp LIBS sky_scene_lib LABELS cpu)
+target_include_directories(samples_tests PRIVATE ${PROJECT_SOURCE_DIR})
 vkclouds_test(tools_tests SOURCES tools/terrain_chunks_test.cpp ${PROJECT_SOURCE_DIR}/tools/terrain_gen/terrain_chunks.cpp LABELS cpu)
 target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
@@ -48,7 +51,7 @@ target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_sources(test_support PRIVATE support/golden_image.cpp)
 target_compile_definitions(test_support PUBLIC VKCLOUDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                VKCLOUDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
-vkclouds_test(image_tests SOURCES image/sky_image_test.cpp image/host_engine_test.cpp LIBS test_support sky_scene_lib LABELS image)
+vkclouds_test(image_tests SOURCES image/sky_image_test.cpp image/host_engine_test.cpp image/scene_editor_test.cpp LIBS test_support sky_scene_lib LABELS image)
 add_dependencies(image_tests host_engine)
 add_dependencies(image_tests terrain_asset)
 

@@ -1,5 +1,7 @@
 #include "samples/sky_scene/scene_loader.h"
 
+#include <optional>
+
 #include "engine/scene/json_object.h"
 #include "engine/scene/scene_file.h"
 #include "samples/sky_scene/clouds_adapter.h"
@@ -7,8 +9,38 @@
 
 namespace sky_scene {
 
+namespace {
+
+// clouds[index]: a description of its own, or an instance of an earlier cloud's density.
+void addListedCloud(const engine::JsonObject& entry, const std::string& base, uint32_t index, SceneSettings& settings) {
+  nlohmann::json body = entry.value();
+  std::optional<uint32_t> source;
+  if (entry.has("instance_of")) {
+    if (index == 0) entry.fail("instance_of", "the first cloud has no earlier cloud to show");
+    source = static_cast<uint32_t>(entry.integer("instance_of", 0, 0, static_cast<int>(index) - 1));
+    for (std::string_view key : kDensityKeys)
+      if (entry.has(key)) entry.fail(key, "does not apply to an instance (it shows clouds[" + std::to_string(*source) + "]'s density)");
+    body.erase("instance_of");
+  }
+  vkclouds::CloudDesc cloud;
+  throwOnError(vkclouds::parseCloudJson(body.dump(), entry.where(), base, cloud));
+  uint32_t densityOf = index;
+  if (source) {
+    const vkclouds::CloudDesc& shown = settings.clouds[*source];
+    cloud.simulation = shown.simulation;
+    cloud.isStatic = shown.isStatic;
+    cloud.staticDensity = shown.staticDensity;
+    densityOf = settings.densityOf[*source];  // an instance of an instance shows the same density
+  }
+  settings.densityOf.push_back(densityOf);
+  settings.clouds.push_back(std::move(cloud));
+}
+
+}  // namespace
+
 void applySceneFile(const std::filesystem::path& file, SceneSettings& settings) {
-  const engine::SceneFile scene = engine::loadSceneFile(file, {"clouds", "cloud_field", "cloud_quality"});
+  const engine::SceneFile scene =
+      engine::loadSceneFile(file, {"clouds", "cloud_field", "cloud_quality", "tonemap", "cloud_shadows"});
   settings.camera = scene.camera;
   settings.environment = scene.environment;
   if (scene.terrain) settings.terrain = *scene.terrain;
@@ -19,12 +51,8 @@ void applySceneFile(const std::filesystem::path& file, SceneSettings& settings) 
     settings.clouds.clear();
     settings.densityOf.clear();
   }
-  for (const engine::JsonObject& entry : root.objects("clouds")) {
-    vkclouds::CloudDesc cloud;
-    throwOnError(vkclouds::parseCloudJson(entry.value().dump(), entry.where(), base, cloud));
-    settings.densityOf.push_back(static_cast<uint32_t>(settings.clouds.size()));
-    settings.clouds.push_back(cloud);
-  }
+  for (const engine::JsonObject& entry : root.objects("clouds"))
+    addListedCloud(entry, base, static_cast<uint32_t>(settings.clouds.size()), settings);
   if (root.has("cloud_field")) {  // generated clouds after the listed ones
     const engine::JsonObject entry = root.object("cloud_field");
     vkclouds::CloudField field;
@@ -36,6 +64,12 @@ void applySceneFile(const std::filesystem::path& file, SceneSettings& settings) 
     for (uint32_t source : densityOf) settings.densityOf.push_back(first + source);
     settings.clouds.insert(settings.clouds.end(), generated.begin(), generated.end());
   }
+  if (root.has("tonemap")) {
+    const engine::JsonObject tonemap = root.object("tonemap");
+    tonemap.allowKeys({"exposure"});
+    settings.tonemap.exposure = static_cast<float>(tonemap.number("exposure", settings.tonemap.exposure, 0.001, 1000));
+  }
+  settings.cloudShadows = root.boolean("cloud_shadows", settings.cloudShadows);
   if (root.has("cloud_quality")) {
     const engine::JsonObject quality = root.object("cloud_quality");
     throwOnError(vkclouds::parseQualityJson(quality.value().dump(), quality.where(), settings.quality));

@@ -72,14 +72,8 @@ void printClouds(const SceneSettings& scene) {
   std::cout << "\ncloud quality: " << vkclouds::describe(scene.quality) << "\n";
 }
 
-void writeFloats(const std::filesystem::path& file, std::vector<std::size_t> shape, const std::vector<float>& values) {
-  engine::NpyArray array{"<f4", std::move(shape), std::vector<std::byte>(values.size() * sizeof(float))};
-  std::memcpy(array.data.data(), values.data(), array.data.size());
-  engine::writeNpy(file, array);
-}
-
 void writeRaw(const std::filesystem::path& file, VkExtent2D extent, const std::vector<float>& pixels) {
-  writeFloats(file, {extent.height, extent.width, 4}, pixels);
+  engine::writeNpyFloats(file, {extent.height, extent.width, 4}, pixels);
   std::cout << "wrote " << file.string() << " (linear HDR, float32 " << extent.height << "x" << extent.width << "x4)\n";
 }
 
@@ -143,7 +137,7 @@ int runHeadless(const Options& options) {
     std::vector<float> light;
     uint32_t size[3];
     throwOnError(renderer.clouds().readLightVolume(renderer.cloudIds().front(), light, size));
-    writeFloats(options.dumpLight, {size[2], size[1], size[0]}, light);
+    engine::writeNpyFloats(options.dumpLight, {size[2], size[1], size[0]}, light);
     std::cout << "wrote " << options.dumpLight.string() << " (light volume " << size[0] << "x" << size[1] << "x" << size[2]
               << ")\n";
   }

@@ -155,7 +155,7 @@ ParseResult parseOptions(int argc, char** argv) {
                "otherwise (or with --headless) renders offscreen and writes a PNG."};
   std::filesystem::path sceneFile, gltf;
   std::optional<std::vector<float>> cameraPosition;
-  std::optional<float> yaw, pitch, fov, sunAzimuth, sunElevation;
+  std::optional<float> yaw, pitch, fov, sunAzimuth, sunElevation, exposure;
   app.add_flag("--headless", o.headless, "render offscreen and write --out, even with a display");
   app.add_option("--width", o.width, "output width in pixels")->check(CLI::Range(16u, 8192u));
   app.add_option("--height", o.height, "output height in pixels")->check(CLI::Range(16u, 8192u));
@@ -174,7 +174,7 @@ ParseResult parseOptions(int argc, char** argv) {
   app.add_option("--fov", fov, "vertical field of view in degrees")->check(engine::cli::FiniteRange(1.0f, 170.0f));
   app.add_option("--sun-azimuth", sunAzimuth, "sun azimuth in degrees")->check(engine::cli::FiniteRange(-360.0f, 360.0f));
   app.add_option("--sun-elevation", sunElevation, "sun elevation in degrees")->check(engine::cli::FiniteRange(-90.0f, 90.0f));
-  app.add_option("--exposure", o.scene.tonemap.exposure, "tonemap exposure")->check(engine::cli::FiniteRange(0.001f, 1000.0f));
+  app.add_option("--exposure", exposure, "tonemap exposure")->check(engine::cli::FiniteRange(0.001f, 1000.0f));
   std::optional<float> terrainDetail;
   app.add_option("--terrain-detail", terrainDetail,
                  "terrain level-of-detail scale: above 1 keeps finer levels further away (1: the asset's pixel error)")
@@ -212,6 +212,7 @@ ParseResult parseOptions(int argc, char** argv) {
     if (fov) o.scene.camera.fovYDegrees = *fov;
     if (sunAzimuth) o.scene.environment.sunAzimuthDegrees = *sunAzimuth;
     if (sunElevation) o.scene.environment.sunElevationDegrees = *sunElevation;
+    if (exposure) o.scene.tonemap.exposure = *exposure;
     checkOutputs(o);
   } catch (const engine::InputError& e) {
     std::cerr << "sky_scene: " << e.what() << "\n";

@@ -36,17 +36,27 @@ SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& setti
     vkclouds::CloudId id;
     if (source == i)
       throwOnError(clouds_->addCloud(settings.clouds[i], id));
-    else if (source < i)
+    else if (source < i) {
       throwOnError(clouds_->addInstance(cloudIds_[source], settings.clouds[i].placement, id));
-    else
+      throwOnError(clouds_->setOptics(id, settings.clouds[i].optics));  // an instance may scatter differently
+    } else
       throw std::logic_error("cloud " + std::to_string(i) + " shows a later cloud's simulation");
     cloudIds_.push_back(id);
   }
 }
 
+void SkyRenderer::restartCloud(uint32_t index) {
+  throwOnError(clouds_->updateCloud(cloudIds_.at(index), settings_.clouds[index]));
+  for (uint32_t i = 0; i < settings_.densityOf.size(); ++i) {
+    if (i == index || settings_.densityOf[i] != index) continue;
+    throwOnError(clouds_->removeCloud(cloudIds_[i]));  // an instance keeps the simulation it was made from
+    throwOnError(clouds_->addInstance(cloudIds_[index], settings_.clouds[i].placement, cloudIds_[i]));
+    throwOnError(clouds_->setOptics(cloudIds_[i], settings_.clouds[i].optics));
+  }
+}
 
 bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarget& target, const engine::Camera& camera,
-                            double seconds, FrameCapture* capture) {
+                            double seconds, FrameCapture* capture, const Overlay& overlay) {
   if (!target.acquire()) return false;
   VkCommandBuffer cmd = recorder.begin();  // waits for the previous frame: uniforms are free to rewrite
   engine::shared::FrameUniforms frame =
@@ -81,7 +91,8 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
       hdrReadback_ = engine::Buffer(context_, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "hdr readback");
     engine::addReadbackPass(graph, "hdr readback", hdr, hdrReadback_, hdrReadbackState_);
   }
-  const engine::ImageHandle toned = tonemap_.add(graph, hdr, output, settings_.tonemap);
+  engine::ImageHandle toned = tonemap_.add(graph, hdr, output, settings_.tonemap);
+  if (overlay) toned = overlay(graph, toned);
   target.addOutputPass(graph, toned);
 
   graph.execute({context_, cmd, transients_, &recorder.timer()});

@@ -2,6 +2,7 @@
 // The sky scene's frame: the terrain-and-sky pass, the clouds and the
 // tonemap assembled into a render graph each frame, drawn into any RenderTarget.
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "engine/graph/transient_pool.h"
@@ -36,6 +37,9 @@ struct FrameCapture {
   std::vector<float> hdrPixels;  // RGBA, rows top to bottom
 };
 
+// Drawn over the tonemapped output before it is presented (the window's panel): returns the output it wrote.
+using Overlay = std::function<engine::ImageHandle(engine::RenderGraph& graph, engine::ImageHandle output)>;
+
 class SkyRenderer {
  public:
   // Loads the terrain (printing the loader's warnings to stderr) and adds
@@ -45,12 +49,19 @@ class SkyRenderer {
   // Records, submits and presents/reads back one frame. Returns false when
   // the target had nothing to draw to (minimised window).
   bool drawFrame(engine::FrameRecorder& recorder, engine::RenderTarget& target, const engine::Camera& camera,
-                 double seconds, FrameCapture* capture = nullptr);
+                 double seconds, FrameCapture* capture = nullptr, const Overlay& overlay = {});
 
   uint64_t framesDrawn() const { return frames_; }
+  // The scene it draws: the sun, sky, exposure and cloud shadows are read each frame; the clouds' and the
+  // quality's entries mirror what was handed to clouds() (SceneEditor keeps them in step).
+  SceneSettings& settings() { return settings_; }
+  const SceneSettings& settings() const { return settings_; }
   vkclouds::Context& clouds() { return *clouds_; }
   const vkclouds::Context& clouds() const { return *clouds_; }
   const std::vector<vkclouds::CloudId>& cloudIds() const { return cloudIds_; }
+  // Starts clouds[index]'s simulation again from settings().clouds[index] (vkclouds::Context::updateCloud),
+  // and its instances (settings().densityOf) over the new one at their settings' placements.
+  void restartCloud(uint32_t index);
   // GPU time of the clouds module's own passes over the frames drawn (inside the "clouds" pass).
   const engine::TimingStats& cloudStats() const { return cloudStats_; }
 

@@ -79,10 +79,9 @@ TEST(CloudJsonRoundTrip, ASimulatedCloudReadsBackToTheSameValues) {
 
 TEST(CloudJsonRoundTrip, TheDefaultCloudReadsBackAsTheDefault) {
   const std::string json = written(vkclouds::CloudDesc{});
-  // An empty shape reads back as the default cumulus's ellipsoids, written out from then on.
-  const std::string once = written(read(json));
-  EXPECT_EQ(once, written(read("{}")));
-  EXPECT_EQ(written(read(once)), once);
+  EXPECT_EQ(written(read(json)), json);
+  EXPECT_EQ(written(read("{}")), json);
+  EXPECT_EQ(json.find("\"shape\""), std::string::npos) << "the default cumulus is not spelt out";
   EXPECT_EQ(json.find("\"radius\""), std::string::npos) << "radius 0 means the quality's: not written";
 }
 

@@ -78,7 +78,8 @@ vkclouds::Simulation toPublic(const SimulationSettings& settings, uint32_t warmU
   s.rule = toPublic(ca.rule);
   s.extinctionDelay = ca.extinctionDelay;
   s.seed = ca.seed;
-  for (const Ellipsoid& e : ca.shape) s.shape.push_back({toPublic(glm::dvec3(e.center)), toPublic(glm::dvec3(e.radii))});
+  if (ca.shape != CaConfig::defaultShape())  // the default cumulus stays the empty list it was given as
+    for (const Ellipsoid& e : ca.shape) s.shape.push_back({toPublic(glm::dvec3(e.center)), toPublic(glm::dvec3(e.radii))});
   s.humidity = ca.probabilities.humidity;
   s.activation = ca.probabilities.activation;
   s.extinction = ca.probabilities.extinction;

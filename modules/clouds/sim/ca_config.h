@@ -24,6 +24,8 @@ NeighbourRule parseRule(const std::string& name);
 struct Ellipsoid {
   glm::vec3 center{0.5f};
   glm::vec3 radii{0.4f};
+
+  bool operator==(const Ellipsoid&) const = default;
 };
 
 // Inside the shape the probabilities fall off from each ellipsoid's centre:
