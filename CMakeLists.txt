@@ -29,6 +29,7 @@ if(VKCLOUDS_BUILD_SAMPLES)
   find_package(CLI11 REQUIRED)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)  # Debian builds stb as libstb
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)  # libimgui-dev: Dear ImGui with its backends
 endif()
 
 # The clouds module is a shared library built from the static internals.

@@ -57,6 +57,7 @@ add_library(engine STATIC
   platform/headless_target.cpp
   platform/file_output.cpp
   platform/png.cpp
+  platform/progress_line.cpp
   platform/swapchain.cpp
   platform/window.cpp
   platform/window_target.cpp
@@ -79,6 +80,11 @@ vkclouds_embed_shaders(engine FUNCTION engine::engineShader INCLUDES ${VKCLOUDS_
 target_link_libraries(engine PUBLIC engine_core nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF
                              PRIVATE glfw PkgConfig::STB)
 vkclouds_warnings(engine)
+
+# Dear ImGui in a window: what a window's tool panel draws with. Only windowed programs link it.
+add_library(engine_ui STATIC ui/imgui_layer.cpp)
+target_link_libraries(engine_ui PUBLIC engine PRIVATE PkgConfig::IMGUI glfw)
+vkclouds_warnings(engine_ui)
 
 # The programs' shared command-line checks (header only).
 add_library(engine_cli INTERFACE)

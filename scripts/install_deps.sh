@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev
+  libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev libimgui-dev
   googletest libgtest-dev
   xvfb xauth python3-numpy
   clang-14 libfuzzer-14-dev libclang-rt-14-dev

@@ -63,19 +63,22 @@ add_custom_target(bless-goldens
   COMMENT "Blessing golden images into tests/golden/")
 
 # The window path, on a virtual display (skipped with a message without xvfb-run).
-add_executable(window_tests window/window_test.cpp)
-target_link_libraries(window_tests PRIVATE sky_scene_lib glfw GTest::gtest GTest::gtest_main)
+add_executable(window_tests window/window_test.cpp window/panel_test.cpp)
+target_link_libraries(window_tests PRIVATE sky_scene_window PkgConfig::IMGUI glfw GTest::gtest GTest::gtest_main)
 target_compile_definitions(window_tests PRIVATE VKCLOUDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 vkclouds_warnings(window_tests)
 add_dependencies(window_tests terrain_asset)
 set(XVFB ${CMAKE_CURRENT_SOURCE_DIR}/window/run_under_xvfb.sh)
-add_test(NAME window.target COMMAND ${XVFB} $<TARGET_FILE:window_tests>)
+add_test(NAME window.target COMMAND ${XVFB} $<TARGET_FILE:window_tests> --gtest_filter=WindowTarget.*)
+add_test(NAME window.panel COMMAND ${XVFB} $<TARGET_FILE:window_tests> --gtest_filter=PanelTest.*)
+add_test(NAME window.sky_scene_no_panel COMMAND ${XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "validation: 0 error\\(s\\), 0 warning\\(s\\)"
+         $<TARGET_FILE:sky_scene> --frames 3 --validation --no-panel --width 320 --height 200)
 add_test(NAME window.sky_scene COMMAND ${XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "validation: 0 error\\(s\\), 0 warning\\(s\\)"
          $<TARGET_FILE:sky_scene> --frames 5 --validation --width 320 --height 200)
 add_test(NAME window.cloud_field COMMAND ${XVFB} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "validation: 0 error\\(s\\), 0 warning\\(s\\)"
          $<TARGET_FILE:sky_scene> --frames 3 --validation --width 320 --height 180
          --scene ${PROJECT_SOURCE_DIR}/samples/scenes/cumulus_field.json)
-set_tests_properties(window.target window.sky_scene window.cloud_field PROPERTIES SKIP_RETURN_CODE 77 LABELS window RESOURCE_LOCK xvfb)
+set_tests_properties(window.target window.panel window.sky_scene window.sky_scene_no_panel window.cloud_field PROPERTIES SKIP_RETURN_CODE 77 LABELS window RESOURCE_LOCK xvfb)
 
 # The sample's command line: bad input exits with code 2 and says why.
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)

@@ -1,5 +1,5 @@
 #pragma once
-// The Vulkan commands the engine core and the clouds module call, loaded
+// The Vulkan commands the engine core, its window layers and the clouds module call, loaded
 // once through one vkGetInstanceProcAddr: the Vulkan loader's for a device
 // the engine creates, the host's for a borrowed one, so the module runs on
 // whatever loader, layers or dispatch the host uses and links no loader itself.
@@ -21,15 +21,15 @@ namespace engine {
 // The commands taken from the device.
 #define ENGINE_VK_DEVICE_COMMANDS(X)                                                                            \
   X(AllocateCommandBuffers) X(AllocateDescriptorSets) X(AllocateMemory) X(BeginCommandBuffer) X(BindBufferMemory) \
-  X(BindImageMemory) X(CmdBeginRendering) X(CmdBindDescriptorSets) X(CmdBindPipeline) X(CmdBlitImage)             \
-  X(CmdCopyBuffer) X(CmdCopyBufferToImage) X(CmdCopyImageToBuffer) X(CmdDispatch) X(CmdDraw) X(CmdEndRendering)   \
+  X(BindImageMemory) X(CmdBeginRenderPass) X(CmdBeginRendering) X(CmdBindDescriptorSets) X(CmdBindPipeline) X(CmdBlitImage)             \
+  X(CmdCopyBuffer) X(CmdCopyBufferToImage) X(CmdCopyImageToBuffer) X(CmdDispatch) X(CmdDraw) X(CmdEndRenderPass) X(CmdEndRendering)   \
   X(CmdPipelineBarrier2) X(CmdPushConstants) X(CmdResetQueryPool) X(CmdSetScissor) X(CmdSetViewport)             \
   X(CmdWriteTimestamp2) X(CreateBuffer) X(CreateBufferView) X(CreateCommandPool) X(CreateComputePipelines)        \
-  X(CreateDescriptorPool) X(CreateDescriptorSetLayout) X(CreateFence) X(CreateGraphicsPipelines) X(CreateImage)   \
-  X(CreateImageView) X(CreatePipelineLayout) X(CreateQueryPool) X(CreateSampler) X(CreateShaderModule)            \
+  X(CreateDescriptorPool) X(CreateDescriptorSetLayout) X(CreateFence) X(CreateFramebuffer) X(CreateGraphicsPipelines) X(CreateImage)   \
+  X(CreateImageView) X(CreatePipelineLayout) X(CreateQueryPool) X(CreateRenderPass) X(CreateSampler) X(CreateShaderModule)            \
   X(DestroyBuffer) X(DestroyBufferView) X(DestroyCommandPool) X(DestroyDescriptorPool)                            \
-  X(DestroyDescriptorSetLayout) X(DestroyFence) X(DestroyImage) X(DestroyImageView) X(DestroyPipeline)            \
-  X(DestroyPipelineLayout) X(DestroyQueryPool) X(DestroySampler) X(DestroyShaderModule) X(DeviceWaitIdle)         \
+  X(DestroyDescriptorSetLayout) X(DestroyFence) X(DestroyFramebuffer) X(DestroyImage) X(DestroyImageView) X(DestroyPipeline)            \
+  X(DestroyPipelineLayout) X(DestroyQueryPool) X(DestroyRenderPass) X(DestroySampler) X(DestroyShaderModule) X(DeviceWaitIdle)         \
   X(EndCommandBuffer) X(FreeCommandBuffers) X(FreeMemory) X(GetBufferMemoryRequirements)                         \
   X(GetImageMemoryRequirements) X(GetQueryPoolResults) X(MapMemory) X(QueueSubmit2) X(QueueWaitIdle)              \
   X(ResetDescriptorPool) X(ResetFences) X(UpdateDescriptorSets) X(WaitForFences)

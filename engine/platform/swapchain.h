@@ -25,6 +25,7 @@ class Swapchain {
   VkSwapchainKHR get() const { return swapchain_; }
   VkExtent2D extent() const { return extent_; }
   VkFormat format() const { return format_; }
+  VkImageUsageFlags usage() const { return usage_; }
   VkImage image(uint32_t index) const { return images_[index]; }
   VkImageView view(uint32_t index) const { return views_[index].get(); }
   VkSemaphore renderFinished(uint32_t index) const { return renderFinished_[index].get(); }
@@ -37,6 +38,7 @@ class Swapchain {
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
   VkExtent2D extent_{};
   VkFormat format_ = VK_FORMAT_UNDEFINED;
+  VkImageUsageFlags usage_ = 0;
   std::vector<VkImage> images_;
   std::vector<DeviceHandle<VkImageView>> views_;
   std::vector<DeviceHandle<VkSemaphore>> renderFinished_;

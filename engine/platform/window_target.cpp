@@ -41,7 +41,7 @@ ImageHandle WindowTarget::importOutput(RenderGraph& graph) {
   ImportedImage image;
   image.image = swapchain_->image(imageIndex_);
   image.view = swapchain_->view(imageIndex_);
-  image.desc = ImageDesc::image2D(extent().width, extent().height, format(), VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT);
+  image.desc = ImageDesc::image2D(extent().width, extent().height, format(), swapchain_->usage());
   image.state = &imageState_;
   return graph.importImage("swapchain", image);
 }

@@ -88,6 +88,10 @@ void checkOutputs(const Options& o) {
   if (o.headless) engine::checkOutputPath(o.out, "--out");
   if (!o.outRaw.empty()) engine::checkOutputPath(o.outRaw, "--out-raw");
   if (!o.dumpLight.empty()) engine::checkOutputPath(o.dumpLight, "--dump-light");
+  if (!o.windowCapture.empty()) {
+    engine::checkOutputPath(o.windowCapture, "--window-capture");
+    if (o.frames == 0) throw engine::InputError("--window-capture writes the last frame: give --frames N");
+  }
   if (!o.timeLapse.empty())
     engine::checkOutputPath(std::filesystem::is_directory(o.timeLapse) ? o.timeLapse / "frame_00000.png" : o.timeLapse,
                             "--time-lapse");
@@ -157,6 +161,9 @@ ParseResult parseOptions(int argc, char** argv) {
   std::optional<std::vector<float>> cameraPosition;
   std::optional<float> yaw, pitch, fov, sunAzimuth, sunElevation, exposure;
   app.add_flag("--headless", o.headless, "render offscreen and write --out, even with a display");
+  app.add_flag("!--no-panel", o.panel, "window: no tuning panel");
+  app.add_option("--window-capture", o.windowCapture, "window with --frames: write the last frame, panel included, to this PNG");
+  app.add_option("--save-scene", o.saveScene, "window: the file the panel's \"save scene\" writes (it can be changed there)");
   app.add_option("--width", o.width, "output width in pixels")->check(CLI::Range(16u, 8192u));
   app.add_option("--height", o.height, "output height in pixels")->check(CLI::Range(16u, 8192u));
   app.add_option("--frames", o.frames, "headless: render N frames and write the last; window: quit after N frames")

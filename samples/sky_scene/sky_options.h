@@ -20,6 +20,9 @@ struct Options {
   std::filesystem::path timeLapse;  // --time-lapse: a PNG per frame in this folder
   std::string device;
   bool validation = false;
+  bool panel = true;                                      // window: the tuning panel (--no-panel: none)
+  std::filesystem::path saveScene = "sky_scene_saved.json";  // window: where the panel's "save scene" writes first
+  std::filesystem::path windowCapture;  // window with --frames: the last frame, panel included, as a PNG
   SceneSettings scene;
 };
 

@@ -1,16 +1,46 @@
 #include "samples/sky_scene/sky_renderer.h"
 
+#include <cstring>
 #include <iostream>
+#include <stdexcept>
+#include <utility>
 
 #include <glm/gtc/packing.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "engine/gpu/context.h"
 #include "engine/passes/readback_pass.h"
+#include "engine/platform/progress_line.h"
 #include "engine/scene/gltf_loader.h"
 #include "samples/sky_scene/clouds_adapter.h"
 
 namespace sky_scene {
+namespace {
+
+// A capture's copy of `image`, into `buffer` (made to fit on the first capture or a resize).
+void addCaptureReadback(engine::RenderGraph& graph, engine::ImageHandle image, const std::string& name, engine::Buffer& buffer,
+                        engine::ResourceState& state, engine::GpuContext& context) {
+  const VkDeviceSize bytes = engine::levelZeroBytes(graph.imageDesc(image));
+  if (buffer.size() != bytes) {
+    buffer = engine::Buffer(context, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, name);
+    state = {};
+  }
+  engine::addReadbackPass(graph, name, image, buffer, state);
+}
+
+// An 8-bit output read back, as RGBA (a window's swapchain is often BGRA).
+engine::Rgba8Image rgba8Of(const engine::Buffer& buffer, VkExtent2D extent, VkFormat format) {
+  const bool bgra = format == VK_FORMAT_B8G8R8A8_UNORM || format == VK_FORMAT_B8G8R8A8_SRGB;
+  if (!bgra && format != VK_FORMAT_R8G8B8A8_UNORM && format != VK_FORMAT_R8G8B8A8_SRGB)
+    throw std::runtime_error("a capture of the output reads 8-bit RGBA or BGRA, not format " + std::to_string(format));
+  engine::Rgba8Image image{extent.width, extent.height, std::vector<uint8_t>(std::size_t{extent.width} * extent.height * 4)};
+  std::memcpy(image.pixels.data(), buffer.mapped(), image.pixels.size());
+  if (bgra)
+    for (std::size_t p = 0; p < image.pixels.size(); p += 4) std::swap(image.pixels[p], image.pixels[p + 2]);
+  return image;
+}
+
+}  // namespace
 
 SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& settings, VkFormat outputFormat)
     : context_(context),
@@ -31,12 +61,17 @@ SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& setti
   desc.framesInFlight = 1;  // FrameRecorder::begin waits for the previous frame
   desc.quality = settings.quality;
   throwOnError(vkclouds::Context::create(desc, clouds_));
+  // Warm-ups run as the clouds are added: a long one shows its progress on a terminal.
+  engine::ProgressLine progress("warm-up before the first frame", settings.clouds.size());
+  uint64_t warmUpSteps = 0;
   for (std::size_t i = 0; i < settings.clouds.size(); ++i) {
     const std::size_t source = i < settings.densityOf.size() ? settings.densityOf[i] : i;
     vkclouds::CloudId id;
-    if (source == i)
+    if (source == i) {
       throwOnError(clouds_->addCloud(settings.clouds[i], id));
-    else if (source < i) {
+      if (!settings.clouds[i].isStatic) warmUpSteps += settings.clouds[i].simulation.warmUpSteps;
+      if (warmUpSteps > 0) progress.update(i + 1, "clouds, " + std::to_string(warmUpSteps) + " CA steps");
+    } else if (source < i) {
       throwOnError(clouds_->addInstance(cloudIds_[source], settings.clouds[i].placement, id));
       throwOnError(clouds_->setOptics(id, settings.clouds[i].optics));  // an instance may scatter differently
     } else
@@ -84,15 +119,14 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
   engine::ImageHandle hdr = scene.color;
   if (clouds) hdr = addCloudsPass(graph, *clouds_, hdr, scene.depth, view);
   const bool captureHdr = capture && capture->hdr;
+  const FrameCapture::Ldr ldr = capture ? capture->ldr : FrameCapture::Ldr::None;
   const VkExtent2D extent = target.extent();
-  if (captureHdr) {
-    const VkDeviceSize bytes = engine::levelZeroBytes(graph.imageDesc(hdr));
-    if (hdrReadback_.size() != bytes)
-      hdrReadback_ = engine::Buffer(context_, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::HostReadback}, "hdr readback");
-    engine::addReadbackPass(graph, "hdr readback", hdr, hdrReadback_, hdrReadbackState_);
-  }
+  if (captureHdr) addCaptureReadback(graph, hdr, "hdr readback", hdrReadback_, hdrReadbackState_, context_);
   engine::ImageHandle toned = tonemap_.add(graph, hdr, output, settings_.tonemap);
+  if (ldr == FrameCapture::Ldr::View) addCaptureReadback(graph, toned, "view readback", ldrReadback_, ldrReadbackState_, context_);
   if (overlay) toned = overlay(graph, toned);
+  if (ldr == FrameCapture::Ldr::Output) addCaptureReadback(graph, toned, "output readback", ldrReadback_, ldrReadbackState_, context_);
+  const VkFormat outputFormat = graph.imageDesc(toned).format;
   target.addOutputPass(graph, toned);
 
   graph.execute({context_, cmd, transients_, &recorder.timer()});
@@ -102,12 +136,13 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
   std::vector<engine::ScopeTime> cloudTimes;  // of the last frame the module has timestamps of
   for (const vkclouds::PassTime& pass : clouds_->lastFrameTimes()) cloudTimes.push_back({pass.name, pass.milliseconds});
   cloudStats_.add(cloudTimes);
+  if (captureHdr || ldr != FrameCapture::Ldr::None) recorder.finish();
   if (captureHdr) {
-    recorder.finish();
     const auto* halves = static_cast<const uint16_t*>(hdrReadback_.mapped());
     capture->hdrPixels.resize(std::size_t{extent.width} * extent.height * 4);
     for (std::size_t i = 0; i < capture->hdrPixels.size(); ++i) capture->hdrPixels[i] = glm::unpackHalf1x16(halves[i]);
   }
+  if (ldr != FrameCapture::Ldr::None) capture->ldrImage = rgba8Of(ldrReadback_, extent, outputFormat);
   return true;
 }
 

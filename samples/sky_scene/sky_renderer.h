@@ -11,6 +11,7 @@
 #include "engine/passes/terrain_pass.h"
 #include "engine/passes/tonemap_pass.h"
 #include "engine/platform/frame_recorder.h"
+#include "engine/platform/png.h"
 #include "engine/platform/render_target.h"
 #include "engine/scene/gpu_mesh.h"
 #include "vkclouds/vkclouds.h"
@@ -35,6 +36,9 @@ struct SceneSettings {
 struct FrameCapture {
   bool hdr = false;  // the linear HDR image before tonemapping
   std::vector<float> hdrPixels;  // RGBA, rows top to bottom
+  // The tonemapped view (before the overlay) or the whole output (after it), as RGBA8 whatever the target's format.
+  enum class Ldr { None, View, Output } ldr = Ldr::None;
+  engine::Rgba8Image ldrImage;
 };
 
 // Drawn over the tonemapped output before it is presented (the window's panel): returns the output it wrote.
@@ -77,8 +81,8 @@ class SkyRenderer {
   std::unique_ptr<vkclouds::Context> clouds_;
   std::vector<vkclouds::CloudId> cloudIds_;
   engine::TimingStats cloudStats_;
-  engine::Buffer hdrReadback_;  // created on the first capture
-  engine::ResourceState hdrReadbackState_;
+  engine::Buffer hdrReadback_, ldrReadback_;  // created on the first capture
+  engine::ResourceState hdrReadbackState_, ldrReadbackState_;
   uint64_t frames_ = 0;
 };
 
