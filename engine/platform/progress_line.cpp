@@ -30,6 +30,13 @@ void ProgressLine::update(uint64_t done, const std::string& detail) {
   write(done, detail);
 }
 
+void ProgressLine::clear() {
+  if (!written_) return;
+  out_ << "\r" << std::string(lastLength_, ' ') << "\r" << std::flush;
+  written_ = false;
+  lastLength_ = 0;
+}
+
 void ProgressLine::write(uint64_t done, const std::string& detail) {
   std::ostringstream line;
   line << label_ << ": " << done << "/" << total_;

@@ -24,6 +24,9 @@ class ProgressLine {
 
   // `done` of the total; `detail` follows the count ("cloud 3: 60 steps").
   void update(uint64_t done, const std::string& detail = {});
+  // Erases the line (before other output on the terminal, or when the work's
+  // own report follows); the next update draws it again.
+  void clear();
 
  private:
   void write(uint64_t done, const std::string& detail);

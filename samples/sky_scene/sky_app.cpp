@@ -27,7 +27,7 @@ int runHeadless(const Options& options) {
   printDevice(context);
   printClouds(options.scene);
   engine::HeadlessTarget target(context, {options.width, options.height});
-  SkyRenderer renderer(context, options.scene, target.format());
+  SkyRenderer renderer(context, options.scene, target.format(), SkyRenderer::WarmUpProgress::OnTerminal);
   engine::FrameRecorder recorder(context);
   const uint32_t frames = options.frames ? options.frames : 1;
   if (!options.timeLapse.empty()) std::filesystem::create_directories(options.timeLapse);

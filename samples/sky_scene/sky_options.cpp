@@ -161,7 +161,7 @@ ParseResult parseOptions(int argc, char** argv) {
   std::optional<std::vector<float>> cameraPosition;
   std::optional<float> yaw, pitch, fov, sunAzimuth, sunElevation, exposure;
   app.add_flag("--headless", o.headless, "render offscreen and write --out, even with a display");
-  app.add_flag("!--no-panel", o.panel, "window: no tuning panel");
+  app.add_flag_callback("--no-panel", [&o] { o.panel = false; }, "window: no tuning panel");
   app.add_option("--window-capture", o.windowCapture, "window with --frames: write the last frame, panel included, to this PNG");
   app.add_option("--save-scene", o.saveScene, "window: the file the panel's \"save scene\" writes (it can be changed there)");
   app.add_option("--width", o.width, "output width in pixels")->check(CLI::Range(16u, 8192u));

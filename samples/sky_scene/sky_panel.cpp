@@ -212,7 +212,7 @@ void SkyPanel::drawQuality() {
   changed |= remember("render scale", choice("render scale", q.renderScale, {1.0, 0.5}));
   changed |= remember("max distance", sliderDouble("max distance (m)", q.maxDistance, 1000.0, 200000.0, "%.0f", true));
   changed |= remember("update budget", sliderDouble("update budget (ms)", q.updateBudgetMs, 0.0, 20.0, "%.1f"));
-  changed |= remember("catch-up steps", sliderUnsigned("catch-up steps", q.catchUpSteps, 0, 64));
+  changed |= remember("catch-up steps", sliderUnsigned("catch-up steps", q.catchUpSteps, 1, 64));
   changed |= remember("lod pixels per cell", sliderDouble("lod pixels per cell", q.lodPixelsPerCell, 0.0, 8.0, "%.2f"));
   changed |= remember("lod minimum", sliderDouble("lod minimum", q.lodMinimum, 0.05, 1.0, "%.2f"));
   changed |= remember("shadow map size", choice("shadow map size", q.shadowMapSize, {128u, 256u, 512u, 1024u, 2048u}));

@@ -42,7 +42,8 @@ engine::Rgba8Image rgba8Of(const engine::Buffer& buffer, VkExtent2D extent, VkFo
 
 }  // namespace
 
-SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& settings, VkFormat outputFormat)
+SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& settings, VkFormat outputFormat,
+                         WarmUpProgress progressShown)
     : context_(context),
       settings_(settings),
       uniforms_(context),
@@ -61,16 +62,21 @@ SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& setti
   desc.framesInFlight = 1;  // FrameRecorder::begin waits for the previous frame
   desc.quality = settings.quality;
   throwOnError(vkclouds::Context::create(desc, clouds_));
-  // Warm-ups run as the clouds are added: a long one shows its progress on a terminal.
-  engine::ProgressLine progress("warm-up before the first frame", settings.clouds.size());
-  uint64_t warmUpSteps = 0;
+  // Warm-ups run as the clouds are added: the line names the cloud warming up while it does.
+  engine::ProgressLine progress("warm-up before the first frame", settings.clouds.size(), std::cerr,
+                                progressShown == WarmUpProgress::OnTerminal && engine::stderrIsTerminal());
+  bool warmedUp = false;
   for (std::size_t i = 0; i < settings.clouds.size(); ++i) {
     const std::size_t source = i < settings.densityOf.size() ? settings.densityOf[i] : i;
     vkclouds::CloudId id;
     if (source == i) {
-      throwOnError(clouds_->addCloud(settings.clouds[i], id));
-      if (!settings.clouds[i].isStatic) warmUpSteps += settings.clouds[i].simulation.warmUpSteps;
-      if (warmUpSteps > 0) progress.update(i + 1, "clouds, " + std::to_string(warmUpSteps) + " CA steps");
+      const vkclouds::CloudDesc& cloud = settings.clouds[i];
+      warmedUp |= !cloud.isStatic && cloud.simulation.warmUpSteps > 0;
+      if (!cloud.isStatic && cloud.simulation.warmUpSteps > 0)
+        progress.update(i, "cloud " + std::to_string(i) + ": " + std::to_string(cloud.simulation.warmUpSteps) +
+                               " CA steps at " + std::to_string(cloud.simulation.gridX) + "x" +
+                               std::to_string(cloud.simulation.gridY) + "x" + std::to_string(cloud.simulation.gridZ));
+      throwOnError(clouds_->addCloud(cloud, id));
     } else if (source < i) {
       throwOnError(clouds_->addInstance(cloudIds_[source], settings.clouds[i].placement, id));
       throwOnError(clouds_->setOptics(id, settings.clouds[i].optics));  // an instance may scatter differently
@@ -78,6 +84,7 @@ SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& setti
       throw std::logic_error("cloud " + std::to_string(i) + " shows a later cloud's simulation");
     cloudIds_.push_back(id);
   }
+  if (warmedUp) progress.update(settings.clouds.size());
 }
 
 void SkyRenderer::restartCloud(uint32_t index) {

@@ -46,9 +46,14 @@ using Overlay = std::function<engine::ImageHandle(engine::RenderGraph& graph, en
 
 class SkyRenderer {
  public:
+  // Whether the clouds' warm-up shows a progress line on a terminal (the
+  // sample does; a benchmark or test that has its own output does not).
+  enum class WarmUpProgress { Quiet, OnTerminal };
+
   // Loads the terrain (printing the loader's warnings to stderr) and adds
   // the clouds to a vkclouds context on `context`'s device.
-  SkyRenderer(engine::GpuContext& context, const SceneSettings& settings, VkFormat outputFormat);
+  SkyRenderer(engine::GpuContext& context, const SceneSettings& settings, VkFormat outputFormat,
+              WarmUpProgress progress = WarmUpProgress::Quiet);
 
   // Records, submits and presents/reads back one frame. Returns false when
   // the target had nothing to draw to (minimised window).

@@ -14,7 +14,7 @@ namespace sky_scene {
 SkyWindow::SkyWindow(engine::GpuContext& context, engine::Window& window, const Options& options)
     : window_(window),
       target_(context, window),
-      renderer_(context, options.scene, target_.format()),
+      renderer_(context, options.scene, target_.format(), SkyRenderer::WarmUpProgress::OnTerminal),
       recorder_(context),
       editor_(renderer_),
       panel_(editor_, options.saveScene),

@@ -8,6 +8,7 @@
 #include "engine/core/input_error.h"
 #include "engine/platform/executable_path.h"
 #include "engine/platform/headless_target.h"
+#include "engine/platform/progress_line.h"
 #include "modules/clouds/api/conversion.h"
 #include "samples/sky_scene/scene_loader.h"
 #include "samples/sky_scene/sky_options.h"
@@ -61,9 +62,12 @@ FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, co
   for (const vkclouds::CloudDesc& c : scene.clouds)
     run.grid = std::max({run.grid, c.simulation.gridX, c.simulation.gridY, c.simulation.gridZ});
   std::vector<double> totals, cloudPass;
+  engine::ProgressLine progress(name + ", " + std::to_string(run.clouds) + " clouds: frames",
+                                static_cast<uint64_t>(options.warmup + options.frames));
   for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
     renderer.drawFrame(recorder, target, scene.camera, frame / 60.0);
     recorder.finish();
+    progress.update(frame + 1);
     if (frame < options.warmup) continue;
     double total = 0.0;
     for (const engine::ScopeTime& pass : recorder.lastTimings()) {
@@ -87,6 +91,7 @@ FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, co
     const bool own = i >= scene.densityOf.size() || scene.densityOf[i] == i;
     if (own && !c.isStatic && c.simulation.dynamics) askedPerFrame += c.simulation.stepsPerSecond / 60.0;
   }
+  progress.clear();  // the table's row takes its place
   run.stepRate = askedPerFrame > 0.0 ? run.stepsPerFrame / askedPerFrame : 1.0;
   run.frameMs = median(totals);
   run.minMs = *std::min_element(totals.begin(), totals.end());

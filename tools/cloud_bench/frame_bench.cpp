@@ -5,6 +5,7 @@
 #include "engine/platform/executable_path.h"
 #include "modules/clouds/api/conversion.h"
 #include "engine/platform/headless_target.h"
+#include "engine/platform/progress_line.h"
 #include "samples/sky_scene/sky_options.h"
 #include "samples/sky_scene/sky_renderer.h"
 
@@ -40,9 +41,13 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
   // The machine is shared and noisy: medians, per pass and of the frame totals.
   std::map<std::string, std::vector<double>> samples;
   std::vector<double> totals;
+  const int realTimeFrames = options.warmup + 60;
+  engine::ProgressLine progress(std::to_string(grid) + "^3: frames",
+                                static_cast<uint64_t>(options.warmup + options.frames + realTimeFrames));
   for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
     renderer.drawFrame(recorder, target, scene.camera, 0.1 * frame);
     recorder.finish();
+    progress.update(frame + 1);
     if (frame < options.warmup) continue;
     double total = 0.0;
     for (const engine::ScopeTime& pass : recorder.lastTimings()) {
@@ -67,9 +72,10 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
   sky_scene::SkyRenderer realTime(context, scene, target.format());
   std::vector<double> windows;
   double window = 0.0;
-  for (int frame = 0; frame < options.warmup + 60; ++frame) {
+  for (int frame = 0; frame < realTimeFrames; ++frame) {
     realTime.drawFrame(recorder, target, scene.camera, frame / 60.0);
     recorder.finish();
+    progress.update(options.warmup + options.frames + frame + 1);
     if (frame < options.warmup) continue;
     for (const engine::ScopeTime& pass : recorder.lastTimings()) window += pass.milliseconds / 6.0;
     if ((frame - options.warmup) % 6 == 5) {
@@ -77,6 +83,7 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
       window = 0.0;
     }
   }
+  progress.clear();  // the table follows
   result.realTimeFrameMs = median(windows);
   return result;
 }

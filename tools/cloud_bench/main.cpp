@@ -13,6 +13,7 @@
 #include "engine/gpu/context.h"
 #include "engine/core/input_error.h"
 #include "engine/platform/file_output.h"
+#include "engine/platform/progress_line.h"
 #include "tools/cloud_bench/field_bench.h"
 #include "tools/cloud_bench/frame_bench.h"
 #include "tools/cloud_bench/sim_bench.h"
@@ -208,10 +209,10 @@ int main(int argc, char** argv) {
     std::cout << "cloud: rule " << options.rule << ", t_ext " << options.extinctionDelay << "\n";
     nlohmann::json json = {{"device", context.deviceName()}, {"rule", options.rule}, {"t_ext", options.extinctionDelay},
                            {"simulation", nlohmann::json::array()}};
+    engine::ProgressLine progress("simulation", sizes.size());
     for (uint32_t size : sizes) {
-      std::cout << "measuring " << size << "^3 ..." << std::flush;
+      progress.update(results.size(), "measuring " + std::to_string(size) + "^3");
       results.push_back(bench::benchmarkSimulation(context, size, options));
-      std::cout << " done\n";
       const bench::SimBenchResult& r = results.back();
       json["simulation"].push_back({{"grid", size}, {"cloud_fraction", r.cloudFraction}, {"gpu_step", timingJson(r.gpuStep)}, {"gpu_step_rules_only", timingJson(r.gpuStepRulesOnly)},
                                     {"gpu_density", timingJson(r.gpuDensity)}, {"gpu_density_upload", timingJson(r.gpuUpload)},
@@ -227,6 +228,7 @@ int main(int argc, char** argv) {
                                             {"built_in", timingJson(c->builtIn)}, {"over_built_in", c->comparedOverBuiltIn},
                                             {"same_results", c->agrees}};
     }
+    progress.clear();
     printSimulation(results);
     if (!jsonFile.empty()) {
       engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");

@@ -2,6 +2,7 @@
 // oracle, reports the cloud fraction, and dumps state and density as .npy.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "engine/cli/checks.h"
 #include "engine/core/input_error.h"
 #include "engine/platform/file_output.h"
+#include "engine/platform/progress_line.h"
 #include "modules/clouds/io/cloud_json.h"
 #include "modules/clouds/io/ca_io.h"
 #include "tools/cloudsim/backends.h"
@@ -90,10 +92,19 @@ int run(const Flags& flags) {
       tiles.push_back(cloudsim::sideProjection(ca.size, backend->density(), std::max(1, 192 / int(ca.size.y))));
   };
   snapshot(0);
+  // Steps in chunks of about 1% of the run, so a terminal sees it move; the
+  // automaton's result does not depend on how its steps are grouped.
+  engine::ProgressLine progress("cloudsim", flags.steps);
+  const uint32_t chunk = std::max(1u, flags.steps / 100);
   for (uint32_t stop : stops) {
     if (stop == 0) continue;
-    backend->step(stop - done);
-    done = stop;
+    while (done < stop) {
+      const uint32_t count = std::min(chunk, stop - done);
+      backend->step(count);
+      done += count;
+      progress.update(done);
+    }
+    progress.clear();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "step " << std::setw(6) << done << "  cloud fraction " << std::fixed << std::setprecision(4)
               << backend->state().cloudFraction() << "  (" << std::setprecision(3) << 1000.0 * seconds / done
