@@ -42,7 +42,7 @@ add_dependencies(scene_tests terrain_asset)
 # The clouds' JSON readers and writers (CPU only).
 vkclouds_test(json_tests SOURCES api/cloud_json_round_trip_test.cpp LIBS engine vkclouds::clouds_json LABELS cpu)
 # sky_scene's scene files, saved and loaded (CPU only).
-vkclouds_test(samples_tests SOURCES samples/scene_saver_test.cpp LIBS sky_scene_lib LABELS cpu)
+vkclouds_test(samples_tests SOURCES samples/scene_saver_test.cpp samples/pass_history_test.cpp LIBS sky_scene_lib LABELS cpu)
 target_include_directories(samples_tests PRIVATE ${PROJECT_SOURCE_DIR})
 vkclouds_test(tools_tests SOURCES tools/terrain_chunks_test.cpp ${PROJECT_SOURCE_DIR}/tools/terrain_gen/terrain_chunks.cpp LABELS cpu)
 target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR})

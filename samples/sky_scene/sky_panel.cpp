@@ -44,10 +44,12 @@ bool choice(const char* label, T& value, std::initializer_list<T> values) {
 }
 
 constexpr std::size_t kFrameHistory = 240;
+constexpr std::size_t kPassWindow = 60;  // frames a pass's bar is the mean of: a second at 60 Hz
 
 }  // namespace
 
-SkyPanel::SkyPanel(SceneEditor& editor, std::filesystem::path savePath) : editor_(editor) {
+SkyPanel::SkyPanel(SceneEditor& editor, std::filesystem::path savePath)
+    : editor_(editor), passes_(kPassWindow), cloudPasses_(kPassWindow) {
   const std::string path = savePath.string();
   std::copy_n(path.begin(), std::min(path.size(), savePath_.size() - 1), savePath_.begin());
 }
@@ -78,6 +80,8 @@ void SkyPanel::draw(const PanelFrame& frame) {
     if (frameMs_.size() == kFrameHistory) frameMs_.erase(frameMs_.begin());
     frameMs_.push_back(static_cast<float>(frame.frameSeconds * 1000.0));
   }
+  passes_.add(frame.passes);
+  cloudPasses_.add(frame.cloudPasses);
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(std::min(390.0f, display.x - 16), display.y - 16), ImGuiCond_FirstUseEver);
@@ -96,7 +100,7 @@ void SkyPanel::draw(const PanelFrame& frame) {
   ImGui::SetNextWindowPos(ImVec2(display.x - width - 8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(width, 0.0f), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.7f);
-  if (ImGui::Begin("timings", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) drawTimings(frame);
+  if (ImGui::Begin("timings", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) drawTimings();
   ImGui::End();
 }
 
@@ -209,6 +213,8 @@ void SkyPanel::drawQuality() {
   changed |= remember("light scale", choice("light scale", q.lightScale, {1.0, 0.5, 0.25}));
   changed |= remember("light interval", sliderDouble("light interval (s)", q.lightUpdateInterval, 0.0, 2.0, "%.2f"));
   changed |= remember("density radius", sliderUnsigned("density radius", q.densityRadius, 0, 4));
+  // The module smooths a living simulation with the radius it started with: a new radius shows at its reset.
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("applies to a cloud when it is reset or reseeded");
   changed |= remember("render scale", choice("render scale", q.renderScale, {1.0, 0.5}));
   changed |= remember("max distance", sliderDouble("max distance (m)", q.maxDistance, 1000.0, 200000.0, "%.0f", true));
   changed |= remember("update budget", sliderDouble("update budget (ms)", q.updateBudgetMs, 0.0, 20.0, "%.1f"));
@@ -221,7 +227,7 @@ void SkyPanel::drawQuality() {
   if (changed) apply([&] { editor_.setQuality(q); });
 }
 
-void SkyPanel::drawTimings(const PanelFrame& frame) {
+void SkyPanel::drawTimings() {
   section_ = "timings";
   if (frameMs_.empty()) return;
   const float last = frameMs_.back(), worst = *std::max_element(frameMs_.begin(), frameMs_.end());
@@ -229,20 +235,21 @@ void SkyPanel::drawTimings(const PanelFrame& frame) {
   ImGui::PlotLines("##frame ms", frameMs_.data(), static_cast<int>(frameMs_.size()), 0, nullptr, 0.0f, worst * 1.1f,
                    ImVec2(300.0f, 48.0f));
   remember("frame plot");
-  auto bars = [](const std::vector<engine::ScopeTime>& passes) {
+  auto bars = [](const std::vector<PassMean>& passes) {
     double longest = 1e-6;
-    for (const engine::ScopeTime& pass : passes) longest = std::max(longest, pass.milliseconds);
-    for (const engine::ScopeTime& pass : passes) {
+    for (const PassMean& pass : passes) longest = std::max(longest, pass.meanMs);
+    for (const PassMean& pass : passes) {
       char label[96];
-      std::snprintf(label, sizeof(label), "%s  %.2f ms", pass.name.c_str(), pass.milliseconds);
-      ImGui::ProgressBar(static_cast<float>(pass.milliseconds / longest), ImVec2(300.0f, 0.0f), label);
+      std::snprintf(label, sizeof(label), "%s  %.2f ms", pass.name.c_str(), pass.meanMs);
+      ImGui::ProgressBar(static_cast<float>(pass.meanMs / longest), ImVec2(300.0f, 0.0f), label);
     }
   };
-  ImGui::TextUnformatted("GPU time per pass");
-  bars(frame.passes);
-  if (!frame.cloudPasses.empty()) {
+  ImGui::TextUnformatted("GPU ms per pass, mean of the last second");
+  bars(passes_.means());
+  const std::vector<PassMean> module = cloudPasses_.means();
+  if (!module.empty()) {
     ImGui::TextUnformatted("inside \"clouds\": the module's passes");
-    bars(frame.cloudPasses);
+    bars(module);
   }
 }
 

@@ -13,6 +13,7 @@
 
 #include "engine/gpu/gpu_timer.h"
 #include "engine/scene/camera.h"
+#include "samples/sky_scene/pass_history.h"
 #include "samples/sky_scene/scene_editor.h"
 
 namespace sky_scene {
@@ -52,7 +53,7 @@ class SkyPanel {
   void drawSimulation(double seconds);
   void drawOptics();
   void drawQuality();
-  void drawTimings(const PanelFrame& frame);
+  void drawTimings();
   void drawSave(const PanelFrame& frame);
   // Records the last widget's rectangle under `section/label`; returns `changed` for chaining.
   bool remember(const char* label, bool changed = false);
@@ -70,6 +71,7 @@ class SkyPanel {
   float hour_ = 10.0f, hoursPerSecond_ = 0.5f;
   std::array<char, 512> savePath_{};
   std::vector<float> frameMs_;  // the last frames' wall times, oldest first
+  PassHistory passes_, cloudPasses_;
 };
 
 }  // namespace sky_scene
