@@ -65,6 +65,7 @@ add_library(engine STATIC
   scene/environment.cpp
   scene/gltf_accessors.cpp
   scene/frustum.cpp
+  scene/gltf_file.cpp
   scene/gltf_loader.cpp
   scene/gltf_lod.cpp
   scene/gltf_materials.cpp

@@ -9,6 +9,7 @@
 #include <tiny_gltf.h>
 
 #include "engine/scene/gltf_accessors.h"
+#include "engine/scene/gltf_file.h"
 #include "engine/scene/gltf_lod.h"
 #include "engine/scene/gltf_materials.h"
 #include "engine/core/input_error.h"
@@ -83,8 +84,7 @@ class Loader {
       for (std::size_t n = 0; n < model_.nodes.size(); ++n)
         if (!isChild[n]) roots.push_back(static_cast<int>(n));
     }
-    std::vector<bool> onPath(model_.nodes.size(), false);
-    for (int root : roots) visit(root, glm::mat4(1.0f), onPath);
+    visitTrees(roots);
     if (result_.mesh.primitives.empty()) warn("contains no triangles vkclouds can draw");
     computeLodBounds();
     return std::move(result_);
@@ -94,28 +94,49 @@ class Loader {
   void warn(const std::string& message) { result_.warnings.push_back("glTF '" + file_ + "': " + message); }
   [[noreturn]] void fail(const std::string& message) const { throw InputError("glTF '" + file_ + "': " + message); }
 
-  void visit(int nodeIndex, const glm::mat4& parent, std::vector<bool>& onPath) {
-    if (nodeIndex < 0 || static_cast<std::size_t>(nodeIndex) >= model_.nodes.size())
-      fail("node " + std::to_string(nodeIndex) + " does not exist");
-    if (onPath[nodeIndex]) fail("the node hierarchy has a cycle through node " + std::to_string(nodeIndex));
-    if (standsIn_[nodeIndex]) return;  // a coarser level: drawn through its base node, wherever else it appears
-    onPath[nodeIndex] = true;
-    const tinygltf::Node& node = model_.nodes[nodeIndex];
-    const glm::mat4 world = parent * localTransform(node);
-    const std::optional<NodeLod>& lod = lods_[nodeIndex];
+  // Walks the node trees from `roots` depth first, each node before its children in their order, with a
+  // stack of its own: a chain of 10^5 nodes must not overflow the thread's. glTF's nodes form strict trees, so a
+  // node met twice (a cycle, a second parent or a repeated root) is refused, which also bounds the walk by the
+  // node count where a shared subtree could otherwise be walked exponentially often.
+  void visitTrees(const std::vector<int>& roots) {
+    struct Pending {
+      int node;
+      glm::mat4 parent;
+    };
+    std::vector<Pending> stack;
+    for (auto root = roots.rbegin(); root != roots.rend(); ++root) stack.push_back({*root, glm::mat4(1.0f)});
+    std::vector<bool> visited(model_.nodes.size(), false);
+    while (!stack.empty()) {
+      const Pending next = stack.back();
+      stack.pop_back();
+      const int nodeIndex = next.node;
+      if (nodeIndex < 0 || static_cast<std::size_t>(nodeIndex) >= model_.nodes.size())
+        fail("node " + std::to_string(nodeIndex) + " does not exist");
+      if (standsIn_[nodeIndex]) continue;  // a coarser level: drawn through its base node, wherever else it appears
+      if (visited[nodeIndex])
+        fail("node " + std::to_string(nodeIndex) +
+             " appears twice in the node hierarchy (a cycle, a second parent or a repeated root; glTF's nodes form trees)");
+      visited[nodeIndex] = true;
+      const tinygltf::Node& node = model_.nodes[nodeIndex];
+      const glm::mat4 world = next.parent * localTransform(node);
+      addNodeMeshes(node, next.parent, world, lods_[nodeIndex]);
+      for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) stack.push_back({*child, world});
+    }
+  }
+
+  void addNodeMeshes(const tinygltf::Node& node, const glm::mat4& parent, const glm::mat4& world,
+                     const std::optional<NodeLod>& lod) {
     if (!lod) {
       addNodeMesh(node, world, {});
-    } else {
-      const auto group = static_cast<int32_t>(result_.mesh.lodGroups.size());
-      result_.mesh.lodGroups.push_back({lod->coverage, lod->viewportHeight});
-      addNodeMesh(node, world, {group, 0});
-      for (std::size_t k = 0; k < lod->coarser.size(); ++k) {
-        const tinygltf::Node& standIn = model_.nodes[lod->coarser[k]];
-        addNodeMesh(standIn, parent * localTransform(standIn), {group, static_cast<uint32_t>(k + 1)});
-      }
+      return;
     }
-    for (int child : node.children) visit(child, world, onPath);
-    onPath[nodeIndex] = false;
+    const auto group = static_cast<int32_t>(result_.mesh.lodGroups.size());
+    result_.mesh.lodGroups.push_back({lod->coverage, lod->viewportHeight});
+    addNodeMesh(node, world, {group, 0});
+    for (std::size_t k = 0; k < lod->coarser.size(); ++k) {
+      const tinygltf::Node& standIn = model_.nodes[lod->coarser[k]];
+      addNodeMesh(standIn, parent * localTransform(standIn), {group, static_cast<uint32_t>(k + 1)});
+    }
   }
 
   struct Level {
@@ -249,16 +270,9 @@ class Loader {
 
 GltfLoadResult loadGltf(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::error_code ignored;
-  if (!std::filesystem::is_regular_file(path, ignored)) throw InputError("glTF '" + file + "': no such file");
-  tinygltf::TinyGLTF gltf;
   tinygltf::Model model;
-  std::string errors, warnings;
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const bool ok = extension == ".glb" ? gltf.LoadBinaryFromFile(&model, &errors, &warnings, file)
-                                      : gltf.LoadASCIIFromFile(&model, &errors, &warnings, file);
-  if (!ok) throw InputError("glTF '" + file + "': " + (errors.empty() ? "could not be parsed" : errors));
+  std::string warnings;
+  readGltfModel(path, model, warnings);
   GltfLoadResult result;
   const std::string prefix = "glTF '" + file + "': ";
   try {

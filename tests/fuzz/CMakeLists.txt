@@ -27,7 +27,7 @@ fuzz_target(npy_fuzz npy_fuzz.cpp ${ROOT}/engine/scene/npy.cpp ${ROOT}/engine/sc
             ${ROOT}/engine/platform/file_output.cpp)
 fuzz_target(scene_fuzz scene_fuzz.cpp ${ROOT}/engine/scene/scene_file.cpp ${ROOT}/engine/scene/json_object.cpp
             ${ROOT}/engine/scene/camera.cpp ${ROOT}/engine/scene/environment.cpp)
-fuzz_target(gltf_fuzz gltf_fuzz.cpp ${ROOT}/engine/scene/gltf_loader.cpp ${ROOT}/engine/scene/gltf_accessors.cpp
+fuzz_target(gltf_fuzz gltf_fuzz.cpp ${ROOT}/engine/scene/gltf_loader.cpp ${ROOT}/engine/scene/gltf_file.cpp ${ROOT}/engine/scene/gltf_accessors.cpp
             ${ROOT}/engine/scene/gltf_materials.cpp ${ROOT}/engine/scene/gltf_lod.cpp ${ROOT}/engine/scene/mesh.cpp)
 target_link_libraries(gltf_fuzz PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)
 fuzz_target(cloud_fuzz cloud_fuzz.cpp ${ROOT}/modules/clouds/io/cloud_json.cpp ${ROOT}/modules/clouds/io/ca_io.cpp

@@ -10,6 +10,7 @@
 #include "engine/core/input_error.h"
 #include "engine/scene/level_of_detail.h"
 #include "tests/scene/gltf_builder.h"
+#include "tests/scene/gltf_loader_fixture.h"
 #include "tests/support/expect_throw.h"
 
 namespace engine {
@@ -17,27 +18,6 @@ namespace {
 
 using testing::GltfBuilder;
 namespace fs = std::filesystem;
-
-class GltfLoaderTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("vkclouds_gltf_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path file(const std::string& name) const { return dir_ / name; }
-
-  // Expects loading to throw InputError whose message contains `fragment`.
-  void expectError(const fs::path& path, const std::string& fragment) {
-    const std::string message = testing_support::expectThrowContaining<InputError>([&] { loadGltf(path); }, fragment);
-    EXPECT_NE(message.find(path.filename().string()), std::string::npos) << message;
-  }
-
-  fs::path dir_;
-};
-
-// A triangle in the xz plane, counter-clockwise seen from above.
-const std::vector<float> kTriangle = {0, 0, 0, 0, 0, 1, 1, 0, 0};
 
 TEST_F(GltfLoaderTest, EmbeddedBufferTriangleGetsComputedNormals) {
   GltfBuilder gltf;

@@ -1,0 +1,84 @@
+#include "engine/scene/gltf_file.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "engine/core/input_error.h"
+#include "engine/scene/json_object.h"
+
+namespace engine {
+namespace {
+
+// The JSON chunk of a .glb (12-byte header, then chunks of length, type and data), or empty when the header
+// is not one: tinygltf then says what is wrong with it.
+std::string_view glbJsonChunk(const std::vector<unsigned char>& bytes) {
+  auto word = [&](std::size_t offset) {
+    uint32_t value = 0;
+    std::memcpy(&value, bytes.data() + offset, sizeof(value));
+    return value;  // glb is little-endian, as every machine vkclouds runs on
+  };
+  if (bytes.size() < 20 || std::memcmp(bytes.data(), "glTF", 4) != 0 || word(16) != 0x4E4F534Au /* "JSON" */)
+    return {};
+  const std::size_t length = std::min<std::size_t>(word(12), bytes.size() - 20);
+  return {reinterpret_cast<const char*>(bytes.data()) + 20, length};
+}
+
+}  // namespace
+
+int jsonNestingDepth(std::string_view json, int limit) {
+  int depth = 0, deepest = 0;
+  bool inString = false, escaped = false;
+  for (const char c : json) {
+    if (inString) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > limit) return deepest;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+void readGltfModel(const std::filesystem::path& path, tinygltf::Model& model, std::string& warnings) {
+  const std::string file = path.string();
+  std::error_code ignored;
+  if (!std::filesystem::is_regular_file(path, ignored)) throw InputError("glTF '" + file + "': no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("glTF '" + file + "': cannot be opened");
+  const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw InputError("glTF '" + file + "': could not be read");
+
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool binary = extension == ".glb";
+  const std::string_view json = binary ? glbJsonChunk(bytes) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  // The outermost object is depth 1 here and depth 0 in parseJson's count: the same limit on both.
+  if (jsonNestingDepth(json, kMaxJsonDepth + 1) > kMaxJsonDepth + 1)
+    throw InputError("glTF '" + file + "': JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+
+  tinygltf::TinyGLTF gltf;
+  std::string errors;
+  const std::string baseDir = path.parent_path().string();  // external buffers and images are relative to the file
+  if (bytes.size() > UINT32_MAX) throw InputError("glTF '" + file + "': larger than 4 GiB (glTF's limit)");
+  const auto size = static_cast<unsigned int>(bytes.size());
+  const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &errors, &warnings, bytes.data(), size, baseDir)
+                         : gltf.LoadASCIIFromString(&model, &errors, &warnings, json.data(), size, baseDir);
+  if (!ok) throw InputError("glTF '" + file + "': " + (errors.empty() ? "could not be parsed" : errors));
+}
+
+}  // namespace engine
