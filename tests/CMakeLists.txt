@@ -151,7 +151,7 @@ vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --fram
 vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/cloud_clusters_test.cpp clouds/cloud_occluders_test.cpp clouds/cloud_orientation_test.cpp clouds/cloud_schedule_test.cpp clouds/content_bounds_test.cpp
   clouds/lighting_test.cpp LIBS clouds vkclouds_impl LABELS cpu)
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp
-  clouds/density_support_test.cpp
+  clouds/density_support_test.cpp clouds/simulation_footprint_test.cpp
   LIBS clouds vkclouds_impl test_support sky_scene_lib LABELS gpu)
 vkclouds_test(clouds_render_tests SOURCES clouds/render_gpu_test.cpp clouds/cloud_shadow_test.cpp clouds/inter_cloud_shadow_test.cpp
   support/cloud_harness.cpp
@@ -203,6 +203,13 @@ vkclouds_cli_test(sky_light_scale 2 "--light-scale" ${SKY} --headless --light-sc
 vkclouds_cli_test(sky_render_scale 2 "--render-scale" ${SKY} --headless --render-scale 0.7)
 vkclouds_cli_test(sky_warm_up 2 "--warm-up" ${SKY} --headless --warm-up -3)
 vkclouds_cli_test(sky_terrain_detail 2 "--terrain-detail" ${SKY} --headless --terrain-detail 0)
+# Sizes beyond the device or past the caps: refused up front (in seconds, not after minutes of CPU work), the limit named.
+vkclouds_cli_test(grid_beyond_device 2 "clouds\\[0\\]: .*a 1024x1024x1024 simulation needs 769 MiB for its CA state buffer. the device's storage buffers hold at most [0-9]+ MiB \\(maxStorageBufferRange\\)"
+                  timeout 20 ${SKY} --headless --cloud ${DATA}/cloud_beyond_device.json)
+vkclouds_cli_test(clouds_beyond_device_memory 2 "clouds\\[[0-9]+\\]: .*a 256x256x256 simulation needs at least [0-9]+ MiB of device memory. the device has [0-9]+ MiB left"
+                  timeout 60 ${SKY} --headless --scene ${DATA}/scene_beyond_device.json)
+vkclouds_cli_test(shape_too_many_ellipsoids 2 "cloud_many_ellipsoids.json.shape: has 257 ellipsoids, at most 256"
+                  timeout 20 ${SKY} --headless --cloud ${DATA}/cloud_many_ellipsoids.json)
 vkclouds_cli_test(cloud_bad_warm_up 2 "warm_up_steps: -5 is out of range" ${SKY} --headless --cloud ${DATA}/cloud_bad_warm_up.json)
 vkclouds_cli_test(sky_bad_density 2 "not a .npy file" ${SKY} --headless --density ${DATA}/invalid.json)
 vkclouds_cli_test(sky_bad_cloud 2 "clouds\\[0\\].albedo: 1.5 is out of range" ${SKY} --headless --scene ${DATA}/scene_bad_cloud.json)

@@ -1,5 +1,6 @@
 #include "engine/gpu/memory.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -100,6 +101,14 @@ VkDeviceSize MemoryAllocator::usedBytes() const {
   VkDeviceSize total = 0;
   for (VkDeviceSize bytes : used_) total += bytes;
   return total;
+}
+
+VkDeviceSize MemoryAllocator::deviceLocalBytesLeft() const {
+  VkDeviceSize left = 0;
+  for (uint32_t heap = 0; heap < properties_.memoryHeapCount; ++heap)
+    if (properties_.memoryHeaps[heap].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+      left = std::max(left, heapSize(heap) - std::min(heapSize(heap), used_[heap]));
+  return left;
 }
 
 }  // namespace engine

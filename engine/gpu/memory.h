@@ -45,6 +45,9 @@ class MemoryAllocator {
   VkDeviceSize heapSize(uint32_t heap) const { return properties_.memoryHeaps[heap].size; }
   // What this allocator holds now, over every heap.
   VkDeviceSize usedBytes() const;
+  // The most that one device-local heap has left (what this allocator has not
+  // taken of it): for checks of a whole object before its first allocation.
+  VkDeviceSize deviceLocalBytesLeft() const;
   uint32_t allocationCount() const { return allocations_; }
 
  private:

@@ -33,6 +33,7 @@ add_library(clouds STATIC
   sim/ca_state_buffers.cpp
   sim/ca_state.cpp
   sim/cloud_simulation.cpp
+  sim/simulation_footprint.cpp
   sim/content_bounds.cpp
   sim/density.cpp
   sim/density_gpu.cpp

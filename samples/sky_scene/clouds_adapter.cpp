@@ -35,10 +35,11 @@ vkclouds::TargetImage targetOf(const engine::PassResources& r, engine::ImageHand
 
 }  // namespace
 
-void throwOnError(const vkclouds::Error& error) {
+void throwOnError(const vkclouds::Error& error, const std::string& where) {
   if (!error) return;
-  if (error.code == vkclouds::ErrorCode::InvalidArgument) throw engine::InputError(error.message());
-  throw std::runtime_error(error.message());
+  const std::string message = where.empty() ? error.message() : where + ": " + error.message();
+  if (error.code == vkclouds::ErrorCode::InvalidArgument) throw engine::InputError(message);
+  throw std::runtime_error(message);
 }
 
 vkclouds::HostDevice hostDeviceOf(const engine::GpuContext& context) {

@@ -3,6 +3,8 @@
 // lends the module, the camera and environment as a vkclouds::View, and one
 // render-graph pass that records the module (the graph declares its write of
 // the HDR image and its read of the depth).
+#include <string>
+
 #include "engine/gpu/context.h"
 #include "engine/graph/render_graph.h"
 #include "engine/scene/camera.h"
@@ -12,7 +14,7 @@
 namespace sky_scene {
 
 // Invalid arguments become engine::InputError (the samples exit with 2), anything else std::runtime_error.
-void throwOnError(const vkclouds::Error& error);
+void throwOnError(const vkclouds::Error& error, const std::string& where = {});
 
 vkclouds::HostDevice hostDeviceOf(const engine::GpuContext& context);
 

@@ -76,9 +76,9 @@ SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& setti
         progress.update(i, "cloud " + std::to_string(i) + ": " + std::to_string(cloud.simulation.warmUpSteps) +
                                " CA steps at " + std::to_string(cloud.simulation.gridX) + "x" +
                                std::to_string(cloud.simulation.gridY) + "x" + std::to_string(cloud.simulation.gridZ));
-      throwOnError(clouds_->addCloud(cloud, id));
+      throwOnError(clouds_->addCloud(cloud, id), "clouds[" + std::to_string(i) + "]");
     } else if (source < i) {
-      throwOnError(clouds_->addInstance(cloudIds_[source], settings.clouds[i].placement, id));
+      throwOnError(clouds_->addInstance(cloudIds_[source], settings.clouds[i].placement, id), "clouds[" + std::to_string(i) + "]");
       throwOnError(clouds_->setOptics(id, settings.clouds[i].optics));  // an instance may scatter differently
     } else
       throw std::logic_error("cloud " + std::to_string(i) + " shows a later cloud's simulation");

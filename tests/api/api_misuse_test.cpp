@@ -148,6 +148,12 @@ TEST_F(ApiTest, BadDescriptionsNameTheField) {
   cloud.placement.quarterTurns = 4;
   expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "quarterTurns must be 0 to 3");
   cloud = smallCloud();
+  cloud.simulation.shape.assign(257, vkclouds::Ellipsoid{});
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "the shape has 257 ellipsoids, at most 256");
+  cloud = smallCloud();
+  cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = 1024;
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "(maxStorageBufferRange)");
+  cloud = smallCloud();
   cloud.isStatic = true;
   cloud.staticDensity = {4, 4, 4, std::vector<float>(63, 0.5f)};
   expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "63 values");

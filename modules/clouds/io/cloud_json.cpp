@@ -43,6 +43,8 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
       ca.shape.push_back({e.vec3("center", glm::vec3(0.5f), -10.0f, 10.0f), e.vec3("radii", glm::vec3(0.4f), 1e-3f, 10.0f)});
     }
     if (ca.shape.empty()) object.fail("shape", "needs at least one ellipsoid");
+    if (ca.shape.size() > kMaxShapeEllipsoids)
+      object.fail("shape", "has " + std::to_string(ca.shape.size()) + " ellipsoids, at most " + std::to_string(kMaxShapeEllipsoids));
   }
   if (object.has("probabilities")) {
     const engine::JsonObject p = object.object("probabilities");

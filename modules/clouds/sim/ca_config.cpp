@@ -53,6 +53,8 @@ void CaConfig::validate() const {
   if (extinctionDelay > (1u << shared::kMaxTimerBits) - 1)
     fail("t_ext = " + std::to_string(extinctionDelay) + " exceeds " + std::to_string((1u << shared::kMaxTimerBits) - 1));
   if (shape.empty()) fail("the shape has no ellipsoid");
+  if (shape.size() > kMaxShapeEllipsoids)
+    fail("the shape has " + std::to_string(shape.size()) + " ellipsoids, at most " + std::to_string(kMaxShapeEllipsoids));
   for (std::size_t i = 0; i < shape.size(); ++i)
     for (int a = 0; a < 3; ++a)
       if (!(shape[i].radii[a] > 0.0f) || !std::isfinite(shape[i].center[a]))

@@ -1,6 +1,7 @@
 #pragma once
 // Everything that defines one cloud's cellular automaton (Fan et al. 2014,
 // section 2, after Nagel 1992 and Dobashi et al. 2000). See docs/clouds_simulation.md.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -61,6 +62,10 @@ struct Wind {
   // Per layer, 16.16 fixed-point cells per step (<= 1).
   std::vector<uint32_t> ratesFixed(uint32_t layerCount) const;
 };
+
+// A shape is evaluated at every voxel for each of its ellipsoids: 256 draw any cloud an artist means and keep a
+// 256^3 start to seconds (10^5 ellipsoids took minutes).
+inline constexpr std::size_t kMaxShapeEllipsoids = 256;
 
 struct CaConfig {
   GridSize size;

@@ -11,6 +11,7 @@
 #include "engine/gpu/transfer.h"
 #include "engine/graph/run_now.h"
 #include "modules/clouds/sim/bit_packing.h"
+#include "modules/clouds/sim/simulation_footprint.h"
 
 namespace clouds {
 namespace {
@@ -18,8 +19,10 @@ namespace {
 constexpr VkBufferUsageFlags kStorageUpload =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 
-const SimulationSettings& validated(const SimulationSettings& settings) {
+// Checked first: the field and start state below take seconds at large grids, and the device may not hold them.
+const SimulationSettings& validated(const engine::GpuContext& context, const SimulationSettings& settings) {
   settings.ca.validate();
+  checkDeviceHolds(context, settings);
   return settings;
 }
 
@@ -29,7 +32,7 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
                                  const SimulationSettings& settings, std::string name, const CaState* initial)
     : context_(context),
       kernels_(kernels),
-      settings_(validated(settings)),
+      settings_(validated(context, settings)),
       name_(std::move(name)),
       field_(ProbabilityField::build(settings.ca)),
       layout_(BitLayout::of(settings.ca.size, settings.ca.extinctionDelay)),
