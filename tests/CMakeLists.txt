@@ -134,6 +134,11 @@ vkclouds_cli_test(headless_png 0 "validation: 0 error" ${SKY} --headless --valid
 add_test(NAME cli.no_vulkan_driver COMMAND ${CMAKE_COMMAND} -E env VK_DRIVER_FILES=/nonexistent/icd.json
          VK_ICD_FILENAMES=/nonexistent/icd.json ${EXPECT} 1 "no Vulkan (driver|device) found" ${SKY} --headless)
 set_tests_properties(cli.no_vulkan_driver PROPERTIES LABELS cli)
+# A driver manifest that is not JSON: the loader answers VK_ERROR_OUT_OF_HOST_MEMORY, the message says what it means.
+add_test(NAME cli.broken_vulkan_driver COMMAND ${CMAKE_COMMAND} -E env VK_DRIVER_FILES=${DATA}/invalid.json
+         VK_ICD_FILENAMES=${DATA}/invalid.json ${EXPECT} 1 "a driver or layer manifest is probably broken, VK_DRIVER_FILES=.*invalid.json"
+         ${SKY} --headless)
+set_tests_properties(cli.broken_vulkan_driver PROPERTIES LABELS cli)
 
 # cloud_bench: a variant of the step timed against the built-in one (here the built-in one itself).
 set(BENCH $<TARGET_FILE:cloud_bench>)
@@ -174,6 +179,10 @@ vkclouds_cli_test(cloudsim_cloud_key 2 "unknown key 'colour'" ${CLOUDSIM} --clou
 vkclouds_cli_test(cloudsim_cloud_value 2 "t_ext" ${CLOUDSIM} --cloud ${DATA}/cloud_bad_value.json)
 vkclouds_cli_test(cloudsim_warm_up_is_for_scenes 0 "warm_up_steps \\(30\\) is for scenes" ${CLOUDSIM}
                   --cloud ${DATA}/cloud_warm_up.json --steps 4 --report-every 4)
+vkclouds_cli_test(cloudsim_frozen_cloud 0 "\"dynamics\": false freezes the cloud in scenes. cloudsim steps it all the same"
+                  ${CLOUDSIM} --cloud ${DATA}/cloud_frozen.json --steps 2)
+vkclouds_cli_test(cloudsim_static_density 2 "cloud_static.json: density_file is a static density. cloudsim steps a simulation"
+                  ${CLOUDSIM} --cloud ${DATA}/cloud_static.json --steps 2)
 vkclouds_cli_test(cloudsim_snapshot_range 2 "beyond --steps" ${CLOUDSIM} --steps 5 --snapshots 9 --snapshot-png ${OUT}/x.png)
 # The same run on both backends dumps identical files; NumPy reads them.
 set(CLOUD_ARGS --size 40,24,30 --seed 7 --cloud ${DATA}/cloud_small.json)

@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <functional>
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <string>
@@ -47,6 +48,11 @@ struct BorrowedDevice {
 
 // Validation is on when VKCLOUDS_VALIDATION=1, or by default in debug builds.
 bool validationRequestedByEnvironment();
+
+class GpuContext;
+// For programs at their end: prints "validation: N error(s), M warning(s)" when validation is on and returns
+// the exit code that calls for (1 when the layers said anything, else 0), so a run with --validation fails on it.
+int reportValidation(GpuContext& context, std::ostream& out);
 
 class GpuContext {
  public:

@@ -4,6 +4,7 @@
 // links none of this, and so no loader.
 #include <cstdlib>
 #include <cstring>
+#include <ostream>
 
 #include "engine/gpu/context.h"
 
@@ -22,6 +23,13 @@ struct OwnedObjects {
 };
 
 }  // namespace
+
+int reportValidation(GpuContext& context, std::ostream& out) {
+  if (!context.validationEnabled()) return 0;
+  const ValidationLog& log = context.validationLog();
+  out << "validation: " << log.errorCount() << " error(s), " << log.warningCount() << " warning(s)\n";
+  return log.messageCount() == 0 ? 0 : 1;
+}
 
 bool validationRequestedByEnvironment() {
   if (const char* env = std::getenv("VKCLOUDS_VALIDATION")) return std::strcmp(env, "0") != 0;

@@ -1,8 +1,10 @@
 #include "engine/gpu/instance.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "engine/gpu/vk_check.h"
 
@@ -11,20 +13,34 @@ namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
+// The loader's first calls fail for a broken driver or layer manifest too, with results that would mislead
+// (VK_ERROR_OUT_OF_HOST_MEMORY for a manifest that is not JSON): say where to look instead.
+void checkLoaderCall(VkResult result, const char* call) {
+  if (result == VK_SUCCESS || result == VK_INCOMPLETE) return;
+  std::string message = std::string("the Vulkan loader failed in ") + call + " (" + vkResultName(result) +
+                        "): a driver or layer manifest is probably broken";
+  for (const char* variable : {"VK_DRIVER_FILES", "VK_ICD_FILENAMES", "VK_LAYER_PATH"})
+    if (const char* value = std::getenv(variable); value && *value) message += std::string(", ") + variable + "=" + value;
+  throw std::runtime_error(message + " (the system's are in /usr/share/vulkan/icd.d and explicit_layer.d)");
+}
+
 bool hasLayer(const char* name) {
   uint32_t count = 0;
-  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+  checkLoaderCall(vkEnumerateInstanceLayerProperties(&count, nullptr), "vkEnumerateInstanceLayerProperties");
   std::vector<VkLayerProperties> layers(count);
-  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+  checkLoaderCall(vkEnumerateInstanceLayerProperties(&count, layers.data()), "vkEnumerateInstanceLayerProperties");
+  layers.resize(count);
   return std::any_of(layers.begin(), layers.end(),
                      [&](const VkLayerProperties& layer) { return std::strcmp(layer.layerName, name) == 0; });
 }
 
 bool hasExtension(const char* name) {
   uint32_t count = 0;
-  VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr));
+  checkLoaderCall(vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr), "vkEnumerateInstanceExtensionProperties");
   std::vector<VkExtensionProperties> extensions(count);
-  VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data()));
+  checkLoaderCall(vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data()),
+                  "vkEnumerateInstanceExtensionProperties");
+  extensions.resize(count);
   return std::any_of(extensions.begin(), extensions.end(),
                      [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
 }

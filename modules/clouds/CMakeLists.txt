@@ -91,6 +91,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vkcloudsConfig.cmake ${CMAKE_CURRENT_B
 if(TARGET engine)  # the samples' layers are configured
   add_library(clouds_io STATIC io/ca_io.cpp io/cloud_json.cpp)
   target_link_libraries(clouds_io PUBLIC clouds engine)
+  # The public key list (vkclouds::kSimulationKeys) the reader holds descriptions to.
+  target_include_directories(clouds_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   vkclouds_warnings(clouds_io)
 
   add_library(vkclouds_json STATIC io/cloud_json_api.cpp io/cloud_json_writer.cpp)

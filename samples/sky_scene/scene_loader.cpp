@@ -1,5 +1,6 @@
 #include "samples/sky_scene/scene_loader.h"
 
+#include <algorithm>
 #include <optional>
 
 #include "engine/scene/json_object.h"
@@ -18,8 +19,8 @@ void addListedCloud(const engine::JsonObject& entry, const std::string& base, ui
   if (entry.has("instance_of")) {
     if (index == 0) entry.fail("instance_of", "the first cloud has no earlier cloud to show");
     source = static_cast<uint32_t>(entry.integer("instance_of", 0, 0, static_cast<int>(index) - 1));
-    for (std::string_view key : kDensityKeys)
-      if (entry.has(key)) entry.fail(key, "does not apply to an instance (it shows clouds[" + std::to_string(*source) + "]'s density)");
+    for (const auto& [key, value] : entry.value().items())
+      if (isDensityKey(key)) entry.fail(key, "does not apply to an instance (it shows clouds[" + std::to_string(*source) + "]'s density)");
     body.erase("instance_of");
   }
   vkclouds::CloudDesc cloud;
@@ -37,6 +38,11 @@ void addListedCloud(const engine::JsonObject& entry, const std::string& base, ui
 }
 
 }  // namespace
+
+bool isDensityKey(std::string_view key) {
+  return key == "density_file" ||
+         std::find(vkclouds::kSimulationKeys.begin(), vkclouds::kSimulationKeys.end(), key) != vkclouds::kSimulationKeys.end();
+}
 
 void applySceneFile(const std::filesystem::path& file, SceneSettings& settings) {
   const engine::SceneFile scene =

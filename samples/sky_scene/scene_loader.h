@@ -7,7 +7,6 @@
 // A listed cloud with "instance_of": N shows cloud N's simulation (or static
 // density) at its own place with its own optics (vkclouds::Context::addInstance);
 // it takes no simulation keys.
-#include <array>
 #include <filesystem>
 #include <string_view>
 
@@ -17,9 +16,8 @@ namespace sky_scene {
 
 void applySceneFile(const std::filesystem::path& file, SceneSettings& scene);
 
-// The keys of a cloud description that describe its density, not where it is or how it scatters.
-inline constexpr std::array<std::string_view, 13> kDensityKeys = {
-    "grid", "rule", "t_ext", "seed", "steps_per_second", "warm_up_steps", "dynamics", "shape", "probabilities", "init",
-    "wind", "density", "density_file"};
+// Whether a cloud description's key describes its density (its simulation, or a static density file), not
+// where it is or how it scatters: an instance takes none.
+bool isDensityKey(std::string_view key);
 
 }  // namespace sky_scene

@@ -28,7 +28,8 @@ nlohmann::json cloudJson(const SceneSettings& scene, uint32_t index, const std::
   throwOnError(vkclouds::writeCloudJson(written, densityFile, text));
   nlohmann::json entry = nlohmann::json::parse(text);
   if (shows != index) {
-    for (std::string_view key : kDensityKeys) entry.erase(std::string(key));
+    for (auto key = entry.begin(); key != entry.end();)
+      key = isDensityKey(key.key()) ? entry.erase(key) : std::next(key);
     entry["instance_of"] = shows;
   }
   return entry;

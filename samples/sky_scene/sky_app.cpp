@@ -58,8 +58,7 @@ int runHeadless(const Options& options) {
   }
   std::cout << "wrote " << options.out.string() << " (" << options.width << "x" << options.height << ", frame " << frames
             << ")\n";
-  printSummary(context, recorder, renderer);
-  return context.validationLog().messageCount() == 0 ? 0 : 1;
+  return printSummary(context, recorder, renderer);
 }
 
 }  // namespace sky_scene

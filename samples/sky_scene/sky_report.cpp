@@ -78,15 +78,13 @@ void writeRaw(const std::filesystem::path& file, VkExtent2D extent, const std::v
   std::cout << "wrote " << file.string() << " (linear HDR, float32 " << extent.height << "x" << extent.width << "x4)\n";
 }
 
-void printSummary(engine::GpuContext& context, const engine::FrameRecorder& recorder, const SkyRenderer& renderer) {
+int printSummary(engine::GpuContext& context, const engine::FrameRecorder& recorder, const SkyRenderer& renderer) {
   std::cout << "GPU time per pass over " << recorder.framesSubmitted() << " frame(s):\n" << recorder.stats().table();
   const std::string cloudTable = renderer.cloudStats().table();
   if (cloudTable.find('\n') + 1 < cloudTable.size())  // more than the header
     std::cout << "of which the clouds module's passes (the frames before the last):\n" << cloudTable;
   printCloudWork(renderer);
-  if (context.validationEnabled())
-    std::cout << "validation: " << context.validationLog().errorCount() << " error(s), "
-              << context.validationLog().warningCount() << " warning(s)\n";
+  return engine::reportValidation(context, std::cout);
 }
 
 }  // namespace sky_scene

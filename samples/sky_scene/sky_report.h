@@ -17,6 +17,7 @@ void printDevice(const engine::GpuContext& context);
 void printClouds(const SceneSettings& scene);
 // Linear HDR RGBA pixels as a float32 (height, width, 4) .npy.
 void writeRaw(const std::filesystem::path& file, VkExtent2D extent, const std::vector<float>& pixels);
-void printSummary(engine::GpuContext& context, const engine::FrameRecorder& recorder, const SkyRenderer& renderer);
+// The pass timings, the clouds' work and the validation count; returns the exit code (engine::reportValidation).
+int printSummary(engine::GpuContext& context, const engine::FrameRecorder& recorder, const SkyRenderer& renderer);
 
 }  // namespace sky_scene

@@ -94,8 +94,7 @@ int runWindowed(const Options& options) {
     last = now;
   }
   sky.recorder().finish();
-  printSummary(context, sky.recorder(), sky.renderer());
-  return context.validationLog().messageCount() == 0 ? 0 : 1;
+  return printSummary(context, sky.recorder(), sky.renderer());
 }
 
 }  // namespace sky_scene

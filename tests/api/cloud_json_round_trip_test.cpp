@@ -100,6 +100,16 @@ TEST(CloudJsonRoundTrip, AStaticCloudNamesItsDensityFile) {
   EXPECT_EQ(back.staticDensity.gridX, 3u);
   EXPECT_EQ(back.staticDensity.values, cloud.staticDensity.values);
   EXPECT_EQ(written(back, "static.npy"), json);
+  for (const std::string_view key : vkclouds::kSimulationKeys)
+    EXPECT_EQ(json.find("\"" + std::string(key) + "\""), std::string::npos) << key << ": a static cloud has no simulation";
+}
+
+TEST(CloudJsonRoundTrip, ASimulationKeyBesideADensityFileIsRefusedNotIgnored) {
+  vkclouds::CloudDesc cloud;
+  for (const char* json : {R"({"density_file": "d.npy", "rule": "dobashi"})", R"({"dynamics": false, "density_file": "d.npy"})"}) {
+    const vkclouds::Error error = vkclouds::parseCloudJson(json, "static.json", ".", cloud);
+    EXPECT_NE(error.message().find("has no effect with density_file"), std::string::npos) << error.message();
+  }
 }
 
 TEST(QualityJsonRoundTrip, EveryKnobReadsBack) {

@@ -19,7 +19,7 @@ add_link_options(-fsanitize=fuzzer,address,undefined)
 
 function(fuzz_target name)
   add_executable(${name} ${ARGN})
-  target_include_directories(${name} PRIVATE ${ROOT})
+  target_include_directories(${name} PRIVATE ${ROOT} ${ROOT}/modules/clouds/include)
   target_link_libraries(${name} PRIVATE glm::glm nlohmann_json::nlohmann_json)
 endfunction()
 

@@ -1,6 +1,8 @@
 // Device creation and teardown, leaks, limits and VK_CHECK (lavapipe, validation on).
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/pipeline.h"
@@ -21,13 +23,23 @@ std::string joined(const ValidationLog& log) {
   return text;
 }
 
-TEST(GpuContextLifetime, CreateUseAndDestroyWithoutLeaks) {
+// A log that keeps its messages quiet (some of these tests expect messages), and a validated context's options
+// that write to it.
+std::shared_ptr<ValidationLog> quietLog() {
   auto log = std::make_shared<ValidationLog>();
   log->setEcho(false);
+  return log;
+}
+GpuContextOptions loggingTo(const std::shared_ptr<ValidationLog>& log) {
+  GpuContextOptions options = validatedContextOptions();
+  options.validationLog = log;
+  return options;
+}
+
+TEST(GpuContextLifetime, CreateUseAndDestroyWithoutLeaks) {
+  const auto log = quietLog();
   {
-    GpuContextOptions options = validatedContextOptions();
-    options.validationLog = log;
-    GpuContext context(options);
+    GpuContext context(loggingTo(log));
     EXPECT_TRUE(context.validationEnabled());
     EXPECT_FALSE(context.deviceName().empty());
     Buffer buffer(context, {4096, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "leak test buffer");
@@ -40,12 +52,9 @@ TEST(GpuContextLifetime, CreateUseAndDestroyWithoutLeaks) {
 
 TEST(GpuContextLifetime, ALeakedObjectIsReportedAtTeardown) {
   // The control for the test above: a leak must not go unnoticed.
-  auto log = std::make_shared<ValidationLog>();
-  log->setEcho(false);
+  const auto log = quietLog();
   {
-    GpuContextOptions options = validatedContextOptions();
-    options.validationLog = log;
-    GpuContext context(options);
+    GpuContext context(loggingTo(log));
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = 256;
     info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
@@ -54,6 +63,21 @@ TEST(GpuContextLifetime, ALeakedObjectIsReportedAtTeardown) {
   }
   EXPECT_GT(log->errorCount(), 0u);
   EXPECT_NE(joined(*log).find("VkBuffer"), std::string::npos) << joined(*log);
+}
+
+TEST(GpuContextLifetime, AProgramRunWithValidationEndsWithExitCode1WhenTheLayersSpoke) {
+  const auto log = quietLog();
+  GpuContext context(loggingTo(log));
+  std::ostringstream clean;
+  EXPECT_EQ(reportValidation(context, clean), 0);
+  EXPECT_EQ(clean.str(), "validation: 0 error(s), 0 warning(s)\n");
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = 256;  // and no usage: invalid (VUID-VkBufferCreateInfo-usage-requiredbitmask)
+  VkBuffer buffer = VK_NULL_HANDLE;
+  if (vkCreateBuffer(context.device(), &info, nullptr, &buffer) == VK_SUCCESS) vkDestroyBuffer(context.device(), buffer, nullptr);
+  std::ostringstream spoke;
+  EXPECT_EQ(reportValidation(context, spoke), 1);
+  EXPECT_NE(spoke.str().find("validation: 1 error(s)"), std::string::npos) << spoke.str() << joined(*log);
 }
 
 class GpuContextTest : public GpuTest {};

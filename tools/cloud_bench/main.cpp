@@ -102,12 +102,6 @@ std::vector<KnobVariant> knobVariants() {
 }
 
 // With --validation: the message count, and exit code 1 if there was any.
-int finish(engine::GpuContext& context) {
-  if (!context.validationEnabled()) return 0;
-  std::cout << "validation: " << context.validationLog().errorCount() << " error(s), "
-            << context.validationLog().warningCount() << " warning(s)\n";
-  return context.validationLog().messageCount() == 0 ? 0 : 1;
-}
 
 }  // namespace
 
@@ -179,7 +173,7 @@ int main(int argc, char** argv) {
                                  {"real_time_frame_ms", r.realTimeFrameMs}, {"passes_ms", r.passMs}});
       }
       if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
-      return finish(context);
+      return engine::reportValidation(context, std::cout);
     }
     if (field) {
       fieldOptions.quality = frameOptions.quality;
@@ -189,7 +183,7 @@ int main(int argc, char** argv) {
                                    {"width", fieldOptions.width}, {"height", fieldOptions.height},
                                    {"frames", fieldOptions.frames}, {"runs", bench::fieldJson(runs)}};
       if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
-      return finish(context);
+      return engine::reportValidation(context, std::cout);
     }
     if (frame) {
       std::vector<bench::FrameBenchResult> frames;
@@ -203,7 +197,7 @@ int main(int argc, char** argv) {
       }
       printFrames(frames, frameOptions);
       if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
-      return finish(context);
+      return engine::reportValidation(context, std::cout);
     }
     std::vector<bench::SimBenchResult> results;
     std::cout << "cloud: rule " << options.rule << ", t_ext " << options.extinctionDelay << "\n";
@@ -234,7 +228,7 @@ int main(int argc, char** argv) {
       engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
       std::cout << "wrote " << jsonFile << "\n";
     }
-    return finish(context);
+    return engine::reportValidation(context, std::cout);
   } catch (const engine::InputError& e) {  // bad input, as for a bad flag
     std::cerr << "cloud_bench: " << e.what() << "\n";
     return 2;

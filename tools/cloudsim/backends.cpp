@@ -55,6 +55,7 @@ class GpuBackend final : public Backend {
     engine::runGraphNow(context_, [&](engine::RenderGraph& graph) { simulation_.addDensityPasses(graph); });
     return simulation_.readDensity(1.0f);
   }
+  int finish() override { return engine::reportValidation(context_, std::cout); }
 
  private:
   static engine::GpuContextOptions options(const std::string& device, bool validation) {

@@ -14,6 +14,8 @@ class Backend {
   virtual clouds::CaState state() = 0;
   // The density of the current state (smoothed, no temporal blend).
   virtual std::vector<float> density() = 0;
+  // At the end of the run: prints what its checks found (validation) and returns the exit code they call for.
+  virtual int finish() { return 0; }
 };
 
 // Both start from `initial`, or from initialState(settings.ca) when null.

@@ -36,8 +36,12 @@ clouds::SimulationSettings settingsFrom(const Flags& f) {
   clouds::SimulationSettings s;
   if (!f.cloudFile.empty()) {
     const clouds::CloudDescription cloud = clouds::loadCloudFile(f.cloudFile);
+    if (cloud.staticDensity)
+      throw engine::InputError(f.cloudFile + ": density_file is a static density; cloudsim steps a simulation and has none to step");
     if (cloud.warmUpSteps > 0)
       std::cout << "note: warm_up_steps (" << cloud.warmUpSteps << ") is for scenes; cloudsim runs --steps from the initial state\n";
+    if (!cloud.simulation.dynamics)
+      std::cout << "note: \"dynamics\": false freezes the cloud in scenes; cloudsim steps it all the same\n";
     s = cloud.simulation;
   }
   clouds::CaConfig& ca = s.ca;
@@ -123,7 +127,7 @@ int run(const Flags& flags) {
     engine::writePng(flags.snapshotPng, cloudsim::horizontalStrip(tiles, 4));
     std::cout << "wrote " << flags.snapshotPng << " (" << tiles.size() << " snapshots)\n";
   }
-  return 0;
+  return backend->finish();
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "engine/core/input_error.h"
 #include "modules/clouds/io/ca_io.h"
+#include "vkclouds/cloud_json.h"
 #include "shared/cloud_render_interface.h"
 
 namespace clouds {
@@ -102,6 +103,9 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   }
   optics.validate(object.where());
   if (object.has("density_file")) {
+    // A static density has no automaton: a CA key beside it would be silently ignored.
+    for (const std::string_view key : vkclouds::kSimulationKeys)
+      if (object.has(key)) object.fail(key, "has no effect with density_file (a static density is not simulated)");
     std::filesystem::path file = object.string("density_file", "");
     if (file.empty()) object.fail("density_file", "expected a file name");
     auto volume = std::make_shared<StaticVolume>();

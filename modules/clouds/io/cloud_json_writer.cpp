@@ -63,8 +63,10 @@ Error writeCloudJson(const CloudDesc& cloud, const std::string& densityFile, std
     if (cloud.isStatic && densityFile.empty())
       throw engine::InputError("a static cloud needs the name of the .npy file its density is saved to");
     nlohmann::json o = nlohmann::json::object();
-    writeSimulation(cloud.simulation, o);
-    if (cloud.isStatic) o["density_file"] = densityFile;
+    if (cloud.isStatic)
+      o["density_file"] = densityFile;  // the CA keys would mean nothing beside it (the reader refuses them)
+    else
+      writeSimulation(cloud.simulation, o);
     const Placement& place = cloud.placement;
     o["position"] = arrayOf(place.center);
     o["size"] = arrayOf(place.size);

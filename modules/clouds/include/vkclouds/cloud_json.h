@@ -4,7 +4,9 @@
 // JSON as vkclouds' scene files write them; the keys are listed in
 // docs/clouds_simulation.md and docs/clouds_rendering.md. The core library
 // needs none of it.
+#include <array>
 #include <string>
+#include <string_view>
 
 #include "vkclouds/cloud.h"
 #include "vkclouds/cloud_field.h"
@@ -13,6 +15,12 @@
 #include "vkclouds/frame.h"
 
 namespace vkclouds {
+
+// The keys of a cloud description that set up its simulation (the automaton and its start). A static density
+// ("density_file") has none: beside it they are refused, as they would have no effect.
+inline constexpr std::array<std::string_view, 12> kSimulationKeys = {
+    "grid", "rule", "t_ext", "seed", "steps_per_second", "warm_up_steps", "dynamics", "shape", "probabilities", "init",
+    "wind", "density"};
 
 // `where` names the text in messages ("scene.json: clouds[0]"); a
 // "density_file" is read relative to `baseDirectory` (a .npy of float32 (Z, Y, X)).
