@@ -108,6 +108,14 @@ vkclouds_cli_test(directory_gltf 2 "is not a regular file" ${SKY} --headless --g
 # Output paths are checked before the work: a missing folder, a file in the way, a folder as the file.
 vkclouds_cli_test(out_missing_folder 2 "--out '/nonexistent-vkclouds/sky.png': the folder '/nonexistent-vkclouds' does not exist"
                   ${SKY} --headless --out /nonexistent-vkclouds/sky.png)
+# A full disk (/dev/full, a device: written to, never replaced by the temporary file) and a folder the user may not
+# write in (root is dropped to nobody for it: root writes anywhere).
+vkclouds_cli_test(out_disk_full 2 "cannot write '/dev/full': writing it failed \\(No space left on device\\)"
+                  ${SKY} --headless --no-clouds --width 32 --height 32 --out /dev/full)
+add_test(NAME cli.out_read_only_folder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_read_only_folder.sh ${EXPECT} ${SKY})
+set_tests_properties(cli.out_read_only_folder PROPERTIES LABELS cli)
+vkclouds_cli_test(truncated_density 2 "density_truncated.npy': its shape needs 32 bytes of data but the file has 22"
+                  ${SKY} --headless --width 32 --height 32 --density ${DATA}/density_truncated.npy)
 vkclouds_cli_test(out_under_a_file 2 "is not a folder" ${SKY} --headless --out ${DATA}/invalid.json/sky.png)
 vkclouds_cli_test(out_raw_is_a_folder 2 "--out-raw.*is a folder, not a file" ${SKY} --headless --out-raw ${OUT})
 vkclouds_cli_test(terrain_gen_out_missing 2 "--out '/nonexistent-vkclouds/t.glb'" $<TARGET_FILE:terrain_gen>

@@ -24,11 +24,33 @@ void checkOutputPath(const std::filesystem::path& file, std::string_view what) {
     throw InputError(where + ": is a folder, not a file");
 }
 
+namespace {
+
+[[noreturn]] void failWriting(const std::filesystem::path& file, const char* doing, int code) {
+  throw InputError("cannot write '" + file.string() + "': " + doing + " failed (" + std::strerror(code) + ")");
+}
+
+// A device or a pipe (/dev/stdout, /dev/full) is written to as it is: renaming a file over it would replace the
+// device node (as root, /dev/full became a PNG).
+void writeToSpecialFile(const std::filesystem::path& file, std::span<const std::byte> bytes) {
+  std::FILE* out = std::fopen(file.c_str(), "wb");
+  if (out == nullptr) failWriting(file, "opening it", errno);
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size() && std::fflush(out) == 0;
+  const int writeError = errno;
+  if (std::fclose(out) != 0 || !written) failWriting(file, "writing it", written ? errno : writeError);
+}
+
+}  // namespace
+
 void writeFileAtomically(const std::filesystem::path& file, std::span<const std::byte> bytes) {
+  std::error_code ignored;
+  const std::filesystem::file_status status = std::filesystem::status(file, ignored);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status))
+    return writeToSpecialFile(file, bytes);
   const std::filesystem::path part = file.string() + ".part";
   auto fail = [&](const char* doing, int code) {
     std::remove(part.c_str());
-    throw InputError("cannot write '" + file.string() + "': " + doing + " failed (" + std::strerror(code) + ")");
+    failWriting(file, doing, code);
   };
   std::FILE* out = std::fopen(part.c_str(), "wb");
   if (out == nullptr) fail("creating it", errno);

@@ -17,6 +17,7 @@ void checkOutputPath(const std::filesystem::path& file, std::string_view what);
 
 // Writes `bytes` to `file` (replacing it) through `file`.part; throws
 // InputError naming the file and the reason, and leaves no .part behind.
+// A device or pipe that exists at `file` (/dev/stdout) is written to, not replaced.
 void writeFileAtomically(const std::filesystem::path& file, std::span<const std::byte> bytes);
 void writeFileAtomically(const std::filesystem::path& file, std::string_view text);
 

@@ -40,6 +40,16 @@ TEST(FileOutput, AFailedWriteNamesTheFileAndTheReasonAndLeavesNothing) {
       [&] { writeFileAtomically("/nonexistent-vkclouds/out.png", std::string("x")); }, "creating it failed (No such file");
 }
 
+TEST(FileOutput, ADeviceIsWrittenToAndNeverReplaced) {
+  EXPECT_NO_THROW(writeFileAtomically("/dev/null", std::string("to nowhere")));
+  testing_support::expectThrowContaining<InputError>([] { writeFileAtomically("/dev/full", std::string("x")); },
+                                                     "cannot write '/dev/full': writing it failed (No space left on device)");
+  for (const char* device : {"/dev/null", "/dev/full"}) {
+    EXPECT_TRUE(fs::is_character_file(device)) << device << " is still the device";
+    EXPECT_FALSE(fs::exists(std::string(device) + ".part"));
+  }
+}
+
 TEST(FileOutput, OutputPathsAreCheckedBeforeTheWork) {
   EXPECT_NO_THROW(checkOutputPath(fs::temp_directory_path() / "new.png", "--out"));
   EXPECT_NO_THROW(checkOutputPath("relative.png", "--out")) << "the current folder";
