@@ -101,7 +101,14 @@ void CloudSimulation::addSteps(engine::RenderGraph& graph, uint32_t count) {
 }
 
 void CloudSimulation::runSteps(uint32_t count) {
-  engine::runGraphNow(context_, [&](engine::RenderGraph& graph) { addSteps(graph, count); });
+  // A graph holds its passes until it has run: one graph of 10^5 steps held about 2 KB a step (200 MB for a
+  // long warm-up). Batches keep that bounded; a submission per 256 steps costs nothing next to the steps.
+  constexpr uint32_t kStepsPerGraph = 256;
+  for (uint32_t done = 0; done < count;) {
+    const uint32_t steps = std::min(kStepsPerGraph, count - done);
+    engine::runGraphNow(context_, [&](engine::RenderGraph& graph) { addSteps(graph, steps); });
+    done += steps;
+  }
 }
 
 void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset) {
