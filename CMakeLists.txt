@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(VKCLOUDS_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything built here (scripts/sanitize.sh; docs/testing.md).
+# Undefined behaviour aborts rather than being reported and passed over, so a test cannot pass through it.
+option(VKCLOUDS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(VKCLOUDS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Used from another project (add_subdirectory), vkclouds builds the clouds module alone by default:
 # then it needs only Vulkan, GLM and glslang.
 option(VKCLOUDS_BUILD_SAMPLES "Build the engine's scene and platform layers, the samples and the tools" ${PROJECT_IS_TOP_LEVEL})

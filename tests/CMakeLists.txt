@@ -116,6 +116,8 @@ add_test(NAME cli.out_read_only_folder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/c
 set_tests_properties(cli.out_read_only_folder PROPERTIES LABELS cli)
 vkclouds_cli_test(truncated_density 2 "density_truncated.npy': its shape needs 32 bytes of data but the file has 22"
                   ${SKY} --headless --width 32 --height 32 --density ${DATA}/density_truncated.npy)
+vkclouds_cli_test(time_lapse_is_a_file 2 "--time-lapse '.*invalid.json': is a file, not a folder"
+                  ${SKY} --headless --no-clouds --width 32 --height 32 --time-lapse ${DATA}/invalid.json)
 vkclouds_cli_test(out_under_a_file 2 "is not a folder" ${SKY} --headless --out ${DATA}/invalid.json/sky.png)
 vkclouds_cli_test(out_raw_is_a_folder 2 "--out-raw.*is a folder, not a file" ${SKY} --headless --out-raw ${OUT})
 vkclouds_cli_test(terrain_gen_out_missing 2 "--out '/nonexistent-vkclouds/t.glb'" $<TARGET_FILE:terrain_gen>
@@ -262,9 +264,13 @@ add_test(NAME docs.integration_example
 set_tests_properties(docs.integration_example PROPERTIES LABELS cpu)
 
 # A project of its own (samples/host_engine) built against `cmake --install` of this build, and run.
+set(CONSUMER_FLAGS "")
+if(VKCLOUDS_SANITIZE)
+  set(CONSUMER_FLAGS "-fsanitize=address,undefined")
+endif()
 add_test(NAME consumer.install_tree
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                 ${PROJECT_BINARY_DIR}/consumer)
+                 ${PROJECT_BINARY_DIR}/consumer "${CONSUMER_FLAGS}")
 set_tests_properties(consumer.install_tree PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "consumer: built and ran")
 
 # host_engine's command line: bad input exits with code 2 and says why.

@@ -57,13 +57,13 @@ BufferHandle RenderGraph::importBuffer(std::string name, const ImportedBuffer& b
   return {addResource(std::move(node)), 0};
 }
 
-const ImageDesc& RenderGraph::imageDesc(ImageHandle image) const {
+ImageDesc RenderGraph::imageDesc(ImageHandle image) const {
   if (image.index >= resources_.size() || !resources_[image.index].image)
     throw std::logic_error("render graph: imageDesc() of an invalid image handle");
   return resources_[image.index].imageDesc;
 }
 
-const BufferDesc& RenderGraph::bufferDesc(BufferHandle buffer) const {
+BufferDesc RenderGraph::bufferDesc(BufferHandle buffer) const {
   if (buffer.index >= resources_.size() || resources_[buffer.index].image)
     throw std::logic_error("render graph: bufferDesc() of an invalid buffer handle");
   return resources_[buffer.index].bufferDesc;

@@ -125,9 +125,10 @@ class RenderGraph {
   // writes the final states back into the imported resources.
   void execute(const ExecuteContext& ctx);
 
-  // The description of an image resource (transient or imported), for sizing dependants.
-  const ImageDesc& imageDesc(ImageHandle image) const;
-  const BufferDesc& bufferDesc(BufferHandle buffer) const;
+  // The description of an image resource (transient or imported), for sizing dependants. A copy: a reference
+  // into the graph would dangle once the next resource is added (readback passes read freed memory that way).
+  ImageDesc imageDesc(ImageHandle image) const;
+  BufferDesc bufferDesc(BufferHandle buffer) const;
 
   std::string_view passName(uint32_t pass) const { return passes_[pass].name; }
   uint32_t passCount() const { return static_cast<uint32_t>(passes_.size()); }

@@ -5,7 +5,7 @@
 namespace engine {
 
 void addReadbackPass(RenderGraph& graph, const std::string& name, ImageHandle image, Buffer& buffer, ResourceState& state) {
-  const ImageDesc& desc = graph.imageDesc(image);
+  const ImageDesc desc = graph.imageDesc(image);
   if (buffer.size() < levelZeroBytes(desc))
     throw std::logic_error("readback pass '" + name + "': buffer '" + buffer.name() + "' holds " +
                            std::to_string(buffer.size()) + " bytes, the image needs " + std::to_string(levelZeroBytes(desc)));

@@ -30,7 +30,8 @@ int runHeadless(const Options& options) {
   SkyRenderer renderer(context, options.scene, target.format(), SkyRenderer::WarmUpProgress::OnTerminal);
   engine::FrameRecorder recorder(context);
   const uint32_t frames = options.frames ? options.frames : 1;
-  if (!options.timeLapse.empty()) std::filesystem::create_directories(options.timeLapse);
+  if (std::error_code error; !options.timeLapse.empty() && !std::filesystem::create_directories(options.timeLapse, error) && error)
+    throw engine::InputError("--time-lapse '" + options.timeLapse.string() + "': cannot make the folder (" + error.message() + ")");
   FrameCapture capture;
   for (uint32_t frame = 0; frame < frames; ++frame) {
     const bool last = frame + 1 == frames;

@@ -92,9 +92,15 @@ void checkOutputs(const Options& o) {
     engine::checkOutputPath(o.windowCapture, "--window-capture");
     if (o.frames == 0) throw engine::InputError("--window-capture writes the last frame: give --frames N");
   }
-  if (!o.timeLapse.empty())
-    engine::checkOutputPath(std::filesystem::is_directory(o.timeLapse) ? o.timeLapse / "frame_00000.png" : o.timeLapse,
+  if (!o.timeLapse.empty()) {
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(o.timeLapse, error);
+    if (std::filesystem::exists(status) && !std::filesystem::is_directory(status))
+      throw engine::InputError("--time-lapse '" + o.timeLapse.string() + "': is a file, not a folder");
+    // The folder is made later, with the frames: its parent must take it.
+    engine::checkOutputPath(std::filesystem::is_directory(status) ? o.timeLapse / "frame_00000.png" : o.timeLapse,
                             "--time-lapse");
+  }
 }
 
 // Flags override the scene file, which overrides the defaults.

@@ -15,7 +15,7 @@ if readelf -d "$library" | grep -q 'NEEDED.*libvulkan'; then
 fi
 # Defined, exported C++ symbols, demangled: all in namespace vkclouds (the standard library's inline
 # instantiations that the API's signatures bring, std::..., are the only others allowed).
-foreign=$(nm -DC --defined-only "$library" | cut -d' ' -f3- | grep -Ev '^(vkclouds::|std::|void std::|typeinfo( name)? for std::|operator|_)' || true)
+foreign=$(nm -DC --defined-only "$library" | cut -d' ' -f3- | grep -Ev '^(vkclouds::|std::|void std::|(vtable|typeinfo( name)?) for std::|operator|_)' || true)
 if [ -n "$foreign" ]; then
   echo "library: $library exports more than the API:"
   echo "$foreign"
