@@ -279,7 +279,9 @@ vkclouds_cli_test(host_unknown_flag 2 "unknown argument '--colour'" ${HOST} --co
 vkclouds_cli_test(host_bad_width 2 "--width must be a whole number in \\[16, 4096\\], got 'wide'" ${HOST} --width wide)
 vkclouds_cli_test(host_bad_clouds 2 "--clouds must be all, example or none" ${HOST} --clouds some)
 vkclouds_cli_test(host_missing_value 2 "--frames needs a value" ${HOST} --frames)
-vkclouds_cli_test(host_unwritable 1 "could not write" ${HOST} --frames 1 --width 32 --height 32 --out /nonexistent/dir/x.png)
+vkclouds_cli_test(host_missing_folder 2 "--out '/nonexistent/dir/x.png': the folder '/nonexistent/dir' does not exist"
+                  ${HOST} --frames 1 --width 32 --height 32 --out /nonexistent/dir/x.png)
+vkclouds_cli_test(host_unwritable 2 "could not write '/dev/full' \\(No space left on device\\)" ${HOST} --frames 1 --width 32 --height 32 --out /dev/full)
 add_test(NAME consumer.subdirectory
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_subdirectory.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/subdirectory)
 set_tests_properties(consumer.subdirectory PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "subdirectory: configured")

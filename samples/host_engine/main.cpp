@@ -4,10 +4,12 @@
 // sRGB target like a swapchain image, two frames in flight. It adds a
 // simulated cloud and two static ones, moves the sun, removes a cloud
 // mid-run and writes the last frame as a PNG.
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -65,7 +67,31 @@ Options parse(int argc, char** argv) {
     }
     else throw std::invalid_argument("unknown argument '" + arg + "' (--width, --height, --frames, --out, --clouds, --validation)");
   }
+  // Where the picture goes, checked before the frames are drawn.
+  const std::filesystem::path folder = std::filesystem::path(o.out).parent_path();
+  if (std::error_code error; !folder.empty() && !std::filesystem::is_directory(folder, error))
+    throw std::invalid_argument("--out '" + o.out + "': the folder '" + folder.string() + "' does not exist");
   return o;
+}
+
+// The PNG encoded in memory, then written and flushed with every error checked (stb's own file writer reports
+// none: to a full disk it "succeeds"). Returns what went wrong, or nothing.
+std::string writePng(const std::string& path, VkExtent2D extent, const uint8_t* rgba) {
+  std::vector<unsigned char> png;
+  const auto append = [](void* context, void* data, int size) {
+    auto& out = *static_cast<std::vector<unsigned char>*>(context);
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    out.insert(out.end(), bytes, bytes + size);
+  };
+  if (!stbi_write_png_to_func(append, &png, static_cast<int>(extent.width), static_cast<int>(extent.height), 4, rgba,
+                              static_cast<int>(extent.width * 4)))
+    return "PNG encoding failed";
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (file == nullptr) return std::strerror(errno);
+  const bool written = std::fwrite(png.data(), 1, png.size(), file) == png.size() && std::fflush(file) == 0;
+  const int writeError = errno;
+  if (std::fclose(file) != 0 || !written) return std::strerror(written ? errno : writeError);
+  return {};
 }
 
 // A rounded lump of cloud, denser inside: a density the host made itself.
@@ -239,10 +265,9 @@ int run(const Options& options) {
     // The clouds leave their transmittance in alpha (as any blend over this target would): a swapchain ignores it, a PNG must not.
     auto* rgba = static_cast<uint8_t*>(pixels);
     for (VkDeviceSize i = 3; i < bytes; i += 4) rgba[i] = 255;
-    if (!stbi_write_png(options.out.c_str(), static_cast<int>(extent.width), static_cast<int>(extent.height), 4, pixels,
-                        static_cast<int>(extent.width * 4))) {
-      std::fprintf(stderr, "host_engine: could not write '%s'\n", options.out.c_str());
-      status = 1;
+    if (const std::string error = writePng(options.out, extent, rgba); !error.empty()) {
+      std::fprintf(stderr, "host_engine: could not write '%s' (%s)\n", options.out.c_str(), error.c_str());
+      status = 2;  // a place the user gave that takes no file: like a bad flag
     } else {
       std::printf("host_engine: wrote %s (%ux%u, frame %u)\n", options.out.c_str(), extent.width, extent.height, options.frames);
     }
