@@ -124,6 +124,8 @@ vkclouds_cli_test(terrain_gen_out_missing 2 "--out '/nonexistent-vkclouds/t.glb'
                   --out /nonexistent-vkclouds/t.glb)
 vkclouds_cli_test(cloud_bench_json_missing 2 "--json '/nonexistent-vkclouds/b.json'" $<TARGET_FILE:cloud_bench>
                   --json /nonexistent-vkclouds/b.json)
+vkclouds_cli_test(terrain_gen_too_many_chunks 2 "--grid 2049 with --chunk 1 makes 4194304 chunks, at most 16384"
+                  timeout 20 $<TARGET_FILE:terrain_gen> --grid 2049 --chunk 1 --out ${OUT}/chunks.glb)
 vkclouds_cli_test(terrain_gen_nan 2 "--relief.*'nan' is not a finite number" $<TARGET_FILE:terrain_gen> --relief nan
                   --out ${OUT}/never.glb)
 vkclouds_cli_test(unknown_flag 2 "--colour" ${SKY} --headless --colour red)

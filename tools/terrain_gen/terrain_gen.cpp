@@ -248,6 +248,13 @@ int main(int argc, char** argv) {
   }
   try {
     engine::checkOutputPath(out, "--out");  // before the terrain is built
+    // Each chunk is a glTF node and mesh per level with vertices of its own: --grid 2049 --chunk 1 made 4 million
+    // of them and 24 GB before the out-of-memory killer stopped it.
+    const long long perSide = (s.grid - 1 + s.chunk - 1) / s.chunk;
+    if (constexpr long long kMaxChunks = 16384; perSide * perSide > kMaxChunks)
+      throw engine::InputError("--grid " + std::to_string(s.grid) + " with --chunk " + std::to_string(s.chunk) + " makes " +
+                               std::to_string(perSide * perSide) + " chunks, at most " + std::to_string(kMaxChunks) +
+                               ": take a larger --chunk");
   } catch (const engine::InputError& e) {
     std::cerr << "terrain_gen: " << e.what() << "\n";
     return 2;
