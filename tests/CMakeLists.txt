@@ -182,6 +182,10 @@ vkclouds_cli_test(cloudsim_two_axes 2 "expected X,Y,Z" ${CLOUDSIM} --size 4,4)
 vkclouds_cli_test(cloudsim_rule 2 "--rule" ${CLOUDSIM} --rule conway)
 vkclouds_cli_test(cloudsim_t_ext 2 "--t-ext" ${CLOUDSIM} --t-ext 300)
 vkclouds_cli_test(cloudsim_probability 2 "--p-hum" ${CLOUDSIM} --p-hum 2)
+vkclouds_cli_test(cloudsim_cpu_too_big 2 "--backend cpu: a 1024x1024x1024 grid is beyond the CPU oracle's 134217728 voxels"
+                  timeout 20 ${CLOUDSIM} --size 1024,1024,1024 --steps 1 --backend cpu)
+vkclouds_cli_test(bench_beyond_device 2 "a 512x512x512 simulation needs .* \\(maxStorageBufferRange\\)"
+                  timeout 20 ${BENCH} --sizes 512 --no-cpu --iterations 3)
 vkclouds_cli_test(cloudsim_nan 2 "--p-act.*'nan' is not a finite number" ${CLOUDSIM} --p-act nan)
 vkclouds_cli_test(cloudsim_dump_missing 2 "--dump '/nonexistent-vkclouds/s.npy'" ${CLOUDSIM} --size 8,8,8 --steps 1
                   --dump /nonexistent-vkclouds/s.npy)

@@ -10,6 +10,7 @@
 #include "modules/clouds/sim/ca_inputs.h"
 #include "modules/clouds/sim/ca_state_buffers.h"
 #include "modules/clouds/sim/density.h"
+#include "modules/clouds/sim/simulation_footprint.h"
 #include "tools/cloud_bench/bench_shaders.h"
 #include "tools/cloud_bench/code_traffic.h"
 #include "tools/cloud_bench/density_bench.h"
@@ -57,6 +58,9 @@ SimBenchResult benchmarkSimulation(engine::GpuContext& context, uint32_t edge, c
   config.size = {edge, edge, edge};
   config.extinctionDelay = options.extinctionDelay;
   config.rule = clouds::parseRule(options.rule);
+  clouds::SimulationSettings settings;
+  settings.ca = config;
+  clouds::checkDeviceHolds(context, settings);  // before the field's seconds of CPU work
   const clouds::ProbabilityField field = clouds::ProbabilityField::build(config);
   const clouds::BitLayout layout = clouds::BitLayout::of(config.size, config.extinctionDelay);
   engine::FrameRecorder recorder(context, 256);  // timer scopes: three kernels a round

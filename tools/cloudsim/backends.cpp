@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "engine/core/input_error.h"
 #include "engine/gpu/context.h"
 #include "engine/graph/run_now.h"
 #include "modules/clouds/sim/ca_cpu.h"
@@ -72,6 +73,11 @@ class GpuBackend final : public Backend {
 }  // namespace
 
 std::unique_ptr<Backend> makeCpuBackend(const clouds::SimulationSettings& settings, const clouds::CaState* initial) {
+  // The oracle holds two states of 5 bytes a voxel besides its fields: 1024^3 took 12 GB and over a minute a step.
+  constexpr std::size_t kMaxCpuVoxels = std::size_t{512} * 512 * 512;
+  if (settings.ca.size.voxels() > kMaxCpuVoxels)
+    throw engine::InputError("--backend cpu: a " + settings.ca.size.text() + " grid is beyond the CPU oracle's " +
+                             std::to_string(kMaxCpuVoxels) + " voxels (512^3); the gpu backend steps it");
   return std::make_unique<CpuBackend>(settings, initial);
 }
 
