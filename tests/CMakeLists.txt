@@ -199,6 +199,8 @@ vkclouds_cli_test(cloudsim_frozen_cloud 0 "\"dynamics\": false freezes the cloud
                   ${CLOUDSIM} --cloud ${DATA}/cloud_frozen.json --steps 2)
 vkclouds_cli_test(cloudsim_static_density 2 "cloud_static.json: density_file is a static density. cloudsim steps a simulation"
                   ${CLOUDSIM} --cloud ${DATA}/cloud_static.json --steps 2)
+vkclouds_cli_test(cloudsim_too_many_snapshots 2 "--snapshots: 65 steps to picture, at most 64"
+                  ${CLOUDSIM} --steps 64 --snapshots 0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,25,26,27,28,29,30,31,32,33,34,35,36,37,38,39,40,41,42,43,44,45,46,47,48,49,50,51,52,53,54,55,56,57,58,59,60,61,62,63,64 --snapshot-png ${OUT}/many.png)
 vkclouds_cli_test(cloudsim_snapshot_range 2 "beyond --steps" ${CLOUDSIM} --steps 5 --snapshots 9 --snapshot-png ${OUT}/x.png)
 # The same run on both backends dumps identical files; NumPy reads them.
 set(CLOUD_ARGS --size 40,24,30 --seed 7 --cloud ${DATA}/cloud_small.json)

@@ -166,6 +166,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (!f.snapshotPng.empty() && f.snapshots.empty()) throw engine::InputError("--snapshot-png needs --snapshots");
+    // Snapshots sit side by side in one PNG: 2,001 of them made a 392192-pixel-wide image and 1 GB of memory.
+    if (constexpr std::size_t kMaxSnapshots = 64; f.snapshots.size() > kMaxSnapshots)
+      throw engine::InputError("--snapshots: " + std::to_string(f.snapshots.size()) + " steps to picture, at most " +
+                               std::to_string(kMaxSnapshots) + " (one PNG shows them side by side)");
     for (uint32_t s : f.snapshots)
       if (s > f.steps) throw engine::InputError("--snapshots: step " + std::to_string(s) + " is beyond --steps " + std::to_string(f.steps));
     // Where the run will write can take the files, before any step is run.
