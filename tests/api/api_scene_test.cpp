@@ -22,11 +22,13 @@ TEST_F(ApiSceneTest, ACloudOutsideTheViewOrTooFarRecordsNothing) {
   const vkclouds::FrameStats first = frame(0.0);
   EXPECT_EQ(first.clouds, 2u);
   EXPECT_EQ(first.culled, 1u);
-  EXPECT_EQ(first.lightUpdates, 1u) << "only the cloud in view is lit";
+  // The one behind was never lit: it is lit once, to cast its shadow on the clouds in view (inter-cloud shadows
+  // are on by default; CloudShadowTest.ACloudNeverInViewCastsItsShadowFromTheFirstFrame has its ground shadow).
+  EXPECT_EQ(first.lightUpdates, 2u) << "the cloud in view, and once the one behind";
   for (int i = 1; i <= 10; ++i) frame(0.1 * i);
   EXPECT_TRUE(status(behind).culled);
   EXPECT_EQ(status(behind).steps, 0u) << "its simulation paused";
-  EXPECT_EQ(status(behind).lightUpdates, 0u);
+  EXPECT_EQ(status(behind).lightUpdates, 1u) << "and no light sweep after the first";
   EXPECT_GE(status(ahead).steps, 9u) << "10 steps a second for a second";
 
   vkclouds::Quality nearOnly;
@@ -35,6 +37,24 @@ TEST_F(ApiSceneTest, ACloudOutsideTheViewOrTooFarRecordsNothing) {
   const uint64_t steps = status(ahead).steps;
   EXPECT_EQ(frame(1.5).culled, 2u) << "1.8 km away is beyond 1.5 km";
   EXPECT_EQ(status(ahead).steps, steps);
+}
+
+TEST_F(ApiSceneTest, ACloudOutOfViewIsLitOnlyWhereItsShadowCanBeSeen) {
+  vkclouds::Quality quality;
+  quality.interCloudShadows = false;  // and this host never asks for the shadow map: no one sees a shadow
+  makeContext(quality);
+  const vkclouds::CloudId behind = add(cloudAt(0.0f, -2000.0f));
+  add(cloudAt(0.0f, 2000.0f));
+  for (int i = 0; i <= 5; ++i) frame(0.1 * i);
+  EXPECT_TRUE(status(behind).culled);
+  EXPECT_EQ(status(behind).lightUpdates, 0u);
+
+  quality.interCloudShadows = true;
+  quality.shadowDistance = 1000.0;  // 2 km behind is beyond the shadows' reach
+  makeContext(quality);
+  const vkclouds::CloudId far = add(cloudAt(0.0f, -2000.0f));
+  for (int i = 0; i <= 5; ++i) frame(0.1 * i);
+  EXPECT_EQ(status(far).lightUpdates, 0u);
 }
 
 TEST_F(ApiSceneTest, ACloudBackInViewCatchesUpAtMostCatchUpSteps) {

@@ -35,6 +35,35 @@ TEST_F(CloudShadowTest, EachTexelIsTheCpuLightLeavingTheCloudTowardsTheGround) {
   EXPECT_LT(worst, 0.01) << "within 0.01 of the CPU reference everywhere (1 where no cloud is)";
 }
 
+// A cloud that was never in view has no light of its own yet: it is lit once, so that its shadow is there the
+// first frame (on the ground the camera sees, or on the clouds in view), and not again while out of view.
+TEST_F(CloudShadowTest, ACloudNeverInViewCastsItsShadowFromTheFirstFrame) {
+  vkclouds::CloudId id;
+  const vkclouds::CloudDesc cloud = staticBlob();  // north of the camera
+  ASSERT_TRUE(clouds_->addCloud(cloud, id).ok());
+  vkclouds::View view = api_test::viewWith(vkclouds::DepthDirection::Reversed, {0.0f, 0.1f, 1.0f});  // looking south
+  const glm::dvec3 sun = glm::normalize(glm::dvec3(0.3, 0.8, 0.2));
+  view.sunDirection = {static_cast<float>(sun.x), static_cast<float>(sun.y), static_cast<float>(sun.z)};
+  const Shadow shadow = frame(0.0, view);
+  vkclouds::CloudStatus status;
+  ASSERT_TRUE(clouds_->cloudStatus(id, status).ok());
+  EXPECT_TRUE(status.culled);
+  const CpuLight cpu = cpuLight(cloud, sun);
+  double worst = 0.0;
+  int shadowed = 0;
+  for (uint32_t j = 0; j < shadow.size; ++j)
+    for (uint32_t i = 0; i < shadow.size; ++i) {
+      const double expected = cpu.groundSide(texelPoint(shadow.worldToMap, i, j, shadow.size), sun).value_or(1.0);
+      worst = std::max(worst, std::abs(shadow.values[j * shadow.size + i] - expected));
+      shadowed += shadow.values[j * shadow.size + i] < 0.99f;
+    }
+  EXPECT_GT(shadowed, 100) << "its shadow is in the map though the cloud is out of view";
+  EXPECT_LT(worst, 0.01) << "the shadow of its light as the CPU computes it";
+  for (int f = 1; f <= 5; ++f) frame(0.1 * f, view);
+  ASSERT_TRUE(clouds_->cloudStatus(id, status).ok());
+  EXPECT_EQ(status.lightUpdates, 1u) << "lit once; not again while out of view";
+}
+
 TEST_F(CloudShadowTest, TheShadowMovesWithTheCloud) {
   vkclouds::CloudId id;
   ASSERT_TRUE(clouds_->addCloud(staticBlob(), id).ok());

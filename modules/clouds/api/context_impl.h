@@ -107,6 +107,7 @@ struct vkclouds::Context::Impl {
   bool shadowsOpen = false;  // recordShadows began a frame that record() has not ended yet
   uint32_t viewportHeight = 1080;  // of the last record()'s target: the level of detail counts its pixels
   const clouds::api::FrameSlot* lastShadowSlot = nullptr;
+  bool castsShadows = false;  // the host has asked for the shadow map: clouds out of view are lit to cast theirs
   double seconds = 0.0;
   std::vector<PassTime> lastTimes;
   FrameStats lastStats;

@@ -34,6 +34,33 @@ uint64_t sunlitVersion(const std::vector<std::size_t>& casters, const std::vecto
   return version;
 }
 
+// Lights one cloud that is out of view and was never lit, so that it casts its shadow (on the ground, on the clouds
+// in view): the nearest within the shadow map's reach, one a frame (a sky of unseen clouds does not spike the first
+// frame), with its density as it stands and without the shadows of others (it relights fully once in view).
+// Returns whether it lit one.
+bool lightOneOutOfView(engine::RenderGraph& graph, const clouds::CloudView& view, const clouds::CloudQuality& quality,
+                       const std::vector<Cloud>& neverLit, std::map<const void*, clouds::DensityFrame>& densities,
+                       clouds::api::FrameClouds& frame) {
+  const Cloud* nearest = nullptr;
+  double nearestDistance = quality.shadowDistance;
+  for (const Cloud& cloud : neverLit) {
+    const glm::dvec3 closest = glm::clamp(view.cameraPosition, cloud.box.min, cloud.box.min + cloud.box.size);
+    const double distance = glm::length(glm::dvec2(closest.x - view.cameraPosition.x, closest.z - view.cameraPosition.z));
+    if (distance <= nearestDistance) {
+      nearest = &cloud;
+      nearestDistance = distance;
+    }
+  }
+  if (nearest == nullptr) return false;
+  clouds::CloudInstance& cloud = *nearest->entry->instance;
+  auto density = densities.find(cloud.density());
+  if (density == densities.end())
+    density = densities.emplace(cloud.density(), cloud.addDensityPasses(graph, nearest->densitySeconds, 0, quality.catchUpSteps)).first;
+  const clouds::CloudFrame lit = cloud.addPasses(graph, nearest->seconds, view.sunDirection, density->second, true, std::nullopt);
+  frame.lights.emplace(nearest->id, lit.light);
+  return true;
+}
+
 }  // namespace
 
 void Context::Impl::setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds,
@@ -56,8 +83,9 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     lastStats = {};
     lastStats.clouds = static_cast<uint32_t>(cloudsById.size());
   }
-  // The clouds in view first, then the culled ones that can still cast a shadow (lit once).
-  std::vector<Cloud> clouds, culled;
+  // The clouds in view first, then the culled ones that can still cast a shadow (lit once); and those out of view
+  // that were never lit, which have no light to cast a shadow with yet.
+  std::vector<Cloud> clouds, culled, neverLit;
   for (auto& [id, entry] : cloudsById) {
     Cloud cloud{id, &entry, std::max(0.0, seconds - entry.addedAt), std::max(0.0, seconds - entry.densityAddedAt), {}};
     cloud.box = {entry.instance->boxMin(cloud.seconds), entry.instance->boxSize()};
@@ -71,6 +99,8 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
       clouds.push_back(cloud);
     } else if (entry.instance->light().lit()) {
       culled.push_back(cloud);
+    } else {
+      neverLit.push_back(cloud);
     }
   }
   const std::size_t visible = clouds.size();
@@ -164,6 +194,8 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     lastStats.shadowedLights += lights > 0 && sunlit.has_value();
     lastStats.estimatedUpdateMs += steps[i] * demands[i].stepMs + lights * demands[i].lightMs;
   }
+  if (work && (castsShadows || quality.interCloudShadows))
+    lastStats.lightUpdates += lightOneOutOfView(graph, view, quality, neverLit, densities, frame);
   return frame;
 }
 

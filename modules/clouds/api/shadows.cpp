@@ -21,6 +21,7 @@ void Context::Impl::recordShadows(VkCommandBuffer cmd, const View& publicView, S
   if (shadowsOpen) endFrame();
   clouds::api::FrameSlot& slot = beginFrame(cmd);
   shadowsOpen = true;
+  castsShadows = true;
   if (!slot.shadow || slot.shadow->desc().extent.width != texels) {  // the slot's last frame finished: free to replace
     slot.shadow = std::make_unique<engine::Image>(
         *gpu,
