@@ -70,14 +70,20 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
   // The same cloud and view on a 60 Hz frame clock: the CA steps in one frame
   // of six, so the statistic is the median over windows of six frames.
   sky_scene::SkyRenderer realTime(context, scene, target.format());
-  std::vector<double> windows;
+  std::vector<double> windows, singles, cloudsPass;
   double window = 0.0;
   for (int frame = 0; frame < realTimeFrames; ++frame) {
     realTime.drawFrame(recorder, target, scene.camera, frame / 60.0);
     recorder.finish();
     progress.update(options.warmup + options.frames + frame + 1);
     if (frame < options.warmup) continue;
-    for (const engine::ScopeTime& pass : recorder.lastTimings()) window += pass.milliseconds / 6.0;
+    double single = 0.0;
+    for (const engine::ScopeTime& pass : recorder.lastTimings()) {
+      single += pass.milliseconds;
+      if (pass.name == "clouds") cloudsPass.push_back(pass.milliseconds);
+    }
+    singles.push_back(single);
+    window += single / 6.0;
     if ((frame - options.warmup) % 6 == 5) {
       windows.push_back(window);
       window = 0.0;
@@ -85,6 +91,9 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
   }
   progress.clear();  // the table follows
   result.realTimeFrameMs = median(windows);
+  result.realTimeMedianMs = median(singles);
+  result.realTimeWorstMs = singles.empty() ? 0.0 : *std::max_element(singles.begin(), singles.end());
+  result.realTimeCloudsMs = median(cloudsPass);
   return result;
 }
 

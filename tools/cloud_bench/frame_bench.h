@@ -19,6 +19,9 @@ struct FrameBenchResult {
   std::map<std::string, double> passMs;      // median GPU ms per frame, stepping every frame
   double frameMs = 0.0;                      // median of the frames' summed pass times, stepping every frame
   double realTimeFrameMs = 0.0;              // at 60 Hz frame time (a step every sixth frame): median 6-frame mean
+  // The 60 Hz frames one by one: their median, the slowest (the spike a step, smoothing and light update can make
+  // when they share a frame) and the clouds' share (the module's "clouds" pass, median, against the frame's).
+  double realTimeMedianMs = 0.0, realTimeWorstMs = 0.0, realTimeCloudsMs = 0.0;
 };
 
 struct FrameBenchOptions {

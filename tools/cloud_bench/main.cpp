@@ -72,8 +72,21 @@ void printFrames(const std::vector<bench::FrameBenchResult>& results, const benc
     std::printf("%u^3: %.2f ms/frame = %.1f fps stepping every frame; %.2f ms = %.1f fps at 10 steps/s and 60 Hz "
                 "frame time (paper: %s fps)\n",
                 r.grid, r.frameMs, 1000.0 / r.frameMs, r.realTimeFrameMs, 1000.0 / r.realTimeFrameMs, paperFps(r.grid));
+    std::printf("    60 Hz frames one by one: median %.2f ms, worst %.2f ms (%.2fx the median); the clouds' pass %.2f ms, "
+                "%.0f%% of the median frame\n",
+                r.realTimeMedianMs, r.realTimeWorstMs, r.realTimeWorstMs / r.realTimeMedianMs, r.realTimeCloudsMs,
+                100.0 * r.realTimeCloudsMs / r.realTimeMedianMs);
     for (const std::string& pass : r.passes) std::printf("    %-26s %8.3f\n", pass.c_str(), r.passMs.at(pass));
   }
+}
+
+// What the copy baseline (the CA step's memory traffic, copied) moves per second on this machine.
+double copyBaselineGBps(engine::GpuContext& context) {
+  bench::SimBenchOptions options;
+  options.cpu = false;
+  options.gpuIterations = 5;
+  const bench::SimBenchResult r = bench::benchmarkSimulation(context, 64, options);
+  return r.bytesMoved / (r.copyBaseline.medianMs * 1e6);
 }
 
 struct KnobVariant {
@@ -193,9 +206,17 @@ int main(int argc, char** argv) {
         frames.push_back(bench::benchmarkFrame(context, size, frameOptions));
         const bench::FrameBenchResult& r = frames.back();
         json["frames"].push_back({{"grid", size}, {"frame_ms", r.frameMs}, {"fps", 1000.0 / r.frameMs}, {"real_time_frame_ms", r.realTimeFrameMs},
+                                  {"real_time_median_ms", r.realTimeMedianMs}, {"real_time_worst_ms", r.realTimeWorstMs},
+                                  {"real_time_worst_over_median", r.realTimeWorstMs / r.realTimeMedianMs},
+                                  {"real_time_clouds_ms", r.realTimeCloudsMs},
+                                  {"clouds_share", r.realTimeCloudsMs / r.realTimeMedianMs},
                                   {"paper_fps", paperFps(size)}, {"passes_ms", r.passMs}});
       }
       printFrames(frames, frameOptions);
+      // The machine's own speed beside its times: the same binary runs 3-4x slower on some machines of this kind.
+      const double gbps = copyBaselineGBps(context);
+      std::printf("machine baseline: the copy shader moves %.2f GB/s (a 64^3 CA step's traffic, median)\n", gbps);
+      json["copy_baseline_gb_per_s"] = gbps;
       if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
       return engine::reportValidation(context, std::cout);
     }
