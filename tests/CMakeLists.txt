@@ -258,6 +258,15 @@ vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.2
 add_test(NAME cli.sky_static_density COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_static_density.sh ${SKY}
          ${SYSTEM_PYTHON} ${OUT}/gpu_density.npy ${OUT})
 set_tests_properties(cli.sky_static_density PROPERTIES FIXTURES_REQUIRED gpu_dump LABELS cli)
+# What tools/reference/ renders: each cloud's density as the last frame marched it, its box, optics, camera and sun.
+vkclouds_cli_test(sky_dump_clouds 0 "wrote 1 cloud\\(s\\) and reference.json" ${SKY} --headless --width 64 --height 40
+                  --frames 2 --out ${OUT}/dump_clouds.png --dump-clouds ${OUT}/dump_clouds)
+set_tests_properties(cli.sky_dump_clouds PROPERTIES FIXTURES_SETUP reference_dump)
+add_test(NAME cli.sky_dump_clouds_read COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_reference_dump.py
+         ${OUT}/dump_clouds 64,64,64)
+set_tests_properties(cli.sky_dump_clouds_read PROPERTIES FIXTURES_REQUIRED reference_dump LABELS cli)
+vkclouds_cli_test(sky_dump_turned_cloud 2 "clouds\\[0\\] is shown turned or mirrored" ${SKY} --headless --width 32
+                  --height 32 --cloud ${DATA}/cloud_turned.json --dump-clouds ${OUT}/dump_turned)
 add_test(NAME cli.sky_time_lapse COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DDIR=${OUT}/time_lapse
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_time_lapse.cmake)
 set_tests_properties(cli.sky_time_lapse PROPERTIES LABELS cli)

@@ -9,6 +9,7 @@
 #include "engine/platform/headless_target.h"
 #include "engine/scene/npy.h"
 #include "samples/sky_scene/clouds_adapter.h"
+#include "samples/sky_scene/reference_dump.h"
 #include "samples/sky_scene/sky_report.h"
 
 namespace sky_scene {
@@ -56,6 +57,10 @@ int runHeadless(const Options& options) {
     engine::writeNpyFloats(options.dumpLight, {size[2], size[1], size[0]}, light);
     std::cout << "wrote " << options.dumpLight.string() << " (light volume " << size[0] << "x" << size[1] << "x" << size[2]
               << ")\n";
+  }
+  if (!options.dumpClouds.empty()) {
+    writeReferenceDump(options.dumpClouds, renderer, options.scene.camera, target.extent());
+    std::cout << "wrote " << renderer.cloudIds().size() << " cloud(s) and reference.json to " << options.dumpClouds.string() << "\n";
   }
   std::cout << "wrote " << options.out.string() << " (" << options.width << "x" << options.height << ", frame " << frames
             << ")\n";

@@ -36,6 +36,15 @@ vkclouds::CloudDesc defaultCloud() {
 
 namespace {
 
+// An output folder (made later, with what goes in it): a folder already, or a new name its parent takes.
+void checkOutputFolder(const std::filesystem::path& folder, const std::string& flag) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(folder, error);
+  if (std::filesystem::exists(status) && !std::filesystem::is_directory(status))
+    throw engine::InputError(flag + " '" + folder.string() + "': is a file, not a folder");
+  engine::checkOutputPath(std::filesystem::is_directory(status) ? folder / "a_file" : folder, flag);
+}
+
 struct CloudFlags {
   std::optional<std::string> quality;
   std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance,
@@ -81,6 +90,9 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--out-raw", o.outRaw, "headless: also write the linear HDR image (.npy float32 (H, W, 4))");
   app.add_option("--dump-light", o.dumpLight, "headless: write the first cloud's light volume (.npy float32 (Z, Y, X))");
   app.add_option("--time-lapse", o.timeLapse, "headless: write every frame as DIR/frame_NNNNN.png");
+  app.add_option("--dump-clouds", o.dumpClouds,
+                 "headless: write each cloud's density as the last frame marched it, its box and optics, the camera "
+                 "and the sun into DIR, for tools/reference/");
 }
 
 // Where the run will write can take the files, before any rendering (a time-lapse folder is made if missing).
@@ -92,15 +104,8 @@ void checkOutputs(const Options& o) {
     engine::checkOutputPath(o.windowCapture, "--window-capture");
     if (o.frames == 0) throw engine::InputError("--window-capture writes the last frame: give --frames N");
   }
-  if (!o.timeLapse.empty()) {
-    std::error_code error;
-    const std::filesystem::file_status status = std::filesystem::status(o.timeLapse, error);
-    if (std::filesystem::exists(status) && !std::filesystem::is_directory(status))
-      throw engine::InputError("--time-lapse '" + o.timeLapse.string() + "': is a file, not a folder");
-    // The folder is made later, with the frames: its parent must take it.
-    engine::checkOutputPath(std::filesystem::is_directory(status) ? o.timeLapse / "frame_00000.png" : o.timeLapse,
-                            "--time-lapse");
-  }
+  if (!o.timeLapse.empty()) checkOutputFolder(o.timeLapse, "--time-lapse");
+  if (!o.dumpClouds.empty()) checkOutputFolder(o.dumpClouds, "--dump-clouds");
 }
 
 // Flags override the scene file, which overrides the defaults.

@@ -57,6 +57,34 @@ TEST_F(ApiSceneTest, ACloudOutOfViewIsLitOnlyWhereItsShadowCanBeSeen) {
   EXPECT_EQ(status(far).lightUpdates, 0u);
 }
 
+TEST_F(ApiSceneTest, ReadDensityGivesWhatTheFrameMarchedAndWhereItsBoxWas) {
+  makeContext({});
+  vkclouds::CloudDesc still = cloudAt(0.0f, 2000.0f);
+  still.isStatic = true;
+  still.staticDensity = {4, 2, 3, std::vector<float>(24)};
+  for (std::size_t i = 0; i < 24; ++i) still.staticDensity.values[i] = static_cast<float>(i) / 23.0f;
+  still.placement.velocity = {10.0f, 0.0f, 0.0f};
+  const vkclouds::CloudId staticId = add(still), simulated = add(cloudAt(300.0f, 2000.0f));
+  frame(0.0);
+  frame(2.0);
+  std::vector<float> values;
+  uint32_t size[3];
+  vkclouds::Vec3 boxMin, boxSize;
+  ASSERT_TRUE(clouds_->readDensity(staticId, values, size, boxMin, boxSize).ok());
+  EXPECT_EQ(values, still.staticDensity.values);
+  EXPECT_EQ(size[0], 4u);
+  EXPECT_EQ(size[1], 2u);
+  EXPECT_EQ(size[2], 3u);
+  EXPECT_FLOAT_EQ(boxMin.x, -200.0f + 20.0f) << "drifted 10 m/s for 2 s";
+  EXPECT_FLOAT_EQ(boxMin.y, 1200.0f - 150.0f);
+  EXPECT_FLOAT_EQ(boxSize.z, 400.0f);
+  ASSERT_TRUE(clouds_->readDensity(simulated, values, size, boxMin, boxSize).ok());
+  EXPECT_EQ(values.size(), 16u * 16u * 16u);
+  EXPECT_GT(*std::max_element(values.begin(), values.end()), 0.0f) << "a formed cloud";
+  EXPECT_LE(*std::max_element(values.begin(), values.end()), 1.0f);
+  EXPECT_FALSE(clouds_->readDensity(vkclouds::CloudId{}, values, size, boxMin, boxSize).ok());
+}
+
 TEST_F(ApiSceneTest, ACloudBackInViewCatchesUpAtMostCatchUpSteps) {
   for (uint32_t catchUp : {8u, 3u}) {
     vkclouds::Quality quality;

@@ -68,7 +68,7 @@ def camera(position, forward, fov_y_degrees, width, height, samples):
 
 
 def scene(mode, shapes, sensor, to_sun=None, irradiance=0.0, sky=0.0, seed=0):
-    """The Mitsuba scene of `shapes` seen by `sensor` in `mode` (a key of MODES)."""
+    """The Mitsuba scene of `shapes` seen by `sensor` in `mode` (a key of MODES); `irradiance` one value or RGB."""
     if mode not in MODES:
         raise ValueError(f"mode must be one of {sorted(MODES)}, got {mode!r}")
     sensor = dict(sensor)
@@ -83,10 +83,11 @@ def scene(mode, shapes, sensor, to_sun=None, irradiance=0.0, sky=0.0, seed=0):
         return mi.load_dict(description)
     if sky > 0.0:
         description["sky"] = {"type": "constant", "radiance": {"type": "rgb", "value": float(sky)}}
-    if irradiance > 0.0:
+    irradiance = np.broadcast_to(np.asarray(irradiance, dtype=float), (3,))  # grey, or per channel
+    if irradiance.max() > 0.0:
         travel = -np.asarray(to_sun, dtype=float)  # the emitter's direction is where its light travels
         description["sun"] = {"type": "directional", "direction": travel.tolist(),
-                              "irradiance": {"type": "rgb", "value": float(irradiance)}}
+                              "irradiance": {"type": "rgb", "value": irradiance.tolist()}}
     return mi.load_dict(description)
 
 

@@ -238,4 +238,19 @@ Error Context::readLightVolume(CloudId id, std::vector<float>& values, uint32_t 
   }));
 }
 
+Error Context::readDensity(CloudId id, std::vector<float>& values, uint32_t size[3], Vec3& boxMin, Vec3& boxSize) {
+  return reported(*impl_, clouds::api::guarded("vkclouds::Context::readDensity", [&] {
+    if (size == nullptr) throw engine::InputError("size is null");
+    const clouds::api::CloudEntry& entry = impl_->cloud(id, "readDensity");
+    const clouds::CloudInstance& cloud = *entry.instance;
+    VK_CHECK(impl_->gpu->vk().QueueWaitIdle(impl_->gpu->queue()));
+    values = cloud.simulation() ? cloud.simulation()->readDensity() : cloud.description().staticDensity->values;
+    size[0] = cloud.grid().x;
+    size[1] = cloud.grid().y;
+    size[2] = cloud.grid().z;
+    boxMin = clouds::api::toPublic(cloud.boxMin(std::max(0.0, impl_->seconds - entry.addedAt)));
+    boxSize = clouds::api::toPublic(cloud.boxSize());
+  }));
+}
+
 }  // namespace vkclouds

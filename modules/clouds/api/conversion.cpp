@@ -8,12 +8,15 @@
 #include "engine/core/input_error.h"
 
 namespace clouds::api {
-namespace {
 
-glm::dvec3 toModule(const vkclouds::Vec3& v) { return {v.x, v.y, v.z}; }
 vkclouds::Vec3 toPublic(const glm::dvec3& v) {
   return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
 }
+
+namespace {
+
+using clouds::api::toPublic;  // the vector's, beside the overloads below (they would hide it)
+glm::dvec3 toModule(const vkclouds::Vec3& v) { return {v.x, v.y, v.z}; }
 
 void requireFinite(const glm::dvec3& v, const std::string& what) {
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
@@ -100,6 +103,7 @@ vkclouds::Simulation toPublic(const SimulationSettings& settings, uint32_t warmU
 }
 
 }  // namespace
+
 
 CloudPlacement toModule(const vkclouds::Placement& p) {
   CloudPlacement placement{toModule(p.center), toModule(p.size), toModule(p.velocity)};

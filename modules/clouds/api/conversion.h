@@ -13,6 +13,7 @@ namespace clouds::api {
 
 CloudDescription toModule(const vkclouds::CloudDesc& desc);
 vkclouds::CloudDesc toPublic(const CloudDescription& description);
+vkclouds::Vec3 toPublic(const glm::dvec3& v);
 
 CloudPlacement toModule(const vkclouds::Placement& placement);
 Scattering toModule(const vkclouds::Optics& optics);  // validated

@@ -181,6 +181,10 @@ class VKCLOUDS_API Context {
   Error cloudStatus(CloudId id, CloudStatus& status) const;
   // Tools: the cloud's light volume (x fastest) and its size; waits for the device to idle.
   Error readLightVolume(CloudId id, std::vector<float>& values, uint32_t size[3]);
+  // Tools (a path-traced reference of the same clouds): the density the last frame marched (a simulation's two
+  // states blended as the march blends them, or the static density; not turned or mirrored: placement says how it
+  // is shown), x fastest, its grid, and the box it fills at the clock of the last update(); waits for the device to idle.
+  Error readDensity(CloudId id, std::vector<float>& values, uint32_t size[3], Vec3& boxMin, Vec3& boxSize);
   // Tools: the last recorded shadow map (x fastest), once the frame that recorded it was submitted; waits for the device to idle.
   Error readShadowMap(std::vector<float>& values, uint32_t& size);
 
