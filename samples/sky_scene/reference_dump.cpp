@@ -20,6 +20,13 @@ nlohmann::json array(const vkclouds::Vec3& v) { return {v.x, v.y, v.z}; }
 
 }  // namespace
 
+void checkReferenceDumpable(const SceneSettings& scene) {
+  for (std::size_t i = 0; i < scene.clouds.size(); ++i)
+    if (scene.clouds[i].placement.quarterTurns != 0 || scene.clouds[i].placement.mirrored)
+      throw engine::InputError("--dump-clouds: clouds[" + std::to_string(i) + "] is shown turned or mirrored; the "
+                               "reference takes densities as they are placed");
+}
+
 void writeReferenceDump(const std::filesystem::path& folder, SkyRenderer& renderer, const engine::Camera& camera,
                         VkExtent2D extent) {
   if (std::error_code error; !std::filesystem::create_directories(folder, error) && error)
@@ -36,11 +43,9 @@ void writeReferenceDump(const std::filesystem::path& folder, SkyRenderer& render
       {"sun", {{"to_sun", engine::jsonArray(environment.sunDirection())}, {"irradiance", engine::jsonArray(irradiance)}}},
       {"exposure", scene.tonemap.exposure},
       {"clouds", nlohmann::json::array()}};
+  checkReferenceDumpable(scene);
   for (std::size_t i = 0; i < renderer.cloudIds().size(); ++i) {
     const vkclouds::CloudDesc& cloud = scene.clouds[i];
-    if (cloud.placement.quarterTurns != 0 || cloud.placement.mirrored)
-      throw engine::InputError("--dump-clouds: clouds[" + std::to_string(i) + "] is shown turned or mirrored; the "
-                               "reference takes densities as they are placed");
     std::vector<float> density;
     uint32_t size[3];
     vkclouds::Vec3 boxMin, boxSize;

@@ -9,6 +9,10 @@
 
 namespace sky_scene {
 
+// InputError unless every cloud of `scene` can be dumped: one shown turned or mirrored cannot (the reference takes
+// densities as they are placed). sky_scene checks it before drawing.
+void checkReferenceDumpable(const SceneSettings& scene);
+
 // Writes into `folder` (made if missing). InputError for a cloud shown turned or mirrored (the reference takes
 // densities as they are placed) and for a failed write.
 void writeReferenceDump(const std::filesystem::path& folder, SkyRenderer& renderer, const engine::Camera& camera,

@@ -11,6 +11,7 @@
 #include "engine/platform/file_output.h"
 #include "engine/core/input_error.h"
 #include "samples/sky_scene/clouds_adapter.h"
+#include "samples/sky_scene/reference_dump.h"
 #include "samples/sky_scene/scene_loader.h"
 #include "vkclouds/cloud_json.h"
 
@@ -105,7 +106,10 @@ void checkOutputs(const Options& o) {
     if (o.frames == 0) throw engine::InputError("--window-capture writes the last frame: give --frames N");
   }
   if (!o.timeLapse.empty()) checkOutputFolder(o.timeLapse, "--time-lapse");
-  if (!o.dumpClouds.empty()) checkOutputFolder(o.dumpClouds, "--dump-clouds");
+  if (!o.dumpClouds.empty()) {
+    checkOutputFolder(o.dumpClouds, "--dump-clouds");
+    checkReferenceDumpable(o.scene);  // before the frames are drawn
+  }
 }
 
 // Flags override the scene file, which overrides the defaults.
