@@ -1,0 +1,38 @@
+#!/usr/bin/env python3
+"""tools/reference/compare.py on images whose metrics are known: a cloud of constant radiance, half of it thin and
+half thick, over a grey background, against a reference half as bright with the same transmittance."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+compare, folder = sys.argv[1], tempfile.mkdtemp(prefix="vkclouds_compare_")
+height, width = 20, 30
+background = np.full((height, width, 4), 0.5, dtype=np.float32)
+transmittance = np.ones((height, width), dtype=np.float32)
+transmittance[5:10, 5:25] = 0.8   # thin: 100 pixels
+transmittance[10:15, 5:25] = 0.3  # thick: 100 pixels
+cloud = np.zeros((height, width, 3), dtype=np.float32)
+cloud[transmittance < 1.0] = 0.4
+raw = np.concatenate([cloud + transmittance[..., None] * background[..., :3], transmittance[..., None]], axis=2)
+reference = 0.5 * cloud
+paths = {name: os.path.join(folder, name + ".npy") for name in ("raw", "background", "reference", "transmittance")}
+np.save(paths["raw"], raw)
+np.save(paths["background"], background)
+np.save(paths["reference"], reference)
+np.save(paths["transmittance"], np.repeat(transmittance[..., None], 3, axis=2))
+out = os.path.join(folder, "metrics.json")
+subprocess.run([sys.executable, compare, "--raw", paths["raw"], "--background", paths["background"], "--reference",
+                paths["reference"], "--transmittance", paths["transmittance"], "--json", out], check=True)
+metrics = json.load(open(out))
+assert metrics["all"]["pixels"] == 200 and metrics["thin"]["pixels"] == 100 and metrics["thick"]["pixels"] == 100, metrics
+for part in ("all", "thin", "thick"):
+    assert abs(metrics[part]["bias"] - 2.0) < 1e-5, metrics  # twice as bright as the reference
+    assert abs(metrics[part]["relative_rmse"] - 1.0) < 1e-5, metrics  # off by the reference's own value
+assert metrics["transmittance_rmse"] < 1e-6, metrics
+# Flat regions: only the cloud's four corners lie far from the median of their 3x3 neighbours (5 of 9 outside it).
+assert abs(metrics["speckle"]["march"] - 4 / 200) < 1e-9 and metrics["speckle"]["reference"] == metrics["speckle"]["march"], metrics
+print("check_compare: the metrics of the synthetic cloud are as built")
