@@ -7,11 +7,12 @@
 #include "engine/gpu/vk_check.h"
 
 namespace engine {
-namespace {
 
 std::string mebibytes(VkDeviceSize bytes) {
   return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB";
 }
+
+namespace {
 
 struct TypePreference {
   VkMemoryPropertyFlags required;

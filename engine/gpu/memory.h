@@ -32,6 +32,9 @@ class OutOfDeviceMemoryError : public std::runtime_error {
   explicit OutOfDeviceMemoryError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// A size for messages, in whole MiB rounded up ("769 MiB").
+std::string mebibytes(VkDeviceSize bytes);
+
 class MemoryAllocator {
  public:
   // `allocator`: a host engine's callbacks for vkAllocateMemory, or null.

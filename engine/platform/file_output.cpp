@@ -30,14 +30,21 @@ namespace {
   throw InputError("cannot write '" + file.string() + "': " + doing + " failed (" + std::strerror(code) + ")");
 }
 
+// Writes every byte to `out` and closes it (with `sync`, on the disk first): 0, or the errno of what failed.
+int writeAndClose(std::FILE* out, std::span<const std::byte> bytes, bool sync) {
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size() && std::fflush(out) == 0 &&
+                       (!sync || ::fsync(::fileno(out)) == 0);
+  const int writeError = errno;
+  if (std::fclose(out) != 0) return written ? errno : writeError;
+  return written ? 0 : writeError;
+}
+
 // A device or a pipe (/dev/stdout, /dev/full) is written to as it is: renaming a file over it would replace the
 // device node (as root, /dev/full became a PNG).
 void writeToSpecialFile(const std::filesystem::path& file, std::span<const std::byte> bytes) {
   std::FILE* out = std::fopen(file.c_str(), "wb");
   if (out == nullptr) failWriting(file, "opening it", errno);
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size() && std::fflush(out) == 0;
-  const int writeError = errno;
-  if (std::fclose(out) != 0 || !written) failWriting(file, "writing it", written ? errno : writeError);
+  if (const int error = writeAndClose(out, bytes, false); error != 0) failWriting(file, "writing it", error);
 }
 
 }  // namespace
@@ -54,10 +61,7 @@ void writeFileAtomically(const std::filesystem::path& file, std::span<const std:
   };
   std::FILE* out = std::fopen(part.c_str(), "wb");
   if (out == nullptr) fail("creating it", errno);
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size() && std::fflush(out) == 0 &&
-                       ::fsync(::fileno(out)) == 0;
-  const int writeError = errno;
-  if (std::fclose(out) != 0 || !written) fail("writing it", written ? errno : writeError);
+  if (const int error = writeAndClose(out, bytes, true); error != 0) fail("writing it", error);
   if (std::rename(part.c_str(), file.c_str()) != 0) fail("renaming it into place", errno);
 }
 

@@ -68,17 +68,19 @@ SkyRenderer::SkyRenderer(engine::GpuContext& context, const SceneSettings& setti
   bool warmedUp = false;
   for (std::size_t i = 0; i < settings.clouds.size(); ++i) {
     const std::size_t source = i < settings.densityOf.size() ? settings.densityOf[i] : i;
+    const std::string where = "clouds[" + std::to_string(i) + "]";
     vkclouds::CloudId id;
     if (source == i) {
       const vkclouds::CloudDesc& cloud = settings.clouds[i];
-      warmedUp |= !cloud.isStatic && cloud.simulation.warmUpSteps > 0;
-      if (!cloud.isStatic && cloud.simulation.warmUpSteps > 0)
+      if (!cloud.isStatic && cloud.simulation.warmUpSteps > 0) {
+        warmedUp = true;
         progress.update(i, "cloud " + std::to_string(i) + ": " + std::to_string(cloud.simulation.warmUpSteps) +
                                " CA steps at " + std::to_string(cloud.simulation.gridX) + "x" +
                                std::to_string(cloud.simulation.gridY) + "x" + std::to_string(cloud.simulation.gridZ));
-      throwOnError(clouds_->addCloud(cloud, id), "clouds[" + std::to_string(i) + "]");
+      }
+      throwOnError(clouds_->addCloud(cloud, id), where);
     } else if (source < i) {
-      throwOnError(clouds_->addInstance(cloudIds_[source], settings.clouds[i].placement, id), "clouds[" + std::to_string(i) + "]");
+      throwOnError(clouds_->addInstance(cloudIds_[source], settings.clouds[i].placement, id), where);
       throwOnError(clouds_->setOptics(id, settings.clouds[i].optics));  // an instance may scatter differently
     } else
       throw std::logic_error("cloud " + std::to_string(i) + " shows a later cloud's simulation");

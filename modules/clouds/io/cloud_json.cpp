@@ -1,5 +1,7 @@
 #include "modules/clouds/io/cloud_json.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "engine/core/input_error.h"
@@ -19,13 +21,21 @@ GridSize parseGrid(const engine::JsonObject& object) {
   return {static_cast<uint32_t>(grid.x), static_cast<uint32_t>(grid.y), static_cast<uint32_t>(grid.z)};
 }
 
+// A description's keys: the simulation's (public, vkclouds::kSimulationKeys), then where it is and how it scatters.
+constexpr std::array<std::string_view, 14> kPlacementAndOpticsKeys = {
+    "position", "size", "extinction", "albedo", "ambient", "phase_g", "phase_g2", "phase_weight2",
+    "forward_solid_angle", "multiple_scattering", "density_file", "velocity", "quarter_turns", "mirrored"};
+constexpr auto kCloudKeys = [] {
+  std::array<std::string_view, vkclouds::kSimulationKeys.size() + kPlacementAndOpticsKeys.size()> all{};
+  std::copy(vkclouds::kSimulationKeys.begin(), vkclouds::kSimulationKeys.end(), all.begin());
+  std::copy(kPlacementAndOpticsKeys.begin(), kPlacementAndOpticsKeys.end(), all.begin() + vkclouds::kSimulationKeys.size());
+  return all;
+}();
+
 }  // namespace
 
 CloudDescription parseCloud(const engine::JsonObject& object, const std::filesystem::path& baseDirectory) {
-  object.allowKeys({"grid", "rule", "t_ext", "seed", "steps_per_second", "warm_up_steps", "dynamics", "shape", "probabilities", "init",
-                    "wind", "density", "position", "size", "extinction", "albedo", "ambient", "phase_g", "phase_g2",
-                    "phase_weight2", "forward_solid_angle", "multiple_scattering", "density_file", "velocity", "quarter_turns",
-                    "mirrored"});
+  object.allowKeys(kCloudKeys);
   CloudDescription cloud;
   SimulationSettings& s = cloud.simulation;
   CaConfig& ca = s.ca;

@@ -7,11 +7,8 @@
 #include "modules/clouds/sim/grid.h"
 
 namespace clouds {
-namespace {
 
-std::string mebibytes(std::size_t bytes) { return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB"; }
-
-}  // namespace
+using engine::mebibytes;
 
 SimulationFootprint footprintOf(const SimulationSettings& settings) {
   const GridSize& size = settings.ca.size;
