@@ -110,30 +110,40 @@ TEST(LightVolume, EachStepOnlyTakesLightAway) {
       for (uint32_t x = 0; x < size.x; ++x) ASSERT_LE(light[size.index(x, y, z)], light[size.index(x, y + 1, z)]);
 }
 
-TEST(LightVolume, SweepApproximatesTheExactMarchForAnySunDirection) {
+// |swept - exact march| over every third cell: largest and mean.
+std::pair<double, double> errorAgainstExactMarch(LightSweepMethod method, const glm::dvec3& sun) {
   const GridSize size{24, 20, 28};
   const std::vector<float> density = blob(size);
   const glm::dvec3 box(240, 200, 280);
   Scattering s;
   s.extinction = 0.05;
+  const std::vector<double> swept = lightVolumeCpu(density, size, size, box, sun, s, fullSun, 0, method);
+  double worst = 0.0, sum = 0.0;
+  int count = 0;
+  for (uint32_t z = 1; z < size.z; z += 3)
+    for (uint32_t y = 1; y < size.y; y += 3)
+      for (uint32_t x = 1; x < size.x; x += 3) {
+        const glm::dvec3 uvw((x + 0.5) / size.x, (y + 0.5) / size.y, (z + 0.5) / size.z);
+        const double error = std::abs(lightAtPointCpu(density, size, box, uvw, sun, s, 0.5) - swept[size.index(x, y, z)]);
+        worst = std::max(worst, error);
+        sum += error;
+        ++count;
+      }
+  return {worst, sum / count};
+}
+
+TEST(LightVolume, BothSweepsApproximateTheExactMarchForAnySunDirectionTheRaysCloser) {
   for (const glm::dvec3& sun : sunDirections()) {
-    const std::vector<double> swept = lightVolumeCpu(density, size, size, box, sun, s);
-    double worst = 0.0, sum = 0.0;
-    int count = 0;
-    for (uint32_t z = 1; z < size.z; z += 3)
-      for (uint32_t y = 1; y < size.y; y += 3)
-        for (uint32_t x = 1; x < size.x; x += 3) {
-          const glm::dvec3 uvw((x + 0.5) / size.x, (y + 0.5) / size.y, (z + 0.5) / size.z);
-          const double exact = lightAtPointCpu(density, size, box, uvw, sun, s, 0.5);
-          const double error = std::abs(exact - swept[size.index(x, y, z)]);
-          worst = std::max(worst, error);
-          sum += error;
-          ++count;
-        }
-    // Slice interpolation blurs shadows by about a cell; the bounds in docs/clouds_rendering.md.
-    EXPECT_LT(worst, 0.10) << "sun " << sun.x << "," << sun.y << "," << sun.z;
-    EXPECT_LT(sum / count, 0.02) << "sun " << sun.x << "," << sun.y << "," << sun.z;
-    std::printf("sun (%+.2f %+.2f %+.2f): max error %.4f, mean %.4f\n", sun.x, sun.y, sun.z, worst, sum / count);
+    const auto [raysWorst, raysMean] = errorAgainstExactMarch(LightSweepMethod::Rays, sun);
+    const auto [sliceWorst, sliceMean] = errorAgainstExactMarch(LightSweepMethod::PerSlice, sun);
+    // Interpolating once per slice blurs shadows by about a cell, once per cell far less; docs/clouds_rendering.md.
+    EXPECT_LT(sliceWorst, 0.10) << "sun " << sun.x << "," << sun.y << "," << sun.z;
+    EXPECT_LT(sliceMean, 0.02) << "sun " << sun.x << "," << sun.y << "," << sun.z;
+    EXPECT_LT(raysWorst, 0.02) << "sun " << sun.x << "," << sun.y << "," << sun.z;
+    EXPECT_LT(raysMean, 0.004) << "sun " << sun.x << "," << sun.y << "," << sun.z;
+    EXPECT_LE(raysMean, sliceMean) << "sun " << sun.x << "," << sun.y << "," << sun.z;
+    std::printf("sun (%+.2f %+.2f %+.2f): rays max error %.4f, mean %.4f; per slice %.4f, %.4f\n", sun.x, sun.y, sun.z, raysWorst,
+                raysMean, sliceWorst, sliceMean);
   }
 }
 

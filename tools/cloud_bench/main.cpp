@@ -16,6 +16,7 @@
 #include "engine/platform/progress_line.h"
 #include "tools/cloud_bench/field_bench.h"
 #include "tools/cloud_bench/frame_bench.h"
+#include "tools/cloud_bench/light_bench.h"
 #include "tools/cloud_bench/sim_bench.h"
 
 namespace {
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
   std::vector<uint32_t> sizes = {64, 128, 256};
   std::string jsonFile, device;
   bench::SimBenchOptions options;
-  bool noCpu = false, frame = false, knobs = false, field = false;
+  bool noCpu = false, frame = false, knobs = false, field = false, light = false;
   bench::FrameBenchOptions frameOptions;
   bench::FieldBenchOptions fieldOptions;
   fieldOptions.scene = VKCLOUDS_SCENES_DIR "/cumulus_field.json";
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
   app.add_option("--quality", frameOptions.quality, "--frame: cloud quality preset")
       ->check(CLI::IsMember({"low", "medium", "high", "ultra"}));
   app.add_option("--frames", frameOptions.frames, "--frame: measured frames per grid")->check(CLI::Range(1, 1000));
+  app.add_flag("--light", light, "measure the light sweep alone: rays against one slice per dispatch (light scale of --quality)");
   app.add_flag("--field", field, "measure large scenes: N clouds at equal covered pixels, then --field-scene");
   app.add_option("--field-counts", fieldOptions.counts, "--field: cloud counts (perfect squares)")
       ->delimiter(',')->check(CLI::Range(1u, 4096u));
@@ -185,6 +187,22 @@ int main(int argc, char** argv) {
         json["knobs"].push_back({{"knob", v.knob}, {"value", v.value}, {"frame_ms", r.frameMs},
                                  {"real_time_frame_ms", r.realTimeFrameMs}, {"passes_ms", r.passMs}});
       }
+      if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
+      return engine::reportValidation(context, std::cout);
+    }
+    if (light) {
+      bench::LightBenchOptions lightOptions;
+      lightOptions.lightScale = clouds::CloudQuality::preset(frameOptions.quality).lightScale;
+      std::vector<bench::LightBenchRow> rows;
+      engine::ProgressLine progress("light", sizes.size());
+      for (uint32_t size : sizes) {
+        progress.update(rows.size() / 3, "measuring " + std::to_string(size) + "^3");
+        for (const bench::LightBenchRow& row : bench::benchmarkLight(context, size, lightOptions)) rows.push_back(row);
+      }
+      progress.clear();
+      bench::printLight(rows);
+      const nlohmann::json json = {{"device", context.deviceName()}, {"light_scale", lightOptions.lightScale},
+                                   {"light", bench::lightJson(rows)}};
       if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
       return engine::reportValidation(context, std::cout);
     }

@@ -15,6 +15,7 @@
   using uint = std::uint32_t; \
   using uvec2 = glm::uvec2;   \
   using uvec4 = glm::uvec4;   \
+  using ivec2 = glm::ivec2;   \
   using ivec4 = glm::ivec4;   \
   using vec2 = glm::vec2;     \
   using vec3 = glm::vec3;     \

@@ -1,5 +1,7 @@
 #include "modules/clouds/light/cloud_light.h"
 
+#include <cstring>
+
 #include "engine/gpu/buffer_view.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/transfer.h"
@@ -21,16 +23,19 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
       settings_(settings),
       name_(std::move(name)),
       size_(lightGridSize(densitySize, settings.resolutionScale)),
-      buffer_(context,
-              {size_.voxels() * 2 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-                                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
-              name_ + " light"),
-      bufferTexels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32_SFLOAT, name_ + " light texels")),
       image_(context,
-             // RG32F: the sweep's float pairs copy straight in (a copy cannot convert to half).
+             // RG32F: the per-slice sweep's float pairs copy straight in (a copy cannot convert to half).
              engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, VK_FORMAT_R32G32_SFLOAT,
-                                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT),
-             name_ + " light") {}
+                                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
+             name_ + " light") {
+  if (settings.method != LightSweepMethod::PerSlice) return;
+  buffer_.emplace(context,
+                  engine::BufferDesc{size_.voxels() * 2 * sizeof(float),
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
+                  name_ + " light");
+  bufferTexels_ = engine::createBufferView(context, *buffer_, VK_FORMAT_R32G32_SFLOAT, name_ + " light texels");
+}
 
 bool CloudLight::needsUpdate(const Inputs& in) const {
   if (!last_) return true;
@@ -54,16 +59,34 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   densityChangedSince_ = false;
   ++sweeps_;
 
-  const engine::BufferHandle buffer = graph.importBuffer(name_ + " light buffer", engine::importOf(buffer_, bufferTracking_));
+  LightSweepParams params{size_, inputs.boxSize, inputs.sunDirection, inputs.scattering, inputs.densityBlend};
+  params.boxMin = inputs.boxMin;
+  params.orientation = inputs.orientation;
+  params.method = settings_.method;
+  if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
+  if (!buffer_) {
+    struct Rays {
+      engine::ImageHandle density, light, sunlit;
+    };
+    return graph.addPass<Rays>(
+        name_ + " light rays",
+        [&](engine::PassBuilder& b, Rays& d) {
+          d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
+          d.light = b.write(image, engine::Access::ComputeStorageWrite);  // every cell
+          if (inputs.sunlit) d.sunlit = b.read(inputs.sunlit->map, engine::Access::ComputeSampled);
+        },
+        [this, params, shadowed = inputs.sunlit.has_value()](const engine::PassResources& r, const Rays& d, VkCommandBuffer cmd) {
+          LightSweepParams p = params;
+          if (shadowed) p.sunlitMap = r.view(d.sunlit);
+          kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light)}, p);
+        }).light;
+  }
+  const engine::BufferHandle buffer = graph.importBuffer(name_ + " light buffer", engine::importOf(*buffer_, bufferTracking_));
   struct Sweep {
     engine::ImageHandle density;
     engine::BufferHandle light;
     engine::ImageHandle sunlit;
   };
-  LightSweepParams params{size_, inputs.boxSize, inputs.sunDirection, inputs.scattering, inputs.densityBlend};
-  params.boxMin = inputs.boxMin;
-  params.orientation = inputs.orientation;
-  if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
   const Sweep& sweep = graph.addPass<Sweep>(
       name_ + " light sweep",
       [&](engine::PassBuilder& b, Sweep& d) {
@@ -76,7 +99,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
                                                            VkCommandBuffer cmd) {
         LightSweepParams p = params;
         if (shadowed) p.sunlitMap = r.view(d.sunlit);
-        kernel_.record(cmd, r.view(d.density), r.buffer(d.light), bufferTexels_.get(), p);
+        kernel_.record(cmd, r.view(d.density), {.buffer = r.buffer(d.light), .texels = bufferTexels_.get()}, p);
       });
   struct Upload {
     engine::BufferHandle light;
@@ -97,7 +120,9 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
 }
 
 std::vector<float> CloudLight::read(bool own) {
-  const std::vector<float> pairs = engine::readBufferAs<float>(context_, buffer_);
+  const std::vector<std::byte> bytes = engine::readImage(context_, image_, imageTracking_.layout);
+  std::vector<float> pairs(bytes.size() / sizeof(float));
+  std::memcpy(pairs.data(), bytes.data(), pairs.size() * sizeof(float));
   std::vector<float> values(size_.voxels());
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = pairs[2 * i + (own ? 1 : 0)];
   return values;

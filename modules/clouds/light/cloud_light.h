@@ -17,6 +17,8 @@ namespace clouds {
 struct LightSettings {
   double resolutionScale = 0.5;  // of the density grid: 1, 1/2 or 1/4
   double updateInterval = 0.1;   // seconds between updates while the density changes; 0: every frame
+  // Rays write the light image; the per-slice baseline a buffer copied into it.
+  LightSweepMethod method = LightSweepMethod::Rays;
 };
 
 class CloudLight {
@@ -68,8 +70,9 @@ class CloudLight {
   LightSettings settings_;
   std::string name_;
   GridSize size_;
-  engine::Buffer buffer_;
-  engine::DeviceHandle<VkBufferView> bufferTexels_;  // R32F: the sweep reads the previous slice through it
+  // Per slice only: the sweep's float pairs, and an RG32F view it reads the previous slice through.
+  std::optional<engine::Buffer> buffer_;
+  engine::DeviceHandle<VkBufferView> bufferTexels_;
   engine::ResourceState bufferTracking_;
   engine::Image image_;
   engine::ResourceState imageTracking_;

@@ -1,5 +1,9 @@
 #include "modules/clouds/light/light_gpu.h"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/descriptors.h"
@@ -10,7 +14,12 @@
 
 namespace clouds {
 LightSweepKernel::LightSweepKernel(engine::GpuContext& context)
-    : pipeline_(engine::createComputePipeline(context, {"light_sweep", cloudShader("light_sweep.comp"),
+    : rays_(engine::createComputePipeline(context, {"light rays", cloudShader("light_rays.comp"),
+                                                    {shared::kLightRays, shared::kLightRays, 1}, sizeof(shared::LightSweepPush), {1u}})),
+      raysUnshadowed_(engine::createComputePipeline(context, {"light rays unshadowed", cloudShader("light_rays.comp"),
+                                                              {shared::kLightRays, shared::kLightRays, 1},
+                                                              sizeof(shared::LightSweepPush), {0u}})),
+      perSlice_(engine::createComputePipeline(context, {"light sweep per slice", cloudShader("light_sweep.comp"),
                                                         {shared::kLightWorkgroupX, shared::kLightWorkgroupY, 1},
                                                         sizeof(shared::LightSweepPush)})),
       densitySampler_(engine::createSampler(context,
@@ -45,35 +54,66 @@ void sunlitRows(const LightSweepParams& params, shared::LightSweepPush& push) {
   push.sunlitV = glm::vec4(rows[1]);
 }
 
+// The workgroups of the ray kernel: tiles of kLightRays - 1 lower rays a side
+// covering floor(u + k step) for every cell u and sweep step k.
+struct RayTiles {
+  glm::ivec2 firstRay{0}, count{0};
+};
+RayTiles rayTiles(const LightSweepGeometry& g, const GridSize& size) {
+  constexpr double kFixed = 1 << shared::kLightFixedBits;
+  constexpr uint32_t kOwned = shared::kLightRays - 1;
+  RayTiles tiles;
+  for (int i = 0; i < 2; ++i) {
+    const double drift = double(size[g.a] - 1) * g.fixedStep[i];
+    const uint32_t cells = size[i == 0 ? g.b : g.c];
+    tiles.firstRay[i] = static_cast<int>(std::floor(std::min(0.0, drift) / kFixed));
+    const int lastRay = static_cast<int>(std::floor(((cells - 1) * kFixed + std::max(0.0, drift)) / kFixed));
+    tiles.count[i] = static_cast<int>((lastRay - tiles.firstRay[i] + 1 + kOwned - 1) / kOwned);
+  }
+  return tiles;
+}
+
 }  // namespace
 
-void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkBuffer light, VkBufferView lightTexels,
+void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, const LightTarget& target,
                               const LightSweepParams& params) const {
+  const bool perSlice = params.method == LightSweepMethod::PerSlice;
+  if (perSlice ? target.buffer == VK_NULL_HANDLE || target.texels == VK_NULL_HANDLE : target.image == VK_NULL_HANDLE)
+    throw std::invalid_argument(perSlice ? "LightSweepKernel: the per-slice sweep writes a buffer, and none was given"
+                                         : "LightSweepKernel: the rays write the light image, and none was given");
   const LightSweepGeometry g = LightSweepGeometry::make(params.lightSize, params.boxSize, params.sunDirection);
   const GridSize& size = params.lightSize;
   shared::LightSweepPush push{};
   push.axes = {static_cast<uint32_t>(g.a), static_cast<uint32_t>(g.b), static_cast<uint32_t>(g.c), g.towardsPlus ? 1u : 0u};
+  push.size = {size.x, size.y, size.z, 0u};
   push.step = {static_cast<float>(g.step.x), static_cast<float>(g.step.y), static_cast<float>(g.step.z),
                static_cast<float>(g.segment)};
   const Scattering& s = params.scattering;
   push.optics = {static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.forwardFraction()),
                  params.densityBlend};
   push.orientation = glm::uvec4(params.orientation, 0u, 0u, 0u);
-  if (params.sunlitMap != VK_NULL_HANDLE) sunlitRows(params, push);  // else the 1x1 map: any coordinates read 1
-  pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_)
-      .image(0, densityPairs, densitySampler_.get())
-      .buffer(1, light)
-      .texelBuffer(2, lightTexels)
-      .image(3, params.sunlitMap != VK_NULL_HANDLE ? params.sunlitMap : fullSun_.view(), sunlitSampler_.get())
-      .push(cmd);
+  const bool shadowed = params.sunlitMap != VK_NULL_HANDLE;
+  if (shadowed) sunlitRows(params, push);  // else the 1x1 map: any coordinates read 1
+  const engine::Pipeline& pipeline = perSlice ? perSlice_ : shadowed ? rays_ : raysUnshadowed_;
+  pipeline.bind(cmd);
+  engine::DescriptorWriter descriptors(pipeline);
+  descriptors.image(0, densityPairs, densitySampler_.get()).image(3, shadowed ? params.sunlitMap : fullSun_.view(), sunlitSampler_.get());
+  if (perSlice) descriptors.buffer(1, target.buffer).texelBuffer(2, target.texels);
+  else descriptors.image(1, target.image);
+  descriptors.push(cmd);
   const uint32_t slices = size[g.a];
+  if (!perSlice) {
+    const RayTiles tiles = rayTiles(g, size);
+    push.rays = {g.fixedStep.x, g.fixedStep.y, tiles.firstRay.x, tiles.firstRay.y};
+    pipeline.push(cmd, push);
+    pipeline.dispatch(cmd, tiles.count.x * shared::kLightRays, tiles.count.y * shared::kLightRays);
+    return;
+  }
   for (uint32_t k = 0; k < slices; ++k) {
-    const uint32_t slice = g.towardsPlus ? k : slices - 1 - k;
-    push.size = {size.x, size.y, size.z, slice};
-    pipeline_.push(cmd, push);
-    pipeline_.dispatch(cmd, size[g.b], size[g.c]);
-    if (k + 1 < slices) engine::computeToComputeBarrier(pipeline_.context().vk(), cmd);  // the next slice reads this one through the texel view
+    push.size.w = g.towardsPlus ? k : slices - 1 - k;
+    pipeline.push(cmd, push);
+    pipeline.dispatch(cmd, size[g.b], size[g.c]);
+    if (k + 1 < slices) engine::computeToComputeBarrier(pipeline.context().vk(), cmd);  // the next slice reads this one through the texel view
   }
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // The light volume on the GPU: a plain recorder given explicit resources
-// (like CaStepKernel). One dispatch per slice along the sun's dominant axis,
-// with a barrier between slices, all inside one record() call. The light
-// entering the box is 1, or what a sun-space map of the clouds between the
-// box and the sun lets through (inter-cloud shadows).
+// (like CaStepKernel), all inside one record() call: by rays in one dispatch
+// (the default), or one dispatch per slice along the sun's dominant axis with
+// a barrier between slices (the baseline; light_volume.h has both). The
+// light entering the box is 1, or what a sun-space map of the clouds between
+// the box and the sun lets through (inter-cloud shadows).
 #include <vulkan/vulkan.h>
 
 #include "engine/gpu/device_handle.h"
@@ -30,23 +31,32 @@ struct LightSweepParams {
   glm::dmat4 worldToMap{1.0};  // world (x, y, z, 1) to the map's (u, v, 0, 1)
   // The density turned or mirrored in the box (cloud_orientation.h); `lightSize` is along the world's axes.
   uint32_t orientation = 0;
+  LightSweepMethod method = LightSweepMethod::Rays;
+};
+
+// Where a sweep writes the two lights of every cell (the light with the
+// sunlit map, and the cloud's own share, with 1 entering the box).
+struct LightTarget {
+  // Rays: the light image itself (VK_FORMAT_R32G32_SFLOAT, lightSize, STORAGE usage, in GENERAL).
+  VkImageView image = VK_NULL_HANDLE;
+  // Per slice: lightSize float pairs, x fastest, and a VK_FORMAT_R32G32_SFLOAT
+  // view of them (UNIFORM_TEXEL_BUFFER usage) that each slice reads the
+  // previous one through, so the caller declares the pass's access to the
+  // buffer as a sampled read and a storage write, and copies it into the image.
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkBufferView texels = VK_NULL_HANDLE;
 };
 
 class LightSweepKernel {
  public:
   explicit LightSweepKernel(engine::GpuContext& context);
   // `densityPairs`: the pair image in SHADER_READ_ONLY_OPTIMAL (sampled linearly,
-  // transparent black beyond the grid); `light`: lightSize float pairs, x
-  // fastest (the light with the sunlit map, and the cloud's own share, with 1
-  // entering the box). `lightTexels`: a VK_FORMAT_R32G32_SFLOAT view of `light` (which needs
-  // UNIFORM_TEXEL_BUFFER usage): each slice reads the previous one through it,
-  // so the caller declares the pass's access to `light` as a sampled read and
-  // a storage write.
-  void record(VkCommandBuffer cmd, VkImageView densityPairs, VkBuffer light, VkBufferView lightTexels,
-              const LightSweepParams& params) const;
+  // transparent black beyond the grid). Throws std::invalid_argument when
+  // `target` lacks what params.method writes.
+  void record(VkCommandBuffer cmd, VkImageView densityPairs, const LightTarget& target, const LightSweepParams& params) const;
 
  private:
-  engine::Pipeline pipeline_;
+  engine::Pipeline rays_, raysUnshadowed_, perSlice_;  // rays with a sunlit map, and without
   engine::DeviceHandle<VkSampler> densitySampler_;
   engine::DeviceHandle<VkSampler> sunlitSampler_;
   engine::Image fullSun_;  // 1x1 of 1: the map of a cloud nothing shadows

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "modules/clouds/render/cloud_orientation.h"
+#include "shared/cloud_render_interface.h"
 
 namespace clouds {
 namespace {
@@ -43,6 +44,12 @@ LightSweepGeometry LightSweepGeometry::make(const GridSize& light, const glm::dv
   g.c = (g.a + 2) % 3;
   g.towardsPlus = direction[g.a] < 0.0;  // light travels away from the sun
   g.step = direction / std::abs(direction[g.a]);
+  constexpr double kFixed = 1 << shared::kLightFixedBits;
+  for (int i = 0; i < 2; ++i) {
+    const int axis = i == 0 ? g.b : g.c;
+    g.fixedStep[i] = static_cast<int>(std::lround(g.step[axis] * kFixed));
+    g.step[axis] = g.fixedStep[i] / kFixed;
+  }
   g.segment = 1.0 / std::abs(direction[g.a]);  // |sun| = 1: metres travelled per cell along a
   return g;
 }
@@ -67,30 +74,110 @@ double sampleDensity(const std::vector<float>& density, const GridSize& size, co
   return sum;
 }
 
-std::vector<double> lightVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
-                                   const glm::dvec3& boxSize, const glm::dvec3& sun, const Scattering& scattering,
-                                   const SunlitFunction& sunlit, uint32_t orientation) {
-  const LightSweepGeometry g = LightSweepGeometry::make(lightSize, boxSize, sun);
-  std::vector<double> light(lightSize.voxels(), 1.0);
-  const int na = static_cast<int>(lightSize[g.a]);
-  const glm::dvec3 cells(lightSize.x, lightSize.y, lightSize.z);
+namespace {
+
+struct SweepInputs {
+  const std::vector<float>& density;
+  const GridSize& densitySize;
+  const GridSize& lightSize;
+  const Scattering& scattering;
+  const SunlitFunction& sunlit;
+  uint32_t orientation;
+  LightSweepGeometry g;
+
+  int sliceOfStep(int k) const { return g.towardsPlus ? k : static_cast<int>(lightSize[g.a]) - 1 - k; }
+  // The factor of the segment from point q's predecessor to q (light cells).
+  double factor(const glm::dvec3& q) const {
+    const glm::dvec3 cells(lightSize.x, lightSize.y, lightSize.z);
+    const double rho = sampleDensity(density, densitySize, densityCoordinates((q + 0.5 * g.step + 0.5) / cells, orientation));
+    return stepFactor(rho, g.segment, scattering);
+  }
+  glm::dvec3 point(int sliceIndex, double u, double v) const {
+    glm::dvec3 q;
+    q[g.a] = sliceIndex;
+    q[g.b] = u;
+    q[g.c] = v;
+    return q;
+  }
+};
+
+std::vector<double> perSliceCpu(const SweepInputs& in) {
+  const LightSweepGeometry& g = in.g;
+  const GridSize& size = in.lightSize;
+  std::vector<double> light(size.voxels(), 1.0);
+  const int na = static_cast<int>(size[g.a]);
   for (int k = 0; k < na; ++k) {
-    const int s = g.towardsPlus ? k : na - 1 - k;
+    const int s = in.sliceOfStep(k);
     const int predecessor = s + static_cast<int>(g.step[g.a]);
     const bool inside = predecessor >= 0 && predecessor < na;
-    for (int iv = 0; iv < int(lightSize[g.c]); ++iv)
-      for (int iu = 0; iu < int(lightSize[g.b]); ++iu) {
-        glm::dvec3 q;
-        q[g.a] = s;
-        q[g.b] = iu;
-        q[g.c] = iv;
+    for (int iv = 0; iv < int(size[g.c]); ++iv)
+      for (int iu = 0; iu < int(size[g.b]); ++iu) {
+        const glm::dvec3 q = in.point(s, iu, iv);
         const glm::dvec3 from = q + g.step;
-        const double incoming = inside ? slice(light, lightSize, g, predecessor, from[g.b], from[g.c], sunlit) : sunlit(from);
-        const double rho = sampleDensity(density, densitySize, densityCoordinates((q + 0.5 * g.step + 0.5) / cells, orientation));
-        light[lightSize.index(int(q.x), int(q.y), int(q.z))] = incoming * stepFactor(rho, g.segment, scattering);
+        const double incoming = inside ? slice(light, size, g, predecessor, from[g.b], from[g.c], in.sunlit) : in.sunlit(from);
+        light[size.index(int(q.x), int(q.y), int(q.z))] = incoming * in.factor(q);
       }
   }
   return light;
+}
+
+int floorDivide(int64_t n, int64_t d) { return static_cast<int>(n >= 0 ? n / d : -((-n + d - 1) / d)); }
+
+// As light_rays.comp.glsl does it, over all rays at once.
+std::vector<double> raysCpu(const SweepInputs& in) {
+  const LightSweepGeometry& g = in.g;
+  const GridSize& size = in.lightSize;
+  constexpr int64_t kFixed = int64_t{1} << shared::kLightFixedBits;
+  const int na = static_cast<int>(size[g.a]);
+  const glm::ivec2 cells(size[g.b], size[g.c]);
+  // The rays around every cell: lower rays floor(u + k step), and one more.
+  glm::ivec2 first, count;
+  for (int i = 0; i < 2; ++i) {
+    const int64_t drift = int64_t{na - 1} * g.fixedStep[i];
+    first[i] = floorDivide(std::min<int64_t>(0, drift), kFixed);
+    count[i] = floorDivide((cells[i] - 1) * kFixed + std::max<int64_t>(0, drift), kFixed) + 2 - first[i];
+  }
+  auto position = [&](int ray, int k, int i) { return ray * kFixed - int64_t{k} * g.fixedStep[i]; };
+  std::vector<double> carried(std::size_t(count.x) * count.y);  // at step -1, beyond the box's sun side
+  for (int j = 0; j < count.y; ++j)
+    for (int i = 0; i < count.x; ++i)
+      carried[std::size_t(j) * count.x + i] = in.sunlit(in.point(in.sliceOfStep(-1), double(position(first.x + i, -1, 0)) / kFixed,
+                                                                double(position(first.y + j, -1, 1)) / kFixed));
+  std::vector<glm::ivec2> insideB(count.x), insideC(count.y);
+  for (int i = 0; i < count.x; ++i) insideB[i] = shared::lightRayStepsInside(first.x + i, g.fixedStep[0], cells.x);
+  for (int j = 0; j < count.y; ++j) insideC[j] = shared::lightRayStepsInside(first.y + j, g.fixedStep[1], cells.y);
+  std::vector<double> light(size.voxels());
+  for (int k = 0; k < na; ++k) {
+    const int s = in.sliceOfStep(k);
+    for (int j = 0; j < count.y; ++j)
+      for (int i = 0; i < count.x; ++i) {
+        const glm::dvec3 p =
+            in.point(s, double(position(first.x + i, k, 0)) / kFixed, double(position(first.y + j, k, 1)) / kFixed);
+        double& ray = carried[std::size_t(j) * count.x + i];
+        ray = shared::lightRayEntered(insideB[i], insideC[j], k) ? ray * in.factor(p) : in.sunlit(p);
+      }
+    for (int v = 0; v < cells.y; ++v)
+      for (int u = 0; u < cells.x; ++u) {
+        const int64_t xb = u * kFixed + int64_t{k} * g.fixedStep[0], xc = v * kFixed + int64_t{k} * g.fixedStep[1];
+        const int rb = floorDivide(xb, kFixed), rc = floorDivide(xc, kFixed);
+        const double fb = double(xb - rb * kFixed) / kFixed, fc = double(xc - rc * kFixed) / kFixed;
+        auto at = [&](int di, int dj) { return carried[std::size_t(rc - first.y + dj) * count.x + (rb - first.x + di)]; };
+        const glm::dvec3 q = in.point(s, u, v);
+        light[size.index(int(q.x), int(q.y), int(q.z))] =
+            (at(0, 0) * (1 - fb) + at(1, 0) * fb) * (1 - fc) + (at(0, 1) * (1 - fb) + at(1, 1) * fb) * fc;
+      }
+  }
+  return light;
+}
+
+}  // namespace
+
+std::vector<double> lightVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                   const glm::dvec3& boxSize, const glm::dvec3& sun, const Scattering& scattering,
+                                   const SunlitFunction& sunlit, uint32_t orientation, LightSweepMethod method) {
+  const SweepInputs in{density, densitySize, lightSize, scattering, sunlit, orientation,
+                       LightSweepGeometry::make(lightSize, boxSize, sun)};
+  return method == LightSweepMethod::Rays ? raysCpu(in) : perSliceCpu(in);
 }
 
 double lightAtPointCpu(const std::vector<float>& density, const GridSize& densitySize, const glm::dvec3& boxSize,

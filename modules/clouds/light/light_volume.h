@@ -7,12 +7,19 @@
 // so each step multiplies the light by T + albedo (1 - T) F, which is at most
 // 1: the light never exceeds the incident light, whatever the parameters.
 //
-// The volume is swept slice by slice along the sun's dominant axis: a voxel's
-// predecessor is where the ray towards the sun crosses the previous slice
-// (bilinear there; outside the box the light is 1, or what the shadow of
-// other clouds lets through), and the step's density is sampled at the
-// segment's midpoint (trilinear, 0 outside the grid). Any sun direction
-// works; the GPU (light_gpu.h) sweeps the same way.
+// The volume is swept slice by slice along the sun's dominant axis; a
+// voxel's predecessor is where the ray towards the sun crosses the previous
+// slice, and a step's density is sampled at the segment's midpoint
+// (trilinear, 0 outside the grid). Outside the box the light is 1, or what
+// the shadow of other clouds lets through. Two ways, both on the GPU
+// (light_gpu.h) and here:
+// - Rays (the default): rays from the sun's side on a lattice of integer
+//   (b, c) carry their light from slice to slice; a voxel's light is
+//   bilinear between the four rays around it in its slice: interpolated once.
+// - PerSlice (the paper's, and the baseline): a voxel's light is bilinear in
+//   the previous slice's voxels at its predecessor: interpolated once per
+//   slice, which blurs shadows by about a cell.
+// Any sun direction works.
 #include <functional>
 #include <vector>
 
@@ -23,11 +30,17 @@
 
 namespace clouds {
 
+enum class LightSweepMethod { Rays, PerSlice };
+
 struct LightSweepGeometry {
   int a = 0, b = 1, c = 2;  // dominant axis, then the slice's two axes
   bool towardsPlus = true;  // slices are visited in increasing a (the sun is on the -a side)
-  glm::dvec3 step{0.0};     // light-cell offset from a voxel to its predecessor; |step[a]| = 1
-  double segment = 0.0;     // metres from a voxel to its predecessor
+  // Light-cell offset from a voxel to its predecessor; |step[a]| = 1, and
+  // step[b], step[c] are whole multiples of 2^-16 (fixedStep of them), exact
+  // in float and in the GPU's fixed-point ray positions.
+  glm::dvec3 step{0.0};
+  glm::ivec2 fixedStep{0};
+  double segment = 0.0;  // metres from a voxel to its predecessor
 
   static LightSweepGeometry make(const GridSize& light, const glm::dvec3& boxSize, const glm::dvec3& sunDirection);
 };
@@ -49,7 +62,8 @@ inline double fullSun(const glm::dvec3&) { return 1.0; }
 // the box and `lightSize` is along the world's axes.
 std::vector<double> lightVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
                                    const glm::dvec3& boxSize, const glm::dvec3& sunDirection, const Scattering& scattering,
-                                   const SunlitFunction& sunlit = fullSun, uint32_t orientation = 0);
+                                   const SunlitFunction& sunlit = fullSun, uint32_t orientation = 0,
+                                   LightSweepMethod method = LightSweepMethod::Rays);
 
 // The same model marched exactly per voxel (small steps to the box boundary,
 // no slice interpolation): what the sweep approximates.

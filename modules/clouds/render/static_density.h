@@ -16,6 +16,8 @@ class StaticDensity {
   StaticDensity(engine::GpuContext& context, const GridSize& size, const std::vector<float>& density, std::string name);
   DensityFrame addPasses(engine::RenderGraph& graph);
   const GridSize& size() const { return size_; }
+  // The pair image, in SHADER_READ_ONLY_OPTIMAL, for kernels recorded outside a graph (tests, benchmarks).
+  const engine::Image& pairImage() const { return image_; }
 
  private:
   GridSize size_;

@@ -34,11 +34,43 @@ SHARED_FUNCTION vec3 densityCoordinates(vec3 uvw, uint orientation) {
   return densityDirection(uvw, orientation) + max(densityDirection(vec3(-1.0f), orientation), vec3(0.0f));
 }
 
-// The light volume: one dispatch per slice along the sun's dominant axis.
+// The light volume, swept along the sun's dominant axis: by rays (one
+// dispatch; a workgroup carries kLightRays x kLightRays rays through every
+// slice and fills the cells between them), or one slice per dispatch (the
+// baseline, kLightWorkgroupX x kLightWorkgroupY cells a workgroup).
 SHARED_CONST(uint, kLightWorkgroupX, 8u);
 SHARED_CONST(uint, kLightWorkgroupY, 8u);
+SHARED_CONST(uint, kLightRays, 16u);
+// Ray positions and the step's b and c components are in units of
+// 2^-kLightFixedBits cells, so integer arithmetic decides exactly which
+// workgroup owns a cell.
+SHARED_CONST(int, kLightFixedBits, 16);
+
+// floor(n / d) for d > 0 (integer division truncates towards zero in both languages).
+SHARED_FUNCTION int lightFloorDivide(int n, int d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
+
+// The sweep steps k at which ray `ray` of the lattice (along one axis at
+// ray - k step cells, step = fixedStep 2^-kLightFixedBits) lies inside the
+// box, [-0.5, cells - 0.5]: x to y, none when x > y. Exact, so the GPU and
+// the CPU reference reset and carry the same rays at the same steps.
+SHARED_FUNCTION ivec2 lightRayStepsInside(int ray, int fixedStep, int cells) {
+  int unit = 1 << kLightFixedBits;
+  int low = ray * unit + unit / 2;                // position >= -0.5         <=>  k step <= low
+  int high = ray * unit + unit / 2 - cells * unit;  // position <= cells - 0.5  <=>  k step >= high
+  if (fixedStep == 0) return high <= 0 && low >= 0 ? ivec2(0, 1 << 30) : ivec2(1, 0);
+  if (fixedStep > 0) return ivec2(-lightFloorDivide(-high, fixedStep), lightFloorDivide(low, fixedStep));
+  return ivec2(-lightFloorDivide(low, -fixedStep), lightFloorDivide(-high, -fixedStep));
+}
+
+// A ray's light is what enters the box (the sunlit map, or 1) until the ray
+// has been inside it, then it is carried, also after it leaves on the far side.
+SHARED_FUNCTION bool lightRayEntered(ivec2 insideB, ivec2 insideC, int k) {
+  int first = insideB.x > insideC.x ? insideB.x : insideC.x;
+  int last = insideB.y < insideC.y ? insideB.y : insideC.y;
+  return first <= last && k >= first;
+}
 struct LightSweepPush {
-  uvec4 size;      // light grid X, Y, Z, the slice being computed
+  uvec4 size;      // light grid X, Y, Z, w: the slice being computed (one slice per dispatch)
   uvec4 axes;      // a (dominant), b, c (the slice's axes), sweep sign (1: towards +a, 0: towards -a)
   vec4 step;       // the offset to the predecessor point, in light cells (xyz), w: segment length in metres
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: forward fraction, w: density blend factor
@@ -48,6 +80,7 @@ struct LightSweepPush {
   vec4 sunlitU;
   vec4 sunlitV;
   uvec4 orientation;  // x: the density's orientation in the box (densityCoordinates); the light grid is along the world's axes
+  ivec4 rays;         // by rays: xy: the step along b, c in fixed point; zw: workgroup (0, 0)'s first ray along b, c
 };
 
 // What the clouds' passes know of the host's view (uniform buffer, binding 0):

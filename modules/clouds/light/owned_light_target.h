@@ -1,0 +1,28 @@
+#pragma once
+// A light target outside any render graph, for tools and tests that record
+// LightSweepKernel directly: the image the rays write (kept in GENERAL) and
+// the buffer the per-slice sweep writes, both readable afterwards.
+#include <string>
+#include <vector>
+
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/image.h"
+#include "modules/clouds/light/light_gpu.h"
+
+namespace clouds {
+
+class OwnedLightTarget {
+ public:
+  OwnedLightTarget(engine::GpuContext& context, const GridSize& size, const std::string& name);
+  LightTarget target() const { return {image_.view(), buffer_.get(), texels_.get()}; }
+  // After the work that wrote them: the light pairs (light, own share) of every cell, x fastest, as `method` left them.
+  std::vector<float> read(LightSweepMethod method);
+
+ private:
+  engine::GpuContext& context_;
+  engine::Image image_;
+  engine::Buffer buffer_;
+  engine::DeviceHandle<VkBufferView> texels_;
+};
+
+}  // namespace clouds

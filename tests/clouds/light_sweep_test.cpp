@@ -1,0 +1,75 @@
+// Both light-volume kernels (rays, one slice per dispatch) against their CPU
+// references: grids that are no multiple of a ray tile, suns along an axis,
+// on a diagonal (steps of exactly 1) and in between.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "modules/clouds/light/light_gpu.h"
+#include "modules/clouds/light/owned_light_target.h"
+#include "modules/clouds/render/static_density.h"
+#include "tests/support/gpu_test.h"
+
+namespace clouds {
+namespace {
+
+using engine::testing::GpuTest;
+
+std::vector<float> lumpyDensity(const GridSize& size) {
+  std::vector<float> density(size.voxels());
+  for (uint32_t z = 0; z < size.z; ++z)
+    for (uint32_t y = 0; y < size.y; ++y)
+      for (uint32_t x = 0; x < size.x; ++x) {
+        const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / glm::dvec3(size.x, size.y, size.z) - 0.5;
+        const double lumps = 0.6 + 0.4 * std::sin(19.0 * p.x + 3.0 * p.z) * std::cos(11.0 * p.y);
+        density[size.index(x, y, z)] = static_cast<float>(std::exp(-glm::dot(p, p) / 0.05) * lumps);
+      }
+  return density;
+}
+
+glm::dvec3 sunAt(double azimuthDegrees, double elevationDegrees) {
+  const double az = glm::radians(azimuthDegrees), el = glm::radians(elevationDegrees);
+  return {std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az)};
+}
+
+class LightSweepTest : public GpuTest {
+ protected:
+  // The light pairs the GPU sweeps (light, own share per cell).
+  std::vector<float> sweep(const StaticDensity& density, const LightSweepParams& params) {
+    OwnedLightTarget light(context(), params.lightSize, "test light");
+    context().submitAndWait([&](VkCommandBuffer cmd) { kernel_.record(cmd, density.pairImage().view(), light.target(), params); });
+    return light.read(params.method);
+  }
+  void expectMatchesCpu(const GridSize& grid, const glm::dvec3& box);
+  LightSweepKernel kernel_{context()};
+};
+
+TEST_F(LightSweepTest, BothMethodsMatchTheirCpuReference) {
+  // A cube (its diagonals are exact ties between axes, steps of exactly 1) and a box no multiple of a ray tile.
+  expectMatchesCpu({32, 32, 32}, glm::dvec3(1000.0));
+  expectMatchesCpu({37, 21, 29}, glm::dvec3(900.0, 500.0, 700.0));
+}
+
+void LightSweepTest::expectMatchesCpu(const GridSize& grid, const glm::dvec3& box) {
+  const std::vector<float> values = lumpyDensity(grid);
+  const StaticDensity density(context(), grid, values, "test");
+  Scattering scattering;
+  scattering.extinction = 0.03;
+  // Along y, along -x, a diagonal of the box's cells, just off it, and between.
+  const glm::dvec3 diagonal = glm::normalize(glm::dvec3(-1.0, 1.0, 0.0) * box);
+  for (const glm::dvec3 sun : {glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), diagonal, glm::normalize(diagonal + glm::dvec3(0, 0, 1e-5)),
+                               sunAt(45.0, 35.0), sunAt(200.0, 12.0), sunAt(-60.0, -20.0)})
+    for (const LightSweepMethod method : {LightSweepMethod::Rays, LightSweepMethod::PerSlice}) {
+      LightSweepParams params{grid, box, sun, scattering, 1.0f};
+      params.method = method;
+      const std::vector<float> gpu = sweep(density, params);
+      const std::vector<double> cpu = lightVolumeCpu(values, grid, grid, box, sun, scattering, fullSun, 0, method);
+      double worst = 0.0;
+      for (std::size_t i = 0; i < gpu.size(); ++i) worst = std::max(worst, std::abs(cpu[i / 2] - gpu[i]));  // both lights
+      EXPECT_LT(worst, 2e-4) << (method == LightSweepMethod::Rays ? "rays" : "per slice") << ", grid " << grid.x << "x" << grid.y
+                             << "x" << grid.z << ", sun " << sun.x << ", " << sun.y << ", " << sun.z;
+    }
+}
+
+}  // namespace
+}  // namespace clouds
