@@ -114,7 +114,7 @@ TEST(LevelOfDetail, FallsInProportionBelowThePixelsPerCellToTheMinimum) {
 TEST(WorkCost, GrowsWithCellsAndDispatches) {
   EXPECT_GT(clouds::WorkCost::caStep({64, 64, 64}), clouds::WorkCost::caStep({32, 32, 32}));
   // 32 slices of a 32^3 light volume: the dispatches dominate (60 us each).
-  EXPECT_NEAR(clouds::WorkCost::lightUpdate({32, 32, 32}), 33 * 0.06 + 32768e-6, 1e-9);
+  EXPECT_NEAR(clouds::WorkCost::lightUpdate({32, 32, 32}), 0.06 + 32768 * 25e-6, 1e-9);
 }
 
 TEST(PassTimesByKind, SumsEveryCloudsPassesOfAKindWithTheirCount) {

@@ -69,7 +69,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
       engine::ImageHandle density, light, sunlit;
     };
     return graph.addPass<Rays>(
-        name_ + " light rays",
+        name_ + " light sweep",  // the kind of pass hosts see in lastFrameTimes, whichever the method
         [&](engine::PassBuilder& b, Rays& d) {
           d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
           d.light = b.write(image, engine::Access::ComputeStorageWrite);  // every cell

@@ -35,8 +35,9 @@ double WorkCost::caStep(const GridSize& grid) {
 }
 
 double WorkCost::lightUpdate(const GridSize& light) {
-  const uint32_t slices = std::max({light.x, light.y, light.z});  // the sun's dominant axis, at worst the longest
-  return of(light.voxels(), slices + 1);
+  // The rays: one dispatch, about 25 ns a light cell (cloud_bench --light: 0.9 ms at 32^3, 6 ms at 64^3, 47-62 ms at
+  // 128^3), mostly the density's samples; the rays outside the box that a tile carries along are in that figure.
+  return static_cast<double>(light.voxels()) * 25e-6 + 0.06;
 }
 
 std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs) {

@@ -33,11 +33,11 @@ double levelOfDetail(double cellSize, double distance, double focal, uint32_t he
 // The cost model the budget is spent in: estimated GPU milliseconds from the
 // cells a pass touches and its dispatches (each with a barrier after it).
 // Calibrated on lavapipe (docs/large_scenes.md): about 1 ns a cell for a CA
-// step and its smoothing together, 60 us a dispatch.
+// step and its smoothing together, 25 ns a light cell, 60 us a dispatch.
 struct WorkCost {
   static double of(uint64_t cells, uint32_t dispatches) { return static_cast<double>(cells) * 1e-6 + dispatches * 0.06; }
   static double caStep(const GridSize& grid);      // step, smoothing, support and upload
-  static double lightUpdate(const GridSize& light);  // one sweep (a dispatch a slice) and its upload
+  static double lightUpdate(const GridSize& light);  // one update by rays
 };
 
 // A cloud's due work as two items, steps and light, each with its priority
