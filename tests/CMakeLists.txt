@@ -51,7 +51,8 @@ target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_sources(test_support PRIVATE support/golden_image.cpp)
 target_compile_definitions(test_support PUBLIC VKCLOUDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                VKCLOUDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
-vkclouds_test(image_tests SOURCES image/sky_image_test.cpp image/host_engine_test.cpp image/scene_editor_test.cpp LIBS test_support sky_scene_lib LABELS image)
+vkclouds_test(image_tests SOURCES image/sky_image_test.cpp image/host_engine_test.cpp image/scene_editor_test.cpp
+  image/temporal_image_test.cpp LIBS test_support sky_scene_lib LABELS image)
 add_dependencies(image_tests host_engine)
 add_dependencies(image_tests terrain_asset)
 
@@ -228,6 +229,7 @@ set_tests_properties(cli.cloudsim_resume PROPERTIES FIXTURES_REQUIRED cpu_dump)
 # sky_scene's cloud flags and files.
 vkclouds_cli_test(sky_quality 2 "--quality" ${SKY} --headless --quality extreme)
 vkclouds_cli_test(sky_light_scale 2 "--light-scale" ${SKY} --headless --light-scale 0.3)
+vkclouds_cli_test(sky_temporal 2 "--temporal" ${SKY} --headless --temporal 3)
 vkclouds_cli_test(sky_render_scale 2 "--render-scale" ${SKY} --headless --render-scale 0.7)
 vkclouds_cli_test(sky_warm_up 2 "--warm-up" ${SKY} --headless --warm-up -3)
 vkclouds_cli_test(sky_terrain_detail 2 "--terrain-detail" ${SKY} --headless --terrain-detail 0)

@@ -21,6 +21,7 @@ add_library(clouds STATIC
   render/cloud_occluders.cpp
   render/cloud_orientation.cpp
   render/cloud_shadow_map.cpp
+  render/cloud_temporal.cpp
   render/cloud_upsample.cpp
   render/cloud_view.cpp
   render/raymarch_cpu.cpp

@@ -210,6 +210,7 @@ void SkyPanel::drawQuality() {
   changed |= remember("max steps", sliderUnsigned("max steps", q.maxSteps, 16, 4096));
   changed |= remember("transmittance cutoff", sliderDouble("transmittance cutoff", q.transmittanceCutoff, 0.001, 0.5, "%.3f", true));
   changed |= remember("jitter", ImGui::Checkbox("jitter", &q.jitter));
+  changed |= remember("temporal", choice("temporal (1 in N pixels)", q.temporal, {1u, 4u, 16u}));
   changed |= remember("light scale", choice("light scale", q.lightScale, {1.0, 0.5, 0.25}));
   changed |= remember("light interval", sliderDouble("light interval (s)", q.lightUpdateInterval, 0.0, 2.0, "%.2f"));
   changed |= remember("density radius", sliderUnsigned("density radius", q.densityRadius, 0, 4));

@@ -183,6 +183,10 @@ TEST_F(ApiTest, QualityOutOfRangeIsRejectedAndKeepsTheOld) {
   quality.lightScale = 0.3;
   expectError(clouds_->setQuality(quality), ErrorCode::InvalidArgument, "light scale");
   EXPECT_EQ(clouds_->quality().lightScale, 0.5);
+  quality = clouds_->quality();
+  quality.temporal = 3;
+  expectError(clouds_->setQuality(quality), ErrorCode::InvalidArgument, "temporal must be 1 (off), 4 or 16");
+  EXPECT_EQ(clouds_->quality().temporal, 1u);
 }
 
 TEST_F(ApiTest, ARemovedCloudIsDestroyedOnlyAfterTheFramesInFlight) {

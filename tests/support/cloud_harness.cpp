@@ -99,7 +99,8 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   // The pass draws into RGBA16F, as in a frame; cleared to no cloud (0, 0, 0, 1).
   const engine::ImageHandle target = graph.createImage("harness target", targetDesc);
   const engine::ImageHandle drawn = march_.add(graph, {target, engine::LoadOp::Clear, depth}, frames, quality,
-                                               uniforms.get(), result.view, scene.clusters ? &clusterBlocks : nullptr);
+                                               uniforms.get(), result.view, scene.clusters ? &clusterBlocks : nullptr)
+                                        .color;
   engine::addReadbackPass(graph, "harness readback", drawn, readback, readbackState);
   engine::executeGraphNow(context_, graph);
 

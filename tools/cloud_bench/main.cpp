@@ -81,6 +81,36 @@ void printFrames(const std::vector<bench::FrameBenchResult>& results, const benc
   }
 }
 
+// The same frames with temporal reprojection at 1/4 and 1/16 of the pixels a frame, beside `off` (the preset's
+// frames, measured just before): the clouds' share of the 60 Hz frames and their worst frame.
+nlohmann::json temporalComparison(engine::GpuContext& context, const std::vector<uint32_t>& sizes,
+                                  const bench::FrameBenchOptions& options, const std::vector<bench::FrameBenchResult>& off) {
+  std::printf("\nTemporal reprojection, the same frames at 60 Hz (medians; clouds: the module's pass)\n");
+  std::printf("%-6s %-9s %10s %10s %8s %10s %10s\n", "grid", "temporal", "frame ms", "worst ms", "worst/m", "clouds ms",
+              "clouds/off");
+  nlohmann::json json = nlohmann::json::array();
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    auto row = [&](unsigned temporal, const bench::FrameBenchResult& r) {
+      std::printf("%-6s 1/%-7u %10.2f %10.2f %7.2fx %10.2f %9.2fx\n", (std::to_string(sizes[i]) + "^3").c_str(), temporal,
+                  r.realTimeMedianMs, r.realTimeWorstMs, r.realTimeWorstMs / r.realTimeMedianMs, r.realTimeCloudsMs,
+                  r.realTimeCloudsMs / off[i].realTimeCloudsMs);
+      json.push_back({{"grid", sizes[i]}, {"temporal", temporal}, {"real_time_median_ms", r.realTimeMedianMs},
+                      {"real_time_worst_ms", r.realTimeWorstMs}, {"real_time_clouds_ms", r.realTimeCloudsMs},
+                      {"clouds_over_off", r.realTimeCloudsMs / off[i].realTimeCloudsMs}});
+    };
+    clouds::CloudQuality quality = clouds::CloudQuality::preset(options.quality);
+    row(quality.temporal, off[i]);
+    for (unsigned temporal : {4u, 16u}) {
+      if (temporal == quality.temporal) continue;
+      clouds::CloudQuality q = quality;
+      q.temporal = temporal;
+      row(temporal, bench::benchmarkFrame(context, sizes[i], options, q));
+      std::fflush(stdout);
+    }
+  }
+  return json;
+}
+
 // What the copy baseline (the CA step's memory traffic, copied) moves per second on this machine.
 double copyBaselineGBps(engine::GpuContext& context) {
   bench::SimBenchOptions options;
@@ -231,6 +261,7 @@ int main(int argc, char** argv) {
                                   {"paper_fps", paperFps(size)}, {"passes_ms", r.passMs}});
       }
       printFrames(frames, frameOptions);
+      json["temporal"] = temporalComparison(context, sizes, frameOptions, frames);
       // The machine's own speed beside its times: the same binary runs 3-4x slower on some machines of this kind.
       const double gbps = copyBaselineGBps(context);
       std::printf("machine baseline: the copy shader moves %.2f GB/s (a 64^3 CA step's traffic, median)\n", gbps);

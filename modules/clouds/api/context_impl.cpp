@@ -60,6 +60,7 @@ Context::Impl::Impl(const ContextDesc& contextDesc, const clouds::CloudQuality& 
                                                                     host.queueFamily, host.queue, host.getInstanceProcAddr,
                                                                     host.debugUtilsEnabled, pushDescriptors, host.allocator});
   renderer = std::make_unique<clouds::CloudsRenderer>(*gpu);
+  temporal = std::make_unique<clouds::CloudTemporal>(*gpu);
   shadows = std::make_unique<clouds::CloudShadowPass>(*gpu);
   for (uint32_t i = 0; i < desc.framesInFlight; ++i) slots.push_back(std::make_unique<clouds::api::FrameSlot>(*gpu));
 }
@@ -110,7 +111,8 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   clouds::api::checkTargets(*gpu, targets);
   clouds::api::FrameSlot& slot = beginFrame(cmd);
   viewportHeight = targets.color.height;
-  const clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view);
+  clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view);
+  uniforms.marchPixels = temporal->marchPixels(quality.temporal);
   std::memcpy(slot.viewUniforms.mapped(), &uniforms, sizeof(uniforms));
 
   engine::RenderGraph graph;
@@ -118,7 +120,8 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   const clouds::api::ImportedTargets imported = clouds::api::importTargets(graph, targets, colorState, depthState);
   const std::vector<clouds::CloudFrame> frames = addCloudPasses(graph, view).visible;
   // The passes write the imported colour image, so the graph keeps them; its final barriers hand both targets back.
-  renderer->add(graph, imported.color, imported.depth, frames, {slot.viewUniforms.get(), &slot.clusters, view, quality});
+  renderer->add(graph, imported.color, imported.depth, frames, {slot.viewUniforms.get(), &slot.clusters, temporal.get(), view, quality});
+  if (std::shared_ptr<void> replaced = temporal->takeReplaced()) retired.add(retireStamp(), std::move(replaced));  // frames in flight may read it
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});
   endFrame();
 }

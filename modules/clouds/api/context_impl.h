@@ -96,6 +96,7 @@ struct vkclouds::Context::Impl {
   std::unique_ptr<engine::GpuContext> gpu;
   clouds::CloudQuality quality;
   std::unique_ptr<clouds::CloudsRenderer> renderer;
+  std::unique_ptr<clouds::CloudTemporal> temporal;  // the view's history for temporal reprojection
   std::unique_ptr<clouds::CloudShadowPass> shadows;
   std::map<uint64_t, clouds::api::CloudEntry> cloudsById;
   uint64_t nextId = 1;

@@ -191,6 +191,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.shadowMapSize = q.shadowMapSize;
   quality.shadowDistance = q.shadowDistance;
   quality.interCloudShadows = q.interCloudShadows;
+  quality.temporal = q.temporal;
   if (validate) quality.validate();
   return quality;
 }
@@ -198,7 +199,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
 vkclouds::Quality toPublic(const CloudQuality& q) {
   return {q.samplesPerVoxel, q.maxSteps, q.lightScale, q.lightUpdateInterval, q.densityRadius, q.renderScale, q.jitter,
           q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.lodPixelsPerCell,
-          q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows};
+          q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows, q.temporal};
 }
 
 CloudView toModule(const vkclouds::View& v) {

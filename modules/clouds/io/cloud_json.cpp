@@ -138,7 +138,8 @@ CloudDescription loadCloudFile(const std::string& file) {
 void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   o.allowKeys({"preset", "samples_per_voxel", "max_steps", "light_scale", "light_update_interval", "density_radius",
                "render_scale", "jitter", "transmittance_cutoff", "max_distance", "update_budget_ms", "catch_up_steps",
-               "lod_pixels_per_cell", "lod_minimum", "shadow_map_size", "shadow_distance", "inter_cloud_shadows"});
+               "lod_pixels_per_cell", "lod_minimum", "shadow_map_size", "shadow_distance", "inter_cloud_shadows",
+               "temporal"});
   if (o.has("preset")) quality = CloudQuality::preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
   quality.samplesPerVoxel = o.number("samples_per_voxel", quality.samplesPerVoxel, 0.01, 64);
   quality.maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(quality.maxSteps), 1, 4096));
@@ -156,6 +157,7 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   quality.shadowMapSize = static_cast<unsigned>(o.integer("shadow_map_size", static_cast<int>(quality.shadowMapSize), 16, 8192));
   quality.shadowDistance = o.number("shadow_distance", quality.shadowDistance, 100, 1e6);
   quality.interCloudShadows = o.boolean("inter_cloud_shadows", quality.interCloudShadows);
+  quality.temporal = static_cast<unsigned>(o.integer("temporal", static_cast<int>(quality.temporal), 1, 16));  // 1, 4 or 16: validate()
   quality.validate();
 }
 

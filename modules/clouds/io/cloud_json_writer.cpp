@@ -95,7 +95,8 @@ Error writeQualityJson(const Quality& q, std::string& json) {
                               {"lod_minimum", q.lodMinimum},
                               {"shadow_map_size", q.shadowMapSize},
                               {"shadow_distance", q.shadowDistance},
-                              {"inter_cloud_shadows", q.interCloudShadows}};
+                              {"inter_cloud_shadows", q.interCloudShadows},
+                              {"temporal", q.temporal}};
     json = o.dump(2);
   });
 }

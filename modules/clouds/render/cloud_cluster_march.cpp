@@ -61,7 +61,7 @@ const engine::Pipeline& ClusterMarch::pipeline(VkFormat format, const std::vecto
   if (variants == pipelines_.end())
     variants = pipelines_
                    .try_emplace(format, context_,
-                                cloudCompositingPipeline("cloud cluster march", cloudShader("cloud_march_cluster.frag"), 0, format))
+                                cloudCompositingPipeline("cloud cluster march", cloudShader("cloud_march_cluster.frag"), 0, format, true))
                    .first;
   return variants->second.get({static_cast<uint32_t>(clouds.size()), static_cast<uint32_t>(octaves)});
 }

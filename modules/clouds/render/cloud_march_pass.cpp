@@ -37,6 +37,15 @@ namespace {
 
 bool hasContent(const CloudFrame& cloud) { return glm::all(glm::greaterThan(cloud.contentSize, glm::dvec3(0.0))); }
 
+// A rectangle one pixel wider on every side, within `extent`.
+VkRect2D grown(VkRect2D r, VkExtent2D extent) {
+  if (r.extent.width == 0 || r.extent.height == 0) return r;
+  const int32_t x0 = std::max(r.offset.x - 1, 0), y0 = std::max(r.offset.y - 1, 0);
+  const int32_t x1 = std::min(r.offset.x + static_cast<int32_t>(r.extent.width) + 1, static_cast<int32_t>(extent.width));
+  const int32_t y1 = std::min(r.offset.y + static_cast<int32_t>(r.extent.height) + 1, static_cast<int32_t>(extent.height));
+  return {{x0, y0}, {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
+}
+
 std::vector<CloudFrame> subset(const std::vector<CloudFrame>& clouds, const std::vector<std::size_t>& indices) {
   std::vector<CloudFrame> chosen;
   for (std::size_t i : indices) chosen.push_back(clouds[i]);
@@ -93,13 +102,14 @@ VkRect2D upsampledRect(VkRect2D lowRect, VkExtent2D low, VkExtent2D full) {
 }
 
 engine::GraphicsPipelineDesc cloudCompositingPipeline(std::string name, std::span<const uint32_t> fragmentSpirv,
-                                                      uint32_t pushConstantSize, VkFormat format) {
+                                                      uint32_t pushConstantSize, VkFormat format, bool withCloudDepth) {
   engine::GraphicsPipelineDesc desc;
   desc.name = std::move(name);
   desc.vertexSpirv = engine::coreShader("fullscreen.vert");
   desc.fragmentSpirv = fragmentSpirv;
   desc.pushConstantSize = pushConstantSize;
   desc.colorFormats = {format};
+  if (withCloudDepth) desc.colorFormats.push_back(kCloudDepthFormat);
   desc.blend = engine::BlendMode::AddScaledByTransmittance;
   return desc;
 }
@@ -127,19 +137,23 @@ const engine::Pipeline& CloudMarchPass::pipelineFor(VkFormat format, const Multi
     variants = pipelines_
                    .try_emplace(format, context_,
                                 cloudCompositingPipeline("cloud march", cloudShader("cloud_march.frag"),
-                                                         sizeof(shared::CloudDrawPush), format))
+                                                         sizeof(shared::CloudDrawPush), format, true))
                    .first;
   return variants->second.get({static_cast<uint32_t>(octaves), halving ? 1u : 0u});
 }
 
-engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target,
-                                        const std::vector<CloudFrame>& clouds, const CloudQuality& quality,
-                                        VkBuffer viewUniforms, const CloudView& view, ClusterBlocks* clusters) const {
+MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,
+                                const CloudQuality& quality, VkBuffer viewUniforms, const CloudView& view,
+                                ClusterBlocks* clusters) const {
   struct Data {
-    engine::ImageHandle color;
+    engine::ImageHandle color, cloudDepth;
   };
   const VkExtent3D extent = graph.imageDesc(target.color).extent;
-  const VkExtent2D size{extent.width, extent.height};
+  const VkExtent2D targetSize{extent.width, extent.height};
+  // The rays' spacing (the march resolution) and, for a sparse target, scissors a texel wider (its texels stand
+  // for pixels up to a block away).
+  const VkExtent2D size = target.resolution.width != 0 ? target.resolution : targetSize;
+  const bool sparse = size.width != targetSize.width || size.height != targetSize.height;
   const VkFormat format = graph.imageDesc(target.color).format;
   const glm::mat4 viewProjection = view.viewProjection();
 
@@ -172,7 +186,7 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
   for (const CloudFrame& cloud : drawn) pipelineFor(format, cloud.scattering.multiple);  // created before recording
   const VkBuffer blockBuffer = clusters ? clusters->buffer() : VK_NULL_HANDLE;
   const MarchSamplers samplers{densitySampler_.get(), clampSampler_.get(), depthSampler_.get()};
-  return graph.addPass<Data>(
+  const Data& pass = graph.addPass<Data>(
       "clouds",
       [&](engine::PassBuilder& b, Data& d) {
         b.read(target.depth, engine::Access::FragmentSampled);
@@ -185,13 +199,17 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
             b.read(cloud.support.buffer, engine::Access::FragmentSampled);
         }
         d.color = b.colorAttachment(target.color, target.load, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
+        const engine::ImageHandle cloudDepth = b.createImage(
+            "cloud depth", engine::ImageDesc::image2D(targetSize.width, targetSize.height, kCloudDepthFormat));
+        d.cloudDepth = b.colorAttachment(cloudDepth, engine::LoadOp::Clear, VkClearColorValue{{0.0f, 0.0f, 0.0f, 0.0f}});
       },
-      [this, drawn, units, target, quality, viewUniforms, viewProjection, frameIndex = view.frameIndex, size, format,
-       blockBuffer, samplers](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
+      [this, drawn, units, target, quality, viewUniforms, viewProjection, frameIndex = view.frameIndex, size, targetSize,
+       sparse, format, blockBuffer, samplers](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
         const engine::Pipeline* bound = nullptr;
         for (const Unit& unit : units) {
           // Only the pixels of the content: elsewhere the ray meets no density.
-          const VkRect2D scissor = coveredRect(subset(drawn, unit.clouds), viewProjection, size);
+          const VkRect2D scissor = sparse ? grown(coveredRect(subset(drawn, unit.clouds), viewProjection, targetSize), targetSize)
+                                          : coveredRect(subset(drawn, unit.clouds), viewProjection, size);
           if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
           context_.vk().CmdSetScissor(cmd, 0, 1, &scissor);
           if (unit.clouds.size() > 1) {
@@ -215,7 +233,8 @@ engine::ImageHandle CloudMarchPass::add(engine::RenderGraph& graph, const MarchT
           pipeline.push(cmd, drawPushOf(cloud, quality, frameIndex, size));
           context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
         }
-      }).color;
+      });
+  return {pass.color, pass.cloudDepth};
 }
 
 }  // namespace clouds

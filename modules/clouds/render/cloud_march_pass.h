@@ -19,16 +19,27 @@
 namespace clouds {
 
 struct MarchTarget {
-  engine::ImageHandle color;  // the host's colour image, or a half-resolution cloud target
+  engine::ImageHandle color;  // the host's colour image, or a half-resolution or sparse cloud target
   engine::LoadOp load = engine::LoadOp::Load;
   engine::ImageHandle depth;  // the host's full-resolution depth (CloudView::depth says its convention)
+  // The resolution the march's rays are spaced for: the target's, or, for a
+  // sparse target (view.marchPixels), the resolution its pixels are picked from.
+  VkExtent2D resolution{0, 0};  // 0: the target's size
 };
+
+// What the march draws: the colour, and the clouds' depth beside it
+// (kCloudDepthFormat, shared::kCloudDepthUnit: temporal reprojection's).
+struct MarchImages {
+  engine::ImageHandle color, cloudDepth;
+};
+inline constexpr VkFormat kCloudDepthFormat = VK_FORMAT_R16_SFLOAT;
 
 // A full-screen pass that draws premultiplied cloud radiance and
 // transmittance onto a `format` image (dst = src.rgb + src.a * dst): the
-// march and the half-resolution composite.
+// march (with the clouds' depth as a second attachment, blended alike) and
+// the half-resolution composite.
 engine::GraphicsPipelineDesc cloudCompositingPipeline(std::string name, std::span<const uint32_t> fragmentSpirv,
-                                                      uint32_t pushConstantSize, VkFormat format);
+                                                      uint32_t pushConstantSize, VkFormat format, bool withCloudDepth = false);
 
 class CloudMarchPass {
  public:
@@ -39,9 +50,8 @@ class CloudMarchPass {
 
   // With `clusters`, interpenetrating clouds are marched together (as many
   // clusters as it has room for); without, every cloud alone, far to near.
-  engine::ImageHandle add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,
-                          const CloudQuality& quality, VkBuffer viewUniforms, const CloudView& view,
-                          ClusterBlocks* clusters = nullptr) const;
+  MarchImages add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,
+                  const CloudQuality& quality, VkBuffer viewUniforms, const CloudView& view, ClusterBlocks* clusters = nullptr) const;
 
  private:
   // The pipeline for a target format, an octave count and whether a = 1/2

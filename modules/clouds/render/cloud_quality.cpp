@@ -54,6 +54,7 @@ void CloudQuality::validate() const {
   if (!(lightUpdateInterval >= 0.0)) fail("the light update interval must be >= 0 seconds");
   if (densityRadius > 4) fail("density radius must be 0 to 4");
   if (renderScale != 1.0 && renderScale != 0.5) fail("render scale must be 1 or 0.5");
+  if (temporal != 1 && temporal != 4 && temporal != 16) fail("temporal must be 1 (off), 4 or 16");
   if (!(transmittanceCutoff >= 0.0 && transmittanceCutoff <= 1.0)) fail("transmittance cutoff must be in [0, 1]");
   if (!(maxDistance > 0.0 && maxDistance <= 1e7)) fail("max distance must be in (0, 1e7] metres");
   if (!(updateBudgetMs >= 0.0 && updateBudgetMs <= 1000.0)) fail("the update budget must be in [0, 1000] ms (0: no limit)");
@@ -68,10 +69,10 @@ std::string CloudQuality::describe() const {
   char text[640];
   std::snprintf(text, sizeof(text),
                 "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s, density radius %u, "
-                "render scale %.2f, jitter %s, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
+                "render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
                 "catch-up %u steps, LOD below %.2f px a cell down to %.2f, shadow map %u over %.0f m, inter-cloud shadows %s",
                 samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, densityRadius, renderScale,
-                jitter ? "on" : "off", transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
+                jitter ? "on" : "off", temporal, transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
                 lodMinimum, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off");
   return text;
 }

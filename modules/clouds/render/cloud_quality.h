@@ -14,6 +14,9 @@ struct CloudQuality {
   unsigned densityRadius = 1;         // smoothing kernel radius of simulated clouds, cells
   double renderScale = 0.5;           // 1: full resolution; 0.5: half, with an edge-aware upsample
   bool jitter = true;                 // per-frame jittered ray start against banding
+  // Temporal reprojection (cloud_temporal.h): 1 of every `temporal` pixels is
+  // marched a frame, the rest reprojected from the last one: 1 (off), 4 or 16.
+  unsigned temporal = 1;
   double transmittanceCutoff = 0.01;  // a ray stops when less than this shows through
   // Large scenes (cloud_schedule.h): what the view does not need does not run.
   double maxDistance = 100000.0;  // metres: a cloud farther from the camera is not drawn, lit or stepped

@@ -19,6 +19,7 @@ shared::CloudViewUniforms viewUniformsOf(const CloudView& view) {
   u.ambientRadiance = glm::vec4(glm::vec3(view.ambientRadiance), 0.0f);
   u.hazeZenith = glm::vec4(glm::vec3(view.haze.zenith), static_cast<float>(view.haze.density));
   u.hazeHorizon = glm::vec4(glm::vec3(view.haze.horizon), static_cast<float>(view.haze.heightFalloff));
+  u.marchPixels = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);  // every pixel (temporal reprojection sets its own)
   return u;
 }
 

@@ -7,8 +7,10 @@ namespace clouds {
 engine::ImageHandle CloudsRenderer::add(engine::RenderGraph& graph, engine::ImageHandle color, engine::ImageHandle depth,
                                         const std::vector<CloudFrame>& frames, const CloudFrameInputs& inputs) const {
   if (frames.empty()) return color;
+  if (inputs.temporal != nullptr && inputs.quality.temporal > 1) return addTemporal(graph, color, depth, frames, inputs);
   if (inputs.quality.renderScale >= 1.0)
-    return march_.add(graph, {color, engine::LoadOp::Load, depth}, frames, inputs.quality, inputs.viewUniforms, inputs.view, inputs.clusters);
+    return march_.add(graph, {color, engine::LoadOp::Load, depth}, frames, inputs.quality, inputs.viewUniforms, inputs.view, inputs.clusters)
+        .color;
 
   const VkExtent3D full = graph.imageDesc(color).extent;
   const VkExtent2D low{std::max(1u, (full.width + 1) / 2), std::max(1u, (full.height + 1) / 2)};
@@ -16,10 +18,30 @@ engine::ImageHandle CloudsRenderer::add(engine::RenderGraph& graph, engine::Imag
   const engine::ImageHandle target = graph.createImage(
       "cloud target", engine::ImageDesc::image2D(low.width, low.height, CloudMarchPass::kLowTargetFormat));
   const engine::ImageHandle lowClouds =
-      march_.add(graph, {target, engine::LoadOp::Clear, depth}, frames, inputs.quality, inputs.viewUniforms, inputs.view, inputs.clusters);
+      march_.add(graph, {target, engine::LoadOp::Clear, depth}, frames, inputs.quality, inputs.viewUniforms, inputs.view, inputs.clusters)
+          .color;
   // Where the march drew (its scissors), grown by the upsample's reach.
   const VkRect2D area = upsampledRect(coveredRect(frames, inputs.view.viewProjection(), low), low, {full.width, full.height});
   return upsample_.addComposite(graph, color, lowClouds, depth, area, inputs.viewUniforms);
+}
+
+engine::ImageHandle CloudsRenderer::addTemporal(engine::RenderGraph& graph, engine::ImageHandle color, engine::ImageHandle depth,
+                                                const std::vector<CloudFrame>& frames, const CloudFrameInputs& inputs) const {
+  const VkExtent3D full = graph.imageDesc(color).extent;
+  const bool half = inputs.quality.renderScale < 1.0;
+  const VkExtent2D resolution{half ? std::max(1u, (full.width + 1) / 2) : full.width, half ? std::max(1u, (full.height + 1) / 2) : full.height};
+  const unsigned temporal = inputs.quality.temporal;
+  const VkExtent2D sparse = CloudTemporal::sparseSize(resolution, temporal);
+  const engine::ImageHandle target =
+      graph.createImage("cloud sparse target", engine::ImageDesc::image2D(sparse.width, sparse.height, CloudMarchPass::kLowTargetFormat));
+  const MarchImages marched = march_.add(graph, {target, engine::LoadOp::Clear, depth, resolution}, frames, inputs.quality,
+                                         inputs.viewUniforms, inputs.view, inputs.clusters);
+  const glm::mat4 viewProjection = inputs.view.viewProjection();
+  const VkRect2D covered = coveredRect(frames, viewProjection, resolution);
+  const engine::ImageHandle resolved =
+      inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, viewProjection);
+  return upsample_.addComposite(graph, color, resolved, depth, upsampledRect(covered, resolution, {full.width, full.height}),
+                                inputs.viewUniforms);
 }
 
 }  // namespace clouds

@@ -6,10 +6,12 @@
 // Given each cloud's frame (its simulation and light passes already added,
 // CloudInstance::addPasses), the clouds are ray marched over the colour
 // image (full resolution) or into a half-resolution image composited with
-// an edge-aware upsample.
+// an edge-aware upsample; with temporal reprojection (quality.temporal > 1 and
+// a CloudTemporal) a sparse march is resolved against the last frame first.
 #include <vector>
 
 #include "modules/clouds/render/cloud_march_pass.h"
+#include "modules/clouds/render/cloud_temporal.h"
 #include "modules/clouds/render/cloud_upsample.h"
 #include "modules/clouds/render/cloud_view.h"
 
@@ -18,6 +20,7 @@ namespace clouds {
 struct CloudFrameInputs {
   VkBuffer viewUniforms = VK_NULL_HANDLE;  // CloudViewUniforms of `view`
   ClusterBlocks* clusters = nullptr;       // this frame's: interpenetrating clouds are marched together
+  CloudTemporal* temporal = nullptr;       // the view's history; none: every pixel is marched every frame
   CloudView view;
   CloudQuality quality;
 };
@@ -32,6 +35,9 @@ class CloudsRenderer {
                           const std::vector<CloudFrame>& frames, const CloudFrameInputs& inputs) const;
 
  private:
+  engine::ImageHandle addTemporal(engine::RenderGraph& graph, engine::ImageHandle color, engine::ImageHandle depth,
+                                  const std::vector<CloudFrame>& frames, const CloudFrameInputs& inputs) const;
+
   CloudPipelines pipelines_;
   CloudMarchPass march_;
   CloudUpsample upsample_;

@@ -28,6 +28,7 @@ layout(constant_id = 1) const uint kHalvingOctaves = 0u;
 #include "cloud_optics.glsl"
 
 layout(location = 0) out vec4 outColor;
+layout(location = 1) out vec4 outDepth;  // kCloudDepthUnit, premultiplied; alpha: the transmittance again
 
 // Distance along the view ray to what the host drew, or +inf where it drew nothing. At
 // half resolution this reads the full-resolution depth nearest the pixel's
@@ -37,7 +38,9 @@ float sceneDistance(vec2 uv, vec3 direction) {
 }
 
 void main() {
-  vec2 uv = gl_FragCoord.xy / vec2(cloud.march.zw);
+  vec2 pixel = marchPixel();
+  if (any(greaterThanEqual(pixel, vec2(cloud.march.zw)))) discard;  // a sparse target's last row or column
+  vec2 uv = (pixel + 0.5) / vec2(cloud.march.zw);
   vec3 origin = view.cameraPosition.xyz;
   vec3 direction = viewRay(uv);
 
@@ -48,7 +51,7 @@ void main() {
   if (end <= start) discard;
 
   float stepLength = marchStepLength(direction, cloud.cells.xyz, cloud.boxSize.w);
-  float jitter = cloud.phase.w * interleavedGradientNoise(gl_FragCoord.xy, cloud.march.y);
+  float jitter = cloud.phase.w * interleavedGradientNoise(pixel + 0.5, cloud.march.y);
   vec3 sun = view.sunDirection.xyz;
   // sunRadiance is what a white Lambertian surface facing the sun sends back,
   // E / pi: the cloud scatters E p, hence the pi.
@@ -76,7 +79,7 @@ void main() {
   vec3 uvwOrigin = densityCoordinates(boxOrigin, orientation);
   vec3 uvwDirection = densityDirection(direction / boxSize, orientation);
   vec3 radiance = vec3(0.0);
-  float transmittance = 1.0;
+  float transmittance = 1.0, depthSum = 0.0;
   for (uint i = 0u; i < cloud.march.x; ++i) {
     float t = start + (float(i) + jitter) * stepLength;
     if (t >= end || transmittance < cloud.boxMin.w) break;
@@ -106,6 +109,7 @@ void main() {
     // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.
     vec3 scattered = albedo * (sunLight * sunShare + ambientLight * mix(0.35, 1.0, box.y));
     radiance += transmittance * scattered * (1.0 - stepTransmittance);
+    depthSum += transmittance * (1.0 - stepTransmittance) * t;
     transmittance *= stepTransmittance;
   }
 
@@ -116,4 +120,5 @@ void main() {
   float haze = hazeAmount(start, origin.y + start * direction.y);
   radiance = mix(radiance, hazeRadiance(direction) * (1.0 - transmittance), haze);
   outColor = vec4(radiance, transmittance);
+  outDepth = vec4(depthSum / kCloudDepthUnit, 0.0, 0.0, transmittance);
 }

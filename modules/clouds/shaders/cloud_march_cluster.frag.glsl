@@ -32,6 +32,7 @@ layout(constant_id = 1) const uint kOctaves = 3u;
 #include "cloud_optics.glsl"
 
 layout(location = 0) out vec4 outColor;
+layout(location = 1) out vec4 outDepth;  // kCloudDepthUnit, premultiplied; alpha: the transmittance again
 
 // Cloud i's extinction (m^-1) and scattered radiance per unit extinction at `position`.
 vec4 cloudSource(ClusterCloud c, float density, float light, float cosTheta, vec3 sunLight, vec3 ambient, float height) {
@@ -48,7 +49,9 @@ vec4 cloudSource(ClusterCloud c, float density, float light, float cosTheta, vec
 }
 
 void main() {
-  vec2 uv = gl_FragCoord.xy / vec2(cluster.march.zw);
+  vec2 pixel = marchPixel();
+  if (any(greaterThanEqual(pixel, vec2(cluster.march.zw)))) discard;  // a sparse target's last row or column
+  vec2 uv = (pixel + 0.5) / vec2(cluster.march.zw);
   vec3 origin = view.cameraPosition.xyz;
   vec3 direction = viewRay(uv);
   // The march covers every box the ray meets, at the finest of their steps.
@@ -64,12 +67,12 @@ void main() {
   end = min(end, forwardDistance(texture(sceneDepth, uv).r) / dot(direction, view.cameraForward.xyz));
   if (end <= start) discard;
 
-  float jitter = cluster.params.z * interleavedGradientNoise(gl_FragCoord.xy, cluster.march.y);
+  float jitter = cluster.params.z * interleavedGradientNoise(pixel + 0.5, cluster.march.y);
   vec3 sunLight = view.sunRadiance.rgb * kPi;
   float cosTheta = dot(direction, view.sunDirection.xyz);
   vec3 ambient = view.ambientRadiance.rgb;
   vec3 radiance = vec3(0.0);
-  float transmittance = 1.0;
+  float transmittance = 1.0, depthSum = 0.0;
   for (uint i = 0u; i < cluster.march.x; ++i) {
     float t = start + (float(i) + jitter) * stepLength;
     if (t >= end || transmittance < cluster.params.x) break;
@@ -99,10 +102,12 @@ void main() {
     float segment = min(stepLength, end - t);
     float stepTransmittance = exp(-sigma * segment);
     radiance += transmittance * (source / sigma) * (1.0 - stepTransmittance);
+    depthSum += transmittance * (1.0 - stepTransmittance) * t;
     transmittance *= stepTransmittance;
   }
   if (transmittance < cluster.params.x) transmittance = 0.0;
   float haze = hazeAmount(start, origin.y + start * direction.y);
   radiance = mix(radiance, hazeRadiance(direction) * (1.0 - transmittance), haze);
   outColor = vec4(radiance, transmittance);
+  outDepth = vec4(depthSum / kCloudDepthUnit, 0.0, 0.0, transmittance);
 }

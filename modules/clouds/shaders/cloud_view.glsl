@@ -41,3 +41,6 @@ vec3 hazeRadiance(vec3 dir) {
 }
 
 #endif
+
+// The march-resolution pixel (its corner) this fragment of a march target stands for (view.marchPixels).
+vec2 marchPixel() { return floor(gl_FragCoord.xy) * view.marchPixels.x + view.marchPixels.yz; }

@@ -82,6 +82,10 @@ struct Quality {
   double shadowDistance = 20000.0;  // metres a side, centred under the camera
   // A cloud in another's shadow is darker: its light holds the shadow of the clouds between it and the sun.
   bool interCloudShadows = true;
+  // Temporal reprojection: one of every `temporal` pixels is ray marched a
+  // frame, the rest reprojected from the last frame (one view a Context):
+  // 1 (off), 4 or 16 (docs/clouds_rendering.md).
+  uint32_t temporal = 1;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };

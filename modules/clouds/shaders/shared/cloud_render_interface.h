@@ -98,7 +98,16 @@ struct CloudViewUniforms {
   vec4 ambientRadiance;        // rgb: the sky light a cloud's ambient term scales
   vec4 hazeZenith;             // rgb haze radiance looking up, w: haze density per metre at height 0
   vec4 hazeHorizon;            // rgb haze radiance at the horizon, w: the density's height falloff per metre
+  // The march-resolution pixel a march target's pixel stands for: floor(fragment) * x + (y, z). Temporal
+  // reprojection marches one pixel of each x by x block a frame into a target x times smaller; else (1, 0, 0).
+  vec4 marchPixels;
 };
+
+// The clouds' depth, written beside their colour by the marches: kilometres
+// along the ray weighted by the opacity each sample adds, premultiplied and
+// blended like the colour (dst = src + src.a dst), so it sums to
+// depth * (1 - transmittance) over all the clouds of a pixel.
+SHARED_CONST(float, kCloudDepthUnit, 1000.0f);
 
 // Multiple-scattering octaves a cloud may use (1: single scattering).
 SHARED_CONST(uint, kMaxScatteringOctaves, 8u);
@@ -159,6 +168,15 @@ SHARED_CONST(float, kEmptyDensity, 1e-4f);
 // Composite of half-resolution clouds onto the full-resolution HDR image.
 struct CompositePush {
   vec4 scale;  // xy: low-res size, zw: 1 / low-res size
+};
+
+// Temporal reprojection's resolve (cloud_resolve.frag.glsl): the march-resolution image from this frame's
+// sparse march (one pixel of each n x n block) and the last frame's resolved image.
+struct ResolvePush {
+  mat4 previousViewProjection;  // the last frame's world to clip
+  ivec4 pattern;                // x: n, yz: this frame's pixel within each block, w: 1 when the history holds a frame
+  vec4 sizes;                   // xy: march resolution, zw: sparse target size
+  vec4 params;                  // x: the weight of a fresh sample against its history, yzw unused
 };
 
 SHARED_END

@@ -1,0 +1,57 @@
+#pragma once
+// Temporal reprojection of the clouds (quality.temporal = n^2: 4 or 16): each
+// frame the march takes one pixel of each n x n block of the march
+// resolution, in a Bayer order, into a target n times smaller on each axis;
+// the resolve (cloud_resolve.frag.glsl) reprojects the last frame's image for
+// the rest, with the clouds' depth the march wrote, and keeps the result as
+// the next frame's history. One view a Context: a second view would read the
+// first one's history.
+#include <array>
+#include <memory>
+
+#include "engine/gpu/device_handle.h"
+#include "engine/gpu/image.h"
+#include "engine/gpu/pipeline.h"
+#include "engine/graph/render_graph.h"
+#include "modules/clouds/render/cloud_march_pass.h"
+
+namespace clouds {
+
+class CloudTemporal {
+ public:
+  explicit CloudTemporal(engine::GpuContext& context);
+
+  // The block edge n of a temporal setting (1: every pixel every frame).
+  static uint32_t blockEdge(unsigned temporal);
+  // This frame's CloudViewUniforms::marchPixels: which pixel of each block the march takes.
+  glm::vec4 marchPixels(unsigned temporal) const;
+  // The march target's size for a march resolution.
+  static VkExtent2D sparseSize(VkExtent2D resolution, unsigned temporal);
+
+  // The resolved clouds at `resolution` (also the next frame's history): the sparse march's images
+  // (marched with marchPixels(temporal)) and the last frame's. Only `area` is resolved; elsewhere no cloud.
+  engine::ImageHandle resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution, VkRect2D area,
+                              unsigned temporal, VkBuffer viewUniforms, const glm::mat4& viewProjection);
+  uint64_t frames() const { return frames_; }  // resolved so far
+  // The history a resize or a new setting replaced, which frames in flight may still read: for the caller to
+  // release once they finished (null when none).
+  std::shared_ptr<void> takeReplaced() { return std::move(replaced_); }
+
+ private:
+  engine::GpuContext& context_;
+  engine::Pipeline pipeline_;
+  engine::DeviceHandle<VkSampler> nearest_, linear_;
+  struct History {
+    std::array<engine::Image, 2> images;  // this frame's and the last one's, by parity
+    std::array<engine::ResourceState, 2> tracking;
+  };
+  std::shared_ptr<History> history_;
+  std::shared_ptr<void> replaced_;
+  VkExtent2D size_{0, 0};
+  unsigned temporal_ = 0;
+  bool hasHistory_ = false;
+  glm::mat4 previousViewProjection_{1.0f};
+  uint64_t frames_ = 0;
+};
+
+}  // namespace clouds

@@ -1,0 +1,62 @@
+#version 460
+// Temporal reprojection's resolve (docs/clouds_rendering.md, "Temporal
+// reprojection"): this frame marched one pixel of each n x n block into a
+// sparse image; every other pixel takes the last frame's resolved image where
+// this pixel's clouds were then, clamped to the colours this frame's sparse
+// samples around it span (history that disagrees with what is there now, from
+// a disocclusion, a drifting or changing cloud or a moving sun, is pulled to
+// them). A freshly marched pixel mixes its sample into its clamped history, so
+// the march's jitter averages out over frames. Without history (the first
+// frame, a resize) pixels are interpolated from the sparse samples.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/cloud_render_interface.h"
+
+layout(set = 0, binding = 0) uniform View { CloudViewUniforms view; };
+layout(set = 0, binding = 1) uniform sampler2D sparseColor;  // rgb radiance, a transmittance (nearest)
+layout(set = 0, binding = 2) uniform sampler2D sparseDepth;  // premultiplied kilometres (nearest)
+layout(set = 0, binding = 3) uniform sampler2D history;      // the last frame's resolved image (linear, clamp)
+layout(push_constant) uniform Push { ResolvePush pc; };
+layout(location = 0) in vec2 uv;
+layout(location = 0) out vec4 outColor;
+#include "cloud_view.glsl"
+
+ivec2 sparseSize() { return ivec2(pc.sizes.zw); }
+vec4 sparseAt(ivec2 texel) { return texelFetch(sparseColor, clamp(texel, ivec2(0), sparseSize() - 1), 0); }
+
+// How far along this pixel's ray its clouds are (metres): the sparse sample's opacity-weighted depth, or far
+// away where it saw no cloud (there only the camera's turn moves the history, not its travel).
+float cloudDistance(ivec2 texel) {
+  ivec2 t = clamp(texel, ivec2(0), sparseSize() - 1);
+  float opacity = 1.0 - texelFetch(sparseColor, t, 0).a;
+  return opacity > 1e-3 ? texelFetch(sparseDepth, t, 0).r / opacity * kCloudDepthUnit : 1e5;
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  int n = pc.pattern.x;
+  // Sparse texel k holds pixel n k + offset: this pixel sits at texel coordinate s.
+  vec2 s = vec2(pixel - pc.pattern.yz) / float(n);
+  ivec2 below = ivec2(floor(s)), nearest = ivec2(round(s));
+  vec2 f = s - vec2(below);
+  vec4 spatial = mix(mix(sparseAt(below), sparseAt(below + ivec2(1, 0)), f.x),
+                     mix(sparseAt(below + ivec2(0, 1)), sparseAt(below + ivec2(1, 1)), f.x), f.y);
+  vec4 lowest = vec4(1e30), highest = vec4(-1e30);
+  for (int y = -1; y <= 1; ++y)
+    for (int x = -1; x <= 1; ++x) {
+      vec4 c = sparseAt(nearest + ivec2(x, y));
+      lowest = min(lowest, c);
+      highest = max(highest, c);
+    }
+  bool fresh = all(equal(vec2(nearest), s));
+  vec4 current = sparseAt(nearest);
+
+  // Where this pixel's clouds were on the last frame's screen.
+  vec2 here = (vec2(pixel) + 0.5) / pc.sizes.xy;
+  vec3 point = view.cameraPosition.xyz + viewRay(here) * cloudDistance(nearest);
+  vec4 clip = pc.previousViewProjection * vec4(point, 1.0);
+  vec2 there = clip.xy / clip.w * 0.5 + 0.5;
+  bool tracked = pc.pattern.w != 0 && clip.w > 0.0 && all(greaterThanEqual(there, vec2(0.0))) && all(lessThanEqual(there, vec2(1.0)));
+  vec4 past = clamp(texture(history, there), lowest, highest);
+  if (!tracked) outColor = fresh ? current : spatial;
+  else outColor = fresh ? mix(past, current, pc.params.x) : past;
+}

@@ -1,0 +1,128 @@
+// Temporal reprojection against marching every pixel every frame, on the sky
+// scene at 160x90: a camera pan under a moving sun, a disocclusion (the
+// terrain drops away from in front of the cloud), the same frames twice, and
+// the flicker of a still view.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "engine/platform/headless_target.h"
+#include "samples/sky_scene/sky_options.h"
+#include "samples/sky_scene/sky_renderer.h"
+#include "tests/support/gpu_test.h"
+
+namespace engine {
+namespace {
+
+constexpr VkExtent2D kExtent{160, 90};
+
+// Per pixel, the largest difference of the three colour channels (0-255).
+std::vector<double> difference(const Rgba8Image& a, const Rgba8Image& b) {
+  std::vector<double> d(std::size_t{a.width} * a.height);
+  for (std::size_t i = 0; i < d.size(); ++i)
+    for (int c = 0; c < 3; ++c) d[i] = std::max(d[i], std::abs(double(a.pixels[4 * i + c]) - double(b.pixels[4 * i + c])));
+  return d;
+}
+double mean(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(p / 100.0 * static_cast<double>(v.size())))];
+}
+
+// How a frame's camera and sun change with the frame number.
+using Motion = std::function<void(uint32_t frame, Camera& camera, Environment& environment)>;
+
+class TemporalImageTest : public testing::GpuTest {
+ protected:
+  // Every frame of `frames` at 60 Hz with the given temporal setting (1: off).
+  std::vector<Rgba8Image> render(unsigned temporal, uint32_t frames, const Motion& motion) {
+    sky_scene::SceneSettings settings;
+    settings.terrain = std::filesystem::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb";
+    settings.clouds = {sky_scene::defaultCloud()};
+    settings.quality.temporal = temporal;
+    HeadlessTarget target(context(), kExtent);
+    sky_scene::SkyRenderer renderer(context(), settings, target.format());
+    FrameRecorder recorder(context());
+    std::vector<Rgba8Image> images;
+    for (uint32_t frame = 0; frame < frames; ++frame) {
+      Camera camera = settings.camera;
+      motion(frame, camera, renderer.settings().environment);
+      renderer.drawFrame(recorder, target, camera, frame / 60.0);
+      recorder.finish();
+      images.push_back(target.pixels());
+    }
+    return images;
+  }
+};
+
+// 15 degrees a second of pan, the sun 3 degrees a second (a day in two minutes).
+const Motion kPanUnderAMovingSun = [](uint32_t frame, Camera& camera, Environment& environment) {
+  camera.yawDegrees += 0.25f * static_cast<float>(frame);
+  environment.sunAzimuthDegrees += 0.05f * static_cast<float>(frame);
+};
+
+TEST_F(TemporalImageTest, APanUnderAMovingSunStaysCloseToMarchingEveryPixel) {
+  constexpr uint32_t kFrames = 40;  // the last 16 compared, after a warm-up of 24
+  const std::vector<Rgba8Image> off = render(1, kFrames, kPanUnderAMovingSun);
+  for (unsigned temporal : {4u, 16u}) {
+    const std::vector<Rgba8Image> on = render(temporal, kFrames, kPanUnderAMovingSun);
+    double worstMean = 0.0, worstTail = 0.0;
+    for (uint32_t frame = 24; frame < kFrames; ++frame) {
+      const std::vector<double> d = difference(on[frame], off[frame]);
+      worstMean = std::max(worstMean, mean(d));
+      worstTail = std::max(worstTail, percentile(d, 99.5));
+    }
+    std::printf("temporal 1/%u: worst frame's mean difference %.2f, 99.5th percentile %.0f (of 255)\n", temporal, worstMean, worstTail);
+    // Measured 2026-12-24: 0.72 and 15 at 1/4, 1.55 and 28 at 1/16.
+    EXPECT_LT(worstMean, temporal == 4 ? 1.0 : 2.2) << "temporal " << temporal;
+    EXPECT_LT(worstTail, temporal == 4 ? 21.0 : 40.0) << "temporal " << temporal;
+  }
+}
+
+TEST_F(TemporalImageTest, NoGhostRemainsWhereTheTerrainUncoversTheCloud) {
+  // Looking down, the mountains hide the cloud's base; from frame 24 on the camera looks up at once.
+  const Motion tiltUp = [](uint32_t frame, Camera& camera, Environment&) { camera.pitchDegrees += frame < 24 ? -6.0f : 0.0f; };
+  constexpr uint32_t kFrames = 24 + 2 * 16 + 1;
+  const std::vector<Rgba8Image> off = render(1, kFrames, tiltUp);
+  for (unsigned temporal : {4u, 16u}) {
+    const std::vector<Rgba8Image> on = render(temporal, kFrames, tiltUp);
+    // Two full patterns after the jump every pixel was marched twice: what history is left is clamped away.
+    const std::vector<double> d = difference(on[24 + 2 * temporal], off[24 + 2 * temporal]);
+    std::printf("temporal 1/%u, %u frames after the disocclusion: mean difference %.2f, 99.5th percentile %.0f, max %.0f\n",
+                temporal, 2 * temporal, mean(d), percentile(d, 99.5), *std::max_element(d.begin(), d.end()));
+    // Measured 2026-12-24: 0.47 and 11 at 1/4, 0.89 and 18 at 1/16.
+    EXPECT_LT(mean(d), temporal == 4 ? 0.7 : 1.3) << "temporal " << temporal;
+    EXPECT_LT(percentile(d, 99.5), temporal == 4 ? 16.0 : 26.0) << "temporal " << temporal;
+  }
+}
+
+TEST_F(TemporalImageTest, TheSameFramesGiveTheSameImages) {
+  const std::vector<Rgba8Image> first = render(4, 12, kPanUnderAMovingSun);
+  const std::vector<Rgba8Image> second = render(4, 12, kPanUnderAMovingSun);
+  for (std::size_t frame = 0; frame < first.size(); ++frame) EXPECT_EQ(first[frame].pixels, second[frame].pixels) << frame;
+}
+
+TEST_F(TemporalImageTest, AccumulationLowersTheFlickerOfAStillView) {
+  const Motion still = [](uint32_t, Camera&, Environment&) {};
+  auto flicker = [&](unsigned temporal) {
+    const std::vector<Rgba8Image> frames = render(temporal, 40, still);
+    double sum = 0.0;
+    for (uint32_t frame = 25; frame < 40; ++frame) sum += mean(difference(frames[frame], frames[frame - 1]));
+    return sum / 15.0;
+  };
+  const double off = flicker(1), on = flicker(4);
+  std::printf("flicker of a still view (mean change a frame, of 255): off %.3f, temporal 1/4 %.3f\n", off, on);
+  EXPECT_LT(on, off);
+}
+
+}  // namespace
+}  // namespace engine
