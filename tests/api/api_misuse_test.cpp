@@ -186,7 +186,7 @@ TEST_F(ApiTest, QualityOutOfRangeIsRejectedAndKeepsTheOld) {
   quality = clouds_->quality();
   quality.temporal = 3;
   expectError(clouds_->setQuality(quality), ErrorCode::InvalidArgument, "temporal must be 1 (off), 4 or 16");
-  EXPECT_EQ(clouds_->quality().temporal, 1u);
+  EXPECT_EQ(clouds_->quality().temporal, 4u);
 }
 
 TEST_F(ApiTest, ARemovedCloudIsDestroyedOnlyAfterTheFramesInFlight) {

@@ -151,8 +151,16 @@ struct CountingDispatch {
   }
 };
 
+// Without temporal reprojection, whose resolve and composite would add two draws a frame to the march's.
+void marchEveryPixel(vkclouds::Context& clouds) {
+  vkclouds::Quality quality = clouds.quality();
+  quality.temporal = 1;
+  ASSERT_TRUE(clouds.setQuality(quality).ok());
+}
+
 TEST_F(ApiRenderTest, EveryCommandGoesThroughTheHostsGetInstanceProcAddr) {
   auto clouds = makeContext(2, true, CountingDispatch::getInstanceProcAddr);
+  marchEveryPixel(*clouds);
   vkclouds::CloudId id;
   ASSERT_TRUE(clouds->addCloud(staticCloud(), id).ok());
   const vkclouds::View view = viewWith(vkclouds::DepthDirection::Reversed);
@@ -165,6 +173,7 @@ TEST_F(ApiRenderTest, EveryCommandGoesThroughTheHostsGetInstanceProcAddr) {
 
 TEST_F(ApiRenderTest, InterpenetratingCloudsAreMarchedInOneDrawAndCloudsApartInOneEach) {
   auto clouds = makeContext(2, true, CountingDispatch::getInstanceProcAddr);
+  marchEveryPixel(*clouds);
   vkclouds::CloudId first, second;
   ASSERT_TRUE(clouds->addCloud(staticCloud(), first).ok());
   vkclouds::CloudDesc through = staticCloud();

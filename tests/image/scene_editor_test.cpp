@@ -34,6 +34,9 @@ sky_scene::SceneSettings driftingScene() {
   settings.densityOf = {0, 0};
   settings.quality = vkclouds::qualityPreset(vkclouds::QualityPreset::Medium);
   settings.quality.jitter = false;
+  // Every pixel every frame: with temporal reprojection a frame also depends on the frames before it, so
+  // neither two draws at one time nor a reopened scene would give the same bits.
+  settings.quality.temporal = 1;
   return settings;
 }
 

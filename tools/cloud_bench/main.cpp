@@ -81,31 +81,29 @@ void printFrames(const std::vector<bench::FrameBenchResult>& results, const benc
   }
 }
 
-// The same frames with temporal reprojection at 1/4 and 1/16 of the pixels a frame, beside `off` (the preset's
-// frames, measured just before): the clouds' share of the 60 Hz frames and their worst frame.
+// The same frames with temporal reprojection off, at 1/4 and at 1/16 of the pixels a frame (the preset's own
+// setting is the run measured just before, `preset`): the clouds' share of the 60 Hz frames and their worst frame.
 nlohmann::json temporalComparison(engine::GpuContext& context, const std::vector<uint32_t>& sizes,
-                                  const bench::FrameBenchOptions& options, const std::vector<bench::FrameBenchResult>& off) {
+                                  const bench::FrameBenchOptions& options, const std::vector<bench::FrameBenchResult>& preset) {
   std::printf("\nTemporal reprojection, the same frames at 60 Hz (medians; clouds: the module's pass)\n");
   std::printf("%-6s %-9s %10s %10s %8s %10s %10s\n", "grid", "temporal", "frame ms", "worst ms", "worst/m", "clouds ms",
               "clouds/off");
   nlohmann::json json = nlohmann::json::array();
+  const clouds::CloudQuality quality = clouds::CloudQuality::preset(options.quality);
   for (std::size_t i = 0; i < sizes.size(); ++i) {
-    auto row = [&](unsigned temporal, const bench::FrameBenchResult& r) {
-      std::printf("%-6s 1/%-7u %10.2f %10.2f %7.2fx %10.2f %9.2fx\n", (std::to_string(sizes[i]) + "^3").c_str(), temporal,
-                  r.realTimeMedianMs, r.realTimeWorstMs, r.realTimeWorstMs / r.realTimeMedianMs, r.realTimeCloudsMs,
-                  r.realTimeCloudsMs / off[i].realTimeCloudsMs);
-      json.push_back({{"grid", sizes[i]}, {"temporal", temporal}, {"real_time_median_ms", r.realTimeMedianMs},
-                      {"real_time_worst_ms", r.realTimeWorstMs}, {"real_time_clouds_ms", r.realTimeCloudsMs},
-                      {"clouds_over_off", r.realTimeCloudsMs / off[i].realTimeCloudsMs}});
-    };
-    clouds::CloudQuality quality = clouds::CloudQuality::preset(options.quality);
-    row(quality.temporal, off[i]);
-    for (unsigned temporal : {4u, 16u}) {
-      if (temporal == quality.temporal) continue;
+    std::vector<bench::FrameBenchResult> runs;
+    for (unsigned temporal : {1u, 4u, 16u}) {
       clouds::CloudQuality q = quality;
       q.temporal = temporal;
-      row(temporal, bench::benchmarkFrame(context, sizes[i], options, q));
+      runs.push_back(temporal == quality.temporal ? preset[i] : bench::benchmarkFrame(context, sizes[i], options, q));
+      const bench::FrameBenchResult& r = runs.back();
+      const double overOff = r.realTimeCloudsMs / runs.front().realTimeCloudsMs;
+      std::printf("%-6s 1/%-7u %10.2f %10.2f %7.2fx %10.2f %9.2fx\n", (std::to_string(sizes[i]) + "^3").c_str(), temporal,
+                  r.realTimeMedianMs, r.realTimeWorstMs, r.realTimeWorstMs / r.realTimeMedianMs, r.realTimeCloudsMs, overOff);
       std::fflush(stdout);
+      json.push_back({{"grid", sizes[i]}, {"temporal", temporal}, {"real_time_median_ms", r.realTimeMedianMs},
+                      {"real_time_worst_ms", r.realTimeWorstMs}, {"real_time_clouds_ms", r.realTimeCloudsMs},
+                      {"clouds_over_off", overOff}});
     }
   }
   return json;
@@ -141,6 +139,7 @@ std::vector<KnobVariant> knobVariants() {
   for (unsigned r : {0u, 1u, 2u, 3u}) add("density_radius", std::to_string(r), [&](CloudQuality& q) { q.densityRadius = r; });
   for (double s : {0.5, 1.0}) add("render_scale", std::to_string(s).substr(0, 3), [&](CloudQuality& q) { q.renderScale = s; });
   for (bool j : {true, false}) add("jitter", j ? "on" : "off", [&](CloudQuality& q) { q.jitter = j; });
+  for (unsigned t : {1u, 4u, 16u}) add("temporal", "1/" + std::to_string(t), [&](CloudQuality& q) { q.temporal = t; });
   for (const char* preset : {"low", "medium", "high", "ultra"}) variants.push_back({"preset", preset, CloudQuality::preset(preset)});
   return variants;
 }

@@ -112,7 +112,8 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   clouds::api::FrameSlot& slot = beginFrame(cmd);
   viewportHeight = targets.color.height;
   clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view);
-  uniforms.marchPixels = temporal->marchPixels(quality.temporal);
+  const VkExtent2D marched = clouds::CloudsRenderer::marchResolution({targets.color.width, targets.color.height}, quality);
+  uniforms.marchPixels = temporal->marchPixels(temporal->thisFrame(quality.temporal, marched));
   std::memcpy(slot.viewUniforms.mapped(), &uniforms, sizeof(uniforms));
 
   engine::RenderGraph graph;

@@ -17,6 +17,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.maxDistance = 60000.0;
     q.updateBudgetMs = 2.0;
     q.shadowMapSize = 256;
+    q.temporal = 16;
   } else if (name == "medium") {
     // the defaults
   } else if (name == "high") {
@@ -28,6 +29,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.transmittanceCutoff = 0.005;
     q.updateBudgetMs = 8.0;
     q.shadowMapSize = 1024;
+    q.temporal = 1;
   } else if (name == "ultra") {
     q.samplesPerVoxel = 4.0;
     q.maxSteps = 4096;
@@ -39,6 +41,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.maxDistance = 200000.0;
     q.updateBudgetMs = 0.0;  // every step and light update when due: the reference
     q.lodPixelsPerCell = 0.0;
+    q.temporal = 1;  // every pixel every frame: the reference
     q.shadowMapSize = 2048;
   } else {
     throw engine::InputError("unknown cloud quality '" + name + "' (expected low, medium, high or ultra)");

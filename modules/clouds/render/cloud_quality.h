@@ -16,7 +16,7 @@ struct CloudQuality {
   bool jitter = true;                 // per-frame jittered ray start against banding
   // Temporal reprojection (cloud_temporal.h): 1 of every `temporal` pixels is
   // marched a frame, the rest reprojected from the last one: 1 (off), 4 or 16.
-  unsigned temporal = 1;
+  unsigned temporal = 4;
   double transmittanceCutoff = 0.01;  // a ray stops when less than this shows through
   // Large scenes (cloud_schedule.h): what the view does not need does not run.
   double maxDistance = 100000.0;  // metres: a cloud farther from the camera is not drawn, lit or stepped

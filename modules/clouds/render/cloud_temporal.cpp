@@ -1,5 +1,7 @@
 #include "modules/clouds/render/cloud_temporal.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +52,12 @@ uint32_t CloudTemporal::blockEdge(unsigned temporal) {
   throw std::invalid_argument("temporal " + std::to_string(temporal) + ": 1, 4 or 16");
 }
 
+unsigned CloudTemporal::thisFrame(unsigned temporal, VkExtent2D resolution) const {
+  blockEdge(temporal);  // a setting it does not know throws
+  const bool tracked = history_ && hasHistory_ && resolution.width == size_.width && resolution.height == size_.height;
+  return tracked ? temporal : 1;
+}
+
 glm::vec4 CloudTemporal::marchPixels(unsigned temporal) const {
   const uint32_t edge = blockEdge(temporal);
   const glm::ivec2 pixel = bayerPixel(edge, frames_);
@@ -62,9 +70,8 @@ VkExtent2D CloudTemporal::sparseSize(VkExtent2D resolution, unsigned temporal) {
 }
 
 engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution,
-                                           VkRect2D area, unsigned temporal, VkBuffer viewUniforms,
-                                           const glm::mat4& viewProjection) {
-  if (!history_ || resolution.width != size_.width || resolution.height != size_.height || temporal != temporal_) {
+                                           VkRect2D area, unsigned temporal, VkBuffer viewUniforms, const CloudView& view) {
+  if (!history_ || resolution.width != size_.width || resolution.height != size_.height) {
     replaced_ = std::move(history_);
     history_ = std::make_shared<History>();
     for (std::size_t i = 0; i < history_->images.size(); ++i)
@@ -74,7 +81,6 @@ engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const Mar
                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT),
           "cloud history " + std::to_string(i));
     size_ = resolution;
-    temporal_ = temporal;
     hasHistory_ = false;
   }
   const std::size_t current = frames_ % 2, last = 1 - current;
@@ -85,10 +91,13 @@ engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const Mar
   const VkExtent3D sparseExtent = graph.imageDesc(sparse.color).extent;
   shared::ResolvePush push{};
   push.previousViewProjection = previousViewProjection_;
-  push.pattern = glm::ivec4(static_cast<int>(pixels.x), static_cast<int>(pixels.y), static_cast<int>(pixels.z), hasHistory_ ? 1 : 0);
+  push.pattern = glm::ivec4(static_cast<int>(pixels.x), static_cast<int>(pixels.y), static_cast<int>(pixels.z),
+                            hasHistory_ && temporal > 1 ? 1 : 0);
   push.sizes = glm::vec4(static_cast<float>(resolution.width), static_cast<float>(resolution.height),
                          static_cast<float>(sparseExtent.width), static_cast<float>(sparseExtent.height));
-  push.params = glm::vec4(0.5f, 0.0f, 0.0f, 0.0f);
+  // A sun that moved relights every cloud: history is then clamped everywhere, fully from 0.05 degrees a frame.
+  const double sunTurn = glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(view.sunDirection), previousSun_), -1.0, 1.0)));
+  push.params = glm::vec4(0.5f, static_cast<float>(std::clamp(sunTurn / 0.05, 0.0, 1.0)), 0.0f, 0.0f);
   struct Data {
     engine::ImageHandle resolved, color, depth, history;
   };
@@ -113,7 +122,8 @@ engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const Mar
         pipeline_.push(cmd, push);
         context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
       });
-  previousViewProjection_ = viewProjection;
+  previousViewProjection_ = view.viewProjection();
+  previousSun_ = glm::normalize(view.sunDirection);
   hasHistory_ = true;
   ++frames_;
   return pass.resolved;

@@ -23,15 +23,19 @@ class CloudTemporal {
 
   // The block edge n of a temporal setting (1: every pixel every frame).
   static uint32_t blockEdge(unsigned temporal);
-  // This frame's CloudViewUniforms::marchPixels: which pixel of each block the march takes.
+  // The setting this frame marches with: `temporal`, or 1 (every pixel) while there is no history for a march
+  // at `resolution` (the first frame, a resize), so a first frame is as sharp as without reprojection.
+  unsigned thisFrame(unsigned temporal, VkExtent2D resolution) const;
+  // This frame's CloudViewUniforms::marchPixels for thisFrame's setting: which pixel of each block the march takes.
   glm::vec4 marchPixels(unsigned temporal) const;
   // The march target's size for a march resolution.
   static VkExtent2D sparseSize(VkExtent2D resolution, unsigned temporal);
 
   // The resolved clouds at `resolution` (also the next frame's history): the sparse march's images
-  // (marched with marchPixels(temporal)) and the last frame's. Only `area` is resolved; elsewhere no cloud.
+  // (marched with marchPixels(temporal), temporal from thisFrame) and the last frame's. Only `area` is
+  // resolved; elsewhere no cloud.
   engine::ImageHandle resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution, VkRect2D area,
-                              unsigned temporal, VkBuffer viewUniforms, const glm::mat4& viewProjection);
+                              unsigned temporal, VkBuffer viewUniforms, const CloudView& view);
   uint64_t frames() const { return frames_; }  // resolved so far
   // The history a resize or a new setting replaced, which frames in flight may still read: for the caller to
   // release once they finished (null when none).
@@ -48,9 +52,9 @@ class CloudTemporal {
   std::shared_ptr<History> history_;
   std::shared_ptr<void> replaced_;
   VkExtent2D size_{0, 0};
-  unsigned temporal_ = 0;
   bool hasHistory_ = false;
   glm::mat4 previousViewProjection_{1.0f};
+  glm::dvec3 previousSun_{0.0};
   uint64_t frames_ = 0;
 };
 

@@ -13,7 +13,7 @@ engine::ImageHandle CloudsRenderer::add(engine::RenderGraph& graph, engine::Imag
         .color;
 
   const VkExtent3D full = graph.imageDesc(color).extent;
-  const VkExtent2D low{std::max(1u, (full.width + 1) / 2), std::max(1u, (full.height + 1) / 2)};
+  const VkExtent2D low = marchResolution({full.width, full.height}, inputs.quality);
   // A fresh half-resolution target the march clears to "no cloud" (transmittance 1).
   const engine::ImageHandle target = graph.createImage(
       "cloud target", engine::ImageDesc::image2D(low.width, low.height, CloudMarchPass::kLowTargetFormat));
@@ -25,12 +25,16 @@ engine::ImageHandle CloudsRenderer::add(engine::RenderGraph& graph, engine::Imag
   return upsample_.addComposite(graph, color, lowClouds, depth, area, inputs.viewUniforms);
 }
 
+VkExtent2D CloudsRenderer::marchResolution(VkExtent2D full, const CloudQuality& quality) {
+  if (quality.renderScale >= 1.0) return full;
+  return {std::max(1u, (full.width + 1) / 2), std::max(1u, (full.height + 1) / 2)};
+}
+
 engine::ImageHandle CloudsRenderer::addTemporal(engine::RenderGraph& graph, engine::ImageHandle color, engine::ImageHandle depth,
                                                 const std::vector<CloudFrame>& frames, const CloudFrameInputs& inputs) const {
   const VkExtent3D full = graph.imageDesc(color).extent;
-  const bool half = inputs.quality.renderScale < 1.0;
-  const VkExtent2D resolution{half ? std::max(1u, (full.width + 1) / 2) : full.width, half ? std::max(1u, (full.height + 1) / 2) : full.height};
-  const unsigned temporal = inputs.quality.temporal;
+  const VkExtent2D resolution = marchResolution({full.width, full.height}, inputs.quality);
+  const unsigned temporal = inputs.temporal->thisFrame(inputs.quality.temporal, resolution);
   const VkExtent2D sparse = CloudTemporal::sparseSize(resolution, temporal);
   const engine::ImageHandle target =
       graph.createImage("cloud sparse target", engine::ImageDesc::image2D(sparse.width, sparse.height, CloudMarchPass::kLowTargetFormat));
@@ -39,7 +43,7 @@ engine::ImageHandle CloudsRenderer::addTemporal(engine::RenderGraph& graph, engi
   const glm::mat4 viewProjection = inputs.view.viewProjection();
   const VkRect2D covered = coveredRect(frames, viewProjection, resolution);
   const engine::ImageHandle resolved =
-      inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, viewProjection);
+      inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, inputs.view);
   return upsample_.addComposite(graph, color, resolved, depth, upsampledRect(covered, resolution, {full.width, full.height}),
                                 inputs.viewUniforms);
 }

@@ -30,6 +30,8 @@ class CloudsRenderer {
   explicit CloudsRenderer(engine::GpuContext& context) : pipelines_(context), march_(context), upsample_(context) {}
 
   const CloudPipelines& pipelines() const { return pipelines_; }
+  // The resolution the clouds are marched at for a colour image of `full` pixels.
+  static VkExtent2D marchResolution(VkExtent2D full, const CloudQuality& quality);
 
   engine::ImageHandle add(engine::RenderGraph& graph, engine::ImageHandle color, engine::ImageHandle depth,
                           const std::vector<CloudFrame>& frames, const CloudFrameInputs& inputs) const;

@@ -4,8 +4,8 @@
 // sparse image; every other pixel takes the last frame's resolved image where
 // this pixel's clouds were then, clamped to the colours this frame's sparse
 // samples around it span (history that disagrees with what is there now, from
-// a disocclusion, a drifting or changing cloud or a moving sun, is pulled to
-// them). A freshly marched pixel mixes its sample into its clamped history, so
+// a disocclusion, a moving sun or something the host drew in front, is pulled
+// to them; less tightly in a still view, which keeps its detail). A freshly marched pixel mixes its sample into its clamped history, so
 // the march's jitter averages out over frames. Without history (the first
 // frame, a resize) pixels are interpolated from the sparse samples.
 #extension GL_GOOGLE_include_directive : require
@@ -56,7 +56,12 @@ void main() {
   vec4 clip = pc.previousViewProjection * vec4(point, 1.0);
   vec2 there = clip.xy / clip.w * 0.5 + 0.5;
   bool tracked = pc.pattern.w != 0 && clip.w > 0.0 && all(greaterThanEqual(there, vec2(0.0))) && all(lessThanEqual(there, vec2(1.0)));
-  vec4 past = clamp(texture(history, there), lowest, highest);
+  // History is clamped to the samples around: tightly where it moved on screen (by half a pixel or more:
+  // fully) or the sun moved; in a still view to a box half as wide again, which keeps the fine detail the
+  // samples around a pixel need not span and still drops what is gone (something the host drew in front).
+  float moved = max(clamp(length((there - here) * pc.sizes.xy) / 0.5, 0.0, 1.0), pc.params.y);
+  vec4 margin = 0.5 * (1.0 - moved) * (highest - lowest);
+  vec4 past = clamp(texture(history, there), lowest - margin, highest + margin);
   if (!tracked) outColor = fresh ? current : spatial;
   else outColor = fresh ? mix(past, current, pc.params.x) : past;
 }

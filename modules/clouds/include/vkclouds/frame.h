@@ -85,7 +85,7 @@ struct Quality {
   // Temporal reprojection: one of every `temporal` pixels is ray marched a
   // frame, the rest reprojected from the last frame (one view a Context):
   // 1 (off), 4 or 16 (docs/clouds_rendering.md).
-  uint32_t temporal = 1;
+  uint32_t temporal = 4;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };

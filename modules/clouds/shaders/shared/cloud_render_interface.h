@@ -176,7 +176,7 @@ struct ResolvePush {
   mat4 previousViewProjection;  // the last frame's world to clip
   ivec4 pattern;                // x: n, yz: this frame's pixel within each block, w: 1 when the history holds a frame
   vec4 sizes;                   // xy: march resolution, zw: sparse target size
-  vec4 params;                  // x: the weight of a fresh sample against its history, yzw unused
+  vec4 params;                  // x: the weight of a fresh sample against its history, y: how far the sun moved (0-1), zw unused
 };
 
 SHARED_END
