@@ -19,14 +19,19 @@ cloud = np.zeros((height, width, 3), dtype=np.float32)
 cloud[transmittance < 1.0] = 0.4
 raw = np.concatenate([cloud + transmittance[..., None] * background[..., :3], transmittance[..., None]], axis=2)
 reference = 0.5 * cloud
-paths = {name: os.path.join(folder, name + ".npy") for name in ("raw", "background", "reference", "transmittance")}
+paths = {name: os.path.join(folder, name + ".npy") for name in ("raw", "background", "reference", "transmittance", "previous")}
+# The frame before: the thick half's cloud radiance 0.1 lower (a quarter of it), the rest as now.
+previous = raw.copy()
+previous[10:15, 5:25, :3] -= 0.1
+np.save(paths["previous"], previous)
 np.save(paths["raw"], raw)
 np.save(paths["background"], background)
 np.save(paths["reference"], reference)
 np.save(paths["transmittance"], np.repeat(transmittance[..., None], 3, axis=2))
 out = os.path.join(folder, "metrics.json")
 subprocess.run([sys.executable, compare, "--raw", paths["raw"], "--background", paths["background"], "--reference",
-                paths["reference"], "--transmittance", paths["transmittance"], "--json", out], check=True)
+                paths["reference"], "--transmittance", paths["transmittance"], "--previous", paths["previous"], "--json", out],
+               check=True)
 metrics = json.load(open(out))
 assert metrics["all"]["pixels"] == 200 and metrics["thin"]["pixels"] == 100 and metrics["thick"]["pixels"] == 100, metrics
 for part in ("all", "thin", "thick"):
@@ -35,4 +40,7 @@ for part in ("all", "thin", "thick"):
 assert metrics["transmittance_rmse"] < 1e-6, metrics
 # Flat regions: only the cloud's four corners lie far from the median of their 3x3 neighbours (5 of 9 outside it).
 assert abs(metrics["speckle"]["march"] - 4 / 200) < 1e-9 and metrics["speckle"]["reference"] == metrics["speckle"]["march"], metrics
+# Flicker: 100 of 200 pixels changed by 0.1 of luminance (0.1 > 10% of 0.3), a mean change of 0.05 over a mean of 0.4.
+assert abs(metrics["flicker"]["changed_share"] - 0.5) < 1e-9, metrics
+assert abs(metrics["flicker"]["mean_change"] - 0.05 / 0.4) < 1e-5, metrics
 print("check_compare: the metrics of the synthetic cloud are as built")

@@ -4,16 +4,20 @@ writes them as JSON.
 
   --raw         sky_scene --out-raw of the clouds (float32 (H, W, 4): linear radiance, alpha the clouds' transmittance)
   --background  sky_scene --out-raw of the same view with --no-clouds: the cloud's own radiance is raw - alpha x it
-  --reference   render_reference.py's reference_single.npy or reference_full.npy (float32 (H, W, 3))
+  --reference   render_reference.py's reference_single.npy or reference_full.npy (float32 (H, W, 3)); without it
+                only the march's own metrics (speckle, flicker)
   --transmittance (optional) render_reference.py's reference_transmittance.npy: the transmittance metric, and the
                 split into thin (reference transmittance above 0.5) and thick parts
+  --previous    (optional) the --out-raw of the frame before --raw's, the same still view (sky_scene --frames N and
+                --frames N+1): the flicker metric
 
 Metrics over the cloud's pixels (where either transmittance is below 0.99), on luminance (Rec. 709 weights):
 relative RMSE (RMSE over the reference's mean), bias (sum over the reference's sum), each for all, thin and thick
 pixels; the transmittance RMSE; speckle (the share of pixels more than 25% off the median of their 3x3 neighbours,
-for the march and for the reference).
-usage: python3 tools/reference/compare.py --raw R.npy --background B.npy --reference F.npy [--transmittance T.npy]
-       [--json out.json]
+for the march and for the reference); flicker (the mean change of the cloud's luminance from the previous frame over
+its mean, and the share of pixels that changed by more than 10%).
+usage: python3 tools/reference/compare.py --raw R.npy --background B.npy [--reference F.npy] [--transmittance T.npy]
+       [--previous P.npy] [--json out.json]
 """
 import argparse
 import json
@@ -41,6 +45,16 @@ def speckle(luminance, mask):
     return float(off[mask].mean()) if mask.any() else 0.0
 
 
+def flicker(ours, previous, mask):
+    """Frame-to-frame change of a still view over the masked pixels: mean |change| over the mean, and the share of
+    pixels more than 10% off their value in the previous frame."""
+    if not mask.any():
+        return {"mean_change": 0.0, "changed_share": 0.0}
+    change = np.abs(ours[mask] - previous[mask])
+    return {"mean_change": float(change.mean() / max(ours[mask].mean(), 1e-12)),
+            "changed_share": float((change > 0.1 * np.maximum(np.abs(previous[mask]), 1e-6)).mean())}
+
+
 def errors(ours, reference, mask):
     if not mask.any():
         return {"pixels": 0}
@@ -53,18 +67,23 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--raw", required=True)
     parser.add_argument("--background", required=True)
-    parser.add_argument("--reference", required=True)
+    parser.add_argument("--reference")
     parser.add_argument("--transmittance")
+    parser.add_argument("--previous")
     parser.add_argument("--json")
     args = parser.parse_args()
-    raw, background, reference = load(args.raw, 4), load(args.background, 3), load(args.reference, 3)
-    if not (raw.shape[:2] == background.shape[:2] == reference.shape[:2]):
-        sys.exit(f"compare: the images differ in size: {raw.shape[:2]}, {background.shape[:2]}, {reference.shape[:2]}")
+    raw, background = load(args.raw, 4), load(args.background, 3)
+    reference = load(args.reference, 3) if args.reference else None
+    shapes = [raw.shape[:2], background.shape[:2]] + ([reference.shape[:2]] if reference is not None else [])
+    if any(shape != shapes[0] for shape in shapes):
+        sys.exit(f"compare: the images differ in size: {', '.join(str(shape) for shape in shapes)}")
     alpha = raw[..., 3]
     ours = (raw[..., :3] - alpha[..., np.newaxis] * background[..., :3]) @ LUMINANCE
-    theirs = reference[..., :3] @ LUMINANCE
     mask = alpha < 0.99
     metrics = {}
+    if reference is None and args.transmittance:
+        sys.exit("compare: --transmittance needs --reference")
+    theirs = reference[..., :3] @ LUMINANCE if reference is not None else None
     if args.transmittance:
         transmittance = load(args.transmittance, 1)[..., 0]
         if transmittance.shape != alpha.shape:
@@ -73,15 +92,27 @@ def main():
         metrics["transmittance_rmse"] = float(np.sqrt(np.mean((alpha[mask] - transmittance[mask]) ** 2)))
         metrics["thin"] = errors(ours, theirs, mask & (transmittance > 0.5))
         metrics["thick"] = errors(ours, theirs, mask & (transmittance <= 0.5))
-    metrics["all"] = errors(ours, theirs, mask)
-    metrics["speckle"] = {"march": speckle(ours, mask), "reference": speckle(theirs, mask)}
+    if theirs is not None:
+        metrics["all"] = errors(ours, theirs, mask)
+    metrics["speckle"] = {"march": speckle(ours, mask)}
+    if theirs is not None:
+        metrics["speckle"]["reference"] = speckle(theirs, mask)
+    if args.previous:
+        before = load(args.previous, 4)
+        if before.shape != raw.shape:
+            sys.exit(f"compare: {args.previous} is {before.shape}, --raw {raw.shape}")
+        metrics["flicker"] = flicker(ours, (before[..., :3] - before[..., 3:4] * background[..., :3]) @ LUMINANCE, mask)
     for part in ("all", "thin", "thick"):
         if part in metrics and metrics[part]["pixels"]:
             m = metrics[part]
             print(f"compare: {part}: {m['pixels']} pixels, relative RMSE {m['relative_rmse']:.4f}, bias {m['bias']:.4f}")
     if "transmittance_rmse" in metrics:
         print(f"compare: transmittance RMSE {metrics['transmittance_rmse']:.4f}")
-    print(f"compare: speckle {metrics['speckle']['march']:.4f} (march), {metrics['speckle']['reference']:.4f} (reference)")
+    print(f"compare: speckle {metrics['speckle']['march']:.4f} (march)" +
+          (f", {metrics['speckle']['reference']:.4f} (reference)" if theirs is not None else ""))
+    if "flicker" in metrics:
+        print(f"compare: flicker {metrics['flicker']['mean_change']:.4f} (mean change over mean), "
+              f"{metrics['flicker']['changed_share']:.4f} of the pixels changed by more than 10%")
     if args.json:
         with open(args.json, "w") as file:
             json.dump(metrics, file, indent=2)

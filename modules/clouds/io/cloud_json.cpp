@@ -157,7 +157,8 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   quality.shadowMapSize = static_cast<unsigned>(o.integer("shadow_map_size", static_cast<int>(quality.shadowMapSize), 16, 8192));
   quality.shadowDistance = o.number("shadow_distance", quality.shadowDistance, 100, 1e6);
   quality.interCloudShadows = o.boolean("inter_cloud_shadows", quality.interCloudShadows);
-  quality.temporal = static_cast<unsigned>(o.integer("temporal", static_cast<int>(quality.temporal), 1, 16));  // 1, 4 or 16: validate()
+  quality.temporal = static_cast<unsigned>(o.integer("temporal", static_cast<int>(quality.temporal), 1, 16));
+  if (quality.temporal != 1 && quality.temporal != 4 && quality.temporal != 16) o.fail("temporal", "must be 1 (off), 4 or 16");
   quality.validate();
 }
 
