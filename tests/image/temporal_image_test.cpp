@@ -43,12 +43,13 @@ using Motion = std::function<void(uint32_t frame, Camera& camera, Environment& e
 
 class TemporalImageTest : public testing::GpuTest {
  protected:
-  // Every frame of `frames` at 60 Hz with the given temporal setting (1: off).
-  std::vector<Rgba8Image> render(unsigned temporal, uint32_t frames, const Motion& motion) {
+  // Every frame of `frames` at 60 Hz with the given temporal setting (1: off), the clouds at half resolution or full.
+  std::vector<Rgba8Image> render(unsigned temporal, uint32_t frames, const Motion& motion, double renderScale = 0.5) {
     sky_scene::SceneSettings settings;
     settings.terrain = std::filesystem::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb";
     settings.clouds = {sky_scene::defaultCloud()};
     settings.quality.temporal = temporal;
+    settings.quality.renderScale = renderScale;
     HeadlessTarget target(context(), kExtent);
     sky_scene::SkyRenderer renderer(context(), settings, target.format());
     FrameRecorder recorder(context());
@@ -86,6 +87,17 @@ TEST_F(TemporalImageTest, APanUnderAMovingSunStaysCloseToMarchingEveryPixel) {
     EXPECT_LT(worstMean, temporal == 4 ? 1.0 : 2.2) << "temporal " << temporal;
     EXPECT_LT(worstTail, temporal == 4 ? 21.0 : 40.0) << "temporal " << temporal;
   }
+}
+
+TEST_F(TemporalImageTest, AtFullResolutionTooAPanStaysClose) {
+  constexpr uint32_t kFrames = 32;
+  const std::vector<Rgba8Image> off = render(1, kFrames, kPanUnderAMovingSun, 1.0);
+  const std::vector<Rgba8Image> on = render(4, kFrames, kPanUnderAMovingSun, 1.0);
+  const std::vector<double> d = difference(on[kFrames - 1], off[kFrames - 1]);
+  std::printf("full resolution, temporal 1/4: mean difference %.2f, 99.5th percentile %.0f\n", mean(d), percentile(d, 99.5));
+  // Measured 2026-12-24: 0.67 and 16.
+  EXPECT_LT(mean(d), 1.0);
+  EXPECT_LT(percentile(d, 99.5), 21.0);
 }
 
 TEST_F(TemporalImageTest, NoGhostRemainsWhereTheTerrainUncoversTheCloud) {
