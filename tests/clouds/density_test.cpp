@@ -251,3 +251,49 @@ TEST_F(DensityGpuTest, AWarmUpBeforeTheFirstFrameIsWhereTheClockStarts) {
 
 }  // namespace
 }  // namespace clouds
+
+namespace clouds {
+namespace {
+
+// `start` stepped `steps` times by the CPU automaton, the step indices from 0 (as a simulation started from it numbers them).
+CaState steppedOnCpu(const CaConfig& config, CaState state, uint32_t steps) {
+  const ProbabilityField field = ProbabilityField::build(config);
+  const CpuAutomaton automaton(config, field);
+  CaState next(config.size);
+  for (uint32_t t = 0; t < steps; ++t) {
+    automaton.step(state, next, t);
+    std::swap(state, next);
+  }
+  return state;
+}
+
+TEST_F(DensityGpuTest, AtSixtyHertzAStepRunsAheadOfItsSmoothingAndTheStatesStayExact) {
+  CaConfig config;
+  config.size = {40, 24, 32};
+  SimulationSettings settings;
+  settings.ca = config;
+  settings.stepsPerSecond = 10.0;
+  const CaState start = developedState(config, 30);
+  CloudSimulation simulation(context(), shared(), settings, "ahead test", &start);
+  auto frame = [&](int f) {
+    engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, f / 60.0); });
+  };
+  for (int f = 0; f <= 5; ++f) frame(f);
+  // t = 5/60: step 1 falls due at 0.1 s, the next frame: its CA pass has run, but the cloud shows no step yet.
+  EXPECT_EQ(simulation.steps(), 0u);
+  const CaState one = steppedOnCpu(config, start, 1);
+  EXPECT_EQ(simulation.readState(), one) << "the next state, run ahead";
+  const std::vector<glm::vec2> before = simulation.readPairs();
+  frame(6);  // due: smoothed and shown, not stepped again
+  EXPECT_EQ(simulation.steps(), 1u);
+  EXPECT_EQ(simulation.readState(), one);
+  EXPECT_NE(simulation.readPairs(), before);
+  EXPECT_LE(maxDifference(halves(simulation.readPairs()).second, smoothDensity(one, DensityKernel::make(settings.densityRadius))),
+            1.0f / 2048.0f);
+  for (int f = 7; f <= 60; ++f) frame(f);
+  EXPECT_EQ(simulation.steps(), 10u);
+  EXPECT_EQ(simulation.readState(), steppedOnCpu(config, start, 10)) << "a second of 60 Hz frames: ten exact steps";
+}
+
+}  // namespace
+}  // namespace clouds

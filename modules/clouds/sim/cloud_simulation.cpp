@@ -80,7 +80,7 @@ void CloudSimulation::addStep(engine::RenderGraph& graph, Imports& imports) {
   struct Data {
     engine::BufferHandle in, out;
   };
-  const uint32_t step = static_cast<uint32_t>(steps_++);
+  const uint32_t step = static_cast<uint32_t>(computed_++);
   const uint32_t from = current_;
   current_ ^= 1u;
   imports.state[current_] = graph.addPass<Data>(
@@ -97,6 +97,7 @@ void CloudSimulation::addStep(engine::RenderGraph& graph, Imports& imports) {
 void CloudSimulation::addSteps(engine::RenderGraph& graph, uint32_t count) {
   Imports imports = importAll(graph);
   for (uint32_t i = 0; i < count; ++i) addStep(graph, imports);
+  steps_ = computed_;  // a step that ran ahead counts as one of them
   if (count > 0) historyValid_ = false;
 }
 
@@ -210,12 +211,25 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   }
   Imports imports = importAll(graph);
   for (uint32_t i = 0; i < due; ++i) {
-    addStep(graph, imports);
+    if (computed_ == steps_) addStep(graph, imports);  // else it ran ahead, on an earlier frame
+    ++steps_;
     if (due - i <= 2) addSmooth(graph, imports, false);  // only the last two states are blended
   }
   if (due > 0) addPairCopy(graph, imports, false);
+  else if (shouldStepAhead(seconds)) addStep(graph, imports);
+  lastSeconds_ = seconds;
   blend_ = blend;
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
+}
+
+bool CloudSimulation::shouldStepAhead(double seconds) const {
+  // Nothing overdue (a step the budget deferred waits its turn), none ahead yet, and the next step falls due
+  // within two frames (at the last frame's interval).
+  if (!settings_.dynamics || computed_ != steps_ || !lastSeconds_ || stepsBehind(seconds) >= 1.0) return false;
+  const double frame = seconds - *lastSeconds_;
+  const double clock = *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
+  const double untilDue = (static_cast<double>(steps_ + 1) - clock) / settings_.stepsPerSecond;
+  return frame > 0.0 && untilDue > 0.0 && untilDue <= 2.0 * frame;
 }
 
 std::shared_ptr<CloudSimulation> CloudSimulation::continued(const SimulationSettings& settings) {
@@ -224,7 +238,7 @@ std::shared_ptr<CloudSimulation> CloudSimulation::continued(const SimulationSett
   CaState state = readState();
   for (uint8_t& timer : state.timer) timer = static_cast<uint8_t>(std::min<uint32_t>(timer, settings.ca.extinctionDelay));
   auto next = std::make_shared<CloudSimulation>(context_, kernels_, settings, name_, &state);
-  next->steps_ = steps_;  // the step index seeds each step's random numbers
+  next->steps_ = next->computed_ = computed_;  // the step index seeds each step's random numbers
   return next;
 }
 

@@ -71,6 +71,9 @@ class CloudSimulation {
   // later passes (it is imported: frames where nothing changed add no pass).
   // At most `maxSteps` steps run; a simulation more than `maxLag` steps behind
   // its clock forgets the rest (it slows down rather than racing to catch up).
+  // A frame with no step due within two frames of the next one runs that
+  // step's CA pass ahead, so no frame carries a whole step (its smoothing and
+  // upload stay on the frame it falls due, where the pairs change).
   DensityFrame addFramePasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps = UINT32_MAX,
                               uint32_t maxLag = UINT32_MAX);
   // The steps addFramePasses would run at `seconds` without a `maxSteps`.
@@ -89,11 +92,12 @@ class CloudSimulation {
   // frames that step this one must have been submitted, to this queue); this one stays valid for them.
   std::shared_ptr<CloudSimulation> continued(const SimulationSettings& settings);
 
-  uint64_t steps() const { return steps_; }
+  uint64_t steps() const { return steps_; }  // shown: a step run ahead counts once it is due
   float blendFactor() const { return blend_; }
   const SimulationSettings& settings() const { return settings_; }
 
-  // Between frames (the caller's last frame must have finished).
+  // Between frames (the caller's last frame must have finished). The newest state run: one step past steps()
+  // when the next step ran ahead.
   CaState readState();
   // The blended density at `a` (default: this frame's blend factor), blended on the GPU.
   std::vector<float> readDensity(float a);
@@ -116,6 +120,8 @@ class CloudSimulation {
   // How many whole steps the simulation is behind its clock at `seconds` (negative: ahead).
   double stepsBehind(double seconds) const;
   void addStep(engine::RenderGraph& graph, Imports& imports);
+  // Whether a frame at `seconds` with no step due runs the next step's CA pass ahead.
+  bool shouldStepAhead(double seconds) const;
   void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset);
   // `whole`: the whole grid, else the content box (the pairs are (0, 0) outside it).
   void addPairCopy(engine::RenderGraph& graph, Imports& imports, bool whole);
@@ -146,7 +152,10 @@ class CloudSimulation {
   engine::Image pairImage_;
   engine::ResourceState pairImageTracking_;
 
-  uint64_t steps_ = 0;
+  // Steps shown (the pairs hold the last two) and steps run: one more when the next step's CA pass ran ahead,
+  // on a frame before the one it falls due on, so that frame carries only the smoothing and upload.
+  uint64_t steps_ = 0, computed_ = 0;
+  std::optional<double> lastSeconds_;  // the last frame's time
   // The clock's step at time 0: steps_ at the first frame plus the phase, less the steps forgotten.
   std::optional<double> clockOrigin_;
   float blend_ = 0.0f;
