@@ -80,14 +80,26 @@ class DensityGpuTest : public engine::testing::GpuTestWith<CloudKernels> {
  protected:
   // A developed cloud state on a grid whose x is not a multiple of 32.
   static CaState developedState(const CaConfig& config, uint32_t steps) {
+    return steppedOnCpu(config, initialState(config, ProbabilityField::build(config)), steps);
+  }
+  // `state` stepped `steps` times by the CPU automaton, the step indices from 0 (as a simulation started from it
+  // numbers them).
+  static CaState steppedOnCpu(const CaConfig& config, CaState state, uint32_t steps) {
     const ProbabilityField field = ProbabilityField::build(config);
-    CaState state = initialState(config, field), next(config.size);
     const CpuAutomaton automaton(config, field);
+    CaState next(config.size);
     for (uint32_t t = 0; t < steps; ++t) {
       automaton.step(state, next, t);
       std::swap(state, next);
     }
     return state;
+  }
+  // A 40x24x32 grid (x no multiple of 32) stepping 10 times a second.
+  static SimulationSettings tenStepsASecond() {
+    SimulationSettings settings;
+    settings.ca.size = {40, 24, 32};
+    settings.stepsPerSecond = 10.0;
+    return settings;
   }
 };
 
@@ -123,13 +135,9 @@ TEST_F(DensityGpuTest, MatchesTheCpuForEveryRadius) {
 }
 
 TEST_F(DensityGpuTest, TemporalBlendEndpointsAreTheTwoStates) {
-  CaConfig config;
-  config.size = {40, 24, 32};
-  SimulationSettings settings;
-  settings.ca = config;
-  settings.densityRadius = 1;
+  SimulationSettings settings = tenStepsASecond();
   settings.densityPrecision = DensityPrecision::Float;
-  settings.stepsPerSecond = 10.0;
+  const CaConfig& config = settings.ca;
   const CaState start = developedState(config, 30);
   CloudSimulation simulation(context(), shared(), settings, "blend test", &start);
   const DensityKernel kernel = DensityKernel::make(1);
@@ -249,30 +257,9 @@ TEST_F(DensityGpuTest, AWarmUpBeforeTheFirstFrameIsWhereTheClockStarts) {
   EXPECT_EQ(simulation.steps(), 26u);
 }
 
-}  // namespace
-}  // namespace clouds
-
-namespace clouds {
-namespace {
-
-// `start` stepped `steps` times by the CPU automaton, the step indices from 0 (as a simulation started from it numbers them).
-CaState steppedOnCpu(const CaConfig& config, CaState state, uint32_t steps) {
-  const ProbabilityField field = ProbabilityField::build(config);
-  const CpuAutomaton automaton(config, field);
-  CaState next(config.size);
-  for (uint32_t t = 0; t < steps; ++t) {
-    automaton.step(state, next, t);
-    std::swap(state, next);
-  }
-  return state;
-}
-
 TEST_F(DensityGpuTest, AtSixtyHertzAStepRunsAheadOfItsSmoothingAndTheStatesStayExact) {
-  CaConfig config;
-  config.size = {40, 24, 32};
-  SimulationSettings settings;
-  settings.ca = config;
-  settings.stepsPerSecond = 10.0;
+  const SimulationSettings settings = tenStepsASecond();
+  const CaConfig& config = settings.ca;
   const CaState start = developedState(config, 30);
   CloudSimulation simulation(context(), shared(), settings, "ahead test", &start);
   auto frame = [&](int f) {
