@@ -257,7 +257,7 @@ TEST_F(DensityGpuTest, AWarmUpBeforeTheFirstFrameIsWhereTheClockStarts) {
   EXPECT_EQ(simulation.steps(), 26u);
 }
 
-TEST_F(DensityGpuTest, AtSixtyHertzAStepRunsAheadOfItsSmoothingAndTheStatesStayExact) {
+TEST_F(DensityGpuTest, AtSixtyHertzAStepsPassesRunOverThreeFramesAndTheStatesStayExact) {
   const SimulationSettings settings = tenStepsASecond();
   const CaConfig& config = settings.ca;
   const CaState start = developedState(config, 30);
@@ -265,18 +265,22 @@ TEST_F(DensityGpuTest, AtSixtyHertzAStepRunsAheadOfItsSmoothingAndTheStatesStayE
   auto frame = [&](int f) {
     engine::runGraphNow(context(), [&](engine::RenderGraph& graph) { simulation.addFramePasses(graph, f / 60.0); });
   };
-  for (int f = 0; f <= 5; ++f) frame(f);
-  // t = 5/60: step 1 falls due at 0.1 s, the next frame: its CA pass has run, but the cloud shows no step yet.
-  EXPECT_EQ(simulation.steps(), 0u);
   const CaState one = steppedOnCpu(config, start, 1);
+  const std::vector<float> smoothedOne = smoothDensity(one, DensityKernel::make(settings.densityRadius));
+  for (int f = 0; f <= 4; ++f) frame(f);
+  // Step 1 falls due at 0.1 s (frame 6). Frame 4 ran its CA pass ahead; the cloud shows no step yet.
+  EXPECT_EQ(simulation.steps(), 0u);
   EXPECT_EQ(simulation.readState(), one) << "the next state, run ahead";
-  const std::vector<glm::vec2> before = simulation.readPairs();
-  frame(6);  // due: smoothed and shown, not stepped again
+  const std::vector<float> shown = simulation.readDensity(1.0f);
+  frame(5);  // the smoothing, ahead: in the pairs buffer, not in what the frames sample
+  EXPECT_EQ(simulation.steps(), 0u);
+  EXPECT_LE(maxDifference(halves(simulation.readPairs()).second, smoothedOne), 1.0f / 2048.0f);
+  EXPECT_EQ(simulation.readDensity(1.0f), shown);
+  frame(6);  // due: uploaded and shown, not stepped or smoothed again
   EXPECT_EQ(simulation.steps(), 1u);
   EXPECT_EQ(simulation.readState(), one);
-  EXPECT_NE(simulation.readPairs(), before);
-  EXPECT_LE(maxDifference(halves(simulation.readPairs()).second, smoothDensity(one, DensityKernel::make(settings.densityRadius))),
-            1.0f / 2048.0f);
+  EXPECT_LE(maxDifference(simulation.readDensity(1.0f), smoothedOne), 1.0f / 2048.0f);
+  EXPECT_EQ(simulation.readDensity(0.0f), shown) << "the state before it, now the previous half";
   for (int f = 7; f <= 60; ++f) frame(f);
   EXPECT_EQ(simulation.steps(), 10u);
   EXPECT_EQ(simulation.readState(), steppedOnCpu(config, start, 10)) << "a second of 60 Hz frames: ten exact steps";

@@ -130,6 +130,9 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
         kernels_.smooth.record(cmd, state_.words(state), kernelWeightTexels_.get(), pairs, supportGrid_, settings_.ca.size, layout_,
                                kernel_, settings_.densityPrecision, reset, content_);
       }).pairs;
+}
+
+void CloudSimulation::addSupport(engine::RenderGraph& graph, Imports& imports, bool reset) {
   struct Support {
     engine::BufferHandle state, stateSupport, pairSupport;
   };
@@ -174,7 +177,9 @@ void CloudSimulation::addPairCopy(engine::RenderGraph& graph, Imports& imports, 
 DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   Imports imports = importAll(graph);
   addSmooth(graph, imports, true);
+  addSupport(graph, imports, true);
   addPairCopy(graph, imports, true);
+  smoothedAhead_ = false;
   historyValid_ = true;
   blend_ = 1.0f;
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
@@ -211,12 +216,24 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   }
   Imports imports = importAll(graph);
   for (uint32_t i = 0; i < due; ++i) {
-    if (computed_ == steps_) addStep(graph, imports);  // else it ran ahead, on an earlier frame
+    const bool ahead = computed_ > steps_;  // this step ran ahead, on an earlier frame (and maybe its smoothing)
+    if (!ahead) addStep(graph, imports);
     ++steps_;
-    if (due - i <= 2) addSmooth(graph, imports, false);  // only the last two states are blended
+    if (due - i > 2) continue;  // only the last two states are blended
+    if (!(ahead && smoothedAhead_)) addSmooth(graph, imports, false);
+    addSupport(graph, imports, false);
   }
-  if (due > 0) addPairCopy(graph, imports, false);
-  else if (shouldStepAhead(seconds)) addStep(graph, imports);
+  if (due > 0) {
+    smoothedAhead_ = false;
+    addPairCopy(graph, imports, false);
+  } else if (shouldStepAhead(seconds)) {
+    addStep(graph, imports);
+  } else if (computed_ > steps_ && !smoothedAhead_) {
+    // The frame after: the smoothing into the pairs buffer, which the frames do not sample (they sample the
+    // image the due frame uploads it to), against the support the image's pairs still have.
+    addSmooth(graph, imports, false);
+    smoothedAhead_ = true;
+  }
   lastSeconds_ = seconds;
   blend_ = blend;
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
@@ -224,12 +241,13 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
 
 bool CloudSimulation::shouldStepAhead(double seconds) const {
   // Nothing overdue (a step the budget deferred waits its turn), none ahead yet, and the next step falls due
-  // within two frames (at the last frame's interval).
+  // within two frames and a half (at the last frame's interval): two frames ahead, the CA pass; one ahead, the
+  // smoothing.
   if (!settings_.dynamics || computed_ != steps_ || !lastSeconds_ || stepsBehind(seconds) >= 1.0) return false;
   const double frame = seconds - *lastSeconds_;
   const double clock = *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
   const double untilDue = (static_cast<double>(steps_ + 1) - clock) / settings_.stepsPerSecond;
-  return frame > 0.0 && untilDue > 0.0 && untilDue <= 2.0 * frame;
+  return frame > 0.0 && untilDue > 0.0 && untilDue <= 2.5 * frame;
 }
 
 std::shared_ptr<CloudSimulation> CloudSimulation::continued(const SimulationSettings& settings) {
@@ -275,9 +293,28 @@ std::vector<glm::vec2> CloudSimulation::decodePairs(const std::vector<std::byte>
 std::vector<float> CloudSimulation::readDensity(float a) {
   const std::size_t voxels = settings_.ca.size.voxels();
   const engine::Buffer density(context_, {voxels * sizeof(float), kStorageUpload}, name_ + " blended density");
-  engine::ResourceState densityTracking;
+  // What the frames sample: the pair image, laid out as the pairs buffer (which may already hold the next step).
+  const engine::Buffer shown(context_, {pairBufferBytes(settings_.ca.size, settings_.densityPrecision), kStorageUpload},
+                             name_ + " shown pairs");
+  engine::ResourceState densityTracking, shownTracking;
   engine::runGraphNow(context_, [&](engine::RenderGraph& graph) {
-    const engine::BufferHandle pairs = graph.importBuffer(name_ + " density pairs", engine::importOf(pairs_, pairsTracking_));
+    const engine::ImageHandle image = graph.importImage(name_ + " density pair image", engine::importOf(pairImage_, pairImageTracking_));
+    struct Copy {
+      engine::ImageHandle image;
+      engine::BufferHandle pairs;
+    };
+    const engine::BufferHandle pairs = graph.addPass<Copy>(
+        name_ + " shown pairs",
+        [&](engine::PassBuilder& b, Copy& d) {
+          d.image = b.read(image, engine::Access::TransferSrc);
+          d.pairs = b.write(graph.importBuffer(name_ + " shown pairs", engine::importOf(shown, shownTracking)),
+                            engine::Access::TransferDst);
+        },
+        [this](const engine::PassResources& r, const Copy& d, VkCommandBuffer cmd) {
+          const VkBufferImageCopy region =
+              pairUploadRegion(settings_.ca.size, settings_.densityPrecision, VoxelBox::of(settings_.ca.size));
+          context_.vk().CmdCopyImageToBuffer(cmd, r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer(d.pairs), 1, &region);
+        }).pairs;
     const engine::BufferHandle target = graph.importBuffer(name_ + " blended density", engine::importOf(density, densityTracking));
     struct Data {
       engine::BufferHandle pairs, density;

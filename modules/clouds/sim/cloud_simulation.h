@@ -72,8 +72,9 @@ class CloudSimulation {
   // At most `maxSteps` steps run; a simulation more than `maxLag` steps behind
   // its clock forgets the rest (it slows down rather than racing to catch up).
   // A frame with no step due within two frames of the next one runs that
-  // step's CA pass ahead, so no frame carries a whole step (its smoothing and
-  // upload stay on the frame it falls due, where the pairs change).
+  // step's CA pass ahead, and the frame after it the smoothing, so no frame
+  // carries a whole step (the support pass and the upload stay on the frame
+  // it falls due, where what the frames sample changes).
   DensityFrame addFramePasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps = UINT32_MAX,
                               uint32_t maxLag = UINT32_MAX);
   // The steps addFramePasses would run at `seconds` without a `maxSteps`.
@@ -102,7 +103,7 @@ class CloudSimulation {
   // The blended density at `a` (default: this frame's blend factor), blended on the GPU.
   std::vector<float> readDensity(float a);
   std::vector<float> readDensity() { return readDensity(blend_); }
-  std::vector<glm::vec2> readPairs();
+  std::vector<glm::vec2> readPairs();  // the pairs buffer: may hold the next step's smoothing already
   // The pairs as the sampled image holds them (what consumers see), x fastest.
   std::vector<glm::vec2> readPairImage();
   // The pair support's flags, one per brick (SupportGrid's x-fastest order).
@@ -122,7 +123,9 @@ class CloudSimulation {
   void addStep(engine::RenderGraph& graph, Imports& imports);
   // Whether a frame at `seconds` with no step due runs the next step's CA pass ahead.
   bool shouldStepAhead(double seconds) const;
+  // The newest state smoothed into the pairs buffer, and the support pass that then gives the pairs' bricks.
   void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset);
+  void addSupport(engine::RenderGraph& graph, Imports& imports, bool reset);
   // `whole`: the whole grid, else the content box (the pairs are (0, 0) outside it).
   void addPairCopy(engine::RenderGraph& graph, Imports& imports, bool whole);
   // Pairs stored `rowLength` to a row of x, in this cloud's precision.
@@ -156,6 +159,7 @@ class CloudSimulation {
   // on a frame before the one it falls due on, so that frame carries only the smoothing and upload.
   uint64_t steps_ = 0, computed_ = 0;
   std::optional<double> lastSeconds_;  // the last frame's time
+  bool smoothedAhead_ = false;         // the step run ahead is smoothed into the pairs buffer too (not yet shown)
   // The clock's step at time 0: steps_ at the first frame plus the phase, less the steps forgotten.
   std::optional<double> clockOrigin_;
   float blend_ = 0.0f;
