@@ -41,6 +41,8 @@ void writeReferenceDump(const std::filesystem::path& folder, SkyRenderer& render
       {"camera", {{"position", engine::jsonArray(camera.position)}, {"forward", engine::jsonArray(camera.forward())},
                   {"fov_y", camera.fovYDegrees}}},
       {"sun", {{"to_sun", engine::jsonArray(environment.sunDirection())}, {"irradiance", engine::jsonArray(irradiance)}}},
+      // The uniform sky radiance each cloud's ambient term scales (vkclouds::View::ambientRadiance).
+      {"sky", {{"radiance", array(viewOf(camera, environment, extent, 0).ambientRadiance)}}},
       {"exposure", scene.tonemap.exposure},
       {"clouds", nlohmann::json::array()}};
   checkReferenceDumpable(scene);

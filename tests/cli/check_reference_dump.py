@@ -13,6 +13,7 @@ assert reference["width"] == 64 and reference["height"] == 40, reference
 assert abs(math.hypot(*reference["camera"]["forward"]) - 1.0) < 1e-5
 assert abs(math.hypot(*reference["sun"]["to_sun"]) - 1.0) < 1e-5
 assert all(e > 0 for e in reference["sun"]["irradiance"])
+assert len(reference["sky"]["radiance"]) == 3 and all(0 < r < 10 for r in reference["sky"]["radiance"]), reference["sky"]
 (cloud,) = reference["clouds"]
 density = np.load(os.path.join(folder, cloud["density"]))
 assert density.dtype == np.float32 and density.shape == tuple(reversed(grid)), density.shape

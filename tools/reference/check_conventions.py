@@ -8,7 +8,10 @@ known in closed form:
      samples at the cell corners), for x, y and z in turn;
   3. single scattering in a thin homogeneous slab lit by a directional sun, in front of it and behind it, for
      Henyey-Greenstein g = 0 and 0.6: L = E sigma_s p(cos) times the integral of the two attenuations along the view
-     ray (the irradiance convention, and the phase function's sign: g > 0 scatters forward).
+     ray (the irradiance convention, and the phase function's sign: g > 0 scatters forward);
+  4. a cloud that only scatters (albedo 1) under a uniform sky returns the sky's radiance wherever it is seen from:
+     a uniform radiance field is unchanged by conservative scattering (the sky emitter's convention, and the full
+     mode's paths, render_reference.py --sky).
 
 Each prints the expected value, the measured one (the mean over a block of pixels) and its standard error; it
 fails when they differ by more than 4 standard errors plus 0.5%. Prints a line per case; exits 1 on any failure.
@@ -100,8 +103,18 @@ def single_scattering_in_a_slab():
             check(f"single scattering, sun {'behind' if behind else 'in front of'} the slab, g {g}", expected, image)
 
 
+def a_conservative_cloud_under_a_uniform_sky():
+    sky = 0.7
+    for tau in (0.5, 3.0):
+        length = 20.0
+        box = mv.cloud_shape(np.ones((2, 2, 2)), [-10.0, -10.0, -length / 2], [20.0, 20.0, length], tau / length, 1.0, 0.6)
+        sensor = mv.camera([0.0, 0.0, 60.0], [0.0, 0.0, -1.0], 2.0, 16, 16, 256)
+        check(f"albedo 1 under a uniform sky, tau {tau}", sky, mv.render(mv.scene("full", [box], sensor, sky=sky)))
+
+
 transmittance_of_a_homogeneous_box()
 sample_positions_and_axes()
 single_scattering_in_a_slab()
+a_conservative_cloud_under_a_uniform_sky()
 print(f"check_conventions: {failures} failure(s)")
 sys.exit(1 if failures else 0)

@@ -68,7 +68,8 @@ def camera(position, forward, fov_y_degrees, width, height, samples):
 
 
 def scene(mode, shapes, sensor, to_sun=None, irradiance=0.0, sky=0.0, seed=0):
-    """The Mitsuba scene of `shapes` seen by `sensor` in `mode` (a key of MODES); `irradiance` one value or RGB."""
+    """The Mitsuba scene of `shapes` seen by `sensor` in `mode` (a key of MODES); `irradiance` and `sky` (a uniform
+    environment's radiance) one value or RGB."""
     if mode not in MODES:
         raise ValueError(f"mode must be one of {sorted(MODES)}, got {mode!r}")
     sensor = dict(sensor)
@@ -81,8 +82,9 @@ def scene(mode, shapes, sensor, to_sun=None, irradiance=0.0, sky=0.0, seed=0):
     if mode == "transmittance":
         description["sky"] = {"type": "constant", "radiance": {"type": "rgb", "value": 1.0}}
         return mi.load_dict(description)
-    if sky > 0.0:
-        description["sky"] = {"type": "constant", "radiance": {"type": "rgb", "value": float(sky)}}
+    sky = np.broadcast_to(np.asarray(sky, dtype=float), (3,))
+    if sky.max() > 0.0:
+        description["sky"] = {"type": "constant", "radiance": {"type": "rgb", "value": sky.tolist()}}
     irradiance = np.broadcast_to(np.asarray(irradiance, dtype=float), (3,))  # grey, or per channel
     if irradiance.max() > 0.0:
         travel = -np.asarray(to_sun, dtype=float)  # the emitter's direction is where its light travels

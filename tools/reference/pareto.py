@@ -2,12 +2,13 @@
 """The speed/accuracy trade of the quality presets and knobs, against Mitsuba (docs/reference.md, "The trade"):
 for each sun and each variant (the four presets, and each knob moved alone from medium), sky_scene renders one
 simulated 64^3 cloud headless (its GPU time of the clouds' pass, its raw image, its clouds dumped), Mitsuba renders
-the dumped clouds with full multiple scattering, and compare.py measures the relative RMSE of the cloud's radiance.
-Both see the sun alone: the cloud's ambient (sky) term is 0 and the fog off, as the reference has no sky light yet.
+the dumped clouds with full multiple scattering under the sun and the uniform sky the cloud's ambient term stands
+for (render_reference.py --sky), and compare.py measures the relative RMSE of the cloud's radiance. No fog.
+--sun-only: the sun alone on both sides (the cloud's ambient term 0, the reference without a sky).
 Writes OUT.csv and OUT.png (error against GPU ms, one series a sun).
 
 usage: /usr/bin/python3 tools/reference/pareto.py --sky build/bin/sky_scene --out docs/pareto
-       [--width 320 --height 180 --frames 30 --spp 256 --work DIR]
+       [--sun-only] [--width 320 --height 180 --frames 30 --spp 256 --work DIR]
 """
 import argparse
 import csv
@@ -20,9 +21,8 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
-# The cloud, north of the viewer (who looks north, -z), lit by the sun alone.
-CLOUD = {"grid": [64, 64, 64], "position": [-400, 1250, -800], "size": [2400, 1600, 2400], "warm_up_steps": 60,
-         "ambient": 0}
+# The cloud, north of the viewer (who looks north, -z), with the default optics.
+CLOUD = {"grid": [64, 64, 64], "position": [-400, 1250, -800], "size": [2400, 1600, 2400], "warm_up_steps": 60}
 
 # The sun beside the cloud, behind it (low, ahead of the viewer) and above.
 SCENES = [
@@ -68,6 +68,7 @@ def main():
     parser.add_argument("--frames", type=int, default=30, help="60 Hz frames before the measured one")
     parser.add_argument("--spp", type=int, default=256)
     parser.add_argument("--work", help="a folder for the renders (default: a fresh temporary one)")
+    parser.add_argument("--sun-only", action="store_true", help="no sky light on either side")
     args = parser.parse_args()
     if args.width < 16 or args.height < 16 or args.frames < 2 or args.spp < 1:
         sys.exit("pareto: --width and --height at least 16, --frames at least 2, --spp at least 1")
@@ -75,7 +76,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     scene_file = os.path.join(work, "scene.json")
     with open(scene_file, "w") as file:
-        json.dump({"sky": {"fog_density": 0}, "clouds": [CLOUD]}, file)
+        json.dump({"sky": {"fog_density": 0}, "clouds": [dict(CLOUD, ambient=0) if args.sun_only else CLOUD]}, file)
     common = ["--headless", "--scene", scene_file, "--width", str(args.width), "--height", str(args.height), "--frames",
               str(args.frames), "--frame-seconds", str(1.0 / 60.0)]
     rows = []
@@ -91,9 +92,10 @@ def main():
             with open(os.path.join(stem + "_dump", "cloud_0.npy"), "rb") as density:
                 key = hash(density.read())
             if key not in references:
+                sky = [] if args.sun_only else ["--sky"]
                 run([sys.executable, os.path.join(HERE, "render_reference.py"), stem + "_dump", "--mode", "full", "--spp",
-                     str(args.spp)], "the reference of " + variant)
-                references[key] = os.path.join(stem + "_dump", "reference_full.npy")
+                     str(args.spp)] + sky, "the reference of " + variant)
+                references[key] = os.path.join(stem + "_dump", "reference_full" + ("" if args.sun_only else "_sky") + ".npy")
             metrics_file = stem + "_metrics.json"
             run([sys.executable, os.path.join(HERE, "compare.py"), "--raw", stem + "_raw.npy", "--background", background,
                  "--reference", references[key], "--json", metrics_file], "the comparison of " + variant)
@@ -107,7 +109,8 @@ def main():
         writer = csv.DictWriter(file, fieldnames=list(rows[0].keys()))
         writer.writeheader()
         writer.writerows(rows)
-    plot(rows, args.out + ".png", f"{args.width}x{args.height}, Mitsuba {args.spp} spp")
+    lights = "the sun alone" if args.sun_only else "the sun and the sky"
+    plot(rows, args.out + ".png", f"{args.width}x{args.height}, {lights}, Mitsuba {args.spp} spp")
     print(f"pareto: wrote {args.out}.csv and {args.out}.png (renders in {work})")
 
 
