@@ -139,4 +139,5 @@ def plot(rows, path, subtitle):
     figure.savefig(path)
 
 
-main()
+if __name__ == "__main__":
+    main()
