@@ -117,6 +117,16 @@ TEST_F(TemporalImageTest, NoGhostRemainsWhereTheTerrainUncoversTheCloud) {
   }
 }
 
+TEST_F(TemporalImageTest, AfterFramesWithoutCloudsTheFirstFrameMarchesEveryPixel) {
+  // Frames 8-10 look away from the cloud (it is culled: nothing is drawn, no history kept); frame 11 looks back.
+  const Motion away = [](uint32_t frame, Camera& camera, Environment&) {
+    if (frame >= 8 && frame <= 10) camera.yawDegrees += 180.0f;
+  };
+  const std::vector<Rgba8Image> off = render(1, 12, away), on = render(4, 12, away);
+  EXPECT_NE(on[7].pixels, off[7].pixels) << "reprojected";
+  EXPECT_EQ(on[11].pixels, off[11].pixels) << "marched whole, as without reprojection";
+}
+
 TEST_F(TemporalImageTest, TheSameFramesGiveTheSameImages) {
   const std::vector<Rgba8Image> first = render(4, 12, kPanUnderAMovingSun);
   const std::vector<Rgba8Image> second = render(4, 12, kPanUnderAMovingSun);

@@ -37,6 +37,8 @@ class CloudTemporal {
   engine::ImageHandle resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution, VkRect2D area,
                               unsigned temporal, VkBuffer viewUniforms, const CloudView& view);
   uint64_t frames() const { return frames_; }  // resolved so far
+  // A frame with no history to go on from (no cloud was drawn): the next marches every pixel.
+  void forget() { hasHistory_ = false; }
   // The history a resize or a new setting replaced, which frames in flight may still read: for the caller to
   // release once they finished (null when none).
   std::shared_ptr<void> takeReplaced() { return std::move(replaced_); }

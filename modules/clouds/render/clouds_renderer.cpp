@@ -6,8 +6,11 @@ namespace clouds {
 
 engine::ImageHandle CloudsRenderer::add(engine::RenderGraph& graph, engine::ImageHandle color, engine::ImageHandle depth,
                                         const std::vector<CloudFrame>& frames, const CloudFrameInputs& inputs) const {
+  const bool reprojected = inputs.temporal != nullptr && inputs.quality.temporal > 1;
+  // A frame that leaves no history (no cloud drawn, or every pixel marched) makes the next reprojected one start afresh.
+  if (inputs.temporal != nullptr && (frames.empty() || !reprojected)) inputs.temporal->forget();
   if (frames.empty()) return color;
-  if (inputs.temporal != nullptr && inputs.quality.temporal > 1) return addTemporal(graph, color, depth, frames, inputs);
+  if (reprojected) return addTemporal(graph, color, depth, frames, inputs);
   if (inputs.quality.renderScale >= 1.0)
     return march_.add(graph, {color, engine::LoadOp::Load, depth}, frames, inputs.quality, inputs.viewUniforms, inputs.view, inputs.clusters)
         .color;
