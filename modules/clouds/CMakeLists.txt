@@ -35,6 +35,7 @@ add_library(clouds STATIC
   sim/ca_state_buffers.cpp
   sim/ca_state.cpp
   sim/cloud_simulation.cpp
+  sim/cloud_simulation_readback.cpp
   sim/simulation_footprint.cpp
   sim/content_bounds.cpp
   sim/density.cpp

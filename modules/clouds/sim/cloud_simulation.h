@@ -110,6 +110,8 @@ class CloudSimulation {
   std::vector<uint32_t> readPairSupport();
 
  private:
+  static constexpr VkBufferUsageFlags kStorageUpload =
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
   // The cloud's persistent resources in one graph, imported once.
   struct Imports {
     engine::BufferHandle state[2];
