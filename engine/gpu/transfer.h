@@ -43,5 +43,13 @@ void uploadToImage(GpuContext& context, const Image& dst, std::span<const std::b
                    bool generateMips = false);
 // Reads level 0 back as tightly packed texels; `currentLayout` is kept.
 std::vector<std::byte> readImage(GpuContext& context, const Image& src, VkImageLayout currentLayout);
+// The same as whole values of T (a channel's type).
+template <typename T>
+std::vector<T> readImageAs(GpuContext& context, const Image& src, VkImageLayout currentLayout) {
+  const std::vector<std::byte> bytes = readImage(context, src, currentLayout);
+  std::vector<T> values(bytes.size() / sizeof(T));
+  std::memcpy(values.data(), bytes.data(), values.size() * sizeof(T));
+  return values;
+}
 
 }  // namespace engine

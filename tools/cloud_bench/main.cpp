@@ -197,9 +197,9 @@ int main(int argc, char** argv) {
       lightOptions.lightScale = clouds::CloudQuality::preset(frameOptions.quality).lightScale;
       std::vector<bench::LightBenchRow> rows;
       engine::ProgressLine progress("light", sizes.size());
-      for (uint32_t size : sizes) {
-        progress.update(rows.size() / 3, "measuring " + std::to_string(size) + "^3");
-        for (const bench::LightBenchRow& row : bench::benchmarkLight(context, size, lightOptions)) rows.push_back(row);
+      for (std::size_t i = 0; i < sizes.size(); ++i) {
+        progress.update(i, "measuring " + std::to_string(sizes[i]) + "^3");
+        for (const bench::LightBenchRow& row : bench::benchmarkLight(context, sizes[i], lightOptions)) rows.push_back(row);
       }
       progress.clear();
       bench::printLight(rows);

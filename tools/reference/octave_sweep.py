@@ -61,11 +61,8 @@ def main():
             for a, b, c in settings:
                 write({"octaves": 3, "attenuation": a, "contribution": b, "eccentricity": c})
                 pareto.run([args.sky] + common + sun + ["--out", stem + "_m.png", "--out-raw", stem + "_m.npy"], "the march")
-                pareto.run([sys.executable, os.path.join(here, "compare.py"), "--raw", stem + "_m.npy", "--background",
-                            stem + "_background.npy", "--reference", os.path.join(stem + "_dump", "reference_full_sky.npy"),
-                            "--json", stem + "_metrics.json"], "the comparison")
-                with open(stem + "_metrics.json") as file:
-                    metrics = json.load(file)["all"]
+                metrics = pareto.compared(stem + "_m.npy", stem + "_background.npy",
+                                          os.path.join(stem + "_dump", "reference_full_sky.npy"), stem)
                 print(f"octave_sweep: {name}, sun {sun[1]}/{sun[3]}, a {a} b {b} c {c}: relative RMSE "
                       f"{metrics['relative_rmse']:.3f}, bias {metrics['bias']:.3f}", flush=True)
 

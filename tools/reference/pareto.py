@@ -51,6 +51,15 @@ def run(command, what):
     return result.stdout
 
 
+def compared(raw, background, reference, stem):
+    """compare.py's metrics over all the cloud's pixels of `raw` (its JSON written beside `stem`)."""
+    metrics_file = stem + "_metrics.json"
+    run([sys.executable, os.path.join(HERE, "compare.py"), "--raw", raw, "--background", background, "--reference", reference,
+         "--json", metrics_file], "the comparison of " + raw)
+    with open(metrics_file) as file:
+        return json.load(file)["all"]
+
+
 def clouds_ms(stdout):
     """The mean GPU ms of the engine's "clouds" pass (the module's work) in sky_scene's table."""
     match = re.search(r"^clouds\s+([0-9.]+)", stdout, re.MULTILINE)
@@ -96,11 +105,7 @@ def main():
                 run([sys.executable, os.path.join(HERE, "render_reference.py"), stem + "_dump", "--mode", "full", "--spp",
                      str(args.spp)] + sky, "the reference of " + variant)
                 references[key] = os.path.join(stem + "_dump", "reference_full" + ("" if args.sun_only else "_sky") + ".npy")
-            metrics_file = stem + "_metrics.json"
-            run([sys.executable, os.path.join(HERE, "compare.py"), "--raw", stem + "_raw.npy", "--background", background,
-                 "--reference", references[key], "--json", metrics_file], "the comparison of " + variant)
-            with open(metrics_file) as file:
-                metrics = json.load(file)["all"]
+            metrics = compared(stem + "_raw.npy", background, references[key], stem)
             rows.append({"scene": scene, "variant": variant, "clouds_ms": clouds_ms(stdout),
                          "relative_rmse": metrics["relative_rmse"], "bias": metrics["bias"]})
             print(f"pareto: {scene}, {variant}: {rows[-1]['clouds_ms']:.2f} ms, relative RMSE {metrics['relative_rmse']:.3f}, "

@@ -1,7 +1,5 @@
 #include "modules/clouds/light/cloud_light.h"
 
-#include <cstring>
-
 #include "engine/gpu/buffer_view.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/transfer.h"
@@ -120,9 +118,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
 }
 
 std::vector<float> CloudLight::read(bool own) {
-  const std::vector<std::byte> bytes = engine::readImage(context_, image_, imageTracking_.layout);
-  std::vector<float> pairs(bytes.size() / sizeof(float));
-  std::memcpy(pairs.data(), bytes.data(), pairs.size() * sizeof(float));
+  const std::vector<float> pairs = engine::readImageAs<float>(context_, image_, imageTracking_.layout);
   std::vector<float> values(size_.voxels());
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = pairs[2 * i + (own ? 1 : 0)];
   return values;

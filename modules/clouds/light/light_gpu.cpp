@@ -1,7 +1,5 @@
 #include "modules/clouds/light/light_gpu.h"
 
-#include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 #include "engine/gpu/barriers.h"
@@ -54,23 +52,10 @@ void sunlitRows(const LightSweepParams& params, shared::LightSweepPush& push) {
   push.sunlitV = glm::vec4(rows[1]);
 }
 
-// The workgroups of the ray kernel: tiles of kLightRays - 1 lower rays a side
-// covering floor(u + k step) for every cell u and sweep step k.
-struct RayTiles {
-  glm::ivec2 firstRay{0}, count{0};
-};
-RayTiles rayTiles(const LightSweepGeometry& g, const GridSize& size) {
-  constexpr double kFixed = 1 << shared::kLightFixedBits;
-  constexpr uint32_t kOwned = shared::kLightRays - 1;
-  RayTiles tiles;
-  for (int i = 0; i < 2; ++i) {
-    const double drift = double(size[g.a] - 1) * g.fixedStep[i];
-    const uint32_t cells = size[i == 0 ? g.b : g.c];
-    tiles.firstRay[i] = static_cast<int>(std::floor(std::min(0.0, drift) / kFixed));
-    const int lastRay = static_cast<int>(std::floor(((cells - 1) * kFixed + std::max(0.0, drift)) / kFixed));
-    tiles.count[i] = static_cast<int>((lastRay - tiles.firstRay[i] + 1 + kOwned - 1) / kOwned);
-  }
-  return tiles;
+// The ray kernel's workgroups a side: tiles of kLightRays - 1 of the rays below the voxels.
+glm::ivec2 rayTiles(const LightSweepGeometry& g) {
+  constexpr int kOwned = static_cast<int>(shared::kLightRays) - 1;
+  return (g.lastRay - g.firstRay + kOwned) / kOwned;
 }
 
 }  // namespace
@@ -103,10 +88,10 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
   descriptors.push(cmd);
   const uint32_t slices = size[g.a];
   if (!perSlice) {
-    const RayTiles tiles = rayTiles(g, size);
-    push.rays = {g.fixedStep.x, g.fixedStep.y, tiles.firstRay.x, tiles.firstRay.y};
+    const glm::ivec2 tiles = rayTiles(g);
+    push.rays = {g.fixedStep.x, g.fixedStep.y, g.firstRay.x, g.firstRay.y};
     pipeline.push(cmd, push);
-    pipeline.dispatch(cmd, tiles.count.x * shared::kLightRays, tiles.count.y * shared::kLightRays);
+    pipeline.dispatch(cmd, tiles.x * shared::kLightRays, tiles.y * shared::kLightRays);
     return;
   }
   for (uint32_t k = 0; k < slices; ++k) {

@@ -44,11 +44,14 @@ LightSweepGeometry LightSweepGeometry::make(const GridSize& light, const glm::dv
   g.c = (g.a + 2) % 3;
   g.towardsPlus = direction[g.a] < 0.0;  // light travels away from the sun
   g.step = direction / std::abs(direction[g.a]);
-  constexpr double kFixed = 1 << shared::kLightFixedBits;
+  constexpr int kFixed = 1 << shared::kLightFixedBits;
   for (int i = 0; i < 2; ++i) {
     const int axis = i == 0 ? g.b : g.c;
     g.fixedStep[i] = static_cast<int>(std::lround(g.step[axis] * kFixed));
-    g.step[axis] = g.fixedStep[i] / kFixed;
+    g.step[axis] = static_cast<double>(g.fixedStep[i]) / kFixed;
+    const int drift = (static_cast<int>(light[g.a]) - 1) * g.fixedStep[i];
+    g.firstRay[i] = shared::lightFloorDivide(std::min(0, drift), kFixed);
+    g.lastRay[i] = shared::lightFloorDivide((static_cast<int>(light[axis]) - 1) * kFixed + std::max(0, drift), kFixed);
   }
   g.segment = 1.0 / std::abs(direction[g.a]);  // |sun| = 1: metres travelled per cell along a
   return g;
@@ -121,23 +124,16 @@ std::vector<double> perSliceCpu(const SweepInputs& in) {
   return light;
 }
 
-int floorDivide(int64_t n, int64_t d) { return static_cast<int>(n >= 0 ? n / d : -((-n + d - 1) / d)); }
-
 // As light_rays.comp.glsl does it, over all rays at once.
 std::vector<double> raysCpu(const SweepInputs& in) {
   const LightSweepGeometry& g = in.g;
   const GridSize& size = in.lightSize;
-  constexpr int64_t kFixed = int64_t{1} << shared::kLightFixedBits;
+  constexpr int kFixed = 1 << shared::kLightFixedBits;
   const int na = static_cast<int>(size[g.a]);
   const glm::ivec2 cells(size[g.b], size[g.c]);
-  // The rays around every cell: lower rays floor(u + k step), and one more.
-  glm::ivec2 first, count;
-  for (int i = 0; i < 2; ++i) {
-    const int64_t drift = int64_t{na - 1} * g.fixedStep[i];
-    first[i] = floorDivide(std::min<int64_t>(0, drift), kFixed);
-    count[i] = floorDivide((cells[i] - 1) * kFixed + std::max<int64_t>(0, drift), kFixed) + 2 - first[i];
-  }
-  auto position = [&](int ray, int k, int i) { return ray * kFixed - int64_t{k} * g.fixedStep[i]; };
+  // The rays around every cell: those below it, and one more.
+  const glm::ivec2 first = g.firstRay, count = g.lastRay - g.firstRay + 2;
+  auto position = [&](int ray, int k, int i) { return ray * kFixed - k * g.fixedStep[i]; };
   std::vector<double> carried(std::size_t(count.x) * count.y);  // at step -1, beyond the box's sun side
   for (int j = 0; j < count.y; ++j)
     for (int i = 0; i < count.x; ++i)
@@ -158,8 +154,8 @@ std::vector<double> raysCpu(const SweepInputs& in) {
       }
     for (int v = 0; v < cells.y; ++v)
       for (int u = 0; u < cells.x; ++u) {
-        const int64_t xb = u * kFixed + int64_t{k} * g.fixedStep[0], xc = v * kFixed + int64_t{k} * g.fixedStep[1];
-        const int rb = floorDivide(xb, kFixed), rc = floorDivide(xc, kFixed);
+        const int xb = u * kFixed + k * g.fixedStep[0], xc = v * kFixed + k * g.fixedStep[1];
+        const int rb = shared::lightFloorDivide(xb, kFixed), rc = shared::lightFloorDivide(xc, kFixed);
         const double fb = double(xb - rb * kFixed) / kFixed, fc = double(xc - rc * kFixed) / kFixed;
         auto at = [&](int di, int dj) { return carried[std::size_t(rc - first.y + dj) * count.x + (rb - first.x + di)]; };
         const glm::dvec3 q = in.point(s, u, v);

@@ -40,6 +40,9 @@ struct LightSweepGeometry {
   // in float and in the GPU's fixed-point ray positions.
   glm::dvec3 step{0.0};
   glm::ivec2 fixedStep{0};
+  // The rays (light_volume's Rays) below every voxel u and sweep step k along b and c, floor(u + k step):
+  // firstRay to lastRay; the rays between voxels reach one further.
+  glm::ivec2 firstRay{0}, lastRay{0};
   double segment = 0.0;  // metres from a voxel to its predecessor
 
   static LightSweepGeometry make(const GridSize& light, const glm::dvec3& boxSize, const glm::dvec3& sunDirection);

@@ -1,7 +1,5 @@
 #include "modules/clouds/light/owned_light_target.h"
 
-#include <cstring>
-
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/buffer_view.h"
 #include "engine/gpu/context.h"
@@ -28,10 +26,7 @@ OwnedLightTarget::OwnedLightTarget(engine::GpuContext& context, const GridSize& 
 
 std::vector<float> OwnedLightTarget::read(LightSweepMethod method) {
   if (method == LightSweepMethod::PerSlice) return engine::readBufferAs<float>(context_, buffer_);
-  const std::vector<std::byte> bytes = engine::readImage(context_, image_, VK_IMAGE_LAYOUT_GENERAL);
-  std::vector<float> pairs(bytes.size() / sizeof(float));
-  std::memcpy(pairs.data(), bytes.data(), pairs.size() * sizeof(float));
-  return pairs;
+  return engine::readImageAs<float>(context_, image_, VK_IMAGE_LAYOUT_GENERAL);
 }
 
 }  // namespace clouds

@@ -52,10 +52,14 @@ uint32_t CloudTemporal::blockEdge(unsigned temporal) {
   throw std::invalid_argument("temporal " + std::to_string(temporal) + ": 1, 4 or 16");
 }
 
+bool CloudTemporal::holds(VkExtent2D resolution) const {
+  if (!history_) return false;
+  const VkExtent3D size = history_->images[0].extent();
+  return size.width == resolution.width && size.height == resolution.height;
+}
+
 unsigned CloudTemporal::thisFrame(unsigned temporal, VkExtent2D resolution) const {
-  blockEdge(temporal);  // a setting it does not know throws
-  const bool tracked = history_ && hasHistory_ && resolution.width == size_.width && resolution.height == size_.height;
-  return tracked ? temporal : 1;
+  return hasHistory_ && holds(resolution) ? temporal : 1;
 }
 
 glm::vec4 CloudTemporal::marchPixels(unsigned temporal) const {
@@ -71,7 +75,7 @@ VkExtent2D CloudTemporal::sparseSize(VkExtent2D resolution, unsigned temporal) {
 
 engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution,
                                            VkRect2D area, unsigned temporal, VkBuffer viewUniforms, const CloudView& view) {
-  if (!history_ || resolution.width != size_.width || resolution.height != size_.height) {
+  if (!holds(resolution)) {
     replaced_ = std::move(history_);
     history_ = std::make_shared<History>();
     for (std::size_t i = 0; i < history_->images.size(); ++i)
@@ -80,7 +84,6 @@ engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const Mar
           engine::ImageDesc::image2D(resolution.width, resolution.height, CloudMarchPass::kLowTargetFormat,
                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT),
           "cloud history " + std::to_string(i));
-    size_ = resolution;
     hasHistory_ = false;
   }
   const std::size_t current = frames_ % 2, last = 1 - current;

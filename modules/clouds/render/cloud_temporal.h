@@ -36,7 +36,6 @@ class CloudTemporal {
   // resolved; elsewhere no cloud.
   engine::ImageHandle resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution, VkRect2D area,
                               unsigned temporal, VkBuffer viewUniforms, const CloudView& view);
-  uint64_t frames() const { return frames_; }  // resolved so far
   // A frame with no history to go on from (no cloud was drawn): the next marches every pixel.
   void forget() { hasHistory_ = false; }
   // The history a resize or a new setting replaced, which frames in flight may still read: for the caller to
@@ -52,8 +51,8 @@ class CloudTemporal {
     std::array<engine::ResourceState, 2> tracking;
   };
   std::shared_ptr<History> history_;
+  bool holds(VkExtent2D resolution) const;  // a history of this size exists
   std::shared_ptr<void> replaced_;
-  VkExtent2D size_{0, 0};
   bool hasHistory_ = false;
   glm::mat4 previousViewProjection_{1.0f};
   glm::dvec3 previousSun_{0.0};

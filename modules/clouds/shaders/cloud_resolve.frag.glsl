@@ -23,12 +23,11 @@ layout(location = 0) out vec4 outColor;
 ivec2 sparseSize() { return ivec2(pc.sizes.zw); }
 vec4 sparseAt(ivec2 texel) { return texelFetch(sparseColor, clamp(texel, ivec2(0), sparseSize() - 1), 0); }
 
-// How far along this pixel's ray its clouds are (metres): the sparse sample's opacity-weighted depth, or far
-// away where it saw no cloud (there only the camera's turn moves the history, not its travel).
-float cloudDistance(ivec2 texel) {
-  ivec2 t = clamp(texel, ivec2(0), sparseSize() - 1);
-  float opacity = 1.0 - texelFetch(sparseColor, t, 0).a;
-  return opacity > 1e-3 ? texelFetch(sparseDepth, t, 0).r / opacity * kCloudDepthUnit : 1e5;
+// How far along this pixel's ray its clouds are (metres): sample `texel`'s opacity-weighted depth (its colour
+// is `color`), or far away where it saw no cloud (there only the camera's turn moves the history, not its travel).
+float cloudDistance(ivec2 texel, vec4 color) {
+  float opacity = 1.0 - color.a;
+  return opacity > 1e-3 ? texelFetch(sparseDepth, clamp(texel, ivec2(0), sparseSize() - 1), 0).r / opacity * kCloudDepthUnit : 1e5;
 }
 
 void main() {
@@ -40,19 +39,19 @@ void main() {
   vec2 f = s - vec2(below);
   vec4 spatial = mix(mix(sparseAt(below), sparseAt(below + ivec2(1, 0)), f.x),
                      mix(sparseAt(below + ivec2(0, 1)), sparseAt(below + ivec2(1, 1)), f.x), f.y);
-  vec4 lowest = vec4(1e30), highest = vec4(-1e30);
+  vec4 current = sparseAt(nearest), lowest = current, highest = current;
   for (int y = -1; y <= 1; ++y)
     for (int x = -1; x <= 1; ++x) {
+      if (x == 0 && y == 0) continue;
       vec4 c = sparseAt(nearest + ivec2(x, y));
       lowest = min(lowest, c);
       highest = max(highest, c);
     }
   bool fresh = all(equal(vec2(nearest), s));
-  vec4 current = sparseAt(nearest);
 
   // Where this pixel's clouds were on the last frame's screen.
   vec2 here = (vec2(pixel) + 0.5) / pc.sizes.xy;
-  vec3 point = view.cameraPosition.xyz + viewRay(here) * cloudDistance(nearest);
+  vec3 point = view.cameraPosition.xyz + viewRay(here) * cloudDistance(nearest, current);
   vec4 clip = pc.previousViewProjection * vec4(point, 1.0);
   vec2 there = clip.xy / clip.w * 0.5 + 0.5;
   bool tracked = pc.pattern.w != 0 && clip.w > 0.0 && all(greaterThanEqual(there, vec2(0.0))) && all(lessThanEqual(there, vec2(1.0)));

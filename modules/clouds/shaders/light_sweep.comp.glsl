@@ -14,12 +14,13 @@ layout(set = 0, binding = 1) writeonly buffer Light { vec2 light[]; };
 // SIMD lanes; docs/render_graph.md, "Texel buffers").
 layout(set = 0, binding = 2) uniform samplerBuffer lightIn;
 
-// The two lights at cell (slice, u, v) as the buffer holds them; what arrives from outside beyond the grid's slice.
+// The two lights at cell (slice, u, v) as the buffer holds them; beyond the grid's slice what arrives from
+// outside, and 1 for the cloud's own share.
 vec2 storedLightAt(int sliceIndex, int u, int v) {
-  if (!insideSlice(ivec2(u, v))) return outsideLight(cellAt(sliceIndex, ivec2(u, v)));
-  return texelFetch(lightIn, along(cellAt(sliceIndex, ivec2(u, v)), strides)).xy;
+  ivec3 cell = cellAt(sliceIndex, ivec2(u, v));
+  if (!insideSlice(ivec2(u, v))) return vec2(sunlitAt(vec3(cell)), 1.0);
+  return texelFetch(lightIn, along(cell, strides)).xy;
 }
-
 
 void main() {
   setUpAxes();
@@ -27,12 +28,12 @@ void main() {
   if (!insideSlice(uv)) return;
   int s = int(pc.size.w);
   ivec3 q = cellAt(s, uv);
-  vec3 from = predecessorPoint(q);
+  vec3 from = vec3(q) + pc.step.xyz;  // the predecessor: where the ray towards the sun crosses the previous slice
+  int predecessor = s + int(along(pc.step.xyz, eA));
   vec2 incoming;
-  if (predecessorOutside(s)) {
+  if (predecessor < 0 || predecessor >= along(size, eA)) {
     incoming = vec2(sunlitAt(from), 1.0);
   } else {
-    int predecessor = s + int(along(pc.step.xyz, eA));
     float u = along(from, eB), v = along(from, eC);
     int u0 = int(floor(u)), v0 = int(floor(v));
     float fu = u - float(u0), fv = v - float(v0);

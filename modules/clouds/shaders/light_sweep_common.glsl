@@ -44,18 +44,9 @@ bool insideSlice(ivec2 uv) { return uv.x >= 0 && uv.y >= 0 && uv.x < sizeB && uv
 float sunlitAt(vec3 p) {
   return textureLod(sunlitMap, vec2(dot(pc.sunlitU.xyz, p) + pc.sunlitU.w, dot(pc.sunlitV.xyz, p) + pc.sunlitV.w), 0.0).r;
 }
-// What a cell beyond the slice's edges holds: the light from outside, and 1 for the cloud's own share.
-vec2 outsideLight(ivec3 cell) { return vec2(sunlitAt(vec3(cell)), 1.0); }
 
 // Corners (0, 0), (1, 0), (0, 1), (1, 1) at fractions f.
 vec2 bilinear(vec2 c00, vec2 c10, vec2 c01, vec2 c11, vec2 f) { return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y); }
-
-// The predecessor point of cell q: where the ray towards the sun crosses the previous slice.
-vec3 predecessorPoint(ivec3 q) { return vec3(q) + pc.step.xyz; }
-bool predecessorOutside(int sliceIndex) {
-  int predecessor = sliceIndex + int(along(pc.step.xyz, eA));
-  return predecessor < 0 || predecessor >= along(size, eA);
-}
 
 // What the segment from a point's predecessor to the point lets through, with what it scatters
 // forwards; the density is sampled at the segment's midpoint, point + step / 2 (light cells).

@@ -179,8 +179,12 @@ DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
 }
 
+double CloudSimulation::clockAt(double seconds) const {
+  return *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
+}
+
 double CloudSimulation::stepsBehind(double seconds) const {
-  const double clock = *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
+  const double clock = clockAt(seconds);
   return std::floor(clock) - static_cast<double>(steps_);
 }
 
@@ -192,7 +196,7 @@ uint32_t CloudSimulation::stepsDue(double seconds, uint32_t maxLag) const {
 
 float CloudSimulation::blendAt(double seconds) const {
   if (!settings_.dynamics || !historyValid_ || !clockOrigin_) return blend_;
-  const double clock = *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
+  const double clock = clockAt(seconds);
   return static_cast<float>(std::clamp(clock - static_cast<double>(steps_), 0.0, 1.0));
 }
 
@@ -205,7 +209,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
     const double lag = stepsBehind(seconds) - static_cast<double>(maxLag);
     if (lag > 0.0) *clockOrigin_ -= lag;  // forgotten: from here the clock runs on
     due = std::min(stepsDue(seconds, maxLag), maxSteps);
-    const double clock = *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
+    const double clock = clockAt(seconds);
     blend = static_cast<float>(std::clamp(clock - static_cast<double>(steps_ + due), 0.0, 1.0));
   }
   Imports imports = importAll(graph);
@@ -239,7 +243,7 @@ bool CloudSimulation::shouldStepAhead(double seconds) const {
   // smoothing.
   if (!settings_.dynamics || computed_ != steps_ || !lastSeconds_ || stepsBehind(seconds) >= 1.0) return false;
   const double frame = seconds - *lastSeconds_;
-  const double clock = *clockOrigin_ + std::max(seconds, 0.0) * settings_.stepsPerSecond;
+  const double clock = clockAt(seconds);
   const double untilDue = (static_cast<double>(steps_ + 1) - clock) / settings_.stepsPerSecond;
   return frame > 0.0 && untilDue > 0.0 && untilDue <= 2.5 * frame;
 }

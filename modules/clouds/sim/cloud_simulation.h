@@ -120,6 +120,8 @@ class CloudSimulation {
     engine::BufferHandle stateSupport, pairSupport;
   };
   Imports importAll(engine::RenderGraph& graph);
+  // The clock's step at `seconds` (its origin set).
+  double clockAt(double seconds) const;
   // How many whole steps the simulation is behind its clock at `seconds` (negative: ahead).
   double stepsBehind(double seconds) const;
   void addStep(engine::RenderGraph& graph, Imports& imports);
