@@ -10,6 +10,7 @@ add_library(clouds STATIC
   light/cloud_light.cpp
   light/light_gpu.cpp
   light/owned_light_target.cpp
+  light/light_visibility.cpp
   light/light_volume.cpp
   light/scattering.cpp
   render/cloud_cluster_march.cpp

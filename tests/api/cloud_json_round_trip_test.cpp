@@ -40,7 +40,7 @@ vkclouds::CloudDesc unusualCloud() {
   s.dynamics = false;
   s.warmUpSteps = 33;
   cloud.placement = {{-120.5f, 1400.0f, -900.25f}, {900.0f, 500.0f, 700.0f}, {3.0f, 0.0f, -1.5f}, 3, true};
-  cloud.optics = {0.07, 0.9, 0.4, 0.6, 0.2, 0.7, 0.25, 4, 0.6, 0.4, 0.3};
+  cloud.optics = {0.07, 0.9, 0.4, 0.6, 0.2, 0.7, 0.25, vkclouds::ScatteringModel::Octaves, 4, 0.6, 0.4, 0.3};
   return cloud;
 }
 
@@ -75,6 +75,27 @@ TEST(CloudJsonRoundTrip, ASimulatedCloudReadsBackToTheSameValues) {
   EXPECT_FLOAT_EQ(back.placement.velocity.z, -1.5f);
   EXPECT_EQ(back.optics.octaves, 4);
   EXPECT_DOUBLE_EQ(back.optics.octaveEccentricity, 0.3);
+  EXPECT_EQ(back.optics.model, vkclouds::ScatteringModel::Octaves);
+  EXPECT_DOUBLE_EQ(back.optics.forwardSolidAngle, 0.6);
+}
+
+TEST(CloudJsonRoundTrip, EachScatteringModelTakesItsOwnDefaultsAndRefusesTheOthersKeys) {
+  const vkclouds::CloudDesc octaves = read(R"({"multiple_scattering": {"model": "octaves"}})");
+  const vkclouds::Optics expected = vkclouds::Optics::octavesModel();
+  EXPECT_EQ(octaves.optics.model, vkclouds::ScatteringModel::Octaves);
+  EXPECT_DOUBLE_EQ(octaves.optics.octaveAttenuation, expected.octaveAttenuation);
+  EXPECT_DOUBLE_EQ(octaves.optics.ambient, expected.ambient);
+  vkclouds::CloudDesc escape = read(R"({"multiple_scattering": {"escape": 0.5, "contribution": 1.5}})");
+  EXPECT_EQ(escape.optics.model, vkclouds::ScatteringModel::Escape);
+  EXPECT_DOUBLE_EQ(escape.optics.escape, 0.5);
+  EXPECT_EQ(written(read(written(escape))), written(escape));
+  for (const char* refused : {R"({"forward_solid_angle": 0.3})", R"({"multiple_scattering": {"model": "octaves", "escape": 1}})",
+                              R"({"multiple_scattering": {"model": "octaves", "contribution": 1.5}})",
+                              R"({"multiple_scattering": {"model": "diffusion"}})"}) {
+    vkclouds::CloudDesc cloud;
+    const vkclouds::Error error = vkclouds::parseCloudJson(refused, "models", ".", cloud);
+    EXPECT_FALSE(error.ok()) << refused;
+  }
 }
 
 TEST(CloudJsonRoundTrip, TheDefaultCloudReadsBackAsTheDefault) {

@@ -43,4 +43,17 @@ assert abs(metrics["speckle"]["march"] - 4 / 200) < 1e-9 and metrics["speckle"][
 # Flicker: 100 of 200 pixels changed by 0.1 of luminance (0.1 > 10% of 0.3), a mean change of 0.05 over a mean of 0.4.
 assert abs(metrics["flicker"]["changed_share"] - 0.5) < 1e-9, metrics
 assert abs(metrics["flicker"]["mean_change"] - 0.05 / 0.4) < 1e-5, metrics
+# Two references, each off the true 0.2 by +-0.05 in a checkerboard (opposite signs): their mean is exact, and the
+# noise they carry (0.05 / 0.2 = 0.25 relative) is taken out of the error: sqrt(0.2^2 - 0.05^2) / 0.2.
+checker = np.where((np.indices((height, width)).sum(axis=0) % 2 == 0)[..., None], 0.05, -0.05).astype(np.float32)
+inside = (transmittance < 1.0)[..., None]
+np.save(paths["reference"], reference + inside * checker)
+second = os.path.join(folder, "reference2.npy")
+np.save(second, reference - inside * checker)
+subprocess.run([sys.executable, compare, "--raw", paths["raw"], "--background", paths["background"], "--reference",
+                paths["reference"], "--reference2", second, "--json", out], check=True)
+noisy = json.load(open(out))["all"]
+assert abs(noisy["relative_rmse"] - 1.0) < 1e-5 and abs(noisy["bias"] - 2.0) < 1e-5, noisy
+assert abs(noisy["reference_noise"] - 0.25) < 1e-5, noisy
+assert abs(noisy["noise_free_rmse"] - (0.2 ** 2 - 0.05 ** 2) ** 0.5 / 0.2) < 1e-5, noisy
 print("check_compare: the metrics of the synthetic cloud are as built")

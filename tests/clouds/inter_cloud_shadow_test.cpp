@@ -114,7 +114,7 @@ TEST_F(CloudShadowTest, TheSweepTakesTheSunlitMapWhereLightEntersTheBox) {
   light.addPasses(graph, inputs);
   engine::executeGraphNow(context(), graph);
 
-  const std::vector<float> shadowed = light.read(), ownShare = light.read(true);
+  const std::vector<float> shadowed = light.read(), ownShare = light.read(CloudLight::LightChannel::OwnShare);
   ASSERT_EQ(shadowed.size(), cpu.light.size());
   double worst = 0.0, worstOwn = 0.0, darkened = 0.0;
   for (std::size_t i = 0; i < shadowed.size(); ++i) {

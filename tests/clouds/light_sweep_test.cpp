@@ -1,13 +1,16 @@
 // Both light-volume kernels (rays, one slice per dispatch) against their CPU
 // references: grids that are no multiple of a ray tile, suns along an axis,
-// on a diagonal (steps of exactly 1) and in between.
+// on a diagonal (steps of exactly 1) and in between; and the visibility the
+// escape model adds as the third channel, keeping the other three.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "modules/clouds/light/light_gpu.h"
 #include "modules/clouds/light/owned_light_target.h"
+#include "modules/clouds/render/cloud_orientation.h"
 #include "modules/clouds/render/static_density.h"
+#include "shared/cloud_render_interface.h"
 #include "tests/support/gpu_test.h"
 
 namespace clouds {
@@ -34,7 +37,7 @@ glm::dvec3 sunAt(double azimuthDegrees, double elevationDegrees) {
 
 class LightSweepTest : public GpuTest {
  protected:
-  // The light pairs the GPU sweeps (light, own share per cell).
+  // The light texels the GPU sweeps (light, own share, then two zeros, per cell).
   std::vector<float> sweep(const StaticDensity& density, const LightSweepParams& params) {
     OwnedLightTarget light(context(), params.lightSize, "test light");
     context().submitAndWait([&](VkCommandBuffer cmd) { kernel_.record(cmd, density.pairImage().view(), light.target(), params); });
@@ -55,6 +58,7 @@ void LightSweepTest::expectMatchesCpu(const GridSize& grid, const glm::dvec3& bo
   const StaticDensity density(context(), grid, values, "test");
   Scattering scattering;
   scattering.extinction = 0.03;
+  scattering.multiple = MultipleScattering::octavesModel();  // Harris's forward scattering on (the escape model's is off)
   // Along y, along -x, a diagonal of the box's cells, just off it, and between.
   const glm::dvec3 diagonal = glm::normalize(glm::dvec3(-1.0, 1.0, 0.0) * box);
   for (const glm::dvec3 sun : {glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), diagonal, glm::normalize(diagonal + glm::dvec3(0, 0, 1e-5)),
@@ -65,10 +69,41 @@ void LightSweepTest::expectMatchesCpu(const GridSize& grid, const glm::dvec3& bo
       const std::vector<float> gpu = sweep(density, params);
       const std::vector<double> cpu = lightVolumeCpu(values, grid, grid, box, sun, scattering, fullSun, 0, method);
       double worst = 0.0;
-      for (std::size_t i = 0; i < gpu.size(); ++i) worst = std::max(worst, std::abs(cpu[i / 2] - gpu[i]));  // both lights
+      for (std::size_t i = 0; i < cpu.size(); ++i)  // both lights, and the log2 of the first
+        worst = std::max({worst, std::abs(cpu[i] - gpu[4 * i]), std::abs(cpu[i] - gpu[4 * i + 1]),
+                          std::abs(std::log2(std::max(gpu[4 * i], shared::kMinLight)) - gpu[4 * i + 3]) * 1e-2});
       EXPECT_LT(worst, 2e-4) << (method == LightSweepMethod::Rays ? "rays" : "per slice") << ", grid " << grid.x << "x" << grid.y
                              << "x" << grid.z << ", sun " << sun.x << ", " << sun.y << ", " << sun.z;
     }
+}
+
+TEST_F(LightSweepTest, TheVisibilityMatchesItsCpuReferenceAndKeepsTheSweptChannels) {
+  const GridSize grid{37, 21, 29};
+  const glm::dvec3 box(900.0, 500.0, 700.0);
+  const std::vector<float> values = lumpyDensity(grid);
+  const StaticDensity density(context(), grid, values, "test");
+  for (const uint32_t orientation : {0u, 5u}) {  // as stored, and turned a quarter and mirrored
+    const GridSize light = lightGridSize(orientedGrid(grid, orientation), 0.5);
+    LightSweepParams params{light, box, sunAt(45.0, 35.0), Scattering{}, 1.0f};
+    params.scattering.extinction = 0.03;
+    params.orientation = orientation;
+    OwnedLightTarget target(context(), light, "test light");
+    context().submitAndWait([&](VkCommandBuffer cmd) { kernel_.record(cmd, density.pairImage().view(), target.target(), params); });
+    const std::vector<float> swept = target.read(LightSweepMethod::Rays);
+    context().submitAndWait([&](VkCommandBuffer cmd) {
+      kernel_.visibility().record(cmd, density.pairImage().view(), target.target().image, light, box, 0.03, 1.0f, orientation);
+    });
+    const std::vector<float> gpu = target.read(LightSweepMethod::Rays);
+    const std::vector<double> cpu = visibilityVolumeCpu(values, grid, light, box, 0.03, orientation);
+    double worst = 0.0, lowest = 1.0;
+    for (std::size_t i = 0; i < cpu.size(); ++i) {
+      worst = std::max(worst, std::abs(cpu[i] - gpu[4 * i + 2]));
+      lowest = std::min(lowest, cpu[i]);
+      for (int c : {0, 1, 3}) ASSERT_EQ(gpu[4 * i + c], swept[4 * i + c]) << "channel " << c << " of cell " << i;
+    }
+    EXPECT_LT(worst, 1e-5) << "orientation " << orientation;
+    EXPECT_LT(lowest, 0.5) << "the density should hide part of the sky somewhere";
+  }
 }
 
 }  // namespace

@@ -77,16 +77,21 @@ TEST_F(CloudRenderTest, LightVolumeMatchesTheCpuForEveryScaleAndSun) {
 }
 
 TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
-  // The octave count and a = 1/2 are specialization constants of the march:
-  // 3 octaves halving (the default), single scattering, the most octaves with a != 1/2.
+  // The model, the octave count and a = 1/2 are specialization constants of the march: the escape model (the
+  // default) with its 3 octaves, its single scattering and 8 octaves; the octaves model with 3 octaves halving,
+  // single scattering (the paper's model), the most octaves with a != 1/2.
   struct Case {
     double samples;
     int octaves;
     double attenuation;
+    ScatteringModel model;
   };
-  for (const Case& march : {Case{1.0, 3, 0.5}, Case{2.5, 1, 0.5}, Case{1.0, 8, 0.7}}) {
+  for (const Case& march : {Case{1.0, 3, 0.55, ScatteringModel::Escape}, Case{2.5, 1, 0.55, ScatteringModel::Escape},
+                            Case{1.0, 8, 0.7, ScatteringModel::Escape}, Case{1.0, 3, 0.5, ScatteringModel::Octaves},
+                            Case{2.5, 1, 0.5, ScatteringModel::Octaves}, Case{1.0, 8, 0.7, ScatteringModel::Octaves}}) {
     HarnessScene scene = baseScene();
     scene.quality.samplesPerVoxel = march.samples;
+    if (march.model == ScatteringModel::Octaves) scene.scattering.multiple = MultipleScattering::octavesModel();
     scene.scattering.multiple.octaves = march.octaves;
     scene.scattering.multiple.attenuation = march.attenuation;
     scene.scattering.phase.weight2 = 0.3;  // a two-lobe phase
@@ -112,8 +117,9 @@ TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
         worstTransmittance = std::max(worstTransmittance, std::abs(gpu.a - cpu.transmittance));
         peak = std::max(peak, cpu.radiance.r);
       }
-    std::printf("samples/voxel %.1f, %d octaves, a %.1f: %d of %u pixels hit; max |radiance difference| %.4f (peak %.3f), transmittance %.4f\n",
-                march.samples, march.octaves, march.attenuation, hits, (scene.extent.width / 3 + 1) * (scene.extent.height / 3), worstRadiance, peak, worstTransmittance);
+    std::printf("%s model, samples/voxel %.1f, %d octaves, a %.2f: %d of %u pixels hit; max |radiance difference| %.4f (peak %.3f), "
+                "transmittance %.4f\n",
+                march.model == ScatteringModel::Escape ? "escape" : "octaves", march.samples, march.octaves, march.attenuation, hits, (scene.extent.width / 3 + 1) * (scene.extent.height / 3), worstRadiance, peak, worstTransmittance);
   }
 }
 

@@ -88,8 +88,10 @@ TEST_F(HostAgainstSkyScene, TheCloudIsWhereSkySceneDrawsIt) {
               sky.pixels, sky.x, sky.y);
   ASSERT_GT(sky.pixels, 400) << "the cloud covers a good part of the 160x90 image";
   EXPECT_NEAR(host.pixels, sky.pixels, 0.06 * sky.pixels);
-  EXPECT_NEAR(host.x, sky.x, 1.0);
-  EXPECT_NEAR(host.y, sky.y, 1.0);
+  // The two light the cloud with different skies (host_engine's ambient is its own), so the faint rims that
+  // pass the 12-step threshold differ: up to 1.5 pixels of centroid (a misplaced box moves it by tens).
+  EXPECT_NEAR(host.x, sky.x, 1.5);
+  EXPECT_NEAR(host.y, sky.y, 1.5);
 }
 
 }  // namespace

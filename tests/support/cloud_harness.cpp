@@ -113,6 +113,8 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   result.cpuCloud = {scene.grid, density, light.size(), {}, scene.boxMin, scene.boxSize, scene.scattering, scene.orientation};
   result.cpuLight = lightVolumeCpu(density, scene.grid, light.size(), scene.boxSize, sun, scene.scattering, fullSun, scene.orientation);
   result.cpuCloud.light = result.cpuLight;
+  result.cpuCloud.visibility =
+      visibilityVolumeCpu(density, scene.grid, light.size(), scene.boxSize, scene.scattering.extinction, scene.orientation);
   result.cpuSky = {sun, result.view.sunRadiance, result.view.ambientRadiance};
   for (std::size_t i = 0; i < scene.more.size(); ++i) {
     const HarnessCloud& more = scene.more[i];
@@ -120,7 +122,8 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
     const std::vector<double> moreLight =
         lightVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, sun, more.scattering, fullSun, more.orientation);
     result.moreCpuClouds.push_back(
-        {more.grid, moreValues[i], lightGrid, moreLight, more.boxMin, more.boxSize, more.scattering, more.orientation});
+        {more.grid, moreValues[i], lightGrid, moreLight, more.boxMin, more.boxSize, more.scattering, more.orientation,
+         visibilityVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, more.scattering.extinction, more.orientation)});
   }
   return result;
 }

@@ -56,7 +56,7 @@ std::pair<double, double> errorAgainstExact(const std::vector<float>& light, con
         const glm::dvec3 uvw = (glm::dvec3(x, y, z) + 0.5) / glm::dvec3(lightSize.x, lightSize.y, lightSize.z);
         const double exact = clouds::lightAtPointCpu(density, {grid, grid, grid}, params.boxSize, uvw, params.sunDirection,
                                                      params.scattering, 0.25 * params.boxSize.x / grid);
-        const double error = std::abs(exact - light[2 * lightSize.index(x, y, z)]);
+        const double error = std::abs(exact - light[4 * lightSize.index(x, y, z)]);
         worst = std::max(worst, error);
         sum += error;
         ++count;
@@ -84,6 +84,7 @@ std::vector<LightBenchRow> benchmarkLight(engine::GpuContext& context, uint32_t 
   for (const Sun& sun : kSuns) {
     clouds::LightSweepParams params{lightSize, glm::dvec3(1000.0), sunDirection(sun), clouds::Scattering{}, 1.0f};
     params.scattering.extinction = 0.02;
+    params.scattering.multiple = clouds::MultipleScattering::octavesModel();  // Harris's forward scattering, as measured before
     auto sweep = [&](clouds::LightSweepMethod method, const clouds::OwnedLightTarget& into) -> RecordFunction {
       return [&, method, target = into.target()](VkCommandBuffer cmd, int) {
         clouds::LightSweepParams p = params;

@@ -10,14 +10,19 @@ writes them as JSON.
                 split into thin (reference transmittance above 0.5) and thick parts
   --previous    (optional) the --out-raw of the frame before --raw's, the same still view (sky_scene --frames N and
                 --frames N+1): the flicker metric
+  --reference2  (optional) a second reference of the same dump with another seed: the reference is then the mean of
+                both, and the error is also given with the reference's own noise taken out (below)
 
 Metrics over the cloud's pixels (where either transmittance is below 0.99), on luminance (Rec. 709 weights):
 relative RMSE (RMSE over the reference's mean), bias (sum over the reference's sum), each for all, thin and thick
 pixels; the transmittance RMSE; speckle (the share of pixels more than 25% off the median of their 3x3 neighbours,
 for the march and for the reference); flicker (the mean change of the cloud's luminance from the previous frame over
 its mean, and the share of pixels that changed by more than 10%).
+With two independent references r1, r2 (mean r), the reference's own noise, mean((r1 - r2)^2) / 4 for their mean, is
+subtracted from the mean squared error: `noise_free_rmse` estimates the error against the noiseless image, and
+`reference_noise` is the noise's own relative RMSE (both over r's mean).
 usage: python3 tools/reference/compare.py --raw R.npy --background B.npy [--reference F.npy] [--transmittance T.npy]
-       [--previous P.npy] [--json out.json]
+       [--previous P.npy] [--reference2 F2.npy] [--json out.json]
 """
 import argparse
 import json
@@ -55,12 +60,22 @@ def flicker(ours, previous, mask):
             "changed_share": float((change > 0.1 * np.maximum(np.abs(previous[mask]), 1e-6)).mean())}
 
 
-def errors(ours, reference, mask):
+def errors(ours, reference, mask, second=None):
+    """Relative RMSE and bias over the masked pixels; with a `second` reference, against the mean of both, with the
+    noise they share taken out."""
     if not mask.any():
         return {"pixels": 0}
     o, r = ours[mask], reference[mask]
-    return {"pixels": int(mask.sum()), "relative_rmse": float(np.sqrt(np.mean((o - r) ** 2)) / r.mean()),
-            "bias": float(o.sum() / r.sum())}
+    if second is None:
+        return {"pixels": int(mask.sum()), "relative_rmse": float(np.sqrt(np.mean((o - r) ** 2)) / r.mean()),
+                "bias": float(o.sum() / r.sum())}
+    r2 = second[mask]
+    mean = 0.5 * (r + r2)
+    noise = np.mean((r - r2) ** 2) / 4.0
+    error = np.mean((o - mean) ** 2)
+    return {"pixels": int(mask.sum()), "relative_rmse": float(np.sqrt(error) / mean.mean()), "bias": float(o.sum() / mean.sum()),
+            "noise_free_rmse": float(np.sqrt(max(error - noise, 0.0)) / mean.mean()),
+            "reference_noise": float(np.sqrt(noise) / mean.mean())}
 
 
 def main():
@@ -70,11 +85,15 @@ def main():
     parser.add_argument("--reference")
     parser.add_argument("--transmittance")
     parser.add_argument("--previous")
+    parser.add_argument("--reference2")
     parser.add_argument("--json")
     args = parser.parse_args()
     raw, background = load(args.raw, 4), load(args.background, 3)
     reference = load(args.reference, 3) if args.reference else None
-    shapes = [raw.shape[:2], background.shape[:2]] + ([reference.shape[:2]] if reference is not None else [])
+    if args.reference2 and reference is None:
+        sys.exit("compare: --reference2 needs --reference")
+    second = load(args.reference2, 3) if args.reference2 else None
+    shapes = [raw.shape[:2], background.shape[:2]] + [r.shape[:2] for r in (reference, second) if r is not None]
     if any(shape != shapes[0] for shape in shapes):
         sys.exit(f"compare: the images differ in size: {', '.join(str(shape) for shape in shapes)}")
     alpha = raw[..., 3]
@@ -84,16 +103,17 @@ def main():
     if reference is None and args.transmittance:
         sys.exit("compare: --transmittance needs --reference")
     theirs = reference[..., :3] @ LUMINANCE if reference is not None else None
+    theirs2 = second[..., :3] @ LUMINANCE if second is not None else None
     if args.transmittance:
         transmittance = load(args.transmittance, 1)[..., 0]
         if transmittance.shape != alpha.shape:
             sys.exit(f"compare: {args.transmittance} is {transmittance.shape}, the image {alpha.shape}")
         mask |= transmittance < 0.99
         metrics["transmittance_rmse"] = float(np.sqrt(np.mean((alpha[mask] - transmittance[mask]) ** 2)))
-        metrics["thin"] = errors(ours, theirs, mask & (transmittance > 0.5))
-        metrics["thick"] = errors(ours, theirs, mask & (transmittance <= 0.5))
+        metrics["thin"] = errors(ours, theirs, mask & (transmittance > 0.5), theirs2)
+        metrics["thick"] = errors(ours, theirs, mask & (transmittance <= 0.5), theirs2)
     if theirs is not None:
-        metrics["all"] = errors(ours, theirs, mask)
+        metrics["all"] = errors(ours, theirs, mask, theirs2)
     metrics["speckle"] = {"march": speckle(ours, mask)}
     if theirs is not None:
         metrics["speckle"]["reference"] = speckle(theirs, mask)
@@ -105,7 +125,9 @@ def main():
     for part in ("all", "thin", "thick"):
         if part in metrics and metrics[part]["pixels"]:
             m = metrics[part]
-            print(f"compare: {part}: {m['pixels']} pixels, relative RMSE {m['relative_rmse']:.4f}, bias {m['bias']:.4f}")
+            noise = (f" (without the reference's noise {m['noise_free_rmse']:.4f}; its noise {m['reference_noise']:.4f})"
+                     if "noise_free_rmse" in m else "")
+            print(f"compare: {part}: {m['pixels']} pixels, relative RMSE {m['relative_rmse']:.4f}{noise}, bias {m['bias']:.4f}")
     if "transmittance_rmse" in metrics:
         print(f"compare: transmittance RMSE {metrics['transmittance_rmse']:.4f}")
     print(f"compare: speckle {metrics['speckle']['march']:.4f} (march)" +

@@ -22,6 +22,7 @@
   using vec4 = glm::vec4;     \
   using mat4 = glm::mat4;      \
   using glm::floatBitsToUint; \
+  using glm::pow;            \
   using glm::roundEven;
 #define SHARED_END }
 #define SHARED_CONST(type, name, value) inline constexpr type name = value

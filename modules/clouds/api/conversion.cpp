@@ -125,7 +125,8 @@ Scattering toModule(const vkclouds::Optics& o) {
   s.ambient = o.ambient;
   s.forwardSolidAngle = o.forwardSolidAngle;
   s.phase = {o.phaseG, o.phaseG2, o.phaseWeight2};
-  s.multiple = {o.octaves, o.octaveAttenuation, o.octaveContribution, o.octaveEccentricity};
+  s.multiple = {o.model == vkclouds::ScatteringModel::Escape ? clouds::ScatteringModel::Escape : clouds::ScatteringModel::Octaves,
+                o.octaves, o.octaveAttenuation, o.octaveContribution, o.octaveEccentricity, o.escape};
   s.validate("optics");
   return s;
 }
@@ -169,7 +170,8 @@ vkclouds::CloudDesc toPublic(const CloudDescription& cloud) {
                     cloud.placement.orientation & 3u, (cloud.placement.orientation & 4u) != 0u};
   const Scattering& s = cloud.scattering;
   desc.optics = {s.extinction, s.albedo, s.ambient, s.forwardSolidAngle, s.phase.g1, s.phase.g2, s.phase.weight2,
-                 s.multiple.octaves, s.multiple.attenuation, s.multiple.contribution, s.multiple.eccentricity};
+                 s.multiple.model == ScatteringModel::Escape ? vkclouds::ScatteringModel::Escape : vkclouds::ScatteringModel::Octaves,
+                 s.multiple.octaves, s.multiple.attenuation, s.multiple.contribution, s.multiple.eccentricity, s.multiple.escape};
   return desc;
 }
 

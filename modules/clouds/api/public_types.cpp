@@ -27,6 +27,14 @@ Quality qualityPreset(QualityPreset preset) {
   return clouds::api::toPublic(clouds::CloudQuality::preset(kNames[static_cast<int>(preset) & 3]));
 }
 
+Optics Optics::octavesModel() {
+  Optics optics;
+  optics.model = ScatteringModel::Octaves;
+  optics.ambient = 0.6;
+  optics.octaveAttenuation = optics.octaveContribution = optics.octaveEccentricity = 0.5;
+  return optics;
+}
+
 std::string describe(const Quality& quality) { return clouds::api::toModule(quality, false).describe(); }
 
 }  // namespace vkclouds

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "engine/core/input_error.h"
 #include "modules/clouds/io/ca_io.h"
@@ -95,6 +96,19 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   place.velocity = glm::dvec3(object.vec3("velocity", glm::vec3(place.velocity), -1e4f, 1e4f));
   place.orientation = static_cast<uint32_t>(object.integer("quarter_turns", 0, 0, 3)) + (object.boolean("mirrored", false) ? 4u : 0u);
   Scattering& optics = cloud.scattering;
+  // The model first: the keys it does not take are refused, those not given take its defaults (the octaves
+  // model's a = b = c = 1/2, ambient 0.6).
+  const std::optional<engine::JsonObject> ms =
+      object.has("multiple_scattering") ? std::optional(object.object("multiple_scattering")) : std::nullopt;
+  if (ms) ms->allowKeys({"model", "octaves", "attenuation", "contribution", "eccentricity", "escape"});
+  const bool escape = !ms || ms->choice("model", "escape", {"escape", "octaves"}) == "escape";
+  if (!escape) {
+    optics.multiple = MultipleScattering::octavesModel();
+    optics.ambient = 0.6;
+    if (ms->has("escape")) ms->fail("escape", "has no effect in the octaves model");
+  } else if (object.has("forward_solid_angle")) {
+    object.fail("forward_solid_angle", "has no effect in the escape model (its light volume is the plain transmittance)");
+  }
   optics.extinction = object.number("extinction", optics.extinction, 0, 1e6);
   optics.albedo = object.number("albedo", optics.albedo, 0, 1);
   optics.ambient = object.number("ambient", optics.ambient, 0, 100);
@@ -102,14 +116,13 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   optics.phase.g2 = object.number("phase_g2", optics.phase.g2, -1, 1);
   optics.phase.weight2 = object.number("phase_weight2", optics.phase.weight2, 0, 1);
   optics.forwardSolidAngle = object.number("forward_solid_angle", optics.forwardSolidAngle, 0, 4 * M_PI);
-  if (object.has("multiple_scattering")) {
-    const engine::JsonObject ms = object.object("multiple_scattering");
-    ms.allowKeys({"octaves", "attenuation", "contribution", "eccentricity"});
-    optics.multiple.octaves =
-        ms.integer("octaves", optics.multiple.octaves, 1, static_cast<int>(shared::kMaxScatteringOctaves));
-    optics.multiple.attenuation = ms.number("attenuation", optics.multiple.attenuation, 0, 1);
-    optics.multiple.contribution = ms.number("contribution", optics.multiple.contribution, 0, 1);
-    optics.multiple.eccentricity = ms.number("eccentricity", optics.multiple.eccentricity, 0, 1);
+  if (ms) {
+    MultipleScattering& m = optics.multiple;
+    m.octaves = ms->integer("octaves", m.octaves, 1, static_cast<int>(shared::kMaxScatteringOctaves));
+    m.attenuation = ms->number("attenuation", m.attenuation, 0, 1);
+    m.contribution = ms->number("contribution", m.contribution, 0, escape ? 4 : 1);
+    m.eccentricity = ms->number("eccentricity", m.eccentricity, 0, 1);
+    m.escape = ms->number("escape", m.escape, 0, 100);
   }
   optics.validate(object.where());
   if (object.has("density_file")) {

@@ -49,11 +49,14 @@ void writeOptics(const Optics& optics, nlohmann::json& o) {
   o["phase_g"] = optics.phaseG;
   o["phase_g2"] = optics.phaseG2;
   o["phase_weight2"] = optics.phaseWeight2;
-  o["forward_solid_angle"] = optics.forwardSolidAngle;
-  o["multiple_scattering"] = {{"octaves", optics.octaves},
+  const bool escape = optics.model == ScatteringModel::Escape;
+  if (!escape) o["forward_solid_angle"] = optics.forwardSolidAngle;  // the escape model refuses it
+  o["multiple_scattering"] = {{"model", escape ? "escape" : "octaves"},
+                              {"octaves", optics.octaves},
                               {"attenuation", optics.octaveAttenuation},
                               {"contribution", optics.octaveContribution},
                               {"eccentricity", optics.octaveEccentricity}};
+  if (escape) o["multiple_scattering"]["escape"] = optics.escape;
 }
 
 }  // namespace

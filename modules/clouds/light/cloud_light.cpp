@@ -9,6 +9,7 @@ namespace {
 
 bool sameScattering(const Scattering& a, const Scattering& b) {
   return a.extinction == b.extinction && a.albedo == b.albedo && a.forwardSolidAngle == b.forwardSolidAngle &&
+         a.multiple.model == b.multiple.model &&
          a.phase.g1 == b.phase.g1 && a.phase.g2 == b.phase.g2 && a.phase.weight2 == b.phase.weight2;
 }
 
@@ -22,17 +23,17 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
       name_(std::move(name)),
       size_(lightGridSize(densitySize, settings.resolutionScale)),
       image_(context,
-             // RG32F: the per-slice sweep's float pairs copy straight in (a copy cannot convert to half).
-             engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, VK_FORMAT_R32G32_SFLOAT,
+             // Floats: the per-slice sweep's buffer copies straight in (a copy cannot convert to half).
+             engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, kLightFormat,
                                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                             VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
              name_ + " light") {
   if (settings.method != LightSweepMethod::PerSlice) return;
   buffer_.emplace(context,
-                  engine::BufferDesc{size_.voxels() * 2 * sizeof(float),
+                  engine::BufferDesc{size_.voxels() * 4 * sizeof(float),
                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
                   name_ + " light");
-  bufferTexels_ = engine::createBufferView(context, *buffer_, VK_FORMAT_R32G32_SFLOAT, name_ + " light texels");
+  bufferTexels_ = engine::createBufferView(context, *buffer_, kLightFormat, name_ + " light texels");
 }
 
 bool CloudLight::needsUpdate(const Inputs& in) const {
@@ -66,7 +67,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
     struct Rays {
       engine::ImageHandle density, light, sunlit;
     };
-    return graph.addPass<Rays>(
+    const engine::ImageHandle swept = graph.addPass<Rays>(
         name_ + " light sweep",  // the kind of pass hosts see in lastFrameTimes, whichever the method
         [&](engine::PassBuilder& b, Rays& d) {
           d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
@@ -78,6 +79,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
           if (shadowed) p.sunlitMap = r.view(d.sunlit);
           kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light)}, p);
         }).light;
+    return addVisibility(graph, swept, inputs);
   }
   const engine::BufferHandle buffer = graph.importBuffer(name_ + " light buffer", engine::importOf(*buffer_, bufferTracking_));
   struct Sweep {
@@ -103,7 +105,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
     engine::BufferHandle light;
     engine::ImageHandle image;
   };
-  return graph.addPass<Upload>(
+  const engine::ImageHandle uploaded = graph.addPass<Upload>(
       name_ + " light upload",
       [&](engine::PassBuilder& b, Upload& d) {
         d.light = b.read(sweep.light, engine::Access::TransferSrc);
@@ -115,12 +117,30 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
         region.imageExtent = {size_.x, size_.y, size_.z};
         context_.vk().CmdCopyBufferToImage(cmd, r.buffer(d.light), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
       }).image;
+  return addVisibility(graph, uploaded, inputs);
 }
 
-std::vector<float> CloudLight::read(bool own) {
-  const std::vector<float> pairs = engine::readImageAs<float>(context_, image_, imageTracking_.layout);
+engine::ImageHandle CloudLight::addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs) {
+  if (inputs.scattering.multiple.model != ScatteringModel::Escape) return image;  // the octaves model does not read it
+  struct Visibility {
+    engine::ImageHandle density, light;
+  };
+  return graph.addPass<Visibility>(
+      name_ + " light visibility",
+      [&](engine::PassBuilder& b, Visibility& d) {
+        d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
+        d.light = b.write(image, engine::Access::ComputeStorageReadWrite);  // keeps the sweep's two channels
+      },
+      [this, boxSize = inputs.boxSize, extinction = inputs.scattering.extinction, blend = inputs.densityBlend,
+       orientation = inputs.orientation](const engine::PassResources& r, const Visibility& d, VkCommandBuffer cmd) {
+        kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), size_, boxSize, extinction, blend, orientation);
+      }).light;
+}
+
+std::vector<float> CloudLight::read(LightChannel channel) {
+  const std::vector<float> texels = engine::readImageAs<float>(context_, image_, imageTracking_.layout);
   std::vector<float> values(size_.voxels());
-  for (std::size_t i = 0; i < values.size(); ++i) values[i] = pairs[2 * i + (own ? 1 : 0)];
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = texels[4 * i + static_cast<std::size_t>(channel)];
   return values;
 }
 

@@ -60,11 +60,16 @@ class CloudLight {
   uint64_t sweeps() const { return sweeps_; }  // since creation
 
   const GridSize& size() const { return size_; }
-  // Between frames: the light volume, x fastest: the light the march uses (with the shadow of the clouds
-  // between this one and the sun), or with `own` the cloud's own share (what it casts).
-  std::vector<float> read(bool own = false);
+  // Between frames: a channel of the light volume, x fastest: the light the march uses (with the shadow of
+  // the clouds between this one and the sun), the cloud's own share (what it casts), or its visibility (the
+  // escape model's; 0 in the octaves model).
+  enum class LightChannel { Light = 0, OwnShare = 1, Visibility = 2 };
+  std::vector<float> read(LightChannel channel = LightChannel::Light);
 
  private:
+  // The escape model's visibility into the swept image's third channel.
+  engine::ImageHandle addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs);
+
   engine::GpuContext& context_;
   const LightSweepKernel& kernel_;
   LightSettings settings_;

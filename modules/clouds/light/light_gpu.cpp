@@ -30,7 +30,8 @@ LightSweepKernel::LightSweepKernel(engine::GpuContext& context)
                                            "light sweep sunlit sampler")),
       fullSun_(context,
                engine::ImageDesc::image2D(1, 1, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT),
-               "light sweep full sun") {
+               "light sweep full sun"),
+      visibility_(context, densitySampler_.get()) {
   const std::byte white[] = {std::byte{255}};
   engine::uploadToImage(context, fullSun_, white, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }

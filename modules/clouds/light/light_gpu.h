@@ -10,6 +10,7 @@
 #include "engine/gpu/device_handle.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/pipeline.h"
+#include "modules/clouds/light/light_visibility.h"
 #include "modules/clouds/light/light_volume.h"
 
 namespace engine {
@@ -34,12 +35,15 @@ struct LightSweepParams {
   LightSweepMethod method = LightSweepMethod::Rays;
 };
 
-// Where a sweep writes the two lights of every cell (the light with the
-// sunlit map, and the cloud's own share, with 1 entering the box).
+// The light image's format: x the light with the sunlit map, y the cloud's own
+// share (with 1 entering the box), z the visibility (light_visibility.h).
+inline constexpr VkFormat kLightFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+
+// Where a sweep writes the two lights of every cell (x, y of kLightFormat; z and w are 0).
 struct LightTarget {
-  // Rays: the light image itself (VK_FORMAT_R32G32_SFLOAT, lightSize, STORAGE usage, in GENERAL).
+  // Rays: the light image itself (kLightFormat, lightSize, STORAGE usage, in GENERAL).
   VkImageView image = VK_NULL_HANDLE;
-  // Per slice: lightSize float pairs, x fastest, and a VK_FORMAT_R32G32_SFLOAT
+  // Per slice: lightSize texels of four floats, x fastest, and a kLightFormat
   // view of them (UNIFORM_TEXEL_BUFFER usage) that each slice reads the
   // previous one through, so the caller declares the pass's access to the
   // buffer as a sampled read and a storage write, and copies it into the image.
@@ -54,12 +58,15 @@ class LightSweepKernel {
   // transparent black beyond the grid). Throws std::invalid_argument when
   // `target` lacks what params.method writes.
   void record(VkCommandBuffer cmd, VkImageView densityPairs, const LightTarget& target, const LightSweepParams& params) const;
+  // The escape model's third channel, recorded after the sweep.
+  const LightVisibilityKernel& visibility() const { return visibility_; }
 
  private:
   engine::Pipeline rays_, raysUnshadowed_, perSlice_;  // rays with a sunlit map, and without
   engine::DeviceHandle<VkSampler> densitySampler_;
   engine::DeviceHandle<VkSampler> sunlitSampler_;
   engine::Image fullSun_;  // 1x1 of 1: the map of a cloud nothing shadows
+  LightVisibilityKernel visibility_;
 };
 
 }  // namespace clouds

@@ -10,14 +10,14 @@ namespace clouds {
 OwnedLightTarget::OwnedLightTarget(engine::GpuContext& context, const GridSize& size, const std::string& name)
     : context_(context),
       image_(context,
-             engine::ImageDesc::image3D({size.x, size.y, size.z}, VK_FORMAT_R32G32_SFLOAT,
+             engine::ImageDesc::image3D({size.x, size.y, size.z}, kLightFormat,
                                         VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
              name + " image"),
       buffer_(context,
-              {size.voxels() * 2 * sizeof(float),
+              {size.voxels() * 4 * sizeof(float),
                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
               name + " buffer"),
-      texels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32_SFLOAT, name + " texels")) {
+      texels_(engine::createBufferView(context, buffer_, kLightFormat, name + " texels")) {
   context.submitAndWait([&](VkCommandBuffer cmd) {
     engine::imageBarrier(context.vk(), cmd, image_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);

@@ -15,7 +15,8 @@ class OwnedLightTarget {
  public:
   OwnedLightTarget(engine::GpuContext& context, const GridSize& size, const std::string& name);
   LightTarget target() const { return {image_.view(), buffer_.get(), texels_.get()}; }
-  // After the work that wrote them: the light pairs (light, own share) of every cell, x fastest, as `method` left them.
+  // After the work that wrote them: the four floats (light, own share, visibility, 0) of every cell, x fastest, as
+  // `method` left them.
   std::vector<float> read(LightSweepMethod method);
 
  private:

@@ -20,7 +20,41 @@ double Phase::evaluate(double cosTheta) const {
   return (1.0 - weight2) * henyeyGreenstein(cosTheta, g1) + weight2 * henyeyGreenstein(cosTheta, g2);
 }
 
-double Scattering::forwardFraction() const { return std::min(1.0, phase.evaluate(1.0) * forwardSolidAngle); }
+MultipleScattering MultipleScattering::octavesModel() {
+  MultipleScattering m;
+  m.model = ScatteringModel::Octaves;
+  m.attenuation = m.contribution = m.eccentricity = 0.5;
+  return m;
+}
+
+double diffusionDecay(double albedo, double g) { return std::sqrt(3.0 * (1.0 - albedo) * std::max(0.0, 1.0 - albedo * g)); }
+
+double MultipleScattering::octavePower(int octave) const {
+  if (model == ScatteringModel::Octaves || octave == 0) return octave;
+  return shared::escapeOctavePower(static_cast<uint32_t>(octave), static_cast<uint32_t>(octaves));
+}
+
+double MultipleScattering::octaveExponent(int octave, double albedo, double g) const {
+  if (octave == 0) return 1.0;
+  const double scale = model == ScatteringModel::Escape ? shared::escapeDecayScale(static_cast<float>(diffusionDecay(albedo, g))) : 1.0;
+  return scale * std::pow(attenuation, octavePower(octave));
+}
+
+double MultipleScattering::octaveWeight(int octave, double albedo) const {
+  if (model == ScatteringModel::Octaves || octave == 0) return std::pow(contribution, octave);
+  return std::pow(albedo * contribution, octavePower(octave)) * shared::escapeOctaveShare(static_cast<uint32_t>(octaves));
+}
+
+double powerOfShare(double x, double e) { return std::exp2(e * std::log2(std::max(x, 1e-30))); }
+
+double escapeSkyLight(double visibility, double albedo, double g) {
+  return visibility + (1.0 - visibility) * powerOfShare(visibility, static_cast<double>(shared::kEscapeSkyDecay) * diffusionDecay(albedo, g));
+}
+
+double Scattering::forwardFraction() const {
+  if (multiple.model == ScatteringModel::Escape) return 0.0;
+  return std::min(1.0, phase.evaluate(1.0) * forwardSolidAngle);
+}
 
 void Scattering::validate(const std::string& where) const {
   auto check = [&](double value, double low, double high, const char* name, const char* why) {
@@ -37,8 +71,10 @@ void Scattering::validate(const std::string& where) const {
   check(phase.weight2, 0.0, 1.0, "phase_weight2", "the share of the second lobe");
   check(multiple.octaves, 1, static_cast<int>(shared::kMaxScatteringOctaves), "octaves", "multiple-scattering octaves (1: single scattering)");
   check(multiple.attenuation, 0.0, 1.0, "ms_attenuation", "extinction scale per octave");
-  check(multiple.contribution, 0.0, 1.0, "ms_contribution", "weight per octave");
+  // The escape model's weights are (albedo b)^i: b up to 4 (its octaves are damped by the escape factor).
+  check(multiple.contribution, 0.0, multiple.model == ScatteringModel::Escape ? 4.0 : 1.0, "ms_contribution", "weight per octave");
   check(multiple.eccentricity, 0.0, 1.0, "ms_eccentricity", "phase asymmetry scale per octave");
+  check(multiple.escape, 0.0, 100.0, "ms_escape", "the escape exponent beta (0: no escape)");
 }
 
 }  // namespace clouds

@@ -20,28 +20,65 @@ struct Phase {
   double g2 = 0.8;      // a second, forward lobe (silver lining)
   double weight2 = 0.0; // 0: one lobe
   double evaluate(double cosTheta) const;
+  double meanCosine() const { return (1.0 - weight2) * g1 + weight2 * g2; }
 };
 
-// Wrenninge et al.'s octaves approximate the light that scatters many times
-// (what keeps thick clouds white): octave i uses extinction a^i, phase
-// asymmetry c^i g and weight b^i; octaves = 1 is plain single scattering of
-// the light volume, the paper's model.
+// How the light that scatters more than once (what keeps thick clouds white)
+// is approximated; both use Wrenninge et al.'s octaves, octave i seeing the
+// light volume's transmittance raised to an exponent e_i, with phase
+// asymmetry c^i g and weight w_i.
+// - Octaves: on the paper's light volume (Harris's forward scattering, F > 0),
+//   e_i = a^i, w_i = b^i; octaves = 1 is the paper's model (single scattering
+//   of that volume). The sky light is the ambient term times a height ramp.
+// - Escape (the default, fitted to a path tracer: docs/clouds_rendering.md):
+//   octave 0 is single scattering of the plain transmittance (F = 0); the
+//   others, e_i = s a^P and w_i = (albedo b)^P (with P spread over [1, 2]:
+//   octavePower; fitted with octaves = 3), are scaled by 1 - V^beta,
+//   V the cloud's visibility from the point (the mean of its transmittances
+//   along the six axes, the light volume's third channel): light scattered
+//   near a surface escapes through it. s = (kappa / kappa0)^k follows the
+//   diffusion decay rate kappa = sqrt(3 (1 - albedo) (1 - albedo g)). The sky
+//   light is V plus (1 - V) V^(beta_sky kappa): exactly the sky for a cloud
+//   that only scatters, less where light is absorbed on the way in.
+enum class ScatteringModel { Octaves, Escape };
+
 struct MultipleScattering {
-  int octaves = 3;
-  double attenuation = 0.5;   // a
-  double contribution = 0.5;  // b
-  double eccentricity = 0.5;  // c
+  ScatteringModel model = ScatteringModel::Escape;
+  int octaves = 3;             // including single scattering (octave 0)
+  double attenuation = 0.55;   // a
+  double contribution = 2.4;   // b
+  double eccentricity = 0.0;   // c
+  double escape = 0.15;        // beta (Escape only)
+
+  // The octaves model with the parameters it was introduced with (a = b = c = 1/2).
+  static MultipleScattering octavesModel();
+  // Octave i's power P: its exponent is s a^P, its weight w^P, its asymmetry c^P g (i = 0: single
+  // scattering, P = 0); P = i in the octaves model, spread over [1, 2] in the escape model.
+  double octavePower(int octave) const;
+  // Octave i's exponent of the light volume's transmittance and its weight (i = 0: single scattering); g is
+  // the phase function's mean cosine.
+  double octaveExponent(int octave, double albedo, double g) const;
+  double octaveWeight(int octave, double albedo) const;
 };
+
+// sqrt(3 (1 - albedo) (1 - albedo g)): the rate (per unit optical depth) at
+// which diffuse light dies away in a thick medium (g: the mean cosine).
+double diffusionDecay(double albedo, double g);
+// x^e for x in [0, 1], 1 at x = 0 and e = 0, as the shaders take it.
+double powerOfShare(double x, double e);
+// The escape model's sky light a unit of sky radiance gives at a point of visibility V.
+double escapeSkyLight(double visibility, double albedo, double g);
 
 struct Scattering {
   double extinction = 0.04;          // per metre at density 1
   double albedo = 0.95;              // single-scattering albedo, in [0, 1]
-  double ambient = 0.6;              // scale of the sky's ambient light
-  double forwardSolidAngle = 0.4;    // lambda of eq. 12, steradians
+  double ambient = 1.0;              // scale of the sky's ambient light (the octaves model was tuned with 0.6)
+  double forwardSolidAngle = 0.4;    // lambda of eq. 12, steradians (the octaves model only)
   Phase phase;
   MultipleScattering multiple;
 
-  // min(1, p(0) lambda): never more than all of it, so light never grows.
+  // min(1, p(0) lambda): never more than all of it, so light never grows; 0
+  // in the escape model, whose light volume is the plain transmittance.
   double forwardFraction() const;
   // Throws engine::InputError naming the parameter when a value is outside
   // the range where the model holds (albedo > 1 would create light).

@@ -44,7 +44,8 @@ shared::ClusterUniforms ClusterMarch::blockOf(const std::vector<const CloudFrame
     c.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2), static_cast<float>(s.phase.weight2),
                         static_cast<float>(s.multiple.octaves));
     c.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
-                           static_cast<float>(s.multiple.eccentricity), 0.0f);
+                           static_cast<float>(s.multiple.eccentricity), static_cast<float>(s.multiple.escape));
+    c.model = glm::vec4(s.multiple.model == ScatteringModel::Escape ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);
     c.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize),
                         static_cast<float>(cloud.orientation));
   }

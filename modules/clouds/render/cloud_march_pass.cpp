@@ -64,7 +64,7 @@ shared::CloudDrawPush drawPushOf(const CloudFrame& cloud, const CloudQuality& qu
   push.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize), 0.0f);
   push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, cloud.orientation);
   push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
-                            static_cast<float>(s.multiple.eccentricity), 0.0f);
+                            static_cast<float>(s.multiple.eccentricity), static_cast<float>(s.multiple.escape));
   return push;
 }
 
@@ -131,7 +131,9 @@ const engine::Pipeline& CloudMarchPass::pipelineFor(VkFormat format, const Multi
   const int octaves = multiple.octaves;
   if (octaves < 1 || octaves > static_cast<int>(shared::kMaxScatteringOctaves))
     throw std::logic_error("cloud march: " + std::to_string(octaves) + " multiple-scattering octaves");
-  const bool halving = octaves > 1 && multiple.attenuation == 0.5;  // one octave never raises the light
+  const bool escape = multiple.model == ScatteringModel::Escape;
+  // One octave never raises the light; the escape model's exponents are not halves.
+  const bool halving = !escape && octaves > 1 && multiple.attenuation == 0.5;
   auto variants = pipelines_.find(format);
   if (variants == pipelines_.end())
     variants = pipelines_
@@ -139,7 +141,7 @@ const engine::Pipeline& CloudMarchPass::pipelineFor(VkFormat format, const Multi
                                 cloudCompositingPipeline("cloud march", cloudShader("cloud_march.frag"),
                                                          sizeof(shared::CloudDrawPush), format, true))
                    .first;
-  return variants->second.get({static_cast<uint32_t>(octaves), halving ? 1u : 0u});
+  return variants->second.get({static_cast<uint32_t>(octaves), halving ? 1u : 0u, escape ? 1u : 0u});
 }
 
 MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,

@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "modules/clouds/light/light_volume.h"
 #include "modules/clouds/render/cloud_orientation.h"
+#include "shared/cloud_render_interface.h"
 
 namespace clouds {
 
-double sampleLight(const std::vector<double>& light, const GridSize& size, const glm::dvec3& uvw) {
+double sampleLight(const std::vector<double>& light, const GridSize& size, const glm::dvec3& uvw, bool logarithm) {
   const glm::dvec3 n(size.x, size.y, size.z);
   const glm::dvec3 p = glm::clamp(uvw * n - 0.5, glm::dvec3(0.0), n - 1.0);
   const glm::ivec3 base = glm::min(glm::ivec3(glm::floor(p)), glm::ivec3(n) - 1);
@@ -18,7 +20,8 @@ double sampleLight(const std::vector<double>& light, const GridSize& size, const
   for (int corner = 0; corner < 8; ++corner) {
     const glm::ivec3 i = glm::min(base + glm::ivec3(corner & 1, (corner >> 1) & 1, corner >> 2), glm::ivec3(n) - 1);
     const double w = ((corner & 1) ? f.x : 1 - f.x) * ((corner & 2) ? f.y : 1 - f.y) * ((corner & 4) ? f.z : 1 - f.z);
-    sum += w * light[size.index(i.x, i.y, i.z)];
+    const double value = light[size.index(i.x, i.y, i.z)];
+    sum += w * (logarithm ? std::log2(std::max(value, static_cast<double>(shared::kMinLight))) : value);
   }
   return sum;
 }
@@ -38,19 +41,26 @@ Source sourceAt(const CpuCloud& c, const CpuSky& sky, const glm::dvec3& p, doubl
   const double density = sampleDensity(c.density, c.grid, densityCoordinates(uvw, c.orientation));
   if (density <= 1e-4) return source;
   const Scattering& s = c.scattering;
-  const double light = sampleLight(c.light, c.lightGrid, uvw);
-  double sunShare = 0.0, a = 1.0, b = 1.0, g = 1.0;
+  const bool escape = s.multiple.model == ScatteringModel::Escape;
+  // The escape model interpolates the light's log2, as the light image's fourth channel holds it.
+  const double light = escape ? std::exp2(sampleLight(c.light, c.lightGrid, uvw, true)) : sampleLight(c.light, c.lightGrid, uvw);
+  if (escape && c.visibility.size() != c.light.size()) throw std::logic_error("marchRayCpu: the escape model needs the visibility");
+  const double visibility = escape ? sampleLight(c.visibility, c.lightGrid, uvw) : 1.0;
+  // Escape: the octaves past single scattering fade where light escapes through the surface nearby.
+  const double escaping = escape ? 1.0 - powerOfShare(visibility, s.multiple.escape) : 1.0;
+  double sunShare = 0.0;
   for (int octave = 0; octave < s.multiple.octaves; ++octave) {
     Phase scaled = s.phase;
+    const double g = std::pow(s.multiple.eccentricity, s.multiple.octavePower(octave));
     scaled.g1 *= g;
     scaled.g2 *= g;
-    sunShare += b * scaled.evaluate(cosTheta) * std::pow(light, a);
-    a *= s.multiple.attenuation;
-    b *= s.multiple.contribution;
-    g *= s.multiple.eccentricity;
+    const double term = s.multiple.octaveWeight(octave, s.albedo) * scaled.evaluate(cosTheta) *
+                        powerOfShare(light, s.multiple.octaveExponent(octave, s.albedo, s.phase.meanCosine()));
+    sunShare += octave == 0 ? term : escaping * term;
   }
+  const double skyShare = escape ? escapeSkyLight(visibility, s.albedo, s.phase.meanCosine()) : glm::mix(0.35, 1.0, uvw.y);
   source.sigma = s.extinction * density;
-  source.scattered = s.albedo * (sky.sunRadiance * M_PI * sunShare + sky.ambientRadiance * s.ambient * glm::mix(0.35, 1.0, uvw.y));
+  source.scattered = s.albedo * (sky.sunRadiance * M_PI * sunShare + sky.ambientRadiance * s.ambient * skyShare);
   return source;
 }
 

@@ -24,6 +24,7 @@ struct CpuCloud {
   glm::dvec3 boxSize{1.0};
   Scattering scattering;
   uint32_t orientation = 0;  // of the density in the box (cloud_orientation.h)
+  std::vector<double> visibility;  // of lightGrid: the escape model's (light_visibility.h)
 };
 
 struct CpuSky {
@@ -48,7 +49,8 @@ CpuMarch marchRayCpu(const CpuCloud& cloud, const CpuSky& sky, const glm::dvec3&
 CpuMarch marchCloudsCpu(std::span<const CpuCloud* const> clouds, const CpuSky& sky, const glm::dvec3& origin,
                         const glm::dvec3& direction, double sceneDistance, const CloudQuality& quality, double jitter = 0.0);
 
-// Trilinear with clamp-to-edge, as the light volume's sampler reads it.
-double sampleLight(const std::vector<double>& light, const GridSize& size, const glm::dvec3& uvw);
+// Trilinear with clamp-to-edge, as the light volume's sampler reads it; with `logarithm`, of the values' log2
+// (at least kMinLight's), as the light image's fourth channel holds them.
+double sampleLight(const std::vector<double>& light, const GridSize& size, const glm::dvec3& uvw, bool logarithm = false);
 
 }  // namespace clouds

@@ -24,6 +24,10 @@ layout(constant_id = 0) const uint kOctaves = 3u;
 // light^(a^i) is then the square root of octave i-1's, and lavapipe takes a
 // square root far faster than a log2 and an exp2.
 layout(constant_id = 1) const uint kHalvingOctaves = 0u;
+// 1: the escape model (scattering.h): octave 0 is single scattering of the
+// plain transmittance, the others fade by 1 - V^beta near the surface, the
+// sky lights by the visibility V (the light volume's third channel).
+layout(constant_id = 2) const uint kEscapeModel = 0u;
 #include "cloud_view.glsl"
 #include "cloud_optics.glsl"
 
@@ -62,13 +66,14 @@ void main() {
 
   // The phase of each multiple-scattering octave depends on the view ray only.
   float octavePhase[kOctaves], octaveExponent[kOctaves];
-  float a = 1.0, b = 1.0, c = 1.0;
+  float decay = diffusionDecay(albedo, mix(cloud.phase.x, cloud.phase.y, cloud.phase.z));
   for (uint octave = 0u; octave < kOctaves; ++octave) {
-    octavePhase[octave] = b * phase(cosTheta, vec4(cloud.phase.xy * c, cloud.phase.z, 0.0));
-    octaveExponent[octave] = a;
-    a *= cloud.multiple.x;
-    b *= cloud.multiple.y;
-    c *= cloud.multiple.z;
+    // Octave i's exponent s a^P, weight w^P and asymmetry c^P g (MultipleScattering::octavePower and after).
+    bool escape = kEscapeModel != 0u && octave > 0u;
+    float power = escape ? escapeOctavePower(octave, kOctaves) : float(octave);
+    float weight = escape ? octaveFactor(albedo * cloud.multiple.y, power) * escapeOctaveShare(kOctaves) : octaveFactor(cloud.multiple.y, power);
+    octavePhase[octave] = weight * phase(cosTheta, vec4(cloud.phase.xy * octaveFactor(cloud.multiple.z, power), cloud.phase.z, 0.0));
+    octaveExponent[octave] = (escape ? escapeDecayScale(decay) : 1.0) * octaveFactor(cloud.multiple.x, power);
   }
 
   // The ray in the density's coordinates (the box's, turned or mirrored: densityCoordinates); the light volume and
@@ -98,16 +103,27 @@ void main() {
     if (density <= kEmptyDensity) continue;
     float segment = min(stepLength, end - t);
     float stepTransmittance = exp(-sigmaScale * density * segment);
-    // Octave i sees light^(a^i): the light volume's transmittance at extinction a^i.
-    float light = texture(lightVolume, box).r, sunShare = 0.0;
-    if (kHalvingOctaves != 0u) {
-      for (uint octave = 0u; octave < kOctaves; ++octave, light = sqrt(light)) sunShare += octavePhase[octave] * light;
+    // Octave i sees light^(e_i): the light volume's transmittance at extinction e_i.
+    vec4 lightTexel = texture(lightVolume, box);
+    float light = lightTexel.r, sunShare = 0.0, skyShare;
+    if (kEscapeModel != 0u) {
+      // Interpolated in the log domain (lightTexel in light_sweep_common.glsl).
+      float logLight = lightTexel.a, visibility = lightTexel.b;
+      float multiple = 0.0;
+      for (uint octave = 1u; octave < kOctaves; ++octave) multiple += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
+      sunShare = octavePhase[0] * exp2(logLight) + (1.0 - powerOfShare(visibility, cloud.multiple.w)) * multiple;
+      skyShare = escapeSkyLight(visibility, decay);
     } else {
-      float logLight = log2(max(light, 1e-30));
-      for (uint octave = 0u; octave < kOctaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
+      if (kHalvingOctaves != 0u) {
+        for (uint octave = 0u; octave < kOctaves; ++octave, light = sqrt(light)) sunShare += octavePhase[octave] * light;
+      } else {
+        float logLight = log2(max(light, 1e-30));
+        for (uint octave = 0u; octave < kOctaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
+      }
+      // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.
+      skyShare = mix(0.35, 1.0, box.y);
     }
-    // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.
-    vec3 scattered = albedo * (sunLight * sunShare + ambientLight * mix(0.35, 1.0, box.y));
+    vec3 scattered = albedo * (sunLight * sunShare + ambientLight * skyShare);
     radiance += transmittance * scattered * (1.0 - stepTransmittance);
     depthSum += transmittance * (1.0 - stepTransmittance) * t;
     transmittance *= stepTransmittance;

@@ -34,17 +34,26 @@ layout(constant_id = 1) const uint kOctaves = 3u;
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec4 outDepth;  // kCloudDepthUnit, premultiplied; alpha: the transmittance again
 
-// Cloud i's extinction (m^-1) and scattered radiance per unit extinction at `position`.
-vec4 cloudSource(ClusterCloud c, float density, float light, float cosTheta, vec3 sunLight, vec3 ambient, float height) {
-  float sunShare = 0.0, a = 1.0, b = 1.0, g = 1.0, logLight = log2(max(light, 1e-30));
+// Cloud i's extinction (m^-1) and scattered radiance per unit extinction at `position`, in the cloud's model
+// (as cloud_march.frag.glsl has them; here per cloud from the uniform block).
+vec4 cloudSource(ClusterCloud c, float density, vec4 lightTexel, float cosTheta, vec3 sunLight, vec3 ambient, float height) {
+  bool escape = c.model.x != 0.0;
+  float albedo = c.optics.y, decay = diffusionDecay(albedo, mix(c.phase.x, c.phase.y, c.phase.z));
+  float visibility = lightTexel.b, escaping = escape ? 1.0 - powerOfShare(visibility, c.multiple.w) : 1.0;
+  // The escape model interpolates the light in the log domain (lightTexel in light_sweep_common.glsl).
+  float sunShare = 0.0, logLight = escape ? lightTexel.a : log2(max(lightTexel.r, 1e-30));
+  uint octaves = uint(c.phase.w);
   for (uint octave = 0u; octave < kOctaves; ++octave) {
-    float weight = octave < uint(c.phase.w) ? b : 0.0;
-    sunShare += weight * phase(cosTheta, vec4(c.phase.xy * g, c.phase.z, 0.0)) * exp2(a * logLight);
-    a *= c.multiple.x;
-    b *= c.multiple.y;
-    g *= c.multiple.z;
+    // As cloud_march.frag.glsl's octaves (MultipleScattering::octavePower and after).
+    bool spread = escape && octave > 0u;
+    float power = spread ? escapeOctavePower(octave, octaves) : float(octave);
+    float weight = octave >= octaves ? 0.0 : spread ? octaveFactor(albedo * c.multiple.y, power) * escapeOctaveShare(octaves) : octaveFactor(c.multiple.y, power);
+    float exponent = (spread ? escapeDecayScale(decay) : 1.0) * octaveFactor(c.multiple.x, power);
+    sunShare += (octave == 0u ? 1.0 : escaping) * weight * phase(cosTheta, vec4(c.phase.xy * octaveFactor(c.multiple.z, power), c.phase.z, 0.0)) *
+                exp2(exponent * logLight);
   }
-  vec3 scattered = c.optics.y * (sunLight * sunShare + ambient * c.optics.z * mix(0.35, 1.0, height));
+  float skyShare = escape ? escapeSkyLight(visibility, decay) : mix(0.35, 1.0, height);
+  vec3 scattered = albedo * (sunLight * sunShare + ambient * c.optics.z * skyShare);
   return vec4(scattered, c.optics.x * density);
 }
 
@@ -88,7 +97,7 @@ void main() {
       vec3 local = densityCoordinates(uvw, uint(c.cells.w));                                             \
       float density = inside ? blendDensityPair(texture(pairs##k, local).rg, c.optics.w) : 0.0;          \
       if (density > kEmptyDensity) {                                                                     \
-        vec4 s = cloudSource(c, density, texture(light##k, uvw).r, cosTheta, sunLight, ambient, uvw.y);  \
+        vec4 s = cloudSource(c, density, texture(light##k, uvw), cosTheta, sunLight, ambient, uvw.y);    \
         sigma += s.w;                                                                                    \
         source += s.w * s.rgb;                                                                           \
       }                                                                                                  \

@@ -14,6 +14,21 @@ float phase(float cosTheta, vec4 lobes) {
   return mix(henyeyGreenstein(cosTheta, lobes.x), henyeyGreenstein(cosTheta, lobes.y), lobes.z);
 }
 
+// The escape model's (modules/clouds/light/scattering.h, where the C++ twins are).
+// sqrt(3 (1 - albedo) (1 - albedo g)): how fast diffuse light dies away per unit optical depth.
+float diffusionDecay(float albedo, float g) { return sqrt(3.0 * (1.0 - albedo) * max(0.0, 1.0 - albedo * g)); }
+
+// x^e for x in [0, 1], also 1 at x = 0 and e = 0 (where pow is undefined).
+float powerOfShare(float x, float e) { return exp2(e * log2(max(x, 1e-30))); }
+
+// x^p for x >= 0, 1 at p = 0 (an octave's factors a^P, w^P, c^P: single scattering has P = 0, and pow(0, 0) is
+// undefined in GLSL).
+float octaveFactor(float x, float p) { return p == 0.0 ? 1.0 : pow(x, p); }
+
+// The sky light (per unit of sky radiance) at a point of visibility v: all of it for a cloud that only
+// scatters (decay 0), less the more the light that reaches the point through the cloud is absorbed.
+float escapeSkyLight(float v, float decay) { return v + (1.0 - v) * powerOfShare(v, kEscapeSkyDecay * decay); }
+
 // Jorge Jimenez's interleaved gradient noise, moved along by the frame index.
 float interleavedGradientNoise(vec2 pixel, uint frame) {
   pixel += 5.588238 * float(frame % 64u);

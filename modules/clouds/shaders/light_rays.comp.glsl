@@ -66,8 +66,8 @@ void main() {
     vec2 f = vec2(cell * kFixed + k * fixedStep - ray * kFixed) / float(kFixed);
     if (all(lessThan(local, ivec2(kOwned))) && insideSlice(cell)) {
       int i = local.y * kRays + local.x;
-      imageStore(lightImage, cellAt(sliceOfStep(k), cell),
-                 vec4(bilinear(rayLight[parity][i], rayLight[parity][i + 1], rayLight[parity][i + kRays], rayLight[parity][i + kRays + 1], f), 0.0, 0.0));
+      vec2 light = bilinear(rayLight[parity][i], rayLight[parity][i + 1], rayLight[parity][i + kRays], rayLight[parity][i + kRays + 1], f);
+      imageStore(lightImage, cellAt(sliceOfStep(k), cell), lightTexel(light));
     }
   }
 }

@@ -8,8 +8,8 @@
 
 layout(local_size_x = kLightWorkgroupX, local_size_y = kLightWorkgroupY) in;
 
-layout(set = 0, binding = 1) writeonly buffer Light { vec2 light[]; };
-// The same buffer as RG32F texels: the previous slice is read through it (on
+layout(set = 0, binding = 1) writeonly buffer Light { vec4 light[]; };  // kLightFormat texels (lightTexel)
+// The same buffer as RGBA32F texels: the previous slice is read through it (on
 // lavapipe a texel fetch is one gather, a storage-buffer load a loop over the
 // SIMD lanes; docs/render_graph.md, "Texel buffers").
 layout(set = 0, binding = 2) uniform samplerBuffer lightIn;
@@ -40,5 +40,5 @@ void main() {
     incoming = bilinear(storedLightAt(predecessor, u0, v0), storedLightAt(predecessor, u0 + 1, v0),
                         storedLightAt(predecessor, u0, v0 + 1), storedLightAt(predecessor, u0 + 1, v0 + 1), vec2(fu, fv));
   }
-  light[along(q, strides)] = incoming * segmentFactor(vec3(q));
+  light[along(q, strides)] = lightTexel(incoming * segmentFactor(vec3(q)));
 }

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "vkclouds/export.h"
+
 namespace vkclouds {
 
 struct Vec3 {
@@ -64,15 +66,26 @@ struct Placement {
   bool mirrored = false;
 };
 
+// How light that scatters more than once is approximated (docs/clouds_rendering.md, "Multiple scattering"):
+// Escape, fitted to a path tracer, or the paper's forward-scattering light volume with octaves (Octaves;
+// with octaves = 1 the paper's model itself).
+enum class ScatteringModel { Escape, Octaves };
+
 struct Optics {
   double extinction = 0.04;        // per metre at density 1
   double albedo = 0.95;            // single-scattering albedo, in [0, 1]
-  double ambient = 0.6;            // scale of the view's ambient radiance
-  double forwardSolidAngle = 0.4;  // Harris's forward cone, steradians
+  double ambient = 1.0;            // scale of the view's ambient (sky) radiance
+  double forwardSolidAngle = 0.4;  // Harris's forward cone, steradians (the Octaves model only)
   double phaseG = 0.3, phaseG2 = 0.8, phaseWeight2 = 0.0;  // Henyey-Greenstein lobes, |g| < 1
-  // Multiple-scattering octaves (1: single scattering): extinction a^i, weight b^i, asymmetry c^i.
+  ScatteringModel model = ScatteringModel::Escape;
+  // Multiple-scattering octaves, including single scattering (1: single scattering only): octave i sees the
+  // light volume with extinction a^i, weight b^i (Escape: (albedo b)^i, b up to 4), asymmetry c^i.
   int octaves = 3;
-  double octaveAttenuation = 0.5, octaveContribution = 0.5, octaveEccentricity = 0.5;
+  double octaveAttenuation = 0.55, octaveContribution = 2.4, octaveEccentricity = 0.0;
+  double escape = 0.15;  // Escape: how fast multiply scattered light escapes near the cloud's surface (0: never)
+
+  // The Octaves model with the parameters it was tuned with (a = b = c = 1/2, ambient 0.6).
+  VKCLOUDS_API static Optics octavesModel();
 };
 
 struct CloudDesc {

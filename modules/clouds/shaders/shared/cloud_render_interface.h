@@ -83,6 +83,16 @@ struct LightSweepPush {
   ivec4 rays;         // by rays: xy: the step along b, c in fixed point; zw: workgroup (0, 0)'s first ray along b, c
 };
 
+// The light volume's third channel, the cloud's visibility from each light
+// cell (light_visibility.h), one dispatch per world axis, an invocation per
+// column of cells along it.
+SHARED_CONST(uint, kVisibilityWorkgroup, 8u);
+struct LightVisibilityPush {
+  uvec4 size;     // light grid X, Y, Z, w: the axis walked (0-2)
+  vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: density blend factor
+  uvec4 pass;     // x: 0 the first axis (writes), 1 a middle one (adds), 2 the last (adds and takes the mean), y: orientation
+};
+
 // What the clouds' passes know of the host's view (uniform buffer, binding 0):
 // the module's own block, filled from the public vkclouds::View, so it depends
 // on no engine's frame layout or sky model. Only vec4/mat4 members (std140 = C++).
@@ -112,6 +122,25 @@ SHARED_CONST(float, kCloudDepthUnit, 1000.0f);
 // Multiple-scattering octaves a cloud may use (1: single scattering).
 SHARED_CONST(uint, kMaxScatteringOctaves, 8u);
 
+// The least light the light image's log2 channel holds (light_sweep_common.glsl's lightTexel).
+SHARED_CONST(float, kMinLight, 1e-30f);
+
+// The escape model's constants (scattering.h), fitted to path-traced clouds
+// with albedo 0.9 to 0.99 (tools/reference/fit_escape.py): its octaves'
+// exponents scale as (kappa / kappa at albedo 0.95 and g 0.3)^power, and its
+// sky light falls off as V^(kEscapeSkyDecay kappa).
+SHARED_CONST(float, kEscapeDecayReference, 0.3274f);
+SHARED_CONST(float, kEscapeDecayPower, 0.31f);
+SHARED_CONST(float, kEscapeSkyDecay, 0.63f);
+SHARED_FUNCTION float escapeDecayScale(float kappa) { return pow(kappa / kEscapeDecayReference, kEscapeDecayPower); }
+// The power P of the escape model's octave i (1 to octaves - 1) in its exponent s a^P, weight (albedo b)^P
+// times escapeOctaveShare and asymmetry c^P g: the octaves spread evenly in P over [1, 2], where the model was
+// fitted with two (P = 1 and 2), so more octaves refine the same light instead of adding to it.
+SHARED_FUNCTION float escapeOctavePower(uint octave, uint octaves) {
+  return octaves <= 2u ? 1.5f : 1.0f + float(octave - 1u) / float(octaves - 2u);
+}
+SHARED_FUNCTION float escapeOctaveShare(uint octaves) { return 2.0f / float(octaves - 1u); }
+
 // Drawing one cloud: its box is rasterised (back faces) and ray marched.
 struct CloudDrawPush {
   vec4 boxMin;     // xyz world metres, w: transmittance at which the march stops
@@ -120,7 +149,7 @@ struct CloudDrawPush {
   vec4 phase;      // x: g1, y: g2, z: weight of lobe 2, w: jitter amplitude (0 or 1)
   uvec4 march;     // x: max steps, y: frame index, zw: render-target size in pixels
   vec4 cells;      // xyz: grid cells per metre along each world axis, w: unused
-  vec4 multiple;   // multiple scattering per octave: x extinction scale a, y weight b, z asymmetry scale c
+  vec4 multiple;   // multiple scattering per octave: x extinction scale a, y weight b, z asymmetry scale c, w escape beta
   uvec4 bricks;    // occupancy brick counts X, Y, Z of the density grid, w: the density's orientation (densityCoordinates)
 };
 
@@ -148,8 +177,9 @@ struct ClusterCloud {
   vec4 boxSize;   // xyz metres
   vec4 optics;    // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
   vec4 phase;     // x: g1, y: g2, z: weight of lobe 2, w: multiple-scattering octaves
-  vec4 multiple;  // per octave: x extinction scale a, y weight b, z asymmetry scale c
+  vec4 multiple;  // per octave: x extinction scale a, y weight b, z asymmetry scale c, w escape beta
   vec4 cells;     // xyz: grid cells per metre along each world axis, w: the density's orientation (densityCoordinates)
+  vec4 model;     // x: 1 the escape model (scattering.h), 0 the octaves model
 };
 
 // A cluster's uniform block: its clouds and the march's settings.

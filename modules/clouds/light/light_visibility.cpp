@@ -1,0 +1,73 @@
+#include "modules/clouds/light/light_visibility.h"
+
+#include <cmath>
+
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/context.h"
+#include "engine/gpu/descriptors.h"
+#include "modules/clouds/cloud_shaders.h"
+#include "modules/clouds/light/light_volume.h"
+#include "modules/clouds/render/cloud_orientation.h"
+#include "shared/cloud_render_interface.h"
+
+namespace clouds {
+
+std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                        const glm::dvec3& boxSize, double extinction, uint32_t orientation) {
+  const glm::dvec3 cells(lightSize.x, lightSize.y, lightSize.z);
+  std::vector<double> rho(lightSize.voxels());
+  for (uint32_t z = 0; z < lightSize.z; ++z)
+    for (uint32_t y = 0; y < lightSize.y; ++y)
+      for (uint32_t x = 0; x < lightSize.x; ++x)
+        rho[lightSize.index(x, y, z)] =
+            sampleDensity(density, densitySize, densityCoordinates((glm::dvec3(x, y, z) + 0.5) / cells, orientation));
+  std::vector<double> sum(lightSize.voxels(), 0.0);
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    const double depthPerDensity = extinction * boxSize[a] / cells[a];
+    for (uint32_t v = 0; v < lightSize[c]; ++v)
+      for (uint32_t u = 0; u < lightSize[b]; ++u) {
+        auto index = [&](uint32_t j) {
+          uint32_t q[3];
+          q[a] = j;
+          q[b] = u;
+          q[c] = v;
+          return lightSize.index(q[0], q[1], q[2]);
+        };
+        double total = 0.0;
+        for (uint32_t j = 0; j < lightSize[a]; ++j) total += rho[index(j)];
+        double before = 0.0;
+        for (uint32_t j = 0; j < lightSize[a]; ++j) {
+          const double low = before + 0.5 * rho[index(j)];
+          before += rho[index(j)];
+          sum[index(j)] += std::exp(-depthPerDensity * low) + std::exp(-depthPerDensity * std::max(total - low, 0.0));
+        }
+      }
+  }
+  for (double& s : sum) s /= 6.0;
+  return sum;
+}
+
+LightVisibilityKernel::LightVisibilityKernel(engine::GpuContext& context, VkSampler densitySampler)
+    : pipeline_(engine::createComputePipeline(context, {"light visibility", cloudShader("light_visibility.comp"),
+                                                        {shared::kVisibilityWorkgroup, shared::kVisibilityWorkgroup, 1},
+                                                        sizeof(shared::LightVisibilityPush)})),
+      densitySampler_(densitySampler) {}
+
+void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const GridSize& lightSize,
+                                   const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation) const {
+  pipeline_.bind(cmd);
+  engine::DescriptorWriter(pipeline_).image(0, densityPairs, densitySampler_).image(1, lightImage).push(cmd);
+  for (uint32_t axis = 0; axis < 3; ++axis) {
+    shared::LightVisibilityPush push{};
+    push.size = {lightSize.x, lightSize.y, lightSize.z, axis};
+    push.optics = {static_cast<float>(extinction * boxSize[axis] / lightSize[axis]), densityBlend, 0.0f, 0.0f};
+    push.pass = {axis, orientation, 0u, 0u};
+    pipeline_.push(cmd, push);
+    pipeline_.dispatch(cmd, lightSize[(axis + 1) % 3], lightSize[(axis + 2) % 3]);
+    // The next axis adds to what this one wrote, cell by cell.
+    if (axis < 2) engine::computeToComputeBarrier(pipeline_.context().vk(), cmd);
+  }
+}
+
+}  // namespace clouds

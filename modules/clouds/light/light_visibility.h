@@ -1,0 +1,37 @@
+#pragma once
+// The cloud's visibility from each light cell: the mean of the cell's
+// transmittances to the box's faces along the six world axes (+-x, +-y,
+// +-z), the density sampled at the light cells' centres. How open a point
+// is: 1 far from any density, small deep inside. The escape model
+// (scattering.h) reads it from the light volume's third channel: light
+// scattered near a surface escapes through it, and the sky lights what sees
+// it. Per axis, a cell's optical depth towards the low face is the cells
+// before it and half its own, towards the high face the rest.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/pipeline.h"
+#include "modules/clouds/sim/grid.h"
+
+namespace clouds {
+
+// The CPU reference, in double precision; `orientation` as lightVolumeCpu's.
+std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                        const glm::dvec3& boxSize, double extinction, uint32_t orientation = 0);
+
+class LightVisibilityKernel {
+ public:
+  // `densitySampler`: linear, transparent black beyond the grid (the light sweep's), outliving the kernel.
+  LightVisibilityKernel(engine::GpuContext& context, VkSampler densitySampler);
+  // Writes the third channel of `lightImage` (RGBA32F, lightSize, STORAGE, in GENERAL), keeping its first two;
+  // `densityPairs` in SHADER_READ_ONLY_OPTIMAL. Three dispatches with barriers between them.
+  void record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const GridSize& lightSize,
+              const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation) const;
+
+ private:
+  engine::Pipeline pipeline_;
+  VkSampler densitySampler_;
+};
+
+}  // namespace clouds

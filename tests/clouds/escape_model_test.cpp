@@ -1,0 +1,85 @@
+// The escape model of multiple scattering on the CPU (scattering.h): the
+// visibility against its closed form, the octaves' exponents and weights at
+// the extremes, and the one case the model must get exactly right: a cloud
+// that only scatters, under a uniform sky and no sun, sends back the sky
+// (it neither makes nor loses light), whatever its density.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "modules/clouds/light/light_visibility.h"
+#include "modules/clouds/light/light_volume.h"
+#include "modules/clouds/render/raymarch_cpu.h"
+
+namespace clouds {
+namespace {
+
+TEST(Visibility, OfAHomogeneousBoxIsTheMeanOfItsSixTransmittances) {
+  const GridSize grid{8, 6, 4};
+  const glm::dvec3 box(800.0, 300.0, 200.0);  // cells of 100 m, 50 m and 50 m
+  const double extinction = 0.004;
+  const std::vector<double> visibility = visibilityVolumeCpu(std::vector<float>(grid.voxels(), 1.0f), grid, grid, box, extinction);
+  for (uint32_t z = 0; z < grid.z; ++z)
+    for (uint32_t y = 0; y < grid.y; ++y)
+      for (uint32_t x = 0; x < grid.x; ++x) {
+        const glm::dvec3 centre = (glm::dvec3(x, y, z) + 0.5) / glm::dvec3(grid.x, grid.y, grid.z) * box;
+        double expected = 0.0;
+        for (int a = 0; a < 3; ++a) expected += std::exp(-extinction * centre[a]) + std::exp(-extinction * (box[a] - centre[a]));
+        EXPECT_NEAR(visibility[grid.index(x, y, z)], expected / 6.0, 1e-12) << x << "," << y << "," << z;
+      }
+  for (double v : visibilityVolumeCpu(std::vector<float>(grid.voxels(), 0.0f), grid, grid, box, extinction)) EXPECT_EQ(v, 1.0);
+}
+
+TEST(EscapeModel, OctavesAreFiniteAndVanishWithTheAlbedo) {
+  const MultipleScattering m;
+  ASSERT_EQ(m.model, ScatteringModel::Escape);
+  for (double albedo : {0.0, 0.5, 0.95, 0.99, 1.0})
+    for (int octave = 0; octave < 8; ++octave) {
+      const double exponent = m.octaveExponent(octave, albedo, 0.3), weight = m.octaveWeight(octave, albedo);
+      EXPECT_TRUE(std::isfinite(exponent) && std::isfinite(weight)) << albedo << " " << octave;
+      EXPECT_GE(exponent, 0.0);
+      if (octave == 0) {
+        EXPECT_EQ(exponent, 1.0) << "octave 0 is single scattering";
+      } else if (albedo == 0.0) {
+        EXPECT_EQ(weight, 0.0) << "a black cloud scatters nothing more than once";
+      }
+    }
+  // Less absorption, slower decay: the octaves reach deeper at a higher albedo.
+  EXPECT_LT(m.octaveExponent(1, 0.99, 0.3), m.octaveExponent(1, 0.9, 0.3));
+  Scattering s;
+  s.forwardSolidAngle = 2.0;
+  EXPECT_EQ(s.forwardFraction(), 0.0) << "the escape model's light volume is the plain transmittance";
+  s.multiple = MultipleScattering::octavesModel();
+  EXPECT_GT(s.forwardFraction(), 0.0);
+}
+
+TEST(EscapeModel, ACloudThatOnlyScattersReturnsTheUniformSky) {
+  const GridSize grid{12, 10, 14};
+  std::vector<float> density(grid.voxels());
+  for (std::size_t i = 0; i < density.size(); ++i) density[i] = static_cast<float>(0.5 + 0.5 * std::sin(0.37 * double(i)));
+  CpuCloud cloud;
+  cloud.grid = cloud.lightGrid = grid;
+  cloud.density = density;
+  cloud.boxMin = glm::dvec3(-600.0, 1000.0, -700.0);
+  cloud.boxSize = glm::dvec3(1200.0, 1000.0, 1400.0);
+  cloud.scattering.albedo = 1.0;
+  cloud.scattering.extinction = 0.02;  // optical depths of 10 to 30 across
+  cloud.light = lightVolumeCpu(density, grid, grid, cloud.boxSize, glm::dvec3(0.0, 1.0, 0.0), cloud.scattering);
+  cloud.visibility = visibilityVolumeCpu(density, grid, grid, cloud.boxSize, cloud.scattering.extinction);
+  const CpuSky sky{glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(0.0), glm::dvec3(0.3, 0.4, 0.6)};  // no sun
+  CloudQuality quality;
+  quality.transmittanceCutoff = 0.0;
+  int hits = 0;
+  for (double dx : {-500.0, -100.0, 0.0, 300.0})
+    for (double dy : {-400.0, 0.0, 350.0}) {
+      const glm::dvec3 origin(dx, 1500.0 + dy, 3000.0), direction(0.0, 0.0, -1.0);
+      const CpuMarch march = marchRayCpu(cloud, sky, origin, direction, 1e9, quality);
+      hits += march.samples > 0;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(march.radiance[c], sky.ambientRadiance[c] * (1.0 - march.transmittance), 1e-9) << dx << "," << dy;
+    }
+  EXPECT_GT(hits, 8);
+}
+
+}  // namespace
+}  // namespace clouds
