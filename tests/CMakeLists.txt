@@ -272,6 +272,10 @@ set_tests_properties(cli.sky_dump_clouds_read PROPERTIES FIXTURES_REQUIRED refer
 add_test(NAME cli.reference_compare COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_compare.py
          ${PROJECT_SOURCE_DIR}/tools/reference/compare.py)
 set_tests_properties(cli.reference_compare PROPERTIES LABELS cli)
+# The clouds against committed Mitsuba references (docs/testing.md, "Accuracy against a path tracer").
+add_test(NAME cli.reference_error COMMAND ${SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_reference_error.py ${SKY}
+         ${PROJECT_SOURCE_DIR}/tools/reference/scene_set.py ${DATA}/reference)
+set_tests_properties(cli.reference_error PROPERTIES LABELS cli)
 vkclouds_cli_test(sky_dump_turned_cloud 2 "clouds\\[0\\] is shown turned or mirrored" ${SKY} --headless --width 32
                   --height 32 --cloud ${DATA}/cloud_turned.json --dump-clouds ${OUT}/dump_turned)
 add_test(NAME cli.sky_time_lapse COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DDIR=${OUT}/time_lapse

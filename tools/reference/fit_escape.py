@@ -1,0 +1,200 @@
+#!/usr/bin/env python3
+"""Fits the escape model's parameters (modules/clouds/light/scattering.h; docs/clouds_rendering.md, "Multiple
+scattering") to the Mitsuba references of the scene set (scene_set.py): each case's dumped density is marched here
+in numpy as the shaders march it (2 samples a cell, full resolution, no jitter), with the sun's transmittance and the
+visibility at half the density's resolution as the light volume has them, so a fit costs seconds, not renders.
+
+  sun:  p(cos) T + (1 - V^beta) sum_i (albedo b)^P_i (2 / (n - 1)) p_i T^(s a^P_i),  s = (kappa / kappa0)^k
+  sky:  V + (1 - V) V^(beta_sky kappa)
+
+The sun's five parameters are fitted to the references lit by the sun alone, beta_sky to those lit by the sky alone
+(scene_set.py renders both parts); then each case's error (reference noise taken out) under both lights, on the
+cases fitted and on those held out. --evaluate checks given parameters without fitting.
+
+usage: /usr/bin/python3 tools/reference/fit_escape.py --work DIR [--hold-out "NAME;NAME"] [--octaves 3]
+       [--evaluate a,b,c,beta,k,beta_sky]
+       (DIR: scene_set.py's folder, its references rendered)
+"""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+from scipy.ndimage import map_coordinates
+from scipy.optimize import least_squares
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scene_set  # noqa: E402
+
+LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
+KAPPA0 = 0.3274  # the diffusion decay at albedo 0.95, g 0.3 (kEscapeDecayReference)
+LIGHT_SCALE = 0.5
+
+
+def hg(cosine, g):
+    return (1 - g * g) / (4 * np.pi * (1 + g * g - 2 * g * cosine) ** 1.5)
+
+
+class Case:
+    """A dumped cloud, its references and the features of every march sample that met density."""
+
+    def __init__(self, directory):
+        with open(os.path.join(directory, "dump", "reference.json")) as file:
+            dump = json.load(file)
+        cloud = dump["clouds"][0]
+        self.density = np.load(os.path.join(directory, "dump", cloud["density"])).astype(np.float64)  # (Z, Y, X)
+        self.box_min, self.box_size = np.array(cloud["box_min"]), np.array(cloud["box_size"])
+        self.extinction, self.albedo, self.g = cloud["extinction"], cloud["albedo"], cloud["phase_g"]
+        self.kappa = np.sqrt(3 * (1 - self.albedo) * (1 - self.albedo * self.g))
+        self.cells = np.array(self.density.shape[::-1], dtype=float)
+        self.camera, self.width, self.height = dump["camera"], dump["width"], dump["height"]
+        self.to_sun = np.array(dump["sun"]["to_sun"])
+        self.irradiance = np.array(dump["sun"]["irradiance"]) @ LUMINANCE
+        self.sky = np.array(dump["sky"]["radiance"]) @ LUMINANCE
+        self.references = {part: [np.load(os.path.join(directory, f"{part}_{seed}.npy")) @ LUMINANCE for seed in scene_set.SEEDS]
+                           for part in ("sun", "sky", "reference")}
+        self.samples = self.march()
+
+    def sample(self, grid, points):
+        """Trilinear between cell centres, clamped at the faces; 0 outside the box."""
+        n = np.array(grid.shape[::-1], dtype=float)
+        u = (points - self.box_min) / self.box_size
+        inside = np.all((u >= 0) & (u <= 1), axis=-1)
+        index = u * n - 0.5
+        values = map_coordinates(grid, [index[..., 2].ravel(), index[..., 1].ravel(), index[..., 0].ravel()], order=1,
+                                 mode="nearest")
+        return np.where(inside, values.reshape(inside.shape), 0.0)
+
+    def centres(self, n):
+        axes = [(np.arange(k) + 0.5) / k for k in n]
+        z, y, x = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
+        return self.box_min + np.stack([x, y, z], -1) * self.box_size
+
+    def light_grids(self):
+        """The sun's optical depth and the visibility at the light volume's cell centres."""
+        n = np.maximum(1, np.ceil(self.cells * LIGHT_SCALE)).astype(int)
+        points = self.centres(n)
+        step = 0.5 * (self.box_size / self.cells).min()
+        depth = np.zeros(points.shape[:-1])
+        for k in range(int(np.linalg.norm(self.box_size) / step) + 2):
+            depth += self.sample(self.density, points + (k + 0.5) * step * self.to_sun) * step
+        rho = self.sample(self.density, points)  # light_visibility.h: per axis, the cells before and half its own
+        visibility = np.zeros_like(rho)
+        for array_axis, world_axis in ((2, 0), (1, 1), (0, 2)):
+            d = self.extinction * rho * self.box_size[world_axis] / n[world_axis]
+            low = np.cumsum(d, axis=array_axis) - 0.5 * d
+            visibility += np.exp(-low) + np.exp(-(d.sum(axis=array_axis, keepdims=True) - low))
+        return self.extinction * depth, visibility / 6.0
+
+    def march(self):
+        sun_depth, visibility = self.light_grids()
+        forward = np.array(self.camera["forward"], dtype=float)
+        forward /= np.linalg.norm(forward)
+        right = np.cross(forward, [0, 1, 0])
+        right /= np.linalg.norm(right)
+        up = np.cross(right, forward)
+        half = np.tan(np.radians(self.camera["fov_y"]) / 2)
+        x, y = np.meshgrid((np.arange(self.width) + 0.5) / self.width * 2 - 1, 1 - (np.arange(self.height) + 0.5) / self.height * 2)
+        rays = forward + (x * half * self.width / self.height)[..., None] * right + (y * half)[..., None] * up
+        rays = (rays / np.linalg.norm(rays, axis=-1, keepdims=True)).reshape(-1, 3)
+        origin = np.array(self.camera["position"], dtype=float)
+        inverse = 1.0 / np.where(np.abs(rays) < 1e-12, 1e-12, rays)
+        a, b = (self.box_min - origin) * inverse, (self.box_min + self.box_size - origin) * inverse
+        t, end = np.maximum(np.minimum(a, b).max(-1), 0), np.maximum(a, b).min(-1)
+        step = (self.box_size / self.cells).min() / 2.0
+        transmittance = np.ones(len(rays))
+        alive = np.nonzero(end > t)[0]
+        out = {k: [] for k in ("weight", "pixel", "sun_depth", "visibility")}
+        while len(alive):
+            points = origin + (t[alive] + 0.5 * step)[:, None] * rays[alive]
+            rho = self.sample(self.density, points)
+            step_transmittance = np.exp(-self.extinction * rho * np.minimum(step, end[alive] - t[alive]))
+            met = rho > 1e-4
+            out["weight"].append((transmittance[alive] * (1 - step_transmittance))[met])
+            out["pixel"].append(alive[met])
+            out["sun_depth"].append(self.sample(sun_depth, points[met]))
+            out["visibility"].append(self.sample(visibility, points[met]))
+            transmittance[alive] *= step_transmittance
+            t[alive] += step
+            alive = alive[(t[alive] < end[alive]) & (transmittance[alive] > 1e-4)]
+        samples = {k: np.concatenate(v) for k, v in out.items()}
+        samples["cos"] = (rays @ self.to_sun)[samples["pixel"]]
+        self.mask = transmittance.reshape(self.height, self.width) < 0.99  # the cloud's pixels
+        return samples
+
+    def image(self, params, octaves, parts=("sun", "sky")):
+        a, b, c, beta, k, beta_sky = params
+        s = self.samples
+        light, v = np.exp(-s["sun_depth"]), np.maximum(s["visibility"], 1e-30)
+        scale = (self.kappa / KAPPA0) ** k
+        multiple = 0.0
+        for i in range(1, octaves):
+            power = 1.5 if octaves <= 2 else 1.0 + (i - 1) / (octaves - 2)
+            multiple = multiple + (self.albedo * b) ** power * (2.0 / (octaves - 1)) * hg(s["cos"], self.g * c ** power) * \
+                light ** (scale * a ** power)
+        sun = self.irradiance * (hg(s["cos"], self.g) * light + (1 - v ** beta) * multiple) if "sun" in parts else 0.0
+        sky = self.sky * (v + (1 - v) * v ** (beta_sky * self.kappa)) if "sky" in parts else 0.0
+        radiance = np.bincount(s["pixel"], weights=s["weight"] * self.albedo * (sun + sky), minlength=self.width * self.height)
+        return radiance.reshape(self.height, self.width)
+
+    def error(self, image, part="reference"):
+        """Relative RMSE against the references' mean with their noise taken out, and the bias (compare.py's)."""
+        r1, r2 = self.references[part][0][self.mask], self.references[part][1][self.mask]
+        mean, ours = 0.5 * (r1 + r2), image[self.mask]
+        noise = np.mean((r1 - r2) ** 2) / 4
+        return np.sqrt(max(np.mean((ours - mean) ** 2) - noise, 0)) / mean.mean(), ours.sum() / mean.sum()
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--work", required=True, help="scene_set.py's folder")
+    parser.add_argument("--hold-out", default="", help="cases left out of the fit, separated by ';'")
+    parser.add_argument("--octaves", type=int, default=3, help="octaves including single scattering (at least 2)")
+    parser.add_argument("--evaluate", help="a,b,c,beta,k,beta_sky: report these instead of fitting")
+    args = parser.parse_args()
+    if args.octaves < 2:
+        sys.exit("fit_escape: --octaves must be at least 2 (one of them single scattering)")
+    held = [h for h in args.hold_out.split(";") if h]
+    cases = {}
+    for name, _, _ in scene_set.CASES:
+        directory = scene_set.folder(args.work, name)
+        if not os.path.exists(os.path.join(directory, f"sky_{scene_set.SEEDS[1]}.npy")):
+            sys.exit(f"fit_escape: {directory} has no references; run scene_set.py --work {args.work} first")
+        cases[name] = Case(directory)
+        print(f"fit_escape: marched '{name}' ({len(cases[name].samples['weight'])} samples)", flush=True)
+
+    def residuals(params, part):
+        out = []
+        for name, case in cases.items():
+            if name in held:
+                continue
+            reference = 0.5 * (case.references[part][0] + case.references[part][1])
+            image = case.image(params, args.octaves, (part,))
+            out.append((image - reference)[case.mask] / reference[case.mask].mean() / np.sqrt(case.mask.sum()))
+        return np.concatenate(out)
+
+    if args.evaluate:
+        try:
+            params = [float(v) for v in args.evaluate.split(",")]
+        except ValueError:
+            params = []
+        if len(params) != 6:
+            sys.exit(f"fit_escape: --evaluate '{args.evaluate}' is not a,b,c,beta,k,beta_sky")
+    else:
+        start = [0.55, 2.4, 0.0, 0.15, 0.31]
+        sun = least_squares(lambda p: residuals(list(p) + [0.63], "sun"), start, bounds=(0, [1, 4, 1, 20, 3])).x
+        sky = least_squares(lambda p: residuals(list(sun) + list(p), "sky"), [0.63], bounds=(0, 50)).x
+        params = list(sun) + list(sky)
+    a, b, c, beta, k, beta_sky = params
+    print(f"fit_escape: attenuation a {a:.3f}, contribution b {b:.3f}, eccentricity c {c:.3f}, escape beta {beta:.3f}, "
+          f"kEscapeDecayPower k {k:.3f}, kEscapeSkyDecay {beta_sky:.3f}")
+    for name, case in cases.items():
+        parts = [case.error(case.image(params, args.octaves, (part,)), part) for part in ("sun", "sky")]
+        error, bias = case.error(case.image(params, args.octaves))
+        print(f"fit_escape: {name:22s} {'held out' if name in held else 'fitted  '} error {error:.3f}, bias {bias:.3f} "
+              f"(sun alone {parts[0][0]:.3f} / {parts[0][1]:.3f}, sky alone {parts[1][0]:.3f} / {parts[1][1]:.3f})")
+
+
+if __name__ == "__main__":
+    main()

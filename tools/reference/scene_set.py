@@ -1,0 +1,191 @@
+#!/usr/bin/env python3
+"""The scene set the clouds' accuracy is measured on (docs/reference.md, "The scene set"): simulated clouds of
+several sizes and densities, a static one, albedo 0.9 to 0.99, the sun beside, behind and above them, each seen by
+sky_scene headless and rendered by Mitsuba twice with different seeds under the sun and the uniform sky (so the
+reference's own noise can be taken out: compare.py --reference2). No fog.
+
+  prepare(sky, work)                      renders what is missing in WORK: per case the dump, the view without
+                                          clouds, and the two references (sun only, sky only, and their sum)
+  evaluate(sky, work, case, flags, name)  sky_scene's march of a case with extra flags, against its references
+
+usage: /usr/bin/python3 tools/reference/scene_set.py --sky build/bin/sky_scene --work DIR [--flags "..."]
+       [--cases "NAME;NAME"] [--size 160x90] [--spp 1024,512]
+       prints each case's error without the reference's noise, its bias and the clouds' GPU ms (about 10 minutes
+       the first time on 2 cores, for the references; seconds a case after)
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+WIDTH, HEIGHT, FRAMES = 160, 90, 30
+SUN_SPP, SKY_SPP, SEEDS = 1024, 512, (10, 11)
+
+_BASE = {"grid": [64, 64, 64], "position": [-400, 1250, -800], "size": [2400, 1600, 2400], "warm_up_steps": 60}
+_DENSE = {"grid": [48, 40, 48], "position": [300, 1400, -1000], "size": [2000, 1400, 2000], "warm_up_steps": 80, "seed": 7,
+          "extinction": 0.06}
+# (name, cloud, (sun azimuth, elevation) in degrees); the viewer looks north (-z) from sky_scene's default camera.
+CASES = [
+    ("64 beside", _BASE, (90, 25)),
+    ("64 behind", _BASE, (0, 12)),
+    ("64 above", _BASE, (135, 70)),
+    ("dense 48x40x48", _DENSE, (60, 35)),
+    ("dense behind", _DENSE, (-20, 8)),
+    ("thin 32, albedo 0.9", {"grid": [32, 32, 32], "position": [-200, 1100, -300], "size": [1200, 800, 1200], "warm_up_steps": 40,
+                             "seed": 3, "extinction": 0.02, "albedo": 0.9}, (90, 25)),
+    ("64, albedo 0.99", dict(_BASE, albedo=0.99, seed=11), (90, 25)),
+    ("static 48", {"grid": [48, 48, 48], "position": [0, 1300, -600], "size": [2000, 1400, 2000], "warm_up_steps": 60, "seed": 5,
+                   "dynamics": False}, (-60, 40)),
+]
+
+
+def folder(work, case):
+    return os.path.join(work, re.sub(r"[^a-z0-9]+", "_", case.lower()).strip("_"))
+
+
+def run(command, what):
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        sys.exit(f"scene_set: {what} failed ({result.returncode}): {' '.join(command)}\n{result.stdout}{result.stderr}")
+    return result.stdout
+
+
+def sky_command(sky, directory, sun, scene_file, extra):
+    return [sky, "--headless", "--scene", scene_file, "--width", str(WIDTH), "--height", str(HEIGHT), "--frames", str(FRAMES),
+            "--frame-seconds", str(1.0 / 60.0), "--sun-azimuth", str(sun[0]), "--sun-elevation", str(sun[1])] + extra
+
+
+def scene_file(directory, cloud, overrides=None):
+    path = os.path.join(directory, "scene.json" if not overrides else "variant.json")
+    with open(path, "w") as file:
+        json.dump({"sky": {"fog_density": 0}, "clouds": [dict(cloud, **(overrides or {}))]}, file)
+    return path
+
+
+def render_references(directory):
+    """The two seeds' references of a dump: sun only, sky only (the sky seen through the cloud taken out), summed."""
+    sys.path.insert(0, HERE)
+    import mitsuba_volume as mv
+    dump = os.path.join(directory, "dump")
+    with open(os.path.join(dump, "reference.json")) as file:
+        reference = json.load(file)
+    cloud = reference["clouds"][0]
+    shape = mv.cloud_shape(np.load(os.path.join(dump, cloud["density"])), cloud["box_min"], cloud["box_size"],
+                           cloud["extinction"], cloud["albedo"], cloud["phase_g"])
+    camera, sun = reference["camera"], reference["sun"]
+    sky = np.asarray(reference["sky"]["radiance"], dtype=float)
+    for seed in SEEDS:
+        sensor = mv.camera(camera["position"], camera["forward"], camera["fov_y"], WIDTH, HEIGHT, SUN_SPP)
+        sunlit = mv.render(mv.scene("full", [shape], sensor, to_sun=sun["to_sun"], irradiance=sun["irradiance"], seed=seed))
+        sensor = mv.camera(camera["position"], camera["forward"], camera["fov_y"], WIDTH, HEIGHT, SKY_SPP)
+        skylit = mv.render(mv.scene("full", [shape], sensor, sky=sky, seed=seed))
+        seen_through = mv.render(mv.scene("transmittance", [shape], sensor, seed=seed)) * sky[np.newaxis, np.newaxis, :]
+        np.save(os.path.join(directory, f"sun_{seed}.npy"), sunlit.astype(np.float32))  # the parts, for fit_escape.py
+        np.save(os.path.join(directory, f"sky_{seed}.npy"), (skylit - seen_through).astype(np.float32))
+        np.save(os.path.join(directory, f"reference_{seed}.npy"), (sunlit + skylit - seen_through).astype(np.float32))
+
+
+def background(sky, directory, cloud, sun):
+    """The case's scene file and its view without clouds (what compare.py takes out); returns the scene file."""
+    scene = scene_file(directory, cloud)
+    run(sky_command(sky, directory, sun, scene, ["--no-clouds", "--out", os.path.join(directory, "background.png"),
+                                                 "--out-raw", os.path.join(directory, "background.npy")]), "the background")
+    return scene
+
+
+def prepare(sky, work):
+    for name, cloud, sun in CASES:
+        directory = folder(work, name)
+        if all(os.path.exists(os.path.join(directory, f"reference_{seed}.npy")) for seed in SEEDS):
+            continue
+        os.makedirs(directory, exist_ok=True)
+        scene = background(sky, directory, cloud, sun)
+        run(sky_command(sky, directory, sun, scene, ["--out", os.path.join(directory, "dumped.png"), "--dump-clouds",
+                                                     os.path.join(directory, "dump")]), "the dump")
+        print(f"scene_set: rendering the references of '{name}'", flush=True)
+        render_references(directory)
+
+
+def clouds_ms(stdout):
+    """The mean GPU ms of the engine's "clouds" pass (the module's work) in sky_scene's table."""
+    match = re.search(r"^clouds\s+([0-9.]+)", stdout, re.MULTILINE)
+    if not match:
+        sys.exit("scene_set: sky_scene printed no 'clouds' timing")
+    return float(match.group(1))
+
+
+def evaluate(sky, work, case, flags=(), name="variant", overrides=None):
+    """compare.py's metrics (all the cloud's pixels) of `case` marched with `flags` (and the cloud's keys
+    `overrides`), with the clouds' GPU ms."""
+    _, cloud, sun = next(c for c in CASES if c[0] == case)
+    directory = folder(work, case)
+    stem = os.path.join(directory, re.sub(r"[^a-z0-9]+", "_", name.lower()))
+    # The density the references were made of (sky_scene's default smoothing): a preset's density radius would
+    # change the cloud itself, not how well it is lit.
+    same_density = [] if "--density-radius" in flags else ["--density-radius", "1"]
+    stdout = run(sky_command(sky, directory, sun, scene_file(directory, cloud, overrides),
+                             list(flags) + same_density + ["--out", stem + ".png", "--out-raw", stem + "_raw.npy"]), name)
+    run([sys.executable, os.path.join(HERE, "compare.py"), "--raw", stem + "_raw.npy", "--background",
+         os.path.join(directory, "background.npy"), "--reference", os.path.join(directory, f"reference_{SEEDS[0]}.npy"),
+         "--reference2", os.path.join(directory, f"reference_{SEEDS[1]}.npy"), "--json", stem + "_metrics.json"],
+        "the comparison of " + name)
+    with open(stem + "_metrics.json") as file:
+        metrics = json.load(file)["all"]
+    metrics["clouds_ms"] = clouds_ms(stdout)
+    return metrics
+
+
+def configure(size, spp):
+    """The image size ("WxH") and the references' samples per pixel ("SUN,SKY") of what follows."""
+    global WIDTH, HEIGHT, SUN_SPP, SKY_SPP
+    try:
+        WIDTH, HEIGHT = (int(v) for v in size.split("x"))
+        SUN_SPP, SKY_SPP = (int(v) for v in spp.split(","))
+    except ValueError:
+        sys.exit(f"scene_set: --size '{size}' is not WxH or --spp '{spp}' not SUN,SKY")
+    if min(WIDTH, HEIGHT) < 16 or min(SUN_SPP, SKY_SPP) < 1:
+        sys.exit("scene_set: the image at least 16x16, at least one sample per pixel")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sky", required=True, help="the sky_scene binary")
+    parser.add_argument("--work", required=True, help="where the renders and references are kept between runs")
+    parser.add_argument("--flags", default="", help="sky_scene flags of the march measured (default: the medium preset)")
+    parser.add_argument("--model", choices=["escape", "octaves"], default="escape", help="the clouds' scattering model")
+    parser.add_argument("--json", help="write the metrics of every case here")
+    parser.add_argument("--cases", help="only these cases, separated by ';' (default: all)")
+    parser.add_argument("--size", default=f"{WIDTH}x{HEIGHT}", help="image size WxH")
+    parser.add_argument("--spp", default=f"{SUN_SPP},{SKY_SPP}", help="the references' samples per pixel, sun and sky")
+    args = parser.parse_args()
+    configure(args.size, args.spp)
+    global CASES
+    if args.cases:
+        wanted = args.cases.split(";")
+        unknown = [w for w in wanted if w not in [c[0] for c in CASES]]
+        if unknown:
+            sys.exit(f"scene_set: no case {unknown}; the cases are {[c[0] for c in CASES]}")
+        CASES = [c for c in CASES if c[0] in wanted]
+    prepare(args.sky, args.work)
+    overrides = None if args.model == "escape" else {"multiple_scattering": {"model": "octaves"}}
+    results = {}
+    for name, _, _ in CASES:
+        m = evaluate(args.sky, args.work, name, args.flags.split(), "measured", overrides)
+        results[name] = m
+        print(f"scene_set: {name:22s} error {m['noise_free_rmse']:.3f} (reference noise {m['reference_noise']:.3f}), "
+              f"bias {m['bias']:.3f}, clouds {m['clouds_ms']:.2f} ms", flush=True)
+    errors = [m["noise_free_rmse"] for m in results.values()]
+    biases = [m["bias"] for m in results.values()]
+    print(f"scene_set: mean error {np.mean(errors):.3f}, worst {max(errors):.3f}; bias {min(biases):.3f} to {max(biases):.3f}")
+    if args.json:
+        with open(args.json, "w") as file:
+            json.dump(results, file, indent=2)
+
+
+if __name__ == "__main__":
+    main()
