@@ -55,6 +55,7 @@ add_library(engine STATIC
   platform/fly_camera.cpp
   platform/frame_recorder.cpp
   platform/headless_target.cpp
+  platform/file_input.cpp
   platform/file_output.cpp
   platform/png.cpp
   platform/progress_line.cpp

@@ -35,7 +35,7 @@ vkclouds_test(gpu_tests
   LIBS test_support LABELS gpu)
 
 # Scene loading: glTF and scene files (CPU only; the terrain asset must exist).
-vkclouds_test(scene_tests SOURCES scene/file_output_test.cpp scene/frustum_test.cpp scene/gltf_loader_test.cpp scene/gltf_hierarchy_test.cpp scene/npy_test.cpp
+vkclouds_test(scene_tests SOURCES scene/file_input_test.cpp scene/file_output_test.cpp scene/frustum_test.cpp scene/gltf_loader_test.cpp scene/gltf_hierarchy_test.cpp scene/npy_test.cpp
   scene/scene_file_test.cpp scene/progress_line_test.cpp LIBS engine LABELS cpu)
 target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
 add_dependencies(scene_tests terrain_asset)
@@ -129,6 +129,38 @@ vkclouds_cli_test(terrain_gen_too_many_chunks 2 "--grid 2049 with --chunk 1 make
                   timeout 20 $<TARGET_FILE:terrain_gen> --grid 2049 --chunk 1 --out ${OUT}/chunks.glb)
 vkclouds_cli_test(terrain_gen_nan 2 "--relief.*'nan' is not a finite number" $<TARGET_FILE:terrain_gen> --relief nan
                   --out ${OUT}/never.glb)
+# Hostile inputs, by class (docs/testing.md, "Robustness"): every input a program reads is a regular file read whole
+# (a FIFO named inside a file, or by a glTF's external buffer, never blocks; a folder is no bad_alloc), a path the
+# system cannot examine is an input error, outputs never overwrite each other or an input, an empty value is no default.
+string(REPEAT "a" 300 LONG_NAME)
+file(WRITE ${OUT}/terrain_name_too_long.json "{\"terrain\": \"/tmp/${LONG_NAME}\"}")
+vkclouds_cli_test(terrain_name_too_long 2 "cannot be examined \\(File name too long\\)" ${SKY} --headless
+                  --scene ${OUT}/terrain_name_too_long.json)
+file(WRITE ${OUT}/density_fifo.json "{\"density_file\": \"${OUT}/fifo.json\"}")
+vkclouds_cli_test(density_file_fifo 2 "fifo.json': is not a regular file" timeout 20 $<TARGET_FILE:cloudsim> --steps 1
+                  --cloud ${OUT}/density_fifo.json)
+file(WRITE ${OUT}/buffer_fifo.gltf "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"uri\": \"fifo.json\", \"byteLength\": 4}]}")
+vkclouds_cli_test(gltf_buffer_fifo 2 "external file '.*fifo.json': is not a regular file" timeout 20 ${SKY} --headless
+                  --no-clouds --width 32 --height 32 --gltf ${OUT}/buffer_fifo.gltf)
+file(WRITE ${OUT}/buffer_folder.gltf "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"uri\": \".\", \"byteLength\": 4}]}")
+vkclouds_cli_test(gltf_buffer_folder 2 "is a folder, not a file" timeout 20 ${SKY} --headless --no-clouds --width 32
+                  --height 32 --gltf ${OUT}/buffer_folder.gltf)
+vkclouds_cli_test(bench_field_scene_fifo 2 "--field-scene '.*fifo.json': is not a regular file" timeout 20
+                  $<TARGET_FILE:cloud_bench> --field --field-counts 1 --frames 1 --field-scene ${OUT}/fifo.json)
+vkclouds_cli_test(scene_nul_byte 2 "a NUL byte at offset 23" ${SKY} --headless --scene ${DATA}/scene_nul_byte.json)
+string(REPEAT "{}," 4096 MANY_CLOUDS)
+file(WRITE ${OUT}/too_many_clouds.json "{\"clouds\": [${MANY_CLOUDS}{}]}")
+vkclouds_cli_test(too_many_clouds 2 "lists 4097 clouds.*at most 4096" ${SKY} --headless --scene ${OUT}/too_many_clouds.json)
+vkclouds_cli_test(field_fractional_grid 2 "grid: expected whole numbers" ${SKY} --headless
+                  --scene ${DATA}/field_fractional_grid.json)
+vkclouds_cli_test(outputs_clash 2 "--out and --out-raw both name" ${SKY} --headless --out ${OUT}/clash.png
+                  --out-raw ${OUT}/clash.png)
+vkclouds_cli_test(cloudsim_outputs_clash 2 "--dump and --dump-density both name" $<TARGET_FILE:cloudsim> --size 8,8,8
+                  --steps 1 --dump ${OUT}/clash.npy --dump-density ${OUT}/clash.npy)
+vkclouds_cli_test(empty_value 2 "--temporal: an empty value" ${SKY} --headless --temporal=)
+vkclouds_cli_test(cloudsim_empty_value 2 "--seed: an empty value" $<TARGET_FILE:cloudsim> --seed=)
+vkclouds_cli_test(terrain_gen_empty_level 2 "--lod-levels 6 needs --chunk a multiple of 32, got 3"
+                  $<TARGET_FILE:terrain_gen> --grid 33 --chunk 3 --lod-levels 6 --out ${OUT}/never.glb)
 vkclouds_cli_test(unknown_flag 2 "--colour" ${SKY} --headless --colour red)
 vkclouds_cli_test(missing_gltf 2 "nowhere.glb" ${SKY} --headless --gltf /nowhere.glb)
 vkclouds_cli_test(bad_gltf 2 "not_gltf.gltf" ${SKY} --headless --gltf ${DATA}/not_gltf.gltf)

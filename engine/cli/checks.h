@@ -3,11 +3,14 @@
 // own let through: CLI::Range compares with < and >, so "nan" passes every
 // range and "inf" parses; CLI::ExistingFile accepts a FIFO, whose open then
 // blocks until something writes to it.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
@@ -34,6 +37,24 @@ class FiniteRange : public CLI::Validator {
     };
   }
 };
+
+// CLI11 reads an empty value ('--seed ""' or '--seed=') as not given and keeps the default, silently: an
+// empty value is refused instead (a CLI::ValidationError, as the parse's own), except after the flags in
+// `allowed`, where "" means none.
+inline void refuseEmptyValues(int argc, const char* const* argv, std::initializer_list<std::string_view> allowed = {}) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view argument = argv[i];
+    std::string_view flag;
+    if (argument.empty())
+      flag = i > 1 ? std::string_view(argv[i - 1]) : std::string_view("an argument");
+    else if (argument.starts_with("--") && argument.ends_with("="))
+      flag = argument.substr(0, argument.size() - 1);
+    else
+      continue;
+    if (std::find(allowed.begin(), allowed.end(), flag) != allowed.end()) continue;
+    throw CLI::ValidationError(std::string(flag), "an empty value (leave the flag out for its default)");
+  }
+}
 
 // An existing regular file (not a directory, FIFO, socket or device).
 class RegularFile : public CLI::Validator {

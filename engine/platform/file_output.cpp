@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <string>
 
 #include "engine/core/input_error.h"
@@ -22,6 +23,19 @@ void checkOutputPath(const std::filesystem::path& file, std::string_view what) {
     throw InputError(where + ": cannot write in '" + folder.string() + "' (" + std::strerror(errno) + ")");
   if (std::filesystem::is_directory(std::filesystem::status(file, error)))
     throw InputError(where + ": is a folder, not a file");
+}
+
+void checkDistinctFiles(std::initializer_list<NamedFile> files) {
+  auto identity = [](const std::filesystem::path& path) {
+    std::error_code error;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, error);  // follows links
+    return error ? std::filesystem::absolute(path, error).lexically_normal() : canonical;
+  };
+  for (auto a = files.begin(); a != files.end(); ++a)
+    for (auto b = std::next(a); b != files.end(); ++b)
+      if (!a->path.empty() && !b->path.empty() && identity(a->path) == identity(b->path))
+        throw InputError(std::string(a->flag) + " and " + std::string(b->flag) + " both name '" + b->path.string() +
+                         "': one would overwrite the other");
 }
 
 namespace {

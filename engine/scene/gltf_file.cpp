@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 #include <tiny_gltf.h>
 
 #include "engine/core/input_error.h"
+#include "engine/platform/file_input.h"
 #include "engine/scene/json_object.h"
 
 namespace engine {
@@ -27,6 +26,24 @@ std::string_view glbJsonChunk(const std::vector<unsigned char>& bytes) {
     return {};
   const std::size_t length = std::min<std::size_t>(word(12), bytes.size() - 20);
   return {reinterpret_cast<const char*>(bytes.data()) + 20, length};
+}
+
+// tinygltf's reader of external buffers and images: regular files only, at most glTF's 4 GiB (its own
+// reader blocks on a FIFO and tries to allocate the "size" of a folder).
+bool readExternalFile(std::vector<unsigned char>* out, std::string* error, const std::string& path, void*) {
+  try {
+    *out = readRegularFile(path, "external file", UINT32_MAX);
+    return true;
+  } catch (const InputError& e) {
+    if (error) *error += std::string(e.what()) + "\n";
+    return false;
+  }
+}
+
+// Whether an external file exists, without opening it (tinygltf's own opens it, which blocks on a FIFO).
+bool externalFileExists(const std::string& path, void*) {
+  std::error_code error;
+  return std::filesystem::exists(path, error);
 }
 
 }  // namespace
@@ -56,12 +73,7 @@ int jsonNestingDepth(std::string_view json, int limit) {
 
 void readGltfModel(const std::filesystem::path& path, tinygltf::Model& model, std::string& warnings) {
   const std::string file = path.string();
-  std::error_code ignored;
-  if (!std::filesystem::is_regular_file(path, ignored)) throw InputError("glTF '" + file + "': no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("glTF '" + file + "': cannot be opened");
-  const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw InputError("glTF '" + file + "': could not be read");
+  const std::vector<unsigned char> bytes = readRegularFile(path, "glTF", UINT32_MAX);  // glTF's limit
 
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -72,9 +84,9 @@ void readGltfModel(const std::filesystem::path& path, tinygltf::Model& model, st
     throw InputError("glTF '" + file + "': JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
 
   tinygltf::TinyGLTF gltf;
+  gltf.SetFsCallbacks({&externalFileExists, &tinygltf::ExpandFilePath, &readExternalFile, &tinygltf::WriteWholeFile, nullptr});
   std::string errors;
   const std::string baseDir = path.parent_path().string();  // external buffers and images are relative to the file
-  if (bytes.size() > UINT32_MAX) throw InputError("glTF '" + file + "': larger than 4 GiB (glTF's limit)");
   const auto size = static_cast<unsigned int>(bytes.size());
   const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &errors, &warnings, bytes.data(), size, baseDir)
                          : gltf.LoadASCIIFromString(&model, &errors, &warnings, json.data(), size, baseDir);

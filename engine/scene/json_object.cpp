@@ -3,13 +3,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "engine/core/input_error.h"
+#include "engine/platform/file_input.h"
 
 namespace engine {
 namespace {
@@ -183,9 +183,7 @@ nlohmann::json parseChecked(Input&& input, const std::string& where) {
 nlohmann::json parseJson(const std::string& text, const std::string& where) { return parseChecked(text, where); }
 
 nlohmann::json readJsonFile(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("'" + file + "': cannot open the file");
-  return parseChecked(in, "'" + file + "'");
+  return parseChecked(readTextFile(file, "JSON file", kMaxJsonFileBytes), "'" + file + "'");
 }
 
 nlohmann::json jsonNumber(float value) {

@@ -58,7 +58,10 @@ inline constexpr int kMaxJsonDepth = 64;
 // JSON, nests deeper than kMaxJsonDepth or holds a number a double cannot
 // (1e400): every parser exception becomes an input error.
 nlohmann::json parseJson(const std::string& text, const std::string& where);
-// The same for a whole file; InputError too when it cannot be opened.
+// The largest JSON file read (a scene of thousands of clouds is a few MB).
+inline constexpr std::uintmax_t kMaxJsonFileBytes = 64u << 20;
+// The same for a whole file; InputError too when it is not a regular file (file_input.h), is larger than
+// kMaxJsonFileBytes, holds a NUL byte or cannot be read.
 nlohmann::json readJsonFile(const std::string& file);
 
 // For writers: a float as the shortest decimal that reads back as the same float (0.4f is written 0.4, not

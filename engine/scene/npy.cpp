@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "engine/core/input_error.h"
+#include "engine/platform/file_input.h"
 #include "engine/platform/file_output.h"
 #include "engine/scene/npy_header.h"
 
@@ -62,11 +63,9 @@ void writeNpyFloats(const std::filesystem::path& file, std::vector<std::size_t> 
 
 NpyArray readNpy(const std::filesystem::path& file, std::size_t maxBytes) {
   const std::string name = "'" + file.string() + "'";
+  const uintmax_t fileBytes = requireRegularFile(file, ".npy file");  // a FIFO would block the read
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(name + ": cannot open the file");
-  std::error_code error;
-  const uintmax_t fileBytes = std::filesystem::file_size(file, error);
-  if (error) throw InputError(name + ": cannot tell its size (" + error.message() + ")");
   char prefix[8];
   if (!in.read(prefix, 8) || std::memcmp(prefix, kMagic, 6) != 0) throw InputError(name + ": not a .npy file");
   const int major = static_cast<unsigned char>(prefix[6]);

@@ -57,6 +57,10 @@ void applySceneFile(const std::filesystem::path& file, SceneSettings& settings) 
     settings.clouds.clear();
     settings.densityOf.clear();
   }
+  // As many as a field may generate: beyond that a listing is refused before seconds of parsing and gigabytes.
+  constexpr std::size_t kMaxClouds = 4096;
+  if (root.has("clouds") && root.value()["clouds"].size() > kMaxClouds)
+    root.fail("clouds", "lists " + std::to_string(root.value()["clouds"].size()) + " clouds; at most " + std::to_string(kMaxClouds));
   for (const engine::JsonObject& entry : root.objects("clouds"))
     addListedCloud(entry, base, static_cast<uint32_t>(settings.clouds.size()), settings);
   if (root.has("cloud_field")) {  // generated clouds after the listed ones
@@ -69,6 +73,9 @@ void applySceneFile(const std::filesystem::path& file, SceneSettings& settings) 
     const auto first = static_cast<uint32_t>(settings.clouds.size());
     for (uint32_t source : densityOf) settings.densityOf.push_back(first + source);
     settings.clouds.insert(settings.clouds.end(), generated.begin(), generated.end());
+    if (settings.clouds.size() > kMaxClouds)
+      root.fail("cloud_field", "makes " + std::to_string(settings.clouds.size()) + " clouds with those listed; at most " +
+                                   std::to_string(kMaxClouds));
   }
   if (root.has("tonemap")) {
     const engine::JsonObject tonemap = root.object("tonemap");

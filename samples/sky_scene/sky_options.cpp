@@ -10,6 +10,7 @@
 #include "engine/platform/executable_path.h"
 #include "engine/platform/file_output.h"
 #include "engine/core/input_error.h"
+#include "engine/platform/file_input.h"
 #include "samples/sky_scene/clouds_adapter.h"
 #include "samples/sky_scene/reference_dump.h"
 #include "samples/sky_scene/scene_loader.h"
@@ -100,6 +101,11 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
 
 // Where the run will write can take the files, before any rendering (a time-lapse folder is made if missing).
 void checkOutputs(const Options& o) {
+  engine::checkDistinctFiles({{"--out", o.headless ? o.out : std::filesystem::path()},
+                              {"--out-raw", o.outRaw},
+                              {"--dump-light", o.dumpLight},
+                              {"--window-capture", o.windowCapture},
+                              {"the terrain", o.scene.terrain}});
   if (o.headless) engine::checkOutputPath(o.out, "--out");
   if (!o.outRaw.empty()) engine::checkOutputPath(o.outRaw, "--out-raw");
   if (!o.dumpLight.empty()) engine::checkOutputPath(o.dumpLight, "--dump-light");
@@ -208,6 +214,7 @@ ParseResult parseOptions(int argc, char** argv) {
   addCloudFlags(app, cloudFlags, o);
 
   try {
+    engine::cli::refuseEmptyValues(argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     result.exitCode = app.exit(e);
@@ -225,8 +232,7 @@ ParseResult parseOptions(int argc, char** argv) {
     applyCloudFlags(cloudFlags, o.scene);
     if (!gltf.empty()) o.scene.terrain = gltf;
     if (terrainDetail) o.scene.terrainDetail = *terrainDetail;
-    if (!std::filesystem::exists(o.scene.terrain))
-      throw engine::InputError("terrain '" + o.scene.terrain.string() + "' does not exist (pass --gltf FILE)");
+    engine::requireRegularFile(o.scene.terrain, "terrain (the scene's \"terrain\" or --gltf FILE)");
     if (cameraPosition) {
       for (float c : *cameraPosition)
         if (!std::isfinite(c) || std::abs(c) > 1e7f) throw engine::InputError("--camera-position: components must be finite and within 1e7 m");

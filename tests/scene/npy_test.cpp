@@ -42,7 +42,7 @@ TEST(Npy, RoundTripsFloatAndByteArrays) {
 TEST(Npy, RejectsBadFiles) {
   std::ofstream(tempFile("text.npy")) << "not numpy";
   expectError(tempFile("text.npy"), "not a .npy file");
-  expectError(tempFile("missing.npy"), "cannot open");
+  expectError(tempFile("missing.npy"), "no such file");
 
   NpyArray doubles{"<f4", {4}, std::vector<std::byte>(16)};
   writeNpy(tempFile("d.npy"), doubles);

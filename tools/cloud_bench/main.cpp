@@ -12,6 +12,7 @@
 #include "engine/cli/checks.h"
 #include "engine/gpu/context.h"
 #include "engine/core/input_error.h"
+#include "engine/platform/file_input.h"
 #include "engine/platform/file_output.h"
 #include "engine/platform/progress_line.h"
 #include "tools/cloud_bench/field_bench.h"
@@ -161,6 +162,7 @@ int main(int argc, char** argv) {
   bool validation = false;
   app.add_flag("--validation", validation, "enable Vulkan validation and synchronization validation (timings then mean little)");
   try {
+    engine::cli::refuseEmptyValues(argc, argv, {"--field-scene"});
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -171,6 +173,7 @@ int main(int argc, char** argv) {
   options.cpu = !noCpu;
   try {
     if (!jsonFile.empty()) engine::checkOutputPath(jsonFile, "--json");  // before minutes of measuring
+    if (field && !fieldOptions.scene.empty()) engine::requireRegularFile(fieldOptions.scene, "--field-scene");
     engine::GpuContextOptions contextOptions;
     contextOptions.deviceName = device;
     contextOptions.validation = validation;

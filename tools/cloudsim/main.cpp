@@ -157,6 +157,7 @@ int main(int argc, char** argv) {
   app.add_option("--device", f.device, "Vulkan device name filter");
   app.add_flag("--validation", f.validation, "Vulkan validation layers");
   try {
+    engine::cli::refuseEmptyValues(argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -173,6 +174,8 @@ int main(int argc, char** argv) {
     for (uint32_t s : f.snapshots)
       if (s > f.steps) throw engine::InputError("--snapshots: step " + std::to_string(s) + " is beyond --steps " + std::to_string(f.steps));
     // Where the run will write can take the files, before any step is run.
+    engine::checkDistinctFiles({{"--dump", f.dump}, {"--dump-density", f.dumpDensity}, {"--snapshot-png", f.snapshotPng},
+                                {"--init", f.init}, {"--cloud", f.cloudFile}});
     if (!f.dump.empty()) engine::checkOutputPath(f.dump, "--dump");
     if (!f.dumpDensity.empty()) engine::checkOutputPath(f.dumpDensity, "--dump-density");
     if (!f.snapshotPng.empty()) engine::checkOutputPath(f.snapshotPng, "--snapshot-png");

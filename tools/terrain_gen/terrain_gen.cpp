@@ -242,6 +242,7 @@ int main(int argc, char** argv) {
   app.add_option("--lod-viewport-height", s.lodViewportHeight, "the view height in pixels that --lod-pixel-error refers to")
       ->check(CLI::Range(1, 16384));
   try {
+    engine::cli::refuseEmptyValues(argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
@@ -255,6 +256,10 @@ int main(int argc, char** argv) {
       throw engine::InputError("--grid " + std::to_string(s.grid) + " with --chunk " + std::to_string(s.chunk) + " makes " +
                                std::to_string(perSide * perSide) + " chunks, at most " + std::to_string(kMaxChunks) +
                                ": take a larger --chunk");
+    // Level k takes cells of 2^k grid cells: a chunk they do not divide would get the level empty.
+    if (const int coarsest = 1 << (s.lodLevels - 1); s.chunk % coarsest != 0)
+      throw engine::InputError("--lod-levels " + std::to_string(s.lodLevels) + " needs --chunk a multiple of " +
+                               std::to_string(coarsest) + ", got " + std::to_string(s.chunk));
   } catch (const engine::InputError& e) {
     std::cerr << "terrain_gen: " << e.what() << "\n";
     return 2;

@@ -1,4 +1,5 @@
 // The public JSON helper (vkclouds/cloud_json.h) over the module's readers.
+#include <cmath>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -14,13 +15,15 @@
 namespace vkclouds {
 namespace {
 
-// Two numbers of `key`: [lowest, highest] when `ordered`, else e.g. [x, z].
+// Two numbers of `key`: [lowest, highest] when `ordered`, else e.g. [x, z]; whole numbers when `whole` (a
+// fraction would be truncated silently).
 std::pair<double, double> two(const engine::JsonObject& o, std::string_view key, std::pair<double, double> fallback,
-                              double min, double max, bool ordered) {
+                              double min, double max, bool ordered, bool whole = false) {
   if (!o.has(key)) return fallback;
   const std::vector<double> values = o.numbers(key, min, max);
   if (values.size() != 2 || (ordered && values[0] > values[1]))
     o.fail(key, ordered ? "expected [lowest, highest]" : "expected [x, z]");
+  if (whole && (values[0] != std::floor(values[0]) || values[1] != std::floor(values[1]))) o.fail(key, "expected whole numbers");
   return {values[0], values[1]};
 }
 
@@ -52,13 +55,13 @@ Error parseFieldJson(const std::string& json, const std::string& where, const st
     f.altitudeMax = static_cast<float>(hi);
     f.sizeMin = vec3Of(o.vec3("size_min", glmOf(f.sizeMin), 1.0f, 1e6f));
     f.sizeMax = vec3Of(o.vec3("size_max", glmOf(f.sizeMax), 1.0f, 1e6f));
-    const auto [gridLo, gridHi] = two(o, "grid", {f.gridMin, f.gridMax}, 8, 512, true);
+    const auto [gridLo, gridHi] = two(o, "grid", {f.gridMin, f.gridMax}, 8, 512, true, true);
     f.gridMin = static_cast<uint32_t>(gridLo);
     f.gridMax = static_cast<uint32_t>(gridHi);
     f.seed = o.unsignedInteger("seed", f.seed);
     f.wind = vec3Of(o.vec3("wind", glmOf(f.wind), -1e4f, 1e4f));
     f.overlap = static_cast<float>(o.number("overlap", f.overlap, 0, 1));
-    const auto [warmLo, warmHi] = two(o, "warm_up", {f.warmUpMin, f.warmUpMax}, 0, 100000, true);
+    const auto [warmLo, warmHi] = two(o, "warm_up", {f.warmUpMin, f.warmUpMax}, 0, 100000, true, true);
     f.warmUpMin = static_cast<uint32_t>(warmLo);
     f.warmUpMax = static_cast<uint32_t>(warmHi);
     f.simulations = static_cast<uint32_t>(o.integer("simulations", static_cast<int>(f.simulations), 0, 4096));
