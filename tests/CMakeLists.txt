@@ -159,6 +159,11 @@ vkclouds_cli_test(cloudsim_outputs_clash 2 "--dump and --dump-density both name"
                   --steps 1 --dump ${OUT}/clash.npy --dump-density ${OUT}/clash.npy)
 vkclouds_cli_test(empty_value 2 "--temporal: an empty value" ${SKY} --headless --temporal=)
 vkclouds_cli_test(cloudsim_empty_value 2 "--seed: an empty value" $<TARGET_FILE:cloudsim> --seed=)
+vkclouds_cli_test(no_clouds_and_density 2 "--no-clouds draws no cloud: --density would be ignored" ${SKY} --headless
+                  --no-clouds --density ${DATA}/density_2x2x2.npy)
+vkclouds_cli_test(warm_up_and_density 2 "--warm-up with --density" ${SKY} --headless --warm-up 5 --density ${DATA}/density_2x2x2.npy)
+vkclouds_cli_test(cloudsim_snapshots_nowhere 2 "--snapshots needs --snapshot-png" $<TARGET_FILE:cloudsim> --size 8,8,8
+                  --steps 5 --snapshots 0,5)
 vkclouds_cli_test(terrain_gen_empty_level 2 "--lod-levels 6 needs --chunk a multiple of 32, got 3"
                   $<TARGET_FILE:terrain_gen> --grid 33 --chunk 3 --lod-levels 6 --out ${OUT}/never.glb)
 vkclouds_cli_test(unknown_flag 2 "--colour" ${SKY} --headless --colour red)

@@ -146,6 +146,11 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.shadowDistance) q.shadowDistance = *f.shadowDistance;
   if (f.noShadows) scene.cloudShadows = false;
   if (f.noInterCloudShadows) q.interCloudShadows = false;
+  // Flags that another makes pointless are refused rather than ignored.
+  if (f.noClouds && (!f.cloudFiles.empty() || !f.density.empty()))
+    throw engine::InputError(std::string("--no-clouds draws no cloud: ") + (f.density.empty() ? "--cloud" : "--density") +
+                             " would be ignored");
+  if (f.warmUp && !f.density.empty()) throw engine::InputError("--warm-up with --density: a static density is not simulated");
   if (!f.cloudFiles.empty()) {
     scene.clouds.clear();
     scene.densityOf.clear();

@@ -24,15 +24,16 @@ function(fuzz_target name)
 endfunction()
 
 fuzz_target(npy_fuzz npy_fuzz.cpp ${ROOT}/engine/scene/npy.cpp ${ROOT}/engine/scene/npy_header.cpp
-            ${ROOT}/engine/platform/file_output.cpp)
+            ${ROOT}/engine/platform/file_input.cpp ${ROOT}/engine/platform/file_output.cpp)
 fuzz_target(scene_fuzz scene_fuzz.cpp ${ROOT}/engine/scene/scene_file.cpp ${ROOT}/engine/scene/json_object.cpp
-            ${ROOT}/engine/scene/camera.cpp ${ROOT}/engine/scene/environment.cpp)
+            ${ROOT}/engine/scene/camera.cpp ${ROOT}/engine/scene/environment.cpp ${ROOT}/engine/platform/file_input.cpp)
 fuzz_target(gltf_fuzz gltf_fuzz.cpp ${ROOT}/engine/scene/gltf_loader.cpp ${ROOT}/engine/scene/gltf_file.cpp ${ROOT}/engine/scene/gltf_accessors.cpp
-            ${ROOT}/engine/scene/gltf_materials.cpp ${ROOT}/engine/scene/gltf_lod.cpp ${ROOT}/engine/scene/mesh.cpp)
+            ${ROOT}/engine/scene/gltf_materials.cpp ${ROOT}/engine/scene/gltf_lod.cpp ${ROOT}/engine/scene/mesh.cpp
+            ${ROOT}/engine/platform/file_input.cpp)
 target_link_libraries(gltf_fuzz PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)
 fuzz_target(cloud_fuzz cloud_fuzz.cpp ${ROOT}/modules/clouds/io/cloud_json.cpp ${ROOT}/modules/clouds/io/ca_io.cpp
             ${ROOT}/modules/clouds/sim/ca_config.cpp ${ROOT}/modules/clouds/sim/ca_state.cpp
             ${ROOT}/modules/clouds/sim/probability_field.cpp ${ROOT}/modules/clouds/render/cloud_quality.cpp
             ${ROOT}/modules/clouds/light/scattering.cpp ${ROOT}/engine/scene/json_object.cpp ${ROOT}/engine/scene/npy.cpp
-            ${ROOT}/engine/scene/npy_header.cpp ${ROOT}/engine/platform/file_output.cpp)
+            ${ROOT}/engine/scene/npy_header.cpp ${ROOT}/engine/platform/file_input.cpp ${ROOT}/engine/platform/file_output.cpp)
 target_include_directories(cloud_fuzz PRIVATE ${ROOT}/modules/clouds/shaders ${ROOT}/engine/shaders)

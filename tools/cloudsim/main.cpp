@@ -167,6 +167,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (!f.snapshotPng.empty() && f.snapshots.empty()) throw engine::InputError("--snapshot-png needs --snapshots");
+    if (f.snapshotPng.empty() && !f.snapshots.empty()) throw engine::InputError("--snapshots needs --snapshot-png (where they go)");
     // Snapshots sit side by side in one PNG: 2,001 of them made a 392192-pixel-wide image and 1 GB of memory.
     if (constexpr std::size_t kMaxSnapshots = 64; f.snapshots.size() > kMaxSnapshots)
       throw engine::InputError("--snapshots: " + std::to_string(f.snapshots.size()) + " steps to picture, at most " +
