@@ -69,15 +69,14 @@ void LightSweepTest::expectMatchesCpu(const GridSize& grid, const glm::dvec3& bo
       const std::vector<float> gpu = sweep(density, params);
       const std::vector<double> cpu = lightVolumeCpu(values, grid, grid, box, sun, scattering, fullSun, 0, method);
       double worst = 0.0;
-      for (std::size_t i = 0; i < cpu.size(); ++i)  // both lights, and the log2 of the first
-        worst = std::max({worst, std::abs(cpu[i] - gpu[4 * i]), std::abs(cpu[i] - gpu[4 * i + 1]),
-                          std::abs(std::log2(std::max(gpu[4 * i], shared::kMinLight)) - gpu[4 * i + 3]) * 1e-2});
+      for (std::size_t i = 0; i < cpu.size(); ++i)  // both lights
+        worst = std::max({worst, std::abs(cpu[i] - gpu[4 * i]), std::abs(cpu[i] - gpu[4 * i + 1])});
       EXPECT_LT(worst, 2e-4) << (method == LightSweepMethod::Rays ? "rays" : "per slice") << ", grid " << grid.x << "x" << grid.y
                              << "x" << grid.z << ", sun " << sun.x << ", " << sun.y << ", " << sun.z;
     }
 }
 
-TEST_F(LightSweepTest, TheVisibilityMatchesItsCpuReferenceAndKeepsTheSweptChannels) {
+TEST_F(LightSweepTest, TheVisibilityMatchesItsCpuReferenceKeepsTheSweptLightsAndAddsTheLogOfTheLight) {
   const GridSize grid{37, 21, 29};
   const glm::dvec3 box(900.0, 500.0, 700.0);
   const std::vector<float> values = lumpyDensity(grid);
@@ -99,7 +98,8 @@ TEST_F(LightSweepTest, TheVisibilityMatchesItsCpuReferenceAndKeepsTheSweptChanne
     for (std::size_t i = 0; i < cpu.size(); ++i) {
       worst = std::max(worst, std::abs(cpu[i] - gpu[4 * i + 2]));
       lowest = std::min(lowest, cpu[i]);
-      for (int c : {0, 1, 3}) ASSERT_EQ(gpu[4 * i + c], swept[4 * i + c]) << "channel " << c << " of cell " << i;
+      for (int c : {0, 1}) ASSERT_EQ(gpu[4 * i + c], swept[4 * i + c]) << "channel " << c << " of cell " << i;
+      ASSERT_NEAR(gpu[4 * i + 3], std::log2(std::max(swept[4 * i], shared::kMinLight)), 1e-5) << "log2 of the light, cell " << i;
     }
     EXPECT_LT(worst, 1e-5) << "orientation " << orientation;
     EXPECT_LT(lowest, 0.5) << "the density should hide part of the sky somewhere";

@@ -36,7 +36,8 @@ struct LightSweepParams {
 };
 
 // The light image's format: x the light with the sunlit map, y the cloud's own
-// share (with 1 entering the box), z the visibility (light_visibility.h).
+// share (with 1 entering the box); the escape model's z the visibility
+// (light_visibility.h) and w log2 of x, both written by its visibility pass.
 inline constexpr VkFormat kLightFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
 // Where a sweep writes the two lights of every cell (x, y of kLightFormat; z and w are 0).

@@ -1,6 +1,7 @@
 #include "modules/clouds/light/light_visibility.h"
 
 #include <cmath>
+#include <string>
 
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/context.h"
@@ -48,25 +49,33 @@ std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const
   return sum;
 }
 
+namespace {
+
+engine::Pipeline visibilityPass(engine::GpuContext& context, uint32_t axis) {
+  return engine::createComputePipeline(context, {"light visibility along " + std::string(1, "xyz"[axis]), cloudShader("light_visibility.comp"),
+                                                 {shared::kVisibilityWorkgroup, shared::kVisibilityWorkgroup, 1},
+                                                 sizeof(shared::LightVisibilityPush), {axis}});
+}
+
+}  // namespace
+
 LightVisibilityKernel::LightVisibilityKernel(engine::GpuContext& context, VkSampler densitySampler)
-    : pipeline_(engine::createComputePipeline(context, {"light visibility", cloudShader("light_visibility.comp"),
-                                                        {shared::kVisibilityWorkgroup, shared::kVisibilityWorkgroup, 1},
-                                                        sizeof(shared::LightVisibilityPush)})),
-      densitySampler_(densitySampler) {}
+    : passes_{visibilityPass(context, 0), visibilityPass(context, 1), visibilityPass(context, 2)}, densitySampler_(densitySampler) {}
 
 void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const GridSize& lightSize,
                                    const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation) const {
-  pipeline_.bind(cmd);
-  engine::DescriptorWriter(pipeline_).image(0, densityPairs, densitySampler_).image(1, lightImage).push(cmd);
   for (uint32_t axis = 0; axis < 3; ++axis) {
+    const engine::Pipeline& pass = passes_[axis];
+    pass.bind(cmd);
+    engine::DescriptorWriter(pass).image(0, densityPairs, densitySampler_).image(1, lightImage).push(cmd);
     shared::LightVisibilityPush push{};
     push.size = {lightSize.x, lightSize.y, lightSize.z, axis};
     push.optics = {static_cast<float>(extinction * boxSize[axis] / lightSize[axis]), densityBlend, 0.0f, 0.0f};
-    push.pass = {axis, orientation, 0u, 0u};
-    pipeline_.push(cmd, push);
-    pipeline_.dispatch(cmd, lightSize[(axis + 1) % 3], lightSize[(axis + 2) % 3]);
+    push.pass = {0u, orientation, 0u, 0u};
+    pass.push(cmd, push);
+    pass.dispatch(cmd, lightSize[(axis + 1) % 3], lightSize[(axis + 2) % 3]);
     // The next axis adds to what this one wrote, cell by cell.
-    if (axis < 2) engine::computeToComputeBarrier(pipeline_.context().vk(), cmd);
+    if (axis < 2) engine::computeToComputeBarrier(pass.context().vk(), cmd);
   }
 }
 

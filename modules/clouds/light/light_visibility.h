@@ -24,13 +24,14 @@ class LightVisibilityKernel {
  public:
   // `densitySampler`: linear, transparent black beyond the grid (the light sweep's), outliving the kernel.
   LightVisibilityKernel(engine::GpuContext& context, VkSampler densitySampler);
-  // Writes the third channel of `lightImage` (RGBA32F, lightSize, STORAGE, in GENERAL), keeping its first two;
-  // `densityPairs` in SHADER_READ_ONLY_OPTIMAL. Three dispatches with barriers between them.
+  // Writes the third channel of `lightImage` (RGBA32F, lightSize, STORAGE, in GENERAL), the visibility, and the
+  // fourth, log2 of the first (at least kMinLight's), keeping the first two; `densityPairs` in
+  // SHADER_READ_ONLY_OPTIMAL. Three dispatches with barriers between them.
   void record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const GridSize& lightSize,
               const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation) const;
 
  private:
-  engine::Pipeline pipeline_;
+  engine::Pipeline passes_[3];  // along x, y, z (the pass a specialization constant)
   VkSampler densitySampler_;
 };
 

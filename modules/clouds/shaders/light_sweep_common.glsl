@@ -45,11 +45,12 @@ float sunlitAt(vec3 p) {
   return textureLod(sunlitMap, vec2(dot(pc.sunlitU.xyz, p) + pc.sunlitU.w, dot(pc.sunlitV.xyz, p) + pc.sunlitV.w), 0.0).r;
 }
 
-// A cell's texel of the light image (kLightFormat): the two lights, the visibility (0 until the escape
-// model's pass writes it) and log2 of the first light, which the escape model's march interpolates: the
-// light falls exponentially into a cloud, so its logarithm is close to linear between cells where the light
-// itself is not, and interpolating the light would brighten the sunlit skin the eye sees.
-vec4 lightTexel(vec2 light) { return vec4(light, 0.0, log2(max(light.x, kMinLight))); }
+// A cell's texel of the light image (kLightFormat): the two lights, then 0, 0 until the escape model's
+// visibility pass (light_visibility.comp.glsl) writes the visibility and log2 of the first light, which that
+// model's march interpolates: the light falls exponentially into a cloud, so its logarithm is close to linear
+// between cells where the light itself is not, and interpolating the light would brighten the sunlit skin the
+// eye sees.
+vec4 lightTexel(vec2 light) { return vec4(light, 0.0, 0.0); }
 
 // Corners (0, 0), (1, 0), (0, 1), (1, 1) at fractions f.
 vec2 bilinear(vec2 c00, vec2 c10, vec2 c01, vec2 c11, vec2 f) { return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y); }

@@ -90,7 +90,7 @@ SHARED_CONST(uint, kVisibilityWorkgroup, 8u);
 struct LightVisibilityPush {
   uvec4 size;     // light grid X, Y, Z, w: the axis walked (0-2)
   vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: density blend factor
-  uvec4 pass;     // x: 0 the first axis (writes), 1 a middle one (adds), 2 the last (adds and takes the mean), y: orientation
+  uvec4 pass;     // y: the density's orientation (x unused: the pass is a specialization constant)
 };
 
 // What the clouds' passes know of the host's view (uniform buffer, binding 0):
