@@ -56,4 +56,12 @@ noisy = json.load(open(out))["all"]
 assert abs(noisy["relative_rmse"] - 1.0) < 1e-5 and abs(noisy["bias"] - 2.0) < 1e-5, noisy
 assert abs(noisy["reference_noise"] - 0.25) < 1e-5, noisy
 assert abs(noisy["noise_free_rmse"] - (0.2 ** 2 - 0.05 ** 2) ** 0.5 / 0.2) < 1e-5, noisy
+assert metrics["nonfinite_pixels"] == 0, metrics
+# A NaN and an Inf in two pixels are counted (and taken as 0 for the other metrics).
+broken = raw.copy()
+broken[0, 0, 1] = np.nan
+broken[1, 2, 3] = np.inf
+np.save(paths["raw"], broken)
+subprocess.run([sys.executable, compare, "--raw", paths["raw"], "--background", paths["background"], "--json", out], check=True)
+assert json.load(open(out))["nonfinite_pixels"] == 2
 print("check_compare: the metrics of the synthetic cloud are as built")

@@ -13,7 +13,8 @@ writes them as JSON.
   --reference2  (optional) a second reference of the same dump with another seed: the reference is then the mean of
                 both, and the error is also given with the reference's own noise taken out (below)
 
-Metrics over the cloud's pixels (where either transmittance is below 0.99), on luminance (Rec. 709 weights):
+Metrics over the cloud's pixels (where either transmittance is below 0.99), on luminance (Rec. 709 weights), and
+`nonfinite_pixels`, the pixels of --raw holding a NaN or an Inf (taken as 0 for the rest):
 relative RMSE (RMSE over the reference's mean), bias (sum over the reference's sum), each for all, thin and thick
 pixels; the transmittance RMSE; speckle (the share of pixels more than 25% off the median of their 3x3 neighbours,
 for the march and for the reference); flicker (the mean change of the cloud's luminance from the previous frame over
@@ -96,10 +97,14 @@ def main():
     shapes = [raw.shape[:2], background.shape[:2]] + [r.shape[:2] for r in (reference, second) if r is not None]
     if any(shape != shapes[0] for shape in shapes):
         sys.exit(f"compare: the images differ in size: {', '.join(str(shape) for shape in shapes)}")
+    nonfinite = int((~np.isfinite(raw)).any(axis=2).sum())  # pixels with a NaN or Inf anywhere
+    raw = np.nan_to_num(raw, nan=0.0, posinf=0.0, neginf=0.0)
     alpha = raw[..., 3]
     ours = (raw[..., :3] - alpha[..., np.newaxis] * background[..., :3]) @ LUMINANCE
     mask = alpha < 0.99
-    metrics = {}
+    metrics = {"nonfinite_pixels": nonfinite}
+    if nonfinite:
+        print(f"compare: {nonfinite} pixels of {args.raw} hold a NaN or an Inf (counted as 0)")
     if reference is None and args.transmittance:
         sys.exit("compare: --transmittance needs --reference")
     theirs = reference[..., :3] @ LUMINANCE if reference is not None else None

@@ -39,7 +39,8 @@ def hg(cosine, g):
 class Case:
     """A dumped cloud, its references and the features of every march sample that met density."""
 
-    def __init__(self, directory):
+    def __init__(self, directory, samples_per_cell=2.0):
+        self.samples_per_cell = samples_per_cell
         with open(os.path.join(directory, "dump", "reference.json")) as file:
             dump = json.load(file)
         cloud = dump["clouds"][0]
@@ -102,7 +103,7 @@ class Case:
         inverse = 1.0 / np.where(np.abs(rays) < 1e-12, 1e-12, rays)
         a, b = (self.box_min - origin) * inverse, (self.box_min + self.box_size - origin) * inverse
         t, end = np.maximum(np.minimum(a, b).max(-1), 0), np.maximum(a, b).min(-1)
-        step = (self.box_size / self.cells).min() / 2.0
+        step = (self.box_size / self.cells).min() / self.samples_per_cell
         transmittance = np.ones(len(rays))
         alive = np.nonzero(end > t)[0]
         out = {k: [] for k in ("weight", "pixel", "sun_depth", "visibility")}
@@ -120,7 +121,8 @@ class Case:
             alive = alive[(t[alive] < end[alive]) & (transmittance[alive] > 1e-4)]
         samples = {k: np.concatenate(v) for k, v in out.items()}
         samples["cos"] = (rays @ self.to_sun)[samples["pixel"]]
-        self.mask = transmittance.reshape(self.height, self.width) < 0.99  # the cloud's pixels
+        self.transmittance = transmittance.reshape(self.height, self.width)
+        self.mask = self.transmittance < 0.99  # the cloud's pixels
         return samples
 
     def image(self, params, octaves, parts=("sun", "sky")):

@@ -88,6 +88,24 @@ def render_references(directory):
         np.save(os.path.join(directory, f"sun_{seed}.npy"), sunlit.astype(np.float32))  # the parts, for fit_escape.py
         np.save(os.path.join(directory, f"sky_{seed}.npy"), (skylit - seen_through).astype(np.float32))
         np.save(os.path.join(directory, f"reference_{seed}.npy"), (sunlit + skylit - seen_through).astype(np.float32))
+    render_single(directory)
+
+
+def render_single(directory):
+    """The two seeds' single-scattering references (the sun alone, one scattering event): single_SEED.npy."""
+    sys.path.insert(0, HERE)
+    import mitsuba_volume as mv
+    dump = os.path.join(directory, "dump")
+    with open(os.path.join(dump, "reference.json")) as file:
+        reference = json.load(file)
+    cloud = reference["clouds"][0]
+    shape = mv.cloud_shape(np.load(os.path.join(dump, cloud["density"])), cloud["box_min"], cloud["box_size"],
+                           cloud["extinction"], cloud["albedo"], cloud["phase_g"])
+    camera, sun = reference["camera"], reference["sun"]
+    for seed in SEEDS:
+        sensor = mv.camera(camera["position"], camera["forward"], camera["fov_y"], WIDTH, HEIGHT, SKY_SPP)
+        image = mv.render(mv.scene("single", [shape], sensor, to_sun=sun["to_sun"], irradiance=sun["irradiance"], seed=seed))
+        np.save(os.path.join(directory, f"single_{seed}.npy"), image.astype(np.float32))
 
 
 def background(sky, directory, cloud, sun):
@@ -102,6 +120,9 @@ def prepare(sky, work):
     for name, cloud, sun in CASES:
         directory = folder(work, name)
         if all(os.path.exists(os.path.join(directory, f"reference_{seed}.npy")) for seed in SEEDS):
+            if not all(os.path.exists(os.path.join(directory, f"single_{seed}.npy")) for seed in SEEDS):
+                print(f"scene_set: rendering the single-scattering references of '{name}'", flush=True)
+                render_single(directory)
             continue
         os.makedirs(directory, exist_ok=True)
         scene = background(sky, directory, cloud, sun)
@@ -119,9 +140,10 @@ def clouds_ms(stdout):
     return float(match.group(1))
 
 
-def evaluate(sky, work, case, flags=(), name="variant", overrides=None):
+def evaluate(sky, work, case, flags=(), name="variant", overrides=None, reference="reference"):
     """compare.py's metrics (all the cloud's pixels) of `case` marched with `flags` (and the cloud's keys
-    `overrides`), with the clouds' GPU ms."""
+    `overrides`) against its references (`reference`: "reference", sun and sky, or "single"), with the clouds' GPU
+    ms and the march's transmittance (the raw image's alpha)."""
     _, cloud, sun = next(c for c in CASES if c[0] == case)
     directory = folder(work, case)
     stem = os.path.join(directory, re.sub(r"[^a-z0-9]+", "_", name.lower()))
@@ -131,13 +153,42 @@ def evaluate(sky, work, case, flags=(), name="variant", overrides=None):
     stdout = run(sky_command(sky, directory, sun, scene_file(directory, cloud, overrides),
                              list(flags) + same_density + ["--out", stem + ".png", "--out-raw", stem + "_raw.npy"]), name)
     run([sys.executable, os.path.join(HERE, "compare.py"), "--raw", stem + "_raw.npy", "--background",
-         os.path.join(directory, "background.npy"), "--reference", os.path.join(directory, f"reference_{SEEDS[0]}.npy"),
-         "--reference2", os.path.join(directory, f"reference_{SEEDS[1]}.npy"), "--json", stem + "_metrics.json"],
+         os.path.join(directory, "background.npy"), "--reference", os.path.join(directory, f"{reference}_{SEEDS[0]}.npy"),
+         "--reference2", os.path.join(directory, f"{reference}_{SEEDS[1]}.npy"), "--json", stem + "_metrics.json"],
         "the comparison of " + name)
     with open(stem + "_metrics.json") as file:
-        metrics = json.load(file)["all"]
+        everything = json.load(file)
+    metrics = everything["all"]
+    metrics["nonfinite_pixels"] = everything["nonfinite_pixels"]
     metrics["clouds_ms"] = clouds_ms(stdout)
+    metrics["alpha"] = np.load(stem + "_raw.npy")[..., 3]
     return metrics
+
+
+def targets(sky, work, flags):
+    """The accuracy targets' rows at `flags`: full multiple scattering, the transmittance against an exact march
+    (fit_escape.py's numpy march at 8 samples a cell), single scattering, non-finite pixels."""
+    import fit_escape
+    full, transmittance, single, nonfinite = [], [], [], 0
+    for name, _, _ in CASES:
+        m = evaluate(sky, work, name, flags, "targets")
+        full.append(m)
+        exact = fit_escape.Case(folder(work, name), samples_per_cell=8.0)
+        cloud = (exact.transmittance < 0.999) | (m["alpha"] < 0.999)
+        transmittance.append(float(np.sqrt(np.mean((m["alpha"][cloud] - exact.transmittance[cloud]) ** 2))))
+        s = evaluate(sky, work, name, flags, "targets single", {"ambient": 0, "multiple_scattering": {"octaves": 1}}, "single")
+        single.append(s)
+        nonfinite += m["nonfinite_pixels"] + s["nonfinite_pixels"]
+    errors, biases = [m["noise_free_rmse"] for m in full], [m["bias"] for m in full]
+    single_biases = [m["bias"] for m in single]
+    print(f"scene_set: targets at '{' '.join(flags) or 'medium'}' over {len(CASES)} scenes:")
+    print(f"  full multiple scattering: mean error {np.mean(errors):.3f}, worst {max(errors):.3f} (target at most 0.10); "
+          f"bias {min(biases):.3f} to {max(biases):.3f} (target 0.95 to 1.05)")
+    print(f"  transmittance RMSE against an exact march: mean {np.mean(transmittance):.4f}, worst {max(transmittance):.4f} "
+          f"(target at most 0.005)")
+    print(f"  single scattering: bias {min(single_biases):.3f} to {max(single_biases):.3f} (target 0.98 to 1.02), error "
+          f"{np.mean([m['noise_free_rmse'] for m in single]):.3f}")
+    print(f"  pixels holding a NaN or an Inf: {nonfinite} (target 0)")
 
 
 def configure(size, spp):
@@ -160,6 +211,7 @@ def main():
     parser.add_argument("--model", choices=["escape", "octaves"], default="escape", help="the clouds' scattering model")
     parser.add_argument("--json", help="write the metrics of every case here")
     parser.add_argument("--cases", help="only these cases, separated by ';' (default: all)")
+    parser.add_argument("--targets", action="store_true", help="print the accuracy targets' rows at --flags")
     parser.add_argument("--size", default=f"{WIDTH}x{HEIGHT}", help="image size WxH")
     parser.add_argument("--spp", default=f"{SUN_SPP},{SKY_SPP}", help="the references' samples per pixel, sun and sky")
     args = parser.parse_args()
@@ -172,6 +224,9 @@ def main():
             sys.exit(f"scene_set: no case {unknown}; the cases are {[c[0] for c in CASES]}")
         CASES = [c for c in CASES if c[0] in wanted]
     prepare(args.sky, args.work)
+    if args.targets:
+        targets(args.sky, args.work, args.flags.split())
+        return
     overrides = None if args.model == "escape" else {"multiple_scattering": {"model": "octaves"}}
     results = {}
     for name, _, _ in CASES:
