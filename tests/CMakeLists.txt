@@ -35,7 +35,7 @@ vkclouds_test(gpu_tests
   LIBS test_support LABELS gpu)
 
 # Scene loading: glTF and scene files (CPU only; the terrain asset must exist).
-vkclouds_test(scene_tests SOURCES scene/file_input_test.cpp scene/file_output_test.cpp scene/frustum_test.cpp scene/gltf_loader_test.cpp scene/gltf_hierarchy_test.cpp scene/npy_test.cpp
+vkclouds_test(scene_tests SOURCES scene/file_input_test.cpp scene/file_output_test.cpp scene/gltf_invalid_test.cpp scene/frustum_test.cpp scene/gltf_loader_test.cpp scene/gltf_hierarchy_test.cpp scene/npy_test.cpp
   scene/scene_file_test.cpp scene/progress_line_test.cpp LIBS engine LABELS cpu)
 target_link_libraries(scene_tests PRIVATE PkgConfig::STB)
 add_dependencies(scene_tests terrain_asset)

@@ -78,6 +78,9 @@ void readGltfModel(const std::filesystem::path& path, tinygltf::Model& model, st
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   const bool binary = extension == ".glb";
+  if (uint32_t version = 2; binary && bytes.size() >= 8 && std::memcmp(bytes.data(), "glTF", 4) == 0 &&
+                            (std::memcpy(&version, bytes.data() + 4, sizeof(version)), version != 2))
+    throw InputError("glTF '" + file + "': a .glb of version " + std::to_string(version) + "; only version 2 (glTF 2.0) is read");
   const std::string_view json = binary ? glbJsonChunk(bytes) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   // The outermost object is depth 1 here and depth 0 in parseJson's count: the same limit on both.
   if (jsonNestingDepth(json, kMaxJsonDepth + 1) > kMaxJsonDepth + 1)

@@ -1,6 +1,7 @@
 #include "engine/scene/gltf_loader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -183,6 +184,7 @@ class Loader {
       return;
     }
     const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+    if (mode > TINYGLTF_MODE_TRIANGLE_FAN) fail(where + " has mode " + std::to_string(mode) + ", which glTF does not define (0 to 6)");
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
       warn(where + " has mode " + modeName(mode) + ", which vkclouds does not draw; skipped");
       return;
@@ -198,6 +200,9 @@ class Loader {
     MeshData& out = result_.mesh;
     const std::vector<glm::vec4> positions = gltf::readFloats(model_, attribute("POSITION"), 3, 3, "POSITION of " + where);
     const std::size_t count = positions.size();
+    for (std::size_t v = 0; v < count; ++v)
+      if (!std::isfinite(positions[v].x) || !std::isfinite(positions[v].y) || !std::isfinite(positions[v].z))
+        fail("POSITION of " + where + ": vertex " + std::to_string(v) + " is not a finite point");
     auto readOptional = [&](const char* name, int minComponents, int maxComponents) {
       std::vector<glm::vec4> values;
       if (attribute(name) >= 0) {
@@ -243,8 +248,10 @@ class Loader {
     drawn.lodLevel = level.level;
     drawn.firstIndex = static_cast<uint32_t>(out.indices.size());
     drawn.indexCount = static_cast<uint32_t>(triangles.size());
-    const int material = primitive.material;
-    drawn.material = material >= 0 && static_cast<std::size_t>(material) + 1 < out.materials.size() ? material + 1 : 0;
+    const int material = primitive.material;  // our materials: the default first, then the file's
+    if (material >= 0 && static_cast<std::size_t>(material) + 1 >= out.materials.size())
+      fail(where + " names material " + std::to_string(material) + " of " + std::to_string(out.materials.size() - 1));
+    drawn.material = material >= 0 ? material + 1 : 0;
     for (uint32_t i : triangles) out.indices.push_back(base + i);
     if (drawn.indexCount == 0) {
       warn(where + " has no complete triangle; skipped");
