@@ -64,7 +64,8 @@ class RegularFile : public CLI::Validator {
     func_ = [](const std::string& path) -> std::string {
       std::error_code error;
       const std::filesystem::file_status status = std::filesystem::status(path, error);
-      if (error || !std::filesystem::exists(status)) return "'" + path + "' does not exist";
+      if (status.type() == std::filesystem::file_type::not_found) return "'" + path + "' does not exist";
+      if (error) return "'" + path + "' cannot be examined (" + error.message() + ")";  // too long, a loop, no access
       if (!std::filesystem::is_regular_file(status)) return "'" + path + "' is not a regular file";
       return {};
     };
