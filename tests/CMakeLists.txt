@@ -209,7 +209,7 @@ vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run
   clouds/density_support_test.cpp clouds/simulation_footprint_test.cpp
   LIBS clouds vkclouds_impl test_support sky_scene_lib LABELS gpu)
 vkclouds_test(clouds_render_tests SOURCES clouds/render_gpu_test.cpp clouds/cloud_shadow_test.cpp clouds/inter_cloud_shadow_test.cpp
-  clouds/light_sweep_test.cpp
+  clouds/light_stages_test.cpp clouds/light_sweep_test.cpp
   support/cloud_harness.cpp
   LIBS clouds vkclouds_impl test_support sky_scene_lib LABELS gpu)
 
@@ -292,9 +292,9 @@ vkclouds_cli_test(sky_interpenetrating_validation 0 "validation: 0 error\\(s\\),
                   --width 96 --height 64 --frames 3 --scene ${DATA}/scene_interpenetrating.json --out ${OUT}/interpenetrating.png)
 vkclouds_cli_test(sky_crowded_field 2 "only [0-9]+ of 64 clouds fit the 1000 x 1000 m area" ${SKY} --headless
                   --scene ${DATA}/scene_crowded_field.json)
-vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s, density radius 2, render scale 1.00, jitter off.*inter-cloud shadows off"
+vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s over 5 frame.s., density radius 2, render scale 1.00, jitter off.*inter-cloud shadows off"
                   ${SKY} --headless --width 48 --height 32 --samples-per-voxel 3 --max-steps 77 --light-scale 0.25
-                  --light-interval 0 --density-radius 2 --render-scale 1 --no-jitter --no-inter-cloud-shadows
+                  --light-interval 0 --light-frames 5 --density-radius 2 --render-scale 1 --no-jitter --no-inter-cloud-shadows
                   --out ${OUT}/knobs.png)
 add_test(NAME cli.sky_static_density COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_static_density.sh ${SKY}
          ${SYSTEM_PYTHON} ${OUT}/gpu_density.npy ${OUT})

@@ -8,6 +8,7 @@
 #   clouds_io              the readers behind it and the tools' .npy files (uses the engine's scene helpers)
 add_library(clouds STATIC
   light/cloud_light.cpp
+  light/cloud_light_stages.cpp
   light/light_gpu.cpp
   light/owned_light_target.cpp
   light/light_visibility.cpp

@@ -51,7 +51,7 @@ struct CloudFlags {
   std::optional<std::string> quality;
   std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance,
       lodPixels, lodMinimum;
-  std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize, temporal;
+  std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize, temporal, lightFrames;
   bool noJitter = false, noClouds = false, noShadows = false, noInterCloudShadows = false;
   std::vector<std::filesystem::path> cloudFiles;
   std::filesystem::path density;
@@ -70,6 +70,8 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
       ->check(CLI::IsMember({"1", "0.5"}));
   app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(engine::cli::FiniteRange(0.0, 1.0));
   app.add_flag("--no-jitter", f.noJitter, "no jittered ray start (bands instead of noise)");
+  app.add_option("--light-frames", f.lightFrames, "frames a light update is spread over once a cloud is lit (1: all at once)")
+      ->check(CLI::Range(1u, 16u));
   app.add_option("--temporal", f.temporal, "march 1 of every N cloud pixels a frame and reproject the rest: 1 (off), 4 or 16")
       ->check(CLI::IsMember({1u, 4u, 16u}));
   app.add_option("--lod-pixels-per-cell", f.lodPixels, "clouds whose cells cover fewer pixels march and relight less (0: off)")
@@ -137,6 +139,7 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.cutoff) q.transmittanceCutoff = *f.cutoff;
   if (f.noJitter) q.jitter = false;
   if (f.temporal) q.temporal = *f.temporal;
+  if (f.lightFrames) q.lightUpdateFrames = *f.lightFrames;
   if (f.maxDistance) q.maxDistance = *f.maxDistance;
   if (f.updateBudget) q.updateBudgetMs = *f.updateBudget;
   if (f.catchUp) q.catchUpSteps = *f.catchUp;

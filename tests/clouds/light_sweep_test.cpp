@@ -76,6 +76,27 @@ void LightSweepTest::expectMatchesCpu(const GridSize& grid, const glm::dvec3& bo
     }
 }
 
+// A spread update records the rays' workgroup rows u, u + n, ... on its u-th share: the shares together are the
+// whole dispatch, bit for bit.
+TEST_F(LightSweepTest, RaysRecordedEveryNthRowAtATimeMakeTheWholeDispatch) {
+  const GridSize grid{37, 21, 29};
+  const std::vector<float> values = lumpyDensity(grid);
+  const StaticDensity density(context(), grid, values, "test");
+  LightSweepParams params{grid, glm::dvec3(900.0, 500.0, 700.0), sunAt(200.0, 12.0), Scattering{}, 1.0f};
+  const uint32_t rows = LightSweepKernel::rayTileRows(params);
+  ASSERT_GE(rows, 2u);
+  const std::vector<float> whole = sweep(density, params);
+  OwnedLightTarget shares(context(), params.lightSize, "test shares");
+  context().submitAndWait([&](VkCommandBuffer cmd) {
+    for (uint32_t u = 0; u < 3; ++u) {
+      LightSweepParams p = params;
+      p.tileRows = {u, 3};
+      kernel_.record(cmd, density.pairImage().view(), shares.target(), p);
+    }
+  });
+  EXPECT_EQ(shares.read(LightSweepMethod::Rays), whole) << rows << " rows of workgroups in three shares";
+}
+
 TEST_F(LightSweepTest, TheVisibilityMatchesItsCpuReferenceKeepsTheSweptLightsAndAddsTheLogOfTheLight) {
   const GridSize grid{37, 21, 29};
   const glm::dvec3 box(900.0, 500.0, 700.0);

@@ -114,6 +114,7 @@ std::vector<KnobVariant> knobVariants() {
   for (double s : {0.5, 1.0}) add("render_scale", std::to_string(s).substr(0, 3), [&](CloudQuality& q) { q.renderScale = s; });
   for (bool j : {true, false}) add("jitter", j ? "on" : "off", [&](CloudQuality& q) { q.jitter = j; });
   for (unsigned t : {1u, 4u, 16u}) add("temporal", "1/" + std::to_string(t), [&](CloudQuality& q) { q.temporal = t; });
+  for (unsigned n : {1u, 3u}) add("light_update_frames", std::to_string(n), [&](CloudQuality& q) { q.lightUpdateFrames = n; });
   for (const char* preset : {"low", "medium", "high", "ultra"}) variants.push_back({"preset", preset, CloudQuality::preset(preset)});
   return variants;
 }

@@ -163,7 +163,8 @@ Error Context::setQuality(const Quality& quality) {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::setQuality", [&] {
     const clouds::CloudQuality next = clouds::api::toModule(quality);
     const bool relight = next.lightScale != impl_->quality.lightScale ||
-                         next.lightUpdateInterval != impl_->quality.lightUpdateInterval;
+                         next.lightUpdateInterval != impl_->quality.lightUpdateInterval ||
+                         next.lightUpdateFrames != impl_->quality.lightUpdateFrames;
     impl_->quality = next;
     if (!relight) return;
     for (auto& [value, entry] : impl_->cloudsById)

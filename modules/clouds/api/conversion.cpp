@@ -194,6 +194,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.shadowDistance = q.shadowDistance;
   quality.interCloudShadows = q.interCloudShadows;
   quality.temporal = q.temporal;
+  quality.lightUpdateFrames = q.lightUpdateFrames;
   if (validate) quality.validate();
   return quality;
 }
@@ -201,7 +202,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
 vkclouds::Quality toPublic(const CloudQuality& q) {
   return {q.samplesPerVoxel, q.maxSteps, q.lightScale, q.lightUpdateInterval, q.densityRadius, q.renderScale, q.jitter,
           q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.lodPixelsPerCell,
-          q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows, q.temporal};
+          q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows, q.temporal, q.lightUpdateFrames};
 }
 
 CloudView toModule(const vkclouds::View& v) {

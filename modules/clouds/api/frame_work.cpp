@@ -192,7 +192,9 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     lastStats.caSteps += steps[i];
     lastStats.lightUpdates += lights;
     lastStats.shadowedLights += lights > 0 && sunlit.has_value();
-    lastStats.estimatedUpdateMs += steps[i] * demands[i].stepMs + lights * demands[i].lightMs;
+    // A light's work this frame: an update whole, or a share of a spread one (begun, going on or ending).
+    const bool lightWork = lights > 0 || demands[i].lightContinuing || cloud.light().updating();
+    lastStats.estimatedUpdateMs += steps[i] * demands[i].stepMs + (lightWork ? demands[i].lightMs : 0.0);
   }
   if (work && (castsShadows || quality.interCloudShadows))
     lastStats.lightUpdates += lightOneOutOfView(graph, view, quality, neverLit, densities, frame);

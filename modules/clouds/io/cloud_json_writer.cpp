@@ -87,6 +87,7 @@ Error writeQualityJson(const Quality& q, std::string& json) {
                               {"max_steps", q.maxSteps},
                               {"light_scale", q.lightScale},
                               {"light_update_interval", q.lightUpdateInterval},
+                              {"light_update_frames", q.lightUpdateFrames},
                               {"density_radius", q.densityRadius},
                               {"render_scale", q.renderScale},
                               {"jitter", q.jitter},

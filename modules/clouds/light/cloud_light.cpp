@@ -1,5 +1,8 @@
 #include "modules/clouds/light/cloud_light.h"
 
+#include <algorithm>
+#include <string>
+
 #include "engine/gpu/buffer_view.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/transfer.h"
@@ -21,13 +24,15 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
       kernel_(kernel),
       settings_(settings),
       name_(std::move(name)),
-      size_(lightGridSize(densitySize, settings.resolutionScale)),
-      image_(context,
-             // Floats: the per-slice sweep's buffer copies straight in (a copy cannot convert to half).
-             engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, kLightFormat,
-                                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
-             name_ + " light") {
+      size_(lightGridSize(densitySize, settings.resolutionScale)) {
+  const bool spread = settings.updateFrames > 1 && settings.method == LightSweepMethod::Rays;
+  for (int i = 0; i < (spread ? 2 : 1); ++i)
+    images_.emplace_back(context,
+                         // Floats: the per-slice sweep's buffer copies straight in (a copy cannot convert to half).
+                         engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, kLightFormat,
+                                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                        VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
+                         name_ + " light " + std::to_string(i));
   if (settings.method != LightSweepMethod::PerSlice) return;
   buffer_.emplace(context,
                   engine::BufferDesc{size_.voxels() * 4 * sizeof(float),
@@ -37,6 +42,7 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
 }
 
 bool CloudLight::needsUpdate(const Inputs& in) const {
+  if (staged_) return false;
   if (!last_) return true;
   if (in.sunDirection != last_->sunDirection || in.boxSize != last_->boxSize || in.orientation != last_->orientation ||
       !sameScattering(in.scattering, last_->scattering))
@@ -45,24 +51,43 @@ bool CloudLight::needsUpdate(const Inputs& in) const {
   return changed && in.seconds - last_->seconds >= settings_.updateInterval * in.intervalScale;
 }
 
-engine::ImageHandle CloudLight::importImage(engine::RenderGraph& graph) {
-  return graph.importImage(name_ + " light image", engine::importOf(image_, imageTracking_));
+engine::ImageHandle CloudLight::importImage(engine::RenderGraph& graph) { return importImage(graph, front_); }
+
+engine::ImageHandle CloudLight::importImage(engine::RenderGraph& graph, uint32_t index) {
+  return graph.importImage(name_ + " light image " + std::to_string(index), engine::importOf(images_[index], tracking_[index]));
 }
 
 engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inputs& inputs, bool mayUpdate) {
   const engine::ImageHandle image = importImage(graph);
+  if (staged_) {  // an update under way goes on; what changes meanwhile waits for the next one
+    densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
+    return addStage(graph, inputs, image);
+  }
   const bool due = needsUpdate(inputs) && (mayUpdate || !lit());
   densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
   if (!due) return image;
+  // An edit (the optics, the box, the orientation) shows at once; what changes all the time (the density, the
+  // sun, the shadow above) may be spread over frames.
+  const bool edited = last_ && (inputs.boxSize != last_->boxSize || inputs.orientation != last_->orientation ||
+                                !sameScattering(inputs.scattering, last_->scattering));
+  const bool spread = lit() && images_.size() == 2 && !edited;
   last_ = inputs;
   densityChangedSince_ = false;
-  ++sweeps_;
 
   LightSweepParams params{size_, inputs.boxSize, inputs.sunDirection, inputs.scattering, inputs.densityBlend};
   params.boxMin = inputs.boxMin;
   params.orientation = inputs.orientation;
   params.method = settings_.method;
   if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
+  if (spread) {  // a first light is whole at once: there is none to show meanwhile
+    // The rays split only where each share keeps 8 rows of tiles or more: on lavapipe a dispatch of a few of its
+    // uneven workgroups took nearly the time of all of them (64^3 light: a third of 5 rows cost 0.6 of the whole).
+    const uint32_t rayUnits = std::clamp(LightSweepKernel::rayTileRows(params) / 8u, 1u, settings_.updateFrames);
+    const uint32_t visibility = inputs.scattering.multiple.model == ScatteringModel::Escape ? LightVisibilityKernel::kPasses : 0;
+    staged_ = Staged{params, rayUnits, rayUnits + visibility, 0, settings_.updateFrames};
+    return addStage(graph, inputs, image);
+  }
+  ++sweeps_;
   if (!buffer_) {
     struct Rays {
       engine::ImageHandle density, light, sunlit;
@@ -138,7 +163,7 @@ engine::ImageHandle CloudLight::addVisibility(engine::RenderGraph& graph, engine
 }
 
 std::vector<float> CloudLight::read(LightChannel channel) {
-  const std::vector<float> texels = engine::readImageAs<float>(context_, image_, imageTracking_.layout);
+  const std::vector<float> texels = engine::readImageAs<float>(context_, images_[front_], tracking_[front_].layout);
   std::vector<float> values(size_.voxels());
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = texels[4 * i + static_cast<std::size_t>(channel)];
   return values;

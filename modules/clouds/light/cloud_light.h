@@ -3,6 +3,7 @@
 // adapter: the sweep runs only when the sun moved, the optics changed, or the
 // density changed and the update interval has passed; a static cloud under a
 // still sun costs nothing per frame.
+#include <array>
 #include <optional>
 #include <string>
 
@@ -19,6 +20,11 @@ struct LightSettings {
   double updateInterval = 0.1;   // seconds between updates while the density changes; 0: every frame
   // Rays write the light image; the per-slice baseline a buffer copied into it.
   LightSweepMethod method = LightSweepMethod::Rays;
+  // The frames an update is spread over once the cloud is lit (rays only; 1: all in one frame). A second
+  // light image takes the update a share a frame while the march samples the last complete one, which it
+  // replaces on the update's last frame: no frame carries a whole update, and the light lags that many frames.
+  // An edit (the optics, the box, the orientation) is whole at once.
+  uint32_t updateFrames = 1;
 };
 
 class CloudLight {
@@ -52,12 +58,16 @@ class CloudLight {
   // swept). With `mayUpdate` false it sweeps only if it never did (a
   // scheduler deferred it; the changes wait for a later frame).
   engine::ImageHandle addPasses(engine::RenderGraph& graph, const Inputs& inputs, bool mayUpdate = true);
-  // Whether addPasses would sweep, given what changed since the last frame.
+  // Whether addPasses would start an update, given what changed since the last frame (false while a spread
+  // update is under way: addPasses goes on with it whatever the inputs).
   bool needsUpdate(const Inputs& inputs) const;
+  bool updating() const { return staged_.has_value(); }
+  // The frames the next update takes: 1 for a first light, else the settings' spread.
+  uint32_t framesPerUpdate() const { return lit() && images_.size() == 2 ? settings_.updateFrames : 1u; }
   bool lit() const { return last_.has_value(); }
   // The light image as the last sweep left it (valid to sample once lit()), with no pass added.
   engine::ImageHandle importImage(engine::RenderGraph& graph);
-  uint64_t sweeps() const { return sweeps_; }  // since creation
+  uint64_t sweeps() const { return sweeps_; }  // completed updates since creation
 
   const GridSize& size() const { return size_; }
   // Between frames: a channel of the light volume, x fastest: the light the march uses (with the shadow of
@@ -69,6 +79,15 @@ class CloudLight {
  private:
   // The escape model's visibility into the swept image's third channel.
   engine::ImageHandle addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs);
+  engine::ImageHandle importImage(engine::RenderGraph& graph, uint32_t index);
+  // A spread update (cloud_light_stages.cpp): this frame's share of its work units, rows of ray tiles then the
+  // visibility's passes, into the image that is not the front; the front's handle (imported once a graph), or
+  // the new light's on the update's last frame.
+  struct Staged {
+    LightSweepParams params;  // the sun, box and optics it started with (the density each frame's own)
+    uint32_t rayUnits = 0, units = 0, done = 0, framesLeft = 0;
+  };
+  engine::ImageHandle addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);
 
   engine::GpuContext& context_;
   const LightSweepKernel& kernel_;
@@ -79,8 +98,10 @@ class CloudLight {
   std::optional<engine::Buffer> buffer_;
   engine::DeviceHandle<VkBufferView> bufferTexels_;
   engine::ResourceState bufferTracking_;
-  engine::Image image_;
-  engine::ResourceState imageTracking_;
+  std::vector<engine::Image> images_;  // [front_]: what the march samples; a second one with updateFrames > 1
+  std::array<engine::ResourceState, 2> tracking_{};
+  uint32_t front_ = 0;
+  std::optional<Staged> staged_;
   std::optional<Inputs> last_;  // what the current light was computed from
   bool densityChangedSince_ = false;
   uint64_t sweeps_ = 0;

@@ -1,5 +1,6 @@
 #include "modules/clouds/light/light_gpu.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "engine/gpu/barriers.h"
@@ -61,6 +62,10 @@ glm::ivec2 rayTiles(const LightSweepGeometry& g) {
 
 }  // namespace
 
+uint32_t LightSweepKernel::rayTileRows(const LightSweepParams& params) {
+  return static_cast<uint32_t>(rayTiles(LightSweepGeometry::make(params.lightSize, params.boxSize, params.sunDirection)).y);
+}
+
 void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, const LightTarget& target,
                               const LightSweepParams& params) const {
   const bool perSlice = params.method == LightSweepMethod::PerSlice;
@@ -90,9 +95,15 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
   const uint32_t slices = size[g.a];
   if (!perSlice) {
     const glm::ivec2 tiles = rayTiles(g);
-    push.rays = {g.fixedStep.x, g.fixedStep.y, g.firstRay.x, g.firstRay.y};
+    const auto rows = static_cast<uint32_t>(tiles.y);
+    const uint32_t first = params.tileRows.x, stride = std::max(params.tileRows.y, 1u);
+    const uint32_t count = first < rows ? (rows - first + stride - 1) / stride : 0;
+    if (count == 0) return;
+    constexpr int kOwned = static_cast<int>(shared::kLightRays) - 1;
+    push.size.w = stride;
+    push.rays = {g.fixedStep.x, g.fixedStep.y, g.firstRay.x, g.firstRay.y + static_cast<int>(first) * kOwned};
     pipeline.push(cmd, push);
-    pipeline.dispatch(cmd, tiles.x * shared::kLightRays, tiles.y * shared::kLightRays);
+    pipeline.dispatch(cmd, tiles.x * shared::kLightRays, count * shared::kLightRays);
     return;
   }
   for (uint32_t k = 0; k < slices; ++k) {

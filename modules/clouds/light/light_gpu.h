@@ -33,6 +33,9 @@ struct LightSweepParams {
   // The density turned or mirrored in the box (cloud_orientation.h); `lightSize` is along the world's axes.
   uint32_t orientation = 0;
   LightSweepMethod method = LightSweepMethod::Rays;
+  // Rays only: the rows of ray tiles (workgroups along c) recorded: from row x, every y-th (rayTileRows has how
+  // many there are): an update spread over n frames records rows u, u + n, ... on its u-th. The default: all.
+  glm::uvec2 tileRows{0u, 1u};
 };
 
 // The light image's format: x the light with the sunlit map, y the cloud's own
@@ -61,6 +64,8 @@ class LightSweepKernel {
   void record(VkCommandBuffer cmd, VkImageView densityPairs, const LightTarget& target, const LightSweepParams& params) const;
   // The escape model's third channel, recorded after the sweep.
   const LightVisibilityKernel& visibility() const { return visibility_; }
+  // The rows of ray tiles a sweep of `params` has (LightSweepParams::tileRows); each writes its own cells.
+  static uint32_t rayTileRows(const LightSweepParams& params);
 
  private:
   engine::Pipeline rays_, raysUnshadowed_, perSlice_;  // rays with a sunlit map, and without

@@ -1,5 +1,6 @@
 #include "modules/clouds/light/light_visibility.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -63,8 +64,10 @@ LightVisibilityKernel::LightVisibilityKernel(engine::GpuContext& context, VkSamp
     : passes_{visibilityPass(context, 0), visibilityPass(context, 1), visibilityPass(context, 2)}, densitySampler_(densitySampler) {}
 
 void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const GridSize& lightSize,
-                                   const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation) const {
-  for (uint32_t axis = 0; axis < 3; ++axis) {
+                                   const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation,
+                                   uint32_t first, uint32_t count) const {
+  const uint32_t end = std::min(kPasses, first + count);
+  for (uint32_t axis = first; axis < end; ++axis) {
     const engine::Pipeline& pass = passes_[axis];
     pass.bind(cmd);
     engine::DescriptorWriter(pass).image(0, densityPairs, densitySampler_).image(1, lightImage).push(cmd);
@@ -75,7 +78,7 @@ void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs
     pass.push(cmd, push);
     pass.dispatch(cmd, lightSize[(axis + 1) % 3], lightSize[(axis + 2) % 3]);
     // The next axis adds to what this one wrote, cell by cell.
-    if (axis < 2) engine::computeToComputeBarrier(pass.context().vk(), cmd);
+    if (axis + 1 < end) engine::computeToComputeBarrier(pass.context().vk(), cmd);
   }
 }
 

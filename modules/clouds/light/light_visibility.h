@@ -26,9 +26,12 @@ class LightVisibilityKernel {
   LightVisibilityKernel(engine::GpuContext& context, VkSampler densitySampler);
   // Writes the third channel of `lightImage` (RGBA32F, lightSize, STORAGE, in GENERAL), the visibility, and the
   // fourth, log2 of the first (at least kMinLight's), keeping the first two; `densityPairs` in
-  // SHADER_READ_ONLY_OPTIMAL. Three dispatches with barriers between them.
+  // SHADER_READ_ONLY_OPTIMAL. Three passes, one dispatch each with barriers between them; `first` and `count`
+  // record some of them (an update spread over frames records the rest on later frames, in order).
+  static constexpr uint32_t kPasses = 3;
   void record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const GridSize& lightSize,
-              const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation) const;
+              const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation, uint32_t first = 0,
+              uint32_t count = kPasses) const;
 
  private:
   engine::Pipeline passes_[3];  // along x, y, z (the pass a specialization constant)

@@ -91,7 +91,7 @@ std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const Cl
 std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
   const double scale = quality.lightScale * (coarseLight_ ? 0.5 : 1.0);
   auto light = std::make_unique<CloudLight>(context_, pipelines_.light, orientedGrid(grid_, description_.placement.orientation),
-                                            LightSettings{scale, quality.lightUpdateInterval}, name_);
+                                            LightSettings{scale, quality.lightUpdateInterval, LightSweepMethod::Rays, quality.lightUpdateFrames}, name_);
   if (light_) earlierSweeps_ += light_->sweeps();
   std::swap(light, light_);
   return light;
@@ -120,7 +120,8 @@ WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const gl
                                         simulation_->blendAt(densitySeconds) != lastBlend_);
   d.light = light_->needsUpdate(lightInputs(seconds, sunDirection, changing));
   d.lightRequired = !light_->lit();
-  d.lightMs = WorkCost::lightUpdate(light_->size());
+  d.lightContinuing = light_->updating();
+  d.lightMs = WorkCost::lightUpdate(light_->size()) / light_->framesPerUpdate();  // what the update costs a frame
   return d;
 }
 

@@ -66,15 +66,16 @@ void CloudQuality::validate() const {
   if (!(lodMinimum >= 0.01 && lodMinimum <= 1.0)) fail("the LOD minimum must be in [0.01, 1]");
   if (shadowMapSize < 16 || shadowMapSize > 8192) fail("the shadow map size must be 16 to 8192 texels");
   if (!(shadowDistance >= 100.0 && shadowDistance <= 1e6)) fail("the shadow distance must be in [100, 1e6] metres");
+  if (lightUpdateFrames < 1 || lightUpdateFrames > 16) fail("light update frames must be 1 to 16");
 }
 
 std::string CloudQuality::describe() const {
-  char text[640];
+  char text[700];
   std::snprintf(text, sizeof(text),
-                "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s, density radius %u, "
+                "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s over %u frame(s), density radius %u, "
                 "render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
                 "catch-up %u steps, LOD below %.2f px a cell down to %.2f, shadow map %u over %.0f m, inter-cloud shadows %s",
-                samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, densityRadius, renderScale,
+                samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, lightUpdateFrames, densityRadius, renderScale,
                 jitter ? "on" : "off", temporal, transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
                 lodMinimum, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off");
   return text;

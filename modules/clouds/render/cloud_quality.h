@@ -33,6 +33,10 @@ struct CloudQuality {
   double shadowDistance = 20000.0;  // metres a side, centred under the camera
   // A cloud's light holds the shadow of the clouds between it and the sun (cloud_occluders.h).
   bool interCloudShadows = true;
+  // The frames a light update is spread over once a cloud is lit (cloud_light.h): 1 all at once; more, no
+  // frame carries a whole update, and the light lags that many frames. 1 in every preset: on lavapipe the
+  // shares cost more than the whole (docs/clouds_rendering.md, "Spreading a light update").
+  unsigned lightUpdateFrames = 1;
 
   // "low", "medium" (the default), "high", "ultra"; throws engine::InputError otherwise.
   static CloudQuality preset(const std::string& name);

@@ -55,7 +55,9 @@ std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double bud
   const bool unlimited = budgetMs <= 0.0;
   std::vector<WorkGrant> grants(demands.size());
   double spent = 0.0;
-  bool served = false;  // some item ran: from now on only what fits
+  for (const WorkDemand& d : demands)
+    if (d.lightContinuing) spent += d.lightMs;  // already begun: the rest of the budget is what is left
+  bool served = spent > 0.0;  // some item ran: from now on only what fits
   for (const Item& item : items) {
     const WorkDemand& d = demands[item.cloud];
     WorkGrant& g = grants[item.cloud];

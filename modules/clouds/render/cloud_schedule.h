@@ -48,7 +48,8 @@ struct WorkDemand {
   double stepMs = 0.0;     // each
   bool light = false;      // a light update is due
   bool lightRequired = false;  // the light was never computed: runs whatever the budget
-  double lightMs = 0.0;
+  bool lightContinuing = false;  // a spread update under way (cloud_light.h): its share runs this frame, first
+  double lightMs = 0.0;          // what an update (or a spread one's share) costs this frame
   double lightPriority = 0.0;
 };
 

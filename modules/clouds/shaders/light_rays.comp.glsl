@@ -45,7 +45,9 @@ void main() {
   setUpAxes();
   ivec2 local = ivec2(gl_LocalInvocationID.xy);
   ivec2 fixedStep = pc.rays.xy;
-  ivec2 first = pc.rays.zw + ivec2(gl_WorkGroupID.xy) * kOwned;
+  // Workgroup rows pc.size.w apart (1: all of them; a spread update takes every n-th row a frame, so each
+  // frame's share mixes the box's full and empty rows alike).
+  ivec2 first = pc.rays.zw + ivec2(gl_WorkGroupID.x, gl_WorkGroupID.y * int(max(pc.size.w, 1u))) * kOwned;
   ivec2 ray = first + local;
   ivec2 cells = ivec2(sizeB, sizeC);
   int steps = along(size, eA);

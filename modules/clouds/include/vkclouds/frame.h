@@ -86,6 +86,10 @@ struct Quality {
   // frame, the rest reprojected from the last frame (one view a Context):
   // 1 (off), 4 or 16 (docs/clouds_rendering.md).
   uint32_t temporal = 4;
+  // The frames a cloud's light update is spread over once it is lit (1 to 16; 1: all in the frame it is due):
+  // no frame carries a whole update, and the light lags that many frames. On lavapipe the shares cost more than
+  // the whole, so 1 is the default (docs/clouds_rendering.md).
+  uint32_t lightUpdateFrames = 1;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };

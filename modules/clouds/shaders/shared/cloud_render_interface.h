@@ -70,7 +70,7 @@ SHARED_FUNCTION bool lightRayEntered(ivec2 insideB, ivec2 insideC, int k) {
   return first <= last && k >= first;
 }
 struct LightSweepPush {
-  uvec4 size;      // light grid X, Y, Z, w: the slice being computed (one slice per dispatch)
+  uvec4 size;      // light grid X, Y, Z, w: per slice the slice computed, by rays the rows of workgroups apart (1: all)
   uvec4 axes;      // a (dominant), b, c (the slice's axes), sweep sign (1: towards +a, 0: towards -a)
   vec4 step;       // the offset to the predecessor point, in light cells (xyz), w: segment length in metres
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: forward fraction, w: density blend factor

@@ -1,0 +1,73 @@
+// A light update spread over frames (LightSettings::updateFrames): the march keeps the last complete light
+// until the update's last frame, which then holds exactly what an update in one frame computes, for both models;
+// a cloud's first light is whole at once.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "engine/graph/run_now.h"
+#include "modules/clouds/light/cloud_light.h"
+#include "modules/clouds/render/cloud_instance.h"
+#include "modules/clouds/render/static_density.h"
+#include "tests/support/cloud_harness.h"
+#include "tests/support/gpu_test.h"
+
+namespace clouds {
+namespace {
+
+using engine::testing::GpuTest;
+using Channel = CloudLight::LightChannel;
+
+class LightStagesTest : public GpuTest {
+ protected:
+  // One frame: each light's passes for `sun`, executed.
+  void frame(std::vector<CloudLight*> lights, StaticDensity& density, const glm::dvec3& sun, const Scattering& scattering) {
+    engine::RenderGraph graph;
+    CloudLight::Inputs inputs;
+    inputs.densityPairs = density.addPasses(graph).pairs;
+    inputs.boxSize = glm::dvec3(1200.0, 800.0, 1000.0);
+    inputs.sunDirection = sun;
+    inputs.scattering = scattering;
+    for (CloudLight* light : lights) light->addPasses(graph, inputs);
+    engine::executeGraphNow(context(), graph);
+  }
+  CloudPipelines pipelines_{context()};
+};
+
+TEST_F(LightStagesTest, TheLastFrameOfASpreadUpdateHoldsWhatOneFrameComputes) {
+  const GridSize grid{40, 30, 36};  // light 20x15x18: a few rows of ray tiles whatever the sun
+  StaticDensity density(context(), grid, testing::blobDensity(grid), "test");
+  const glm::dvec3 before = glm::normalize(glm::dvec3(0.3, 1.0, 0.2)), after = glm::normalize(glm::dvec3(-0.6, 0.5, 0.4));
+  for (const bool escape : {true, false}) {
+    Scattering scattering;
+    if (!escape) scattering.multiple = MultipleScattering::octavesModel();
+    CloudLight whole(context(), pipelines_.light, grid, {0.5, 0.0}, "whole");
+    LightSettings spreadSettings{0.5, 0.0};
+    spreadSettings.updateFrames = 3;
+    CloudLight spread(context(), pipelines_.light, grid, spreadSettings, "spread");
+    frame({&whole, &spread}, density, before, scattering);
+    EXPECT_EQ(spread.sweeps(), 1u) << "a first light is whole at once";
+    EXPECT_FALSE(spread.updating());
+    const std::vector<float> first = spread.read();
+    EXPECT_EQ(first, whole.read());
+
+    frame({&whole, &spread}, density, after, scattering);  // the sun moved: the spread update starts
+    // Its units: the rays (one: this grid has too few rows of ray tiles to split them), then, in the escape model,
+    // the visibility's three passes: four units over three frames, or one (done at once).
+    int frames = 1;
+    for (; spread.updating(); ++frames) {
+      EXPECT_EQ(spread.sweeps(), 1u);
+      EXPECT_EQ(spread.read(), first) << "the march keeps the last complete light, frame " << frames;
+      frame({&spread}, density, after, scattering);
+    }
+    EXPECT_EQ(frames, escape ? 3 : 1) << (escape ? "escape" : "octaves") << " model";
+    EXPECT_EQ(spread.sweeps(), 2u);
+    for (const Channel channel : {Channel::Light, Channel::OwnShare, Channel::Visibility})
+      EXPECT_EQ(spread.read(channel), whole.read(channel)) << (escape ? "escape" : "octaves") << " model, channel "
+                                                           << static_cast<int>(channel);
+    EXPECT_NE(spread.read(), first) << "the new sun's light";
+  }
+}
+
+}  // namespace
+}  // namespace clouds
