@@ -6,6 +6,7 @@
 #include "engine/scene/json_object.h"
 #include "engine/scene/scene_file.h"
 #include "samples/sky_scene/clouds_adapter.h"
+#include "vkclouds/cloud_field.h"
 #include "vkclouds/cloud_json.h"
 
 namespace sky_scene {
@@ -58,7 +59,7 @@ void applySceneFile(const std::filesystem::path& file, SceneSettings& settings) 
     settings.densityOf.clear();
   }
   // As many as a field may generate: beyond that a listing is refused before seconds of parsing and gigabytes.
-  constexpr std::size_t kMaxClouds = 4096;
+  constexpr std::size_t kMaxClouds = vkclouds::kMaxFieldClouds;
   if (root.has("clouds") && root.value()["clouds"].size() > kMaxClouds)
     root.fail("clouds", "lists " + std::to_string(root.value()["clouds"].size()) + " clouds; at most " + std::to_string(kMaxClouds));
   for (const engine::JsonObject& entry : root.objects("clouds"))

@@ -145,4 +145,5 @@ def main():
             json.dump(metrics, file, indent=2)
 
 
-main()
+if __name__ == "__main__":
+    main()

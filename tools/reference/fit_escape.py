@@ -25,9 +25,10 @@ from scipy.ndimage import map_coordinates
 from scipy.optimize import least_squares
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare  # noqa: E402
 import scene_set  # noqa: E402
 
-LUMINANCE = np.array([0.2126, 0.7152, 0.0722])
+LUMINANCE = compare.LUMINANCE
 KAPPA0 = 0.3274  # the diffusion decay at albedo 0.95, g 0.3 (kEscapeDecayReference)
 LIGHT_SCALE = 0.5
 
@@ -142,10 +143,8 @@ class Case:
 
     def error(self, image, part="reference"):
         """Relative RMSE against the references' mean with their noise taken out, and the bias (compare.py's)."""
-        r1, r2 = self.references[part][0][self.mask], self.references[part][1][self.mask]
-        mean, ours = 0.5 * (r1 + r2), image[self.mask]
-        noise = np.mean((r1 - r2) ** 2) / 4
-        return np.sqrt(max(np.mean((ours - mean) ** 2) - noise, 0)) / mean.mean(), ours.sum() / mean.sum()
+        m = compare.errors(image, self.references[part][0], self.mask, self.references[part][1])
+        return m["noise_free_rmse"], m["bias"]
 
 
 def main():

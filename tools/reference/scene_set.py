@@ -67,8 +67,9 @@ def scene_file(directory, cloud, overrides=None):
     return path
 
 
-def render_references(directory):
-    """The two seeds' references of a dump: sun only, sky only (the sky seen through the cloud taken out), summed."""
+def dumped_cloud(directory):
+    """Mitsuba (imported here: only the references need it), the dump's cloud as a Mitsuba shape, and its
+    reference.json."""
     sys.path.insert(0, HERE)
     import mitsuba_volume as mv
     dump = os.path.join(directory, "dump")
@@ -77,6 +78,12 @@ def render_references(directory):
     cloud = reference["clouds"][0]
     shape = mv.cloud_shape(np.load(os.path.join(dump, cloud["density"])), cloud["box_min"], cloud["box_size"],
                            cloud["extinction"], cloud["albedo"], cloud["phase_g"])
+    return mv, shape, reference
+
+
+def render_references(directory):
+    """The two seeds' references of a dump: sun only, sky only (the sky seen through the cloud taken out), summed."""
+    mv, shape, reference = dumped_cloud(directory)
     camera, sun = reference["camera"], reference["sun"]
     sky = np.asarray(reference["sky"]["radiance"], dtype=float)
     for seed in SEEDS:
@@ -93,14 +100,7 @@ def render_references(directory):
 
 def render_single(directory):
     """The two seeds' single-scattering references (the sun alone, one scattering event): single_SEED.npy."""
-    sys.path.insert(0, HERE)
-    import mitsuba_volume as mv
-    dump = os.path.join(directory, "dump")
-    with open(os.path.join(dump, "reference.json")) as file:
-        reference = json.load(file)
-    cloud = reference["clouds"][0]
-    shape = mv.cloud_shape(np.load(os.path.join(dump, cloud["density"])), cloud["box_min"], cloud["box_size"],
-                           cloud["extinction"], cloud["albedo"], cloud["phase_g"])
+    mv, shape, reference = dumped_cloud(directory)
     camera, sun = reference["camera"], reference["sun"]
     for seed in SEEDS:
         sensor = mv.camera(camera["position"], camera["forward"], camera["fov_y"], WIDTH, HEIGHT, SKY_SPP)

@@ -36,7 +36,8 @@ void check(bool ok, const std::string& what) {
 bool finite(float v) { return std::isfinite(v); }
 
 void validate(const CloudField& f) {
-  check(f.count >= 1 && f.count <= 4096, "count must be 1 to 4096, got " + std::to_string(f.count));
+  check(f.count >= 1 && f.count <= kMaxFieldClouds,
+        "count must be 1 to " + std::to_string(kMaxFieldClouds) + ", got " + std::to_string(f.count));
   check(finite(f.areaCenterX) && finite(f.areaCenterZ) && std::abs(f.areaCenterX) <= 1e7f && std::abs(f.areaCenterZ) <= 1e7f,
         "the area's centre must be finite and within 1e7 m");
   check(f.areaSizeX > 0.0f && f.areaSizeZ > 0.0f && f.areaSizeX <= 1e7f && f.areaSizeZ <= 1e7f,

@@ -39,7 +39,7 @@ Error parseFieldJson(const std::string& json, const std::string& where, const st
     o.allowKeys({"count", "area", "altitude", "size_min", "size_max", "grid", "seed", "wind", "overlap", "warm_up", "cloud",
                  "simulations", "random_orientation"});
     CloudField f = field;
-    f.count = static_cast<uint32_t>(o.integer("count", static_cast<int>(f.count), 1, 4096));
+    f.count = static_cast<uint32_t>(o.integer("count", static_cast<int>(f.count), 1, static_cast<int>(kMaxFieldClouds)));
     if (o.has("area")) {
       const engine::JsonObject area = o.object("area");
       area.allowKeys({"center", "size"});

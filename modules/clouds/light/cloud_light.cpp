@@ -41,12 +41,15 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
   bufferTexels_ = engine::createBufferView(context, *buffer_, kLightFormat, name_ + " light texels");
 }
 
+bool CloudLight::edited(const Inputs& in) const {
+  return last_ && (in.boxSize != last_->boxSize || in.orientation != last_->orientation ||
+                   !sameScattering(in.scattering, last_->scattering));
+}
+
 bool CloudLight::needsUpdate(const Inputs& in) const {
   if (staged_) return false;
   if (!last_) return true;
-  if (in.sunDirection != last_->sunDirection || in.boxSize != last_->boxSize || in.orientation != last_->orientation ||
-      !sameScattering(in.scattering, last_->scattering))
-    return true;
+  if (in.sunDirection != last_->sunDirection || edited(in)) return true;
   const bool changed = densityChangedSince_ || in.densityChanged || in.sunlitVersion != last_->sunlitVersion;
   return changed && in.seconds - last_->seconds >= settings_.updateInterval * in.intervalScale;
 }
@@ -66,11 +69,8 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   const bool due = needsUpdate(inputs) && (mayUpdate || !lit());
   densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
   if (!due) return image;
-  // An edit (the optics, the box, the orientation) shows at once; what changes all the time (the density, the
-  // sun, the shadow above) may be spread over frames.
-  const bool edited = last_ && (inputs.boxSize != last_->boxSize || inputs.orientation != last_->orientation ||
-                                !sameScattering(inputs.scattering, last_->scattering));
-  const bool spread = lit() && images_.size() == 2 && !edited;
+  // An edit shows at once; what changes all the time (the density, the sun, the shadow above) may be spread.
+  const bool spread = framesPerUpdate() > 1 && !edited(inputs);
   last_ = inputs;
   densityChangedSince_ = false;
 

@@ -80,6 +80,8 @@ class CloudLight {
   // The escape model's visibility into the swept image's third channel.
   engine::ImageHandle addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs);
   engine::ImageHandle importImage(engine::RenderGraph& graph, uint32_t index);
+  // Whether the optics, the box or the orientation changed since the last update: an edit, which is whole at once.
+  bool edited(const Inputs& inputs) const;
   // A spread update (cloud_light_stages.cpp): this frame's share of its work units, rows of ray tiles then the
   // visibility's passes, into the image that is not the front; the front's handle (imported once a graph), or
   // the new light's on the update's last frame.

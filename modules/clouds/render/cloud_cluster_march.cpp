@@ -1,6 +1,7 @@
 #include "modules/clouds/render/cloud_cluster_march.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -41,11 +42,18 @@ shared::ClusterUniforms ClusterMarch::blockOf(const std::vector<const CloudFrame
     c.boxMin = glm::vec4(glm::vec3(cloud.boxMin), 0.0f);
     c.boxSize = glm::vec4(glm::vec3(cloud.boxSize), 0.0f);
     c.optics = glm::vec4(static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.ambient), cloud.blend);
-    c.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2), static_cast<float>(s.phase.weight2),
-                        static_cast<float>(s.multiple.octaves));
-    c.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
-                           static_cast<float>(s.multiple.eccentricity), static_cast<float>(s.multiple.escape));
-    c.model = glm::vec4(s.multiple.model == ScatteringModel::Escape ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);
+    c.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2), static_cast<float>(s.phase.weight2), 0.0f);
+    const MultipleScattering& m = s.multiple;
+    const bool escape = m.model == ScatteringModel::Escape;
+    const double meanCosine = s.phase.meanCosine();
+    c.model = glm::vec4(escape ? 1.0f : 0.0f, escape ? static_cast<float>(m.escape) : 0.0f,
+                        escape ? static_cast<float>(shared::kEscapeSkyDecay * diffusionDecay(s.albedo, meanCosine)) : 0.0f, 0.0f);
+    for (int octave = 0; octave < m.octaves; ++octave) {  // the rest stay 0: no weight
+      const int v = octave / 4, k = octave % 4;
+      c.octaveExponent[v][k] = static_cast<float>(m.octaveExponent(octave, s.albedo, meanCosine));
+      c.octaveWeight[v][k] = static_cast<float>(m.octaveWeight(octave, s.albedo));
+      c.octaveAsymmetry[v][k] = static_cast<float>(std::pow(m.eccentricity, m.octavePower(octave)));
+    }
     c.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize),
                         static_cast<float>(cloud.orientation));
   }

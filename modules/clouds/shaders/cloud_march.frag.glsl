@@ -112,7 +112,7 @@ void main() {
       float multiple = 0.0;
       for (uint octave = 1u; octave < kOctaves; ++octave) multiple += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
       sunShare = octavePhase[0] * exp2(logLight) + (1.0 - powerOfShare(visibility, cloud.multiple.w)) * multiple;
-      skyShare = escapeSkyLight(visibility, decay);
+      skyShare = escapeSkyLight(visibility, kEscapeSkyDecay * decay);
     } else {
       if (kHalvingOctaves != 0u) {
         for (uint octave = 0u; octave < kOctaves; ++octave, light = sqrt(light)) sunShare += octavePhase[octave] * light;

@@ -35,25 +35,19 @@ layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec4 outDepth;  // kCloudDepthUnit, premultiplied; alpha: the transmittance again
 
 // Cloud i's extinction (m^-1) and scattered radiance per unit extinction at `position`, in the cloud's model
-// (as cloud_march.frag.glsl has them; here per cloud from the uniform block).
+// (as cloud_march.frag.glsl has them; the octaves' factors from the uniform block).
 vec4 cloudSource(ClusterCloud c, float density, vec4 lightTexel, float cosTheta, vec3 sunLight, vec3 ambient, float height) {
   bool escape = c.model.x != 0.0;
-  float albedo = c.optics.y, decay = diffusionDecay(albedo, mix(c.phase.x, c.phase.y, c.phase.z));
-  float visibility = lightTexel.b, escaping = escape ? 1.0 - powerOfShare(visibility, c.multiple.w) : 1.0;
+  float visibility = lightTexel.b, escaping = escape ? 1.0 - powerOfShare(visibility, c.model.y) : 1.0;
   // The escape model interpolates the light in the log domain (lightTexel in light_sweep_common.glsl).
   float sunShare = 0.0, logLight = escape ? lightTexel.a : log2(max(lightTexel.r, 1e-30));
-  uint octaves = uint(c.phase.w);
   for (uint octave = 0u; octave < kOctaves; ++octave) {
-    // As cloud_march.frag.glsl's octaves (MultipleScattering::octavePower and after).
-    bool spread = escape && octave > 0u;
-    float power = spread ? escapeOctavePower(octave, octaves) : float(octave);
-    float weight = octave >= octaves ? 0.0 : spread ? octaveFactor(albedo * c.multiple.y, power) * escapeOctaveShare(octaves) : octaveFactor(c.multiple.y, power);
-    float exponent = (spread ? escapeDecayScale(decay) : 1.0) * octaveFactor(c.multiple.x, power);
-    sunShare += (octave == 0u ? 1.0 : escaping) * weight * phase(cosTheta, vec4(c.phase.xy * octaveFactor(c.multiple.z, power), c.phase.z, 0.0)) *
-                exp2(exponent * logLight);
+    uint v = octave / 4u, k = octave % 4u;
+    float lobes = phase(cosTheta, vec4(c.phase.xy * c.octaveAsymmetry[v][k], c.phase.z, 0.0));
+    sunShare += (octave == 0u ? 1.0 : escaping) * c.octaveWeight[v][k] * lobes * exp2(c.octaveExponent[v][k] * logLight);
   }
-  float skyShare = escape ? escapeSkyLight(visibility, decay) : mix(0.35, 1.0, height);
-  vec3 scattered = albedo * (sunLight * sunShare + ambient * c.optics.z * skyShare);
+  float skyShare = escape ? escapeSkyLight(visibility, c.model.z) : mix(0.35, 1.0, height);
+  vec3 scattered = c.optics.y * (sunLight * sunShare + ambient * c.optics.z * skyShare);
   return vec4(scattered, c.optics.x * density);
 }
 

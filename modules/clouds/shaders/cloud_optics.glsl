@@ -25,9 +25,10 @@ float powerOfShare(float x, float e) { return exp2(e * log2(max(x, 1e-30))); }
 // undefined in GLSL).
 float octaveFactor(float x, float p) { return p == 0.0 ? 1.0 : pow(x, p); }
 
-// The sky light (per unit of sky radiance) at a point of visibility v: all of it for a cloud that only
-// scatters (decay 0), less the more the light that reaches the point through the cloud is absorbed.
-float escapeSkyLight(float v, float decay) { return v + (1.0 - v) * powerOfShare(v, kEscapeSkyDecay * decay); }
+// The sky light (per unit of sky radiance) at a point of visibility v, `exponent` kEscapeSkyDecay times the
+// diffusion decay: all of it for a cloud that only scatters (0), less the more the light that reaches the point
+// through the cloud is absorbed.
+float escapeSkyLight(float v, float exponent) { return v + (1.0 - v) * powerOfShare(v, exponent); }
 
 // Jorge Jimenez's interleaved gradient noise, moved along by the frame index.
 float interleavedGradientNoise(vec2 pixel, uint frame) {

@@ -17,8 +17,11 @@
 
 namespace vkclouds {
 
+// The most clouds a field places (and a scene file lists, with its field's).
+inline constexpr uint32_t kMaxFieldClouds = 4096;
+
 struct CloudField {
-  uint32_t count = 64;
+  uint32_t count = 64;  // 1 to kMaxFieldClouds
   // The area the boxes' centres fall in, metres on the ground (x, z): centre and size.
   float areaCenterX = 0.0f, areaCenterZ = -6000.0f;
   float areaSizeX = 12000.0f, areaSizeZ = 10000.0f;

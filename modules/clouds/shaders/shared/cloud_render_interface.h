@@ -119,7 +119,7 @@ struct CloudViewUniforms {
 // depth * (1 - transmittance) over all the clouds of a pixel.
 SHARED_CONST(float, kCloudDepthUnit, 1000.0f);
 
-// Multiple-scattering octaves a cloud may use (1: single scattering).
+// Multiple-scattering octaves a cloud may use (1: single scattering); ClusterCloud holds this many.
 SHARED_CONST(uint, kMaxScatteringOctaves, 8u);
 
 // The least light the light image's log2 channel holds (light_sweep_common.glsl's lightTexel).
@@ -176,10 +176,14 @@ struct ClusterCloud {
   vec4 boxMin;    // xyz world metres
   vec4 boxSize;   // xyz metres
   vec4 optics;    // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
-  vec4 phase;     // x: g1, y: g2, z: weight of lobe 2, w: multiple-scattering octaves
-  vec4 multiple;  // per octave: x extinction scale a, y weight b, z asymmetry scale c, w escape beta
+  vec4 phase;     // x: g1, y: g2, z: weight of lobe 2, w: unused
   vec4 cells;     // xyz: grid cells per metre along each world axis, w: the density's orientation (densityCoordinates)
-  vec4 model;     // x: 1 the escape model (scattering.h), 0 the octaves model
+  vec4 model;     // x: 1 the escape model (scattering.h), 0 the octaves model; escape: y beta, z the sky's exponent
+  // Octave i (component i % 4 of element i / 4): its exponent of the light, weight (0 past the cloud's octaves)
+  // and asymmetry scale, as MultipleScattering gives them: computed once a frame, not at every sample.
+  vec4 octaveExponent[2];
+  vec4 octaveWeight[2];
+  vec4 octaveAsymmetry[2];
 };
 
 // A cluster's uniform block: its clouds and the march's settings.
