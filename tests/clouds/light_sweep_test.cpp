@@ -110,8 +110,10 @@ TEST_F(LightSweepTest, TheVisibilityMatchesItsCpuReferenceKeepsTheSweptLightsAnd
     OwnedLightTarget target(context(), light, "test light");
     context().submitAndWait([&](VkCommandBuffer cmd) { kernel_.record(cmd, density.pairImage().view(), target.target(), params); });
     const std::vector<float> swept = target.read(LightSweepMethod::Rays);
+    const VisibilityScratch scratch(context(), light, "test visibility scratch");
     context().submitAndWait([&](VkCommandBuffer cmd) {
-      kernel_.visibility().record(cmd, density.pairImage().view(), target.target().image, light, box, 0.03, 1.0f, orientation);
+      kernel_.visibility().record(cmd, density.pairImage().view(), target.target().image, scratch, light, box, 0.03, 1.0f,
+                                  orientation);
     });
     const std::vector<float> gpu = target.read(LightSweepMethod::Rays);
     const std::vector<double> cpu = visibilityVolumeCpu(values, grid, light, box, 0.03, orientation);

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include "engine/gpu/barriers.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/transfer.h"
 #include "engine/platform/frame_recorder.h"
@@ -78,7 +79,8 @@ std::vector<LightBenchRow> benchmarkLight(engine::GpuContext& context, uint32_t 
   const clouds::GridSize lightSize = clouds::lightGridSize({grid, grid, grid}, options.lightScale);
   clouds::OwnedLightTarget lights[2] = {{context, lightSize, "bench light per slice"}, {context, lightSize, "bench light rays"}};
   const clouds::LightSweepKernel kernel(context);
-  engine::FrameRecorder recorder(context, 256);  // timer scopes: two kernels a round
+  const clouds::VisibilityScratch scratch(context, lightSize, "bench visibility scratch");
+  engine::FrameRecorder recorder(context, 256);  // timer scopes: three kernels a round
 
   std::vector<LightBenchRow> rows;
   for (const Sun& sun : kSuns) {
@@ -92,10 +94,17 @@ std::vector<LightBenchRow> benchmarkLight(engine::GpuContext& context, uint32_t 
         kernel.record(cmd, density.view(), target, p);
       };
     };
+    // The escape model's whole update: the rays, then the visibility passes.
+    const RecordFunction escape = [&, target = lights[1].target()](VkCommandBuffer cmd, int) {
+      kernel.record(cmd, density.view(), target, params);
+      engine::computeToComputeBarrier(context.vk(), cmd);
+      kernel.visibility().record(cmd, density.view(), target.image, scratch, lightSize, params.boxSize, params.scattering.extinction,
+                                 params.densityBlend, params.orientation);
+    };
     const std::vector<std::vector<double>> times = timeGpuRounds(
         recorder, 2, options.rounds,
-        {sweep(clouds::LightSweepMethod::PerSlice, lights[0]), sweep(clouds::LightSweepMethod::Rays, lights[1])});
-    LightBenchRow row{grid, lightSize.x, sun.name, summarise(times[0]), summarise(times[1])};
+        {sweep(clouds::LightSweepMethod::PerSlice, lights[0]), sweep(clouds::LightSweepMethod::Rays, lights[1]), escape});
+    LightBenchRow row{grid, lightSize.x, sun.name, summarise(times[0]), summarise(times[1]), summarise(times[2])};
     row.raysOverPerSlice = medianRatio(times[1], times[0]);
     std::tie(row.perSliceWorst, row.perSliceMean) =
         errorAgainstExact(lights[0].read(clouds::LightSweepMethod::PerSlice), values, grid, lightSize, params);
@@ -108,13 +117,13 @@ std::vector<LightBenchRow> benchmarkLight(engine::GpuContext& context, uint32_t 
 
 void printLight(const std::vector<LightBenchRow>& rows) {
   std::printf("\nLight sweep alone, GPU ms (median, in alternation): one slice per dispatch against rays; "
-              "|light - exact march| at every 7th cell\n");
-  std::printf("%-7s %-6s %-12s %10s %8s %8s %22s %22s\n", "grid", "light", "sun", "per slice", "rays", "speedup",
-              "per slice: worst/mean", "rays: worst/mean");
+              "|light - exact march| at every 7th cell; beside them the escape model's whole update (rays and visibility)\n");
+  std::printf("%-7s %-6s %-12s %10s %8s %8s %22s %22s %11s\n", "grid", "light", "sun", "per slice", "rays", "speedup",
+              "per slice: worst/mean", "rays: worst/mean", "escape");
   for (const LightBenchRow& r : rows)
-    std::printf("%-7s %-6s %-12s %10.3f %8.3f %7.2fx %14.4f/%.4f %14.4f/%.4f\n", (std::to_string(r.grid) + "^3").c_str(),
+    std::printf("%-7s %-6s %-12s %10.3f %8.3f %7.2fx %14.4f/%.4f %14.4f/%.4f %11.3f\n", (std::to_string(r.grid) + "^3").c_str(),
                 (std::to_string(r.lightEdge) + "^3").c_str(), r.sun.c_str(), r.perSlice.medianMs, r.rays.medianMs,
-                1.0 / r.raysOverPerSlice, r.perSliceWorst, r.perSliceMean, r.raysWorst, r.raysMean);
+                1.0 / r.raysOverPerSlice, r.perSliceWorst, r.perSliceMean, r.raysWorst, r.raysMean, r.escape.medianMs);
   std::printf("speedup: the median of per-round ratios.\n");
 }
 
@@ -122,7 +131,7 @@ nlohmann::json lightJson(const std::vector<LightBenchRow>& rows) {
   nlohmann::json json = nlohmann::json::array();
   for (const LightBenchRow& r : rows)
     json.push_back({{"grid", r.grid}, {"light_edge", r.lightEdge}, {"sun", r.sun}, {"per_slice_ms", r.perSlice.medianMs},
-                    {"rays_ms", r.rays.medianMs}, {"speedup", 1.0 / r.raysOverPerSlice},
+                    {"rays_ms", r.rays.medianMs}, {"escape_update_ms", r.escape.medianMs}, {"speedup", 1.0 / r.raysOverPerSlice},
                     {"per_slice_error", {{"worst", r.perSliceWorst}, {"mean", r.perSliceMean}}},
                     {"rays_error", {{"worst", r.raysWorst}, {"mean", r.raysMean}}}});
   return json;

@@ -2,7 +2,8 @@
 // The light volume's sweep alone: the rays (the module's) against the
 // one-slice-per-dispatch baseline in alternation, on the same density and
 // sun, and how far each is from the exact march (lightAtPointCpu) at a
-// sample of cells.
+// sample of cells; beside them the escape model's whole update (the rays
+// and the visibility passes).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct LightBenchRow {
   uint32_t lightEdge = 0;  // light cube edge at the light scale
   std::string sun;         // which of the suns (its azimuth/elevation)
   Timing perSlice, rays;
+  Timing escape;  // the escape model's update: the rays into the visibility's scratch, then its passes
   double raysOverPerSlice = 0.0;  // median of per-round ratios
   // |GPU light - exact march| at the sampled cells: largest and mean.
   double perSliceWorst = 0.0, perSliceMean = 0.0, raysWorst = 0.0, raysMean = 0.0;

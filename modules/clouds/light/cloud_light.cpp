@@ -149,17 +149,26 @@ engine::ImageHandle CloudLight::addVisibility(engine::RenderGraph& graph, engine
   if (inputs.scattering.multiple.model != ScatteringModel::Escape) return image;  // the octaves model does not read it
   struct Visibility {
     engine::ImageHandle density, light;
+    engine::BufferHandle scratch;
   };
+  const engine::BufferHandle scratch = importScratch(graph);
   return graph.addPass<Visibility>(
       name_ + " light visibility",
       [&](engine::PassBuilder& b, Visibility& d) {
         d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
         d.light = b.write(image, engine::Access::ComputeStorageReadWrite);  // keeps the sweep's two channels
+        d.scratch = b.write(scratch, engine::Access::ComputeSampledStorageWrite);
       },
       [this, boxSize = inputs.boxSize, extinction = inputs.scattering.extinction, blend = inputs.densityBlend,
        orientation = inputs.orientation](const engine::PassResources& r, const Visibility& d, VkCommandBuffer cmd) {
-        kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), size_, boxSize, extinction, blend, orientation);
+        kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), *scratch_, size_, boxSize, extinction, blend,
+                                    orientation);
       }).light;
+}
+
+engine::BufferHandle CloudLight::importScratch(engine::RenderGraph& graph) {
+  if (!scratch_) scratch_.emplace(context_, size_, name_ + " visibility scratch");
+  return graph.importBuffer(name_ + " visibility scratch", engine::importOf(scratch_->buffer(), scratchTracking_));
 }
 
 std::vector<float> CloudLight::read(LightChannel channel) {

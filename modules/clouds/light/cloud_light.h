@@ -79,6 +79,9 @@ class CloudLight {
  private:
   // The escape model's visibility into the swept image's third channel.
   engine::ImageHandle addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs);
+  // The visibility passes' scratch buffer, made at the escape model's first update, in the graph (once a graph: a
+  // second import would be a resource of its own).
+  engine::BufferHandle importScratch(engine::RenderGraph& graph);
   engine::ImageHandle importImage(engine::RenderGraph& graph, uint32_t index);
   // Whether the optics, the box or the orientation changed since the last update: an edit, which is whole at once.
   bool edited(const Inputs& inputs) const;
@@ -104,6 +107,8 @@ class CloudLight {
   std::array<engine::ResourceState, 2> tracking_{};
   uint32_t front_ = 0;
   std::optional<Staged> staged_;
+  std::optional<VisibilityScratch> scratch_;
+  engine::ResourceState scratchTracking_;
   std::optional<Inputs> last_;  // what the current light was computed from
   bool densityChangedSince_ = false;
   uint64_t sweeps_ = 0;

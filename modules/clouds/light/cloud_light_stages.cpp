@@ -20,14 +20,18 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
   const uint32_t first = s.done, count = (s.units - s.done + s.framesLeft - 1) / s.framesLeft;  // this frame's share
   struct Stage {
     engine::ImageHandle density, light, sunlit;
+    engine::BufferHandle scratch;
   };
   const engine::ImageHandle image = importImage(graph, back);
+  const bool visibility = first + count > s.rayUnits;  // this frame records some of the visibility's passes
+  const engine::BufferHandle scratch = visibility ? importScratch(graph) : engine::BufferHandle{};
   const engine::ImageHandle written = graph.addPass<Stage>(
       name_ + " light sweep",  // the kind hosts see in lastFrameTimes, the visibility's passes included
       [&](engine::PassBuilder& b, Stage& d) {
         d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
         d.light = b.write(image, engine::Access::ComputeStorageReadWrite);  // later units read what earlier ones wrote
         if (inputs.sunlit) d.sunlit = b.read(inputs.sunlit->map, engine::Access::ComputeSampled);
+        if (visibility) d.scratch = b.write(scratch, engine::Access::ComputeSampledStorageWrite);
       },
       [this, first, count, params = s.params, rayUnits = s.rayUnits, blend = inputs.densityBlend,
        shadowed = inputs.sunlit.has_value()](const engine::PassResources& r, const Stage& d, VkCommandBuffer cmd) {
@@ -40,8 +44,8 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
             if (shadowed) p.sunlitMap = r.view(d.sunlit);
             kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light)}, p);
           } else {
-            kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), size_, params.boxSize, params.scattering.extinction,
-                                        blend, params.orientation, unit - rayUnits, 1);
+            kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), *scratch_, size_, params.boxSize,
+                                        params.scattering.extinction, blend, params.orientation, unit - rayUnits, 1);
           }
         }
       }).light;

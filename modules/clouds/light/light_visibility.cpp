@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/gpu/barriers.h"
+#include "engine/gpu/buffer_view.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/descriptors.h"
 #include "modules/clouds/cloud_shaders.h"
@@ -50,6 +51,13 @@ std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const
   return sum;
 }
 
+VisibilityScratch::VisibilityScratch(engine::GpuContext& context, const GridSize& lightSize, const std::string& name)
+    : buffer_(context,
+              {(lightSize.voxels() + std::size_t{lightSize.y} * lightSize.z) * 2 * sizeof(float),
+               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
+              name),
+      texels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32_SFLOAT, name + " texels")) {}
+
 namespace {
 
 engine::Pipeline visibilityPass(engine::GpuContext& context, uint32_t axis) {
@@ -63,21 +71,28 @@ engine::Pipeline visibilityPass(engine::GpuContext& context, uint32_t axis) {
 LightVisibilityKernel::LightVisibilityKernel(engine::GpuContext& context, VkSampler densitySampler)
     : passes_{visibilityPass(context, 0), visibilityPass(context, 1), visibilityPass(context, 2)}, densitySampler_(densitySampler) {}
 
-void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const GridSize& lightSize,
+void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage,
+                                   const VisibilityScratch& scratch, const GridSize& lightSize,
                                    const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation,
                                    uint32_t first, uint32_t count) const {
   const uint32_t end = std::min(kPasses, first + count);
   for (uint32_t axis = first; axis < end; ++axis) {
     const engine::Pipeline& pass = passes_[axis];
     pass.bind(cmd);
-    engine::DescriptorWriter(pass).image(0, densityPairs, densitySampler_).image(1, lightImage).push(cmd);
+    engine::DescriptorWriter(pass)
+        .image(0, densityPairs, densitySampler_)
+        .image(1, lightImage)
+        .buffer(2, scratch.buffer().get())
+        .texelBuffer(3, scratch.texels())
+        .push(cmd);
+    auto depthPerDensity = [&](uint32_t along) { return static_cast<float>(extinction * boxSize[along] / lightSize[along]); };
     shared::LightVisibilityPush push{};
-    push.size = {lightSize.x, lightSize.y, lightSize.z, axis};
-    push.optics = {static_cast<float>(extinction * boxSize[axis] / lightSize[axis]), densityBlend, 0.0f, 0.0f};
+    push.size = {lightSize.x, lightSize.y, lightSize.z, 0u};
+    push.optics = {depthPerDensity(axis), densityBlend, depthPerDensity(0), 0.0f};
     push.pass = {0u, orientation, 0u, 0u};
     pass.push(cmd, push);
-    pass.dispatch(cmd, lightSize[(axis + 1) % 3], lightSize[(axis + 2) % 3]);
-    // The next axis adds to what this one wrote, cell by cell.
+    pass.dispatch(cmd, lightSize[axis == 0 ? 1 : 0], lightSize[axis == 2 ? 1 : 2]);  // the shader's b and c
+    // The next axis reads what this one wrote to the scratch buffer.
     if (axis + 1 < end) engine::computeToComputeBarrier(pass.context().vk(), cmd);
   }
 }

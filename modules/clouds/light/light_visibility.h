@@ -7,10 +7,13 @@
 // scattered near a surface escapes through it, and the sky lights what sees
 // it. Per axis, a cell's optical depth towards the low face is the cells
 // before it and half its own, towards the high face the rest.
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/device_handle.h"
 #include "engine/gpu/pipeline.h"
 #include "modules/clouds/sim/grid.h"
 
@@ -20,16 +23,32 @@ namespace clouds {
 std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
                                         const glm::dvec3& boxSize, double extinction, uint32_t orientation = 0);
 
+// The visibility passes' working memory for one light grid, kept from pass to pass (an update spread over frames
+// records them on different frames): RG32F texels, per cell its density and a running value, then per column
+// along x its density sum; 8 bytes a light cell. Written by storage stores, read through a uniform texel view.
+class VisibilityScratch {
+ public:
+  VisibilityScratch(engine::GpuContext& context, const GridSize& lightSize, const std::string& name);
+  const engine::Buffer& buffer() const { return buffer_; }
+  VkBufferView texels() const { return texels_.get(); }
+
+ private:
+  engine::Buffer buffer_;
+  engine::DeviceHandle<VkBufferView> texels_;
+};
+
 class LightVisibilityKernel {
  public:
   // `densitySampler`: linear, transparent black beyond the grid (the light sweep's), outliving the kernel.
   LightVisibilityKernel(engine::GpuContext& context, VkSampler densitySampler);
   // Writes the third channel of `lightImage` (RGBA32F, lightSize, STORAGE, in GENERAL), the visibility, and the
   // fourth, log2 of the first (at least kMinLight's), keeping the first two; `densityPairs` in
-  // SHADER_READ_ONLY_OPTIMAL. Three passes, one dispatch each with barriers between them; `first` and `count`
-  // record some of them (an update spread over frames records the rest on later frames, in order).
+  // SHADER_READ_ONLY_OPTIMAL; `scratch` made for lightSize. Three passes, one dispatch each with barriers between
+  // them; `first` and `count` record some of them (an update spread over frames records the rest on later frames,
+  // in order).
   static constexpr uint32_t kPasses = 3;
-  void record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const GridSize& lightSize,
+  void record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const VisibilityScratch& scratch,
+              const GridSize& lightSize,
               const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation, uint32_t first = 0,
               uint32_t count = kPasses) const;
 

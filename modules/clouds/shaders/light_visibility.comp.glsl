@@ -1,22 +1,28 @@
 #version 460
 // The light volume's third channel (light_visibility.h; visibilityVolumeCpu
 // is the reference): the mean over the six axis directions of a light cell's
-// transmittance to the box's faces. One dispatch per axis, x, y then z; an
-// invocation walks one column of cells along it twice, first for the
-// column's whole optical depth, then for each cell's depth towards the low
-// face (the cells before it and half its own); the depth towards the high
-// face is the rest. The density is sampled once a cell, by the x pass, and
-// kept in the third channel while the sum of transmittances grows in the
-// fourth (a trilinear sample of the density pair is most of the pass's cost
-// on lavapipe: six a cell took three times as long); the z pass leaves the
-// visibility in the third and log2 of the light in the fourth (lightTexel).
+// transmittance to the box's faces. One dispatch per axis, x, y then z, an
+// invocation per column of cells along it; a cell's depth towards the low
+// face is the cells before it and half its own, towards the high face the
+// rest of the column. Between the passes a scratch buffer holds, per cell,
+// the density (sampled once, by the x pass: a trilinear sample of the pair
+// is the most costly thing here on lavapipe) and a running value, and per
+// column along x its whole depth:
+// - x: one walk; the cell's density and its depth towards the low face, then the column's total;
+// - y: a walk for the column's total, then one that turns the running value into the x and y terms' sum;
+// - z: the same, leaving the visibility and log2 of the light in the light image (lightTexel).
+// Only the z pass touches the light image: its loads and stores (every component of a texel, its address and
+// format) cost lavapipe several times a buffer's one-component store or a texel-view fetch, and the passes had
+// kept their sums in the image's spare channels: 38 ms for a 128^3 light, now ... .
 #extension GL_GOOGLE_include_directive : require
 #include "shared/cloud_render_interface.h"
 #include "shared/clouds_interface.h"
 
 layout(local_size_x = kVisibilityWorkgroup, local_size_y = kVisibilityWorkgroup) in;
-layout(set = 0, binding = 0) uniform sampler3D densityPairs;  // linear, transparent-black border
-layout(set = 0, binding = 1, rgba32f) uniform image3D lightImage;  // x, y: the light sweep's
+layout(set = 0, binding = 0) uniform sampler3D densityPairs;       // linear, transparent-black border
+layout(set = 0, binding = 1, rgba32f) uniform image3D lightImage;  // the z pass's: x, y the sweep's
+layout(set = 0, binding = 2) writeonly buffer Scratch { vec2 scratch[]; };
+layout(set = 0, binding = 3) uniform samplerBuffer scratchTexels;  // the same buffer, RG32F: read before written
 layout(push_constant) uniform Push { LightVisibilityPush pc; };
 // 0: the x pass (samples the density), 1: the y pass, 2: the z pass (leaves the visibility). A specialization
 // constant: lavapipe runs both sides of a branch, so a uniform one would sample the density in every pass.
@@ -25,39 +31,59 @@ layout(constant_id = 0) const uint kPass = 0u;
 ivec3 size;
 
 int along(ivec3 v, ivec3 axis) { return v.x * axis.x + v.y * axis.y + v.z * axis.z; }
+int cellIndex(ivec3 cell) { return cell.x + size.x * (cell.y + size.y * cell.z); }
+// Where the depth of the x column through `cell` is kept, after the cells.
+int xColumnIndex(ivec3 cell) { return size.x * size.y * size.z + cell.y + size.y * cell.z; }
 
 float sampledDensity(ivec3 cell) {
   vec3 uvw = densityCoordinates((vec3(cell) + 0.5) / vec3(size), pc.pass.y);
   return blendDensityPair(textureLod(densityPairs, uvw, 0.0).rg, pc.optics.y);
 }
 
+// A cell's two transmittances along one axis, from its density sums towards the low face and in all.
+float bothWays(float low, float total, float depthPerDensity) {
+  return exp(-depthPerDensity * low) + exp(-depthPerDensity * max(total - low, 0.0));
+}
+
 void main() {
   size = ivec3(pc.size.xyz);
-  // One-hot axes: a vector indexed by a push constant would live in private memory on lavapipe.
-  int axis = int(pc.size.w);
+  // One-hot axes (a vector indexed by a push constant would live in private memory on lavapipe): the walk along
+  // a, the invocations along b (the lowest other axis: neighbouring lanes touch neighbouring cells) and c.
+  int axis = int(kPass);
   ivec3 eA = ivec3(equal(ivec3(axis), ivec3(0, 1, 2)));
-  ivec3 eB = ivec3(equal(ivec3((axis + 1) % 3), ivec3(0, 1, 2)));
-  ivec3 eC = ivec3(equal(ivec3((axis + 2) % 3), ivec3(0, 1, 2)));
+  ivec3 eB = ivec3(equal(ivec3(axis == 0 ? 1 : 0), ivec3(0, 1, 2)));
+  ivec3 eC = ivec3(equal(ivec3(axis == 2 ? 1 : 2), ivec3(0, 1, 2)));
   ivec2 uv = ivec2(gl_GlobalInvocationID.xy);
   if (uv.x >= along(size, eB) || uv.y >= along(size, eC)) return;
   ivec3 base = uv.x * eB + uv.y * eC;
   int cells = along(size, eA);
-  const bool first = kPass == 0u, last = kPass == 2u;
-  float total = 0.0;
-  for (int j = 0; j < cells; ++j) {
-    ivec3 cell = base + j * eA;
-    vec4 texel = imageLoad(lightImage, cell);
-    float density = first ? sampledDensity(cell) : texel.z;
-    if (first) imageStore(lightImage, cell, vec4(texel.xy, density, 0.0));  // read back below, by this invocation
-    total += density;
+  float depthPerDensity = pc.optics.x;
+  if (kPass == 0u) {
+    float before = 0.0;  // density summed over the cells below j
+    for (int j = 0; j < cells; ++j) {
+      ivec3 cell = base + j * eA;
+      float density = sampledDensity(cell);
+      scratch[cellIndex(cell)] = vec2(density, before + 0.5 * density);
+      before += density;
+    }
+    scratch[xColumnIndex(base)].x = before;
+    return;
   }
-  float before = 0.0;  // density summed over the cells below j
+  float total = 0.0;
+  for (int j = 0; j < cells; ++j) total += texelFetch(scratchTexels, cellIndex(base + j * eA)).x;
+  float before = 0.0;
   for (int j = 0; j < cells; ++j) {
     ivec3 cell = base + j * eA;
-    vec4 texel = imageLoad(lightImage, cell);
-    float low = before + 0.5 * texel.z, high = max(total - low, 0.0);
-    before += texel.z;
-    float sum = exp(-pc.optics.x * low) + exp(-pc.optics.x * high) + texel.w;
-    imageStore(lightImage, cell, last ? vec4(texel.xy, sum / 6.0, log2(max(texel.x, kMinLight))) : vec4(texel.xyz, sum));
+    int i = cellIndex(cell);
+    vec2 texel = texelFetch(scratchTexels, i).xy;  // density, and the x pass's low depth or the x and y terms
+    float terms = bothWays(before + 0.5 * texel.x, total, depthPerDensity);
+    before += texel.x;
+    if (kPass == 1u) {
+      float xTotal = texelFetch(scratchTexels, xColumnIndex(cell)).x;
+      scratch[i].y = bothWays(texel.y, xTotal, pc.optics.z) + terms;
+    } else {
+      vec4 light = imageLoad(lightImage, cell);
+      imageStore(lightImage, cell, vec4(light.xy, (texel.y + terms) / 6.0, log2(max(light.x, kMinLight))));
+    }
   }
 }

@@ -88,8 +88,8 @@ struct LightSweepPush {
 // column of cells along it.
 SHARED_CONST(uint, kVisibilityWorkgroup, 8u);
 struct LightVisibilityPush {
-  uvec4 size;     // light grid X, Y, Z, w: the axis walked (0-2)
-  vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: density blend factor
+  uvec4 size;     // light grid X, Y, Z, w unused (the axis walked is the pass, a specialization constant)
+  vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: density blend factor, z: x's along x
   uvec4 pass;     // y: the density's orientation (x unused: the pass is a specialization constant)
 };
 
