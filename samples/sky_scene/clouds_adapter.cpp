@@ -87,7 +87,7 @@ engine::ImageHandle addCloudsPass(engine::RenderGraph& graph, vkclouds::Context&
     engine::ImageHandle hdr, depth;
   };
   return graph.addPass<Data>(
-      "clouds",
+      kCloudsScope,
       [&](engine::PassBuilder& b, Data& d) {
         d.depth = b.read(depth, engine::Access::FragmentSampled);
         d.hdr = b.write(hdr, engine::Access::ColorAttachmentByPass);

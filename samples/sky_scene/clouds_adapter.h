@@ -22,6 +22,12 @@ vkclouds::HostDevice hostDeviceOf(const engine::GpuContext& context);
 vkclouds::View viewOf(const engine::Camera& camera, const engine::Environment& environment, VkExtent2D extent,
                       uint64_t frameIndex);
 
+// The engine timer scopes that hold the cloud module's GPU work: its pass in the graph ("clouds") and, with
+// cloud shadows on, the steps, light updates and shadow map recorded before the graph (SkyRenderer::drawFrame).
+inline constexpr const char* kCloudsScope = "clouds";
+inline constexpr const char* kCloudWorkScope = "cloud work and shadows";
+inline bool isCloudsScope(const std::string& name) { return name == kCloudsScope || name == kCloudWorkScope; }
+
 // The clouds over `hdr` (kHdrFormat, drawn) with the scene's `depth` (kDepthFormat).
 [[nodiscard]] engine::ImageHandle addCloudsPass(engine::RenderGraph& graph, vkclouds::Context& clouds,
                                                 engine::ImageHandle hdr, engine::ImageHandle depth,

@@ -70,8 +70,9 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
       ->check(CLI::IsMember({"1", "0.5"}));
   app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(engine::cli::FiniteRange(0.0, 1.0));
   app.add_flag("--no-jitter", f.noJitter, "no jittered ray start (bands instead of noise)");
-  app.add_option("--light-frames", f.lightFrames, "frames a light update is spread over once a cloud is lit (1: all at once)")
-      ->check(CLI::Range(1u, 16u));
+  app.add_option("--light-frames", f.lightFrames,
+                 "frames a light update is spread over once a cloud is lit (1: all at once; 0: as the update budget needs)")
+      ->check(CLI::Range(0u, 16u));
   app.add_option("--temporal", f.temporal, "march 1 of every N cloud pixels a frame and reproject the rest: 1 (off), 4 or 16")
       ->check(CLI::IsMember({1u, 4u, 16u}));
   app.add_option("--lod-pixels-per-cell", f.lodPixels, "clouds whose cells cover fewer pixels march and relight less (0: off)")

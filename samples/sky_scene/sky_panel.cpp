@@ -225,7 +225,8 @@ void SkyPanel::drawQuality() {
   changed |= remember("temporal", choice("temporal (1 in N pixels)", q.temporal, {1u, 4u, 16u}));
   changed |= remember("light scale", choice("light scale", q.lightScale, {1.0, 0.5, 0.25}));
   changed |= remember("light interval", sliderDouble("light interval (s)", q.lightUpdateInterval, 0.0, 2.0, "%.2f"));
-  changed |= remember("light frames", sliderUnsigned("light update frames", q.lightUpdateFrames, 1, 16));
+  changed |= remember("light frames", sliderUnsigned("light update frames", q.lightUpdateFrames, 0, 16));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: as many as the update budget needs");
   changed |= remember("density radius", sliderUnsigned("density radius", q.densityRadius, 0, 4));
   // The module smooths a living simulation with the radius it started with: a new radius shows at its reset.
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("applies to a cloud when it is reset or reseeded");

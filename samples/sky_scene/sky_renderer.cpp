@@ -115,7 +115,11 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
   engine::ImageHandle sunVisibility;
   if (clouds && settings_.cloudShadows) {  // recorded first: the terrain samples it
     vkclouds::ShadowMap map;
+    // The clouds' steps and light updates run here, before the graph's passes: a scope of its own, or frame
+    // times would leave them out.
+    const uint32_t scope = recorder.timer().begin(cmd, kCloudWorkScope);
     throwOnError(clouds_->recordShadows(cmd, view, map));
+    recorder.timer().end(cmd, scope);
     sunVisibility = importShadowMap(graph, map, shadowState);
     frame.sunShadowMatrix = glm::make_mat4(map.worldToMap);
     frame.sunShadow = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);

@@ -46,8 +46,8 @@ class ApiEditTest : public ApiSceneTest {
     EXPECT_EQ(status(id).steps, 10u) << "an edit does not start the simulation again";
     EXPECT_TRUE(clouds_->stepSimulation(id, 8).ok());
     EXPECT_EQ(status(id).steps, 18u);
-    // The steps' light update is spread over the quality's frames (Quality::lightUpdateFrames).
-    for (uint32_t f = 0; f < vkclouds::Quality{}.lightUpdateFrames; ++f) frame(1.0 + f / 60.0);
+    // The steps' light update is spread over the cloud's frames (Quality::lightUpdateFrames).
+    for (uint32_t f = 0; f < status(id).lightUpdateFrames; ++f) frame(1.0 + f / 60.0);
     EXPECT_EQ(status(id).lightUpdates, 2u) << "the steps relight it";
     return light(id);
   }

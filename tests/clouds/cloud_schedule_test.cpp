@@ -45,6 +45,17 @@ TEST(BoxInView, InFrontIsSeenBehindAndBesideAreNotInEitherDepthConvention) {
   EXPECT_FALSE(seen(false, {0, 0, -1000}, 100.0, 900.0)) << "beyond the cull distance";
 }
 
+// Light update frames 0 (the default): a small cloud's update whole, a large one's spread so that each frame's
+// share stays within the budget, at most 8 frames; a setting of its own is kept.
+TEST(LightUpdateFrames, ZeroSpreadsWhatTheBudgetCannotHoldInOneFrame) {
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {32, 32, 32}, 4.0), 1u) << "a 64^3 cloud's light: under 1 ms";
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {64, 64, 64}, 4.0), 2u) << "6.6 ms";
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {128, 128, 128}, 4.0), 8u) << "53 ms: at most 8";
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {128, 128, 128}, 0.0), 1u) << "no budget";
+  EXPECT_EQ(clouds::lightUpdateFramesFor(3, {32, 32, 32}, 4.0), 3u);
+  EXPECT_EQ(clouds::lightUpdateFramesFor(1, {128, 128, 128}, 4.0), 1u);
+}
+
 WorkDemand demand(double priority, uint32_t steps, double stepMs, bool light = false, double lightMs = 1.0) {
   WorkDemand d;
   d.priority = d.lightPriority = priority;

@@ -56,7 +56,7 @@ class CloudShadowTest : public GpuTest {
     images_ = std::make_unique<api_test::HostImages>(context());
   }
   // A fresh context: full resolution, no jitter (images compare bit for bit), a 6 km shadow map.
-  void makeContext(bool interCloudShadows) {
+  void makeContext(bool interCloudShadows, uint32_t lightUpdateFrames = 1) {
     clouds_.reset();
     vkclouds::ContextDesc desc;
     desc.device = sky_scene::hostDeviceOf(context());
@@ -65,6 +65,7 @@ class CloudShadowTest : public GpuTest {
     desc.quality.renderScale = 1.0;
     desc.quality.jitter = false;
     desc.quality.interCloudShadows = interCloudShadows;
+    desc.quality.lightUpdateFrames = lightUpdateFrames;
     ASSERT_TRUE(vkclouds::Context::create(desc, clouds_).ok());
   }
   vkclouds::CloudId add(const vkclouds::CloudDesc& cloud) {

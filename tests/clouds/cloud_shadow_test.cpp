@@ -93,6 +93,26 @@ TEST_F(CloudShadowTest, TheShadowMovesWithTheCloud) {
   EXPECT_NEAR(moved.z, across.z, 20.0);
 }
 
+// The shadow map and the clouds are two calls a frame: a light update spread over three frames takes three
+// frames of the two, not two (each call had gone on with it).
+TEST_F(CloudShadowTest, ASpreadLightUpdateTakesItsFramesWithShadowsAndCloudsRecordedEachFrame) {
+  makeContext(true, 3);
+  const vkclouds::CloudId id = add(staticBlob());
+  vkclouds::View view = api_test::viewWith(vkclouds::DepthDirection::Reversed);
+  auto updates = [&] {
+    vkclouds::CloudStatus status;
+    EXPECT_TRUE(clouds_->cloudStatus(id, status).ok());
+    return status.lightUpdates;
+  };
+  frame(0.0, view);
+  ASSERT_EQ(updates(), 1u) << "a first light is whole at once";
+  view.sunDirection = {0.6f, 0.8f, 0.0f};  // the sun moved: the spread update starts
+  int frames = 0;
+  for (double seconds = 1.0; updates() == 1u && frames < 10; seconds += 1.0 / 60.0, ++frames) frame(seconds, view);
+  EXPECT_EQ(frames, 3);
+  EXPECT_EQ(updates(), 2u);
+}
+
 // A host may draw only the shadows some frames: each recordShadows then ends the frame the last one began.
 TEST_F(CloudShadowTest, ShadowsAloneStillStepTheCloudsAndFreeWhatWasRemoved) {
   vkclouds::CloudDesc cloud;

@@ -35,7 +35,7 @@ class LightStagesTest : public GpuTest {
 };
 
 TEST_F(LightStagesTest, TheLastFrameOfASpreadUpdateHoldsWhatOneFrameComputes) {
-  const GridSize grid{40, 30, 36};  // light 20x15x18: a few rows of ray tiles whatever the sun
+  const GridSize grid{40, 30, 36};  // light 20x15x18
   StaticDensity density(context(), grid, testing::blobDensity(grid), "test");
   const glm::dvec3 before = glm::normalize(glm::dvec3(0.3, 1.0, 0.2)), after = glm::normalize(glm::dvec3(-0.6, 0.5, 0.4));
   for (const bool escape : {true, false}) {
@@ -52,15 +52,15 @@ TEST_F(LightStagesTest, TheLastFrameOfASpreadUpdateHoldsWhatOneFrameComputes) {
     EXPECT_EQ(first, whole.read());
 
     frame({&whole, &spread}, density, after, scattering);  // the sun moved: the spread update starts
-    // Its units: the rays (one: this grid has too few rows of ray tiles to split them), then, in the escape model,
-    // the visibility's three passes: four units over three frames, or one (done at once).
+    // Its units: the rays in three ranges of steps, then, in the escape model, the visibility's three passes: six
+    // or three units over three frames.
     int frames = 1;
     for (; spread.updating(); ++frames) {
       EXPECT_EQ(spread.sweeps(), 1u);
       EXPECT_EQ(spread.read(), first) << "the march keeps the last complete light, frame " << frames;
       frame({&spread}, density, after, scattering);
     }
-    EXPECT_EQ(frames, escape ? 3 : 1) << (escape ? "escape" : "octaves") << " model";
+    EXPECT_EQ(frames, 3) << (escape ? "escape" : "octaves") << " model";
     EXPECT_EQ(spread.sweeps(), 2u);
     for (const Channel channel : {Channel::Light, Channel::OwnShare, Channel::Visibility})
       EXPECT_EQ(spread.read(channel), whole.read(channel)) << (escape ? "escape" : "octaves") << " model, channel "

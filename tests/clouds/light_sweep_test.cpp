@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
+#include "engine/gpu/barriers.h"
 #include "modules/clouds/light/light_gpu.h"
 #include "modules/clouds/light/owned_light_target.h"
 #include "modules/clouds/render/cloud_orientation.h"
@@ -76,25 +78,35 @@ void LightSweepTest::expectMatchesCpu(const GridSize& grid, const glm::dvec3& bo
     }
 }
 
-// A spread update records the rays' workgroup rows u, u + n, ... on its u-th share: the shares together are the
-// whole dispatch, bit for bit.
-TEST_F(LightSweepTest, RaysRecordedEveryNthRowAtATimeMakeTheWholeDispatch) {
+// A spread update records the rays through a range of steps a frame, each ray's light carried from one range to
+// the next: the ranges together are the whole sweep, bit for bit, an empty range included.
+TEST_F(LightSweepTest, RaysRecordedInRangesOfStepsMakeTheWholeSweep) {
   const GridSize grid{37, 21, 29};
   const std::vector<float> values = lumpyDensity(grid);
   const StaticDensity density(context(), grid, values, "test");
-  LightSweepParams params{grid, glm::dvec3(900.0, 500.0, 700.0), sunAt(200.0, 12.0), Scattering{}, 1.0f};
-  const uint32_t rows = LightSweepKernel::rayTileRows(params);
-  ASSERT_GE(rows, 2u);
-  const std::vector<float> whole = sweep(density, params);
-  OwnedLightTarget shares(context(), params.lightSize, "test shares");
-  context().submitAndWait([&](VkCommandBuffer cmd) {
-    for (uint32_t u = 0; u < 3; ++u) {
-      LightSweepParams p = params;
-      p.tileRows = {u, 3};
-      kernel_.record(cmd, density.pairImage().view(), shares.target(), p);
-    }
-  });
-  EXPECT_EQ(shares.read(LightSweepMethod::Rays), whole) << rows << " rows of workgroups in three shares";
+  for (const glm::dvec3& sun : {sunAt(200.0, 12.0), sunAt(30.0, 70.0)}) {
+    LightSweepParams params{grid, glm::dvec3(900.0, 500.0, 700.0), sun, Scattering{}, 1.0f};
+    const uint32_t steps = LightSweepKernel::raySteps(params);
+    ASSERT_GE(steps, 12u);
+    const std::vector<float> whole = sweep(density, params);
+    OwnedLightTarget ranges(context(), params.lightSize, "test ranges");
+    context().submitAndWait([&](VkCommandBuffer cmd) {
+      const uint32_t bounds[] = {0u, 5u, 5u, 11u, steps};
+      for (int r = 0; r < 4; ++r) {
+        LightSweepParams p = params;
+        p.steps = {bounds[r], bounds[r + 1]};
+        kernel_.record(cmd, density.pairImage().view(), ranges.target(), p);
+        engine::computeToComputeBarrier(context().vk(), cmd);  // the next range reads the carried light
+      }
+    });
+    EXPECT_EQ(ranges.read(LightSweepMethod::Rays), whole) << "sun " << sun.x << ", " << sun.y << ", " << sun.z;
+    params.steps = {0u, 5u};
+    LightTarget noCarry = ranges.target();
+    noCarry.carry = VK_NULL_HANDLE;
+    context().submitAndWait([&](VkCommandBuffer cmd) {
+      EXPECT_THROW(kernel_.record(cmd, density.pairImage().view(), noCarry, params), std::invalid_argument);
+    });
+  }
 }
 
 TEST_F(LightSweepTest, TheVisibilityMatchesItsCpuReferenceKeepsTheSweptLightsAndAddsTheLogOfTheLight) {

@@ -10,6 +10,7 @@
 #include "engine/platform/headless_target.h"
 #include "engine/platform/progress_line.h"
 #include "modules/clouds/api/conversion.h"
+#include "samples/sky_scene/clouds_adapter.h"
 #include "samples/sky_scene/scene_loader.h"
 #include "samples/sky_scene/sky_options.h"
 
@@ -69,12 +70,13 @@ FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, co
     recorder.finish();
     progress.update(frame + 1);
     if (frame < options.warmup) continue;
-    double total = 0.0;
+    double total = 0.0, clouds = 0.0;
     for (const engine::ScopeTime& pass : recorder.lastTimings()) {
       total += pass.milliseconds;
-      if (pass.name == "clouds") cloudPass.push_back(pass.milliseconds);
+      if (sky_scene::isCloudsScope(pass.name)) clouds += pass.milliseconds;
     }
     totals.push_back(total);
+    cloudPass.push_back(clouds);
     for (const vkclouds::PassTime& kind : renderer.clouds().lastFrameTimes()) {
       run.kindMs[kind.name] += kind.milliseconds / options.frames;
       run.passesPerFrame += static_cast<double>(kind.count) / options.frames;
@@ -138,9 +140,10 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
     runs.push_back(benchmarkScene(context, "  no inter-cloud", scene, options));
     print(runs.back());
   }
-  std::printf("median: of the frames' summed GPU passes; worst: slowest frame / median; clouds: the module's whole pass;\n"
-              "passes, steps, lights, deferred: the module's per frame (mean); rate: steps run / steps the clouds'\n"
-              "rates ask for; x first: median against the first row\n");
+  std::printf("median: of the frames' summed GPU passes; worst: slowest frame / median; clouds: the module's work\n"
+              "(its pass, and its steps, lights and shadow map recorded before the terrain); passes, steps, lights,\n"
+              "deferred: the module's per frame (mean); rate: steps run / steps the clouds' rates ask for; x first:\n"
+              "median against the first row\n");
   return runs;
 }
 

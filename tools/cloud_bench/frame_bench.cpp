@@ -6,6 +6,7 @@
 #include "modules/clouds/api/conversion.h"
 #include "engine/platform/headless_target.h"
 #include "engine/platform/progress_line.h"
+#include "samples/sky_scene/clouds_adapter.h"
 #include "samples/sky_scene/sky_options.h"
 #include "samples/sky_scene/sky_renderer.h"
 
@@ -77,12 +78,13 @@ FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, cons
     recorder.finish();
     progress.update(options.warmup + options.frames + frame + 1);
     if (frame < options.warmup) continue;
-    double single = 0.0;
+    double single = 0.0, clouds = 0.0;
     for (const engine::ScopeTime& pass : recorder.lastTimings()) {
       single += pass.milliseconds;
-      if (pass.name == "clouds") cloudsPass.push_back(pass.milliseconds);
+      if (sky_scene::isCloudsScope(pass.name)) clouds += pass.milliseconds;
     }
     singles.push_back(single);
+    cloudsPass.push_back(clouds);
     window += single / 6.0;
     if ((frame - options.warmup) % 6 == 5) {
       windows.push_back(window);

@@ -18,7 +18,7 @@
 #include "tools/cloud_bench/field_bench.h"
 #include "tools/cloud_bench/frame_bench.h"
 #include "tools/cloud_bench/light_bench.h"
-#include "tools/cloud_bench/temporal_comparison.h"
+#include "tools/cloud_bench/frame_comparison.h"
 #include "tools/cloud_bench/sim_bench.h"
 
 namespace {
@@ -75,7 +75,7 @@ void printFrames(const std::vector<bench::FrameBenchResult>& results, const benc
     std::printf("%u^3: %.2f ms/frame = %.1f fps stepping every frame; %.2f ms = %.1f fps at 10 steps/s and 60 Hz "
                 "frame time (paper: %s fps)\n",
                 r.grid, r.frameMs, 1000.0 / r.frameMs, r.realTimeFrameMs, 1000.0 / r.realTimeFrameMs, paperFps(r.grid));
-    std::printf("    60 Hz frames one by one: median %.2f ms, worst %.2f ms (%.2fx the median); the clouds' pass %.2f ms, "
+    std::printf("    60 Hz frames one by one: median %.2f ms, worst %.2f ms (%.2fx the median); the clouds' work %.2f ms, "
                 "%.0f%% of the median frame\n",
                 r.realTimeMedianMs, r.realTimeWorstMs, r.realTimeWorstMs / r.realTimeMedianMs, r.realTimeCloudsMs,
                 100.0 * r.realTimeCloudsMs / r.realTimeMedianMs);
@@ -237,7 +237,8 @@ int main(int argc, char** argv) {
                                   {"paper_fps", paperFps(size)}, {"passes_ms", r.passMs}});
       }
       printFrames(frames, frameOptions);
-      json["temporal"] = bench::temporalComparison(context, sizes, frameOptions, frames);
+      json["temporal"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::temporalKnob());
+      json["light_update_frames"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::lightFramesKnob());
       // The machine's own speed beside its times: the same binary runs 3-4x slower on some machines of this kind.
       const double gbps = copyBaselineGBps(context);
       std::printf("machine baseline: the copy shader moves %.2f GB/s (a 64^3 CA step's traffic, median)\n", gbps);

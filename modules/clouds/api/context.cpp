@@ -164,7 +164,8 @@ Error Context::setQuality(const Quality& quality) {
     const clouds::CloudQuality next = clouds::api::toModule(quality);
     const bool relight = next.lightScale != impl_->quality.lightScale ||
                          next.lightUpdateInterval != impl_->quality.lightUpdateInterval ||
-                         next.lightUpdateFrames != impl_->quality.lightUpdateFrames;
+                         next.lightUpdateFrames != impl_->quality.lightUpdateFrames ||
+                         (next.lightUpdateFrames == 0 && next.updateBudgetMs != impl_->quality.updateBudgetMs);
     impl_->quality = next;
     if (!relight) return;
     for (auto& [value, entry] : impl_->cloudsById)
@@ -207,7 +208,7 @@ Error Context::cloudStatus(CloudId id, CloudStatus& status) const {
     const clouds::api::CloudEntry& entry = impl_->cloud(id, "cloudStatus");
     status = {entry.culled, entry.instance->steps(), entry.instance->lightUpdates(),
               std::max(entry.stepsWaited, entry.lightWaited), entry.instance->levelOfDetail(),
-              entry.instance->light().size().voxels()};
+              entry.instance->light().size().voxels(), entry.instance->light().updateFrames()};
   }));
 }
 

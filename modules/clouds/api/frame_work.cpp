@@ -56,7 +56,8 @@ bool lightOneOutOfView(engine::RenderGraph& graph, const clouds::CloudView& view
   auto density = densities.find(cloud.density());
   if (density == densities.end())
     density = densities.emplace(cloud.density(), cloud.addDensityPasses(graph, nearest->densitySeconds, 0, quality.catchUpSteps)).first;
-  const clouds::CloudFrame lit = cloud.addPasses(graph, nearest->seconds, view.sunDirection, density->second, true, std::nullopt);
+  const clouds::CloudFrame lit =
+      cloud.addPasses(graph, nearest->seconds, view.sunDirection, density->second, clouds::CloudLight::Allow::Update, std::nullopt);
   frame.lights.emplace(nearest->id, lit.light);
   return true;
 }
@@ -179,8 +180,10 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
       sunlit = {shadows->add(graph, name, target, shadow, map, view.sunDirection), map.worldToMap};
     }
     cloud.setShadowing(sunlitVersion(casters[i], clouds));  // the lights above as this frame leaves them
-    frame.visible[i] =
-        cloud.addPasses(graph, clouds[i].seconds, view.sunDirection, densities.at(cloud.density()), grants[i].light, sunlit);
+    // The frame's second call (record() after recordShadows) runs no light work but a first light.
+    using Allow = clouds::CloudLight::Allow;
+    const Allow allow = !work ? Allow::SampleOnly : grants[i].light ? Allow::Update : Allow::Continue;
+    frame.visible[i] = cloud.addPasses(graph, clouds[i].seconds, view.sunDirection, densities.at(cloud.density()), allow, sunlit);
     frame.lights.emplace(clouds[i].id, frame.visible[i].light);
     if (!work) continue;
     const auto lights = static_cast<uint32_t>(cloud.lightUpdates() - lightsBefore);

@@ -173,7 +173,7 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   quality.temporal = static_cast<unsigned>(o.integer("temporal", static_cast<int>(quality.temporal), 1, 16));
   if (quality.temporal != 1 && quality.temporal != 4 && quality.temporal != 16) o.fail("temporal", "must be 1 (off), 4 or 16");
   quality.lightUpdateFrames =
-      static_cast<unsigned>(o.integer("light_update_frames", static_cast<int>(quality.lightUpdateFrames), 1, 16));
+      static_cast<unsigned>(o.integer("light_update_frames", static_cast<int>(quality.lightUpdateFrames), 0, 16));
   quality.validate();
 }
 

@@ -33,6 +33,9 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
                                                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                                         VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
                          name_ + " light " + std::to_string(i));
+  if (spread)  // each ray's light from one range of steps to the next
+    carry_.emplace(context, engine::BufferDesc{LightSweepKernel::rayCarryBytes(size_), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT},
+                   name_ + " light rays carried");
   if (settings.method != LightSweepMethod::PerSlice) return;
   buffer_.emplace(context,
                   engine::BufferDesc{size_.voxels() * 4 * sizeof(float),
@@ -60,14 +63,12 @@ engine::ImageHandle CloudLight::importImage(engine::RenderGraph& graph, uint32_t
   return graph.importImage(name_ + " light image " + std::to_string(index), engine::importOf(images_[index], tracking_[index]));
 }
 
-engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inputs& inputs, bool mayUpdate) {
+engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inputs& inputs, Allow allow) {
   const engine::ImageHandle image = importImage(graph);
-  if (staged_) {  // an update under way goes on; what changes meanwhile waits for the next one
-    densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
-    return addStage(graph, inputs, image);
-  }
-  const bool due = needsUpdate(inputs) && (mayUpdate || !lit());
   densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
+  if (staged_)  // an update under way goes on; what changes meanwhile waits for the next one
+    return allow == Allow::SampleOnly ? image : addStage(graph, inputs, image);
+  const bool due = needsUpdate(inputs) && (allow == Allow::Update || !lit());
   if (!due) return image;
   // An edit shows at once; what changes all the time (the density, the sun, the shadow above) may be spread.
   const bool spread = framesPerUpdate() > 1 && !edited(inputs);
@@ -80,11 +81,14 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   params.method = settings_.method;
   if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
   if (spread) {  // a first light is whole at once: there is none to show meanwhile
-    // The rays split only where each share keeps 8 rows of tiles or more: on lavapipe a dispatch of a few of its
-    // uneven workgroups took nearly the time of all of them (64^3 light: a third of 5 rows cost 0.6 of the whole).
-    const uint32_t rayUnits = std::clamp(LightSweepKernel::rayTileRows(params) / 8u, 1u, settings_.updateFrames);
-    const uint32_t visibility = inputs.scattering.multiple.model == ScatteringModel::Escape ? LightVisibilityKernel::kPasses : 0;
-    staged_ = Staged{params, rayUnits, rayUnits + visibility, 0, settings_.updateFrames};
+    // The escape model's visibility passes take about 0.3 of its update (a 128^3 light: 22 of 74 ms on lavapipe):
+    // that share of the frames, 1 to 3, after the rays, a range of their steps a frame on the others.
+    const uint32_t frames = settings_.updateFrames;
+    const bool escape = inputs.scattering.multiple.model == ScatteringModel::Escape;
+    const uint32_t visibilityFrames = escape ? std::clamp((3 * frames + 5) / 10, 1u, std::min(frames - 1, 3u)) : 0;
+    const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - visibilityFrames);
+    const uint32_t visibility = escape ? LightVisibilityKernel::kPasses : 0;
+    staged_ = Staged{params, rayUnits, rayUnits + visibility, 0, rayUnits + visibilityFrames};
     return addStage(graph, inputs, image);
   }
   ++sweeps_;

@@ -54,10 +54,13 @@ class CloudLight {
     // clouds): the light then sweeps again once the update interval has passed.
     uint64_t sunlitVersion = 0;
   };
-  // The light image for this frame (imported; a new version when it was
-  // swept). With `mayUpdate` false it sweeps only if it never did (a
-  // scheduler deferred it; the changes wait for a later frame).
-  engine::ImageHandle addPasses(engine::RenderGraph& graph, const Inputs& inputs, bool mayUpdate = true);
+  // What a call to addPasses may run besides a first light (which runs whenever there is none): a due update
+  // and a spread update's next share (Update); only the share (Continue: a scheduler deferred the update, whose
+  // changes wait for a later frame); nothing (SampleOnly: a second call in the same frame, which imports what the
+  // march samples: a spread update goes on once a frame).
+  enum class Allow { Update, Continue, SampleOnly };
+  // The light image for this frame (imported; a new version when it was swept).
+  engine::ImageHandle addPasses(engine::RenderGraph& graph, const Inputs& inputs, Allow allow = Allow::Update);
   // Whether addPasses would start an update, given what changed since the last frame (false while a spread
   // update is under way: addPasses goes on with it whatever the inputs).
   bool needsUpdate(const Inputs& inputs) const;
@@ -65,6 +68,7 @@ class CloudLight {
   // The frames the next update takes: 1 for a first light, else the settings' spread.
   uint32_t framesPerUpdate() const { return lit() && images_.size() == 2 ? settings_.updateFrames : 1u; }
   bool lit() const { return last_.has_value(); }
+  uint32_t updateFrames() const { return settings_.updateFrames; }  // an update's, once lit
   // The light image as the last sweep left it (valid to sample once lit()), with no pass added.
   engine::ImageHandle importImage(engine::RenderGraph& graph);
   uint64_t sweeps() const { return sweeps_; }  // completed updates since creation
@@ -85,12 +89,12 @@ class CloudLight {
   engine::ImageHandle importImage(engine::RenderGraph& graph, uint32_t index);
   // Whether the optics, the box or the orientation changed since the last update: an edit, which is whole at once.
   bool edited(const Inputs& inputs) const;
-  // A spread update (cloud_light_stages.cpp): this frame's share of its work units, rows of ray tiles then the
-  // visibility's passes, into the image that is not the front; the front's handle (imported once a graph), or
-  // the new light's on the update's last frame.
+  // A spread update (cloud_light_stages.cpp): this frame's share of its work units, ranges of the rays' steps
+  // then the visibility's passes, into the image that is not the front; the front's handle (imported once a
+  // graph), or the new light's on the update's last frame.
   struct Staged {
     LightSweepParams params;  // the sun, box and optics it started with (the density each frame's own)
-    uint32_t rayUnits = 0, units = 0, done = 0, framesLeft = 0;
+    uint32_t rayUnits = 0, units = 0, done = 0, framesLeft = 0;  // rays' ranges, all units, units done, frames left
   };
   engine::ImageHandle addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);
 
@@ -107,6 +111,8 @@ class CloudLight {
   std::array<engine::ResourceState, 2> tracking_{};
   uint32_t front_ = 0;
   std::optional<Staged> staged_;
+  std::optional<engine::Buffer> carry_;  // a spread update's rays' light between frames (LightTarget::carry)
+  engine::ResourceState carryTracking_;
   std::optional<VisibilityScratch> scratch_;
   engine::ResourceState scratchTracking_;
   std::optional<Inputs> last_;  // what the current light was computed from

@@ -1,10 +1,11 @@
-// A light update spread over frames (LightSettings::updateFrames): its work in units, every n-th row of ray
-// tiles one unit (rows u, u + n, ...: a contiguous range of rows held the box's full middle or its empty edge,
-// and on lavapipe's two threads a share of few heavy workgroups took far longer than its part) and each of the
-// visibility's passes another, a frame taking an even share of what is left;
-// written into the image that is not the front, which becomes the front on the last frame. Each unit reads the
-// density as its own frame has it (a step may land in between: the light then mixes two steps' densities for
-// one update, as a light a step late would); the sun and the optics stay those the update started with.
+// A light update spread over frames (LightSettings::updateFrames): its work in units, the rays through a range
+// of their steps (slices) each, every workgroup in every range, each ray's light kept in a buffer from one range
+// to the next, then each of the visibility's passes; a frame takes a range, or its share of the passes. Written into
+// the image that is not the front, which becomes the front on the last frame. Each unit reads the density as its
+// own frame has it (a step may land in between: the light then mixes two steps' densities for one update, as a
+// light a step late would); the sun and the optics stay those the update started with. (Every n-th row of
+// workgroups a unit had been tried first: on lavapipe's two threads a share of few heavy workgroups took far
+// longer than its part, and a sweep with fewer than 8 rows was not split at all.)
 #include <algorithm>
 #include <string>
 
@@ -17,14 +18,19 @@ namespace clouds {
 engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front) {
   Staged& s = *staged_;
   const uint32_t back = 1 - front_;
-  const uint32_t first = s.done, count = (s.units - s.done + s.framesLeft - 1) / s.framesLeft;  // this frame's share
+  // This frame's share: a range of the rays' steps, or the visibility's passes left over its frames left (two
+  // frames: the x pass, the costliest, alone, then y and z).
+  const uint32_t first = s.done, count = s.done < s.rayUnits ? 1 : std::max(1u, (s.units - s.done) / s.framesLeft);
   struct Stage {
     engine::ImageHandle density, light, sunlit;
-    engine::BufferHandle scratch;
+    engine::BufferHandle scratch, carry;
   };
   const engine::ImageHandle image = importImage(graph, back);
   const bool visibility = first + count > s.rayUnits;  // this frame records some of the visibility's passes
   const engine::BufferHandle scratch = visibility ? importScratch(graph) : engine::BufferHandle{};
+  const bool rays = first < s.rayUnits;
+  const engine::BufferHandle carry =
+      rays ? graph.importBuffer(name_ + " light rays carried", engine::importOf(*carry_, carryTracking_)) : engine::BufferHandle{};
   const engine::ImageHandle written = graph.addPass<Stage>(
       name_ + " light sweep",  // the kind hosts see in lastFrameTimes, the visibility's passes included
       [&](engine::PassBuilder& b, Stage& d) {
@@ -32,6 +38,7 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
         d.light = b.write(image, engine::Access::ComputeStorageReadWrite);  // later units read what earlier ones wrote
         if (inputs.sunlit) d.sunlit = b.read(inputs.sunlit->map, engine::Access::ComputeSampled);
         if (visibility) d.scratch = b.write(scratch, engine::Access::ComputeSampledStorageWrite);
+        if (rays) d.carry = b.write(carry, engine::Access::ComputeStorageReadWrite);
       },
       [this, first, count, params = s.params, rayUnits = s.rayUnits, blend = inputs.densityBlend,
        shadowed = inputs.sunlit.has_value()](const engine::PassResources& r, const Stage& d, VkCommandBuffer cmd) {
@@ -40,9 +47,10 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
           if (unit < rayUnits) {
             LightSweepParams p = params;
             p.densityBlend = blend;
-            p.tileRows = {unit, rayUnits};  // every rayUnits-th row: each unit a like mix of full and empty rows
+            const uint32_t steps = LightSweepKernel::raySteps(params);
+            p.steps = {unit * steps / rayUnits, (unit + 1) * steps / rayUnits};
             if (shadowed) p.sunlitMap = r.view(d.sunlit);
-            kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light)}, p);
+            kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light), .carry = r.buffer(d.carry)}, p);
           } else {
             kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), *scratch_, size_, params.boxSize,
                                         params.scattering.extinction, blend, params.orientation, unit - rayUnits, 1);

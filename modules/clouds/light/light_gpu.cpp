@@ -32,6 +32,7 @@ LightSweepKernel::LightSweepKernel(engine::GpuContext& context)
       fullSun_(context,
                engine::ImageDesc::image2D(1, 1, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT),
                "light sweep full sun"),
+      noCarry_(context, {sizeof(float) * 2, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "light rays without a carry"),
       visibility_(context, densitySampler_.get()) {
   const std::byte white[] = {std::byte{255}};
   engine::uploadToImage(context, fullSun_, white, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
@@ -62,8 +63,16 @@ glm::ivec2 rayTiles(const LightSweepGeometry& g) {
 
 }  // namespace
 
-uint32_t LightSweepKernel::rayTileRows(const LightSweepParams& params) {
-  return static_cast<uint32_t>(rayTiles(LightSweepGeometry::make(params.lightSize, params.boxSize, params.sunDirection)).y);
+uint32_t LightSweepKernel::raySteps(const LightSweepParams& params) {
+  return params.lightSize[LightSweepGeometry::make(params.lightSize, params.boxSize, params.sunDirection).a];
+}
+
+VkDeviceSize LightSweepKernel::rayCarryBytes(const GridSize& lightSize) {
+  // A side of rays spans the slice and the drift across the slices (a step of at most a cell along b and c).
+  constexpr uint32_t kOwned = shared::kLightRays - 1;
+  const uint32_t edge = std::max({lightSize.x, lightSize.y, lightSize.z});
+  const VkDeviceSize tiles = (2 * edge + kOwned) / kOwned;
+  return tiles * tiles * shared::kLightRays * shared::kLightRays * 2 * sizeof(float);
 }
 
 void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, const LightTarget& target,
@@ -74,6 +83,10 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
                                          : "LightSweepKernel: the rays write the light image, and none was given");
   const LightSweepGeometry g = LightSweepGeometry::make(params.lightSize, params.boxSize, params.sunDirection);
   const GridSize& size = params.lightSize;
+  const bool ranged = params.steps.x > 0 || params.steps.y < size[g.a];
+  if (ranged && (perSlice || target.carry == VK_NULL_HANDLE))
+    throw std::invalid_argument(perSlice ? "LightSweepKernel: the per-slice sweep cannot record a range of steps"
+                                         : "LightSweepKernel: rays in a range of steps carry their light in a buffer, and none was given");
   shared::LightSweepPush push{};
   push.axes = {static_cast<uint32_t>(g.a), static_cast<uint32_t>(g.b), static_cast<uint32_t>(g.c), g.towardsPlus ? 1u : 0u};
   push.size = {size.x, size.y, size.z, 0u};
@@ -82,7 +95,7 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
   const Scattering& s = params.scattering;
   push.optics = {static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.forwardFraction()),
                  params.densityBlend};
-  push.orientation = glm::uvec4(params.orientation, 0u, 0u, 0u);
+  push.orientation = glm::uvec4(params.orientation, params.steps.x, std::min(params.steps.y, size[g.a]), 0u);
   const bool shadowed = params.sunlitMap != VK_NULL_HANDLE;
   if (shadowed) sunlitRows(params, push);  // else the 1x1 map: any coordinates read 1
   const engine::Pipeline& pipeline = perSlice ? perSlice_ : shadowed ? rays_ : raysUnshadowed_;
@@ -90,20 +103,17 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
   engine::DescriptorWriter descriptors(pipeline);
   descriptors.image(0, densityPairs, densitySampler_.get()).image(3, shadowed ? params.sunlitMap : fullSun_.view(), sunlitSampler_.get());
   if (perSlice) descriptors.buffer(1, target.buffer).texelBuffer(2, target.texels);
-  else descriptors.image(1, target.image);
+  else descriptors.image(1, target.image).buffer(2, ranged ? target.carry : noCarry_.get());
   descriptors.push(cmd);
   const uint32_t slices = size[g.a];
   if (!perSlice) {
+    if (params.steps.x >= std::min(params.steps.y, slices)) return;  // no step in the range
     const glm::ivec2 tiles = rayTiles(g);
-    const auto rows = static_cast<uint32_t>(tiles.y);
-    const uint32_t first = params.tileRows.x, stride = std::max(params.tileRows.y, 1u);
-    const uint32_t count = first < rows ? (rows - first + stride - 1) / stride : 0;
-    if (count == 0) return;
-    constexpr int kOwned = static_cast<int>(shared::kLightRays) - 1;
-    push.size.w = stride;
-    push.rays = {g.fixedStep.x, g.fixedStep.y, g.firstRay.x, g.firstRay.y + static_cast<int>(first) * kOwned};
+    if (VkDeviceSize(tiles.x * tiles.y) * shared::kLightRays * shared::kLightRays * 2 * sizeof(float) > rayCarryBytes(size))
+      throw std::logic_error("LightSweepKernel: the rays outnumber rayCarryBytes' bound");
+    push.rays = {g.fixedStep.x, g.fixedStep.y, g.firstRay.x, g.firstRay.y};
     pipeline.push(cmd, push);
-    pipeline.dispatch(cmd, tiles.x * shared::kLightRays, count * shared::kLightRays);
+    pipeline.dispatch(cmd, tiles.x * shared::kLightRays, tiles.y * shared::kLightRays);
     return;
   }
   for (uint32_t k = 0; k < slices; ++k) {

@@ -7,6 +7,7 @@
 // the box and the sun lets through (inter-cloud shadows).
 #include <vulkan/vulkan.h>
 
+#include "engine/gpu/buffer.h"
 #include "engine/gpu/device_handle.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/pipeline.h"
@@ -33,9 +34,9 @@ struct LightSweepParams {
   // The density turned or mirrored in the box (cloud_orientation.h); `lightSize` is along the world's axes.
   uint32_t orientation = 0;
   LightSweepMethod method = LightSweepMethod::Rays;
-  // Rays only: the rows of ray tiles (workgroups along c) recorded: from row x, every y-th (rayTileRows has how
-  // many there are): an update spread over n frames records rows u, u + n, ... on its u-th. The default: all.
-  glm::uvec2 tileRows{0u, 1u};
+  // Rays only: the sweep steps [x, y) recorded (raySteps has how many there are; the default: all): an update
+  // spread over frames records a range a frame, the rays' light carried from one to the next in LightTarget::carry.
+  glm::uvec2 steps{0u, ~0u};
 };
 
 // The light image's format: x the light with the sunlit map, y the cloud's own
@@ -53,6 +54,9 @@ struct LightTarget {
   // buffer as a sampled read and a storage write, and copies it into the image.
   VkBuffer buffer = VK_NULL_HANDLE;
   VkBufferView texels = VK_NULL_HANDLE;
+  // Rays in ranges of steps (LightSweepParams::steps): each ray's light from one range to the next, a storage
+  // buffer of LightSweepKernel::rayCarryBytes that the pass declares as read and written. None: whole sweeps only.
+  VkBuffer carry = VK_NULL_HANDLE;
 };
 
 class LightSweepKernel {
@@ -64,14 +68,17 @@ class LightSweepKernel {
   void record(VkCommandBuffer cmd, VkImageView densityPairs, const LightTarget& target, const LightSweepParams& params) const;
   // The escape model's third channel, recorded after the sweep.
   const LightVisibilityKernel& visibility() const { return visibility_; }
-  // The rows of ray tiles a sweep of `params` has (LightSweepParams::tileRows); each writes its own cells.
-  static uint32_t rayTileRows(const LightSweepParams& params);
+  // The steps a sweep of `params` by rays has (LightSweepParams::steps), one a slice.
+  static uint32_t raySteps(const LightSweepParams& params);
+  // The bytes of LightTarget::carry for a light grid, whatever the sun.
+  static VkDeviceSize rayCarryBytes(const GridSize& lightSize);
 
  private:
   engine::Pipeline rays_, raysUnshadowed_, perSlice_;  // rays with a sunlit map, and without
   engine::DeviceHandle<VkSampler> densitySampler_;
   engine::DeviceHandle<VkSampler> sunlitSampler_;
   engine::Image fullSun_;  // 1x1 of 1: the map of a cloud nothing shadows
+  engine::Buffer noCarry_;  // bound for whole sweeps, which never read or write it
   LightVisibilityKernel visibility_;
 };
 

@@ -17,7 +17,8 @@ OwnedLightTarget::OwnedLightTarget(engine::GpuContext& context, const GridSize& 
               {size.voxels() * 4 * sizeof(float),
                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
               name + " buffer"),
-      texels_(engine::createBufferView(context, buffer_, kLightFormat, name + " texels")) {
+      texels_(engine::createBufferView(context, buffer_, kLightFormat, name + " texels")),
+      carry_(context, {LightSweepKernel::rayCarryBytes(size), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, name + " carry") {
   context.submitAndWait([&](VkCommandBuffer cmd) {
     engine::imageBarrier(context.vk(), cmd, image_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);

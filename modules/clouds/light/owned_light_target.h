@@ -1,7 +1,8 @@
 #pragma once
 // A light target outside any render graph, for tools and tests that record
-// LightSweepKernel directly: the image the rays write (kept in GENERAL) and
-// the buffer the per-slice sweep writes, both readable afterwards.
+// LightSweepKernel directly: the image the rays write (kept in GENERAL), the
+// buffer the per-slice sweep writes, both readable afterwards, and the rays'
+// carry between ranges of steps.
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace clouds {
 class OwnedLightTarget {
  public:
   OwnedLightTarget(engine::GpuContext& context, const GridSize& size, const std::string& name);
-  LightTarget target() const { return {image_.view(), buffer_.get(), texels_.get()}; }
+  LightTarget target() const { return {image_.view(), buffer_.get(), texels_.get(), carry_.get()}; }
   // After the work that wrote them: the four floats (light, own share, visibility, 0) of every cell, x fastest, as
   // `method` left them.
   std::vector<float> read(LightSweepMethod method);
@@ -24,6 +25,7 @@ class OwnedLightTarget {
   engine::Image image_;
   engine::Buffer buffer_;
   engine::DeviceHandle<VkBufferView> texels_;
+  engine::Buffer carry_;  // rays recorded in ranges of steps
 };
 
 }  // namespace clouds

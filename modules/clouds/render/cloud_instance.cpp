@@ -90,8 +90,10 @@ std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const Cl
 
 std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
   const double scale = quality.lightScale * (coarseLight_ ? 0.5 : 1.0);
-  auto light = std::make_unique<CloudLight>(context_, pipelines_.light, orientedGrid(grid_, description_.placement.orientation),
-                                            LightSettings{scale, quality.lightUpdateInterval, LightSweepMethod::Rays, quality.lightUpdateFrames}, name_);
+  const GridSize grid = orientedGrid(grid_, description_.placement.orientation);
+  const uint32_t frames = lightUpdateFramesFor(quality.lightUpdateFrames, lightGridSize(grid, scale), quality.updateBudgetMs);
+  auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid,
+                                            LightSettings{scale, quality.lightUpdateInterval, LightSweepMethod::Rays, frames}, name_);
   if (light_) earlierSweeps_ += light_->sweeps();
   std::swap(light, light_);
   return light;
@@ -130,7 +132,7 @@ DensityFrame CloudInstance::addDensityPasses(engine::RenderGraph& graph, double 
 }
 
 CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
-                                    const DensityFrame& density, bool mayLight,
+                                    const DensityFrame& density, CloudLight::Allow allow,
                                     const std::optional<CloudLight::Sunlit>& sunlit) {
   const uint64_t steps = simulation_ ? simulation_->steps() : 0;
   const bool changed = steps != lastSteps_ || density.blend != lastBlend_;
@@ -144,7 +146,7 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   inputs.densityPairs = density.pairs;
   inputs.densityBlend = density.blend;
   inputs.sunlit = sunlit;
-  frame.light = light_->addPasses(graph, inputs, mayLight);
+  frame.light = light_->addPasses(graph, inputs, allow);
   return frame;
 }
 

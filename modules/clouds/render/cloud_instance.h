@@ -63,11 +63,11 @@ class CloudInstance {
   // This frame's density at `seconds` of the density's own clock (at most `maxSteps` CA steps; see
   // CloudSimulation::addFramePasses), once a frame for all the clouds that share it.
   DensityFrame addDensityPasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps, uint32_t maxLag);
-  // The rest of this frame for a density already added: the light (only if `mayLight`, or never computed) and what
-  // the march samples. `seconds` is the cloud's own clock (its drift, its light's update interval). `sunlit`: the
-  // shadow of the clouds between this one and the sun, if any, for a light sweep.
+  // The rest of this frame for a density already added: the light (as far as `allow` lets it, CloudLight::Allow)
+  // and what the march samples. `seconds` is the cloud's own clock (its drift, its light's update interval).
+  // `sunlit`: the shadow of the clouds between this one and the sun, if any, for a light sweep.
   CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection, const DensityFrame& density,
-                       bool mayLight, const std::optional<CloudLight::Sunlit>& sunlit = {});
+                       CloudLight::Allow allow, const std::optional<CloudLight::Sunlit>& sunlit = {});
 
   // What addPasses would run at `seconds` (`densitySeconds` on the density's clock) without limits (the priority is
   // the caller's).

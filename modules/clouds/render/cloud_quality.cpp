@@ -66,7 +66,7 @@ void CloudQuality::validate() const {
   if (!(lodMinimum >= 0.01 && lodMinimum <= 1.0)) fail("the LOD minimum must be in [0.01, 1]");
   if (shadowMapSize < 16 || shadowMapSize > 8192) fail("the shadow map size must be 16 to 8192 texels");
   if (!(shadowDistance >= 100.0 && shadowDistance <= 1e6)) fail("the shadow distance must be in [100, 1e6] metres");
-  if (lightUpdateFrames < 1 || lightUpdateFrames > 16) fail("light update frames must be 1 to 16");
+  if (lightUpdateFrames > 16) fail("light update frames must be 0 (as the update budget needs) to 16");
 }
 
 std::string CloudQuality::describe() const {

@@ -40,6 +40,12 @@ double WorkCost::lightUpdate(const GridSize& light) {
   return static_cast<double>(light.voxels()) * 25e-6 + 0.06;
 }
 
+uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, double budgetMs) {
+  if (frames != 0) return frames;
+  if (budgetMs <= 0.0) return 1;
+  return static_cast<uint32_t>(std::clamp(std::ceil(WorkCost::lightUpdate(light) / budgetMs), 1.0, 8.0));
+}
+
 std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs) {
   struct Item {
     std::size_t cloud;

@@ -40,6 +40,11 @@ struct WorkCost {
   static double lightUpdate(const GridSize& light);  // one update by rays
 };
 
+// The frames a light update of `light` cells is spread over for the setting `frames`
+// (CloudQuality::lightUpdateFrames): itself, or for 0 as many as keep each frame's share of
+// WorkCost::lightUpdate within `budgetMs` (at most 8; 1 with no budget).
+uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, double budgetMs);
+
 // A cloud's due work as two items, steps and light, each with its priority
 // (larger first: projected pixels, raised by the frames the item waited).
 struct WorkDemand {

@@ -9,7 +9,9 @@
 // meet the box and, after each, fills the cells whose four rays are its own
 // (a tile of kLightRays - 1 a side; rays on a tile's edge are carried by both
 // tiles). Compared with the per-slice sweep the light is interpolated once
-// per cell instead of once per slice, so shadows blur less.
+// per cell instead of once per slice, so shadows blur less. A spread update
+// (cloud_light_stages.cpp) carries the rays through a range of steps a
+// frame, each ray's light kept in a buffer from one range to the next.
 #extension GL_GOOGLE_include_directive : require
 #include "light_sweep_common.glsl"
 
@@ -24,6 +26,8 @@ const int kRays = int(kLightRays);
 const int kFixed = 1 << kLightFixedBits;          // fixed-point units a cell
 const int kOwned = kRays - 1;                  // cells a side a workgroup fills per slice
 shared vec2 rayLight[2][kRays * kRays];        // this slice's and the last one's, by parity
+// Each invocation's ray's light where the last range of steps left it (read and written once a dispatch).
+layout(set = 0, binding = 2) buffer Carried { vec2 carriedLight[]; };
 
 float entering(vec3 p) { return kSunlitMap ? sunlitAt(p) : 1.0; }
 
@@ -45,18 +49,20 @@ void main() {
   setUpAxes();
   ivec2 local = ivec2(gl_LocalInvocationID.xy);
   ivec2 fixedStep = pc.rays.xy;
-  // Workgroup rows pc.size.w apart (1: all of them; a spread update takes every n-th row a frame, so each
-  // frame's share mixes the box's full and empty rows alike).
-  ivec2 first = pc.rays.zw + ivec2(gl_WorkGroupID.x, gl_WorkGroupID.y * int(max(pc.size.w, 1u))) * kOwned;
+  ivec2 first = pc.rays.zw + ivec2(gl_WorkGroupID.xy) * kOwned;
   ivec2 ray = first + local;
   ivec2 cells = ivec2(sizeB, sizeC);
   int steps = along(size, eA);
   ivec2 tileB = tileStepsInside(first.x, fixedStep.x, cells.x), tileC = tileStepsInside(first.y, fixedStep.y, cells.y);
   int kFirst = max(max(tileB.x, tileC.x), 0), kLast = min(min(tileB.y, tileC.y), steps - 1);
   ivec2 insideB = lightRayStepsInside(ray.x, fixedStep.x, cells.x), insideC = lightRayStepsInside(ray.y, fixedStep.y, cells.y);
+  // This dispatch's steps of the tile's; a range that begins after kFirst goes on from the last range's light.
+  int begin = int(pc.orientation.y), end = int(pc.orientation.z);
+  int kBegin = max(kFirst, begin), kEnd = min(kLast, end - 1);
+  uint carriedAt = (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * uint(kRays * kRays) + gl_LocalInvocationIndex;
   // Before kFirst no ray of the tile has entered the box; at step -1 every ray lies beyond its sun side.
-  vec2 carried = vec2(entering(rayPoint(kFirst - 1, ray * kFixed - (kFirst - 1) * fixedStep)), 1.0);
-  for (int k = kFirst; k <= kLast; ++k) {
+  vec2 carried = begin > kFirst ? carriedLight[carriedAt] : vec2(entering(rayPoint(kFirst - 1, ray * kFixed - (kFirst - 1) * fixedStep)), 1.0);
+  for (int k = kBegin; k <= kEnd; ++k) {
     vec3 p = rayPoint(k, ray * kFixed - k * fixedStep);
     carried = lightRayEntered(insideB, insideC, k) ? carried * segmentFactor(p) : vec2(entering(p), 1.0);
     int parity = k & 1;
@@ -72,4 +78,5 @@ void main() {
       imageStore(lightImage, cellAt(sliceOfStep(k), cell), lightTexel(light));
     }
   }
+  if (kBegin <= kEnd && kEnd < kLast) carriedLight[carriedAt] = carried;  // for the next range
 }

@@ -111,6 +111,7 @@ struct CloudStatus {
   double levelOfDetail = 1.0; // in the last frame it was in view: its share of the march's samples (Quality::lodPixelsPerCell)
   uint64_t lightCells = 0;    // of its light volume: half as fine on each axis below a level of detail of 0.45 (back above
                               // 0.55), where 8 cells a side remain
+  uint32_t lightUpdateFrames = 1;  // the frames each update of its light is spread over (Quality::lightUpdateFrames)
 };
 
 class VKCLOUDS_API Context {

@@ -86,10 +86,11 @@ struct Quality {
   // frame, the rest reprojected from the last frame (one view a Context):
   // 1 (off), 4 or 16 (docs/clouds_rendering.md).
   uint32_t temporal = 4;
-  // The frames a cloud's light update is spread over once it is lit (1 to 16; 1: all in the frame it is due):
-  // no frame carries a whole update, and the light lags that many frames. On lavapipe the shares cost more than
-  // the whole, so 1 is the default (docs/clouds_rendering.md).
-  uint32_t lightUpdateFrames = 1;
+  // The frames a cloud's light update is spread over once it is lit (0 to 16; 1: all in the frame it is due):
+  // no frame carries a whole update, and the light lags that many frames. 0: as many as keep each frame's share
+  // of the update's estimated cost within updateBudgetMs, at most 8 (1 with no budget): a small cloud's update
+  // is whole, a 256^3 cloud's spread (docs/clouds_rendering.md).
+  uint32_t lightUpdateFrames = 0;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };

@@ -70,7 +70,7 @@ SHARED_FUNCTION bool lightRayEntered(ivec2 insideB, ivec2 insideC, int k) {
   return first <= last && k >= first;
 }
 struct LightSweepPush {
-  uvec4 size;      // light grid X, Y, Z, w: per slice the slice computed, by rays the rows of workgroups apart (1: all)
+  uvec4 size;      // light grid X, Y, Z, w: per slice the slice computed
   uvec4 axes;      // a (dominant), b, c (the slice's axes), sweep sign (1: towards +a, 0: towards -a)
   vec4 step;       // the offset to the predecessor point, in light cells (xyz), w: segment length in metres
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: forward fraction, w: density blend factor
@@ -79,7 +79,8 @@ struct LightSweepPush {
   // for a point p in light cells (cell q's centre at q).
   vec4 sunlitU;
   vec4 sunlitV;
-  uvec4 orientation;  // x: the density's orientation in the box (densityCoordinates); the light grid is along the world's axes
+  uvec4 orientation;  // x: the density's orientation in the box (densityCoordinates); the light grid is along the world's axes;
+                      // by rays y, z: the sweep steps [y, z) this dispatch carries the rays through (a spread update's share)
   ivec4 rays;         // by rays: xy: the step along b, c in fixed point; zw: workgroup (0, 0)'s first ray along b, c
 };
 

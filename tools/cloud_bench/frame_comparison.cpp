@@ -1,0 +1,50 @@
+#include "tools/cloud_bench/frame_comparison.h"
+
+#include <cstdio>
+#include <string>
+
+namespace bench {
+
+nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint32_t>& sizes, const FrameBenchOptions& options,
+                             const std::vector<FrameBenchResult>& preset, const FrameKnob& knob) {
+  std::printf("\n%s, the same frames at 60 Hz\n(medians; clouds: the module's work, its pass and what it records "
+              "before the terrain)\n", knob.title.c_str());
+  std::printf("%-6s %-9s %10s %10s %8s %10s %11s\n", "grid", knob.name.c_str(), "frame ms", "worst ms", "worst/m", "clouds ms",
+              "clouds/first");
+  nlohmann::json json = nlohmann::json::array();
+  const clouds::CloudQuality quality = clouds::CloudQuality::preset(options.quality);
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    std::vector<FrameBenchResult> runs;
+    for (unsigned value : knob.values) {
+      clouds::CloudQuality q = quality;
+      knob.set(q, value);
+      runs.push_back(knob.presetValue(quality) == value ? preset[i] : benchmarkFrame(context, sizes[i], options, q));
+      const FrameBenchResult& r = runs.back();
+      const double overFirst = r.realTimeCloudsMs / runs.front().realTimeCloudsMs;
+      std::printf("%-6s %-9s %10.2f %10.2f %7.2fx %10.2f %10.2fx\n", (std::to_string(sizes[i]) + "^3").c_str(),
+                  knob.label(value).c_str(), r.realTimeMedianMs, r.realTimeWorstMs, r.realTimeWorstMs / r.realTimeMedianMs,
+                  r.realTimeCloudsMs, overFirst);
+      std::fflush(stdout);
+      json.push_back({{"grid", sizes[i]}, {knob.name, value}, {"real_time_median_ms", r.realTimeMedianMs},
+                      {"real_time_worst_ms", r.realTimeWorstMs}, {"real_time_clouds_ms", r.realTimeCloudsMs},
+                      {"clouds_over_first", overFirst}});
+    }
+  }
+  return json;
+}
+
+FrameKnob temporalKnob() {
+  return {"Temporal reprojection", "temporal", {1u, 4u, 16u},
+          [](clouds::CloudQuality& q, unsigned v) { q.temporal = v; },
+          [](const clouds::CloudQuality& q) { return q.temporal; },
+          [](unsigned v) { return "1/" + std::to_string(v); }};
+}
+
+FrameKnob lightFramesKnob() {
+  return {"Light updates whole (1) or spread over frames (0: as the update budget needs)", "light frames", {1u, 0u, 3u, 6u},
+          [](clouds::CloudQuality& q, unsigned v) { q.lightUpdateFrames = v; },
+          [](const clouds::CloudQuality& q) { return q.lightUpdateFrames; },
+          [](unsigned v) { return v == 0 ? std::string("0 (auto)") : std::to_string(v); }};
+}
+
+}  // namespace bench
