@@ -9,7 +9,7 @@ nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint
                              const std::vector<FrameBenchResult>& preset, const FrameKnob& knob) {
   std::printf("\n%s, the same frames at 60 Hz\n(medians; clouds: the module's work, its pass and what it records "
               "before the terrain)\n", knob.title.c_str());
-  std::printf("%-6s %-9s %10s %10s %8s %10s %11s\n", "grid", knob.name.c_str(), "frame ms", "worst ms", "worst/m", "clouds ms",
+  std::printf("%-6s %-9s %10s %10s %8s %10s %11s\n", "grid", knob.column.c_str(), "frame ms", "worst ms", "worst/m", "clouds ms",
               "clouds/first");
   nlohmann::json json = nlohmann::json::array();
   const clouds::CloudQuality quality = clouds::CloudQuality::preset(options.quality);
@@ -25,7 +25,7 @@ nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint
                   knob.label(value).c_str(), r.realTimeMedianMs, r.realTimeWorstMs, r.realTimeWorstMs / r.realTimeMedianMs,
                   r.realTimeCloudsMs, overFirst);
       std::fflush(stdout);
-      json.push_back({{"grid", sizes[i]}, {knob.name, value}, {"real_time_median_ms", r.realTimeMedianMs},
+      json.push_back({{"grid", sizes[i]}, {knob.key, value}, {"real_time_median_ms", r.realTimeMedianMs},
                       {"real_time_worst_ms", r.realTimeWorstMs}, {"real_time_clouds_ms", r.realTimeCloudsMs},
                       {"clouds_over_first", overFirst}});
     }
@@ -33,15 +33,46 @@ nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint
   return json;
 }
 
+namespace {
+
+const nlohmann::json* rowOf(const nlohmann::json& rows, uint32_t grid, const std::string& knob, unsigned value) {
+  for (const nlohmann::json& row : rows)
+    if (row.at("grid") == grid && row.at(knob) == value) return &row;
+  return nullptr;
+}
+
+}  // namespace
+
+nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann::json& lightFrames, unsigned presetLightFrames) {
+  std::printf("\nTargets (ratios of this run)\n%-6s %-46s %8s %8s\n", "grid", "", "measured", "at most");
+  nlohmann::json json = nlohmann::json::array();
+  auto row = [&](uint32_t grid, const std::string& what, double value, double target) {
+    std::printf("%-6s %-46s %7.2fx %7.2fx %s\n", (std::to_string(grid) + "^3").c_str(), what.c_str(), value, target,
+                value <= target ? "met" : "not met");
+    json.push_back({{"grid", grid}, {"target", what}, {"measured", value}, {"at_most", target}, {"met", value <= target}});
+  };
+  for (const nlohmann::json& off : temporal) {
+    if (off.at("temporal") != 1u) continue;
+    const uint32_t grid = off.at("grid");
+    if (const nlohmann::json* quarter = rowOf(temporal, grid, "temporal", 4u))
+      row(grid, "clouds' share, temporal 1/4 against off", quarter->at("clouds_over_first").get<double>(), 0.35);
+    if (const nlohmann::json* preset = rowOf(lightFrames, grid, "light_update_frames", presetLightFrames))
+      row(grid, "worst frame over the median (the preset)",
+          preset->at("real_time_worst_ms").get<double>() / preset->at("real_time_median_ms").get<double>(), 1.5);
+  }
+  return json;
+}
+
 FrameKnob temporalKnob() {
-  return {"Temporal reprojection", "temporal", {1u, 4u, 16u},
+  return {"Temporal reprojection", "temporal", "temporal", {1u, 4u, 16u},
           [](clouds::CloudQuality& q, unsigned v) { q.temporal = v; },
           [](const clouds::CloudQuality& q) { return q.temporal; },
           [](unsigned v) { return "1/" + std::to_string(v); }};
 }
 
 FrameKnob lightFramesKnob() {
-  return {"Light updates whole (1) or spread over frames (0: as the update budget needs)", "light frames", {1u, 0u, 3u, 6u},
+  return {"Light updates whole (1) or spread over frames (0: as the update budget needs)", "light frames", "light_update_frames",
+          {1u, 0u, 3u, 6u},
           [](clouds::CloudQuality& q, unsigned v) { q.lightUpdateFrames = v; },
           [](const clouds::CloudQuality& q) { return q.lightUpdateFrames; },
           [](unsigned v) { return v == 0 ? std::string("0 (auto)") : std::to_string(v); }};

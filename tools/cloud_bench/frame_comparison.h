@@ -15,7 +15,7 @@
 namespace bench {
 
 struct FrameKnob {
-  std::string title, name;  // the table's title; the column's and the JSON's name
+  std::string title, column, key;  // the table's title, the column's name, the JSON's
   std::vector<unsigned> values;
   std::function<void(clouds::CloudQuality&, unsigned)> set;
   std::function<unsigned(const clouds::CloudQuality&)> presetValue;  // the run measured already has this one
@@ -28,5 +28,10 @@ FrameKnob lightFramesKnob();
 // ratio is against the knob's first value.
 nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint32_t>& sizes, const FrameBenchOptions& options,
                              const std::vector<FrameBenchResult>& preset, const FrameKnob& knob);
+
+// The frame-cost targets as rows, from compareFrames' JSON of the temporal and the light-frames knobs: per grid,
+// the clouds' share at temporal 1/4 against off (at most 0.35x) and the worst frame over the median with the
+// preset's light updates (at most 1.5x). Returns them as JSON too.
+nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann::json& lightFrames, unsigned presetLightFrames);
 
 }  // namespace bench

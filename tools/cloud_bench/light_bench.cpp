@@ -1,8 +1,10 @@
 #include "tools/cloud_bench/light_bench.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <tuple>
+#include <utility>
 
 #include <glm/gtc/packing.hpp>
 
@@ -125,6 +127,23 @@ void printLight(const std::vector<LightBenchRow>& rows) {
                 (std::to_string(r.lightEdge) + "^3").c_str(), r.sun.c_str(), r.perSlice.medianMs, r.rays.medianMs,
                 1.0 / r.raysOverPerSlice, r.perSliceWorst, r.perSliceMean, r.raysWorst, r.raysMean, r.escape.medianMs);
   std::printf("speedup: the median of per-round ratios.\n");
+  // The targets against the per-slice baseline (at least 5x at 64^3, 3x at 256^3): the median over the suns, for
+  // the rays alone and for the escape model's whole update (the visibility passes are its own addition).
+  for (const auto& [grid, target] : {std::pair{64u, 5.0}, std::pair{256u, 3.0}}) {
+    std::vector<double> rays, escape;
+    for (const LightBenchRow& r : rows)
+      if (r.grid == grid) {
+        rays.push_back(1.0 / r.raysOverPerSlice);
+        escape.push_back(r.perSlice.medianMs / r.escape.medianMs);
+      }
+    if (rays.empty()) continue;
+    std::sort(rays.begin(), rays.end());
+    std::sort(escape.begin(), escape.end());
+    const double raysMedian = rays[rays.size() / 2], escapeMedian = escape[escape.size() / 2];
+    std::printf("target at %u^3, at least %.0fx the per-slice sweep: the rays %.2fx (%s), the escape model's update %.2fx (%s)\n",
+                grid, target, raysMedian, raysMedian >= target ? "met" : "not met", escapeMedian,
+                escapeMedian >= target ? "met" : "not met");
+  }
 }
 
 nlohmann::json lightJson(const std::vector<LightBenchRow>& rows) {

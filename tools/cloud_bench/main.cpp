@@ -239,6 +239,8 @@ int main(int argc, char** argv) {
       printFrames(frames, frameOptions);
       json["temporal"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::temporalKnob());
       json["light_update_frames"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::lightFramesKnob());
+      json["targets"] = bench::printFrameTargets(json["temporal"], json["light_update_frames"],
+                                                 clouds::CloudQuality::preset(frameOptions.quality).lightUpdateFrames);
       // The machine's own speed beside its times: the same binary runs 3-4x slower on some machines of this kind.
       const double gbps = copyBaselineGBps(context);
       std::printf("machine baseline: the copy shader moves %.2f GB/s (a 64^3 CA step's traffic, median)\n", gbps);

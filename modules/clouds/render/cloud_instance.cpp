@@ -91,7 +91,8 @@ std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const Cl
 std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
   const double scale = quality.lightScale * (coarseLight_ ? 0.5 : 1.0);
   const GridSize grid = orientedGrid(grid_, description_.placement.orientation);
-  const uint32_t frames = lightUpdateFramesFor(quality.lightUpdateFrames, lightGridSize(grid, scale), quality.updateBudgetMs);
+  const uint32_t frames =
+      lightUpdateFramesFor(quality.lightUpdateFrames, lightGridSize(grid, scale), escapeModel(), quality.updateBudgetMs);
   auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid,
                                             LightSettings{scale, quality.lightUpdateInterval, LightSweepMethod::Rays, frames}, name_);
   if (light_) earlierSweeps_ += light_->sweeps();
@@ -123,7 +124,7 @@ WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const gl
   d.light = light_->needsUpdate(lightInputs(seconds, sunDirection, changing));
   d.lightRequired = !light_->lit();
   d.lightContinuing = light_->updating();
-  d.lightMs = WorkCost::lightUpdate(light_->size()) / light_->framesPerUpdate();  // what the update costs a frame
+  d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel()) / light_->framesPerUpdate();  // what it costs a frame
   return d;
 }
 

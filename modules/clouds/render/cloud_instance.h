@@ -121,6 +121,8 @@ class CloudInstance {
   std::unique_ptr<CloudLight> light_;
   // The light's inputs at `seconds` but the density, which addPasses fills in.
   CloudLight::Inputs lightInputs(double seconds, const glm::dvec3& sunDirection, bool densityChanged) const;
+  // Whether its light updates run the escape model's visibility passes (their cost).
+  bool escapeModel() const { return description_.scattering.multiple.model == ScatteringModel::Escape; }
   double lod_ = 1.0;
   bool coarseLight_ = false;    // the light volume at half the quality's resolution (a small cloud on screen)
   uint64_t earlierSweeps_ = 0;  // of the light volumes it replaced

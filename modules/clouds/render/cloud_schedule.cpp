@@ -34,16 +34,18 @@ double WorkCost::caStep(const GridSize& grid) {
   return of(grid.voxels(), 4);
 }
 
-double WorkCost::lightUpdate(const GridSize& light) {
+double WorkCost::lightUpdate(const GridSize& light, bool visibility) {
   // The rays: one dispatch, about 25 ns a light cell (cloud_bench --light: 0.9 ms at 32^3, 6 ms at 64^3, 47-62 ms at
   // 128^3), mostly the density's samples; the rays outside the box that a tile carries along are in that figure.
-  return static_cast<double>(light.voxels()) * 25e-6 + 0.06;
+  // The visibility: three dispatches, about 10 ns a cell (0.4 ms at 32^3, 22 ms at 128^3).
+  const auto cells = static_cast<double>(light.voxels());
+  return visibility ? cells * 35e-6 + 4 * 0.06 : cells * 25e-6 + 0.06;
 }
 
-uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, double budgetMs) {
+uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs) {
   if (frames != 0) return frames;
   if (budgetMs <= 0.0) return 1;
-  return static_cast<uint32_t>(std::clamp(std::ceil(WorkCost::lightUpdate(light) / budgetMs), 1.0, 8.0));
+  return static_cast<uint32_t>(std::clamp(std::ceil(WorkCost::lightUpdate(light, visibility) / budgetMs), 1.0, 8.0));
 }
 
 std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs) {

@@ -33,17 +33,19 @@ double levelOfDetail(double cellSize, double distance, double focal, uint32_t he
 // The cost model the budget is spent in: estimated GPU milliseconds from the
 // cells a pass touches and its dispatches (each with a barrier after it).
 // Calibrated on lavapipe (docs/large_scenes.md): about 1 ns a cell for a CA
-// step and its smoothing together, 25 ns a light cell, 60 us a dispatch.
+// step and its smoothing together, 25 ns a light cell for the rays and 10 more
+// for the visibility, 60 us a dispatch.
 struct WorkCost {
   static double of(uint64_t cells, uint32_t dispatches) { return static_cast<double>(cells) * 1e-6 + dispatches * 0.06; }
   static double caStep(const GridSize& grid);      // step, smoothing, support and upload
-  static double lightUpdate(const GridSize& light);  // one update by rays
+  // One update by rays, with the escape model's visibility passes or without (the octaves model).
+  static double lightUpdate(const GridSize& light, bool visibility);
 };
 
-// The frames a light update of `light` cells is spread over for the setting `frames`
-// (CloudQuality::lightUpdateFrames): itself, or for 0 as many as keep each frame's share of
+// The frames a light update of `light` cells (with the visibility passes or without) is spread over for the
+// setting `frames` (CloudQuality::lightUpdateFrames): itself, or for 0 as many as keep each frame's share of
 // WorkCost::lightUpdate within `budgetMs` (at most 8; 1 with no budget).
-uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, double budgetMs);
+uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs);
 
 // A cloud's due work as two items, steps and light, each with its priority
 // (larger first: projected pixels, raised by the frames the item waited).
