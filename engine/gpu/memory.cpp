@@ -12,6 +12,12 @@ std::string mebibytes(VkDeviceSize bytes) {
   return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB";
 }
 
+SizesApart mebibytesApart(VkDeviceSize first, VkDeviceSize second) {
+  if (first != second && mebibytes(first) == mebibytes(second))
+    return {std::to_string(first) + " bytes", std::to_string(second) + " bytes"};
+  return {mebibytes(first), mebibytes(second)};
+}
+
 namespace {
 
 struct TypePreference {
@@ -65,9 +71,11 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, M
                                      std::string_view what) {
   const uint32_t type = chooseType(requirements.memoryTypeBits, usage, what);
   const uint32_t heap = properties_.memoryTypes[type].heapIndex;
-  if (requirements.size > maxAllocationSize_)
-    throw OutOfDeviceMemoryError("'" + std::string(what) + "' needs " + mebibytes(requirements.size) +
-                             " in one allocation; the device allows at most " + mebibytes(maxAllocationSize_));
+  if (requirements.size > maxAllocationSize_) {
+    const SizesApart sizes = mebibytesApart(requirements.size, maxAllocationSize_);
+    throw OutOfDeviceMemoryError("'" + std::string(what) + "' needs " + sizes.first + " in one allocation; the device allows at most " +
+                                 sizes.second);
+  }
   if (used_[heap] + requirements.size > heapSize(heap))
     throw OutOfDeviceMemoryError("out of GPU memory: '" + std::string(what) + "' needs " + mebibytes(requirements.size) +
                              " but heap " + std::to_string(heap) + " has " + mebibytes(used_[heap]) + " of " +

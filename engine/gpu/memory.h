@@ -34,6 +34,12 @@ class OutOfDeviceMemoryError : public std::runtime_error {
 
 // A size for messages, in whole MiB rounded up ("769 MiB").
 std::string mebibytes(VkDeviceSize bytes);
+// Two sizes a message compares ("needs A; the device has B left"): both in whole MiB rounded up, or both in bytes
+// where whole MiB would read the same ("needs 2048 MiB; has 2048 MiB left" told nothing).
+struct SizesApart {
+  std::string first, second;
+};
+SizesApart mebibytesApart(VkDeviceSize first, VkDeviceSize second);
 
 class MemoryAllocator {
  public:

@@ -63,8 +63,15 @@ void writeToSpecialFile(const std::filesystem::path& file, std::span<const std::
 
 }  // namespace
 
-void writeFileAtomically(const std::filesystem::path& file, std::span<const std::byte> bytes) {
+void writeFileAtomically(const std::filesystem::path& output, std::span<const std::byte> bytes) {
   std::error_code ignored;
+  // A symbolic link is written through (the rename would replace the link itself): the file it names, resolved
+  // through any chain of links, is the one replaced. A dangling link's target is created.
+  std::filesystem::path file = output;
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(output, ignored))) {
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(output, ignored);
+    if (!ignored) file = resolved;
+  }
   const std::filesystem::file_status status = std::filesystem::status(file, ignored);
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status))
     return writeToSpecialFile(file, bytes);

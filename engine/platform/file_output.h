@@ -26,7 +26,8 @@ void checkDistinctFiles(std::initializer_list<NamedFile> files);
 
 // Writes `bytes` to `file` (replacing it) through `file`.part; throws
 // InputError naming the file and the reason, and leaves no .part behind.
-// A device or pipe that exists at `file` (/dev/stdout) is written to, not replaced.
+// A device or pipe that exists at `file` (/dev/stdout) is written to, not replaced; a symbolic link is written
+// through (the file it names is replaced, the link stays).
 void writeFileAtomically(const std::filesystem::path& file, std::span<const std::byte> bytes);
 void writeFileAtomically(const std::filesystem::path& file, std::string_view text);
 

@@ -46,6 +46,33 @@ bool externalFileExists(const std::string& path, void*) {
   return std::filesystem::exists(path, error);
 }
 
+// tinygltf reads a negative or fractional byteOffset, byteStride, byteLength or count of a buffer, view or accessor
+// as 0 or as something else than written, so the geometry would come out silently wrong: refused by name here.
+// JSON that does not parse is left to tinygltf, which says what is wrong with it.
+void refuseSizesThatAreNotWholeNumbers(std::string_view json, const std::string& file) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(json);
+  } catch (const nlohmann::json::exception&) {
+    return;
+  }
+  if (!doc.is_object()) return;
+  for (const char* array : {"buffers", "bufferViews", "accessors"}) {
+    const auto items = doc.find(array);
+    if (items == doc.end() || !items->is_array()) continue;
+    for (std::size_t i = 0; i < items->size(); ++i) {
+      const nlohmann::json& item = (*items)[i];
+      if (!item.is_object()) continue;
+      for (const char* key : {"byteOffset", "byteStride", "byteLength", "count"}) {
+        const auto value = item.find(key);
+        if (value != item.end() && value->is_number() && !value->is_number_unsigned())
+          throw InputError("glTF '" + file + "': " + array + "[" + std::to_string(i) + "]." + key + " is " + value->dump() +
+                           ": a size or count is a whole number, 0 or more");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int jsonNestingDepth(std::string_view json, int limit) {
@@ -85,6 +112,7 @@ void readGltfModel(const std::filesystem::path& path, tinygltf::Model& model, st
   // The outermost object is depth 1 here and depth 0 in parseJson's count: the same limit on both.
   if (jsonNestingDepth(json, kMaxJsonDepth + 1) > kMaxJsonDepth + 1)
     throw InputError("glTF '" + file + "': JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  refuseSizesThatAreNotWholeNumbers(json, file);
 
   tinygltf::TinyGLTF gltf;
   gltf.SetFsCallbacks({&externalFileExists, &tinygltf::ExpandFilePath, &readExternalFile, &tinygltf::WriteWholeFile, nullptr});

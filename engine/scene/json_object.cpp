@@ -1,6 +1,8 @@
 #include "engine/scene/json_object.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -157,6 +159,26 @@ std::vector<JsonObject> JsonObject::objects(std::string_view key) const {
 
 namespace {
 
+// `text` with every control character written as \u00XX, fit to quote in a message.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto code = static_cast<unsigned char>(c);
+    if (code >= 0x20 && code != 0x7f) {
+      out += c;
+      continue;
+    }
+    char escaped[8];
+    std::snprintf(escaped, sizeof(escaped), "\\u%04x", code);
+    out += escaped;
+  }
+  return out;
+}
+
+bool hasControlCharacter(const std::string& text) {
+  return std::any_of(text.begin(), text.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+}
+
 template <typename Input>
 nlohmann::json parseChecked(Input&& input, const std::string& where) {
   // Keys seen in each object being parsed: a key given twice would silently keep its last value.
@@ -167,6 +189,11 @@ nlohmann::json parseChecked(Input&& input, const std::string& where) {
       throw InputError(where + ": JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     if (event == Event::object_start) keys.emplace_back();
     if (event == Event::object_end && !keys.empty()) keys.pop_back();
+    // A control character (\u0000 among them) in a key or a string names nothing a scene holds, and quoted in a
+    // message it would reach the terminal raw (a NUL cut the message short).
+    if ((event == Event::key || event == Event::value) && parsed.is_string() && hasControlCharacter(parsed.get<std::string>()))
+      throw InputError(where + ": the " + (event == Event::key ? "key" : "string") + " '" + printable(parsed.get<std::string>()) +
+                       "' holds a control character");
     if (event == Event::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
       throw InputError(where + ": key '" + parsed.get<std::string>() + "' appears twice in one object");
     return true;

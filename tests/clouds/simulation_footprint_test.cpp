@@ -5,6 +5,7 @@
 
 #include "engine/core/input_error.h"
 #include "engine/gpu/buffer.h"
+#include "engine/gpu/memory.h"
 #include "modules/clouds/sim/cloud_simulation.h"
 #include "modules/clouds/sim/simulation_footprint.h"
 #include "tests/support/expect_throw.h"
@@ -21,6 +22,18 @@ class SimulationFootprintTest : public engine::testing::GpuTestWith<CloudKernels
     return settings;
   }
 };
+
+// Sizes a message compares read apart: whole MiB where those differ, bytes where they would read the same.
+TEST(MebibytesApart, WholeMiBUnlessTheyWouldReadTheSame) {
+  constexpr VkDeviceSize kMiB = VkDeviceSize{1} << 20;
+  const engine::SizesApart apart = engine::mebibytesApart(2049 * kMiB, 2048 * kMiB);
+  EXPECT_EQ(apart.first, "2049 MiB");
+  EXPECT_EQ(apart.second, "2048 MiB");
+  const engine::SizesApart close = engine::mebibytesApart(2047 * kMiB + 5, 2047 * kMiB + 9);  // both "2048 MiB"
+  EXPECT_EQ(close.first, std::to_string(2047 * kMiB + 5) + " bytes");
+  EXPECT_EQ(close.second, std::to_string(2047 * kMiB + 9) + " bytes");
+  EXPECT_EQ(engine::mebibytesApart(kMiB, kMiB).first, "1 MiB") << "equal sizes need no bytes";
+}
 
 TEST_F(SimulationFootprintTest, IsTheBulkOfWhatTheSimulationAllocates) {
   for (const uint32_t side : {32u, 96u}) {

@@ -40,6 +40,25 @@ TEST(FileOutput, AFailedWriteNamesTheFileAndTheReasonAndLeavesNothing) {
       [&] { writeFileAtomically("/nonexistent-vkclouds/out.png", std::string("x")); }, "creating it failed (No such file");
 }
 
+// An output that is a symbolic link (a chain of two here) is written through: the file it names changes, the
+// links stay links.
+TEST(FileOutput, ALinkIsWrittenThroughAndStaysALink) {
+  const fs::path folder = fs::temp_directory_path() / "vkclouds_output_test_links";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const fs::path target = folder / "target.txt", link = folder / "link.txt", chain = folder / "chain.txt";
+  writeFileAtomically(target, std::string("old"));
+  fs::create_symlink(target, link);
+  fs::create_symlink(link, chain);
+  writeFileAtomically(chain, std::string("new through the links"));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(chain)));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  EXPECT_EQ(contents(target), "new through the links");
+  EXPECT_FALSE(fs::exists(chain.string() + ".part"));
+  EXPECT_FALSE(fs::exists(target.string() + ".part"));
+  fs::remove_all(folder);
+}
+
 TEST(FileOutput, ADeviceIsWrittenToAndNeverReplaced) {
   EXPECT_NO_THROW(writeFileAtomically("/dev/null", std::string("to nowhere")));
   testing_support::expectThrowContaining<InputError>([] { writeFileAtomically("/dev/full", std::string("x")); },

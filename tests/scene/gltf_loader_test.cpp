@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "engine/scene/gltf_loader.h"
 #include "engine/core/input_error.h"
@@ -278,6 +279,21 @@ TEST_F(GltfLoaderTest, OffsetsAndCountsThatWouldWrapAreRefused) {
     if (w == "count") gltf.doc()["accessors"][0]["count"] = 4611686018427387904ull;
     gltf.write(file("wrap.gltf"));
     testing_support::expectThrowContaining<InputError>([&] { loadGltf(file("wrap.gltf")); }, "(accessor 0)");
+  }
+}
+
+// Negative or fractional sizes, which tinygltf would read as 0 or otherwise than written, are refused by name.
+TEST_F(GltfLoaderTest, SizesThatAreNotWholeNumbersAreRefused) {
+  for (const auto& [array, key, value] : {std::tuple{"bufferViews", "byteOffset", -16.0}, std::tuple{"accessors", "byteOffset", -4.0},
+                                          std::tuple{"bufferViews", "byteStride", -12.0}, std::tuple{"accessors", "count", 2.5}}) {
+    GltfBuilder gltf;
+    const int position = gltf.accessor(gltf.view(kTriangle), GltfBuilder::kFloat, "VEC3", 3);
+    gltf.scene({gltf.node({{"mesh", gltf.mesh("sizes", {gltf.primitive({{"POSITION", position}})})}})});
+    if (value == static_cast<int>(value)) gltf.doc()[array][0][key] = static_cast<int>(value);
+    else gltf.doc()[array][0][key] = value;
+    gltf.write(file("sizes.gltf"));
+    testing_support::expectThrowContaining<InputError>([&] { loadGltf(file("sizes.gltf")); },
+                                                       std::string(array) + "[0]." + key + " is ");
   }
 }
 

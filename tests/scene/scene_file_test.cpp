@@ -83,6 +83,17 @@ TEST(Json, DuplicateKeysDeepNestingAndHugeNumbersAreInputErrors) {
   testing_support::expectThrowContaining<InputError>([] { parseJson(R"({"x": 1e400})", "t.json"); }, "number overflow");
 }
 
+// A control character in a key or a string (\u0000 had cut the message short at the NUL and reached stderr raw)
+// is refused, quoted escaped; printable text, accents included, is not.
+TEST(Json, ControlCharactersInKeysAndStringsAreRefusedAndQuotedEscaped) {
+  testing_support::expectThrowContaining<InputError>([] { parseJson(R"({"a\u0000b": 1})", "t.json"); },
+                                                     "t.json: the key 'a\\u0000b' holds a control character");
+  testing_support::expectThrowContaining<InputError>([] { parseJson(R"({"file": "x\u001b[2J.npy"})", "t.json"); },
+                                                     "the string 'x\\u001b[2J.npy' holds a control character");
+  testing_support::expectThrowContaining<InputError>([] { parseJson(R"(["tab\there"])", "t.json"); }, "'tab\\u0009here'");
+  EXPECT_NO_THROW(parseJson(R"({"name": "Föhn wall \u00e9"})", "t.json"));
+}
+
 TEST(Json, WholeNumbersAndFloatBoundsAreReadAsStored) {
   const nlohmann::json doc = parseJson(R"({"seed": 4294967295, "half": 5.5, "whole": 7.0, "minus": -1,
                                           "tiny": [0.001, 0.001, 0.001]})", "t.json");

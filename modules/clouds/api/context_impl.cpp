@@ -89,9 +89,11 @@ std::shared_ptr<clouds::CloudInstance> Context::Impl::makeCloud(const CloudDesc&
     // Float pairs, and as much again to upload them: refused by name before the allocation fails.
     const std::size_t bytes = std::size_t{2} * grid.voxels() * clouds::pairBytes(clouds::DensityPrecision::Float);
     const std::size_t left = gpu->memory().deviceLocalBytesLeft();
-    if (bytes > left)
-      throw engine::InputError("a static " + grid.text() + " density needs " + engine::mebibytes(bytes) +
-                               " of device memory (its float pairs and their upload); the device has " + engine::mebibytes(left) + " left");
+    if (bytes > left) {
+      const engine::SizesApart sizes = engine::mebibytesApart(bytes, left);
+      throw engine::InputError("a static " + grid.text() + " density needs " + sizes.first +
+                               " of device memory (its float pairs and their upload); the device has " + sizes.second + " left");
+    }
   }
   // Clouds of one rate step on different frames: the golden ratio spreads any number of phases evenly.
   const double phase = std::fmod(static_cast<double>(id - 1) * 0.6180339887498949, 1.0);

@@ -8,7 +8,6 @@
 
 namespace clouds {
 
-using engine::mebibytes;
 
 SimulationFootprint footprintOf(const SimulationSettings& settings) {
   const GridSize& size = settings.ca.size;
@@ -24,16 +23,17 @@ void checkDeviceHolds(const engine::GpuContext& context, const SimulationSetting
   const std::string grid = "a " + settings.ca.size.text() + " simulation";
   const std::size_t storageLimit = context.limits().maxStorageBufferRange;
   auto checkBuffer = [&](std::size_t bytes, const char* what) {
-    if (bytes > storageLimit)
-      throw engine::InputError(grid + " needs " + mebibytes(bytes) + " for its " + what + " buffer; the device's storage " +
-                               "buffers hold at most " + mebibytes(storageLimit) + " (maxStorageBufferRange)");
+    if (bytes <= storageLimit) return;
+    const engine::SizesApart sizes = engine::mebibytesApart(bytes, storageLimit);
+    throw engine::InputError(grid + " needs " + sizes.first + " for its " + what + " buffer; the device's storage " +
+                             "buffers hold at most " + sizes.second + " (maxStorageBufferRange)");
   };
   checkBuffer(footprint.stateBytes, "CA state");
   checkBuffer(footprint.pairBufferBytes, "density");
   const std::size_t left = context.memory().deviceLocalBytesLeft();
-  if (footprint.total() > left)
-    throw engine::InputError(grid + " needs at least " + mebibytes(footprint.total()) + " of device memory; the device has " +
-                             mebibytes(left) + " left");
+  if (footprint.total() <= left) return;
+  const engine::SizesApart sizes = engine::mebibytesApart(footprint.total(), left);
+  throw engine::InputError(grid + " needs at least " + sizes.first + " of device memory; the device has " + sizes.second + " left");
 }
 
 }  // namespace clouds
