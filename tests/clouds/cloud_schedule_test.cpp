@@ -48,8 +48,8 @@ TEST(BoxInView, InFrontIsSeenBehindAndBesideAreNotInEitherDepthConvention) {
 // Light update frames 0 (the default): a small cloud's update whole, a large one's spread so that each frame's
 // share stays within the budget, at most 8 frames; a setting of its own is kept.
 TEST(LightUpdateFrames, ZeroSpreadsWhatTheBudgetCannotHoldInOneFrame) {
-  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {32, 32, 32}, true, 4.0), 1u) << "a 64^3 cloud's light: 1.4 ms";
-  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {64, 64, 64}, true, 4.0), 3u) << "9.4 ms";
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {32, 32, 32}, true, 4.0), 1u) << "a 64^3 cloud's light: 1.5 ms";
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {64, 64, 64}, true, 4.0), 3u) << "9.5 ms";
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {64, 64, 64}, false, 4.0), 2u) << "6.6 ms without the visibility";
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {128, 128, 128}, true, 4.0), 8u) << "74 ms: at most 8";
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {128, 128, 128}, true, 0.0), 1u) << "no budget";
@@ -126,8 +126,8 @@ TEST(LevelOfDetail, FallsInProportionBelowThePixelsPerCellToTheMinimum) {
 TEST(WorkCost, GrowsWithCellsAndDispatches) {
   EXPECT_GT(clouds::WorkCost::caStep({64, 64, 64}), clouds::WorkCost::caStep({32, 32, 32}));
   // 32 slices of a 32^3 light volume: the dispatches dominate (60 us each).
-  EXPECT_NEAR(clouds::WorkCost::lightUpdate({32, 32, 32}, false), 0.06 + 32768 * 25e-6, 1e-9);
-  EXPECT_NEAR(clouds::WorkCost::lightUpdate({32, 32, 32}, true), 4 * 0.06 + 32768 * 35e-6, 1e-9);
+  EXPECT_NEAR(clouds::WorkCost::lightUpdate({32, 32, 32}, false), 0.15 + 32768 * 25e-6, 1e-9);
+  EXPECT_NEAR(clouds::WorkCost::lightUpdate({32, 32, 32}, true), 0.31 + 32768 * 35e-6, 1e-9);
 }
 
 TEST(PassTimesByKind, SumsEveryCloudsPassesOfAKindWithTheirCount) {

@@ -33,8 +33,8 @@ double levelOfDetail(double cellSize, double distance, double focal, uint32_t he
 // The cost model the budget is spent in: estimated GPU milliseconds from the
 // cells a pass touches and its dispatches (each with a barrier after it).
 // Calibrated on lavapipe (docs/large_scenes.md): about 1 ns a cell for a CA
-// step and its smoothing together, 25 ns a light cell for the rays and 10 more
-// for the visibility, 60 us a dispatch.
+// step and its smoothing together, 60 us a dispatch; a light update 25 ns a
+// light cell and 0.15 ms for the rays, 10 ns and 0.16 ms more for the visibility.
 struct WorkCost {
   static double of(uint64_t cells, uint32_t dispatches) { return static_cast<double>(cells) * 1e-6 + dispatches * 0.06; }
   static double caStep(const GridSize& grid);      // step, smoothing, support and upload
