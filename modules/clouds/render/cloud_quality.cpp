@@ -71,11 +71,12 @@ void CloudQuality::validate() const {
 
 std::string CloudQuality::describe() const {
   char text[700];
+  const std::string frames = lightUpdateFrames == 0 ? "as many frames as the budget needs" : std::to_string(lightUpdateFrames) + " frame(s)";
   std::snprintf(text, sizeof(text),
-                "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s over %u frame(s), density radius %u, "
+                "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s over %s, density radius %u, "
                 "render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
                 "catch-up %u steps, LOD below %.2f px a cell down to %.2f, shadow map %u over %.0f m, inter-cloud shadows %s",
-                samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, lightUpdateFrames, densityRadius, renderScale,
+                samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, frames.c_str(), densityRadius, renderScale,
                 jitter ? "on" : "off", temporal, transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
                 lodMinimum, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off");
   return text;
