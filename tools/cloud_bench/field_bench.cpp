@@ -98,6 +98,9 @@ FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, co
   run.frameMs = median(totals);
   run.minMs = *std::min_element(totals.begin(), totals.end());
   run.maxMs = *std::max_element(totals.begin(), totals.end());
+  std::vector<double> sorted = totals;
+  std::sort(sorted.begin(), sorted.end());
+  run.p95Ms = sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)];
   run.cloudsMs = median(cloudPass);
   run.deviceBytes = renderer.clouds().memory().deviceBytes;
   return run;
@@ -108,12 +111,12 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
   std::vector<FieldRun> runs;
   std::printf("\nLarge scenes at %ux%u, quality %s, 60 Hz frames over %d frames (after %d): GPU ms per frame\n",
               options.width, options.height, options.quality.c_str(), options.frames, options.warmup);
-  std::printf("%-20s %6s %5s %8s %15s %6s %8s %7s %6s %5s %7s %8s %8s %9s %7s\n", "scene", "clouds", "grid", "median",
-              "range", "worst", "clouds", "passes", "steps", "rate", "lights", "deferred", "MB", "MB/cloud", "x first");
+  std::printf("%-20s %6s %5s %8s %15s %6s %5s %8s %7s %6s %5s %7s %8s %8s %9s %7s\n", "scene", "clouds", "grid", "median",
+              "range", "worst", "p95", "clouds", "passes", "steps", "rate", "lights", "deferred", "MB", "MB/cloud", "x first");
   auto print = [&](const FieldRun& r) {
     const double mb = static_cast<double>(r.deviceBytes) / (1 << 20);
-    std::printf("%-20s %6u %5u %8.2f %7.2f-%-7.2f %6.2f %8.2f %7.1f %6.2f %5.2f %7.2f %8.1f %8.1f %9.3f %7.2f\n",
-                r.name.c_str(), r.clouds, r.grid, r.frameMs, r.minMs, r.maxMs, r.maxMs / r.frameMs, r.cloudsMs,
+    std::printf("%-20s %6u %5u %8.2f %7.2f-%-7.2f %6.2f %5.2f %8.2f %7.1f %6.2f %5.2f %7.2f %8.1f %8.1f %9.3f %7.2f\n",
+                r.name.c_str(), r.clouds, r.grid, r.frameMs, r.minMs, r.maxMs, r.maxMs / r.frameMs, r.p95Ms / r.frameMs, r.cloudsMs,
                 r.passesPerFrame, r.stepsPerFrame, r.stepRate, r.lightsPerFrame, r.deferredPerFrame, mb, mb / r.clouds,
                 r.frameMs / runs.front().frameMs);
     std::fflush(stdout);
@@ -140,10 +143,10 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
     runs.push_back(benchmarkScene(context, "  no inter-cloud", scene, options));
     print(runs.back());
   }
-  std::printf("median: of the frames' summed GPU passes; worst: slowest frame / median; clouds: the module's work\n"
-              "(its pass, and its steps, lights and shadow map recorded before the terrain); passes, steps, lights,\n"
-              "deferred: the module's per frame (mean); rate: steps run / steps the clouds' rates ask for; x first:\n"
-              "median against the first row\n");
+  std::printf("median: of the frames' summed GPU passes; worst, p95: slowest and 95th percentile frame / median;\n"
+              "clouds: the module's work (its pass, and its steps, lights and shadow map recorded before the terrain);\n"
+              "passes, steps, lights, deferred: the module's per frame (mean); rate: steps run / steps the clouds' rates\n"
+              "ask for; x first: median against the first row\n");
   return runs;
 }
 
@@ -152,6 +155,7 @@ nlohmann::json fieldJson(const std::vector<FieldRun>& runs) {
   for (const FieldRun& r : runs)
     json.push_back({{"scene", r.name}, {"clouds", r.clouds}, {"grid", r.grid}, {"frame_ms", r.frameMs},
                     {"min_frame_ms", r.minMs}, {"max_frame_ms", r.maxMs}, {"worst_over_median", r.maxMs / r.frameMs},
+                    {"p95_over_median", r.p95Ms / r.frameMs},
                     {"clouds_pass_ms", r.cloudsMs}, {"module_passes_per_frame", r.passesPerFrame},
                     {"ca_steps_per_frame", r.stepsPerFrame}, {"step_rate", r.stepRate},
                     {"light_updates_per_frame", r.lightsPerFrame},
