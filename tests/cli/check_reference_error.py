@@ -24,7 +24,7 @@ work = tempfile.mkdtemp(prefix="vkclouds_reference_")
 failures = []
 for expected in manifest["cases"]:
     name = expected["case"]
-    _, cloud, sun = next(c for c in scene_set.CASES if c[0] == name)
+    _, cloud, sun = scene_set.case_named(name)
     directory = scene_set.folder(work, name)
     shutil.copytree(scene_set.folder(data, name), directory)
     scene_set.background(sky, directory, cloud, sun)

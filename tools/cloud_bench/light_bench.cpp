@@ -1,6 +1,5 @@
 #include "tools/cloud_bench/light_bench.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <tuple>
@@ -137,9 +136,7 @@ void printLight(const std::vector<LightBenchRow>& rows) {
         escape.push_back(r.perSlice.medianMs / r.escape.medianMs);
       }
     if (rays.empty()) continue;
-    std::sort(rays.begin(), rays.end());
-    std::sort(escape.begin(), escape.end());
-    const double raysMedian = rays[rays.size() / 2], escapeMedian = escape[escape.size() / 2];
+    const double raysMedian = summarise(rays).medianMs, escapeMedian = summarise(escape).medianMs;
     std::printf("target at %u^3, at least %.0fx the per-slice sweep: the rays %.2fx (%s), the escape model's update %.2fx (%s)\n",
                 grid, target, raysMedian, raysMedian >= target ? "met" : "not met", escapeMedian,
                 escapeMedian >= target ? "met" : "not met");

@@ -44,8 +44,18 @@ CASES = [
 ]
 
 
+def slug(name):
+    """`name` as a file name: lower case, runs of anything else than letters and digits as one underscore."""
+    return re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
+
+
+def case_named(name):
+    """The case (name, cloud, sun) of CASES called `name`."""
+    return next(c for c in CASES if c[0] == name)
+
+
 def folder(work, case):
-    return os.path.join(work, re.sub(r"[^a-z0-9]+", "_", case.lower()).strip("_"))
+    return os.path.join(work, slug(case))
 
 
 def run(command, what):
@@ -55,7 +65,7 @@ def run(command, what):
     return result.stdout
 
 
-def sky_command(sky, directory, sun, scene_file, extra):
+def sky_command(sky, sun, scene_file, extra):
     return [sky, "--headless", "--scene", scene_file, "--width", str(WIDTH), "--height", str(HEIGHT), "--frames", str(FRAMES),
             "--frame-seconds", str(1.0 / 60.0), "--sun-azimuth", str(sun[0]), "--sun-elevation", str(sun[1])] + extra
 
@@ -111,7 +121,7 @@ def render_single(directory):
 def background(sky, directory, cloud, sun):
     """The case's scene file and its view without clouds (what compare.py takes out); returns the scene file."""
     scene = scene_file(directory, cloud)
-    run(sky_command(sky, directory, sun, scene, ["--no-clouds", "--out", os.path.join(directory, "background.png"),
+    run(sky_command(sky, sun, scene, ["--no-clouds", "--out", os.path.join(directory, "background.png"),
                                                  "--out-raw", os.path.join(directory, "background.npy")]), "the background")
     return scene
 
@@ -126,7 +136,7 @@ def prepare(sky, work):
             continue
         os.makedirs(directory, exist_ok=True)
         scene = background(sky, directory, cloud, sun)
-        run(sky_command(sky, directory, sun, scene, ["--out", os.path.join(directory, "dumped.png"), "--dump-clouds",
+        run(sky_command(sky, sun, scene, ["--out", os.path.join(directory, "dumped.png"), "--dump-clouds",
                                                      os.path.join(directory, "dump")]), "the dump")
         print(f"scene_set: rendering the references of '{name}'", flush=True)
         render_references(directory)
@@ -143,14 +153,14 @@ def clouds_ms(stdout):
 def evaluate(sky, work, case, flags=(), name="variant", overrides=None, reference="reference"):
     """compare.py's metrics (all the cloud's pixels) of `case` marched with `flags` (and the cloud's keys
     `overrides`) against its references (`reference`: "reference", sun and sky, or "single"), with the clouds' GPU
-    ms and the march's transmittance (the raw image's alpha)."""
-    _, cloud, sun = next(c for c in CASES if c[0] == case)
+    ms and the raw image's file ("raw": its alpha is the march's transmittance)."""
+    _, cloud, sun = case_named(case)
     directory = folder(work, case)
-    stem = os.path.join(directory, re.sub(r"[^a-z0-9]+", "_", name.lower()))
+    stem = os.path.join(directory, slug(name))
     # The density the references were made of (sky_scene's default smoothing): a preset's density radius would
     # change the cloud itself, not how well it is lit.
     same_density = [] if "--density-radius" in flags else ["--density-radius", "1"]
-    stdout = run(sky_command(sky, directory, sun, scene_file(directory, cloud, overrides),
+    stdout = run(sky_command(sky, sun, scene_file(directory, cloud, overrides),
                              list(flags) + same_density + ["--out", stem + ".png", "--out-raw", stem + "_raw.npy"]), name)
     run([sys.executable, os.path.join(HERE, "compare.py"), "--raw", stem + "_raw.npy", "--background",
          os.path.join(directory, "background.npy"), "--reference", os.path.join(directory, f"{reference}_{SEEDS[0]}.npy"),
@@ -161,7 +171,7 @@ def evaluate(sky, work, case, flags=(), name="variant", overrides=None, referenc
     metrics = everything["all"]
     metrics["nonfinite_pixels"] = everything["nonfinite_pixels"]
     metrics["clouds_ms"] = clouds_ms(stdout)
-    metrics["alpha"] = np.load(stem + "_raw.npy")[..., 3]
+    metrics["raw"] = stem + "_raw.npy"  # a path, not the image: the metrics stay JSON (--json writes them)
     return metrics
 
 
@@ -174,8 +184,9 @@ def targets(sky, work, flags):
         m = evaluate(sky, work, name, flags, "targets")
         full.append(m)
         exact = fit_escape.Case(folder(work, name), samples_per_cell=8.0)
-        cloud = (exact.transmittance < 0.999) | (m["alpha"] < 0.999)
-        transmittance.append(float(np.sqrt(np.mean((m["alpha"][cloud] - exact.transmittance[cloud]) ** 2))))
+        alpha = np.load(m["raw"])[..., 3]
+        cloud = (exact.transmittance < 0.999) | (alpha < 0.999)
+        transmittance.append(float(np.sqrt(np.mean((alpha[cloud] - exact.transmittance[cloud]) ** 2))))
         s = evaluate(sky, work, name, flags, "targets single", {"ambient": 0, "multiple_scattering": {"octaves": 1}}, "single")
         single.append(s)
         nonfinite += m["nonfinite_pixels"] + s["nonfinite_pixels"]

@@ -10,7 +10,6 @@
 #include "modules/clouds/api/conversion.h"
 #include "modules/clouds/api/device_requirements.h"
 #include "modules/clouds/api/host_targets.h"
-#include "modules/clouds/sim/density_gpu.h"
 
 namespace clouds::api {
 
@@ -85,16 +84,7 @@ std::shared_ptr<clouds::CloudInstance> Context::Impl::makeCloud(const CloudDesc&
   if (grid.x > maxSide || grid.y > maxSide || grid.z > maxSide)
     throw clouds::api::MissingFeatureError("a " + grid.text() + " grid exceeds the device's 3D images (" +
                                            std::to_string(maxSide) + " texels a side at most)");
-  if (description.staticDensity) {
-    // Float pairs, and as much again to upload them: refused by name before the allocation fails.
-    const std::size_t bytes = std::size_t{2} * grid.voxels() * clouds::pairBytes(clouds::DensityPrecision::Float);
-    const std::size_t left = gpu->memory().deviceLocalBytesLeft();
-    if (bytes > left) {
-      const engine::SizesApart sizes = engine::mebibytesApart(bytes, left);
-      throw engine::InputError("a static " + grid.text() + " density needs " + sizes.first +
-                               " of device memory (its float pairs and their upload); the device has " + sizes.second + " left");
-    }
-  }
+  // A static density that the device cannot hold is refused by StaticDensity; a simulation by checkDeviceHolds.
   // Clouds of one rate step on different frames: the golden ratio spreads any number of phases evenly.
   const double phase = std::fmod(static_cast<double>(id - 1) * 0.6180339887498949, 1.0);
   return std::make_shared<clouds::CloudInstance>(*gpu, renderer->pipelines(), description, quality,

@@ -28,10 +28,13 @@ Quality qualityPreset(QualityPreset preset) {
 }
 
 Optics Optics::octavesModel() {
+  const clouds::Scattering octaves = clouds::Scattering::octavesModel();  // the module's defaults, one place
   Optics optics;
   optics.model = ScatteringModel::Octaves;
-  optics.ambient = 0.6;
-  optics.octaveAttenuation = optics.octaveContribution = optics.octaveEccentricity = 0.5;
+  optics.ambient = octaves.ambient;
+  optics.octaveAttenuation = octaves.multiple.attenuation;
+  optics.octaveContribution = octaves.multiple.contribution;
+  optics.octaveEccentricity = octaves.multiple.eccentricity;
   return optics;
 }
 

@@ -103,8 +103,9 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   if (ms) ms->allowKeys({"model", "octaves", "attenuation", "contribution", "eccentricity", "escape"});
   const bool escape = !ms || ms->choice("model", "escape", {"escape", "octaves"}) == "escape";
   if (!escape) {
-    optics.multiple = MultipleScattering::octavesModel();
-    optics.ambient = 0.6;
+    const Scattering octaves = Scattering::octavesModel();
+    optics.multiple = octaves.multiple;
+    optics.ambient = octaves.ambient;
     if (ms->has("escape")) ms->fail("escape", "has no effect in the octaves model");
   } else if (object.has("forward_solid_angle")) {
     object.fail("forward_solid_angle", "has no effect in the escape model (its light volume is the plain transmittance)");

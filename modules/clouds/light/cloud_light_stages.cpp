@@ -42,12 +42,12 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
       },
       [this, first, count, params = s.params, rayUnits = s.rayUnits, blend = inputs.densityBlend,
        shadowed = inputs.sunlit.has_value()](const engine::PassResources& r, const Stage& d, VkCommandBuffer cmd) {
+        const uint32_t steps = LightSweepKernel::raySteps(params);
         for (uint32_t unit = first; unit < first + count; ++unit) {
           if (unit > first) engine::computeToComputeBarrier(context_.vk(), cmd);
           if (unit < rayUnits) {
             LightSweepParams p = params;
             p.densityBlend = blend;
-            const uint32_t steps = LightSweepKernel::raySteps(params);
             p.steps = {unit * steps / rayUnits, (unit + 1) * steps / rayUnits};
             if (shadowed) p.sunlitMap = r.view(d.sunlit);
             kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light), .carry = r.buffer(d.carry)}, p);

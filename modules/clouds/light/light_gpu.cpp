@@ -83,7 +83,8 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
                                          : "LightSweepKernel: the rays write the light image, and none was given");
   const LightSweepGeometry g = LightSweepGeometry::make(params.lightSize, params.boxSize, params.sunDirection);
   const GridSize& size = params.lightSize;
-  const bool ranged = params.steps.x > 0 || params.steps.y < size[g.a];
+  const uint32_t slices = size[g.a], end = std::min(params.steps.y, slices);  // rays: the range's steps [steps.x, end)
+  const bool ranged = params.steps.x > 0 || end < slices;
   if (ranged && (perSlice || target.carry == VK_NULL_HANDLE))
     throw std::invalid_argument(perSlice ? "LightSweepKernel: the per-slice sweep cannot record a range of steps"
                                          : "LightSweepKernel: rays in a range of steps carry their light in a buffer, and none was given");
@@ -95,7 +96,7 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
   const Scattering& s = params.scattering;
   push.optics = {static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.forwardFraction()),
                  params.densityBlend};
-  push.orientation = glm::uvec4(params.orientation, params.steps.x, std::min(params.steps.y, size[g.a]), 0u);
+  push.orientation = glm::uvec4(params.orientation, params.steps.x, end, 0u);
   const bool shadowed = params.sunlitMap != VK_NULL_HANDLE;
   if (shadowed) sunlitRows(params, push);  // else the 1x1 map: any coordinates read 1
   const engine::Pipeline& pipeline = perSlice ? perSlice_ : shadowed ? rays_ : raysUnshadowed_;
@@ -105,9 +106,8 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
   if (perSlice) descriptors.buffer(1, target.buffer).texelBuffer(2, target.texels);
   else descriptors.image(1, target.image).buffer(2, ranged ? target.carry : noCarry_.get());
   descriptors.push(cmd);
-  const uint32_t slices = size[g.a];
   if (!perSlice) {
-    if (params.steps.x >= std::min(params.steps.y, slices)) return;  // no step in the range
+    if (params.steps.x >= end) return;  // no step in the range
     const glm::ivec2 tiles = rayTiles(g);
     if (VkDeviceSize(tiles.x * tiles.y) * shared::kLightRays * shared::kLightRays * 2 * sizeof(float) > rayCarryBytes(size))
       throw std::logic_error("LightSweepKernel: the rays outnumber rayCarryBytes' bound");

@@ -87,9 +87,8 @@ void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs
         .push(cmd);
     auto depthPerDensity = [&](uint32_t along) { return static_cast<float>(extinction * boxSize[along] / lightSize[along]); };
     shared::LightVisibilityPush push{};
-    push.size = {lightSize.x, lightSize.y, lightSize.z, 0u};
+    push.size = {lightSize.x, lightSize.y, lightSize.z, orientation};
     push.optics = {depthPerDensity(axis), densityBlend, depthPerDensity(0), 0.0f};
-    push.pass = {0u, orientation, 0u, 0u};
     pass.push(cmd, push);
     pass.dispatch(cmd, lightSize[axis == 0 ? 1 : 0], lightSize[axis == 2 ? 1 : 2]);  // the shader's b and c
     // The next axis reads what this one wrote to the scratch buffer.

@@ -45,10 +45,21 @@ double MultipleScattering::octaveWeight(int octave, double albedo) const {
   return std::pow(albedo * contribution, octavePower(octave)) * shared::escapeOctaveShare(static_cast<uint32_t>(octaves));
 }
 
+double MultipleScattering::octaveAsymmetry(int octave) const { return std::pow(eccentricity, octavePower(octave)); }
+
 double powerOfShare(double x, double e) { return std::exp2(e * std::log2(std::max(x, 1e-30))); }
 
+double escapeSkyExponent(double albedo, double g) { return static_cast<double>(shared::kEscapeSkyDecay) * diffusionDecay(albedo, g); }
+
 double escapeSkyLight(double visibility, double albedo, double g) {
-  return visibility + (1.0 - visibility) * powerOfShare(visibility, static_cast<double>(shared::kEscapeSkyDecay) * diffusionDecay(albedo, g));
+  return visibility + (1.0 - visibility) * powerOfShare(visibility, escapeSkyExponent(albedo, g));
+}
+
+Scattering Scattering::octavesModel() {
+  Scattering s;
+  s.multiple = MultipleScattering::octavesModel();
+  s.ambient = 0.6;
+  return s;
 }
 
 double Scattering::forwardFraction() const {

@@ -59,6 +59,7 @@ struct MultipleScattering {
   // the phase function's mean cosine.
   double octaveExponent(int octave, double albedo, double g) const;
   double octaveWeight(int octave, double albedo) const;
+  double octaveAsymmetry(int octave) const;  // c^P, what scales the phase function's g
 };
 
 // sqrt(3 (1 - albedo) (1 - albedo g)): the rate (per unit optical depth) at
@@ -66,8 +67,10 @@ struct MultipleScattering {
 double diffusionDecay(double albedo, double g);
 // x^e for x in [0, 1], 1 at x = 0 and e = 0, as the shaders take it.
 double powerOfShare(double x, double e);
-// The escape model's sky light a unit of sky radiance gives at a point of visibility V.
+// The escape model's sky light a unit of sky radiance gives at a point of visibility V, and the exponent of V in
+// it (kEscapeSkyDecay times the diffusion decay), which the march shaders take from their uniforms.
 double escapeSkyLight(double visibility, double albedo, double g);
+double escapeSkyExponent(double albedo, double g);
 
 struct Scattering {
   double extinction = 0.04;          // per metre at density 1
@@ -80,6 +83,8 @@ struct Scattering {
   // min(1, p(0) lambda): never more than all of it, so light never grows; 0
   // in the escape model, whose light volume is the plain transmittance.
   double forwardFraction() const;
+  // The octaves model with what it was introduced with: MultipleScattering::octavesModel and ambient 0.6.
+  static Scattering octavesModel();
   // Throws engine::InputError naming the parameter when a value is outside
   // the range where the model holds (albedo > 1 would create light).
   void validate(const std::string& where) const;

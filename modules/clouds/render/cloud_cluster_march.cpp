@@ -47,12 +47,12 @@ shared::ClusterUniforms ClusterMarch::blockOf(const std::vector<const CloudFrame
     const bool escape = m.model == ScatteringModel::Escape;
     const double meanCosine = s.phase.meanCosine();
     c.model = glm::vec4(escape ? 1.0f : 0.0f, escape ? static_cast<float>(m.escape) : 0.0f,
-                        escape ? static_cast<float>(shared::kEscapeSkyDecay * diffusionDecay(s.albedo, meanCosine)) : 0.0f, 0.0f);
+                        escape ? static_cast<float>(escapeSkyExponent(s.albedo, meanCosine)) : 0.0f, 0.0f);
     for (int octave = 0; octave < m.octaves; ++octave) {  // the rest stay 0: no weight
       const int v = octave / 4, k = octave % 4;
       c.octaveExponent[v][k] = static_cast<float>(m.octaveExponent(octave, s.albedo, meanCosine));
       c.octaveWeight[v][k] = static_cast<float>(m.octaveWeight(octave, s.albedo));
-      c.octaveAsymmetry[v][k] = static_cast<float>(std::pow(m.eccentricity, m.octavePower(octave)));
+      c.octaveAsymmetry[v][k] = static_cast<float>(m.octaveAsymmetry(octave));
     }
     c.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize),
                         static_cast<float>(cloud.orientation));

@@ -34,9 +34,9 @@ struct CloudQuality {
   // A cloud's light holds the shadow of the clouds between it and the sun (cloud_occluders.h).
   bool interCloudShadows = true;
   // The frames a light update is spread over once a cloud is lit (cloud_light.h): 1 all at once; more, no
-  // frame carries a whole update, and the light lags that many frames. 1 in every preset: on lavapipe the
-  // shares cost more than the whole (docs/clouds_rendering.md, "Spreading a light update").
-  unsigned lightUpdateFrames = 0;  // vkclouds::Quality::lightUpdateFrames; 0: lightUpdateFramesFor()
+  // frame carries a whole update, and the light lags that many frames; 0 (every preset) as many as the update
+  // budget needs, lightUpdateFramesFor() (docs/clouds_rendering.md, "Spreading a light update").
+  unsigned lightUpdateFrames = 0;
 
   // "low", "medium" (the default), "high", "ultra"; throws engine::InputError otherwise.
   static CloudQuality preset(const std::string& name);

@@ -44,14 +44,13 @@ Source sourceAt(const CpuCloud& c, const CpuSky& sky, const glm::dvec3& p, doubl
   const bool escape = s.multiple.model == ScatteringModel::Escape;
   // The escape model interpolates the light's log2, as the light image's fourth channel holds it.
   const double light = escape ? std::exp2(sampleLight(c.light, c.lightGrid, uvw, true)) : sampleLight(c.light, c.lightGrid, uvw);
-  if (escape && c.visibility.size() != c.light.size()) throw std::logic_error("marchRayCpu: the escape model needs the visibility");
   const double visibility = escape ? sampleLight(c.visibility, c.lightGrid, uvw) : 1.0;
   // Escape: the octaves past single scattering fade where light escapes through the surface nearby.
   const double escaping = escape ? 1.0 - powerOfShare(visibility, s.multiple.escape) : 1.0;
   double sunShare = 0.0;
   for (int octave = 0; octave < s.multiple.octaves; ++octave) {
     Phase scaled = s.phase;
-    const double g = std::pow(s.multiple.eccentricity, s.multiple.octavePower(octave));
+    const double g = s.multiple.octaveAsymmetry(octave);
     scaled.g1 *= g;
     scaled.g2 *= g;
     const double term = s.multiple.octaveWeight(octave, s.albedo) * scaled.evaluate(cosTheta) *
@@ -75,6 +74,9 @@ CpuMarch marchRayCpu(const CpuCloud& cloud, const CpuSky& sky, const glm::dvec3&
 CpuMarch marchCloudsCpu(std::span<const CpuCloud* const> clouds, const CpuSky& sky, const glm::dvec3& origin,
                         const glm::dvec3& direction, double sceneDistance, const CloudQuality& quality, double jitter) {
   CpuMarch result;
+  for (const CpuCloud* cloud : clouds)
+    if (cloud->scattering.multiple.model == ScatteringModel::Escape && cloud->visibility.size() != cloud->light.size())
+      throw std::logic_error("marchRayCpu: the escape model needs the visibility");
   double start = std::numeric_limits<double>::infinity(), end = 0.0, step = std::numeric_limits<double>::infinity();
   for (const CpuCloud* cloud : clouds) {
     const glm::dvec3 boxMax = cloud->boxMin + cloud->boxSize;

@@ -117,7 +117,7 @@ void main() {
       if (kHalvingOctaves != 0u) {
         for (uint octave = 0u; octave < kOctaves; ++octave, light = sqrt(light)) sunShare += octavePhase[octave] * light;
       } else {
-        float logLight = log2(max(light, 1e-30));
+        float logLight = log2(max(light, kMinLight));
         for (uint octave = 0u; octave < kOctaves; ++octave) sunShare += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
       }
       // Darker at the bottom: a crude stand-in for the sky light the cloud above blocks.

@@ -40,7 +40,7 @@ vec4 cloudSource(ClusterCloud c, float density, vec4 lightTexel, float cosTheta,
   bool escape = c.model.x != 0.0;
   float visibility = lightTexel.b, escaping = escape ? 1.0 - powerOfShare(visibility, c.model.y) : 1.0;
   // The escape model interpolates the light in the log domain (lightTexel in light_sweep_common.glsl).
-  float sunShare = 0.0, logLight = escape ? lightTexel.a : log2(max(lightTexel.r, 1e-30));
+  float sunShare = 0.0, logLight = escape ? lightTexel.a : log2(max(lightTexel.r, kMinLight));
   for (uint octave = 0u; octave < kOctaves; ++octave) {
     uint v = octave / 4u, k = octave % 4u;
     float lobes = phase(cosTheta, vec4(c.phase.xy * c.octaveAsymmetry[v][k], c.phase.z, 0.0));

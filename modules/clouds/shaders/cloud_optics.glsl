@@ -19,7 +19,7 @@ float phase(float cosTheta, vec4 lobes) {
 float diffusionDecay(float albedo, float g) { return sqrt(3.0 * (1.0 - albedo) * max(0.0, 1.0 - albedo * g)); }
 
 // x^e for x in [0, 1], also 1 at x = 0 and e = 0 (where pow is undefined).
-float powerOfShare(float x, float e) { return exp2(e * log2(max(x, 1e-30))); }
+float powerOfShare(float x, float e) { return exp2(e * log2(max(x, kMinLight))); }
 
 // x^p for x >= 0, 1 at p = 0 (an octave's factors a^P, w^P, c^P: single scattering has P = 0, and pow(0, 0) is
 // undefined in GLSL).

@@ -36,7 +36,7 @@ int cellIndex(ivec3 cell) { return cell.x + size.x * (cell.y + size.y * cell.z);
 int xColumnIndex(ivec3 cell) { return size.x * size.y * size.z + cell.y + size.y * cell.z; }
 
 float sampledDensity(ivec3 cell) {
-  vec3 uvw = densityCoordinates((vec3(cell) + 0.5) / vec3(size), pc.pass.y);
+  vec3 uvw = densityCoordinates((vec3(cell) + 0.5) / vec3(size), pc.size.w);
   return blendDensityPair(textureLod(densityPairs, uvw, 0.0).rg, pc.optics.y);
 }
 

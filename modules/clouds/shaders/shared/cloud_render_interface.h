@@ -89,9 +89,8 @@ struct LightSweepPush {
 // column of cells along it.
 SHARED_CONST(uint, kVisibilityWorkgroup, 8u);
 struct LightVisibilityPush {
-  uvec4 size;     // light grid X, Y, Z, w unused (the axis walked is the pass, a specialization constant)
+  uvec4 size;     // light grid X, Y, Z, w: the density's orientation (the axis walked is the pass, a specialization constant)
   vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: density blend factor, z: x's along x
-  uvec4 pass;     // y: the density's orientation (x unused: the pass is a specialization constant)
 };
 
 // What the clouds' passes know of the host's view (uniform buffer, binding 0):
