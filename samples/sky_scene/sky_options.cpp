@@ -48,7 +48,7 @@ void checkOutputFolder(const std::filesystem::path& folder, const std::string& f
 }
 
 struct CloudFlags {
-  std::optional<std::string> quality;
+  std::optional<std::string> quality, lightSweep;
   std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance,
       lodPixels, lodMinimum;
   std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize, temporal, lightFrames;
@@ -73,6 +73,8 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--light-frames", f.lightFrames,
                  "frames a light update is spread over once a cloud is lit (1: all at once; 0: as the update budget needs)")
       ->check(CLI::Range(0u, 16u));
+  app.add_option("--light-sweep", f.lightSweep, "how a light update sweeps: rays, or per-slice (the paper's baseline, slower)")
+      ->check(CLI::IsMember({"rays", "per-slice"}));
   app.add_option("--temporal", f.temporal, "march 1 of every N cloud pixels a frame and reproject the rest: 1 (off), 4 or 16")
       ->check(CLI::IsMember({1u, 4u, 16u}));
   app.add_option("--lod-pixels-per-cell", f.lodPixels, "clouds whose cells cover fewer pixels march and relight less (0: off)")
@@ -141,6 +143,7 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.noJitter) q.jitter = false;
   if (f.temporal) q.temporal = *f.temporal;
   if (f.lightFrames) q.lightUpdateFrames = *f.lightFrames;
+  if (f.lightSweep) q.lightSweep = *f.lightSweep == "per-slice" ? vkclouds::LightSweep::PerSlice : vkclouds::LightSweep::Rays;
   if (f.maxDistance) q.maxDistance = *f.maxDistance;
   if (f.updateBudget) q.updateBudgetMs = *f.updateBudget;
   if (f.catchUp) q.catchUpSteps = *f.catchUp;

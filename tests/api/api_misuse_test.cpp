@@ -187,6 +187,11 @@ TEST_F(ApiTest, QualityOutOfRangeIsRejectedAndKeepsTheOld) {
   quality.temporal = 3;
   expectError(clouds_->setQuality(quality), ErrorCode::InvalidArgument, "temporal must be 1 (off), 4 or 16");
   EXPECT_EQ(clouds_->quality().temporal, 4u);
+  quality = clouds_->quality();
+  quality.lightSweep = vkclouds::LightSweep::PerSlice;
+  quality.lightUpdateFrames = 3;
+  expectError(clouds_->setQuality(quality), ErrorCode::InvalidArgument, "per-slice light sweep is whole in one frame");
+  EXPECT_EQ(clouds_->quality().lightSweep, vkclouds::LightSweep::Rays);
 }
 
 TEST_F(ApiTest, ARemovedCloudIsDestroyedOnlyAfterTheFramesInFlight) {

@@ -128,6 +128,41 @@ TEST_F(ApiRenderTest, WithoutPushDescriptorsTheSameCloud) {
   EXPECT_TRUE(frames[1].image == frames[0].image) << "the same image, bit for bit";
 }
 
+// The per-slice sweep (the paper's, kept as the baseline the rays are measured against) runs in a frame and
+// lights the cloud as the rays do, within a slice's interpolation.
+TEST_F(ApiRenderTest, ThePerSliceBaselineSweepLightsTheCloudAsTheRaysDo) {
+  std::vector<float> light[2];
+  uint32_t size[2][3] = {};
+  for (int perSlice : {0, 1}) {
+    auto clouds = makeContext();
+    vkclouds::Quality quality = clouds->quality();
+    quality.lightScale = 1.0;
+    quality.lightSweep = perSlice ? vkclouds::LightSweep::PerSlice : vkclouds::LightSweep::Rays;
+    ASSERT_TRUE(clouds->setQuality(quality).ok());
+    vkclouds::CloudDesc cloud = staticCloud();
+    cloud.optics.extinction = 0.005;  // 0.3 a cell: the two interpolations differ by a fraction of a cell's shadow
+    vkclouds::CloudId id;
+    ASSERT_TRUE(clouds->addCloud(cloud, id).ok());
+    ASSERT_TRUE(clouds->update(0.0).ok());
+    EXPECT_GT(render(*clouds, viewWith(vkclouds::DepthDirection::Reversed), 0.0f).pixels, 40);
+    ASSERT_TRUE(clouds->readLightVolume(id, light[perSlice], size[perSlice]).ok());
+  }
+  ASSERT_EQ(light[0].size(), light[1].size());
+  ASSERT_EQ(light[0].size(), std::size_t{12 * 8 * 12});
+  double largest = 0.0, sum = 0.0, darkest = 1.0;
+  for (std::size_t i = 0; i < light[0].size(); ++i) {
+    const double difference = std::abs(light[1][i] - light[0][i]);
+    largest = std::max(largest, difference);
+    sum += difference;
+    darkest = std::min({darkest, static_cast<double>(light[0][i]), static_cast<double>(light[1][i])});
+  }
+  EXPECT_LT(darkest, 0.5) << "the cloud shadows itself";
+  EXPECT_GT(largest, 0.0) << "the per-slice sweep ran: it interpolates once a slice, the rays once";
+  // Measured 0.08 and 0.013 on this blocky cloud; a light left unswept or not copied would be off by 0.5 and more.
+  EXPECT_LT(largest, 0.15);
+  EXPECT_LT(sum / static_cast<double>(light[0].size()), 0.03);
+}
+
 // A host's own dispatch: vkGetInstanceProcAddr and vkGetDeviceProcAddr that hand out the loader's commands,
 // except vkCmdDraw, which counts its calls first (static: a Vulkan function pointer carries no user data).
 struct CountingDispatch {

@@ -149,6 +149,8 @@ TEST(QualityJsonRoundTrip, EveryKnobReadsBack) {
   quality.shadowMapSize = 256;
   quality.shadowDistance = 9000.0;
   quality.interCloudShadows = false;
+  quality.lightUpdateFrames = 1;
+  quality.lightSweep = vkclouds::LightSweep::PerSlice;
   std::string json;
   ASSERT_TRUE(vkclouds::writeQualityJson(quality, json).ok());
   vkclouds::Quality back;  // the defaults: every knob must come from the text

@@ -57,6 +57,13 @@ TEST(LightUpdateFrames, ZeroSpreadsWhatTheBudgetCannotHoldInOneFrame) {
   EXPECT_EQ(clouds::lightUpdateFramesFor(1, {128, 128, 128}, true, 4.0), 1u);
 }
 
+// The per-slice baseline costs a dispatch a slice more than the rays: the longest edge's slices at most.
+TEST(WorkCost, ThePerSliceSweepAddsADispatchASlice) {
+  const double rays = clouds::WorkCost::lightUpdate({32, 16, 24}, true);
+  const double perSlice = clouds::WorkCost::lightUpdate({32, 16, 24}, true, clouds::LightSweepMethod::PerSlice);
+  EXPECT_NEAR(perSlice - rays, 32 * 0.06, 1e-9);
+}
+
 WorkDemand demand(double priority, uint32_t steps, double stepMs, bool light = false, double lightMs = 1.0) {
   WorkDemand d;
   d.priority = d.lightPriority = priority;

@@ -9,8 +9,8 @@ nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint
                              const std::vector<FrameBenchResult>& preset, const FrameKnob& knob) {
   std::printf("\n%s, the same frames at 60 Hz\n(medians; clouds: the module's work, its pass and what it records "
               "before the terrain)\n", knob.title.c_str());
-  std::printf("%-6s %-9s %10s %10s %8s %10s %11s\n", "grid", knob.column.c_str(), "frame ms", "worst ms", "worst/m", "clouds ms",
-              "clouds/first");
+  std::printf("%-6s %-9s %10s %10s %10s %8s %10s %11s\n", "grid", knob.column.c_str(), "frame ms", "6-frame ms", "worst ms",
+              "worst/m", "clouds ms", "clouds/first");
   nlohmann::json json = nlohmann::json::array();
   const clouds::CloudQuality quality = clouds::CloudQuality::preset(options.quality);
   for (std::size_t i = 0; i < sizes.size(); ++i) {
@@ -21,11 +21,12 @@ nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint
       runs.push_back(knob.presetValue(quality) == value ? preset[i] : benchmarkFrame(context, sizes[i], options, q));
       const FrameBenchResult& r = runs.back();
       const double overFirst = r.realTimeCloudsMs / runs.front().realTimeCloudsMs;
-      std::printf("%-6s %-9s %10.2f %10.2f %7.2fx %10.2f %10.2fx\n", (std::to_string(sizes[i]) + "^3").c_str(),
-                  knob.label(value).c_str(), r.realTimeMedianMs, r.realTimeWorstMs, r.realTimeWorstMs / r.realTimeMedianMs,
-                  r.realTimeCloudsMs, overFirst);
+      std::printf("%-6s %-9s %10.2f %10.2f %10.2f %7.2fx %10.2f %10.2fx\n", (std::to_string(sizes[i]) + "^3").c_str(),
+                  knob.label(value).c_str(), r.realTimeMedianMs, r.realTimeFrameMs, r.realTimeWorstMs,
+                  r.realTimeWorstMs / r.realTimeMedianMs, r.realTimeCloudsMs, overFirst);
       std::fflush(stdout);
       json.push_back({{"grid", sizes[i]}, {knob.key, value}, {"real_time_median_ms", r.realTimeMedianMs},
+                      {"real_time_frame_ms", r.realTimeFrameMs},
                       {"real_time_worst_ms", r.realTimeWorstMs}, {"real_time_clouds_ms", r.realTimeCloudsMs},
                       {"clouds_over_first", overFirst}});
     }
@@ -43,7 +44,8 @@ const nlohmann::json* rowOf(const nlohmann::json& rows, uint32_t grid, const std
 
 }  // namespace
 
-nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann::json& lightFrames, unsigned presetLightFrames) {
+nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann::json& lightFrames, const nlohmann::json& baseline,
+                                 unsigned presetLightFrames) {
   std::printf("\nTargets (ratios of this run)\n%-6s %-46s %8s %8s\n", "grid", "", "measured", "at most");
   nlohmann::json json = nlohmann::json::array();
   auto row = [&](uint32_t grid, const std::string& what, double value, double target) {
@@ -59,6 +61,14 @@ nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann:
     if (const nlohmann::json* preset = rowOf(lightFrames, grid, "light_update_frames", presetLightFrames))
       row(grid, "worst frame over the median (the preset)",
           preset->at("real_time_worst_ms").get<double>() / preset->at("real_time_median_ms").get<double>(), 1.5);
+    const nlohmann::json* before = rowOf(baseline, grid, "baseline", 0u);
+    const nlohmann::json* after = rowOf(baseline, grid, "baseline", 1u);
+    // The mean over a step interval's frames, not the median: a whole update on one frame of six leaves the
+    // median alone, while spread over frames it shows in every one.
+    if (before && after && (grid == 64 || grid == 256))
+      row(grid, "6-frame mean, the preset over the baseline",
+          after->at("real_time_frame_ms").get<double>() / before->at("real_time_frame_ms").get<double>(),
+          grid == 64 ? 1.0 / 2.0 : 1.0 / 3.0);
   }
   return json;
 }
@@ -76,6 +86,19 @@ FrameKnob lightFramesKnob() {
           [](clouds::CloudQuality& q, unsigned v) { q.lightUpdateFrames = v; },
           [](const clouds::CloudQuality& q) { return q.lightUpdateFrames; },
           [](unsigned v) { return v == 0 ? std::string("0 (auto)") : std::to_string(v); }};
+}
+
+FrameKnob baselineKnob() {
+  return {"The frame before its speed work (baseline: every cloud pixel marched, the light one slice a dispatch, whole) "
+          "and the preset", "frame", "baseline", {0u, 1u},
+          [](clouds::CloudQuality& q, unsigned v) {
+            if (v != 0) return;
+            q.temporal = 1;
+            q.lightSweep = clouds::LightSweepMethod::PerSlice;
+            q.lightUpdateFrames = 1;
+          },
+          [](const clouds::CloudQuality&) { return 1u; },
+          [](unsigned v) { return v == 0 ? std::string("baseline") : std::string("preset"); }};
 }
 
 }  // namespace bench

@@ -23,15 +23,20 @@ struct FrameKnob {
 };
 FrameKnob temporalKnob();
 FrameKnob lightFramesKnob();
+// The frame as it was before its speed work (0: every cloud pixel marched a frame, the light swept one slice a
+// dispatch and whole in one frame; the same clouds, model and shadows) against the preset (1).
+FrameKnob baselineKnob();
 
 // `preset`: the frames already measured with the preset, one per size (reused, not measured again); the clouds'
 // ratio is against the knob's first value.
 nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint32_t>& sizes, const FrameBenchOptions& options,
                              const std::vector<FrameBenchResult>& preset, const FrameKnob& knob);
 
-// The frame-cost targets as rows, from compareFrames' JSON of the temporal and the light-frames knobs: per grid,
-// the clouds' share at temporal 1/4 against off (at most 0.35x) and the worst frame over the median with the
-// preset's light updates (at most 1.5x). Returns them as JSON too.
-nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann::json& lightFrames, unsigned presetLightFrames);
+// The frame-cost targets as rows, from compareFrames' JSON of the temporal, the light-frames and the baseline
+// knobs: per grid, the clouds' share at temporal 1/4 against off (at most 0.35x), the worst frame over the median
+// with the preset's light updates (at most 1.5x), and at 64^3 and 256^3 the preset's frame over the baseline's (at
+// most 1/2 and 1/3). Returns them as JSON too.
+nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann::json& lightFrames, const nlohmann::json& baseline,
+                                 unsigned presetLightFrames);
 
 }  // namespace bench

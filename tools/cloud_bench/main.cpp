@@ -239,7 +239,8 @@ int main(int argc, char** argv) {
       printFrames(frames, frameOptions);
       json["temporal"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::temporalKnob());
       json["light_update_frames"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::lightFramesKnob());
-      json["targets"] = bench::printFrameTargets(json["temporal"], json["light_update_frames"],
+      json["baseline"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::baselineKnob());
+      json["targets"] = bench::printFrameTargets(json["temporal"], json["light_update_frames"], json["baseline"],
                                                  clouds::CloudQuality::preset(frameOptions.quality).lightUpdateFrames);
       // The machine's own speed beside its times: the same binary runs 3-4x slower on some machines of this kind.
       const double gbps = copyBaselineGBps(context);

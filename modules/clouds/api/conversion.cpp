@@ -195,6 +195,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.interCloudShadows = q.interCloudShadows;
   quality.temporal = q.temporal;
   quality.lightUpdateFrames = q.lightUpdateFrames;
+  quality.lightSweep = q.lightSweep == vkclouds::LightSweep::PerSlice ? LightSweepMethod::PerSlice : LightSweepMethod::Rays;
   if (validate) quality.validate();
   return quality;
 }
@@ -202,7 +203,8 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
 vkclouds::Quality toPublic(const CloudQuality& q) {
   return {q.samplesPerVoxel, q.maxSteps, q.lightScale, q.lightUpdateInterval, q.densityRadius, q.renderScale, q.jitter,
           q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.lodPixelsPerCell,
-          q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows, q.temporal, q.lightUpdateFrames};
+          q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows, q.temporal, q.lightUpdateFrames,
+          q.lightSweep == LightSweepMethod::PerSlice ? vkclouds::LightSweep::PerSlice : vkclouds::LightSweep::Rays};
 }
 
 CloudView toModule(const vkclouds::View& v) {

@@ -153,7 +153,7 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   o.allowKeys({"preset", "samples_per_voxel", "max_steps", "light_scale", "light_update_interval", "density_radius",
                "render_scale", "jitter", "transmittance_cutoff", "max_distance", "update_budget_ms", "catch_up_steps",
                "lod_pixels_per_cell", "lod_minimum", "shadow_map_size", "shadow_distance", "inter_cloud_shadows",
-               "temporal", "light_update_frames"});
+               "temporal", "light_update_frames", "light_sweep"});
   if (o.has("preset")) quality = CloudQuality::preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
   quality.samplesPerVoxel = o.number("samples_per_voxel", quality.samplesPerVoxel, 0.01, 64);
   quality.maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(quality.maxSteps), 1, 4096));
@@ -175,6 +175,10 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   if (quality.temporal != 1 && quality.temporal != 4 && quality.temporal != 16) o.fail("temporal", "must be 1 (off), 4 or 16");
   quality.lightUpdateFrames =
       static_cast<unsigned>(o.integer("light_update_frames", static_cast<int>(quality.lightUpdateFrames), 0, 16));
+  const bool perSlice = quality.lightSweep == LightSweepMethod::PerSlice;
+  quality.lightSweep = o.choice("light_sweep", perSlice ? "per_slice" : "rays", {"rays", "per_slice"}) == "per_slice"
+                           ? LightSweepMethod::PerSlice
+                           : LightSweepMethod::Rays;
   quality.validate();
 }
 

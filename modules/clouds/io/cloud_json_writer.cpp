@@ -88,6 +88,7 @@ Error writeQualityJson(const Quality& q, std::string& json) {
                               {"light_scale", q.lightScale},
                               {"light_update_interval", q.lightUpdateInterval},
                               {"light_update_frames", q.lightUpdateFrames},
+                              {"light_sweep", q.lightSweep == LightSweep::PerSlice ? "per_slice" : "rays"},
                               {"density_radius", q.densityRadius},
                               {"render_scale", q.renderScale},
                               {"jitter", q.jitter},

@@ -39,7 +39,8 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
   if (settings.method != LightSweepMethod::PerSlice) return;
   buffer_.emplace(context,
                   engine::BufferDesc{size_.voxels() * 4 * sizeof(float),
-                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT},  // copied into the light image
                   name_ + " light");
   bufferTexels_ = engine::createBufferView(context, *buffer_, kLightFormat, name_ + " light texels");
 }

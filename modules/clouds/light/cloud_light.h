@@ -74,6 +74,7 @@ class CloudLight {
   uint64_t sweeps() const { return sweeps_; }  // completed updates since creation
 
   const GridSize& size() const { return size_; }
+  LightSweepMethod method() const { return settings_.method; }
   // Between frames: a channel of the light volume, x fastest: the light the march uses (with the shadow of
   // the clouds between this one and the sun), the cloud's own share (what it casts), or its visibility (the
   // escape model's; 0 in the octaves model).

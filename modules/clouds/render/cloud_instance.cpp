@@ -91,10 +91,12 @@ std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const Cl
 std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
   const double scale = quality.lightScale * (coarseLight_ ? 0.5 : 1.0);
   const GridSize grid = orientedGrid(grid_, description_.placement.orientation);
-  const uint32_t frames =
-      lightUpdateFramesFor(quality.lightUpdateFrames, lightGridSize(grid, scale), escapeModel(), quality.updateBudgetMs);
+  const uint32_t frames = quality.lightSweep == LightSweepMethod::PerSlice
+                              ? 1u  // whole: its slices cannot be recorded in ranges
+                              : lightUpdateFramesFor(quality.lightUpdateFrames, lightGridSize(grid, scale), escapeModel(),
+                                                     quality.updateBudgetMs);
   auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid,
-                                            LightSettings{scale, quality.lightUpdateInterval, LightSweepMethod::Rays, frames}, name_);
+                                            LightSettings{scale, quality.lightUpdateInterval, quality.lightSweep, frames}, name_);
   if (light_) earlierSweeps_ += light_->sweeps();
   std::swap(light, light_);
   return light;
@@ -124,7 +126,7 @@ WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const gl
   d.light = light_->needsUpdate(lightInputs(seconds, sunDirection, changing));
   d.lightRequired = !light_->lit();
   d.lightContinuing = light_->updating();
-  d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel()) / light_->framesPerUpdate();  // what it costs a frame
+  d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel(), light_->method()) / light_->framesPerUpdate();  // what it costs a frame
   return d;
 }
 

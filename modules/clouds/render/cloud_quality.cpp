@@ -67,18 +67,22 @@ void CloudQuality::validate() const {
   if (shadowMapSize < 16 || shadowMapSize > 8192) fail("the shadow map size must be 16 to 8192 texels");
   if (!(shadowDistance >= 100.0 && shadowDistance <= 1e6)) fail("the shadow distance must be in [100, 1e6] metres");
   if (lightUpdateFrames > 16) fail("light update frames must be 0 (as the update budget needs) to 16");
+  if (lightSweep == LightSweepMethod::PerSlice && lightUpdateFrames > 1)
+    fail("the per-slice light sweep is whole in one frame: light update frames must be 0 or 1 with it");
 }
 
 std::string CloudQuality::describe() const {
-  char text[700];
+  char text[760];
   const std::string frames = lightUpdateFrames == 0 ? "as many frames as the budget needs" : std::to_string(lightUpdateFrames) + " frame(s)";
   std::snprintf(text, sizeof(text),
                 "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s over %s, density radius %u, "
                 "render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
-                "catch-up %u steps, LOD below %.2f px a cell down to %.2f, shadow map %u over %.0f m, inter-cloud shadows %s",
+                "catch-up %u steps, LOD below %.2f px a cell down to %.2f, shadow map %u over %.0f m, inter-cloud shadows %s, "
+                "light sweep %s",
                 samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, frames.c_str(), densityRadius, renderScale,
                 jitter ? "on" : "off", temporal, transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
-                lodMinimum, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off");
+                lodMinimum, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off",
+                lightSweep == LightSweepMethod::Rays ? "by rays" : "per slice");
   return text;
 }
 

@@ -4,6 +4,8 @@
 // measured cost.
 #include <string>
 
+#include "modules/clouds/light/light_volume.h"
+
 namespace clouds {
 
 struct CloudQuality {
@@ -37,6 +39,10 @@ struct CloudQuality {
   // frame carries a whole update, and the light lags that many frames; 0 (every preset) as many as the update
   // budget needs, lightUpdateFramesFor() (docs/clouds_rendering.md, "Spreading a light update").
   unsigned lightUpdateFrames = 0;
+  // How a light update sweeps the light volume: by rays (every preset), or one slice a dispatch as the paper
+  // does, the baseline the rays are measured against (cloud_bench --frame); the per-slice sweep is whole in the
+  // frame it is due.
+  LightSweepMethod lightSweep = LightSweepMethod::Rays;
 
   // "low", "medium" (the default), "high", "ultra"; throws engine::InputError otherwise.
   static CloudQuality preset(const std::string& name);

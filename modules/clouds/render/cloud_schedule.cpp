@@ -34,15 +34,17 @@ double WorkCost::caStep(const GridSize& grid) {
   return of(grid.voxels(), 4);
 }
 
-double WorkCost::lightUpdate(const GridSize& light, bool visibility) {
+double WorkCost::lightUpdate(const GridSize& light, bool visibility, LightSweepMethod method) {
   // The rays: one dispatch, about 25 ns a light cell (cloud_bench --light: 0.9 ms at 32^3, 6 ms at 64^3, 47-62 ms at
   // 128^3), mostly the density's samples; the rays outside the box that a tile carries along are in that figure.
   // The visibility: three dispatches, about 10 ns a cell (0.4 ms at 32^3, 22 ms at 128^3). What a small cloud's
   // update costs beyond its cells, in a frame: 0.15 ms for the rays and 0.16 for the visibility (cloud_bench --field,
   // 2026-12-24: a wall of 64 clouds of 8^3 light cells, 8.8 updates a frame, 1.39 and 1.44 ms a frame): more than a
   // dispatch's 60 us, each being a render-graph pass of its own with its barriers.
+  // The per-slice sweep: as many slices as the longest edge at most, a dispatch each.
   const auto cells = static_cast<double>(light.voxels());
-  return visibility ? cells * 35e-6 + 0.31 : cells * 25e-6 + 0.15;
+  const double slices = method == LightSweepMethod::PerSlice ? of(0, std::max({light.x, light.y, light.z})) : 0.0;
+  return slices + (visibility ? cells * 35e-6 + 0.31 : cells * 25e-6 + 0.15);
 }
 
 uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs) {

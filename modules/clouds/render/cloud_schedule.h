@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "modules/clouds/light/light_volume.h"
 #include "modules/clouds/sim/grid.h"
 
 namespace clouds {
@@ -38,8 +39,9 @@ double levelOfDetail(double cellSize, double distance, double focal, uint32_t he
 struct WorkCost {
   static double of(uint64_t cells, uint32_t dispatches) { return static_cast<double>(cells) * 1e-6 + dispatches * 0.06; }
   static double caStep(const GridSize& grid);      // step, smoothing, support and upload
-  // One update by rays, with the escape model's visibility passes or without (the octaves model).
-  static double lightUpdate(const GridSize& light, bool visibility);
+  // One update, with the escape model's visibility passes or without (the octaves model); the per-slice sweep
+  // adds a dispatch a slice.
+  static double lightUpdate(const GridSize& light, bool visibility, LightSweepMethod method = LightSweepMethod::Rays);
 };
 
 // The frames a light update of `light` cells (with the visibility passes or without) is spread over for the

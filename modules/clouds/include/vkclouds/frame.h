@@ -56,6 +56,10 @@ struct Targets {
   TargetImage depth;  // read only: what the host drew stops the clouds' rays
 };
 
+// How a light update sweeps a cloud's light volume: by rays towards the sun, or one slice a dispatch as the
+// paper does (the baseline the rays are measured against; slower, and whole in the frame it is due).
+enum class LightSweep { Rays, PerSlice };
+
 // The speed/accuracy knobs (docs/clouds_rendering.md measures each).
 struct Quality {
   double samplesPerVoxel = 1.0;       // ray-march samples per cell
@@ -91,6 +95,7 @@ struct Quality {
   // of the update's estimated cost within updateBudgetMs, at most 8 (1 with no budget): a small cloud's update
   // is whole, a 256^3 cloud's spread (docs/clouds_rendering.md).
   uint32_t lightUpdateFrames = 0;
+  LightSweep lightSweep = LightSweep::Rays;  // PerSlice takes lightUpdateFrames 0 or 1 only
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };
