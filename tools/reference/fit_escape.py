@@ -11,8 +11,14 @@ The sun's five parameters are fitted to the references lit by the sun alone, bet
 (scene_set.py renders both parts); then each case's error (reference noise taken out) under both lights, on the
 cases fitted and on those held out. --evaluate checks given parameters without fitting.
 
+--orders N adds a candidate for the next model (docs/reference.md, "Scattering orders along the axes"): the
+scattering orders 2 to N, each the mean radiance the order before sends into a light cell along the six axis
+directions (isotropic, on the light volume's grid), summed, as a term of its own beside the escape model's multiple
+scattering; the two terms' weights are fitted by linear least squares to the sun's references (the cases not held
+out) and reported with the errors.
+
 usage: /usr/bin/python3 tools/reference/fit_escape.py --work DIR [--hold-out "NAME;NAME"] [--octaves 3]
-       [--evaluate a,b,c,beta,k,beta_sky]
+       [--evaluate a,b,c,beta,k,beta_sky] [--orders N]
        (DIR: scene_set.py's folder, its references rendered)
 """
 import argparse
@@ -37,11 +43,27 @@ def hg(cosine, g):
     return (1 - g * g) / (4 * np.pi * (1 + g * g - 2 * g * cosine) ** 1.5)
 
 
+def along_axis(source, transmittance, axis, forward):
+    """The radiance at each cell's centre travelling along `axis` (towards + if `forward`) through cells of
+    `transmittance` that each emit `source` (radiance per unit optical depth): I_out = I_in t + J (1 - t), and at the
+    centre the radiance that came in attenuated by half the cell plus half the cell's own."""
+    j, t = np.moveaxis(source, axis, 0), np.moveaxis(transmittance, axis, 0)
+    if not forward:
+        j, t = j[::-1], t[::-1]
+    half = np.sqrt(t)
+    centre, carried = np.empty_like(j), np.zeros_like(j[0])
+    for k in range(j.shape[0]):
+        centre[k] = carried * half[k] + j[k] * (1 - half[k])
+        carried = carried * t[k] + j[k] * (1 - t[k])
+    return np.moveaxis(centre if forward else centre[::-1], 0, axis)
+
+
 class Case:
     """A dumped cloud, its references and the features of every march sample that met density."""
 
-    def __init__(self, directory, samples_per_cell=2.0):
+    def __init__(self, directory, samples_per_cell=2.0, orders=0):
         self.samples_per_cell = samples_per_cell
+        self.orders = orders  # the scattering orders up to this one, summed (0: not computed)
         with open(os.path.join(directory, "dump", "reference.json")) as file:
             dump = json.load(file)
         cloud = dump["clouds"][0]
@@ -74,7 +96,8 @@ class Case:
         return self.box_min + np.stack([x, y, z], -1) * self.box_size
 
     def light_grids(self):
-        """The sun's optical depth and the visibility at the light volume's cell centres."""
+        """The sun's optical depth, the visibility and the summed scattering orders (None without --orders) at the
+        light volume's cell centres."""
         n = np.maximum(1, np.ceil(self.cells * LIGHT_SCALE)).astype(int)
         points = self.centres(n)
         step = 0.5 * (self.box_size / self.cells).min()
@@ -87,10 +110,23 @@ class Case:
             d = self.extinction * rho * self.box_size[world_axis] / n[world_axis]
             low = np.cumsum(d, axis=array_axis) - 0.5 * d
             visibility += np.exp(-low) + np.exp(-(d.sum(axis=array_axis, keepdims=True) - low))
-        return self.extinction * depth, visibility / 6.0
+        orders = self.scattered_orders(rho, n, self.extinction * depth) if self.orders >= 2 else None
+        return self.extinction * depth, visibility / 6.0, orders
+
+    def scattered_orders(self, rho, n, sun_depth):
+        """Orders 2 to self.orders of scattering, summed, per unit irradiance: each the mean over the six axis
+        directions of the radiance the order before sends into a light cell, that order scattering isotropically."""
+        transmittance = {axis: np.exp(-self.extinction * rho * self.box_size[world] / n[world]) for axis, world in ((2, 0), (1, 1), (0, 2))}
+        source = self.albedo * np.exp(-sun_depth) / (4 * np.pi)  # the sun's light scattered once
+        total = np.zeros_like(rho)
+        for _ in range(2, self.orders + 1):
+            arriving = sum(along_axis(source, transmittance[axis], axis, forward) for axis in (0, 1, 2) for forward in (True, False)) / 6.0
+            total += arriving
+            source = self.albedo * arriving
+        return total
 
     def march(self):
-        sun_depth, visibility = self.light_grids()
+        sun_depth, visibility, orders = self.light_grids()
         forward = np.array(self.camera["forward"], dtype=float)
         forward /= np.linalg.norm(forward)
         right = np.cross(forward, [0, 1, 0])
@@ -107,7 +143,7 @@ class Case:
         step = (self.box_size / self.cells).min() / self.samples_per_cell
         transmittance = np.ones(len(rays))
         alive = np.nonzero(end > t)[0]
-        out = {k: [] for k in ("weight", "pixel", "sun_depth", "visibility")}
+        out = {k: [] for k in ("weight", "pixel", "sun_depth", "visibility", "orders")}
         while len(alive):
             points = origin + (t[alive] + 0.5 * step)[:, None] * rays[alive]
             rho = self.sample(self.density, points)
@@ -117,6 +153,7 @@ class Case:
             out["pixel"].append(alive[met])
             out["sun_depth"].append(self.sample(sun_depth, points[met]))
             out["visibility"].append(self.sample(visibility, points[met]))
+            out["orders"].append(self.sample(orders, points[met]) if orders is not None else np.zeros(met.sum()))
             transmittance[alive] *= step_transmittance
             t[alive] += step
             alive = alive[(t[alive] < end[alive]) & (transmittance[alive] > 1e-4)]
@@ -126,7 +163,8 @@ class Case:
         self.mask = self.transmittance < 0.99  # the cloud's pixels
         return samples
 
-    def image(self, params, octaves, parts=("sun", "sky")):
+    def image(self, params, octaves, parts=("sun", "sky"), weights=(1.0, 0.0)):
+        """`weights`: of the escape model's multiple scattering and of the summed scattering orders."""
         a, b, c, beta, k, beta_sky = params
         s = self.samples
         light, v = np.exp(-s["sun_depth"]), np.maximum(s["visibility"], 1e-30)
@@ -136,7 +174,8 @@ class Case:
             power = 1.5 if octaves <= 2 else 1.0 + (i - 1) / (octaves - 2)
             multiple = multiple + (self.albedo * b) ** power * (2.0 / (octaves - 1)) * hg(s["cos"], self.g * c ** power) * \
                 light ** (scale * a ** power)
-        sun = self.irradiance * (hg(s["cos"], self.g) * light + (1 - v ** beta) * multiple) if "sun" in parts else 0.0
+        sun = self.irradiance * (hg(s["cos"], self.g) * light + weights[0] * (1 - v ** beta) * multiple + weights[1] * s["orders"]) \
+            if "sun" in parts else 0.0
         sky = self.sky * (v + (1 - v) * v ** (beta_sky * self.kappa)) if "sky" in parts else 0.0
         radiance = np.bincount(s["pixel"], weights=s["weight"] * self.albedo * (sun + sky), minlength=self.width * self.height)
         return radiance.reshape(self.height, self.width)
@@ -147,22 +186,42 @@ class Case:
         return m["noise_free_rmse"], m["bias"]
 
 
+def fit_weights(cases, held, params, octaves):
+    """The weights of the escape model's multiple scattering and of the summed orders under the sun alone that fit
+    the cases not held out best (linear least squares; each case weighs alike)."""
+    rows, targets = [], []
+    for name, case in cases.items():
+        if name in held:
+            continue
+        single = case.image(params, octaves, ("sun",), (0.0, 0.0))
+        columns = [case.image(params, octaves, ("sun",), w) - single for w in ((1.0, 0.0), (0.0, 1.0))]
+        reference = 0.5 * (case.references["sun"][0] + case.references["sun"][1])
+        scale = 1.0 / reference[case.mask].mean() / np.sqrt(case.mask.sum())
+        rows.append(np.stack([column[case.mask] for column in columns], -1) * scale)
+        targets.append((reference - single)[case.mask] * scale)
+    return tuple(np.linalg.lstsq(np.concatenate(rows), np.concatenate(targets), rcond=None)[0])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--work", required=True, help="scene_set.py's folder")
     parser.add_argument("--hold-out", default="", help="cases left out of the fit, separated by ';'")
     parser.add_argument("--octaves", type=int, default=3, help="octaves including single scattering (at least 2)")
     parser.add_argument("--evaluate", help="a,b,c,beta,k,beta_sky: report these instead of fitting")
+    parser.add_argument("--orders", type=int, default=0, help="add the scattering orders 2 to N along the axes as a term, "
+                        "its weight and the escape term's fitted (0: not)")
     args = parser.parse_args()
     if args.octaves < 2:
         sys.exit("fit_escape: --octaves must be at least 2 (one of them single scattering)")
+    if args.orders == 1 or not 0 <= args.orders <= 200:
+        sys.exit(f"fit_escape: --orders {args.orders} is not 0 (off) or 2 to 200")
     held = [h for h in args.hold_out.split(";") if h]
     cases = {}
     for name, _, _ in scene_set.CASES:
         directory = scene_set.folder(args.work, name)
         if not os.path.exists(os.path.join(directory, f"sky_{scene_set.SEEDS[1]}.npy")):
             sys.exit(f"fit_escape: {directory} has no references; run scene_set.py --work {args.work} first")
-        cases[name] = Case(directory)
+        cases[name] = Case(directory, orders=args.orders)
         print(f"fit_escape: marched '{name}' ({len(cases[name].samples['weight'])} samples)", flush=True)
 
     def residuals(params, part):
@@ -190,9 +249,12 @@ def main():
     a, b, c, beta, k, beta_sky = params
     print(f"fit_escape: attenuation a {a:.3f}, contribution b {b:.3f}, eccentricity c {c:.3f}, escape beta {beta:.3f}, "
           f"kEscapeDecayPower k {k:.3f}, kEscapeSkyDecay {beta_sky:.3f}")
+    weights = fit_weights(cases, held, params, args.octaves) if args.orders else (1.0, 0.0)
+    if args.orders:
+        print(f"fit_escape: weights of the escape term {weights[0]:.3f} and of the orders 2 to {args.orders} {weights[1]:.3f}")
     for name, case in cases.items():
-        parts = [case.error(case.image(params, args.octaves, (part,)), part) for part in ("sun", "sky")]
-        error, bias = case.error(case.image(params, args.octaves))
+        parts = [case.error(case.image(params, args.octaves, (part,), weights), part) for part in ("sun", "sky")]
+        error, bias = case.error(case.image(params, args.octaves, weights=weights))
         print(f"fit_escape: {name:22s} {'held out' if name in held else 'fitted  '} error {error:.3f}, bias {bias:.3f} "
               f"(sun alone {parts[0][0]:.3f} / {parts[0][1]:.3f}, sky alone {parts[1][0]:.3f} / {parts[1][1]:.3f})")
 
