@@ -201,6 +201,7 @@ vkclouds_cli_test(bench_simulation_validation 0 "validation: 0 error" ${BENCH} -
 vkclouds_cli_test(bench_field_validation 0 "validation: 0 error" ${BENCH} --field --field-counts 1,4 --frames 3 --validation)
 vkclouds_cli_test(bench_field_not_square 2 "3 is not a perfect square" ${BENCH} --field --field-counts 3 --frames 2)
 vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --frame --sizes 16 --frames 2 --validation)
+vkclouds_cli_test(bench_frame_baseline 0 "^16\\^3 +baseline +[0-9.]+ +[0-9.]+" ${BENCH} --frame --sizes 16 --frames 2)
 
 # The cloud simulation.
 vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/cloud_clusters_test.cpp clouds/cloud_occluders_test.cpp clouds/cloud_orientation_test.cpp clouds/cloud_schedule_test.cpp clouds/content_bounds_test.cpp

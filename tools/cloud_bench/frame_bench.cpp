@@ -1,6 +1,8 @@
 #include "tools/cloud_bench/frame_bench.h"
 
 #include <algorithm>
+#include <memory>
+#include <optional>
 
 #include "engine/platform/executable_path.h"
 #include "modules/clouds/api/conversion.h"
@@ -18,85 +20,114 @@ double median(std::vector<double> values) {
   return values.empty() ? 0.0 : values[values.size() / 2];
 }
 
+// One quality's scene, renderer and samples.
+class FrameRun {
+ public:
+  FrameRun(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options, const clouds::CloudQuality& quality)
+      : target_(context, {options.width, options.height}), recorder_(context) {
+    scene_.terrain = engine::executableDirectory() / "terrain.glb";
+    scene_.quality = clouds::api::toPublic(quality);
+    vkclouds::CloudDesc cloud = sky_scene::defaultCloud();
+    cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = grid;
+    cloud.simulation.stepsPerSecond = 10.0;  // with 0.1 s frames: one CA step every frame
+    scene_.clouds = {cloud};
+    stepping_.emplace(context, scene_, target_.format());
+    realTime_.emplace(context, scene_, target_.format());
+    result_.grid = grid;
+    result_.frames = options.frames;
+  }
+
+  // Frame `frame` of 0.1 s frames (a step every frame); `measured`: counted, not warm-up.
+  void steppingFrame(int frame, bool measured) {
+    stepping_->drawFrame(recorder_, target_, scene_.camera, 0.1 * frame);
+    recorder_.finish();
+    if (!measured) return;
+    double total = 0.0;
+    for (const engine::ScopeTime& pass : recorder_.lastTimings()) {
+      if (!samples_.count(pass.name)) result_.passes.push_back(pass.name);
+      samples_[pass.name].push_back(pass.milliseconds);
+      total += pass.milliseconds;
+    }
+    // Inside the "clouds" pass (the module's timestamps, a frame behind): in the breakdown, not in the total.
+    for (const vkclouds::PassTime& pass : stepping_->clouds().lastFrameTimes()) {
+      const std::string name = "  " + pass.name;
+      if (!samples_.count(name)) result_.passes.push_back(name);
+      samples_[name].push_back(pass.milliseconds);
+    }
+    totals_.push_back(total);
+  }
+
+  // Frame `frame` of the same cloud and view on a 60 Hz clock: the CA steps in one frame of six, so the
+  // statistic is the median over windows of six frames.
+  void realTimeFrame(int frame, bool measured) {
+    realTime_->drawFrame(recorder_, target_, scene_.camera, frame / 60.0);
+    recorder_.finish();
+    if (!measured) return;
+    double single = 0.0, clouds = 0.0;
+    for (const engine::ScopeTime& pass : recorder_.lastTimings()) {
+      single += pass.milliseconds;
+      if (sky_scene::isCloudsScope(pass.name)) clouds += pass.milliseconds;
+    }
+    singles_.push_back(single);
+    cloudsPass_.push_back(clouds);
+    window_ += single / 6.0;
+    if (singles_.size() % 6 == 0) {
+      windows_.push_back(window_);
+      window_ = 0.0;
+    }
+  }
+
+  FrameBenchResult result() {
+    for (auto& [name, values] : samples_) result_.passMs[name] = median(values);
+    result_.frameMs = median(totals_);
+    result_.realTimeFrameMs = median(windows_);
+    result_.realTimeMedianMs = median(singles_);
+    result_.realTimeWorstMs = singles_.empty() ? 0.0 : *std::max_element(singles_.begin(), singles_.end());
+    result_.realTimeCloudsMs = median(cloudsPass_);
+    return result_;
+  }
+
+ private:
+  sky_scene::SceneSettings scene_;
+  engine::HeadlessTarget target_;
+  engine::FrameRecorder recorder_;
+  std::optional<sky_scene::SkyRenderer> stepping_, realTime_;
+  FrameBenchResult result_;
+  // The machine is shared and noisy: medians, per pass and of the frame totals.
+  std::map<std::string, std::vector<double>> samples_;
+  std::vector<double> totals_, windows_, singles_, cloudsPass_;
+  double window_ = 0.0;
+};
+
 }  // namespace
 
-FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options) {
-  return benchmarkFrame(context, grid, options, clouds::CloudQuality::preset(options.quality));
+std::vector<FrameBenchResult> benchmarkFramesInTurn(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
+                                                    const std::vector<clouds::CloudQuality>& qualities) {
+  std::vector<std::unique_ptr<FrameRun>> runs;
+  for (const clouds::CloudQuality& quality : qualities) runs.push_back(std::make_unique<FrameRun>(context, grid, options, quality));
+  const int steppingFrames = options.warmup + options.frames, realTimeFrames = options.warmup + 60;
+  engine::ProgressLine progress(std::to_string(grid) + "^3: frames", static_cast<uint64_t>(steppingFrames + realTimeFrames));
+  for (int frame = 0; frame < steppingFrames; ++frame) {
+    for (auto& run : runs) run->steppingFrame(frame, frame >= options.warmup);
+    progress.update(frame + 1);
+  }
+  for (int frame = 0; frame < realTimeFrames; ++frame) {
+    for (auto& run : runs) run->realTimeFrame(frame, frame >= options.warmup);
+    progress.update(steppingFrames + frame + 1);
+  }
+  progress.clear();  // the table follows
+  std::vector<FrameBenchResult> results;
+  for (auto& run : runs) results.push_back(run->result());
+  return results;
 }
 
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
                                 const clouds::CloudQuality& quality) {
-  sky_scene::SceneSettings scene;
-  scene.terrain = engine::executableDirectory() / "terrain.glb";
-  scene.quality = clouds::api::toPublic(quality);
-  vkclouds::CloudDesc cloud = sky_scene::defaultCloud();
-  cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = grid;
-  cloud.simulation.stepsPerSecond = 10.0;  // with 0.1 s frames: one CA step every frame
-  scene.clouds = {cloud};
+  return benchmarkFramesInTurn(context, grid, options, {quality}).front();
+}
 
-  engine::HeadlessTarget target(context, {options.width, options.height});
-  sky_scene::SkyRenderer renderer(context, scene, target.format());
-  engine::FrameRecorder recorder(context);
-  FrameBenchResult result;
-  result.grid = grid;
-  // The machine is shared and noisy: medians, per pass and of the frame totals.
-  std::map<std::string, std::vector<double>> samples;
-  std::vector<double> totals;
-  const int realTimeFrames = options.warmup + 60;
-  engine::ProgressLine progress(std::to_string(grid) + "^3: frames",
-                                static_cast<uint64_t>(options.warmup + options.frames + realTimeFrames));
-  for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
-    renderer.drawFrame(recorder, target, scene.camera, 0.1 * frame);
-    recorder.finish();
-    progress.update(frame + 1);
-    if (frame < options.warmup) continue;
-    double total = 0.0;
-    for (const engine::ScopeTime& pass : recorder.lastTimings()) {
-      if (!samples.count(pass.name)) result.passes.push_back(pass.name);
-      samples[pass.name].push_back(pass.milliseconds);
-      total += pass.milliseconds;
-    }
-    // Inside the "clouds" pass (the module's timestamps, a frame behind): in the breakdown, not in the total.
-    for (const vkclouds::PassTime& pass : renderer.clouds().lastFrameTimes()) {
-      const std::string name = "  " + pass.name;
-      if (!samples.count(name)) result.passes.push_back(name);
-      samples[name].push_back(pass.milliseconds);
-    }
-    totals.push_back(total);
-  }
-  for (auto& [name, values] : samples) result.passMs[name] = median(values);
-  result.frameMs = median(totals);
-  result.frames = options.frames;
-
-  // The same cloud and view on a 60 Hz frame clock: the CA steps in one frame
-  // of six, so the statistic is the median over windows of six frames.
-  sky_scene::SkyRenderer realTime(context, scene, target.format());
-  std::vector<double> windows, singles, cloudsPass;
-  double window = 0.0;
-  for (int frame = 0; frame < realTimeFrames; ++frame) {
-    realTime.drawFrame(recorder, target, scene.camera, frame / 60.0);
-    recorder.finish();
-    progress.update(options.warmup + options.frames + frame + 1);
-    if (frame < options.warmup) continue;
-    double single = 0.0, clouds = 0.0;
-    for (const engine::ScopeTime& pass : recorder.lastTimings()) {
-      single += pass.milliseconds;
-      if (sky_scene::isCloudsScope(pass.name)) clouds += pass.milliseconds;
-    }
-    singles.push_back(single);
-    cloudsPass.push_back(clouds);
-    window += single / 6.0;
-    if ((frame - options.warmup) % 6 == 5) {
-      windows.push_back(window);
-      window = 0.0;
-    }
-  }
-  progress.clear();  // the table follows
-  result.realTimeFrameMs = median(windows);
-  result.realTimeMedianMs = median(singles);
-  result.realTimeWorstMs = singles.empty() ? 0.0 : *std::max_element(singles.begin(), singles.end());
-  result.realTimeCloudsMs = median(cloudsPass);
-  return result;
+FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options) {
+  return benchmarkFrame(context, grid, options, clouds::CloudQuality::preset(options.quality));
 }
 
 }  // namespace bench

@@ -33,6 +33,10 @@ struct FrameBenchOptions {
 // With an explicit quality instead of the preset named in `options`.
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
                                 const clouds::CloudQuality& quality);
+// Several qualities measured in turn, frame by frame (each its own scene of the same cloud): the machine's speed
+// drifts over minutes (the copy baseline by 2x in a day), so ratios between qualities come from the same moments.
+std::vector<FrameBenchResult> benchmarkFramesInTurn(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
+                                                    const std::vector<clouds::CloudQuality>& qualities);
 
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options);
 

@@ -6,26 +6,29 @@
 namespace bench {
 
 nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint32_t>& sizes, const FrameBenchOptions& options,
-                             const std::vector<FrameBenchResult>& preset, const FrameKnob& knob) {
-  std::printf("\n%s, the same frames at 60 Hz\n(medians; clouds: the module's work, its pass and what it records "
-              "before the terrain)\n", knob.title.c_str());
+                             const FrameKnob& knob) {
+  std::printf("\n%s, the same frames at 60 Hz, the settings measured in turn frame by frame\n(medians; clouds: the "
+              "module's work, its pass and what it records before the terrain)\n", knob.title.c_str());
   std::printf("%-6s %-9s %10s %10s %10s %8s %10s %11s\n", "grid", knob.column.c_str(), "frame ms", "6-frame ms", "worst ms",
               "worst/m", "clouds ms", "clouds/first");
   nlohmann::json json = nlohmann::json::array();
   const clouds::CloudQuality quality = clouds::CloudQuality::preset(options.quality);
-  for (std::size_t i = 0; i < sizes.size(); ++i) {
-    std::vector<FrameBenchResult> runs;
+  for (uint32_t size : sizes) {
+    std::vector<clouds::CloudQuality> qualities;
     for (unsigned value : knob.values) {
-      clouds::CloudQuality q = quality;
-      knob.set(q, value);
-      runs.push_back(knob.presetValue(quality) == value ? preset[i] : benchmarkFrame(context, sizes[i], options, q));
-      const FrameBenchResult& r = runs.back();
+      qualities.push_back(quality);
+      knob.set(qualities.back(), value);
+    }
+    const std::vector<FrameBenchResult> runs = benchmarkFramesInTurn(context, size, options, qualities);
+    for (std::size_t v = 0; v < runs.size(); ++v) {
+      const unsigned value = knob.values[v];
+      const FrameBenchResult& r = runs[v];
       const double overFirst = r.realTimeCloudsMs / runs.front().realTimeCloudsMs;
-      std::printf("%-6s %-9s %10.2f %10.2f %10.2f %7.2fx %10.2f %10.2fx\n", (std::to_string(sizes[i]) + "^3").c_str(),
+      std::printf("%-6s %-9s %10.2f %10.2f %10.2f %7.2fx %10.2f %10.2fx\n", (std::to_string(size) + "^3").c_str(),
                   knob.label(value).c_str(), r.realTimeMedianMs, r.realTimeFrameMs, r.realTimeWorstMs,
                   r.realTimeWorstMs / r.realTimeMedianMs, r.realTimeCloudsMs, overFirst);
       std::fflush(stdout);
-      json.push_back({{"grid", sizes[i]}, {knob.key, value}, {"real_time_median_ms", r.realTimeMedianMs},
+      json.push_back({{"grid", size}, {knob.key, value}, {"real_time_median_ms", r.realTimeMedianMs},
                       {"real_time_frame_ms", r.realTimeFrameMs},
                       {"real_time_worst_ms", r.realTimeWorstMs}, {"real_time_clouds_ms", r.realTimeCloudsMs},
                       {"clouds_over_first", overFirst}});
@@ -76,7 +79,6 @@ nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann:
 FrameKnob temporalKnob() {
   return {"Temporal reprojection", "temporal", "temporal", {1u, 4u, 16u},
           [](clouds::CloudQuality& q, unsigned v) { q.temporal = v; },
-          [](const clouds::CloudQuality& q) { return q.temporal; },
           [](unsigned v) { return "1/" + std::to_string(v); }};
 }
 
@@ -84,7 +86,6 @@ FrameKnob lightFramesKnob() {
   return {"Light updates whole (1) or spread over frames (0: as the update budget needs)", "light frames", "light_update_frames",
           {1u, 0u, 3u, 6u},
           [](clouds::CloudQuality& q, unsigned v) { q.lightUpdateFrames = v; },
-          [](const clouds::CloudQuality& q) { return q.lightUpdateFrames; },
           [](unsigned v) { return v == 0 ? std::string("0 (auto)") : std::to_string(v); }};
 }
 
@@ -97,7 +98,6 @@ FrameKnob baselineKnob() {
             q.lightSweep = clouds::LightSweepMethod::PerSlice;
             q.lightUpdateFrames = 1;
           },
-          [](const clouds::CloudQuality&) { return 1u; },
           [](unsigned v) { return v == 0 ? std::string("baseline") : std::string("preset"); }};
 }
 

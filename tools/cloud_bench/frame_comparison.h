@@ -18,7 +18,6 @@ struct FrameKnob {
   std::string title, column, key;  // the table's title, the column's name, the JSON's
   std::vector<unsigned> values;
   std::function<void(clouds::CloudQuality&, unsigned)> set;
-  std::function<unsigned(const clouds::CloudQuality&)> presetValue;  // the run measured already has this one
   std::function<std::string(unsigned)> label;
 };
 FrameKnob temporalKnob();
@@ -27,10 +26,10 @@ FrameKnob lightFramesKnob();
 // dispatch and whole in one frame; the same clouds, model and shadows) against the preset (1).
 FrameKnob baselineKnob();
 
-// `preset`: the frames already measured with the preset, one per size (reused, not measured again); the clouds'
-// ratio is against the knob's first value.
+// Per size the knob's values measured in turn, frame by frame (benchmarkFramesInTurn); the clouds' ratio is against
+// the knob's first value.
 nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint32_t>& sizes, const FrameBenchOptions& options,
-                             const std::vector<FrameBenchResult>& preset, const FrameKnob& knob);
+                             const FrameKnob& knob);
 
 // The frame-cost targets as rows, from compareFrames' JSON of the temporal, the light-frames and the baseline
 // knobs: per grid, the clouds' share at temporal 1/4 against off (at most 0.35x), the worst frame over the median

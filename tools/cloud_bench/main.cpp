@@ -186,8 +186,14 @@ int main(int argc, char** argv) {
                   frameOptions.width, frameOptions.height);
       std::printf("%-22s %-8s %16s %18s\n", "knob", "value", "stepping ms/frame", "10 steps/s, 60 Hz");
       nlohmann::json json = {{"device", context.deviceName()}, {"grid", grid}, {"knobs", nlohmann::json::array()}};
-      for (const KnobVariant& v : knobVariants()) {
-        const bench::FrameBenchResult r = bench::benchmarkFrame(context, grid, frameOptions, v.quality);
+      // In turn, frame by frame: the costs of all the variants come from the same minutes of this noisy machine.
+      const std::vector<KnobVariant> variants = knobVariants();
+      std::vector<clouds::CloudQuality> qualities;
+      for (const KnobVariant& v : variants) qualities.push_back(v.quality);
+      const std::vector<bench::FrameBenchResult> results = bench::benchmarkFramesInTurn(context, grid, frameOptions, qualities);
+      for (std::size_t i = 0; i < variants.size(); ++i) {
+        const KnobVariant& v = variants[i];
+        const bench::FrameBenchResult& r = results[i];
         std::printf("%-22s %-8s %16.2f %18.2f\n", v.knob.c_str(), v.value.c_str(), r.frameMs, r.realTimeFrameMs);
         std::fflush(stdout);
         json["knobs"].push_back({{"knob", v.knob}, {"value", v.value}, {"frame_ms", r.frameMs},
@@ -237,9 +243,9 @@ int main(int argc, char** argv) {
                                   {"paper_fps", paperFps(size)}, {"passes_ms", r.passMs}});
       }
       printFrames(frames, frameOptions);
-      json["temporal"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::temporalKnob());
-      json["light_update_frames"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::lightFramesKnob());
-      json["baseline"] = bench::compareFrames(context, sizes, frameOptions, frames, bench::baselineKnob());
+      json["temporal"] = bench::compareFrames(context, sizes, frameOptions, bench::temporalKnob());
+      json["light_update_frames"] = bench::compareFrames(context, sizes, frameOptions, bench::lightFramesKnob());
+      json["baseline"] = bench::compareFrames(context, sizes, frameOptions, bench::baselineKnob());
       json["targets"] = bench::printFrameTargets(json["temporal"], json["light_update_frames"], json["baseline"],
                                                  clouds::CloudQuality::preset(frameOptions.quality).lightUpdateFrames);
       // The machine's own speed beside its times: the same binary runs 3-4x slower on some machines of this kind.
