@@ -164,7 +164,8 @@ Error Context::setQuality(const Quality& quality) {
     const clouds::CloudQuality next = clouds::api::toModule(quality);
     const bool relight = next.lightScale != impl_->quality.lightScale ||
                          next.lightUpdateInterval != impl_->quality.lightUpdateInterval ||
-                         next.lightUpdateFrames != impl_->quality.lightUpdateFrames || next.lightSweep != impl_->quality.lightSweep ||
+                         next.lightUpdateFrames != impl_->quality.lightUpdateFrames ||
+                         next.lightSweep != impl_->quality.lightSweep ||
                          (next.lightUpdateFrames == 0 && next.updateBudgetMs != impl_->quality.updateBudgetMs);
     impl_->quality = next;
     if (!relight) return;

@@ -126,7 +126,8 @@ WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const gl
   d.light = light_->needsUpdate(lightInputs(seconds, sunDirection, changing));
   d.lightRequired = !light_->lit();
   d.lightContinuing = light_->updating();
-  d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel(), light_->method()) / light_->framesPerUpdate();  // what it costs a frame
+  // What it costs a frame.
+  d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel(), light_->method()) / light_->framesPerUpdate();
   return d;
 }
 
