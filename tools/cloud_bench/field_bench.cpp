@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numeric>
 
 #include "engine/core/input_error.h"
@@ -52,65 +53,96 @@ sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Qual
   return scene;
 }
 
-FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, const sky_scene::SceneSettings& scene,
-                        const FieldBenchOptions& options) {
-  engine::HeadlessTarget target(context, {options.width, options.height});
-  sky_scene::SkyRenderer renderer(context, scene, target.format());
-  engine::FrameRecorder recorder(context);
-  FieldRun run;
-  run.name = name;
-  run.clouds = static_cast<uint32_t>(scene.clouds.size());
-  for (const vkclouds::CloudDesc& c : scene.clouds)
-    run.grid = std::max({run.grid, c.simulation.gridX, c.simulation.gridY, c.simulation.gridZ});
-  std::vector<double> totals, cloudPass;
-  engine::ProgressLine progress(name + ", " + std::to_string(run.clouds) + " clouds: frames",
-                                static_cast<uint64_t>(options.warmup + options.frames));
-  for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
-    renderer.drawFrame(recorder, target, scene.camera, frame / 60.0);
-    recorder.finish();
-    progress.update(frame + 1);
-    if (frame < options.warmup) continue;
+namespace {
+
+// One scene's renderer and samples, a frame at a time.
+class SceneRun {
+ public:
+  SceneRun(engine::GpuContext& context, std::string name, sky_scene::SceneSettings scene, const FieldBenchOptions& options)
+      : scene_(std::move(scene)), options_(options), target_(context, {options.width, options.height}),
+        renderer_(context, scene_, target_.format()), recorder_(context) {
+    run_.name = std::move(name);
+    run_.clouds = static_cast<uint32_t>(scene_.clouds.size());
+    for (const vkclouds::CloudDesc& c : scene_.clouds)
+      run_.grid = std::max({run_.grid, c.simulation.gridX, c.simulation.gridY, c.simulation.gridZ});
+  }
+
+  // Frame `frame` at 60 Hz; counted from the end of the warm-up.
+  void frame(int frame) {
+    renderer_.drawFrame(recorder_, target_, scene_.camera, frame / 60.0);
+    recorder_.finish();
+    if (frame < options_.warmup) return;
+    const int frames = options_.frames;
     double total = 0.0, clouds = 0.0;
-    for (const engine::ScopeTime& pass : recorder.lastTimings()) {
+    for (const engine::ScopeTime& pass : recorder_.lastTimings()) {
       total += pass.milliseconds;
       if (sky_scene::isCloudsScope(pass.name)) clouds += pass.milliseconds;
     }
-    totals.push_back(total);
-    cloudPass.push_back(clouds);
-    for (const vkclouds::PassTime& kind : renderer.clouds().lastFrameTimes()) {
-      run.kindMs[kind.name] += kind.milliseconds / options.frames;
-      run.passesPerFrame += static_cast<double>(kind.count) / options.frames;
+    totals_.push_back(total);
+    cloudPass_.push_back(clouds);
+    for (const vkclouds::PassTime& kind : renderer_.clouds().lastFrameTimes()) {
+      run_.kindMs[kind.name] += kind.milliseconds / frames;
+      run_.passesPerFrame += static_cast<double>(kind.count) / frames;
     }
-    const vkclouds::FrameStats stats = renderer.clouds().lastFrameStats();
-    run.stepsPerFrame += static_cast<double>(stats.caSteps) / options.frames;
-    run.lightsPerFrame += static_cast<double>(stats.lightUpdates) / options.frames;
-    run.deferredPerFrame += static_cast<double>(stats.deferred) / options.frames;
-    run.culledPerFrame += static_cast<double>(stats.culled) / options.frames;
+    const vkclouds::FrameStats stats = renderer_.clouds().lastFrameStats();
+    run_.stepsPerFrame += static_cast<double>(stats.caSteps) / frames;
+    run_.lightsPerFrame += static_cast<double>(stats.lightUpdates) / frames;
+    run_.deferredPerFrame += static_cast<double>(stats.deferred) / frames;
+    run_.culledPerFrame += static_cast<double>(stats.culled) / frames;
   }
-  double askedPerFrame = 0.0;
-  for (std::size_t i = 0; i < scene.clouds.size(); ++i) {  // once a simulation
-    const vkclouds::CloudDesc& c = scene.clouds[i];
-    const bool own = i >= scene.densityOf.size() || scene.densityOf[i] == i;
-    if (own && !c.isStatic && c.simulation.dynamics) askedPerFrame += c.simulation.stepsPerSecond / 60.0;
+
+  FieldRun result() {
+    double askedPerFrame = 0.0;
+    for (std::size_t i = 0; i < scene_.clouds.size(); ++i) {  // once a simulation
+      const vkclouds::CloudDesc& c = scene_.clouds[i];
+      const bool own = i >= scene_.densityOf.size() || scene_.densityOf[i] == i;
+      if (own && !c.isStatic && c.simulation.dynamics) askedPerFrame += c.simulation.stepsPerSecond / 60.0;
+    }
+    run_.stepRate = askedPerFrame > 0.0 ? run_.stepsPerFrame / askedPerFrame : 1.0;
+    run_.frameMs = median(totals_);
+    std::vector<double> sorted = totals_;
+    std::sort(sorted.begin(), sorted.end());
+    run_.minMs = sorted.front();
+    run_.maxMs = sorted.back();
+    run_.p95Ms = sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)];
+    run_.cloudsMs = median(cloudPass_);
+    run_.deviceBytes = renderer_.clouds().memory().deviceBytes;
+    return run_;
   }
-  progress.clear();  // the table's row takes its place
-  run.stepRate = askedPerFrame > 0.0 ? run.stepsPerFrame / askedPerFrame : 1.0;
-  run.frameMs = median(totals);
-  run.minMs = *std::min_element(totals.begin(), totals.end());
-  run.maxMs = *std::max_element(totals.begin(), totals.end());
-  std::vector<double> sorted = totals;
-  std::sort(sorted.begin(), sorted.end());
-  run.p95Ms = sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)];
-  run.cloudsMs = median(cloudPass);
-  run.deviceBytes = renderer.clouds().memory().deviceBytes;
-  return run;
+
+ private:
+  sky_scene::SceneSettings scene_;
+  const FieldBenchOptions& options_;
+  engine::HeadlessTarget target_;
+  sky_scene::SkyRenderer renderer_;
+  engine::FrameRecorder recorder_;
+  FieldRun run_;
+  std::vector<double> totals_, cloudPass_;
+};
+
+}  // namespace
+
+std::vector<FieldRun> benchmarkScenesInTurn(engine::GpuContext& context, const std::vector<NamedScene>& scenes,
+                                            const FieldBenchOptions& options) {
+  std::vector<std::unique_ptr<SceneRun>> runs;
+  for (const NamedScene& s : scenes) runs.push_back(std::make_unique<SceneRun>(context, s.name, s.scene, options));
+  engine::ProgressLine progress(std::to_string(scenes.size()) + " scenes in turn: frames",
+                                static_cast<uint64_t>(options.warmup + options.frames));
+  for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
+    for (auto& run : runs) run->frame(frame);
+    progress.update(frame + 1);
+  }
+  progress.clear();  // the table takes its place
+  std::vector<FieldRun> results;
+  for (auto& run : runs) results.push_back(run->result());
+  return results;
 }
 
 std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBenchOptions& options) {
   const vkclouds::Quality quality = clouds::api::toPublic(clouds::CloudQuality::preset(options.quality));
   std::vector<FieldRun> runs;
-  std::printf("\nLarge scenes at %ux%u, quality %s, 60 Hz frames over %d frames (after %d): GPU ms per frame\n",
-              options.width, options.height, options.quality.c_str(), options.frames, options.warmup);
+  std::printf("\nLarge scenes at %ux%u, quality %s, 60 Hz frames over %d frames (after %d), the scenes in turn frame by "
+              "frame: GPU ms per frame\n", options.width, options.height, options.quality.c_str(), options.frames, options.warmup);
   std::printf("%-20s %6s %5s %8s %15s %6s %5s %8s %7s %6s %5s %7s %8s %8s %9s %7s\n", "scene", "clouds", "grid", "median",
               "range", "worst", "p95", "clouds", "passes", "steps", "rate", "lights", "deferred", "MB", "MB/cloud", "x first");
   auto print = [&](const FieldRun& r) {
@@ -121,28 +153,24 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
                 r.frameMs / runs.front().frameMs);
     std::fflush(stdout);
   };
-  for (uint32_t count : options.counts) {
-    runs.push_back(benchmarkScene(context, "equal coverage", equalCoverageScene(count, quality, 0), options));
-    print(runs.back());
-  }
+  std::vector<NamedScene> scenes;
+  for (uint32_t count : options.counts) scenes.push_back({"equal coverage", equalCoverageScene(count, quality, 0)});
   // The largest count again, its clouds sharing a few simulations (Context::addInstance).
-  if (options.simulations > 0 && options.counts.back() > options.simulations) {
-    runs.push_back(benchmarkScene(context, std::to_string(options.simulations) + " simulations",
-                                  equalCoverageScene(options.counts.back(), quality, options.simulations), options));
-    print(runs.back());
-  }
+  if (options.simulations > 0 && options.counts.back() > options.simulations)
+    scenes.push_back({std::to_string(options.simulations) + " simulations",
+                      equalCoverageScene(options.counts.back(), quality, options.simulations)});
   if (!options.scene.empty()) {
     sky_scene::SceneSettings scene;
     scene.terrain = engine::executableDirectory() / "terrain.glb";
     scene.clouds = {sky_scene::defaultCloud()};
     sky_scene::applySceneFile(options.scene, scene);
     scene.quality = quality;
-    runs.push_back(benchmarkScene(context, options.scene.filename().string(), scene, options));
-    print(runs.back());
+    scenes.push_back({options.scene.filename().string(), scene});
     scene.quality.interCloudShadows = false;  // what the clouds' shadows on each other cost
-    runs.push_back(benchmarkScene(context, "  no inter-cloud", scene, options));
-    print(runs.back());
+    scenes.push_back({"  no inter-cloud", scene});
   }
+  runs = benchmarkScenesInTurn(context, scenes, options);
+  for (const FieldRun& run : runs) print(run);
   std::printf("median: of the frames' summed GPU passes; worst, p95: slowest and 95th percentile frame / median;\n"
               "clouds: the module's work (its pass, and its steps, lights and shadow map recorded before the terrain);\n"
               "passes, steps, lights, deferred: the module's per frame (mean); rate: steps run / steps the clouds' rates\n"

@@ -45,8 +45,14 @@ struct FieldRun {
 // shows simulation i % simulations (instances of the first clouds).
 sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Quality& quality, uint32_t simulations);
 
-FieldRun benchmarkScene(engine::GpuContext& context, const std::string& name, const sky_scene::SceneSettings& scene,
-                        const FieldBenchOptions& options);
+struct NamedScene {
+  std::string name;
+  sky_scene::SceneSettings scene;
+};
+// The scenes measured in turn, frame by frame (each its own renderer): the machine's speed drifts over minutes, so
+// ratios between the scenes come from the same moments.
+std::vector<FieldRun> benchmarkScenesInTurn(engine::GpuContext& context, const std::vector<NamedScene>& scenes,
+                                            const FieldBenchOptions& options);
 
 // Every run of `options`, printed as a table (ratios against the first run) and returned.
 std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBenchOptions& options);
