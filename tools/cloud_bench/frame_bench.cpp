@@ -24,7 +24,7 @@ double median(std::vector<double> values) {
 class FrameRun {
  public:
   FrameRun(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options, const clouds::CloudQuality& quality)
-      : target_(context, {options.width, options.height}), recorder_(context) {
+      : context_(context), target_(context, {options.width, options.height}), recorder_(context) {
     scene_.terrain = engine::executableDirectory() / "terrain.glb";
     scene_.quality = clouds::api::toPublic(quality);
     vkclouds::CloudDesc cloud = sky_scene::defaultCloud();
@@ -32,7 +32,6 @@ class FrameRun {
     cloud.simulation.stepsPerSecond = 10.0;  // with 0.1 s frames: one CA step every frame
     scene_.clouds = {cloud};
     stepping_.emplace(context, scene_, target_.format());
-    realTime_.emplace(context, scene_, target_.format());
     result_.grid = grid;
     result_.frames = options.frames;
   }
@@ -60,6 +59,10 @@ class FrameRun {
   // Frame `frame` of the same cloud and view on a 60 Hz clock: the CA steps in one frame of six, so the
   // statistic is the median over windows of six frames.
   void realTimeFrame(int frame, bool measured) {
+    if (!realTime_) {  // the stepping frames are over (finish() waited for them): their renderer's memory goes
+      stepping_.reset();
+      realTime_.emplace(context_, scene_, target_.format());
+    }
     realTime_->drawFrame(recorder_, target_, scene_.camera, frame / 60.0);
     recorder_.finish();
     if (!measured) return;
@@ -88,6 +91,7 @@ class FrameRun {
   }
 
  private:
+  engine::GpuContext& context_;
   sky_scene::SceneSettings scene_;
   engine::HeadlessTarget target_;
   engine::FrameRecorder recorder_;
