@@ -14,6 +14,7 @@
 #include "samples/sky_scene/clouds_adapter.h"
 #include "samples/sky_scene/scene_loader.h"
 #include "samples/sky_scene/sky_options.h"
+#include "tools/cloud_bench/frame_bench.h"
 
 namespace bench {
 namespace {
@@ -73,13 +74,9 @@ class SceneRun {
     recorder_.finish();
     if (frame < options_.warmup) return;
     const int frames = options_.frames;
-    double total = 0.0, clouds = 0.0;
-    for (const engine::ScopeTime& pass : recorder_.lastTimings()) {
-      total += pass.milliseconds;
-      if (sky_scene::isCloudsScope(pass.name)) clouds += pass.milliseconds;
-    }
-    totals_.push_back(total);
-    cloudPass_.push_back(clouds);
+    const FrameTime time = frameTime(recorder_.lastTimings());
+    totals_.push_back(time.all);
+    cloudPass_.push_back(time.clouds);
     for (const vkclouds::PassTime& kind : renderer_.clouds().lastFrameTimes()) {
       run_.kindMs[kind.name] += kind.milliseconds / frames;
       run_.passesPerFrame += static_cast<double>(kind.count) / frames;

@@ -66,14 +66,10 @@ class FrameRun {
     realTime_->drawFrame(recorder_, target_, scene_.camera, frame / 60.0);
     recorder_.finish();
     if (!measured) return;
-    double single = 0.0, clouds = 0.0;
-    for (const engine::ScopeTime& pass : recorder_.lastTimings()) {
-      single += pass.milliseconds;
-      if (sky_scene::isCloudsScope(pass.name)) clouds += pass.milliseconds;
-    }
-    singles_.push_back(single);
-    cloudsPass_.push_back(clouds);
-    window_ += single / 6.0;
+    const FrameTime time = frameTime(recorder_.lastTimings());
+    singles_.push_back(time.all);
+    cloudsPass_.push_back(time.clouds);
+    window_ += time.all / 6.0;
     if (singles_.size() % 6 == 0) {
       windows_.push_back(window_);
       window_ = 0.0;
@@ -128,6 +124,15 @@ std::vector<FrameBenchResult> benchmarkFramesInTurn(engine::GpuContext& context,
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
                                 const clouds::CloudQuality& quality) {
   return benchmarkFramesInTurn(context, grid, options, {quality}).front();
+}
+
+FrameTime frameTime(const std::vector<engine::ScopeTime>& scopes) {
+  FrameTime time;
+  for (const engine::ScopeTime& pass : scopes) {
+    time.all += pass.milliseconds;
+    if (sky_scene::isCloudsScope(pass.name)) time.clouds += pass.milliseconds;
+  }
+  return time;
 }
 
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/gpu/context.h"
+#include "engine/gpu/gpu_timer.h"
 #include "modules/clouds/render/cloud_quality.h"
 
 namespace bench {
@@ -39,5 +40,11 @@ std::vector<FrameBenchResult> benchmarkFramesInTurn(engine::GpuContext& context,
                                                     const std::vector<clouds::CloudQuality>& qualities);
 
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options);
+
+// A frame's GPU milliseconds from its timer scopes: all of them, and the clouds' (sky_scene::isCloudsScope).
+struct FrameTime {
+  double all = 0.0, clouds = 0.0;
+};
+FrameTime frameTime(const std::vector<engine::ScopeTime>& scopes);
 
 }  // namespace bench

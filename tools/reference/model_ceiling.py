@@ -50,8 +50,8 @@ def design(case, nodes):
     weight = s["weight"] * case.albedo * case.irradiance
     pixels = case.width * case.height
     columns = np.stack([np.bincount(s["pixel"], weights=weight * basis[:, k], minlength=pixels) for k in range(basis.shape[1])], -1)
-    single = np.bincount(s["pixel"], weights=weight * fit_escape.hg(s["cos"], case.g) * np.exp(-s["sun_depth"]), minlength=pixels)
-    return columns.reshape(case.height, case.width, -1), single.reshape(case.height, case.width)
+    single = case.image(SHIPPED, 3, ("sun",), (0.0, 0.0))  # no multiple scattering: the sun's single scattering
+    return columns.reshape(case.height, case.width, -1), single
 
 
 def smoothness(nodes):

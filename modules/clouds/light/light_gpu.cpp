@@ -61,6 +61,9 @@ glm::ivec2 rayTiles(const LightSweepGeometry& g) {
   return (g.lastRay - g.firstRay + kOwned) / kOwned;
 }
 
+// LightTarget::carry's bytes for a dispatch of `workgroups`: two floats a ray.
+VkDeviceSize carryBytes(VkDeviceSize workgroups) { return workgroups * shared::kLightRays * shared::kLightRays * 2 * sizeof(float); }
+
 }  // namespace
 
 uint32_t LightSweepKernel::raySteps(const LightSweepParams& params) {
@@ -72,7 +75,7 @@ VkDeviceSize LightSweepKernel::rayCarryBytes(const GridSize& lightSize) {
   constexpr uint32_t kOwned = shared::kLightRays - 1;
   const uint32_t edge = std::max({lightSize.x, lightSize.y, lightSize.z});
   const VkDeviceSize tiles = (2 * edge + kOwned) / kOwned;
-  return tiles * tiles * shared::kLightRays * shared::kLightRays * 2 * sizeof(float);
+  return carryBytes(tiles * tiles);
 }
 
 void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, const LightTarget& target,
@@ -109,7 +112,7 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
   if (!perSlice) {
     if (params.steps.x >= end) return;  // no step in the range
     const glm::ivec2 tiles = rayTiles(g);
-    if (VkDeviceSize(tiles.x * tiles.y) * shared::kLightRays * shared::kLightRays * 2 * sizeof(float) > rayCarryBytes(size))
+    if (carryBytes(VkDeviceSize(tiles.x) * VkDeviceSize(tiles.y)) > rayCarryBytes(size))
       throw std::logic_error("LightSweepKernel: the rays outnumber rayCarryBytes' bound");
     push.rays = {g.fixedStep.x, g.fixedStep.y, g.firstRay.x, g.firstRay.y};
     pipeline.push(cmd, push);

@@ -91,10 +91,8 @@ std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const Cl
 std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
   const double scale = quality.lightScale * (coarseLight_ ? 0.5 : 1.0);
   const GridSize grid = orientedGrid(grid_, description_.placement.orientation);
-  const uint32_t frames = quality.lightSweep == LightSweepMethod::PerSlice
-                              ? 1u  // whole: its slices cannot be recorded in ranges
-                              : lightUpdateFramesFor(quality.lightUpdateFrames, lightGridSize(grid, scale), escapeModel(),
-                                                     quality.updateBudgetMs);
+  const uint32_t frames = lightUpdateFramesFor(quality.lightUpdateFrames, lightGridSize(grid, scale), escapeModel(),
+                                               quality.updateBudgetMs, quality.lightSweep);
   auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid,
                                             LightSettings{scale, quality.lightUpdateInterval, quality.lightSweep, frames}, name_);
   if (light_) earlierSweeps_ += light_->sweeps();

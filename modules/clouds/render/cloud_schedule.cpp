@@ -47,7 +47,8 @@ double WorkCost::lightUpdate(const GridSize& light, bool visibility, LightSweepM
   return slices + (visibility ? cells * 35e-6 + 0.31 : cells * 25e-6 + 0.15);
 }
 
-uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs) {
+uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs, LightSweepMethod method) {
+  if (method == LightSweepMethod::PerSlice) return 1;  // its slices cannot be recorded in ranges
   if (frames != 0) return frames;
   if (budgetMs <= 0.0) return 1;
   return static_cast<uint32_t>(std::clamp(std::ceil(WorkCost::lightUpdate(light, visibility) / budgetMs), 1.0, 8.0));

@@ -46,8 +46,9 @@ struct WorkCost {
 
 // The frames a light update of `light` cells (with the visibility passes or without) is spread over for the
 // setting `frames` (CloudQuality::lightUpdateFrames): itself, or for 0 as many as keep each frame's share of
-// WorkCost::lightUpdate within `budgetMs` (at most 8; 1 with no budget).
-uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs);
+// WorkCost::lightUpdate within `budgetMs` (at most 8; 1 with no budget). The per-slice sweep is whole: 1.
+uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs,
+                              LightSweepMethod method = LightSweepMethod::Rays);
 
 // A cloud's due work as two items, steps and light, each with its priority
 // (larger first: projected pixels, raised by the frames the item waited).
