@@ -11,6 +11,7 @@ add_library(clouds STATIC
   light/cloud_light_stages.cpp
   light/light_gpu.cpp
   light/owned_light_target.cpp
+  light/light_orders.cpp
   light/light_visibility.cpp
   light/light_volume.cpp
   light/scattering.cpp

@@ -51,7 +51,7 @@ struct CloudFlags {
   std::optional<std::string> quality, lightSweep;
   std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance,
       lodPixels, lodMinimum;
-  std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize, temporal, lightFrames;
+  std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize, temporal, lightFrames, orders;
   bool noJitter = false, noClouds = false, noShadows = false, noInterCloudShadows = false;
   std::vector<std::filesystem::path> cloudFiles;
   std::filesystem::path density;
@@ -75,6 +75,9 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
       ->check(CLI::Range(0u, 16u));
   app.add_option("--light-sweep", f.lightSweep, "how a light update sweeps: rays, or per-slice (the paper's baseline, slower)")
       ->check(CLI::IsMember({"rays", "per-slice"}));
+  app.add_option("--scattering-orders", f.orders,
+                 "the orders model's iterations of its scattering orders a light update takes on from the last")
+      ->check(CLI::Range(1u, 16u));
   app.add_option("--temporal", f.temporal, "march 1 of every N cloud pixels a frame and reproject the rest: 1 (off), 4 or 16")
       ->check(CLI::IsMember({1u, 4u, 16u}));
   app.add_option("--lod-pixels-per-cell", f.lodPixels, "clouds whose cells cover fewer pixels march and relight less (0: off)")
@@ -143,6 +146,7 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.noJitter) q.jitter = false;
   if (f.temporal) q.temporal = *f.temporal;
   if (f.lightFrames) q.lightUpdateFrames = *f.lightFrames;
+  if (f.orders) q.scatteringOrders = *f.orders;
   if (f.lightSweep) q.lightSweep = *f.lightSweep == "per-slice" ? vkclouds::LightSweep::PerSlice : vkclouds::LightSweep::Rays;
   if (f.maxDistance) q.maxDistance = *f.maxDistance;
   if (f.updateBudget) q.updateBudgetMs = *f.updateBudget;

@@ -183,23 +183,31 @@ void SkyPanel::drawOptics() {
   changed |= remember("phase g", sliderDouble("phase g", optics.phaseG, -0.95, 0.95));
   changed |= remember("phase g2", sliderDouble("second lobe g", optics.phaseG2, -0.95, 0.95));
   changed |= remember("phase weight2", sliderDouble("second lobe weight", optics.phaseWeight2, 0.0, 1.0));
-  bool escape = optics.model == vkclouds::ScatteringModel::Escape;
-  if (remember("model", ImGui::Checkbox("escape model (off: the paper's light volume with octaves)", &escape))) {
-    // Each model starts from its own parameters; the optics the models share stay.
-    const vkclouds::Optics defaults = escape ? vkclouds::Optics{} : vkclouds::Optics::octavesModel();
+  // The models in vkclouds::ScatteringModel's order, each starting from its own parameters (the optics the models
+  // share stay).
+  const char* models[] = {"escape", "octaves (the paper's light volume)", "orders (escape with the orders)"};
+  int model = static_cast<int>(optics.model);
+  if (remember("model", ImGui::Combo("multiple scattering", &model, models, 3))) {
+    const vkclouds::Optics defaults = model == 0   ? vkclouds::Optics::escapeModel()
+                                      : model == 1 ? vkclouds::Optics::octavesModel()
+                                                   : vkclouds::Optics{};
     optics.model = defaults.model;
     optics.ambient = defaults.ambient;
     optics.octaveAttenuation = defaults.octaveAttenuation;
     optics.octaveContribution = defaults.octaveContribution;
     optics.octaveEccentricity = defaults.octaveEccentricity;
+    optics.escape = defaults.escape;
     changed = true;
   }
+  const bool escape = optics.model != vkclouds::ScatteringModel::Octaves;
   if (!escape) changed |= remember("forward solid angle", sliderDouble("forward cone (sr)", optics.forwardSolidAngle, 0.01, 3.0));
   changed |= remember("octaves", ImGui::SliderInt("octaves", &optics.octaves, 1, 8));
   changed |= remember("octave attenuation", sliderDouble("octave attenuation", optics.octaveAttenuation, 0.0, 1.0));
   changed |= remember("octave contribution", sliderDouble("octave contribution", optics.octaveContribution, 0.0, escape ? 4.0 : 1.0));
   changed |= remember("octave eccentricity", sliderDouble("octave eccentricity", optics.octaveEccentricity, 0.0, 1.0));
   if (escape) changed |= remember("escape", sliderDouble("escape near the surface", optics.escape, 0.0, 2.0));
+  if (optics.model == vkclouds::ScatteringModel::Orders)
+    changed |= remember("orders", sliderDouble("scattering orders' weight", optics.orders, 0.0, 2.0));
   if (changed) apply([&] { editor_.setOptics(cloud_, optics); });
 }
 

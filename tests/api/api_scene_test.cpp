@@ -343,6 +343,9 @@ TEST_F(ApiSceneTest, AnInstanceLooksLikeItsSourcePlacedThere) {
   quality.renderScale = 1.0;
   quality.jitter = false;
   vkclouds::CloudDesc cloud = cloudAt(0.0f, 2000.0f);
+  // The escape model: the orders model's light converges over its updates (light_orders.h), and the instance
+  // relights once more than the cloud placed there.
+  cloud.optics = vkclouds::Optics::escapeModel();
   cloud.isStatic = true;
   cloud.staticDensity = {8, 8, 8, std::vector<float>(512, 0.0f)};
   for (uint32_t i = 0; i < 512; ++i)

@@ -85,12 +85,21 @@ TEST(CloudJsonRoundTrip, EachScatteringModelTakesItsOwnDefaultsAndRefusesTheOthe
   EXPECT_EQ(octaves.optics.model, vkclouds::ScatteringModel::Octaves);
   EXPECT_DOUBLE_EQ(octaves.optics.octaveAttenuation, expected.octaveAttenuation);
   EXPECT_DOUBLE_EQ(octaves.optics.ambient, expected.ambient);
-  vkclouds::CloudDesc escape = read(R"({"multiple_scattering": {"escape": 0.5, "contribution": 1.5}})");
+  vkclouds::CloudDesc orders = read(R"({"multiple_scattering": {"escape": 0.5, "contribution": 1.5, "orders": 0.6}})");
+  EXPECT_EQ(orders.optics.model, vkclouds::ScatteringModel::Orders) << "the default model";
+  EXPECT_DOUBLE_EQ(orders.optics.escape, 0.5);
+  EXPECT_DOUBLE_EQ(orders.optics.orders, 0.6);
+  EXPECT_DOUBLE_EQ(orders.optics.octaveAttenuation, vkclouds::Optics{}.octaveAttenuation);
+  EXPECT_EQ(written(read(written(orders))), written(orders));
+  vkclouds::CloudDesc escape = read(R"({"multiple_scattering": {"model": "escape", "contribution": 1.5}})");
   EXPECT_EQ(escape.optics.model, vkclouds::ScatteringModel::Escape);
-  EXPECT_DOUBLE_EQ(escape.optics.escape, 0.5);
+  EXPECT_DOUBLE_EQ(escape.optics.escape, vkclouds::Optics::escapeModel().escape) << "the escape model's own constants";
+  EXPECT_DOUBLE_EQ(escape.optics.octaveContribution, 1.5);
   EXPECT_EQ(written(read(written(escape))), written(escape));
   for (const char* refused : {R"({"forward_solid_angle": 0.3})", R"({"multiple_scattering": {"model": "octaves", "escape": 1}})",
                               R"({"multiple_scattering": {"model": "octaves", "contribution": 1.5}})",
+                              R"({"multiple_scattering": {"model": "escape", "orders": 0.5}})",
+                              R"({"multiple_scattering": {"orders": 11}})",
                               R"({"multiple_scattering": {"model": "diffusion"}})"}) {
     vkclouds::CloudDesc cloud;
     const vkclouds::Error error = vkclouds::parseCloudJson(refused, "models", ".", cloud);

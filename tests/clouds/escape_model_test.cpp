@@ -5,8 +5,10 @@
 // (it neither makes nor loses light), whatever its density.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "modules/clouds/light/light_orders.h"
 #include "modules/clouds/light/light_visibility.h"
 #include "modules/clouds/light/light_volume.h"
 #include "modules/clouds/render/raymarch_cpu.h"
@@ -31,8 +33,8 @@ TEST(Visibility, OfAHomogeneousBoxIsTheMeanOfItsSixTransmittances) {
 }
 
 TEST(EscapeModel, OctavesAreFiniteAndVanishWithTheAlbedo) {
-  const MultipleScattering m;
-  ASSERT_EQ(m.model, ScatteringModel::Escape);
+  for (const MultipleScattering& m : {MultipleScattering::escapeModel(), MultipleScattering{}}) {
+  ASSERT_TRUE(m.escapes());
   for (double albedo : {0.0, 0.5, 0.95, 0.99, 1.0})
     for (int octave = 0; octave < 8; ++octave) {
       const double exponent = m.octaveExponent(octave, albedo, 0.3), weight = m.octaveWeight(octave, albedo);
@@ -46,39 +48,47 @@ TEST(EscapeModel, OctavesAreFiniteAndVanishWithTheAlbedo) {
     }
   // Less absorption, slower decay: the octaves reach deeper at a higher albedo.
   EXPECT_LT(m.octaveExponent(1, 0.99, 0.3), m.octaveExponent(1, 0.9, 0.3));
+  }
   Scattering s;
   s.forwardSolidAngle = 2.0;
+  EXPECT_EQ(s.forwardFraction(), 0.0) << "the orders model's light volume is the plain transmittance";
+  s.multiple = MultipleScattering::escapeModel();
   EXPECT_EQ(s.forwardFraction(), 0.0) << "the escape model's light volume is the plain transmittance";
   s.multiple = MultipleScattering::octavesModel();
   EXPECT_GT(s.forwardFraction(), 0.0);
 }
 
+// The sky light of both escape models (the orders only add to the sun's).
 TEST(EscapeModel, ACloudThatOnlyScattersReturnsTheUniformSky) {
   const GridSize grid{12, 10, 14};
   std::vector<float> density(grid.voxels());
   for (std::size_t i = 0; i < density.size(); ++i) density[i] = static_cast<float>(0.5 + 0.5 * std::sin(0.37 * double(i)));
-  CpuCloud cloud;
-  cloud.grid = cloud.lightGrid = grid;
-  cloud.density = density;
-  cloud.boxMin = glm::dvec3(-600.0, 1000.0, -700.0);
-  cloud.boxSize = glm::dvec3(1200.0, 1000.0, 1400.0);
-  cloud.scattering.albedo = 1.0;
-  cloud.scattering.extinction = 0.02;  // optical depths of 10 to 30 across
-  cloud.light = lightVolumeCpu(density, grid, grid, cloud.boxSize, glm::dvec3(0.0, 1.0, 0.0), cloud.scattering);
-  cloud.visibility = visibilityVolumeCpu(density, grid, grid, cloud.boxSize, cloud.scattering.extinction);
-  const CpuSky sky{glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(0.0), glm::dvec3(0.3, 0.4, 0.6)};  // no sun
-  CloudQuality quality;
-  quality.transmittanceCutoff = 0.0;
-  int hits = 0;
-  for (double dx : {-500.0, -100.0, 0.0, 300.0})
-    for (double dy : {-400.0, 0.0, 350.0}) {
-      const glm::dvec3 origin(dx, 1500.0 + dy, 3000.0), direction(0.0, 0.0, -1.0);
-      const CpuMarch march = marchRayCpu(cloud, sky, origin, direction, 1e9, quality);
-      hits += march.samples > 0;
-      for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(march.radiance[c], sky.ambientRadiance[c] * (1.0 - march.transmittance), 1e-9) << dx << "," << dy;
-    }
-  EXPECT_GT(hits, 8);
+  for (const MultipleScattering& model : {MultipleScattering::escapeModel(), MultipleScattering{}}) {
+    CpuCloud cloud;
+    cloud.grid = cloud.lightGrid = grid;
+    cloud.density = density;
+    cloud.boxMin = glm::dvec3(-600.0, 1000.0, -700.0);
+    cloud.boxSize = glm::dvec3(1200.0, 1000.0, 1400.0);
+    cloud.scattering.multiple = model;
+    cloud.scattering.albedo = 1.0;
+    cloud.scattering.extinction = 0.02;  // optical depths of 10 to 30 across
+    cloud.light = lightVolumeCpu(density, grid, grid, cloud.boxSize, glm::dvec3(0.0, 1.0, 0.0), cloud.scattering);
+    cloud.visibility = visibilityVolumeCpu(density, grid, grid, cloud.boxSize, cloud.scattering.extinction);
+    cloud.orders = firstLightOrdersCpu(density, grid, grid, cloud.boxSize, cloud.scattering, cloud.light);
+    const CpuSky sky{glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(0.0), glm::dvec3(0.3, 0.4, 0.6)};  // no sun
+    CloudQuality quality;
+    quality.transmittanceCutoff = 0.0;
+    int hits = 0;
+    for (double dx : {-500.0, -100.0, 0.0, 300.0})
+      for (double dy : {-400.0, 0.0, 350.0}) {
+        const glm::dvec3 origin(dx, 1500.0 + dy, 3000.0), direction(0.0, 0.0, -1.0);
+        const CpuMarch march = marchRayCpu(cloud, sky, origin, direction, 1e9, quality);
+        hits += march.samples > 0;
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(march.radiance[c], sky.ambientRadiance[c] * (1.0 - march.transmittance), 1e-9) << dx << "," << dy;
+      }
+    EXPECT_GT(hits, 8);
+  }
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // A light update spread over frames (LightSettings::updateFrames): the march keeps the last complete light
-// until the update's last frame, which then holds exactly what an update in one frame computes, for both models;
+// until the update's last frame, which then holds exactly what an update in one frame computes, for each model;
 // a cloud's first light is whole at once.
 #include <gtest/gtest.h>
 
@@ -38,9 +38,11 @@ TEST_F(LightStagesTest, TheLastFrameOfASpreadUpdateHoldsWhatOneFrameComputes) {
   const GridSize grid{40, 30, 36};  // light 20x15x18
   StaticDensity density(context(), grid, testing::blobDensity(grid), "test");
   const glm::dvec3 before = glm::normalize(glm::dvec3(0.3, 1.0, 0.2)), after = glm::normalize(glm::dvec3(-0.6, 0.5, 0.4));
-  for (const bool escape : {true, false}) {
+  for (const MultipleScattering& model : {MultipleScattering{}, MultipleScattering::escapeModel(), MultipleScattering::octavesModel()}) {
     Scattering scattering;
-    if (!escape) scattering.multiple = MultipleScattering::octavesModel();
+    scattering.multiple = model;
+    const bool escape = model.escapes(), orders = model.model == ScatteringModel::Orders;
+    const char* name = orders ? "orders" : escape ? "escape" : "octaves";
     CloudLight whole(context(), pipelines_.light, grid, {0.5, 0.0}, "whole");
     LightSettings spreadSettings{0.5, 0.0};
     spreadSettings.updateFrames = 3;
@@ -52,19 +54,20 @@ TEST_F(LightStagesTest, TheLastFrameOfASpreadUpdateHoldsWhatOneFrameComputes) {
     EXPECT_EQ(first, whole.read());
 
     frame({&whole, &spread}, density, after, scattering);  // the sun moved: the spread update starts
-    // Its units: the rays in three ranges of steps, then, in the escape model, the visibility's three passes: six
-    // or three units over three frames.
+    // Its units: the rays in three ranges of steps, then, in the escape models, the visibility's three passes
+    // (and the orders' three): up to nine units over three frames.
     int frames = 1;
     for (; spread.updating(); ++frames) {
       EXPECT_EQ(spread.sweeps(), 1u);
       EXPECT_EQ(spread.read(), first) << "the march keeps the last complete light, frame " << frames;
       frame({&spread}, density, after, scattering);
     }
-    EXPECT_EQ(frames, 3) << (escape ? "escape" : "octaves") << " model";
+    EXPECT_EQ(frames, 3) << name << " model";
     EXPECT_EQ(spread.sweeps(), 2u);
-    for (const Channel channel : {Channel::Light, Channel::OwnShare, Channel::Visibility})
-      EXPECT_EQ(spread.read(channel), whole.read(channel)) << (escape ? "escape" : "octaves") << " model, channel "
-                                                           << static_cast<int>(channel);
+    for (const Channel channel : {Channel::Light, Channel::OwnShare, Channel::Visibility, Channel::Orders}) {
+      if (channel == Channel::Orders && !orders) continue;
+      EXPECT_EQ(spread.read(channel), whole.read(channel)) << name << " model, channel " << static_cast<int>(channel);
+    }
     EXPECT_NE(spread.read(), first) << "the new sun's light";
   }
 }

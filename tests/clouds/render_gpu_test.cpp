@@ -77,21 +77,22 @@ TEST_F(CloudRenderTest, LightVolumeMatchesTheCpuForEveryScaleAndSun) {
 }
 
 TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
-  // The model, the octave count and a = 1/2 are specialization constants of the march: the escape model (the
-  // default) with its 3 octaves, its single scattering and 8 octaves; the octaves model with 3 octaves halving,
-  // single scattering (the paper's model), the most octaves with a != 1/2.
+  // The model, the octave count and a = 1/2 are specialization constants of the march: the orders model (the
+  // default) with its 3 octaves and its single scattering (and the orders); the escape model with 8 octaves; the
+  // octaves model with 3 octaves halving, single scattering (the paper's model), the most octaves with a != 1/2.
   struct Case {
     double samples;
     int octaves;
     double attenuation;
     ScatteringModel model;
   };
-  for (const Case& march : {Case{1.0, 3, 0.55, ScatteringModel::Escape}, Case{2.5, 1, 0.55, ScatteringModel::Escape},
+  for (const Case& march : {Case{1.0, 3, 0.42, ScatteringModel::Orders}, Case{2.5, 1, 0.42, ScatteringModel::Orders},
                             Case{1.0, 8, 0.7, ScatteringModel::Escape}, Case{1.0, 3, 0.5, ScatteringModel::Octaves},
                             Case{2.5, 1, 0.5, ScatteringModel::Octaves}, Case{1.0, 8, 0.7, ScatteringModel::Octaves}}) {
     HarnessScene scene = baseScene();
     scene.quality.samplesPerVoxel = march.samples;
     if (march.model == ScatteringModel::Octaves) scene.scattering.multiple = MultipleScattering::octavesModel();
+    if (march.model == ScatteringModel::Escape) scene.scattering.multiple = MultipleScattering::escapeModel();
     scene.scattering.multiple.octaves = march.octaves;
     scene.scattering.multiple.attenuation = march.attenuation;
     scene.scattering.phase.weight2 = 0.3;  // a two-lobe phase
@@ -119,7 +120,7 @@ TEST_F(CloudRenderTest, RayMarchMatchesTheCpuPerPixel) {
       }
     std::printf("%s model, samples/voxel %.1f, %d octaves, a %.2f: %d of %u pixels hit; max |radiance difference| %.4f (peak %.3f), "
                 "transmittance %.4f\n",
-                march.model == ScatteringModel::Escape ? "escape" : "octaves", march.samples, march.octaves, march.attenuation, hits, (scene.extent.width / 3 + 1) * (scene.extent.height / 3), worstRadiance, peak, worstTransmittance);
+                march.model == ScatteringModel::Orders ? "orders" : march.model == ScatteringModel::Escape ? "escape" : "octaves", march.samples, march.octaves, march.attenuation, hits, (scene.extent.width / 3 + 1) * (scene.extent.height / 3), worstRadiance, peak, worstTransmittance);
   }
 }
 

@@ -24,6 +24,9 @@ constexpr VkExtent2D kExtent{96, 54};
 sky_scene::SceneSettings driftingScene() {
   sky_scene::SceneSettings settings;
   vkclouds::CloudDesc cloud = sky_scene::defaultCloud();
+  // The escape model: the orders model's light converges over its updates (light_orders.h), so its picture, too,
+  // depends on the updates before it, and a reopened scene would not give the same bits.
+  cloud.optics = vkclouds::Optics::escapeModel();
   cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = 24;
   cloud.simulation.warmUpSteps = 15;
   cloud.placement.velocity = {40.0f, 0.0f, 0.0f};

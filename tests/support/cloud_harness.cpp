@@ -115,6 +115,7 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   result.cpuCloud.light = result.cpuLight;
   result.cpuCloud.visibility =
       visibilityVolumeCpu(density, scene.grid, light.size(), scene.boxSize, scene.scattering.extinction, scene.orientation);
+  result.cpuCloud.orders = firstLightOrdersCpu(density, scene.grid, light.size(), scene.boxSize, scene.scattering, result.cpuLight, scene.orientation);
   result.cpuSky = {sun, result.view.sunRadiance, result.view.ambientRadiance};
   for (std::size_t i = 0; i < scene.more.size(); ++i) {
     const HarnessCloud& more = scene.more[i];
@@ -123,7 +124,8 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
         lightVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, sun, more.scattering, fullSun, more.orientation);
     result.moreCpuClouds.push_back(
         {more.grid, moreValues[i], lightGrid, moreLight, more.boxMin, more.boxSize, more.scattering, more.orientation,
-         visibilityVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, more.scattering.extinction, more.orientation)});
+         visibilityVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, more.scattering.extinction, more.orientation),
+         firstLightOrdersCpu(moreValues[i], more.grid, lightGrid, more.boxSize, more.scattering, moreLight, more.orientation)});
   }
   return result;
 }

@@ -9,6 +9,7 @@
 #include "engine/gpu/buffer.h"
 #include "engine/scene/camera.h"
 #include "engine/scene/environment.h"
+#include "modules/clouds/light/light_orders.h"
 #include "modules/clouds/light/light_visibility.h"
 #include "modules/clouds/light/light_volume.h"
 #include "modules/clouds/render/cloud_march_pass.h"

@@ -224,13 +224,13 @@ def main():
         cases[name] = Case(directory, orders=args.orders)
         print(f"fit_escape: marched '{name}' ({len(cases[name].samples['weight'])} samples)", flush=True)
 
-    def residuals(params, part):
+    def residuals(params, part, weights=(1.0, 0.0)):
         out = []
         for name, case in cases.items():
             if name in held:
                 continue
             reference = 0.5 * (case.references[part][0] + case.references[part][1])
-            image = case.image(params, args.octaves, (part,))
+            image = case.image(params, args.octaves, (part,), weights)
             out.append((image - reference)[case.mask] / reference[case.mask].mean() / np.sqrt(case.mask.sum()))
         return np.concatenate(out)
 
@@ -241,15 +241,23 @@ def main():
             params = []
         if len(params) != 6:
             sys.exit(f"fit_escape: --evaluate '{args.evaluate}' is not a,b,c,beta,k,beta_sky")
+        weights = fit_weights(cases, held, params, args.octaves) if args.orders else (1.0, 0.0)
     else:
         start = [0.55, 2.4, 0.0, 0.15, 0.31]
-        sun = least_squares(lambda p: residuals(list(p) + [0.63], "sun"), start, bounds=(0, [1, 4, 1, 20, 3])).x
-        sky = least_squares(lambda p: residuals(list(sun) + list(p), "sky"), [0.63], bounds=(0, 50)).x
-        params = list(sun) + list(sky)
+        if args.orders:
+            # The model the module ships as ScatteringModel::Orders: the orders' weight takes the place of k, the
+            # escape term's weight is 1 (its constants refitted instead), and the shaders' decay constants k and
+            # beta_sky stay the escape model's (one pair for both models).
+            sun = least_squares(lambda p: residuals(list(p[:4]) + [0.31, 0.63], "sun", (1.0, p[4])), start[:4] + [0.6],
+                                bounds=(0, [1, 4, 1, 20, 3])).x
+            params, weights = list(sun[:4]) + [0.31, 0.63], (1.0, sun[4])
+        else:
+            sun = least_squares(lambda p: residuals(list(p) + [0.63], "sun"), start, bounds=(0, [1, 4, 1, 20, 3])).x
+            sky = least_squares(lambda p: residuals(list(sun) + list(p), "sky"), [0.63], bounds=(0, 50)).x
+            params, weights = list(sun) + list(sky), (1.0, 0.0)
     a, b, c, beta, k, beta_sky = params
     print(f"fit_escape: attenuation a {a:.3f}, contribution b {b:.3f}, eccentricity c {c:.3f}, escape beta {beta:.3f}, "
           f"kEscapeDecayPower k {k:.3f}, kEscapeSkyDecay {beta_sky:.3f}")
-    weights = fit_weights(cases, held, params, args.octaves) if args.orders else (1.0, 0.0)
     if args.orders:
         print(f"fit_escape: weights of the escape term {weights[0]:.3f} and of the orders 2 to {args.orders} {weights[1]:.3f}")
     for name, case in cases.items():

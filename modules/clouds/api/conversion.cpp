@@ -118,6 +118,28 @@ CloudPlacement toModule(const vkclouds::Placement& p) {
   return placement;
 }
 
+namespace {
+
+ScatteringModel toModule(vkclouds::ScatteringModel model) {
+  switch (model) {
+    case vkclouds::ScatteringModel::Escape: return ScatteringModel::Escape;
+    case vkclouds::ScatteringModel::Octaves: return ScatteringModel::Octaves;
+    case vkclouds::ScatteringModel::Orders: return ScatteringModel::Orders;
+  }
+  throw engine::InputError("optics: model " + std::to_string(static_cast<int>(model)) + " is not Escape, Octaves or Orders");
+}
+
+vkclouds::ScatteringModel toPublic(ScatteringModel model) {
+  switch (model) {
+    case ScatteringModel::Escape: return vkclouds::ScatteringModel::Escape;
+    case ScatteringModel::Octaves: return vkclouds::ScatteringModel::Octaves;
+    case ScatteringModel::Orders: break;
+  }
+  return vkclouds::ScatteringModel::Orders;
+}
+
+}  // namespace
+
 Scattering toModule(const vkclouds::Optics& o) {
   Scattering s;
   s.extinction = o.extinction;
@@ -125,8 +147,7 @@ Scattering toModule(const vkclouds::Optics& o) {
   s.ambient = o.ambient;
   s.forwardSolidAngle = o.forwardSolidAngle;
   s.phase = {o.phaseG, o.phaseG2, o.phaseWeight2};
-  s.multiple = {o.model == vkclouds::ScatteringModel::Escape ? clouds::ScatteringModel::Escape : clouds::ScatteringModel::Octaves,
-                o.octaves, o.octaveAttenuation, o.octaveContribution, o.octaveEccentricity, o.escape};
+  s.multiple = {toModule(o.model), o.octaves, o.octaveAttenuation, o.octaveContribution, o.octaveEccentricity, o.escape, o.orders};
   s.validate("optics");
   return s;
 }
@@ -170,8 +191,8 @@ vkclouds::CloudDesc toPublic(const CloudDescription& cloud) {
                     cloud.placement.orientation & 3u, (cloud.placement.orientation & 4u) != 0u};
   const Scattering& s = cloud.scattering;
   desc.optics = {s.extinction, s.albedo, s.ambient, s.forwardSolidAngle, s.phase.g1, s.phase.g2, s.phase.weight2,
-                 s.multiple.model == ScatteringModel::Escape ? vkclouds::ScatteringModel::Escape : vkclouds::ScatteringModel::Octaves,
-                 s.multiple.octaves, s.multiple.attenuation, s.multiple.contribution, s.multiple.eccentricity, s.multiple.escape};
+                 toPublic(s.multiple.model), s.multiple.octaves, s.multiple.attenuation, s.multiple.contribution,
+                 s.multiple.eccentricity, s.multiple.escape, s.multiple.orders};
   return desc;
 }
 
@@ -196,6 +217,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.temporal = q.temporal;
   quality.lightUpdateFrames = q.lightUpdateFrames;
   quality.lightSweep = q.lightSweep == vkclouds::LightSweep::PerSlice ? LightSweepMethod::PerSlice : LightSweepMethod::Rays;
+  quality.scatteringOrders = q.scatteringOrders;
   if (validate) quality.validate();
   return quality;
 }
@@ -204,7 +226,8 @@ vkclouds::Quality toPublic(const CloudQuality& q) {
   return {q.samplesPerVoxel, q.maxSteps, q.lightScale, q.lightUpdateInterval, q.densityRadius, q.renderScale, q.jitter,
           q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.lodPixelsPerCell,
           q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows, q.temporal, q.lightUpdateFrames,
-          q.lightSweep == LightSweepMethod::PerSlice ? vkclouds::LightSweep::PerSlice : vkclouds::LightSweep::Rays};
+          q.lightSweep == LightSweepMethod::PerSlice ? vkclouds::LightSweep::PerSlice : vkclouds::LightSweep::Rays,
+          q.scatteringOrders};
 }
 
 CloudView toModule(const vkclouds::View& v) {

@@ -38,6 +38,17 @@ Optics Optics::octavesModel() {
   return optics;
 }
 
+Optics Optics::escapeModel() {
+  const clouds::MultipleScattering escape = clouds::MultipleScattering::escapeModel();
+  Optics optics;
+  optics.model = ScatteringModel::Escape;
+  optics.octaveAttenuation = escape.attenuation;
+  optics.octaveContribution = escape.contribution;
+  optics.octaveEccentricity = escape.eccentricity;
+  optics.escape = escape.escape;
+  return optics;
+}
+
 std::string describe(const Quality& quality) { return clouds::api::toModule(quality, false).describe(); }
 
 }  // namespace vkclouds

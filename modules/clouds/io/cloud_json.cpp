@@ -97,19 +97,22 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
   place.orientation = static_cast<uint32_t>(object.integer("quarter_turns", 0, 0, 3)) + (object.boolean("mirrored", false) ? 4u : 0u);
   Scattering& optics = cloud.scattering;
   // The model first: the keys it does not take are refused, those not given take its defaults (the octaves
-  // model's a = b = c = 1/2, ambient 0.6).
+  // model's a = b = c = 1/2, ambient 0.6; the escape model's constants fitted without the orders).
   const std::optional<engine::JsonObject> ms =
       object.has("multiple_scattering") ? std::optional(object.object("multiple_scattering")) : std::nullopt;
-  if (ms) ms->allowKeys({"model", "octaves", "attenuation", "contribution", "eccentricity", "escape"});
-  const bool escape = !ms || ms->choice("model", "escape", {"escape", "octaves"}) == "escape";
+  if (ms) ms->allowKeys({"model", "octaves", "attenuation", "contribution", "eccentricity", "escape", "orders"});
+  const std::string model = ms ? ms->choice("model", "orders", {"orders", "escape", "octaves"}) : "orders";
+  const bool escape = model != "octaves";
   if (!escape) {
     const Scattering octaves = Scattering::octavesModel();
     optics.multiple = octaves.multiple;
     optics.ambient = octaves.ambient;
     if (ms->has("escape")) ms->fail("escape", "has no effect in the octaves model");
   } else if (object.has("forward_solid_angle")) {
-    object.fail("forward_solid_angle", "has no effect in the escape model (its light volume is the plain transmittance)");
+    object.fail("forward_solid_angle", "has no effect in the " + model + " model (its light volume is the plain transmittance)");
   }
+  if (model == "escape") optics.multiple = MultipleScattering::escapeModel();
+  if (ms && model != "orders" && ms->has("orders")) ms->fail("orders", "has no effect in the " + model + " model");
   optics.extinction = object.number("extinction", optics.extinction, 0, 1e6);
   optics.albedo = object.number("albedo", optics.albedo, 0, 1);
   optics.ambient = object.number("ambient", optics.ambient, 0, 100);
@@ -124,6 +127,7 @@ CloudDescription parseCloud(const engine::JsonObject& object, const std::filesys
     m.contribution = ms->number("contribution", m.contribution, 0, escape ? 4 : 1);
     m.eccentricity = ms->number("eccentricity", m.eccentricity, 0, 1);
     m.escape = ms->number("escape", m.escape, 0, 100);
+    m.orders = ms->number("orders", m.orders, 0, 10);
   }
   optics.validate(object.where());
   if (object.has("density_file")) {
@@ -153,7 +157,7 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   o.allowKeys({"preset", "samples_per_voxel", "max_steps", "light_scale", "light_update_interval", "density_radius",
                "render_scale", "jitter", "transmittance_cutoff", "max_distance", "update_budget_ms", "catch_up_steps",
                "lod_pixels_per_cell", "lod_minimum", "shadow_map_size", "shadow_distance", "inter_cloud_shadows",
-               "temporal", "light_update_frames", "light_sweep"});
+               "temporal", "light_update_frames", "light_sweep", "scattering_orders"});
   if (o.has("preset")) quality = CloudQuality::preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
   quality.samplesPerVoxel = o.number("samples_per_voxel", quality.samplesPerVoxel, 0.01, 64);
   quality.maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(quality.maxSteps), 1, 4096));
@@ -179,6 +183,8 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   quality.lightSweep = o.choice("light_sweep", perSlice ? "per_slice" : "rays", {"rays", "per_slice"}) == "per_slice"
                            ? LightSweepMethod::PerSlice
                            : LightSweepMethod::Rays;
+  quality.scatteringOrders =
+      static_cast<unsigned>(o.integer("scattering_orders", static_cast<int>(quality.scatteringOrders), 1, 16));
   quality.validate();
 }
 

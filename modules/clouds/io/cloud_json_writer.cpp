@@ -49,14 +49,16 @@ void writeOptics(const Optics& optics, nlohmann::json& o) {
   o["phase_g"] = optics.phaseG;
   o["phase_g2"] = optics.phaseG2;
   o["phase_weight2"] = optics.phaseWeight2;
-  const bool escape = optics.model == ScatteringModel::Escape;
-  if (!escape) o["forward_solid_angle"] = optics.forwardSolidAngle;  // the escape model refuses it
-  o["multiple_scattering"] = {{"model", escape ? "escape" : "octaves"},
+  const bool escape = optics.model != ScatteringModel::Octaves;
+  if (!escape) o["forward_solid_angle"] = optics.forwardSolidAngle;  // the escape and orders models refuse it
+  const char* model = optics.model == ScatteringModel::Orders ? "orders" : escape ? "escape" : "octaves";
+  o["multiple_scattering"] = {{"model", model},
                               {"octaves", optics.octaves},
                               {"attenuation", optics.octaveAttenuation},
                               {"contribution", optics.octaveContribution},
                               {"eccentricity", optics.octaveEccentricity}};
   if (escape) o["multiple_scattering"]["escape"] = optics.escape;
+  if (optics.model == ScatteringModel::Orders) o["multiple_scattering"]["orders"] = optics.orders;
 }
 
 }  // namespace
@@ -89,6 +91,7 @@ Error writeQualityJson(const Quality& q, std::string& json) {
                               {"light_update_interval", q.lightUpdateInterval},
                               {"light_update_frames", q.lightUpdateFrames},
                               {"light_sweep", q.lightSweep == LightSweep::PerSlice ? "per_slice" : "rays"},
+                              {"scattering_orders", q.scatteringOrders},
                               {"density_radius", q.densityRadius},
                               {"render_scale", q.renderScale},
                               {"jitter", q.jitter},

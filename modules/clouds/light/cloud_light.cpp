@@ -1,6 +1,8 @@
 #include "modules/clouds/light/cloud_light.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "engine/gpu/buffer_view.h"
@@ -73,6 +75,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   if (!due) return image;
   // An edit shows at once; what changes all the time (the density, the sun, the shadow above) may be spread.
   const bool spread = framesPerUpdate() > 1 && !edited(inputs);
+  const uint32_t iterations = orderIterations(inputs);
   last_ = inputs;
   densityChangedSince_ = false;
 
@@ -82,14 +85,18 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   params.method = settings_.method;
   if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
   if (spread) {  // a first light is whole at once: there is none to show meanwhile
-    // The escape model's visibility passes take about 0.3 of its update (a 128^3 light: 22 of 74 ms on lavapipe):
-    // that share of the frames, 1 to 3, after the rays, a range of their steps a frame on the others.
+    // The escape model's visibility passes take about 0.3 of its update (a 128^3 light: 22 of 74 ms on lavapipe),
+    // and each of the orders' iterations about as much again: that share of the frames, after the rays (a range of
+    // their steps a frame on the others), at least one and one for the rays.
     const uint32_t frames = settings_.updateFrames;
-    const bool escape = inputs.scattering.multiple.model == ScatteringModel::Escape;
-    const uint32_t visibilityFrames = escape ? std::clamp((3 * frames + 5) / 10, 1u, std::min(frames - 1, 3u)) : 0;
-    const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - visibilityFrames);
+    const bool escape = inputs.scattering.multiple.escapes();
     const uint32_t visibility = escape ? LightVisibilityKernel::kPasses : 0;
-    staged_ = Staged{params, rayUnits, rayUnits + visibility, 0, rayUnits + visibilityFrames};
+    const uint32_t passes = visibility + iterations * LightOrdersKernel::kPassesPerIteration;
+    const uint32_t share = (3 * (1 + iterations) * frames + 5) / (10 + 3 * iterations);
+    const uint32_t passFrames = escape ? std::clamp(share, 1u, std::min(frames - 1, passes)) : 0;
+    const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - passFrames);
+    staged_ = Staged{params, rayUnits, rayUnits + passes, 0, rayUnits + passFrames, rayUnits + visibility};
+    if (iterations > 0) staged_->orders = ordersParams(inputs);
     return addStage(graph, inputs, image);
   }
   ++sweeps_;
@@ -109,7 +116,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
           if (shadowed) p.sunlitMap = r.view(d.sunlit);
           kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light)}, p);
         }).light;
-    return addVisibility(graph, swept, inputs);
+    return addVisibility(graph, swept, inputs, iterations);
   }
   const engine::BufferHandle buffer = graph.importBuffer(name_ + " light buffer", engine::importOf(*buffer_, bufferTracking_));
   struct Sweep {
@@ -147,17 +154,18 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
         region.imageExtent = {size_.x, size_.y, size_.z};
         context_.vk().CmdCopyBufferToImage(cmd, r.buffer(d.light), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
       }).image;
-  return addVisibility(graph, uploaded, inputs);
+  return addVisibility(graph, uploaded, inputs, iterations);
 }
 
-engine::ImageHandle CloudLight::addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs) {
-  if (inputs.scattering.multiple.model != ScatteringModel::Escape) return image;  // the octaves model does not read it
+engine::ImageHandle CloudLight::addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs,
+                                              uint32_t iterations) {
+  if (!inputs.scattering.multiple.escapes()) return image;  // the octaves model does not read it
   struct Visibility {
     engine::ImageHandle density, light;
     engine::BufferHandle scratch;
   };
   const engine::BufferHandle scratch = importScratch(graph);
-  return graph.addPass<Visibility>(
+  const Visibility& visible = graph.addPass<Visibility>(
       name_ + " light visibility",
       [&](engine::PassBuilder& b, Visibility& d) {
         d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
@@ -168,7 +176,42 @@ engine::ImageHandle CloudLight::addVisibility(engine::RenderGraph& graph, engine
        orientation = inputs.orientation](const engine::PassResources& r, const Visibility& d, VkCommandBuffer cmd) {
         kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), *scratch_, size_, boxSize, extinction, blend,
                                     orientation);
+      });
+  if (iterations == 0) return visible.light;
+  struct Orders {
+    engine::ImageHandle light;
+    engine::BufferHandle scratch, orders;
+  };
+  const engine::BufferHandle orders = importOrders(graph);
+  return graph.addPass<Orders>(
+      name_ + " light orders",
+      [&](engine::PassBuilder& b, Orders& d) {
+        d.light = b.write(visible.light, engine::Access::ComputeStorageReadWrite);  // keeps the other three channels
+        d.scratch = b.read(visible.scratch, engine::Access::ComputeSampled);
+        d.orders = b.write(orders, engine::Access::ComputeStorageReadWrite);
+      },
+      [this, params = ordersParams(inputs), iterations](const engine::PassResources& r, const Orders& d, VkCommandBuffer cmd) {
+        kernel_.orders().record(cmd, r.view(d.light), *scratch_, *orders_, params, 0,
+                                iterations * LightOrdersKernel::kPassesPerIteration);
       }).light;
+}
+
+uint32_t CloudLight::orderIterations(const Inputs& inputs) const {
+  if (inputs.scattering.multiple.model != ScatteringModel::Orders) return 0;
+  const bool whole = !ordersStarted_ || edited(inputs);  // a first light, or an edit (which shows at once)
+  return whole ? std::max(settings_.ordersPerUpdate, kFirstLightOrders) : settings_.ordersPerUpdate;
+}
+
+LightOrdersKernel::Params CloudLight::ordersParams(const Inputs& inputs) {
+  const LightOrdersKernel::Params params{size_, inputs.boxSize, inputs.scattering.extinction, inputs.scattering.albedo,
+                                         !ordersStarted_};
+  ordersStarted_ = true;
+  return params;
+}
+
+engine::BufferHandle CloudLight::importOrders(engine::RenderGraph& graph) {
+  if (!orders_) orders_.emplace(context_, size_, name_ + " light orders");
+  return graph.importBuffer(name_ + " light orders", engine::importOf(orders_->buffer(), ordersTracking_));
 }
 
 engine::BufferHandle CloudLight::importScratch(engine::RenderGraph& graph) {
@@ -178,8 +221,18 @@ engine::BufferHandle CloudLight::importScratch(engine::RenderGraph& graph) {
 
 std::vector<float> CloudLight::read(LightChannel channel) {
   const std::vector<float> texels = engine::readImageAs<float>(context_, images_[front_], tracking_[front_].layout);
+  const bool orders = last_ && last_->scattering.multiple.model == ScatteringModel::Orders;
+  if (channel == LightChannel::Orders && !orders) throw std::logic_error(name_ + ": only the orders model's light holds orders");
   std::vector<float> values(size_.voxels());
-  for (std::size_t i = 0; i < values.size(); ++i) values[i] = texels[4 * i + static_cast<std::size_t>(channel)];
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const float* texel = &texels[4 * i];
+    switch (channel) {
+      case LightChannel::Light: values[i] = orders ? std::exp2(texel[3]) : texel[0]; break;
+      case LightChannel::OwnShare: values[i] = texel[1]; break;
+      case LightChannel::Visibility: values[i] = texel[2]; break;
+      case LightChannel::Orders: values[i] = texel[0]; break;
+    }
+  }
   return values;
 }
 

@@ -25,6 +25,9 @@ struct LightSettings {
   // replaces on the update's last frame: no frame carries a whole update, and the light lags that many frames.
   // An edit (the optics, the box, the orientation) is whole at once.
   uint32_t updateFrames = 1;
+  // The orders model's iterations of its scattering orders an update takes on from the last (light_orders.h; a
+  // first light takes kFirstLightOrders): more, and the light follows a changing cloud sooner.
+  uint32_t ordersPerUpdate = 1;
 };
 
 class CloudLight {
@@ -69,6 +72,7 @@ class CloudLight {
   uint32_t framesPerUpdate() const { return lit() && images_.size() == 2 ? settings_.updateFrames : 1u; }
   bool lit() const { return last_.has_value(); }
   uint32_t updateFrames() const { return settings_.updateFrames; }  // an update's, once lit
+  uint32_t ordersPerUpdate() const { return settings_.ordersPerUpdate; }
   // The light image as the last sweep left it (valid to sample once lit()), with no pass added.
   engine::ImageHandle importImage(engine::RenderGraph& graph);
   uint64_t sweeps() const { return sweeps_; }  // completed updates since creation
@@ -76,17 +80,26 @@ class CloudLight {
   const GridSize& size() const { return size_; }
   LightSweepMethod method() const { return settings_.method; }
   // Between frames: a channel of the light volume, x fastest: the light the march uses (with the shadow of
-  // the clouds between this one and the sun), the cloud's own share (what it casts), or its visibility (the
-  // escape model's; 0 in the octaves model).
-  enum class LightChannel { Light = 0, OwnShare = 1, Visibility = 2 };
+  // the clouds between this one and the sun), the cloud's own share (what it casts), its visibility (the
+  // escape and orders models'; 0 in the octaves model), or the orders model's scattering orders X (which take
+  // the light's place in the image's first channel: those models march with its log2, the fourth).
+  enum class LightChannel { Light, OwnShare, Visibility, Orders };
   std::vector<float> read(LightChannel channel = LightChannel::Light);
 
  private:
-  // The escape model's visibility into the swept image's third channel.
-  engine::ImageHandle addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs);
+  // The escape model's visibility into the swept image's third channel, and the orders model's scattering orders
+  // into its first.
+  engine::ImageHandle addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs,
+                                    uint32_t orderIterations);
   // The visibility passes' scratch buffer, made at the escape model's first update, in the graph (once a graph: a
-  // second import would be a resource of its own).
+  // second import would be a resource of its own); the orders' buffer likewise.
   engine::BufferHandle importScratch(engine::RenderGraph& graph);
+  engine::BufferHandle importOrders(engine::RenderGraph& graph);
+  // The orders' iterations the update starting now takes (0 but in the orders model; kFirstLightOrders at least
+  // for a first light and an edit), before last_ takes its inputs; and their parameters, which mark the orders
+  // started (the next update goes on from what this one leaves).
+  uint32_t orderIterations(const Inputs& inputs) const;
+  LightOrdersKernel::Params ordersParams(const Inputs& inputs);
   engine::ImageHandle importImage(engine::RenderGraph& graph, uint32_t index);
   // Whether the optics, the box or the orientation changed since the last update: an edit, which is whole at once.
   bool edited(const Inputs& inputs) const;
@@ -96,6 +109,8 @@ class CloudLight {
   struct Staged {
     LightSweepParams params;  // the sun, box and optics it started with (the density each frame's own)
     uint32_t rayUnits = 0, units = 0, done = 0, framesLeft = 0;  // rays' ranges, all units, units done, frames left
+    uint32_t visibilityUnits = 0;  // after the rays: the visibility's passes, then the orders' up to `units`
+    LightOrdersKernel::Params orders;
   };
   engine::ImageHandle addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);
 
@@ -116,6 +131,9 @@ class CloudLight {
   engine::ResourceState carryTracking_;
   std::optional<VisibilityScratch> scratch_;
   engine::ResourceState scratchTracking_;
+  std::optional<OrdersBuffer> orders_;
+  engine::ResourceState ordersTracking_;
+  bool ordersStarted_ = false;  // the orders' buffer holds an earlier update's X
   std::optional<Inputs> last_;  // what the current light was computed from
   bool densityChangedSince_ = false;
   uint64_t sweeps_ = 0;

@@ -1,6 +1,7 @@
 // A light update spread over frames (LightSettings::updateFrames): its work in units, the rays through a range
 // of their steps (slices) each, every workgroup in every range, each ray's light kept in a buffer from one range
-// to the next, then each of the visibility's passes; a frame takes a range, or its share of the passes. Written into
+// to the next, then each of the visibility's passes and the orders'; a frame takes a range, or its share of the
+// passes. Written into
 // the image that is not the front, which becomes the front on the last frame. Each unit reads the density as its
 // own frame has it (a step may land in between: the light then mixes two steps' densities for one update, as a
 // light a step late would); the sun and the optics stay those the update started with. (Every n-th row of
@@ -23,11 +24,13 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
   const uint32_t first = s.done, count = s.done < s.rayUnits ? 1 : std::max(1u, (s.units - s.done) / s.framesLeft);
   struct Stage {
     engine::ImageHandle density, light, sunlit;
-    engine::BufferHandle scratch, carry;
+    engine::BufferHandle scratch, carry, orders;
   };
   const engine::ImageHandle image = importImage(graph, back);
-  const bool visibility = first + count > s.rayUnits;  // this frame records some of the visibility's passes
+  const bool visibility = first + count > s.rayUnits;  // this frame records some of the visibility's or orders' passes
   const engine::BufferHandle scratch = visibility ? importScratch(graph) : engine::BufferHandle{};
+  const bool orders = first + count > s.visibilityUnits;
+  const engine::BufferHandle ordersBuffer = orders ? importOrders(graph) : engine::BufferHandle{};
   const bool rays = first < s.rayUnits;
   const engine::BufferHandle carry =
       rays ? graph.importBuffer(name_ + " light rays carried", engine::importOf(*carry_, carryTracking_)) : engine::BufferHandle{};
@@ -39,9 +42,11 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
         if (inputs.sunlit) d.sunlit = b.read(inputs.sunlit->map, engine::Access::ComputeSampled);
         if (visibility) d.scratch = b.write(scratch, engine::Access::ComputeSampledStorageWrite);
         if (rays) d.carry = b.write(carry, engine::Access::ComputeStorageReadWrite);
+        if (orders) d.orders = b.write(ordersBuffer, engine::Access::ComputeStorageReadWrite);
       },
-      [this, first, count, params = s.params, rayUnits = s.rayUnits, blend = inputs.densityBlend,
-       shadowed = inputs.sunlit.has_value()](const engine::PassResources& r, const Stage& d, VkCommandBuffer cmd) {
+      [this, first, count, params = s.params, rayUnits = s.rayUnits, visibilityUnits = s.visibilityUnits, ordersParams = s.orders,
+       blend = inputs.densityBlend, shadowed = inputs.sunlit.has_value()](const engine::PassResources& r, const Stage& d,
+                                                                          VkCommandBuffer cmd) {
         const uint32_t steps = LightSweepKernel::raySteps(params);
         for (uint32_t unit = first; unit < first + count; ++unit) {
           if (unit > first) engine::computeToComputeBarrier(context_.vk(), cmd);
@@ -51,9 +56,11 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
             p.steps = {unit * steps / rayUnits, (unit + 1) * steps / rayUnits};
             if (shadowed) p.sunlitMap = r.view(d.sunlit);
             kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light), .carry = r.buffer(d.carry)}, p);
-          } else {
+          } else if (unit < visibilityUnits) {
             kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), *scratch_, size_, params.boxSize,
                                         params.scattering.extinction, blend, params.orientation, unit - rayUnits, 1);
+          } else {
+            kernel_.orders().record(cmd, r.view(d.light), *scratch_, *orders_, ordersParams, unit - visibilityUnits, 1);
           }
         }
       }).light;

@@ -33,7 +33,8 @@ LightSweepKernel::LightSweepKernel(engine::GpuContext& context)
                engine::ImageDesc::image2D(1, 1, VK_FORMAT_R8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT),
                "light sweep full sun"),
       noCarry_(context, {sizeof(float) * 2, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, "light rays without a carry"),
-      visibility_(context, densitySampler_.get()) {
+      visibility_(context, densitySampler_.get()),
+      orders_(context) {
   const std::byte white[] = {std::byte{255}};
   engine::uploadToImage(context, fullSun_, white, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }

@@ -11,6 +11,7 @@
 #include "engine/gpu/device_handle.h"
 #include "engine/gpu/image.h"
 #include "engine/gpu/pipeline.h"
+#include "modules/clouds/light/light_orders.h"
 #include "modules/clouds/light/light_visibility.h"
 #include "modules/clouds/light/light_volume.h"
 
@@ -68,6 +69,8 @@ class LightSweepKernel {
   void record(VkCommandBuffer cmd, VkImageView densityPairs, const LightTarget& target, const LightSweepParams& params) const;
   // The escape model's third channel, recorded after the sweep.
   const LightVisibilityKernel& visibility() const { return visibility_; }
+  // The orders model's scattering orders, recorded after the visibility.
+  const LightOrdersKernel& orders() const { return orders_; }
   // The steps a sweep of `params` by rays has (LightSweepParams::steps), one a slice.
   static uint32_t raySteps(const LightSweepParams& params);
   // The bytes of LightTarget::carry for a light grid, whatever the sun.
@@ -80,6 +83,7 @@ class LightSweepKernel {
   engine::Image fullSun_;  // 1x1 of 1: the map of a cloud nothing shadows
   engine::Buffer noCarry_;  // bound for whole sweeps, which never read or write it
   LightVisibilityKernel visibility_;
+  LightOrdersKernel orders_;
 };
 
 }  // namespace clouds

@@ -15,8 +15,8 @@
 
 namespace clouds {
 
-std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
-                                        const glm::dvec3& boxSize, double extinction, uint32_t orientation) {
+std::vector<double> lightCellDensities(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                       uint32_t orientation) {
   const glm::dvec3 cells(lightSize.x, lightSize.y, lightSize.z);
   std::vector<double> rho(lightSize.voxels());
   for (uint32_t z = 0; z < lightSize.z; ++z)
@@ -24,6 +24,13 @@ std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const
       for (uint32_t x = 0; x < lightSize.x; ++x)
         rho[lightSize.index(x, y, z)] =
             sampleDensity(density, densitySize, densityCoordinates((glm::dvec3(x, y, z) + 0.5) / cells, orientation));
+  return rho;
+}
+
+std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                        const glm::dvec3& boxSize, double extinction, uint32_t orientation) {
+  const glm::dvec3 cells(lightSize.x, lightSize.y, lightSize.z);
+  const std::vector<double> rho = lightCellDensities(density, densitySize, lightSize, orientation);
   std::vector<double> sum(lightSize.voxels(), 0.0);
   for (int a = 0; a < 3; ++a) {
     const int b = (a + 1) % 3, c = (a + 2) % 3;

@@ -19,6 +19,9 @@
 
 namespace clouds {
 
+// The density at the light cells' centres, as the visibility's x pass samples it; `orientation` as lightVolumeCpu's.
+std::vector<double> lightCellDensities(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                       uint32_t orientation = 0);
 // The CPU reference, in double precision; `orientation` as lightVolumeCpu's.
 std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
                                         const glm::dvec3& boxSize, double extinction, uint32_t orientation = 0);

@@ -27,6 +27,16 @@ MultipleScattering MultipleScattering::octavesModel() {
   return m;
 }
 
+MultipleScattering MultipleScattering::escapeModel() {
+  MultipleScattering m;
+  m.model = ScatteringModel::Escape;
+  m.attenuation = 0.55;
+  m.contribution = 2.4;
+  m.eccentricity = 0.0;
+  m.escape = 0.15;
+  return m;
+}
+
 double diffusionDecay(double albedo, double g) { return std::sqrt(3.0 * (1.0 - albedo) * std::max(0.0, 1.0 - albedo * g)); }
 
 double MultipleScattering::octavePower(int octave) const {
@@ -36,7 +46,7 @@ double MultipleScattering::octavePower(int octave) const {
 
 double MultipleScattering::octaveExponent(int octave, double albedo, double g) const {
   if (octave == 0) return 1.0;
-  const double scale = model == ScatteringModel::Escape ? shared::escapeDecayScale(static_cast<float>(diffusionDecay(albedo, g))) : 1.0;
+  const double scale = escapes() ? shared::escapeDecayScale(static_cast<float>(diffusionDecay(albedo, g))) : 1.0;
   return scale * std::pow(attenuation, octavePower(octave));
 }
 
@@ -63,7 +73,7 @@ Scattering Scattering::octavesModel() {
 }
 
 double Scattering::forwardFraction() const {
-  if (multiple.model == ScatteringModel::Escape) return 0.0;
+  if (multiple.escapes()) return 0.0;
   return std::min(1.0, phase.evaluate(1.0) * forwardSolidAngle);
 }
 
@@ -83,9 +93,10 @@ void Scattering::validate(const std::string& where) const {
   check(multiple.octaves, 1, static_cast<int>(shared::kMaxScatteringOctaves), "octaves", "multiple-scattering octaves (1: single scattering)");
   check(multiple.attenuation, 0.0, 1.0, "ms_attenuation", "extinction scale per octave");
   // The escape model's weights are (albedo b)^i: b up to 4 (its octaves are damped by the escape factor).
-  check(multiple.contribution, 0.0, multiple.model == ScatteringModel::Escape ? 4.0 : 1.0, "ms_contribution", "weight per octave");
+  check(multiple.contribution, 0.0, multiple.escapes() ? 4.0 : 1.0, "ms_contribution", "weight per octave");
   check(multiple.eccentricity, 0.0, 1.0, "ms_eccentricity", "phase asymmetry scale per octave");
   check(multiple.escape, 0.0, 100.0, "ms_escape", "the escape exponent beta (0: no escape)");
+  check(multiple.orders, 0.0, 10.0, "ms_orders", "the scattering orders' weight");
 }
 
 }  // namespace clouds

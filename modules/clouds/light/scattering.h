@@ -30,7 +30,7 @@ struct Phase {
 // - Octaves: on the paper's light volume (Harris's forward scattering, F > 0),
 //   e_i = a^i, w_i = b^i; octaves = 1 is the paper's model (single scattering
 //   of that volume). The sky light is the ambient term times a height ramp.
-// - Escape (the default, fitted to a path tracer: docs/clouds_rendering.md):
+// - Escape (fitted to a path tracer: docs/clouds_rendering.md):
 //   octave 0 is single scattering of the plain transmittance (F = 0); the
 //   others, e_i = s a^P and w_i = (albedo b)^P (with P spread over [1, 2]:
 //   octavePower; fitted with octaves = 3), are scaled by 1 - V^beta,
@@ -40,18 +40,31 @@ struct Phase {
 //   diffusion decay rate kappa = sqrt(3 (1 - albedo) (1 - albedo g)). The sky
 //   light is V plus (1 - V) V^(beta_sky kappa): exactly the sky for a cloud
 //   that only scatters, less where light is absorbed on the way in.
-enum class ScatteringModel { Octaves, Escape };
+// - Orders (the default, fitted the same way): the escape model with the
+//   scattering orders past the first added, `orders` times the light they
+//   bring to a point from all around (light_orders.h): light that travels
+//   around the cloud, which no function of the light along the line to the
+//   sun gives. Its escape constants are fitted with the orders in place.
+enum class ScatteringModel { Octaves, Escape, Orders };
 
 struct MultipleScattering {
-  ScatteringModel model = ScatteringModel::Escape;
+  ScatteringModel model = ScatteringModel::Orders;
   int octaves = 3;             // including single scattering (octave 0)
-  double attenuation = 0.55;   // a
-  double contribution = 2.4;   // b
-  double eccentricity = 0.0;   // c
-  double escape = 0.15;        // beta (Escape only)
+  double attenuation = 0.42;   // a
+  double contribution = 0.64;  // b
+  double eccentricity = 0.48;  // c
+  double escape = 0.41;        // beta (Escape and Orders)
+  double orders = 0.75;        // the scattering orders' weight (Orders only)
 
   // The octaves model with the parameters it was introduced with (a = b = c = 1/2).
   static MultipleScattering octavesModel();
+  // The escape model with the constants fitted for it alone (a = 0.55, b = 2.4, c = 0, beta = 0.15).
+  static MultipleScattering escapeModel();
+  // Escape and Orders: octave 0 is single scattering of the plain transmittance, the others fade by 1 - V^beta,
+  // the sky lights by the visibility (the light volume's third channel).
+  bool escapes() const { return model != ScatteringModel::Octaves; }
+  // The weight the march gives the light image's first channel as the scattering orders (0 but in Orders).
+  double ordersWeight() const { return model == ScatteringModel::Orders ? orders : 0.0; }
   // Octave i's power P: its exponent is s a^P, its weight w^P, its asymmetry c^P g (i = 0: single
   // scattering, P = 0); P = i in the octaves model, spread over [1, 2] in the escape model.
   double octavePower(int octave) const;

@@ -42,9 +42,10 @@ shared::ClusterUniforms ClusterMarch::blockOf(const std::vector<const CloudFrame
     c.boxMin = glm::vec4(glm::vec3(cloud.boxMin), 0.0f);
     c.boxSize = glm::vec4(glm::vec3(cloud.boxSize), 0.0f);
     c.optics = glm::vec4(static_cast<float>(s.extinction), static_cast<float>(s.albedo), static_cast<float>(s.ambient), cloud.blend);
-    c.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2), static_cast<float>(s.phase.weight2), 0.0f);
     const MultipleScattering& m = s.multiple;
-    const bool escape = m.model == ScatteringModel::Escape;
+    c.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2), static_cast<float>(s.phase.weight2),
+                        static_cast<float>(m.ordersWeight()));
+    const bool escape = m.escapes();
     const double meanCosine = s.phase.meanCosine();
     c.model = glm::vec4(escape ? 1.0f : 0.0f, escape ? static_cast<float>(m.escape) : 0.0f,
                         escape ? static_cast<float>(escapeSkyExponent(s.albedo, meanCosine)) : 0.0f, 0.0f);

@@ -92,9 +92,10 @@ std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& qual
   const double scale = quality.lightScale * (coarseLight_ ? 0.5 : 1.0);
   const GridSize grid = orientedGrid(grid_, description_.placement.orientation);
   const uint32_t frames = lightUpdateFramesFor(quality.lightUpdateFrames, lightGridSize(grid, scale), escapeModel(),
-                                               quality.updateBudgetMs, quality.lightSweep);
-  auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid,
-                                            LightSettings{scale, quality.lightUpdateInterval, quality.lightSweep, frames}, name_);
+                                               quality.updateBudgetMs, quality.lightSweep, orderIterations(quality.scatteringOrders));
+  auto light = std::make_unique<CloudLight>(
+      context_, pipelines_.light, grid,
+      LightSettings{scale, quality.lightUpdateInterval, quality.lightSweep, frames, quality.scatteringOrders}, name_);
   if (light_) earlierSweeps_ += light_->sweeps();
   std::swap(light, light_);
   return light;
@@ -125,7 +126,8 @@ WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const gl
   d.lightRequired = !light_->lit();
   d.lightContinuing = light_->updating();
   // What it costs a frame.
-  d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel(), light_->method()) / light_->framesPerUpdate();
+  d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel(), light_->method(), orderIterations(light_->ordersPerUpdate())) /
+              light_->framesPerUpdate();
   return d;
 }
 

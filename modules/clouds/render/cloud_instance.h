@@ -121,8 +121,12 @@ class CloudInstance {
   std::unique_ptr<CloudLight> light_;
   // The light's inputs at `seconds` but the density, which addPasses fills in.
   CloudLight::Inputs lightInputs(double seconds, const glm::dvec3& sunDirection, bool densityChanged) const;
-  // Whether its light updates run the escape model's visibility passes (their cost).
-  bool escapeModel() const { return description_.scattering.multiple.model == ScatteringModel::Escape; }
+  // What its light updates run besides the rays (their cost): the escape and orders models' visibility passes,
+  // and the orders model's iterations an update.
+  bool escapeModel() const { return description_.scattering.multiple.escapes(); }
+  uint32_t orderIterations(unsigned perUpdate) const {
+    return description_.scattering.multiple.model == ScatteringModel::Orders ? perUpdate : 0u;
+  }
   double lod_ = 1.0;
   bool coarseLight_ = false;    // the light volume at half the quality's resolution (a small cloud on screen)
   uint64_t earlierSweeps_ = 0;  // of the light volumes it replaced

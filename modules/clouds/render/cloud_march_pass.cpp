@@ -61,7 +61,8 @@ shared::CloudDrawPush drawPushOf(const CloudFrame& cloud, const CloudQuality& qu
   push.phase = glm::vec4(static_cast<float>(s.phase.g1), static_cast<float>(s.phase.g2), static_cast<float>(s.phase.weight2),
                          quality.jitter ? 1.0f : 0.0f);
   push.march = glm::uvec4(quality.maxSteps, static_cast<uint32_t>(frameIndex), size.width, size.height);
-  push.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize), 0.0f);
+  push.cells = glm::vec4(glm::vec3(cloud.grid.x, cloud.grid.y, cloud.grid.z) / glm::vec3(cloud.boxSize),
+                         static_cast<float>(s.multiple.ordersWeight()));
   push.bricks = glm::uvec4(cloud.bricks.x, cloud.bricks.y, cloud.bricks.z, cloud.orientation);
   push.multiple = glm::vec4(static_cast<float>(s.multiple.attenuation), static_cast<float>(s.multiple.contribution),
                             static_cast<float>(s.multiple.eccentricity), static_cast<float>(s.multiple.escape));
@@ -131,7 +132,7 @@ const engine::Pipeline& CloudMarchPass::pipelineFor(VkFormat format, const Multi
   const int octaves = multiple.octaves;
   if (octaves < 1 || octaves > static_cast<int>(shared::kMaxScatteringOctaves))
     throw std::logic_error("cloud march: " + std::to_string(octaves) + " multiple-scattering octaves");
-  const bool escape = multiple.model == ScatteringModel::Escape;
+  const bool escape = multiple.escapes();
   // One octave never raises the light; the escape model's exponents are not halves.
   const bool halving = !escape && octaves > 1 && multiple.attenuation == 0.5;
   auto variants = pipelines_.find(format);

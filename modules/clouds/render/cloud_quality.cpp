@@ -30,6 +30,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.updateBudgetMs = 8.0;
     q.shadowMapSize = 1024;
     q.temporal = 1;
+    q.scatteringOrders = 2;
   } else if (name == "ultra") {
     q.samplesPerVoxel = 4.0;
     q.maxSteps = 4096;
@@ -43,6 +44,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.lodPixelsPerCell = 0.0;
     q.temporal = 1;  // every pixel every frame: the reference
     q.shadowMapSize = 2048;
+    q.scatteringOrders = 4;
   } else {
     throw engine::InputError("unknown cloud quality '" + name + "' (expected low, medium, high or ultra)");
   }
@@ -69,20 +71,21 @@ void CloudQuality::validate() const {
   if (lightUpdateFrames > 16) fail("light update frames must be 0 (as the update budget needs) to 16");
   if (lightSweep == LightSweepMethod::PerSlice && lightUpdateFrames > 1)
     fail("the per-slice light sweep is whole in one frame: light update frames must be 0 or 1 with it");
+  if (scatteringOrders < 1 || scatteringOrders > 16) fail("scattering orders must be 1 to 16 iterations an update");
 }
 
 std::string CloudQuality::describe() const {
-  char text[760];
+  char text[800];
   const std::string frames = lightUpdateFrames == 0 ? "as many frames as the budget needs" : std::to_string(lightUpdateFrames) + " frame(s)";
   std::snprintf(text, sizeof(text),
                 "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s over %s, density radius %u, "
                 "render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
                 "catch-up %u steps, LOD below %.2f px a cell down to %.2f, shadow map %u over %.0f m, inter-cloud shadows %s, "
-                "light sweep %s",
+                "light sweep %s, scattering orders %u an update",
                 samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, frames.c_str(), densityRadius, renderScale,
                 jitter ? "on" : "off", temporal, transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
                 lodMinimum, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off",
-                lightSweep == LightSweepMethod::Rays ? "by rays" : "per slice");
+                lightSweep == LightSweepMethod::Rays ? "by rays" : "per slice", scatteringOrders);
   return text;
 }
 

@@ -43,6 +43,9 @@ struct CloudQuality {
   // does, the baseline the rays are measured against (cloud_bench --frame); the per-slice sweep is whole in the
   // frame it is due.
   LightSweepMethod lightSweep = LightSweepMethod::Rays;
+  // The orders model's iterations of its scattering orders a light update takes on from the last (1 to 16;
+  // light_orders.h): more, and the light of a changing cloud is closer to converged.
+  unsigned scatteringOrders = 1;
 
   // "low", "medium" (the default), "high", "ultra"; throws engine::InputError otherwise.
   static CloudQuality preset(const std::string& name);

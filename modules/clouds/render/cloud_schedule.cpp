@@ -34,7 +34,7 @@ double WorkCost::caStep(const GridSize& grid) {
   return of(grid.voxels(), 4);
 }
 
-double WorkCost::lightUpdate(const GridSize& light, bool visibility, LightSweepMethod method) {
+double WorkCost::lightUpdate(const GridSize& light, bool visibility, LightSweepMethod method, uint32_t orderIterations) {
   // The rays: one dispatch, about 25 ns a light cell (cloud_bench --light: 0.9 ms at 32^3, 6 ms at 64^3, 47-62 ms at
   // 128^3), mostly the density's samples; the rays outside the box that a tile carries along are in that figure.
   // The visibility: three dispatches, about 10 ns a cell (0.4 ms at 32^3, 22 ms at 128^3). What a small cloud's
@@ -44,14 +44,18 @@ double WorkCost::lightUpdate(const GridSize& light, bool visibility, LightSweepM
   // The per-slice sweep: as many slices as the longest edge at most, a dispatch each.
   const auto cells = static_cast<double>(light.voxels());
   const double slices = method == LightSweepMethod::PerSlice ? of(0, std::max({light.x, light.y, light.z})) : 0.0;
-  return slices + (visibility ? cells * 35e-6 + 0.31 : cells * 25e-6 + 0.15);
+  // The orders: three dispatches an iteration, about 10 ns a cell (to be measured), and a render-graph pass.
+  const double orders = orderIterations > 0 ? orderIterations * (cells * 10e-6 + 3 * 0.06) + 0.1 : 0.0;
+  return slices + orders + (visibility ? cells * 35e-6 + 0.31 : cells * 25e-6 + 0.15);
 }
 
-uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs, LightSweepMethod method) {
+uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs, LightSweepMethod method,
+                              uint32_t orderIterations) {
   if (method == LightSweepMethod::PerSlice) return 1;  // its slices cannot be recorded in ranges
   if (frames != 0) return frames;
   if (budgetMs <= 0.0) return 1;
-  return static_cast<uint32_t>(std::clamp(std::ceil(WorkCost::lightUpdate(light, visibility) / budgetMs), 1.0, 8.0));
+  const double cost = WorkCost::lightUpdate(light, visibility, LightSweepMethod::Rays, orderIterations);
+  return static_cast<uint32_t>(std::clamp(std::ceil(cost / budgetMs), 1.0, 8.0));
 }
 
 std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs) {

@@ -39,16 +39,17 @@ double levelOfDetail(double cellSize, double distance, double focal, uint32_t he
 struct WorkCost {
   static double of(uint64_t cells, uint32_t dispatches) { return static_cast<double>(cells) * 1e-6 + dispatches * 0.06; }
   static double caStep(const GridSize& grid);      // step, smoothing, support and upload
-  // One update, with the escape model's visibility passes or without (the octaves model); the per-slice sweep
-  // adds a dispatch a slice.
-  static double lightUpdate(const GridSize& light, bool visibility, LightSweepMethod method = LightSweepMethod::Rays);
+  // One update, with the escape model's visibility passes or without (the octaves model), and the orders
+  // model's iterations of its orders; the per-slice sweep adds a dispatch a slice.
+  static double lightUpdate(const GridSize& light, bool visibility, LightSweepMethod method = LightSweepMethod::Rays,
+                            uint32_t orderIterations = 0);
 };
 
 // The frames a light update of `light` cells (with the visibility passes or without) is spread over for the
 // setting `frames` (CloudQuality::lightUpdateFrames): itself, or for 0 as many as keep each frame's share of
 // WorkCost::lightUpdate within `budgetMs` (at most 8; 1 with no budget). The per-slice sweep is whole: 1.
 uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs,
-                              LightSweepMethod method = LightSweepMethod::Rays);
+                              LightSweepMethod method = LightSweepMethod::Rays, uint32_t orderIterations = 0);
 
 // A cloud's due work as two items, steps and light, each with its priority
 // (larger first: projected pixels, raised by the frames the item waited).

@@ -41,7 +41,7 @@ Source sourceAt(const CpuCloud& c, const CpuSky& sky, const glm::dvec3& p, doubl
   const double density = sampleDensity(c.density, c.grid, densityCoordinates(uvw, c.orientation));
   if (density <= 1e-4) return source;
   const Scattering& s = c.scattering;
-  const bool escape = s.multiple.model == ScatteringModel::Escape;
+  const bool escape = s.multiple.escapes();
   // The escape model interpolates the light's log2, as the light image's fourth channel holds it.
   const double light = escape ? std::exp2(sampleLight(c.light, c.lightGrid, uvw, true)) : sampleLight(c.light, c.lightGrid, uvw);
   const double visibility = escape ? sampleLight(c.visibility, c.lightGrid, uvw) : 1.0;
@@ -57,6 +57,7 @@ Source sourceAt(const CpuCloud& c, const CpuSky& sky, const glm::dvec3& p, doubl
                         powerOfShare(light, s.multiple.octaveExponent(octave, s.albedo, s.phase.meanCosine()));
     sunShare += octave == 0 ? term : escaping * term;
   }
+  if (s.multiple.model == ScatteringModel::Orders) sunShare += s.multiple.orders * sampleLight(c.orders, c.lightGrid, uvw);
   const double skyShare = escape ? escapeSkyLight(visibility, s.albedo, s.phase.meanCosine()) : glm::mix(0.35, 1.0, uvw.y);
   source.sigma = s.extinction * density;
   source.scattered = s.albedo * (sky.sunRadiance * M_PI * sunShare + sky.ambientRadiance * s.ambient * skyShare);
@@ -74,9 +75,13 @@ CpuMarch marchRayCpu(const CpuCloud& cloud, const CpuSky& sky, const glm::dvec3&
 CpuMarch marchCloudsCpu(std::span<const CpuCloud* const> clouds, const CpuSky& sky, const glm::dvec3& origin,
                         const glm::dvec3& direction, double sceneDistance, const CloudQuality& quality, double jitter) {
   CpuMarch result;
-  for (const CpuCloud* cloud : clouds)
-    if (cloud->scattering.multiple.model == ScatteringModel::Escape && cloud->visibility.size() != cloud->light.size())
-      throw std::logic_error("marchRayCpu: the escape model needs the visibility");
+  for (const CpuCloud* cloud : clouds) {
+    const MultipleScattering& m = cloud->scattering.multiple;
+    if (m.escapes() && cloud->visibility.size() != cloud->light.size())
+      throw std::logic_error("marchRayCpu: the escape and orders models need the visibility");
+    if (m.model == ScatteringModel::Orders && cloud->orders.size() != cloud->light.size())
+      throw std::logic_error("marchRayCpu: the orders model needs the scattering orders");
+  }
   double start = std::numeric_limits<double>::infinity(), end = 0.0, step = std::numeric_limits<double>::infinity();
   for (const CpuCloud* cloud : clouds) {
     const glm::dvec3 boxMax = cloud->boxMin + cloud->boxSize;

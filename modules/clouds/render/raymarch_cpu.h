@@ -24,7 +24,8 @@ struct CpuCloud {
   glm::dvec3 boxSize{1.0};
   Scattering scattering;
   uint32_t orientation = 0;  // of the density in the box (cloud_orientation.h)
-  std::vector<double> visibility;  // of lightGrid: the escape model's (light_visibility.h)
+  std::vector<double> visibility;  // of lightGrid: the escape and orders models' (light_visibility.h)
+  std::vector<double> orders;      // of lightGrid: the orders model's scattering orders X (light_orders.h)
 };
 
 struct CpuSky {

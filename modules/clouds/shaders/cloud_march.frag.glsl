@@ -24,9 +24,11 @@ layout(constant_id = 0) const uint kOctaves = 3u;
 // light^(a^i) is then the square root of octave i-1's, and lavapipe takes a
 // square root far faster than a log2 and an exp2.
 layout(constant_id = 1) const uint kHalvingOctaves = 0u;
-// 1: the escape model (scattering.h): octave 0 is single scattering of the
-// plain transmittance, the others fade by 1 - V^beta near the surface, the
-// sky lights by the visibility V (the light volume's third channel).
+// 1: the escape or orders model (scattering.h): octave 0 is single scattering
+// of the plain transmittance, the others fade by 1 - V^beta near the surface,
+// the sky lights by the visibility V (the light volume's third channel); the
+// orders model adds its scattering orders (the first channel) weighted by
+// cells.w (0 in the escape model, whose first channel is the light).
 layout(constant_id = 2) const uint kEscapeModel = 0u;
 #include "cloud_view.glsl"
 #include "cloud_optics.glsl"
@@ -111,7 +113,8 @@ void main() {
       float logLight = lightTexel.a, visibility = lightTexel.b;
       float multiple = 0.0;
       for (uint octave = 1u; octave < kOctaves; ++octave) multiple += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
-      sunShare = octavePhase[0] * exp2(logLight) + (1.0 - powerOfShare(visibility, cloud.multiple.w)) * multiple;
+      sunShare = octavePhase[0] * exp2(logLight) + (1.0 - powerOfShare(visibility, cloud.multiple.w)) * multiple +
+                 cloud.cells.w * lightTexel.r;
       skyShare = escapeSkyLight(visibility, kEscapeSkyDecay * decay);
     } else {
       if (kHalvingOctaves != 0u) {

@@ -46,6 +46,7 @@ vec4 cloudSource(ClusterCloud c, float density, vec4 lightTexel, float cosTheta,
     float lobes = phase(cosTheta, vec4(c.phase.xy * c.octaveAsymmetry[v][k], c.phase.z, 0.0));
     sunShare += (octave == 0u ? 1.0 : escaping) * c.octaveWeight[v][k] * lobes * exp2(c.octaveExponent[v][k] * logLight);
   }
+  sunShare += c.phase.w * lightTexel.r;  // the orders model's scattering orders (0 in the other models)
   float skyShare = escape ? escapeSkyLight(visibility, c.model.z) : mix(0.35, 1.0, height);
   vec3 scattered = c.optics.y * (sunLight * sunShare + ambient * c.optics.z * skyShare);
   return vec4(scattered, c.optics.x * density);

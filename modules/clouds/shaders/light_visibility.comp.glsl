@@ -10,13 +10,15 @@
 // column along x its whole depth:
 // - x: one walk; the cell's density and its depth towards the low face, then the column's total;
 // - y: a walk for the column's total, then one that turns the running value into the x and y terms' sum;
-// - z: the same, leaving the visibility and log2 of the light in the light image (lightTexel).
+// - z: the same, leaving the visibility and log2 of the light in the light image (lightTexel), and the light in
+//   the running value's place for the orders model's passes.
 // Only the z pass touches the light image: its loads and stores (every component of a texel, its address and
 // format) cost lavapipe several times a buffer's one-component store or a texel-view fetch, and the passes had
 // kept their sums in the image's spare channels: 38 ms for a 128^3 light, now ... .
 #extension GL_GOOGLE_include_directive : require
 #include "shared/cloud_render_interface.h"
 #include "shared/clouds_interface.h"
+#include "light_columns.glsl"
 
 layout(local_size_x = kVisibilityWorkgroup, local_size_y = kVisibilityWorkgroup) in;
 layout(set = 0, binding = 0) uniform sampler3D densityPairs;       // linear, transparent-black border
@@ -30,7 +32,6 @@ layout(constant_id = 0) const uint kPass = 0u;
 
 ivec3 size;
 
-int along(ivec3 v, ivec3 axis) { return v.x * axis.x + v.y * axis.y + v.z * axis.z; }
 int cellIndex(ivec3 cell) { return cell.x + size.x * (cell.y + size.y * cell.z); }
 // Where the depth of the x column through `cell` is kept, after the cells.
 int xColumnIndex(ivec3 cell) { return size.x * size.y * size.z + cell.y + size.y * cell.z; }
@@ -47,16 +48,10 @@ float bothWays(float low, float total, float depthPerDensity) {
 
 void main() {
   size = ivec3(pc.size.xyz);
-  // One-hot axes (a vector indexed by a push constant would live in private memory on lavapipe): the walk along
-  // a, the invocations along b (the lowest other axis: neighbouring lanes touch neighbouring cells) and c.
-  int axis = int(kPass);
-  ivec3 eA = ivec3(equal(ivec3(axis), ivec3(0, 1, 2)));
-  ivec3 eB = ivec3(equal(ivec3(axis == 0 ? 1 : 0), ivec3(0, 1, 2)));
-  ivec3 eC = ivec3(equal(ivec3(axis == 2 ? 1 : 2), ivec3(0, 1, 2)));
-  ivec2 uv = ivec2(gl_GlobalInvocationID.xy);
-  if (uv.x >= along(size, eB) || uv.y >= along(size, eC)) return;
-  ivec3 base = uv.x * eB + uv.y * eC;
-  int cells = along(size, eA);
+  Column column;
+  if (!columnOfInvocation(size, int(kPass), column)) return;
+  ivec3 base = column.base, eA = column.step;
+  int cells = column.cells;
   float depthPerDensity = pc.optics.x;
   if (kPass == 0u) {
     float before = 0.0;  // density summed over the cells below j
@@ -84,6 +79,7 @@ void main() {
     } else {
       vec4 light = imageLoad(lightImage, cell);
       imageStore(lightImage, cell, vec4(light.xy, (texel.y + terms) / 6.0, log2(max(light.x, kMinLight))));
+      scratch[i].y = light.x;  // the orders model's first scattering (light_orders.comp.glsl)
     }
   }
 }

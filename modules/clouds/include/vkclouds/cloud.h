@@ -67,9 +67,10 @@ struct Placement {
 };
 
 // How light that scatters more than once is approximated (docs/clouds_rendering.md, "Multiple scattering"):
-// Escape, fitted to a path tracer, or the paper's forward-scattering light volume with octaves (Octaves;
-// with octaves = 1 the paper's model itself).
-enum class ScatteringModel { Escape, Octaves };
+// Orders (the default) and Escape, fitted to a path tracer, or the paper's forward-scattering light volume with
+// octaves (Octaves; with octaves = 1 the paper's model itself). Orders is Escape with the light that travels around
+// the cloud added (the scattering orders, swept on the light volume's grid), its constants fitted with them.
+enum class ScatteringModel { Escape, Octaves, Orders };
 
 struct Optics {
   double extinction = 0.04;        // per metre at density 1
@@ -77,15 +78,19 @@ struct Optics {
   double ambient = 1.0;            // scale of the view's ambient (sky) radiance
   double forwardSolidAngle = 0.4;  // Harris's forward cone, steradians (the Octaves model only)
   double phaseG = 0.3, phaseG2 = 0.8, phaseWeight2 = 0.0;  // Henyey-Greenstein lobes, |g| < 1
-  ScatteringModel model = ScatteringModel::Escape;
+  ScatteringModel model = ScatteringModel::Orders;
   // Multiple-scattering octaves, including single scattering (1: single scattering only): octave i sees the
-  // light volume with extinction a^i, weight b^i (Escape: (albedo b)^i, b up to 4), asymmetry c^i.
+  // light volume with extinction a^i, weight b^i (Escape and Orders: (albedo b)^i, b up to 4), asymmetry c^i.
   int octaves = 3;
-  double octaveAttenuation = 0.55, octaveContribution = 2.4, octaveEccentricity = 0.0;
-  double escape = 0.15;  // Escape: how fast multiply scattered light escapes near the cloud's surface (0: never)
+  double octaveAttenuation = 0.42, octaveContribution = 0.64, octaveEccentricity = 0.48;
+  // Escape and Orders: how fast multiply scattered light escapes near the cloud's surface (0: never).
+  double escape = 0.41;
+  double orders = 0.75;  // Orders: the weight of the scattering orders (0 to 10)
 
   // The Octaves model with the parameters it was tuned with (a = b = c = 1/2, ambient 0.6).
   VKCLOUDS_API static Optics octavesModel();
+  // The Escape model with the constants fitted for it alone (a = 0.55, b = 2.4, c = 0, beta = 0.15).
+  VKCLOUDS_API static Optics escapeModel();
 };
 
 struct CloudDesc {

@@ -96,6 +96,9 @@ struct Quality {
   // is whole, a 256^3 cloud's spread (docs/clouds_rendering.md).
   uint32_t lightUpdateFrames = 0;
   LightSweep lightSweep = LightSweep::Rays;  // PerSlice takes lightUpdateFrames 0 or 1 only
+  // The Orders model's iterations of its scattering orders a light update takes on from the last (1 to 16; a
+  // first light takes 24): more, and a changing cloud's light is closer to converged (docs/clouds_rendering.md).
+  uint32_t scatteringOrders = 1;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };

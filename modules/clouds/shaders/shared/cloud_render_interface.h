@@ -93,6 +93,14 @@ struct LightVisibilityPush {
   vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: density blend factor, z: x's along x
 };
 
+// The orders model's scattering orders (light_orders.h): an iteration is one
+// dispatch per world axis, an invocation per column, as the visibility's.
+struct LightOrdersPush {
+  uvec4 size;     // light grid X, Y, Z
+  vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: albedo / 4 pi (the first
+                  // scattering's source per unit light), z: the albedo the orders so far scatter again with (0: none yet)
+};
+
 // What the clouds' passes know of the host's view (uniform buffer, binding 0):
 // the module's own block, filled from the public vkclouds::View, so it depends
 // on no engine's frame layout or sky model. Only vec4/mat4 members (std140 = C++).
@@ -148,7 +156,7 @@ struct CloudDrawPush {
   vec4 optics;     // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
   vec4 phase;      // x: g1, y: g2, z: weight of lobe 2, w: jitter amplitude (0 or 1)
   uvec4 march;     // x: max steps, y: frame index, zw: render-target size in pixels
-  vec4 cells;      // xyz: grid cells per metre along each world axis, w: unused
+  vec4 cells;      // xyz: grid cells per metre along each world axis, w: the scattering orders' weight (Orders; else 0)
   vec4 multiple;   // multiple scattering per octave: x extinction scale a, y weight b, z asymmetry scale c, w escape beta
   uvec4 bricks;    // occupancy brick counts X, Y, Z of the density grid, w: the density's orientation (densityCoordinates)
 };
@@ -176,9 +184,9 @@ struct ClusterCloud {
   vec4 boxMin;    // xyz world metres
   vec4 boxSize;   // xyz metres
   vec4 optics;    // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
-  vec4 phase;     // x: g1, y: g2, z: weight of lobe 2, w: unused
+  vec4 phase;     // x: g1, y: g2, z: weight of lobe 2, w: the scattering orders' weight (Orders; else 0)
   vec4 cells;     // xyz: grid cells per metre along each world axis, w: the density's orientation (densityCoordinates)
-  vec4 model;     // x: 1 the escape model (scattering.h), 0 the octaves model; escape: y beta, z the sky's exponent
+  vec4 model;     // x: 1 the escape or orders model (scattering.h), 0 the octaves model; y beta, z the sky's exponent
   // Octave i (component i % 4 of element i / 4): its exponent of the light, weight (0 past the cloud's octaves)
   // and asymmetry scale, as MultipleScattering gives them: computed once a frame, not at every sample.
   vec4 octaveExponent[2];

@@ -1,0 +1,91 @@
+#include "modules/clouds/light/light_orders.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/context.h"
+#include "engine/gpu/descriptors.h"
+#include "modules/clouds/cloud_shaders.h"
+#include "shared/cloud_render_interface.h"
+
+namespace clouds {
+
+std::vector<double> scatteringOrdersCpu(const std::vector<double>& rho, const std::vector<double>& light, const GridSize& lightSize,
+                                        const glm::dvec3& boxSize, double extinction, double albedo, uint32_t iterations,
+                                        std::vector<double> start) {
+  std::vector<double> x = start.empty() ? std::vector<double>(lightSize.voxels(), 0.0) : std::move(start);
+  std::vector<double> source(lightSize.voxels()), sum(lightSize.voxels());
+  for (uint32_t iteration = 0; iteration < iterations; ++iteration) {
+    for (std::size_t i = 0; i < source.size(); ++i) source[i] = albedo * (light[i] / (4.0 * std::numbers::pi) + x[i]);
+    std::fill(sum.begin(), sum.end(), 0.0);
+    for (int a = 0; a < 3; ++a) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      const double depthPerDensity = extinction * boxSize[a] / lightSize[a];
+      for (uint32_t v = 0; v < lightSize[c]; ++v)
+        for (uint32_t u = 0; u < lightSize[b]; ++u)
+          for (int direction : {1, -1}) {
+            double carried = 0.0;
+            for (uint32_t k = 0; k < lightSize[a]; ++k) {
+              uint32_t q[3];
+              q[a] = direction > 0 ? k : lightSize[a] - 1 - k;
+              q[b] = u;
+              q[c] = v;
+              const std::size_t i = lightSize.index(q[0], q[1], q[2]);
+              const double half = std::exp(-0.5 * depthPerDensity * rho[i]), whole = half * half;
+              sum[i] += carried * half + source[i] * (1.0 - half);
+              carried = carried * whole + source[i] * (1.0 - whole);
+            }
+          }
+    }
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = sum[i] / 6.0;
+  }
+  return x;
+}
+
+std::vector<double> firstLightOrdersCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                        const glm::dvec3& boxSize, const Scattering& scattering, const std::vector<double>& light,
+                                        uint32_t orientation) {
+  if (scattering.multiple.model != ScatteringModel::Orders) return {};
+  return scatteringOrdersCpu(lightCellDensities(density, densitySize, lightSize, orientation), light, lightSize, boxSize,
+                             scattering.extinction, scattering.albedo, kFirstLightOrders);
+}
+
+OrdersBuffer::OrdersBuffer(engine::GpuContext& context, const GridSize& lightSize, const std::string& name)
+    : buffer_(context, {lightSize.voxels() * 2 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, name) {}
+
+namespace {
+
+engine::Pipeline ordersPass(engine::GpuContext& context, uint32_t axis) {
+  return engine::createComputePipeline(context, {"light orders along " + std::string(1, "xyz"[axis]), cloudShader("light_orders.comp"),
+                                                 {shared::kVisibilityWorkgroup, shared::kVisibilityWorkgroup, 1},
+                                                 sizeof(shared::LightOrdersPush), {axis}});
+}
+
+}  // namespace
+
+LightOrdersKernel::LightOrdersKernel(engine::GpuContext& context)
+    : passes_{ordersPass(context, 0), ordersPass(context, 1), ordersPass(context, 2)} {}
+
+void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, const VisibilityScratch& scratch,
+                               const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count) const {
+  const GridSize& size = params.lightSize;
+  for (uint32_t pass = first; pass < first + count; ++pass) {
+    if (pass > first) engine::computeToComputeBarrier(passes_[0].context().vk(), cmd);  // each reads the last's sums
+    const uint32_t axis = pass % kPassesPerIteration;
+    const engine::Pipeline& pipeline = passes_[axis];
+    pipeline.bind(cmd);
+    engine::DescriptorWriter(pipeline).image(0, lightImage).texelBuffer(1, scratch.texels()).buffer(2, orders.buffer().get()).push(cmd);
+    shared::LightOrdersPush push{};
+    push.size = {size.x, size.y, size.z, 0u};
+    const bool fromZero = params.fresh && pass < kPassesPerIteration;
+    push.optics = {static_cast<float>(params.extinction * params.boxSize[axis] / size[axis]),
+                   static_cast<float>(params.albedo / (4.0 * std::numbers::pi)), fromZero ? 0.0f : static_cast<float>(params.albedo),
+                   0.0f};
+    pipeline.push(cmd, push);
+    pipeline.dispatch(cmd, size[axis == 0 ? 1 : 0], size[axis == 2 ? 1 : 2]);  // the shader's b and c
+  }
+}
+
+}  // namespace clouds

@@ -1,0 +1,79 @@
+#pragma once
+// The orders model's multiple scattering (scattering.h): light that travels
+// around a cloud, not only along the line to the sun. On the light grid the
+// sun's light scattered once is a source J = albedo L / 4 pi (isotropic; L
+// the light the march lights with); a cell's centre receives, along each of
+// the six axis directions, what came in through the cells before it, each
+// letting its transmittance along the axis through and adding its own source
+// times one minus that (the recurrence the visibility walks). The mean over
+// the six is the next order's light arriving at the cell, and that times the
+// albedo its source. The orders past the first, summed, are the fixed point
+//   X = A(J + albedo X),
+// which each iteration moves one order on. It converges slowly (at albedo
+// 0.95 an order keeps most of the last), so X is kept from one update to the
+// next and an update takes a few iterations on from where the last left it
+// (the density changes little between updates); a first light and an edit
+// take kFirstLightOrders. The light therefore depends on the updates before
+// it, not only on its inputs, as a temporal accumulation does on the frames
+// before it. The march adds ordersWeight times X, isotropically.
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/pipeline.h"
+#include "modules/clouds/light/light_visibility.h"
+#include "modules/clouds/light/scattering.h"
+
+namespace clouds {
+
+// The iterations of a first light, from X = 0 (docs/reference.md, "Scattering orders": the error over the scene
+// set is within 0.003 of converged after 24 orders).
+inline constexpr uint32_t kFirstLightOrders = 24;
+
+// The CPU reference, in double precision: `iterations` of X from `start` (empty: 0) on the light grid, `rho` the
+// density at the cells' centres (lightCellDensities), `light` the light L there.
+std::vector<double> scatteringOrdersCpu(const std::vector<double>& rho, const std::vector<double>& light, const GridSize& lightSize,
+                                        const glm::dvec3& boxSize, double extinction, double albedo, uint32_t iterations,
+                                        std::vector<double> start = {});
+
+// A first light's X as the GPU leaves it (kFirstLightOrders iterations from 0) for a density of `densitySize` (as
+// lightCellDensities takes it) under `light`; empty but in the orders model (what CpuCloud::orders holds).
+std::vector<double> firstLightOrdersCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                        const glm::dvec3& boxSize, const Scattering& scattering, const std::vector<double>& light,
+                                        uint32_t orientation = 0);
+
+// X and an iteration's running sum per light cell (two floats), kept across updates: the warm start. Zero until a
+// first light's first iteration, which does not read it.
+class OrdersBuffer {
+ public:
+  OrdersBuffer(engine::GpuContext& context, const GridSize& lightSize, const std::string& name);
+  const engine::Buffer& buffer() const { return buffer_; }
+
+ private:
+  engine::Buffer buffer_;
+};
+
+class LightOrdersKernel {
+ public:
+  explicit LightOrdersKernel(engine::GpuContext& context);
+  // Passes [first, first + count) of `iterations` iterations, three each (x, y, z) with barriers between them,
+  // after the visibility's passes left the density and the light in `scratch`; each z pass writes X into the first
+  // channel of `lightImage` (RGBA32F, STORAGE, in GENERAL), keeping the others. `fresh`: the first iteration
+  // starts from X = 0 (a first light), whatever the buffer holds.
+  static constexpr uint32_t kPassesPerIteration = 3;
+  struct Params {
+    GridSize lightSize;
+    glm::dvec3 boxSize{1.0};
+    double extinction = 0.0, albedo = 0.0;
+    bool fresh = false;
+  };
+  void record(VkCommandBuffer cmd, VkImageView lightImage, const VisibilityScratch& scratch, const OrdersBuffer& orders,
+              const Params& params, uint32_t first, uint32_t count) const;
+
+ private:
+  engine::Pipeline passes_[kPassesPerIteration];  // along x, y, z
+};
+
+}  // namespace clouds
