@@ -6,7 +6,7 @@ is placed by its mean GPU ms of the clouds' pass against its mean error without 
 Writes OUT.csv (a row per variant and case) and OUT.png (mean error against mean ms, the presets joined).
 
 usage: /usr/bin/python3 tools/reference/pareto.py --sky build/bin/sky_scene --work DIR --out docs/pareto
-       [--model escape|octaves]
+       [--model orders|escape|octaves]
 """
 import argparse
 import csv
@@ -35,10 +35,10 @@ def main():
     parser.add_argument("--sky", required=True, help="the sky_scene binary")
     parser.add_argument("--work", required=True, help="scene_set.py's folder (references kept between runs)")
     parser.add_argument("--out", required=True, help="OUT.csv and OUT.png are written")
-    parser.add_argument("--model", choices=["escape", "octaves"], default="escape", help="the clouds' scattering model")
+    parser.add_argument("--model", choices=scene_set.MODELS, default=scene_set.MODELS[0], help="the clouds' scattering model")
     args = parser.parse_args()
     scene_set.prepare(args.sky, args.work)
-    overrides = None if args.model == "escape" else {"multiple_scattering": {"model": "octaves"}}
+    overrides = scene_set.model_overrides(args.model)
     rows, means = [], []
     for variant, flags in VARIANTS:
         mine = []

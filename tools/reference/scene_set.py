@@ -187,7 +187,9 @@ def targets(sky, work, flags):
         alpha = np.load(m["raw"])[..., 3]
         cloud = (exact.transmittance < 0.999) | (alpha < 0.999)
         transmittance.append(float(np.sqrt(np.mean((alpha[cloud] - exact.transmittance[cloud]) ** 2))))
-        s = evaluate(sky, work, name, flags, "targets single", {"ambient": 0, "multiple_scattering": {"octaves": 1}}, "single")
+        # The escape model with one octave is single scattering alone (the orders model would add its orders).
+        s = evaluate(sky, work, name, flags, "targets single", {"ambient": 0, "multiple_scattering": {"model": "escape", "octaves": 1}},
+                     "single")
         single.append(s)
         nonfinite += m["nonfinite_pixels"] + s["nonfinite_pixels"]
     errors, biases = [m["noise_free_rmse"] for m in full], [m["bias"] for m in full]
@@ -200,6 +202,14 @@ def targets(sky, work, flags):
     print(f"  single scattering: bias {min(single_biases):.3f} to {max(single_biases):.3f} (target 0.98 to 1.02), error "
           f"{np.mean([m['noise_free_rmse'] for m in single]):.3f}")
     print(f"  pixels holding a NaN or an Inf: {nonfinite} (target 0)")
+
+
+MODELS = ["orders", "escape", "octaves"]  # the module's scattering models, its default first
+
+
+def model_overrides(model):
+    """What a case's cloud file gets to use `model` (None: the default)."""
+    return None if model == MODELS[0] else {"multiple_scattering": {"model": model}}
 
 
 def configure(size, spp):
@@ -219,7 +229,7 @@ def main():
     parser.add_argument("--sky", required=True, help="the sky_scene binary")
     parser.add_argument("--work", required=True, help="where the renders and references are kept between runs")
     parser.add_argument("--flags", default="", help="sky_scene flags of the march measured (default: the medium preset)")
-    parser.add_argument("--model", choices=["escape", "octaves"], default="escape", help="the clouds' scattering model")
+    parser.add_argument("--model", choices=MODELS, default="orders", help="the clouds' scattering model")
     parser.add_argument("--json", help="write the metrics of every case here")
     parser.add_argument("--cases", help="only these cases, separated by ';' (default: all)")
     parser.add_argument("--targets", action="store_true", help="print the accuracy targets' rows at --flags")
@@ -238,7 +248,7 @@ def main():
     if args.targets:
         targets(args.sky, args.work, args.flags.split())
         return
-    overrides = None if args.model == "escape" else {"multiple_scattering": {"model": "octaves"}}
+    overrides = model_overrides(args.model)
     results = {}
     for name, _, _ in CASES:
         m = evaluate(args.sky, args.work, name, args.flags.split(), "measured", overrides)

@@ -11,7 +11,8 @@ CloudQuality CloudQuality::preset(const std::string& name) {
   if (name == "low") {
     q.samplesPerVoxel = 0.5;
     q.maxSteps = 512;
-    q.lightScale = 0.25;
+    // The light at half the density's resolution, as medium: on a quarter's cells (3-6 optical depths across) the
+    // orders model overshoots, bias up to 1.5 (docs/reference.md).
     q.lightUpdateInterval = 0.2;
     q.transmittanceCutoff = 0.03;
     q.maxDistance = 60000.0;
