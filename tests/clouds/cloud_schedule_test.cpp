@@ -55,6 +55,17 @@ TEST(LightUpdateFrames, ZeroSpreadsWhatTheBudgetCannotHoldInOneFrame) {
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {128, 128, 128}, true, 0.0), 1u) << "no budget";
   EXPECT_EQ(clouds::lightUpdateFramesFor(3, {32, 32, 32}, true, 4.0), 3u);
   EXPECT_EQ(clouds::lightUpdateFramesFor(1, {128, 128, 128}, true, 4.0), 1u);
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {32, 32, 32}, true, 2.0, clouds::LightSweepMethod::Rays, 1), 2u)
+      << "1.5 ms and the orders' iteration's 0.8 ms";
+}
+
+// The orders model's iterations: three dispatches and 16 ns a cell each, and a render-graph pass.
+TEST(WorkCost, TheOrdersAddTheirIterations) {
+  const double escape = clouds::WorkCost::lightUpdate({32, 32, 32}, true);
+  const double one = clouds::WorkCost::lightUpdate({32, 32, 32}, true, clouds::LightSweepMethod::Rays, 1);
+  const double four = clouds::WorkCost::lightUpdate({32, 32, 32}, true, clouds::LightSweepMethod::Rays, 4);
+  EXPECT_NEAR(one - escape, 32768 * 16e-6 + 3 * 0.06 + 0.1, 1e-9);
+  EXPECT_NEAR(four - escape, 4 * (32768 * 16e-6 + 3 * 0.06) + 0.1, 1e-9);
 }
 
 // The per-slice baseline costs a dispatch a slice more than the rays: the longest edge's slices at most.
