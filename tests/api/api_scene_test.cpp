@@ -343,9 +343,6 @@ TEST_F(ApiSceneTest, AnInstanceLooksLikeItsSourcePlacedThere) {
   quality.renderScale = 1.0;
   quality.jitter = false;
   vkclouds::CloudDesc cloud = cloudAt(0.0f, 2000.0f);
-  // The escape model: the orders model's light converges over its updates (light_orders.h), and the instance
-  // relights once more than the cloud placed there.
-  cloud.optics = vkclouds::Optics::escapeModel();
   cloud.isStatic = true;
   cloud.staticDensity = {8, 8, 8, std::vector<float>(512, 0.0f)};
   for (uint32_t i = 0; i < 512; ++i)
@@ -362,6 +359,7 @@ TEST_F(ApiSceneTest, AnInstanceLooksLikeItsSourcePlacedThere) {
   cloud.placement = there;
   add(cloud);
   frame(0.0);
+  frame(0.0);  // as many frames as the instance: its picture depends on the frames before (light, reprojection)
   const std::vector<std::byte> placed = engine::readImage(context(), images_->color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   int covered = 0;  // pixels the cloud changed from the sky
   for (std::size_t p = 0; p < placed.size() / 4; ++p)
