@@ -20,14 +20,15 @@ double median(std::vector<double> values) {
   return values.empty() ? 0.0 : values[values.size() / 2];
 }
 
-// One quality's scene, renderer and samples.
+// One setting's scene, renderer and samples.
 class FrameRun {
  public:
-  FrameRun(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options, const clouds::CloudQuality& quality)
+  FrameRun(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options, const FrameSetting& setting)
       : context_(context), target_(context, {options.width, options.height}), recorder_(context) {
     scene_.terrain = engine::executableDirectory() / "terrain.glb";
-    scene_.quality = clouds::api::toPublic(quality);
+    scene_.quality = clouds::api::toPublic(setting.quality);
     vkclouds::CloudDesc cloud = sky_scene::defaultCloud();
+    if (setting.optics) cloud.optics = *setting.optics;
     cloud.simulation.gridX = cloud.simulation.gridY = cloud.simulation.gridZ = grid;
     cloud.simulation.stepsPerSecond = 10.0;  // with 0.1 s frames: one CA step every frame
     scene_.clouds = {cloud};
@@ -102,9 +103,9 @@ class FrameRun {
 }  // namespace
 
 std::vector<FrameBenchResult> benchmarkFramesInTurn(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
-                                                    const std::vector<clouds::CloudQuality>& qualities) {
+                                                    const std::vector<FrameSetting>& settings) {
   std::vector<std::unique_ptr<FrameRun>> runs;
-  for (const clouds::CloudQuality& quality : qualities) runs.push_back(std::make_unique<FrameRun>(context, grid, options, quality));
+  for (const FrameSetting& setting : settings) runs.push_back(std::make_unique<FrameRun>(context, grid, options, setting));
   const int steppingFrames = options.warmup + options.frames, realTimeFrames = options.warmup + 60;
   engine::ProgressLine progress(std::to_string(grid) + "^3: frames", static_cast<uint64_t>(steppingFrames + realTimeFrames));
   for (int frame = 0; frame < steppingFrames; ++frame) {
@@ -123,7 +124,7 @@ std::vector<FrameBenchResult> benchmarkFramesInTurn(engine::GpuContext& context,
 
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
                                 const clouds::CloudQuality& quality) {
-  return benchmarkFramesInTurn(context, grid, options, {quality}).front();
+  return benchmarkFramesInTurn(context, grid, options, {{quality, std::nullopt}}).front();
 }
 
 FrameTime frameTime(const std::vector<engine::ScopeTime>& scopes) {

@@ -4,12 +4,14 @@
 // two frame clocks: 0.1 s frames (a CA step, smoothing and light update in
 // every frame: the worst case) and 1/60 s frames (one in six frames steps).
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/gpu/context.h"
 #include "engine/gpu/gpu_timer.h"
 #include "modules/clouds/render/cloud_quality.h"
+#include "vkclouds/cloud.h"
 
 namespace bench {
 
@@ -31,13 +33,19 @@ struct FrameBenchOptions {
   int warmup = 5, frames = 20;
 };
 
+// What a frame is measured with: the quality, and optics in place of the default cloud's (its scattering model).
+struct FrameSetting {
+  clouds::CloudQuality quality;
+  std::optional<vkclouds::Optics> optics;
+};
+
 // With an explicit quality instead of the preset named in `options`.
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
                                 const clouds::CloudQuality& quality);
-// Several qualities measured in turn, frame by frame (each its own scene of the same cloud): the machine's speed
-// drifts over minutes (the copy baseline by 2x in a day), so ratios between qualities come from the same moments.
+// Several settings measured in turn, frame by frame (each its own scene of the same cloud): the machine's speed
+// drifts over minutes (the copy baseline by 2x in a day), so ratios between settings come from the same moments.
 std::vector<FrameBenchResult> benchmarkFramesInTurn(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options,
-                                                    const std::vector<clouds::CloudQuality>& qualities);
+                                                    const std::vector<FrameSetting>& settings);
 
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options);
 

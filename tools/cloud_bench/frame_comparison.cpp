@@ -12,14 +12,14 @@ nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint
   std::printf("%-6s %-9s %10s %10s %10s %8s %10s %11s\n", "grid", knob.column.c_str(), "frame ms", "6-frame ms", "worst ms",
               "worst/m", "clouds ms", "clouds/first");
   nlohmann::json json = nlohmann::json::array();
-  const clouds::CloudQuality quality = clouds::CloudQuality::preset(options.quality);
+  const FrameSetting preset{clouds::CloudQuality::preset(options.quality), std::nullopt};
   for (uint32_t size : sizes) {
-    std::vector<clouds::CloudQuality> qualities;
+    std::vector<FrameSetting> settings;
     for (unsigned value : knob.values) {
-      qualities.push_back(quality);
-      knob.set(qualities.back(), value);
+      settings.push_back(preset);
+      knob.set(settings.back(), value);
     }
-    const std::vector<FrameBenchResult> runs = benchmarkFramesInTurn(context, size, options, qualities);
+    const std::vector<FrameBenchResult> runs = benchmarkFramesInTurn(context, size, options, settings);
     for (std::size_t v = 0; v < runs.size(); ++v) {
       const unsigned value = knob.values[v];
       const FrameBenchResult& r = runs[v];
@@ -78,27 +78,35 @@ nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann:
 
 FrameKnob temporalKnob() {
   return {"Temporal reprojection", "temporal", "temporal", {1u, 4u, 16u},
-          [](clouds::CloudQuality& q, unsigned v) { q.temporal = v; },
+          [](FrameSetting& s, unsigned v) { s.quality.temporal = v; },
           [](unsigned v) { return "1/" + std::to_string(v); }};
 }
 
 FrameKnob lightFramesKnob() {
   return {"Light updates whole (1) or spread over frames (0: as the update budget needs)", "light frames", "light_update_frames",
           {1u, 0u, 3u, 6u},
-          [](clouds::CloudQuality& q, unsigned v) { q.lightUpdateFrames = v; },
+          [](FrameSetting& s, unsigned v) { s.quality.lightUpdateFrames = v; },
           [](unsigned v) { return v == 0 ? std::string("0 (auto)") : std::to_string(v); }};
 }
 
 FrameKnob baselineKnob() {
   return {"The frame before its speed work (baseline: every cloud pixel marched, the light one slice a dispatch, whole) "
           "and the preset", "frame", "baseline", {0u, 1u},
-          [](clouds::CloudQuality& q, unsigned v) {
+          [](FrameSetting& s, unsigned v) {
             if (v != 0) return;
-            q.temporal = 1;
-            q.lightSweep = clouds::LightSweepMethod::PerSlice;
-            q.lightUpdateFrames = 1;
+            s.quality.temporal = 1;
+            s.quality.lightSweep = clouds::LightSweepMethod::PerSlice;
+            s.quality.lightUpdateFrames = 1;
           },
           [](unsigned v) { return v == 0 ? std::string("baseline") : std::string("preset"); }};
+}
+
+FrameKnob modelKnob() {
+  return {"The scattering model: the escape model alone, and the orders model (the default)", "model", "orders_model", {0u, 1u},
+          [](FrameSetting& s, unsigned v) {
+            if (v == 0) s.optics = vkclouds::Optics::escapeModel();
+          },
+          [](unsigned v) { return v == 0 ? std::string("escape") : std::string("orders"); }};
 }
 
 }  // namespace bench

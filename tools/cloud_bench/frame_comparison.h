@@ -2,7 +2,7 @@
 // The full frame at several settings of one quality knob, side by side in one
 // run (cloud_bench --frame): temporal reprojection off, at 1/4 and at 1/16 of
 // the cloud pixels a frame; light updates whole, spread as the update budget
-// needs, or over 3 or 6 frames.
+// needs, or over 3 or 6 frames; the baseline; the scattering model.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -17,7 +17,7 @@ namespace bench {
 struct FrameKnob {
   std::string title, column, key;  // the table's title, the column's name, the JSON's
   std::vector<unsigned> values;
-  std::function<void(clouds::CloudQuality&, unsigned)> set;
+  std::function<void(FrameSetting&, unsigned)> set;
   std::function<std::string(unsigned)> label;
 };
 FrameKnob temporalKnob();
@@ -25,6 +25,9 @@ FrameKnob lightFramesKnob();
 // The frame as it was before its speed work (0: every cloud pixel marched a frame, the light swept one slice a
 // dispatch and whole in one frame; the same clouds, model and shadows) against the preset (1).
 FrameKnob baselineKnob();
+// The default cloud's scattering model: the escape model alone (0) and the orders model (1, the default), at the
+// preset: what the orders cost a frame.
+FrameKnob modelKnob();
 
 // Per size the knob's values measured in turn, frame by frame (benchmarkFramesInTurn); the clouds' ratio is against
 // the knob's first value.

@@ -188,9 +188,9 @@ int main(int argc, char** argv) {
       nlohmann::json json = {{"device", context.deviceName()}, {"grid", grid}, {"knobs", nlohmann::json::array()}};
       // In turn, frame by frame: the costs of all the variants come from the same minutes of this noisy machine.
       const std::vector<KnobVariant> variants = knobVariants();
-      std::vector<clouds::CloudQuality> qualities;
-      for (const KnobVariant& v : variants) qualities.push_back(v.quality);
-      const std::vector<bench::FrameBenchResult> results = bench::benchmarkFramesInTurn(context, grid, frameOptions, qualities);
+      std::vector<bench::FrameSetting> settings;
+      for (const KnobVariant& v : variants) settings.push_back({v.quality, std::nullopt});
+      const std::vector<bench::FrameBenchResult> results = bench::benchmarkFramesInTurn(context, grid, frameOptions, settings);
       for (std::size_t i = 0; i < variants.size(); ++i) {
         const KnobVariant& v = variants[i];
         const bench::FrameBenchResult& r = results[i];
@@ -246,6 +246,7 @@ int main(int argc, char** argv) {
       json["temporal"] = bench::compareFrames(context, sizes, frameOptions, bench::temporalKnob());
       json["light_update_frames"] = bench::compareFrames(context, sizes, frameOptions, bench::lightFramesKnob());
       json["baseline"] = bench::compareFrames(context, sizes, frameOptions, bench::baselineKnob());
+      json["orders_model"] = bench::compareFrames(context, sizes, frameOptions, bench::modelKnob());
       json["targets"] = bench::printFrameTargets(json["temporal"], json["light_update_frames"], json["baseline"],
                                                  clouds::CloudQuality::preset(frameOptions.quality).lightUpdateFrames);
       // The machine's own speed beside its times: the same binary runs 3-4x slower on some machines of this kind.
