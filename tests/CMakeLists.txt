@@ -202,6 +202,9 @@ vkclouds_cli_test(bench_field_validation 0 "validation: 0 error" ${BENCH} --fiel
 vkclouds_cli_test(bench_field_not_square 2 "3 is not a perfect square" ${BENCH} --field --field-counts 3 --frames 2)
 vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --frame --sizes 16 --frames 2 --validation)
 vkclouds_cli_test(bench_frame_baseline 0 "^16\\^3 +baseline +[0-9.]+ +[0-9.]+" ${BENCH} --frame --sizes 16 --frames 2)
+# The orders model's row of the model comparison, its clouds against the escape model's as the last column.
+vkclouds_cli_test(bench_frame_model 0 "^16\\^3 +orders +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+x +[0-9.]+ +[0-9.]+x$" ${BENCH} --frame
+                  --sizes 16 --frames 2)
 
 # The cloud simulation.
 vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/cloud_clusters_test.cpp clouds/cloud_occluders_test.cpp clouds/cloud_orientation_test.cpp clouds/cloud_schedule_test.cpp clouds/content_bounds_test.cpp
