@@ -283,6 +283,7 @@ vkclouds_cli_test(shape_too_many_ellipsoids 2 "cloud_many_ellipsoids.json.shape:
                   timeout 20 ${SKY} --headless --cloud ${DATA}/cloud_many_ellipsoids.json)
 vkclouds_cli_test(cloud_bad_warm_up 2 "warm_up_steps: -5 is out of range" ${SKY} --headless --cloud ${DATA}/cloud_bad_warm_up.json)
 vkclouds_cli_test(sky_bad_density 2 "not a .npy file" ${SKY} --headless --density ${DATA}/invalid.json)
+vkclouds_cli_test(sky_scattering_orders_range 2 "--scattering-orders" ${SKY} --headless --scattering-orders 0)
 vkclouds_cli_test(sky_per_slice_spread 2 "per-slice light sweep is whole in one frame" ${SKY} --headless --light-sweep per-slice --light-frames 3)
 vkclouds_cli_test(scene_bad_temporal 2 "scene_bad_temporal.json.*temporal.*must be 1 \\(off\\), 4 or 16" ${SKY} --headless --scene ${DATA}/scene_bad_temporal.json)
 vkclouds_cli_test(sky_bad_cloud 2 "clouds\\[0\\].albedo: 1.5 is out of range" ${SKY} --headless --scene ${DATA}/scene_bad_cloud.json)

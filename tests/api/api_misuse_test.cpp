@@ -139,6 +139,12 @@ TEST_F(ApiTest, BadDescriptionsNameTheField) {
   cloud.optics.albedo = 1.5;
   expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "albedo");
   cloud = smallCloud();
+  cloud.optics.orders = std::numeric_limits<double>::quiet_NaN();
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "ms_orders");
+  cloud = smallCloud();
+  cloud.optics.model = static_cast<vkclouds::ScatteringModel>(7);
+  expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "model 7 is not Escape, Octaves or Orders");
+  cloud = smallCloud();
   cloud.simulation.gridY = 0;
   expectError(clouds_->addCloud(cloud, id), ErrorCode::InvalidArgument, "grid");
   cloud = smallCloud();
@@ -192,6 +198,10 @@ TEST_F(ApiTest, QualityOutOfRangeIsRejectedAndKeepsTheOld) {
   quality.lightUpdateFrames = 3;
   expectError(clouds_->setQuality(quality), ErrorCode::InvalidArgument, "per-slice light sweep is whole in one frame");
   EXPECT_EQ(clouds_->quality().lightSweep, vkclouds::LightSweep::Rays);
+  quality = clouds_->quality();
+  quality.scatteringOrders = 0;
+  expectError(clouds_->setQuality(quality), ErrorCode::InvalidArgument, "scattering orders must be 1 to 16");
+  EXPECT_EQ(clouds_->quality().scatteringOrders, 1u);
 }
 
 TEST_F(ApiTest, ARemovedCloudIsDestroyedOnlyAfterTheFramesInFlight) {

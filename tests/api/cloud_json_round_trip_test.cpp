@@ -160,6 +160,7 @@ TEST(QualityJsonRoundTrip, EveryKnobReadsBack) {
   quality.interCloudShadows = false;
   quality.lightUpdateFrames = 1;
   quality.lightSweep = vkclouds::LightSweep::PerSlice;
+  quality.scatteringOrders = 3;
   std::string json;
   ASSERT_TRUE(vkclouds::writeQualityJson(quality, json).ok());
   vkclouds::Quality back;  // the defaults: every knob must come from the text
