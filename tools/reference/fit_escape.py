@@ -18,7 +18,7 @@ scattering; the two terms' weights are fitted by linear least squares to the sun
 out) and reported with the errors.
 
 usage: /usr/bin/python3 tools/reference/fit_escape.py --work DIR [--hold-out "NAME;NAME"] [--octaves 3]
-       [--evaluate a,b,c,beta,k,beta_sky] [--orders N]
+       [--evaluate a,b,c,beta,k,beta_sky] [--orders N] [--light-scale 1|0.5|0.25]
        (DIR: scene_set.py's folder, its references rendered)
 """
 import argparse
@@ -36,7 +36,7 @@ import scene_set  # noqa: E402
 
 LUMINANCE = compare.LUMINANCE
 KAPPA0 = 0.3274  # the diffusion decay at albedo 0.95, g 0.3 (kEscapeDecayReference)
-LIGHT_SCALE = 0.5
+LIGHT_SCALE = 0.5  # the light volume's resolution against the density's (--light-scale: 1 as high and ultra have it)
 
 
 def hg(cosine, g):
@@ -61,7 +61,8 @@ def along_axis(source, transmittance, axis, forward):
 class Case:
     """A dumped cloud, its references and the features of every march sample that met density."""
 
-    def __init__(self, directory, samples_per_cell=2.0, orders=0):
+    def __init__(self, directory, samples_per_cell=2.0, orders=0, light_scale=LIGHT_SCALE):
+        self.light_scale = light_scale
         self.samples_per_cell = samples_per_cell
         self.orders = orders  # the scattering orders up to this one, summed (0: not computed)
         with open(os.path.join(directory, "dump", "reference.json")) as file:
@@ -98,7 +99,7 @@ class Case:
     def light_grids(self):
         """The sun's optical depth, the visibility and the summed scattering orders (None without --orders) at the
         light volume's cell centres."""
-        n = np.maximum(1, np.ceil(self.cells * LIGHT_SCALE)).astype(int)
+        n = np.maximum(1, np.ceil(self.cells * self.light_scale)).astype(int)
         points = self.centres(n)
         step = 0.5 * (self.box_size / self.cells).min()
         depth = np.zeros(points.shape[:-1])
@@ -208,6 +209,8 @@ def main():
     parser.add_argument("--hold-out", default="", help="cases left out of the fit, separated by ';'")
     parser.add_argument("--octaves", type=int, default=3, help="octaves including single scattering (at least 2)")
     parser.add_argument("--evaluate", help="a,b,c,beta,k,beta_sky: report these instead of fitting")
+    parser.add_argument("--light-scale", type=float, choices=[1.0, 0.5, 0.25], default=LIGHT_SCALE,
+                        help="the light volume's resolution against the density's (medium's 0.5, ultra's 1)")
     parser.add_argument("--orders", type=int, default=0, help="add the scattering orders 2 to N along the axes as a term, "
                         "its weight and the escape term's fitted (0: not)")
     args = parser.parse_args()
@@ -221,7 +224,7 @@ def main():
         directory = scene_set.folder(args.work, name)
         if not os.path.exists(os.path.join(directory, f"sky_{scene_set.SEEDS[1]}.npy")):
             sys.exit(f"fit_escape: {directory} has no references; run scene_set.py --work {args.work} first")
-        cases[name] = Case(directory, orders=args.orders)
+        cases[name] = Case(directory, orders=args.orders, light_scale=args.light_scale)
         print(f"fit_escape: marched '{name}' ({len(cases[name].samples['weight'])} samples)", flush=True)
 
     def residuals(params, part, weights=(1.0, 0.0)):
