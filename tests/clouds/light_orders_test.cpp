@@ -1,6 +1,6 @@
 // The orders model's scattering orders (light_orders.h): the GPU's iterations against their CPU reference, from
 // zero and warm-started from what an earlier update left, keeping the light image's other channels; the physics of
-// the fixed point (no light without albedo, every order adding light, the sum converging); and a CloudLight's
+// the fixed point (no light without albedo, bounded, the over-relaxed iterations closing in on it); and a CloudLight's
 // first light taking kFirstLightOrders iterations, an update one more.
 #include <gtest/gtest.h>
 
@@ -83,33 +83,42 @@ TEST_F(LightOrdersTest, TheIterationsMatchTheirCpuReferenceFromZeroAndWarmStarte
       << "two iterations on from three are five from zero";
 }
 
-TEST(LightOrdersCpu, NoAlbedoNoOrdersEveryOrderAddsLightAndTheSumConverges) {
+// The share of the fixed point's light (where the density is) that `x` is off it.
+double offFixedPoint(const std::vector<double>& x, const std::vector<double>& fixed, const std::vector<double>& rho) {
+  double off = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (rho[i] > 0.05) {
+      off += std::abs(x[i] - fixed[i]);
+      total += fixed[i];
+    }
+  return off / total;
+}
+
+TEST(LightOrdersCpu, NoAlbedoNoOrdersAndTheOverRelaxedIterationsConvergeFasterToTheFixedPoint) {
   const GridSize grid{16, 12, 14};
   const std::vector<float> values = testing::blobDensity(grid);
   const glm::dvec3 box(800.0, 600.0, 700.0);
   const std::vector<double> rho = lightCellDensities(values, grid, grid);
   const std::vector<double> light(grid.voxels(), 1.0);
   for (double x : scatteringOrdersCpu(rho, light, grid, box, 0.05, 0.0, 8)) EXPECT_EQ(x, 0.0) << "a black cloud scatters once only";
-  std::vector<double> last(grid.voxels(), 0.0);
-  double lastChange = 1e30;
-  for (uint32_t n = 1; n <= 40; ++n) {
+  const std::vector<double> fixed = scatteringOrdersCpu(rho, light, grid, box, 0.05, 0.95, 400);
+  // The fixed point itself: an iteration more leaves it (to rounding).
+  EXPECT_LT(offFixedPoint(scatteringOrdersCpu(rho, light, grid, box, 0.05, 0.95, 1, fixed), fixed, rho), 1e-9);
+  double last = 1.0;
+  for (uint32_t n : {2u, 5u, 10u, kFirstLightOrders}) {
     const std::vector<double> x = scatteringOrdersCpu(rho, light, grid, box, 0.05, 0.95, n);
-    double change = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      ASSERT_TRUE(std::isfinite(x[i]));
-      ASSERT_GE(x[i], last[i]) << "order " << n + 1 << " adds light, cell " << i;
-      change = std::max(change, x[i] - last[i]);
-    }
-    EXPECT_LE(change, lastChange * (1.0 + 1e-12)) << "each order adds less than the one before, " << n;
-    lastChange = change;
-    last = x;
+    for (double v : x) ASSERT_TRUE(std::isfinite(v) && v >= 0.0) << n << " iterations";
+    const double off = offFixedPoint(x, fixed, rho);
+    EXPECT_LT(off, last) << n << " iterations come closer";
+    last = off;
   }
+  EXPECT_LT(last, 0.05) << "a first light's iterations are within 5% of the fixed point";
   // Light that arrives from all around: below the light scattered once that a cell would see if the whole
   // sphere around it were lit (albedo / (1 - albedo) times it, an infinite medium's sum) ...
   const double bound = 0.95 / (4.0 * M_PI) * 0.95 / (1.0 - 0.95);
-  for (double x : last) EXPECT_LT(x, bound);
+  for (double x : fixed) EXPECT_LT(x, bound);
   // ... and above zero where the density is.
-  EXPECT_GT(*std::max_element(last.begin(), last.end()), 0.1 * 0.95 / (4.0 * M_PI));
+  EXPECT_GT(*std::max_element(fixed.begin(), fixed.end()), 0.1 * 0.95 / (4.0 * M_PI));
 }
 
 TEST_F(LightOrdersTest, AFirstLightTakesItsOrdersAndAnUpdateOneMore) {

@@ -1,5 +1,6 @@
 #include "modules/clouds/light/light_orders.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -39,7 +40,8 @@ std::vector<double> scatteringOrdersCpu(const std::vector<double>& rho, const st
             }
           }
     }
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = sum[i] / 6.0;
+    const double relaxation = static_cast<double>(shared::kOrdersOverRelaxation);  // as the z pass moves X
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::max(0.0, x[i] + relaxation * (sum[i] / 6.0 - x[i]));
   }
   return x;
 }

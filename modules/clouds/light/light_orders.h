@@ -8,12 +8,13 @@
 // times one minus that (the recurrence the visibility walks). The mean over
 // the six is the next order's light arriving at the cell, and that times the
 // albedo its source. The orders past the first, summed, are the fixed point
-//   X = A(J + albedo X),
-// which each iteration moves one order on. It converges slowly (at albedo
-// 0.95 an order keeps most of the last), so X is kept from one update to the
-// next and an update takes a few iterations on from where the last left it
-// (the density changes little between updates); a first light and an edit
-// take kFirstLightOrders. The light therefore depends on the updates before
+//   X = A(J + albedo X).
+// A plain iteration (X <- A(J + albedo X)) moves one order on and converges
+// slowly (at albedo 0.95 an order keeps most of the last), so each moves X
+// kOrdersOverRelaxation times as far (and keeps it at 0 or more), X is kept
+// from one update to the next, and an update takes a few iterations on from
+// where the last left it (the density changes little between updates); a
+// first light and an edit take kFirstLightOrders. The light therefore depends on the updates before
 // it, not only on its inputs, as a temporal accumulation does on the frames
 // before it. The march adds ordersWeight times X, isotropically.
 #include <string>
@@ -28,9 +29,9 @@
 
 namespace clouds {
 
-// The iterations of a first light, from X = 0 (docs/reference.md, "Scattering orders": the error over the scene
-// set is within 0.003 of converged after 24 orders).
-inline constexpr uint32_t kFirstLightOrders = 24;
+// The iterations of a first light, from X = 0: 1-5% short of the fixed point where the density is, on the scene
+// set's clouds (docs/clouds_rendering.md, "Multiple scattering").
+inline constexpr uint32_t kFirstLightOrders = 20;
 
 // The CPU reference, in double precision: `iterations` of X from `start` (empty: 0) on the light grid, `rho` the
 // density at the cells' centres (lightCellDensities), `light` the light L there.

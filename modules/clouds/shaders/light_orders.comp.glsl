@@ -1,10 +1,11 @@
 #version 460
 // One axis pass of an iteration of the orders model's scattering orders (light_orders.h; scatteringOrdersCpu is the
-// reference): X = A(J + albedo X), J the sun's light scattered once (albedo / 4 pi times the light), A the mean over
-// the six axis directions of the radiance a cell's centre receives along them, each cell letting its transmittance
-// along the axis through and adding its source times one minus that. An invocation walks its column forwards, then
-// backwards: the x and y passes add both walks into the running sum, the z pass adds its own and leaves the new X,
-// in the orders buffer (read again by the next iteration) and in the light image's first channel (the march's).
+// reference): X moves towards the fixed point of X = A(J + albedo X), over-relaxed, J the sun's light scattered once
+// (albedo / 4 pi times the light), A the mean over the six axis directions of the radiance a cell's centre receives
+// along them, each cell letting its transmittance along the axis through and adding its source times one minus
+// that. An invocation walks its column forwards, then backwards: the x and y passes add both walks into the running
+// sum, the z pass adds its own and leaves the new X, in the orders buffer (read again by the next iteration) and in
+// the light image's first channel (the march's).
 // The density and the light come from the visibility's scratch (light_visibility.h: x the density, y the light the
 // visibility's z pass left there); X only changes in the z pass, after every column of the iteration's x and y
 // passes read it, and each z column writes its own cells after reading them.
@@ -23,11 +24,14 @@ ivec3 size;
 
 int cellIndex(ivec3 cell) { return cell.x + size.x * (cell.y + size.y * cell.z); }
 
+// X as the last iteration left it: 0 before a first light's first iteration (a select, not a product: the buffer
+// holds whatever memory did).
+float lastOrders(int i) { return pc.optics.z == 0.0 ? 0.0 : orders[i].x; }
+
 // A cell's source, and its transmittance along the axis and over half of it.
 vec3 cellTerms(int i) {
   vec2 texel = texelFetch(scratchTexels, i).xy;
-  // A select, not a product: before a first light's first iteration the buffer holds whatever memory did.
-  float source = pc.optics.y * texel.y + (pc.optics.z == 0.0 ? 0.0 : pc.optics.z * orders[i].x);
+  float source = pc.optics.y * texel.y + pc.optics.z * lastOrders(i);
   float halfway = exp(-0.5 * pc.optics.x * texel.x);
   return vec3(source, halfway * halfway, halfway);
 }
@@ -56,9 +60,10 @@ void main() {
     if (kPass < 2u) {
       orders[i].y = sum;
     } else {
-      orders[i].x = sum / 6.0;
+      float last = lastOrders(i), x = max(0.0, last + kOrdersOverRelaxation * (sum / 6.0 - last));
+      orders[i].x = x;
       vec4 light = imageLoad(lightImage, cell);
-      imageStore(lightImage, cell, vec4(sum / 6.0, light.yzw));
+      imageStore(lightImage, cell, vec4(x, light.yzw));
     }
   }
 }

@@ -97,7 +97,7 @@ struct Quality {
   uint32_t lightUpdateFrames = 0;
   LightSweep lightSweep = LightSweep::Rays;  // PerSlice takes lightUpdateFrames 0 or 1 only
   // The Orders model's iterations of its scattering orders a light update takes on from the last (1 to 16; a
-  // first light takes 24): more, and a changing cloud's light is closer to converged (docs/clouds_rendering.md).
+  // first light takes 20): more, and a changing cloud's light is closer to converged (docs/clouds_rendering.md).
   uint32_t scatteringOrders = 1;
 };
 

@@ -94,7 +94,11 @@ struct LightVisibilityPush {
 };
 
 // The orders model's scattering orders (light_orders.h): an iteration is one
-// dispatch per world axis, an invocation per column, as the visibility's.
+// dispatch per world axis, an invocation per column, as the visibility's. It
+// moves X this many times the step a plain iteration would (kept at 0 or
+// more): on the scene set's clouds a plain one falls 4-16% short of the fixed
+// point after 20, this 1-5% (docs/clouds_rendering.md).
+SHARED_CONST(float, kOrdersOverRelaxation, 1.8f);
 struct LightOrdersPush {
   uvec4 size;     // light grid X, Y, Z
   vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: albedo / 4 pi (the first
