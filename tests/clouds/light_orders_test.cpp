@@ -121,6 +121,16 @@ TEST(LightOrdersCpu, NoAlbedoNoOrdersAndTheOverRelaxedIterationsConvergeFasterTo
   EXPECT_GT(*std::max_element(fixed.begin(), fixed.end()), 0.1 * 0.95 / (4.0 * M_PI));
 }
 
+// A first light takes kFirstLightOrders iterations where they cost little, as many as fit in kFirstLightOrdersMs
+// where they do not (the rest come with the next updates), and never fewer than an update takes.
+TEST(LightOrdersCpu, AFirstLightTakesWhatFitsInItsBudget) {
+  EXPECT_EQ(firstLightOrders({32, 32, 32}, 1), kFirstLightOrders) << "0.7 ms an iteration";
+  EXPECT_EQ(firstLightOrders({64, 64, 64}, 1), 11u) << "4.4 ms an iteration";
+  EXPECT_EQ(firstLightOrders({128, 128, 128}, 1), 1u) << "34 ms an iteration";
+  EXPECT_EQ(firstLightOrders({128, 128, 128}, 4), 4u) << "an update's own";
+  EXPECT_LE(firstLightOrders({64, 64, 64}, 1) * ordersIterationMs({64, 64, 64}), kFirstLightOrdersMs);
+}
+
 TEST_F(LightOrdersTest, AFirstLightTakesItsOrdersAndAnUpdateOneMore) {
   const GridSize grid{24, 20, 22};
   const std::vector<float> values = testing::blobDensity(grid);

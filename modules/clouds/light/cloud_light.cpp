@@ -199,7 +199,7 @@ engine::ImageHandle CloudLight::addVisibility(engine::RenderGraph& graph, engine
 uint32_t CloudLight::orderIterations(const Inputs& inputs) const {
   if (inputs.scattering.multiple.model != ScatteringModel::Orders) return 0;
   const bool whole = !ordersStarted_ || edited(inputs);  // a first light, or an edit (which shows at once)
-  return whole ? std::max(settings_.ordersPerUpdate, kFirstLightOrders) : settings_.ordersPerUpdate;
+  return whole ? firstLightOrders(size_, settings_.ordersPerUpdate) : settings_.ordersPerUpdate;
 }
 
 LightOrdersKernel::Params CloudLight::ordersParams(const Inputs& inputs) {

@@ -26,7 +26,7 @@ struct LightSettings {
   // An edit (the optics, the box, the orientation) is whole at once.
   uint32_t updateFrames = 1;
   // The orders model's iterations of its scattering orders an update takes on from the last (light_orders.h; a
-  // first light takes kFirstLightOrders): more, and the light follows a changing cloud sooner.
+  // first light and an edit take firstLightOrders): more, and the light follows a changing cloud sooner.
   uint32_t ordersPerUpdate = 1;
 };
 
@@ -95,8 +95,8 @@ class CloudLight {
   // second import would be a resource of its own); the orders' buffer likewise.
   engine::BufferHandle importScratch(engine::RenderGraph& graph);
   engine::BufferHandle importOrders(engine::RenderGraph& graph);
-  // The orders' iterations the update starting now takes (0 but in the orders model; kFirstLightOrders at least
-  // for a first light and an edit), before last_ takes its inputs; and their parameters, which mark the orders
+  // The orders' iterations the update starting now takes (0 but in the orders model; firstLightOrders for a first
+  // light and an edit), before last_ takes its inputs; and their parameters, which mark the orders
   // started (the next update goes on from what this one leaves).
   uint32_t orderIterations(const Inputs& inputs) const;
   LightOrdersKernel::Params ordersParams(const Inputs& inputs);

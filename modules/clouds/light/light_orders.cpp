@@ -51,7 +51,14 @@ std::vector<double> firstLightOrdersCpu(const std::vector<float>& density, const
                                         uint32_t orientation) {
   if (scattering.multiple.model != ScatteringModel::Orders) return {};
   return scatteringOrdersCpu(lightCellDensities(density, densitySize, lightSize, orientation), light, lightSize, boxSize,
-                             scattering.extinction, scattering.albedo, kFirstLightOrders);
+                             scattering.extinction, scattering.albedo, firstLightOrders(lightSize, 1));
+}
+
+double ordersIterationMs(const GridSize& lightSize) { return static_cast<double>(lightSize.voxels()) * 16e-6 + 3 * 0.06; }
+
+uint32_t firstLightOrders(const GridSize& lightSize, uint32_t perUpdate) {
+  const auto fit = static_cast<uint32_t>(kFirstLightOrdersMs / ordersIterationMs(lightSize));
+  return std::max(perUpdate, std::min(kFirstLightOrders, fit));
 }
 
 OrdersBuffer::OrdersBuffer(engine::GpuContext& context, const GridSize& lightSize, const std::string& name)

@@ -32,6 +32,16 @@ namespace clouds {
 // The iterations of a first light, from X = 0: 1-5% short of the fixed point where the density is, on the scene
 // set's clouds (docs/clouds_rendering.md, "Multiple scattering").
 inline constexpr uint32_t kFirstLightOrders = 20;
+// ... unless they would cost more than this (estimated GPU ms on lavapipe, ordersIterationMs): a large cloud's first
+// light takes as many as fit, and converges over its next updates (a 128^3 light, 34 ms an iteration, takes one).
+inline constexpr double kFirstLightOrdersMs = 50.0;
+
+// What an iteration costs on lavapipe, estimated: about 16 ns a light cell and three dispatches (cloud_bench
+// --frame, 2026-12-24: 0.79 ms at 32^3, with the render-graph pass of its own an update adds, 0.1 ms).
+double ordersIterationMs(const GridSize& lightSize);
+// The iterations a first light or an edit takes with `perUpdate` an update: kFirstLightOrders, at most what fits in
+// kFirstLightOrdersMs, at least perUpdate.
+uint32_t firstLightOrders(const GridSize& lightSize, uint32_t perUpdate);
 
 // The CPU reference, in double precision: `iterations` of X from `start` (empty: 0) on the light grid, `rho` the
 // density at the cells' centres (lightCellDensities), `light` the light L there.
@@ -39,7 +49,7 @@ std::vector<double> scatteringOrdersCpu(const std::vector<double>& rho, const st
                                         const glm::dvec3& boxSize, double extinction, double albedo, uint32_t iterations,
                                         std::vector<double> start = {});
 
-// A first light's X as the GPU leaves it (kFirstLightOrders iterations from 0) for a density of `densitySize` (as
+// A first light's X as the GPU leaves it (firstLightOrders iterations from 0, one an update) for a density of `densitySize` (as
 // lightCellDensities takes it) under `light`; empty but in the orders model (what CpuCloud::orders holds).
 std::vector<double> firstLightOrdersCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
                                         const glm::dvec3& boxSize, const Scattering& scattering, const std::vector<double>& light,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "modules/clouds/light/light_orders.h"
+
 namespace clouds {
 
 bool boxInView(const glm::mat4& viewProjection, const glm::dvec3& eye, const glm::dvec3& boxMin,
@@ -44,9 +46,8 @@ double WorkCost::lightUpdate(const GridSize& light, bool visibility, LightSweepM
   // The per-slice sweep: as many slices as the longest edge at most, a dispatch each.
   const auto cells = static_cast<double>(light.voxels());
   const double slices = method == LightSweepMethod::PerSlice ? of(0, std::max({light.x, light.y, light.z})) : 0.0;
-  // The orders: three dispatches an iteration, about 16 ns a cell, and a render-graph pass (cloud_bench --frame,
-  // 2026-12-24: 0.82 ms an update of one iteration at 32^3).
-  const double orders = orderIterations > 0 ? orderIterations * (cells * 16e-6 + 3 * 0.06) + 0.1 : 0.0;
+  // The orders: ordersIterationMs an iteration, and a render-graph pass.
+  const double orders = orderIterations > 0 ? orderIterations * ordersIterationMs(light) + 0.1 : 0.0;
   return slices + orders + (visibility ? cells * 35e-6 + 0.31 : cells * 25e-6 + 0.15);
 }
 
