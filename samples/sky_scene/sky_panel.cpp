@@ -235,6 +235,8 @@ void SkyPanel::drawQuality() {
   changed |= remember("light interval", sliderDouble("light interval (s)", q.lightUpdateInterval, 0.0, 2.0, "%.2f"));
   changed |= remember("light frames", sliderUnsigned("light update frames", q.lightUpdateFrames, 0, 16));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: as many as the update budget needs");
+  changed |= remember("scattering orders", sliderUnsigned("scattering orders an update", q.scatteringOrders, 1, 16));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the orders model's iterations a light update takes on from the last");
   changed |= remember("density radius", sliderUnsigned("density radius", q.densityRadius, 0, 4));
   // The module smooths a living simulation with the radius it started with: a new radius shows at its reset.
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("applies to a cloud when it is reset or reseeded");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/gpu/transfer.h"
+#include "modules/clouds/light/light_orders.h"
 #include "tests/api/api_scene_fixture.h"
 
 namespace {
@@ -120,6 +121,22 @@ TEST_F(ApiSceneTest, CloudsOfOneRateStepOnDifferentFrames) {
   }
   EXPECT_GE(total, 12u * 9u);
   EXPECT_LE(worst, 4u) << "in phase, all 12 would step on every sixth frame";
+}
+
+// The orders' iterations an update are a light setting: setQuality relights the clouds with them, and the budget's
+// cost model counts them (ordersIterationMs each).
+TEST_F(ApiSceneTest, ScatteringOrdersTakeEffectAtOnce) {
+  vkclouds::Quality quality;
+  quality.updateBudgetMs = 0.0;
+  makeContext(quality);
+  add(cloudAt(0.0f, 3000.0f));
+  const double one = frame(0.0).estimatedUpdateMs;  // the first light
+  EXPECT_GT(one, 0.0);
+  quality.scatteringOrders = 8;
+  ASSERT_TRUE(clouds_->setQuality(quality).ok());
+  const vkclouds::FrameStats relit = frame(0.0);
+  EXPECT_EQ(relit.lightUpdates, 1u) << "the light is rebuilt and swept again";
+  EXPECT_NEAR(relit.estimatedUpdateMs - one, 7 * clouds::ordersIterationMs({8, 8, 8}), 1e-6) << "seven iterations more";
 }
 
 TEST_F(ApiSceneTest, TheUpdateBudgetCapsEachFrameAndStarvesNoCloud) {

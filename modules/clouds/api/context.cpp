@@ -166,6 +166,7 @@ Error Context::setQuality(const Quality& quality) {
                          next.lightUpdateInterval != impl_->quality.lightUpdateInterval ||
                          next.lightUpdateFrames != impl_->quality.lightUpdateFrames ||
                          next.lightSweep != impl_->quality.lightSweep ||
+                         next.scatteringOrders != impl_->quality.scatteringOrders ||
                          (next.lightUpdateFrames == 0 && next.updateBudgetMs != impl_->quality.updateBudgetMs);
     impl_->quality = next;
     if (!relight) return;
