@@ -141,7 +141,7 @@ TEST_F(ApiSceneTest, ScatteringOrdersTakeEffectAtOnce) {
 
 TEST_F(ApiSceneTest, TheUpdateBudgetCapsEachFrameAndStarvesNoCloud) {
   vkclouds::Quality quality;
-  quality.updateBudgetMs = 0.6;  // about two 16^3 steps (0.24 ms each by the cost model) or one light (0.54 ms)
+  quality.updateBudgetMs = 0.6;  // about two 16^3 steps (0.24 ms each by the cost model) or half a light (0.62 ms)
   makeContext(quality);
   std::vector<vkclouds::CloudId> ids;
   for (int i = 0; i < 12; ++i) ids.push_back(add(cloudAt(-1100.0f + 200.0f * static_cast<float>(i), 3000.0f + 300.0f * static_cast<float>(i % 3))));
