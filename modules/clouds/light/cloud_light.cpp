@@ -26,7 +26,8 @@ CloudLight::CloudLight(engine::GpuContext& context, const LightSweepKernel& kern
       kernel_(kernel),
       settings_(settings),
       name_(std::move(name)),
-      size_(lightGridSize(densitySize, settings.resolutionScale)) {
+      size_(lightGridSize(densitySize, settings.resolutionScale)),
+      stepSamples_(lightStepSamples(densitySize, size_)) {
   const bool spread = settings.updateFrames > 1 && settings.method == LightSweepMethod::Rays;
   for (int i = 0; i < (spread ? 2 : 1); ++i)
     images_.emplace_back(context,
@@ -83,6 +84,7 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   params.boxMin = inputs.boxMin;
   params.orientation = inputs.orientation;
   params.method = settings_.method;
+  params.stepSamples = stepSamples_;
   if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
   if (spread) {  // a first light is whole at once: there is none to show meanwhile
     // The escape model's visibility passes take about 0.3 of its update (a 128^3 light: 22 of 74 ms on lavapipe),

@@ -119,6 +119,7 @@ class CloudLight {
   LightSettings settings_;
   std::string name_;
   GridSize size_;
+  uint32_t stepSamples_;  // a sweep step's density samples (lightStepSamples)
   // Per slice only: the sweep's float pairs, and an RG32F view it reads the previous slice through.
   std::optional<engine::Buffer> buffer_;
   engine::DeviceHandle<VkBufferView> bufferTexels_;

@@ -1,7 +1,11 @@
 #include "modules/clouds/light/light_gpu.h"
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/context.h"
@@ -12,15 +16,31 @@
 #include "shared/cloud_render_interface.h"
 
 namespace clouds {
+namespace {
+
+// A sweep kernel for each count of a step's density samples (specialization constant 0), and for the rays whether
+// a sunlit map is read (1; none: the per-slice sweep, which always reads it).
+std::array<engine::Pipeline, shared::kMaxLightStepSamples> sweepPipelines(engine::GpuContext& context, const std::string& name,
+                                                                          const char* shader, glm::uvec3 workgroup,
+                                                                          std::optional<uint32_t> sunlit) {
+  auto make = [&](uint32_t samples) {
+    std::vector<uint32_t> constants = {samples};
+    if (sunlit) constants.push_back(*sunlit);
+    return engine::createComputePipeline(context, {name + ", " + std::to_string(samples) + " samples a step", cloudShader(shader),
+                                                   {workgroup.x, workgroup.y, workgroup.z}, sizeof(shared::LightSweepPush),
+                                                   constants});
+  };
+  static_assert(shared::kMaxLightStepSamples == 2);
+  return {make(1), make(2)};
+}
+
+}  // namespace
+
 LightSweepKernel::LightSweepKernel(engine::GpuContext& context)
-    : rays_(engine::createComputePipeline(context, {"light rays", cloudShader("light_rays.comp"),
-                                                    {shared::kLightRays, shared::kLightRays, 1}, sizeof(shared::LightSweepPush), {1u}})),
-      raysUnshadowed_(engine::createComputePipeline(context, {"light rays unshadowed", cloudShader("light_rays.comp"),
-                                                              {shared::kLightRays, shared::kLightRays, 1},
-                                                              sizeof(shared::LightSweepPush), {0u}})),
-      perSlice_(engine::createComputePipeline(context, {"light sweep per slice", cloudShader("light_sweep.comp"),
-                                                        {shared::kLightWorkgroupX, shared::kLightWorkgroupY, 1},
-                                                        sizeof(shared::LightSweepPush)})),
+    : rays_(sweepPipelines(context, "light rays", "light_rays.comp", {shared::kLightRays, shared::kLightRays, 1}, 1u)),
+      raysUnshadowed_(sweepPipelines(context, "light rays unshadowed", "light_rays.comp", {shared::kLightRays, shared::kLightRays, 1}, 0u)),
+      perSlice_(sweepPipelines(context, "light sweep per slice", "light_sweep.comp",
+                               {shared::kLightWorkgroupX, shared::kLightWorkgroupY, 1}, std::nullopt)),
       densitySampler_(engine::createSampler(context,
                                             {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                              VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
@@ -103,7 +123,9 @@ void LightSweepKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, con
   push.orientation = glm::uvec4(params.orientation, params.steps.x, end, 0u);
   const bool shadowed = params.sunlitMap != VK_NULL_HANDLE;
   if (shadowed) sunlitRows(params, push);  // else the 1x1 map: any coordinates read 1
-  const engine::Pipeline& pipeline = perSlice ? perSlice_ : shadowed ? rays_ : raysUnshadowed_;
+  if (params.stepSamples < 1 || params.stepSamples > shared::kMaxLightStepSamples)
+    throw std::invalid_argument("LightSweepKernel: " + std::to_string(params.stepSamples) + " density samples a step");
+  const engine::Pipeline& pipeline = (perSlice ? perSlice_ : shadowed ? rays_ : raysUnshadowed_)[params.stepSamples - 1];
   pipeline.bind(cmd);
   engine::DescriptorWriter descriptors(pipeline);
   descriptors.image(0, densityPairs, densitySampler_.get()).image(3, shadowed ? params.sunlitMap : fullSun_.view(), sunlitSampler_.get());

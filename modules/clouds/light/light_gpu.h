@@ -5,6 +5,8 @@
 // a barrier between slices (the baseline; light_volume.h has both). The
 // light entering the box is 1, or what a sun-space map of the clouds between
 // the box and the sun lets through (inter-cloud shadows).
+#include <array>
+
 #include <vulkan/vulkan.h>
 
 #include "engine/gpu/buffer.h"
@@ -14,6 +16,7 @@
 #include "modules/clouds/light/light_orders.h"
 #include "modules/clouds/light/light_visibility.h"
 #include "modules/clouds/light/light_volume.h"
+#include "shared/cloud_render_interface.h"
 
 namespace engine {
 class GpuContext;
@@ -38,6 +41,9 @@ struct LightSweepParams {
   // Rays only: the sweep steps [x, y) recorded (raySteps has how many there are; the default: all): an update
   // spread over frames records a range a frame, the rays' light carried from one to the next in LightTarget::carry.
   glm::uvec2 steps{0u, ~0u};
+  // The density samples a step takes along its segment (lightStepSamples of the density and light grids; 1 to
+  // kMaxLightStepSamples).
+  uint32_t stepSamples = 1;
 };
 
 // The light image's format: x the light with the sunlit map, y the cloud's own
@@ -77,7 +83,8 @@ class LightSweepKernel {
   static VkDeviceSize rayCarryBytes(const GridSize& lightSize);
 
  private:
-  engine::Pipeline rays_, raysUnshadowed_, perSlice_;  // rays with a sunlit map, and without
+  // Rays with a sunlit map, and without, and the per-slice sweep; each by a step's density samples less one.
+  std::array<engine::Pipeline, shared::kMaxLightStepSamples> rays_, raysUnshadowed_, perSlice_;
   engine::DeviceHandle<VkSampler> densitySampler_;
   engine::DeviceHandle<VkSampler> sunlitSampler_;
   engine::Image fullSun_;  // 1x1 of 1: the map of a cloud nothing shadows

@@ -77,6 +77,12 @@ double sampleDensity(const std::vector<float>& density, const GridSize& size, co
   return sum;
 }
 
+uint32_t lightStepSamples(const GridSize& density, const GridSize& light) {
+  double spans = 1.0;
+  for (int a = 0; a < 3; ++a) spans = std::max(spans, static_cast<double>(density[a]) / light[a]);
+  return std::clamp(static_cast<uint32_t>(std::ceil(0.5 * spans - 1e-9)), 1u, shared::kMaxLightStepSamples);
+}
+
 namespace {
 
 struct SweepInputs {
@@ -87,13 +93,17 @@ struct SweepInputs {
   const SunlitFunction& sunlit;
   uint32_t orientation;
   LightSweepGeometry g;
+  uint32_t samples;  // a step's (lightStepSamples)
 
   int sliceOfStep(int k) const { return g.towardsPlus ? k : static_cast<int>(lightSize[g.a]) - 1 - k; }
-  // The factor of the segment from point q's predecessor to q (light cells).
+  // The factor of the segment from point q's predecessor to q (light cells), its density the mean of `samples`
+  // evenly spaced along it (one: its midpoint).
   double factor(const glm::dvec3& q) const {
     const glm::dvec3 cells(lightSize.x, lightSize.y, lightSize.z);
-    const double rho = sampleDensity(density, densitySize, densityCoordinates((q + 0.5 * g.step + 0.5) / cells, orientation));
-    return stepFactor(rho, g.segment, scattering);
+    double rho = 0.0;
+    for (uint32_t s = 0; s < samples; ++s)
+      rho += sampleDensity(density, densitySize, densityCoordinates((q + (s + 0.5) / samples * g.step + 0.5) / cells, orientation));
+    return stepFactor(rho / samples, g.segment, scattering);
   }
   glm::dvec3 point(int sliceIndex, double u, double v) const {
     glm::dvec3 q;
@@ -172,7 +182,8 @@ std::vector<double> lightVolumeCpu(const std::vector<float>& density, const Grid
                                    const glm::dvec3& boxSize, const glm::dvec3& sun, const Scattering& scattering,
                                    const SunlitFunction& sunlit, uint32_t orientation, LightSweepMethod method) {
   const SweepInputs in{density, densitySize, lightSize, scattering, sunlit, orientation,
-                       LightSweepGeometry::make(lightSize, boxSize, sun)};
+                       LightSweepGeometry::make(lightSize, boxSize, sun),
+                       lightStepSamples(orientedGrid(densitySize, orientation), lightSize)};
   return method == LightSweepMethod::Rays ? raysCpu(in) : perSliceCpu(in);
 }
 

@@ -10,7 +10,8 @@
 // The volume is swept slice by slice along the sun's dominant axis; a
 // voxel's predecessor is where the ray towards the sun crosses the previous
 // slice, and a step's density is sampled at the segment's midpoint
-// (trilinear, 0 outside the grid). Outside the box the light is 1, or what
+// (trilinear, 0 outside the grid; lightStepSamples evenly along it where a
+// light cell spans many density cells). Outside the box the light is 1, or what
 // the shadow of other clouds lets through. Two ways, both on the GPU
 // (light_gpu.h) and here:
 // - Rays (the default): rays from the sun's side on a lattice of integer
@@ -50,6 +51,13 @@ struct LightSweepGeometry {
 
 // Light-grid size for a resolution scale (1, 1/2, 1/4) of the density grid.
 GridSize lightGridSize(const GridSize& density, double scale);
+
+// The density samples a sweep step takes along its segment, evenly spaced: one for every two density cells a light
+// cell spans (along the axis where it spans most; `density` along the light's axes, cloud_orientation.h's
+// orientedGrid), at least one. One sample a quarter-resolution light cell made it too bright: against the path
+// tracer, light scale 1/4 measured 0.371 (bias up to 1.52) with one and 0.281 (up to 1.31) with two; at 1/2 a second
+// sample changed nothing (docs/reference.md). At most kMaxLightStepSamples.
+uint32_t lightStepSamples(const GridSize& density, const GridSize& light);
 
 // Trilinear sample of a density grid at box coordinates uvw in [0, 1]^3
 // (texel centres at (i + 0.5) / n, 0 outside the grid), as a sampler does.

@@ -18,7 +18,7 @@
 layout(local_size_x = kLightRays, local_size_y = kLightRays) in;
 // false: no sunlit map, the light entering the box is 1 (lavapipe samples a
 // texture on both sides of a branch, so the case is compiled out).
-layout(constant_id = 0) const bool kSunlitMap = true;
+layout(constant_id = 1) const bool kSunlitMap = true;
 // The light image the march samples, written directly (no buffer and copy).
 layout(set = 0, binding = 1) uniform writeonly image3D lightImage;
 

@@ -13,6 +13,9 @@
 layout(set = 0, binding = 0) uniform sampler3D densityPairs;  // linear, transparent-black border
 layout(set = 0, binding = 3) uniform sampler2D sunlitMap;     // linear, clamp to edge
 layout(push_constant) uniform Push { LightSweepPush pc; };
+// The density samples of a step's segment (lightStepSamples), 1 to kMaxLightStepSamples: a specialization
+// constant, as lavapipe samples a texture on both sides of a branch.
+layout(constant_id = 0) const uint kStepSamples = 1u;
 
 // The axes a, b, c are push constants: a vector indexed by one would live in
 // private memory on lavapipe, so components are picked by one-hot masks.
@@ -56,10 +59,15 @@ vec4 lightTexel(vec2 light) { return vec4(light, 0.0, 0.0); }
 vec2 bilinear(vec2 c00, vec2 c10, vec2 c01, vec2 c11, vec2 f) { return mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y); }
 
 // What the segment from a point's predecessor to the point lets through, with what it scatters
-// forwards; the density is sampled at the segment's midpoint, point + step / 2 (light cells).
+// forwards; its density the mean of kStepSamples samples evenly spaced along it (one: its midpoint, point +
+// step / 2; light cells).
 float segmentFactor(vec3 point) {
-  vec3 uvw = densityCoordinates((point + 0.5 * pc.step.xyz + 0.5) / vec3(size), pc.orientation.x);
-  float density = blendDensityPair(textureLod(densityPairs, uvw, 0.0).rg, pc.optics.w);
+  float density = 0.0;
+  for (uint s = 0u; s < kStepSamples; ++s) {
+    vec3 uvw = densityCoordinates((point + (float(s) + 0.5) / float(kStepSamples) * pc.step.xyz + 0.5) / vec3(size), pc.orientation.x);
+    density += blendDensityPair(textureLod(densityPairs, uvw, 0.0).rg, pc.optics.w);
+  }
+  density /= float(kStepSamples);
   float transmittance = exp(-pc.optics.x * density * pc.step.w);
   return transmittance + pc.optics.y * (1.0 - transmittance) * pc.optics.z;
 }

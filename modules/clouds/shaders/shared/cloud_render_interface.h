@@ -69,6 +69,8 @@ SHARED_FUNCTION bool lightRayEntered(ivec2 insideB, ivec2 insideC, int k) {
   int last = insideB.y < insideC.y ? insideB.y : insideC.y;
   return first <= last && k >= first;
 }
+// A sweep step's density samples at most (lightStepSamples; a specialization constant of both kernels).
+SHARED_CONST(uint, kMaxLightStepSamples, 2u);
 struct LightSweepPush {
   uvec4 size;      // light grid X, Y, Z, w: per slice the slice computed
   uvec4 axes;      // a (dominant), b, c (the slice's axes), sweep sign (1: towards +a, 0: towards -a)
