@@ -8,7 +8,6 @@
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/descriptors.h"
-#include "modules/clouds/cloud_shaders.h"
 #include "shared/cloud_render_interface.h"
 
 namespace clouds {
@@ -67,9 +66,7 @@ OrdersBuffer::OrdersBuffer(engine::GpuContext& context, const GridSize& lightSiz
 namespace {
 
 engine::Pipeline ordersPass(engine::GpuContext& context, uint32_t axis) {
-  return engine::createComputePipeline(context, {"light orders along " + std::string(1, "xyz"[axis]), cloudShader("light_orders.comp"),
-                                                 {shared::kVisibilityWorkgroup, shared::kVisibilityWorkgroup, 1},
-                                                 sizeof(shared::LightOrdersPush), {axis}});
+  return columnPassPipeline(context, "light orders", "light_orders.comp", sizeof(shared::LightOrdersPush), axis);
 }
 
 }  // namespace
@@ -93,7 +90,7 @@ void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, cons
                    static_cast<float>(params.albedo / (4.0 * std::numbers::pi)), fromZero ? 0.0f : static_cast<float>(params.albedo),
                    0.0f};
     pipeline.push(cmd, push);
-    pipeline.dispatch(cmd, size[axis == 0 ? 1 : 0], size[axis == 2 ? 1 : 2]);  // the shader's b and c
+    dispatchColumns(pipeline, cmd, size, axis);
   }
 }
 

@@ -65,12 +65,20 @@ VisibilityScratch::VisibilityScratch(engine::GpuContext& context, const GridSize
               name),
       texels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32_SFLOAT, name + " texels")) {}
 
+engine::Pipeline columnPassPipeline(engine::GpuContext& context, const std::string& kind, std::string_view shader,
+                                    uint32_t pushBytes, uint32_t axis) {
+  return engine::createComputePipeline(context, {kind + " along " + std::string(1, "xyz"[axis]), cloudShader(shader),
+                                                 {shared::kVisibilityWorkgroup, shared::kVisibilityWorkgroup, 1}, pushBytes, {axis}});
+}
+
+void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis) {
+  pass.dispatch(cmd, lightSize[axis == 0 ? 1 : 0], lightSize[axis == 2 ? 1 : 2]);  // the shader's b and c
+}
+
 namespace {
 
 engine::Pipeline visibilityPass(engine::GpuContext& context, uint32_t axis) {
-  return engine::createComputePipeline(context, {"light visibility along " + std::string(1, "xyz"[axis]), cloudShader("light_visibility.comp"),
-                                                 {shared::kVisibilityWorkgroup, shared::kVisibilityWorkgroup, 1},
-                                                 sizeof(shared::LightVisibilityPush), {axis}});
+  return columnPassPipeline(context, "light visibility", "light_visibility.comp", sizeof(shared::LightVisibilityPush), axis);
 }
 
 }  // namespace
@@ -97,7 +105,7 @@ void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs
     push.size = {lightSize.x, lightSize.y, lightSize.z, orientation};
     push.optics = {depthPerDensity(axis), densityBlend, depthPerDensity(0), 0.0f};
     pass.push(cmd, push);
-    pass.dispatch(cmd, lightSize[axis == 0 ? 1 : 0], lightSize[axis == 2 ? 1 : 2]);  // the shader's b and c
+    dispatchColumns(pass, cmd, lightSize, axis);
     // The next axis reads what this one wrote to the scratch buffer.
     if (axis + 1 < end) engine::computeToComputeBarrier(pass.context().vk(), cmd);
   }

@@ -8,6 +8,7 @@
 // it. Per axis, a cell's optical depth towards the low face is the cells
 // before it and half its own, towards the high face the rest.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -25,6 +26,12 @@ std::vector<double> lightCellDensities(const std::vector<float>& density, const 
 // The CPU reference, in double precision; `orientation` as lightVolumeCpu's.
 std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
                                         const glm::dvec3& boxSize, double extinction, uint32_t orientation = 0);
+
+// A pass that walks the light grid a column an invocation along world axis `axis` (0-2, light_columns.glsl; the
+// axis its specialization constant 0): its pipeline, named `kind` along the axis, and its dispatch over the columns.
+engine::Pipeline columnPassPipeline(engine::GpuContext& context, const std::string& kind, std::string_view shader,
+                                    uint32_t pushBytes, uint32_t axis);
+void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis);
 
 // The visibility passes' working memory for one light grid, kept from pass to pass (an update spread over frames
 // records them on different frames): RG32F texels, per cell its density and a running value, then per column

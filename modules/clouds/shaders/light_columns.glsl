@@ -21,5 +21,6 @@ bool columnOfInvocation(ivec3 size, int axis, out Column column) {
   column.cells = along(size, column.step);
   return uv.x < along(size, eB) && uv.y < along(size, eC);
 }
+ivec3 cellOfColumn(Column column, int j) { return column.base + j * column.step; }
 
 #endif

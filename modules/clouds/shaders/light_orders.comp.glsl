@@ -40,19 +40,17 @@ void main() {
   size = ivec3(pc.size.xyz);
   Column column;
   if (!columnOfInvocation(size, int(kPass), column)) return;
-  ivec3 base = column.base, eA = column.step;
-  int cells = column.cells;
   float carried = 0.0;  // the radiance leaving the last cell walked, towards the next
-  for (int j = 0; j < cells; ++j) {
-    int i = cellIndex(base + j * eA);
+  for (int j = 0; j < column.cells; ++j) {
+    int i = cellIndex(cellOfColumn(column, j));
     vec3 t = cellTerms(i);
     float centre = carried * t.z + t.x * (1.0 - t.z);
     carried = carried * t.y + t.x * (1.0 - t.y);
     orders[i].y = (kPass == 0u ? 0.0 : orders[i].y) + centre;
   }
   carried = 0.0;
-  for (int j = cells - 1; j >= 0; --j) {
-    ivec3 cell = base + j * eA;
+  for (int j = column.cells - 1; j >= 0; --j) {
+    ivec3 cell = cellOfColumn(column, j);
     int i = cellIndex(cell);
     vec3 t = cellTerms(i);
     float sum = orders[i].y + carried * t.z + t.x * (1.0 - t.z);
