@@ -83,9 +83,10 @@ TEST_F(TemporalImageTest, APanUnderAMovingSunStaysCloseToMarchingEveryPixel) {
       worstTail = std::max(worstTail, percentile(d, 99.5));
     }
     std::printf("temporal 1/%u: worst frame's mean difference %.2f, 99.5th percentile %.0f (of 255)\n", temporal, worstMean, worstTail);
-    // Measured 2026-12-24: 0.72 and 15 at 1/4, 1.55 and 28 at 1/16.
-    EXPECT_LT(worstMean, temporal == 4 ? 1.0 : 2.2) << "temporal " << temporal;
-    EXPECT_LT(worstTail, temporal == 4 ? 21.0 : 40.0) << "temporal " << temporal;
+    // Measured 2026-12-24: 0.37 and 11 at 1/4, 0.98 and 30 at 1/16; 0.58 and 17, 1.30 and 38 when every fresh
+    // sample took half of its history, which lags the CA's evolution (cloud_resolve.frag.glsl, freshWeight).
+    EXPECT_LT(worstMean, temporal == 4 ? 0.5 : 1.2) << "temporal " << temporal;
+    EXPECT_LT(worstTail, temporal == 4 ? 14.0 : 35.0) << "temporal " << temporal;
   }
 }
 
@@ -95,9 +96,9 @@ TEST_F(TemporalImageTest, AtFullResolutionTooAPanStaysClose) {
   const std::vector<Rgba8Image> on = render(4, kFrames, kPanUnderAMovingSun, 1.0);
   const std::vector<double> d = difference(on[kFrames - 1], off[kFrames - 1]);
   std::printf("full resolution, temporal 1/4: mean difference %.2f, 99.5th percentile %.0f\n", mean(d), percentile(d, 99.5));
-  // Measured 2026-12-24: 0.67 and 16.
-  EXPECT_LT(mean(d), 1.0);
-  EXPECT_LT(percentile(d, 99.5), 21.0);
+  // Measured 2026-12-24: 0.32 and 11 (0.49 and 16 with a fixed half of history for every fresh sample).
+  EXPECT_LT(mean(d), 0.45);
+  EXPECT_LT(percentile(d, 99.5), 14.0);
 }
 
 TEST_F(TemporalImageTest, NoGhostRemainsWhereTheTerrainUncoversTheCloud) {
@@ -111,9 +112,10 @@ TEST_F(TemporalImageTest, NoGhostRemainsWhereTheTerrainUncoversTheCloud) {
     const std::vector<double> d = difference(on[24 + 2 * temporal], off[24 + 2 * temporal]);
     std::printf("temporal 1/%u, %u frames after the disocclusion: mean difference %.2f, 99.5th percentile %.0f, max %.0f\n",
                 temporal, 2 * temporal, mean(d), percentile(d, 99.5), *std::max_element(d.begin(), d.end()));
-    // Measured 2026-12-24: 0.47 and 11 at 1/4, 0.89 and 18 at 1/16.
-    EXPECT_LT(mean(d), temporal == 4 ? 0.7 : 1.3) << "temporal " << temporal;
-    EXPECT_LT(percentile(d, 99.5), temporal == 4 ? 16.0 : 26.0) << "temporal " << temporal;
+    // Measured 2026-12-24: 0.22 and 5 at 1/4, 0.38 and 12 at 1/16 (0.32 and 9, 0.59 and 18 with a fixed half of
+    // history for every fresh sample).
+    EXPECT_LT(mean(d), temporal == 4 ? 0.3 : 0.5) << "temporal " << temporal;
+    EXPECT_LT(percentile(d, 99.5), temporal == 4 ? 8.0 : 16.0) << "temporal " << temporal;
   }
 }
 

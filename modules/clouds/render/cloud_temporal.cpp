@@ -15,6 +15,11 @@
 namespace clouds {
 namespace {
 
+// A fresh sample's share against history that agrees with it (the jitter averages over frames), and the change of
+// the pixel (relative to its radiance) from which it replaces its history instead.
+constexpr float kFreshWeight = 0.5f;
+constexpr float kFreshChange = 0.1f;
+
 // Frame k marches the pixel where a Bayer matrix holds k: consecutive frames land far apart in the block.
 glm::ivec2 bayerPixel(uint32_t edge, uint64_t frame) {
   static constexpr int kBayer2[4][2] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
@@ -100,7 +105,10 @@ engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const Mar
                          static_cast<float>(sparseExtent.width), static_cast<float>(sparseExtent.height));
   // A sun that moved relights every cloud: history is then clamped everywhere, fully from 0.05 degrees a frame.
   const double sunTurn = glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(view.sunDirection), previousSun_), -1.0, 1.0)));
-  push.params = glm::vec4(0.5f, static_cast<float>(std::clamp(sunTurn / 0.05, 0.0, 1.0)), 0.0f, 0.0f);
+  // Against a fixed half for every fresh sample, the scene set's error at full resolution fell from 0.137 to 0.106
+  // and a pan's difference from marching every pixel by a third, for a still view's flicker 0.073 -> 0.088
+  // (docs/clouds_rendering.md, "Temporal reprojection").
+  push.params = glm::vec4(kFreshWeight, static_cast<float>(std::clamp(sunTurn / 0.05, 0.0, 1.0)), kFreshChange, 0.0f);
   struct Data {
     engine::ImageHandle resolved, color, depth, history;
   };

@@ -5,9 +5,12 @@
 // this pixel's clouds were then, clamped to the colours this frame's sparse
 // samples around it span (history that disagrees with what is there now, from
 // a disocclusion, a moving sun or something the host drew in front, is pulled
-// to them; less tightly in a still view, which keeps its detail). A freshly marched pixel mixes its sample into its clamped history, so
-// the march's jitter averages out over frames. Without history (the first
-// frame, a resize) pixels are interpolated from the sparse samples.
+// to them; less tightly in a still view, which keeps its detail). A freshly
+// marched pixel that agrees with its clamped history mixes its sample into it,
+// so the march's jitter averages out over frames; one that does not (the
+// cloud changed since the pixel was last marched) takes its sample, as
+// history of n x n frames ago would lag the CA's evolution. Without history
+// (the first frame, a resize) pixels are interpolated from the sparse samples.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/cloud_render_interface.h"
 
@@ -28,6 +31,16 @@ vec4 sparseAt(ivec2 texel) { return texelFetch(sparseColor, clamp(texel, ivec2(0
 float cloudDistance(ivec2 texel, vec4 color) {
   float opacity = 1.0 - color.a;
   return opacity > 1e-3 ? texelFetch(sparseDepth, clamp(texel, ivec2(0), sparseSize() - 1), 0).r / opacity * kCloudDepthUnit : 1e5;
+}
+
+// The share of a fresh sample against its history: pc.params.x where they agree, all of it from a change of
+// pc.params.z of the brighter one's radiance (the alpha, a transmittance, on the scale of 1) on; dim pixels
+// are judged against a floor, where the jitter's noise is as large as what they hold.
+float freshWeight(vec4 current, vec4 past) {
+  vec4 d = abs(current - past);
+  float scale = max(max(max(current.r, past.r), max(current.g, past.g)), 0.0) + 0.05;
+  float change = max(max(d.r, d.g) / scale, d.a);
+  return mix(pc.params.x, 1.0, clamp(change / pc.params.z, 0.0, 1.0));
 }
 
 void main() {
@@ -62,5 +75,5 @@ void main() {
   vec4 margin = 0.5 * (1.0 - moved) * (highest - lowest);
   vec4 past = clamp(texture(history, there), lowest - margin, highest + margin);
   if (!tracked) outColor = fresh ? current : spatial;
-  else outColor = fresh ? mix(past, current, pc.params.x) : past;
+  else outColor = fresh ? mix(past, current, freshWeight(current, past)) : past;
 }

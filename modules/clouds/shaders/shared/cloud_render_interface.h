@@ -224,7 +224,8 @@ struct ResolvePush {
   mat4 previousViewProjection;  // the last frame's world to clip
   ivec4 pattern;                // x: n, yz: this frame's pixel within each block, w: 1 when the history holds a frame
   vec4 sizes;                   // xy: march resolution, zw: sparse target size
-  vec4 params;                  // x: the weight of a fresh sample against its history, y: how far the sun moved (0-1), zw unused
+  vec4 params;                  // x: the weight of a fresh sample against history that agrees with it, y: how far the sun
+                                // moved (0-1), z: the relative change from which a fresh sample replaces its history, w unused
 };
 
 SHARED_END
