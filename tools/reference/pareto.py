@@ -3,7 +3,8 @@
 each variant (the four presets, and each knob moved alone from medium) marches every case of the scene set
 (scene_set.py: clouds of several sizes, densities and albedos, a static one, three suns; sun and sky light), and
 is placed by its mean GPU ms of the clouds' pass against its mean error without the reference's noise.
-Writes OUT.csv (a row per variant and case) and OUT.png (mean error against mean ms, the presets joined).
+Writes OUT.csv (a row per variant and case) and, beside it in images/, the plot (mean error against mean ms, the
+presets joined): --out docs/pareto writes docs/pareto.csv and docs/images/pareto.png, where the docs show it.
 
 usage: /usr/bin/python3 tools/reference/pareto.py --sky build/bin/sky_scene --work DIR --out docs/pareto
        [--model orders|escape|octaves]
@@ -34,7 +35,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sky", required=True, help="the sky_scene binary")
     parser.add_argument("--work", required=True, help="scene_set.py's folder (references kept between runs)")
-    parser.add_argument("--out", required=True, help="OUT.csv and OUT.png are written")
+    parser.add_argument("--out", required=True, help="OUT.csv is written, and the plot in images/ beside it")
     parser.add_argument("--model", choices=scene_set.MODELS, default=scene_set.MODELS[0], help="the clouds' scattering model")
     args = parser.parse_args()
     scene_set.prepare(args.sky, args.work)
@@ -57,9 +58,11 @@ def main():
         writer = csv.DictWriter(file, fieldnames=list(rows[0].keys()))
         writer.writeheader()
         writer.writerows(rows)
-    plot(means, args.out + ".png", f"{args.model} model, {len(scene_set.CASES)} scenes at {scene_set.WIDTH}x{scene_set.HEIGHT}, "
+    image = os.path.join(os.path.dirname(args.out), "images", os.path.basename(args.out) + ".png")
+    os.makedirs(os.path.dirname(image) or ".", exist_ok=True)
+    plot(means, image, f"{args.model} model, {len(scene_set.CASES)} scenes at {scene_set.WIDTH}x{scene_set.HEIGHT}, "
          f"sun and sky, two Mitsuba renders ({scene_set.SUN_SPP} + {scene_set.SKY_SPP} spp) each, their noise taken out")
-    print(f"pareto: wrote {args.out}.csv and {args.out}.png (renders in {args.work})")
+    print(f"pareto: wrote {args.out}.csv and {image} (renders in {args.work})")
 
 
 def plot(means, path, subtitle):
@@ -69,8 +72,15 @@ def plot(means, path, subtitle):
     figure, axes = plt.subplots(figsize=(8, 5), dpi=100)
     knobs = [m for m in means if m["variant"] not in PRESETS]
     axes.scatter([m["clouds_ms"] for m in knobs], [m["error"] for m in knobs], s=18, color="tab:gray", label="one knob from medium")
-    for m in knobs:
-        axes.annotate(m["variant"], (m["clouds_ms"], m["error"]), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    # Knobs that barely move medium crowd around it: each label that would land on one placed before it goes a
+    # line further up, with a leader to its point.
+    placed = []
+    for m in sorted(knobs, key=lambda m: m["error"]):
+        x, y = np.log10(m["clouds_ms"]), m["error"]
+        lines = sum(1 for px, py in placed if abs(px - x) < 0.08 and abs(py - y) < 0.02)
+        placed.append((x, y))
+        axes.annotate(m["variant"], (m["clouds_ms"], m["error"]), fontsize=7, xytext=(3, 3 + 9 * lines), textcoords="offset points",
+                      arrowprops=dict(arrowstyle="-", linewidth=0.4, color="tab:gray") if lines else None)
     presets = sorted((m for m in means if m["variant"] in PRESETS), key=lambda m: m["clouds_ms"])
     axes.plot([m["clouds_ms"] for m in presets], [m["error"] for m in presets], "o-", color="tab:blue", label="presets")
     for m in presets:
