@@ -208,7 +208,7 @@ vkclouds_cli_test(bench_frame_model 0 "^16\\^3 +orders +[0-9.]+ +[0-9.]+ +[0-9.]
 
 # The cloud simulation.
 vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/cloud_clusters_test.cpp clouds/cloud_occluders_test.cpp clouds/cloud_orientation_test.cpp clouds/cloud_schedule_test.cpp clouds/content_bounds_test.cpp
-  clouds/escape_model_test.cpp clouds/lighting_test.cpp LIBS clouds vkclouds_impl LABELS cpu)
+  clouds/escape_model_test.cpp clouds/lighting_test.cpp clouds/sun_step_test.cpp LIBS clouds vkclouds_impl LABELS cpu)
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp
   clouds/density_support_test.cpp clouds/simulation_footprint_test.cpp
   LIBS clouds vkclouds_impl test_support sky_scene_lib LABELS gpu)

@@ -18,7 +18,7 @@ scattering; the two terms' weights are fitted by linear least squares to the sun
 out) and reported with the errors.
 
 usage: /usr/bin/python3 tools/reference/fit_escape.py --work DIR [--hold-out "NAME;NAME"] [--octaves 3]
-       [--evaluate a,b,c,beta,k,beta_sky] [--orders N] [--light-scale 1|0.5|0.25]
+       [--evaluate a,b,c,beta,k,beta_sky] [--orders N] [--light-scale 1|0.5|0.25] [--no-sun-step]
        (DIR: scene_set.py's folder, its references rendered)
 """
 import argparse
@@ -61,8 +61,9 @@ def along_axis(source, transmittance, axis, forward):
 class Case:
     """A dumped cloud, its references and the features of every march sample that met density."""
 
-    def __init__(self, directory, samples_per_cell=2.0, orders=0, light_scale=LIGHT_SCALE):
+    def __init__(self, directory, samples_per_cell=2.0, orders=0, light_scale=LIGHT_SCALE, sun_step=True):
         self.light_scale = light_scale
+        self.sun_step = sun_step  # the sun's depth a light cell towards the sun plus that step's, as the march has it
         self.samples_per_cell = samples_per_cell
         self.orders = orders  # the scattering orders up to this one, summed (0: not computed)
         with open(os.path.join(directory, "dump", "reference.json")) as file:
@@ -81,11 +82,12 @@ class Case:
                            for part in ("sun", "sky", "reference")}
         self.samples = self.march()
 
-    def sample(self, grid, points):
-        """Trilinear between cell centres, clamped at the faces; 0 outside the box."""
+    def sample(self, grid, points, clamped=False):
+        """Trilinear between cell centres, clamped at the faces; 0 outside the box (`clamped`: the faces' values, as
+        the light volume's sampler gives them)."""
         n = np.array(grid.shape[::-1], dtype=float)
         u = (points - self.box_min) / self.box_size
-        inside = np.all((u >= 0) & (u <= 1), axis=-1)
+        inside = np.all((u >= 0) & (u <= 1), axis=-1) | clamped
         index = u * n - 0.5
         values = map_coordinates(grid, [index[..., 2].ravel(), index[..., 1].ravel(), index[..., 0].ravel()], order=1,
                                  mode="nearest")
@@ -96,10 +98,22 @@ class Case:
         z, y, x = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
         return self.box_min + np.stack([x, y, z], -1) * self.box_size
 
+    def light_size(self):
+        return np.maximum(1, np.ceil(self.cells * self.light_scale)).astype(int)
+
+    def sun_depth_at(self, sun_depth, points):
+        """The sun's optical depth at march samples: from the light grid there, or (sun_step) a light cell towards
+        the sun plus the depth of the density between at its midpoint (cloud_sun_step.glsl)."""
+        if not self.sun_step:
+            return self.sample(sun_depth, points)
+        length = (self.box_size / self.light_size()).min()
+        step = length * self.to_sun
+        return self.sample(sun_depth, points + step, clamped=True) + self.extinction * length * self.sample(self.density, points + 0.5 * step)
+
     def light_grids(self):
         """The sun's optical depth, the visibility and the summed scattering orders (None without --orders) at the
         light volume's cell centres."""
-        n = np.maximum(1, np.ceil(self.cells * self.light_scale)).astype(int)
+        n = self.light_size()
         points = self.centres(n)
         step = 0.5 * (self.box_size / self.cells).min()
         depth = np.zeros(points.shape[:-1])
@@ -152,7 +166,7 @@ class Case:
             met = rho > 1e-4
             out["weight"].append((transmittance[alive] * (1 - step_transmittance))[met])
             out["pixel"].append(alive[met])
-            out["sun_depth"].append(self.sample(sun_depth, points[met]))
+            out["sun_depth"].append(self.sun_depth_at(sun_depth, points[met]))
             out["visibility"].append(self.sample(visibility, points[met]))
             out["orders"].append(self.sample(orders, points[met]) if orders is not None else np.zeros(met.sum()))
             transmittance[alive] *= step_transmittance
@@ -211,6 +225,8 @@ def main():
     parser.add_argument("--evaluate", help="a,b,c,beta,k,beta_sky: report these instead of fitting")
     parser.add_argument("--light-scale", type=float, choices=[1.0, 0.5, 0.25], default=LIGHT_SCALE,
                         help="the light volume's resolution against the density's (medium's 0.5, ultra's 1)")
+    parser.add_argument("--no-sun-step", action="store_true", help="the sun's depth from the light grid at the sample, "
+                        "as the march took it before its step towards the sun")
     parser.add_argument("--orders", type=int, default=0, help="add the scattering orders 2 to N along the axes as a term, "
                         "its weight and the escape term's fitted (0: not)")
     args = parser.parse_args()
@@ -224,7 +240,7 @@ def main():
         directory = scene_set.folder(args.work, name)
         if not os.path.exists(os.path.join(directory, f"sky_{scene_set.SEEDS[1]}.npy")):
             sys.exit(f"fit_escape: {directory} has no references; run scene_set.py --work {args.work} first")
-        cases[name] = Case(directory, orders=args.orders, light_scale=args.light_scale)
+        cases[name] = Case(directory, orders=args.orders, light_scale=args.light_scale, sun_step=not args.no_sun_step)
         print(f"fit_escape: marched '{name}' ({len(cases[name].samples['weight'])} samples)", flush=True)
 
     def residuals(params, part, weights=(1.0, 0.0)):

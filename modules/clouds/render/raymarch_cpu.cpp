@@ -26,6 +26,14 @@ double sampleLight(const std::vector<double>& light, const GridSize& size, const
   return sum;
 }
 
+double sunLogLightCpu(const CpuCloud& cloud, const glm::dvec3& uvw, const glm::dvec3& sunDirection) {
+  const glm::dvec3 cellMetres = cloud.boxSize / glm::dvec3(cloud.lightGrid.x, cloud.lightGrid.y, cloud.lightGrid.z);
+  const double length = std::min({cellMetres.x, cellMetres.y, cellMetres.z});
+  const glm::dvec3 step = sunDirection * length / cloud.boxSize;
+  const double density = sampleDensity(cloud.density, cloud.grid, densityCoordinates(uvw + 0.5 * step, cloud.orientation));
+  return sampleLight(cloud.light, cloud.lightGrid, uvw + step, true) - cloud.scattering.extinction * length * density * M_LOG2E;
+}
+
 namespace {
 
 // What cloud `c` adds at `p`: its extinction (m^-1) and scattered radiance per unit extinction.
@@ -42,8 +50,8 @@ Source sourceAt(const CpuCloud& c, const CpuSky& sky, const glm::dvec3& p, doubl
   if (density <= 1e-4) return source;
   const Scattering& s = c.scattering;
   const bool escape = s.multiple.escapes();
-  // The escape model interpolates the light's log2, as the light image's fourth channel holds it.
-  const double light = escape ? std::exp2(sampleLight(c.light, c.lightGrid, uvw, true)) : sampleLight(c.light, c.lightGrid, uvw);
+  // The escape model interpolates the light's log2, as the light image's fourth channel holds it, a step towards the sun.
+  const double light = escape ? std::exp2(sunLogLightCpu(c, uvw, sky.sunDirection)) : sampleLight(c.light, c.lightGrid, uvw);
   const double visibility = escape ? sampleLight(c.visibility, c.lightGrid, uvw) : 1.0;
   // Escape: the octaves past single scattering fade where light escapes through the surface nearby.
   const double escaping = escape ? 1.0 - powerOfShare(visibility, s.multiple.escape) : 1.0;

@@ -54,4 +54,9 @@ CpuMarch marchCloudsCpu(std::span<const CpuCloud* const> clouds, const CpuSky& s
 // (at least kMinLight's), as the light image's fourth channel holds them.
 double sampleLight(const std::vector<double>& light, const GridSize& size, const glm::dvec3& uvw, bool logarithm = false);
 
+// log2 of the sun's light at box point `uvw` in the escape models, as the march takes it (cloud_sun_step.glsl):
+// the light volume's (its log2, interpolated) one light cell towards the sun, less the optical depth of the
+// density between (sampled at its midpoint) over ln 2.
+double sunLogLightCpu(const CpuCloud& cloud, const glm::dvec3& uvw, const glm::dvec3& sunDirection);
+
 }  // namespace clouds

@@ -32,6 +32,7 @@ layout(constant_id = 1) const uint kHalvingOctaves = 0u;
 layout(constant_id = 2) const uint kEscapeModel = 0u;
 #include "cloud_view.glsl"
 #include "cloud_optics.glsl"
+#include "cloud_sun_step.glsl"
 
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec4 outDepth;  // kCloudDepthUnit, premultiplied; alpha: the transmittance again
@@ -85,6 +86,7 @@ void main() {
   vec3 boxOrigin = (origin - boxMin) / boxSize;
   vec3 uvwOrigin = densityCoordinates(boxOrigin, orientation);
   vec3 uvwDirection = densityDirection(direction / boxSize, orientation);
+  vec4 sunStep = sunStepOf(sun, boxSize, vec3(textureSize(lightVolume, 0)), sigmaScale);
   vec3 radiance = vec3(0.0);
   float transmittance = 1.0, depthSum = 0.0;
   for (uint i = 0u; i < cloud.march.x; ++i) {
@@ -109,8 +111,8 @@ void main() {
     vec4 lightTexel = texture(lightVolume, box);
     float light = lightTexel.r, sunShare = 0.0, skyShare;
     if (kEscapeModel != 0u) {
-      // Interpolated in the log domain (lightTexel in light_sweep_common.glsl).
-      float logLight = lightTexel.a, visibility = lightTexel.b;
+      // Interpolated in the log domain (lightTexel in light_sweep_common.glsl), a step towards the sun.
+      float logLight = sunLogLight(lightVolume, densityPairs, box, sunStep, orientation, blend), visibility = lightTexel.b;
       float multiple = 0.0;
       for (uint octave = 1u; octave < kOctaves; ++octave) multiple += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
       sunShare = octavePhase[0] * exp2(logLight) + (1.0 - powerOfShare(visibility, cloud.multiple.w)) * multiple +

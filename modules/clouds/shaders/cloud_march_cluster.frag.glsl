@@ -30,17 +30,19 @@ layout(constant_id = 0) const uint kClouds = 2u;
 layout(constant_id = 1) const uint kOctaves = 3u;
 #include "cloud_view.glsl"
 #include "cloud_optics.glsl"
+#include "cloud_sun_step.glsl"
 
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec4 outDepth;  // kCloudDepthUnit, premultiplied; alpha: the transmittance again
 
 // Cloud i's extinction (m^-1) and scattered radiance per unit extinction at `position`, in the cloud's model
 // (as cloud_march.frag.glsl has them; the octaves' factors from the uniform block).
-vec4 cloudSource(ClusterCloud c, float density, vec4 lightTexel, float cosTheta, vec3 sunLight, vec3 ambient, float height) {
+// `logLight`: log2 of the sun's light there (sunLogLight in the escape models).
+vec4 cloudSource(ClusterCloud c, float density, vec4 lightTexel, float logLight, float cosTheta, vec3 sunLight, vec3 ambient,
+                 float height) {
   bool escape = c.model.x != 0.0;
   float visibility = lightTexel.b, escaping = escape ? 1.0 - powerOfShare(visibility, c.model.y) : 1.0;
-  // The escape model interpolates the light in the log domain (lightTexel in light_sweep_common.glsl).
-  float sunShare = 0.0, logLight = escape ? lightTexel.a : log2(max(lightTexel.r, kMinLight));
+  float sunShare = 0.0;
   for (uint octave = 0u; octave < kOctaves; ++octave) {
     uint v = octave / 4u, k = octave % 4u;
     float lobes = phase(cosTheta, vec4(c.phase.xy * c.octaveAsymmetry[v][k], c.phase.z, 0.0));
@@ -75,6 +77,14 @@ void main() {
   vec3 sunLight = view.sunRadiance.rgb * kPi;
   float cosTheta = dot(direction, view.sunDirection.xyz);
   vec3 ambient = view.ambientRadiance.rgb;
+  vec4 sunSteps[kMaxClusterClouds];
+#define SUN_STEP(k) \
+  if (k < kClouds) sunSteps[k] = sunStepOf(view.sunDirection.xyz, cluster.clouds[k].boxSize.xyz, vec3(textureSize(light##k, 0)), cluster.clouds[k].optics.x);
+  SUN_STEP(0)
+  SUN_STEP(1)
+  SUN_STEP(2)
+  SUN_STEP(3)
+#undef SUN_STEP
   vec3 radiance = vec3(0.0);
   float transmittance = 1.0, depthSum = 0.0;
   for (uint i = 0u; i < cluster.march.x; ++i) {
@@ -92,7 +102,11 @@ void main() {
       vec3 local = densityCoordinates(uvw, uint(c.cells.w));                                             \
       float density = inside ? blendDensityPair(texture(pairs##k, local).rg, c.optics.w) : 0.0;          \
       if (density > kEmptyDensity) {                                                                     \
-        vec4 s = cloudSource(c, density, texture(light##k, uvw), cosTheta, sunLight, ambient, uvw.y);    \
+        vec4 lightTexel = texture(light##k, uvw);                                                        \
+        /* The escape models' light in the log domain (lightTexel in light_sweep_common.glsl). */         \
+        float logLight = c.model.x != 0.0 ? sunLogLight(light##k, pairs##k, uvw, sunSteps[k], uint(c.cells.w), c.optics.w) \
+                                          : log2(max(lightTexel.r, kMinLight));                          \
+        vec4 s = cloudSource(c, density, lightTexel, logLight, cosTheta, sunLight, ambient, uvw.y);      \
         sigma += s.w;                                                                                    \
         source += s.w * s.rgb;                                                                           \
       }                                                                                                  \

@@ -6,6 +6,7 @@
 SHARED_BEGIN(clouds::shared)
 
 SHARED_CONST(float, kPi, 3.14159265358979f);
+SHARED_CONST(float, kLog2E, 1.44269504088896f);  // log2(e): log2 of a transmittance is -kLog2E times its optical depth
 // |g| of a Henyey-Greenstein lobe is clamped to this: at |g| = 1 the lobe is a
 // delta and its peak infinite; at 0.999 the peak is 1.6e5 / sr, finite in float.
 SHARED_CONST(float, kMaxPhaseG, 0.999f);
