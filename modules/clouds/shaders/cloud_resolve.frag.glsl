@@ -37,9 +37,9 @@ float cloudDistance(ivec2 texel, vec4 color) {
 // pc.params.z of the brighter one's radiance (the alpha, a transmittance, on the scale of 1) on; dim pixels
 // are judged against a floor, where the jitter's noise is as large as what they hold.
 float freshWeight(vec4 current, vec4 past) {
-  vec4 d = abs(current - past);
-  float scale = max(max(max(current.r, past.r), max(current.g, past.g)), 0.0) + 0.05;
-  float change = max(max(d.r, d.g) / scale, d.a);
+  vec3 brighter = max(max(current.rgb, past.rgb), vec3(0.0)), d = abs(current.rgb - past.rgb);
+  float scale = max(max(brighter.r, brighter.g), brighter.b) + 0.05;
+  float change = max(max(max(d.r, d.g), d.b) / scale, abs(current.a - past.a));
   return mix(pc.params.x, 1.0, clamp(change / pc.params.z, 0.0, 1.0));
 }
 

@@ -10,8 +10,8 @@
 // along `sun`, in box coordinates, w its optical depth at density 1 (`extinction` per metre).
 vec4 sunStepOf(vec3 sun, vec3 boxSize, vec3 lightCells, float extinction) {
   vec3 cellMetres = boxSize / lightCells;
-  float length = min(min(cellMetres.x, cellMetres.y), cellMetres.z);
-  return vec4(sun * length / boxSize, extinction * length);
+  float cell = min(min(cellMetres.x, cellMetres.y), cellMetres.z);
+  return vec4(sun * cell / boxSize, extinction * cell);
 }
 
 // log2 of the sun's light at box point `box` in the escape models: the light volume's one step towards the sun
