@@ -44,7 +44,8 @@ vkclouds_test(json_tests SOURCES api/cloud_json_round_trip_test.cpp LIBS engine 
 # sky_scene's scene files, saved and loaded (CPU only).
 vkclouds_test(samples_tests SOURCES samples/scene_saver_test.cpp samples/pass_history_test.cpp LIBS sky_scene_lib LABELS cpu)
 target_include_directories(samples_tests PRIVATE ${PROJECT_SOURCE_DIR})
-vkclouds_test(tools_tests SOURCES tools/terrain_chunks_test.cpp ${PROJECT_SOURCE_DIR}/tools/terrain_gen/terrain_chunks.cpp LABELS cpu)
+vkclouds_test(tools_tests SOURCES tools/terrain_chunks_test.cpp ${PROJECT_SOURCE_DIR}/tools/terrain_gen/terrain_chunks.cpp
+  tools/frame_statistics_test.cpp ${PROJECT_SOURCE_DIR}/tools/cloud_bench/frame_statistics.cpp LABELS cpu)
 target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Tier 3: images against goldens.
@@ -203,7 +204,7 @@ vkclouds_cli_test(bench_field_not_square 2 "3 is not a perfect square" ${BENCH} 
 vkclouds_cli_test(bench_frame_validation 0 "validation: 0 error" ${BENCH} --frame --sizes 16 --frames 2 --validation)
 vkclouds_cli_test(bench_frame_baseline 0 "^16\\^3 +baseline +[0-9.]+ +[0-9.]+" ${BENCH} --frame --sizes 16 --frames 2)
 # The orders model's row of the model comparison, its clouds against the escape model's as the last column.
-vkclouds_cli_test(bench_frame_model 0 "^16\\^3 +orders +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+x +[0-9.]+ +[0-9.]+x$" ${BENCH} --frame
+vkclouds_cli_test(bench_frame_model 0 "^16\\^3 +orders +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+x +[0-9.]+ +[0-9.]+x +[0-9.]+x$" ${BENCH} --frame
                   --sizes 16 --frames 2)
 
 # The cloud simulation.

@@ -20,7 +20,7 @@ vkclouds_warnings(cloudsim)
 
 # cloud_bench: timings with same-run baselines.
 add_executable(cloud_bench cloud_bench/main.cpp cloud_bench/code_traffic.cpp cloud_bench/comparison.cpp cloud_bench/density_bench.cpp
-  cloud_bench/field_bench.cpp cloud_bench/frame_bench.cpp cloud_bench/gpu_timing.cpp cloud_bench/light_bench.cpp
+  cloud_bench/field_bench.cpp cloud_bench/frame_bench.cpp cloud_bench/frame_statistics.cpp cloud_bench/gpu_timing.cpp cloud_bench/light_bench.cpp
   cloud_bench/sim_bench.cpp cloud_bench/frame_comparison.cpp)
 target_compile_definitions(cloud_bench PRIVATE VKCLOUDS_SCENES_DIR="${PROJECT_SOURCE_DIR}/samples/scenes")
 vkclouds_embed_shaders(cloud_bench FUNCTION bench::benchShader

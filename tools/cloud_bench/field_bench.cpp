@@ -17,14 +17,6 @@
 #include "tools/cloud_bench/frame_bench.h"
 
 namespace bench {
-namespace {
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values.empty() ? 0.0 : values[values.size() / 2];
-}
-
-}  // namespace
 
 sky_scene::SceneSettings equalCoverageScene(uint32_t count, const vkclouds::Quality& quality, uint32_t simulations) {
   const auto side = static_cast<uint32_t>(std::lround(std::sqrt(static_cast<double>(count))));
@@ -77,6 +69,7 @@ class SceneRun {
     const FrameTime time = frameTime(recorder_.lastTimings());
     totals_.push_back(time.all);
     cloudPass_.push_back(time.clouds);
+    times_.push_back(time);
     for (const vkclouds::PassTime& kind : renderer_.clouds().lastFrameTimes()) {
       run_.kindMs[kind.name] += kind.milliseconds / frames;
       run_.passesPerFrame += static_cast<double>(kind.count) / frames;
@@ -103,6 +96,7 @@ class SceneRun {
     run_.maxMs = sorted.back();
     run_.p95Ms = sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)];
     run_.cloudsMs = median(cloudPass_);
+    run_.cloudsWorstMs = cloudsWorstMs(times_);
     run_.deviceBytes = renderer_.clouds().memory().deviceBytes;
     return run_;
   }
@@ -115,6 +109,7 @@ class SceneRun {
   engine::FrameRecorder recorder_;
   FieldRun run_;
   std::vector<double> totals_, cloudPass_;
+  std::vector<FrameTime> times_;
 };
 
 }  // namespace
@@ -140,12 +135,14 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
   std::vector<FieldRun> runs;
   std::printf("\nLarge scenes at %ux%u, quality %s, 60 Hz frames over %d frames (after %d), the scenes in turn frame by "
               "frame: GPU ms per frame\n", options.width, options.height, options.quality.c_str(), options.frames, options.warmup);
-  std::printf("%-20s %6s %5s %8s %15s %6s %5s %8s %7s %6s %5s %7s %8s %8s %9s %7s\n", "scene", "clouds", "grid", "median",
-              "range", "worst", "p95", "clouds", "passes", "steps", "rate", "lights", "deferred", "MB", "MB/cloud", "x first");
+  std::printf("%-20s %6s %5s %8s %15s %6s %5s %7s %8s %7s %6s %5s %7s %8s %8s %9s %7s\n", "scene", "clouds", "grid", "median",
+              "range", "worst", "p95", "c.worst", "clouds", "passes", "steps", "rate", "lights", "deferred", "MB", "MB/cloud",
+              "x first");
   auto print = [&](const FieldRun& r) {
     const double mb = static_cast<double>(r.deviceBytes) / (1 << 20);
-    std::printf("%-20s %6u %5u %8.2f %7.2f-%-7.2f %6.2f %5.2f %8.2f %7.1f %6.2f %5.2f %7.2f %8.1f %8.1f %9.3f %7.2f\n",
-                r.name.c_str(), r.clouds, r.grid, r.frameMs, r.minMs, r.maxMs, r.maxMs / r.frameMs, r.p95Ms / r.frameMs, r.cloudsMs,
+    std::printf("%-20s %6u %5u %8.2f %7.2f-%-7.2f %6.2f %5.2f %7.2f %8.2f %7.1f %6.2f %5.2f %7.2f %8.1f %8.1f %9.3f %7.2f\n",
+                r.name.c_str(), r.clouds, r.grid, r.frameMs, r.minMs, r.maxMs, r.maxMs / r.frameMs, r.p95Ms / r.frameMs,
+                r.cloudsWorstMs / r.frameMs, r.cloudsMs,
                 r.passesPerFrame, r.stepsPerFrame, r.stepRate, r.lightsPerFrame, r.deferredPerFrame, mb, mb / r.clouds,
                 r.frameMs / runs.front().frameMs);
     std::fflush(stdout);
@@ -169,6 +166,7 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
   runs = benchmarkScenesInTurn(context, scenes, options);
   for (const FieldRun& run : runs) print(run);
   std::printf("median: of the frames' summed GPU passes; worst, p95: slowest and 95th percentile frame / median;\n"
+              "c.worst: the slowest frame the clouds make (each frame's clouds' work on the median of the rest) / median;\n"
               "clouds: the module's work (its pass, and its steps, lights and shadow map recorded before the terrain);\n"
               "passes, steps, lights, deferred: the module's per frame (mean); rate: steps run / steps the clouds' rates\n"
               "ask for; x first: median against the first row\n");
@@ -180,7 +178,7 @@ nlohmann::json fieldJson(const std::vector<FieldRun>& runs) {
   for (const FieldRun& r : runs)
     json.push_back({{"scene", r.name}, {"clouds", r.clouds}, {"grid", r.grid}, {"frame_ms", r.frameMs},
                     {"min_frame_ms", r.minMs}, {"max_frame_ms", r.maxMs}, {"worst_over_median", r.maxMs / r.frameMs},
-                    {"p95_over_median", r.p95Ms / r.frameMs},
+                    {"p95_over_median", r.p95Ms / r.frameMs}, {"clouds_worst_over_median", r.cloudsWorstMs / r.frameMs},
                     {"clouds_pass_ms", r.cloudsMs}, {"module_passes_per_frame", r.passesPerFrame},
                     {"ca_steps_per_frame", r.stepsPerFrame}, {"step_rate", r.stepRate},
                     {"light_updates_per_frame", r.lightsPerFrame},

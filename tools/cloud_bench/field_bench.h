@@ -32,6 +32,7 @@ struct FieldRun {
   uint32_t grid = 0;  // cells along a cloud's longest side (the largest, for a scene file)
   double frameMs = 0.0, minMs = 0.0, maxMs = 0.0;  // median, fastest and slowest frame (summed GPU passes)
   double p95Ms = 0.0;  // the 95th percentile frame: a spike that recurs shows there, a burst of machine load not
+  double cloudsWorstMs = 0.0;  // the slowest frame the clouds make (cloudsWorstMs)
   double cloudsMs = 0.0;                           // median of the clouds pass (all the module's work)
   double passesPerFrame = 0.0;                     // the module's passes, mean
   double stepsPerFrame = 0.0, lightsPerFrame = 0.0, deferredPerFrame = 0.0, culledPerFrame = 0.0;

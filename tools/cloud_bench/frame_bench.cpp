@@ -15,11 +15,6 @@
 namespace bench {
 namespace {
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values.empty() ? 0.0 : values[values.size() / 2];
-}
-
 // One setting's scene, renderer and samples.
 class FrameRun {
  public:
@@ -70,6 +65,7 @@ class FrameRun {
     const FrameTime time = frameTime(recorder_.lastTimings());
     singles_.push_back(time.all);
     cloudsPass_.push_back(time.clouds);
+    realTimes_.push_back(time);
     window_ += time.all / 6.0;
     if (singles_.size() % 6 == 0) {
       windows_.push_back(window_);
@@ -84,6 +80,7 @@ class FrameRun {
     result_.realTimeMedianMs = median(singles_);
     result_.realTimeWorstMs = singles_.empty() ? 0.0 : *std::max_element(singles_.begin(), singles_.end());
     result_.realTimeCloudsMs = median(cloudsPass_);
+    result_.realTimeCloudsWorstMs = cloudsWorstMs(realTimes_);
     return result_;
   }
 
@@ -97,6 +94,7 @@ class FrameRun {
   // The machine is shared and noisy: medians, per pass and of the frame totals.
   std::map<std::string, std::vector<double>> samples_;
   std::vector<double> totals_, windows_, singles_, cloudsPass_;
+  std::vector<FrameTime> realTimes_;
   double window_ = 0.0;
 };
 

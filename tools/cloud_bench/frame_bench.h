@@ -11,6 +11,7 @@
 #include "engine/gpu/context.h"
 #include "engine/gpu/gpu_timer.h"
 #include "modules/clouds/render/cloud_quality.h"
+#include "tools/cloud_bench/frame_statistics.h"
 #include "vkclouds/cloud.h"
 
 namespace bench {
@@ -25,6 +26,7 @@ struct FrameBenchResult {
   // The 60 Hz frames one by one: their median, the slowest (the spike a step, smoothing and light update can make
   // when they share a frame) and the clouds' share (the module's "clouds" pass, median, against the frame's).
   double realTimeMedianMs = 0.0, realTimeWorstMs = 0.0, realTimeCloudsMs = 0.0;
+  double realTimeCloudsWorstMs = 0.0;  // the slowest frame the clouds make (cloudsWorstMs)
 };
 
 struct FrameBenchOptions {
@@ -50,9 +52,6 @@ std::vector<FrameBenchResult> benchmarkFramesInTurn(engine::GpuContext& context,
 FrameBenchResult benchmarkFrame(engine::GpuContext& context, uint32_t grid, const FrameBenchOptions& options);
 
 // A frame's GPU milliseconds from its timer scopes: all of them, and the clouds' (sky_scene::isCloudsScope).
-struct FrameTime {
-  double all = 0.0, clouds = 0.0;
-};
 FrameTime frameTime(const std::vector<engine::ScopeTime>& scopes);
 
 }  // namespace bench

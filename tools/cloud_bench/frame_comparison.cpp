@@ -9,8 +9,10 @@ nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint
                              const FrameKnob& knob) {
   std::printf("\n%s, the same frames at 60 Hz, the settings measured in turn frame by frame\n(medians; clouds: the "
               "module's work, its pass and what it records before the terrain)\n", knob.title.c_str());
-  std::printf("%-6s %-9s %10s %10s %10s %8s %10s %11s\n", "grid", knob.column.c_str(), "frame ms", "6-frame ms", "worst ms",
-              "worst/m", "clouds ms", "clouds/first");
+  std::printf("(c.worst/m: the slowest frame the clouds make, each frame's clouds' work on the median of the rest, over the "
+              "median frame)\n");
+  std::printf("%-6s %-9s %10s %10s %10s %8s %10s %11s %10s\n", "grid", knob.column.c_str(), "frame ms", "6-frame ms", "worst ms",
+              "worst/m", "clouds ms", "clouds/first", "c.worst/m");
   nlohmann::json json = nlohmann::json::array();
   const FrameSetting preset{clouds::CloudQuality::preset(options.quality), std::nullopt};
   for (uint32_t size : sizes) {
@@ -24,13 +26,14 @@ nlohmann::json compareFrames(engine::GpuContext& context, const std::vector<uint
       const unsigned value = knob.values[v];
       const FrameBenchResult& r = runs[v];
       const double overFirst = r.realTimeCloudsMs / runs.front().realTimeCloudsMs;
-      std::printf("%-6s %-9s %10.2f %10.2f %10.2f %7.2fx %10.2f %10.2fx\n", (std::to_string(size) + "^3").c_str(),
+      std::printf("%-6s %-9s %10.2f %10.2f %10.2f %7.2fx %10.2f %10.2fx %9.2fx\n", (std::to_string(size) + "^3").c_str(),
                   knob.label(value).c_str(), r.realTimeMedianMs, r.realTimeFrameMs, r.realTimeWorstMs,
-                  r.realTimeWorstMs / r.realTimeMedianMs, r.realTimeCloudsMs, overFirst);
+                  r.realTimeWorstMs / r.realTimeMedianMs, r.realTimeCloudsMs, overFirst, r.realTimeCloudsWorstMs / r.realTimeMedianMs);
       std::fflush(stdout);
       json.push_back({{"grid", size}, {knob.key, value}, {"real_time_median_ms", r.realTimeMedianMs},
                       {"real_time_frame_ms", r.realTimeFrameMs},
                       {"real_time_worst_ms", r.realTimeWorstMs}, {"real_time_clouds_ms", r.realTimeCloudsMs},
+                      {"real_time_clouds_worst_ms", r.realTimeCloudsWorstMs},
                       {"clouds_over_first", overFirst}});
     }
   }
@@ -61,9 +64,12 @@ nlohmann::json printFrameTargets(const nlohmann::json& temporal, const nlohmann:
     const uint32_t grid = off.at("grid");
     if (const nlohmann::json* quarter = rowOf(temporal, grid, "temporal", 4u))
       row(grid, "clouds' share, temporal 1/4 against off", quarter->at("clouds_over_first").get<double>(), 0.35);
-    if (const nlohmann::json* preset = rowOf(lightFrames, grid, "light_update_frames", presetLightFrames))
+    if (const nlohmann::json* preset = rowOf(lightFrames, grid, "light_update_frames", presetLightFrames)) {
       row(grid, "worst frame over the median (the preset)",
           preset->at("real_time_worst_ms").get<double>() / preset->at("real_time_median_ms").get<double>(), 1.5);
+      row(grid, "  the same, the host's passes at their median",
+          preset->at("real_time_clouds_worst_ms").get<double>() / preset->at("real_time_median_ms").get<double>(), 1.5);
+    }
     const nlohmann::json* before = rowOf(baseline, grid, "baseline", 0u);
     const nlohmann::json* after = rowOf(baseline, grid, "baseline", 1u);
     // The mean over a step interval's frames, not the median: a whole update on one frame of six leaves the
