@@ -71,7 +71,7 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(engine::cli::FiniteRange(0.0, 1.0));
   app.add_flag("--no-jitter", f.noJitter, "no jittered ray start (bands instead of noise)");
   app.add_option("--light-frames", f.lightFrames,
-                 "frames a light update is spread over once a cloud is lit (1: all at once; 0: as the update budget needs)")
+                 "frames a light update is spread over once a cloud is lit (1: all at once; 0: as the update budget needs, at least 3 for half of it)")
       ->check(CLI::Range(0u, 16u));
   app.add_option("--light-sweep", f.lightSweep, "how a light update sweeps: rays, or per-slice (the paper's baseline, slower)")
       ->check(CLI::IsMember({"rays", "per-slice"}));

@@ -234,7 +234,7 @@ void SkyPanel::drawQuality() {
   changed |= remember("light scale", choice("light scale", q.lightScale, {1.0, 0.5, 0.25}));
   changed |= remember("light interval", sliderDouble("light interval (s)", q.lightUpdateInterval, 0.0, 2.0, "%.2f"));
   changed |= remember("light frames", sliderUnsigned("light update frames", q.lightUpdateFrames, 0, 16));
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: as many as the update budget needs");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: as many as the update budget needs, at least 3 for an update of half of it");
   changed |= remember("scattering orders", sliderUnsigned("scattering orders an update", q.scatteringOrders, 1, 16));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the orders model's iterations a light update takes on from the last");
   changed |= remember("density radius", sliderUnsigned("density radius", q.densityRadius, 0, 4));

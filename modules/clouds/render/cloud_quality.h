@@ -37,7 +37,8 @@ struct CloudQuality {
   bool interCloudShadows = true;
   // The frames a light update is spread over once a cloud is lit (cloud_light.h): 1 all at once; more, no
   // frame carries a whole update, and the light lags that many frames; 0 (every preset) as many as the update
-  // budget needs, lightUpdateFramesFor() (docs/clouds_rendering.md, "Spreading a light update").
+  // budget needs and at least 3 for an update of half the budget or more, lightUpdateFramesFor()
+  // (docs/clouds_rendering.md, "Spreading a light update").
   unsigned lightUpdateFrames = 0;
   // How a light update sweeps the light volume: by rays (every preset), or one slice a dispatch as the paper
   // does, the baseline the rays are measured against (cloud_bench --frame); the per-slice sweep is whole in the

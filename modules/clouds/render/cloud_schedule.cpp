@@ -57,7 +57,9 @@ uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visib
   if (frames != 0) return frames;
   if (budgetMs <= 0.0) return 1;
   const double cost = WorkCost::lightUpdate(light, visibility, LightSweepMethod::Rays, orderIterations);
-  return static_cast<uint32_t>(std::clamp(std::ceil(cost / budgetMs), 1.0, 8.0));
+  // An update of half the budget or more is at least three frames' work: whole, it is its frame's spike.
+  const double least = cost >= 0.5 * budgetMs ? 3.0 : 1.0;
+  return static_cast<uint32_t>(std::clamp(std::max(std::ceil(cost / budgetMs), least), 1.0, 8.0));
 }
 
 std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs) {
