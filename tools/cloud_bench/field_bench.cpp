@@ -66,10 +66,7 @@ class SceneRun {
     recorder_.finish();
     if (frame < options_.warmup) return;
     const int frames = options_.frames;
-    const FrameTime time = frameTime(recorder_.lastTimings());
-    totals_.push_back(time.all);
-    cloudPass_.push_back(time.clouds);
-    times_.push_back(time);
+    times_.push_back(frameTime(recorder_.lastTimings()));
     for (const vkclouds::PassTime& kind : renderer_.clouds().lastFrameTimes()) {
       run_.kindMs[kind.name] += kind.milliseconds / frames;
       run_.passesPerFrame += static_cast<double>(kind.count) / frames;
@@ -89,13 +86,17 @@ class SceneRun {
       if (own && !c.isStatic && c.simulation.dynamics) askedPerFrame += c.simulation.stepsPerSecond / 60.0;
     }
     run_.stepRate = askedPerFrame > 0.0 ? run_.stepsPerFrame / askedPerFrame : 1.0;
-    run_.frameMs = median(totals_);
-    std::vector<double> sorted = totals_;
+    std::vector<double> sorted, clouds;
+    for (const FrameTime& t : times_) {
+      sorted.push_back(t.all);
+      clouds.push_back(t.clouds);
+    }
+    run_.frameMs = median(sorted);
     std::sort(sorted.begin(), sorted.end());
     run_.minMs = sorted.front();
     run_.maxMs = sorted.back();
     run_.p95Ms = sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)];
-    run_.cloudsMs = median(cloudPass_);
+    run_.cloudsMs = median(clouds);
     run_.cloudsWorstMs = cloudsWorstMs(times_);
     run_.deviceBytes = renderer_.clouds().memory().deviceBytes;
     return run_;
@@ -108,7 +109,6 @@ class SceneRun {
   sky_scene::SkyRenderer renderer_;
   engine::FrameRecorder recorder_;
   FieldRun run_;
-  std::vector<double> totals_, cloudPass_;
   std::vector<FrameTime> times_;
 };
 
