@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <numeric>
 #include <optional>
 
 #include "engine/platform/executable_path.h"
@@ -62,24 +63,23 @@ class FrameRun {
     realTime_->drawFrame(recorder_, target_, scene_.camera, frame / 60.0);
     recorder_.finish();
     if (!measured) return;
-    const FrameTime time = frameTime(recorder_.lastTimings());
-    singles_.push_back(time.all);
-    cloudsPass_.push_back(time.clouds);
-    realTimes_.push_back(time);
-    window_ += time.all / 6.0;
-    if (singles_.size() % 6 == 0) {
-      windows_.push_back(window_);
-      window_ = 0.0;
-    }
+    realTimes_.push_back(frameTime(recorder_.lastTimings()));
   }
 
   FrameBenchResult result() {
     for (auto& [name, values] : samples_) result_.passMs[name] = median(values);
     result_.frameMs = median(totals_);
-    result_.realTimeFrameMs = median(windows_);
-    result_.realTimeMedianMs = median(singles_);
-    result_.realTimeWorstMs = singles_.empty() ? 0.0 : *std::max_element(singles_.begin(), singles_.end());
-    result_.realTimeCloudsMs = median(cloudsPass_);
+    // The 60 Hz frames one by one, and as the means of whole windows of six (a step interval).
+    std::vector<double> singles, clouds, windows;
+    for (const FrameTime& t : realTimes_) {
+      singles.push_back(t.all);
+      clouds.push_back(t.clouds);
+      if (singles.size() % 6 == 0) windows.push_back(std::accumulate(singles.end() - 6, singles.end(), 0.0) / 6.0);
+    }
+    result_.realTimeFrameMs = median(windows);
+    result_.realTimeMedianMs = median(singles);
+    result_.realTimeWorstMs = singles.empty() ? 0.0 : *std::max_element(singles.begin(), singles.end());
+    result_.realTimeCloudsMs = median(clouds);
     result_.realTimeCloudsWorstMs = cloudsWorstMs(realTimes_);
     return result_;
   }
@@ -93,9 +93,8 @@ class FrameRun {
   FrameBenchResult result_;
   // The machine is shared and noisy: medians, per pass and of the frame totals.
   std::map<std::string, std::vector<double>> samples_;
-  std::vector<double> totals_, windows_, singles_, cloudsPass_;
-  std::vector<FrameTime> realTimes_;
-  double window_ = 0.0;
+  std::vector<double> totals_;
+  std::vector<FrameTime> realTimes_;  // the 60 Hz frames'
 };
 
 }  // namespace
