@@ -213,7 +213,7 @@ vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp
   clouds/density_support_test.cpp clouds/simulation_footprint_test.cpp
   LIBS clouds vkclouds_impl test_support sky_scene_lib LABELS gpu)
-vkclouds_test(clouds_render_tests SOURCES clouds/render_gpu_test.cpp clouds/cloud_shadow_test.cpp clouds/inter_cloud_shadow_test.cpp
+vkclouds_test(clouds_render_tests SOURCES clouds/render_gpu_test.cpp clouds/sky_orders_test.cpp clouds/cloud_shadow_test.cpp clouds/inter_cloud_shadow_test.cpp
   clouds/light_orders_test.cpp clouds/light_stages_test.cpp clouds/light_sweep_test.cpp
   support/cloud_harness.cpp
   LIBS clouds vkclouds_impl test_support sky_scene_lib LABELS gpu)

@@ -58,7 +58,8 @@ TEST(EscapeModel, OctavesAreFiniteAndVanishWithTheAlbedo) {
   EXPECT_GT(s.forwardFraction(), 0.0);
 }
 
-// The sky light of both escape models (the orders only add to the sun's).
+// The sky light of both escape models: the escape model's term, and the orders model's V + X_sky, whose fixed point
+// at albedo 1 is X_sky = 1 - V (light only scatters: every cell sends the sky on as it came).
 TEST(EscapeModel, ACloudThatOnlyScattersReturnsTheUniformSky) {
   const GridSize grid{12, 10, 14};
   std::vector<float> density(grid.voxels());
@@ -75,6 +76,22 @@ TEST(EscapeModel, ACloudThatOnlyScattersReturnsTheUniformSky) {
     cloud.light = lightVolumeCpu(density, grid, grid, cloud.boxSize, glm::dvec3(0.0, 1.0, 0.0), cloud.scattering);
     cloud.visibility = visibilityVolumeCpu(density, grid, grid, cloud.boxSize, cloud.scattering.extinction);
     cloud.orders = firstLightOrdersCpu(density, grid, grid, cloud.boxSize, cloud.scattering, cloud.light);
+    if (model.model == ScatteringModel::Orders) {
+      for (double v : cloud.visibility) cloud.skyOrders.push_back(1.0 - v);
+      const std::vector<double> rho = lightCellDensities(density, grid, grid);
+      const std::vector<double> next =
+          skyOrdersCpu(rho, cloud.visibility, grid, cloud.boxSize, cloud.scattering.extinction, 1.0, 1, cloud.skyOrders);
+      for (std::size_t i = 0; i < next.size(); ++i) ASSERT_NEAR(next[i], cloud.skyOrders[i], 1e-12) << "the fixed point, cell " << i;
+      // From none, the iterations close in on it.
+      double lastOff = 1e300;
+      for (uint32_t iterations : {1u, 5u, 20u}) {
+        const std::vector<double> x = skyOrdersCpu(rho, cloud.visibility, grid, cloud.boxSize, cloud.scattering.extinction, 1.0, iterations);
+        double off = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i) off += std::abs(x[i] - cloud.skyOrders[i]);
+        EXPECT_LT(off, lastOff) << iterations << " iterations";
+        lastOff = off;
+      }
+    }
     const CpuSky sky{glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(0.0), glm::dvec3(0.3, 0.4, 0.6)};  // no sun
     CloudQuality quality;
     quality.transmittanceCutoff = 0.0;

@@ -1,5 +1,6 @@
-// The orders model's scattering orders (light_orders.h): the GPU's iterations against their CPU reference, from
-// zero and warm-started from what an earlier update left, keeping the light image's other channels; the physics of
+// The orders model's scattering orders (light_orders.h): the GPU's iterations against their CPU reference, the sun's
+// and the sky's, from zero and warm-started from what an earlier update left, keeping the light image's other
+// channels; the physics of
 // the fixed point (no light without albedo, bounded, the over-relaxed iterations closing in on it); and a CloudLight's
 // first light taking kFirstLightOrders iterations, an update one more.
 #include <gtest/gtest.h>
@@ -55,32 +56,42 @@ TEST_F(LightOrdersTest, TheIterationsMatchTheirCpuReferenceFromZeroAndWarmStarte
     kernel_.visibility().record(cmd, density.pairImage().view(), target.target().image, scratch, light, box, 0.05, 1.0f, 0);
   });
   const std::vector<float> lit = target.read(LightSweepMethod::Rays);
-  std::vector<double> sunLight(light.voxels());
-  for (std::size_t i = 0; i < sunLight.size(); ++i) sunLight[i] = lit[4 * i];
+  std::vector<double> sunLight(light.voxels()), visibility(light.voxels());
+  for (std::size_t i = 0; i < sunLight.size(); ++i) {
+    sunLight[i] = lit[4 * i];
+    visibility[i] = lit[4 * i + 2];
+  }
   const std::vector<double> rho = lightCellDensities(values, grid, light);
 
   // Three iterations from zero, recorded as a first light's are (one pass at a time, as a spread update does).
   context().submitAndWait([&](VkCommandBuffer cmd) {
     for (uint32_t pass = 0; pass < 9; ++pass) {
       if (pass > 0) engine::computeToComputeBarrier(context().vk(), cmd);
-      kernel_.orders().record(cmd, target.target().image, scratch, orders, ordersParams, pass, 1);
+      kernel_.orders().record(cmd, target.target().image, target.skyImage(), scratch, orders, ordersParams, pass, 1);
     }
   });
   const std::vector<float> three = target.read(LightSweepMethod::Rays);
   const std::vector<double> cpuThree = scatteringOrdersCpu(rho, sunLight, light, box, 0.05, 0.95, 3);
   EXPECT_LT(relativeDifference(cpuThree, three, 4, 0), 1e-4);
+  const std::vector<double> skyThree = skyOrdersCpu(rho, visibility, light, box, 0.05, 0.95, 3);
+  EXPECT_LT(relativeDifference(skyThree, target.readSky(), 1, 0), 1e-4) << "the sky's orders";
+  // The sky's first scattering is brighter than the sun's (V against L / 4 pi), its orders too.
+  EXPECT_GT(*std::max_element(skyThree.begin(), skyThree.end()), *std::max_element(cpuThree.begin(), cpuThree.end()));
   for (std::size_t i = 0; i < cpuThree.size(); ++i)
     for (int c : {1, 2, 3}) ASSERT_EQ(three[4 * i + c], lit[4 * i + c]) << "channel " << c << " of cell " << i << " is kept";
 
   // Two more, warm-started from what the buffer holds.
   LightOrdersKernel::Params warm = ordersParams;
   warm.fresh = false;
-  context().submitAndWait([&](VkCommandBuffer cmd) { kernel_.orders().record(cmd, target.target().image, scratch, orders, warm, 0, 6); });
+  context().submitAndWait(
+      [&](VkCommandBuffer cmd) { kernel_.orders().record(cmd, target.target().image, target.skyImage(), scratch, orders, warm, 0, 6); });
   const std::vector<double> cpuFive = scatteringOrdersCpu(rho, sunLight, light, box, 0.05, 0.95, 2, cpuThree);
   EXPECT_LT(relativeDifference(cpuFive, target.read(LightSweepMethod::Rays), 4, 0), 1e-4);
   EXPECT_LT(relativeDifference(scatteringOrdersCpu(rho, sunLight, light, box, 0.05, 0.95, 5), target.read(LightSweepMethod::Rays), 4, 0),
             1e-4)
       << "two iterations on from three are five from zero";
+  EXPECT_LT(relativeDifference(skyOrdersCpu(rho, visibility, light, box, 0.05, 0.95, 5), target.readSky(), 1, 0), 1e-4)
+      << "the sky's, likewise";
 }
 
 // The share of the fixed point's light (where the density is) that `x` is off it.
@@ -154,6 +165,10 @@ TEST_F(LightOrdersTest, AFirstLightTakesItsOrdersAndAnUpdateOneMore) {
   const std::vector<double> first =
       scatteringOrdersCpu(rho, sunLight, light.size(), inputs.boxSize, 0.05, 0.95, kFirstLightOrders);
   EXPECT_LT(relativeDifference(first, light.read(CloudLight::LightChannel::Orders), 1, 0), 1e-4);
+  const std::vector<float> seen = light.read(CloudLight::LightChannel::Visibility);
+  const std::vector<double> visibility(seen.begin(), seen.end());
+  const std::vector<double> skyFirst = skyOrdersCpu(rho, visibility, light.size(), inputs.boxSize, 0.05, 0.95, kFirstLightOrders);
+  EXPECT_LT(relativeDifference(skyFirst, light.read(CloudLight::LightChannel::SkyOrders), 1, 0), 1e-4) << "the sky's";
   inputs.sunDirection = glm::normalize(glm::dvec3(0.2, 1.0, 0.12));  // a little further: an update, not an edit
   frame();
   const std::vector<float> moved = light.read(CloudLight::LightChannel::Light);
@@ -167,6 +182,7 @@ TEST_F(LightOrdersTest, AFirstLightTakesItsOrdersAndAnUpdateOneMore) {
   inputs.scattering = escape;
   frame();
   EXPECT_THROW(light.read(CloudLight::LightChannel::Orders), std::logic_error) << "the escape model has no orders";
+  EXPECT_THROW(light.read(CloudLight::LightChannel::SkyOrders), std::logic_error);
 }
 
 }  // namespace

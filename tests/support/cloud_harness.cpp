@@ -66,7 +66,9 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
     inputs.orientation = orientation;
     return inputs;
   };
-  cloud.light = light.addPasses(graph, lightInputs(pairs, scene.boxSize, scene.scattering, scene.orientation));
+  const CloudLight::Images images = light.addPasses(graph, lightInputs(pairs, scene.boxSize, scene.scattering, scene.orientation));
+  cloud.light = images.light;
+  cloud.skyOrders = images.sky;
   std::vector<CloudFrame> frames = {cloud};
   std::vector<std::unique_ptr<StaticDensity>> moreDensities;
   std::vector<std::unique_ptr<CloudLight>> moreLights;
@@ -78,7 +80,10 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
                                                       LightSettings{scene.quality.lightScale, 0.0}, "harness more"));
     const DensityFrame morePairs = moreDensities.back()->addPasses(graph);
     CloudFrame frame = cloudFrameOf(morePairs, more.boxMin, more.boxSize, more.grid, more.orientation, more.scattering);
-    frame.light = moreLights.back()->addPasses(graph, lightInputs(morePairs, more.boxSize, more.scattering, more.orientation));
+    const CloudLight::Images moreImages =
+        moreLights.back()->addPasses(graph, lightInputs(morePairs, more.boxSize, more.scattering, more.orientation));
+    frame.light = moreImages.light;
+    frame.skyOrders = moreImages.sky;
     frames.push_back(frame);
   }
   ClusterBlocks clusterBlocks(context_, 4);
@@ -116,16 +121,20 @@ HarnessResult CloudHarness::render(const HarnessScene& scene) {
   result.cpuCloud.visibility =
       visibilityVolumeCpu(density, scene.grid, light.size(), scene.boxSize, scene.scattering.extinction, scene.orientation);
   result.cpuCloud.orders = firstLightOrdersCpu(density, scene.grid, light.size(), scene.boxSize, scene.scattering, result.cpuLight, scene.orientation);
+  result.cpuCloud.skyOrders = firstLightSkyOrdersCpu(density, scene.grid, light.size(), scene.boxSize, scene.scattering,
+                                                     result.cpuCloud.visibility, scene.orientation);
   result.cpuSky = {sun, result.view.sunRadiance, result.view.ambientRadiance};
   for (std::size_t i = 0; i < scene.more.size(); ++i) {
     const HarnessCloud& more = scene.more[i];
     const GridSize lightGrid = moreLights[i]->size();
     const std::vector<double> moreLight =
         lightVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, sun, more.scattering, fullSun, more.orientation);
+    const std::vector<double> moreVisibility =
+        visibilityVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, more.scattering.extinction, more.orientation);
     result.moreCpuClouds.push_back(
-        {more.grid, moreValues[i], lightGrid, moreLight, more.boxMin, more.boxSize, more.scattering, more.orientation,
-         visibilityVolumeCpu(moreValues[i], more.grid, lightGrid, more.boxSize, more.scattering.extinction, more.orientation),
-         firstLightOrdersCpu(moreValues[i], more.grid, lightGrid, more.boxSize, more.scattering, moreLight, more.orientation)});
+        {more.grid, moreValues[i], lightGrid, moreLight, more.boxMin, more.boxSize, more.scattering, more.orientation, moreVisibility,
+         firstLightOrdersCpu(moreValues[i], more.grid, lightGrid, more.boxSize, more.scattering, moreLight, more.orientation),
+         firstLightSkyOrdersCpu(moreValues[i], more.grid, lightGrid, more.boxSize, more.scattering, moreVisibility, more.orientation)});
   }
   return result;
 }

@@ -11,14 +11,15 @@ The sun's five parameters are fitted to the references lit by the sun alone, bet
 (scene_set.py renders both parts); then each case's error (reference noise taken out) under both lights, on the
 cases fitted and on those held out. --evaluate checks given parameters without fitting.
 
---orders N adds a candidate for the next model (docs/reference.md, "Scattering orders along the axes"): the
-scattering orders 2 to N, each the mean radiance the order before sends into a light cell along the six axis
-directions (isotropic, on the light volume's grid), summed, as a term of its own beside the escape model's multiple
-scattering; the two terms' weights are fitted by linear least squares to the sun's references (the cases not held
-out) and reported with the errors.
+--orders N marches the orders model (docs/reference.md, "Scattering orders along the axes"): the scattering orders
+2 to N, each the mean radiance the order before sends into a light cell along the six axis directions (isotropic, on
+the light volume's grid), summed, as a term of its own beside the escape model's multiple scattering; the two
+terms' weights are fitted by linear least squares to the sun's references (the cases not held out) and reported
+with the errors. The sky's light goes the same way, the visibility its first order: the sky lights by V + X_sky
+(no constant), or with --escape-sky by the escape model's term.
 
 usage: /usr/bin/python3 tools/reference/fit_escape.py --work DIR [--hold-out "NAME;NAME"] [--octaves 3]
-       [--evaluate a,b,c,beta,k,beta_sky] [--orders N] [--light-scale 1|0.5|0.25] [--no-sun-step]
+       [--evaluate a,b,c,beta,k,beta_sky] [--orders N [--escape-sky]] [--light-scale 1|0.5|0.25] [--no-sun-step]
        (DIR: scene_set.py's folder, its references rendered)
 """
 import argparse
@@ -61,11 +62,12 @@ def along_axis(source, transmittance, axis, forward):
 class Case:
     """A dumped cloud, its references and the features of every march sample that met density."""
 
-    def __init__(self, directory, samples_per_cell=2.0, orders=0, light_scale=LIGHT_SCALE, sun_step=True):
+    def __init__(self, directory, samples_per_cell=2.0, orders=0, light_scale=LIGHT_SCALE, sun_step=True, sky_orders=False):
         self.light_scale = light_scale
         self.sun_step = sun_step  # the sun's depth a light cell towards the sun plus that step's, as the march has it
         self.samples_per_cell = samples_per_cell
         self.orders = orders  # the scattering orders up to this one, summed (0: not computed)
+        self.sky_orders = sky_orders and orders >= 2  # the sky lights by V + its orders, not by the escape term
         with open(os.path.join(directory, "dump", "reference.json")) as file:
             dump = json.load(file)
         cloud = dump["clouds"][0]
@@ -125,14 +127,20 @@ class Case:
             d = self.extinction * rho * self.box_size[world_axis] / n[world_axis]
             low = np.cumsum(d, axis=array_axis) - 0.5 * d
             visibility += np.exp(-low) + np.exp(-(d.sum(axis=array_axis, keepdims=True) - low))
-        orders = self.scattered_orders(rho, n, self.extinction * depth) if self.orders >= 2 else None
-        return self.extinction * depth, visibility / 6.0, orders
+        visibility /= 6.0
+        orders = sky_orders = None
+        if self.orders >= 2:
+            orders = self.scattered_orders(rho, n, np.exp(-self.extinction * depth) / (4 * np.pi))
+            sky_orders = self.scattered_orders(rho, n, visibility)
+        return self.extinction * depth, visibility, orders, sky_orders
 
-    def scattered_orders(self, rho, n, sun_depth):
-        """Orders 2 to self.orders of scattering, summed, per unit irradiance: each the mean over the six axis
-        directions of the radiance the order before sends into a light cell, that order scattering isotropically."""
+    def scattered_orders(self, rho, n, arriving):
+        """Orders 2 to self.orders of scattering, summed: each the mean over the six axis directions of the
+        radiance the order before sends into a light cell, that order scattering isotropically; `arriving` the
+        first order's light at the cells (per unit irradiance: the sun's light over 4 pi; per unit sky radiance:
+        the visibility)."""
         transmittance = {axis: np.exp(-self.extinction * rho * self.box_size[world] / n[world]) for axis, world in ((2, 0), (1, 1), (0, 2))}
-        source = self.albedo * np.exp(-sun_depth) / (4 * np.pi)  # the sun's light scattered once
+        source = self.albedo * arriving
         total = np.zeros_like(rho)
         for _ in range(2, self.orders + 1):
             arriving = sum(along_axis(source, transmittance[axis], axis, forward) for axis in (0, 1, 2) for forward in (True, False)) / 6.0
@@ -141,7 +149,7 @@ class Case:
         return total
 
     def march(self):
-        sun_depth, visibility, orders = self.light_grids()
+        sun_depth, visibility, orders, sky_orders = self.light_grids()
         forward = np.array(self.camera["forward"], dtype=float)
         forward /= np.linalg.norm(forward)
         right = np.cross(forward, [0, 1, 0])
@@ -158,7 +166,7 @@ class Case:
         step = (self.box_size / self.cells).min() / self.samples_per_cell
         transmittance = np.ones(len(rays))
         alive = np.nonzero(end > t)[0]
-        out = {k: [] for k in ("weight", "pixel", "sun_depth", "visibility", "orders")}
+        out = {k: [] for k in ("weight", "pixel", "sun_depth", "visibility", "orders", "sky_orders")}
         while len(alive):
             points = origin + (t[alive] + 0.5 * step)[:, None] * rays[alive]
             rho = self.sample(self.density, points)
@@ -168,7 +176,8 @@ class Case:
             out["pixel"].append(alive[met])
             out["sun_depth"].append(self.sun_depth_at(sun_depth, points[met]))
             out["visibility"].append(self.sample(visibility, points[met]))
-            out["orders"].append(self.sample(orders, points[met]) if orders is not None else np.zeros(met.sum()))
+            for key, grid in (("orders", orders), ("sky_orders", sky_orders)):
+                out[key].append(self.sample(grid, points[met]) if grid is not None else np.zeros(met.sum()))
             transmittance[alive] *= step_transmittance
             t[alive] += step
             alive = alive[(t[alive] < end[alive]) & (transmittance[alive] > 1e-4)]
@@ -191,7 +200,10 @@ class Case:
                 light ** (scale * a ** power)
         sun = self.irradiance * (hg(s["cos"], self.g) * light + weights[0] * (1 - v ** beta) * multiple + weights[1] * s["orders"]) \
             if "sun" in parts else 0.0
-        sky = self.sky * (v + (1 - v) * v ** (beta_sky * self.kappa)) if "sky" in parts else 0.0
+        if self.sky_orders:  # the orders model: the sky's light scattered once (V) and its orders past the first
+            sky = self.sky * (v + s["sky_orders"]) if "sky" in parts else 0.0
+        else:
+            sky = self.sky * (v + (1 - v) * v ** (beta_sky * self.kappa)) if "sky" in parts else 0.0
         radiance = np.bincount(s["pixel"], weights=s["weight"] * self.albedo * (sun + sky), minlength=self.width * self.height)
         return radiance.reshape(self.height, self.width)
 
@@ -227,6 +239,8 @@ def main():
                         help="the light volume's resolution against the density's (medium's 0.5, ultra's 1)")
     parser.add_argument("--no-sun-step", action="store_true", help="the sun's depth from the light grid at the sample, "
                         "as the march took it before its step towards the sun")
+    parser.add_argument("--escape-sky", action="store_true", help="with --orders: the sky's light by the escape term "
+                        "V + (1 - V) V^(beta_sky kappa), as the orders model had it before its sky's own orders")
     parser.add_argument("--orders", type=int, default=0, help="add the scattering orders 2 to N along the axes as a term, "
                         "its weight and the escape term's fitted (0: not)")
     args = parser.parse_args()
@@ -240,7 +254,8 @@ def main():
         directory = scene_set.folder(args.work, name)
         if not os.path.exists(os.path.join(directory, f"sky_{scene_set.SEEDS[1]}.npy")):
             sys.exit(f"fit_escape: {directory} has no references; run scene_set.py --work {args.work} first")
-        cases[name] = Case(directory, orders=args.orders, light_scale=args.light_scale, sun_step=not args.no_sun_step)
+        cases[name] = Case(directory, orders=args.orders, light_scale=args.light_scale, sun_step=not args.no_sun_step,
+                           sky_orders=not args.escape_sky)
         print(f"fit_escape: marched '{name}' ({len(cases[name].samples['weight'])} samples)", flush=True)
 
     def residuals(params, part, weights=(1.0, 0.0)):

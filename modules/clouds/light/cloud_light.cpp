@@ -67,13 +67,28 @@ engine::ImageHandle CloudLight::importImage(engine::RenderGraph& graph, uint32_t
   return graph.importImage(name_ + " light image " + std::to_string(index), engine::importOf(images_[index], tracking_[index]));
 }
 
-engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inputs& inputs, Allow allow) {
+engine::ImageHandle CloudLight::importSky(engine::RenderGraph& graph, uint32_t index) {
+  while (skyImages_.size() < images_.size())
+    skyImages_.emplace_back(context_,
+                            engine::ImageDesc::image3D({size_.x, size_.y, size_.z}, kSkyOrdersFormat,
+                                                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                           VK_IMAGE_USAGE_TRANSFER_SRC_BIT),
+                            name_ + " sky orders " + std::to_string(skyImages_.size()));
+  return graph.importImage(name_ + " sky orders " + std::to_string(index),
+                           engine::importOf(skyImages_[index], skyTracking_[index]));
+}
+
+CloudLight::Images CloudLight::sampled(engine::RenderGraph& graph, engine::ImageHandle light) {
+  return {light, holdsOrders() ? importSky(graph, front_) : light};
+}
+
+CloudLight::Images CloudLight::addPasses(engine::RenderGraph& graph, const Inputs& inputs, Allow allow) {
   const engine::ImageHandle image = importImage(graph);
   densityChangedSince_ = densityChangedSince_ || inputs.densityChanged;
   if (staged_)  // an update under way goes on; what changes meanwhile waits for the next one
-    return allow == Allow::SampleOnly ? image : addStage(graph, inputs, image);
+    return allow == Allow::SampleOnly ? sampled(graph, image) : addStage(graph, inputs, image);
   const bool due = needsUpdate(inputs) && (allow == Allow::Update || !lit());
-  if (!due) return image;
+  if (!due) return sampled(graph, image);
   // An edit shows at once; what changes all the time (the density, the sun, the shadow above) may be spread.
   const bool spread = framesPerUpdate() > 1 && !edited(inputs);
   const uint32_t iterations = orderIterations(inputs);
@@ -159,9 +174,9 @@ engine::ImageHandle CloudLight::addPasses(engine::RenderGraph& graph, const Inpu
   return addVisibility(graph, uploaded, inputs, iterations);
 }
 
-engine::ImageHandle CloudLight::addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs,
-                                              uint32_t iterations) {
-  if (!inputs.scattering.multiple.escapes()) return image;  // the octaves model does not read it
+CloudLight::Images CloudLight::addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs,
+                                             uint32_t iterations) {
+  if (!inputs.scattering.multiple.escapes()) return {image, image};  // the octaves model does not read it
   struct Visibility {
     engine::ImageHandle density, light;
     engine::BufferHandle scratch;
@@ -179,23 +194,26 @@ engine::ImageHandle CloudLight::addVisibility(engine::RenderGraph& graph, engine
         kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), *scratch_, size_, boxSize, extinction, blend,
                                     orientation);
       });
-  if (iterations == 0) return visible.light;
+  if (iterations == 0) return {visible.light, visible.light};
   struct Orders {
-    engine::ImageHandle light;
+    engine::ImageHandle light, sky;
     engine::BufferHandle scratch, orders;
   };
   const engine::BufferHandle orders = importOrders(graph);
-  return graph.addPass<Orders>(
+  const engine::ImageHandle sky = importSky(graph, front_);
+  const Orders& passed = graph.addPass<Orders>(
       name_ + " light orders",
       [&](engine::PassBuilder& b, Orders& d) {
         d.light = b.write(visible.light, engine::Access::ComputeStorageReadWrite);  // keeps the other three channels
+        d.sky = b.write(sky, engine::Access::ComputeStorageWrite);  // every cell, by each iteration's z pass
         d.scratch = b.read(visible.scratch, engine::Access::ComputeSampled);
         d.orders = b.write(orders, engine::Access::ComputeStorageReadWrite);
       },
       [this, params = ordersParams(inputs), iterations](const engine::PassResources& r, const Orders& d, VkCommandBuffer cmd) {
-        kernel_.orders().record(cmd, r.view(d.light), *scratch_, *orders_, params, 0,
+        kernel_.orders().record(cmd, r.view(d.light), r.view(d.sky), *scratch_, *orders_, params, 0,
                                 iterations * LightOrdersKernel::kPassesPerIteration);
-      }).light;
+      });
+  return {passed.light, passed.sky};
 }
 
 uint32_t CloudLight::orderIterations(const Inputs& inputs) const {
@@ -222,9 +240,12 @@ engine::BufferHandle CloudLight::importScratch(engine::RenderGraph& graph) {
 }
 
 std::vector<float> CloudLight::read(LightChannel channel) {
+  const bool orders = holdsOrders();
+  if ((channel == LightChannel::Orders || channel == LightChannel::SkyOrders) && !orders)
+    throw std::logic_error(name_ + ": only the orders model's light holds orders");
+  if (channel == LightChannel::SkyOrders)
+    return engine::readImageAs<float>(context_, skyImages_[front_], skyTracking_[front_].layout);
   const std::vector<float> texels = engine::readImageAs<float>(context_, images_[front_], tracking_[front_].layout);
-  const bool orders = last_ && last_->scattering.multiple.model == ScatteringModel::Orders;
-  if (channel == LightChannel::Orders && !orders) throw std::logic_error(name_ + ": only the orders model's light holds orders");
   std::vector<float> values(size_.voxels());
   for (std::size_t i = 0; i < values.size(); ++i) {
     const float* texel = &texels[4 * i];
@@ -233,6 +254,7 @@ std::vector<float> CloudLight::read(LightChannel channel) {
       case LightChannel::OwnShare: values[i] = texel[1]; break;
       case LightChannel::Visibility: values[i] = texel[2]; break;
       case LightChannel::Orders: values[i] = texel[0]; break;
+      case LightChannel::SkyOrders: break;  // read above
     }
   }
   return values;

@@ -62,8 +62,13 @@ class CloudLight {
   // changes wait for a later frame); nothing (SampleOnly: a second call in the same frame, which imports what the
   // march samples: a spread update goes on once a frame).
   enum class Allow { Update, Continue, SampleOnly };
-  // The light image for this frame (imported; a new version when it was swept).
-  engine::ImageHandle addPasses(engine::RenderGraph& graph, const Inputs& inputs, Allow allow = Allow::Update);
+  // What the march samples: the light image, and the orders model's sky orders (kSkyOrdersFormat); in the other
+  // models `sky` is the light image again (bound, never read).
+  struct Images {
+    engine::ImageHandle light, sky;
+  };
+  // This frame's (imported; a new version when it was swept).
+  Images addPasses(engine::RenderGraph& graph, const Inputs& inputs, Allow allow = Allow::Update);
   // Whether addPasses would start an update, given what changed since the last frame (false while a spread
   // update is under way: addPasses goes on with it whatever the inputs).
   bool needsUpdate(const Inputs& inputs) const;
@@ -83,14 +88,19 @@ class CloudLight {
   // the clouds between this one and the sun), the cloud's own share (what it casts), its visibility (the
   // escape and orders models'; 0 in the octaves model), or the orders model's scattering orders X (which take
   // the light's place in the image's first channel: those models march with its log2, the fourth).
-  enum class LightChannel { Light, OwnShare, Visibility, Orders };
+  // The sky's scattering orders X_sky (the orders model's, in an image of their own).
+  enum class LightChannel { Light, OwnShare, Visibility, Orders, SkyOrders };
   std::vector<float> read(LightChannel channel = LightChannel::Light);
 
  private:
   // The escape model's visibility into the swept image's third channel, and the orders model's scattering orders
-  // into its first.
-  engine::ImageHandle addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs,
-                                    uint32_t orderIterations);
+  // into its first and the front sky image.
+  Images addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs, uint32_t orderIterations);
+  // `light` and, in the orders model, the front sky image as they stand.
+  Images sampled(engine::RenderGraph& graph, engine::ImageHandle light);
+  bool holdsOrders() const { return last_ && last_->scattering.multiple.model == ScatteringModel::Orders; }
+  // Sky image `index`, the images made at the orders model's first update (one a light image).
+  engine::ImageHandle importSky(engine::RenderGraph& graph, uint32_t index);
   // The visibility passes' scratch buffer, made at the escape model's first update, in the graph (once a graph: a
   // second import would be a resource of its own); the orders' buffer likewise.
   engine::BufferHandle importScratch(engine::RenderGraph& graph);
@@ -112,7 +122,7 @@ class CloudLight {
     uint32_t visibilityUnits = 0;  // after the rays: the visibility's passes, then the orders' up to `units`
     LightOrdersKernel::Params orders;
   };
-  engine::ImageHandle addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);
+  Images addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);
 
   engine::GpuContext& context_;
   const LightSweepKernel& kernel_;
@@ -126,6 +136,8 @@ class CloudLight {
   engine::ResourceState bufferTracking_;
   std::vector<engine::Image> images_;  // [front_]: what the march samples; a second one with updateFrames > 1
   std::array<engine::ResourceState, 2> tracking_{};
+  std::vector<engine::Image> skyImages_;  // beside images_, once the orders model has run
+  std::array<engine::ResourceState, 2> skyTracking_{};
   uint32_t front_ = 0;
   std::optional<Staged> staged_;
   std::optional<engine::Buffer> carry_;  // a spread update's rays' light between frames (LightTarget::carry)

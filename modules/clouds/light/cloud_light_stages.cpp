@@ -15,14 +15,14 @@
 
 namespace clouds {
 
-engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front) {
+CloudLight::Images CloudLight::addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front) {
   Staged& s = *staged_;
   const uint32_t back = 1 - front_;
   // This frame's share: a range of the rays' steps, or the visibility's passes left over its frames left (two
   // frames: the x pass, the costliest, alone, then y and z).
   const uint32_t first = s.done, count = s.done < s.rayUnits ? 1 : std::max(1u, (s.units - s.done) / s.framesLeft);
   struct Stage {
-    engine::ImageHandle density, light, sunlit;
+    engine::ImageHandle density, light, sunlit, sky;
     engine::BufferHandle scratch, carry, orders;
   };
   const engine::ImageHandle image = importImage(graph, back);
@@ -30,10 +30,11 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
   const engine::BufferHandle scratch = visibility ? importScratch(graph) : engine::BufferHandle{};
   const bool orders = first + count > s.visibilityUnits;
   const engine::BufferHandle ordersBuffer = orders ? importOrders(graph) : engine::BufferHandle{};
+  const engine::ImageHandle sky = orders ? importSky(graph, back) : engine::ImageHandle{};
   const bool rays = first < s.rayUnits;
   const engine::BufferHandle carry =
       rays ? graph.importBuffer(name_ + " light rays carried", engine::importOf(*carry_, carryTracking_)) : engine::BufferHandle{};
-  const engine::ImageHandle written = graph.addPass<Stage>(
+  const Stage& written = graph.addPass<Stage>(
       name_ + " light sweep",  // the kind hosts see in lastFrameTimes, the visibility's passes included
       [&](engine::PassBuilder& b, Stage& d) {
         d.density = b.read(inputs.densityPairs, engine::Access::ComputeSampled);
@@ -41,7 +42,10 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
         if (inputs.sunlit) d.sunlit = b.read(inputs.sunlit->map, engine::Access::ComputeSampled);
         if (visibility) d.scratch = b.write(scratch, engine::Access::ComputeSampledStorageWrite);
         if (rays) d.carry = b.write(carry, engine::Access::ComputeStorageReadWrite);
-        if (orders) d.orders = b.write(ordersBuffer, engine::Access::ComputeStorageReadWrite);
+        if (orders) {
+          d.orders = b.write(ordersBuffer, engine::Access::ComputeStorageReadWrite);
+          d.sky = b.write(sky, engine::Access::ComputeStorageReadWrite);  // a frame of x or y passes keeps it
+        }
       },
       [this, first, count, params = s.params, rayUnits = s.rayUnits, visibilityUnits = s.visibilityUnits, ordersParams = s.orders,
        blend = inputs.densityBlend, shadowed = inputs.sunlit.has_value()](const engine::PassResources& r, const Stage& d,
@@ -59,17 +63,17 @@ engine::ImageHandle CloudLight::addStage(engine::RenderGraph& graph, const Input
             kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), *scratch_, size_, params.boxSize,
                                         params.scattering.extinction, blend, params.orientation, unit - rayUnits, 1);
           } else {
-            kernel_.orders().record(cmd, r.view(d.light), *scratch_, *orders_, ordersParams, unit - visibilityUnits, 1);
+            kernel_.orders().record(cmd, r.view(d.light), r.view(d.sky), *scratch_, *orders_, ordersParams, unit - visibilityUnits, 1);
           }
         }
-      }).light;
+      });
   s.done += count;
   --s.framesLeft;
-  if (s.done < s.units) return front;  // the march goes on with the last complete light
+  if (s.done < s.units) return sampled(graph, front);  // the march goes on with the last complete light
   front_ = back;
   staged_.reset();
   ++sweeps_;
-  return written;
+  return {written.light, orders ? written.sky : written.light};  // the orders' last pass is the update's last unit
 }
 
 }  // namespace clouds

@@ -12,13 +12,16 @@
 
 namespace clouds {
 
-std::vector<double> scatteringOrdersCpu(const std::vector<double>& rho, const std::vector<double>& light, const GridSize& lightSize,
-                                        const glm::dvec3& boxSize, double extinction, double albedo, uint32_t iterations,
-                                        std::vector<double> start) {
+namespace {
+
+// The iterations of scatteringOrdersCpu with the light arriving once `perUnit` times `arriving`.
+std::vector<double> ordersCpu(const std::vector<double>& rho, const std::vector<double>& arriving, double perUnit,
+                              const GridSize& lightSize, const glm::dvec3& boxSize, double extinction, double albedo,
+                              uint32_t iterations, std::vector<double> start) {
   std::vector<double> x = start.empty() ? std::vector<double>(lightSize.voxels(), 0.0) : std::move(start);
   std::vector<double> source(lightSize.voxels()), sum(lightSize.voxels());
   for (uint32_t iteration = 0; iteration < iterations; ++iteration) {
-    for (std::size_t i = 0; i < source.size(); ++i) source[i] = albedo * (light[i] / (4.0 * std::numbers::pi) + x[i]);
+    for (std::size_t i = 0; i < source.size(); ++i) source[i] = albedo * (perUnit * arriving[i] + x[i]);
     std::fill(sum.begin(), sum.end(), 0.0);
     for (int a = 0; a < 3; ++a) {
       const int b = (a + 1) % 3, c = (a + 2) % 3;
@@ -45,12 +48,34 @@ std::vector<double> scatteringOrdersCpu(const std::vector<double>& rho, const st
   return x;
 }
 
+}  // namespace
+
+std::vector<double> scatteringOrdersCpu(const std::vector<double>& rho, const std::vector<double>& light, const GridSize& lightSize,
+                                        const glm::dvec3& boxSize, double extinction, double albedo, uint32_t iterations,
+                                        std::vector<double> start) {
+  return ordersCpu(rho, light, 1.0 / (4.0 * std::numbers::pi), lightSize, boxSize, extinction, albedo, iterations, std::move(start));
+}
+
+std::vector<double> skyOrdersCpu(const std::vector<double>& rho, const std::vector<double>& visibility, const GridSize& lightSize,
+                                 const glm::dvec3& boxSize, double extinction, double albedo, uint32_t iterations,
+                                 std::vector<double> start) {
+  return ordersCpu(rho, visibility, 1.0, lightSize, boxSize, extinction, albedo, iterations, std::move(start));
+}
+
 std::vector<double> firstLightOrdersCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
                                         const glm::dvec3& boxSize, const Scattering& scattering, const std::vector<double>& light,
                                         uint32_t orientation) {
   if (scattering.multiple.model != ScatteringModel::Orders) return {};
   return scatteringOrdersCpu(lightCellDensities(density, densitySize, lightSize, orientation), light, lightSize, boxSize,
                              scattering.extinction, scattering.albedo, firstLightOrders(lightSize, 1));
+}
+
+std::vector<double> firstLightSkyOrdersCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                           const glm::dvec3& boxSize, const Scattering& scattering,
+                                           const std::vector<double>& visibility, uint32_t orientation) {
+  if (scattering.multiple.model != ScatteringModel::Orders) return {};
+  return skyOrdersCpu(lightCellDensities(density, densitySize, lightSize, orientation), visibility, lightSize, boxSize,
+                      scattering.extinction, scattering.albedo, firstLightOrders(lightSize, 1));
 }
 
 double ordersIterationMs(const GridSize& lightSize) { return static_cast<double>(lightSize.voxels()) * 16e-6 + 3 * 0.06; }
@@ -61,7 +86,7 @@ uint32_t firstLightOrders(const GridSize& lightSize, uint32_t perUpdate) {
 }
 
 OrdersBuffer::OrdersBuffer(engine::GpuContext& context, const GridSize& lightSize, const std::string& name)
-    : buffer_(context, {lightSize.voxels() * 2 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, name) {}
+    : buffer_(context, {lightSize.voxels() * 4 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, name) {}
 
 namespace {
 
@@ -74,7 +99,7 @@ engine::Pipeline ordersPass(engine::GpuContext& context, uint32_t axis) {
 LightOrdersKernel::LightOrdersKernel(engine::GpuContext& context)
     : passes_{ordersPass(context, 0), ordersPass(context, 1), ordersPass(context, 2)} {}
 
-void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, const VisibilityScratch& scratch,
+void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, VkImageView skyImage, const VisibilityScratch& scratch,
                                const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count) const {
   const GridSize& size = params.lightSize;
   for (uint32_t pass = first; pass < first + count; ++pass) {
@@ -82,13 +107,18 @@ void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, cons
     const uint32_t axis = pass % kPassesPerIteration;
     const engine::Pipeline& pipeline = passes_[axis];
     pipeline.bind(cmd);
-    engine::DescriptorWriter(pipeline).image(0, lightImage).texelBuffer(1, scratch.texels()).buffer(2, orders.buffer().get()).push(cmd);
+    engine::DescriptorWriter(pipeline)
+        .image(0, lightImage)
+        .texelBuffer(1, scratch.texels())
+        .buffer(2, orders.buffer().get())
+        .image(3, skyImage)
+        .push(cmd);
     shared::LightOrdersPush push{};
     push.size = {size.x, size.y, size.z, 0u};
     const bool fromZero = params.fresh && pass < kPassesPerIteration;
     push.optics = {static_cast<float>(params.extinction * params.boxSize[axis] / size[axis]),
                    static_cast<float>(params.albedo / (4.0 * std::numbers::pi)), fromZero ? 0.0f : static_cast<float>(params.albedo),
-                   0.0f};
+                   static_cast<float>(params.albedo)};
     pipeline.push(cmd, push);
     dispatchColumns(pipeline, cmd, size, axis);
   }

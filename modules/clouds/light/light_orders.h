@@ -17,6 +17,9 @@
 // first light and an edit take kFirstLightOrders. The light therefore depends on the updates before
 // it, not only on its inputs, as a temporal accumulation does on the frames
 // before it. The march adds ordersWeight times X, isotropically.
+// The sky's light goes the same way (the same iterations, beside the sun's): per unit sky radiance a cell receives
+// its visibility V once scattered, so J_sky = albedo V, and the march lights by the sky with V + X_sky (no weight:
+// fitted, it is 1.004; docs/reference.md) in place of the escape model's V + (1 - V) V^(beta kappa).
 #include <string>
 #include <vector>
 
@@ -28,6 +31,9 @@
 #include "modules/clouds/light/scattering.h"
 
 namespace clouds {
+
+// The sky's scattering orders X_sky a light cell, per unit sky radiance (the image the march samples beside the light).
+inline constexpr VkFormat kSkyOrdersFormat = VK_FORMAT_R32_SFLOAT;
 
 // The iterations of a first light, from X = 0: 1-5% short of the fixed point where the density is, on the scene
 // set's clouds (docs/clouds_rendering.md, "Multiple scattering").
@@ -48,15 +54,24 @@ uint32_t firstLightOrders(const GridSize& lightSize, uint32_t perUpdate);
 std::vector<double> scatteringOrdersCpu(const std::vector<double>& rho, const std::vector<double>& light, const GridSize& lightSize,
                                         const glm::dvec3& boxSize, double extinction, double albedo, uint32_t iterations,
                                         std::vector<double> start = {});
+// The sky's: the same iterations, with the visibility V (visibilityVolumeCpu) as the light arriving once, per unit sky
+// radiance (J_sky = albedo V, where the sun's is albedo L / 4 pi).
+std::vector<double> skyOrdersCpu(const std::vector<double>& rho, const std::vector<double>& visibility, const GridSize& lightSize,
+                                 const glm::dvec3& boxSize, double extinction, double albedo, uint32_t iterations,
+                                 std::vector<double> start = {});
 
 // A first light's X as the GPU leaves it (firstLightOrders iterations from 0, one an update) for a density of `densitySize` (as
 // lightCellDensities takes it) under `light`; empty but in the orders model (what CpuCloud::orders holds).
 std::vector<double> firstLightOrdersCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
                                         const glm::dvec3& boxSize, const Scattering& scattering, const std::vector<double>& light,
                                         uint32_t orientation = 0);
+// The sky's X of the same first light, `visibility` the light cells' (what CpuCloud::skyOrders holds).
+std::vector<double> firstLightSkyOrdersCpu(const std::vector<float>& density, const GridSize& densitySize, const GridSize& lightSize,
+                                           const glm::dvec3& boxSize, const Scattering& scattering,
+                                           const std::vector<double>& visibility, uint32_t orientation = 0);
 
-// X and an iteration's running sum per light cell (two floats), kept across updates: the warm start. Zero until a
-// first light's first iteration, which does not read it.
+// The sun's and the sky's X and an iteration's running sums per light cell (four floats), kept across updates: the
+// warm start. Zero until a first light's first iteration, which does not read it.
 class OrdersBuffer {
  public:
   OrdersBuffer(engine::GpuContext& context, const GridSize& lightSize, const std::string& name);
@@ -70,9 +85,10 @@ class LightOrdersKernel {
  public:
   explicit LightOrdersKernel(engine::GpuContext& context);
   // Passes [first, first + count) of `iterations` iterations, three each (x, y, z) with barriers between them,
-  // after the visibility's passes left the density and the light in `scratch`; each z pass writes X into the first
-  // channel of `lightImage` (RGBA32F, STORAGE, in GENERAL), keeping the others. `fresh`: the first iteration
-  // starts from X = 0 (a first light), whatever the buffer holds.
+  // after the visibility's passes left the density, the light and the visibility in `scratch`; each z pass writes
+  // the sun's X into the first channel of `lightImage` (RGBA32F, STORAGE, in GENERAL), keeping the others, and the
+  // sky's into `skyImage` (kSkyOrdersFormat, STORAGE, in GENERAL). `fresh`: the first iteration starts from X = 0
+  // (a first light), whatever the buffer holds.
   static constexpr uint32_t kPassesPerIteration = 3;
   struct Params {
     GridSize lightSize;
@@ -80,8 +96,8 @@ class LightOrdersKernel {
     double extinction = 0.0, albedo = 0.0;
     bool fresh = false;
   };
-  void record(VkCommandBuffer cmd, VkImageView lightImage, const VisibilityScratch& scratch, const OrdersBuffer& orders,
-              const Params& params, uint32_t first, uint32_t count) const;
+  void record(VkCommandBuffer cmd, VkImageView lightImage, VkImageView skyImage, const VisibilityScratch& scratch,
+              const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count) const;
 
  private:
   engine::Pipeline passes_[kPassesPerIteration];  // along x, y, z

@@ -60,10 +60,10 @@ std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const
 
 VisibilityScratch::VisibilityScratch(engine::GpuContext& context, const GridSize& lightSize, const std::string& name)
     : buffer_(context,
-              {(lightSize.voxels() + std::size_t{lightSize.y} * lightSize.z) * 2 * sizeof(float),
+              {(lightSize.voxels() + std::size_t{lightSize.y} * lightSize.z) * 4 * sizeof(float),
                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
               name),
-      texels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32_SFLOAT, name + " texels")) {}
+      texels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32B32A32_SFLOAT, name + " texels")) {}
 
 engine::Pipeline columnPassPipeline(engine::GpuContext& context, const std::string& kind, std::string_view shader,
                                     uint32_t pushBytes, uint32_t axis) {

@@ -34,8 +34,9 @@ engine::Pipeline columnPassPipeline(engine::GpuContext& context, const std::stri
 void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis);
 
 // The visibility passes' working memory for one light grid, kept from pass to pass (an update spread over frames
-// records them on different frames): RG32F texels, per cell its density and a running value, then per column
-// along x its density sum; 8 bytes a light cell. Written by storage stores, read through a uniform texel view.
+// records them on different frames): RGBA32F texels, per cell its density and a running value (after the z pass
+// the light, and the visibility beside it, for the orders' passes), then per column along x its density sum; 16
+// bytes a light cell. Written by storage stores, read through a uniform texel view.
 class VisibilityScratch {
  public:
   VisibilityScratch(engine::GpuContext& context, const GridSize& lightSize, const std::string& name);

@@ -1,8 +1,8 @@
 #pragma once
 // A light target outside any render graph, for tools and tests that record
 // LightSweepKernel directly: the image the rays write (kept in GENERAL), the
-// buffer the per-slice sweep writes, both readable afterwards, and the rays'
-// carry between ranges of steps.
+// buffer the per-slice sweep writes, both readable afterwards, the rays'
+// carry between ranges of steps, and the orders model's sky image (GENERAL).
 #include <string>
 #include <vector>
 
@@ -19,6 +19,9 @@ class OwnedLightTarget {
   // After the work that wrote them: the four floats (light, own share, visibility, 0) of every cell, x fastest, as
   // `method` left them.
   std::vector<float> read(LightSweepMethod method);
+  // LightOrdersKernel's sky orders (kSkyOrdersFormat), and after the work that wrote them, their floats.
+  VkImageView skyImage() const { return sky_.view(); }
+  std::vector<float> readSky();
 
  private:
   engine::GpuContext& context_;
@@ -26,6 +29,7 @@ class OwnedLightTarget {
   engine::Buffer buffer_;
   engine::DeviceHandle<VkBufferView> texels_;
   engine::Buffer carry_;  // rays recorded in ranges of steps
+  engine::Image sky_;
 };
 
 }  // namespace clouds

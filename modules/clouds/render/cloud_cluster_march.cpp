@@ -48,7 +48,8 @@ shared::ClusterUniforms ClusterMarch::blockOf(const std::vector<const CloudFrame
     const bool escape = m.escapes();
     const double meanCosine = s.phase.meanCosine();
     c.model = glm::vec4(escape ? 1.0f : 0.0f, escape ? static_cast<float>(m.escape) : 0.0f,
-                        escape ? static_cast<float>(escapeSkyExponent(s.albedo, meanCosine)) : 0.0f, 0.0f);
+                        escape ? static_cast<float>(escapeSkyExponent(s.albedo, meanCosine)) : 0.0f,
+                        m.model == ScatteringModel::Orders ? 1.0f : 0.0f);
     for (int octave = 0; octave < m.octaves; ++octave) {  // the rest stay 0: no weight
       const int v = octave / 4, k = octave % 4;
       c.octaveExponent[v][k] = static_cast<float>(m.octaveExponent(octave, s.albedo, meanCosine));
@@ -85,7 +86,9 @@ void ClusterMarch::draw(VkCommandBuffer cmd, const engine::PassResources& r, VkF
   writer.buffer(0, viewUniforms).image(1, r.view(depth), samplers.depth).buffer(2, blocks, offset, sizeof(shared::ClusterUniforms));
   for (uint32_t i = 0; i < shared::kMaxClusterClouds; ++i) {
     const CloudFrame& cloud = *clouds[i < clouds.size() ? i : 0];  // unused bindings: the first cloud's images
-    writer.image(3 + i, r.view(cloud.pairs), samplers.density).image(3 + shared::kMaxClusterClouds + i, r.view(cloud.light), samplers.light);
+    writer.image(3 + i, r.view(cloud.pairs), samplers.density)
+        .image(3 + shared::kMaxClusterClouds + i, r.view(cloud.light), samplers.light)
+        .image(3 + 2 * shared::kMaxClusterClouds + i, r.view(cloud.skyOrders), samplers.light);
   }
   writer.push(cmd);
   context_.vk().CmdDraw(cmd, 3, 1, 0, 0);

@@ -150,7 +150,9 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   inputs.densityPairs = density.pairs;
   inputs.densityBlend = density.blend;
   inputs.sunlit = sunlit;
-  frame.light = light_->addPasses(graph, inputs, allow);
+  const CloudLight::Images light = light_->addPasses(graph, inputs, allow);
+  frame.light = light.light;
+  frame.skyOrders = light.sky;
   return frame;
 }
 

@@ -26,6 +26,7 @@ struct CloudPipelines {
 struct CloudFrame {
   engine::ImageHandle pairs;
   engine::ImageHandle light;
+  engine::ImageHandle skyOrders;  // the orders model's (CloudLight::Images::sky): the light again in the others
   engine::TexelBufferHandle support;  // empty-space flags (density_support.h) and the view the march reads them through
   GridSize bricks;
   float blend = 1.0f;

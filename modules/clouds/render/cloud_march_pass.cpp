@@ -142,7 +142,8 @@ const engine::Pipeline& CloudMarchPass::pipelineFor(VkFormat format, const Multi
                                 cloudCompositingPipeline("cloud march", cloudShader("cloud_march.frag"),
                                                          sizeof(shared::CloudDrawPush), format, true))
                    .first;
-  return variants->second.get({static_cast<uint32_t>(octaves), halving ? 1u : 0u, escape ? 1u : 0u});
+  const uint32_t model = multiple.model == ScatteringModel::Orders ? 2u : escape ? 1u : 0u;  // the shader's kEscapeModel
+  return variants->second.get({static_cast<uint32_t>(octaves), halving ? 1u : 0u, model});
 }
 
 MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,
@@ -196,7 +197,7 @@ MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& t
         // Instances share a density: each resource is declared once.
         std::set<std::pair<uint32_t, uint32_t>> images, buffers;
         for (const CloudFrame& cloud : drawn) {
-          for (const engine::ImageHandle image : {cloud.pairs, cloud.light})
+          for (const engine::ImageHandle image : {cloud.pairs, cloud.light, cloud.skyOrders})
             if (images.insert({image.index, image.version}).second) b.read(image, engine::Access::FragmentSampled);
           if (buffers.insert({cloud.support.buffer.index, cloud.support.buffer.version}).second)
             b.read(cloud.support.buffer, engine::Access::FragmentSampled);
@@ -232,6 +233,7 @@ MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& t
               .image(2, r.view(cloud.light), samplers.light)
               .image(3, r.view(target.depth), samplers.depth)
               .texelBuffer(4, cloud.support.view)
+              .image(5, r.view(cloud.skyOrders), samplers.light)
               .push(cmd);
           pipeline.push(cmd, drawPushOf(cloud, quality, frameIndex, size));
           context_.vk().CmdDraw(cmd, 3, 1, 0, 0);

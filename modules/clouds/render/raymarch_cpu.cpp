@@ -65,8 +65,11 @@ Source sourceAt(const CpuCloud& c, const CpuSky& sky, const glm::dvec3& p, doubl
                         powerOfShare(light, s.multiple.octaveExponent(octave, s.albedo, s.phase.meanCosine()));
     sunShare += octave == 0 ? term : escaping * term;
   }
-  if (s.multiple.model == ScatteringModel::Orders) sunShare += s.multiple.orders * sampleLight(c.orders, c.lightGrid, uvw);
-  const double skyShare = escape ? escapeSkyLight(visibility, s.albedo, s.phase.meanCosine()) : glm::mix(0.35, 1.0, uvw.y);
+  const bool orders = s.multiple.model == ScatteringModel::Orders;
+  if (orders) sunShare += s.multiple.orders * sampleLight(c.orders, c.lightGrid, uvw);
+  const double skyShare = orders   ? visibility + sampleLight(c.skyOrders, c.lightGrid, uvw)
+                          : escape ? escapeSkyLight(visibility, s.albedo, s.phase.meanCosine())
+                                   : glm::mix(0.35, 1.0, uvw.y);
   source.sigma = s.extinction * density;
   source.scattered = s.albedo * (sky.sunRadiance * M_PI * sunShare + sky.ambientRadiance * s.ambient * skyShare);
   return source;

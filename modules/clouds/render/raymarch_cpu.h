@@ -26,6 +26,7 @@ struct CpuCloud {
   uint32_t orientation = 0;  // of the density in the box (cloud_orientation.h)
   std::vector<double> visibility;  // of lightGrid: the escape and orders models' (light_visibility.h)
   std::vector<double> orders;      // of lightGrid: the orders model's scattering orders X (light_orders.h)
+  std::vector<double> skyOrders;   // of lightGrid: the orders model's sky orders X_sky
 };
 
 struct CpuSky {

@@ -15,6 +15,8 @@ layout(set = 0, binding = 3) uniform sampler2D sceneDepth;
 // One flag per brick (density_support.h), through a uint texel view: on
 // lavapipe a gather, where a storage-buffer load loops over the lanes.
 layout(set = 0, binding = 4) uniform usamplerBuffer support;
+// The orders model's sky orders X_sky (light_orders.h); the light volume again in the other models (never read).
+layout(set = 0, binding = 5) uniform sampler3D skyOrders;
 layout(push_constant) uniform Push { CloudDrawPush cloud; };
 // Multiple-scattering octaves: a specialization constant, so the per-sample
 // octave loop is unrolled with constant indices (a push-constant count made
@@ -29,6 +31,8 @@ layout(constant_id = 1) const uint kHalvingOctaves = 0u;
 // the sky lights by the visibility V (the light volume's third channel); the
 // orders model adds its scattering orders (the first channel) weighted by
 // cells.w (0 in the escape model, whose first channel is the light).
+// 2: the orders model, whose sky lights by V + X_sky (skyOrders) instead of
+// the escape model's term.
 layout(constant_id = 2) const uint kEscapeModel = 0u;
 #include "cloud_view.glsl"
 #include "cloud_optics.glsl"
@@ -117,7 +121,7 @@ void main() {
       for (uint octave = 1u; octave < kOctaves; ++octave) multiple += octavePhase[octave] * exp2(octaveExponent[octave] * logLight);
       sunShare = octavePhase[0] * exp2(logLight) + (1.0 - powerOfShare(visibility, cloud.multiple.w)) * multiple +
                  cloud.cells.w * lightTexel.r;
-      skyShare = escapeSkyLight(visibility, kEscapeSkyDecay * decay);
+      skyShare = kEscapeModel == 2u ? visibility + texture(skyOrders, box).r : escapeSkyLight(visibility, kEscapeSkyDecay * decay);
     } else {
       if (kHalvingOctaves != 0u) {
         for (uint octave = 0u; octave < kOctaves; ++octave, light = sqrt(light)) sunShare += octavePhase[octave] * light;

@@ -23,6 +23,11 @@ layout(set = 0, binding = 7) uniform sampler3D light0;
 layout(set = 0, binding = 8) uniform sampler3D light1;
 layout(set = 0, binding = 9) uniform sampler3D light2;
 layout(set = 0, binding = 10) uniform sampler3D light3;
+// The orders model's sky orders (cloud_march.frag.glsl's skyOrders; the light volume in the other models).
+layout(set = 0, binding = 11) uniform sampler3D sky0;
+layout(set = 0, binding = 12) uniform sampler3D sky1;
+layout(set = 0, binding = 13) uniform sampler3D sky2;
+layout(set = 0, binding = 14) uniform sampler3D sky3;
 // The clouds drawn: 2 to kMaxClusterClouds (unused bindings hold cloud 0's images).
 layout(constant_id = 0) const uint kClouds = 2u;
 // The most multiple-scattering octaves of the cluster's clouds; each cloud weighs the octaves past its own count by 0.
@@ -37,9 +42,9 @@ layout(location = 1) out vec4 outDepth;  // kCloudDepthUnit, premultiplied; alph
 
 // Cloud i's extinction (m^-1) and scattered radiance per unit extinction at `position`, in the cloud's model
 // (as cloud_march.frag.glsl has them; the octaves' factors from the uniform block).
-// `logLight`: log2 of the sun's light there (sunLogLight in the escape models).
-vec4 cloudSource(ClusterCloud c, float density, vec4 lightTexel, float logLight, float cosTheta, vec3 sunLight, vec3 ambient,
-                 float height) {
+// `logLight`: log2 of the sun's light there (sunLogLight in the escape models); `skyOrders`: the orders model's X_sky.
+vec4 cloudSource(ClusterCloud c, float density, vec4 lightTexel, float logLight, float skyOrders, float cosTheta, vec3 sunLight,
+                 vec3 ambient, float height) {
   bool escape = c.model.x != 0.0;
   float visibility = lightTexel.b, escaping = escape ? 1.0 - powerOfShare(visibility, c.model.y) : 1.0;
   float sunShare = 0.0;
@@ -49,7 +54,7 @@ vec4 cloudSource(ClusterCloud c, float density, vec4 lightTexel, float logLight,
     sunShare += (octave == 0u ? 1.0 : escaping) * c.octaveWeight[v][k] * lobes * exp2(c.octaveExponent[v][k] * logLight);
   }
   sunShare += c.phase.w * lightTexel.r;  // the orders model's scattering orders (0 in the other models)
-  float skyShare = escape ? escapeSkyLight(visibility, c.model.z) : mix(0.35, 1.0, height);
+  float skyShare = !escape ? mix(0.35, 1.0, height) : c.model.w != 0.0 ? visibility + skyOrders : escapeSkyLight(visibility, c.model.z);
   vec3 scattered = c.optics.y * (sunLight * sunShare + ambient * c.optics.z * skyShare);
   return vec4(scattered, c.optics.x * density);
 }
@@ -106,7 +111,8 @@ void main() {
         /* The escape models' light in the log domain (lightTexel in light_sweep_common.glsl). */         \
         float logLight = c.model.x != 0.0 ? sunLogLight(light##k, pairs##k, uvw, sunSteps[k], uint(c.cells.w), c.optics.w) \
                                           : log2(max(lightTexel.r, kMinLight));                          \
-        vec4 s = cloudSource(c, density, lightTexel, logLight, cosTheta, sunLight, ambient, uvw.y);      \
+        float skyOrders = c.model.w != 0.0 ? texture(sky##k, uvw).r : 0.0;                               \
+        vec4 s = cloudSource(c, density, lightTexel, logLight, skyOrders, cosTheta, sunLight, ambient, uvw.y); \
         sigma += s.w;                                                                                    \
         source += s.w * s.rgb;                                                                           \
       }                                                                                                  \

@@ -104,8 +104,9 @@ struct LightVisibilityPush {
 SHARED_CONST(float, kOrdersOverRelaxation, 1.8f);
 struct LightOrdersPush {
   uvec4 size;     // light grid X, Y, Z
-  vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: albedo / 4 pi (the first
-                  // scattering's source per unit light), z: the albedo the orders so far scatter again with (0: none yet)
+  vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: albedo / 4 pi (the sun's
+                  // first scattering's source per unit light), z: the albedo the orders so far scatter again with (0:
+                  // none yet), w: the albedo (the sky's first scattering's source per unit visibility)
 };
 
 // What the clouds' passes know of the host's view (uniform buffer, binding 0):
@@ -193,7 +194,8 @@ struct ClusterCloud {
   vec4 optics;    // x: extinction per metre at density 1, y: albedo, z: ambient strength, w: density blend factor
   vec4 phase;     // x: g1, y: g2, z: weight of lobe 2, w: the scattering orders' weight (Orders; else 0)
   vec4 cells;     // xyz: grid cells per metre along each world axis, w: the density's orientation (densityCoordinates)
-  vec4 model;     // x: 1 the escape or orders model (scattering.h), 0 the octaves model; y beta, z the sky's exponent
+  vec4 model;     // x: 1 the escape or orders model (scattering.h), 0 the octaves model; y beta, z the sky's exponent,
+                  // w: 1 the orders model (its sky lights by V + X_sky)
   // Octave i (component i % 4 of element i / 4): its exponent of the light, weight (0 past the cloud's octaves)
   // and asymmetry scale, as MultipleScattering gives them: computed once a frame, not at every sample.
   vec4 octaveExponent[2];
