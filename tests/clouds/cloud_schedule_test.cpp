@@ -62,13 +62,13 @@ TEST(LightUpdateFrames, ZeroSpreadsWhatWouldBeItsFramesSpike) {
   EXPECT_EQ(clouds::lightUpdateFramesFor(1, {128, 128, 128}, true, 4.0), 1u);
 }
 
-// The orders model's iterations: three dispatches and 16 ns a cell each, and a render-graph pass.
+// The orders model's iterations: three dispatches and 30 ns a cell each, and a render-graph pass.
 TEST(WorkCost, TheOrdersAddTheirIterations) {
   const double escape = clouds::WorkCost::lightUpdate({32, 32, 32}, true);
   const double one = clouds::WorkCost::lightUpdate({32, 32, 32}, true, clouds::LightSweepMethod::Rays, 1);
   const double four = clouds::WorkCost::lightUpdate({32, 32, 32}, true, clouds::LightSweepMethod::Rays, 4);
-  EXPECT_NEAR(one - escape, 32768 * 16e-6 + 3 * 0.06 + 0.1, 1e-9);
-  EXPECT_NEAR(four - escape, 4 * (32768 * 16e-6 + 3 * 0.06) + 0.1, 1e-9);
+  EXPECT_NEAR(one - escape, 32768 * 30e-6 + 3 * 0.06 + 0.1, 1e-9);
+  EXPECT_NEAR(four - escape, 4 * (32768 * 30e-6 + 3 * 0.06) + 0.1, 1e-9);
 }
 
 // The per-slice baseline costs a dispatch a slice more than the rays: the longest edge's slices at most.

@@ -78,7 +78,7 @@ std::vector<double> firstLightSkyOrdersCpu(const std::vector<float>& density, co
                       scattering.extinction, scattering.albedo, firstLightOrders(lightSize, 1));
 }
 
-double ordersIterationMs(const GridSize& lightSize) { return static_cast<double>(lightSize.voxels()) * 16e-6 + 3 * 0.06; }
+double ordersIterationMs(const GridSize& lightSize) { return static_cast<double>(lightSize.voxels()) * 30e-6 + 3 * 0.06; }
 
 uint32_t firstLightOrders(const GridSize& lightSize, uint32_t perUpdate) {
   const auto fit = static_cast<uint32_t>(kFirstLightOrdersMs / ordersIterationMs(lightSize));
@@ -112,6 +112,7 @@ void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, VkIm
         .texelBuffer(1, scratch.texels())
         .buffer(2, orders.buffer().get())
         .image(3, skyImage)
+        .texelBuffer(4, scratch.visibilities())
         .push(cmd);
     shared::LightOrdersPush push{};
     push.size = {size.x, size.y, size.z, 0u};

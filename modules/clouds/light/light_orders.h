@@ -39,11 +39,13 @@ inline constexpr VkFormat kSkyOrdersFormat = VK_FORMAT_R32_SFLOAT;
 // set's clouds (docs/clouds_rendering.md, "Multiple scattering").
 inline constexpr uint32_t kFirstLightOrders = 20;
 // ... unless they would cost more than this (estimated GPU ms on lavapipe, ordersIterationMs): a large cloud's first
-// light takes as many as fit, and converges over its next updates (a 128^3 light, 34 ms an iteration, takes one).
+// light takes as many as fit, and converges over its next updates (a 128^3 light, 63 ms an iteration, takes one).
 inline constexpr double kFirstLightOrdersMs = 50.0;
 
-// What an iteration costs on lavapipe, estimated: about 16 ns a light cell and three dispatches (cloud_bench
-// --frame, 2026-12-24: 0.79 ms at 32^3, with the render-graph pass of its own an update adds, 0.1 ms).
+// What an iteration costs on lavapipe, estimated: about 30 ns a light cell and three dispatches. 16 ns had been
+// measured for the sun's orders alone (cloud_bench --frame, 2026-12-24: 0.79 ms at 32^3, with the render-graph pass
+// of its own an update adds, 0.1 ms); the sky's beside them took an iteration to 1.9x at 64^3 and 128^3 lights
+// (sky_scene, the two in alternation the same evening), while at 32^3 the dispatches dominate.
 double ordersIterationMs(const GridSize& lightSize);
 // The iterations a first light or an edit takes with `perUpdate` an update: kFirstLightOrders, at most what fits in
 // kFirstLightOrdersMs, at least perUpdate.

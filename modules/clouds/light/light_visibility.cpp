@@ -60,10 +60,17 @@ std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const
 
 VisibilityScratch::VisibilityScratch(engine::GpuContext& context, const GridSize& lightSize, const std::string& name)
     : buffer_(context,
-              {(lightSize.voxels() + std::size_t{lightSize.y} * lightSize.z) * 4 * sizeof(float),
+              {regionBytes(lightSize) + lightSize.voxels() * sizeof(float),
                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
               name),
-      texels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32B32A32_SFLOAT, name + " texels")) {}
+      texels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32_SFLOAT, name + " texels", 0, regionBytes(lightSize))),
+      visibilities_(engine::createBufferView(context, buffer_, VK_FORMAT_R32_SFLOAT, name + " visibilities", regionBytes(lightSize),
+                                             lightSize.voxels() * sizeof(float))) {}
+
+VkDeviceSize VisibilityScratch::regionBytes(const GridSize& lightSize) {
+  return VkDeviceSize{shared::visibilityRegionPair(static_cast<uint32_t>(lightSize.voxels()), lightSize.y * lightSize.z)} * 2 *
+         sizeof(float);
+}
 
 engine::Pipeline columnPassPipeline(engine::GpuContext& context, const std::string& kind, std::string_view shader,
                                     uint32_t pushBytes, uint32_t axis) {

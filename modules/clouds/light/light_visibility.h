@@ -34,18 +34,21 @@ engine::Pipeline columnPassPipeline(engine::GpuContext& context, const std::stri
 void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis);
 
 // The visibility passes' working memory for one light grid, kept from pass to pass (an update spread over frames
-// records them on different frames): RGBA32F texels, per cell its density and a running value (after the z pass
-// the light, and the visibility beside it, for the orders' passes), then per column along x its density sum; 16
-// bytes a light cell. Written by storage stores, read through a uniform texel view.
+// records them on different frames): RG32F texels, per cell its density and a running value (after the z pass
+// the light, for the orders' passes), then per column along x its density sum; then (visibilityRegionPair) the
+// z pass's visibility, a float a cell, for the orders' passes; 12 bytes a light cell. Written by storage stores,
+// read through uniform texel views (an RG32F one of the pairs, an R32F one of the visibilities).
 class VisibilityScratch {
  public:
   VisibilityScratch(engine::GpuContext& context, const GridSize& lightSize, const std::string& name);
   const engine::Buffer& buffer() const { return buffer_; }
   VkBufferView texels() const { return texels_.get(); }
+  VkBufferView visibilities() const { return visibilities_.get(); }
 
  private:
+  static VkDeviceSize regionBytes(const GridSize& lightSize);  // the pairs', up to the visibilities
   engine::Buffer buffer_;
-  engine::DeviceHandle<VkBufferView> texels_;
+  engine::DeviceHandle<VkBufferView> texels_, visibilities_;
 };
 
 class LightVisibilityKernel {

@@ -16,7 +16,8 @@
 
 layout(local_size_x = kVisibilityWorkgroup, local_size_y = kVisibilityWorkgroup) in;
 layout(set = 0, binding = 0, rgba32f) uniform image3D lightImage;  // the z pass's
-layout(set = 0, binding = 1) uniform samplerBuffer scratchTexels;  // the visibility's: density, light, visibility
+layout(set = 0, binding = 1) uniform samplerBuffer scratchTexels;  // the visibility's: density, light
+layout(set = 0, binding = 4) uniform samplerBuffer visibilities;   // the visibility's, a float a cell
 layout(set = 0, binding = 2) buffer Orders { vec4 orders[]; };     // per cell: the sun's X and running sum, the sky's
 layout(set = 0, binding = 3, r32f) uniform writeonly image3D skyImage;  // the z pass's: the sky's X
 layout(push_constant) uniform Push { LightOrdersPush pc; };
@@ -36,9 +37,9 @@ struct Terms {
   float whole, halfway;
 };
 Terms cellTerms(int i) {
-  vec3 texel = texelFetch(scratchTexels, i).xyz;
+  vec2 texel = texelFetch(scratchTexels, i).xy;
   Terms t;
-  t.source = vec2(pc.optics.y * texel.y, pc.optics.w * texel.z) + pc.optics.z * lastOrders(i);
+  t.source = vec2(pc.optics.y * texel.y, pc.optics.w * texelFetch(visibilities, i).x) + pc.optics.z * lastOrders(i);
   t.halfway = exp(-0.5 * pc.optics.x * texel.x);
   t.whole = t.halfway * t.halfway;
   return t;

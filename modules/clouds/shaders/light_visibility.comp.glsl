@@ -11,7 +11,7 @@
 // - x: one walk; the cell's density and its depth towards the low face, then the column's total;
 // - y: a walk for the column's total, then one that turns the running value into the x and y terms' sum;
 // - z: the same, leaving the visibility and log2 of the light in the light image (lightTexel), and the light in
-//   the running value's place and the visibility beside it for the orders model's passes.
+//   the running value's place and the visibility in a region of its own for the orders model's passes.
 // Only the z pass touches the light image: its loads and stores (every component of a texel, its address and
 // format) cost lavapipe several times a buffer's one-component store or a texel-view fetch, and the passes had
 // kept their sums in the image's spare channels: 38 ms for a 128^3 light, now ... .
@@ -23,8 +23,8 @@
 layout(local_size_x = kVisibilityWorkgroup, local_size_y = kVisibilityWorkgroup) in;
 layout(set = 0, binding = 0) uniform sampler3D densityPairs;       // linear, transparent-black border
 layout(set = 0, binding = 1, rgba32f) uniform image3D lightImage;  // the z pass's: x, y the sweep's
-layout(set = 0, binding = 2) writeonly buffer Scratch { vec4 scratch[]; };
-layout(set = 0, binding = 3) uniform samplerBuffer scratchTexels;  // the same buffer, RGBA32F: read before written
+layout(set = 0, binding = 2) writeonly buffer Scratch { vec2 scratch[]; };
+layout(set = 0, binding = 3) uniform samplerBuffer scratchTexels;  // the same buffer, RG32F: read before written
 layout(push_constant) uniform Push { LightVisibilityPush pc; };
 // 0: the x pass (samples the density), 1: the y pass, 2: the z pass (leaves the visibility). A specialization
 // constant: lavapipe runs both sides of a branch, so a uniform one would sample the density in every pass.
@@ -58,7 +58,7 @@ void main() {
     for (int j = 0; j < cells; ++j) {
       ivec3 cell = base + j * eA;
       float density = sampledDensity(cell);
-      scratch[cellIndex(cell)].xy = vec2(density, before + 0.5 * density);
+      scratch[cellIndex(cell)] = vec2(density, before + 0.5 * density);
       before += density;
     }
     scratch[xColumnIndex(base)].x = before;
@@ -80,7 +80,10 @@ void main() {
       vec4 light = imageLoad(lightImage, cell);
       float visibility = (texel.y + terms) / 6.0;
       imageStore(lightImage, cell, vec4(light.xy, visibility, log2(max(light.x, kMinLight))));
-      scratch[i].yz = vec2(light.x, visibility);  // the orders model's first scattering, sun and sky (light_orders.comp.glsl)
+      // The orders model's first scattering, the sun's and the sky's (light_orders.comp.glsl).
+      scratch[i].y = light.x;
+      uint cells = uint(size.x * size.y * size.z), pair = visibilityRegionPair(cells, uint(size.y * size.z)) + uint(i) / 2u;
+      scratch[pair][i & 1] = visibility;
     }
   }
 }

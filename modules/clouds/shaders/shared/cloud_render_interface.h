@@ -91,6 +91,10 @@ struct LightSweepPush {
 // cell (light_visibility.h), one dispatch per world axis, an invocation per
 // column of cells along it.
 SHARED_CONST(uint, kVisibilityWorkgroup, 8u);
+// The visibility's scratch (light_visibility.h): per cell a float pair, then per column along x one, then, from
+// this pair on (256 bytes aligned, as a texel view's offset must be), the z pass's visibility a float a cell, which
+// the orders' passes read through a view of their own.
+SHARED_FUNCTION uint visibilityRegionPair(uint cells, uint xColumns) { return (cells + xColumns + 31u) / 32u * 32u; }
 struct LightVisibilityPush {
   uvec4 size;     // light grid X, Y, Z, w: the density's orientation (the axis walked is the pass, a specialization constant)
   vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: density blend factor, z: x's along x
