@@ -64,8 +64,8 @@ TEST_F(LightStagesTest, TheLastFrameOfASpreadUpdateHoldsWhatOneFrameComputes) {
     }
     EXPECT_EQ(frames, 3) << name << " model";
     EXPECT_EQ(spread.sweeps(), 2u);
-    for (const Channel channel : {Channel::Light, Channel::OwnShare, Channel::Visibility, Channel::Orders}) {
-      if (channel == Channel::Orders && !orders) continue;
+    for (const Channel channel : {Channel::Light, Channel::OwnShare, Channel::Visibility, Channel::Orders, Channel::SkyOrders}) {
+      if ((channel == Channel::Orders || channel == Channel::SkyOrders) && !orders) continue;
       EXPECT_EQ(spread.read(channel), whole.read(channel)) << name << " model, channel " << static_cast<int>(channel);
     }
     EXPECT_NE(spread.read(), first) << "the new sun's light";

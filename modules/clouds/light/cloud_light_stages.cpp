@@ -18,9 +18,14 @@ namespace clouds {
 CloudLight::Images CloudLight::addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front) {
   Staged& s = *staged_;
   const uint32_t back = 1 - front_;
-  // This frame's share: a range of the rays' steps, or the visibility's passes left over its frames left (two
-  // frames: the x pass, the costliest, alone, then y and z).
-  const uint32_t first = s.done, count = s.done < s.rayUnits ? 1 : std::max(1u, (s.units - s.done) / s.framesLeft);
+  // This frame's share: a range of the rays' steps, or the passes left over its frames left. The escape model's
+  // visibility passes round down (two frames: the x pass, the costliest, alone, then y and z); the orders' passes,
+  // each about twice a visibility pass, come last, so there the frames before them take the extra units (six
+  // passes over four frames: 2, 2, 1, 1, not 1, 1, 2, 2, whose last frames carried two orders passes each).
+  const uint32_t left = s.units - s.done;
+  const bool heavyLast = s.visibilityUnits < s.units;
+  const uint32_t first = s.done,
+                 count = s.done < s.rayUnits ? 1 : heavyLast ? (left + s.framesLeft - 1) / s.framesLeft : std::max(1u, left / s.framesLeft);
   struct Stage {
     engine::ImageHandle density, light, sunlit, sky;
     engine::BufferHandle scratch, carry, orders;
