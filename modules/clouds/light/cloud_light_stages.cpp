@@ -24,8 +24,8 @@ CloudLight::Images CloudLight::addStage(engine::RenderGraph& graph, const Inputs
   // passes over four frames: 2, 2, 1, 1, not 1, 1, 2, 2, whose last frames carried two orders passes each).
   const uint32_t left = s.units - s.done;
   const bool heavyLast = s.visibilityUnits < s.units;
-  const uint32_t first = s.done,
-                 count = s.done < s.rayUnits ? 1 : heavyLast ? (left + s.framesLeft - 1) / s.framesLeft : std::max(1u, left / s.framesLeft);
+  const uint32_t passes = heavyLast ? (left + s.framesLeft - 1) / s.framesLeft : std::max(1u, left / s.framesLeft);
+  const uint32_t first = s.done, count = s.done < s.rayUnits ? 1 : passes;
   struct Stage {
     engine::ImageHandle density, light, sunlit, sky;
     engine::BufferHandle scratch, carry, orders;
