@@ -71,6 +71,19 @@ TEST(WorkCost, TheOrdersAddTheirIterations) {
   EXPECT_NEAR(four - escape, 4 * (32768 * 30e-6 + 3 * 0.06) + 0.1, 1e-9);
 }
 
+// What a spread update gives its passes after the rays: their share of the estimated cost. The visibility is about a
+// third of an escape-model update; an orders iteration of a 128^3 light costs more than the rays, so the passes then
+// take most of the frames.
+TEST(WorkCost, TheFramesAfterTheRaysAreThePassesShareOfTheCost) {
+  EXPECT_EQ(clouds::lightPassesShare({32, 32, 32}, false, 0), 0.0) << "the octaves model: rays only";
+  const double escape = clouds::lightPassesShare({32, 32, 32}, true, 0);
+  EXPECT_NEAR(escape, 1.0 - (32768 * 25e-6 + 0.15) / (32768 * 35e-6 + 0.31), 1e-12);
+  EXPECT_GT(clouds::lightPassesShare({32, 32, 32}, true, 1), escape) << "the orders' passes add to it";
+  EXPECT_GT(clouds::lightPassesShare({32, 32, 32}, true, 4), clouds::lightPassesShare({32, 32, 32}, true, 1));
+  EXPECT_GT(clouds::lightPassesShare({128, 128, 128}, true, 1), 0.6);
+  EXPECT_LT(clouds::lightPassesShare({128, 128, 128}, true, 16), 1.0);
+}
+
 // The per-slice baseline costs a dispatch a slice more than the rays: the longest edge's slices at most.
 TEST(WorkCost, ThePerSliceSweepAddsADispatchASlice) {
   const double rays = clouds::WorkCost::lightUpdate({32, 16, 24}, true);

@@ -102,14 +102,15 @@ CloudLight::Images CloudLight::addPasses(engine::RenderGraph& graph, const Input
   params.stepSamples = stepSamples_;
   if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
   if (spread) {  // a first light is whole at once: there is none to show meanwhile
-    // The escape model's visibility passes take about 0.3 of its update (a 128^3 light: 22 of 74 ms on lavapipe),
-    // and each of the orders' iterations about as much again: that share of the frames, after the rays (a range of
-    // their steps a frame on the others), at least one and one for the rays.
+    // The visibility's and the orders' passes take their share of the cost in frames (the escape model's visibility
+    // about 0.3 of its update: a 128^3 light, 22 of 74 ms on lavapipe; an orders iteration of that light as much
+    // again as the rays), after the rays (a range of their steps a frame on the others), at least one and one for
+    // the rays.
     const uint32_t frames = settings_.updateFrames;
     const bool escape = inputs.scattering.multiple.escapes();
     const uint32_t visibility = escape ? LightVisibilityKernel::kPasses : 0;
     const uint32_t passes = visibility + iterations * LightOrdersKernel::kPassesPerIteration;
-    const uint32_t share = (3 * (1 + iterations) * frames + 5) / (10 + 3 * iterations);
+    const auto share = static_cast<uint32_t>(std::lround(frames * settings_.passesShare));
     const uint32_t passFrames = escape ? std::clamp(share, 1u, std::min(frames - 1, passes)) : 0;
     const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - passFrames);
     staged_ = Staged{params, rayUnits, rayUnits + passes, 0, rayUnits + passFrames, rayUnits + visibility};

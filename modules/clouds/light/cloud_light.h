@@ -28,6 +28,9 @@ struct LightSettings {
   // The orders model's iterations of its scattering orders an update takes on from the last (light_orders.h; a
   // first light and an edit take firstLightOrders): more, and the light follows a changing cloud sooner.
   uint32_t ordersPerUpdate = 1;
+  // The share of a spread update's cost that comes after its rays (the visibility's and the orders' passes), which
+  // takes that share of its frames (lightPassesShare gives it from the cost model; 0.3 is the escape model's).
+  double passesShare = 0.3;
 };
 
 class CloudLight {

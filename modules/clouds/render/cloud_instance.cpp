@@ -91,11 +91,13 @@ std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const Cl
 std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
   const double scale = quality.lightScale * (coarseLight_ ? 0.5 : 1.0);
   const GridSize grid = orientedGrid(grid_, description_.placement.orientation);
-  const uint32_t frames = lightUpdateFramesFor(quality.lightUpdateFrames, lightGridSize(grid, scale), escapeModel(),
-                                               quality.updateBudgetMs, quality.lightSweep, orderIterations(quality.scatteringOrders));
-  auto light = std::make_unique<CloudLight>(
-      context_, pipelines_.light, grid,
-      LightSettings{scale, quality.lightUpdateInterval, quality.lightSweep, frames, quality.scatteringOrders}, name_);
+  const GridSize cells = lightGridSize(grid, scale);
+  const uint32_t iterations = orderIterations(quality.scatteringOrders);
+  const uint32_t frames =
+      lightUpdateFramesFor(quality.lightUpdateFrames, cells, escapeModel(), quality.updateBudgetMs, quality.lightSweep, iterations);
+  LightSettings settings{scale, quality.lightUpdateInterval, quality.lightSweep, frames, quality.scatteringOrders};
+  settings.passesShare = lightPassesShare(cells, escapeModel(), iterations);
+  auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid, settings, name_);
   if (light_) earlierSweeps_ += light_->sweeps();
   std::swap(light, light_);
   return light;

@@ -62,6 +62,11 @@ uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visib
   return static_cast<uint32_t>(std::clamp(std::max(std::ceil(cost / budgetMs), least), 1.0, 8.0));
 }
 
+double lightPassesShare(const GridSize& light, bool visibility, uint32_t orderIterations) {
+  const double whole = WorkCost::lightUpdate(light, visibility, LightSweepMethod::Rays, orderIterations);
+  return 1.0 - WorkCost::lightUpdate(light, false) / whole;
+}
+
 std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs) {
   struct Item {
     std::size_t cloud;
