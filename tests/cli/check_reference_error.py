@@ -2,9 +2,9 @@
 """The clouds against committed Mitsuba references (tests/data/reference, made by tools/reference/scene_set.py;
 docs/testing.md has the command): for each case sky_scene simulates the same cloud, marches it with the flags the
 references name, and compare.py measures the error with the references' own noise taken out. Fails when a case's
-error rises above its bound or its bias leaves its range (the bounds sit 0.02 above what the orders model measured
-when they were made, 2026-12-24; the escape model, 0.03 further off in two of the cases, fails them, and the octaves
-model errs by twice as much).
+error rises above its bound or its bias leaves its range (the bounds sit 0.01 above what the orders model measured,
+its bias within 0.03, 2026-12-24; the march without the sky's orders fails the dense case, the escape model, 0.03
+further off in two of the cases, fails them, and the octaves model errs by twice as much).
 
 usage: check_reference_error.py SKY_SCENE SCENE_SET_PY DATA_DIR
 """
