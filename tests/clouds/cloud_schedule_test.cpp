@@ -75,13 +75,21 @@ TEST(WorkCost, TheOrdersAddTheirIterations) {
 // third of an escape-model update; an orders iteration of a 128^3 light costs more than the rays, so the passes then
 // take most of the frames.
 TEST(WorkCost, TheFramesAfterTheRaysAreThePassesShareOfTheCost) {
-  EXPECT_EQ(clouds::lightPassesShare({32, 32, 32}, false, 0), 0.0) << "the octaves model: rays only";
-  const double escape = clouds::lightPassesShare({32, 32, 32}, true, 0);
+  auto share = [](const clouds::GridSize& light, bool visibility, uint32_t iterations) {
+    return clouds::lightPassEstimates(light, visibility, iterations).passesShare;
+  };
+  EXPECT_EQ(share({32, 32, 32}, false, 0), 0.0) << "the octaves model: rays only";
+  const double escape = share({32, 32, 32}, true, 0);
   EXPECT_NEAR(escape, 1.0 - (32768 * 25e-6 + 0.15) / (32768 * 35e-6 + 0.31), 1e-12);
-  EXPECT_GT(clouds::lightPassesShare({32, 32, 32}, true, 1), escape) << "the orders' passes add to it";
-  EXPECT_GT(clouds::lightPassesShare({32, 32, 32}, true, 4), clouds::lightPassesShare({32, 32, 32}, true, 1));
-  EXPECT_GT(clouds::lightPassesShare({128, 128, 128}, true, 1), 0.6);
-  EXPECT_LT(clouds::lightPassesShare({128, 128, 128}, true, 16), 1.0);
+  EXPECT_GT(share({32, 32, 32}, true, 1), escape) << "the orders' passes add to it";
+  EXPECT_GT(share({32, 32, 32}, true, 4), share({32, 32, 32}, true, 1));
+  EXPECT_GT(share({128, 128, 128}, true, 1), 0.6);
+  EXPECT_LT(share({128, 128, 128}, true, 16), 1.0);
+  // A pass's estimate: a third of the visibility's, a third of an orders iteration.
+  const clouds::LightPassEstimates big = clouds::lightPassEstimates({128, 128, 128}, true, 1);
+  EXPECT_NEAR(big.visibilityPassMs, (2097152 * 10e-6 + 0.16) / 3.0, 1e-9);
+  EXPECT_NEAR(big.ordersPassMs, clouds::ordersIterationMs({128, 128, 128}) / 3.0, 1e-12);
+  EXPECT_EQ(clouds::lightPassEstimates({128, 128, 128}, true, 0).ordersPassMs, 0.0) << "the escape model has none";
 }
 
 // The per-slice baseline costs a dispatch a slice more than the rays: the longest edge's slices at most.

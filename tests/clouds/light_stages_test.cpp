@@ -72,5 +72,34 @@ TEST_F(LightStagesTest, TheLastFrameOfASpreadUpdateHoldsWhatOneFrameComputes) {
   }
 }
 
+// Passes recorded in parts of their columns (LightSettings' pass estimates far above a frame's share): the update
+// still ends holding bit for bit what one frame computes.
+TEST_F(LightStagesTest, PassesRecordedInPartsOfTheirColumnsMakeTheWholeUpdate) {
+  const GridSize grid{40, 30, 36};  // light 20x15x18: two workgroup rows a pass, so two parts at most
+  StaticDensity density(context(), grid, testing::blobDensity(grid), "test");
+  const glm::dvec3 before = glm::normalize(glm::dvec3(0.3, 1.0, 0.2)), after = glm::normalize(glm::dvec3(-0.6, 0.5, 0.4));
+  for (const MultipleScattering& model : {MultipleScattering{}, MultipleScattering::escapeModel()}) {
+    Scattering scattering;
+    scattering.multiple = model;
+    const bool orders = model.model == ScatteringModel::Orders;
+    CloudLight whole(context(), pipelines_.light, grid, {0.5, 0.0}, "whole");
+    LightSettings parted{0.5, 0.0};
+    parted.updateFrames = 6;
+    parted.passesShare = 0.7;  // 4 frames for the passes, 2 for the rays
+    parted.visibilityPassMs = parted.ordersPassMs = 40.0;  // parts of 15 ms: 3, at most 2
+    CloudLight spread(context(), pipelines_.light, grid, parted, "parted");
+    frame({&whole, &spread}, density, before, scattering);
+    frame({&whole, &spread}, density, after, scattering);
+    int frames = 1;
+    for (; spread.updating(); ++frames) frame({&spread}, density, after, scattering);
+    // 2 ranges of the rays, then 3 visibility passes (and 3 orders passes) in 2 parts each over 4 frames.
+    EXPECT_EQ(frames, 6) << (orders ? "orders" : "escape");
+    for (const Channel channel : {Channel::Light, Channel::OwnShare, Channel::Visibility, Channel::Orders, Channel::SkyOrders}) {
+      if ((channel == Channel::Orders || channel == Channel::SkyOrders) && !orders) continue;
+      EXPECT_EQ(spread.read(channel), whole.read(channel)) << (orders ? "orders" : "escape") << ", channel " << static_cast<int>(channel);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace clouds

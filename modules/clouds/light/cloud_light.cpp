@@ -113,7 +113,19 @@ CloudLight::Images CloudLight::addPasses(engine::RenderGraph& graph, const Input
     const auto share = static_cast<uint32_t>(std::lround(frames * settings_.passesShare));
     const uint32_t passFrames = escape ? std::clamp(share, 1u, std::min(frames - 1, passes)) : 0;
     const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - passFrames);
-    staged_ = Staged{params, rayUnits, rayUnits + passes, 0, rayUnits + passFrames, rayUnits + visibility};
+    // Passes much dearer than a frame's share of them are recorded in parts of their columns, about a quarter of
+    // that share each (never under 0.5 ms: a dispatch's fixed cost is 0.06 ms), so that no frame carries a whole
+    // one: an orders pass of a 128^3 light is about a fifth of the update.
+    const double passesMs = visibility * settings_.visibilityPassMs + (passes - visibility) * settings_.ordersPassMs;
+    const double partMs = passFrames > 0 ? std::max(0.5, passesMs / passFrames / 4.0) : 0.0;
+    auto partsOf = [&](double passMs) {
+      return passMs > 0.0 && partMs > 0.0 ? std::clamp(static_cast<uint32_t>(std::lround(passMs / partMs)), 1u, columnRowGroups(size_)) : 1u;
+    };
+    const uint32_t visibilityParts = partsOf(settings_.visibilityPassMs), ordersParts = partsOf(settings_.ordersPassMs);
+    const uint32_t visibilityUnits = rayUnits + visibility * visibilityParts;
+    staged_ = Staged{params, rayUnits, visibilityUnits + (passes - visibility) * ordersParts, 0, rayUnits + passFrames, visibilityUnits};
+    staged_->visibilityParts = visibilityParts;
+    staged_->ordersParts = ordersParts;
     if (iterations > 0) staged_->orders = ordersParams(inputs);
     return addStage(graph, inputs, image);
   }

@@ -31,6 +31,9 @@ struct LightSettings {
   // The share of a spread update's cost that comes after its rays (the visibility's and the orders' passes), which
   // takes that share of its frames (lightPassesShare gives it from the cost model; 0.3 is the escape model's).
   double passesShare = 0.3;
+  // The estimated cost of a visibility pass and of an orders pass: a pass of more than about a quarter of a frame's
+  // share of the passes is recorded in parts of its columns over frames (0: each pass whole).
+  double visibilityPassMs = 0.0, ordersPassMs = 0.0;
 };
 
 class CloudLight {
@@ -124,6 +127,7 @@ class CloudLight {
     uint32_t rayUnits = 0, units = 0, done = 0, framesLeft = 0;  // rays' ranges, all units, units done, frames left
     uint32_t visibilityUnits = 0;  // after the rays: the visibility's passes, then the orders' up to `units`
     LightOrdersKernel::Params orders;
+    uint32_t visibilityParts = 1, ordersParts = 1;  // the units a pass of each is recorded in (columnRows)
   };
   Images addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);
 

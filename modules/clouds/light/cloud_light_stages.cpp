@@ -53,8 +53,8 @@ CloudLight::Images CloudLight::addStage(engine::RenderGraph& graph, const Inputs
         }
       },
       [this, first, count, params = s.params, rayUnits = s.rayUnits, visibilityUnits = s.visibilityUnits, ordersParams = s.orders,
-       blend = inputs.densityBlend, shadowed = inputs.sunlit.has_value()](const engine::PassResources& r, const Stage& d,
-                                                                          VkCommandBuffer cmd) {
+       blend = inputs.densityBlend, shadowed = inputs.sunlit.has_value(), visibilityParts = s.visibilityParts,
+       ordersParts = s.ordersParts](const engine::PassResources& r, const Stage& d, VkCommandBuffer cmd) {
         const uint32_t steps = LightSweepKernel::raySteps(params);
         for (uint32_t unit = first; unit < first + count; ++unit) {
           if (unit > first) engine::computeToComputeBarrier(context_.vk(), cmd);
@@ -66,9 +66,10 @@ CloudLight::Images CloudLight::addStage(engine::RenderGraph& graph, const Inputs
             kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light), .carry = r.buffer(d.carry)}, p);
           } else if (unit < visibilityUnits) {
             kernel_.visibility().record(cmd, r.view(d.density), r.view(d.light), *scratch_, size_, params.boxSize,
-                                        params.scattering.extinction, blend, params.orientation, unit - rayUnits, 1);
+                                        params.scattering.extinction, blend, params.orientation, unit - rayUnits, 1, visibilityParts);
           } else {
-            kernel_.orders().record(cmd, r.view(d.light), r.view(d.sky), *scratch_, *orders_, ordersParams, unit - visibilityUnits, 1);
+            kernel_.orders().record(cmd, r.view(d.light), r.view(d.sky), *scratch_, *orders_, ordersParams, unit - visibilityUnits, 1,
+                                    ordersParts);
           }
         }
       });

@@ -100,10 +100,13 @@ LightOrdersKernel::LightOrdersKernel(engine::GpuContext& context)
     : passes_{ordersPass(context, 0), ordersPass(context, 1), ordersPass(context, 2)} {}
 
 void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, VkImageView skyImage, const VisibilityScratch& scratch,
-                               const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count) const {
+                               const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count,
+                               uint32_t parts) const {
   const GridSize& size = params.lightSize;
-  for (uint32_t pass = first; pass < first + count; ++pass) {
-    if (pass > first) engine::computeToComputeBarrier(passes_[0].context().vk(), cmd);  // each reads the last's sums
+  for (uint32_t unit = first; unit < first + count; ++unit) {
+    const uint32_t pass = unit / parts;
+    // Each pass reads the last one's sums (the parts of one share no column).
+    if (unit > first && unit % parts == 0) engine::computeToComputeBarrier(passes_[0].context().vk(), cmd);
     const uint32_t axis = pass % kPassesPerIteration;
     const engine::Pipeline& pipeline = passes_[axis];
     pipeline.bind(cmd);
@@ -116,12 +119,14 @@ void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, VkIm
         .push(cmd);
     shared::LightOrdersPush push{};
     push.size = {size.x, size.y, size.z, 0u};
+    const ColumnRows rows = columnRows(size, axis, unit % parts, parts);
+    push.rows = {rows.first, 0u, 0u, 0u};
     const bool fromZero = params.fresh && pass < kPassesPerIteration;
     push.optics = {static_cast<float>(params.extinction * params.boxSize[axis] / size[axis]),
                    static_cast<float>(params.albedo / (4.0 * std::numbers::pi)), fromZero ? 0.0f : static_cast<float>(params.albedo),
                    static_cast<float>(params.albedo)};
     pipeline.push(cmd, push);
-    dispatchColumns(pipeline, cmd, size, axis);
+    dispatchColumns(pipeline, cmd, size, axis, rows);
   }
 }
 

@@ -98,8 +98,9 @@ class LightOrdersKernel {
     double extinction = 0.0, albedo = 0.0;
     bool fresh = false;
   };
+  // `first` and `count` count parts: each pass in `parts` of its columns (columnRows), which share no column.
   void record(VkCommandBuffer cmd, VkImageView lightImage, VkImageView skyImage, const VisibilityScratch& scratch,
-              const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count) const;
+              const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count, uint32_t parts = 1) const;
 
  private:
   engine::Pipeline passes_[kPassesPerIteration];  // along x, y, z

@@ -78,8 +78,19 @@ engine::Pipeline columnPassPipeline(engine::GpuContext& context, const std::stri
                                                  {shared::kVisibilityWorkgroup, shared::kVisibilityWorkgroup, 1}, pushBytes, {axis}});
 }
 
-void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis) {
-  pass.dispatch(cmd, lightSize[axis == 0 ? 1 : 0], lightSize[axis == 2 ? 1 : 2]);  // the shader's b and c
+ColumnRows columnRows(const GridSize& lightSize, uint32_t axis, uint32_t part, uint32_t parts) {
+  const uint32_t rows = lightSize[axis == 2 ? 1 : 2], groups = (rows + shared::kVisibilityWorkgroup - 1) / shared::kVisibilityWorkgroup;
+  const uint32_t first = part * groups / parts * shared::kVisibilityWorkgroup;
+  const uint32_t end = std::min(rows, (part + 1) * groups / parts * shared::kVisibilityWorkgroup);
+  return {first, end > first ? end - first : 0};
+}
+
+uint32_t columnRowGroups(const GridSize& lightSize) {
+  return (std::min(lightSize.y, lightSize.z) + shared::kVisibilityWorkgroup - 1) / shared::kVisibilityWorkgroup;
+}
+
+void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis, ColumnRows rows) {
+  if (rows.count > 0) pass.dispatch(cmd, lightSize[axis == 0 ? 1 : 0], rows.count);  // the shader's b, and rows of c
 }
 
 namespace {
@@ -96,9 +107,12 @@ LightVisibilityKernel::LightVisibilityKernel(engine::GpuContext& context, VkSamp
 void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage,
                                    const VisibilityScratch& scratch, const GridSize& lightSize,
                                    const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation,
-                                   uint32_t first, uint32_t count) const {
-  const uint32_t end = std::min(kPasses, first + count);
-  for (uint32_t axis = first; axis < end; ++axis) {
+                                   uint32_t first, uint32_t count, uint32_t parts) const {
+  const uint32_t end = std::min(kPasses * parts, first + count);
+  for (uint32_t unit = first; unit < end; ++unit) {
+    const uint32_t axis = unit / parts;
+    // The next axis reads what the last wrote to the scratch buffer (the parts of one share no column).
+    if (unit > first && unit % parts == 0) engine::computeToComputeBarrier(passes_[0].context().vk(), cmd);
     const engine::Pipeline& pass = passes_[axis];
     pass.bind(cmd);
     engine::DescriptorWriter(pass)
@@ -111,10 +125,10 @@ void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs
     shared::LightVisibilityPush push{};
     push.size = {lightSize.x, lightSize.y, lightSize.z, orientation};
     push.optics = {depthPerDensity(axis), densityBlend, depthPerDensity(0), 0.0f};
+    const ColumnRows rows = columnRows(lightSize, axis, unit % parts, parts);
+    push.rows = {rows.first, 0u, 0u, 0u};
     pass.push(cmd, push);
-    dispatchColumns(pass, cmd, lightSize, axis);
-    // The next axis reads what this one wrote to the scratch buffer.
-    if (axis + 1 < end) engine::computeToComputeBarrier(pass.context().vk(), cmd);
+    dispatchColumns(pass, cmd, lightSize, axis, rows);
   }
 }
 

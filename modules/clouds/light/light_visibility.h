@@ -31,7 +31,16 @@ std::vector<double> visibilityVolumeCpu(const std::vector<float>& density, const
 // axis its specialization constant 0): its pipeline, named `kind` along the axis, and its dispatch over the columns.
 engine::Pipeline columnPassPipeline(engine::GpuContext& context, const std::string& kind, std::string_view shader,
                                     uint32_t pushBytes, uint32_t axis);
-void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis);
+// Part `part` of `parts` of such a pass: its rows of columns (the invocations' y) from `first` on, whole workgroups
+// of them so that no two parts share a column; none where the pass has fewer workgroup rows than parts.
+struct ColumnRows {
+  uint32_t first = 0, count = 0;
+};
+ColumnRows columnRows(const GridSize& lightSize, uint32_t axis, uint32_t part = 0, uint32_t parts = 1);
+// The fewest workgroup rows of the three passes: the most parts each can take.
+uint32_t columnRowGroups(const GridSize& lightSize);
+// Dispatches `rows` of the pass along `axis` (the shader's first row the push constant's rows.x).
+void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis, ColumnRows rows);
 
 // The visibility passes' working memory for one light grid, kept from pass to pass (an update spread over frames
 // records them on different frames): RG32F texels, per cell its density and a running value (after the z pass
@@ -58,13 +67,13 @@ class LightVisibilityKernel {
   // Writes the third channel of `lightImage` (RGBA32F, lightSize, STORAGE, in GENERAL), the visibility, and the
   // fourth, log2 of the first (at least kMinLight's), keeping the first two; `densityPairs` in
   // SHADER_READ_ONLY_OPTIMAL; `scratch` made for lightSize. Three passes, one dispatch each with barriers between
-  // them; `first` and `count` record some of them (an update spread over frames records the rest on later frames,
-  // in order).
+  // them; `first` and `count` record some of them, in units of a pass's `parts` parts (columnRows; an update
+  // spread over frames records the rest on later frames, in order).
   static constexpr uint32_t kPasses = 3;
   void record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const VisibilityScratch& scratch,
               const GridSize& lightSize,
               const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation, uint32_t first = 0,
-              uint32_t count = kPasses) const;
+              uint32_t count = kPasses, uint32_t parts = 1) const;
 
  private:
   engine::Pipeline passes_[3];  // along x, y, z (the pass a specialization constant)

@@ -52,8 +52,12 @@ struct WorkCost {
 // with no budget). The per-slice sweep is whole: 1.
 uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs,
                               LightSweepMethod method = LightSweepMethod::Rays, uint32_t orderIterations = 0);
-// The share of WorkCost::lightUpdate that comes after the rays (LightSettings::passesShare): 0 without visibility.
-double lightPassesShare(const GridSize& light, bool visibility, uint32_t orderIterations);
+// What a spread update of `light` shares its frames out by (LightSettings): the share of WorkCost::lightUpdate that
+// comes after the rays (0 without visibility), and a visibility pass's and an orders pass's estimated ms.
+struct LightPassEstimates {
+  double passesShare = 0.0, visibilityPassMs = 0.0, ordersPassMs = 0.0;
+};
+LightPassEstimates lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations);
 
 // A cloud's due work as two items, steps and light, each with its priority
 // (larger first: projected pixels, raised by the frames the item waited).

@@ -48,7 +48,7 @@ Terms cellTerms(int i) {
 void main() {
   size = ivec3(pc.size.xyz);
   Column column;
-  if (!columnOfInvocation(size, int(kPass), column)) return;
+  if (!columnOfInvocation(size, int(kPass), int(pc.rows.x), column)) return;
   vec2 carried = vec2(0.0);  // the radiance leaving the last cell walked, towards the next
   for (int j = 0; j < column.cells; ++j) {
     int i = cellIndex(cellOfColumn(column, j));

@@ -49,7 +49,7 @@ float bothWays(float low, float total, float depthPerDensity) {
 void main() {
   size = ivec3(pc.size.xyz);
   Column column;
-  if (!columnOfInvocation(size, int(kPass), column)) return;
+  if (!columnOfInvocation(size, int(kPass), int(pc.rows.x), column)) return;
   ivec3 base = column.base, eA = column.step;
   int cells = column.cells;
   float depthPerDensity = pc.optics.x;

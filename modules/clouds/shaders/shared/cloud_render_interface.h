@@ -98,6 +98,7 @@ SHARED_FUNCTION uint visibilityRegionPair(uint cells, uint xColumns) { return (c
 struct LightVisibilityPush {
   uvec4 size;     // light grid X, Y, Z, w: the density's orientation (the axis walked is the pass, a specialization constant)
   vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: density blend factor, z: x's along x
+  uvec4 rows;     // x: the first row of columns this dispatch walks (a part of its pass: light_columns.glsl)
 };
 
 // The orders model's scattering orders (light_orders.h): an iteration is one
@@ -108,6 +109,7 @@ struct LightVisibilityPush {
 SHARED_CONST(float, kOrdersOverRelaxation, 1.8f);
 struct LightOrdersPush {
   uvec4 size;     // light grid X, Y, Z
+  uvec4 rows;     // x: the first row of columns this dispatch walks (a part of its pass: light_columns.glsl)
   vec4 optics;    // x: optical depth of one light cell along the axis at density 1, y: albedo / 4 pi (the sun's
                   // first scattering's source per unit light), z: the albedo the orders so far scatter again with (0:
                   // none yet), w: the albedo (the sky's first scattering's source per unit visibility)
