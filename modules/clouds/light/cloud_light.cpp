@@ -102,31 +102,7 @@ CloudLight::Images CloudLight::addPasses(engine::RenderGraph& graph, const Input
   params.stepSamples = stepSamples_;
   if (inputs.sunlit) params.worldToMap = inputs.sunlit->worldToMap;
   if (spread) {  // a first light is whole at once: there is none to show meanwhile
-    // The visibility's and the orders' passes take their share of the cost in frames (the escape model's visibility
-    // about 0.3 of its update: a 128^3 light, 22 of 74 ms on lavapipe; an orders iteration of that light as much
-    // again as the rays), after the rays (a range of their steps a frame on the others), at least one and one for
-    // the rays.
-    const uint32_t frames = settings_.updateFrames;
-    const bool escape = inputs.scattering.multiple.escapes();
-    const uint32_t visibility = escape ? LightVisibilityKernel::kPasses : 0;
-    const uint32_t passes = visibility + iterations * LightOrdersKernel::kPassesPerIteration;
-    const auto share = static_cast<uint32_t>(std::lround(frames * settings_.passesShare));
-    const uint32_t passFrames = escape ? std::clamp(share, 1u, std::min(frames - 1, passes)) : 0;
-    const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - passFrames);
-    // Passes much dearer than a frame's share of them are recorded in parts of their columns, about a quarter of
-    // that share each (never under 0.5 ms: a dispatch's fixed cost is 0.06 ms), so that no frame carries a whole
-    // one: an orders pass of a 128^3 light is about a fifth of the update.
-    const double passesMs = visibility * settings_.visibilityPassMs + (passes - visibility) * settings_.ordersPassMs;
-    const double partMs = passFrames > 0 ? std::max(0.5, passesMs / passFrames / 4.0) : 0.0;
-    auto partsOf = [&](double passMs) {
-      return passMs > 0.0 && partMs > 0.0 ? std::clamp(static_cast<uint32_t>(std::lround(passMs / partMs)), 1u, columnRowGroups(size_)) : 1u;
-    };
-    const uint32_t visibilityParts = partsOf(settings_.visibilityPassMs), ordersParts = partsOf(settings_.ordersPassMs);
-    const uint32_t visibilityUnits = rayUnits + visibility * visibilityParts;
-    staged_ = Staged{params, rayUnits, visibilityUnits + (passes - visibility) * ordersParts, 0, rayUnits + passFrames, visibilityUnits};
-    staged_->visibilityParts = visibilityParts;
-    staged_->ordersParts = ordersParts;
-    if (iterations > 0) staged_->orders = ordersParams(inputs);
+    staged_ = plannedStages(params, inputs, iterations);
     return addStage(graph, inputs, image);
   }
   ++sweeps_;

@@ -129,6 +129,7 @@ class CloudLight {
     LightOrdersKernel::Params orders;
     uint32_t visibilityParts = 1, ordersParts = 1;  // the units a pass of each is recorded in (columnRows)
   };
+  Staged plannedStages(const LightSweepParams& params, const Inputs& inputs, uint32_t orderIterations);
   Images addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);
 
   engine::GpuContext& context_;

@@ -1,12 +1,13 @@
 // A light update spread over frames (LightSettings::updateFrames): its work in units, the rays through a range
 // of their steps (slices) each, every workgroup in every range, each ray's light kept in a buffer from one range
-// to the next, then each of the visibility's passes and the orders'; a frame takes a range, or its share of the
-// passes. Written into the image that is not the front, which becomes the front on the last frame. Each unit reads
+// to the next, then each of the visibility's passes and the orders' (a pass much dearer than a frame's share in
+// parts of its columns); a frame takes a range, or its share of the passes. Written into the image that is not the front, which becomes the front on the last frame. Each unit reads
 // the density as its own frame has it (a step may land in between: the light then mixes two steps' densities for
 // one update, as a light a step late would); the sun and the optics stay those the update started with. (Every
 // n-th row of workgroups a unit had been tried first: on lavapipe's two threads a share of few heavy workgroups
 // took far longer than its part, and a sweep with fewer than 8 rows was not split at all.)
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "engine/gpu/barriers.h"
@@ -14,6 +15,37 @@
 #include "modules/clouds/light/cloud_light.h"
 
 namespace clouds {
+
+CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, const Inputs& inputs, uint32_t iterations) {
+  // The visibility's and the orders' passes take their share of the estimated cost in frames (the escape model's
+  // visibility about 0.3 of its update; an orders iteration of a 128^3 light more than its rays), after the rays (a
+  // range of their steps a frame on the others), at least one and one for the rays.
+  const uint32_t frames = settings_.updateFrames;
+  const bool escape = inputs.scattering.multiple.escapes();
+  const uint32_t visibility = escape ? LightVisibilityKernel::kPasses : 0;
+  const uint32_t passes = visibility + iterations * LightOrdersKernel::kPassesPerIteration;
+  const auto share = static_cast<uint32_t>(std::lround(frames * settings_.passesShare));
+  const uint32_t passFrames = escape ? std::clamp(share, 1u, std::min(frames - 1, passes)) : 0;
+  const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - passFrames);
+  // Passes much dearer than a frame's share of them are recorded in parts of their columns, about a quarter of that
+  // share each (never under 0.5 ms: a dispatch's fixed cost is 0.06 ms), so that no frame carries a whole one: an
+  // orders pass of a 128^3 light is about a fifth of the update.
+  const double passesMs = visibility * settings_.visibilityPassMs + (passes - visibility) * settings_.ordersPassMs;
+  const double partMs = passFrames > 0 ? std::max(0.5, passesMs / passFrames / 4.0) : 0.0;
+  auto partsOf = [&](double passMs) {
+    if (passMs <= 0.0 || partMs <= 0.0) return 1u;
+    return std::clamp(static_cast<uint32_t>(std::lround(passMs / partMs)), 1u, columnRowGroups(size_));
+  };
+  Staged s{params};
+  s.visibilityParts = partsOf(settings_.visibilityPassMs);
+  s.ordersParts = partsOf(settings_.ordersPassMs);
+  s.rayUnits = rayUnits;
+  s.visibilityUnits = rayUnits + visibility * s.visibilityParts;
+  s.units = s.visibilityUnits + (passes - visibility) * s.ordersParts;
+  s.framesLeft = rayUnits + passFrames;
+  if (iterations > 0) s.orders = ordersParams(inputs);
+  return s;
+}
 
 CloudLight::Images CloudLight::addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front) {
   Staged& s = *staged_;
