@@ -76,7 +76,8 @@ TEST(WorkCost, TheOrdersAddTheirIterations) {
 // take most of the frames.
 TEST(WorkCost, TheFramesAfterTheRaysAreThePassesShareOfTheCost) {
   auto share = [](const clouds::GridSize& light, bool visibility, uint32_t iterations) {
-    return clouds::lightPassEstimates(light, visibility, iterations).passesShare;
+    return clouds::lightPassEstimates(light, visibility, iterations)
+        .passesShare(visibility ? clouds::LightVisibilityKernel::kPasses : 0, iterations * clouds::LightOrdersKernel::kPassesPerIteration);
   };
   EXPECT_EQ(share({32, 32, 32}, false, 0), 0.0) << "the octaves model: rays only";
   const double escape = share({32, 32, 32}, true, 0);
@@ -86,7 +87,7 @@ TEST(WorkCost, TheFramesAfterTheRaysAreThePassesShareOfTheCost) {
   EXPECT_GT(share({128, 128, 128}, true, 1), 0.6);
   EXPECT_LT(share({128, 128, 128}, true, 16), 1.0);
   // A pass's estimate: a third of the visibility's, a third of an orders iteration.
-  const clouds::LightPassEstimates big = clouds::lightPassEstimates({128, 128, 128}, true, 1);
+  const clouds::LightPassCosts big = clouds::lightPassEstimates({128, 128, 128}, true, 1);
   EXPECT_NEAR(big.visibilityPassMs, (2097152 * 10e-6 + 0.16) / 3.0, 1e-9);
   EXPECT_NEAR(big.ordersPassMs, clouds::ordersIterationMs({128, 128, 128}) / 3.0, 1e-12);
   EXPECT_EQ(clouds::lightPassEstimates({128, 128, 128}, true, 0).ordersPassMs, 0.0) << "the escape model has none";

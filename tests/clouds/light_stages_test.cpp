@@ -85,8 +85,9 @@ TEST_F(LightStagesTest, PassesRecordedInPartsOfTheirColumnsMakeTheWholeUpdate) {
     CloudLight whole(context(), pipelines_.light, grid, {0.5, 0.0}, "whole");
     LightSettings parted{0.5, 0.0};
     parted.updateFrames = 6;
-    parted.passesShare = 0.7;  // 4 frames for the passes, 2 for the rays
-    parted.visibilityPassMs = parted.ordersPassMs = 40.0;  // parts of 15 ms: 3, at most 2
+    // The passes 0.7 of the orders model's update (4 frames, 2 for the rays), 0.55 of the escape model's (3 frames
+    // for its 3 passes); parts of 15 and 10 ms: 3 and 4, at most 2.
+    parted.costs = {100.0, 40.0, 40.0};
     CloudLight spread(context(), pipelines_.light, grid, parted, "parted");
     frame({&whole, &spread}, density, before, scattering);
     frame({&whole, &spread}, density, after, scattering);

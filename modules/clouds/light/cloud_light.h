@@ -15,6 +15,17 @@
 
 namespace clouds {
 
+// A light update's estimated costs by part (lightPassEstimates gives them from the render layer's WorkCost): what a
+// spread update shares its frames out by.
+struct LightPassCosts {
+  double raysMs = 0.0, visibilityPassMs = 0.0, ordersPassMs = 0.0;
+  // What an update's passes after its rays cost, and their share of the update (0 without estimates).
+  double passesMs(uint32_t visibilityPasses, uint32_t ordersPasses) const {
+    return visibilityPasses * visibilityPassMs + ordersPasses * ordersPassMs;
+  }
+  double passesShare(uint32_t visibilityPasses, uint32_t ordersPasses) const;
+};
+
 struct LightSettings {
   double resolutionScale = 0.5;  // of the density grid: 1, 1/2 or 1/4
   double updateInterval = 0.1;   // seconds between updates while the density changes; 0: every frame
@@ -28,12 +39,10 @@ struct LightSettings {
   // The orders model's iterations of its scattering orders an update takes on from the last (light_orders.h; a
   // first light and an edit take firstLightOrders): more, and the light follows a changing cloud sooner.
   uint32_t ordersPerUpdate = 1;
-  // The share of a spread update's cost that comes after its rays (the visibility's and the orders' passes), which
-  // takes that share of its frames (lightPassesShare gives it from the cost model; 0.3 is the escape model's).
-  double passesShare = 0.3;
-  // The estimated cost of a visibility pass and of an orders pass: a pass of more than about a quarter of a frame's
-  // share of the passes is recorded in parts of its columns over frames (0: each pass whole).
-  double visibilityPassMs = 0.0, ordersPassMs = 0.0;
+  // A spread update gives the passes after its rays (the visibility's and the orders') their share of its cost in
+  // frames, and records a pass of more than about a quarter of a frame's share of them in parts of its columns
+  // (none estimated: the passes take one frame, each whole).
+  LightPassCosts costs;
 };
 
 class CloudLight {

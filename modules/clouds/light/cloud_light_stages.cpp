@@ -16,6 +16,11 @@
 
 namespace clouds {
 
+double LightPassCosts::passesShare(uint32_t visibilityPasses, uint32_t ordersPasses) const {
+  const double passes = passesMs(visibilityPasses, ordersPasses);
+  return passes > 0.0 ? passes / (raysMs + passes) : 0.0;
+}
+
 CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, const Inputs& inputs, uint32_t iterations) {
   // The visibility's and the orders' passes take their share of the estimated cost in frames (the escape model's
   // visibility about 0.3 of its update; an orders iteration of a 128^3 light more than its rays), after the rays (a
@@ -24,21 +29,21 @@ CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, con
   const bool escape = inputs.scattering.multiple.escapes();
   const uint32_t visibility = escape ? LightVisibilityKernel::kPasses : 0;
   const uint32_t passes = visibility + iterations * LightOrdersKernel::kPassesPerIteration;
-  const auto share = static_cast<uint32_t>(std::lround(frames * settings_.passesShare));
+  const LightPassCosts& costs = settings_.costs;
+  const auto share = static_cast<uint32_t>(std::lround(frames * costs.passesShare(visibility, passes - visibility)));
   const uint32_t passFrames = escape ? std::clamp(share, 1u, std::min(frames - 1, passes)) : 0;
   const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - passFrames);
   // Passes much dearer than a frame's share of them are recorded in parts of their columns, about a quarter of that
   // share each (never under 0.5 ms: a dispatch's fixed cost is 0.06 ms), so that no frame carries a whole one: an
   // orders pass of a 128^3 light is about a fifth of the update.
-  const double passesMs = visibility * settings_.visibilityPassMs + (passes - visibility) * settings_.ordersPassMs;
-  const double partMs = passFrames > 0 ? std::max(0.5, passesMs / passFrames / 4.0) : 0.0;
+  const double partMs = passFrames > 0 ? std::max(0.5, costs.passesMs(visibility, passes - visibility) / passFrames / 4.0) : 0.0;
   auto partsOf = [&](double passMs) {
     if (passMs <= 0.0 || partMs <= 0.0) return 1u;
     return std::clamp(static_cast<uint32_t>(std::lround(passMs / partMs)), 1u, columnRowGroups(size_));
   };
   Staged s{params};
-  s.visibilityParts = partsOf(settings_.visibilityPassMs);
-  s.ordersParts = partsOf(settings_.ordersPassMs);
+  s.visibilityParts = partsOf(costs.visibilityPassMs);
+  s.ordersParts = partsOf(costs.ordersPassMs);
   s.rayUnits = rayUnits;
   s.visibilityUnits = rayUnits + visibility * s.visibilityParts;
   s.units = s.visibilityUnits + (passes - visibility) * s.ordersParts;

@@ -96,10 +96,7 @@ std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& qual
   const uint32_t frames =
       lightUpdateFramesFor(quality.lightUpdateFrames, cells, escapeModel(), quality.updateBudgetMs, quality.lightSweep, iterations);
   LightSettings settings{scale, quality.lightUpdateInterval, quality.lightSweep, frames, quality.scatteringOrders};
-  const LightPassEstimates estimates = lightPassEstimates(cells, escapeModel(), iterations);
-  settings.passesShare = estimates.passesShare;
-  settings.visibilityPassMs = estimates.visibilityPassMs;
-  settings.ordersPassMs = estimates.ordersPassMs;
+  settings.costs = lightPassEstimates(cells, escapeModel(), iterations);
   auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid, settings, name_);
   if (light_) earlierSweeps_ += light_->sweeps();
   std::swap(light, light_);

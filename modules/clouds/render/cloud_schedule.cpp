@@ -62,11 +62,11 @@ uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visib
   return static_cast<uint32_t>(std::clamp(std::max(std::ceil(cost / budgetMs), least), 1.0, 8.0));
 }
 
-LightPassEstimates lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations) {
+LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations) {
   const double rays = WorkCost::lightUpdate(light, false);
-  const double whole = WorkCost::lightUpdate(light, visibility, LightSweepMethod::Rays, orderIterations);
   const double visibilityMs = visibility ? WorkCost::lightUpdate(light, true) - rays : 0.0;
-  return {1.0 - rays / whole, visibilityMs / 3.0, orderIterations > 0 ? ordersIterationMs(light) / 3.0 : 0.0};
+  return {rays, visibilityMs / LightVisibilityKernel::kPasses,
+          orderIterations > 0 ? ordersIterationMs(light) / LightOrdersKernel::kPassesPerIteration : 0.0};
 }
 
 std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs) {

@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "modules/clouds/light/cloud_light.h"
 #include "modules/clouds/light/light_volume.h"
 #include "modules/clouds/sim/grid.h"
 
@@ -52,12 +53,9 @@ struct WorkCost {
 // with no budget). The per-slice sweep is whole: 1.
 uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs,
                               LightSweepMethod method = LightSweepMethod::Rays, uint32_t orderIterations = 0);
-// What a spread update of `light` shares its frames out by (LightSettings): the share of WorkCost::lightUpdate that
-// comes after the rays (0 without visibility), and a visibility pass's and an orders pass's estimated ms.
-struct LightPassEstimates {
-  double passesShare = 0.0, visibilityPassMs = 0.0, ordersPassMs = 0.0;
-};
-LightPassEstimates lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations);
+// What a spread update of `light` shares its frames out by (LightSettings::costs), from WorkCost: the rays', a
+// visibility pass's (0 without visibility) and an orders pass's (0 without orders) estimated ms.
+LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations);
 
 // A cloud's due work as two items, steps and light, each with its priority
 // (larger first: projected pixels, raised by the frames the item waited).
