@@ -32,8 +32,11 @@ enum class Access : uint8_t {
   // rendering. Declared with write().
   ColorAttachmentByPass,
   VertexSampled,  // an image sampled in vertex and fragment shaders (what a host may do with a map it is handed)
+  // A buffer that a compute pass reads through a uniform texel view where an
+  // earlier pass wrote it, and with storage loads where the pass itself did.
+  ComputeSampledStorageReadWrite,
 };
-inline constexpr uint32_t kAccessCount = 16;
+inline constexpr uint32_t kAccessCount = 17;
 
 struct AccessInfo {
   const char* name;

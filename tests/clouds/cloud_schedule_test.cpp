@@ -62,18 +62,18 @@ TEST(LightUpdateFrames, ZeroSpreadsWhatWouldBeItsFramesSpike) {
   EXPECT_EQ(clouds::lightUpdateFramesFor(1, {128, 128, 128}, true, 4.0), 1u);
 }
 
-// The orders model's iterations: three dispatches and 30 ns a cell each, and a render-graph pass.
+// The orders model's iterations: three dispatches and 20 ns a cell each, and a render-graph pass.
 TEST(WorkCost, TheOrdersAddTheirIterations) {
   const double escape = clouds::WorkCost::lightUpdate({32, 32, 32}, true);
   const double one = clouds::WorkCost::lightUpdate({32, 32, 32}, true, clouds::LightSweepMethod::Rays, 1);
   const double four = clouds::WorkCost::lightUpdate({32, 32, 32}, true, clouds::LightSweepMethod::Rays, 4);
-  EXPECT_NEAR(one - escape, 32768 * 30e-6 + 3 * 0.06 + 0.1, 1e-9);
-  EXPECT_NEAR(four - escape, 4 * (32768 * 30e-6 + 3 * 0.06) + 0.1, 1e-9);
+  EXPECT_NEAR(one - escape, 32768 * 20e-6 + 3 * 0.06 + 0.1, 1e-9);
+  EXPECT_NEAR(four - escape, 4 * (32768 * 20e-6 + 3 * 0.06) + 0.1, 1e-9);
 }
 
 // What a spread update gives its passes after the rays: their share of the estimated cost. The visibility is about a
-// third of an escape-model update; an orders iteration of a 128^3 light costs more than the rays, so the passes then
-// take most of the frames.
+// third of an escape-model update; at a 128^3 light the visibility and an orders iteration together cost more than the
+// rays, so the passes then take most of the frames.
 TEST(WorkCost, TheFramesAfterTheRaysAreThePassesShareOfTheCost) {
   auto share = [](const clouds::GridSize& light, bool visibility, uint32_t iterations) {
     return clouds::lightPassEstimates(light, visibility, iterations)
@@ -84,7 +84,7 @@ TEST(WorkCost, TheFramesAfterTheRaysAreThePassesShareOfTheCost) {
   EXPECT_NEAR(escape, 1.0 - (32768 * 25e-6 + 0.15) / (32768 * 35e-6 + 0.31), 1e-12);
   EXPECT_GT(share({32, 32, 32}, true, 1), escape) << "the orders' passes add to it";
   EXPECT_GT(share({32, 32, 32}, true, 4), share({32, 32, 32}, true, 1));
-  EXPECT_GT(share({128, 128, 128}, true, 1), 0.6);
+  EXPECT_GT(share({128, 128, 128}, true, 1), 0.5);
   EXPECT_LT(share({128, 128, 128}, true, 16), 1.0);
   // A pass's estimate: a third of the visibility's, a third of an orders iteration.
   const clouds::LightPassCosts big = clouds::lightPassEstimates({128, 128, 128}, true, 1);

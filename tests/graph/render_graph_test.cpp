@@ -180,7 +180,7 @@ TEST(AccessTable, EntriesFollowTheEnumOrder) {
                                         "ColorAttachment",    "DepthAttachment",     "DepthAttachmentRead",
                                         "TransferSrc",        "TransferDst",         "Present",
                                         "HostRead",           "ComputeSampledStorageWrite",
-                                        "ColorAttachmentByPass", "VertexSampled"};
+                                        "ColorAttachmentByPass", "VertexSampled", "ComputeSampledStorageReadWrite"};
   for (uint32_t i = 0; i < kAccessCount; ++i) EXPECT_STREQ(accessInfo(static_cast<Access>(i)).name, expected[i]);
 }
 

@@ -196,7 +196,7 @@ CloudLight::Images CloudLight::addVisibility(engine::RenderGraph& graph, engine:
         d.light = b.write(visible.light, engine::Access::ComputeStorageReadWrite);  // keeps the other three channels
         d.sky = b.write(sky, engine::Access::ComputeStorageWrite);  // every cell, by each iteration's z pass
         d.scratch = b.read(visible.scratch, engine::Access::ComputeSampled);
-        d.orders = b.write(orders, engine::Access::ComputeStorageReadWrite);
+        d.orders = b.write(orders, engine::Access::ComputeSampledStorageReadWrite);
       },
       [this, params = ordersParams(inputs), iterations](const engine::PassResources& r, const Orders& d, VkCommandBuffer cmd) {
         kernel_.orders().record(cmd, r.view(d.light), r.view(d.sky), *scratch_, *orders_, params, 0,

@@ -23,7 +23,7 @@ double LightPassCosts::passesShare(uint32_t visibilityPasses, uint32_t ordersPas
 
 CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, const Inputs& inputs, uint32_t iterations) {
   // The visibility's and the orders' passes take their share of the estimated cost in frames (the escape model's
-  // visibility about 0.3 of its update; an orders iteration of a 128^3 light more than its rays), after the rays (a
+  // visibility about 0.3 of its update; an orders iteration of a 128^3 light four fifths of its rays), after the rays (a
   // range of their steps a frame on the others), at least one and one for the rays.
   const uint32_t frames = settings_.updateFrames;
   const bool escape = inputs.scattering.multiple.escapes();
@@ -35,7 +35,7 @@ CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, con
   const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - passFrames);
   // Passes much dearer than a frame's share of them are recorded in parts of their columns, about a quarter of that
   // share each (never under 0.5 ms: a dispatch's fixed cost is 0.06 ms), so that no frame carries a whole one: an
-  // orders pass of a 128^3 light is about a fifth of the update.
+  // orders pass of a 128^3 light is about an eighth of the update.
   const double partMs = passFrames > 0 ? std::max(0.5, costs.passesMs(visibility, passes - visibility) / passFrames / 4.0) : 0.0;
   auto partsOf = [&](double passMs) {
     if (passMs <= 0.0 || partMs <= 0.0) return 1u;
@@ -85,7 +85,7 @@ CloudLight::Images CloudLight::addStage(engine::RenderGraph& graph, const Inputs
         if (visibility) d.scratch = b.write(scratch, engine::Access::ComputeSampledStorageWrite);
         if (rays) d.carry = b.write(carry, engine::Access::ComputeStorageReadWrite);
         if (orders) {
-          d.orders = b.write(ordersBuffer, engine::Access::ComputeStorageReadWrite);
+          d.orders = b.write(ordersBuffer, engine::Access::ComputeSampledStorageReadWrite);
           d.sky = b.write(sky, engine::Access::ComputeStorageReadWrite);  // a frame of x or y passes keeps it
         }
       },

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/gpu/barriers.h"
+#include "engine/gpu/buffer_view.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/descriptors.h"
 #include "shared/cloud_render_interface.h"
@@ -78,7 +79,7 @@ std::vector<double> firstLightSkyOrdersCpu(const std::vector<float>& density, co
                       scattering.extinction, scattering.albedo, firstLightOrders(lightSize, 1));
 }
 
-double ordersIterationMs(const GridSize& lightSize) { return static_cast<double>(lightSize.voxels()) * 30e-6 + 3 * 0.06; }
+double ordersIterationMs(const GridSize& lightSize) { return static_cast<double>(lightSize.voxels()) * 20e-6 + 3 * 0.06; }
 
 uint32_t firstLightOrders(const GridSize& lightSize, uint32_t perUpdate) {
   const auto fit = static_cast<uint32_t>(kFirstLightOrdersMs / ordersIterationMs(lightSize));
@@ -86,7 +87,8 @@ uint32_t firstLightOrders(const GridSize& lightSize, uint32_t perUpdate) {
 }
 
 OrdersBuffer::OrdersBuffer(engine::GpuContext& context, const GridSize& lightSize, const std::string& name)
-    : buffer_(context, {lightSize.voxels() * 4 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT}, name) {}
+    : buffer_(context, {lightSize.voxels() * 4 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT}, name),
+      texels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32B32A32_SFLOAT, name + " texels")) {}
 
 namespace {
 
@@ -116,6 +118,7 @@ void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, VkIm
         .buffer(2, orders.buffer().get())
         .image(3, skyImage)
         .texelBuffer(4, scratch.visibilities())
+        .texelBuffer(5, orders.texels())
         .push(cmd);
     shared::LightOrdersPush push{};
     push.size = {size.x, size.y, size.z, 0u};

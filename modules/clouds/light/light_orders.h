@@ -39,13 +39,14 @@ inline constexpr VkFormat kSkyOrdersFormat = VK_FORMAT_R32_SFLOAT;
 // set's clouds (docs/clouds_rendering.md, "Multiple scattering").
 inline constexpr uint32_t kFirstLightOrders = 20;
 // ... unless they would cost more than this (estimated GPU ms on lavapipe, ordersIterationMs): a large cloud's first
-// light takes as many as fit, and converges over its next updates (a 128^3 light, 63 ms an iteration, takes one).
+// light takes as many as fit, and converges over its next updates (a 128^3 light, 42 ms an iteration, takes one).
 inline constexpr double kFirstLightOrdersMs = 50.0;
 
-// What an iteration costs on lavapipe, estimated: about 30 ns a light cell and three dispatches. 16 ns had been
+// What an iteration costs on lavapipe, estimated: about 20 ns a light cell and three dispatches. 16 ns had been
 // measured for the sun's orders alone (cloud_bench --frame, 2026-12-24: 0.79 ms at 32^3, with the render-graph pass
 // of its own an update adds, 0.1 ms); the sky's beside them took an iteration to 1.9x at 64^3 and 128^3 lights
-// (sky_scene, the two in alternation the same evening), while at 32^3 the dispatches dominate.
+// (sky_scene, the two in alternation the same evening: 30 ns), while at 32^3 the dispatches dominate; reading what
+// earlier dispatches wrote through a texel view took it back by 1.3-1.9x (light_orders.comp.glsl).
 double ordersIterationMs(const GridSize& lightSize);
 // The iterations a first light or an edit takes with `perUpdate` an update: kFirstLightOrders, at most what fits in
 // kFirstLightOrdersMs, at least perUpdate.
@@ -73,14 +74,18 @@ std::vector<double> firstLightSkyOrdersCpu(const std::vector<float>& density, co
                                            const std::vector<double>& visibility, uint32_t orientation = 0);
 
 // The sun's and the sky's X and an iteration's running sums per light cell (four floats), kept across updates: the
-// warm start. Zero until a first light's first iteration, which does not read it.
+// warm start. Zero until a first light's first iteration, which does not read it. The passes read it through an
+// RGBA32F texel view as well as a storage buffer (light_orders.comp.glsl), so the render graph's access to it is
+// ComputeSampledStorageReadWrite.
 class OrdersBuffer {
  public:
   OrdersBuffer(engine::GpuContext& context, const GridSize& lightSize, const std::string& name);
   const engine::Buffer& buffer() const { return buffer_; }
+  VkBufferView texels() const { return texels_.get(); }
 
  private:
   engine::Buffer buffer_;
+  engine::DeviceHandle<VkBufferView> texels_;
 };
 
 class LightOrdersKernel {

@@ -20,6 +20,11 @@ layout(set = 0, binding = 1) uniform samplerBuffer scratchTexels;  // the visibi
 layout(set = 0, binding = 4) uniform samplerBuffer visibilities;   // the visibility's, a float a cell
 layout(set = 0, binding = 2) buffer Orders { vec4 orders[]; };     // per cell: the sun's X and running sum, the sky's
 layout(set = 0, binding = 3, r32f) uniform writeonly image3D skyImage;  // the z pass's: the sky's X
+// The same buffer through an RGBA32F view: what earlier dispatches wrote (X, and the running sums of the passes
+// before) is read with texel fetches; only the backward walk's reads of its own forward walk's sums are storage
+// loads. On lavapipe storage loads from a buffer the loop also stores to run lane by lane: with them the iteration
+// took 1.3-1.6x as long at a 64^3 light and 1.4-1.9x at 128^3 (docs/clouds_rendering.md).
+layout(set = 0, binding = 5) uniform samplerBuffer ordersTexels;
 layout(push_constant) uniform Push { LightOrdersPush pc; };
 layout(constant_id = 0) const uint kPass = 0u;  // 0, 1, 2: along x, y, z
 
@@ -28,8 +33,9 @@ ivec3 size;
 int cellIndex(ivec3 cell) { return cell.x + size.x * (cell.y + size.y * cell.z); }
 
 // X of the sun and of the sky as the last iteration left them: 0 before a first light's first iteration (a select,
-// not a product: the buffer holds whatever memory did).
-vec2 lastOrders(int i) { return pc.optics.z == 0.0 ? vec2(0.0) : orders[i].xz; }
+// not a product: the buffer holds whatever memory did). No invocation writes X before it has read it for the last time
+// in the dispatch, so the fetch sees the last iteration's.
+vec2 lastOrders(int i) { return pc.optics.z == 0.0 ? vec2(0.0) : texelFetch(ordersTexels, i).xz; }
 
 // A cell's sources (the sun's, the sky's), and its transmittance along the axis and over half of it.
 struct Terms {
@@ -55,14 +61,14 @@ void main() {
     Terms t = cellTerms(i);
     vec2 centre = carried * t.halfway + t.source * (1.0 - t.halfway);
     carried = carried * t.whole + t.source * (1.0 - t.whole);
-    orders[i].yw = (kPass == 0u ? vec2(0.0) : orders[i].yw) + centre;
+    orders[i].yw = (kPass == 0u ? vec2(0.0) : texelFetch(ordersTexels, i).yw) + centre;  // the sums of the passes before
   }
   carried = vec2(0.0);
   for (int j = column.cells - 1; j >= 0; --j) {
     ivec3 cell = cellOfColumn(column, j);
     int i = cellIndex(cell);
     Terms t = cellTerms(i);
-    vec2 sum = orders[i].yw + carried * t.halfway + t.source * (1.0 - t.halfway);
+    vec2 sum = orders[i].yw + carried * t.halfway + t.source * (1.0 - t.halfway);  // its own forward walk's: a load
     carried = carried * t.whole + t.source * (1.0 - t.whole);
     if (kPass < 2u) {
       orders[i].yw = sum;
