@@ -47,7 +47,7 @@ TEST(BoxInView, InFrontIsSeenBehindAndBesideAreNotInEitherDepthConvention) {
 
 // Light update frames 0 (the default): an update under half the budget whole, one of half the budget or more over
 // at least three frames (whole, it is its frame's spike), a large one's spread so that each frame's share stays
-// within the budget, at most 8 frames; a setting of its own is kept.
+// within the budget, at most 16 frames; a setting of its own is kept.
 TEST(LightUpdateFrames, ZeroSpreadsWhatWouldBeItsFramesSpike) {
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {32, 32, 32}, true, 4.0), 1u) << "a 64^3 cloud's light: 1.5 ms";
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {32, 32, 32}, true, 4.0, clouds::LightSweepMethod::Rays, 1), 3u)
@@ -55,7 +55,8 @@ TEST(LightUpdateFrames, ZeroSpreadsWhatWouldBeItsFramesSpike) {
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {64, 64, 64}, true, 4.0), 3u) << "9.5 ms";
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {64, 64, 64}, false, 4.0), 3u) << "6.6 ms without the visibility";
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {64, 64, 64}, true, 2.0), 5u) << "9.5 ms within 2 ms a frame";
-  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {128, 128, 128}, true, 4.0), 8u) << "74 ms: at most 8";
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {128, 128, 128}, true, 4.0), 16u) << "74 ms: at most 16";
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {96, 96, 96}, true, 4.0), 8u) << "31 ms";
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {128, 128, 128}, true, 0.0), 1u) << "no budget";
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {16, 16, 16}, true, 4.0), 1u) << "a small cloud's: whole";
   EXPECT_EQ(clouds::lightUpdateFramesFor(3, {32, 32, 32}, true, 4.0), 3u);

@@ -114,7 +114,7 @@ TEST_F(SceneEditorTest, ASavedSceneReopensAsThePictureItWasSavedFrom) {
   sky.editor.setOptics(1, optics);
   sky.editor.setSun(150.0f, 20.0f);
   sky.editor.setExposure(1.3f);
-  // The new sun's light may be spread over frames (Quality::lightUpdateFrames: at most 8 as the budget needs,
+  // The new sun's light may be spread over frames (Quality::lightUpdateFrames: as many as the budget needs,
   // the default), then one more.
   for (uint32_t f = 0; f < 8; ++f) sky.draw(1.5);
   const Rgba8Image saved = sky.draw(1.5);

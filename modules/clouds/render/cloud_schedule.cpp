@@ -59,7 +59,7 @@ uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visib
   const double cost = WorkCost::lightUpdate(light, visibility, LightSweepMethod::Rays, orderIterations);
   // An update of half the budget or more is at least three frames' work: whole, it is its frame's spike.
   const double least = cost >= 0.5 * budgetMs ? 3.0 : 1.0;
-  return static_cast<uint32_t>(std::clamp(std::max(std::ceil(cost / budgetMs), least), 1.0, 8.0));
+  return static_cast<uint32_t>(std::clamp(std::max(std::ceil(cost / budgetMs), least), 1.0, 16.0));
 }
 
 LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations) {

@@ -49,8 +49,8 @@ struct WorkCost {
 
 // The frames a light update of `light` cells (with the visibility passes or without) is spread over for the
 // setting `frames` (CloudQuality::lightUpdateFrames): itself, or for 0 as many as keep each frame's share of
-// WorkCost::lightUpdate within `budgetMs`, and at least 3 for an update of half the budget or more (at most 8; 1
-// with no budget). The per-slice sweep is whole: 1.
+// WorkCost::lightUpdate within `budgetMs`, and at least 3 for an update of half the budget or more (at most 16, the
+// setting's own most; 1 with no budget). The per-slice sweep is whole: 1.
 uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs,
                               LightSweepMethod method = LightSweepMethod::Rays, uint32_t orderIterations = 0);
 // What a spread update of `light` shares its frames out by (LightSettings::costs), from WorkCost: the rays', a

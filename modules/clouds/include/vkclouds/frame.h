@@ -93,8 +93,8 @@ struct Quality {
   // The frames a cloud's light update is spread over once it is lit (0 to 16; 1: all in the frame it is due):
   // no frame carries a whole update, and the light lags that many frames. 0: as many as keep each frame's share
   // of the update's estimated cost within updateBudgetMs, and at least 3 for an update of half of it or more (at
-  // most 8; 1 with no budget): a small cloud's update is whole, a 64^3 cloud's over 3 frames at medium, a 256^3
-  // cloud's over 8 (docs/clouds_rendering.md).
+  // most 16; 1 with no budget): a small cloud's update is whole, a 64^3 cloud's over 3 frames at medium, a 256^3
+  // cloud's over 16 (docs/clouds_rendering.md).
   uint32_t lightUpdateFrames = 0;
   LightSweep lightSweep = LightSweep::Rays;  // PerSlice takes lightUpdateFrames 0 or 1 only
   // The Orders model's iterations of its scattering orders a light update takes on from the last (1 to 16; a
