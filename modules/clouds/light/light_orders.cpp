@@ -87,7 +87,9 @@ uint32_t firstLightOrders(const GridSize& lightSize, uint32_t perUpdate) {
 }
 
 OrdersBuffer::OrdersBuffer(engine::GpuContext& context, const GridSize& lightSize, const std::string& name)
-    : buffer_(context, {lightSize.voxels() * 4 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT}, name),
+    : buffer_(context,
+              {lightSize.voxels() * 4 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT},
+              name),
       texels_(engine::createBufferView(context, buffer_, VK_FORMAT_R32G32B32A32_SFLOAT, name + " texels")) {}
 
 namespace {
