@@ -1,7 +1,7 @@
 # The sky scene, as a library (the image tests render it too) and the executable.
 add_library(sky_scene_lib STATIC sky_scene/clouds_adapter.cpp sky_scene/sky_app.cpp sky_scene/sky_options.cpp sky_scene/scene_loader.cpp
                               sky_scene/sky_renderer.cpp sky_scene/sky_report.cpp sky_scene/scene_editor.cpp sky_scene/scene_saver.cpp
-                              sky_scene/pass_history.cpp sky_scene/reference_dump.cpp)
+                              sky_scene/pass_history.cpp sky_scene/reference_dump.cpp sky_scene/frame_times.cpp)
 # The clouds through their public API only (vkclouds::clouds, and the JSON helper for scene files).
 target_link_libraries(sky_scene_lib PUBLIC engine vkclouds::clouds vkclouds::clouds_json PRIVATE engine_cli glfw)
 vkclouds_warnings(sky_scene_lib)

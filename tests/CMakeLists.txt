@@ -122,6 +122,8 @@ vkclouds_cli_test(time_lapse_is_a_file 2 "--time-lapse '.*invalid.json': is a fi
                   ${SKY} --headless --no-clouds --width 32 --height 32 --time-lapse ${DATA}/invalid.json)
 vkclouds_cli_test(out_under_a_file 2 "is not a folder" ${SKY} --headless --out ${DATA}/invalid.json/sky.png)
 vkclouds_cli_test(out_raw_is_a_folder 2 "--out-raw.*is a folder, not a file" ${SKY} --headless --out-raw ${OUT})
+vkclouds_cli_test(frame_times_is_a_folder 2 "--frame-times.*is a folder, not a file" ${SKY} --headless --no-clouds
+                  --width 32 --height 32 --frame-times ${OUT})
 vkclouds_cli_test(terrain_gen_out_missing 2 "--out '/nonexistent-vkclouds/t.glb'" $<TARGET_FILE:terrain_gen>
                   --out /nonexistent-vkclouds/t.glb)
 vkclouds_cli_test(cloud_bench_json_missing 2 "--json '/nonexistent-vkclouds/b.json'" $<TARGET_FILE:cloud_bench>
@@ -325,6 +327,9 @@ vkclouds_cli_test(sky_dump_turned_cloud 2 "clouds\\[0\\] is shown turned or mirr
 add_test(NAME cli.sky_time_lapse COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DDIR=${OUT}/time_lapse
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_time_lapse.cmake)
 set_tests_properties(cli.sky_time_lapse PROPERTIES LABELS cli)
+add_test(NAME cli.sky_frame_times COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DCSV=${OUT}/frame_times.csv
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_frame_times.cmake)
+set_tests_properties(cli.sky_frame_times PROPERTIES LABELS cli)
 
 # The public API (vkclouds::clouds) on a device it is lent: requirements, misuse, the raw path.
 vkclouds_test(api_tests SOURCES api/api_edit_test.cpp api/api_misuse_test.cpp api/api_render_test.cpp api/api_scene_test.cpp api/api_field_test.cpp LIBS test_support sky_scene_lib LABELS gpu)

@@ -41,6 +41,7 @@ void FrameRecorder::finish() {
   VK_CHECK(vkResetFences(context_.device(), 1, &fence));
   pending_ = false;
   lastTimings_ = timer_.collect();
+  lastTimingsFrame_ = submitted_ - 1;
   stats_.add(lastTimings_);
 }
 

@@ -33,6 +33,8 @@ class FrameRecorder {
   GpuTimer& timer() { return timer_; }
   const GpuContext& context() const { return context_; }
   const std::vector<ScopeTime>& lastTimings() const { return lastTimings_; }
+  // Which frame lastTimings() is of, counting submitted frames from 0 (meaningless before the first finish).
+  uint64_t lastTimingsFrame() const { return lastTimingsFrame_; }
   const TimingStats& stats() const { return stats_; }
   uint64_t framesSubmitted() const { return submitted_; }
 
@@ -45,6 +47,7 @@ class FrameRecorder {
   bool pending_ = false;
   uint64_t submitted_ = 0;
   std::vector<ScopeTime> lastTimings_;
+  uint64_t lastTimingsFrame_ = 0;
   TimingStats stats_;
 };
 

@@ -9,6 +9,7 @@
 #include "engine/platform/headless_target.h"
 #include "engine/scene/npy.h"
 #include "samples/sky_scene/clouds_adapter.h"
+#include "samples/sky_scene/frame_times.h"
 #include "samples/sky_scene/reference_dump.h"
 #include "samples/sky_scene/sky_report.h"
 
@@ -34,6 +35,12 @@ int runHeadless(const Options& options) {
   if (std::error_code error; !options.timeLapse.empty() && !std::filesystem::create_directories(options.timeLapse, error) && error)
     throw engine::InputError("--time-lapse '" + options.timeLapse.string() + "': cannot make the folder (" + error.message() + ")");
   FrameCapture capture;
+  FrameTimesLog frameTimes;
+  // The host's timings are of the last frame waited for; the module's, read as it records a frame, of the one before.
+  auto logTimes = [&](uint32_t drawn) {
+    if (!recorder.lastTimings().empty()) frameTimes.addHost(recorder.lastTimingsFrame(), recorder.lastTimings());
+    if (drawn > 0) frameTimes.addClouds(drawn - 1, renderer.lastCloudTimes());
+  };
   for (uint32_t frame = 0; frame < frames; ++frame) {
     const bool last = frame + 1 == frames;
     capture.hdr = last && !options.outRaw.empty();
@@ -44,8 +51,14 @@ int runHeadless(const Options& options) {
       std::snprintf(name, sizeof(name), "frame_%05u.png", frame);
       engine::writePng(options.timeLapse / name, target.pixels());
     }
+    logTimes(frame);
   }
   recorder.finish();
+  if (!options.frameTimes.empty()) {
+    logTimes(0);
+    frameTimes.write(options.frameTimes);
+    std::cout << "wrote " << options.frameTimes.string() << " (GPU ms per pass, " << frameTimes.frames() << " frames)\n";
+  }
   engine::writePng(options.out, target.pixels());
   if (!options.timeLapse.empty()) std::cout << "wrote " << frames << " frames to " << options.timeLapse.string() << "\n";
   if (!options.outRaw.empty()) writeRaw(options.outRaw, target.extent(), capture.hdrPixels);

@@ -102,6 +102,9 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--out-raw", o.outRaw, "headless: also write the linear HDR image (.npy float32 (H, W, 4))");
   app.add_option("--dump-light", o.dumpLight, "headless: write the first cloud's light volume (.npy float32 (Z, Y, X))");
   app.add_option("--time-lapse", o.timeLapse, "headless: write every frame as DIR/frame_NNNNN.png");
+  app.add_option("--frame-times", o.frameTimes,
+                 "headless: write each frame's GPU ms per pass (the host's and the clouds module's) as CSV, every frame "
+                 "but the last");
   app.add_option("--dump-clouds", o.dumpClouds,
                  "headless: write each cloud's density as the last frame marched it, its box and optics, the camera "
                  "and the sun into DIR, for tools/reference/");
@@ -112,11 +115,13 @@ void checkOutputs(const Options& o) {
   engine::checkDistinctFiles({{"--out", o.headless ? o.out : std::filesystem::path()},
                               {"--out-raw", o.outRaw},
                               {"--dump-light", o.dumpLight},
+                              {"--frame-times", o.frameTimes},
                               {"--window-capture", o.windowCapture},
                               {"the terrain", o.scene.terrain}});
   if (o.headless) engine::checkOutputPath(o.out, "--out");
   if (!o.outRaw.empty()) engine::checkOutputPath(o.outRaw, "--out-raw");
   if (!o.dumpLight.empty()) engine::checkOutputPath(o.dumpLight, "--dump-light");
+  if (!o.frameTimes.empty()) engine::checkOutputPath(o.frameTimes, "--frame-times");
   if (!o.windowCapture.empty()) {
     engine::checkOutputPath(o.windowCapture, "--window-capture");
     if (o.frames == 0) throw engine::InputError("--window-capture writes the last frame: give --frames N");

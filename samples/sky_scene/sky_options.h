@@ -18,6 +18,7 @@ struct Options {
   std::filesystem::path outRaw;     // --out-raw: HDR before tonemapping (.npy)
   std::filesystem::path dumpLight;  // --dump-light: the first cloud's light volume (.npy)
   std::filesystem::path timeLapse;  // --time-lapse: a PNG per frame in this folder
+  std::filesystem::path frameTimes; // --frame-times: each frame's GPU time per pass (CSV)
   std::filesystem::path dumpClouds; // --dump-clouds: what tools/reference/ renders, in this folder
   std::string device;
   bool validation = false;

@@ -146,9 +146,9 @@ bool SkyRenderer::drawFrame(engine::FrameRecorder& recorder, engine::RenderTarge
   recorder.submit(target.submitSync());
   target.finishFrame();
   ++frames_;
-  std::vector<engine::ScopeTime> cloudTimes;  // of the last frame the module has timestamps of
-  for (const vkclouds::PassTime& pass : clouds_->lastFrameTimes()) cloudTimes.push_back({pass.name, pass.milliseconds});
-  cloudStats_.add(cloudTimes);
+  lastCloudTimes_.clear();
+  for (const vkclouds::PassTime& pass : clouds_->lastFrameTimes()) lastCloudTimes_.push_back({pass.name, pass.milliseconds});
+  cloudStats_.add(lastCloudTimes_);
   if (captureHdr || ldr != FrameCapture::Ldr::None) recorder.finish();
   if (captureHdr) {
     const auto* halves = static_cast<const uint16_t*>(hdrReadback_.mapped());

@@ -73,6 +73,9 @@ class SkyRenderer {
   void restartCloud(uint32_t index);
   // GPU time of the clouds module's own passes over the frames drawn (inside the "clouds" pass).
   const engine::TimingStats& cloudStats() const { return cloudStats_; }
+  // The clouds module's passes by kind in the frame before the one drawn last (the module keeps one frame in
+  // flight: it reads a frame's timestamps as it records the next).
+  const std::vector<engine::ScopeTime>& lastCloudTimes() const { return lastCloudTimes_; }
 
  private:
   engine::GpuContext& context_;
@@ -86,6 +89,7 @@ class SkyRenderer {
   std::unique_ptr<vkclouds::Context> clouds_;
   std::vector<vkclouds::CloudId> cloudIds_;
   engine::TimingStats cloudStats_;
+  std::vector<engine::ScopeTime> lastCloudTimes_;
   engine::Buffer hdrReadback_, ldrReadback_;  // created on the first capture
   engine::ResourceState hdrReadbackState_, ldrReadbackState_;
   uint64_t frames_ = 0;
