@@ -63,13 +63,16 @@ TEST(LightUpdateFrames, ZeroSpreadsWhatWouldBeItsFramesSpike) {
   EXPECT_EQ(clouds::lightUpdateFramesFor(1, {128, 128, 128}, true, 4.0), 1u);
 }
 
-// The orders model's iterations: three dispatches and 20 ns a cell each, and a render-graph pass.
+// The orders model's iterations: three dispatches and 15 ns a cell each at a 32^3 light, and a render-graph pass; 29 ns
+// at 128^3.
 TEST(WorkCost, TheOrdersAddTheirIterations) {
   const double escape = clouds::WorkCost::lightUpdate({32, 32, 32}, true);
   const double one = clouds::WorkCost::lightUpdate({32, 32, 32}, true, clouds::LightSweepMethod::Rays, 1);
   const double four = clouds::WorkCost::lightUpdate({32, 32, 32}, true, clouds::LightSweepMethod::Rays, 4);
-  EXPECT_NEAR(one - escape, 32768 * 20e-6 + 3 * 0.06 + 0.1, 1e-9);
-  EXPECT_NEAR(four - escape, 4 * (32768 * 20e-6 + 3 * 0.06) + 0.1, 1e-9);
+  EXPECT_NEAR(one - escape, 32768 * 15e-6 + 3 * 0.06 + 0.1, 1e-9);
+  EXPECT_NEAR(four - escape, 4 * (32768 * 15e-6 + 3 * 0.06) + 0.1, 1e-9);
+  EXPECT_NEAR(clouds::ordersIterationMs({128, 128, 128}), 2097152 * 29e-6 + 3 * 0.06, 1e-9);
+  EXPECT_NEAR(clouds::ordersIterationMs({64, 64, 64}), 262144 * 22e-6 + 3 * 0.06, 1e-9) << "halfway, in cells' log";
 }
 
 // What a spread update gives its passes after the rays: their share of the estimated cost. The visibility is about a

@@ -136,8 +136,8 @@ TEST(LightOrdersCpu, NoAlbedoNoOrdersAndTheOverRelaxedIterationsConvergeFasterTo
 // where they do not (the rest come with the next updates), and never fewer than an update takes.
 TEST(LightOrdersCpu, AFirstLightTakesWhatFitsInItsBudget) {
   EXPECT_EQ(firstLightOrders({32, 32, 32}, 1), kFirstLightOrders) << "1.2 ms an iteration";
-  EXPECT_EQ(firstLightOrders({64, 64, 64}, 1), 9u) << "5.4 ms an iteration";
-  EXPECT_EQ(firstLightOrders({128, 128, 128}, 1), 1u) << "42 ms an iteration";
+  EXPECT_EQ(firstLightOrders({64, 64, 64}, 1), 8u) << "6.0 ms an iteration";
+  EXPECT_EQ(firstLightOrders({128, 128, 128}, 1), 1u) << "61 ms an iteration";
   EXPECT_EQ(firstLightOrders({128, 128, 128}, 4), 4u) << "an update's own";
   EXPECT_LE(firstLightOrders({64, 64, 64}, 1) * ordersIterationMs({64, 64, 64}), kFirstLightOrdersMs);
 }

@@ -3,6 +3,7 @@
 // a cloud's first light is whole at once.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
 #include "engine/graph/run_now.h"
@@ -30,6 +31,33 @@ class LightStagesTest : public GpuTest {
     inputs.scattering = scattering;
     for (CloudLight* light : lights) light->addPasses(graph, inputs);
     engine::executeGraphNow(context(), graph);
+  }
+  // Passes recorded in parts of their columns (LightSettings' pass estimates far above a frame's share): the update
+  // still ends holding bit for bit what one frame computes. The costs {100, 40, 40} over 6 frames: the passes take 0.7
+  // of the orders model's update (4 frames, 2 for the rays), 0.55 of the escape model's (3 frames for its 3 passes);
+  // parts of about 15 and 10 ms, as many as the light's workgroup rows allow.
+  void expectPartsMakeTheWholeUpdate(const GridSize& grid) {
+    StaticDensity density(context(), grid, testing::blobDensity(grid), "test");
+    const glm::dvec3 before = glm::normalize(glm::dvec3(0.3, 1.0, 0.2)), after = glm::normalize(glm::dvec3(-0.6, 0.5, 0.4));
+    for (const MultipleScattering& model : {MultipleScattering{}, MultipleScattering::escapeModel()}) {
+      Scattering scattering;
+      scattering.multiple = model;
+      const bool orders = model.model == ScatteringModel::Orders;
+      CloudLight whole(context(), pipelines_.light, grid, {0.5, 0.0}, "whole");
+      LightSettings parted{0.5, 0.0};
+      parted.updateFrames = 6;
+      parted.costs = {100.0, 40.0, 40.0};
+      CloudLight spread(context(), pipelines_.light, grid, parted, "parted");
+      frame({&whole, &spread}, density, before, scattering);
+      frame({&whole, &spread}, density, after, scattering);
+      int frames = 1;
+      for (; spread.updating(); ++frames) frame({&spread}, density, after, scattering);
+      EXPECT_EQ(frames, 6) << (orders ? "orders" : "escape");  // 2 ranges of the rays, then the passes in parts
+      for (const Channel channel : {Channel::Light, Channel::OwnShare, Channel::Visibility, Channel::Orders, Channel::SkyOrders}) {
+        if ((channel == Channel::Orders || channel == Channel::SkyOrders) && !orders) continue;
+        EXPECT_EQ(spread.read(channel), whole.read(channel)) << (orders ? "orders" : "escape") << ", channel " << static_cast<int>(channel);
+      }
+    }
   }
   CloudPipelines pipelines_{context()};
 };
@@ -72,34 +100,25 @@ TEST_F(LightStagesTest, TheLastFrameOfASpreadUpdateHoldsWhatOneFrameComputes) {
   }
 }
 
-// Passes recorded in parts of their columns (LightSettings' pass estimates far above a frame's share): the update
-// still ends holding bit for bit what one frame computes.
 TEST_F(LightStagesTest, PassesRecordedInPartsOfTheirColumnsMakeTheWholeUpdate) {
-  const GridSize grid{40, 30, 36};  // light 20x15x18: two workgroup rows a pass, so two parts at most
-  StaticDensity density(context(), grid, testing::blobDensity(grid), "test");
-  const glm::dvec3 before = glm::normalize(glm::dvec3(0.3, 1.0, 0.2)), after = glm::normalize(glm::dvec3(-0.6, 0.5, 0.4));
-  for (const MultipleScattering& model : {MultipleScattering{}, MultipleScattering::escapeModel()}) {
-    Scattering scattering;
-    scattering.multiple = model;
-    const bool orders = model.model == ScatteringModel::Orders;
-    CloudLight whole(context(), pipelines_.light, grid, {0.5, 0.0}, "whole");
-    LightSettings parted{0.5, 0.0};
-    parted.updateFrames = 6;
-    // The passes 0.7 of the orders model's update (4 frames, 2 for the rays), 0.55 of the escape model's (3 frames
-    // for its 3 passes); parts of 15 and 10 ms: 3 and 4, at most 2.
-    parted.costs = {100.0, 40.0, 40.0};
-    CloudLight spread(context(), pipelines_.light, grid, parted, "parted");
-    frame({&whole, &spread}, density, before, scattering);
-    frame({&whole, &spread}, density, after, scattering);
-    int frames = 1;
-    for (; spread.updating(); ++frames) frame({&spread}, density, after, scattering);
-    // 2 ranges of the rays, then 3 visibility passes (and 3 orders passes) in 2 parts each over 4 frames.
-    EXPECT_EQ(frames, 6) << (orders ? "orders" : "escape");
-    for (const Channel channel : {Channel::Light, Channel::OwnShare, Channel::Visibility, Channel::Orders, Channel::SkyOrders}) {
-      if ((channel == Channel::Orders || channel == Channel::SkyOrders) && !orders) continue;
-      EXPECT_EQ(spread.read(channel), whole.read(channel)) << (orders ? "orders" : "escape") << ", channel " << static_cast<int>(channel);
-    }
-  }
+  // A light of 20x15x18: two workgroup rows a pass, so two parts at most.
+  expectPartsMakeTheWholeUpdate({40, 30, 36});
+}
+
+// An orders iteration's passes in different numbers of parts (kOrdersPassWeights): the same whole update.
+TEST_F(LightStagesTest, AnOrdersZPassInMorePartsThanItsOtherPassesMakesTheWholeUpdate) {
+  // A light of 40x32x36: four workgroup rows; the orders' x pass in 2 parts, the y pass in 3, the z pass in 4.
+  EXPECT_EQ(ordersPartsFor(40.0, 15.0, {40, 32, 36}).axis, (std::array<uint32_t, 3>{2, 3, 4}));
+  expectPartsMakeTheWholeUpdate({80, 64, 72});
+}
+
+// The z pass takes the most parts and the x pass the fewest, within what the light's workgroup rows allow.
+TEST(LightPassParts, AnOrdersZPassTakesTheMostPartsWithinTheRows) {
+  EXPECT_EQ(ordersPartsFor(10.0, 3.5, {128, 128, 128}).axis, (std::array<uint32_t, 3>{2, 3, 4}));
+  EXPECT_EQ(ordersPartsFor(40.0, 15.0, {20, 15, 18}).axis, (std::array<uint32_t, 3>{2, 2, 2})) << "two rows";
+  EXPECT_EQ(ordersPartsFor(10.0, 0.0, {128, 128, 128}).axis, (std::array<uint32_t, 3>{1, 1, 1})) << "no estimates";
+  EXPECT_EQ(columnPartsFor(1.0, 3.5, {128, 128, 128}), 1u) << "cheaper than a part: whole";
+  EXPECT_EQ(columnPartsFor(1000.0, 3.5, {128, 128, 128}), 16u) << "at most a part a workgroup row";
 }
 
 }  // namespace

@@ -26,6 +26,13 @@ struct LightPassCosts {
   double passesShare(uint32_t visibilityPasses, uint32_t ordersPasses) const;
 };
 
+// The parts of its columns (columnRows) a pass estimated at `passMs` is recorded in so that each costs about
+// `partMs`: 1 to columnRowGroups; 1 without estimates.
+uint32_t columnPartsFor(double passMs, double partMs, const GridSize& lightSize);
+// The same for each axis pass of an orders iteration, `ordersPassMs` their mean (LightPassCosts): the z pass, the
+// costliest (kOrdersPassWeights), takes the most.
+OrdersParts ordersPartsFor(double ordersPassMs, double partMs, const GridSize& lightSize);
+
 struct LightSettings {
   double resolutionScale = 0.5;  // of the density grid: 1, 1/2 or 1/4
   double updateInterval = 0.1;   // seconds between updates while the density changes; 0: every frame
@@ -136,7 +143,8 @@ class CloudLight {
     uint32_t rayUnits = 0, units = 0, done = 0, framesLeft = 0;  // rays' ranges, all units, units done, frames left
     uint32_t visibilityUnits = 0;  // after the rays: the visibility's passes, then the orders' up to `units`
     LightOrdersKernel::Params orders;
-    uint32_t visibilityParts = 1, ordersParts = 1;  // the units a pass of each is recorded in (columnRows)
+    uint32_t visibilityParts = 1;  // the units a visibility pass is recorded in (columnRows)
+    OrdersParts ordersParts;       // and each axis pass of an orders iteration
   };
   Staged plannedStages(const LightSweepParams& params, const Inputs& inputs, uint32_t orderIterations);
   Images addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);

@@ -21,6 +21,17 @@ double LightPassCosts::passesShare(uint32_t visibilityPasses, uint32_t ordersPas
   return passes > 0.0 ? passes / (raysMs + passes) : 0.0;
 }
 
+uint32_t columnPartsFor(double passMs, double partMs, const GridSize& lightSize) {
+  if (passMs <= 0.0 || partMs <= 0.0) return 1u;
+  return std::clamp(static_cast<uint32_t>(std::lround(passMs / partMs)), 1u, columnRowGroups(lightSize));
+}
+
+OrdersParts ordersPartsFor(double ordersPassMs, double partMs, const GridSize& lightSize) {
+  OrdersParts parts;
+  for (uint32_t axis = 0; axis < 3; ++axis) parts.axis[axis] = columnPartsFor(ordersPassMs * kOrdersPassWeights[axis], partMs, lightSize);
+  return parts;
+}
+
 CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, const Inputs& inputs, uint32_t iterations) {
   // The visibility's and the orders' passes take their share of the estimated cost in frames (the escape model's
   // visibility about 0.3 of its update; an orders iteration of a 128^3 light four fifths of its rays), after the rays (a
@@ -35,18 +46,16 @@ CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, con
   const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - passFrames);
   // Passes much dearer than a frame's share of them are recorded in parts of their columns, about a quarter of that
   // share each (never under 0.5 ms: a dispatch's fixed cost is 0.06 ms), so that no frame carries a whole one: an
-  // orders pass of a 128^3 light is about an eighth of the update.
+  // orders pass of a 128^3 light is about an eighth of the update. An orders iteration's passes differ in cost (the x
+  // pass the cheapest, the z pass the dearest: kOrdersPassWeights) and take parts by it, so that each frame's units
+  // cost about the same.
   const double partMs = passFrames > 0 ? std::max(0.5, costs.passesMs(visibility, passes - visibility) / passFrames / 4.0) : 0.0;
-  auto partsOf = [&](double passMs) {
-    if (passMs <= 0.0 || partMs <= 0.0) return 1u;
-    return std::clamp(static_cast<uint32_t>(std::lround(passMs / partMs)), 1u, columnRowGroups(size_));
-  };
   Staged s{params};
-  s.visibilityParts = partsOf(costs.visibilityPassMs);
-  s.ordersParts = partsOf(costs.ordersPassMs);
+  s.visibilityParts = columnPartsFor(costs.visibilityPassMs, partMs, size_);
+  s.ordersParts = ordersPartsFor(costs.ordersPassMs, partMs, size_);
   s.rayUnits = rayUnits;
   s.visibilityUnits = rayUnits + visibility * s.visibilityParts;
-  s.units = s.visibilityUnits + (passes - visibility) * s.ordersParts;
+  s.units = s.visibilityUnits + iterations * s.ordersParts.perIteration();
   s.framesLeft = rayUnits + passFrames;
   if (iterations > 0) s.orders = ordersParams(inputs);
   return s;

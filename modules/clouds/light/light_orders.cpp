@@ -79,7 +79,12 @@ std::vector<double> firstLightSkyOrdersCpu(const std::vector<float>& density, co
                       scattering.extinction, scattering.albedo, firstLightOrders(lightSize, 1));
 }
 
-double ordersIterationMs(const GridSize& lightSize) { return static_cast<double>(lightSize.voxels()) * 20e-6 + 3 * 0.06; }
+double ordersIterationMs(const GridSize& lightSize) {
+  // Log-linear in the cells between the two sizes measured: 2^15 cells (32^3) and 2^21 (128^3).
+  const double cells = static_cast<double>(lightSize.voxels());
+  const double between = std::clamp((std::log2(std::max(cells, 1.0)) - 15.0) / 6.0, 0.0, 1.0);
+  return cells * (15.0 + 14.0 * between) * 1e-6 + 3 * 0.06;
+}
 
 uint32_t firstLightOrders(const GridSize& lightSize, uint32_t perUpdate) {
   const auto fit = static_cast<uint32_t>(kFirstLightOrdersMs / ordersIterationMs(lightSize));
@@ -105,13 +110,15 @@ LightOrdersKernel::LightOrdersKernel(engine::GpuContext& context)
 
 void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, VkImageView skyImage, const VisibilityScratch& scratch,
                                const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count,
-                               uint32_t parts) const {
+                               const OrdersParts& parts) const {
   const GridSize& size = params.lightSize;
+  const uint32_t perIteration = parts.perIteration();
   for (uint32_t unit = first; unit < first + count; ++unit) {
-    const uint32_t pass = unit / parts;
+    const uint32_t iteration = unit / perIteration;
+    uint32_t axis = 0, part = unit % perIteration;
+    while (part >= parts.axis[axis]) part -= parts.axis[axis++];
     // Each pass reads the last one's sums (the parts of one share no column).
-    if (unit > first && unit % parts == 0) engine::computeToComputeBarrier(passes_[0].context().vk(), cmd);
-    const uint32_t axis = pass % kPassesPerIteration;
+    if (unit > first && part == 0) engine::computeToComputeBarrier(passes_[0].context().vk(), cmd);
     const engine::Pipeline& pipeline = passes_[axis];
     pipeline.bind(cmd);
     engine::DescriptorWriter(pipeline)
@@ -124,9 +131,9 @@ void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, VkIm
         .push(cmd);
     shared::LightOrdersPush push{};
     push.size = {size.x, size.y, size.z, 0u};
-    const ColumnRows rows = columnRows(size, axis, unit % parts, parts);
+    const ColumnRows rows = columnRows(size, axis, part, parts.axis[axis]);
     push.rows = {rows.first, 0u, 0u, 0u};
-    const bool fromZero = params.fresh && pass < kPassesPerIteration;
+    const bool fromZero = params.fresh && iteration == 0;
     push.optics = {static_cast<float>(params.extinction * params.boxSize[axis] / size[axis]),
                    static_cast<float>(params.albedo / (4.0 * std::numbers::pi)), fromZero ? 0.0f : static_cast<float>(params.albedo),
                    static_cast<float>(params.albedo)};

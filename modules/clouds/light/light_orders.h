@@ -20,6 +20,7 @@
 // The sky's light goes the same way (the same iterations, beside the sun's): per unit sky radiance a cell receives
 // its visibility V once scattered, so J_sky = albedo V, and the march lights by the sky with V + X_sky (no weight:
 // fitted, it is 1.004; docs/reference.md) in place of the escape model's V + (1 - V) V^(beta kappa).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -39,14 +40,14 @@ inline constexpr VkFormat kSkyOrdersFormat = VK_FORMAT_R32_SFLOAT;
 // set's clouds (docs/clouds_rendering.md, "Multiple scattering").
 inline constexpr uint32_t kFirstLightOrders = 20;
 // ... unless they would cost more than this (estimated GPU ms on lavapipe, ordersIterationMs): a large cloud's first
-// light takes as many as fit, and converges over its next updates (a 128^3 light, 42 ms an iteration, takes one).
+// light takes as many as fit, and converges over its next updates (a 128^3 light, 61 ms an iteration, takes one).
 inline constexpr double kFirstLightOrdersMs = 50.0;
 
-// What an iteration costs on lavapipe, estimated: about 20 ns a light cell and three dispatches. 16 ns had been
-// measured for the sun's orders alone (cloud_bench --frame, 2026-12-24: 0.79 ms at 32^3, with the render-graph pass
-// of its own an update adds, 0.1 ms); the sky's beside them took an iteration to 1.9x at 64^3 and 128^3 lights
-// (sky_scene, the two in alternation the same evening: 30 ns), while at 32^3 the dispatches dominate; reading what
-// earlier dispatches wrote through a texel view took it back by 1.3-1.9x (light_orders.comp.glsl).
+// What an iteration costs on lavapipe, estimated: three dispatches and 15 ns a light cell at a 32^3 light, rising to
+// 29 ns at 128^3 (its buffers outgrow the caches), against the rays' 25 ns (WorkCost): measured in the same runs, an
+// iteration took 0.7x the rays at 32^3 and 1.15-1.2x at 128^3 (sky_scene --light-frames 1 --light-interval 0,
+// 2026-12-24 late, after its reads of earlier dispatches moved to a texel view, light_orders.comp.glsl). A spread
+// update shares its frames out by these estimates (CloudLight::plannedStages).
 double ordersIterationMs(const GridSize& lightSize);
 // The iterations a first light or an edit takes with `perUpdate` an update: kFirstLightOrders, at most what fits in
 // kFirstLightOrdersMs, at least perUpdate.
@@ -88,6 +89,18 @@ class OrdersBuffer {
   engine::DeviceHandle<VkBufferView> texels_;
 };
 
+// What each axis pass of an iteration costs against their mean. A column's cells lie side by side in the x pass, a
+// row apart in the y pass and a plane apart in the z pass, which also writes the images: at a 128^3 light the passes
+// took 18-20, 28-36 and 36-39 ms (sky_scene --light-frames 1 with one axis pass recorded at a time, 2026-12-24).
+// Shared out as equals, the frames of a spread update that held the z pass had been its slowest (--frame-times).
+inline constexpr std::array<double, 3> kOrdersPassWeights = {0.6, 1.05, 1.35};
+
+// The units an iteration is recorded in: each axis pass in parts of its columns (columnRows), which share no column.
+struct OrdersParts {
+  std::array<uint32_t, 3> axis{1, 1, 1};
+  uint32_t perIteration() const { return axis[0] + axis[1] + axis[2]; }
+};
+
 class LightOrdersKernel {
  public:
   explicit LightOrdersKernel(engine::GpuContext& context);
@@ -103,9 +116,9 @@ class LightOrdersKernel {
     double extinction = 0.0, albedo = 0.0;
     bool fresh = false;
   };
-  // `first` and `count` count parts: each pass in `parts` of its columns (columnRows), which share no column.
+  // `first` and `count` count units: the iterations' passes in turn, each in its `parts`.
   void record(VkCommandBuffer cmd, VkImageView lightImage, VkImageView skyImage, const VisibilityScratch& scratch,
-              const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count, uint32_t parts = 1) const;
+              const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count, const OrdersParts& parts = {}) const;
 
  private:
   engine::Pipeline passes_[kPassesPerIteration];  // along x, y, z

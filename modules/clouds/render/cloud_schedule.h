@@ -36,7 +36,7 @@ double levelOfDetail(double cellSize, double distance, double focal, uint32_t he
 // cells a pass touches and its dispatches (each with a barrier after it).
 // Calibrated on lavapipe (docs/large_scenes.md): about 1 ns a cell for a CA
 // step and its smoothing together, 60 us a dispatch; a light update 25 ns a
-// light cell and 0.15 ms for the rays, 10 ns and 0.16 ms more for the visibility, and 20 ns and three dispatches
+// light cell and 0.15 ms for the rays, 10 ns and 0.16 ms more for the visibility, and 15-29 ns and three dispatches
 // an iteration of the orders model's orders (the sun's and the sky's).
 struct WorkCost {
   static double of(uint64_t cells, uint32_t dispatches) { return static_cast<double>(cells) * 1e-6 + dispatches * 0.06; }
