@@ -162,6 +162,24 @@ TEST_F(ApiSceneTest, TheUpdateBudgetCapsEachFrameAndStarvesNoCloud) {
   }
 }
 
+// A light spread over frames and relit one update after another (the density changes with every step) does not
+// starve its own cloud's steps: where a step and the light's share do not fit the budget together, the share
+// waits a frame (grantWork). Taking the share first, the cloud had stepped only between two updates.
+TEST_F(ApiSceneTest, ACloudKeepsItsStepRateWhileItsLightIsSpreadOverFrames) {
+  vkclouds::Quality quality;
+  quality.updateBudgetMs = 0.01;  // no step and share fit together
+  quality.lightUpdateFrames = 8;
+  quality.lightUpdateInterval = 0.0;
+  makeContext(quality);
+  const vkclouds::CloudId id = add(cloudAt(0.0f, 3000.0f));
+  frame(0.0);
+  const uint64_t steps = status(id).steps, lights = status(id).lightUpdates;
+  for (int f = 1; f <= 120; ++f) frame(f / 60.0);
+  const vkclouds::CloudStatus s = status(id);
+  EXPECT_GE(s.steps - steps, 19u) << "10 steps a second for two seconds";
+  EXPECT_GE(s.lightUpdates - lights, 8u) << "the light goes on between the steps";
+}
+
 // A static blob of `grid` cells (deterministic) straight ahead, `metres` away, drawn with the level of detail and
 // without it: the level of detail, the light volume's cells, and the difference over the cloud's pixels.
 struct LodRun {

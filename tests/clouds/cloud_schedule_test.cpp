@@ -161,6 +161,27 @@ TEST(GrantWork, AWaitingItemOvertakesALargerOneAndStepsAndLightWaitApart) {
   EXPECT_EQ(grants[1].steps, 0u);
 }
 
+// A spread update under way goes on first, but its own cloud's due step comes before it and, where both overrun the
+// budget, the share waits a frame; another cloud's step waits for it as before.
+TEST(GrantWork, ACloudsDueStepComesBeforeItsOwnSpreadUpdateWhichWaitsWhenThereIsNoRoom) {
+  WorkDemand big = demand(1, 1, 17.0, false, 7.0);  // a 256^3 cloud: a step and a share of its light, each over budget
+  big.lightContinuing = true;
+  std::vector<WorkGrant> grants = clouds::grantWork(std::vector<WorkDemand>{big}, 4.0);
+  EXPECT_EQ(grants[0].steps, 1u);
+  EXPECT_TRUE(grants[0].lightPaused);
+  grants = clouds::grantWork(std::vector<WorkDemand>{big}, 30.0);
+  EXPECT_EQ(grants[0].steps, 1u);
+  EXPECT_FALSE(grants[0].lightPaused) << "both fit";
+  grants = clouds::grantWork(std::vector<WorkDemand>{big}, 0.0);
+  EXPECT_FALSE(grants[0].lightPaused) << "no limit";
+  WorkDemand lit = big;
+  lit.steps = 0;
+  const WorkDemand other = demand(10, 1, 1.0);
+  grants = clouds::grantWork(std::vector<WorkDemand>{lit, other}, 4.0);
+  EXPECT_FALSE(grants[0].lightPaused) << "no step of its own: its share goes on";
+  EXPECT_EQ(grants[1].steps, 0u) << "another cloud's step waits for the share";
+}
+
 TEST(LevelOfDetail, FallsInProportionBelowThePixelsPerCellToTheMinimum) {
   // 100 m cells at 10 km through cot(fovY/2) = 2 on 1000 lines: 100 / 10000 * 2 * 500 = 10 pixels a cell.
   EXPECT_DOUBLE_EQ(clouds::levelOfDetail(100, 10000, 2, 1000, 2.0, 0.25), 1.0);

@@ -182,7 +182,7 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     cloud.setShadowing(sunlitVersion(casters[i], clouds));  // the lights above as this frame leaves them
     // The frame's second call (record() after recordShadows) runs no light work but a first light.
     using Allow = clouds::CloudLight::Allow;
-    const Allow allow = !work ? Allow::SampleOnly : grants[i].light ? Allow::Update : Allow::Continue;
+    const Allow allow = !work || grants[i].lightPaused ? Allow::SampleOnly : grants[i].light ? Allow::Update : Allow::Continue;
     frame.visible[i] = cloud.addPasses(graph, clouds[i].seconds, view.sunDirection, densities.at(cloud.density()), allow, sunlit);
     frame.lights.emplace(clouds[i].id, frame.visible[i].light);
     if (!work) continue;
@@ -196,7 +196,7 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     lastStats.lightUpdates += lights;
     lastStats.shadowedLights += lights > 0 && sunlit.has_value();
     // A light's work this frame: an update whole, or a share of a spread one (begun, going on or ending).
-    const bool lightWork = lights > 0 || demands[i].lightContinuing || cloud.light().updating();
+    const bool lightWork = lights > 0 || (!grants[i].lightPaused && (demands[i].lightContinuing || cloud.light().updating()));
     lastStats.estimatedUpdateMs += steps[i] * demands[i].stepMs + (lightWork ? demands[i].lightMs : 0.0);
   }
   if (work && (castsShadows || quality.interCloudShadows))

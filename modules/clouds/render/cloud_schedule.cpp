@@ -84,22 +84,43 @@ std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double bud
   const bool unlimited = budgetMs <= 0.0;
   std::vector<WorkGrant> grants(demands.size());
   double spent = 0.0;
+  uint32_t shares = 0, granted = 0;  // spread updates' shares charged; items granted
+  // A spread update under way takes its share first: the rest of the budget is what is left.
   for (const WorkDemand& d : demands)
-    if (d.lightContinuing) spent += d.lightMs;  // already begun: the rest of the budget is what is left
-  bool served = spent > 0.0;  // some item ran: from now on only what fits
+    if (d.lightContinuing) {
+      spent += d.lightMs;
+      ++shares;
+    }
   for (const Item& item : items) {
     const WorkDemand& d = demands[item.cloud];
     WorkGrant& g = grants[item.cloud];
+    const bool served = shares + granted > 0;  // some work runs: from now on only what fits
     if (item.light) {
       g.light = d.lightRequired || unlimited || spent + d.lightMs <= budgetMs || !served;
       if (g.light) spent += d.lightMs;
-      served = served || g.light;
+      granted += g.light;
     } else {
-      const double fit = std::floor((budgetMs - spent) / std::max(d.stepMs, 1e-9));
-      g.steps = unlimited ? d.steps : static_cast<uint32_t>(std::clamp(fit, 0.0, static_cast<double>(d.steps)));
+      auto fitting = [&] {
+        const double fit = std::floor((budgetMs - spent) / std::max(d.stepMs, 1e-9));
+        return unlimited ? d.steps : static_cast<uint32_t>(std::clamp(fit, 0.0, static_cast<double>(d.steps)));
+      };
+      g.steps = fitting();
+      // A cloud's own share does not stand in the way of its steps: it waits a frame. Taking it first whatever the
+      // steps, a 256^3 cloud's light (16 frames an update, one after another) had let its CA step once in 17 frames.
+      if (g.steps == 0 && d.lightContinuing) {
+        spent -= d.lightMs;
+        --shares;
+        g.steps = fitting();
+        if (g.steps == 0 && shares + granted == 0) g.steps = 1;
+        g.lightPaused = g.steps > 0;
+        if (!g.lightPaused) {
+          spent += d.lightMs;
+          ++shares;
+        }
+      }
       if (g.steps == 0 && !served) g.steps = 1;
       spent += g.steps * d.stepMs;
-      served = served || g.steps > 0;
+      granted += g.steps > 0;
     }
   }
   return grants;

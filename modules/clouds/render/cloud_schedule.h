@@ -79,11 +79,14 @@ inline double workPriority(double projectedPixels, uint32_t framesWaited) {
 struct WorkGrant {
   uint32_t steps = 0;
   bool light = false;
+  bool lightPaused = false;  // a spread update's share waits this frame: the cloud's own steps took the budget
 };
 
 // Grants items in priority order while `budgetMs` lasts (0: no limit). The
 // first item served always runs (one step, or the light), so a cloud larger
-// than the budget still moves; a light never computed always runs.
+// than the budget still moves; a light never computed always runs. A spread
+// update under way takes its share before anything else, but gives way to
+// its own cloud's steps where the two do not fit: the share then waits a frame.
 std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs);
 
 }  // namespace clouds
