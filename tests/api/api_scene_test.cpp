@@ -164,7 +164,8 @@ TEST_F(ApiSceneTest, TheUpdateBudgetCapsEachFrameAndStarvesNoCloud) {
 
 // A light spread over frames and relit one update after another (the density changes with every step) does not
 // starve its own cloud's steps: where a step and the light's share do not fit the budget together, the share
-// waits a frame (grantWork). Taking the share first, the cloud had stepped only between two updates.
+// waits a frame (grantWork), as it does beside the parts of a step run ahead. Taking the share first, the cloud had
+// stepped only between two updates.
 TEST_F(ApiSceneTest, ACloudKeepsItsStepRateWhileItsLightIsSpreadOverFrames) {
   vkclouds::Quality quality;
   quality.updateBudgetMs = 0.01;  // no step and share fit together
@@ -177,7 +178,9 @@ TEST_F(ApiSceneTest, ACloudKeepsItsStepRateWhileItsLightIsSpreadOverFrames) {
   for (int f = 1; f <= 120; ++f) frame(f / 60.0);
   const vkclouds::CloudStatus s = status(id);
   EXPECT_GE(s.steps - steps, 19u) << "10 steps a second for two seconds";
-  EXPECT_GE(s.lightUpdates - lights, 8u) << "the light goes on between the steps";
+  // Of every 6 frames, 3 hold a step's parts (its CA pass and smoothing run ahead, then the step): an update of 8
+  // shares takes about 16 frames.
+  EXPECT_GE(s.lightUpdates - lights, 6u) << "the light goes on between the steps";
 }
 
 // A static blob of `grid` cells (deterministic) straight ahead, `metres` away, drawn with the level of detail and

@@ -180,6 +180,12 @@ TEST(GrantWork, ACloudsDueStepComesBeforeItsOwnSpreadUpdateWhichWaitsWhenThereIs
   grants = clouds::grantWork(std::vector<WorkDemand>{lit, other}, 4.0);
   EXPECT_FALSE(grants[0].lightPaused) << "no step of its own: its share goes on";
   EXPECT_EQ(grants[1].steps, 0u) << "another cloud's step waits for the share";
+  WorkDemand ahead = lit;
+  ahead.stepAhead = true;  // half a step, 8.5 ms, runs ahead this frame
+  grants = clouds::grantWork(std::vector<WorkDemand>{ahead}, 4.0);
+  EXPECT_TRUE(grants[0].lightPaused) << "the step's part run ahead and the share do not fit";
+  grants = clouds::grantWork(std::vector<WorkDemand>{ahead}, 16.0);
+  EXPECT_FALSE(grants[0].lightPaused) << "they fit";
 }
 
 TEST(LevelOfDetail, FallsInProportionBelowThePixelsPerCellToTheMinimum) {

@@ -120,6 +120,7 @@ CloudLight::Inputs CloudInstance::lightInputs(double seconds, const glm::dvec3& 
 WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const glm::dvec3& sunDirection, uint32_t maxLag) const {
   WorkDemand d;
   d.steps = simulation_ ? simulation_->stepsDue(densitySeconds, maxLag) : 0;
+  d.stepAhead = simulation_ && d.steps == 0 && simulation_->worksAhead(densitySeconds);
   d.stepMs = WorkCost::caStep(grid_);
   // As addPasses will judge it: a step, or the blend between the states moving (not while the clock stands still).
   const bool changing = simulation_ && (d.steps > 0 || simulation_->steps() != lastSteps_ ||

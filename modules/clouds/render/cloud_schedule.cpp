@@ -123,6 +123,14 @@ std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double bud
       granted += g.steps > 0;
     }
   }
+  // The part of a step run ahead (half a step, roughly) is not an item: it runs whatever the budget, and a share of
+  // its cloud's light that does not fit beside it waits.
+  for (std::size_t i = 0; i < demands.size(); ++i) {
+    const WorkDemand& d = demands[i];
+    if (unlimited || !d.lightContinuing || !d.stepAhead || grants[i].lightPaused || spent + 0.5 * d.stepMs <= budgetMs) continue;
+    grants[i].lightPaused = true;
+    spent -= d.lightMs;
+  }
   return grants;
 }
 

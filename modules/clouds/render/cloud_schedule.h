@@ -66,6 +66,7 @@ struct WorkDemand {
   bool light = false;      // a light update is due
   bool lightRequired = false;  // the light was never computed: runs whatever the budget
   bool lightContinuing = false;  // a spread update under way (cloud_light.h): its share runs this frame, first
+  bool stepAhead = false;        // no step due, but a step's CA pass or smoothing runs ahead (about half a step)
   double lightMs = 0.0;          // what an update (or a spread one's share) costs this frame
   double lightPriority = 0.0;
 };
@@ -86,7 +87,8 @@ struct WorkGrant {
 // first item served always runs (one step, or the light), so a cloud larger
 // than the budget still moves; a light never computed always runs. A spread
 // update under way takes its share before anything else, but gives way to
-// its own cloud's steps where the two do not fit: the share then waits a frame.
+// its own cloud's steps (or the part of a step run ahead) where the two do not
+// fit: the share then waits a frame.
 std::vector<WorkGrant> grantWork(std::span<const WorkDemand> demands, double budgetMs);
 
 }  // namespace clouds

@@ -237,6 +237,10 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
 }
 
+bool CloudSimulation::worksAhead(double seconds) const {
+  return historyValid_ && clockOrigin_ && (shouldStepAhead(seconds) || (computed_ > steps_ && !smoothedAhead_));
+}
+
 bool CloudSimulation::shouldStepAhead(double seconds) const {
   // Nothing overdue (a step the budget deferred waits its turn), none ahead yet, and the next step falls due
   // within two frames and a half (at the last frame's interval): two frames ahead, the CA pass; one ahead, the

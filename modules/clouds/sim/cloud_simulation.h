@@ -79,6 +79,8 @@ class CloudSimulation {
                               uint32_t maxLag = UINT32_MAX);
   // The steps addFramePasses would run at `seconds` without a `maxSteps`.
   uint32_t stepsDue(double seconds, uint32_t maxLag = UINT32_MAX) const;
+  // Whether a frame at `seconds` that runs no step runs a step's CA pass or its smoothing ahead.
+  bool worksAhead(double seconds) const;
   // The blend factor a frame at `seconds` would get if it ran no step (the current one before the first frame).
   float blendAt(double seconds) const;
   // Exactly `count` CA steps and nothing else (tools, tests, benchmarks).
