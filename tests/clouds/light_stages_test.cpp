@@ -112,6 +112,17 @@ TEST_F(LightStagesTest, AnOrdersZPassInMorePartsThanItsOtherPassesMakesTheWholeU
   expectPartsMakeTheWholeUpdate({80, 64, 72});
 }
 
+// The passes after the rays take their share of a spread update's frames even where it is more frames than passes:
+// they go in parts (a 128^3 light's six passes had been held to 6 of 16 frames where their cost asked for 10).
+TEST(LightPassParts, ThePassesTakeTheirShareOfTheFramesBeyondOneAPass) {
+  const LightPassCosts big{52.6, 7.0, 20.3};  // a 128^3 light's estimates: the passes 0.61 of the update
+  EXPECT_EQ(passFramesOf(16, big, 3, 3, {128, 128, 128}), 10u);
+  EXPECT_EQ(passFramesOf(16, big, 3, 3, {16, 8, 16}), 6u) << "one workgroup row: a frame a pass at most";
+  EXPECT_EQ(passFramesOf(3, big, 3, 3, {128, 128, 128}), 2u) << "one frame left for the rays";
+  EXPECT_EQ(passFramesOf(16, big, 0, 0, {128, 128, 128}), 0u) << "the octaves model: rays only";
+  EXPECT_EQ(passFramesOf(8, LightPassCosts{100.0, 0.1, 0.0}, 3, 0, {128, 128, 128}), 1u) << "at least one";
+}
+
 // The z pass takes the most parts and the x pass the fewest, within what the light's workgroup rows allow.
 TEST(LightPassParts, AnOrdersZPassTakesTheMostPartsWithinTheRows) {
   EXPECT_EQ(ordersPartsFor(10.0, 3.5, {128, 128, 128}).axis, (std::array<uint32_t, 3>{2, 3, 4}));

@@ -26,6 +26,11 @@ struct LightPassCosts {
   double passesShare(uint32_t visibilityPasses, uint32_t ordersPasses) const;
 };
 
+// The frames of a spread update of `frames` that its passes after the rays take (the rays take the rest, a range of
+// their steps a frame): the passes' share of the estimated cost, at least 1 and at most what their parts can fill,
+// leaving the rays one; 0 without passes.
+uint32_t passFramesOf(uint32_t frames, const LightPassCosts& costs, uint32_t visibilityPasses, uint32_t ordersPasses,
+                      const GridSize& lightSize);
 // The parts of its columns (columnRows) a pass estimated at `passMs` is recorded in so that each costs about
 // `partMs`: 1 to columnRowGroups; 1 without estimates.
 uint32_t columnPartsFor(double passMs, double partMs, const GridSize& lightSize);

@@ -32,17 +32,25 @@ OrdersParts ordersPartsFor(double ordersPassMs, double partMs, const GridSize& l
   return parts;
 }
 
+uint32_t passFramesOf(uint32_t frames, const LightPassCosts& costs, uint32_t visibilityPasses, uint32_t ordersPasses,
+                      const GridSize& lightSize) {
+  // Their share of the estimated cost (the escape model's visibility about 0.3 of its update; an orders iteration of
+  // a 128^3 light more than its rays), at least one frame and one left for the rays, and no more than their parts can
+  // fill: a pass may go in as many parts as the light has workgroup rows. (Held to a frame a pass, a 128^3 light's six
+  // passes had taken 6 of its 16 frames where their cost asked for 10: the update's slowest frames.)
+  const uint32_t passes = visibilityPasses + ordersPasses;
+  if (passes == 0) return 0;
+  const auto share = static_cast<uint32_t>(std::lround(frames * costs.passesShare(visibilityPasses, ordersPasses)));
+  return std::clamp(share, 1u, std::max(1u, std::min(frames - 1, passes * columnRowGroups(lightSize))));
+}
+
 CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, const Inputs& inputs, uint32_t iterations) {
-  // The visibility's and the orders' passes take their share of the estimated cost in frames (the escape model's
-  // visibility about 0.3 of its update; an orders iteration of a 128^3 light four fifths of its rays), after the rays (a
-  // range of their steps a frame on the others), at least one and one for the rays.
   const uint32_t frames = settings_.updateFrames;
   const bool escape = inputs.scattering.multiple.escapes();
   const uint32_t visibility = escape ? LightVisibilityKernel::kPasses : 0;
   const uint32_t passes = visibility + iterations * LightOrdersKernel::kPassesPerIteration;
   const LightPassCosts& costs = settings_.costs;
-  const auto share = static_cast<uint32_t>(std::lround(frames * costs.passesShare(visibility, passes - visibility)));
-  const uint32_t passFrames = escape ? std::clamp(share, 1u, std::min(frames - 1, passes)) : 0;
+  const uint32_t passFrames = passFramesOf(frames, costs, visibility, passes - visibility, size_);
   const uint32_t rayUnits = std::min(LightSweepKernel::raySteps(params), frames - passFrames);
   // Passes much dearer than a frame's share of them are recorded in parts of their columns, about a quarter of that
   // share each (never under 0.5 ms: a dispatch's fixed cost is 0.06 ms), so that no frame carries a whole one: an
