@@ -286,5 +286,30 @@ TEST_F(DensityGpuTest, AtSixtyHertzAStepsPassesRunOverThreeFramesAndTheStatesSta
   EXPECT_EQ(simulation.readState(), steppedOnCpu(config, start, 10)) << "a second of 60 Hz frames: ten exact steps";
 }
 
+// A host that calls recordShadows() and then record() asks for each frame's density twice at the same time: the
+// second call adds no work ahead, so the CA pass and the smoothing still run ahead on frames of their own.
+TEST_F(DensityGpuTest, ASecondCallForTheSameFrameRunsNoStepWorkAhead) {
+  const SimulationSettings settings = tenStepsASecond();
+  const CaState start = developedState(settings.ca, 30);
+  CloudSimulation simulation(context(), shared(), settings, "twice a frame", &start);
+  auto passesAt = [&](int f) {
+    engine::RenderGraph graph;
+    simulation.addFramePasses(graph, f / 60.0);
+    const uint32_t passes = graph.passCount();
+    engine::executeGraphNow(context(), graph);
+    return passes;
+  };
+  for (int f = 0; f <= 3; ++f) {
+    passesAt(f);
+    EXPECT_EQ(passesAt(f), 0u) << "frame " << f << ", its second call";
+  }
+  EXPECT_EQ(passesAt(4), 1u) << "the CA pass, ahead";
+  EXPECT_EQ(passesAt(4), 0u) << "no smoothing on the same frame";
+  EXPECT_EQ(passesAt(5), 1u) << "the smoothing, ahead, the frame after";
+  EXPECT_EQ(passesAt(5), 0u);
+  EXPECT_GE(passesAt(6), 1u) << "due: support and upload";
+  EXPECT_EQ(simulation.steps(), 1u);
+}
+
 }  // namespace
 }  // namespace clouds
