@@ -36,7 +36,7 @@ uint32_t passFramesOf(uint32_t frames, const LightPassCosts& costs, uint32_t vis
 uint32_t columnPartsFor(double passMs, double partMs, const GridSize& lightSize);
 // The same for each axis pass of an orders iteration, `ordersPassMs` their mean (LightPassCosts): the z pass, the
 // costliest (kOrdersPassWeights), takes the most.
-OrdersParts ordersPartsFor(double ordersPassMs, double partMs, const GridSize& lightSize);
+ColumnParts ordersPartsFor(double ordersPassMs, double partMs, const GridSize& lightSize);
 
 struct LightSettings {
   double resolutionScale = 0.5;  // of the density grid: 1, 1/2 or 1/4
@@ -148,8 +148,7 @@ class CloudLight {
     uint32_t rayUnits = 0, units = 0, done = 0, framesLeft = 0;  // rays' ranges, all units, units done, frames left
     uint32_t visibilityUnits = 0;  // after the rays: the visibility's passes, then the orders' up to `units`
     LightOrdersKernel::Params orders;
-    uint32_t visibilityParts = 1;  // the units a visibility pass is recorded in (columnRows)
-    OrdersParts ordersParts;       // and each axis pass of an orders iteration
+    ColumnParts visibilityParts, ordersParts;  // the units the visibility's passes and an orders iteration's are recorded in
   };
   Staged plannedStages(const LightSweepParams& params, const Inputs& inputs, uint32_t orderIterations);
   Images addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);

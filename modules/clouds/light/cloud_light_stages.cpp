@@ -26,8 +26,8 @@ uint32_t columnPartsFor(double passMs, double partMs, const GridSize& lightSize)
   return std::clamp(static_cast<uint32_t>(std::lround(passMs / partMs)), 1u, columnRowGroups(lightSize));
 }
 
-OrdersParts ordersPartsFor(double ordersPassMs, double partMs, const GridSize& lightSize) {
-  OrdersParts parts;
+ColumnParts ordersPartsFor(double ordersPassMs, double partMs, const GridSize& lightSize) {
+  ColumnParts parts;
   for (uint32_t axis = 0; axis < 3; ++axis) parts.axis[axis] = columnPartsFor(ordersPassMs * kOrdersPassWeights[axis], partMs, lightSize);
   return parts;
 }
@@ -59,11 +59,11 @@ CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, con
   // cost about the same.
   const double partMs = passFrames > 0 ? std::max(0.5, costs.passesMs(visibility, passes - visibility) / passFrames / 4.0) : 0.0;
   Staged s{params};
-  s.visibilityParts = columnPartsFor(costs.visibilityPassMs, partMs, size_);
+  s.visibilityParts.axis.fill(columnPartsFor(costs.visibilityPassMs, partMs, size_));
   s.ordersParts = ordersPartsFor(costs.ordersPassMs, partMs, size_);
   s.rayUnits = rayUnits;
-  s.visibilityUnits = rayUnits + visibility * s.visibilityParts;
-  s.units = s.visibilityUnits + iterations * s.ordersParts.perIteration();
+  s.visibilityUnits = rayUnits + (escape ? s.visibilityParts.units() : 0);
+  s.units = s.visibilityUnits + iterations * s.ordersParts.units();
   s.framesLeft = rayUnits + passFrames;
   if (iterations > 0) s.orders = ordersParams(inputs);
   return s;

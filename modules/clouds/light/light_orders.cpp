@@ -110,13 +110,10 @@ LightOrdersKernel::LightOrdersKernel(engine::GpuContext& context)
 
 void LightOrdersKernel::record(VkCommandBuffer cmd, VkImageView lightImage, VkImageView skyImage, const VisibilityScratch& scratch,
                                const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count,
-                               const OrdersParts& parts) const {
+                               const ColumnParts& parts) const {
   const GridSize& size = params.lightSize;
-  const uint32_t perIteration = parts.perIteration();
   for (uint32_t unit = first; unit < first + count; ++unit) {
-    const uint32_t iteration = unit / perIteration;
-    uint32_t axis = 0, part = unit % perIteration;
-    while (part >= parts.axis[axis]) part -= parts.axis[axis++];
+    const auto [iteration, axis, part] = columnUnitOf(unit, parts);
     // Each pass reads the last one's sums (the parts of one share no column).
     if (unit > first && part == 0) engine::computeToComputeBarrier(passes_[0].context().vk(), cmd);
     const engine::Pipeline& pipeline = passes_[axis];

@@ -92,14 +92,7 @@ class OrdersBuffer {
 // What each axis pass of an iteration costs against their mean. A column's cells lie side by side in the x pass, a
 // row apart in the y pass and a plane apart in the z pass, which also writes the images: at a 128^3 light the passes
 // took 18-20, 28-36 and 36-39 ms (sky_scene --light-frames 1 with one axis pass recorded at a time, 2026-12-24).
-// Shared out as equals, the frames of a spread update that held the z pass had been its slowest (--frame-times).
 inline constexpr std::array<double, 3> kOrdersPassWeights = {0.6, 1.05, 1.35};
-
-// The units an iteration is recorded in: each axis pass in parts of its columns (columnRows), which share no column.
-struct OrdersParts {
-  std::array<uint32_t, 3> axis{1, 1, 1};
-  uint32_t perIteration() const { return axis[0] + axis[1] + axis[2]; }
-};
 
 class LightOrdersKernel {
  public:
@@ -118,7 +111,7 @@ class LightOrdersKernel {
   };
   // `first` and `count` count units: the iterations' passes in turn, each in its `parts`.
   void record(VkCommandBuffer cmd, VkImageView lightImage, VkImageView skyImage, const VisibilityScratch& scratch,
-              const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count, const OrdersParts& parts = {}) const;
+              const OrdersBuffer& orders, const Params& params, uint32_t first, uint32_t count, const ColumnParts& parts = {}) const;
 
  private:
   engine::Pipeline passes_[kPassesPerIteration];  // along x, y, z

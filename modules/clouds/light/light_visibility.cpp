@@ -89,6 +89,12 @@ uint32_t columnRowGroups(const GridSize& lightSize) {
   return (std::min(lightSize.y, lightSize.z) + shared::kVisibilityWorkgroup - 1) / shared::kVisibilityWorkgroup;
 }
 
+ColumnUnit columnUnitOf(uint32_t unit, const ColumnParts& parts) {
+  ColumnUnit u{unit / parts.units(), 0, unit % parts.units()};
+  while (u.part >= parts.axis[u.axis]) u.part -= parts.axis[u.axis++];
+  return u;
+}
+
 void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis, ColumnRows rows) {
   if (rows.count > 0) pass.dispatch(cmd, lightSize[axis == 0 ? 1 : 0], rows.count);  // the shader's b, and rows of c
 }
@@ -107,12 +113,12 @@ LightVisibilityKernel::LightVisibilityKernel(engine::GpuContext& context, VkSamp
 void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage,
                                    const VisibilityScratch& scratch, const GridSize& lightSize,
                                    const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation,
-                                   uint32_t first, uint32_t count, uint32_t parts) const {
-  const uint32_t end = std::min(kPasses * parts, first + count);
+                                   uint32_t first, uint32_t count, const ColumnParts& parts) const {
+  const uint32_t end = std::min(parts.units(), first + count);
   for (uint32_t unit = first; unit < end; ++unit) {
-    const uint32_t axis = unit / parts;
+    const auto [set, axis, part] = columnUnitOf(unit, parts);
     // The next axis reads what the last wrote to the scratch buffer (the parts of one share no column).
-    if (unit > first && unit % parts == 0) engine::computeToComputeBarrier(passes_[0].context().vk(), cmd);
+    if (unit > first && part == 0) engine::computeToComputeBarrier(passes_[0].context().vk(), cmd);
     const engine::Pipeline& pass = passes_[axis];
     pass.bind(cmd);
     engine::DescriptorWriter(pass)
@@ -125,7 +131,7 @@ void LightVisibilityKernel::record(VkCommandBuffer cmd, VkImageView densityPairs
     shared::LightVisibilityPush push{};
     push.size = {lightSize.x, lightSize.y, lightSize.z, orientation};
     push.optics = {depthPerDensity(axis), densityBlend, depthPerDensity(0), 0.0f};
-    const ColumnRows rows = columnRows(lightSize, axis, unit % parts, parts);
+    const ColumnRows rows = columnRows(lightSize, axis, part, parts.axis[axis]);
     push.rows = {rows.first, 0u, 0u, 0u};
     pass.push(cmd, push);
     dispatchColumns(pass, cmd, lightSize, axis, rows);

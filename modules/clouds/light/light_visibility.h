@@ -7,6 +7,7 @@
 // scattered near a surface escapes through it, and the sky lights what sees
 // it. Per axis, a cell's optical depth towards the low face is the cells
 // before it and half its own, towards the high face the rest.
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,6 +40,17 @@ struct ColumnRows {
 ColumnRows columnRows(const GridSize& lightSize, uint32_t axis, uint32_t part = 0, uint32_t parts = 1);
 // The fewest workgroup rows of the three passes: the most parts each can take.
 uint32_t columnRowGroups(const GridSize& lightSize);
+// The units a set of the three axis passes (the visibility's, an orders iteration) is recorded in: each pass in
+// parts of its columns.
+struct ColumnParts {
+  std::array<uint32_t, 3> axis{1, 1, 1};
+  uint32_t units() const { return axis[0] + axis[1] + axis[2]; }
+};
+// Unit `unit` of sets of passes in `parts`: which set, which axis pass, which part of it.
+struct ColumnUnit {
+  uint32_t set = 0, axis = 0, part = 0;
+};
+ColumnUnit columnUnitOf(uint32_t unit, const ColumnParts& parts);
 // Dispatches `rows` of the pass along `axis` (the shader's first row the push constant's rows.x).
 void dispatchColumns(const engine::Pipeline& pass, VkCommandBuffer cmd, const GridSize& lightSize, uint32_t axis, ColumnRows rows);
 
@@ -67,13 +79,13 @@ class LightVisibilityKernel {
   // Writes the third channel of `lightImage` (RGBA32F, lightSize, STORAGE, in GENERAL), the visibility, and the
   // fourth, log2 of the first (at least kMinLight's), keeping the first two; `densityPairs` in
   // SHADER_READ_ONLY_OPTIMAL; `scratch` made for lightSize. Three passes, one dispatch each with barriers between
-  // them; `first` and `count` record some of them, in units of a pass's `parts` parts (columnRows; an update
+  // them; `first` and `count` record some of them, in units of the passes' `parts` (columnRows; an update
   // spread over frames records the rest on later frames, in order).
   static constexpr uint32_t kPasses = 3;
   void record(VkCommandBuffer cmd, VkImageView densityPairs, VkImageView lightImage, const VisibilityScratch& scratch,
               const GridSize& lightSize,
               const glm::dvec3& boxSize, double extinction, float densityBlend, uint32_t orientation, uint32_t first = 0,
-              uint32_t count = kPasses, uint32_t parts = 1) const;
+              uint32_t count = kPasses, const ColumnParts& parts = {}) const;
 
  private:
   engine::Pipeline passes_[3];  // along x, y, z (the pass a specialization constant)

@@ -221,13 +221,10 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
     if (!(ahead && smoothedAhead_)) addSmooth(graph, imports, false);
     addSupport(graph, imports, false);
   }
-  // A second call for the same frame (a host's record() after its recordShadows()) adds no work ahead: the CA pass
-  // and the smoothing run ahead on frames of their own (both on one frame had been 32-40 ms at 256^3).
-  const bool sameFrame = lastSeconds_ && seconds == *lastSeconds_;
   if (due > 0) {
     smoothedAhead_ = false;
     addPairCopy(graph, imports, false);
-  } else if (sameFrame) {
+  } else if (sameFrame(seconds)) {
   } else if (shouldStepAhead(seconds)) {
     addStep(graph, imports);
   } else if (computed_ > steps_ && !smoothedAhead_) {
@@ -242,8 +239,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
 }
 
 bool CloudSimulation::worksAhead(double seconds) const {
-  const bool sameFrame = lastSeconds_ && seconds == *lastSeconds_;
-  return historyValid_ && clockOrigin_ && !sameFrame && (shouldStepAhead(seconds) || (computed_ > steps_ && !smoothedAhead_));
+  return historyValid_ && clockOrigin_ && !sameFrame(seconds) && (shouldStepAhead(seconds) || (computed_ > steps_ && !smoothedAhead_));
 }
 
 bool CloudSimulation::shouldStepAhead(double seconds) const {

@@ -129,6 +129,10 @@ class CloudSimulation {
   void addStep(engine::RenderGraph& graph, Imports& imports);
   // Whether a frame at `seconds` with no step due runs the next step's CA pass ahead.
   bool shouldStepAhead(double seconds) const;
+  // Whether `seconds` is the last call's frame again (a host's record() after its recordShadows()): such a call
+  // adds no work ahead, so a step's CA pass and its smoothing run ahead on frames of their own (both on one frame had
+  // been 32-40 ms at 256^3).
+  bool sameFrame(double seconds) const { return lastSeconds_ && seconds == *lastSeconds_; }
   // The newest state smoothed into the pairs buffer, and the support pass that then gives the pairs' bricks.
   void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset);
   void addSupport(engine::RenderGraph& graph, Imports& imports, bool reset);
