@@ -30,6 +30,8 @@ add_library(clouds STATIC
   render/raymarch_cpu.cpp
   render/clouds_renderer.cpp
   render/static_density.cpp
+  render/tiny_cloud_atlas.cpp
+  render/tiny_cloud_march.cpp
   sim/bit_packing.cpp
   sim/ca_config.cpp
   sim/ca_cpu.cpp
@@ -65,6 +67,7 @@ add_library(vkclouds_impl STATIC
   api/frame_work.cpp
   api/host_targets.cpp
   api/shadows.cpp
+  api/tiny_clouds.cpp
 )
 target_include_directories(vkclouds_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vkclouds_impl PUBLIC clouds)

@@ -246,6 +246,7 @@ void SkyPanel::drawQuality() {
   changed |= remember("catch-up steps", sliderUnsigned("catch-up steps", q.catchUpSteps, 1, 64));
   changed |= remember("lod pixels per cell", sliderDouble("lod pixels per cell", q.lodPixelsPerCell, 0.0, 8.0, "%.2f"));
   changed |= remember("lod minimum", sliderDouble("lod minimum", q.lodMinimum, 0.05, 1.0, "%.2f"));
+  changed |= remember("tiny cloud pixels", sliderDouble("tiny cloud pixels", q.tinyCloudPixels, 0.0, 64.0, "%.0f"));
   changed |= remember("shadow map size", choice("shadow map size", q.shadowMapSize, {128u, 256u, 512u, 1024u, 2048u}));
   changed |= remember("shadow distance", sliderDouble("shadow distance (m)", q.shadowDistance, 1000.0, 100000.0, "%.0f", true));
   changed |= remember("inter-cloud shadows", ImGui::Checkbox("inter-cloud shadows", &q.interCloudShadows));

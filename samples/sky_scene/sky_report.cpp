@@ -23,7 +23,7 @@ void printCloudWork(const SkyRenderer& renderer) {
   }
   std::cout << "last frame: " << s.clouds << " clouds, " << s.culled << " culled, " << s.caSteps << " CA steps, "
             << s.lightUpdates << " light updates, " << s.deferred << " with work deferred (estimated "
-            << s.estimatedUpdateMs << " ms)";
+            << s.estimatedUpdateMs << " ms), " << s.tinyClouds << " marched together as tiny clouds";
   if (s.culled < s.clouds) std::cout << ", level of detail " << coarsest << " to " << finest;
   std::cout << "\n";
 }

@@ -224,6 +224,60 @@ TEST_F(ApiRenderTest, InterpenetratingCloudsAreMarchedInOneDrawAndCloudsApartInO
   EXPECT_EQ(CountingDispatch::draws, 3) << "two boxes apart, two marches";
 }
 
+// Clouds a few pixels across are marched in one draw from their coarse copies (Quality::tinyCloudPixels), from the
+// frame their copies are made, and look as each marched from its own images does.
+TEST_F(ApiRenderTest, TinyCloudsAreMarchedInOneDrawAndLookAsEachMarchedAlone) {
+  constexpr int kClouds = 6;
+  Coverage frames[2];
+  int draws[2] = {0, 0};
+  for (int tiny = 0; tiny < 2; ++tiny) {
+    auto clouds = makeContext(2, true, CountingDispatch::getInstanceProcAddr);
+    vkclouds::Quality quality = clouds->quality();
+    quality.temporal = 1;
+    quality.tinyCloudPixels = tiny ? 16.0 : 0.0;
+    ASSERT_TRUE(clouds->setQuality(quality).ok());
+    for (int k = 0; k < kClouds; ++k) {
+      vkclouds::CloudDesc cloud = staticCloud();
+      for (uint32_t z = 0; z < 12; ++z)  // a smooth blob, as clouds are (a coarse copy blurs a hard edge)
+        for (uint32_t y = 0; y < 8; ++y)
+          for (uint32_t x = 0; x < 12; ++x) {
+            const glm::vec3 p = (glm::vec3(x, y, z) + 0.5f) / glm::vec3(12.0f, 8.0f, 12.0f) - 0.5f;
+            cloud.staticDensity.values[(z * 8 + y) * 12 + x] = std::exp(-glm::dot(p, p) / 0.06f);
+          }
+      cloud.placement.center = {-1800.0f + 700.0f * static_cast<float>(k), 1300.0f + 60.0f * static_cast<float>(k),
+                                -4000.0f - 400.0f * static_cast<float>(k)};
+      cloud.placement.size = {500.0f, 250.0f, 500.0f};
+      vkclouds::CloudId id;
+      ASSERT_TRUE(clouds->addCloud(cloud, id).ok());
+    }
+    const vkclouds::View view = viewWith(vkclouds::DepthDirection::Reversed);
+    CountingDispatch::draws = 0;
+    frames[tiny] = render(*clouds, view, 0.0f);
+    draws[tiny] = CountingDispatch::draws;
+    EXPECT_EQ(clouds->lastFrameStats().tinyClouds, tiny ? static_cast<uint32_t>(kClouds) : 0u);
+  }
+  EXPECT_EQ(draws[0], kClouds) << "a draw a cloud";
+  EXPECT_EQ(draws[1], 1) << "one draw for all the tiny clouds";
+  ASSERT_GT(frames[0].pixels, 4 * kClouds) << "every cloud covers a few pixels";
+  EXPECT_NEAR(frames[1].pixels, frames[0].pixels, 0.1 * frames[0].pixels);
+  // Over the pixels either image has cloud in: the coarse copies' march against the clouds' own.
+  double sum = 0.0;
+  int worst = 0, covered = 0;
+  for (std::size_t p = 0; p < frames[0].image.size() / 4; ++p) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(static_cast<int>(frames[0].image[p * 4 + c]) - static_cast<int>(frames[1].image[p * 4 + c])));
+    if (d == 0) continue;
+    ++covered;
+    sum += d;
+    worst = std::max(worst, d);
+  }
+  std::printf("tiny clouds: %d cloud pixels, %d differ, mean %.2f / 255 over the cloud pixels, worst %d\n", frames[0].pixels,
+              covered, sum / frames[0].pixels, worst);
+  EXPECT_LT(sum / frames[0].pixels, 4.0) << "measured 3.1 (2026-12-24)";
+  EXPECT_LE(worst, 10) << "no cloud pops when it becomes tiny: measured 7";
+}
+
 TEST_F(ApiRenderTest, TheHostsDepthHidesTheCloudInEitherConvention) {
   auto clouds = makeContext();
   vkclouds::CloudId id;

@@ -198,6 +198,7 @@ class ApiLodTest : public ApiSceneTest {
     vkclouds::Quality withLod;
     withLod.renderScale = 1.0;
     withLod.jitter = false;
+    withLod.tinyCloudPixels = 0.0;  // the level of detail alone (ApiRenderTest.TinyClouds* test the tiny clouds' march)
     vkclouds::Quality without = withLod;
     without.lodPixelsPerCell = 0.0;
     LodRun run;

@@ -155,6 +155,7 @@ TEST(QualityJsonRoundTrip, EveryKnobReadsBack) {
   quality.catchUpSteps = 3;
   quality.lodPixelsPerCell = 1.5;
   quality.lodMinimum = 0.4;
+  quality.tinyCloudPixels = 24.0;
   quality.shadowMapSize = 256;
   quality.shadowDistance = 9000.0;
   quality.interCloudShadows = false;

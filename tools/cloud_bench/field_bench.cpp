@@ -76,6 +76,7 @@ class SceneRun {
     run_.lightsPerFrame += static_cast<double>(stats.lightUpdates) / frames;
     run_.deferredPerFrame += static_cast<double>(stats.deferred) / frames;
     run_.culledPerFrame += static_cast<double>(stats.culled) / frames;
+    run_.tinyPerFrame += static_cast<double>(stats.tinyClouds) / frames;
   }
 
   FieldRun result() {
@@ -135,15 +136,15 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
   std::vector<FieldRun> runs;
   std::printf("\nLarge scenes at %ux%u, quality %s, 60 Hz frames over %d frames (after %d), the scenes in turn frame by "
               "frame: GPU ms per frame\n", options.width, options.height, options.quality.c_str(), options.frames, options.warmup);
-  std::printf("%-20s %6s %5s %8s %15s %6s %5s %7s %8s %7s %6s %5s %7s %8s %8s %9s %7s\n", "scene", "clouds", "grid", "median",
-              "range", "worst", "p95", "c.worst", "clouds", "passes", "steps", "rate", "lights", "deferred", "MB", "MB/cloud",
+  std::printf("%-20s %6s %5s %8s %15s %6s %5s %7s %8s %7s %6s %5s %7s %8s %6s %8s %9s %7s\n", "scene", "clouds", "grid", "median",
+              "range", "worst", "p95", "c.worst", "clouds", "passes", "steps", "rate", "lights", "deferred", "tiny", "MB", "MB/cloud",
               "x first");
   auto print = [&](const FieldRun& r) {
     const double mb = static_cast<double>(r.deviceBytes) / (1 << 20);
-    std::printf("%-20s %6u %5u %8.2f %7.2f-%-7.2f %6.2f %5.2f %7.2f %8.2f %7.1f %6.2f %5.2f %7.2f %8.1f %8.1f %9.3f %7.2f\n",
+    std::printf("%-20s %6u %5u %8.2f %7.2f-%-7.2f %6.2f %5.2f %7.2f %8.2f %7.1f %6.2f %5.2f %7.2f %8.1f %6.0f %8.1f %9.3f %7.2f\n",
                 r.name.c_str(), r.clouds, r.grid, r.frameMs, r.minMs, r.maxMs, r.maxMs / r.frameMs, r.p95Ms / r.frameMs,
                 r.cloudsWorstMs / r.frameMs, r.cloudsMs,
-                r.passesPerFrame, r.stepsPerFrame, r.stepRate, r.lightsPerFrame, r.deferredPerFrame, mb, mb / r.clouds,
+                r.passesPerFrame, r.stepsPerFrame, r.stepRate, r.lightsPerFrame, r.deferredPerFrame, r.tinyPerFrame, mb, mb / r.clouds,
                 r.frameMs / runs.front().frameMs);
     std::fflush(stdout);
   };
@@ -153,6 +154,12 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
   if (options.simulations > 0 && options.counts.back() > options.simulations)
     scenes.push_back({std::to_string(options.simulations) + " simulations",
                       equalCoverageScene(options.counts.back(), quality, options.simulations)});
+  // And each cloud in its own draw: what marching the tiny ones together saves.
+  if (quality.tinyCloudPixels > 0.0 && options.counts.back() > 1) {
+    vkclouds::Quality apart = quality;
+    apart.tinyCloudPixels = 0.0;
+    scenes.push_back({"  no tiny batch", equalCoverageScene(options.counts.back(), apart, 0)});
+  }
   if (!options.scene.empty()) {
     sky_scene::SceneSettings scene;
     scene.terrain = engine::executableDirectory() / "terrain.glb";
@@ -168,8 +175,8 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
   std::printf("median: of the frames' summed GPU passes; worst, p95: slowest and 95th percentile frame / median;\n"
               "c.worst: the slowest frame the clouds make (each frame's clouds' work on the median of the rest) / median;\n"
               "clouds: the module's work (its pass, and its steps, lights and shadow map recorded before the terrain);\n"
-              "passes, steps, lights, deferred: the module's per frame (mean); rate: steps run / steps the clouds' rates\n"
-              "ask for; x first: median against the first row\n");
+              "passes, steps, lights, deferred, tiny: the module's per frame (mean; tiny: clouds marched together from\n"
+              "their coarse copies); rate: steps run / steps the clouds' rates ask for; x first: median against the first row\n");
   return runs;
 }
 
@@ -182,7 +189,7 @@ nlohmann::json fieldJson(const std::vector<FieldRun>& runs) {
                     {"clouds_pass_ms", r.cloudsMs}, {"module_passes_per_frame", r.passesPerFrame},
                     {"ca_steps_per_frame", r.stepsPerFrame}, {"step_rate", r.stepRate},
                     {"light_updates_per_frame", r.lightsPerFrame},
-                    {"deferred_per_frame", r.deferredPerFrame}, {"culled_per_frame", r.culledPerFrame},
+                    {"deferred_per_frame", r.deferredPerFrame}, {"culled_per_frame", r.culledPerFrame}, {"tiny_per_frame", r.tinyPerFrame},
                     {"pass_kinds_ms", r.kindMs}, {"device_bytes", r.deviceBytes},
                     {"device_bytes_per_cloud", r.deviceBytes / std::max(1u, r.clouds)},
                     {"over_first", r.frameMs / runs.front().frameMs}});

@@ -35,7 +35,7 @@ struct FieldRun {
   double cloudsWorstMs = 0.0;  // the slowest frame the clouds make (cloudsWorstMs)
   double cloudsMs = 0.0;                           // median of the clouds pass (all the module's work)
   double passesPerFrame = 0.0;                     // the module's passes, mean
-  double stepsPerFrame = 0.0, lightsPerFrame = 0.0, deferredPerFrame = 0.0, culledPerFrame = 0.0;
+  double stepsPerFrame = 0.0, lightsPerFrame = 0.0, deferredPerFrame = 0.0, culledPerFrame = 0.0, tinyPerFrame = 0.0;
   double stepRate = 0.0;  // CA steps run against the steps the clouds' rates ask for (1: none deferred)
   std::map<std::string, double> kindMs;            // the module's pass kinds, mean ms a frame
   uint64_t deviceBytes = 0;                        // the module's device memory at the end

@@ -153,6 +153,7 @@ Error Context::removeCloud(CloudId id) {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::removeCloud", [&] {
     clouds::api::CloudEntry& entry = impl_->cloud(id, "removeCloud");
     impl_->retired.add(impl_->retireStamp(), std::move(entry.instance));
+    impl_->tinyAtlas->release(id.value);
     impl_->cloudsById.erase(id.value);
   }));
 }

@@ -46,6 +46,7 @@ FrameSlot::FrameSlot(engine::GpuContext& gpu)
       viewUniforms(gpu, {sizeof(shared::CloudViewUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryUsage::HostUpload},
                    "cloud view uniforms"),
       clusters(gpu, kClusters),
+      tinyDraws(gpu, clouds::TinyCloudAtlas::kMaxSlots),
       timer(gpu, kTimedScopes) {}
 
 }  // namespace clouds::api
@@ -62,6 +63,7 @@ Context::Impl::Impl(const ContextDesc& contextDesc, const clouds::CloudQuality& 
   renderer = std::make_unique<clouds::CloudsRenderer>(*gpu);
   temporal = std::make_unique<clouds::CloudTemporal>(*gpu);
   shadows = std::make_unique<clouds::CloudShadowPass>(*gpu);
+  tinyAtlas = std::make_unique<clouds::TinyCloudAtlas>(*gpu);
   for (uint32_t i = 0; i < desc.framesInFlight; ++i) slots.push_back(std::make_unique<clouds::api::FrameSlot>(*gpu));
 }
 
@@ -111,6 +113,7 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   const clouds::CloudView view = clouds::api::toModule(publicView);
   clouds::api::checkTargets(*gpu, targets);
   clouds::api::FrameSlot& slot = beginFrame(cmd);
+  viewportWidth = targets.color.width;
   viewportHeight = targets.color.height;
   clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view);
   const VkExtent2D marched = clouds::CloudsRenderer::marchResolution({targets.color.width, targets.color.height}, quality);
@@ -120,9 +123,11 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   engine::RenderGraph graph;
   engine::ResourceState colorState, depthState;
   const clouds::api::ImportedTargets imported = clouds::api::importTargets(graph, targets, colorState, depthState);
-  const std::vector<clouds::CloudFrame> frames = addCloudPasses(graph, view).visible;
+  const clouds::api::FrameClouds frame = addCloudPasses(graph, view);
+  const clouds::TinyCloudInputs tiny{frame.tinyAtlas, tinyAtlas->sampler(), &slot.tinyDraws};
   // The passes write the imported colour image, so the graph keeps them; its final barriers hand both targets back.
-  renderer->add(graph, imported.color, imported.depth, frames, {slot.viewUniforms.get(), &slot.clusters, temporal.get(), view, quality});
+  renderer->add(graph, imported.color, imported.depth, frame.visible,
+                {slot.viewUniforms.get(), &slot.clusters, temporal.get(), view, quality, &tiny});
   if (std::shared_ptr<void> replaced = temporal->takeReplaced()) retired.add(retireStamp(), std::move(replaced));  // frames in flight may read it
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});
   endFrame();

@@ -15,6 +15,7 @@
 #include "modules/clouds/render/cloud_instance.h"
 #include "modules/clouds/render/cloud_shadow_map.h"
 #include "modules/clouds/render/clouds_renderer.h"
+#include "modules/clouds/render/tiny_cloud_atlas.h"
 #include "vkclouds/context.h"
 
 namespace clouds::api {
@@ -41,6 +42,7 @@ struct FrameSlot {
   engine::TransientPool transients;
   engine::Buffer viewUniforms;
   clouds::ClusterBlocks clusters;
+  clouds::TinyCloudDraws tinyDraws;
   engine::GpuTimer timer;
   bool timed = false;  // the timer holds a recorded frame's scopes
   std::unique_ptr<engine::Image> shadow;  // made at the first recordShadows, again when the size changes
@@ -62,6 +64,7 @@ struct CloudEntry {
 struct FrameClouds {
   std::vector<CloudFrame> visible;
   std::map<uint64_t, engine::ImageHandle> lights;
+  TinyAtlasFrame tinyAtlas;  // what the march reads tiny clouds from (CloudFrame::tinySlot)
 };
 
 // Per-kind sums of a frame's pass times: "cloud 12 light sweep" counts as "light sweep".
@@ -90,6 +93,10 @@ struct vkclouds::Context::Impl {
   // With `mayChangeLight` (the frame's first call) it may make the light coarser or finer; the light it
   // replaces waits for the frames in flight.
   void setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds, bool mayChangeLight);
+  // Marks the clouds of `frame` a few pixels across (Quality::tinyCloudPixels) whose copy the atlas holds, making
+  // the copies that are due within its per-frame limit (in the frame's work only), and imports the atlas.
+  void useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& viewProjection, const std::vector<uint64_t>& ids,
+                    bool work, clouds::api::FrameClouds& frame);
   void message(Severity severity, const std::string& text) const;
 
   ContextDesc desc;
@@ -98,6 +105,7 @@ struct vkclouds::Context::Impl {
   std::unique_ptr<clouds::CloudsRenderer> renderer;
   std::unique_ptr<clouds::CloudTemporal> temporal;  // the view's history for temporal reprojection
   std::unique_ptr<clouds::CloudShadowPass> shadows;
+  std::unique_ptr<clouds::TinyCloudAtlas> tinyAtlas;
   std::map<uint64_t, clouds::api::CloudEntry> cloudsById;
   uint64_t nextId = 1;
   std::vector<std::unique_ptr<clouds::api::FrameSlot>> slots;
@@ -106,7 +114,7 @@ struct vkclouds::Context::Impl {
   std::optional<uint64_t> begunFrame;  // the recordedFrames value beginFrame last prepared a slot for
   std::optional<uint64_t> updatedFrame;  // the recordedFrames value addCloudPasses last ran the work for
   bool shadowsOpen = false;  // recordShadows began a frame that record() has not ended yet
-  uint32_t viewportHeight = 1080;  // of the last record()'s target: the level of detail counts its pixels
+  uint32_t viewportWidth = 1920, viewportHeight = 1080;  // of the last record()'s target: LOD and tiny clouds count its pixels
   const clouds::api::FrameSlot* lastShadowSlot = nullptr;
   bool castsShadows = false;  // the host has asked for the shadow map: clouds out of view are lit to cast theirs
   double seconds = 0.0;

@@ -218,6 +218,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.lightUpdateFrames = q.lightUpdateFrames;
   quality.lightSweep = q.lightSweep == vkclouds::LightSweep::PerSlice ? LightSweepMethod::PerSlice : LightSweepMethod::Rays;
   quality.scatteringOrders = q.scatteringOrders;
+  quality.tinyCloudPixels = q.tinyCloudPixels;
   if (validate) quality.validate();
   return quality;
 }
@@ -227,7 +228,7 @@ vkclouds::Quality toPublic(const CloudQuality& q) {
           q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.lodPixelsPerCell,
           q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows, q.temporal, q.lightUpdateFrames,
           q.lightSweep == LightSweepMethod::PerSlice ? vkclouds::LightSweep::PerSlice : vkclouds::LightSweep::Rays,
-          q.scatteringOrders};
+          q.scatteringOrders, q.tinyCloudPixels};
 }
 
 CloudView toModule(const vkclouds::View& v) {

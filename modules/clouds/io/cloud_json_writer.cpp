@@ -101,6 +101,7 @@ Error writeQualityJson(const Quality& q, std::string& json) {
                               {"catch_up_steps", q.catchUpSteps},
                               {"lod_pixels_per_cell", q.lodPixelsPerCell},
                               {"lod_minimum", q.lodMinimum},
+                              {"tiny_cloud_pixels", q.tinyCloudPixels},
                               {"shadow_map_size", q.shadowMapSize},
                               {"shadow_distance", q.shadowDistance},
                               {"inter_cloud_shadows", q.interCloudShadows},

@@ -115,7 +115,7 @@ engine::GraphicsPipelineDesc cloudCompositingPipeline(std::string name, std::spa
   return desc;
 }
 
-CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : context_(context), clusterMarch_(context) {
+CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : context_(context), clusterMarch_(context), tinyMarch_(context) {
   densitySampler_ = engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER, 0.0f,
                                                     VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK},
@@ -129,12 +129,6 @@ CloudMarchPass::CloudMarchPass(engine::GpuContext& context) : context_(context),
 }
 
 const engine::Pipeline& CloudMarchPass::pipelineFor(VkFormat format, const MultipleScattering& multiple) const {
-  const int octaves = multiple.octaves;
-  if (octaves < 1 || octaves > static_cast<int>(shared::kMaxScatteringOctaves))
-    throw std::logic_error("cloud march: " + std::to_string(octaves) + " multiple-scattering octaves");
-  const bool escape = multiple.escapes();
-  // One octave never raises the light; the escape model's exponents are not halves.
-  const bool halving = !escape && octaves > 1 && multiple.attenuation == 0.5;
   auto variants = pipelines_.find(format);
   if (variants == pipelines_.end())
     variants = pipelines_
@@ -142,13 +136,12 @@ const engine::Pipeline& CloudMarchPass::pipelineFor(VkFormat format, const Multi
                                 cloudCompositingPipeline("cloud march", cloudShader("cloud_march.frag"),
                                                          sizeof(shared::CloudDrawPush), format, true))
                    .first;
-  const uint32_t model = multiple.model == ScatteringModel::Orders ? 2u : escape ? 1u : 0u;  // the shader's kEscapeModel
-  return variants->second.get({static_cast<uint32_t>(octaves), halving ? 1u : 0u, model});
+  return variants->second.get(marchConstants(multiple));
 }
 
 MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,
                                 const CloudQuality& quality, VkBuffer viewUniforms, const CloudView& view,
-                                ClusterBlocks* clusters) const {
+                                ClusterBlocks* clusters, const TinyCloudInputs* tiny) const {
   struct Data {
     engine::ImageHandle color, cloudDepth;
   };
@@ -169,65 +162,103 @@ MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& t
       drawn.push_back(cloud);
       boxes.push_back({cloud.contentMin, cloud.contentSize});
     }
-  struct Unit {
+  // A draw: a cloud alone, a cluster, or a run of tiny clouds from the atlas (instances [firstTiny, + tinyCount)).
+  struct Draw {
     std::vector<std::size_t> clouds;
+    VkRect2D scissor{};            // only the pixels of the content: elsewhere the ray meets no density
     VkDeviceSize blockOffset = 0;  // of a cluster's uniform block
+    const engine::Pipeline* pipeline = nullptr;
+    uint32_t firstTiny = 0, tinyCount = 0;
   };
-  std::vector<Unit> units;
-  uint32_t blocks = 0;
+  std::vector<Draw> draws;
+  uint32_t blocks = 0, tinyDraws = 0;
+  const uint32_t tinyCapacity = tiny && tiny->atlas.density.valid() ? tiny->draws->capacity() : 0;
+  auto scissorOf = [&](const std::vector<std::size_t>& members) {
+    return sparse ? grown(coveredRect(subset(drawn, members), viewProjection, targetSize), targetSize)
+                  : coveredRect(subset(drawn, members), viewProjection, size);
+  };
   for (std::vector<std::size_t>& members :
        compositeUnits(boxes, view.cameraPosition, clusters ? shared::kMaxClusterClouds : 1)) {
     if (members.size() > 1 && blocks < clusters->capacity()) {
+      const VkRect2D scissor = scissorOf(members);
+      if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
       std::vector<const CloudFrame*> unit;
       for (std::size_t i : members) unit.push_back(&drawn[i]);
       const VkDeviceSize offset = clusters->write(blocks++, ClusterMarch::blockOf(unit, quality, view.frameIndex, size));
       clusterMarch_.pipeline(format, unit);  // created before recording
-      units.push_back({std::move(members), offset});
+      draws.push_back({std::move(members), scissor, offset});
       continue;
     }
-    for (std::size_t i : members) units.push_back({{i}});  // no room left: one by one, in distance order
+    for (std::size_t i : members) {  // no room left: one by one, in distance order
+      const VkRect2D scissor = scissorOf({i});
+      if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
+      const CloudFrame& cloud = drawn[i];
+      if (!cloud.tinySlot || tinyDraws >= tinyCapacity) {
+        draws.push_back({{i}, scissor, 0, &pipelineFor(format, cloud.scattering.multiple)});  // created before recording
+        continue;
+      }
+      const engine::Pipeline& pipeline = tinyMarch_.pipeline(format, cloud.scattering.multiple);
+      if (draws.empty() || draws.back().tinyCount == 0 || draws.back().pipeline != &pipeline)
+        draws.push_back({{}, {{0, 0}, targetSize}, 0, &pipeline, tinyDraws});
+      shared::TinyCloudDraw batched{drawPushOf(cloud, quality, view.frameIndex, size), {}, glm::uvec4(*cloud.tinySlot, 0u)};
+      batched.cloud.bricks = glm::uvec4(1u, 1u, 1u, 0u);  // the atlas holds no empty-space flags, and the box's axes
+      const glm::vec2 lo(scissor.offset.x, scissor.offset.y), pixels(scissor.extent.width, scissor.extent.height);
+      const glm::vec2 whole(targetSize.width, targetSize.height);
+      batched.rect = glm::vec4(lo / whole * 2.0f - 1.0f, (lo + pixels) / whole * 2.0f - 1.0f);
+      tiny->draws->write(tinyDraws++, batched);
+      draws.back().clouds.push_back(i);
+      ++draws.back().tinyCount;
+    }
   }
-  for (const CloudFrame& cloud : drawn) pipelineFor(format, cloud.scattering.multiple);  // created before recording
   const VkBuffer blockBuffer = clusters ? clusters->buffer() : VK_NULL_HANDLE;
   const MarchSamplers samplers{densitySampler_.get(), clampSampler_.get(), depthSampler_.get()};
+  const TinyCloudInputs tinyInputs = tinyDraws > 0 ? *tiny : TinyCloudInputs{};
   const Data& pass = graph.addPass<Data>(
       "clouds",
       [&](engine::PassBuilder& b, Data& d) {
         b.read(target.depth, engine::Access::FragmentSampled);
         // Instances share a density: each resource is declared once.
         std::set<std::pair<uint32_t, uint32_t>> images, buffers;
-        for (const CloudFrame& cloud : drawn) {
-          for (const engine::ImageHandle image : {cloud.pairs, cloud.light, cloud.skyOrders})
-            if (images.insert({image.index, image.version}).second) b.read(image, engine::Access::FragmentSampled);
-          if (buffers.insert({cloud.support.buffer.index, cloud.support.buffer.version}).second)
-            b.read(cloud.support.buffer, engine::Access::FragmentSampled);
+        for (const Draw& draw : draws) {
+          if (draw.tinyCount > 0) continue;  // read from the atlas
+          for (std::size_t i : draw.clouds) {
+            const CloudFrame& cloud = drawn[i];
+            for (const engine::ImageHandle image : {cloud.pairs, cloud.light, cloud.skyOrders})
+              if (images.insert({image.index, image.version}).second) b.read(image, engine::Access::FragmentSampled);
+            if (buffers.insert({cloud.support.buffer.index, cloud.support.buffer.version}).second)
+              b.read(cloud.support.buffer, engine::Access::FragmentSampled);
+          }
         }
+        if (tinyDraws > 0)
+          for (const engine::ImageHandle image : {tinyInputs.atlas.density, tinyInputs.atlas.light})
+            b.read(image, engine::Access::FragmentSampled);
         d.color = b.colorAttachment(target.color, target.load, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});
         const engine::ImageHandle cloudDepth = b.createImage(
             "cloud depth", engine::ImageDesc::image2D(targetSize.width, targetSize.height, kCloudDepthFormat));
         d.cloudDepth = b.colorAttachment(cloudDepth, engine::LoadOp::Clear, VkClearColorValue{{0.0f, 0.0f, 0.0f, 0.0f}});
       },
-      [this, drawn, units, target, quality, viewUniforms, viewProjection, frameIndex = view.frameIndex, size, targetSize,
-       sparse, format, blockBuffer, samplers](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
+      [this, drawn, draws, target, quality, viewUniforms, frameIndex = view.frameIndex, size, format, blockBuffer, samplers,
+       tinyInputs](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
         const engine::Pipeline* bound = nullptr;
-        for (const Unit& unit : units) {
-          // Only the pixels of the content: elsewhere the ray meets no density.
-          const VkRect2D scissor = sparse ? grown(coveredRect(subset(drawn, unit.clouds), viewProjection, targetSize), targetSize)
-                                          : coveredRect(subset(drawn, unit.clouds), viewProjection, size);
-          if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
-          context_.vk().CmdSetScissor(cmd, 0, 1, &scissor);
-          if (unit.clouds.size() > 1) {
+        for (const Draw& draw : draws) {
+          context_.vk().CmdSetScissor(cmd, 0, 1, &draw.scissor);
+          if (draw.tinyCount > 0) {
+            tinyMarch_.draw(cmd, r, *draw.pipeline, viewUniforms, target.depth, samplers.depth, tinyInputs, draw.firstTiny,
+                            draw.tinyCount);
+            bound = draw.pipeline;
+            continue;
+          }
+          if (draw.clouds.size() > 1) {
             std::vector<const CloudFrame*> members;
-            for (std::size_t i : unit.clouds) members.push_back(&drawn[i]);
-            clusterMarch_.draw(cmd, r, format, members, viewUniforms, target.depth, blockBuffer, unit.blockOffset, samplers);
+            for (std::size_t i : draw.clouds) members.push_back(&drawn[i]);
+            clusterMarch_.draw(cmd, r, format, members, viewUniforms, target.depth, blockBuffer, draw.blockOffset, samplers);
             bound = nullptr;
             continue;
           }
-          const CloudFrame& cloud = drawn[unit.clouds.front()];
-          const engine::Pipeline& pipeline = pipelineFor(format, cloud.scattering.multiple);
-          if (&pipeline != bound) pipeline.bind(cmd);
-          bound = &pipeline;
-          engine::DescriptorWriter(pipeline)
+          const CloudFrame& cloud = drawn[draw.clouds.front()];
+          if (draw.pipeline != bound) draw.pipeline->bind(cmd);
+          bound = draw.pipeline;
+          engine::DescriptorWriter(*draw.pipeline)
               .buffer(0, viewUniforms)
               .image(1, r.view(cloud.pairs), samplers.density)
               .image(2, r.view(cloud.light), samplers.light)
@@ -235,7 +266,7 @@ MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& t
               .texelBuffer(4, cloud.support.view)
               .image(5, r.view(cloud.skyOrders), samplers.light)
               .push(cmd);
-          pipeline.push(cmd, drawPushOf(cloud, quality, frameIndex, size));
+          draw.pipeline->push(cmd, drawPushOf(cloud, quality, frameIndex, size));
           context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
         }
       });

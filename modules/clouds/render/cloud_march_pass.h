@@ -14,6 +14,7 @@
 #include "modules/clouds/render/cloud_cluster_march.h"
 #include "modules/clouds/render/cloud_instance.h"
 #include "modules/clouds/render/cloud_view.h"
+#include "modules/clouds/render/tiny_cloud_march.h"
 #include "shared/cloud_render_interface.h"
 
 namespace clouds {
@@ -50,8 +51,10 @@ class CloudMarchPass {
 
   // With `clusters`, interpenetrating clouds are marched together (as many
   // clusters as it has room for); without, every cloud alone, far to near.
+  // With `tiny`, runs of clouds whose copy the atlas holds (CloudFrame::tinySlot) are one draw each.
   MarchImages add(engine::RenderGraph& graph, const MarchTarget& target, const std::vector<CloudFrame>& clouds,
-                  const CloudQuality& quality, VkBuffer viewUniforms, const CloudView& view, ClusterBlocks* clusters = nullptr) const;
+                  const CloudQuality& quality, VkBuffer viewUniforms, const CloudView& view, ClusterBlocks* clusters = nullptr,
+                  const TinyCloudInputs* tiny = nullptr) const;
 
  private:
   // The pipeline for a target format, an octave count and whether a = 1/2
@@ -61,6 +64,7 @@ class CloudMarchPass {
   engine::GpuContext& context_;
   mutable std::map<VkFormat, engine::PipelineVariants<engine::GraphicsPipelineDesc>> pipelines_;  // a cache, per format
   ClusterMarch clusterMarch_;
+  TinyCloudMarch tinyMarch_;
   engine::DeviceHandle<VkSampler> densitySampler_;  // linear, transparent-black border
   engine::DeviceHandle<VkSampler> clampSampler_;    // linear, clamp to edge (light)
   engine::DeviceHandle<VkSampler> depthSampler_;    // nearest

@@ -30,6 +30,10 @@ struct CloudQuality {
   // Continuous in distance, so nothing pops. 0: off.
   double lodPixelsPerCell = 2.0;
   double lodMinimum = 0.25;
+  // A cloud whose box covers at most this many pixels across (its projection's larger side) is marched with the
+  // other tiny clouds in one draw, from an 8^3 copy (tiny_cloud_atlas.h): its own draw costs more than its pixels.
+  // 0: off.
+  double tinyCloudPixels = 16.0;
   // The shadow map (cloud_shadow_map.h), for hosts that ask for it.
   unsigned shadowMapSize = 512;     // texels a side
   double shadowDistance = 20000.0;  // metres a side, centred under the camera

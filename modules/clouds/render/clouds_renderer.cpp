@@ -12,7 +12,7 @@ engine::ImageHandle CloudsRenderer::add(engine::RenderGraph& graph, engine::Imag
   if (frames.empty()) return color;
   if (reprojected) return addTemporal(graph, color, depth, frames, inputs);
   if (inputs.quality.renderScale >= 1.0)
-    return march_.add(graph, {color, engine::LoadOp::Load, depth}, frames, inputs.quality, inputs.viewUniforms, inputs.view, inputs.clusters)
+    return march_.add(graph, {color, engine::LoadOp::Load, depth}, frames, inputs.quality, inputs.viewUniforms, inputs.view, inputs.clusters, inputs.tiny)
         .color;
 
   const VkExtent3D full = graph.imageDesc(color).extent;
@@ -21,7 +21,7 @@ engine::ImageHandle CloudsRenderer::add(engine::RenderGraph& graph, engine::Imag
   const engine::ImageHandle target = graph.createImage(
       "cloud target", engine::ImageDesc::image2D(low.width, low.height, CloudMarchPass::kLowTargetFormat));
   const engine::ImageHandle lowClouds =
-      march_.add(graph, {target, engine::LoadOp::Clear, depth}, frames, inputs.quality, inputs.viewUniforms, inputs.view, inputs.clusters)
+      march_.add(graph, {target, engine::LoadOp::Clear, depth}, frames, inputs.quality, inputs.viewUniforms, inputs.view, inputs.clusters, inputs.tiny)
           .color;
   // Where the march drew (its scissors), grown by the upsample's reach.
   const VkRect2D area = upsampledRect(coveredRect(frames, inputs.view.viewProjection(), low), low, {full.width, full.height});
@@ -42,7 +42,7 @@ engine::ImageHandle CloudsRenderer::addTemporal(engine::RenderGraph& graph, engi
   const engine::ImageHandle target =
       graph.createImage("cloud sparse target", engine::ImageDesc::image2D(sparse.width, sparse.height, CloudMarchPass::kLowTargetFormat));
   const MarchImages marched = march_.add(graph, {target, engine::LoadOp::Clear, depth, resolution}, frames, inputs.quality,
-                                         inputs.viewUniforms, inputs.view, inputs.clusters);
+                                         inputs.viewUniforms, inputs.view, inputs.clusters, inputs.tiny);
   const glm::mat4 viewProjection = inputs.view.viewProjection();
   const VkRect2D covered = coveredRect(frames, viewProjection, resolution);
   const engine::ImageHandle resolved =

@@ -23,6 +23,7 @@ struct CloudFrameInputs {
   CloudTemporal* temporal = nullptr;       // the view's history; none: every pixel is marched every frame
   CloudView view;
   CloudQuality quality;
+  const TinyCloudInputs* tiny = nullptr;   // the atlas of tiny clouds; none: every cloud is marched from its own images
 };
 
 class CloudsRenderer {

@@ -86,6 +86,7 @@ struct FrameStats {
   uint32_t shadowedLights = 0;  // of them, lit through the shadow of other clouds (Quality::interCloudShadows)
   uint32_t deferred = 0;      // clouds in view with due work left for a later frame by the update budget
   double estimatedUpdateMs = 0.0;  // the budget's cost model for the steps and light updates recorded
+  uint32_t tinyClouds = 0;  // clouds marched together from their coarse copies (Quality::tinyCloudPixels)
 };
 
 // The clouds' shadow on the ground (Context::recordShadows): a sun-space map

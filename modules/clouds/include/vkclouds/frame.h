@@ -100,6 +100,9 @@ struct Quality {
   // The Orders model's iterations of its scattering orders a light update takes on from the last (1 to 16; a
   // first light takes 20): more, and a changing cloud's light is closer to converged (docs/clouds_rendering.md).
   uint32_t scatteringOrders = 1;
+  // A cloud whose box covers at most this many pixels across is marched with the other tiny clouds in one draw,
+  // from a coarse copy (docs/large_scenes.md): on a CPU driver its own draw costs more than its pixels. 0: off.
+  double tinyCloudPixels = 16.0;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };

@@ -175,6 +175,27 @@ struct CloudDrawPush {
   uvec4 bricks;    // occupancy brick counts X, Y, Z of the density grid, w: the density's orientation (densityCoordinates)
 };
 
+// Clouds a few pixels across (CloudQuality::tinyCloudPixels) are marched in
+// one instanced draw (tiny_cloud_march.*.glsl) from a coarse copy of their
+// density pairs, light and sky orders: a slot of kTinySlotCells a side in an
+// atlas (tiny_cloud_atlas.h), in the box's axes (the density's orientation
+// undone), which one draw can read for every cloud.
+SHARED_CONST(uint, kTinySlotCells, 8u);
+
+// One cloud of a batched march: what the march's push holds (its orientation
+// 0 and one brick, the atlas having neither), where it is drawn and its slot.
+struct TinyCloudDraw {
+  CloudDrawPush cloud;
+  vec4 rect;   // the pixels it covers, in normalized device coordinates: x0, y0, x1, y1
+  uvec4 slot;  // xyz: the slot's first texel in the atlas
+};
+
+// Copying one cloud into its slot of the atlas.
+struct TinyBakePush {
+  uvec4 slot;  // xyz: the slot's first texel, w: the density's orientation (densityCoordinates)
+  uvec4 taps;  // x: density taps along each axis, 2 for a grid finer than the slot, else 1 (the texel's centre)
+};
+
 // The clouds' shadow map: one draw a cloud into a sun-space map, each texel a
 // ray towards the sun; the cloud multiplies in its own share of the light
 // (its light volume's second channel) where that ray leaves its box on the
