@@ -35,6 +35,41 @@ TEST_F(CloudShadowTest, EachTexelIsTheCpuLightLeavingTheCloudTowardsTheGround) {
   EXPECT_LT(worst, 0.01) << "within 0.01 of the CPU reference everywhere (1 where no cloud is)";
 }
 
+// A cloud a few pixels across on screen casts its shadow from the tiny clouds' atlas (Quality::tinyCloudPixels; one
+// draw for all such clouds): still the CPU light where each texel's ray leaves its box, within the copy's resampling.
+TEST_F(CloudShadowTest, ATinyCloudCastsItsShadowFromItsCoarseCopy) {
+  vkclouds::Quality quality = clouds_->quality();
+  quality.tinyCloudPixels = 64.0;  // the whole 64x40 view but its width
+  ASSERT_TRUE(clouds_->setQuality(quality).ok());
+  vkclouds::CloudDesc cloud = staticBlob();
+  cloud.placement.center.z = -2800.0f;
+  cloud.placement.size = {500.0f, 400.0f, 500.0f};
+  vkclouds::CloudId id;
+  ASSERT_TRUE(clouds_->addCloud(cloud, id).ok());
+  vkclouds::View view = api_test::viewWith(vkclouds::DepthDirection::Reversed);
+  const glm::dvec3 sun = glm::normalize(glm::dvec3(0.3, 0.8, 0.2));
+  view.sunDirection = {static_cast<float>(sun.x), static_cast<float>(sun.y), static_cast<float>(sun.z)};
+  frame(0.0, view);  // the shadow map knows the view's pixels from the first record() on
+  const Shadow shadow = frame(0.0, view);
+  EXPECT_EQ(clouds_->lastFrameStats().tinyClouds, 1u) << "drawn from its copy";
+  const CpuLight cpu = cpuLight(cloud, sun);
+  double worst = 0.0, darkest = 1.0;
+  int shadowed = 0;
+  for (uint32_t j = 0; j < shadow.size; ++j)
+    for (uint32_t i = 0; i < shadow.size; ++i) {
+      const double expected = cpu.groundSide(texelPoint(shadow.worldToMap, i, j, shadow.size), sun).value_or(1.0);
+      const double actual = shadow.values[j * shadow.size + i];
+      worst = std::max(worst, std::abs(actual - expected));
+      darkest = std::min(darkest, actual);
+      shadowed += expected < 0.99;
+    }
+  std::printf("tiny cloud's shadow: %d texels under it, darkest %.3f, worst difference from the CPU light %.4f\n", shadowed,
+              darkest, worst);
+  EXPECT_GT(shadowed, 20) << "its shadow covers part of the map";
+  EXPECT_LT(darkest, 0.8) << "and darkens it";
+  EXPECT_LT(worst, 0.015) << "the copy holds the light texel for texel (in half floats): measured 0.0083";
+}
+
 // A cloud that was never in view has no light of its own yet: it is lit once, so that its shadow is there the
 // first frame (on the ground the camera sees, or on the clouds in view), and not again while out of view.
 TEST_F(CloudShadowTest, ACloudNeverInViewCastsItsShadowFromTheFirstFrame) {

@@ -14,6 +14,7 @@
   namespace ns {              \
   using uint = std::uint32_t; \
   using uvec2 = glm::uvec2;   \
+  using uvec3 = glm::uvec3;   \
   using uvec4 = glm::uvec4;   \
   using ivec2 = glm::ivec2;   \
   using ivec4 = glm::ivec4;   \

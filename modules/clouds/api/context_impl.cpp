@@ -46,7 +46,8 @@ FrameSlot::FrameSlot(engine::GpuContext& gpu)
       viewUniforms(gpu, {sizeof(shared::CloudViewUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryUsage::HostUpload},
                    "cloud view uniforms"),
       clusters(gpu, kClusters),
-      tinyDraws(gpu, clouds::TinyCloudAtlas::kMaxSlots),
+      tinyDraws(gpu, clouds::TinyCloudAtlas::kMaxSlots, "tiny cloud draws"),
+      tinyShadows(gpu, clouds::TinyCloudAtlas::kMaxSlots, "tiny cloud shadow draws"),
       timer(gpu, kTimedScopes) {}
 
 }  // namespace clouds::api

@@ -43,6 +43,7 @@ struct FrameSlot {
   engine::Buffer viewUniforms;
   clouds::ClusterBlocks clusters;
   clouds::TinyCloudDraws tinyDraws;
+  clouds::TinyShadowDraws tinyShadows;
   engine::GpuTimer timer;
   bool timed = false;  // the timer holds a recorded frame's scopes
   std::unique_ptr<engine::Image> shadow;  // made at the first recordShadows, again when the size changes
@@ -93,10 +94,11 @@ struct vkclouds::Context::Impl {
   // With `mayChangeLight` (the frame's first call) it may make the light coarser or finer; the light it
   // replaces waits for the frames in flight.
   void setLevelOfDetail(clouds::CloudInstance& cloud, const clouds::CloudView& view, double cloudSeconds, bool mayChangeLight);
-  // Marks the clouds of `frame` a few pixels across (Quality::tinyCloudPixels) whose copy the atlas holds, making
-  // the copies that are due within its per-frame limit (in the frame's work only), and imports the atlas.
+  // Marks the clouds of `frame` a few pixels across (Quality::tinyCloudPixels; on the last target record() drew
+  // into) whose copy the atlas holds, making the copies that are due within its per-frame limit, and imports the
+  // atlas. A frame's second call finds the copies the first made current.
   void useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& viewProjection, const std::vector<uint64_t>& ids,
-                    bool work, clouds::api::FrameClouds& frame);
+                    clouds::api::FrameClouds& frame);
   void message(Severity severity, const std::string& text) const;
 
   ContextDesc desc;

@@ -203,7 +203,7 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     lastStats.lightUpdates += lightOneOutOfView(graph, view, quality, neverLit, densities, frame);
   std::vector<uint64_t> ids;
   for (std::size_t i = 0; i < visible; ++i) ids.push_back(clouds[i].id);
-  useTinyAtlas(graph, viewProjection, ids, work, frame);
+  useTinyAtlas(graph, viewProjection, ids, frame);
   return frame;
 }
 

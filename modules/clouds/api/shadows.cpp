@@ -47,14 +47,15 @@ void Context::Impl::recordShadows(VkCommandBuffer cmd, const View& publicView, S
     clouds::CloudInstance& cloud = *entry.instance;
     if (!entry.culled) {
       const clouds::CloudFrame& f = frames.visible[next++];
-      casters.push_back({f.light, f.boxMin, f.boxSize});
+      casters.push_back({f.light, f.boxMin, f.boxSize, f.tinySlot});
     } else if (cloud.light().lit()) {  // never lit (never in view): no light to cast with yet
       auto light = frames.lights.find(id);
       if (light == frames.lights.end()) light = frames.lights.emplace(id, cloud.light().importImage(graph)).first;
       casters.push_back({light->second, cloud.boxMin(std::max(0.0, seconds - entry.addedAt)), cloud.boxSize()});
     }
   }
-  shadows->add(graph, "cloud shadows", target, casters, frame, view.sunDirection);
+  const clouds::TinyShadowInputs tiny{frames.tinyAtlas.light, tinyAtlas->sampler(), &slot.tinyShadows};
+  shadows->add(graph, "cloud shadows", target, casters, frame, view.sunDirection, &tiny);
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});
   lastShadowSlot = &slot;
 

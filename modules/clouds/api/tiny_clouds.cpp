@@ -23,7 +23,7 @@ uint64_t copyVersion(clouds::CloudInstance& cloud) {
 }  // namespace
 
 void Context::Impl::useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& viewProjection, const std::vector<uint64_t>& ids,
-                                 bool work, clouds::api::FrameClouds& frame) {
+                                 clouds::api::FrameClouds& frame) {
   lastStats.tinyClouds = 0;
   if (quality.tinyCloudPixels <= 0.0) return;
   const VkExtent2D extent{viewportWidth, viewportHeight};
@@ -43,8 +43,8 @@ void Context::Impl::useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& vi
   for (std::size_t i : tiny) {
     clouds::CloudFrame& cloud = frame.visible[i];
     const uint64_t version = copyVersion(*cloudsById.at(ids[i]).instance);
-    cloud.tinySlot = tinyAtlas->current(ids[i], version);
-    if (!cloud.tinySlot && work && tinyAtlas->mayBake(ids[i])) cloud.tinySlot = tinyAtlas->queueBake(ids[i], version, cloud);
+    cloud.tinySlot = tinyAtlas->current(ids[i], version, cloud);
+    if (!cloud.tinySlot && tinyAtlas->mayBake(ids[i])) cloud.tinySlot = tinyAtlas->queueBake(ids[i], version, cloud);
     lastStats.tinyClouds += cloud.tinySlot.has_value();
   }
   frame.tinyAtlas = tinyAtlas->addPasses(graph);

@@ -156,6 +156,7 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   const CloudLight::Images light = light_->addPasses(graph, inputs, allow);
   frame.light = light.light;
   frame.skyOrders = light.sky;
+  frame.lightCells = light_->size();
   return frame;
 }
 

@@ -40,8 +40,10 @@ struct CloudFrame {
   uint32_t orientation = 0;  // of the density in the box
   Scattering scattering;
   double lod = 1.0;  // level of detail: the share of the quality's march samples this cloud takes
-  // Where the atlas holds this frame's coarse copy of it (tiny_cloud_atlas.h), if it is drawn from there.
-  std::optional<glm::uvec3> tinySlot;
+  GridSize lightCells;  // of its light volume
+  // Where the atlas holds this frame's coarse copy of it (tiny_cloud_atlas.h), if it is drawn from there: the slot's
+  // first texel and, in w, its light's texels (shared::slotLightCells).
+  std::optional<glm::uvec4> tinySlot;
 };
 
 // A CloudFrame of `density` (of `grid`, turned by `orientation`) in the box at `boxMin`, everything but the light.

@@ -200,11 +200,9 @@ MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& t
       const engine::Pipeline& pipeline = tinyMarch_.pipeline(format, cloud.scattering.multiple);
       if (draws.empty() || draws.back().tinyCount == 0 || draws.back().pipeline != &pipeline)
         draws.push_back({{}, {{0, 0}, targetSize}, 0, &pipeline, tinyDraws});
-      shared::TinyCloudDraw batched{drawPushOf(cloud, quality, view.frameIndex, size), {}, glm::uvec4(*cloud.tinySlot, 0u)};
+      shared::TinyCloudDraw batched{drawPushOf(cloud, quality, view.frameIndex, size), {}, *cloud.tinySlot};
       batched.cloud.bricks = glm::uvec4(1u, 1u, 1u, 0u);  // the atlas holds no empty-space flags, and the box's axes
-      const glm::vec2 lo(scissor.offset.x, scissor.offset.y), pixels(scissor.extent.width, scissor.extent.height);
-      const glm::vec2 whole(targetSize.width, targetSize.height);
-      batched.rect = glm::vec4(lo / whole * 2.0f - 1.0f, (lo + pixels) / whole * 2.0f - 1.0f);
+      batched.rect = rectangleInClipSpace(scissor, targetSize);
       tiny->draws->write(tinyDraws++, batched);
       draws.back().clouds.push_back(i);
       ++draws.back().tinyCount;

@@ -44,10 +44,16 @@ ShadowMapFrame shadowMapFrame(const glm::dvec3& camera, const glm::dvec3& sun, d
 
 namespace {
 
+// dst *= alpha: the compositing blend with a black source.
 engine::GraphicsPipelineDesc shadowPipeline() {
-  // dst *= alpha: the compositing blend with a black source.
   return cloudCompositingPipeline("cloud shadow", cloudShader("cloud_shadow.frag"), sizeof(shared::CloudShadowPush),
                                   CloudShadowPass::kFormat);
+}
+engine::GraphicsPipelineDesc tinyShadowPipeline() {
+  engine::GraphicsPipelineDesc desc = cloudCompositingPipeline("tiny cloud shadow", cloudShader("tiny_cloud_shadow.frag"),
+                                                               sizeof(shared::CloudShadowPush), CloudShadowPass::kFormat);
+  desc.vertexSpirv = cloudShader("tiny_cloud_shadow.vert");
+  return desc;
 }
 
 // The map texels the box's shadow falls on.
@@ -72,13 +78,14 @@ VkRect2D footprint(const ShadowMapFrame& frame, const glm::dvec3& boxMin, const 
 CloudShadowPass::CloudShadowPass(engine::GpuContext& context)
     : context_(context),
       pipeline_(engine::createGraphicsPipeline(context, shadowPipeline())),
+      tinyPipeline_(engine::createGraphicsPipeline(context, tinyShadowPipeline())),
       lightSampler_(engine::createSampler(context, {VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f},
                                           "cloud shadow light")) {}
 
 engine::ImageHandle CloudShadowPass::add(engine::RenderGraph& graph, std::string name, engine::ImageHandle map,
                                          const std::vector<ShadowCaster>& casters, const ShadowMapFrame& frame,
-                                         const glm::dvec3& sun) const {
+                                         const glm::dvec3& sun, const TinyShadowInputs* tiny) const {
   struct Data {
     engine::ImageHandle map;
   };
@@ -87,25 +94,42 @@ engine::ImageHandle CloudShadowPass::add(engine::RenderGraph& graph, std::string
     VkRect2D scissor;
   };
   std::vector<Draw> draws;
+  uint32_t batched = 0;  // casters drawn from the atlas, in one draw
+  const uint32_t capacity = tiny && tiny->atlasLight.valid() ? tiny->draws->capacity() : 0;
   for (const ShadowCaster& caster : casters) {
     const VkRect2D scissor = footprint(frame, caster.boxMin, caster.boxSize);
-    if (scissor.extent.width > 0 && scissor.extent.height > 0) draws.push_back({caster, scissor});
+    if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;
+    if (caster.tinySlot && batched < capacity) {
+      tiny->draws->write(batched++, {glm::vec4(glm::vec3(caster.boxMin), 0.0f), glm::vec4(glm::vec3(caster.boxSize), 0.0f),
+                                     rectangleInClipSpace(scissor, {frame.texels, frame.texels}), *caster.tinySlot});
+      continue;
+    }
+    draws.push_back({caster, scissor});
   }
+  const TinyShadowInputs batch = batched > 0 ? *tiny : TinyShadowInputs{};
   return graph.addPass<Data>(
       std::move(name),
       [&](engine::PassBuilder& b, Data& d) {
         for (const Draw& draw : draws) b.read(draw.caster.light, engine::Access::FragmentSampled);
+        if (batched > 0) b.read(batch.atlasLight, engine::Access::FragmentSampled);
         d.map = b.colorAttachment(map, engine::LoadOp::Clear, VkClearColorValue{{1.0f, 1.0f, 1.0f, 1.0f}});
       },
-      [this, draws, frame, sun](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
-        if (draws.empty()) return;
-        pipeline_.bind(cmd);
+      [this, draws, frame, sun, batched, batch](const engine::PassResources& r, const Data&, VkCommandBuffer cmd) {
         shared::CloudShadowPush push{};
         push.origin = glm::vec4(glm::vec3(frame.origin), 0.0f);
         push.axisU = glm::vec4(glm::vec3(frame.axisU), 0.0f);
         push.axisV = glm::vec4(glm::vec3(frame.axisV), 0.0f);
         push.sun = glm::vec4(glm::vec3(sun), 0.0f);
         push.size = glm::uvec4(frame.texels, frame.texels, 0u, 0u);
+        if (batched > 0) {
+          const VkRect2D whole{{0, 0}, {frame.texels, frame.texels}};
+          context_.vk().CmdSetScissor(cmd, 0, 1, &whole);
+          tinyPipeline_.bind(cmd);
+          engine::DescriptorWriter(tinyPipeline_).image(0, r.view(batch.atlasLight), batch.sampler).buffer(1, batch.draws->buffer()).push(cmd);
+          tinyPipeline_.push(cmd, push);
+          context_.vk().CmdDraw(cmd, 6 * batched, 1, 0, 0);  // six vertices a caster (tiny_cloud_shadow.vert.glsl)
+        }
+        if (!draws.empty()) pipeline_.bind(cmd);
         for (const Draw& draw : draws) {
           context_.vk().CmdSetScissor(cmd, 0, 1, &draw.scissor);
           engine::DescriptorWriter(pipeline_).image(0, r.view(draw.caster.light), lightSampler_.get()).push(cmd);

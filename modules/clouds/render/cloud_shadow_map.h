@@ -8,6 +8,7 @@
 // share, without the shadow of other clouds: the product counts each once),
 // so no ray is marched. A receiver is taken to be below the clouds (terrain under a cloud
 // layer): a point inside or above a box is shaded as if under it.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "engine/gpu/device_handle.h"
 #include "engine/gpu/pipeline.h"
 #include "engine/graph/render_graph.h"
+#include "modules/clouds/render/tiny_cloud_march.h"
 
 namespace engine {
 class GpuContext;
@@ -40,6 +42,7 @@ ShadowMapFrame shadowMapFrame(const glm::dvec3& camera, const glm::dvec3& sun, d
 struct ShadowCaster {
   engine::ImageHandle light;  // the cloud's light volume
   glm::dvec3 boxMin{0.0}, boxSize{0.0};
+  std::optional<glm::uvec4> tinySlot;  // where the tiny clouds' atlas holds this frame's copy of its light (CloudFrame's)
 };
 
 class CloudShadowPass {
@@ -47,13 +50,15 @@ class CloudShadowPass {
   static constexpr VkFormat kFormat = VK_FORMAT_R16_SFLOAT;
 
   explicit CloudShadowPass(engine::GpuContext& context);
-  // A pass `name` that clears `map` to 1 (full sun) and multiplies in every caster's own share.
+  // A pass `name` that clears `map` to 1 (full sun) and multiplies in every caster's own share. With `tiny`, the
+  // casters the atlas holds are one draw (the map multiplies: their order does not matter).
   engine::ImageHandle add(engine::RenderGraph& graph, std::string name, engine::ImageHandle map,
-                          const std::vector<ShadowCaster>& casters, const ShadowMapFrame& frame, const glm::dvec3& sun) const;
+                          const std::vector<ShadowCaster>& casters, const ShadowMapFrame& frame, const glm::dvec3& sun,
+                          const TinyShadowInputs* tiny = nullptr) const;
 
  private:
   engine::GpuContext& context_;
-  engine::Pipeline pipeline_;
+  engine::Pipeline pipeline_, tinyPipeline_;
   engine::DeviceHandle<VkSampler> lightSampler_;
 };
 

@@ -53,22 +53,25 @@ std::shared_ptr<void> TinyCloudAtlas::reserve(std::size_t clouds) {
   return images;
 }
 
-glm::uvec3 TinyCloudAtlas::originOf(uint32_t slot) const {
+glm::uvec4 TinyCloudAtlas::slotOf(uint32_t slot, const CloudFrame& cloud) const {
   const uint32_t perLayer = kSlotsAcross * kSlotsAcross;
-  return glm::uvec3(slot % kSlotsAcross, slot % perLayer / kSlotsAcross, slot / perLayer) * shared::kTinySlotCells;
+  const glm::uvec3 origin = glm::uvec3(slot % kSlotsAcross, slot % perLayer / kSlotsAcross, slot / perLayer) * shared::kTinySlotCells;
+  const glm::uvec3 light = glm::min(glm::uvec3(cloud.lightCells.x, cloud.lightCells.y, cloud.lightCells.z),
+                                    glm::uvec3(shared::kTinySlotCells));
+  return glm::uvec4(origin, light.x | light.y << 4 | light.z << 8);
 }
 
-std::optional<glm::uvec3> TinyCloudAtlas::current(uint64_t id, uint64_t version) const {
+std::optional<glm::uvec4> TinyCloudAtlas::current(uint64_t id, uint64_t version, const CloudFrame& cloud) const {
   const auto found = slotOf_.find(id);
   if (found == slotOf_.end() || version_[found->second] != version) return std::nullopt;
-  return originOf(found->second);
+  return slotOf(found->second, cloud);
 }
 
 bool TinyCloudAtlas::mayBake(uint64_t id) const {
   return bakes_.size() < kBakesPerFrame && (slotOf_.contains(id) || !free_.empty());
 }
 
-glm::uvec3 TinyCloudAtlas::queueBake(uint64_t id, uint64_t version, const CloudFrame& cloud) {
+glm::uvec4 TinyCloudAtlas::queueBake(uint64_t id, uint64_t version, const CloudFrame& cloud) {
   if (!mayBake(id)) throw std::logic_error("tiny cloud atlas: no slot or bake left for cloud " + std::to_string(id));
   auto found = slotOf_.find(id);
   if (found == slotOf_.end()) {
@@ -76,9 +79,9 @@ glm::uvec3 TinyCloudAtlas::queueBake(uint64_t id, uint64_t version, const CloudF
     free_.pop_back();
   }
   version_[found->second] = version;
-  const glm::uvec3 origin = originOf(found->second);
-  bakes_.push_back({cloud, origin});
-  return origin;
+  const glm::uvec4 slot = slotOf(found->second, cloud);
+  bakes_.push_back({cloud, slot});
+  return slot;
 }
 
 void TinyCloudAtlas::release(uint64_t id) {
@@ -122,8 +125,8 @@ TinyAtlasFrame TinyCloudAtlas::addPasses(engine::RenderGraph& graph) {
               .push(cmd);
           const GridSize& grid = bake.cloud.grid;
           const bool finer = std::max({grid.x, grid.y, grid.z}) > shared::kTinySlotCells;
-          bakePipeline_.push(cmd, shared::TinyBakePush{glm::uvec4(bake.origin, bake.cloud.orientation),
-                                                       glm::uvec4(finer ? 2u : 1u, 0u, 0u, 0u)});
+          bakePipeline_.push(cmd, shared::TinyBakePush{glm::uvec4(glm::uvec3(bake.slot), bake.cloud.orientation),
+                                                       glm::uvec4(finer ? 2u : 1u, bake.slot.w, 0u, 0u)});
           bakePipeline_.dispatch(cmd, shared::kTinySlotCells, shared::kTinySlotCells, shared::kTinySlotCells);
           // Slots are apart, but the images are one resource to the validation's hazard tracking.
           if (i + 1 < bakes.size()) engine::computeToComputeBarrier(context_.vk(), cmd);

@@ -36,12 +36,12 @@ class TinyCloudAtlas {
   // Room for `clouds` slots, as far as kMaxLayers allow. Growing makes new images with no slot baked: the old
   // ones are returned (else null), for the frames in flight that may still read them.
   std::shared_ptr<void> reserve(std::size_t clouds);
-  // The first texel of cloud `id`'s slot if it holds `version` of the cloud.
-  std::optional<glm::uvec3> current(uint64_t id, uint64_t version) const;
+  // Cloud `id`'s slot (CloudFrame::tinySlot) if it holds `version` of `cloud`.
+  std::optional<glm::uvec4> current(uint64_t id, uint64_t version, const CloudFrame& cloud) const;
   // Whether another cloud can be baked this frame (a slot free or its own, and bakes left).
   bool mayBake(uint64_t id) const;
-  // Queues a copy of `cloud` as of `version` into cloud `id`'s slot (given one now); returns the slot's first texel.
-  glm::uvec3 queueBake(uint64_t id, uint64_t version, const CloudFrame& cloud);
+  // Queues a copy of `cloud` as of `version` into cloud `id`'s slot (given one now); returns the slot.
+  glm::uvec4 queueBake(uint64_t id, uint64_t version, const CloudFrame& cloud);
   // The frame's copies, one pass, and the atlas as the march reads it. Call once a graph, after queueBake.
   TinyAtlasFrame addPasses(engine::RenderGraph& graph);
   // A removed cloud's slot is free again.
@@ -58,9 +58,10 @@ class TinyCloudAtlas {
   };
   struct Bake {
     CloudFrame cloud;
-    glm::uvec3 origin;
+    glm::uvec4 slot;
   };
-  glm::uvec3 originOf(uint32_t slot) const;
+  // The slot's first texel, and its light's texels for `cloud` (shared::slotLightCells).
+  glm::uvec4 slotOf(uint32_t slot, const CloudFrame& cloud) const;
 
   engine::GpuContext& context_;
   engine::Pipeline bakePipeline_;

@@ -11,14 +11,9 @@
 
 namespace clouds {
 
-TinyCloudDraws::TinyCloudDraws(engine::GpuContext& context, uint32_t capacity)
-    : capacity_(capacity),
-      buffer_(context, {sizeof(shared::TinyCloudDraw) * capacity, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, engine::MemoryUsage::HostUpload},
-              "tiny cloud draws") {}
-
-void TinyCloudDraws::write(uint32_t index, const shared::TinyCloudDraw& draw) {
-  if (index >= capacity_) throw std::logic_error("tiny cloud draw " + std::to_string(index) + " of " + std::to_string(capacity_));
-  std::memcpy(static_cast<std::byte*>(buffer_.mapped()) + sizeof(draw) * index, &draw, sizeof(draw));
+glm::vec4 rectangleInClipSpace(VkRect2D r, VkExtent2D size) {
+  const glm::vec2 lo(r.offset.x, r.offset.y), extent(r.extent.width, r.extent.height), whole(size.width, size.height);
+  return glm::vec4(lo / whole * 2.0f - 1.0f, (lo + extent) / whole * 2.0f - 1.0f);
 }
 
 std::vector<uint32_t> marchConstants(const MultipleScattering& multiple) {

@@ -3,7 +3,10 @@
 // the march's far-to-near order is one instanced draw of rectangles over
 // their pixels (tiny_cloud_march.*.glsl), the per-instance data in a storage
 // buffer of the frame in flight.
+#include <cstring>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "engine/gpu/buffer.h"
@@ -15,24 +18,42 @@
 
 namespace clouds {
 
-// A frame in flight's per-instance data of the batched marches (host-visible).
-class TinyCloudDraws {
+// A frame in flight's per-cloud data of a batched draw (host-visible storage buffer), written as the pass is added.
+template <typename Draw>
+class FrameDraws {
  public:
-  TinyCloudDraws(engine::GpuContext& context, uint32_t capacity);
+  FrameDraws(engine::GpuContext& context, uint32_t capacity, const char* name)
+      : capacity_(capacity),
+        buffer_(context, {sizeof(Draw) * capacity, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, engine::MemoryUsage::HostUpload}, name) {}
   uint32_t capacity() const { return capacity_; }
   VkBuffer buffer() const { return buffer_.get(); }
-  void write(uint32_t index, const shared::TinyCloudDraw& draw);
+  void write(uint32_t index, const Draw& draw) {
+    if (index >= capacity_) throw std::logic_error(buffer_.name() + ": draw " + std::to_string(index) + " of " + std::to_string(capacity_));
+    std::memcpy(static_cast<std::byte*>(buffer_.mapped()) + sizeof(Draw) * index, &draw, sizeof(Draw));
+  }
 
  private:
   uint32_t capacity_;
   engine::Buffer buffer_;
 };
+using TinyCloudDraws = FrameDraws<shared::TinyCloudDraw>;
+using TinyShadowDraws = FrameDraws<shared::TinyShadowDraw>;
+
+// The rectangle `r` of an image of `size` texels in normalized device coordinates: x0, y0, x1, y1.
+glm::vec4 rectangleInClipSpace(VkRect2D r, VkExtent2D size);
 
 // What the march needs to draw the frame's tiny clouds from the atlas.
 struct TinyCloudInputs {
   TinyAtlasFrame atlas;
   VkSampler sampler = VK_NULL_HANDLE;  // the atlas's
   TinyCloudDraws* draws = nullptr;
+};
+
+// What the shadow map needs to draw the casters whose copy the atlas holds (ShadowCaster::tinySlot).
+struct TinyShadowInputs {
+  engine::ImageHandle atlasLight;
+  VkSampler sampler = VK_NULL_HANDLE;  // the atlas's
+  TinyShadowDraws* draws = nullptr;
 };
 
 // The march's specialization constants for `multiple`: its octaves, whether each halves the extinction, its model.

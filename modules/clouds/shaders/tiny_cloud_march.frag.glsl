@@ -20,33 +20,30 @@ layout(constant_id = 2) const uint kEscapeModel = 0u;
 #include "cloud_view.glsl"
 #include "cloud_optics.glsl"
 #include "cloud_sun_step.glsl"
+#include "tiny_cloud_atlas.glsl"
 
 CloudDrawPush cloud;
-vec3 slotOrigin;  // the slot's first texel
+vec3 slotOrigin, lightCells;  // the slot's first texel; the light's texels in it
 
 void marchBegin() {
   cloud = inCloud;
   slotOrigin = vec3(inSlot.xyz);
+  lightCells = vec3(slotLightCells(inSlot.w));
 }
-// Box coordinates to the atlas's, held within the slot's texel centres: a slot's filter never reaches its
-// neighbours. Short of the end centres by 1/64 of a texel, where the filter would weigh the next slot's texel by 0
-// (and 0 times a NaN of a slot never written is a NaN).
-vec3 atlasCoordinates(vec3 box) {
-  const float cells = float(kTinySlotCells);
-  return (slotOrigin + clamp(box * cells, vec3(0.5 + 1.0 / 64.0), vec3(cells - 0.5 - 1.0 / 64.0))) / vec3(textureSize(atlasDensity, 0));
-}
+vec3 densityAt(vec3 box) { return atlasCoordinates(box, slotOrigin, vec3(kTinySlotCells), vec3(textureSize(atlasDensity, 0))); }
+vec3 lightAt(vec3 box) { return atlasCoordinates(box, slotOrigin, lightCells, vec3(textureSize(atlasDensity, 0))); }
 bool marchBrickIsEmpty(ivec3 brick, ivec3 bricks) { return false; }
 // Zero outside the box, as the march's border reads it.
 vec2 marchDensityPair(vec3 box) {
   bool inside = all(greaterThanEqual(box, vec3(0.0))) && all(lessThanEqual(box, vec3(1.0)));
-  return inside ? texture(atlasDensity, atlasCoordinates(box)).rg : vec2(0.0);
+  return inside ? texture(atlasDensity, densityAt(box)).rg : vec2(0.0);
 }
-vec3 marchLightCells() { return vec3(float(kTinySlotCells)); }
-vec4 marchLightTexel(vec3 box) { return texture(atlasLight, atlasCoordinates(box)); }
+vec3 marchLightCells() { return lightCells; }
+vec4 marchLightTexel(vec3 box) { return texture(atlasLight, lightAt(box)); }
 float marchSunLogLight(vec3 box, vec4 sunStep, uint orientation, float blend) {
   float density = blendDensityPair(marchDensityPair(box + 0.5 * sunStep.xyz), blend);
   return marchLightTexel(box + sunStep.xyz).a - density * sunStep.w * kLog2E;
 }
-float marchSkyOrders(vec3 box) { return texture(atlasDensity, atlasCoordinates(box)).b; }
+float marchSkyOrders(vec3 box) { return texture(atlasDensity, lightAt(box)).b; }
 
 #include "cloud_march_body.glsl"

@@ -176,24 +176,37 @@ struct CloudDrawPush {
 };
 
 // Clouds a few pixels across (CloudQuality::tinyCloudPixels) are marched in
-// one instanced draw (tiny_cloud_march.*.glsl) from a coarse copy of their
-// density pairs, light and sky orders: a slot of kTinySlotCells a side in an
-// atlas (tiny_cloud_atlas.h), in the box's axes (the density's orientation
-// undone), which one draw can read for every cloud.
+// one draw (tiny_cloud_march.*.glsl) from a coarse copy of their density
+// pairs, light and sky orders: a slot of kTinySlotCells a side in an atlas
+// (tiny_cloud_atlas.h), in the box's axes (the density's orientation undone),
+// which one draw can read for every cloud. The light and sky orders fill the
+// slot's first min(light cells, kTinySlotCells) texels along each axis: a
+// light that fits is copied texel for texel.
 SHARED_CONST(uint, kTinySlotCells, 8u);
+// The light's texels in a slot along x, y, z, 4 bits each (a TinyCloudDraw's and TinyShadowDraw's slot.w).
+SHARED_FUNCTION uvec3 slotLightCells(uint packed) { return uvec3(packed & 15u, (packed >> 4u) & 15u, (packed >> 8u) & 15u); }
 
 // One cloud of a batched march: what the march's push holds (its orientation
 // 0 and one brick, the atlas having neither), where it is drawn and its slot.
 struct TinyCloudDraw {
   CloudDrawPush cloud;
   vec4 rect;   // the pixels it covers, in normalized device coordinates: x0, y0, x1, y1
-  uvec4 slot;  // xyz: the slot's first texel in the atlas
+  uvec4 slot;  // xyz: the slot's first texel in the atlas, w: its light's texels (slotLightCells)
+};
+
+// One cloud of the batched shadow map draw (tiny_cloud_shadow.*.glsl): its box, its footprint and its slot.
+struct TinyShadowDraw {
+  vec4 boxMin;   // xyz world metres
+  vec4 boxSize;  // xyz metres
+  vec4 rect;     // the map texels its shadow falls on, in normalized device coordinates: x0, y0, x1, y1
+  uvec4 slot;    // xyz: the slot's first texel in the atlas, w: its light's texels (slotLightCells)
 };
 
 // Copying one cloud into its slot of the atlas.
 struct TinyBakePush {
   uvec4 slot;  // xyz: the slot's first texel, w: the density's orientation (densityCoordinates)
-  uvec4 taps;  // x: density taps along each axis, 2 for a grid finer than the slot, else 1 (the texel's centre)
+  uvec4 taps;  // x: density taps along each axis, 2 for a grid finer than the slot, else 1 (the texel's centre);
+               // y: the light's texels in the slot (slotLightCells)
 };
 
 // The clouds' shadow map: one draw a cloud into a sun-space map, each texel a
