@@ -148,6 +148,25 @@ inline glm::dvec3 texelPoint(const glm::dmat4& m, uint32_t i, uint32_t j, uint32
 
 const glm::dvec3 kSun = glm::normalize(glm::dvec3(0.3, 0.8, 0.2));
 
+// A shadow map against the CPU light of one cloud (1 off its shadow).
+struct ShadowAgainstCpu {
+  double worst = 0.0;   // the largest difference
+  double darkest = 1.0;
+  int shadowed = 0;     // texels the CPU light darkens below 0.99
+};
+inline ShadowAgainstCpu compareWithCpu(const Shadow& shadow, const CpuLight& cpu, const glm::dvec3& sun) {
+  ShadowAgainstCpu result;
+  for (uint32_t j = 0; j < shadow.size; ++j)
+    for (uint32_t i = 0; i < shadow.size; ++i) {
+      const double expected = cpu.groundSide(texelPoint(shadow.worldToMap, i, j, shadow.size), sun).value_or(1.0);
+      const double actual = shadow.values[j * shadow.size + i];
+      result.worst = std::max(result.worst, std::abs(actual - expected));
+      result.darkest = std::min(result.darkest, actual);
+      result.shadowed += expected < 0.99;
+    }
+  return result;
+}
+
 // `cloud` moved `rise` metres up (down where negative) along the ray towards the sun.
 inline vkclouds::CloudDesc alongTheSun(vkclouds::CloudDesc cloud, double rise) {
   const vkclouds::Vec3 c = cloud.placement.center;

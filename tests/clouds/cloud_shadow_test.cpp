@@ -16,18 +16,7 @@ TEST_F(CloudShadowTest, EachTexelIsTheCpuLightLeavingTheCloudTowardsTheGround) {
   view.sunDirection = {static_cast<float>(sun.x), static_cast<float>(sun.y), static_cast<float>(sun.z)};  // unit
   const Shadow shadow = frame(0.0, view);
 
-  const CpuLight cpu = cpuLight(cloud, sun);  // the same density, sun and optics
-
-  double worst = 0.0, darkest = 1.0;
-  int shadowed = 0;
-  for (uint32_t j = 0; j < shadow.size; ++j)
-    for (uint32_t i = 0; i < shadow.size; ++i) {
-      const double expected = cpu.groundSide(texelPoint(shadow.worldToMap, i, j, shadow.size), sun).value_or(1.0);
-      const double actual = shadow.values[j * shadow.size + i];
-      worst = std::max(worst, std::abs(actual - expected));
-      darkest = std::min(darkest, actual);
-      shadowed += expected < 0.99;
-    }
+  const auto [worst, darkest, shadowed] = compareWithCpu(shadow, cpuLight(cloud, sun), sun);  // the same density, sun and optics
   std::printf("shadow map %u^2: %d texels under the cloud, darkest %.3f, worst difference from the CPU light %.4f\n",
               shadow.size, shadowed, darkest, worst);
   EXPECT_GT(shadowed, 100) << "the cloud's shadow covers part of the map";
@@ -52,17 +41,7 @@ TEST_F(CloudShadowTest, ATinyCloudCastsItsShadowFromItsCoarseCopy) {
   frame(0.0, view);  // the shadow map knows the view's pixels from the first record() on
   const Shadow shadow = frame(0.0, view);
   EXPECT_EQ(clouds_->lastFrameStats().tinyClouds, 1u) << "drawn from its copy";
-  const CpuLight cpu = cpuLight(cloud, sun);
-  double worst = 0.0, darkest = 1.0;
-  int shadowed = 0;
-  for (uint32_t j = 0; j < shadow.size; ++j)
-    for (uint32_t i = 0; i < shadow.size; ++i) {
-      const double expected = cpu.groundSide(texelPoint(shadow.worldToMap, i, j, shadow.size), sun).value_or(1.0);
-      const double actual = shadow.values[j * shadow.size + i];
-      worst = std::max(worst, std::abs(actual - expected));
-      darkest = std::min(darkest, actual);
-      shadowed += expected < 0.99;
-    }
+  const auto [worst, darkest, shadowed] = compareWithCpu(shadow, cpuLight(cloud, sun), sun);
   std::printf("tiny cloud's shadow: %d texels under it, darkest %.3f, worst difference from the CPU light %.4f\n", shadowed,
               darkest, worst);
   EXPECT_GT(shadowed, 20) << "its shadow covers part of the map";
@@ -83,15 +62,7 @@ TEST_F(CloudShadowTest, ACloudNeverInViewCastsItsShadowFromTheFirstFrame) {
   vkclouds::CloudStatus status;
   ASSERT_TRUE(clouds_->cloudStatus(id, status).ok());
   EXPECT_TRUE(status.culled);
-  const CpuLight cpu = cpuLight(cloud, sun);
-  double worst = 0.0;
-  int shadowed = 0;
-  for (uint32_t j = 0; j < shadow.size; ++j)
-    for (uint32_t i = 0; i < shadow.size; ++i) {
-      const double expected = cpu.groundSide(texelPoint(shadow.worldToMap, i, j, shadow.size), sun).value_or(1.0);
-      worst = std::max(worst, std::abs(shadow.values[j * shadow.size + i] - expected));
-      shadowed += shadow.values[j * shadow.size + i] < 0.99f;
-    }
+  const auto [worst, darkest, shadowed] = compareWithCpu(shadow, cpuLight(cloud, sun), sun);
   EXPECT_GT(shadowed, 100) << "its shadow is in the map though the cloud is out of view";
   EXPECT_LT(worst, 0.01) << "the shadow of its light as the CPU computes it";
   for (int f = 1; f <= 5; ++f) frame(0.1 * f, view);
