@@ -83,6 +83,7 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
   if (work) {
     lastStats = {};
     lastStats.clouds = static_cast<uint32_t>(cloudsById.size());
+    tinyAtlas->newFrame();
   }
   // The clouds in view first, then the culled ones that can still cast a shadow (lit once); and those out of view
   // that were never lit, which have no light to cast a shadow with yet.

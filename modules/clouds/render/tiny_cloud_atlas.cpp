@@ -68,7 +68,7 @@ std::optional<glm::uvec4> TinyCloudAtlas::current(uint64_t id, uint64_t version,
 }
 
 bool TinyCloudAtlas::mayBake(uint64_t id) const {
-  return bakes_.size() < kBakesPerFrame && (slotOf_.contains(id) || !free_.empty());
+  return bakedThisFrame_ < kBakesPerFrame && (slotOf_.contains(id) || !free_.empty());
 }
 
 glm::uvec4 TinyCloudAtlas::queueBake(uint64_t id, uint64_t version, const CloudFrame& cloud) {
@@ -81,6 +81,7 @@ glm::uvec4 TinyCloudAtlas::queueBake(uint64_t id, uint64_t version, const CloudF
   version_[found->second] = version;
   const glm::uvec4 slot = slotOf(found->second, cloud);
   bakes_.push_back({cloud, slot});
+  ++bakedThisFrame_;
   return slot;
 }
 

@@ -38,6 +38,8 @@ class TinyCloudAtlas {
   std::shared_ptr<void> reserve(std::size_t clouds);
   // Cloud `id`'s slot (CloudFrame::tinySlot) if it holds `version` of `cloud`.
   std::optional<glm::uvec4> current(uint64_t id, uint64_t version, const CloudFrame& cloud) const;
+  // A new frame: kBakesPerFrame copies left for it (shared by its calls, recordShadows and record).
+  void newFrame() { bakedThisFrame_ = 0; }
   // Whether another cloud can be baked this frame (a slot free or its own, and bakes left).
   bool mayBake(uint64_t id) const;
   // Queues a copy of `cloud` as of `version` into cloud `id`'s slot (given one now); returns the slot.
@@ -71,7 +73,8 @@ class TinyCloudAtlas {
   std::map<uint64_t, uint32_t> slotOf_;          // by cloud id
   std::vector<std::optional<uint64_t>> version_;  // by slot: the version it holds
   std::vector<uint32_t> free_;
-  std::vector<Bake> bakes_;  // queued for this frame
+  std::vector<Bake> bakes_;  // queued for the graph being recorded
+  uint32_t bakedThisFrame_ = 0;
 };
 
 }  // namespace clouds
