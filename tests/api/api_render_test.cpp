@@ -238,11 +238,14 @@ TEST_F(ApiRenderTest, TinyCloudsAreMarchedInOneDrawAndLookAsEachMarchedAlone) {
     ASSERT_TRUE(clouds->setQuality(quality).ok());
     for (int k = 0; k < kClouds; ++k) {
       vkclouds::CloudDesc cloud = staticCloud();
-      for (uint32_t z = 0; z < 12; ++z)  // a smooth blob, as clouds are (a coarse copy blurs a hard edge)
+      // A smooth blob, as clouds are (a coarse copy blurs a hard edge), thin and dense by turns: a copy of another
+      // cloud's density or light would show.
+      for (uint32_t z = 0; z < 12; ++z)
         for (uint32_t y = 0; y < 8; ++y)
           for (uint32_t x = 0; x < 12; ++x) {
             const glm::vec3 p = (glm::vec3(x, y, z) + 0.5f) / glm::vec3(12.0f, 8.0f, 12.0f) - 0.5f;
-            cloud.staticDensity.values[(z * 8 + y) * 12 + x] = std::exp(-glm::dot(p, p) / 0.06f);
+            cloud.staticDensity.values[(z * 8 + y) * 12 + x] =
+                (k % 2 == 0 ? 0.1f : 1.0f) * std::exp(-glm::dot(p, p) / 0.06f);
           }
       cloud.placement.center = {-1800.0f + 700.0f * static_cast<float>(k), 1300.0f + 60.0f * static_cast<float>(k),
                                 -4000.0f - 400.0f * static_cast<float>(k)};
