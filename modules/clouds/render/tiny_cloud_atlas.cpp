@@ -115,27 +115,22 @@ TinyAtlasFrame TinyCloudAtlas::addPasses(engine::RenderGraph& graph) {
       },
       [this, bakes](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         bakePipeline_.bind(cmd);
-        const std::size_t perDispatch = shared::kTinyBakesPerDispatch;
-        for (std::size_t first = 0; first < bakes.size(); first += perDispatch) {
-          const std::size_t count = std::min(perDispatch, bakes.size() - first);
-          engine::DescriptorWriter writer(bakePipeline_);
-          shared::TinyBakePush push{};
-          for (uint32_t k = 0; k < perDispatch; ++k) {
-            const Bake& bake = bakes[first + std::min<std::size_t>(k, count - 1)];  // unused bindings: the last cloud's
-            writer.image(k, r.view(bake.cloud.pairs), densitySampler_.get())
-                .image(perDispatch + k, r.view(bake.cloud.light), sampler_.get())
-                .image(2 * perDispatch + k, r.view(bake.cloud.skyOrders), sampler_.get());
-            const GridSize& grid = bake.cloud.grid;
-            const bool finer = std::max({grid.x, grid.y, grid.z}) > shared::kTinySlotCells;
-            push.slot[k] = glm::uvec4(glm::uvec3(bake.slot), bake.cloud.orientation);
-            push.taps[k] = glm::uvec4(finer ? 2u : 1u, bake.slot.w, 0u, 0u);
-          }
-          writer.image(3 * perDispatch, r.view(d.density)).image(3 * perDispatch + 1, r.view(d.light)).push(cmd);
-          bakePipeline_.push(cmd, push);
-          const auto layers = static_cast<uint32_t>(count) * shared::kTinySlotCells;  // workgroup z: a layer of a slot
-          bakePipeline_.dispatch(cmd, shared::kTinySlotCells, shared::kTinySlotCells, layers);
+        for (std::size_t i = 0; i < bakes.size(); ++i) {
+          const Bake& bake = bakes[i];
+          engine::DescriptorWriter(bakePipeline_)
+              .image(0, r.view(bake.cloud.pairs), densitySampler_.get())
+              .image(1, r.view(bake.cloud.light), sampler_.get())
+              .image(2, r.view(bake.cloud.skyOrders), sampler_.get())
+              .image(3, r.view(d.density))
+              .image(4, r.view(d.light))
+              .push(cmd);
+          const GridSize& grid = bake.cloud.grid;
+          const bool finer = std::max({grid.x, grid.y, grid.z}) > shared::kTinySlotCells;
+          bakePipeline_.push(cmd, shared::TinyBakePush{glm::uvec4(glm::uvec3(bake.slot), bake.cloud.orientation),
+                                                       glm::uvec4(finer ? 2u : 1u, bake.slot.w, 0u, 0u)});
+          bakePipeline_.dispatch(cmd, shared::kTinySlotCells, shared::kTinySlotCells, shared::kTinySlotCells);
           // Slots are apart, but the images are one resource to the validation's hazard tracking.
-          if (first + perDispatch < bakes.size()) engine::computeToComputeBarrier(context_.vk(), cmd);
+          if (i + 1 < bakes.size()) engine::computeToComputeBarrier(context_.vk(), cmd);
         }
       });
   return {pass.density, pass.light};

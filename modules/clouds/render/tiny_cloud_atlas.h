@@ -5,7 +5,7 @@
 // (tiny_cloud_bake.comp.glsl), so that one instanced draw marches all of them
 // (tiny_cloud_march.*.glsl). On lavapipe a cloud's own draw costs 10-20 us
 // however few pixels it covers; the copy is made again only when the density
-// steps or the light changes, at most kBakesPerFrame a frame, four a dispatch (the others are
+// steps or the light changes, at most kBakesPerFrame a frame (the others are
 // drawn the usual way meanwhile). A slot is the cloud's until it is removed.
 #include <map>
 #include <memory>

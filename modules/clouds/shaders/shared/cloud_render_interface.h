@@ -202,13 +202,11 @@ struct TinyShadowDraw {
   uvec4 slot;    // xyz: the slot's first texel in the atlas, w: its light's texels (slotLightCells)
 };
 
-// Copying clouds into their slots of the atlas, up to kTinyBakesPerDispatch a dispatch (on lavapipe a dispatch
-// costs about 60 us however little it does): cloud k's images at bindings k, 4 + k and 8 + k.
-SHARED_CONST(uint, kTinyBakesPerDispatch, 4u);
+// Copying one cloud into its slot of the atlas.
 struct TinyBakePush {
-  uvec4 slot[kTinyBakesPerDispatch];  // xyz: the slot's first texel, w: the density's orientation (densityCoordinates)
-  uvec4 taps[kTinyBakesPerDispatch];  // x: density taps along each axis, 2 for a grid finer than the slot, else 1
-                                      // (the texel's centre); y: the light's texels in the slot (slotLightCells)
+  uvec4 slot;  // xyz: the slot's first texel, w: the density's orientation (densityCoordinates)
+  uvec4 taps;  // x: density taps along each axis, 2 for a grid finer than the slot, else 1 (the texel's centre);
+               // y: the light's texels in the slot (slotLightCells)
 };
 
 // The clouds' shadow map: one draw a cloud into a sun-space map, each texel a
