@@ -162,7 +162,8 @@ MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& t
       drawn.push_back(cloud);
       boxes.push_back({cloud.contentMin, cloud.contentSize});
     }
-  // A draw: a cloud alone, a cluster, or a run of tiny clouds from the atlas (instances [firstTiny, + tinyCount)).
+  // A draw: a cloud alone, a cluster, or a run of tiny clouds from the atlas (the frame's tiny draws [firstTiny,
+  // firstTiny + tinyCount)).
   struct Draw {
     std::vector<std::size_t> clouds;
     VkRect2D scissor{};            // only the pixels of the content: elsewhere the ray meets no density

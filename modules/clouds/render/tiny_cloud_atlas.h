@@ -2,7 +2,7 @@
 // The atlas of tiny clouds: for each cloud a few pixels across on screen
 // (CloudQuality::tinyCloudPixels), a slot of kTinySlotCells a side holding a
 // coarse copy of its density pairs, light and sky orders in the box's axes
-// (tiny_cloud_bake.comp.glsl), so that one instanced draw marches all of them
+// (tiny_cloud_bake.comp.glsl), so that one draw marches all of them
 // (tiny_cloud_march.*.glsl). On lavapipe a cloud's own draw costs 10-20 us
 // however few pixels it covers; the copy is made again only when the density
 // steps or the light changes, at most kBakesPerFrame a frame (the others are

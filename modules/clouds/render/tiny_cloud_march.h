@@ -1,7 +1,7 @@
 #pragma once
 // Marching tiny clouds from the atlas (tiny_cloud_atlas.h): a run of them in
-// the march's far-to-near order is one instanced draw of rectangles over
-// their pixels (tiny_cloud_march.*.glsl), the per-instance data in a storage
+// the march's far-to-near order is one draw of rectangles over
+// their pixels (tiny_cloud_march.*.glsl), the per-cloud data in a storage
 // buffer of the frame in flight.
 #include <cstring>
 #include <map>
@@ -64,7 +64,7 @@ class TinyCloudMarch {
   explicit TinyCloudMarch(engine::GpuContext& context) : context_(context) {}
   // Created before recording.
   const engine::Pipeline& pipeline(VkFormat format, const MultipleScattering& multiple) const;
-  // Draws instances [first, first + count) of `inputs.draws`.
+  // Draws clouds [first, first + count) of `inputs.draws`.
   void draw(VkCommandBuffer cmd, const engine::PassResources& r, const engine::Pipeline& pipeline, VkBuffer viewUniforms,
             engine::ImageHandle depth, VkSampler depthSampler, const TinyCloudInputs& inputs, uint32_t first,
             uint32_t count) const;

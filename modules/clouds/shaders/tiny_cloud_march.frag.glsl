@@ -1,5 +1,5 @@
 #version 460
-// The march of clouds a few pixels across, many in one instanced draw
+// The march of clouds a few pixels across, many in one draw
 // (tiny_cloud_march.vert.glsl): the march of cloud_march.frag.glsl, reading
 // each cloud's coarse copy in its slot of the atlas (tiny_cloud_atlas.h)
 // instead of its own images, which one draw could not bind for every cloud.
