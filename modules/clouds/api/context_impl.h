@@ -62,6 +62,12 @@ struct CloudEntry {
 // This frame's clouds: what the march samples of those in view (in id order),
 // and the light image of every cloud lit so far that a pass of this frame's
 // graph uses, by id (a graph imports each image once).
+// A cloud of FrameClouds::visible: its id and its instance.
+struct VisibleCloud {
+  uint64_t id;
+  CloudInstance* instance;
+};
+
 struct FrameClouds {
   std::vector<CloudFrame> visible;
   std::map<uint64_t, engine::ImageHandle> lights;
@@ -97,8 +103,8 @@ struct vkclouds::Context::Impl {
   // Marks the clouds of `frame` a few pixels across (Quality::tinyCloudPixels; on the last target record() drew
   // into) whose copy the atlas holds, making the copies that are due within its per-frame limit, and imports the
   // atlas. A frame's second call finds the copies the first made current.
-  void useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& viewProjection, const std::vector<uint64_t>& ids,
-                    clouds::api::FrameClouds& frame);
+  void useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& viewProjection,
+                    const std::vector<clouds::api::VisibleCloud>& visible, clouds::api::FrameClouds& frame);
   void message(Severity severity, const std::string& text) const;
 
   ContextDesc desc;

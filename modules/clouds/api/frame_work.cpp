@@ -202,9 +202,9 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
   }
   if (work && (castsShadows || quality.interCloudShadows))
     lastStats.lightUpdates += lightOneOutOfView(graph, view, quality, neverLit, densities, frame);
-  std::vector<uint64_t> ids;
-  for (std::size_t i = 0; i < visible; ++i) ids.push_back(clouds[i].id);
-  useTinyAtlas(graph, viewProjection, ids, frame);
+  std::vector<clouds::api::VisibleCloud> drawn;
+  for (std::size_t i = 0; i < visible; ++i) drawn.push_back({clouds[i].id, clouds[i].entry->instance.get()});
+  useTinyAtlas(graph, viewProjection, drawn, frame);
   return frame;
 }
 

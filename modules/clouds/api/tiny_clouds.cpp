@@ -22,8 +22,8 @@ uint64_t copyVersion(clouds::CloudInstance& cloud) {
 
 }  // namespace
 
-void Context::Impl::useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& viewProjection, const std::vector<uint64_t>& ids,
-                                 clouds::api::FrameClouds& frame) {
+void Context::Impl::useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& viewProjection,
+                                 const std::vector<clouds::api::VisibleCloud>& visible, clouds::api::FrameClouds& frame) {
   lastStats.tinyClouds = 0;
   if (quality.tinyCloudPixels <= 0.0) return;
   const VkExtent2D extent{viewportWidth, viewportHeight};
@@ -37,14 +37,14 @@ void Context::Impl::useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& vi
   }
   if (tiny.empty()) return;
   const auto newcomers = static_cast<std::size_t>(
-      std::count_if(tiny.begin(), tiny.end(), [&](std::size_t i) { return !tinyAtlas->holds(ids[i]); }));
+      std::count_if(tiny.begin(), tiny.end(), [&](std::size_t i) { return !tinyAtlas->holds(visible[i].id); }));
   if (std::shared_ptr<void> replaced = tinyAtlas->reserve(tinyAtlas->held() + newcomers))
     retired.add(retireStamp(), std::move(replaced));  // frames in flight may still read the smaller atlas
   for (std::size_t i : tiny) {
     clouds::CloudFrame& cloud = frame.visible[i];
-    const uint64_t version = copyVersion(*cloudsById.at(ids[i]).instance);
-    cloud.tinySlot = tinyAtlas->current(ids[i], version, cloud);
-    if (!cloud.tinySlot && tinyAtlas->mayBake(ids[i])) cloud.tinySlot = tinyAtlas->queueBake(ids[i], version, cloud);
+    const uint64_t id = visible[i].id, version = copyVersion(*visible[i].instance);
+    cloud.tinySlot = tinyAtlas->current(id, version, cloud);
+    if (!cloud.tinySlot && tinyAtlas->mayBake(id)) cloud.tinySlot = tinyAtlas->queueBake(id, version, cloud);
     lastStats.tinyClouds += cloud.tinySlot.has_value();
   }
   frame.tinyAtlas = tinyAtlas->addPasses(graph);

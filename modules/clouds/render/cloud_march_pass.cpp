@@ -163,7 +163,7 @@ MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& t
       boxes.push_back({cloud.contentMin, cloud.contentSize});
     }
   // A draw: a cloud alone, a cluster, or a run of tiny clouds from the atlas (the frame's tiny draws [firstTiny,
-  // firstTiny + tinyCount)).
+  // firstTiny + tinyCount), no clouds of its own: their data went into those draws).
   struct Draw {
     std::vector<std::size_t> clouds;
     VkRect2D scissor{};            // only the pixels of the content: elsewhere the ray meets no density
@@ -205,7 +205,6 @@ MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& t
       batched.cloud.bricks = glm::uvec4(1u, 1u, 1u, 0u);  // the atlas holds no empty-space flags, and the box's axes
       batched.rect = rectangleInClipSpace(scissor, targetSize);
       tiny->draws->write(tinyDraws++, batched);
-      draws.back().clouds.push_back(i);
       ++draws.back().tinyCount;
     }
   }
@@ -219,8 +218,7 @@ MarchImages CloudMarchPass::add(engine::RenderGraph& graph, const MarchTarget& t
         // Instances share a density: each resource is declared once.
         std::set<std::pair<uint32_t, uint32_t>> images, buffers;
         for (const Draw& draw : draws) {
-          if (draw.tinyCount > 0) continue;  // read from the atlas
-          for (std::size_t i : draw.clouds) {
+          for (std::size_t i : draw.clouds) {  // a run of tiny clouds has none: it reads the atlas
             const CloudFrame& cloud = drawn[i];
             for (const engine::ImageHandle image : {cloud.pairs, cloud.light, cloud.skyOrders})
               if (images.insert({image.index, image.version}).second) b.read(image, engine::Access::FragmentSampled);

@@ -48,7 +48,6 @@ class TinyCloudAtlas {
   TinyAtlasFrame addPasses(engine::RenderGraph& graph);
   // A removed cloud's slot is free again.
   void release(uint64_t id);
-  uint32_t slots() const { return layers_ * kSlotsAcross * kSlotsAcross; }
   std::size_t held() const { return slotOf_.size(); }  // slots given to clouds
   bool holds(uint64_t id) const { return slotOf_.contains(id); }
   VkSampler sampler() const { return sampler_.get(); }
@@ -64,6 +63,7 @@ class TinyCloudAtlas {
   };
   // The slot's first texel, and its light's texels for `cloud` (shared::slotLightCells).
   glm::uvec4 slotOf(uint32_t slot, const CloudFrame& cloud) const;
+  uint32_t slots() const { return layers_ * kSlotsAcross * kSlotsAcross; }
 
   engine::GpuContext& context_;
   engine::Pipeline bakePipeline_;
