@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <memory>
 #include <numeric>
+#include <stdexcept>
+#include <span>
 
 #include "engine/core/input_error.h"
 #include "engine/platform/executable_path.h"
@@ -64,14 +66,18 @@ class SceneRun {
   void frame(int frame) {
     renderer_.drawFrame(recorder_, target_, scene_.camera, frame / 60.0);
     recorder_.finish();
+    const FrameTime time = frameTime(recorder_.lastTimings());
+    const vkclouds::FrameStats stats = renderer_.clouds().lastFrameStats();
+    run_.frameSeriesMs.push_back(time.all);
+    run_.cloudsSeriesMs.push_back(time.clouds);
+    run_.tinySeries.push_back(stats.tinyClouds);
+    run_.lightsSeries.push_back(stats.lightUpdates);
     if (frame < options_.warmup) return;
     const int frames = options_.frames;
-    times_.push_back(frameTime(recorder_.lastTimings()));
     for (const vkclouds::PassTime& kind : renderer_.clouds().lastFrameTimes()) {
       run_.kindMs[kind.name] += kind.milliseconds / frames;
       run_.passesPerFrame += static_cast<double>(kind.count) / frames;
     }
-    const vkclouds::FrameStats stats = renderer_.clouds().lastFrameStats();
     run_.stepsPerFrame += static_cast<double>(stats.caSteps) / frames;
     run_.lightsPerFrame += static_cast<double>(stats.lightUpdates) / frames;
     run_.deferredPerFrame += static_cast<double>(stats.deferred) / frames;
@@ -87,18 +93,7 @@ class SceneRun {
       if (own && !c.isStatic && c.simulation.dynamics) askedPerFrame += c.simulation.stepsPerSecond / 60.0;
     }
     run_.stepRate = askedPerFrame > 0.0 ? run_.stepsPerFrame / askedPerFrame : 1.0;
-    std::vector<double> sorted, clouds;
-    for (const FrameTime& t : times_) {
-      sorted.push_back(t.all);
-      clouds.push_back(t.clouds);
-    }
-    run_.frameMs = median(sorted);
-    std::sort(sorted.begin(), sorted.end());
-    run_.minMs = sorted.front();
-    run_.maxMs = sorted.back();
-    run_.p95Ms = sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)];
-    run_.cloudsMs = median(clouds);
-    run_.cloudsWorstMs = cloudsWorstMs(times_);
+    summarizeFrames(run_, options_.warmup);
     run_.deviceBytes = renderer_.clouds().memory().deviceBytes;
     return run_;
   }
@@ -110,15 +105,52 @@ class SceneRun {
   sky_scene::SkyRenderer renderer_;
   engine::FrameRecorder recorder_;
   FieldRun run_;
-  std::vector<FrameTime> times_;
 };
 
+// Runs of one scene made in turn: each frame as the run that spent least on it (the scenes are deterministic and
+// their schedule is of estimated costs, so the runs do the same work; this shared machine's load only adds).
+FieldRun leastOf(std::span<const FieldRun> repeats, int warmup) {
+  FieldRun least = repeats.front();
+  for (const FieldRun& run : repeats.subspan(1))
+    if (run.lightsSeries != least.lightsSeries || run.tinySeries != least.tinySeries || run.stepsPerFrame != least.stepsPerFrame)
+      throw std::runtime_error("cloud_bench --field-repeats: the runs of '" + least.name + "' did different work");
+  for (std::size_t frame = 0; frame < least.frameSeriesMs.size(); ++frame)
+    for (const FieldRun& run : repeats.subspan(1))
+      if (run.frameSeriesMs[frame] < least.frameSeriesMs[frame]) {
+        least.frameSeriesMs[frame] = run.frameSeriesMs[frame];
+        least.cloudsSeriesMs[frame] = run.cloudsSeriesMs[frame];
+      }
+  summarizeFrames(least, warmup);
+  return least;
+}
+
 }  // namespace
+
+void summarizeFrames(FieldRun& run, int warmup) {
+  std::vector<FrameTime> times;
+  for (std::size_t frame = static_cast<std::size_t>(warmup); frame < run.frameSeriesMs.size(); ++frame)
+    times.push_back({run.frameSeriesMs[frame], run.cloudsSeriesMs[frame]});
+  std::vector<double> sorted, clouds;
+  for (const FrameTime& t : times) {
+    sorted.push_back(t.all);
+    clouds.push_back(t.clouds);
+  }
+  run.frameMs = median(sorted);
+  std::sort(sorted.begin(), sorted.end());
+  run.minMs = sorted.front();
+  run.maxMs = sorted.back();
+  run.p95Ms = sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)];
+  run.cloudsMs = median(clouds);
+  run.cloudsWorstMs = cloudsWorstMs(times);
+}
 
 std::vector<FieldRun> benchmarkScenesInTurn(engine::GpuContext& context, const std::vector<NamedScene>& scenes,
                                             const FieldBenchOptions& options) {
   std::vector<std::unique_ptr<SceneRun>> runs;
-  for (const NamedScene& s : scenes) runs.push_back(std::make_unique<SceneRun>(context, s.name, s.scene, options));
+  const uint32_t repeats = std::max(1u, options.repeats);
+  for (const NamedScene& s : scenes)
+    for (uint32_t repeat = 0; repeat < repeats; ++repeat)
+      runs.push_back(std::make_unique<SceneRun>(context, s.name, s.scene, options));
   engine::ProgressLine progress(std::to_string(scenes.size()) + " scenes in turn: frames",
                                 static_cast<uint64_t>(options.warmup + options.frames));
   for (int frame = 0; frame < options.warmup + options.frames; ++frame) {
@@ -126,8 +158,10 @@ std::vector<FieldRun> benchmarkScenesInTurn(engine::GpuContext& context, const s
     progress.update(frame + 1);
   }
   progress.clear();  // the table takes its place
-  std::vector<FieldRun> results;
-  for (auto& run : runs) results.push_back(run->result());
+  std::vector<FieldRun> all, results;
+  for (auto& run : runs) all.push_back(run->result());
+  for (std::size_t first = 0; first < all.size(); first += repeats)
+    results.push_back(leastOf(std::span(all).subspan(first, repeats), options.warmup));
   return results;
 }
 
@@ -135,7 +169,8 @@ std::vector<FieldRun> benchmarkFields(engine::GpuContext& context, const FieldBe
   const vkclouds::Quality quality = clouds::api::toPublic(clouds::CloudQuality::preset(options.quality));
   std::vector<FieldRun> runs;
   std::printf("\nLarge scenes at %ux%u, quality %s, 60 Hz frames over %d frames (after %d), the scenes in turn frame by "
-              "frame: GPU ms per frame\n", options.width, options.height, options.quality.c_str(), options.frames, options.warmup);
+              "frame%s: GPU ms per frame\n", options.width, options.height, options.quality.c_str(), options.frames, options.warmup,
+              options.repeats > 1 ? (", each frame the least of " + std::to_string(options.repeats) + " runs").c_str() : "");
   std::printf("%-20s %6s %5s %8s %15s %6s %5s %7s %8s %7s %6s %5s %7s %8s %6s %8s %9s %7s\n", "scene", "clouds", "grid", "median",
               "range", "worst", "p95", "c.worst", "clouds", "passes", "steps", "rate", "lights", "deferred", "tiny", "MB", "MB/cloud",
               "x first");
@@ -192,7 +227,9 @@ nlohmann::json fieldJson(const std::vector<FieldRun>& runs) {
                     {"deferred_per_frame", r.deferredPerFrame}, {"culled_per_frame", r.culledPerFrame}, {"tiny_per_frame", r.tinyPerFrame},
                     {"pass_kinds_ms", r.kindMs}, {"device_bytes", r.deviceBytes},
                     {"device_bytes_per_cloud", r.deviceBytes / std::max(1u, r.clouds)},
-                    {"over_first", r.frameMs / runs.front().frameMs}});
+                    {"over_first", r.frameMs / runs.front().frameMs}, {"frame_ms_series", r.frameSeriesMs},
+                    {"clouds_ms_series", r.cloudsSeriesMs}, {"tiny_series", r.tinySeries},
+                    {"light_updates_series", r.lightsSeries}});
   return json;
 }
 

@@ -20,10 +20,13 @@ namespace bench {
 struct FieldBenchOptions {
   uint32_t width = 640, height = 360;
   std::string quality = "medium";
-  int warmup = 10, frames = 120;
+  // A wall of 1024 tiny clouds fills the atlas of their copies in 32 frames (TinyCloudAtlas::kBakesPerFrame a frame),
+  // drawing the clouds not yet copied one by one meanwhile: the warm-up is the scene's start, measured apart.
+  int warmup = 40, frames = 120;
   std::vector<uint32_t> counts = {1, 16, 64, 256, 1024};  // perfect squares
   std::filesystem::path scene;  // a scene file measured after the walls; empty: none
   uint32_t simulations = 32;    // the largest count again over this many simulations (instances); 0: not
+  uint32_t repeats = 1;         // each scene run this many times in turn, each frame timed as its least (leastOf)
 };
 
 struct FieldRun {
@@ -39,6 +42,9 @@ struct FieldRun {
   double stepRate = 0.0;  // CA steps run against the steps the clouds' rates ask for (1: none deferred)
   std::map<std::string, double> kindMs;            // the module's pass kinds, mean ms a frame
   uint64_t deviceBytes = 0;                        // the module's device memory at the end
+  // Every frame's, the warm-up's first: where a spike falls, and what the module did that frame.
+  std::vector<double> frameSeriesMs, cloudsSeriesMs;
+  std::vector<uint32_t> tinySeries, lightsSeries;
 };
 
 // The sky scene's default camera looking at N clouds (N a perfect square) with
@@ -50,6 +56,9 @@ struct NamedScene {
   std::string name;
   sky_scene::SceneSettings scene;
 };
+// The medians, range, percentile and the clouds' worst frame of `run`'s series after `warmup` frames.
+void summarizeFrames(FieldRun& run, int warmup);
+
 // The scenes measured in turn, frame by frame (each its own renderer): the machine's speed drifts over minutes, so
 // ratios between the scenes come from the same moments.
 std::vector<FieldRun> benchmarkScenesInTurn(engine::GpuContext& context, const std::vector<NamedScene>& scenes,

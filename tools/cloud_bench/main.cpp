@@ -157,6 +157,10 @@ int main(int argc, char** argv) {
   app.add_option("--field-simulations", fieldOptions.simulations,
                  "--field: the largest count again, its clouds sharing this many simulations (0: not)")
       ->check(CLI::Range(0u, 4096u));
+  app.add_option("--field-repeats", fieldOptions.repeats,
+                 "--field: run each scene this many times in turn, each frame timed as the least of its runs (the host's "
+                 "load only adds)")
+      ->check(CLI::Range(1u, 8u));
   app.add_option("--field-scene", fieldOptions.scene, "--field: a scene file measured after the counts (\"\": none)");
   app.add_option("--json", jsonFile, "also write the results as JSON");
   app.add_option("--device", device, "Vulkan device name filter");
@@ -224,7 +228,9 @@ int main(int argc, char** argv) {
       const std::vector<bench::FieldRun> runs = bench::benchmarkFields(context, fieldOptions);
       const nlohmann::json json = {{"device", context.deviceName()}, {"quality", fieldOptions.quality},
                                    {"width", fieldOptions.width}, {"height", fieldOptions.height},
-                                   {"frames", fieldOptions.frames}, {"runs", bench::fieldJson(runs)}};
+                                   {"frames", fieldOptions.frames}, {"warmup_frames", fieldOptions.warmup},
+                                   {"repeats", fieldOptions.repeats},
+                                   {"runs", bench::fieldJson(runs)}};
       if (!jsonFile.empty()) engine::writeFileAtomically(jsonFile, json.dump(2) + "\n");
       return engine::reportValidation(context, std::cout);
     }
