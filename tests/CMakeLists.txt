@@ -301,9 +301,10 @@ vkclouds_cli_test(sky_interpenetrating_validation 0 "validation: 0 error\\(s\\),
                   --width 96 --height 64 --frames 3 --scene ${DATA}/scene_interpenetrating.json --out ${OUT}/interpenetrating.png)
 vkclouds_cli_test(sky_crowded_field 2 "only [0-9]+ of 64 clouds fit the 1000 x 1000 m area" ${SKY} --headless
                   --scene ${DATA}/scene_crowded_field.json)
-vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s over 5 frame.s., density radius 2, render scale 1.00, jitter off.*inter-cloud shadows off"
+vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s over 5 frame.s., density radius 2, light cells up to 1.50 optical depths, render scale 1.00, jitter off.*inter-cloud shadows off"
                   ${SKY} --headless --width 48 --height 32 --samples-per-voxel 3 --max-steps 77 --light-scale 0.25
-                  --light-interval 0 --light-frames 5 --density-radius 2 --render-scale 1 --no-jitter --no-inter-cloud-shadows
+                  --light-interval 0 --light-frames 5 --density-radius 2 --light-cell-depth 1.5 --render-scale 1 --no-jitter
+                  --no-inter-cloud-shadows
                   --out ${OUT}/knobs.png)
 add_test(NAME cli.sky_static_density COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_static_density.sh ${SKY}
          ${SYSTEM_PYTHON} ${OUT}/gpu_density.npy ${OUT})
@@ -332,7 +333,8 @@ add_test(NAME cli.sky_frame_times COMMAND ${CMAKE_COMMAND} -DSKY=${SKY} -DCSV=${
 set_tests_properties(cli.sky_frame_times PROPERTIES LABELS cli)
 
 # The public API (vkclouds::clouds) on a device it is lent: requirements, misuse, the raw path.
-vkclouds_test(api_tests SOURCES api/api_edit_test.cpp api/api_misuse_test.cpp api/api_render_test.cpp api/api_scene_test.cpp api/api_field_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
+vkclouds_test(api_tests SOURCES api/api_edit_test.cpp api/api_misuse_test.cpp api/api_render_test.cpp api/api_scene_test.cpp api/api_field_test.cpp
+                api/api_light_resolution_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
 
 # The example in docs/integration.md is the host sample's clouds_example.cpp, which the sample compiles.
 add_test(NAME docs.integration_example

@@ -50,7 +50,7 @@ void checkOutputFolder(const std::filesystem::path& folder, const std::string& f
 struct CloudFlags {
   std::optional<std::string> quality, lightSweep;
   std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance,
-      lodPixels, lodMinimum, tinyPixels;
+      lodPixels, lodMinimum, tinyPixels, lightCellDepth;
   std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize, temporal, lightFrames, orders;
   bool noJitter = false, noClouds = false, noShadows = false, noInterCloudShadows = false;
   std::vector<std::filesystem::path> cloudFiles;
@@ -85,6 +85,10 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--lod-minimum", f.lodMinimum, "the least share of march samples a small cloud keeps")->check(engine::cli::FiniteRange(0.01, 1.0));
   app.add_option("--tiny-cloud-pixels", f.tinyPixels, "clouds at most this many pixels across are marched together (0: off)")
       ->check(engine::cli::FiniteRange(0.0, 256.0));
+  app.add_option("--light-cell-depth", f.lightCellDepth,
+                 "a large grid's light is coarsened below --light-scale while a light cell spans at most this many "
+                 "optical depths (0: off)")
+      ->check(engine::cli::FiniteRange(0.0, 100.0));
   app.add_flag("--no-cloud-shadows", f.noShadows, "the clouds cast no shadow on the terrain");
   app.add_flag("--no-inter-cloud-shadows", f.noInterCloudShadows, "a cloud's light ignores the clouds between it and the sun");
   app.add_option("--shadow-map-size", f.shadowMapSize, "cloud shadow map texels a side")->check(CLI::Range(16u, 8192u));
@@ -161,6 +165,7 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.lodPixels) q.lodPixelsPerCell = *f.lodPixels;
   if (f.lodMinimum) q.lodMinimum = *f.lodMinimum;
   if (f.tinyPixels) q.tinyCloudPixels = *f.tinyPixels;
+  if (f.lightCellDepth) q.lightCellDepth = *f.lightCellDepth;
   if (f.shadowMapSize) q.shadowMapSize = *f.shadowMapSize;
   if (f.shadowDistance) q.shadowDistance = *f.shadowDistance;
   if (f.noShadows) scene.cloudShadows = false;

@@ -237,6 +237,8 @@ void SkyPanel::drawQuality() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: as many as the update budget needs, at least 3 for an update of half of it");
   changed |= remember("scattering orders", sliderUnsigned("scattering orders an update", q.scatteringOrders, 1, 16));
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the orders model's iterations a light update takes on from the last");
+  changed |= remember("light cell depth", sliderDouble("light cell depth", q.lightCellDepth, 0.0, 12.0, "%.2f"));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("optical depths a light cell may span before a large grid's light stays finer (0: off)");
   changed |= remember("density radius", sliderUnsigned("density radius", q.densityRadius, 0, 4));
   // The module smooths a living simulation with the radius it started with: a new radius shows at its reset.
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("applies to a cloud when it is reset or reseeded");

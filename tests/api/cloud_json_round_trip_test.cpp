@@ -156,6 +156,7 @@ TEST(QualityJsonRoundTrip, EveryKnobReadsBack) {
   quality.lodPixelsPerCell = 1.5;
   quality.lodMinimum = 0.4;
   quality.tinyCloudPixels = 24.0;
+  quality.lightCellDepth = 4.5;
   quality.shadowMapSize = 256;
   quality.shadowDistance = 9000.0;
   quality.interCloudShadows = false;

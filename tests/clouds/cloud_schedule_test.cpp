@@ -61,6 +61,19 @@ TEST(LightUpdateFrames, ZeroSpreadsWhatWouldBeItsFramesSpike) {
   EXPECT_EQ(clouds::lightUpdateFramesFor(0, {16, 16, 16}, true, 4.0), 1u) << "a small cloud's: whole";
   EXPECT_EQ(clouds::lightUpdateFramesFor(3, {32, 32, 32}, true, 4.0), 3u);
   EXPECT_EQ(clouds::lightUpdateFramesFor(1, {128, 128, 128}, true, 4.0), 1u);
+  EXPECT_EQ(clouds::lightUpdateFramesFor(0, {64, 64, 64}, true, 4.0, clouds::LightSweepMethod::Rays, 0, 4.0), 10u)
+      << "a 256^3 cloud's light at 1/4: 37 ms, its cells four times as dear";
+}
+
+// A light cell's density samples: the ray step's samples, and a density beyond the caches.
+TEST(LightUpdateFrames, ALargeDensityMakesALightCellDearer) {
+  EXPECT_EQ(clouds::lightDensityCost({64, 64, 64}, {32, 32, 32}), 1.0);
+  EXPECT_EQ(clouds::lightDensityCost({64, 64, 64}, {16, 16, 16}), 2.0) << "two samples a step";
+  EXPECT_EQ(clouds::lightDensityCost({128, 128, 128}, {64, 64, 64}), 1.0);
+  EXPECT_DOUBLE_EQ(clouds::lightDensityCost({256, 256, 256}, {128, 128, 128}), 2.0) << "8x the cells of 128^3";
+  EXPECT_DOUBLE_EQ(clouds::lightDensityCost({256, 256, 256}, {64, 64, 64}), 4.0);
+  EXPECT_NEAR(clouds::WorkCost::lightUpdate({64, 64, 64}, true, clouds::LightSweepMethod::Rays, 0, 4.0),
+              0.31 + 262144 * 35e-6 * 4.0, 1e-9);
 }
 
 // The orders model's iterations: three dispatches and 15 ns a cell each at a 32^3 light, and a render-graph pass; 29 ns

@@ -147,6 +147,19 @@ TEST(LightVolume, BothSweepsApproximateTheExactMarchForAnySunDirectionTheRaysClo
   }
 }
 
+TEST(LightVolume, ALargeGridGetsTheLightCellsOfACoarserOneInTheSameBox) {
+  const glm::dvec3 box{2400, 1600, 2400};  // the default cloud's: 37.5 m cells at 64^3, 3 optical depths a half-scale light cell
+  EXPECT_EQ(lightScaleFor({64, 64, 64}, box, 0.04, 0.5, 3.0), 0.5) << "the default cloud keeps its light";
+  EXPECT_EQ(lightScaleFor({128, 128, 128}, box, 0.04, 0.5, 3.0), 0.25) << "75 m cells: as deep as the default's";
+  EXPECT_EQ(lightScaleFor({256, 256, 256}, box, 0.04, 0.5, 3.0), 0.25) << "1/4 at most";
+  EXPECT_EQ(lightScaleFor({256, 256, 256}, box, 0.04, 1.0, 1.5), 0.25) << "high: 1.5 optical depths, 37.5 m cells";
+  EXPECT_EQ(lightScaleFor({128, 128, 128}, box, 0.08, 0.5, 3.0), 0.5) << "a denser cloud keeps the finer light";
+  EXPECT_EQ(lightScaleFor({128, 128, 128}, box, 0.04, 0.5, 0.0), 0.5) << "0: the light scale alone";
+  EXPECT_EQ(lightScaleFor({64, 64, 64}, box, 0.01, 0.5, 3.0), 0.5) << "16 cells a side would be too few";
+  EXPECT_EQ(lightScaleFor({256, 16, 256}, box, 0.01, 0.5, 3.0), 0.5) << "4 cells deep would be too few";
+  EXPECT_EQ(lightScaleFor({128, 128, 128}, box, 0.0, 0.5, 3.0), 0.5) << "no extinction, no depth to judge by";
+}
+
 TEST(LightVolume, LightScaleAndTinyGrids) {
   EXPECT_EQ(lightGridSize({64, 64, 64}, 0.5), (GridSize{32, 32, 32}));
   EXPECT_EQ(lightGridSize({65, 3, 1}, 0.25), (GridSize{17, 1, 1}));

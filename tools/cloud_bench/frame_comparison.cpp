@@ -95,6 +95,13 @@ FrameKnob lightFramesKnob() {
           [](unsigned v) { return v == 0 ? std::string("0 (auto)") : std::to_string(v); }};
 }
 
+FrameKnob lightCellDepthKnob() {
+  return {"A large grid's light coarsened while its cells stay within so many optical depths (0: the light scale alone)",
+          "light cell depth", "light_cell_depth", {0u, 3u},
+          [](FrameSetting& s, unsigned v) { s.quality.lightCellDepth = v; },
+          [](unsigned v) { return v == 0 ? std::string("0 (off)") : std::to_string(v); }};
+}
+
 FrameKnob baselineKnob() {
   return {"The frame before its speed work (baseline: every cloud pixel marched, the light one slice a dispatch, whole) "
           "and the preset", "frame", "baseline", {0u, 1u},
@@ -103,6 +110,7 @@ FrameKnob baselineKnob() {
             s.quality.temporal = 1;
             s.quality.lightSweep = clouds::LightSweepMethod::PerSlice;
             s.quality.lightUpdateFrames = 1;
+            s.quality.lightCellDepth = 0.0;  // the light at the light scale's share of any grid
           },
           [](unsigned v) { return v == 0 ? std::string("baseline") : std::string("preset"); }};
 }

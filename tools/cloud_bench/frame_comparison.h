@@ -23,8 +23,11 @@ struct FrameKnob {
 FrameKnob temporalKnob();
 FrameKnob lightFramesKnob();
 // The frame as it was before its speed work (0: every cloud pixel marched a frame, the light swept one slice a
-// dispatch and whole in one frame; the same clouds, model and shadows) against the preset (1).
+// dispatch and whole in one frame, at the light scale's share of any grid; the same clouds, model and shadows)
+// against the preset (1).
 FrameKnob baselineKnob();
+// The light's resolution by the optical depth of its cells (CloudQuality::lightCellDepth): off, and medium's 3.
+FrameKnob lightCellDepthKnob();
 // The default cloud's scattering model: the escape model alone (0) and the orders model (1, the default), at the
 // preset: what the orders cost a frame.
 FrameKnob modelKnob();

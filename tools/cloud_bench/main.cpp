@@ -252,6 +252,7 @@ int main(int argc, char** argv) {
       json["temporal"] = bench::compareFrames(context, sizes, frameOptions, bench::temporalKnob());
       json["light_update_frames"] = bench::compareFrames(context, sizes, frameOptions, bench::lightFramesKnob());
       json["baseline"] = bench::compareFrames(context, sizes, frameOptions, bench::baselineKnob());
+      json["light_cell_depth"] = bench::compareFrames(context, sizes, frameOptions, bench::lightCellDepthKnob());
       json["orders_model"] = bench::compareFrames(context, sizes, frameOptions, bench::modelKnob());
       json["targets"] = bench::printFrameTargets(json["temporal"], json["light_update_frames"], json["baseline"],
                                                  clouds::CloudQuality::preset(frameOptions.quality).lightUpdateFrames);

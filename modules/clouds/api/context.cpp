@@ -145,7 +145,9 @@ Error Context::stepSimulation(CloudId id, uint32_t steps) {
 
 Error Context::setOptics(CloudId id, const Optics& optics) {
   return reported(*impl_, clouds::api::guarded("vkclouds::Context::setOptics", [&] {
-    impl_->cloud(id, "setOptics").instance->setScattering(clouds::api::toModule(optics));
+    std::unique_ptr<clouds::CloudLight> old =
+        impl_->cloud(id, "setOptics").instance->setScattering(clouds::api::toModule(optics), impl_->quality);
+    if (old) impl_->retired.add(impl_->retireStamp(), std::shared_ptr<void>(std::move(old)));  // frames in flight may read it
   }));
 }
 
@@ -168,6 +170,7 @@ Error Context::setQuality(const Quality& quality) {
                          next.lightUpdateFrames != impl_->quality.lightUpdateFrames ||
                          next.lightSweep != impl_->quality.lightSweep ||
                          next.scatteringOrders != impl_->quality.scatteringOrders ||
+                         next.lightCellDepth != impl_->quality.lightCellDepth ||
                          (next.lightUpdateFrames == 0 && next.updateBudgetMs != impl_->quality.updateBudgetMs);
     impl_->quality = next;
     if (!relight) return;

@@ -219,6 +219,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.lightSweep = q.lightSweep == vkclouds::LightSweep::PerSlice ? LightSweepMethod::PerSlice : LightSweepMethod::Rays;
   quality.scatteringOrders = q.scatteringOrders;
   quality.tinyCloudPixels = q.tinyCloudPixels;
+  quality.lightCellDepth = q.lightCellDepth;
   if (validate) quality.validate();
   return quality;
 }
@@ -228,7 +229,7 @@ vkclouds::Quality toPublic(const CloudQuality& q) {
           q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.lodPixelsPerCell,
           q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows, q.temporal, q.lightUpdateFrames,
           q.lightSweep == LightSweepMethod::PerSlice ? vkclouds::LightSweep::PerSlice : vkclouds::LightSweep::Rays,
-          q.scatteringOrders, q.tinyCloudPixels};
+          q.scatteringOrders, q.tinyCloudPixels, q.lightCellDepth};
 }
 
 CloudView toModule(const vkclouds::View& v) {

@@ -157,7 +157,8 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   o.allowKeys({"preset", "samples_per_voxel", "max_steps", "light_scale", "light_update_interval", "density_radius",
                "render_scale", "jitter", "transmittance_cutoff", "max_distance", "update_budget_ms", "catch_up_steps",
                "lod_pixels_per_cell", "lod_minimum", "shadow_map_size", "shadow_distance", "inter_cloud_shadows",
-               "temporal", "light_update_frames", "light_sweep", "scattering_orders", "tiny_cloud_pixels"});
+               "temporal", "light_update_frames", "light_sweep", "scattering_orders", "tiny_cloud_pixels",
+               "light_cell_depth"});
   if (o.has("preset")) quality = CloudQuality::preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
   quality.samplesPerVoxel = o.number("samples_per_voxel", quality.samplesPerVoxel, 0.01, 64);
   quality.maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(quality.maxSteps), 1, 4096));
@@ -173,6 +174,7 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   quality.lodPixelsPerCell = o.number("lod_pixels_per_cell", quality.lodPixelsPerCell, 0, 64);
   quality.lodMinimum = o.number("lod_minimum", quality.lodMinimum, 0.01, 1);
   quality.tinyCloudPixels = o.number("tiny_cloud_pixels", quality.tinyCloudPixels, 0, 256);
+  quality.lightCellDepth = o.number("light_cell_depth", quality.lightCellDepth, 0, 100);
   quality.shadowMapSize = static_cast<unsigned>(o.integer("shadow_map_size", static_cast<int>(quality.shadowMapSize), 16, 8192));
   quality.shadowDistance = o.number("shadow_distance", quality.shadowDistance, 100, 1e6);
   quality.interCloudShadows = o.boolean("inter_cloud_shadows", quality.interCloudShadows);

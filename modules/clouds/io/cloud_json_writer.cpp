@@ -102,6 +102,7 @@ Error writeQualityJson(const Quality& q, std::string& json) {
                               {"lod_pixels_per_cell", q.lodPixelsPerCell},
                               {"lod_minimum", q.lodMinimum},
                               {"tiny_cloud_pixels", q.tinyCloudPixels},
+                              {"light_cell_depth", q.lightCellDepth},
                               {"shadow_map_size", q.shadowMapSize},
                               {"shadow_distance", q.shadowDistance},
                               {"inter_cloud_shadows", q.interCloudShadows},

@@ -77,6 +77,21 @@ double sampleDensity(const std::vector<float>& density, const GridSize& size, co
   return sum;
 }
 
+double lightScaleFor(const GridSize& density, const glm::dvec3& boxSize, double extinction, double scale, double maxDepth) {
+  if (!(maxDepth > 0.0) || !(extinction > 0.0)) return scale;
+  while (scale > 0.25) {
+    const double coarser = scale * 0.5;
+    const GridSize cells = lightGridSize(density, coarser);
+    const double widest = std::max({boxSize.x / cells.x, boxSize.y / cells.y, boxSize.z / cells.z});
+    const bool keepsCells =
+        std::max({cells.x, cells.y, cells.z}) >= kMinCoarsenedLightCells && std::min({cells.x, cells.y, cells.z}) >= 8;
+    // The tolerance keeps a cell of exactly maxDepth (the default cloud's at 1/2) from falling either way by rounding.
+    if (!keepsCells || widest * extinction > maxDepth * (1.0 + 1e-9)) break;
+    scale = coarser;
+  }
+  return scale;
+}
+
 uint32_t lightStepSamples(const GridSize& density, const GridSize& light) {
   double spans = 1.0;
   for (int a = 0; a < 3; ++a) spans = std::max(spans, static_cast<double>(density[a]) / light[a]);

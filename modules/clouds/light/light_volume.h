@@ -49,8 +49,17 @@ struct LightSweepGeometry {
   static LightSweepGeometry make(const GridSize& light, const glm::dvec3& boxSize, const glm::dvec3& sunDirection);
 };
 
-// Light-grid size for a resolution scale (1, 1/2, 1/4) of the density grid.
+// Light-grid size for a resolution scale (1, 1/2, 1/4, and 1/8 for a coarse level of detail) of the density grid.
 GridSize lightGridSize(const GridSize& density, double scale);
+
+// A coarsened light keeps at least this many cells along its longest side (and 8 along every side).
+inline constexpr uint32_t kMinCoarsenedLightCells = 32;
+// The light's resolution scale for a density grid of `density` cells (along the light's axes) over a box of
+// `boxSize` metres with `extinction` per metre at density 1: `scale` halved, down to 1/4, while a light cell spans
+// at most `maxDepth` optical depths along its widest side and keeps kMinCoarsenedLightCells (CloudQuality::
+// lightCellDepth; 0: `scale`). A finer grid in the same box gets the light cells a coarser one has: its light costs
+// as much, where a light at a fixed share of the grid costs 8x for every doubling.
+double lightScaleFor(const GridSize& density, const glm::dvec3& boxSize, double extinction, double scale, double maxDepth);
 
 // The density samples a sweep step takes along its segment, evenly spaced: one for every two density cells a light
 // cell spans (along the axis where it spans most; `density` along the light's axes, cloud_orientation.h's

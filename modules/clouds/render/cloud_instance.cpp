@@ -64,7 +64,8 @@ std::unique_ptr<CloudLight> CloudInstance::setPlacement(const CloudPlacement& pl
   const bool turned = orientedGrid(grid_, placement.orientation) != orientedGrid(grid_, description_.placement.orientation);
   description_.placement = placement;
   placementTime_ = seconds;
-  return turned ? rebuildLight(quality) : nullptr;  // the light volume lies along the world's axes
+  // The light volume lies along the world's axes; a new box size may change its resolution (lightScaleFor).
+  return turned || lightScale(quality) != lightScale_ ? rebuildLight(quality) : nullptr;
 }
 
 std::shared_ptr<CloudSimulation> CloudInstance::showSimulation(std::shared_ptr<CloudSimulation> next) {
@@ -73,15 +74,21 @@ std::shared_ptr<CloudSimulation> CloudInstance::showSimulation(std::shared_ptr<C
   return next;
 }
 
-void CloudInstance::setScattering(const Scattering& scattering) {
+std::unique_ptr<CloudLight> CloudInstance::setScattering(const Scattering& scattering, const CloudQuality& quality) {
   description_.scattering = scattering;  // the light sees the optics change and sweeps again
+  return lightScale(quality) != lightScale_ ? rebuildLight(quality) : nullptr;  // a new extinction, a new resolution
+}
+
+double CloudInstance::lightScale(const CloudQuality& quality) const {
+  return lightScaleFor(orientedGrid(grid_, description_.placement.orientation), description_.placement.size,
+                       description_.scattering.extinction, quality.lightScale, quality.lightCellDepth);
 }
 
 std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const CloudQuality& quality, bool mayChangeLight) {
   lod_ = lod;
   if (!mayChangeLight) return nullptr;
   // Only where the coarse volume keeps 8 cells a side: coarser ones blur a small cloud's light visibly.
-  const GridSize halved = lightGridSize(grid_, quality.lightScale * 0.5);
+  const GridSize halved = lightGridSize(grid_, lightScale(quality) * 0.5);
   const bool coarse = std::min({halved.x, halved.y, halved.z}) >= 8 && (coarseLight_ ? lod < 0.55 : lod < 0.45);
   if (coarse == coarseLight_) return nullptr;
   coarseLight_ = coarse;
@@ -89,14 +96,16 @@ std::unique_ptr<CloudLight> CloudInstance::setLevelOfDetail(double lod, const Cl
 }
 
 std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& quality) {
-  const double scale = quality.lightScale * (coarseLight_ ? 0.5 : 1.0);
+  lightScale_ = lightScale(quality);
+  const double scale = lightScale_ * (coarseLight_ ? 0.5 : 1.0);
   const GridSize grid = orientedGrid(grid_, description_.placement.orientation);
   const GridSize cells = lightGridSize(grid, scale);
   const uint32_t iterations = orderIterations(quality.scatteringOrders);
-  const uint32_t frames =
-      lightUpdateFramesFor(quality.lightUpdateFrames, cells, escapeModel(), quality.updateBudgetMs, quality.lightSweep, iterations);
+  const double densityCost = lightDensityCost(grid, cells);
+  const uint32_t frames = lightUpdateFramesFor(quality.lightUpdateFrames, cells, escapeModel(), quality.updateBudgetMs,
+                                               quality.lightSweep, iterations, densityCost);
   LightSettings settings{scale, quality.lightUpdateInterval, quality.lightSweep, frames, quality.scatteringOrders};
-  settings.costs = lightPassEstimates(cells, escapeModel(), iterations);
+  settings.costs = lightPassEstimates(cells, escapeModel(), iterations, densityCost);
   auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid, settings, name_);
   if (light_) earlierSweeps_ += light_->sweeps();
   std::swap(light, light_);
@@ -129,7 +138,8 @@ WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const gl
   d.lightRequired = !light_->lit();
   d.lightContinuing = light_->updating();
   // What it costs a frame.
-  d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel(), light_->method(), orderIterations(light_->ordersPerUpdate())) /
+  d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel(), light_->method(), orderIterations(light_->ordersPerUpdate()),
+                                    lightDensityCost(orientedGrid(grid_, description_.placement.orientation), light_->size())) /
               light_->framesPerUpdate();
   return d;
 }

@@ -96,21 +96,25 @@ class CloudInstance {
   uint64_t lightUpdates() const { return earlierSweeps_ + light_->sweeps(); }
 
   // The box is at `placement.center` at time `seconds` and drifts on from there. A new orientation that
-  // swaps the grid's x and z makes a new light volume (lit on the next frame): the old one is returned,
-  // as rebuildLight does; else null.
+  // swaps the grid's x and z, or a new size that changes the light's resolution (lightScale), makes a new light
+  // volume (lit on the next frame): the old one is returned, as rebuildLight does; else null.
   std::unique_ptr<CloudLight> setPlacement(const CloudPlacement& placement, double seconds, const CloudQuality& quality);
   // The simulation it shows from now on (Context::setSimulation hands every cloud that shows the old one its
   // continuation, CloudSimulation::continued); returns the old one, which frames in flight may still use.
   std::shared_ptr<CloudSimulation> showSimulation(std::shared_ptr<CloudSimulation> next);
   CloudSimulation* simulation() const { return simulation_.get(); }
-  // New optics: the next frame lights the cloud again.
-  void setScattering(const Scattering& scattering);
-  // A light volume of the quality's resolution (halved for a coarse level of
+  // New optics: the next frame lights the cloud again. A new extinction that changes the light's resolution
+  // (lightScale) makes a new light volume: the old one is returned, as rebuildLight does; else null.
+  std::unique_ptr<CloudLight> setScattering(const Scattering& scattering, const CloudQuality& quality);
+  // A light volume of the quality's resolution for this cloud (lightScale; halved for a coarse level of
   // detail) and update interval (lit on the next frame). Returns the old one,
   // which frames in flight may still read.
   std::unique_ptr<CloudLight> rebuildLight(const CloudQuality& quality);
 
   CloudLight& light() { return *light_; }
+  // The light's resolution scale before the level of detail: the quality's, coarsened for a large grid
+  // (lightScaleFor, CloudQuality::lightCellDepth).
+  double lightScale(const CloudQuality& quality) const;
   const GridSize& grid() const { return grid_; }
   const CloudDescription& description() const { return description_; }
 
@@ -134,6 +138,7 @@ class CloudInstance {
   }
   double lod_ = 1.0;
   bool coarseLight_ = false;    // the light volume at half the quality's resolution (a small cloud on screen)
+  double lightScale_ = 0.0;     // lightScale() when the light volume was made
   uint64_t earlierSweeps_ = 0;  // of the light volumes it replaced
   uint64_t sunlitVersion_ = 0;
   uint64_t lastSteps_ = ~0ull;

@@ -32,6 +32,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.shadowMapSize = 1024;
     q.temporal = 1;
     q.scatteringOrders = 2;
+    q.lightCellDepth = 1.5;  // the default cloud's light at scale 1
   } else if (name == "ultra") {
     q.samplesPerVoxel = 4.0;
     q.maxSteps = 4096;
@@ -44,6 +45,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.updateBudgetMs = 0.0;  // every step and light update when due: the reference
     q.lodPixelsPerCell = 0.0;
     q.tinyCloudPixels = 0.0;
+    q.lightCellDepth = 0.0;  // the light at lightScale whatever the grid: the reference
     q.temporal = 1;  // every pixel every frame: the reference
     q.shadowMapSize = 2048;
     q.scatteringOrders = 4;
@@ -68,6 +70,7 @@ void CloudQuality::validate() const {
   if (catchUpSteps < 1 || catchUpSteps > 10000) fail("catch-up steps must be 1 to 10000");
   if (!(lodPixelsPerCell >= 0.0 && lodPixelsPerCell <= 64.0)) fail("LOD pixels per cell must be in [0, 64] (0: off)");
   if (!(lodMinimum >= 0.01 && lodMinimum <= 1.0)) fail("the LOD minimum must be in [0.01, 1]");
+  if (!(lightCellDepth >= 0.0 && lightCellDepth <= 100.0)) fail("light cell depth must be in [0, 100] (0: off)");
   if (!(tinyCloudPixels >= 0.0 && tinyCloudPixels <= 256.0)) fail("tiny cloud pixels must be in [0, 256] (0: off)");
   if (shadowMapSize < 16 || shadowMapSize > 8192) fail("the shadow map size must be 16 to 8192 texels");
   if (!(shadowDistance >= 100.0 && shadowDistance <= 1e6)) fail("the shadow distance must be in [100, 1e6] metres");
@@ -82,10 +85,10 @@ std::string CloudQuality::describe() const {
   const std::string frames = lightUpdateFrames == 0 ? "as many frames as the budget needs" : std::to_string(lightUpdateFrames) + " frame(s)";
   std::snprintf(text, sizeof(text),
                 "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s over %s, density radius %u, "
-                "render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
+                "light cells up to %.2f optical depths, render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
                 "catch-up %u steps, LOD below %.2f px a cell down to %.2f, tiny clouds up to %.0f px, shadow map %u over %.0f m, inter-cloud shadows %s, "
                 "light sweep %s, scattering orders %u an update",
-                samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, frames.c_str(), densityRadius, renderScale,
+                samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, frames.c_str(), densityRadius, lightCellDepth, renderScale,
                 jitter ? "on" : "off", temporal, transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
                 lodMinimum, tinyCloudPixels, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off",
                 lightSweep == LightSweepMethod::Rays ? "by rays" : "per slice", scatteringOrders);

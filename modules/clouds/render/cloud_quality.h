@@ -34,6 +34,10 @@ struct CloudQuality {
   // other tiny clouds in one draw, from an 8^3 copy (tiny_cloud_atlas.h): its own draw costs more than its pixels.
   // 0: off.
   double tinyCloudPixels = 16.0;
+  // A large grid's light is coarsened below lightScale (to 1/4 at most, keeping kMinCoarsenedLightCells along its
+  // longest side) while a light cell spans at most this many optical depths at the density's peak
+  // (lightScaleFor). 3 is the default 64^3 cloud's light at 1/2. 0: lightScale alone.
+  double lightCellDepth = 3.0;
   // The shadow map (cloud_shadow_map.h), for hosts that ask for it.
   unsigned shadowMapSize = 512;     // texels a side
   double shadowDistance = 20000.0;  // metres a side, centred under the camera

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "modules/clouds/light/light_orders.h"
+#include "modules/clouds/light/light_volume.h"
 
 namespace clouds {
 
@@ -36,7 +37,8 @@ double WorkCost::caStep(const GridSize& grid) {
   return of(grid.voxels(), 4);
 }
 
-double WorkCost::lightUpdate(const GridSize& light, bool visibility, LightSweepMethod method, uint32_t orderIterations) {
+double WorkCost::lightUpdate(const GridSize& light, bool visibility, LightSweepMethod method, uint32_t orderIterations,
+                             double densityCost) {
   // The rays: one dispatch, about 25 ns a light cell (cloud_bench --light: 0.9 ms at 32^3, 6 ms at 64^3, 47-62 ms at
   // 128^3), mostly the density's samples; the rays outside the box that a tile carries along are in that figure.
   // The visibility: three dispatches, about 10 ns a cell (0.4 ms at 32^3, 22 ms at 128^3). What a small cloud's
@@ -48,23 +50,28 @@ double WorkCost::lightUpdate(const GridSize& light, bool visibility, LightSweepM
   const double slices = method == LightSweepMethod::PerSlice ? of(0, std::max({light.x, light.y, light.z})) : 0.0;
   // The orders: ordersIterationMs an iteration, and a render-graph pass.
   const double orders = orderIterations > 0 ? orderIterations * ordersIterationMs(light) + 0.1 : 0.0;
-  return slices + orders + (visibility ? cells * 35e-6 + 0.31 : cells * 25e-6 + 0.15);
+  return slices + orders + (visibility ? cells * 35e-6 * densityCost + 0.31 : cells * 25e-6 * densityCost + 0.15);
+}
+
+double lightDensityCost(const GridSize& density, const GridSize& light) {
+  const double beyondCaches = std::cbrt(static_cast<double>(density.voxels()) / (128.0 * 128.0 * 128.0));
+  return lightStepSamples(density, light) * std::max(1.0, beyondCaches);
 }
 
 uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs, LightSweepMethod method,
-                              uint32_t orderIterations) {
+                              uint32_t orderIterations, double densityCost) {
   if (method == LightSweepMethod::PerSlice) return 1;  // its slices cannot be recorded in ranges
   if (frames != 0) return frames;
   if (budgetMs <= 0.0) return 1;
-  const double cost = WorkCost::lightUpdate(light, visibility, LightSweepMethod::Rays, orderIterations);
+  const double cost = WorkCost::lightUpdate(light, visibility, LightSweepMethod::Rays, orderIterations, densityCost);
   // An update of half the budget or more is at least three frames' work: whole, it is its frame's spike.
   const double least = cost >= 0.5 * budgetMs ? 3.0 : 1.0;
   return static_cast<uint32_t>(std::clamp(std::max(std::ceil(cost / budgetMs), least), 1.0, 16.0));
 }
 
-LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations) {
-  const double rays = WorkCost::lightUpdate(light, false);
-  const double visibilityMs = visibility ? WorkCost::lightUpdate(light, true) - rays : 0.0;
+LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations, double densityCost) {
+  const double rays = WorkCost::lightUpdate(light, false, LightSweepMethod::Rays, 0, densityCost);
+  const double visibilityMs = visibility ? WorkCost::lightUpdate(light, true, LightSweepMethod::Rays, 0, densityCost) - rays : 0.0;
   return {rays, visibilityMs / LightVisibilityKernel::kPasses,
           orderIterations > 0 ? ordersIterationMs(light) / LightOrdersKernel::kPassesPerIteration : 0.0};
 }

@@ -42,20 +42,28 @@ struct WorkCost {
   static double of(uint64_t cells, uint32_t dispatches) { return static_cast<double>(cells) * 1e-6 + dispatches * 0.06; }
   static double caStep(const GridSize& grid);      // step, smoothing, support and upload
   // One update, with the escape model's visibility passes or without (the octaves model), and the orders
-  // model's iterations of its orders; the per-slice sweep adds a dispatch a slice.
+  // model's iterations of its orders; the per-slice sweep adds a dispatch a slice. The rays' and the visibility's
+  // cells cost `densityCost` times as much where they sample a large density (lightDensityCost).
   static double lightUpdate(const GridSize& light, bool visibility, LightSweepMethod method = LightSweepMethod::Rays,
-                            uint32_t orderIterations = 0);
+                            uint32_t orderIterations = 0, double densityCost = 1.0);
 };
+
+// What a light cell's density samples cost, against one sample from a grid that fits the caches: the samples a ray
+// step takes (lightStepSamples), times the cube root of the density's cells over 128^3 beyond it. Measured on
+// lavapipe (sky_scene, a 256^3 cloud's first light, 2026-12-25): the rays took 48 ns a cell of a 128^3 light (one
+// sample) and 122 ns of a 64^3 light (two), the visibility 19 and 38 ns, against 25 and 10 ns from a 64^3 density.
+double lightDensityCost(const GridSize& density, const GridSize& light);
 
 // The frames a light update of `light` cells (with the visibility passes or without) is spread over for the
 // setting `frames` (CloudQuality::lightUpdateFrames): itself, or for 0 as many as keep each frame's share of
 // WorkCost::lightUpdate within `budgetMs`, and at least 3 for an update of half the budget or more (at most 16, the
 // setting's own most; 1 with no budget). The per-slice sweep is whole: 1.
 uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visibility, double budgetMs,
-                              LightSweepMethod method = LightSweepMethod::Rays, uint32_t orderIterations = 0);
+                              LightSweepMethod method = LightSweepMethod::Rays, uint32_t orderIterations = 0,
+                              double densityCost = 1.0);
 // What a spread update of `light` shares its frames out by (LightSettings::costs), from WorkCost: the rays', a
 // visibility pass's (0 without visibility) and an orders pass's (0 without orders) estimated ms.
-LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations);
+LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations, double densityCost = 1.0);
 
 // A cloud's due work as two items, steps and light, each with its priority
 // (larger first: projected pixels, raised by the frames the item waited).

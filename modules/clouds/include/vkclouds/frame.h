@@ -103,6 +103,10 @@ struct Quality {
   // A cloud whose box covers at most this many pixels across is marched with the other tiny clouds in one draw,
   // from a coarse copy (docs/large_scenes.md): on a CPU driver its own draw costs more than its pixels. 0: off.
   double tinyCloudPixels = 16.0;
+  // A large grid's light is coarser than lightScale (to 1/4 of the density's cells at most, keeping 32 cells along
+  // its longest side) while a light cell spans at most this many optical depths at the density's peak: a 256^3
+  // cloud then has the light cells of a 64^3 cloud in the same box, not 8 times as many. 0: lightScale alone.
+  double lightCellDepth = 3.0;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };
