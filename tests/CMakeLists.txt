@@ -334,7 +334,7 @@ set_tests_properties(cli.sky_frame_times PROPERTIES LABELS cli)
 
 # The public API (vkclouds::clouds) on a device it is lent: requirements, misuse, the raw path.
 vkclouds_test(api_tests SOURCES api/api_edit_test.cpp api/api_misuse_test.cpp api/api_render_test.cpp api/api_scene_test.cpp api/api_field_test.cpp
-                api/api_light_resolution_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
+                api/api_light_resolution_test.cpp api/api_tiny_copies_test.cpp LIBS test_support sky_scene_lib LABELS gpu)
 
 # The example in docs/integration.md is the host sample's clouds_example.cpp, which the sample compiles.
 add_test(NAME docs.integration_example

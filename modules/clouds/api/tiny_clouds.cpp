@@ -9,15 +9,9 @@
 namespace vkclouds {
 namespace {
 
-// What the atlas's copy of a cloud is of: a step of its density, a light update, a new light volume, another
-// simulation or orientation each make a new copy due.
-uint64_t copyVersion(clouds::CloudInstance& cloud) {
-  uint64_t version = 1469598103934665603ull;
-  for (const uint64_t part : {reinterpret_cast<uint64_t>(cloud.density()), cloud.steps(), cloud.lightUpdates(),
-                              reinterpret_cast<uint64_t>(&cloud.light()),
-                              static_cast<uint64_t>(cloud.description().placement.orientation)})
-    version = (version ^ part) * 1099511628211ull;
-  return version;
+// What the atlas's copy of a cloud would be of, made now.
+clouds::TinyCopyOf copyNow(clouds::CloudInstance& cloud) {
+  return {cloud.density(), &cloud.light(), cloud.description().placement.orientation, cloud.steps(), cloud.lightUpdates()};
 }
 
 }  // namespace
@@ -40,13 +34,33 @@ void Context::Impl::useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& vi
       std::count_if(tiny.begin(), tiny.end(), [&](std::size_t i) { return !tinyAtlas->holds(visible[i].id); }));
   if (std::shared_ptr<void> replaced = tinyAtlas->reserve(tinyAtlas->held() + newcomers))
     retired.add(retireStamp(), std::move(replaced));  // frames in flight may still read the smaller atlas
+  // Copies go first to the clouds with none to draw from (a copy two steps or light updates behind counts as none),
+  // then to those whose copy is one behind, which is drawn as it is until its turn: the instances of a simulation
+  // all fall behind at its step, and 1024 instances of 32 simulations asked more than the 32 copies a frame.
+  struct Due {
+    std::size_t index;
+    clouds::TinyCopyOf now;
+    bool usable;  // its copy is behind, not gone
+  };
+  std::vector<Due> due;
   for (std::size_t i : tiny) {
     clouds::CloudFrame& cloud = frame.visible[i];
-    const uint64_t id = visible[i].id, version = copyVersion(*visible[i].instance);
-    cloud.tinySlot = tinyAtlas->current(id, version, cloud);
-    if (!cloud.tinySlot && tinyAtlas->mayBake(id)) cloud.tinySlot = tinyAtlas->queueBake(id, version, cloud);
-    lastStats.tinyClouds += cloud.tinySlot.has_value();
+    const clouds::TinyCopyOf now = copyNow(*visible[i].instance);
+    cloud.tinySlot = tinyAtlas->current(visible[i].id, now, cloud);
+    if (!cloud.tinySlot) due.push_back({i, now, tinyAtlas->behind(visible[i].id, now, cloud).has_value()});
   }
+  std::stable_sort(due.begin(), due.end(), [](const Due& a, const Due& b) { return !a.usable && b.usable; });
+  for (const Due& d : due) {
+    clouds::CloudFrame& cloud = frame.visible[d.index];
+    const uint64_t id = visible[d.index].id;
+    if (tinyAtlas->mayBake(id)) {
+      cloud.tinySlot = tinyAtlas->queueBake(id, d.now, cloud);
+    } else if (d.usable) {
+      cloud.tinySlot = tinyAtlas->behind(id, d.now, cloud);
+      cloud.blend = 1.0f;  // the state its copy holds last, where the density's blend was on the pair before
+    }
+  }
+  for (std::size_t i : tiny) lastStats.tinyClouds += frame.visible[i].tinySlot.has_value();
   frame.tinyAtlas = tinyAtlas->addPasses(graph);
 }
 

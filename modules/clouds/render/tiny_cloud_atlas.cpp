@@ -43,7 +43,7 @@ std::shared_ptr<void> TinyCloudAtlas::reserve(std::size_t clouds) {
   std::swap(images, images_);
   layers_ = layers;
   // Nothing is baked in the new images: every cloud keeps its slot and is copied again.
-  version_.assign(slots(), std::nullopt);
+  copyOf_.assign(slots(), std::nullopt);
   free_.clear();
   std::vector<bool> taken(slots(), false);
   for (const auto& [id, slot] : slotOf_) taken[slot] = true;
@@ -61,9 +61,18 @@ glm::uvec4 TinyCloudAtlas::slotOf(uint32_t slot, const CloudFrame& cloud) const 
   return glm::uvec4(origin, light.x | light.y << 4 | light.z << 8);
 }
 
-std::optional<glm::uvec4> TinyCloudAtlas::current(uint64_t id, uint64_t version, const CloudFrame& cloud) const {
+std::optional<glm::uvec4> TinyCloudAtlas::current(uint64_t id, const TinyCopyOf& now, const CloudFrame& cloud) const {
   const auto found = slotOf_.find(id);
-  if (found == slotOf_.end() || version_[found->second] != version) return std::nullopt;
+  if (found == slotOf_.end() || copyOf_[found->second] != now) return std::nullopt;
+  return slotOf(found->second, cloud);
+}
+
+std::optional<glm::uvec4> TinyCloudAtlas::behind(uint64_t id, const TinyCopyOf& now, const CloudFrame& cloud) const {
+  const auto found = slotOf_.find(id);
+  if (found == slotOf_.end() || !copyOf_[found->second]) return std::nullopt;
+  const TinyCopyOf& held = *copyOf_[found->second];
+  const bool same = held.density == now.density && held.light == now.light && held.orientation == now.orientation;
+  if (!same || now.steps - held.steps > 1 || now.lightUpdates - held.lightUpdates > 1) return std::nullopt;
   return slotOf(found->second, cloud);
 }
 
@@ -71,14 +80,14 @@ bool TinyCloudAtlas::mayBake(uint64_t id) const {
   return bakedThisFrame_ < kBakesPerFrame && (slotOf_.contains(id) || !free_.empty());
 }
 
-glm::uvec4 TinyCloudAtlas::queueBake(uint64_t id, uint64_t version, const CloudFrame& cloud) {
+glm::uvec4 TinyCloudAtlas::queueBake(uint64_t id, const TinyCopyOf& now, const CloudFrame& cloud) {
   if (!mayBake(id)) throw std::logic_error("tiny cloud atlas: no slot or bake left for cloud " + std::to_string(id));
   auto found = slotOf_.find(id);
   if (found == slotOf_.end()) {
     found = slotOf_.emplace(id, free_.back()).first;
     free_.pop_back();
   }
-  version_[found->second] = version;
+  copyOf_[found->second] = now;
   const glm::uvec4 slot = slotOf(found->second, cloud);
   bakes_.push_back({cloud, slot});
   ++bakedThisFrame_;
@@ -88,7 +97,7 @@ glm::uvec4 TinyCloudAtlas::queueBake(uint64_t id, uint64_t version, const CloudF
 void TinyCloudAtlas::release(uint64_t id) {
   const auto found = slotOf_.find(id);
   if (found == slotOf_.end()) return;
-  version_[found->second] = std::nullopt;
+  copyOf_[found->second] = std::nullopt;
   free_.push_back(found->second);
   slotOf_.erase(found);
 }

@@ -25,6 +25,16 @@ struct TinyAtlasFrame {
   engine::ImageHandle density, light;
 };
 
+// What a copy is of: which density, light volume and orientation, and how far they had come. A step of the
+// density or a light update makes the copy one behind (TinyCloudAtlas::behind); anything else, another cloud.
+struct TinyCopyOf {
+  const void* density = nullptr;
+  const void* light = nullptr;
+  uint32_t orientation = 0;
+  uint64_t steps = 0, lightUpdates = 0;
+  bool operator==(const TinyCopyOf&) const = default;
+};
+
 class TinyCloudAtlas {
  public:
   // Slots are kSlotsAcross x kSlotsAcross a layer; the atlas grows by whole layers, up to kMaxLayers.
@@ -36,14 +46,17 @@ class TinyCloudAtlas {
   // Room for `clouds` slots, as far as kMaxLayers allow. Growing makes new images with no slot baked: the old
   // ones are returned (else null), for the frames in flight that may still read them.
   std::shared_ptr<void> reserve(std::size_t clouds);
-  // Cloud `id`'s slot (CloudFrame::tinySlot) if it holds `version` of `cloud`.
-  std::optional<glm::uvec4> current(uint64_t id, uint64_t version, const CloudFrame& cloud) const;
+  // Cloud `id`'s slot (CloudFrame::tinySlot) if it holds a copy of `cloud` as it is now (`now`).
+  std::optional<glm::uvec4> current(uint64_t id, const TinyCopyOf& now, const CloudFrame& cloud) const;
+  // Its slot if the copy there is of the same density, light and orientation at most a step and a light update
+  // behind `now` (drawn with the state it holds, as a deferred step shows: CloudFrame::blend 1).
+  std::optional<glm::uvec4> behind(uint64_t id, const TinyCopyOf& now, const CloudFrame& cloud) const;
   // A new frame: kBakesPerFrame copies left for it (shared by its calls, recordShadows and record).
   void newFrame() { bakedThisFrame_ = 0; }
   // Whether another cloud can be baked this frame (a slot free or its own, and bakes left).
   bool mayBake(uint64_t id) const;
-  // Queues a copy of `cloud` as of `version` into cloud `id`'s slot (given one now); returns the slot.
-  glm::uvec4 queueBake(uint64_t id, uint64_t version, const CloudFrame& cloud);
+  // Queues a copy of `cloud` as it is now (`now`) into cloud `id`'s slot (given one now); returns the slot.
+  glm::uvec4 queueBake(uint64_t id, const TinyCopyOf& now, const CloudFrame& cloud);
   // The frame's copies, one pass, and the atlas as the march reads it. Call once a graph, after queueBake.
   TinyAtlasFrame addPasses(engine::RenderGraph& graph);
   // A removed cloud's slot is free again.
@@ -71,7 +84,7 @@ class TinyCloudAtlas {
   std::shared_ptr<Images> images_;
   uint32_t layers_ = 0;
   std::map<uint64_t, uint32_t> slotOf_;          // by cloud id
-  std::vector<std::optional<uint64_t>> version_;  // by slot: the version it holds
+  std::vector<std::optional<TinyCopyOf>> copyOf_;  // by slot: what it holds
   std::vector<uint32_t> free_;
   std::vector<Bake> bakes_;  // queued for the graph being recorded
   uint32_t bakedThisFrame_ = 0;
