@@ -19,24 +19,27 @@ vkclouds::CloudDesc fineCloud() {
 }
 
 TEST_F(ApiSceneTest, AFineGridGetsTheLightCellsOfACoarseOneInTheSameBox) {
-  makeContext(vkclouds::Quality{});
+  vkclouds::Quality quality;
+  makeContext(quality);
   const vkclouds::CloudId id = add(fineCloud());
-  EXPECT_EQ(status(id).lightCells, kCoarse) << "at medium a light cell spans 3 optical depths, as the default 64^3 cloud's";
+  EXPECT_EQ(status(id).lightCells, kHalf) << "medium allows 1.5 optical depths a light cell: at 1/4 it would span 3";
+  quality.lightCellDepth = 3.0;  // low's
+  ASSERT_TRUE(clouds_->setQuality(quality).ok());
+  EXPECT_EQ(status(id).lightCells, kCoarse) << "a light cell of 3 optical depths, as the default 64^3 cloud's at 1/2";
 
   vkclouds::Optics dense;
   dense.extinction = 0.08;
   ASSERT_TRUE(clouds_->setOptics(id, dense).ok());
   EXPECT_EQ(status(id).lightCells, kHalf) << "twice as dense: a quarter-scale cell would span 6";
 
-  vkclouds::Placement wide;
-  wide.center = {0.0f, 1200.0f, -6000.0f};
-  wide.size = {1200.0f, 800.0f, 1200.0f};
-  ASSERT_TRUE(clouds_->setPlacement(id, wide).ok());
+  vkclouds::Placement smaller;
+  smaller.center = {0.0f, 1200.0f, -6000.0f};
+  smaller.size = {1200.0f, 800.0f, 1200.0f};
+  ASSERT_TRUE(clouds_->setPlacement(id, smaller).ok());
   EXPECT_EQ(status(id).lightCells, kCoarse) << "in a box half as large the dense cloud's cells are as deep as before";
 
-  vkclouds::Quality off;
-  off.lightCellDepth = 0.0;
-  ASSERT_TRUE(clouds_->setQuality(off).ok());
+  quality.lightCellDepth = 0.0;
+  ASSERT_TRUE(clouds_->setQuality(quality).ok());
   EXPECT_EQ(status(id).lightCells, kHalf) << "0: the light scale alone";
   EXPECT_GT(frame(0.0).lightUpdates, 0u) << "the rebuilt light is lit";
 }

@@ -96,10 +96,12 @@ FrameKnob lightFramesKnob() {
 }
 
 FrameKnob lightCellDepthKnob() {
-  return {"A large grid's light coarsened while its cells stay within so many optical depths (0: the light scale alone)",
-          "light cell depth", "light_cell_depth", {0u, 3u},
-          [](FrameSetting& s, unsigned v) { s.quality.lightCellDepth = v; },
-          [](unsigned v) { return v == 0 ? std::string("0 (off)") : std::to_string(v); }};
+  return {"A large grid's light coarsened while its cells stay within the preset's optical depths, and the light scale alone",
+          "light cell depth", "light_cell_depth", {0u, 1u},
+          [](FrameSetting& s, unsigned v) {
+            if (v == 0) s.quality.lightCellDepth = 0.0;
+          },
+          [](unsigned v) { return v == 0 ? std::string("0 (off)") : std::string("preset"); }};
 }
 
 FrameKnob baselineKnob() {

@@ -26,7 +26,7 @@ FrameKnob lightFramesKnob();
 // dispatch and whole in one frame, at the light scale's share of any grid; the same clouds, model and shadows)
 // against the preset (1).
 FrameKnob baselineKnob();
-// The light's resolution by the optical depth of its cells (CloudQuality::lightCellDepth): off, and medium's 3.
+// The light's resolution by the optical depth of its cells (CloudQuality::lightCellDepth): off (0), the preset's (1).
 FrameKnob lightCellDepthKnob();
 // The default cloud's scattering model: the escape model alone (0) and the orders model (1, the default), at the
 // preset: what the orders cost a frame.

@@ -42,6 +42,14 @@ CASES = [
     ("static 48", {"grid": [48, 48, 48], "position": [0, 1300, -600], "size": [2000, 1400, 2000], "warm_up_steps": 60, "seed": 5,
                    "dynamics": False}, (-60, 40)),
 ]
+# Finer grids in the default cloud's box, for the light's resolution by optical depth (CloudQuality::lightCellDepth;
+# docs/clouds_rendering.md): kept apart from the set, whose clouds it leaves as they are.
+LARGE_CASES = [
+    ("128 beside", dict(_BASE, grid=[128, 128, 128]), (90, 25)),
+    ("128 behind", dict(_BASE, grid=[128, 128, 128]), (0, 12)),
+    ("256 beside", dict(_BASE, grid=[256, 256, 256]), (90, 25)),
+    ("256 behind", dict(_BASE, grid=[256, 256, 256]), (0, 12)),
+]
 
 
 def slug(name):
@@ -232,12 +240,15 @@ def main():
     parser.add_argument("--model", choices=MODELS, default="orders", help="the clouds' scattering model")
     parser.add_argument("--json", help="write the metrics of every case here")
     parser.add_argument("--cases", help="only these cases, separated by ';' (default: all)")
+    parser.add_argument("--large", action="store_true", help="the large grids' cases (LARGE_CASES) instead of the set")
     parser.add_argument("--targets", action="store_true", help="print the accuracy targets' rows at --flags")
     parser.add_argument("--size", default=f"{WIDTH}x{HEIGHT}", help="image size WxH")
     parser.add_argument("--spp", default=f"{SUN_SPP},{SKY_SPP}", help="the references' samples per pixel, sun and sky")
     args = parser.parse_args()
     configure(args.size, args.spp)
     global CASES
+    if args.large:
+        CASES = LARGE_CASES
     if args.cases:
         wanted = args.cases.split(";")
         unknown = [w for w in wanted if w not in [c[0] for c in CASES]]

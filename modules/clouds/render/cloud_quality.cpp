@@ -19,6 +19,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.updateBudgetMs = 2.0;
     q.shadowMapSize = 256;
     q.temporal = 16;
+    q.lightCellDepth = 3.0;  // a 128^3 cloud's light at 1/4: 0.04 worse against the path tracer than at 1/2
   } else if (name == "medium") {
     // the defaults
   } else if (name == "high") {
@@ -32,7 +33,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.shadowMapSize = 1024;
     q.temporal = 1;
     q.scatteringOrders = 2;
-    q.lightCellDepth = 1.5;  // the default cloud's light at scale 1
+
   } else if (name == "ultra") {
     q.samplesPerVoxel = 4.0;
     q.maxSteps = 4096;

@@ -36,8 +36,9 @@ struct CloudQuality {
   double tinyCloudPixels = 16.0;
   // A large grid's light is coarsened below lightScale (to 1/4 at most, keeping kMinCoarsenedLightCells along its
   // longest side) while a light cell spans at most this many optical depths at the density's peak
-  // (lightScaleFor). 3 is the default 64^3 cloud's light at 1/2. 0: lightScale alone.
-  double lightCellDepth = 3.0;
+  // (lightScaleFor). 1.5: a 256^3 cloud in the default box gets a 64^3 light, which measured as close to the path
+  // tracer as its 128^3 one (docs/clouds_rendering.md). 0: lightScale alone.
+  double lightCellDepth = 1.5;
   // The shadow map (cloud_shadow_map.h), for hosts that ask for it.
   unsigned shadowMapSize = 512;     // texels a side
   double shadowDistance = 20000.0;  // metres a side, centred under the camera

@@ -105,8 +105,8 @@ struct Quality {
   double tinyCloudPixels = 16.0;
   // A large grid's light is coarser than lightScale (to 1/4 of the density's cells at most, keeping 32 cells along
   // its longest side) while a light cell spans at most this many optical depths at the density's peak: a 256^3
-  // cloud then has the light cells of a 64^3 cloud in the same box, not 8 times as many. 0: lightScale alone.
-  double lightCellDepth = 3.0;
+  // cloud in the default box then has a 64^3 light, not a 128^3 one (docs/clouds_rendering.md). 0: lightScale alone.
+  double lightCellDepth = 1.5;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };
