@@ -286,6 +286,37 @@ TEST_F(DensityGpuTest, AtSixtyHertzAStepsPassesRunOverThreeFramesAndTheStatesSta
   EXPECT_EQ(simulation.readState(), steppedOnCpu(config, start, 10)) << "a second of 60 Hz frames: ten exact steps";
 }
 
+// A large grid's smoothing runs ahead in parts, a frame each (SimulationSettings::smoothPartCells; here forced on a
+// small grid): no frame carries it whole, and the density is the same.
+TEST_F(DensityGpuTest, ALargeGridsSmoothingRunsAheadInPartsAFrameEach) {
+  SimulationSettings settings = tenStepsASecond();
+  settings.smoothPartCells = 1;  // as many parts as allowed: four
+  const CaState start = developedState(settings.ca, 30);
+  CloudSimulation simulation(context(), shared(), settings, "smoothing in parts", &start);
+  auto passesAt = [&](int f) {
+    engine::RenderGraph graph;
+    simulation.addFramePasses(graph, f / 60.0);
+    const uint32_t passes = graph.passCount();
+    engine::executeGraphNow(context(), graph);
+    return passes;
+  };
+  for (int f = 0; f <= 6; ++f) passesAt(f);  // step 1, due on frame 6 (the first frame knows no frame interval yet)
+  ASSERT_EQ(simulation.steps(), 1u);
+  EXPECT_EQ(passesAt(7), 1u) << "step 2 falls due on frame 12: its CA pass five frames ahead";
+  for (int f = 8; f <= 11; ++f) EXPECT_EQ(passesAt(f), 1u) << "frame " << f << ": a part of the smoothing";
+  const std::vector<float> smoothedTwo = smoothDensity(steppedOnCpu(settings.ca, start, 2), DensityKernel::make(settings.densityRadius));
+  EXPECT_LE(maxDifference(halves(simulation.readPairs()).second, smoothedTwo), 1.0f / 2048.0f) << "the four parts make the whole";
+  EXPECT_EQ(passesAt(12), 2u) << "due: the support pass and the upload, no smoothing left";
+  EXPECT_EQ(simulation.steps(), 2u);
+  EXPECT_LE(maxDifference(simulation.readDensity(1.0f), smoothedTwo), 1.0f / 2048.0f);
+  for (int f = 13; f <= 60; ++f) passesAt(f);
+  EXPECT_EQ(simulation.steps(), 10u);
+  EXPECT_EQ(simulation.readState(), steppedOnCpu(settings.ca, start, 10)) << "ten exact steps";
+  EXPECT_LE(maxDifference(simulation.readDensity(1.0f), smoothDensity(steppedOnCpu(settings.ca, start, 10),
+                                                                      DensityKernel::make(settings.densityRadius))),
+            1.0f / 2048.0f);
+}
+
 // A host that calls recordShadows() and then record() asks for each frame's density twice at the same time: the
 // second call adds no work ahead, so the CA pass and the smoothing still run ahead on frames of their own.
 TEST_F(DensityGpuTest, ASecondCallForTheSameFrameRunsNoStepWorkAhead) {

@@ -106,7 +106,22 @@ void CloudSimulation::runSteps(uint32_t count) {
   }
 }
 
-void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset) {
+uint32_t CloudSimulation::smoothParts() const {
+  const glm::uvec3 extent = content_.empty() ? glm::uvec3(0u) : content_.max - content_.min;
+  const double cells = static_cast<double>(extent.x) * extent.y * extent.z;
+  const double parts = std::ceil(cells / static_cast<double>(std::max<uint64_t>(settings_.smoothPartCells, 1)));
+  return static_cast<uint32_t>(std::clamp(parts, 1.0, static_cast<double>(std::min(kMaxSmoothParts, std::max(extent.z, 1u)))));
+}
+
+VoxelBox CloudSimulation::smoothSlabs(uint32_t first, uint32_t count) const {
+  const uint32_t parts = smoothParts(), depth = content_.max.z - content_.min.z;
+  VoxelBox slabs = content_;
+  slabs.min.z = content_.min.z + depth * first / parts;
+  slabs.max.z = content_.min.z + depth * std::min(first + count, parts) / parts;
+  return slabs;
+}
+
+void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset, const VoxelBox& region) {
   struct Data {
     engine::BufferHandle state, pairs, support;
   };
@@ -119,10 +134,10 @@ void CloudSimulation::addSmooth(engine::RenderGraph& graph, Imports& imports, bo
         d.pairs = b.write(imports.pairs, engine::Access::ComputeSampledStorageWrite);
         d.support = b.read(imports.pairSupport, engine::Access::ComputeSampled);
       },
-      [this, reset, state = current_](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+      [this, reset, region, state = current_](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         const DensitySmoothKernel::Pairs pairs{r.buffer(d.pairs), pairTexels_.get(), pairSupportTexels_.get()};
         kernels_.smooth.record(cmd, state_.words(state), kernelWeightTexels_.get(), pairs, supportGrid_, settings_.ca.size, layout_,
-                               kernel_, settings_.densityPrecision, reset, content_);
+                               kernel_, settings_.densityPrecision, reset, region);
       }).pairs;
 }
 
@@ -170,10 +185,10 @@ void CloudSimulation::addPairCopy(engine::RenderGraph& graph, Imports& imports, 
 
 DensityFrame CloudSimulation::addDensityPasses(engine::RenderGraph& graph) {
   Imports imports = importAll(graph);
-  addSmooth(graph, imports, true);
+  addSmooth(graph, imports, true, content_);
   addSupport(graph, imports, true);
   addPairCopy(graph, imports, true);
-  smoothedAhead_ = false;
+  smoothedAhead_ = 0;
   historyValid_ = true;
   blend_ = 1.0f;
   return {imports.pairImage, blend_, {imports.pairSupport, pairSupportTexels_.get()}, supportGrid_, content_};
@@ -218,20 +233,22 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
     if (!ahead) addStep(graph, imports);
     ++steps_;
     if (due - i > 2) continue;  // only the last two states are blended
-    if (!(ahead && smoothedAhead_)) addSmooth(graph, imports, false);
+    // A step run ahead has had some of its smoothing's parts; the rest run now.
+    const uint32_t smoothed = ahead ? smoothedAhead_ : 0;
+    if (smoothed < smoothParts()) addSmooth(graph, imports, false, smoothSlabs(smoothed, smoothParts() - smoothed));
     addSupport(graph, imports, false);
   }
   if (due > 0) {
-    smoothedAhead_ = false;
+    smoothedAhead_ = 0;
     addPairCopy(graph, imports, false);
   } else if (sameFrame(seconds)) {
   } else if (shouldStepAhead(seconds)) {
     addStep(graph, imports);
-  } else if (computed_ > steps_ && !smoothedAhead_) {
-    // The frame after: the smoothing into the pairs buffer, which the frames do not sample (they sample the
-    // image the due frame uploads it to), against the support the image's pairs still have.
-    addSmooth(graph, imports, false);
-    smoothedAhead_ = true;
+  } else if (computed_ > steps_ && smoothedAhead_ < smoothParts()) {
+    // The frames after: the smoothing into the pairs buffer, a part a frame, which the frames do not sample (they
+    // sample the image the due frame uploads it to), against the support the image's pairs still have.
+    addSmooth(graph, imports, false, smoothSlabs(smoothedAhead_, 1));
+    ++smoothedAhead_;
   }
   lastSeconds_ = seconds;
   blend_ = blend;
@@ -239,18 +256,19 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
 }
 
 bool CloudSimulation::worksAhead(double seconds) const {
-  return historyValid_ && clockOrigin_ && !sameFrame(seconds) && (shouldStepAhead(seconds) || (computed_ > steps_ && !smoothedAhead_));
+  return historyValid_ && clockOrigin_ && !sameFrame(seconds) &&
+         (shouldStepAhead(seconds) || (computed_ > steps_ && smoothedAhead_ < smoothParts()));
 }
 
 bool CloudSimulation::shouldStepAhead(double seconds) const {
   // Nothing overdue (a step the budget deferred waits its turn), none ahead yet, and the next step falls due
-  // within two frames and a half (at the last frame's interval): two frames ahead, the CA pass; one ahead, the
-  // smoothing.
+  // within the smoothing's parts and a frame and a half (at the last frame's interval): the CA pass, then a frame a
+  // part of the smoothing.
   if (!settings_.dynamics || computed_ != steps_ || !lastSeconds_ || stepsBehind(seconds) >= 1.0) return false;
   const double frame = seconds - *lastSeconds_;
   const double clock = clockAt(seconds);
   const double untilDue = (static_cast<double>(steps_ + 1) - clock) / settings_.stepsPerSecond;
-  return frame > 0.0 && untilDue > 0.0 && untilDue <= 2.5 * frame;
+  return frame > 0.0 && untilDue > 0.0 && untilDue <= (smoothParts() + 1.5) * frame;
 }
 
 std::shared_ptr<CloudSimulation> CloudSimulation::continued(const SimulationSettings& settings) {

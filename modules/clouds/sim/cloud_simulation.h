@@ -45,6 +45,10 @@ struct SimulationSettings {
   // Where in a step the clock starts, in [0, 1): clouds of one rate given
   // different phases step on different frames.
   double clockPhase = 0.0;
+  // A step's smoothing run ahead goes in parts of about this many cells of the content box (slabs along z), a
+  // frame each, so that no frame carries a large grid's whole smoothing (27 ms at 256^3 on lavapipe); at most
+  // kMaxSmoothParts.
+  uint64_t smoothPartCells = 4ull << 20;
 };
 
 // What a frame samples: the density pair image (previous, current smoothed
@@ -71,10 +75,11 @@ class CloudSimulation {
   // later passes (it is imported: frames where nothing changed add no pass).
   // At most `maxSteps` steps run; a simulation more than `maxLag` steps behind
   // its clock forgets the rest (it slows down rather than racing to catch up).
-  // A frame with no step due within two frames of the next one runs that
-  // step's CA pass ahead, and the frame after it the smoothing, so no frame
-  // carries a whole step (the support pass and the upload stay on the frame
-  // it falls due, where what the frames sample changes).
+  // A frame with no step due within two frames of the next one (more for a
+  // smoothing in parts: smoothParts) runs that step's CA pass ahead, and the
+  // frames after it the smoothing, a part a frame, so no frame carries a
+  // whole step (the support pass and the upload stay on the frame it falls
+  // due, where what the frames sample changes; parts left run there).
   DensityFrame addFramePasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps = UINT32_MAX,
                               uint32_t maxLag = UINT32_MAX);
   // The steps addFramePasses would run at `seconds` without a `maxSteps`.
@@ -133,8 +138,14 @@ class CloudSimulation {
   // adds no work ahead, so a step's CA pass and its smoothing run ahead on frames of their own (both on one frame had
   // been 32-40 ms at 256^3).
   bool sameFrame(double seconds) const { return lastSeconds_ && seconds == *lastSeconds_; }
-  // The newest state smoothed into the pairs buffer, and the support pass that then gives the pairs' bricks.
-  void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset);
+  static constexpr uint32_t kMaxSmoothParts = 4;
+  // The parts a step's smoothing run ahead goes in (SimulationSettings::smoothPartCells), and `count` of them from
+  // `first`: slabs of the content box along z.
+  uint32_t smoothParts() const;
+  VoxelBox smoothSlabs(uint32_t first, uint32_t count) const;
+  // The newest state smoothed into the pairs buffer over `region` (the whole grid when resetting), and the support
+  // pass that then gives the pairs' bricks.
+  void addSmooth(engine::RenderGraph& graph, Imports& imports, bool reset, const VoxelBox& region);
   void addSupport(engine::RenderGraph& graph, Imports& imports, bool reset);
   // `whole`: the whole grid, else the content box (the pairs are (0, 0) outside it).
   void addPairCopy(engine::RenderGraph& graph, Imports& imports, bool whole);
@@ -169,7 +180,7 @@ class CloudSimulation {
   // on a frame before the one it falls due on, so that frame carries only the smoothing and upload.
   uint64_t steps_ = 0, computed_ = 0;
   std::optional<double> lastSeconds_;  // the last frame's time
-  bool smoothedAhead_ = false;         // the step run ahead is smoothed into the pairs buffer too (not yet shown)
+  uint32_t smoothedAhead_ = 0;  // parts of the step run ahead smoothed into the pairs buffer (not yet shown)
   // The clock's step at time 0: steps_ at the first frame plus the phase, less the steps forgotten.
   std::optional<double> clockOrigin_;
   float blend_ = 0.0f;
