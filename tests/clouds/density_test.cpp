@@ -95,6 +95,14 @@ class DensityGpuTest : public engine::testing::GpuTestWith<CloudKernels> {
     return state;
   }
   // A 40x24x32 grid (x no multiple of 32) stepping 10 times a second.
+  // Frame `f` of 60 Hz frames recorded and run: its passes.
+  uint32_t framePasses(CloudSimulation& simulation, int f) {
+    engine::RenderGraph graph;
+    simulation.addFramePasses(graph, f / 60.0);
+    const uint32_t passes = graph.passCount();
+    engine::executeGraphNow(context(), graph);
+    return passes;
+  }
   static SimulationSettings tenStepsASecond() {
     SimulationSettings settings;
     settings.ca.size = {40, 24, 32};
@@ -293,13 +301,7 @@ TEST_F(DensityGpuTest, ALargeGridsSmoothingRunsAheadInPartsAFrameEach) {
   settings.smoothPartCells = 1;  // as many parts as allowed: four
   const CaState start = developedState(settings.ca, 30);
   CloudSimulation simulation(context(), shared(), settings, "smoothing in parts", &start);
-  auto passesAt = [&](int f) {
-    engine::RenderGraph graph;
-    simulation.addFramePasses(graph, f / 60.0);
-    const uint32_t passes = graph.passCount();
-    engine::executeGraphNow(context(), graph);
-    return passes;
-  };
+  auto passesAt = [&](int f) { return framePasses(simulation, f); };
   for (int f = 0; f <= 6; ++f) passesAt(f);  // step 1, due on frame 6 (the first frame knows no frame interval yet)
   ASSERT_EQ(simulation.steps(), 1u);
   EXPECT_EQ(passesAt(7), 1u) << "step 2 falls due on frame 12: its CA pass five frames ahead";
@@ -323,13 +325,7 @@ TEST_F(DensityGpuTest, ASecondCallForTheSameFrameRunsNoStepWorkAhead) {
   const SimulationSettings settings = tenStepsASecond();
   const CaState start = developedState(settings.ca, 30);
   CloudSimulation simulation(context(), shared(), settings, "twice a frame", &start);
-  auto passesAt = [&](int f) {
-    engine::RenderGraph graph;
-    simulation.addFramePasses(graph, f / 60.0);
-    const uint32_t passes = graph.passCount();
-    engine::executeGraphNow(context(), graph);
-    return passes;
-  };
+  auto passesAt = [&](int f) { return framePasses(simulation, f); };
   for (int f = 0; f <= 3; ++f) {
     passesAt(f);
     EXPECT_EQ(passesAt(f), 0u) << "frame " << f << ", its second call";
