@@ -19,7 +19,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.updateBudgetMs = 2.0;
     q.shadowMapSize = 256;
     q.temporal = 16;
-    q.lightCellDepth = 3.0;  // a 128^3 cloud's light at 1/4: 0.04 worse against the path tracer than at 1/2
+    q.lightCellDepth = 3.0;  // low's trade: a 128^3 cloud's light at 1/4, 0.03-0.04 worse against the path tracer
   } else if (name == "medium") {
     // the defaults
   } else if (name == "high") {
@@ -33,7 +33,6 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.shadowMapSize = 1024;
     q.temporal = 1;
     q.scatteringOrders = 2;
-
   } else if (name == "ultra") {
     q.samplesPerVoxel = 4.0;
     q.maxSteps = 4096;
@@ -86,10 +85,12 @@ std::string CloudQuality::describe() const {
   const std::string frames = lightUpdateFrames == 0 ? "as many frames as the budget needs" : std::to_string(lightUpdateFrames) + " frame(s)";
   std::snprintf(text, sizeof(text),
                 "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s over %s, density radius %u, "
-                "light cells up to %.2f optical depths, render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, max distance %.0f m, update budget %.1f ms, "
+                "light cells up to %.2f optical depths, render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, "
+                "max distance %.0f m, update budget %.1f ms, "
                 "catch-up %u steps, LOD below %.2f px a cell down to %.2f, tiny clouds up to %.0f px, shadow map %u over %.0f m, inter-cloud shadows %s, "
                 "light sweep %s, scattering orders %u an update",
-                samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, frames.c_str(), densityRadius, lightCellDepth, renderScale,
+                samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, frames.c_str(), densityRadius, lightCellDepth,
+                renderScale,
                 jitter ? "on" : "off", temporal, transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
                 lodMinimum, tinyCloudPixels, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off",
                 lightSweep == LightSweepMethod::Rays ? "by rays" : "per slice", scatteringOrders);

@@ -71,7 +71,8 @@ uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visib
 
 LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations, double densityCost) {
   const double rays = WorkCost::lightUpdate(light, false, LightSweepMethod::Rays, 0, densityCost);
-  const double visibilityMs = visibility ? WorkCost::lightUpdate(light, true, LightSweepMethod::Rays, 0, densityCost) - rays : 0.0;
+  const double visibilityMs =
+      visibility ? WorkCost::lightUpdate(light, true, LightSweepMethod::Rays, 0, densityCost) - rays : 0.0;
   return {rays, visibilityMs / LightVisibilityKernel::kPasses,
           orderIterations > 0 ? ordersIterationMs(light) / LightOrdersKernel::kPassesPerIteration : 0.0};
 }

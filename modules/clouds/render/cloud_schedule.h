@@ -63,7 +63,8 @@ uint32_t lightUpdateFramesFor(unsigned frames, const GridSize& light, bool visib
                               double densityCost = 1.0);
 // What a spread update of `light` shares its frames out by (LightSettings::costs), from WorkCost: the rays', a
 // visibility pass's (0 without visibility) and an orders pass's (0 without orders) estimated ms.
-LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations, double densityCost = 1.0);
+LightPassCosts lightPassEstimates(const GridSize& light, bool visibility, uint32_t orderIterations,
+                                  double densityCost = 1.0);
 
 // A cloud's due work as two items, steps and light, each with its priority
 // (larger first: projected pixels, raised by the frames the item waited).

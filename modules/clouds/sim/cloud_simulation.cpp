@@ -110,10 +110,12 @@ uint32_t CloudSimulation::smoothParts() const {
   const glm::uvec3 extent = content_.empty() ? glm::uvec3(0u) : content_.max - content_.min;
   const double cells = static_cast<double>(extent.x) * extent.y * extent.z;
   const double parts = std::ceil(cells / static_cast<double>(std::max<uint64_t>(settings_.smoothPartCells, 1)));
-  return static_cast<uint32_t>(std::clamp(parts, 1.0, static_cast<double>(std::min(kMaxSmoothParts, std::max(extent.z, 1u)))));
+  const uint32_t most = std::min(kMaxSmoothParts, std::max(extent.z, 1u));  // a slab is a voxel deep at least
+  return static_cast<uint32_t>(std::clamp(parts, 1.0, static_cast<double>(most)));
 }
 
 VoxelBox CloudSimulation::smoothSlabs(uint32_t first, uint32_t count) const {
+  if (content_.empty()) return content_;
   const uint32_t parts = smoothParts(), depth = content_.max.z - content_.min.z;
   VoxelBox slabs = content_;
   slabs.min.z = content_.min.z + depth * first / parts;
