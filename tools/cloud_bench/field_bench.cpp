@@ -130,11 +130,8 @@ void summarizeFrames(FieldRun& run, int warmup) {
   std::vector<FrameTime> times;
   for (std::size_t frame = static_cast<std::size_t>(warmup); frame < run.frameSeriesMs.size(); ++frame)
     times.push_back({run.frameSeriesMs[frame], run.cloudsSeriesMs[frame]});
-  std::vector<double> sorted, clouds;
-  for (const FrameTime& t : times) {
-    sorted.push_back(t.all);
-    clouds.push_back(t.clouds);
-  }
+  std::vector<double> sorted(run.frameSeriesMs.begin() + warmup, run.frameSeriesMs.end());
+  const std::vector<double> clouds(run.cloudsSeriesMs.begin() + warmup, run.cloudsSeriesMs.end());
   run.frameMs = median(sorted);
   std::sort(sorted.begin(), sorted.end());
   run.minMs = sorted.front();

@@ -40,23 +40,23 @@ void Context::Impl::useTinyAtlas(engine::RenderGraph& graph, const glm::mat4& vi
   struct Due {
     std::size_t index;
     clouds::TinyCopyOf now;
-    bool usable;  // its copy is behind, not gone
+    std::optional<glm::uvec4> behind;  // its slot, where its copy is one behind, not gone
   };
   std::vector<Due> due;
   for (std::size_t i : tiny) {
     clouds::CloudFrame& cloud = frame.visible[i];
     const clouds::TinyCopyOf now = copyNow(*visible[i].instance);
     cloud.tinySlot = tinyAtlas->current(visible[i].id, now, cloud);
-    if (!cloud.tinySlot) due.push_back({i, now, tinyAtlas->behind(visible[i].id, now, cloud).has_value()});
+    if (!cloud.tinySlot) due.push_back({i, now, tinyAtlas->behind(visible[i].id, now, cloud)});
   }
-  std::stable_sort(due.begin(), due.end(), [](const Due& a, const Due& b) { return !a.usable && b.usable; });
+  std::stable_sort(due.begin(), due.end(), [](const Due& a, const Due& b) { return !a.behind && b.behind; });
   for (const Due& d : due) {
     clouds::CloudFrame& cloud = frame.visible[d.index];
     const uint64_t id = visible[d.index].id;
     if (tinyAtlas->mayBake(id)) {
       cloud.tinySlot = tinyAtlas->queueBake(id, d.now, cloud);
-    } else if (d.usable) {
-      cloud.tinySlot = tinyAtlas->behind(id, d.now, cloud);
+    } else if (d.behind) {
+      cloud.tinySlot = d.behind;
       cloud.blend = 1.0f;  // the state its copy holds last, where the density's blend was on the pair before
     }
   }

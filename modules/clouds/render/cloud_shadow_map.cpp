@@ -125,7 +125,10 @@ engine::ImageHandle CloudShadowPass::add(engine::RenderGraph& graph, std::string
           const VkRect2D whole{{0, 0}, {frame.texels, frame.texels}};
           context_.vk().CmdSetScissor(cmd, 0, 1, &whole);
           tinyPipeline_.bind(cmd);
-          engine::DescriptorWriter(tinyPipeline_).image(0, r.view(batch.atlasLight), batch.sampler).buffer(1, batch.draws->buffer()).push(cmd);
+          engine::DescriptorWriter(tinyPipeline_)
+              .image(0, r.view(batch.atlasLight), batch.sampler)
+              .buffer(1, batch.draws->buffer())
+              .push(cmd);
           tinyPipeline_.push(cmd, push);
           context_.vk().CmdDraw(cmd, 6 * batched, 1, 0, 0);  // six vertices a caster (tiny_cloud_shadow.vert.glsl)
         }

@@ -13,6 +13,15 @@
 namespace clouds {
 namespace {
 
+// The parts a smoothing of `content` goes in: about `partCells` each, at most kMaxSmoothParts, a voxel deep at least.
+uint32_t smoothPartsOf(const VoxelBox& content, uint64_t partCells) {
+  const glm::uvec3 extent = content.empty() ? glm::uvec3(0u) : content.max - content.min;
+  const double cells = static_cast<double>(extent.x) * extent.y * extent.z;
+  const double parts = std::ceil(cells / static_cast<double>(std::max<uint64_t>(partCells, 1)));
+  const uint32_t most = std::min(CloudSimulation::kMaxSmoothParts, std::max(extent.z, 1u));
+  return static_cast<uint32_t>(std::clamp(parts, 1.0, static_cast<double>(most)));
+}
+
 // Checked first: the field and start state below take seconds at large grids, and the device may not hold them.
 const SimulationSettings& validated(const engine::GpuContext& context, const SimulationSettings& settings) {
   settings.ca.validate();
@@ -56,6 +65,7 @@ CloudSimulation::CloudSimulation(engine::GpuContext& context, const CloudKernels
   pairSupportTexels_ = engine::createBufferView(context, pairSupport_, VK_FORMAT_R32_UINT, pairSupport_.name() + " texels");
   const CaState start = initial ? *initial : initialState(settings.ca, field_);
   content_ = simulationContent(settings.ca, field_, start, settings.densityRadius);
+  smoothParts_ = smoothPartsOf(content_, settings.smoothPartCells);
   state_.upload(start);
 }
 
@@ -106,17 +116,9 @@ void CloudSimulation::runSteps(uint32_t count) {
   }
 }
 
-uint32_t CloudSimulation::smoothParts() const {
-  const glm::uvec3 extent = content_.empty() ? glm::uvec3(0u) : content_.max - content_.min;
-  const double cells = static_cast<double>(extent.x) * extent.y * extent.z;
-  const double parts = std::ceil(cells / static_cast<double>(std::max<uint64_t>(settings_.smoothPartCells, 1)));
-  const uint32_t most = std::min(kMaxSmoothParts, std::max(extent.z, 1u));  // a slab is a voxel deep at least
-  return static_cast<uint32_t>(std::clamp(parts, 1.0, static_cast<double>(most)));
-}
-
 VoxelBox CloudSimulation::smoothSlabs(uint32_t first, uint32_t count) const {
   if (content_.empty()) return content_;
-  const uint32_t parts = smoothParts(), depth = content_.max.z - content_.min.z;
+  const uint32_t parts = smoothParts_, depth = content_.max.z - content_.min.z;
   VoxelBox slabs = content_;
   slabs.min.z = content_.min.z + depth * first / parts;
   slabs.max.z = content_.min.z + depth * std::min(first + count, parts) / parts;
@@ -237,7 +239,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
     if (due - i > 2) continue;  // only the last two states are blended
     // A step run ahead has had some of its smoothing's parts; the rest run now.
     const uint32_t smoothed = ahead ? smoothedAhead_ : 0;
-    if (smoothed < smoothParts()) addSmooth(graph, imports, false, smoothSlabs(smoothed, smoothParts() - smoothed));
+    if (smoothed < smoothParts_) addSmooth(graph, imports, false, smoothSlabs(smoothed, smoothParts_ - smoothed));
     addSupport(graph, imports, false);
   }
   if (due > 0) {
@@ -246,7 +248,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
   } else if (sameFrame(seconds)) {
   } else if (shouldStepAhead(seconds)) {
     addStep(graph, imports);
-  } else if (computed_ > steps_ && smoothedAhead_ < smoothParts()) {
+  } else if (computed_ > steps_ && smoothedAhead_ < smoothParts_) {
     // The frames after: the smoothing into the pairs buffer, a part a frame, which the frames do not sample (they
     // sample the image the due frame uploads it to), against the support the image's pairs still have.
     addSmooth(graph, imports, false, smoothSlabs(smoothedAhead_, 1));
@@ -259,7 +261,7 @@ DensityFrame CloudSimulation::addFramePasses(engine::RenderGraph& graph, double 
 
 bool CloudSimulation::worksAhead(double seconds) const {
   return historyValid_ && clockOrigin_ && !sameFrame(seconds) &&
-         (shouldStepAhead(seconds) || (computed_ > steps_ && smoothedAhead_ < smoothParts()));
+         (shouldStepAhead(seconds) || (computed_ > steps_ && smoothedAhead_ < smoothParts_));
 }
 
 bool CloudSimulation::shouldStepAhead(double seconds) const {
@@ -270,7 +272,7 @@ bool CloudSimulation::shouldStepAhead(double seconds) const {
   const double frame = seconds - *lastSeconds_;
   const double clock = clockAt(seconds);
   const double untilDue = (static_cast<double>(steps_ + 1) - clock) / settings_.stepsPerSecond;
-  return frame > 0.0 && untilDue > 0.0 && untilDue <= (smoothParts() + 1.5) * frame;
+  return frame > 0.0 && untilDue > 0.0 && untilDue <= (smoothParts_ + 1.5) * frame;
 }
 
 std::shared_ptr<CloudSimulation> CloudSimulation::continued(const SimulationSettings& settings) {

@@ -63,6 +63,7 @@ struct DensityFrame {
 
 class CloudSimulation {
  public:
+  static constexpr uint32_t kMaxSmoothParts = 4;  // SimulationSettings::smoothPartCells
   // Starts from `initial`, or from initialState(config) when null.
   CloudSimulation(engine::GpuContext& context, const CloudKernels& kernels, const SimulationSettings& settings,
                   std::string name, const CaState* initial = nullptr);
@@ -76,7 +77,7 @@ class CloudSimulation {
   // At most `maxSteps` steps run; a simulation more than `maxLag` steps behind
   // its clock forgets the rest (it slows down rather than racing to catch up).
   // A frame with no step due within two frames of the next one (more for a
-  // smoothing in parts: smoothParts) runs that step's CA pass ahead, and the
+  // smoothing in parts: smoothParts_) runs that step's CA pass ahead, and the
   // frames after it the smoothing, a part a frame, so no frame carries a
   // whole step (the support pass and the upload stay on the frame it falls
   // due, where what the frames sample changes; parts left run there).
@@ -138,10 +139,7 @@ class CloudSimulation {
   // adds no work ahead, so a step's CA pass and its smoothing run ahead on frames of their own (both on one frame had
   // been 32-40 ms at 256^3).
   bool sameFrame(double seconds) const { return lastSeconds_ && seconds == *lastSeconds_; }
-  static constexpr uint32_t kMaxSmoothParts = 4;
-  // The parts a step's smoothing run ahead goes in (SimulationSettings::smoothPartCells), and `count` of them from
-  // `first`: slabs of the content box along z.
-  uint32_t smoothParts() const;
+  // `count` of the smoothing's parts (smoothParts_) from `first`: slabs of the content box along z.
   VoxelBox smoothSlabs(uint32_t first, uint32_t count) const;
   // The newest state smoothed into the pairs buffer over `region` (the whole grid when resetting), and the support
   // pass that then gives the pairs' bricks.
@@ -186,6 +184,7 @@ class CloudSimulation {
   float blend_ = 0.0f;
   bool historyValid_ = false;  // the pairs hold the current state
   VoxelBox content_;
+  uint32_t smoothParts_ = 1;  // the parts a step's smoothing run ahead goes in (SimulationSettings::smoothPartCells)
 };
 
 }  // namespace clouds
