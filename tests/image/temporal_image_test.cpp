@@ -90,15 +90,29 @@ TEST_F(TemporalImageTest, APanUnderAMovingSunStaysCloseToMarchingEveryPixel) {
   }
 }
 
+// At full resolution the resolve draws onto the scene itself (no composite pass after it).
 TEST_F(TemporalImageTest, AtFullResolutionTooAPanStaysClose) {
   constexpr uint32_t kFrames = 32;
   const std::vector<Rgba8Image> off = render(1, kFrames, kPanUnderAMovingSun, 1.0);
-  const std::vector<Rgba8Image> on = render(4, kFrames, kPanUnderAMovingSun, 1.0);
-  const std::vector<double> d = difference(on[kFrames - 1], off[kFrames - 1]);
-  std::printf("full resolution, temporal 1/4: mean difference %.2f, 99.5th percentile %.0f\n", mean(d), percentile(d, 99.5));
-  // Measured 2026-12-24: 0.32 and 11 (0.49 and 16 with a fixed half of history for every fresh sample).
-  EXPECT_LT(mean(d), 0.45);
-  EXPECT_LT(percentile(d, 99.5), 14.0);
+  for (unsigned temporal : {4u, 16u}) {
+    const std::vector<Rgba8Image> on = render(temporal, kFrames, kPanUnderAMovingSun, 1.0);
+    const std::vector<double> d = difference(on[kFrames - 1], off[kFrames - 1]);
+    std::printf("full resolution, temporal 1/%u: mean difference %.2f, 99.5th percentile %.0f\n", temporal, mean(d),
+                percentile(d, 99.5));
+    // Measured 2026-12-25: 0.28 and 11 at 1/4, 0.72 and 25 at 1/16.
+    EXPECT_LT(mean(d), temporal == 4 ? 0.4 : 1.0) << "temporal " << temporal;
+    EXPECT_LT(percentile(d, 99.5), temporal == 4 ? 14.0 : 30.0) << "temporal " << temporal;
+  }
+}
+
+TEST_F(TemporalImageTest, AtFullResolutionAFirstFrameIsTheMarchOfEveryPixel) {
+  const Motion still = [](uint32_t, Camera&, Environment&) {};
+  const Rgba8Image off = render(1, 1, still, 1.0).front(), on = render(16, 1, still, 1.0).front();
+  const std::vector<double> d = difference(on, off);
+  std::printf("full resolution, the first frame at 1/16 against marching every pixel: max difference %.0f, mean %.4f\n",
+              *std::max_element(d.begin(), d.end()), mean(d));
+  // Resolved through the history's 16-bit floats: at most a step of the 8-bit output apart.
+  EXPECT_LE(*std::max_element(d.begin(), d.end()), 1.0);
 }
 
 TEST_F(TemporalImageTest, NoGhostRemainsWhereTheTerrainUncoversTheCloud) {

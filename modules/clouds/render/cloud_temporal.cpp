@@ -40,6 +40,16 @@ engine::GraphicsPipelineDesc resolvePipeline() {
   return desc;
 }
 
+// The resolve that also draws onto the scene's `format` colour. Both attachments blend alike (no independent
+// blending needed): onto the history, cleared to "no cloud" (0, 0, 0, 1), the blend writes the resolved value
+// exactly (src.rgb + 0 src.a, 1 src.a).
+engine::GraphicsPipelineDesc resolveOntoScenePipeline(VkFormat format) {
+  engine::GraphicsPipelineDesc desc = cloudCompositingPipeline("cloud resolve onto scene", cloudShader("cloud_resolve_onto_scene.frag"),
+                                                               sizeof(shared::ResolvePush), CloudMarchPass::kLowTargetFormat);
+  desc.colorFormats.push_back(format);
+  return desc;
+}
+
 }  // namespace
 
 CloudTemporal::CloudTemporal(engine::GpuContext& context)
@@ -78,8 +88,15 @@ VkExtent2D CloudTemporal::sparseSize(VkExtent2D resolution, unsigned temporal) {
   return {(resolution.width + edge - 1) / edge, (resolution.height + edge - 1) / edge};
 }
 
-engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution,
-                                           VkRect2D area, unsigned temporal, VkBuffer viewUniforms, const CloudView& view) {
+const engine::Pipeline& CloudTemporal::ontoScene(VkFormat format) const {
+  auto found = ontoScene_.find(format);
+  if (found == ontoScene_.end())
+    found = ontoScene_.emplace(format, engine::createGraphicsPipeline(context_, resolveOntoScenePipeline(format))).first;
+  return found->second;
+}
+
+ResolvedClouds CloudTemporal::resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution, VkRect2D area,
+                                      unsigned temporal, VkBuffer viewUniforms, const CloudView& view, engine::ImageHandle scene) {
   if (!holds(resolution)) {
     replaced_ = std::move(history_);
     history_ = std::make_shared<History>();
@@ -109,8 +126,9 @@ engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const Mar
   // and a pan's difference from marching every pixel by a third, for a still view's flicker 0.073 -> 0.088
   // (docs/clouds_rendering.md, "Temporal reprojection").
   push.params = glm::vec4(kFreshWeight, static_cast<float>(std::clamp(sunTurn / 0.05, 0.0, 1.0)), kFreshChange, 0.0f);
+  const engine::Pipeline& pipeline = scene.valid() ? ontoScene(graph.imageDesc(scene).format) : pipeline_;  // before recording
   struct Data {
-    engine::ImageHandle resolved, color, depth, history;
+    engine::ImageHandle resolved, color, depth, history, scene;
   };
   const Data& pass = graph.addPass<Data>(
       "cloud resolve",
@@ -119,25 +137,26 @@ engine::ImageHandle CloudTemporal::resolve(engine::RenderGraph& graph, const Mar
         d.depth = b.read(sparse.cloudDepth, engine::Access::FragmentSampled);
         d.history = b.read(from, engine::Access::FragmentSampled);
         d.resolved = b.colorAttachment(into, engine::LoadOp::Clear, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});  // no cloud
+        if (scene.valid()) d.scene = b.colorAttachment(scene, engine::LoadOp::Load);
       },
-      [this, push, area, viewUniforms](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
+      [this, &pipeline, push, area, viewUniforms](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         if (area.extent.width == 0 || area.extent.height == 0) return;
         context_.vk().CmdSetScissor(cmd, 0, 1, &area);  // outside every cloud's box nothing to resolve
-        pipeline_.bind(cmd);
-        engine::DescriptorWriter(pipeline_)
+        pipeline.bind(cmd);
+        engine::DescriptorWriter(pipeline)
             .buffer(0, viewUniforms)
             .image(1, r.view(d.color), nearest_.get())
             .image(2, r.view(d.depth), nearest_.get())
             .image(3, r.view(d.history), linear_.get())
             .push(cmd);
-        pipeline_.push(cmd, push);
+        pipeline.push(cmd, push);
         context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
       });
   previousViewProjection_ = view.viewProjection();
   previousSun_ = glm::normalize(view.sunDirection);
   hasHistory_ = true;
   ++frames_;
-  return pass.resolved;
+  return {pass.resolved, pass.scene};
 }
 
 }  // namespace clouds

@@ -7,6 +7,7 @@
 // the next frame's history. One view a Context: a second view would read the
 // first one's history.
 #include <array>
+#include <map>
 #include <memory>
 
 #include "engine/gpu/device_handle.h"
@@ -16,6 +17,11 @@
 #include "modules/clouds/render/cloud_march_pass.h"
 
 namespace clouds {
+
+// A resolve's outputs: the resolved clouds (the next frame's history) and, when it drew onto the scene, the scene's colour.
+struct ResolvedClouds {
+  engine::ImageHandle clouds, scene;
+};
 
 class CloudTemporal {
  public:
@@ -33,9 +39,10 @@ class CloudTemporal {
 
   // The resolved clouds at `resolution` (also the next frame's history): the sparse march's images
   // (marched with marchPixels(temporal), temporal from thisFrame) and the last frame's. Only `area` is
-  // resolved; elsewhere no cloud.
-  engine::ImageHandle resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution, VkRect2D area,
-                              unsigned temporal, VkBuffer viewUniforms, const CloudView& view);
+  // resolved; elsewhere no cloud. With a `scene` colour image of `resolution` the resolved clouds are also
+  // blended onto it in the same pass (a march at full resolution needs no composite after).
+  ResolvedClouds resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution, VkRect2D area,
+                         unsigned temporal, VkBuffer viewUniforms, const CloudView& view, engine::ImageHandle scene = {});
   // A frame with no history to go on from (no cloud was drawn): the next marches every pixel.
   void forget() { hasHistory_ = false; }
   // The history a resize or a new setting replaced, which frames in flight may still read: for the caller to
@@ -43,8 +50,11 @@ class CloudTemporal {
   std::shared_ptr<void> takeReplaced() { return std::move(replaced_); }
 
  private:
+  const engine::Pipeline& ontoScene(VkFormat format) const;  // the resolve onto a scene colour of `format`
+
   engine::GpuContext& context_;
   engine::Pipeline pipeline_;
+  mutable std::map<VkFormat, engine::Pipeline> ontoScene_;  // a cache, per scene format
   engine::DeviceHandle<VkSampler> nearest_, linear_;
   struct History {
     std::array<engine::Image, 2> images;  // this frame's and the last one's, by parity

@@ -45,8 +45,10 @@ engine::ImageHandle CloudsRenderer::addTemporal(engine::RenderGraph& graph, engi
                                          inputs.viewUniforms, inputs.view, inputs.clusters, inputs.tiny);
   const glm::mat4 viewProjection = inputs.view.viewProjection();
   const VkRect2D covered = coveredRect(frames, viewProjection, resolution);
+  if (inputs.quality.renderScale >= 1.0)  // resolved onto the colour: at full resolution there is nothing to upsample
+    return inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, inputs.view, color).scene;
   const engine::ImageHandle resolved =
-      inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, inputs.view);
+      inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, inputs.view).clouds;
   return upsample_.addComposite(graph, color, resolved, depth, upsampledRect(covered, resolution, {full.width, full.height}),
                                 inputs.viewUniforms);
 }
