@@ -210,7 +210,7 @@ vkclouds_cli_test(bench_frame_model 0 "^16\\^3 +orders +[0-9.]+ +[0-9.]+ +[0-9.]
                   --sizes 16 --frames 2)
 
 # The cloud simulation.
-vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/cloud_clusters_test.cpp clouds/cloud_occluders_test.cpp clouds/cloud_orientation_test.cpp clouds/cloud_schedule_test.cpp clouds/content_bounds_test.cpp
+vkclouds_test(clouds_cpu_tests SOURCES clouds/ca_random_test.cpp clouds/ca_rules_test.cpp clouds/cloud_clusters_test.cpp clouds/cloud_occluders_test.cpp clouds/cloud_orientation_test.cpp clouds/cloud_schedule_test.cpp clouds/content_bounds_test.cpp clouds/render_scale_test.cpp
   clouds/escape_model_test.cpp clouds/lighting_test.cpp clouds/sun_step_test.cpp LIBS clouds vkclouds_impl LABELS cpu)
 vkclouds_test(clouds_gpu_tests SOURCES clouds/ca_gpu_test.cpp clouds/ca_long_run_test.cpp clouds/density_test.cpp
   clouds/density_support_test.cpp clouds/simulation_footprint_test.cpp
@@ -301,9 +301,9 @@ vkclouds_cli_test(sky_interpenetrating_validation 0 "validation: 0 error\\(s\\),
                   --width 96 --height 64 --frames 3 --scene ${DATA}/scene_interpenetrating.json --out ${OUT}/interpenetrating.png)
 vkclouds_cli_test(sky_crowded_field 2 "only [0-9]+ of 64 clouds fit the 1000 x 1000 m area" ${SKY} --headless
                   --scene ${DATA}/scene_crowded_field.json)
-vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s over 5 frame.s., density radius 2, light cells up to 1.50 optical depths, render scale 1.00, jitter off.*inter-cloud shadows off"
+vkclouds_cli_test(sky_knobs 0 "samples/voxel 3.00, max steps 77, light scale 0.25, light update 0.000 s over 5 frame.s., density radius 2, light cells up to 1.50 optical depths, render scale 1.00 .full up to 4096 px., jitter off.*inter-cloud shadows off"
                   ${SKY} --headless --width 48 --height 32 --samples-per-voxel 3 --max-steps 77 --light-scale 0.25
-                  --light-interval 0 --light-frames 5 --density-radius 2 --light-cell-depth 1.5 --render-scale 1 --no-jitter
+                  --light-interval 0 --light-frames 5 --density-radius 2 --light-cell-depth 1.5 --render-scale 1 --full-resolution-pixels 4096 --no-jitter
                   --no-inter-cloud-shadows
                   --out ${OUT}/knobs.png)
 add_test(NAME cli.sky_static_density COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_static_density.sh ${SKY}

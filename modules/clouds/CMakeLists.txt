@@ -20,6 +20,7 @@ add_library(clouds STATIC
   render/cloud_instance.cpp
   render/cloud_march_pass.cpp
   render/cloud_quality.cpp
+  render/cloud_render_scale.cpp
   render/cloud_schedule.cpp
   render/cloud_occluders.cpp
   render/cloud_orientation.cpp

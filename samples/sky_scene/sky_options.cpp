@@ -50,7 +50,7 @@ void checkOutputFolder(const std::filesystem::path& folder, const std::string& f
 struct CloudFlags {
   std::optional<std::string> quality, lightSweep;
   std::optional<double> samplesPerVoxel, lightScale, lightInterval, renderScale, cutoff, maxDistance, updateBudget, shadowDistance,
-      lodPixels, lodMinimum, tinyPixels, lightCellDepth;
+      lodPixels, lodMinimum, tinyPixels, lightCellDepth, fullResolutionPixels;
   std::optional<unsigned> maxSteps, densityRadius, warmUp, catchUp, shadowMapSize, temporal, lightFrames, orders;
   bool noJitter = false, noClouds = false, noShadows = false, noInterCloudShadows = false;
   std::vector<std::filesystem::path> cloudFiles;
@@ -68,6 +68,9 @@ void addCloudFlags(CLI::App& app, CloudFlags& f, Options& o) {
   app.add_option("--density-radius", f.densityRadius, "density smoothing radius in cells")->check(CLI::Range(0u, 4u));
   app.add_option("--render-scale", f.renderScale, "cloud render scale: 1 or 0.5 (edge-aware upsample)")
       ->check(CLI::IsMember({"1", "0.5"}));
+  app.add_option("--full-resolution-pixels", f.fullResolutionPixels,
+                 "at render scale 0.5, clouds whose screen rectangle holds at most this many pixels are marched at full resolution (0: off)")
+      ->check(engine::cli::FiniteRange(0.0, 1e8));
   app.add_option("--transmittance-cutoff", f.cutoff, "stop a ray when less than this shows through")->check(engine::cli::FiniteRange(0.0, 1.0));
   app.add_flag("--no-jitter", f.noJitter, "no jittered ray start (bands instead of noise)");
   app.add_option("--light-frames", f.lightFrames,
@@ -153,6 +156,7 @@ void applyCloudFlags(const CloudFlags& f, SceneSettings& scene) {
   if (f.lightInterval) q.lightUpdateInterval = *f.lightInterval;
   if (f.densityRadius) q.densityRadius = *f.densityRadius;
   if (f.renderScale) q.renderScale = *f.renderScale;
+  if (f.fullResolutionPixels) q.fullResolutionPixels = *f.fullResolutionPixels;
   if (f.cutoff) q.transmittanceCutoff = *f.cutoff;
   if (f.noJitter) q.jitter = false;
   if (f.temporal) q.temporal = *f.temporal;

@@ -243,6 +243,8 @@ void SkyPanel::drawQuality() {
   // The module smooths a living simulation with the radius it started with: a new radius shows at its reset.
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("applies to a cloud when it is reset or reseeded");
   changed |= remember("render scale", choice("render scale", q.renderScale, {1.0, 0.5}));
+  changed |= remember("full resolution pixels", sliderDouble("full resolution up to (px)", q.fullResolutionPixels, 0.0, 1048576.0, "%.0f", true));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("at render scale 0.5, clouds covering at most this many pixels are marched at full resolution (0: off)");
   changed |= remember("max distance", sliderDouble("max distance (m)", q.maxDistance, 1000.0, 200000.0, "%.0f", true));
   changed |= remember("update budget", sliderDouble("update budget (ms)", q.updateBudgetMs, 0.0, 20.0, "%.1f"));
   changed |= remember("catch-up steps", sliderUnsigned("catch-up steps", q.catchUpSteps, 1, 64));

@@ -157,6 +157,7 @@ TEST(QualityJsonRoundTrip, EveryKnobReadsBack) {
   quality.lodMinimum = 0.4;
   quality.tinyCloudPixels = 24.0;
   quality.lightCellDepth = 4.5;
+  quality.fullResolutionPixels = 2500.0;
   quality.shadowMapSize = 256;
   quality.shadowDistance = 9000.0;
   quality.interCloudShadows = false;

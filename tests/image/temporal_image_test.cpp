@@ -43,13 +43,16 @@ using Motion = std::function<void(uint32_t frame, Camera& camera, Environment& e
 
 class TemporalImageTest : public testing::GpuTest {
  protected:
-  // Every frame of `frames` at 60 Hz with the given temporal setting (1: off), the clouds at half resolution or full.
-  std::vector<Rgba8Image> render(unsigned temporal, uint32_t frames, const Motion& motion, double renderScale = 0.5) {
+  // Every frame of `frames` at 60 Hz with the given temporal setting (1: off), the clouds at half resolution or full
+  // (by default half, whatever their size on screen: no budget of pixels marched at full resolution).
+  std::vector<Rgba8Image> render(unsigned temporal, uint32_t frames, const Motion& motion, double renderScale = 0.5,
+                                 double fullResolutionPixels = 0.0) {
     sky_scene::SceneSettings settings;
     settings.terrain = std::filesystem::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb";
     settings.clouds = {sky_scene::defaultCloud()};
     settings.quality.temporal = temporal;
     settings.quality.renderScale = renderScale;
+    settings.quality.fullResolutionPixels = fullResolutionPixels;
     HeadlessTarget target(context(), kExtent);
     sky_scene::SkyRenderer renderer(context(), settings, target.format());
     FrameRecorder recorder(context());
@@ -113,6 +116,21 @@ TEST_F(TemporalImageTest, AtFullResolutionAFirstFrameIsTheMarchOfEveryPixel) {
               *std::max_element(d.begin(), d.end()), mean(d));
   // Resolved through the history's 16-bit floats: at most a step of the 8-bit output apart.
   EXPECT_LE(*std::max_element(d.begin(), d.end()), 1.0);
+}
+
+// The preset's budget of pixels marched at full resolution, through a pan: at 160x90 the cloud's rectangle is within
+// it, so every frame is the full-resolution march; with a budget below the rectangle, the half-resolution one.
+TEST_F(TemporalImageTest, ACloudSmallOnScreenIsMarchedAtFullResolution) {
+  constexpr uint32_t kFrames = 12;
+  const double budget = vkclouds::Quality{}.fullResolutionPixels;
+  const std::vector<Rgba8Image> full = render(4, kFrames, kPanUnderAMovingSun, 1.0), half = render(4, kFrames, kPanUnderAMovingSun);
+  const std::vector<Rgba8Image> withinBudget = render(4, kFrames, kPanUnderAMovingSun, 0.5, budget);
+  const std::vector<Rgba8Image> overBudget = render(4, kFrames, kPanUnderAMovingSun, 0.5, 100.0);
+  ASSERT_NE(full.back().pixels, half.back().pixels);
+  for (uint32_t frame = 0; frame < kFrames; ++frame) {
+    EXPECT_EQ(withinBudget[frame].pixels, full[frame].pixels) << frame;
+    EXPECT_EQ(overBudget[frame].pixels, half[frame].pixels) << frame;
+  }
 }
 
 TEST_F(TemporalImageTest, NoGhostRemainsWhereTheTerrainUncoversTheCloud) {

@@ -116,19 +116,25 @@ void Context::Impl::record(VkCommandBuffer cmd, const View& publicView, const Ta
   clouds::api::FrameSlot& slot = beginFrame(cmd);
   viewportWidth = targets.color.width;
   viewportHeight = targets.color.height;
-  clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view);
-  const VkExtent2D marched = clouds::CloudsRenderer::marchResolution({targets.color.width, targets.color.height}, quality);
-  uniforms.marchPixels = temporal->marchPixels(temporal->thisFrame(quality.temporal, marched));
-  std::memcpy(slot.viewUniforms.mapped(), &uniforms, sizeof(uniforms));
-
   engine::RenderGraph graph;
   engine::ResourceState colorState, depthState;
   const clouds::api::ImportedTargets imported = clouds::api::importTargets(graph, targets, colorState, depthState);
   const clouds::api::FrameClouds frame = addCloudPasses(graph, view);
+
+  // The render scale by the pixels the clouds in view cover; the march's pattern for it.
+  const VkExtent2D extent{targets.color.width, targets.color.height};
+  const VkRect2D covered = clouds::coveredRect(frame.visible, view.viewProjection(), extent);
+  clouds::CloudQuality thisFrame = quality;
+  thisFrame.renderScale =
+      renderScale.thisFrame(quality, uint64_t{covered.extent.width} * covered.extent.height);
+  clouds::shared::CloudViewUniforms uniforms = clouds::viewUniformsOf(view);
+  const VkExtent2D marched = clouds::CloudsRenderer::marchResolution(extent, thisFrame);
+  uniforms.marchPixels = temporal->marchPixels(temporal->thisFrame(quality.temporal, marched));
+  std::memcpy(slot.viewUniforms.mapped(), &uniforms, sizeof(uniforms));
   const clouds::TinyCloudInputs tiny{frame.tinyAtlas, tinyAtlas->sampler(), &slot.tinyDraws};
   // The passes write the imported colour image, so the graph keeps them; its final barriers hand both targets back.
   renderer->add(graph, imported.color, imported.depth, frame.visible,
-                {slot.viewUniforms.get(), &slot.clusters, temporal.get(), view, quality, &tiny});
+                {slot.viewUniforms.get(), &slot.clusters, temporal.get(), view, thisFrame, &tiny});
   if (std::shared_ptr<void> replaced = temporal->takeReplaced()) retired.add(retireStamp(), std::move(replaced));  // frames in flight may read it
   graph.execute({*gpu, cmd, slot.transients, slot.timer.supported() ? &slot.timer : nullptr});
   endFrame();

@@ -13,6 +13,7 @@
 #include "engine/gpu/gpu_timer.h"
 #include "engine/graph/transient_pool.h"
 #include "modules/clouds/render/cloud_instance.h"
+#include "modules/clouds/render/cloud_render_scale.h"
 #include "modules/clouds/render/cloud_shadow_map.h"
 #include "modules/clouds/render/clouds_renderer.h"
 #include "modules/clouds/render/tiny_cloud_atlas.h"
@@ -112,6 +113,7 @@ struct vkclouds::Context::Impl {
   clouds::CloudQuality quality;
   std::unique_ptr<clouds::CloudsRenderer> renderer;
   std::unique_ptr<clouds::CloudTemporal> temporal;  // the view's history for temporal reprojection
+  clouds::RenderScaleChoice renderScale;            // the view's, frame by frame
   std::unique_ptr<clouds::CloudShadowPass> shadows;
   std::unique_ptr<clouds::TinyCloudAtlas> tinyAtlas;
   std::map<uint64_t, clouds::api::CloudEntry> cloudsById;

@@ -220,6 +220,7 @@ CloudQuality toModule(const vkclouds::Quality& q, bool validate) {
   quality.scatteringOrders = q.scatteringOrders;
   quality.tinyCloudPixels = q.tinyCloudPixels;
   quality.lightCellDepth = q.lightCellDepth;
+  quality.fullResolutionPixels = q.fullResolutionPixels;
   if (validate) quality.validate();
   return quality;
 }
@@ -229,7 +230,7 @@ vkclouds::Quality toPublic(const CloudQuality& q) {
           q.transmittanceCutoff, q.maxDistance, q.updateBudgetMs, q.catchUpSteps, q.lodPixelsPerCell,
           q.lodMinimum, q.shadowMapSize, q.shadowDistance, q.interCloudShadows, q.temporal, q.lightUpdateFrames,
           q.lightSweep == LightSweepMethod::PerSlice ? vkclouds::LightSweep::PerSlice : vkclouds::LightSweep::Rays,
-          q.scatteringOrders, q.tinyCloudPixels, q.lightCellDepth};
+          q.scatteringOrders, q.tinyCloudPixels, q.lightCellDepth, q.fullResolutionPixels};
 }
 
 CloudView toModule(const vkclouds::View& v) {

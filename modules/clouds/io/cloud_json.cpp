@@ -158,7 +158,7 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
                "render_scale", "jitter", "transmittance_cutoff", "max_distance", "update_budget_ms", "catch_up_steps",
                "lod_pixels_per_cell", "lod_minimum", "shadow_map_size", "shadow_distance", "inter_cloud_shadows",
                "temporal", "light_update_frames", "light_sweep", "scattering_orders", "tiny_cloud_pixels",
-               "light_cell_depth"});
+               "light_cell_depth", "full_resolution_pixels"});
   if (o.has("preset")) quality = CloudQuality::preset(o.choice("preset", "medium", {"low", "medium", "high", "ultra"}));
   quality.samplesPerVoxel = o.number("samples_per_voxel", quality.samplesPerVoxel, 0.01, 64);
   quality.maxSteps = static_cast<unsigned>(o.integer("max_steps", static_cast<int>(quality.maxSteps), 1, 4096));
@@ -166,6 +166,7 @@ void applyQuality(CloudQuality& quality, const engine::JsonObject& o) {
   quality.lightUpdateInterval = o.number("light_update_interval", quality.lightUpdateInterval, 0, 3600);
   quality.densityRadius = static_cast<unsigned>(o.integer("density_radius", static_cast<int>(quality.densityRadius), 0, 4));
   quality.renderScale = o.number("render_scale", quality.renderScale, 0.5, 1);
+  quality.fullResolutionPixels = o.number("full_resolution_pixels", quality.fullResolutionPixels, 0, 1e8);
   quality.jitter = o.boolean("jitter", quality.jitter);
   quality.transmittanceCutoff = o.number("transmittance_cutoff", quality.transmittanceCutoff, 0, 1);
   quality.maxDistance = o.number("max_distance", quality.maxDistance, 1, 1e7);

@@ -94,6 +94,7 @@ Error writeQualityJson(const Quality& q, std::string& json) {
                               {"scattering_orders", q.scatteringOrders},
                               {"density_radius", q.densityRadius},
                               {"render_scale", q.renderScale},
+                              {"full_resolution_pixels", q.fullResolutionPixels},
                               {"jitter", q.jitter},
                               {"transmittance_cutoff", q.transmittanceCutoff},
                               {"max_distance", q.maxDistance},

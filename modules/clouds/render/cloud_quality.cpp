@@ -19,6 +19,7 @@ CloudQuality CloudQuality::preset(const std::string& name) {
     q.updateBudgetMs = 2.0;
     q.shadowMapSize = 256;
     q.temporal = 16;
+    q.fullResolutionPixels = 0.0;  // low's trade: half resolution however small the clouds
     q.lightCellDepth = 3.0;  // low's trade: a 128^3 cloud's light at 1/4, 0.03-0.04 worse against the path tracer
   } else if (name == "medium") {
     // the defaults
@@ -63,6 +64,7 @@ void CloudQuality::validate() const {
   if (!(lightUpdateInterval >= 0.0)) fail("the light update interval must be >= 0 seconds");
   if (densityRadius > 4) fail("density radius must be 0 to 4");
   if (renderScale != 1.0 && renderScale != 0.5) fail("render scale must be 1 or 0.5");
+  if (!(fullResolutionPixels >= 0.0 && fullResolutionPixels <= 1e8)) fail("full resolution pixels must be in [0, 1e8] (0: off)");
   if (temporal != 1 && temporal != 4 && temporal != 16) fail("temporal must be 1 (off), 4 or 16");
   if (!(transmittanceCutoff >= 0.0 && transmittanceCutoff <= 1.0)) fail("transmittance cutoff must be in [0, 1]");
   if (!(maxDistance > 0.0 && maxDistance <= 1e7)) fail("max distance must be in (0, 1e7] metres");
@@ -85,12 +87,12 @@ std::string CloudQuality::describe() const {
   const std::string frames = lightUpdateFrames == 0 ? "as many frames as the budget needs" : std::to_string(lightUpdateFrames) + " frame(s)";
   std::snprintf(text, sizeof(text),
                 "samples/voxel %.2f, max steps %u, light scale %.2f, light update %.3f s over %s, density radius %u, "
-                "light cells up to %.2f optical depths, render scale %.2f, jitter %s, temporal 1/%u, transmittance cutoff %.3f, "
+                "light cells up to %.2f optical depths, render scale %.2f (full up to %.0f px), jitter %s, temporal 1/%u, transmittance cutoff %.3f, "
                 "max distance %.0f m, update budget %.1f ms, "
                 "catch-up %u steps, LOD below %.2f px a cell down to %.2f, tiny clouds up to %.0f px, shadow map %u over %.0f m, inter-cloud shadows %s, "
                 "light sweep %s, scattering orders %u an update",
                 samplesPerVoxel, maxSteps, lightScale, lightUpdateInterval, frames.c_str(), densityRadius, lightCellDepth,
-                renderScale,
+                renderScale, fullResolutionPixels,
                 jitter ? "on" : "off", temporal, transmittanceCutoff, maxDistance, updateBudgetMs, catchUpSteps, lodPixelsPerCell,
                 lodMinimum, tinyCloudPixels, shadowMapSize, shadowDistance, interCloudShadows ? "on" : "off",
                 lightSweep == LightSweepMethod::Rays ? "by rays" : "per slice", scatteringOrders);

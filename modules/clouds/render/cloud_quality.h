@@ -15,6 +15,10 @@ struct CloudQuality {
   double lightUpdateInterval = 0.1;   // seconds between light updates while the density changes (0: every frame)
   unsigned densityRadius = 1;         // smoothing kernel radius of simulated clouds, cells
   double renderScale = 0.5;           // 1: full resolution; 0.5: half, with an edge-aware upsample
+  // With renderScale 0.5, clouds whose screen rectangle holds at most this many pixels are marched at full
+  // resolution (cloud_render_scale.h): where clouds are small on screen half resolution loses most of their
+  // detail, and marching every pixel costs little. 0: renderScale alone.
+  double fullResolutionPixels = 16384.0;
   bool jitter = true;                 // per-frame jittered ray start against banding
   // Temporal reprojection (cloud_temporal.h): 1 of every `temporal` pixels is
   // marched a frame, the rest reprojected from the last one: 1 (off), 4 or 16.

@@ -107,6 +107,10 @@ struct Quality {
   // its longest side) while a light cell spans at most this many optical depths at the density's peak: a 256^3
   // cloud in the default box then has a 64^3 light, not a 128^3 one (docs/clouds_rendering.md). 0: lightScale alone.
   double lightCellDepth = 1.5;
+  // With renderScale 0.5, clouds whose screen rectangle holds at most this many pixels are marched at full
+  // resolution: small on screen, half resolution loses most of their detail, and every pixel costs little
+  // (back to full only at half this many, so a view about the budget does not switch to and fro). 0: off.
+  double fullResolutionPixels = 16384.0;
 };
 
 enum class QualityPreset { Low, Medium, High, Ultra };
