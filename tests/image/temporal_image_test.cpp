@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "engine/platform/headless_target.h"
@@ -50,6 +51,7 @@ class TemporalImageTest : public testing::GpuTest {
     sky_scene::SceneSettings settings;
     settings.terrain = std::filesystem::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb";
     settings.clouds = {sky_scene::defaultCloud()};
+    if (cloudHeight_) settings.clouds[0].placement.center.y = *cloudHeight_;
     settings.quality.temporal = temporal;
     settings.quality.renderScale = renderScale;
     settings.quality.fullResolutionPixels = fullResolutionPixels;
@@ -66,6 +68,8 @@ class TemporalImageTest : public testing::GpuTest {
     }
     return images;
   }
+
+  std::optional<float> cloudHeight_;  // the default cloud's centre, metres up (none: its own)
 };
 
 // 15 degrees a second of pan, the sun 3 degrees a second (a day in two minutes).
@@ -159,6 +163,16 @@ TEST_F(TemporalImageTest, AfterFramesWithoutCloudsTheFirstFrameMarchesEveryPixel
   const std::vector<Rgba8Image> off = render(1, 12, away), on = render(4, 12, away);
   EXPECT_NE(on[7].pixels, off[7].pixels) << "reprojected";
   EXPECT_EQ(on[11].pixels, off[11].pixels) << "marched whole, as without reprojection";
+}
+
+// The composite after a resolve gathers each texel's scene distance from the resolve's image instead of reading the
+// host's depth: with the cloud low enough for the ground to cut across its base, the first frame, marched whole, is
+// the picture without reprojection bit for bit.
+TEST_F(TemporalImageTest, TheResolvedCompositeWeighsTheGroundsSilhouetteAsWithoutReprojection) {
+  cloudHeight_ = 250.0f;
+  const Motion still = [](uint32_t, Camera&, Environment&) {};
+  const Rgba8Image off = render(1, 1, still).front(), on = render(4, 1, still).front();
+  EXPECT_EQ(on.pixels, off.pixels);
 }
 
 TEST_F(TemporalImageTest, TheSameFramesGiveTheSameImages) {

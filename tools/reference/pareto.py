@@ -7,7 +7,7 @@ Writes OUT.csv (a row per variant and case) and, beside it in images/, the plot 
 presets joined): --out docs/pareto writes docs/pareto.csv and docs/images/pareto.png, where the docs show it.
 
 usage: /usr/bin/python3 tools/reference/pareto.py --sky build/bin/sky_scene --work DIR --out docs/pareto
-       [--model orders|escape|octaves]
+       [--model orders|escape|octaves] [--spp SUN,SKY]
 """
 import argparse
 import csv
@@ -25,7 +25,8 @@ VARIANTS = [(preset, ["--quality", preset]) for preset in PRESETS] + [
     ("samples 0.5", ["--samples-per-voxel", "0.5"]), ("samples 2", ["--samples-per-voxel", "2"]),
     ("samples 4", ["--samples-per-voxel", "4"]),
     ("light scale 1/4", ["--light-scale", "0.25"]), ("light scale 1", ["--light-scale", "1"]),
-    ("render scale 1", ["--render-scale", "1"]), ("no jitter", ["--no-jitter"]),
+    ("render scale 1", ["--render-scale", "1"]), ("half resolution always", ["--full-resolution-pixels", "0"]),
+    ("no jitter", ["--no-jitter"]),
     ("temporal off", ["--temporal", "1"]), ("temporal 1/16", ["--temporal", "16"]),
     ("LOD off", ["--lod-pixels-per-cell", "0"]),
 ]
@@ -37,7 +38,10 @@ def main():
     parser.add_argument("--work", required=True, help="scene_set.py's folder (references kept between runs)")
     parser.add_argument("--out", required=True, help="OUT.csv is written, and the plot in images/ beside it")
     parser.add_argument("--model", choices=scene_set.MODELS, default=scene_set.MODELS[0], help="the clouds' scattering model")
+    parser.add_argument("--spp", default=f"{scene_set.SUN_SPP},{scene_set.SKY_SPP}",
+                        help="the references' samples per pixel, sun and sky, for those still to render (and the plot's title)")
     args = parser.parse_args()
+    scene_set.configure(f"{scene_set.WIDTH}x{scene_set.HEIGHT}", args.spp)
     scene_set.prepare(args.sky, args.work)
     overrides = scene_set.model_overrides(args.model)
     rows, means = [], []

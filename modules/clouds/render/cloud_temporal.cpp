@@ -36,7 +36,7 @@ engine::GraphicsPipelineDesc resolvePipeline() {
   desc.vertexSpirv = engine::coreShader("fullscreen.vert");
   desc.fragmentSpirv = cloudShader("cloud_resolve.frag");
   desc.pushConstantSize = sizeof(shared::ResolvePush);
-  desc.colorFormats = {CloudMarchPass::kLowTargetFormat};
+  desc.colorFormats = {CloudMarchPass::kLowTargetFormat, kSceneDistanceFormat};
   return desc;
 }
 
@@ -96,7 +96,8 @@ const engine::Pipeline& CloudTemporal::ontoScene(VkFormat format) const {
 }
 
 ResolvedClouds CloudTemporal::resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution, VkRect2D area,
-                                      unsigned temporal, VkBuffer viewUniforms, const CloudView& view, engine::ImageHandle scene) {
+                                      unsigned temporal, VkBuffer viewUniforms, const CloudView& view, engine::ImageHandle depth,
+                                      engine::ImageHandle scene) {
   if (!holds(resolution)) {
     replaced_ = std::move(history_);
     history_ = std::make_shared<History>();
@@ -126,9 +127,10 @@ ResolvedClouds CloudTemporal::resolve(engine::RenderGraph& graph, const MarchIma
   // and a pan's difference from marching every pixel by a third, for a still view's flicker 0.073 -> 0.088
   // (docs/clouds_rendering.md, "Temporal reprojection").
   push.params = glm::vec4(kFreshWeight, static_cast<float>(std::clamp(sunTurn / 0.05, 0.0, 1.0)), kFreshChange, 0.0f);
+  push.texel = glm::vec4(1.0f / static_cast<float>(resolution.width), 1.0f / static_cast<float>(resolution.height), 0.0f, 0.0f);
   const engine::Pipeline& pipeline = scene.valid() ? ontoScene(graph.imageDesc(scene).format) : pipeline_;  // before recording
   struct Data {
-    engine::ImageHandle resolved, color, depth, history, scene;
+    engine::ImageHandle resolved, color, depth, history, scene, sceneDepth, sceneDistance;
   };
   const Data& pass = graph.addPass<Data>(
       "cloud resolve",
@@ -137,18 +139,27 @@ ResolvedClouds CloudTemporal::resolve(engine::RenderGraph& graph, const MarchIma
         d.depth = b.read(sparse.cloudDepth, engine::Access::FragmentSampled);
         d.history = b.read(from, engine::Access::FragmentSampled);
         d.resolved = b.colorAttachment(into, engine::LoadOp::Clear, VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}});  // no cloud
-        if (scene.valid()) d.scene = b.colorAttachment(scene, engine::LoadOp::Load);
+        if (scene.valid()) {
+          d.scene = b.colorAttachment(scene, engine::LoadOp::Load);
+          return;
+        }
+        // Outside `area` the composite reads this only where every texel it weighs holds no cloud: any value will do.
+        d.sceneDepth = b.read(depth, engine::Access::FragmentSampled);
+        d.sceneDistance = b.colorAttachment(
+            b.createImage("cloud scene distance", engine::ImageDesc::image2D(resolution.width, resolution.height, kSceneDistanceFormat)),
+            engine::LoadOp::Clear);
       },
       [this, &pipeline, push, area, viewUniforms](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         if (area.extent.width == 0 || area.extent.height == 0) return;
         context_.vk().CmdSetScissor(cmd, 0, 1, &area);  // outside every cloud's box nothing to resolve
         pipeline.bind(cmd);
-        engine::DescriptorWriter(pipeline)
-            .buffer(0, viewUniforms)
+        engine::DescriptorWriter writer(pipeline);
+        writer.buffer(0, viewUniforms)
             .image(1, r.view(d.color), nearest_.get())
             .image(2, r.view(d.depth), nearest_.get())
-            .image(3, r.view(d.history), linear_.get())
-            .push(cmd);
+            .image(3, r.view(d.history), linear_.get());
+        if (d.sceneDepth.valid()) writer.image(4, r.view(d.sceneDepth), nearest_.get());
+        writer.push(cmd);
         pipeline.push(cmd, push);
         context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
       });
@@ -156,7 +167,7 @@ ResolvedClouds CloudTemporal::resolve(engine::RenderGraph& graph, const MarchIma
   previousSun_ = glm::normalize(view.sunDirection);
   hasHistory_ = true;
   ++frames_;
-  return {pass.resolved, pass.scene};
+  return {pass.resolved, pass.scene, pass.sceneDistance};
 }
 
 }  // namespace clouds

@@ -18,10 +18,13 @@
 
 namespace clouds {
 
-// A resolve's outputs: the resolved clouds (the next frame's history) and, when it drew onto the scene, the scene's colour.
+// A resolve's outputs: the resolved clouds (the next frame's history) and, when it drew onto the scene, the scene's
+// colour; otherwise each pixel's scene distance for the composite (kSceneDistanceFormat, metres, +inf where the host
+// drew nothing: CloudUpsample::addComposite's `lowDistance`).
 struct ResolvedClouds {
-  engine::ImageHandle clouds, scene;
+  engine::ImageHandle clouds, scene, sceneDistance;
 };
+inline constexpr VkFormat kSceneDistanceFormat = VK_FORMAT_R32_SFLOAT;
 
 class CloudTemporal {
  public:
@@ -40,9 +43,11 @@ class CloudTemporal {
   // The resolved clouds at `resolution` (also the next frame's history): the sparse march's images
   // (marched with marchPixels(temporal), temporal from thisFrame) and the last frame's. Only `area` is
   // resolved; elsewhere no cloud. With a `scene` colour image of `resolution` the resolved clouds are also
-  // blended onto it in the same pass (a march at full resolution needs no composite after).
+  // blended onto it in the same pass (a march at full resolution needs no composite after); without, the scene
+  // distances of the host's `depth` are written at `resolution` for the composite.
   ResolvedClouds resolve(engine::RenderGraph& graph, const MarchImages& sparse, VkExtent2D resolution, VkRect2D area,
-                         unsigned temporal, VkBuffer viewUniforms, const CloudView& view, engine::ImageHandle scene = {});
+                         unsigned temporal, VkBuffer viewUniforms, const CloudView& view, engine::ImageHandle depth,
+                         engine::ImageHandle scene = {});
   // A frame with no history to go on from (no cloud was drawn): the next marches every pixel.
   void forget() { hasHistory_ = false; }
   // The history a resize or a new setting replaced, which frames in flight may still read: for the caller to

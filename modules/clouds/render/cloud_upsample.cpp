@@ -15,24 +15,26 @@ CloudUpsample::CloudUpsample(engine::GpuContext& context) : context_(context) {
                                    "cloud upsample");
 }
 
-const engine::Pipeline& CloudUpsample::pipelineFor(VkFormat format) const {
-  auto found = composite_.find(format);
+const engine::Pipeline& CloudUpsample::pipelineFor(VkFormat format, bool gathered) const {
+  auto found = composite_.find({format, gathered});
   if (found == composite_.end())
     found = composite_
-                .emplace(format, engine::createGraphicsPipeline(
-                                     context_, cloudCompositingPipeline("cloud composite", cloudShader("cloud_composite.frag"),
-                                                                        sizeof(shared::CompositePush), format)))
+                .emplace(std::pair{format, gathered},
+                         engine::createGraphicsPipeline(
+                             context_, cloudCompositingPipeline("cloud composite",
+                                                                cloudShader(gathered ? "cloud_composite_gathered.frag" : "cloud_composite.frag"),
+                                                                sizeof(shared::CompositePush), format)))
                 .first;
   return found->second;
 }
 
 engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engine::ImageHandle color,
                                                 engine::ImageHandle clouds, engine::ImageHandle depth, VkRect2D area,
-                                                VkBuffer viewUniforms) const {
+                                                VkBuffer viewUniforms, engine::ImageHandle lowDistance) const {
   struct Data {
-    engine::ImageHandle color, clouds, depth;
+    engine::ImageHandle color, clouds, depth, lowDistance;
   };
-  const engine::Pipeline& composite = pipelineFor(graph.imageDesc(color).format);  // created before recording
+  const engine::Pipeline& composite = pipelineFor(graph.imageDesc(color).format, lowDistance.valid());  // created before recording
   const VkExtent3D low = graph.imageDesc(clouds).extent;
   const shared::CompositePush push{glm::vec4(static_cast<float>(low.width), static_cast<float>(low.height),
                                              1.0f / static_cast<float>(low.width), 1.0f / static_cast<float>(low.height))};
@@ -41,17 +43,17 @@ engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engi
       [&](engine::PassBuilder& b, Data& d) {
         d.clouds = b.read(clouds, engine::Access::FragmentSampled);
         d.depth = b.read(depth, engine::Access::FragmentSampled);
+        if (lowDistance.valid()) d.lowDistance = b.read(lowDistance, engine::Access::FragmentSampled);
         d.color = b.colorAttachment(color, engine::LoadOp::Load);
       },
       [this, &composite, viewUniforms, push, area](const engine::PassResources& r, const Data& d, VkCommandBuffer cmd) {
         if (area.extent.width == 0 || area.extent.height == 0) return;
         context_.vk().CmdSetScissor(cmd, 0, 1, &area);  // outside every cloud's box the composite would change nothing
         composite.bind(cmd);
-        engine::DescriptorWriter(composite)
-            .buffer(0, viewUniforms)
-            .image(1, r.view(d.clouds), nearest_.get())
-            .image(2, r.view(d.depth), nearest_.get())
-            .push(cmd);
+        engine::DescriptorWriter writer(composite);
+        writer.buffer(0, viewUniforms).image(1, r.view(d.clouds), nearest_.get()).image(2, r.view(d.depth), nearest_.get());
+        if (d.lowDistance.valid()) writer.image(3, r.view(d.lowDistance), nearest_.get());
+        writer.push(cmd);
         composite.push(cmd, push);
         context_.vk().CmdDraw(cmd, 3, 1, 0, 0);
       }).color;

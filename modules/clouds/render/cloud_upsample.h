@@ -14,15 +14,17 @@ class CloudUpsample {
   explicit CloudUpsample(engine::GpuContext& context);
 
   // Blends `clouds` (half resolution: radiance, transmittance) over `color`
-  // inside `area` (full-resolution pixels), reading the host's depth.
+  // inside `area` (full-resolution pixels), reading the host's depth; with `lowDistance` (the scene distance
+  // at each of the clouds' texels, ResolvedClouds::sceneDistance) the texels' distances are gathered from it.
   engine::ImageHandle addComposite(engine::RenderGraph& graph, engine::ImageHandle color, engine::ImageHandle clouds,
-                                   engine::ImageHandle depth, VkRect2D area, VkBuffer viewUniforms) const;
+                                   engine::ImageHandle depth, VkRect2D area, VkBuffer viewUniforms,
+                                   engine::ImageHandle lowDistance = {}) const;
 
  private:
-  const engine::Pipeline& pipelineFor(VkFormat format) const;
+  const engine::Pipeline& pipelineFor(VkFormat format, bool gathered) const;
 
   engine::GpuContext& context_;
-  mutable std::map<VkFormat, engine::Pipeline> composite_;  // a cache, per target format
+  mutable std::map<std::pair<VkFormat, bool>, engine::Pipeline> composite_;  // a cache, per target format and variant
   engine::DeviceHandle<VkSampler> nearest_;
 };
 

@@ -46,11 +46,12 @@ engine::ImageHandle CloudsRenderer::addTemporal(engine::RenderGraph& graph, engi
   const glm::mat4 viewProjection = inputs.view.viewProjection();
   const VkRect2D covered = coveredRect(frames, viewProjection, resolution);
   if (inputs.quality.renderScale >= 1.0)  // resolved onto the colour: at full resolution there is nothing to upsample
-    return inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, inputs.view, color).scene;
-  const engine::ImageHandle resolved =
-      inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, inputs.view).clouds;
-  return upsample_.addComposite(graph, color, resolved, depth, upsampledRect(covered, resolution, {full.width, full.height}),
-                                inputs.viewUniforms);
+    return inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, inputs.view, depth, color)
+        .scene;
+  const ResolvedClouds resolved =
+      inputs.temporal->resolve(graph, marched, resolution, covered, temporal, inputs.viewUniforms, inputs.view, depth);
+  return upsample_.addComposite(graph, color, resolved.clouds, depth, upsampledRect(covered, resolution, {full.width, full.height}),
+                                inputs.viewUniforms, resolved.sceneDistance);
 }
 
 }  // namespace clouds

@@ -13,18 +13,25 @@
 // Included by cloud_resolve.frag.glsl and, defining CLOUD_RESOLVE_ONTO_SCENE,
 // cloud_resolve_onto_scene.frag.glsl: at full resolution the resolved clouds
 // are also blended onto the scene's colour (dst = src.rgb + src.a * dst), a
-// second attachment, instead of a composite pass after.
+// second attachment, instead of a composite pass after; without it, the
+// second attachment holds each pixel's scene distance for the composite
+// (cloud_composite_gathered.frag.glsl).
 #include "shared/cloud_render_interface.h"
 
 layout(set = 0, binding = 0) uniform View { CloudViewUniforms view; };
 layout(set = 0, binding = 1) uniform sampler2D sparseColor;  // rgb radiance, a transmittance (nearest)
 layout(set = 0, binding = 2) uniform sampler2D sparseDepth;  // premultiplied kilometres (nearest)
 layout(set = 0, binding = 3) uniform sampler2D history;      // the last frame's resolved image (linear, clamp)
+#ifndef CLOUD_RESOLVE_ONTO_SCENE
+layout(set = 0, binding = 4) uniform sampler2D sceneDepth;   // the host's full-resolution depth (nearest)
+#endif
 layout(push_constant) uniform Push { ResolvePush pc; };
 layout(location = 0) in vec2 uv;
 layout(location = 0) out vec4 outColor;
 #ifdef CLOUD_RESOLVE_ONTO_SCENE
 layout(location = 1) out vec4 outScene;
+#else
+layout(location = 1) out float outSceneDistance;  // m, +inf where the host drew nothing
 #endif
 #include "cloud_view.glsl"
 
@@ -90,5 +97,8 @@ void main() {
   else outColor = fresh ? mix(past, current, freshWeight(current, past)) : past;
 #ifdef CLOUD_RESOLVE_ONTO_SCENE
   outScene = outColor;
+#else
+  // At the texel centre the composite reads: the full-resolution texel nearest it, as the march saw it.
+  outSceneDistance = forwardDistance(texture(sceneDepth, (vec2(pixel) + 0.5) * pc.texel.xy).r);
 #endif
 }

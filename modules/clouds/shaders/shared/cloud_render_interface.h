@@ -269,6 +269,7 @@ struct ResolvePush {
   vec4 sizes;                   // xy: march resolution, zw: sparse target size
   vec4 params;                  // x: the weight of a fresh sample against history that agrees with it, y: how far the sun
                                 // moved (0-1), z: the relative change from which a fresh sample replaces its history, w unused
+  vec4 texel;                   // xy: 1 / march resolution (as CompositePush::scale.zw: the same texel centres), zw unused
 };
 
 SHARED_END
