@@ -7,7 +7,9 @@
 // CloudInstance::addPasses), the clouds are ray marched over the colour
 // image (full resolution) or into a half-resolution image composited with
 // an edge-aware upsample; with temporal reprojection (quality.temporal > 1 and
-// a CloudTemporal) a sparse march is resolved against the last frame first.
+// a CloudTemporal) a sparse march is resolved against the last frame first
+// (at full resolution the resolve draws onto the colour image itself). The
+// render scale is the frame's (CloudFrameInputs::quality, RenderScaleChoice).
 #include <vector>
 
 #include "modules/clouds/render/cloud_march_pass.h"
