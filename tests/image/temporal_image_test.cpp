@@ -137,6 +137,22 @@ TEST_F(TemporalImageTest, ACloudSmallOnScreenIsMarchedAtFullResolution) {
   }
 }
 
+// Zooming in takes the cloud's rectangle over the budget: the frames before are the full-resolution march's, and the
+// first one after marches every pixel at half resolution (a switch restarts the history, as a resize does).
+TEST_F(TemporalImageTest, ACloudGrowingOverTheBudgetSwitchesToHalfResolutionAfresh) {
+  constexpr uint32_t kZoom = 12, kFrames = 16;
+  // The default cloud's rectangle at 160x90: 116 x 44 pixels; zoomed in, 160 x 40 (the screen's width, its top cut).
+  constexpr double kBudget = 5500.0;
+  const Motion zoomIn = [](uint32_t frame, Camera& camera, Environment&) {
+    if (frame >= kZoom) camera.fovYDegrees = 30.0f;
+  };
+  const std::vector<Rgba8Image> switched = render(4, kFrames, zoomIn, 0.5, kBudget);
+  const std::vector<Rgba8Image> full = render(4, kZoom, zoomIn, 1.0), marchedWhole = render(1, kFrames, zoomIn);
+  for (uint32_t frame = 0; frame < kZoom; ++frame) EXPECT_EQ(switched[frame].pixels, full[frame].pixels) << frame;
+  EXPECT_EQ(switched[kZoom].pixels, marchedWhole[kZoom].pixels) << "the first frame at half resolution";
+  EXPECT_NE(switched[kZoom + 1].pixels, marchedWhole[kZoom + 1].pixels) << "then reprojected";
+}
+
 TEST_F(TemporalImageTest, NoGhostRemainsWhereTheTerrainUncoversTheCloud) {
   // Looking down, the mountains hide the cloud's base; from frame 24 on the camera looks up at once.
   const Motion tiltUp = [](uint32_t frame, Camera& camera, Environment&) { camera.pitchDegrees += frame < 24 ? -6.0f : 0.0f; };
