@@ -101,11 +101,11 @@ std::unique_ptr<CloudLight> CloudInstance::rebuildLight(const CloudQuality& qual
   const GridSize grid = orientedGrid(grid_, description_.placement.orientation);
   const GridSize cells = lightGridSize(grid, scale);
   const uint32_t iterations = orderIterations(quality.scatteringOrders);
-  const double densityCost = lightDensityCost(grid, cells);
+  lightDensityCost_ = lightDensityCost(grid, cells);
   const uint32_t frames = lightUpdateFramesFor(quality.lightUpdateFrames, cells, escapeModel(), quality.updateBudgetMs,
-                                               quality.lightSweep, iterations, densityCost);
+                                               quality.lightSweep, iterations, lightDensityCost_);
   LightSettings settings{scale, quality.lightUpdateInterval, quality.lightSweep, frames, quality.scatteringOrders};
-  settings.costs = lightPassEstimates(cells, escapeModel(), iterations, densityCost);
+  settings.costs = lightPassEstimates(cells, escapeModel(), iterations, lightDensityCost_);
   auto light = std::make_unique<CloudLight>(context_, pipelines_.light, grid, settings, name_);
   if (light_) earlierSweeps_ += light_->sweeps();
   std::swap(light, light_);
@@ -139,7 +139,7 @@ WorkDemand CloudInstance::demand(double seconds, double densitySeconds, const gl
   d.lightContinuing = light_->updating();
   // What it costs a frame.
   d.lightMs = WorkCost::lightUpdate(light_->size(), escapeModel(), light_->method(), orderIterations(light_->ordersPerUpdate()),
-                                    lightDensityCost(orientedGrid(grid_, description_.placement.orientation), light_->size())) /
+                                    lightDensityCost_) /
               light_->framesPerUpdate();
   return d;
 }

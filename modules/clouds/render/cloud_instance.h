@@ -139,6 +139,7 @@ class CloudInstance {
   double lod_ = 1.0;
   bool coarseLight_ = false;    // the light volume at half the quality's resolution (a small cloud on screen)
   double lightScale_ = 0.0;     // lightScale() when the light volume was made
+  double lightDensityCost_ = 1.0;  // lightDensityCost of the density and the light volume made (fixed until the next)
   uint64_t earlierSweeps_ = 0;  // of the light volumes it replaced
   uint64_t sunlitVersion_ = 0;
   uint64_t lastSteps_ = ~0ull;

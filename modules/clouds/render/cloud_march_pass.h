@@ -70,6 +70,12 @@ class CloudMarchPass {
   engine::DeviceHandle<VkSampler> depthSampler_;    // nearest
 };
 
+// 1 / the size of an image of `extent`: the texel size the composite and the resolve address low texels' centres
+// by (the same floats, so the resolve's scene distances are read at the very texels the composite weighs).
+inline glm::vec2 texelSizeOf(VkExtent2D extent) {
+  return {1.0f / static_cast<float>(extent.width), 1.0f / static_cast<float>(extent.height)};
+}
+
 // The pixel rectangle a box covers on screen (the whole screen when the box
 // reaches behind the camera).
 VkRect2D projectedRect(const glm::mat4& viewProjection, const glm::dvec3& boxMin, const glm::dvec3& boxSize, VkExtent2D extent);

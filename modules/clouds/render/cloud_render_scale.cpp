@@ -9,7 +9,8 @@ double RenderScaleChoice::thisFrame(const CloudQuality& quality, uint64_t covere
   }
   const auto covered = static_cast<double>(coveredPixels);
   const double budget = quality.fullResolutionPixels;
-  full_ = full_.value_or(covered <= budget) ? covered <= budget : covered <= 0.5 * budget;
+  const bool wasFull = full_.value_or(covered <= budget);  // the first frame decides by the budget alone
+  full_ = covered <= (wasFull ? budget : 0.5 * budget);
   return *full_ ? 1.0 : quality.renderScale;
 }
 

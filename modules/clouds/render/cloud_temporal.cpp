@@ -127,7 +127,7 @@ ResolvedClouds CloudTemporal::resolve(engine::RenderGraph& graph, const MarchIma
   // and a pan's difference from marching every pixel by a third, for a still view's flicker 0.073 -> 0.088
   // (docs/clouds_rendering.md, "Temporal reprojection").
   push.params = glm::vec4(kFreshWeight, static_cast<float>(std::clamp(sunTurn / 0.05, 0.0, 1.0)), kFreshChange, 0.0f);
-  push.texel = glm::vec4(1.0f / static_cast<float>(resolution.width), 1.0f / static_cast<float>(resolution.height), 0.0f, 0.0f);
+  push.texel = glm::vec4(texelSizeOf(resolution), 0.0f, 0.0f);
   const engine::Pipeline& pipeline = scene.valid() ? ontoScene(graph.imageDesc(scene).format) : pipeline_;  // before recording
   struct Data {
     engine::ImageHandle resolved, color, depth, history, scene, sceneDepth, sceneDistance;

@@ -37,7 +37,7 @@ engine::ImageHandle CloudUpsample::addComposite(engine::RenderGraph& graph, engi
   const engine::Pipeline& composite = pipelineFor(graph.imageDesc(color).format, lowDistance.valid());  // created before recording
   const VkExtent3D low = graph.imageDesc(clouds).extent;
   const shared::CompositePush push{glm::vec4(static_cast<float>(low.width), static_cast<float>(low.height),
-                                             1.0f / static_cast<float>(low.width), 1.0f / static_cast<float>(low.height))};
+                                             texelSizeOf({low.width, low.height}))};
   return graph.addPass<Data>(
       "cloud composite",
       [&](engine::PassBuilder& b, Data& d) {
