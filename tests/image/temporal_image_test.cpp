@@ -52,6 +52,7 @@ class TemporalImageTest : public testing::GpuTest {
     settings.terrain = std::filesystem::path(VKCLOUDS_BINARY_DIR) / "bin" / "terrain.glb";
     settings.clouds = {sky_scene::defaultCloud()};
     if (cloudHeight_) settings.clouds[0].placement.center.y = *cloudHeight_;
+    settings.clouds[0].simulation.dynamics = !frozen_;
     settings.quality.temporal = temporal;
     settings.quality.renderScale = renderScale;
     settings.quality.fullResolutionPixels = fullResolutionPixels;
@@ -70,6 +71,7 @@ class TemporalImageTest : public testing::GpuTest {
   }
 
   std::optional<float> cloudHeight_;  // the default cloud's centre, metres up (none: its own)
+  bool frozen_ = false;               // the cloud as its warm-up left it: no CA step
 };
 
 // 15 degrees a second of pan, the sun 3 degrees a second (a day in two minutes).
@@ -189,6 +191,31 @@ TEST_F(TemporalImageTest, TheResolvedCompositeWeighsTheGroundsSilhouetteAsWithou
   const Motion still = [](uint32_t, Camera&, Environment&) {};
   const Rgba8Image off = render(1, 1, still).front(), on = render(4, 1, still).front();
   EXPECT_EQ(on.pixels, off.pixels);
+}
+
+// The default view cuts the cloud's tower at the screen's top edge. The top row lies beyond the outermost samples
+// of the blocks (all below it), whose range says nothing of it; clamped to that range, its history flickered between
+// itself and the sky beside the tower (measured 2026-12-25, the cloud frozen, at half resolution: a mean difference
+// from marching every pixel of 3.34 of 255 on the top row against 0.36 on the 7 rows below it, a notch of sky in
+// the tower's top; now 0.32 against 0.14).
+TEST_F(TemporalImageTest, ACloudCutByTheScreensEdgeKeepsItsEdgeThere) {
+  frozen_ = true;  // no CA evolution for the history to lag: what is left is the resolve's
+  const Motion still = [](uint32_t, Camera&, Environment&) {};
+  constexpr uint32_t kFrames = 24, kCompared = 8;
+  const std::size_t row = kExtent.width;
+  for (double renderScale : {0.5, 1.0}) {
+    const std::vector<Rgba8Image> off = render(1, kFrames, still, renderScale), on = render(4, kFrames, still, renderScale);
+    double top = 0.0, below = 0.0;
+    for (uint32_t frame = kFrames - kCompared; frame < kFrames; ++frame) {
+      const std::vector<double> d = difference(on[frame], off[frame]);
+      top += mean(std::vector<double>(d.begin(), d.begin() + row)) / kCompared;
+      below += mean(std::vector<double>(d.begin() + row, d.begin() + 8 * row)) / kCompared;
+    }
+    std::printf("render scale %.1f, temporal 1/4, the cloud cut by the top edge: mean difference from marching every pixel "
+                "%.2f on the top row, %.2f on the 7 rows below\n", renderScale, top, below);
+    ASSERT_GT(below, 0.05) << "the cloud reaches the top rows, marched with jitter";
+    EXPECT_LT(top, 1.5 * below + 0.5) << "render scale " << renderScale;
+  }
 }
 
 TEST_F(TemporalImageTest, TheSameFramesGiveTheSameImages) {
