@@ -3,13 +3,18 @@
 // a cloud's first light is whole at once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/graph/run_now.h"
 #include "modules/clouds/light/cloud_light.h"
 #include "modules/clouds/render/cloud_instance.h"
 #include "modules/clouds/render/static_density.h"
+#include "modules/clouds/sim/cloud_simulation.h"
 #include "tests/support/cloud_harness.h"
 #include "tests/support/gpu_test.h"
 
@@ -98,6 +103,71 @@ TEST_F(LightStagesTest, TheLastFrameOfASpreadUpdateHoldsWhatOneFrameComputes) {
     }
     EXPECT_NE(spread.read(), first) << "the new sun's light";
   }
+}
+
+// A light shown over the frames until the next update lights the density as it will be midway through them: the
+// blend taken ahead at the CA's rate (CloudLight::blendToLight), for an update in one frame and one spread over three.
+TEST_F(LightStagesTest, AnUpdateLightsTheDensityAsItWillBeWhileTheLightIsShown) {
+  SimulationSettings settings;
+  settings.ca.size = {40, 30, 36};  // 10 steps a second
+  CloudSimulation simulation(context(), pipelines_.simulation, settings, "ahead");
+  simulation.runSteps(30);
+  constexpr double kFrame = 1.0 / 60.0, kInterval = 0.1, kRate = 10.0;
+  const glm::dvec3 sunA = glm::normalize(glm::dvec3(0.3, 1.0, 0.2)), sunB = glm::normalize(glm::dvec3(-0.6, 0.5, 0.4));
+  LightSettings spreadSettings{0.5, kInterval};
+  spreadSettings.updateFrames = 3;
+  CloudLight ahead(context(), pipelines_.light, settings.ca.size, {0.5, kInterval}, "ahead"),
+      spread(context(), pipelines_.light, settings.ca.size, spreadSettings, "spread");
+  std::vector<std::unique_ptr<CloudLight>> references;
+  // One frame at `seconds`: the simulation's passes, then `lights` with the CA's rate (true) or a blend given.
+  auto frame = [&](double seconds, const glm::dvec3& sun, std::vector<CloudLight*> lights, std::optional<float> blend = {}) {
+    float frameBlend = 0.0f;
+    engine::runGraphNow(context(), [&](engine::RenderGraph& graph) {
+      const DensityFrame density = simulation.addFramePasses(graph, seconds);
+      frameBlend = density.blend;
+      CloudLight::Inputs inputs;
+      inputs.densityPairs = density.pairs;
+      inputs.densityBlend = blend.value_or(density.blend);
+      inputs.blendPerSecond = blend ? 0.0 : kRate;
+      inputs.frameSeconds = kFrame;
+      inputs.boxSize = glm::dvec3(1200.0, 800.0, 1000.0);
+      inputs.sunDirection = sun;
+      inputs.seconds = seconds;
+      for (CloudLight* light : lights) light->addPasses(graph, inputs);
+    });
+    return frameBlend;
+  };
+  auto lightAt = [&](double seconds, const glm::dvec3& sun, float blend) {
+    references.push_back(std::make_unique<CloudLight>(context(), pipelines_.light, settings.ca.size, LightSettings{0.5, kInterval}, "reference"));
+    frame(seconds, sun, {references.back().get()}, blend);
+    return references.back()->read();
+  };
+  auto largestDifference = [](const std::vector<float>& a, const std::vector<float>& b) {
+    float d = 0.0f;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+    return d;
+  };
+  frame(0.0, sunA, {});
+  frame(0.1, sunA, {});  // a step: the pair's two states differ from here on
+
+  // In one frame at blend 0.2: shown for this frame and the next 5 (until the next update), midway 2.5 frames on.
+  const float blend = frame(0.12, sunA, {&ahead, &spread});
+  ASSERT_NEAR(blend, 0.2f, 1e-5f);
+  const auto expected = static_cast<float>(blend + kRate * 0.5 * (kInterval - kFrame));
+  EXPECT_LE(largestDifference(ahead.read(), lightAt(0.12, sunA, expected)), 1e-6f);
+  EXPECT_EQ(spread.read(), ahead.read()) << "a first light is whole at once";
+  EXPECT_GT(largestDifference(ahead.read(), lightAt(0.12, sunA, blend)), 1e-3f) << "the blend of its own frame lights otherwise";
+
+  // Spread over three frames from blend 1/6 of the next step: shown from its last frame (2 frames on) for 5 frames.
+  const float start = frame(0.2 + kFrame, sunB, {&spread});
+  for (uint32_t f = 2; spread.updating(); ++f) frame(0.2 + f * kFrame, sunB, {&spread});
+  const auto spreadExpected = static_cast<float>(start + kRate * (2.0 * kFrame + 0.5 * (kInterval - kFrame)));
+  ASSERT_LT(spreadExpected, 1.0f);
+  EXPECT_LE(largestDifference(spread.read(), lightAt(0.2 + 3 * kFrame, sunB, spreadExpected)), 1e-5f);
+  // At most the CA's next state: 0.9 taken ahead stops at 1.
+  const float late = frame(0.29, sunB, {&ahead});
+  ASSERT_GT(late + kRate * 0.5 * (kInterval - kFrame), 1.0);
+  EXPECT_LE(largestDifference(ahead.read(), lightAt(0.29, sunB, 1.0f)), 1e-6f);
 }
 
 TEST_F(LightStagesTest, PassesRecordedInPartsOfTheirColumnsMakeTheWholeUpdate) {

@@ -53,6 +53,15 @@ bool CloudLight::edited(const Inputs& in) const {
                    !sameScattering(in.scattering, last_->scattering));
 }
 
+float CloudLight::blendToLight(const Inputs& in, uint32_t frames) const {
+  const double start = staged_ ? last_->seconds : in.seconds, frame = in.frameSeconds;
+  // An update starts the interval after the last one started, and not before that one's last frame.
+  const double period = std::max(settings_.updateInterval * in.intervalScale, frames * frame);
+  const double shownFrom = start + (frames - 1) * frame, shownUntil = shownFrom + std::max(period - frame, 0.0);
+  const double ahead = in.blendPerSecond * (0.5 * (shownFrom + shownUntil) - in.seconds);
+  return static_cast<float>(std::clamp(static_cast<double>(in.densityBlend) + ahead, 0.0, 1.0));
+}
+
 bool CloudLight::needsUpdate(const Inputs& in) const {
   if (staged_) return false;
   if (!last_) return true;
@@ -95,7 +104,8 @@ CloudLight::Images CloudLight::addPasses(engine::RenderGraph& graph, const Input
   last_ = inputs;
   densityChangedSince_ = false;
 
-  LightSweepParams params{size_, inputs.boxSize, inputs.sunDirection, inputs.scattering, inputs.densityBlend};
+  // (A spread update's units each take their own frame's blend: addStage.)
+  LightSweepParams params{size_, inputs.boxSize, inputs.sunDirection, inputs.scattering, blendToLight(inputs, 1)};
   params.boxMin = inputs.boxMin;
   params.orientation = inputs.orientation;
   params.method = settings_.method;
@@ -106,6 +116,8 @@ CloudLight::Images CloudLight::addPasses(engine::RenderGraph& graph, const Input
     return addStage(graph, inputs, image);
   }
   ++sweeps_;
+  Inputs whole = inputs;
+  whole.densityBlend = params.densityBlend;
   if (!buffer_) {
     struct Rays {
       engine::ImageHandle density, light, sunlit;
@@ -122,7 +134,7 @@ CloudLight::Images CloudLight::addPasses(engine::RenderGraph& graph, const Input
           if (shadowed) p.sunlitMap = r.view(d.sunlit);
           kernel_.record(cmd, r.view(d.density), {.image = r.view(d.light)}, p);
         }).light;
-    return addVisibility(graph, swept, inputs, iterations);
+    return addVisibility(graph, swept, whole, iterations);
   }
   const engine::BufferHandle buffer = graph.importBuffer(name_ + " light buffer", engine::importOf(*buffer_, bufferTracking_));
   struct Sweep {
@@ -160,7 +172,7 @@ CloudLight::Images CloudLight::addPasses(engine::RenderGraph& graph, const Input
         region.imageExtent = {size_.x, size_.y, size_.z};
         context_.vk().CmdCopyBufferToImage(cmd, r.buffer(d.light), r.image(d.image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
       }).image;
-  return addVisibility(graph, uploaded, inputs, iterations);
+  return addVisibility(graph, uploaded, whole, iterations);
 }
 
 CloudLight::Images CloudLight::addVisibility(engine::RenderGraph& graph, engine::ImageHandle image, const Inputs& inputs,

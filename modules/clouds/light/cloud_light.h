@@ -70,7 +70,7 @@ class CloudLight {
   };
   struct Inputs {
     engine::ImageHandle densityPairs;  // sampled in compute
-    float densityBlend = 1.0f;
+    float densityBlend = 1.0f;         // this frame's
     bool densityChanged = false;       // since the last frame
     glm::dvec3 boxSize{1.0};
     glm::dvec3 sunDirection{0.0, 1.0, 0.0};
@@ -83,6 +83,10 @@ class CloudLight {
     // Changes when what shadows the cloud does (other clouds' lights, or which
     // clouds): the light then sweeps again once the update interval has passed.
     uint64_t sunlitVersion = 0;
+    // How fast densityBlend moves (the CA's steps a second while its clock runs; 0 when it stands still) and the
+    // last frame's length: the light computes the density as it will be while the light is shown (blendToLight).
+    double blendPerSecond = 0.0;
+    double frameSeconds = 0.0;
   };
   // What a call to addPasses may run besides a first light (which runs whenever there is none): a due update
   // and a spread update's next share (Update); only the share (Continue: a scheduler deferred the update, whose
@@ -146,11 +150,18 @@ class CloudLight {
   struct Staged {
     LightSweepParams params;  // the sun, box and optics it started with (the density each frame's own)
     uint32_t rayUnits = 0, units = 0, done = 0, framesLeft = 0;  // rays' ranges, all units, units done, frames left
+    uint32_t frames = 0;                                          // the update's, all told
     uint32_t visibilityUnits = 0;  // after the rays: the visibility's passes, then the orders' up to `units`
     LightOrdersKernel::Params orders;
     ColumnParts visibilityParts, ordersParts;  // the units the visibility's passes and an orders iteration's are recorded in
   };
   Staged plannedStages(const LightSweepParams& params, const Inputs& inputs, uint32_t orderIterations);
+  // The density blend an update of `frames` frames computes with (`inputs` this frame's, a share's or a whole
+  // update's): the density as it will be midway through the frames that show the light, from the update's last
+  // frame until the next update's, and at most the CA's next state. Reading it as the update's frames had it, the
+  // light lagged the march by half the update interval and more, which darkened a thinning cloud's single
+  // scattering by up to 8% at 0.1 s (docs/clouds_rendering.md, "Spreading a light update").
+  float blendToLight(const Inputs& inputs, uint32_t frames) const;
   Images addStage(engine::RenderGraph& graph, const Inputs& inputs, engine::ImageHandle front);
 
   engine::GpuContext& context_;

@@ -2,8 +2,8 @@
 // of their steps (slices) each, every workgroup in every range, each ray's light kept in a buffer from one range
 // to the next, then each of the visibility's passes and the orders' (a pass much dearer than a frame's share in
 // parts of its columns); a frame takes a range, or its share of the passes. Written into the image that is not the front, which becomes the front on the last frame. Each unit reads
-// the density as its own frame has it (a step may land in between: the light then mixes two steps' densities for
-// one update, as a light a step late would); the sun and the optics stay those the update started with. (Every
+// the density as its own frame has it, taken ahead to when the light will be shown (CloudLight::blendToLight; a
+// step may land in between: the light then mixes two steps' densities for one update, as a light a step late would); the sun and the optics stay those the update started with. (Every
 // n-th row of workgroups a unit had been tried first: on lavapipe's two threads a share of few heavy workgroups
 // took far longer than its part, and a sweep with fewer than 8 rows was not split at all.)
 #include <algorithm>
@@ -64,7 +64,7 @@ CloudLight::Staged CloudLight::plannedStages(const LightSweepParams& params, con
   s.rayUnits = rayUnits;
   s.visibilityUnits = rayUnits + (escape ? s.visibilityParts.units() : 0);
   s.units = s.visibilityUnits + iterations * s.ordersParts.units();
-  s.framesLeft = rayUnits + passFrames;
+  s.framesLeft = s.frames = rayUnits + passFrames;
   if (iterations > 0) s.orders = ordersParams(inputs);
   return s;
 }
@@ -107,7 +107,7 @@ CloudLight::Images CloudLight::addStage(engine::RenderGraph& graph, const Inputs
         }
       },
       [this, first, count, params = s.params, rayUnits = s.rayUnits, visibilityUnits = s.visibilityUnits, ordersParams = s.orders,
-       blend = inputs.densityBlend, shadowed = inputs.sunlit.has_value(), visibilityParts = s.visibilityParts,
+       blend = blendToLight(inputs, s.frames), shadowed = inputs.sunlit.has_value(), visibilityParts = s.visibilityParts,
        ordersParts = s.ordersParts](const engine::PassResources& r, const Stage& d, VkCommandBuffer cmd) {
         const uint32_t steps = LightSweepKernel::raySteps(params);
         for (uint32_t unit = first; unit < first + count; ++unit) {

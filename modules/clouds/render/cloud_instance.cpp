@@ -162,6 +162,11 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   CloudLight::Inputs inputs = lightInputs(seconds, sunDirection, changed);
   inputs.densityPairs = density.pairs;
   inputs.densityBlend = density.blend;
+  // The blend moves at the CA's rate while the clock runs (a frozen cloud's, or a paused clock's, stands still).
+  inputs.frameSeconds = lastSeconds_ ? std::max(seconds - *lastSeconds_, 0.0) : 0.0;
+  const bool running = simulation_ && simulation_->settings().dynamics && inputs.frameSeconds > 0.0;
+  inputs.blendPerSecond = running ? simulation_->settings().stepsPerSecond : 0.0;
+  lastSeconds_ = seconds;
   inputs.sunlit = sunlit;
   const CloudLight::Images light = light_->addPasses(graph, inputs, allow);
   frame.light = light.light;

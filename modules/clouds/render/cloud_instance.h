@@ -143,6 +143,7 @@ class CloudInstance {
   uint64_t earlierSweeps_ = 0;  // of the light volumes it replaced
   uint64_t sunlitVersion_ = 0;
   uint64_t lastSteps_ = ~0ull;
+  std::optional<double> lastSeconds_;  // of the last addPasses: the frame's length
   float lastBlend_ = -1.0f;
 };
 
