@@ -1,6 +1,7 @@
 // The escape models' sun light at a march sample (sunLogLightCpu, the CPU twin
-// of cloud_sun_step.glsl): the light volume's a light cell towards the sun,
-// and the density of that step at its own resolution. Checked against the
+// of cloud_sun_step.glsl): the light volume's a step towards the sun (one
+// light cell, two where the light is coarser than the density), and the
+// density of that step at its own resolution. Checked against the
 // exact transmittance towards the sun of a soft sphere lit obliquely through a
 // light volume at half the density's resolution, as the medium preset has it.
 #include <gtest/gtest.h>
@@ -72,19 +73,26 @@ TEST(SunStep, TakesTheSunlitSkinFromTheDensityNotTheLightsInterpolation) {
   interpolatedBias /= points;
   std::printf("log2 error of the sun's light over %d points, mean |error| / mean: a step towards the sun %.3f / %.3f, "
               "the light volume alone %.3f / %.3f\n", points, stepped, steppedBias, interpolated, interpolatedBias);
-  // Measured 2026-12-24: 0.165 against 0.228.
-  EXPECT_LT(stepped, 0.8 * interpolated);
+  // Measured 2026-12-25: 0.118 against 0.228 (0.165 with one light cell and its midpoint, 2026-12-24).
+  EXPECT_LT(stepped, 0.6 * interpolated);
 }
 
-TEST(SunStep, StepsOneLightCellTowardsTheSunAndAddsNothingOutsideTheCloud) {
-  // Outside the cloud the step adds no depth: the light is the volume's a cell towards the sun, 1 above the sphere.
-  const glm::dvec3 sun(0.0, 1.0, 0.0);
-  const CpuCloud cloud = softSphere({16, 16, 16}, {8, 8, 8}, sun);
-  EXPECT_NEAR(sunLogLightCpu(cloud, glm::dvec3(0.5, 0.95, 0.5), sun), 0.0, 1e-12);
-  EXPECT_NEAR(sunLogLightCpu(cloud, glm::dvec3(0.5, 0.5, 0.5), sun),
-              sampleLight(cloud.light, cloud.lightGrid, glm::dvec3(0.5, 0.5 + 1.0 / 8.0, 0.5), true) -
-                  kExtinction * 250.0 * sampleDensity(cloud.density, cloud.grid, glm::dvec3(0.5, 0.5 + 0.5 / 8.0, 0.5)) * M_LOG2E,
-              1e-12);
+// Two light cells where the light is coarser than the density, one where it is not, the density between sampled at
+// the middles of the step's halves; outside the cloud the step adds no depth: above the sphere the light is 1.
+TEST(SunStep, StepsTwoLightCellsWhereTheLightIsCoarserAndAddsNothingOutsideTheCloud) {
+  const glm::dvec3 sun(0.0, 1.0, 0.0), centre(0.5);
+  for (const uint32_t lightCells : {8u, 16u}) {
+    const CpuCloud cloud = softSphere({16, 16, 16}, {lightCells, lightCells, lightCells}, sun);
+    const double step = lightCells == 8u ? 2.0 / 8.0 : 1.0 / 16.0;  // in box units: 500 m, then 125 m
+    EXPECT_NEAR(sunLogLightCpu(cloud, glm::dvec3(0.5, 0.95, 0.5), sun), 0.0, 1e-12) << lightCells;
+    const double between = 0.5 * (sampleDensity(cloud.density, cloud.grid, centre + glm::dvec3(0.0, 0.25 * step, 0.0)) +
+                                  sampleDensity(cloud.density, cloud.grid, centre + glm::dvec3(0.0, 0.75 * step, 0.0)));
+    EXPECT_NEAR(sunLogLightCpu(cloud, centre, sun),
+                sampleLight(cloud.light, cloud.lightGrid, centre + glm::dvec3(0.0, step, 0.0), true) -
+                    kExtinction * 2000.0 * step * between * M_LOG2E,
+                1e-12)
+        << lightCells;
+  }
 }
 
 }  // namespace

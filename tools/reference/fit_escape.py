@@ -104,13 +104,16 @@ class Case:
         return np.maximum(1, np.ceil(self.cells * self.light_scale)).astype(int)
 
     def sun_depth_at(self, sun_depth, points):
-        """The sun's optical depth at march samples: from the light grid there, or (sun_step) a light cell towards
-        the sun plus the depth of the density between at its midpoint (cloud_sun_step.glsl)."""
+        """The sun's optical depth at march samples: from the light grid there, or (sun_step) a step towards the
+        sun (a light cell, two where the light is coarser than the density) plus the depth of the density between at
+        the middles of its halves (cloud_sun_step.glsl)."""
         if not self.sun_step:
             return self.sample(sun_depth, points)
-        length = (self.box_size / self.light_size()).min()
+        cell = (self.box_size / self.light_size()).min()
+        length = 2 * cell if cell > 1.5 * (self.box_size / self.cells).min() else cell
         step = length * self.to_sun
-        return self.sample(sun_depth, points + step, clamped=True) + self.extinction * length * self.sample(self.density, points + 0.5 * step)
+        between = 0.5 * (self.sample(self.density, points + 0.25 * step) + self.sample(self.density, points + 0.75 * step))
+        return self.sample(sun_depth, points + step, clamped=True) + self.extinction * length * between
 
     def light_grids(self):
         """The sun's optical depth, the visibility and the summed scattering orders (None without --orders) at the

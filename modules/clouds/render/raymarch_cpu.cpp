@@ -28,9 +28,13 @@ double sampleLight(const std::vector<double>& light, const GridSize& size, const
 
 double sunLogLightCpu(const CpuCloud& cloud, const glm::dvec3& uvw, const glm::dvec3& sunDirection) {
   const glm::dvec3 cellMetres = cloud.boxSize / glm::dvec3(cloud.lightGrid.x, cloud.lightGrid.y, cloud.lightGrid.z);
-  const double length = std::min({cellMetres.x, cellMetres.y, cellMetres.z});
+  const GridSize world = orientedGrid(cloud.grid, cloud.orientation);
+  const glm::dvec3 densityMetres = cloud.boxSize / glm::dvec3(world.x, world.y, world.z);
+  const double cell = std::min({cellMetres.x, cellMetres.y, cellMetres.z});
+  const double length = cell > 1.5 * std::min({densityMetres.x, densityMetres.y, densityMetres.z}) ? 2.0 * cell : cell;
   const glm::dvec3 step = sunDirection * length / cloud.boxSize;
-  const double density = sampleDensity(cloud.density, cloud.grid, densityCoordinates(uvw + 0.5 * step, cloud.orientation));
+  double density = 0.0;
+  for (const double at : {0.25, 0.75}) density += 0.5 * sampleDensity(cloud.density, cloud.grid, densityCoordinates(uvw + at * step, cloud.orientation));
   return sampleLight(cloud.light, cloud.lightGrid, uvw + step, true) - cloud.scattering.extinction * length * density * M_LOG2E;
 }
 

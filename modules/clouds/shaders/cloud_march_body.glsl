@@ -62,7 +62,7 @@ void main() {
   vec3 boxOrigin = (origin - boxMin) / boxSize;
   vec3 uvwOrigin = densityCoordinates(boxOrigin, orientation);
   vec3 uvwDirection = densityDirection(direction / boxSize, orientation);
-  vec4 sunStep = sunStepOf(sun, boxSize, marchLightCells(), sigmaScale);
+  vec4 sunStep = sunStepOf(sun, boxSize, marchLightCells(), cloud.cells.xyz * boxSize, sigmaScale);
   vec3 radiance = vec3(0.0);
   float transmittance = 1.0, depthSum = 0.0;
   for (uint i = 0u; i < cloud.march.x; ++i) {

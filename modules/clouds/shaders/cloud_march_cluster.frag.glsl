@@ -84,7 +84,7 @@ void main() {
   vec3 ambient = view.ambientRadiance.rgb;
   vec4 sunSteps[kMaxClusterClouds];
 #define SUN_STEP(k) \
-  if (k < kClouds) sunSteps[k] = sunStepOf(view.sunDirection.xyz, cluster.clouds[k].boxSize.xyz, vec3(textureSize(light##k, 0)), cluster.clouds[k].optics.x);
+  if (k < kClouds) sunSteps[k] = sunStepOf(view.sunDirection.xyz, cluster.clouds[k].boxSize.xyz, vec3(textureSize(light##k, 0)), vec3(textureSize(pairs##k, 0)), cluster.clouds[k].optics.x);
   SUN_STEP(0)
   SUN_STEP(1)
   SUN_STEP(2)

@@ -6,20 +6,30 @@
 #ifndef CLOUD_SUN_STEP_GLSL
 #define CLOUD_SUN_STEP_GLSL
 
-// The escape models' step towards the sun from a march sample: xyz one light cell's length (the shortest axis's)
-// along `sun`, in box coordinates, w its optical depth at density 1 (`extinction` per metre).
-vec4 sunStepOf(vec3 sun, vec3 boxSize, vec3 lightCells, float extinction) {
-  vec3 cellMetres = boxSize / lightCells;
-  float cell = min(min(cellMetres.x, cellMetres.y), cellMetres.z);
-  return vec4(sun * cell / boxSize, extinction * cell);
+// The escape models' step towards the sun from a march sample: xyz its length along `sun`, in box coordinates, w its
+// optical depth at density 1 (`extinction` per metre). One light cell (the shortest axis's), two where the light
+// is coarser than the density: there more of the sunlit skin, which the light's cells interpolate across, is taken
+// from the density (at half the density's resolution, against Mitsuba over the scene set: 0.091 -> 0.086 in full
+// multiple scattering; with the light at the density's, two cells darkened single scattering by 2%).
+vec4 sunStepOf(vec3 sun, vec3 boxSize, vec3 lightCells, vec3 densityCells, float extinction) {
+  vec3 lightMetres = boxSize / lightCells, densityMetres = boxSize / densityCells;
+  float cell = min(min(lightMetres.x, lightMetres.y), lightMetres.z);
+  float densityCell = min(min(densityMetres.x, densityMetres.y), densityMetres.z);
+  float length = cell > 1.5 * densityCell ? 2.0 * cell : cell;
+  return vec4(sun * length / boxSize, extinction * length);
 }
 
 // log2 of the sun's light at box point `box` in the escape models: the light volume's one step towards the sun
-// (sunStepOf) times what the density between lets through, sampled at its midpoint. The light volume is
-// interpolated between its rays and cells, which is furthest off at the sunlit skin, no deeper than a cell: the
-// step takes that cell from the density at its own resolution (docs/clouds_rendering.md, "Multiple scattering").
+// (sunStepOf) times what the density between lets through, sampled at the middles of the step's two halves. The
+// light volume is interpolated between its rays and cells, which is furthest off at the sunlit skin, no deeper
+// than a cell: the step takes that from the density at its own resolution (docs/clouds_rendering.md, "Multiple
+// scattering").
 float sunLogLight(sampler3D lightVolume, sampler3D densityPairs, vec3 box, vec4 sunStep, uint orientation, float blend) {
-  float density = blendDensityPair(texture(densityPairs, densityCoordinates(box + 0.5 * sunStep.xyz, orientation)).rg, blend);
+  float density = 0.0;
+  for (int half_ = 0; half_ < 2; ++half_) {
+    vec3 at = densityCoordinates(box + (0.25 + 0.5 * float(half_)) * sunStep.xyz, orientation);
+    density += 0.5 * blendDensityPair(texture(densityPairs, at).rg, blend);
+  }
   return texture(lightVolume, box + sunStep.xyz).a - density * sunStep.w * kLog2E;
 }
 
