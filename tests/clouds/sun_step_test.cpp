@@ -1,6 +1,6 @@
 // The escape models' sun light at a march sample (sunLogLightCpu, the CPU twin
 // of cloud_sun_step.glsl): the light volume's a step towards the sun (one
-// light cell, two where the light is coarser than the density), and the
+// light cell, two where the light is at half the density's resolution), and the
 // density of that step at its own resolution. Checked against the
 // exact transmittance towards the sun of a soft sphere lit obliquely through a
 // light volume at half the density's resolution, as the medium preset has it.
@@ -77,13 +77,14 @@ TEST(SunStep, TakesTheSunlitSkinFromTheDensityNotTheLightsInterpolation) {
   EXPECT_LT(stepped, 0.6 * interpolated);
 }
 
-// Two light cells where the light is coarser than the density, one where it is not, the density between sampled at
-// the middles of the step's halves; outside the cloud the step adds no depth: above the sphere the light is 1.
-TEST(SunStep, StepsTwoLightCellsWhereTheLightIsCoarserAndAddsNothingOutsideTheCloud) {
+// Two light cells where a light cell spans two of the density's, one at the density's resolution and at a quarter,
+// the density between sampled at the middles of the step's halves; outside the cloud the step adds no depth: above
+// the sphere the light is 1.
+TEST(SunStep, StepsTwoLightCellsWhereTheLightIsAtHalfResolutionAndAddsNothingOutsideTheCloud) {
   const glm::dvec3 sun(0.0, 1.0, 0.0), centre(0.5);
-  for (const uint32_t lightCells : {8u, 16u}) {
+  for (const uint32_t lightCells : {4u, 8u, 16u}) {
     const CpuCloud cloud = softSphere({16, 16, 16}, {lightCells, lightCells, lightCells}, sun);
-    const double step = lightCells == 8u ? 2.0 / 8.0 : 1.0 / 16.0;  // in box units: 500 m, then 125 m
+    const double step = lightCells == 8u ? 2.0 / 8.0 : 1.0 / lightCells;  // in box units: 500 m, 125 m, 500 m
     EXPECT_NEAR(sunLogLightCpu(cloud, glm::dvec3(0.5, 0.95, 0.5), sun), 0.0, 1e-12) << lightCells;
     const double between = 0.5 * (sampleDensity(cloud.density, cloud.grid, centre + glm::dvec3(0.0, 0.25 * step, 0.0)) +
                                   sampleDensity(cloud.density, cloud.grid, centre + glm::dvec3(0.0, 0.75 * step, 0.0)));

@@ -105,12 +105,13 @@ class Case:
 
     def sun_depth_at(self, sun_depth, points):
         """The sun's optical depth at march samples: from the light grid there, or (sun_step) a step towards the
-        sun (a light cell, two where the light is coarser than the density) plus the depth of the density between at
+        sun (a light cell, two where a light cell spans about two of the density's) plus the depth of the density between at
         the middles of its halves (cloud_sun_step.glsl)."""
         if not self.sun_step:
             return self.sample(sun_depth, points)
         cell = (self.box_size / self.light_size()).min()
-        length = 2 * cell if cell > 1.5 * (self.box_size / self.cells).min() else cell
+        ratio = cell / (self.box_size / self.cells).min()
+        length = 2 * cell if 1.5 < ratio < 3 else cell
         step = length * self.to_sun
         between = 0.5 * (self.sample(self.density, points + 0.25 * step) + self.sample(self.density, points + 0.75 * step))
         return self.sample(sun_depth, points + step, clamped=True) + self.extinction * length * between

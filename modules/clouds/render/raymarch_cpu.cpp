@@ -31,7 +31,8 @@ double sunLogLightCpu(const CpuCloud& cloud, const glm::dvec3& uvw, const glm::d
   const GridSize world = orientedGrid(cloud.grid, cloud.orientation);
   const glm::dvec3 densityMetres = cloud.boxSize / glm::dvec3(world.x, world.y, world.z);
   const double cell = std::min({cellMetres.x, cellMetres.y, cellMetres.z});
-  const double length = cell > 1.5 * std::min({densityMetres.x, densityMetres.y, densityMetres.z}) ? 2.0 * cell : cell;
+  const double ratio = cell / std::min({densityMetres.x, densityMetres.y, densityMetres.z});
+  const double length = ratio > 1.5 && ratio < 3.0 ? 2.0 * cell : cell;  // as sunStepOf
   const glm::dvec3 step = sunDirection * length / cloud.boxSize;
   double density = 0.0;
   for (const double at : {0.25, 0.75}) density += 0.5 * sampleDensity(cloud.density, cloud.grid, densityCoordinates(uvw + at * step, cloud.orientation));

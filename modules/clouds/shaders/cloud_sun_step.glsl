@@ -7,15 +7,16 @@
 #define CLOUD_SUN_STEP_GLSL
 
 // The escape models' step towards the sun from a march sample: xyz its length along `sun`, in box coordinates, w its
-// optical depth at density 1 (`extinction` per metre). One light cell (the shortest axis's), two where the light
-// is coarser than the density: there more of the sunlit skin, which the light's cells interpolate across, is taken
-// from the density (at half the density's resolution, against Mitsuba over the scene set: 0.091 -> 0.086 in full
-// multiple scattering; with the light at the density's, two cells darkened single scattering by 2%).
+// optical depth at density 1 (`extinction` per metre). One light cell (the shortest axis's), two where a light cell
+// spans about two of the density's (the light at half its resolution): there more of the sunlit skin, which the
+// light's cells interpolate across, is taken from the density (against Mitsuba over the scene set: 0.091 -> 0.086 in
+// full multiple scattering). With the light at the density's resolution two cells darkened single scattering by
+// 2%, and at a quarter (a small cloud's coarse light) its eight density cells were too long for two samples.
 vec4 sunStepOf(vec3 sun, vec3 boxSize, vec3 lightCells, vec3 densityCells, float extinction) {
   vec3 lightMetres = boxSize / lightCells, densityMetres = boxSize / densityCells;
   float cell = min(min(lightMetres.x, lightMetres.y), lightMetres.z);
   float densityCell = min(min(densityMetres.x, densityMetres.y), densityMetres.z);
-  float length = cell > 1.5 * densityCell ? 2.0 * cell : cell;
+  float length = cell > 1.5 * densityCell && cell < 3.0 * densityCell ? 2.0 * cell : cell;
   return vec4(sun * length / boxSize, extinction * length);
 }
 
