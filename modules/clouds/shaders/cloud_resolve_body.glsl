@@ -92,10 +92,11 @@ void main() {
   // samples around a pixel need not span and still drops what is gone (something the host drew in front).
   float moved = max(clamp(length((there - here) * pc.sizes.xy) / 0.5, 0.0, 1.0), pc.params.y);
   // A pixel beyond the outermost samples (a border row or column of the screen) lies outside the span of the
-  // samples around it, which are all on one side: their range says nothing of it, and clamping to it made the
-  // border of a cloud cut by the screen's edge flicker between its history and its neighbours' colour.
+  // samples around it, which are all on one side: their range says nothing of it, and in a still view clamping to
+  // it made the border of a cloud cut by the screen's edge flicker between its history and its neighbours' colour.
+  // Where the history moved, the tight clamp stays (what the border uncovers is no longer there).
   bool beyondSamples = any(lessThan(s, vec2(0.0))) || any(greaterThan(s, vec2(sparseSize() - 1)));
-  vec4 margin = beyondSamples ? vec4(1e30) : 0.5 * (1.0 - moved) * (highest - lowest);
+  vec4 margin = beyondSamples ? vec4(1e30 * (1.0 - moved)) : 0.5 * (1.0 - moved) * (highest - lowest);
   vec4 past = clamp(texture(history, there), lowest - margin, highest + margin);
   if (!tracked) outColor = fresh ? current : spatial;
   else outColor = fresh ? mix(past, current, freshWeight(current, past)) : past;
