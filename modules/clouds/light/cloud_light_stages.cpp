@@ -1,11 +1,12 @@
 // A light update spread over frames (LightSettings::updateFrames): its work in units, the rays through a range
 // of their steps (slices) each, every workgroup in every range, each ray's light kept in a buffer from one range
 // to the next, then each of the visibility's passes and the orders' (a pass much dearer than a frame's share in
-// parts of its columns); a frame takes a range, or its share of the passes. Written into the image that is not the front, which becomes the front on the last frame. Each unit reads
-// the density as its own frame has it, taken ahead to when the light will be shown (CloudLight::blendToLight; a
-// step may land in between: the light then mixes two steps' densities for one update, as a light a step late would); the sun and the optics stay those the update started with. (Every
-// n-th row of workgroups a unit had been tried first: on lavapipe's two threads a share of few heavy workgroups
-// took far longer than its part, and a sweep with fewer than 8 rows was not split at all.)
+// parts of its columns); a frame takes a range, or its share of the passes. Written into the image that is not the
+// front, which becomes the front on the last frame. Each unit reads the density as its own frame has it, taken
+// ahead to when the light will be shown (CloudLight::blendToLight; a step may land in between: the light then mixes
+// two steps' densities for one update, as a light a step late would); the sun and the optics stay those the update
+// started with. (Every n-th row of workgroups a unit had been tried first: on lavapipe's two threads a share of few
+// heavy workgroups took far longer than its part, and a sweep with fewer than 8 rows was not split at all.)
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -35,7 +35,8 @@ double sunLogLightCpu(const CpuCloud& cloud, const glm::dvec3& uvw, const glm::d
   const double length = ratio > 1.5 && ratio < 3.0 ? 2.0 * cell : cell;  // as sunStepOf
   const glm::dvec3 step = sunDirection * length / cloud.boxSize;
   double density = 0.0;
-  for (const double at : {0.25, 0.75}) density += 0.5 * sampleDensity(cloud.density, cloud.grid, densityCoordinates(uvw + at * step, cloud.orientation));
+  for (const double at : {0.25, 0.75})  // the middles of the step's halves
+    density += 0.5 * sampleDensity(cloud.density, cloud.grid, densityCoordinates(uvw + at * step, cloud.orientation));
   return sampleLight(cloud.light, cloud.lightGrid, uvw + step, true) - cloud.scattering.extinction * length * density * M_LOG2E;
 }
 

@@ -27,8 +27,8 @@ vec4 sunStepOf(vec3 sun, vec3 boxSize, vec3 lightCells, vec3 densityCells, float
 // scattering").
 float sunLogLight(sampler3D lightVolume, sampler3D densityPairs, vec3 box, vec4 sunStep, uint orientation, float blend) {
   float density = 0.0;
-  for (int half_ = 0; half_ < 2; ++half_) {
-    vec3 at = densityCoordinates(box + (0.25 + 0.5 * float(half_)) * sunStep.xyz, orientation);
+  for (int part = 0; part < 2; ++part) {
+    vec3 at = densityCoordinates(box + (0.25 + 0.5 * float(part)) * sunStep.xyz, orientation);
     density += 0.5 * blendDensityPair(texture(densityPairs, at).rg, blend);
   }
   return texture(lightVolume, box + sunStep.xyz).a - density * sunStep.w * kLog2E;
