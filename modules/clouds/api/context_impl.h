@@ -128,6 +128,10 @@ struct vkclouds::Context::Impl {
   const clouds::api::FrameSlot* lastShadowSlot = nullptr;
   bool castsShadows = false;  // the host has asked for the shadow map: clouds out of view are lit to cast theirs
   double seconds = 0.0;
+  // The time since the last frame's work (0 on the first and while the time stands still), and when that ran:
+  // how far a cloud's density moves on in a frame (CloudInstance::addPasses).
+  double frameSeconds = 0.0;
+  std::optional<double> workSeconds;
   std::vector<PassTime> lastTimes;
   FrameStats lastStats;
 };

@@ -39,7 +39,7 @@ uint64_t sunlitVersion(const std::vector<std::size_t>& casters, const std::vecto
 // frame), with its density as it stands and without the shadows of others (it relights fully once in view).
 // Returns whether it lit one.
 bool lightOneOutOfView(engine::RenderGraph& graph, const clouds::CloudView& view, const clouds::CloudQuality& quality,
-                       const std::vector<Cloud>& neverLit, std::map<const void*, clouds::DensityFrame>& densities,
+                       double frameSeconds, const std::vector<Cloud>& neverLit, std::map<const void*, clouds::DensityFrame>& densities,
                        clouds::api::FrameClouds& frame) {
   const Cloud* nearest = nullptr;
   double nearestDistance = quality.shadowDistance;
@@ -57,7 +57,7 @@ bool lightOneOutOfView(engine::RenderGraph& graph, const clouds::CloudView& view
   if (density == densities.end())
     density = densities.emplace(cloud.density(), cloud.addDensityPasses(graph, nearest->densitySeconds, 0, quality.catchUpSteps)).first;
   const clouds::CloudFrame lit =
-      cloud.addPasses(graph, nearest->seconds, view.sunDirection, density->second, clouds::CloudLight::Allow::Update, std::nullopt);
+      cloud.addPasses(graph, nearest->seconds, frameSeconds, view.sunDirection, density->second, clouds::CloudLight::Allow::Update);
   frame.lights.emplace(nearest->id, lit.light);
   return true;
 }
@@ -84,6 +84,8 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     lastStats = {};
     lastStats.clouds = static_cast<uint32_t>(cloudsById.size());
     tinyAtlas->newFrame();
+    frameSeconds = workSeconds ? seconds - *workSeconds : 0.0;
+    workSeconds = seconds;
   }
   // The clouds in view first, then the culled ones that can still cast a shadow (lit once); and those out of view
   // that were never lit, which have no light to cast a shadow with yet.
@@ -184,7 +186,8 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     // The frame's second call (record() after recordShadows) runs no light work but a first light.
     using Allow = clouds::CloudLight::Allow;
     const Allow allow = !work || grants[i].lightPaused ? Allow::SampleOnly : grants[i].light ? Allow::Update : Allow::Continue;
-    frame.visible[i] = cloud.addPasses(graph, clouds[i].seconds, view.sunDirection, densities.at(cloud.density()), allow, sunlit);
+    frame.visible[i] =
+        cloud.addPasses(graph, clouds[i].seconds, frameSeconds, view.sunDirection, densities.at(cloud.density()), allow, sunlit);
     frame.lights.emplace(clouds[i].id, frame.visible[i].light);
     if (!work) continue;
     const auto lights = static_cast<uint32_t>(cloud.lightUpdates() - lightsBefore);
@@ -201,7 +204,7 @@ clouds::api::FrameClouds Context::Impl::addCloudPasses(engine::RenderGraph& grap
     lastStats.estimatedUpdateMs += steps[i] * demands[i].stepMs + (lightWork ? demands[i].lightMs : 0.0);
   }
   if (work && (castsShadows || quality.interCloudShadows))
-    lastStats.lightUpdates += lightOneOutOfView(graph, view, quality, neverLit, densities, frame);
+    lastStats.lightUpdates += lightOneOutOfView(graph, view, quality, frameSeconds, neverLit, densities, frame);
   std::vector<clouds::api::VisibleCloud> drawn;
   for (std::size_t i = 0; i < visible; ++i) drawn.push_back({clouds[i].id, clouds[i].entry->instance.get()});
   useTinyAtlas(graph, viewProjection, drawn, frame);

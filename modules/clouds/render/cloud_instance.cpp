@@ -148,7 +148,7 @@ DensityFrame CloudInstance::addDensityPasses(engine::RenderGraph& graph, double 
   return simulation_ ? simulation_->addFramePasses(graph, seconds, maxSteps, maxLag) : static_->addPasses(graph);
 }
 
-CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection,
+CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, double frameSeconds, const glm::dvec3& sunDirection,
                                     const DensityFrame& density, CloudLight::Allow allow,
                                     const std::optional<CloudLight::Sunlit>& sunlit) {
   const uint64_t steps = simulation_ ? simulation_->steps() : 0;
@@ -163,10 +163,9 @@ CloudFrame CloudInstance::addPasses(engine::RenderGraph& graph, double seconds, 
   inputs.densityPairs = density.pairs;
   inputs.densityBlend = density.blend;
   // The blend moves at the CA's rate while the clock runs (a frozen cloud's, or a paused clock's, stands still).
-  inputs.frameSeconds = lastSeconds_ ? std::max(seconds - *lastSeconds_, 0.0) : 0.0;
-  const bool running = simulation_ && simulation_->settings().dynamics && inputs.frameSeconds > 0.0;
+  inputs.frameSeconds = frameSeconds;
+  const bool running = simulation_ && simulation_->settings().dynamics && frameSeconds > 0.0;
   inputs.blendPerSecond = running ? simulation_->settings().stepsPerSecond : 0.0;
-  lastSeconds_ = seconds;
   inputs.sunlit = sunlit;
   const CloudLight::Images light = light_->addPasses(graph, inputs, allow);
   frame.light = light.light;

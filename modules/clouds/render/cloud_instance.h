@@ -69,10 +69,11 @@ class CloudInstance {
   // CloudSimulation::addFramePasses), once a frame for all the clouds that share it.
   DensityFrame addDensityPasses(engine::RenderGraph& graph, double seconds, uint32_t maxSteps, uint32_t maxLag);
   // The rest of this frame for a density already added: the light (as far as `allow` lets it, CloudLight::Allow)
-  // and what the march samples. `seconds` is the cloud's own clock (its drift, its light's update interval).
-  // `sunlit`: the shadow of the clouds between this one and the sun, if any, for a light sweep.
-  CloudFrame addPasses(engine::RenderGraph& graph, double seconds, const glm::dvec3& sunDirection, const DensityFrame& density,
-                       CloudLight::Allow allow, const std::optional<CloudLight::Sunlit>& sunlit = {});
+  // and what the march samples. `seconds` is the cloud's own clock (its drift, its light's update interval);
+  // `frameSeconds` the frame's length (0 while the time stands still). `sunlit`: the shadow of the clouds between
+  // this one and the sun, if any, for a light sweep.
+  CloudFrame addPasses(engine::RenderGraph& graph, double seconds, double frameSeconds, const glm::dvec3& sunDirection,
+                       const DensityFrame& density, CloudLight::Allow allow, const std::optional<CloudLight::Sunlit>& sunlit = {});
 
   // What addPasses would run at `seconds` (`densitySeconds` on the density's clock) without limits (the priority is
   // the caller's).
@@ -143,7 +144,6 @@ class CloudInstance {
   uint64_t earlierSweeps_ = 0;  // of the light volumes it replaced
   uint64_t sunlitVersion_ = 0;
   uint64_t lastSteps_ = ~0ull;
-  std::optional<double> lastSeconds_;  // of the last addPasses: the frame's length
   float lastBlend_ = -1.0f;
 };
 
